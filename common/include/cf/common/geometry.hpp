@@ -1,0 +1,42 @@
+#pragma once
+// Small geometry helpers on Eigen types. Angles in radians unless a name says _deg.
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+namespace cf {
+
+using Vec3 = Eigen::Vector3d;
+using Vec2 = Eigen::Vector2d;
+using Mat3 = Eigen::Matrix3d;
+using Quat = Eigen::Quaterniond;
+
+constexpr double kPi = std::numbers::pi;
+constexpr double deg2rad(double deg) { return deg * kPi / 180.0; }
+constexpr double rad2deg(double rad) { return rad * 180.0 / kPi; }
+
+// Wraps an angle to (-pi, pi].
+double wrap_angle(double a);
+
+bool all_finite(const Vec3& v);
+
+// Rotation about z by yaw (CCW from east).
+Mat3 yaw_rotation(double yaw);
+
+// Camera/body orientation whose x axis is `direction` and whose y axis is horizontal (level horizon).
+// Falls back to `fallback_yaw` for the y axis when direction is (nearly) vertical.
+Mat3 level_look_rotation(const Vec3& direction, double fallback_yaw);
+
+// Unit direction from a heading (CCW from east) and a tilt below the horizon.
+Vec3 direction_from_pan_tilt(double heading, double tilt);
+
+// vee of the skew-symmetric part of R: sin(angle) * axis of the rotation R.
+Vec3 skew_vee(const Mat3& r);
+
+double angle_between(const Vec3& a, const Vec3& b);
+
+// Point in polygon on the horizontal plane (x, y of the vertices).
+bool inside_polygon(const std::vector<Vec3>& polygon, const Vec2& p);
+
+}  // namespace cf

@@ -1,0 +1,23 @@
+#pragma once
+// Loads and validates a mission file (YAML, format version 1). Either a mission comes back, or the
+// diagnostics say every problem with file, line, key path and what was expected.
+#include <optional>
+#include <string>
+
+#include "cf/common/diagnostics.hpp"
+#include "cf/common/mission.hpp"
+
+namespace cf {
+
+struct MissionLoad {
+  std::optional<Mission> mission;  // set only when diagnostics is empty
+  Diagnostics diagnostics;
+};
+
+MissionLoad load_mission_file(const std::string& path);
+MissionLoad load_mission_text(const std::string& text, const std::string& file_name);
+
+// The semantic rules of the format (references, combinations, ranges, geofence); appends to `out`.
+void check_mission_rules(const Mission& mission, Diagnostics& out);
+
+}  // namespace cf

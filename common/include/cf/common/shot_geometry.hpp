@@ -1,0 +1,62 @@
+#pragma once
+// The geometry of every canonical shot (paper section III.C, Table II): where the drone should be and
+// where the camera should look, given the reference-target frame at shot time tau. Shared by the planner
+// (start and end poses), the shot executor (with its trailer frame) and the report (the ideal reference
+// from ground truth), so all three mean the same shot.
+#include <optional>
+
+#include "cf/common/mission.hpp"
+#include "cf/common/rail.hpp"
+
+namespace cf {
+
+// The RT frame: origin at the RT, X along `heading` (rad), Y left, Z up; with its rates.
+struct RtFrame {
+  Vec3 origin = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+  double heading = 0.0;
+  double heading_rate = 0.0;
+};
+
+struct ShotReference {
+  Vec3 position = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+  // Unit line of sight the camera should have; for ST none it follows the pan/tilt ramps.
+  Vec3 camera_direction = Vec3::UnitX();
+  double yaw = 0.0;  // drone heading: the horizontal part of the camera direction
+};
+
+class ShotGeometry {
+ public:
+  explicit ShotGeometry(const ShotSpec& shot);
+
+  // Linear ramp of a parameter from _s to _e over the duration.
+  [[nodiscard]] double ramp(double start, double end, double tau) const;
+  [[nodiscard]] double ramp_rate(double start, double end) const;
+
+  // frame: the RT frame now; start: the RT frame at tau = 0; st_point: where the shooting target is
+  // (ST virtual / real); ignored for ST none.
+  [[nodiscard]] ShotReference reference(const RtFrame& frame, const RtFrame& start, double tau,
+                                        const std::optional<Vec3>& st_point) const;
+
+  [[nodiscard]] const ShotSpec& shot() const { return shot_; }
+
+ private:
+  [[nodiscard]] Vec3 position(const RtFrame& frame, const RtFrame& start, double tau) const;
+  [[nodiscard]] Vec3 velocity(const RtFrame& frame, double tau) const;
+  ShotSpec shot_;
+};
+
+// The RT of a virtual-traj shot: the rail travelled at rt.speed from its first point, stopping at the end.
+class VirtualTrajectory {
+ public:
+  explicit VirtualTrajectory(const ShotSpec& shot);
+  [[nodiscard]] RtFrame frame_at(double tau) const;
+  [[nodiscard]] const Rail& rail() const { return rail_; }
+
+ private:
+  Rail rail_;
+  double speed_;
+};
+
+}  // namespace cf

@@ -1,0 +1,60 @@
+#include "cf/common/geometry.hpp"
+
+#include <algorithm>
+
+namespace cf {
+
+double wrap_angle(double a) {
+  a = std::fmod(a + kPi, 2.0 * kPi);
+  if (a <= 0.0) a += 2.0 * kPi;
+  return a - kPi;
+}
+
+bool all_finite(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+
+Mat3 yaw_rotation(double yaw) { return Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix(); }
+
+Mat3 level_look_rotation(const Vec3& direction, double fallback_yaw) {
+  const Vec3 x = direction.normalized();
+  Vec3 y = Vec3::UnitZ().cross(x);
+  if (y.norm() < 1e-6) y = yaw_rotation(fallback_yaw) * Vec3::UnitY();
+  y.normalize();
+  const Vec3 z = x.cross(y);
+  Mat3 r;
+  r.col(0) = x;
+  r.col(1) = y;
+  r.col(2) = z;
+  return r;
+}
+
+Vec3 direction_from_pan_tilt(double heading, double tilt) {
+  return {std::cos(tilt) * std::cos(heading), std::cos(tilt) * std::sin(heading), -std::sin(tilt)};
+}
+
+Vec3 skew_vee(const Mat3& r) {
+  const Mat3 s = 0.5 * (r - r.transpose());
+  return {s(2, 1), s(0, 2), s(1, 0)};
+}
+
+double angle_between(const Vec3& a, const Vec3& b) {
+  const double na = a.norm();
+  const double nb = b.norm();
+  if (na < 1e-12 || nb < 1e-12) return 0.0;
+  return std::acos(std::clamp(a.dot(b) / (na * nb), -1.0, 1.0));
+}
+
+bool inside_polygon(const std::vector<Vec3>& polygon, const Vec2& p) {
+  bool inside = false;
+  const std::size_t n = polygon.size();
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Vec3& a = polygon[i];
+    const Vec3& b = polygon[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) &&
+        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
+      inside = !inside;
+    }
+  }
+  return inside;
+}
+
+}  // namespace cf

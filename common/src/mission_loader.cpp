@@ -1,0 +1,469 @@
+#include <fstream>
+#include <sstream>
+
+#include "cf/common/mission_loader.hpp"
+#include "cf/common/yaml_reader.hpp"
+
+namespace cf {
+namespace {
+
+template <typename E, typename F>
+std::optional<E> read_enum(MapReader& r, const std::string& key, const std::optional<E>& fallback, F parse,
+                           const char* choices) {
+  const bool present = r.has(key);
+  if (!present && fallback) {
+    r.node(key);
+    return fallback;
+  }
+  auto s = r.string(key);
+  if (!s) return std::nullopt;
+  auto v = parse(*s);
+  if (!v) r.error(key, "'" + *s + "' is not one of: " + choices);
+  return v;
+}
+
+class Loader {
+ public:
+  Loader(std::string file, Diagnostics& diags) : ctx_(std::move(file), diags) {}
+
+  std::optional<Mission> load(const YAML::Node& root) {
+    MapReader top(ctx_, root, "");
+    if (!top.valid()) return std::nullopt;
+    Mission m;
+    m.file = ctx_.file();
+    if (auto v = top.number("cinefleet"); v && *v != 1.0) top.error("cinefleet", "unsupported format version (this is version 1)");
+    read_mission_header(top, m);
+    if (!read_origin(top, m)) {
+      top.finish();
+      return std::nullopt;  // without an origin no position can be resolved
+    }
+    frame_.emplace(m.origin);
+    read_map(top, m);
+    read_list(top, "drones", true, [&](MapReader& r, const std::string& path) { read_drone(r, path, m); });
+    read_list(top, "targets", false, [&](MapReader& r, const std::string& path) { read_target(r, path, m); });
+    read_list(top, "events", false, [&](MapReader& r, const std::string& path) { read_event(r, path, m); });
+    read_list(top, "shots", false, [&](MapReader& r, const std::string& path) { read_shot(r, path, m); });
+    return m;
+  }
+
+ private:
+  void read_mission_header(MapReader& top, Mission& m) {
+    const YAML::Node n = top.node("mission");
+    if (!n.IsDefined()) {
+      top.error_here("'mission' is required");
+      return;
+    }
+    MapReader r(ctx_, n, "mission");
+    m.id = r.string("id").value_or("");
+    m.description = r.string_or("description", "").value_or("");
+  }
+
+  bool read_origin(MapReader& top, Mission& m) {
+    const YAML::Node n = top.node("origin");
+    if (!n.IsDefined()) {
+      top.error_here("'origin' is required");
+      return false;
+    }
+    MapReader r(ctx_, n, "origin");
+    auto lat = r.number("lat");
+    auto lon = r.number("lon");
+    auto alt = r.number_or("alt", 0.0);
+    if (!lat || !lon || !alt) return false;
+    if (std::abs(*lat) > 90.0) r.error("lat", "latitude must be within [-90, 90]");
+    if (std::abs(*lon) > 180.0) r.error("lon", "longitude must be within [-180, 180]");
+    m.origin = {*lat, *lon, *alt};
+    return std::abs(*lat) <= 90.0 && std::abs(*lon) <= 180.0;
+  }
+
+  std::optional<Vec3> read_position(const YAML::Node& n, const std::string& path) {
+    MapReader r(ctx_, n, path);
+    if (!r.valid()) return std::nullopt;
+    const bool local = r.has("x") || r.has("y") || r.has("z");
+    const bool geo = r.has("lat") || r.has("lon") || r.has("alt");
+    if (local && geo) {
+      r.error_here("a position is either local {x, y, z} or geodetic {lat, lon, alt}, not both");
+      r.node("x"), r.node("y"), r.node("z"), r.node("lat"), r.node("lon"), r.node("alt");
+      return std::nullopt;
+    }
+    if (geo) {
+      auto lat = r.number("lat");
+      auto lon = r.number("lon");
+      auto alt = r.number_or("alt", frame_->origin().alt);
+      if (!lat || !lon || !alt) return std::nullopt;
+      return frame_->to_enu({*lat, *lon, *alt});
+    }
+    auto x = r.number("x");
+    auto y = r.number("y");
+    auto z = r.number_or("z", 0.0);
+    if (!x || !y || !z) return std::nullopt;
+    return Vec3(*x, *y, *z);
+  }
+
+  std::optional<Vec3> position_key(MapReader& r, const std::string& key, bool required) {
+    const YAML::Node n = r.node(key);
+    if (!n.IsDefined() || n.IsNull()) {
+      if (required) r.error_here("'" + key + "' is required");
+      return std::nullopt;
+    }
+    return read_position(n, r.child_path(key));
+  }
+
+  std::optional<std::vector<Vec3>> positions_key(MapReader& r, const std::string& key, bool required) {
+    const YAML::Node n = r.node(key);
+    if (!n.IsDefined() || n.IsNull()) {
+      if (required) r.error_here("'" + key + "' is required");
+      return std::nullopt;
+    }
+    if (!n.IsSequence()) {
+      r.error(key, "expected a list of positions");
+      return std::nullopt;
+    }
+    std::vector<Vec3> out;
+    bool ok = true;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      auto p = read_position(n[i], r.child_path(key) + "[" + std::to_string(i) + "]");
+      if (p) out.push_back(*p);
+      ok = ok && p.has_value();
+    }
+    if (!ok) return std::nullopt;
+    return out;
+  }
+
+  template <typename F>
+  void read_list(MapReader& top, const std::string& key, bool required, F item) {
+    const YAML::Node n = top.node(key);
+    if (!n.IsDefined() || n.IsNull()) {
+      if (required) top.error_here("'" + key + "' is required");
+      return;
+    }
+    if (!n.IsSequence()) {
+      top.error(key, "expected a list");
+      return;
+    }
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string path = key + "[" + std::to_string(i) + "]";
+      MapReader r(ctx_, n[i], path);
+      if (r.valid()) item(r, path);
+    }
+  }
+
+  void read_map(MapReader& top, Mission& m) {
+    const YAML::Node n = top.node("map");
+    if (!n.IsDefined() || n.IsNull()) return;
+    MapReader r(ctx_, n, "map");
+    if (!r.valid()) return;
+    m.map.kml = r.string_or("kml", "").value_or("");
+    if (auto g = positions_key(r, "geofence", false)) {
+      m.map.geofence = *g;
+      if (g->size() < 3) r.error("geofence", "a polygon needs at least 3 points");
+    }
+    const YAML::Node zones = r.node("no_fly_zones");
+    if (zones.IsDefined() && !zones.IsNull()) {
+      if (!zones.IsSequence()) r.error("no_fly_zones", "expected a list");
+      for (std::size_t i = 0; zones.IsSequence() && i < zones.size(); ++i) {
+        const std::string path = "map.no_fly_zones[" + std::to_string(i) + "]";
+        MapReader z(ctx_, zones[i], path);
+        if (!z.valid()) continue;
+        NoFlyZone zone;
+        zone.id = z.string("id").value_or("");
+        zone.polygon = positions_key(z, "polygon", true).value_or(std::vector<Vec3>{});
+        if (z.has("polygon") && zone.polygon.size() < 3) z.error("polygon", "a polygon needs at least 3 points");
+        zone.floor = z.number_or("floor", 0.0).value_or(0.0);
+        zone.ceiling = z.number_or("ceiling", 1e9).value_or(1e9);
+        if (zone.ceiling <= zone.floor) z.error("ceiling", "must be above floor");
+        m.map.no_fly_zones.push_back(zone);
+      }
+    }
+    const YAML::Node sites = r.node("landing_sites");
+    if (sites.IsDefined() && !sites.IsNull()) {
+      if (!sites.IsSequence()) r.error("landing_sites", "expected a list");
+      for (std::size_t i = 0; sites.IsSequence() && i < sites.size(); ++i) {
+        MapReader s(ctx_, sites[i], "map.landing_sites[" + std::to_string(i) + "]");
+        if (!s.valid()) continue;
+        LandingSite site;
+        site.id = s.string("id").value_or("");
+        site.position = position_key(s, "position", true).value_or(Vec3::Zero());
+        m.map.landing_sites.push_back(site);
+      }
+    }
+  }
+
+  void read_drone(MapReader& r, const std::string& path, Mission& m) {
+    (void)path;
+    DroneSpec d;
+    d.line = r.line();
+    d.id = r.string("id").value_or("");
+    d.lines["id"] = r.line_of("id");
+    d.home = position_key(r, "home", true).value_or(Vec3::Zero());
+    d.lines["home"] = r.line_of("home");
+    d.endurance = r.number_or("endurance", 1200.0).value_or(1200.0);
+    d.lines["endurance"] = r.line_of("endurance");
+    d.battery = r.number_or("battery", 1.0).value_or(1.0);
+    d.lines["battery"] = r.line_of("battery");
+    d.max_speed = r.number_or("max_speed", 5.0).value_or(5.0);
+    d.lines["max_speed"] = r.line_of("max_speed");
+    const YAML::Node sim = r.node("sim");
+    if (sim.IsDefined() && !sim.IsNull()) {
+      MapReader s(ctx_, sim, r.child_path("sim"));
+      d.gps_noise = s.number_or("gps_noise", 0.02).value_or(0.02);
+      d.lines["sim.gps_noise"] = s.line_of("gps_noise");
+    }
+    m.drones.push_back(d);
+  }
+
+  void read_target(MapReader& r, const std::string& path, Mission& m) {
+    (void)path;
+    TargetSpec t;
+    t.line = r.line();
+    t.id = r.string("id").value_or("");
+    t.lines["id"] = r.line_of("id");
+    const auto source = r.string_or("source", "gps").value_or("gps");
+    if (source == "gps") {
+      t.source = TargetSource::Gps;
+    } else if (source == "visual") {
+      t.source = TargetSource::Visual;
+    } else if (source == "gps+visual") {
+      t.source = TargetSource::GpsVisual;
+    } else {
+      r.error("source", "'" + source + "' is not one of: gps, visual, gps+visual");
+    }
+    const YAML::Node sim = r.node("sim");
+    if (sim.IsDefined() && !sim.IsNull()) {
+      MapReader s(ctx_, sim, r.child_path("sim"));
+      if (!s.valid()) return;
+      t.has_sim = true;
+      t.route = positions_key(s, "route", true).value_or(std::vector<Vec3>{});
+      t.lines["sim.route"] = s.line_of("route");
+      t.speed = s.number_or("speed", 0.0).value_or(0.0);
+      t.lines["sim.speed"] = s.line_of("speed");
+      t.gps_noise = s.number_or("gps_noise", 1.0).value_or(1.0);
+      t.lines["sim.gps_noise"] = s.line_of("gps_noise");
+      const YAML::Node start = s.node("start");
+      if (start.IsDefined() && !start.IsNull()) {
+        MapReader st(ctx_, start, s.child_path("start"));
+        t.start_event = st.string("event").value_or("");
+        t.lines["sim.start.event"] = st.line_of("event");
+      }
+    }
+    m.targets.push_back(t);
+  }
+
+  void read_event(MapReader& r, const std::string& path, Mission& m) {
+    (void)path;
+    EventSpec e;
+    e.line = r.line();
+    e.id = r.string("id").value_or("");
+    e.lines["id"] = r.line_of("id");
+    e.expected_at = r.number_or("expected_at", 0.0).value_or(0.0);
+    e.lines["expected_at"] = r.line_of("expected_at");
+    const auto trigger = r.string_or("trigger", "manual").value_or("manual");
+    if (trigger != "manual" && trigger != "auto") r.error("trigger", "'" + trigger + "' is not one of: manual, auto");
+    e.automatic = trigger == "auto";
+    const YAML::Node when = r.node("when");
+    if (when.IsDefined() && !when.IsNull()) {
+      if (!e.automatic) r.error("when", "only events with trigger auto have a 'when'");
+      MapReader w(ctx_, when, r.child_path("when"));
+      e.when_target = w.string("target").value_or("");
+      e.lines["when.target"] = w.line_of("target");
+      e.when_point = position_key(w, "reaches", true).value_or(Vec3::Zero());
+      e.when_radius = w.number_or("radius", 5.0).value_or(5.0);
+      e.lines["when.radius"] = w.line_of("radius");
+    } else if (e.automatic) {
+      r.error_here("'when' is required for trigger auto");
+    }
+    m.events.push_back(e);
+  }
+
+  void read_shot(MapReader& r, const std::string& path, Mission& m) {
+    ShotSpec s;
+    s.line = r.line();
+    s.id = r.string("id").value_or("");
+    s.lines["id"] = r.line_of("id");
+    s.type = read_enum<ShotType>(r, "type", std::nullopt, shot_type_from_string,
+                                 "static, fly-through, elevator, chase, lead, flyby, lateral, establish, orbit")
+                 .value_or(ShotType::Static);
+    const bool type_ok = r.has("type") && shot_type_from_string(r.node("type").Scalar()).has_value();
+    s.framing = read_enum<Framing>(r, "framing", Framing::Medium, framing_from_string,
+                                   "extreme-long, very-long, long, medium, medium-close-up, close-up, over-the-shoulder")
+                    .value_or(Framing::Medium);
+    s.duration = r.number("duration").value_or(0.0);
+    s.lines["duration"] = r.line_of("duration");
+    s.drone = r.string_or("drone", "").value_or("");
+    s.lines["drone"] = r.line_of("drone");
+    read_start(r, s);
+    read_rt(r, s);
+    read_st(r, s);
+    if (type_ok) read_params(r, path, s);
+    else r.node("params");
+    m.shots.push_back(s);
+  }
+
+  void read_start(MapReader& r, ShotSpec& s) {
+    const YAML::Node n = r.node("start");
+    if (!n.IsDefined() || n.IsNull()) {
+      r.error_here("'start' is required ({event: ID} or {after: SHOT})");
+      return;
+    }
+    MapReader st(ctx_, n, r.child_path("start"));
+    if (!st.valid()) return;
+    const bool has_event = st.has("event");
+    const bool has_after = st.has("after");
+    s.lines["start"] = st.line();
+    if (has_event == has_after) {
+      st.error_here("exactly one of 'event' and 'after' is required");
+      st.node("event"), st.node("after"), st.node("delay");
+      return;
+    }
+    if (has_event) {
+      s.start_event = st.string("event").value_or("");
+      s.lines["start.event"] = st.line_of("event");
+      s.start_delay = st.number_or("delay", 0.0).value_or(0.0);
+      s.lines["start.delay"] = st.line_of("delay");
+    } else {
+      s.after = st.string("after").value_or("");
+      s.lines["start.after"] = st.line_of("after");
+      if (st.has("delay")) st.error("delay", "only a shot started by an event has a delay");
+      st.node("delay");
+    }
+  }
+
+  void read_rt(MapReader& r, ShotSpec& s) {
+    const YAML::Node n = r.node("rt");
+    if (!n.IsDefined() || n.IsNull()) {
+      r.error_here("'rt' is required");
+      return;
+    }
+    MapReader rt(ctx_, n, r.child_path("rt"));
+    if (!rt.valid()) return;
+    s.lines["rt"] = rt.line();
+    s.rt_mode = read_enum<RtMode>(rt, "mode", std::nullopt, rt_mode_from_string,
+                                  "virtual-traj, virtual-path, actual-target")
+                    .value_or(RtMode::VirtualTraj);
+    s.lines["rt.mode"] = rt.line_of("mode");
+    s.lines["rt.path"] = rt.line_of("path");
+    s.rt_path = positions_key(rt, "path", false).value_or(std::vector<Vec3>{});
+    s.rt_path_given = rt.has("path");
+    s.rt_speed = rt.number_or("speed", 0.0).value_or(0.0);
+    s.lines["rt.speed"] = rt.line_of("speed");
+    s.rt_speed_given = rt.has("speed");
+    s.rt_target = rt.string_or("target", "").value_or("");
+    s.lines["rt.target"] = rt.line_of("target");
+    s.rt_heading_deg = rt.number_or("heading", 0.0).value_or(0.0);
+  }
+
+  void read_st(MapReader& r, ShotSpec& s) {
+    const YAML::Node n = r.node("st");
+    if (!n.IsDefined() || n.IsNull()) {
+      r.error_here("'st' is required");
+      return;
+    }
+    MapReader st(ctx_, n, r.child_path("st"));
+    if (!st.valid()) return;
+    s.lines["st"] = st.line();
+    s.st_type = read_enum<StType>(st, "type", std::nullopt, st_type_from_string, "none, virtual, real")
+                    .value_or(StType::None);
+    s.lines["st.type"] = st.line_of("type");
+    s.st_target = st.string_or("target", "").value_or("");
+    s.lines["st.target"] = st.line_of("target");
+  }
+
+  void read_params(MapReader& r, const std::string& path, ShotSpec& s);
+
+  YamlContext ctx_;
+  std::optional<LocalFrame> frame_;
+};
+
+struct ParamKey {
+  const char* name;
+  double ShotParams::*field;
+};
+
+constexpr ParamKey kParamKeys[] = {
+    {"pan_s", &ShotParams::pan_s}, {"tilt_s", &ShotParams::tilt_s}, {"pan_e", &ShotParams::pan_e},
+    {"tilt_e", &ShotParams::tilt_e}, {"z_0", &ShotParams::z_0}, {"z_s", &ShotParams::z_s},
+    {"z_e", &ShotParams::z_e}, {"x_s", &ShotParams::x_s}, {"x_e", &ShotParams::x_e},
+    {"y_0", &ShotParams::y_0}, {"r_0", &ShotParams::r_0}, {"azimuth_s", &ShotParams::azimuth_s},
+    {"angular_speed", &ShotParams::angular_speed}};
+
+// Required keys per shot type (mission-format.md); static needs pan/tilt only with st none.
+std::vector<std::string> required_params(ShotType t, StType st) {
+  switch (t) {
+    case ShotType::Static:
+      if (st == StType::None) return {"z_0", "pan_s", "tilt_s", "pan_e", "tilt_e"};
+      return {"z_0"};
+    case ShotType::FlyThrough: return {"z_0", "pan_s", "tilt_s", "pan_e", "tilt_e"};
+    case ShotType::Elevator: return {"z_s", "z_e"};
+    case ShotType::Chase:
+    case ShotType::Lead: return {"x_s", "x_e", "z_0"};
+    case ShotType::Flyby: return {"x_s", "x_e", "y_0", "z_0"};
+    case ShotType::Lateral: return {"y_0", "z_0"};
+    case ShotType::Establish: return {"x_s", "x_e", "z_s", "z_e"};
+    case ShotType::Orbit: return {"r_0", "azimuth_s", "angular_speed", "z_0"};
+  }
+  return {};
+}
+
+std::vector<std::string> allowed_params(ShotType t) {
+  if (t == ShotType::Static) return {"z_0", "pan_s", "tilt_s", "pan_e", "tilt_e"};
+  return required_params(t, StType::None);
+}
+
+void Loader::read_params(MapReader& r, const std::string& path, ShotSpec& s) {
+  (void)path;
+  const YAML::Node n = r.node("params");
+  if (!n.IsDefined() || n.IsNull()) {
+    r.error_here(std::string("'params' is required for ") + to_string(s.type) + " shots");
+    return;
+  }
+  MapReader p(ctx_, n, r.child_path("params"));
+  if (!p.valid()) return;
+  const auto allowed = allowed_params(s.type);
+  for (const auto& key : required_params(s.type, s.st_type)) {
+    if (!p.has(key)) p.error_here("'" + key + "' is required for " + to_string(s.type) + " shots");
+  }
+  for (const auto& pk : kParamKeys) {
+    const bool is_allowed = std::find(allowed.begin(), allowed.end(), pk.name) != allowed.end();
+    if (!p.has(pk.name)) continue;
+    if (!is_allowed) {
+      p.node(pk.name);
+      p.error(pk.name, std::string("not a parameter of ") + to_string(s.type) + " shots");
+      continue;
+    }
+    if (auto v = p.number(pk.name)) s.params.*(pk.field) = *v;
+    s.lines[std::string("params.") + pk.name] = p.line_of(pk.name);
+  }
+}
+
+MissionLoad finish_load(Loader& loader, const YAML::Node& root, Diagnostics& diags) {
+  MissionLoad out;
+  auto m = loader.load(root);
+  if (m && diags.empty()) check_mission_rules(*m, diags);
+  out.diagnostics = diags;
+  if (m && diags.empty()) out.mission = std::move(m);
+  return out;
+}
+
+}  // namespace
+
+MissionLoad load_mission_text(const std::string& text, const std::string& file_name) {
+  Diagnostics diags;
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    diags.push_back({file_name, e.mark.line + 1, "(syntax)", e.msg});
+    return {std::nullopt, diags};
+  }
+  Loader loader(file_name, diags);
+  return finish_load(loader, root, diags);
+}
+
+MissionLoad load_mission_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return {std::nullopt, {{path, 0, "(file)", "cannot be read"}}};
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return load_mission_text(ss.str(), path);
+}
+
+}  // namespace cf

@@ -1,0 +1,106 @@
+#include "cf/common/shot_geometry.hpp"
+
+#include <algorithm>
+
+namespace cf {
+namespace {
+
+// d/dheading of Rz(heading) * v.
+Vec3 rotate_derivative(double heading, const Vec3& v) {
+  const Vec3 r = yaw_rotation(heading) * v;
+  return {-r.y(), r.x(), 0.0};
+}
+
+bool offset_shot(ShotType t) {
+  return t == ShotType::Chase || t == ShotType::Lead || t == ShotType::Flyby || t == ShotType::Lateral ||
+         t == ShotType::Establish;
+}
+
+}  // namespace
+
+ShotGeometry::ShotGeometry(const ShotSpec& shot) : shot_(shot) {}
+
+double ShotGeometry::ramp(double start, double end, double tau) const {
+  const double u = shot_.duration > 0 ? std::clamp(tau / shot_.duration, 0.0, 1.0) : 1.0;
+  return start + (end - start) * u;
+}
+
+double ShotGeometry::ramp_rate(double start, double end) const {
+  return shot_.duration > 0 ? (end - start) / shot_.duration : 0.0;
+}
+
+Vec3 ShotGeometry::position(const RtFrame& frame, const RtFrame& start, double tau) const {
+  const auto& p = shot_.params;
+  switch (shot_.type) {
+    case ShotType::Static: return start.origin + Vec3(0, 0, p.z_0);
+    case ShotType::Elevator: return start.origin + Vec3(0, 0, ramp(p.z_s, p.z_e, tau));
+    case ShotType::FlyThrough: return frame.origin + Vec3(0, 0, p.z_0);
+    case ShotType::Orbit: {
+      const double az = frame.heading + deg2rad(p.azimuth_s + p.angular_speed * tau);
+      return frame.origin + Vec3(p.r_0 * std::cos(az), p.r_0 * std::sin(az), p.z_0);
+    }
+    default: break;
+  }
+  const double x = shot_.type == ShotType::Lateral ? 0.0 : ramp(p.x_s, p.x_e, tau);
+  const double y = (shot_.type == ShotType::Lateral || shot_.type == ShotType::Flyby) ? p.y_0 : 0.0;
+  const double z = shot_.type == ShotType::Establish ? ramp(p.z_s, p.z_e, tau) : p.z_0;
+  return frame.origin + yaw_rotation(frame.heading) * Vec3(x, y, z);
+}
+
+Vec3 ShotGeometry::velocity(const RtFrame& frame, double tau) const {
+  const auto& p = shot_.params;
+  const bool running = tau >= 0 && tau < shot_.duration;
+  switch (shot_.type) {
+    case ShotType::Static: return Vec3::Zero();
+    case ShotType::Elevator: return Vec3(0, 0, running ? ramp_rate(p.z_s, p.z_e) : 0.0);
+    case ShotType::FlyThrough: return frame.velocity;
+    case ShotType::Orbit: {
+      const double az = frame.heading + deg2rad(p.azimuth_s + p.angular_speed * tau);
+      const double rate = frame.heading_rate + (running ? deg2rad(p.angular_speed) : 0.0);
+      return frame.velocity + rate * p.r_0 * Vec3(-std::sin(az), std::cos(az), 0);
+    }
+    default: break;
+  }
+  if (!offset_shot(shot_.type)) return frame.velocity;
+  const double x = shot_.type == ShotType::Lateral ? 0.0 : ramp(p.x_s, p.x_e, tau);
+  const double y = (shot_.type == ShotType::Lateral || shot_.type == ShotType::Flyby) ? p.y_0 : 0.0;
+  const double z = shot_.type == ShotType::Establish ? ramp(p.z_s, p.z_e, tau) : p.z_0;
+  const double dx = (shot_.type == ShotType::Lateral || !running) ? 0.0 : ramp_rate(p.x_s, p.x_e);
+  const double dz = (shot_.type == ShotType::Establish && running) ? ramp_rate(p.z_s, p.z_e) : 0.0;
+  return frame.velocity + frame.heading_rate * rotate_derivative(frame.heading, Vec3(x, y, z)) +
+         yaw_rotation(frame.heading) * Vec3(dx, 0, dz);
+}
+
+ShotReference ShotGeometry::reference(const RtFrame& frame, const RtFrame& start, double tau,
+                                      const std::optional<Vec3>& st_point) const {
+  ShotReference ref;
+  ref.position = position(frame, start, tau);
+  ref.velocity = velocity(frame, tau);
+  const auto& p = shot_.params;
+  if (shot_.st_type == StType::None || !st_point) {
+    const double pan = deg2rad(ramp(p.pan_s, p.pan_e, tau));
+    const double tilt = deg2rad(ramp(p.tilt_s, p.tilt_e, tau));
+    ref.camera_direction = direction_from_pan_tilt(frame.heading + pan, tilt);
+  } else {
+    const Vec3 los = *st_point - ref.position;
+    ref.camera_direction = los.norm() > 1e-6 ? Vec3(los.normalized()) : Vec3(-Vec3::UnitZ());
+  }
+  const Vec2 h = ref.camera_direction.head<2>();
+  ref.yaw = h.norm() > 1e-3 ? std::atan2(h.y(), h.x()) : frame.heading;
+  return ref;
+}
+
+VirtualTrajectory::VirtualTrajectory(const ShotSpec& shot)
+    : rail_(shot.rt_path, deg2rad(shot.rt_heading_deg)), speed_(shot.rt_speed) {}
+
+RtFrame VirtualTrajectory::frame_at(double tau) const {
+  RtFrame f;
+  const double s = std::max(0.0, speed_ * tau);
+  f.origin = rail_.point_at(s);
+  f.heading = rail_.heading_at(std::min(s, rail_.length()));
+  const bool moving = speed_ > 0 && s < rail_.length();
+  f.velocity = moving ? Vec3(speed_ * rail_.tangent_at(s)) : Vec3::Zero();
+  return f;
+}
+
+}  // namespace cf

@@ -1,0 +1,44 @@
+#pragma once
+// Shared helpers for tests: unique DDS domain ids, temporary folders, running real processes, waiting.
+#include <chrono>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace cf::test {
+
+// A DDS domain id no other test process on this machine holds (an flock'ed file per id), kept until exit.
+int unique_domain_id();
+
+// A fresh folder under /tmp, removed by the destructor unless CF_KEEP_TEST_DIRS is set.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  [[nodiscard]] const std::string& path() const { return path_; }
+  [[nodiscard]] std::string file(const std::string& name) const { return path_ + "/" + name; }
+
+ private:
+  std::string path_;
+};
+
+struct ProcessResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+  double seconds = 0.0;
+};
+
+// Runs a command (argv[0] a path) to completion, capturing its output; kills it after `timeout`.
+ProcessResult run_process(const std::vector<std::string>& argv, std::chrono::seconds timeout);
+
+// Polls `condition` until it holds or `timeout` passes.
+bool wait_until(const std::function<bool()>& condition, std::chrono::milliseconds timeout);
+
+std::string bin(const std::string& name);       // path of build/bin/NAME
+std::string source(const std::string& rel);     // path in the source tree
+std::string read_file(const std::string& path);
+void write_file(const std::string& path, const std::string& text);
+
+}  // namespace cf::test

@@ -1,0 +1,118 @@
+#include "cf/test/support.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace cf::test {
+
+int unique_domain_id() {
+  static int held = -1;
+  if (held >= 0) return held;
+  // Start at a pid-dependent id so parallel tests rarely contend for the same lock.
+  const int first = 100 + static_cast<int>(getpid() % 120);
+  for (int k = 0; k < 120; ++k) {
+    const int id = 100 + (first - 100 + k) % 120;
+    const std::string lock = "/tmp/cinefleet-domain-" + std::to_string(id) + ".lock";
+    const int fd = ::open(lock.c_str(), O_CREAT | O_RDWR, 0666);
+    if (fd < 0) continue;
+    if (::flock(fd, LOCK_EX | LOCK_NB) == 0) {
+      held = id;  // the descriptor stays open (and locked) until the process exits
+      return id;
+    }
+    ::close(fd);
+  }
+  return 99;
+}
+
+TempDir::TempDir() {
+  std::string tmpl = "/tmp/cinefleet-test-XXXXXX";
+  path_ = ::mkdtemp(tmpl.data());
+}
+
+TempDir::~TempDir() {
+  if (std::getenv("CF_KEEP_TEST_DIRS") == nullptr) std::filesystem::remove_all(path_);
+}
+
+ProcessResult run_process(const std::vector<std::string>& argv, std::chrono::seconds timeout) {
+  ProcessResult result;
+  int pipefd[2];
+  if (::pipe(pipefd) != 0) return result;
+  const auto start = std::chrono::steady_clock::now();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::dup2(pipefd[1], 1);
+    ::dup2(pipefd[1], 2);
+    ::close(pipefd[0]);
+    ::close(pipefd[1]);
+    std::vector<char*> args;
+    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    ::execv(args[0], args.data());
+    std::_Exit(127);
+  }
+  ::close(pipefd[1]);
+  ::fcntl(pipefd[0], F_SETFL, O_NONBLOCK);
+  std::array<char, 4096> buf{};
+  int status = 0;
+  bool exited = false;
+  while (!exited) {
+    ssize_t n;
+    while ((n = ::read(pipefd[0], buf.data(), buf.size())) > 0) result.output.append(buf.data(), static_cast<size_t>(n));
+    if (::waitpid(pid, &status, WNOHANG) == pid) {
+      exited = true;
+      break;
+    }
+    if (std::chrono::steady_clock::now() - start > timeout) {
+      ::kill(pid, SIGTERM);
+      std::this_thread::sleep_for(std::chrono::seconds(3));
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      result.output += "\n[test support: killed after timeout]\n";
+      exited = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ssize_t n;
+  while ((n = ::read(pipefd[0], buf.data(), buf.size())) > 0) result.output.append(buf.data(), static_cast<size_t>(n));
+  ::close(pipefd[0]);
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return result;
+}
+
+bool wait_until(const std::function<bool()>& condition, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (condition()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return condition();
+}
+
+std::string bin(const std::string& name) { return std::string(CF_BIN_DIR) + "/" + name; }
+std::string source(const std::string& rel) { return std::string(CF_SOURCE_DIR) + "/" + rel; }
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+}
+
+}  // namespace cf::test
