@@ -1,6 +1,6 @@
 add_library(cf_common STATIC
   src/config.cpp src/geodesy.cpp src/clock.cpp src/geometry.cpp
-  src/mission.cpp src/mission_loader.cpp src/mission_rules.cpp src/yaml_reader.cpp src/rail.cpp src/shot_geometry.cpp
+  src/mission.cpp src/plan.cpp src/mission_loader.cpp src/mission_rules.cpp src/yaml_reader.cpp src/rail.cpp src/shot_geometry.cpp
   src/log.cpp)
 target_include_directories(cf_common PUBLIC include)
 target_compile_options(cf_common PRIVATE ${CF_WARNINGS})

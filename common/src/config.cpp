@@ -18,11 +18,11 @@ void flatten(const YAML::Node& node, const std::string& prefix, std::map<std::st
 
 }  // namespace
 
-Result<Config> Config::load(std::string_view defaults_yaml, const std::vector<std::string>& overlay_files,
+Result<Config> Config::load(const std::vector<std::string_view>& defaults_yaml, const std::vector<std::string>& overlay_files,
                             const std::vector<std::string>& sets) {
   Config cfg;
   try {
-    flatten(YAML::Load(std::string(defaults_yaml)), "", cfg.leaves_);
+    for (const auto& text : defaults_yaml) flatten(YAML::Load(std::string(text)), "", cfg.leaves_);
   } catch (const YAML::Exception& e) {
     return make_error(std::string("built-in default configuration is not valid YAML: ") + e.what());
   }

@@ -1,0 +1,71 @@
+#pragma once
+// The runtime model of plans and execution state, shared by the planner, scheduler, executor and report.
+// Plain C++: the kit converts these to and from the IDL types on the wire.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cf/common/geodesy.hpp"
+#include "cf/common/mission.hpp"
+
+namespace cf {
+
+enum class ActionKind { TakeOff, Land, GoTo, Shoot };
+enum class ActionState { Pending, Running, WaitingEvent, Done, Failed, Cancelled };
+enum class SchedulerState { Idle, Running, Completed, Rejected, Emergency };
+enum class FlightState { LandedDisarmed, LandedArmed, TakingOff, FlyingAuto, Landing, Emergency };
+enum class GpsFix { NoFix, Fix2D, Fix3D, Rtk };
+enum class EventSource { Manual, Auto, Scheduled };
+
+struct NavigationAction {
+  std::vector<Vec3> waypoints;  // ENU; take-off: one point whose z is the altitude
+  double speed = 0.0;
+  std::optional<double> yaw;  // rad at the last waypoint
+};
+
+struct PlannedAction {
+  std::uint32_t index = 0;
+  std::string id;
+  ActionKind kind = ActionKind::GoTo;
+  NavigationAction navigation;
+  ShotSpec shot;  // kind == Shoot: every Table I attribute (start_event empty: start on arrival)
+  double planned_start = 0.0;
+  double planned_end = 0.0;
+};
+
+struct DronePlan {
+  std::string drone_id;
+  std::string mission_id;
+  std::uint32_t revision = 0;
+  GeoPoint origin;
+  std::vector<PlannedAction> actions;
+};
+
+struct VehicleState {
+  std::string drone_id;
+  double stamp = 0.0;
+  Vec3 position = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+  Quat attitude = Quat::Identity();
+  double yaw = 0.0;
+  double battery = 1.0;
+  GpsFix gps_fix = GpsFix::Rtk;
+  int satellites = 0;
+  double hdop = 0.0;
+  FlightState flight_state = FlightState::LandedDisarmed;
+  bool setpoint_fresh = false;
+};
+
+struct MissionEvent {
+  std::string id;
+  double time = 0.0;
+  EventSource source = EventSource::Manual;
+};
+
+const char* to_string(ActionKind k);
+const char* to_string(ActionState s);
+const char* to_string(SchedulerState s);
+const char* to_string(FlightState s);
+
+}  // namespace cf

@@ -1,0 +1,6 @@
+# Keys every component has (the component kit's defaults); each component adds its own.
+log:
+  level: info            # trace | debug | info | warn | error
+dds:
+  profiles_file: ""      # QoS profiles XML; empty = the built-in deploy/qos/loopback.xml
+  participant_profile: cinefleet_participant

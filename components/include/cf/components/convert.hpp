@@ -1,0 +1,44 @@
+#pragma once
+// IDL <-> model conversions, in one place for every component. Positions travel as geodetic points in
+// plans (Table I: global positions) and as ENU in state messages.
+#include "cf/common/geodesy.hpp"
+#include "cf/common/plan.hpp"
+#include "cf/components/topic_table.hpp"
+
+namespace cf::convert {
+
+msg::Vec3 to_msg(const Vec3& v);
+Vec3 from_msg(const msg::Vec3& v);
+msg::GeoPoint to_msg(const GeoPoint& g);
+GeoPoint from_msg(const msg::GeoPoint& g);
+msg::Quaternion to_msg(const Quat& q);
+Quat from_msg(const msg::Quaternion& q);
+
+msg::Plan to_msg(const DronePlan& plan);
+DronePlan from_msg(const msg::Plan& plan);
+
+msg::DroneState to_msg(const VehicleState& s, const LocalFrame& frame);
+VehicleState from_msg(const msg::DroneState& s);
+
+msg::ActionKind to_msg(ActionKind k);
+ActionKind from_msg(msg::ActionKind k);
+msg::ActionState to_msg(ActionState s);
+ActionState from_msg(msg::ActionState s);
+msg::SchedulerState to_msg(SchedulerState s);
+SchedulerState from_msg(msg::SchedulerState s);
+msg::FlightState to_msg(FlightState s);
+FlightState from_msg(msg::FlightState s);
+msg::EventSource to_msg(EventSource s);
+EventSource from_msg(msg::EventSource s);
+
+// Validators for readers: empty string when the sample is well-formed, else the reason to drop it.
+std::string check(const msg::Plan& plan);
+std::string check(const msg::DroneState& s);
+std::string check(const msg::Event& e);
+std::string check(const msg::VelocitySetpoint& s);
+std::string check(const msg::VehicleCommand& c);
+std::string check(const msg::GimbalCommand& c);
+std::string check(const msg::GimbalState& s);
+std::string check(const msg::ExecutorCommand& c);
+
+}  // namespace cf::convert

@@ -1,0 +1,133 @@
+#pragma once
+// Typed DDS endpoints. A Writer<Msg> publishes one topic of the table; a Reader<Msg> delivers every valid
+// sample to a handler on the component's event loop. A sample that fails the reader's validator
+// (malformed, non-finite, foreign) is dropped and counted, never handed to the logic.
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <atomic>
+#include <functional>
+#include <string>
+
+#include "cf/common/log.hpp"
+#include "cf/components/event_loop.hpp"
+#include "cf/components/participant.hpp"
+
+namespace cf {
+
+template <typename Msg>
+class Writer final : public eprosima::fastdds::dds::DataWriterListener {
+ public:
+  Writer(Participant& participant, const TopicSpec<Msg>& spec) : participant_(participant), name_(spec.name) {
+    auto topic = participant.topic(spec);
+    if (!topic) {
+      error_ = topic.error().message;
+      return;
+    }
+    writer_ = participant.publisher()->create_datawriter_with_profile(*topic, std::string(spec.qos_profile), this);
+    if (writer_ == nullptr) error_ = "cannot create writer for " + name_ + " with QoS profile " + std::string(spec.qos_profile);
+  }
+  ~Writer() override {
+    if (writer_ != nullptr) participant_.publisher()->delete_datawriter(writer_);
+  }
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
+
+  [[nodiscard]] Status status() const { return error_.empty() ? Status{} : Status(make_error(error_)); }
+  bool write(const Msg& sample) {
+    if (writer_ == nullptr) return false;
+    Msg copy = sample;  // Fast DDS 2.9 takes a non-const pointer
+    const bool ok = writer_->write(&copy);
+    if (ok) ++written_;
+    return ok;
+  }
+  [[nodiscard]] int matched() const { return matched_.load(); }
+  [[nodiscard]] std::uint64_t written() const { return written_; }
+  [[nodiscard]] const std::string& topic_name() const { return name_; }
+
+  void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
+                              const eprosima::fastdds::dds::PublicationMatchedStatus& info) override {
+    matched_ = info.current_count;
+  }
+
+ private:
+  Participant& participant_;
+  std::string name_;
+  std::string error_;
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  std::atomic<int> matched_{0};
+  std::uint64_t written_ = 0;
+};
+
+template <typename Msg>
+class Reader final : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  using Handler = std::function<void(const Msg&)>;
+  // Returns an empty string for a valid sample, else why it is dropped.
+  using Validator = std::function<std::string(const Msg&)>;
+
+  Reader(Participant& participant, const TopicSpec<Msg>& spec, EventLoop& loop, Handler handler,
+         Validator validator = {})
+      : participant_(participant), loop_(loop), handler_(std::move(handler)), validator_(std::move(validator)),
+        name_(spec.name) {
+    auto topic = participant.topic(spec);
+    if (!topic) {
+      error_ = topic.error().message;
+      return;
+    }
+    reader_ = participant.subscriber()->create_datareader_with_profile(*topic, std::string(spec.qos_profile), this);
+    if (reader_ == nullptr) error_ = "cannot create reader for " + name_ + " with QoS profile " + std::string(spec.qos_profile);
+  }
+  ~Reader() override {
+    if (reader_ != nullptr) {
+      reader_->set_listener(nullptr);
+      participant_.subscriber()->delete_datareader(reader_);
+    }
+  }
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+
+  [[nodiscard]] Status status() const { return error_.empty() ? Status{} : Status(make_error(error_)); }
+  [[nodiscard]] std::uint64_t received() const { return received_.load(); }
+  [[nodiscard]] std::uint64_t dropped() const { return dropped_.load(); }
+  [[nodiscard]] int matched() const { return matched_.load(); }
+
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    Msg sample;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      ++received_;
+      if (validator_) {
+        const std::string why = validator_(sample);
+        if (!why.empty()) {
+          const auto n = ++dropped_;
+          if (n <= 5 || n % 100 == 0) spdlog::warn("dropped sample #{} on {}: {}", n, name_, why);
+          continue;
+        }
+      }
+      loop_.post([this, s = std::move(sample)] { handler_(s); });
+      sample = Msg();
+    }
+  }
+  void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
+                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override {
+    matched_ = info.current_count;
+  }
+
+ private:
+  Participant& participant_;
+  EventLoop& loop_;
+  Handler handler_;
+  Validator validator_;
+  std::string name_;
+  std::string error_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  std::atomic<std::uint64_t> received_{0};
+  std::atomic<std::uint64_t> dropped_{0};
+  std::atomic<int> matched_{0};
+};
+
+}  // namespace cf

@@ -1,0 +1,50 @@
+#pragma once
+// The single thread on which a process's component logic runs: DDS callbacks post samples here, timers
+// fire here on the mission clock. Component logic therefore needs no locks.
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <vector>
+
+#include "cf/common/clock.hpp"
+
+namespace cf {
+
+class EventLoop {
+ public:
+  using Task = std::function<void()>;
+  using TimerId = std::uint64_t;
+
+  explicit EventLoop(const Clock& clock) : clock_(clock) {}
+
+  // Thread-safe. Ignored once the loop has stopped.
+  void post(Task task);
+  // Calls fn every `period` mission seconds, first at now + period (or at `first_at` when given).
+  TimerId every(double period, Task fn);
+  // Calls fn once when the mission clock reaches `mission_time` (at once if it has passed).
+  TimerId at(double mission_time, Task fn);
+  void cancel(TimerId id);
+
+  void run();   // returns after stop()
+  void stop();  // thread-safe
+  [[nodiscard]] const Clock& clock() const { return clock_; }
+  [[nodiscard]] double now() const { return clock_.now(); }
+
+ private:
+  struct Timer {
+    TimerId id;
+    double period;  // 0 = one shot
+    Task fn;
+  };
+  const Clock& clock_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::vector<Task> tasks_;
+  std::multimap<double, Timer> timers_;
+  TimerId next_id_ = 1;
+  bool stopped_ = false;
+};
+
+}  // namespace cf

@@ -1,0 +1,95 @@
+#pragma once
+// One DomainParticipant per process, its QoS from the XML profiles in deploy/qos/ (or the built-in
+// loopback profile), with one publisher and one subscriber and the topics created on demand.
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "cf/common/result.hpp"
+#include "cf/components/topic_table.hpp"
+
+namespace cf {
+
+// Binds an IDL type to its generated PubSubType.
+template <typename Msg>
+struct MsgTraits;
+
+class Participant {
+ public:
+  struct Options {
+    int domain = 0;
+    std::string name;
+    std::string profiles_file;  // empty: built-in loopback profiles
+    std::string participant_profile = "cinefleet_participant";
+  };
+  static Result<std::unique_ptr<Participant>> create(const Options& options);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  template <typename Msg>
+  Result<eprosima::fastdds::dds::Topic*> topic(const TopicSpec<Msg>& spec) {
+    using PubSub = typename MsgTraits<Msg>::PubSub;
+    return topic_for(std::string(spec.name), eprosima::fastdds::dds::TypeSupport(new PubSub()));
+  }
+
+  eprosima::fastdds::dds::DomainParticipant* dds() { return participant_; }
+  eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
+  [[nodiscard]] int domain() const { return domain_; }
+
+ private:
+  Participant() = default;
+  Result<eprosima::fastdds::dds::Topic*> topic_for(const std::string& name, eprosima::fastdds::dds::TypeSupport type);
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::mutex mutex_;
+  int domain_ = 0;
+};
+
+#define CF_BIND_MSG(T)                      \
+  template <>                               \
+  struct MsgTraits<cinefleet::msg::T> {     \
+    using PubSub = cinefleet::msg::T##PubSubType; \
+  };
+
+}  // namespace cf
+
+#include "cinefleet/msg/conflictPubSubTypes.h"
+#include "cinefleet/msg/drone_statePubSubTypes.h"
+#include "cinefleet/msg/eventPubSubTypes.h"
+#include "cinefleet/msg/payloadPubSubTypes.h"
+#include "cinefleet/msg/planPubSubTypes.h"
+#include "cinefleet/msg/statusPubSubTypes.h"
+#include "cinefleet/msg/targetPubSubTypes.h"
+#include "cinefleet/msg/vehiclePubSubTypes.h"
+
+namespace cf {
+CF_BIND_MSG(Plan)
+CF_BIND_MSG(Event)
+CF_BIND_MSG(EventRequest)
+CF_BIND_MSG(DroneState)
+CF_BIND_MSG(ActionStatus)
+CF_BIND_MSG(SchedulerStatus)
+CF_BIND_MSG(MissionStatus)
+CF_BIND_MSG(Alarm)
+CF_BIND_MSG(TargetMeasurement)
+CF_BIND_MSG(TargetEstimate)
+CF_BIND_MSG(ConflictWarning)
+CF_BIND_MSG(CameraState)
+CF_BIND_MSG(CameraCommand)
+CF_BIND_MSG(VehicleCommand)
+CF_BIND_MSG(VelocitySetpoint)
+CF_BIND_MSG(ExecutorCommand)
+CF_BIND_MSG(ExecutorStatus)
+CF_BIND_MSG(GimbalCommand)
+CF_BIND_MSG(GimbalState)
+}  // namespace cf

@@ -1,0 +1,36 @@
+#pragma once
+// The main() of every component executable: command line (CLI11), configuration (defaults + host files +
+// --set), logging, the mission clock, one participant, the lifecycle, and a clean stop on SIGINT/SIGTERM
+// (participants deleted, so no DDS resources are left behind).
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "cf/components/component.hpp"
+
+namespace cf {
+
+class ComponentMain {
+ public:
+  using Factory = std::function<Result<std::unique_ptr<Component>>(ComponentContext&)>;
+
+  ComponentMain(std::string name, const std::string& description, std::string_view defaults_yaml);
+  // Component-specific options are added here before run().
+  CLI::App& cli() { return app_; }
+  int run(int argc, char** argv, const Factory& make);
+
+ private:
+  std::string name_;
+  std::string_view defaults_;
+  CLI::App app_;
+  int domain_ = 0;
+  std::vector<std::string> config_files_;
+  std::vector<std::string> sets_;
+  std::int64_t epoch_ns_ = 0;
+  double rate_ = 1.0;
+  bool print_config_ = false;
+};
+
+}  // namespace cf

@@ -1,0 +1,259 @@
+#include "cf/components/convert.hpp"
+
+#include <cmath>
+
+namespace cf::convert {
+
+msg::Vec3 to_msg(const Vec3& v) {
+  msg::Vec3 m;
+  m.x(v.x()), m.y(v.y()), m.z(v.z());
+  return m;
+}
+Vec3 from_msg(const msg::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+msg::GeoPoint to_msg(const GeoPoint& g) {
+  msg::GeoPoint m;
+  m.lat(g.lat), m.lon(g.lon), m.alt(g.alt);
+  return m;
+}
+GeoPoint from_msg(const msg::GeoPoint& g) { return {g.lat(), g.lon(), g.alt()}; }
+msg::Quaternion to_msg(const Quat& q) {
+  msg::Quaternion m;
+  m.w(q.w()), m.x(q.x()), m.y(q.y()), m.z(q.z());
+  return m;
+}
+Quat from_msg(const msg::Quaternion& q) { return Quat(q.w(), q.x(), q.y(), q.z()); }
+
+// Enums map one-to-one by position: the IDL and the model list them in the same order.
+template <typename To, typename From>
+To same_order(From v) {
+  return static_cast<To>(static_cast<int>(v));
+}
+msg::ActionKind to_msg(ActionKind k) { return same_order<msg::ActionKind>(k); }
+ActionKind from_msg(msg::ActionKind k) { return same_order<ActionKind>(k); }
+msg::ActionState to_msg(ActionState s) { return same_order<msg::ActionState>(s); }
+ActionState from_msg(msg::ActionState s) { return same_order<ActionState>(s); }
+msg::SchedulerState to_msg(SchedulerState s) { return same_order<msg::SchedulerState>(s); }
+SchedulerState from_msg(msg::SchedulerState s) { return same_order<SchedulerState>(s); }
+msg::FlightState to_msg(FlightState s) { return same_order<msg::FlightState>(s); }
+FlightState from_msg(msg::FlightState s) { return same_order<FlightState>(s); }
+msg::EventSource to_msg(EventSource s) { return same_order<msg::EventSource>(s); }
+EventSource from_msg(msg::EventSource s) { return same_order<EventSource>(s); }
+
+namespace {
+
+msg::ShotParams params_to_msg(const ShotParams& p) {
+  msg::ShotParams m;
+  m.pan_s(p.pan_s), m.tilt_s(p.tilt_s), m.pan_e(p.pan_e), m.tilt_e(p.tilt_e);
+  m.z_0(p.z_0), m.z_s(p.z_s), m.z_e(p.z_e), m.x_s(p.x_s), m.x_e(p.x_e), m.y_0(p.y_0);
+  m.r_0(p.r_0), m.azimuth_s(p.azimuth_s), m.angular_speed(p.angular_speed);
+  return m;
+}
+
+ShotParams params_from_msg(const msg::ShotParams& m) {
+  ShotParams p;
+  p.pan_s = m.pan_s(), p.tilt_s = m.tilt_s(), p.pan_e = m.pan_e(), p.tilt_e = m.tilt_e();
+  p.z_0 = m.z_0(), p.z_s = m.z_s(), p.z_e = m.z_e(), p.x_s = m.x_s(), p.x_e = m.x_e(), p.y_0 = m.y_0();
+  p.r_0 = m.r_0(), p.azimuth_s = m.azimuth_s(), p.angular_speed = m.angular_speed();
+  return p;
+}
+
+std::vector<msg::GeoPoint> to_geo(const std::vector<Vec3>& pts, const LocalFrame& frame) {
+  std::vector<msg::GeoPoint> out;
+  for (const auto& p : pts) out.push_back(to_msg(frame.to_geo(p)));
+  return out;
+}
+
+std::vector<Vec3> to_enu(const std::vector<msg::GeoPoint>& pts, const LocalFrame& frame) {
+  std::vector<Vec3> out;
+  for (const auto& p : pts) out.push_back(frame.to_enu(from_msg(p)));
+  return out;
+}
+
+bool finite(const msg::Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+bool finite(const msg::GeoPoint& g) { return std::isfinite(g.lat()) && std::isfinite(g.lon()) && std::isfinite(g.alt()); }
+
+}  // namespace
+
+msg::Plan to_msg(const DronePlan& plan) {
+  const LocalFrame frame(plan.origin);
+  msg::Plan m;
+  m.drone_id(plan.drone_id);
+  m.mission_id(plan.mission_id);
+  m.revision(plan.revision);
+  m.origin(to_msg(plan.origin));
+  for (const auto& a : plan.actions) {
+    msg::Action ma;
+    ma.index(a.index);
+    ma.action_id(a.id);
+    ma.kind(to_msg(a.kind));
+    ma.planned_start(a.planned_start);
+    ma.planned_end(a.planned_end);
+    msg::NavigationAction nav;
+    nav.waypoints(to_geo(a.navigation.waypoints, frame));
+    nav.speed(a.navigation.speed);
+    nav.has_yaw(a.navigation.yaw.has_value());
+    nav.yaw_deg(a.navigation.yaw ? rad2deg(*a.navigation.yaw) : 0.0);
+    ma.navigation(nav);
+    if (a.kind == ActionKind::Shoot) {
+      const ShotSpec& s = a.shot;
+      msg::ShootingAction sh;
+      sh.shot_id(s.id);
+      sh.shot_type(same_order<msg::ShotType>(s.type));
+      sh.framing(same_order<msg::FramingType>(s.framing));
+      sh.start_event(s.start_event);
+      sh.start_delay(s.start_delay);
+      sh.duration(s.duration);
+      sh.rt_path(to_geo(s.rt_path, frame));
+      sh.rt_speed(s.rt_speed);
+      sh.rt_mode(same_order<msg::RtMode>(s.rt_mode));
+      sh.rt_id(s.rt_target);
+      sh.rt_heading_deg(s.rt_heading_deg);
+      sh.st_type(same_order<msg::StType>(s.st_type));
+      sh.st_id(s.st_target);
+      sh.params(params_to_msg(s.params));
+      ma.shooting(sh);
+    }
+    m.actions().push_back(ma);
+  }
+  return m;
+}
+
+DronePlan from_msg(const msg::Plan& m) {
+  DronePlan plan;
+  plan.drone_id = m.drone_id();
+  plan.mission_id = m.mission_id();
+  plan.revision = m.revision();
+  plan.origin = from_msg(m.origin());
+  const LocalFrame frame(plan.origin);
+  for (const auto& ma : m.actions()) {
+    PlannedAction a;
+    a.index = ma.index();
+    a.id = ma.action_id();
+    a.kind = from_msg(ma.kind());
+    a.planned_start = ma.planned_start();
+    a.planned_end = ma.planned_end();
+    a.navigation.waypoints = to_enu(ma.navigation().waypoints(), frame);
+    a.navigation.speed = ma.navigation().speed();
+    if (ma.navigation().has_yaw()) a.navigation.yaw = deg2rad(ma.navigation().yaw_deg());
+    if (a.kind == ActionKind::Shoot) {
+      const auto& sh = ma.shooting();
+      ShotSpec& s = a.shot;
+      s.id = sh.shot_id();
+      s.type = same_order<ShotType>(sh.shot_type());
+      s.framing = same_order<Framing>(sh.framing());
+      s.start_event = sh.start_event();
+      s.start_delay = sh.start_delay();
+      s.duration = sh.duration();
+      s.rt_path = to_enu(sh.rt_path(), frame);
+      s.rt_speed = sh.rt_speed();
+      s.rt_mode = same_order<RtMode>(sh.rt_mode());
+      s.rt_target = sh.rt_id();
+      s.rt_heading_deg = sh.rt_heading_deg();
+      s.st_type = same_order<StType>(sh.st_type());
+      s.st_target = sh.st_id();
+      s.params = params_from_msg(sh.params());
+    }
+    plan.actions.push_back(a);
+  }
+  return plan;
+}
+
+msg::DroneState to_msg(const VehicleState& s, const LocalFrame& frame) {
+  msg::DroneState m;
+  m.drone_id(s.drone_id);
+  m.stamp(s.stamp);
+  m.position(to_msg(s.position));
+  m.geo(to_msg(frame.to_geo(s.position)));
+  m.velocity(to_msg(s.velocity));
+  m.attitude(to_msg(s.attitude));
+  m.yaw(s.yaw);
+  m.battery(s.battery);
+  msg::GpsHealth gps;
+  gps.fix(same_order<msg::GpsFix>(s.gps_fix));
+  gps.satellites(static_cast<uint16_t>(s.satellites));
+  gps.hdop(s.hdop);
+  m.gps(gps);
+  m.flight_state(to_msg(s.flight_state));
+  m.setpoint_fresh(s.setpoint_fresh);
+  return m;
+}
+
+VehicleState from_msg(const msg::DroneState& m) {
+  VehicleState s;
+  s.drone_id = m.drone_id();
+  s.stamp = m.stamp();
+  s.position = from_msg(m.position());
+  s.velocity = from_msg(m.velocity());
+  s.attitude = from_msg(m.attitude());
+  s.yaw = m.yaw();
+  s.battery = m.battery();
+  s.gps_fix = same_order<GpsFix>(m.gps().fix());
+  s.satellites = m.gps().satellites();
+  s.hdop = m.gps().hdop();
+  s.flight_state = from_msg(m.flight_state());
+  s.setpoint_fresh = m.setpoint_fresh();
+  return s;
+}
+
+std::string check(const msg::Plan& plan) {
+  if (plan.drone_id().empty()) return "plan without drone id";
+  if (!finite(plan.origin())) return "plan origin is not finite";
+  for (const auto& a : plan.actions()) {
+    if (static_cast<int>(a.kind()) > static_cast<int>(msg::ACTION_SHOOT)) return "unknown action kind";
+    for (const auto& w : a.navigation().waypoints()) {
+      if (!finite(w)) return "non-finite waypoint in action " + a.action_id();
+    }
+    for (const auto& w : a.shooting().rt_path()) {
+      if (!finite(w)) return "non-finite RT point in action " + a.action_id();
+    }
+  }
+  return {};
+}
+
+std::string check(const msg::DroneState& s) {
+  if (s.drone_id().empty()) return "state without drone id";
+  if (!finite(s.position()) || !finite(s.velocity()) || !std::isfinite(s.yaw()) || !std::isfinite(s.stamp())) {
+    return "non-finite state from " + s.drone_id();
+  }
+  if (static_cast<int>(s.flight_state()) > static_cast<int>(msg::FLIGHT_EMERGENCY)) return "unknown flight state";
+  return {};
+}
+
+std::string check(const msg::Event& e) {
+  if (e.event_id().empty()) return "event without id";
+  if (!std::isfinite(e.time())) return "event " + e.event_id() + " with non-finite time";
+  return {};
+}
+
+std::string check(const msg::VelocitySetpoint& s) {
+  if (!finite(s.velocity()) || !std::isfinite(s.yaw_rate())) return "non-finite velocity setpoint";
+  return {};
+}
+
+std::string check(const msg::VehicleCommand& c) {
+  if (!finite(c.target()) || !std::isfinite(c.yaw()) || !std::isfinite(c.speed())) return "non-finite vehicle command";
+  if (static_cast<int>(c.kind()) > static_cast<int>(msg::VEHICLE_HOLD)) return "unknown vehicle command";
+  return {};
+}
+
+std::string check(const msg::GimbalCommand& c) {
+  if (!finite(c.rate())) return "non-finite gimbal rate";
+  return {};
+}
+
+std::string check(const msg::GimbalState& s) {
+  const auto& q = s.attitude();
+  if (!std::isfinite(q.w()) || !std::isfinite(q.x()) || !std::isfinite(q.y()) || !std::isfinite(q.z())) return "non-finite gimbal attitude";
+  return {};
+}
+
+std::string check(const msg::ExecutorCommand& c) {
+  if (!std::isfinite(c.start_time())) return "non-finite start time";
+  msg::Plan wrapper;
+  wrapper.drone_id(c.drone_id());
+  wrapper.origin(c.origin());
+  wrapper.actions().push_back(c.planned_action());
+  return check(wrapper);
+}
+
+}  // namespace cf::convert

@@ -1,0 +1,99 @@
+#include "cf/components/runner.hpp"
+
+#include <pthread.h>
+#include <signal.h>
+
+#include <iostream>
+#include <thread>
+
+#include "cf/common/log.hpp"
+
+namespace cf::embedded {
+std::string_view kit_defaults();
+}
+
+namespace cf {
+
+ComponentMain::ComponentMain(std::string name, const std::string& description, std::string_view defaults_yaml)
+    : name_(std::move(name)), defaults_(defaults_yaml), app_(description, "cinefleet-" + name_) {
+  app_.add_option("--domain", domain_, "DDS domain id")->default_val(0)->check(CLI::Range(0, 232));
+  app_.add_option("--config", config_files_, "host configuration file(s) overlaid on the defaults, in order");
+  app_.add_option("--set", sets_, "override one configuration key: key=value (repeatable)");
+  app_.add_option("--epoch-ns", epoch_ns_, "wall time (ns since 1970) of mission time 0; default: now");
+  app_.add_option("--rate", rate_, "mission clock rate (simulation faster than real time)")
+      ->default_val(1.0)->check(CLI::PositiveNumber);
+  app_.add_flag("--print-config", print_config_, "print the effective configuration and exit");
+}
+
+int ComponentMain::run(int argc, char** argv, const Factory& make) {
+  try {
+    app_.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app_.exit(e);
+  }
+  auto config = Config::load({embedded::kit_defaults(), defaults_}, config_files_, sets_);
+  if (!config) {
+    std::cerr << "cinefleet-" << name_ << ": " << config.error().message << "\n";
+    return 2;
+  }
+  if (print_config_) {
+    std::cout << config->dump();
+    return 0;
+  }
+  ConfigReader kit(*config);
+  const auto level = kit.get<std::string>("log.level");
+  Participant::Options dds_options;
+  dds_options.domain = domain_;
+  dds_options.name = name_;
+  dds_options.profiles_file = kit.get<std::string>("dds.profiles_file");
+  dds_options.participant_profile = kit.get<std::string>("dds.participant_profile");
+  if (auto st = kit.status(); !st) {
+    std::cerr << "cinefleet-" << name_ << ": " << st.error().message << "\n";
+    return 2;
+  }
+  init_logging(name_, level);
+
+  // Block the stop signals in every thread (DDS threads inherit the mask); one thread waits for them.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+  const ScaledClock clock(epoch_ns_ != 0 ? epoch_ns_ : wall_now_ns(), rate_);
+  EventLoop loop(clock);
+  std::thread signal_thread([&] {
+    int sig = 0;
+    sigwait(&signals, &sig);
+    if (sig == SIGINT || sig == SIGTERM) loop.stop();
+  });
+
+  int rc = 0;
+  {
+    auto participant = Participant::create(dds_options);
+    if (!participant) {
+      spdlog::error("{}", participant.error().message);
+      rc = 1;
+    } else {
+      ComponentContext ctx{*config, **participant, loop, clock};
+      auto component = make(ctx);
+      Status st = component ? (*component)->configure() : Status(component.error());
+      if (st) st = (*component)->activate();
+      if (!st) {
+        spdlog::error("start-up failed: {}", st.error().message);
+        rc = 1;
+      } else {
+        spdlog::info("active on domain {} (clock rate {})", domain_, rate_);
+        loop.run();
+        (*component)->deactivate();
+        spdlog::info("stopped");
+      }
+    }
+  }
+  if (rc != 0) loop.stop();
+  pthread_kill(signal_thread.native_handle(), SIGTERM);
+  signal_thread.join();
+  return rc;
+}
+
+}  // namespace cf

@@ -1,0 +1,50 @@
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <thread>
+
+#include "cf/components/convert.hpp"
+#include "cf/components/endpoints.hpp"
+#include "cf/test/support.hpp"
+
+namespace cf {
+namespace {
+
+TEST(Endpoints, ValidSamplesReachTheHandlerAndMalformedOnesAreCountedAndDropped) {
+  // Arrange: one participant, a writer and a validating reader on the fleet-state topic.
+  auto participant = Participant::create({test::unique_domain_id(), "endpoints-test", "", "cinefleet_participant"});
+  ASSERT_TRUE(participant.ok()) << participant.error().message;
+  const ScaledClock clock(wall_now_ns(), 1.0);
+  EventLoop loop(clock);
+  std::vector<std::string> got;
+  Reader<msg::DroneState> reader(**participant, topics::fleet_state, loop,
+                                 [&](const msg::DroneState& s) { got.push_back(s.drone_id()); },
+                                 [](const msg::DroneState& s) { return convert::check(s); });
+  Writer<msg::DroneState> writer(**participant, topics::fleet_state);
+  ASSERT_TRUE(reader.status().ok() && writer.status().ok());
+  ASSERT_TRUE(test::wait_until([&] { return writer.matched() > 0; }, std::chrono::seconds(5)));
+
+  // Act: one good sample, one with a NaN position, another good one.
+  msg::DroneState good;
+  good.drone_id("d1");
+  msg::DroneState bad = good;
+  bad.drone_id("d2");
+  bad.position().x(std::numeric_limits<double>::quiet_NaN());
+  msg::DroneState good2 = good;
+  good2.drone_id("d3");
+  writer.write(good);
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  writer.write(bad);
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  writer.write(good2);
+  loop.at(0.5, [&] { loop.stop(); });
+  loop.run();
+
+  // Assert
+  EXPECT_EQ(got, (std::vector<std::string>{"d1", "d3"}));
+  EXPECT_EQ(reader.dropped(), 1u);
+  EXPECT_EQ(reader.received(), 3u);
+}
+
+}  // namespace
+}  // namespace cf

@@ -1,0 +1,53 @@
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "cf/components/event_loop.hpp"
+
+namespace cf {
+namespace {
+
+TEST(EventLoop, OneShotTimersFireInMissionTimeOrder) {
+  // Arrange: a 10x clock, three timers set out of order.
+  const ScaledClock clock(wall_now_ns(), 10.0);
+  EventLoop loop(clock);
+  std::vector<int> order;
+  std::vector<double> fired_at;
+  loop.at(1.5, [&] { order.push_back(3), fired_at.push_back(clock.now()); loop.stop(); });
+  loop.at(0.5, [&] { order.push_back(1), fired_at.push_back(clock.now()); });
+  loop.at(1.0, [&] { order.push_back(2), fired_at.push_back(clock.now()); });
+  // Act
+  const auto t0 = std::chrono::steady_clock::now();
+  loop.run();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // Assert: order kept, each on time (mission seconds), 1.5 mission s took ~0.15 wall s.
+  EXPECT_EQ(order, (std::vector<int>{1, 2, 3}));
+  EXPECT_NEAR(fired_at[0], 0.5, 0.05);
+  EXPECT_NEAR(fired_at[2], 1.5, 0.05);
+  EXPECT_NEAR(wall, 0.15, 0.05);
+}
+
+TEST(EventLoop, PeriodicTimerKeepsItsRateAndCanBeCancelled) {
+  const ScaledClock clock(wall_now_ns(), 1.0);
+  EventLoop loop(clock);
+  int ticks = 0;
+  const auto id = loop.every(0.02, [&] { ++ticks; });
+  loop.at(0.205, [&] { loop.cancel(id); });
+  loop.at(0.3, [&] { loop.stop(); });
+  loop.run();
+  EXPECT_GE(ticks, 9);
+  EXPECT_LE(ticks, 11);
+}
+
+TEST(EventLoop, PostedTasksRunOnTheLoopThread) {
+  const ScaledClock clock(wall_now_ns(), 1.0);
+  EventLoop loop(clock);
+  std::thread::id ran_on;
+  std::thread poster([&] { loop.post([&] { ran_on = std::this_thread::get_id(); loop.stop(); }); });
+  loop.run();
+  poster.join();
+  EXPECT_EQ(ran_on, std::this_thread::get_id());
+}
+
+}  // namespace
+}  // namespace cf
