@@ -1,0 +1,32 @@
+# cinefleet-simulator: the embedded default "hardware" — vehicles with their autopilots, gimbals,
+# cameras, and targets with GPS devices.
+simulator:
+  physics_rate: 100         # Hz of mission time
+  state_rate: 50            # autopilot and gimbal state publications, Hz
+  truth_rate: 50            # ground-truth rows, Hz
+  seed: 1
+  vehicle:
+    max_horizontal_speed: 10.0
+    max_climb_rate: 3.0
+    max_descent_rate: 2.0
+    max_acceleration: 4.0
+    velocity_time_constant: 0.3
+    max_yaw_rate: 1.5
+    yaw_time_constant: 0.15
+    battery_effort_gain: 0.3
+  autopilot:
+    takeoff_speed: 2.0
+    landing_speed: 1.0
+    position_gain: 1.2
+    offboard_timeout: 1.0
+  gimbal:
+    rate_time_constant: 0.04
+    max_rate: 3.0
+    pan_limit_deg: 175
+    tilt_min_deg: -30
+    tilt_max_deg: 100
+    roll_limit_deg: 40
+    command_timeout: 0.3
+  gps:
+    rate: 10                # target GPS fixes per second
+    delay: 0.1              # seconds from fix to delivery

@@ -1,0 +1,48 @@
+#pragma once
+// Moving targets along their mission route, each carrying a GPS device that takes noisy fixes at a fixed
+// rate and delivers them after a link delay (the paper's device: 10 Hz, below 100 ms).
+#include <deque>
+#include <random>
+
+#include "cf/common/mission.hpp"
+#include "cf/common/rail.hpp"
+
+namespace cf::sim {
+
+class TargetModel {
+ public:
+  explicit TargetModel(const TargetSpec& spec);
+  void start(double t);  // begins moving (its start event happened at t)
+  [[nodiscard]] Vec3 position(double t) const;
+  [[nodiscard]] Vec3 velocity(double t) const;
+  [[nodiscard]] const TargetSpec& spec() const { return spec_; }
+  [[nodiscard]] bool started() const { return start_ >= 0; }
+
+ private:
+  TargetSpec spec_;
+  Rail route_;
+  double start_ = -1.0;
+};
+
+struct GpsFix {
+  double taken_at = 0.0;
+  Vec3 position = Vec3::Zero();
+  double sigma = 0.0;
+};
+
+class GpsDevice {
+ public:
+  GpsDevice(double rate, double delay, double sigma, unsigned seed);
+  void sample(double now, const Vec3& truth);
+  // Fixes whose delivery time has come, oldest first.
+  std::vector<GpsFix> deliver(double now);
+
+ private:
+  double period_, delay_, sigma_;
+  double next_ = 0.0;
+  std::mt19937 rng_;
+  std::normal_distribution<double> noise_{0.0, 1.0};
+  std::deque<GpsFix> queue_;
+};
+
+}  // namespace cf::sim

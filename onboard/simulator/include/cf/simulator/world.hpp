@@ -1,0 +1,86 @@
+#pragma once
+// The simulated world of one mission: every drone (vehicle, autopilot, gimbal, camera) and every target
+// with its GPS device. Pure logic, stepped on the mission clock by the simulator component.
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "cf/common/mission.hpp"
+#include "cf/simulator/gimbal.hpp"
+#include "cf/simulator/multirotor.hpp"
+#include "cf/simulator/targets.hpp"
+
+namespace cf::sim {
+
+struct SimSettings {
+  VehicleLimits limits;
+  AutopilotSettings autopilot;
+  GimbalLimits gimbal;
+  double battery_effort_gain = 0.3;
+  double gps_rate = 10.0;
+  double gps_delay = 0.1;
+  double gimbal_command_timeout = 0.3;
+  unsigned seed = 1;
+};
+
+struct CameraSim {
+  bool recording = false;
+  double zoom = 1.0;
+  bool autofocus = true;
+  std::uint32_t iso = 100;
+  int white_balance = 0;
+  std::string shot_id;
+  double recording_since = -1.0;
+};
+
+class SimDrone {
+ public:
+  SimDrone(const DroneSpec& spec, const SimSettings& settings, unsigned seed);
+  SimDrone(const SimDrone&) = delete;
+  SimDrone& operator=(const SimDrone&) = delete;
+
+  void step(double now, double dt);
+  void command_gimbal(const Vec3& rate, double now);
+  // What the autopilot reports: the true state seen through its GPS (noise of the mission's gps_noise).
+  [[nodiscard]] VehicleState sensed(double now);
+
+  std::string id;
+  MultirotorModel model;
+  SimAutopilot autopilot;
+  GimbalModel gimbal;
+  CameraSim camera;
+
+ private:
+  SimSettings settings_;
+  double gps_noise_;
+  Vec3 gimbal_rate_cmd_ = Vec3::Zero();
+  double gimbal_cmd_stamp_ = -1e9;
+  std::mt19937 rng_;
+  std::normal_distribution<double> noise_{0.0, 1.0};
+};
+
+struct TargetFix {
+  std::string target_id;
+  GpsFix fix;
+};
+
+class SimWorld {
+ public:
+  SimWorld(const Mission& mission, const SimSettings& settings);
+  void step(double now, double dt);
+  void on_event(const std::string& event_id, double time);
+  std::vector<TargetFix> deliver_fixes(double now);
+
+  SimDrone* drone(const std::string& id);
+  std::vector<std::unique_ptr<SimDrone>>& drones() { return drones_; }
+  std::vector<TargetModel>& targets() { return targets_; }
+
+ private:
+  std::vector<std::unique_ptr<SimDrone>> drones_;
+  std::vector<TargetModel> targets_;
+  std::vector<GpsDevice> devices_;
+};
+
+}  // namespace cf::sim

@@ -1,0 +1,165 @@
+#include "simulator_component.hpp"
+
+#include "cf/components/convert.hpp"
+
+namespace cf::sim {
+
+SimulatorComponent::SimulatorComponent(ComponentContext& ctx, Mission mission, std::string truth_dir)
+    : ctx_(ctx), mission_(std::move(mission)), frame_(mission_.origin), truth_dir_(std::move(truth_dir)) {}
+
+Status SimulatorComponent::configure() {
+  ConfigReader r(ctx_.config);
+  SimSettings s;
+  physics_dt_ = 1.0 / r.get<double>("simulator.physics_rate");
+  state_period_ = 1.0 / r.get<double>("simulator.state_rate");
+  truth_period_ = 1.0 / r.get<double>("simulator.truth_rate");
+  s.seed = r.get<unsigned>("simulator.seed");
+  s.limits.max_horizontal_speed = r.get<double>("simulator.vehicle.max_horizontal_speed");
+  s.limits.max_climb_rate = r.get<double>("simulator.vehicle.max_climb_rate");
+  s.limits.max_descent_rate = r.get<double>("simulator.vehicle.max_descent_rate");
+  s.limits.max_acceleration = r.get<double>("simulator.vehicle.max_acceleration");
+  s.limits.velocity_time_constant = r.get<double>("simulator.vehicle.velocity_time_constant");
+  s.limits.max_yaw_rate = r.get<double>("simulator.vehicle.max_yaw_rate");
+  s.limits.yaw_time_constant = r.get<double>("simulator.vehicle.yaw_time_constant");
+  s.battery_effort_gain = r.get<double>("simulator.vehicle.battery_effort_gain");
+  s.autopilot.takeoff_speed = r.get<double>("simulator.autopilot.takeoff_speed");
+  s.autopilot.landing_speed = r.get<double>("simulator.autopilot.landing_speed");
+  s.autopilot.position_gain = r.get<double>("simulator.autopilot.position_gain");
+  s.autopilot.offboard_timeout = r.get<double>("simulator.autopilot.offboard_timeout");
+  s.gimbal.rate_time_constant = r.get<double>("simulator.gimbal.rate_time_constant");
+  s.gimbal.max_rate = r.get<double>("simulator.gimbal.max_rate");
+  s.gimbal.pan_limit = deg2rad(r.get<double>("simulator.gimbal.pan_limit_deg"));
+  s.gimbal.tilt_min = deg2rad(r.get<double>("simulator.gimbal.tilt_min_deg"));
+  s.gimbal.tilt_max = deg2rad(r.get<double>("simulator.gimbal.tilt_max_deg"));
+  s.gimbal.roll_limit = deg2rad(r.get<double>("simulator.gimbal.roll_limit_deg"));
+  s.gimbal_command_timeout = r.get<double>("simulator.gimbal.command_timeout");
+  s.gps_rate = r.get<double>("simulator.gps.rate");
+  s.gps_delay = r.get<double>("simulator.gps.delay");
+  if (auto st = r.status(); !st) return st;
+  world_ = std::make_unique<SimWorld>(mission_, s);
+  truth_ = std::make_unique<TruthRecorder>(truth_dir_);
+
+  auto& p = ctx_.participant;
+  auto& loop = ctx_.loop;
+  autopilot_command_in_ = std::make_unique<Reader<msg::VehicleCommand>>(
+      p, topics::autopilot_command, loop, [this](const auto& c) { on_autopilot_command(c); },
+      [](const auto& c) { return convert::check(c); });
+  autopilot_setpoint_in_ = std::make_unique<Reader<msg::VelocitySetpoint>>(
+      p, topics::autopilot_setpoint, loop,
+      [this](const msg::VelocitySetpoint& c) {
+        if (auto* d = world_->drone(c.drone_id())) d->autopilot.velocity(convert::from_msg(c.velocity()), c.yaw_rate(), ctx_.clock.now());
+      },
+      [](const auto& c) { return convert::check(c); });
+  gimbal_command_in_ = std::make_unique<Reader<msg::GimbalCommand>>(
+      p, topics::gimbal_command, loop,
+      [this](const msg::GimbalCommand& c) {
+        if (auto* d = world_->drone(c.drone_id())) d->command_gimbal(convert::from_msg(c.rate()), ctx_.clock.now());
+      },
+      [](const auto& c) { return convert::check(c); });
+  camera_command_in_ = std::make_unique<Reader<msg::CameraCommand>>(p, topics::camera_command, loop,
+                                                                     [this](const auto& c) { on_camera_command(c); });
+  event_in_ = std::make_unique<Reader<msg::Event>>(
+      p, topics::event, loop, [this](const msg::Event& e) { world_->on_event(e.event_id(), e.time()); },
+      [](const auto& e) { return convert::check(e); });
+  autopilot_state_out_ = std::make_unique<Writer<msg::DroneState>>(p, topics::autopilot_state);
+  gimbal_state_out_ = std::make_unique<Writer<msg::GimbalState>>(p, topics::gimbal_state);
+  camera_state_out_ = std::make_unique<Writer<msg::CameraState>>(p, topics::camera_state);
+  target_measurement_out_ = std::make_unique<Writer<msg::TargetMeasurement>>(p, topics::target_measurement);
+  for (const Status& st : {autopilot_command_in_->status(), autopilot_setpoint_in_->status(), gimbal_command_in_->status(),
+                           camera_command_in_->status(), event_in_->status(), autopilot_state_out_->status(),
+                           gimbal_state_out_->status(), camera_state_out_->status(), target_measurement_out_->status()}) {
+    if (!st) return st;
+  }
+  return {};
+}
+
+Status SimulatorComponent::activate() {
+  last_step_ = ctx_.clock.now();
+  ctx_.loop.every(physics_dt_, [this] { physics_step(); });
+  ctx_.loop.every(state_period_, [this] { publish_state(); });
+  ctx_.loop.every(truth_period_, [this] { truth_->record(ctx_.clock.now(), *world_); });
+  ctx_.loop.every(1.0, [this] { truth_->flush(); });
+  return {};
+}
+
+void SimulatorComponent::deactivate() { truth_->flush(); }
+
+void SimulatorComponent::physics_step() {
+  // Fixed steps of mission time; after a stall (a loaded machine) catch up by stepping several times.
+  const double now = ctx_.clock.now();
+  int steps = 0;
+  while (last_step_ + physics_dt_ <= now && steps < 50) {
+    last_step_ += physics_dt_;
+    world_->step(last_step_, physics_dt_);
+    ++steps;
+  }
+  if (steps == 50) last_step_ = now;
+  for (const auto& f : world_->deliver_fixes(now)) {
+    msg::TargetMeasurement m;
+    m.target_id(f.target_id);
+    m.seq(++fix_seq_);
+    m.stamp(f.fix.taken_at);
+    m.position(convert::to_msg(f.fix.position));
+    m.geo(convert::to_msg(frame_.to_geo(f.fix.position)));
+    m.sigma(f.fix.sigma);
+    target_measurement_out_->write(m);
+  }
+}
+
+void SimulatorComponent::publish_state() {
+  const double now = ctx_.clock.now();
+  for (auto& d : world_->drones()) {
+    autopilot_state_out_->write(convert::to_msg(d->sensed(now), frame_));
+    msg::GimbalState g;
+    g.drone_id(d->id);
+    g.stamp(now);
+    g.attitude(convert::to_msg(Quat(d->gimbal.camera())));
+    g.joints(convert::to_msg(d->gimbal.joints()));
+    g.rate(convert::to_msg(d->gimbal.rate()));
+    g.at_limit(d->gimbal.at_limit());
+    gimbal_state_out_->write(g);
+  }
+}
+
+void SimulatorComponent::on_autopilot_command(const msg::VehicleCommand& c) {
+  SimDrone* d = world_->drone(c.drone_id());
+  if (d == nullptr) return;
+  const double now = ctx_.clock.now();
+  auto& ap = d->autopilot;
+  switch (c.kind()) {
+    case msg::VEHICLE_ARM: ap.arm(now); break;
+    case msg::VEHICLE_DISARM: ap.disarm(); break;
+    case msg::VEHICLE_TAKE_OFF: ap.take_off(c.target().z(), now); break;
+    case msg::VEHICLE_LAND: ap.land(); break;
+    case msg::VEHICLE_GO_TO: ap.go_to(convert::from_msg(c.target()), c.yaw(), c.speed()); break;
+    case msg::VEHICLE_HOLD: ap.hold(); break;
+  }
+}
+
+void SimulatorComponent::on_camera_command(const msg::CameraCommand& c) {
+  SimDrone* d = world_->drone(c.drone_id());
+  if (d == nullptr) return;
+  auto& cam = d->camera;
+  const double now = ctx_.clock.now();
+  if (c.recording() && !cam.recording) cam.recording_since = now;
+  if (!c.recording()) cam.recording_since = -1.0;
+  cam.recording = c.recording();
+  cam.zoom = c.zoom();
+  cam.autofocus = c.autofocus();
+  cam.iso = c.iso();
+  cam.white_balance = static_cast<int>(c.white_balance());
+  cam.shot_id = c.shot_id();
+  msg::CameraState s;
+  s.drone_id(d->id);
+  s.recording(cam.recording);
+  s.zoom(cam.zoom);
+  s.autofocus(cam.autofocus);
+  s.iso(cam.iso);
+  s.white_balance(c.white_balance());
+  s.shot_id(cam.shot_id);
+  s.recording_since(cam.recording_since);
+  s.stamp(now);
+  camera_state_out_->write(s);
+}
+
+}  // namespace cf::sim

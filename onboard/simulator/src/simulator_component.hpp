@@ -1,0 +1,53 @@
+#pragma once
+// The simulator component: steps the SimWorld on the mission clock and talks to the rest of the system
+// exactly as the hardware would — autopilot commands and state, gimbal and camera, target GPS devices.
+#include <memory>
+
+#include "cf/common/geodesy.hpp"
+#include "cf/common/mission.hpp"
+#include "cf/components/component.hpp"
+#include "cf/components/endpoints.hpp"
+#include "cf/simulator/truth_recorder.hpp"
+#include "cf/simulator/world.hpp"
+
+namespace cf::sim {
+
+class SimulatorComponent final : public Component {
+ public:
+  SimulatorComponent(ComponentContext& ctx, Mission mission, std::string truth_dir);
+  Status configure() override;
+  Status activate() override;
+  void deactivate() override;
+
+ private:
+  void physics_step();
+  void publish_state();
+  void on_autopilot_command(const msg::VehicleCommand& c);
+  void on_camera_command(const msg::CameraCommand& c);
+
+  ComponentContext& ctx_;
+  Mission mission_;
+  LocalFrame frame_;
+  std::string truth_dir_;
+  std::unique_ptr<SimWorld> world_;
+  std::unique_ptr<TruthRecorder> truth_;
+  double physics_dt_ = 0.01;
+  double state_period_ = 0.02;
+  double truth_period_ = 0.02;
+  double last_step_ = 0.0;
+  std::uint64_t fix_seq_ = 0;
+
+  // Reads
+  std::unique_ptr<Reader<msg::VehicleCommand>> autopilot_command_in_;
+  std::unique_ptr<Reader<msg::VelocitySetpoint>> autopilot_setpoint_in_;
+  std::unique_ptr<Reader<msg::GimbalCommand>> gimbal_command_in_;
+  std::unique_ptr<Reader<msg::CameraCommand>> camera_command_in_;
+  std::unique_ptr<Reader<msg::Event>> event_in_;
+  // Writes
+  std::unique_ptr<Writer<msg::DroneState>> autopilot_state_out_;
+  std::unique_ptr<Writer<msg::GimbalState>> gimbal_state_out_;
+  std::unique_ptr<Writer<msg::CameraState>> camera_state_out_;
+  std::unique_ptr<Writer<msg::TargetMeasurement>> target_measurement_out_;
+};
+
+}  // namespace cf::sim

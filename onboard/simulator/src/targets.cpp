@@ -1,0 +1,48 @@
+#include "cf/simulator/targets.hpp"
+
+namespace cf::sim {
+
+TargetModel::TargetModel(const TargetSpec& spec) : spec_(spec), route_(spec.route) {
+  if (spec.start_event.empty()) start_ = 0.0;
+}
+
+void TargetModel::start(double t) {
+  if (start_ < 0) start_ = t;
+}
+
+Vec3 TargetModel::position(double t) const {
+  if (route_.empty()) return Vec3::Zero();
+  const double travelled = start_ >= 0 && t > start_ ? spec_.speed * (t - start_) : 0.0;
+  return route_.point_at(travelled);
+}
+
+Vec3 TargetModel::velocity(double t) const {
+  if (start_ < 0 || t <= start_ || route_.points().size() < 2) return Vec3::Zero();
+  const double s = spec_.speed * (t - start_);
+  if (s >= route_.length()) return Vec3::Zero();
+  return spec_.speed * route_.tangent_at(s);
+}
+
+GpsDevice::GpsDevice(double rate, double delay, double sigma, unsigned seed)
+    : period_(1.0 / rate), delay_(delay), sigma_(sigma), rng_(seed) {}
+
+void GpsDevice::sample(double now, const Vec3& truth) {
+  if (now < next_) return;
+  next_ = std::max(next_ + period_, now);
+  GpsFix fix;
+  fix.taken_at = now;
+  fix.sigma = sigma_;
+  fix.position = truth + sigma_ * Vec3(noise_(rng_), noise_(rng_), 0.5 * noise_(rng_));
+  queue_.push_back(fix);
+}
+
+std::vector<GpsFix> GpsDevice::deliver(double now) {
+  std::vector<GpsFix> out;
+  while (!queue_.empty() && queue_.front().taken_at + delay_ <= now) {
+    out.push_back(queue_.front());
+    queue_.pop_front();
+  }
+  return out;
+}
+
+}  // namespace cf::sim

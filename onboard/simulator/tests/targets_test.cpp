@@ -1,0 +1,39 @@
+#include <gtest/gtest.h>
+
+#include "cf/simulator/targets.hpp"
+
+namespace cf::sim {
+namespace {
+
+TEST(TargetModel, WaitsForItsEventThenMovesAtItsSpeedAlongTheRoute) {
+  TargetSpec spec;
+  spec.route = {{0, 0, 0}, {30, 0, 0}, {30, 40, 0}};
+  spec.speed = 3.0;
+  spec.start_event = "GO";
+  TargetModel t(spec);
+  EXPECT_TRUE(t.position(50).isApprox(Vec3(0, 0, 0)));
+  t.start(20.0);
+  EXPECT_TRUE(t.position(30).isApprox(Vec3(30, 0, 0)));   // 30 m after 10 s
+  EXPECT_TRUE(t.position(35).isApprox(Vec3(30, 15, 0)));   // round the corner
+  EXPECT_TRUE(t.velocity(35).isApprox(Vec3(0, 3, 0)));
+}
+
+TEST(GpsDevice, FixesArriveAfterTheDelayAtTheRateWithTheirNoise) {
+  GpsDevice dev(10.0, 0.1, 2.0, 7);
+  std::vector<GpsFix> got;
+  for (double t = 0; t < 100.0; t += 0.01) {
+    dev.sample(t, Vec3(1, 2, 3));
+    for (const auto& f : dev.deliver(t)) {
+      EXPECT_GE(t - f.taken_at, 0.1 - 1e-9);
+      EXPECT_LT(t - f.taken_at, 0.1 + 0.011);
+      got.push_back(f);
+    }
+  }
+  EXPECT_NEAR(static_cast<double>(got.size()), 1000.0, 2.0);
+  double var = 0;
+  for (const auto& f : got) var += std::pow(f.position.x() - 1.0, 2);
+  EXPECT_NEAR(std::sqrt(var / static_cast<double>(got.size())), 2.0, 0.15);
+}
+
+}  // namespace
+}  // namespace cf::sim
