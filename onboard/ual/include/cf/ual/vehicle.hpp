@@ -1,0 +1,101 @@
+#pragma once
+// The vehicle abstraction layer (after the paper's UAL and Aerostack2's platform pattern): public calls
+// are guarded by the flight state machine, and a backend (the simulator's autopilot, or a real one)
+// implements the protected hooks. A velocity-setpoint watchdog holds the vehicle when setpoints stop.
+#include <string>
+
+#include "cf/common/plan.hpp"
+#include "cf/common/result.hpp"
+
+namespace cf::ual {
+
+struct VehicleSettings {
+  double watchdog_timeout = 0.5;  // s without a fresh velocity setpoint -> hold
+  double state_timeout = 1.0;     // s without autopilot state -> emergency
+  double min_takeoff_altitude = 1.0;
+};
+
+class Vehicle {
+ public:
+  explicit Vehicle(const VehicleSettings& settings) : settings_(settings) {}
+  virtual ~Vehicle() = default;
+  Vehicle(const Vehicle&) = delete;
+  Vehicle& operator=(const Vehicle&) = delete;
+
+  Status take_off(double altitude, double now);
+  Status land(double now);
+  Status go_to(const Vec3& target, double yaw, double speed, double now);
+  Status set_velocity(const Vec3& velocity, double yaw_rate, double now);
+  Status hold(double now);
+
+  // Feeds the backend's state; the flight state follows it.
+  void on_backend_state(const VehicleState& state, double now);
+  // Watchdogs: setpoint freshness and autopilot liveness. Call at >= 10 Hz.
+  void tick(double now);
+
+  [[nodiscard]] FlightState flight_state() const { return flight_state_; }
+  // The state as the rest of the drone sees it: the backend's, with the layer's flight state.
+  [[nodiscard]] VehicleState state(double now) const;
+  [[nodiscard]] bool has_state() const { return has_state_; }
+  [[nodiscard]] int watchdog_holds() const { return watchdog_holds_; }
+
+ protected:
+  virtual void backend_arm() = 0;
+  virtual void backend_take_off(double altitude) = 0;
+  virtual void backend_land() = 0;
+  virtual void backend_go_to(const Vec3& target, double yaw, double speed) = 0;
+  virtual void backend_velocity(const Vec3& velocity, double yaw_rate) = 0;
+  virtual void backend_hold() = 0;
+
+ private:
+  Status require(bool ok, const std::string& call) const;
+  [[nodiscard]] bool airborne() const {
+    return flight_state_ == FlightState::FlyingAuto || flight_state_ == FlightState::TakingOff;
+  }
+  VehicleSettings settings_;
+  VehicleState last_{};
+  FlightState flight_state_ = FlightState::LandedDisarmed;
+  bool has_state_ = false;
+  double last_state_time_ = 0.0;
+  bool velocity_mode_ = false;
+  double last_setpoint_ = -1e9;
+  int watchdog_holds_ = 0;
+};
+
+// What a simulator backend sends to the simulated autopilot; a real backend would speak MAVLink instead.
+struct AutopilotCommand {
+  enum class Kind { Arm, Disarm, TakeOff, Land, GoTo, Hold };
+  Kind kind = Kind::Hold;
+  Vec3 target = Vec3::Zero();
+  double yaw = 0.0;
+  double speed = 0.0;
+};
+
+class AutopilotLink {
+ public:
+  virtual ~AutopilotLink() = default;
+  virtual void send_command(const AutopilotCommand& command) = 0;
+  virtual void send_velocity(const Vec3& velocity, double yaw_rate) = 0;
+};
+
+class SimBackendVehicle final : public Vehicle {
+ public:
+  SimBackendVehicle(const VehicleSettings& settings, AutopilotLink& link) : Vehicle(settings), link_(link) {}
+
+ protected:
+  void backend_arm() override { link_.send_command({AutopilotCommand::Kind::Arm}); }
+  void backend_take_off(double altitude) override {
+    link_.send_command({AutopilotCommand::Kind::TakeOff, Vec3(0, 0, altitude)});
+  }
+  void backend_land() override { link_.send_command({AutopilotCommand::Kind::Land}); }
+  void backend_go_to(const Vec3& target, double yaw, double speed) override {
+    link_.send_command({AutopilotCommand::Kind::GoTo, target, yaw, speed});
+  }
+  void backend_velocity(const Vec3& velocity, double yaw_rate) override { link_.send_velocity(velocity, yaw_rate); }
+  void backend_hold() override { link_.send_command({AutopilotCommand::Kind::Hold}); }
+
+ private:
+  AutopilotLink& link_;
+};
+
+}  // namespace cf::ual

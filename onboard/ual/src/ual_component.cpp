@@ -1,0 +1,111 @@
+#include "ual_component.hpp"
+
+#include "cf/components/convert.hpp"
+
+namespace cf::ual {
+
+Status UalComponent::configure() {
+  ConfigReader r(ctx_.config);
+  VehicleSettings settings;
+  const auto backend = r.get<std::string>("ual.backend");
+  settings.watchdog_timeout = r.get<double>("ual.watchdog_timeout");
+  settings.state_timeout = r.get<double>("ual.state_timeout");
+  settings.min_takeoff_altitude = r.get<double>("ual.min_takeoff_altitude");
+  fleet_period_ = 1.0 / r.get<double>("ual.fleet_state_rate");
+  if (auto st = r.status(); !st) return st;
+  if (backend != "simulator") return make_error("ual.backend: unknown backend '" + backend + "' (available: simulator)");
+  vehicle_ = std::make_unique<SimBackendVehicle>(settings, *this);
+
+  auto& p = ctx_.participant;
+  auto& loop = ctx_.loop;
+  const auto mine = [this](const std::string& id) { return id == drone_id_; };
+  vehicle_command_in_ = std::make_unique<Reader<msg::VehicleCommand>>(
+      p, topics::vehicle_command, loop,
+      [this, mine](const msg::VehicleCommand& c) {
+        if (mine(c.drone_id())) on_vehicle_command(c);
+      },
+      [](const auto& c) { return convert::check(c); });
+  velocity_setpoint_in_ = std::make_unique<Reader<msg::VelocitySetpoint>>(
+      p, topics::velocity_setpoint, loop,
+      [this, mine](const msg::VelocitySetpoint& c) {
+        if (!mine(c.drone_id())) return;
+        if (auto st = vehicle_->set_velocity(convert::from_msg(c.velocity()), c.yaw_rate(), ctx_.clock.now()); !st) {
+          spdlog::debug("{}", st.error().message);
+        }
+      },
+      [](const auto& c) { return convert::check(c); });
+  autopilot_state_in_ = std::make_unique<Reader<msg::DroneState>>(
+      p, topics::autopilot_state, loop,
+      [this, mine](const msg::DroneState& s) {
+        if (mine(s.drone_id())) on_autopilot_state(s);
+      },
+      [](const auto& s) { return convert::check(s); });
+  autopilot_command_out_ = std::make_unique<Writer<msg::VehicleCommand>>(p, topics::autopilot_command);
+  autopilot_setpoint_out_ = std::make_unique<Writer<msg::VelocitySetpoint>>(p, topics::autopilot_setpoint);
+  vehicle_state_out_ = std::make_unique<Writer<msg::DroneState>>(p, topics::vehicle_state);
+  fleet_state_out_ = std::make_unique<Writer<msg::DroneState>>(p, topics::fleet_state);
+  for (const Status& st : {vehicle_command_in_->status(), velocity_setpoint_in_->status(), autopilot_state_in_->status(),
+                           autopilot_command_out_->status(), autopilot_setpoint_out_->status(),
+                           vehicle_state_out_->status(), fleet_state_out_->status()}) {
+    if (!st) return st;
+  }
+  return {};
+}
+
+Status UalComponent::activate() {
+  ConfigReader r(ctx_.config);
+  const double tick = 1.0 / r.get<double>("ual.tick_rate");
+  if (auto st = r.status(); !st) return st;
+  ctx_.loop.every(tick, [this] { vehicle_->tick(ctx_.clock.now()); });
+  return {};
+}
+
+void UalComponent::on_vehicle_command(const msg::VehicleCommand& c) {
+  const double now = ctx_.clock.now();
+  Status st;
+  switch (c.kind()) {
+    case msg::VEHICLE_TAKE_OFF: st = vehicle_->take_off(c.target().z(), now); break;
+    case msg::VEHICLE_LAND: st = vehicle_->land(now); break;
+    case msg::VEHICLE_GO_TO: st = vehicle_->go_to(convert::from_msg(c.target()), c.yaw(), c.speed(), now); break;
+    case msg::VEHICLE_HOLD: st = vehicle_->hold(now); break;
+    default: st = make_error("arm/disarm are not vehicle-layer calls; take-off arms and landing disarms"); break;
+  }
+  if (!st) spdlog::warn("command {} refused: {}", static_cast<int>(c.kind()), st.error().message);
+}
+
+void UalComponent::on_autopilot_state(const msg::DroneState& s) {
+  const double now = ctx_.clock.now();
+  vehicle_->on_backend_state(convert::from_msg(s), now);
+  msg::DroneState out = s;
+  out.flight_state(convert::to_msg(vehicle_->flight_state()));
+  out.setpoint_fresh(vehicle_->state(now).setpoint_fresh);
+  vehicle_state_out_->write(out);
+  if (now - last_fleet_ >= fleet_period_ - 1e-6) {
+    last_fleet_ = now;
+    fleet_state_out_->write(out);
+  }
+}
+
+void UalComponent::send_command(const AutopilotCommand& command) {
+  msg::VehicleCommand c;
+  c.drone_id(drone_id_);
+  c.seq(++seq_);
+  c.kind(static_cast<msg::VehicleCommandKind>(static_cast<int>(command.kind)));
+  c.target(convert::to_msg(command.target));
+  c.yaw(command.yaw);
+  c.speed(command.speed);
+  c.stamp(ctx_.clock.now());
+  autopilot_command_out_->write(c);
+}
+
+void UalComponent::send_velocity(const Vec3& velocity, double yaw_rate) {
+  msg::VelocitySetpoint sp;
+  sp.drone_id(drone_id_);
+  sp.seq(++seq_);
+  sp.velocity(convert::to_msg(velocity));
+  sp.yaw_rate(yaw_rate);
+  sp.stamp(ctx_.clock.now());
+  autopilot_setpoint_out_->write(sp);
+}
+
+}  // namespace cf::ual

@@ -1,0 +1,44 @@
+#pragma once
+// The vehicle layer component of one drone: takes the shot executor's commands and setpoints, guards them
+// with the flight state machine, and drives the backend; publishes the vehicle state on board (every
+// autopilot sample) and to the fleet (decimated telemetry for the ground and the neighbours).
+#include <memory>
+
+#include "cf/components/component.hpp"
+#include "cf/components/endpoints.hpp"
+#include "cf/ual/vehicle.hpp"
+
+namespace cf::ual {
+
+class UalComponent final : public Component, public AutopilotLink {
+ public:
+  UalComponent(ComponentContext& ctx, std::string drone_id) : ctx_(ctx), drone_id_(std::move(drone_id)) {}
+  Status configure() override;
+  Status activate() override;
+  void deactivate() override {}
+
+ private:
+  void send_command(const AutopilotCommand& command) override;
+  void send_velocity(const Vec3& velocity, double yaw_rate) override;
+  void on_vehicle_command(const msg::VehicleCommand& c);
+  void on_autopilot_state(const msg::DroneState& s);
+
+  ComponentContext& ctx_;
+  std::string drone_id_;
+  std::unique_ptr<Vehicle> vehicle_;
+  double fleet_period_ = 0.1;
+  double last_fleet_ = -1e9;
+  std::uint64_t seq_ = 0;
+
+  // Reads
+  std::unique_ptr<Reader<msg::VehicleCommand>> vehicle_command_in_;
+  std::unique_ptr<Reader<msg::VelocitySetpoint>> velocity_setpoint_in_;
+  std::unique_ptr<Reader<msg::DroneState>> autopilot_state_in_;
+  // Writes
+  std::unique_ptr<Writer<msg::VehicleCommand>> autopilot_command_out_;
+  std::unique_ptr<Writer<msg::VelocitySetpoint>> autopilot_setpoint_out_;
+  std::unique_ptr<Writer<msg::DroneState>> vehicle_state_out_;
+  std::unique_ptr<Writer<msg::DroneState>> fleet_state_out_;
+};
+
+}  // namespace cf::ual

@@ -1,0 +1,86 @@
+#include "cf/ual/vehicle.hpp"
+
+#include "cf/common/log.hpp"
+
+namespace cf::ual {
+
+Status Vehicle::require(bool ok, const std::string& call) const {
+  if (ok) return {};
+  return make_error(call + " refused in flight state " + to_string(flight_state_));
+}
+
+Status Vehicle::take_off(double altitude, double now) {
+  (void)now;
+  const bool landed = flight_state_ == FlightState::LandedDisarmed || flight_state_ == FlightState::LandedArmed;
+  if (auto st = require(landed && has_state_, "take-off"); !st) return st;
+  if (altitude < settings_.min_takeoff_altitude || !std::isfinite(altitude)) {
+    return make_error("take-off altitude " + std::to_string(altitude) + " m is below the minimum");
+  }
+  backend_arm();
+  backend_take_off(altitude);
+  velocity_mode_ = false;
+  return {};
+}
+
+Status Vehicle::land(double now) {
+  (void)now;
+  if (auto st = require(airborne(), "land"); !st) return st;
+  backend_land();
+  velocity_mode_ = false;
+  return {};
+}
+
+Status Vehicle::go_to(const Vec3& target, double yaw, double speed, double now) {
+  (void)now;
+  if (auto st = require(flight_state_ == FlightState::FlyingAuto, "go-to"); !st) return st;
+  if (!all_finite(target) || !std::isfinite(yaw) || !std::isfinite(speed)) return make_error("go-to with non-finite values");
+  backend_go_to(target, yaw, speed);
+  velocity_mode_ = false;
+  return {};
+}
+
+Status Vehicle::set_velocity(const Vec3& velocity, double yaw_rate, double now) {
+  if (auto st = require(flight_state_ == FlightState::FlyingAuto, "velocity setpoint"); !st) return st;
+  if (!all_finite(velocity) || !std::isfinite(yaw_rate)) return make_error("velocity setpoint with non-finite values");
+  backend_velocity(velocity, yaw_rate);
+  velocity_mode_ = true;
+  last_setpoint_ = now;
+  return {};
+}
+
+Status Vehicle::hold(double now) {
+  (void)now;
+  if (auto st = require(flight_state_ == FlightState::FlyingAuto, "hold"); !st) return st;
+  backend_hold();
+  velocity_mode_ = false;
+  return {};
+}
+
+void Vehicle::on_backend_state(const VehicleState& state, double now) {
+  last_ = state;
+  has_state_ = true;
+  last_state_time_ = now;
+  flight_state_ = state.flight_state;
+}
+
+void Vehicle::tick(double now) {
+  if (velocity_mode_ && now - last_setpoint_ > settings_.watchdog_timeout) {
+    velocity_mode_ = false;
+    ++watchdog_holds_;
+    spdlog::warn("no velocity setpoint for {:.2f} s: holding position", now - last_setpoint_);
+    if (flight_state_ == FlightState::FlyingAuto) backend_hold();
+  }
+  if (has_state_ && now - last_state_time_ > settings_.state_timeout && flight_state_ != FlightState::Emergency) {
+    spdlog::error("no autopilot state for {:.2f} s: emergency", now - last_state_time_);
+    flight_state_ = FlightState::Emergency;
+  }
+}
+
+VehicleState Vehicle::state(double now) const {
+  VehicleState s = last_;
+  s.flight_state = flight_state_;
+  s.setpoint_fresh = velocity_mode_ && now - last_setpoint_ <= settings_.watchdog_timeout;
+  return s;
+}
+
+}  // namespace cf::ual
