@@ -1,2 +1,3 @@
 add_subdirectory(simulator)
 add_subdirectory(ual)
+add_subdirectory(shot_executor)

@@ -158,6 +158,58 @@ DronePlan from_msg(const msg::Plan& m) {
   return plan;
 }
 
+msg::ExecutorCommand to_msg(const ExecutorOrder& order, const std::string& drone_id, const GeoPoint& origin) {
+  DronePlan one;
+  one.drone_id = drone_id;
+  one.origin = origin;
+  one.actions = {order.action};
+  msg::ExecutorCommand c;
+  c.drone_id(drone_id);
+  c.seq(order.seq);
+  c.kind(same_order<msg::ExecutorCommandKind>(order.kind));
+  c.planned_action(to_msg(one).actions().front());
+  c.origin(to_msg(origin));
+  c.start_time(order.start_time);
+  return c;
+}
+
+ExecutorOrder from_msg(const msg::ExecutorCommand& c) {
+  msg::Plan one;
+  one.drone_id(c.drone_id());
+  one.origin(c.origin());
+  one.actions().push_back(c.planned_action());
+  ExecutorOrder order;
+  order.seq = c.seq();
+  order.kind = same_order<ExecutorOrderKind>(c.kind());
+  order.action = from_msg(one).actions.front();
+  order.start_time = c.start_time();
+  return order;
+}
+
+msg::ExecutorStatus to_msg(const ExecutorReport& r, const std::string& drone_id, double stamp) {
+  msg::ExecutorStatus s;
+  s.drone_id(drone_id);
+  s.command_seq(r.command_seq);
+  s.action_index(r.action_index);
+  s.state(to_msg(r.state));
+  s.start_time(r.start_time);
+  s.end_time(r.end_time);
+  s.reason(r.reason);
+  s.stamp(stamp);
+  return s;
+}
+
+ExecutorReport from_msg(const msg::ExecutorStatus& s) {
+  ExecutorReport r;
+  r.command_seq = s.command_seq();
+  r.action_index = s.action_index();
+  r.state = from_msg(s.state());
+  r.start_time = s.start_time();
+  r.end_time = s.end_time();
+  r.reason = s.reason();
+  return r;
+}
+
 msg::DroneState to_msg(const VehicleState& s, const LocalFrame& frame) {
   msg::DroneState m;
   m.drone_id(s.drone_id);

@@ -63,6 +63,25 @@ struct MissionEvent {
   EventSource source = EventSource::Manual;
 };
 
+// On board: what the scheduler asks of the shot executor, and what the executor reports back.
+enum class ExecutorOrderKind { Navigate, PrepareShot, StartShot, Stop };
+
+struct ExecutorOrder {
+  std::uint64_t seq = 0;
+  ExecutorOrderKind kind = ExecutorOrderKind::Stop;
+  PlannedAction action;
+  double start_time = 0.0;  // StartShot: mission time at which the shot starts
+};
+
+struct ExecutorReport {
+  std::uint64_t command_seq = 0;
+  std::uint32_t action_index = 0;
+  ActionState state = ActionState::Pending;
+  double start_time = -1.0;
+  double end_time = -1.0;
+  std::string reason;
+};
+
 const char* to_string(ActionKind k);
 const char* to_string(ActionState s);
 const char* to_string(SchedulerState s);

@@ -20,6 +20,11 @@ DronePlan from_msg(const msg::Plan& plan);
 msg::DroneState to_msg(const VehicleState& s, const LocalFrame& frame);
 VehicleState from_msg(const msg::DroneState& s);
 
+msg::ExecutorCommand to_msg(const ExecutorOrder& order, const std::string& drone_id, const GeoPoint& origin);
+ExecutorOrder from_msg(const msg::ExecutorCommand& c);
+msg::ExecutorStatus to_msg(const ExecutorReport& r, const std::string& drone_id, double stamp);
+ExecutorReport from_msg(const msg::ExecutorStatus& s);
+
 msg::ActionKind to_msg(ActionKind k);
 ActionKind from_msg(msg::ActionKind k);
 msg::ActionState to_msg(ActionState s);

@@ -1,0 +1,22 @@
+# cinefleet-shot-executor: drone and gimbal control for the actions the scheduler orders.
+shot_executor:
+  control_rate: 50            # Hz of drone and gimbal control (mission time)
+  trailer_length: 5.0         # m, bar of the virtual trailer
+  arrival_radius: 0.6         # m, go-to waypoint reached
+  arrival_speed: 0.6          # m/s, and nearly stopped
+  takeoff_tolerance: 0.5      # m
+  navigation_timeout_margin: 30.0
+  camera_iso: 100
+  tracking:
+    kp: 1.0
+    kp_z: 1.0
+    max_speed: 6.0
+    max_vertical_speed: 2.5
+    max_acceleration: 3.0
+    kp_yaw: 1.5
+    max_yaw_rate: 1.0
+  gimbal:
+    kp: 6.0
+    ki: 9.0
+    integral_limit: 0.1
+    max_rate: 2.5

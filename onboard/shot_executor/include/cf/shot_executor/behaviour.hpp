@@ -1,0 +1,61 @@
+#pragma once
+// Every action the executor runs is a behaviour with activate / run / stop: navigation behaviours use
+// the vehicle layer's own calls; shooting behaviours drive the drone and the gimbal together.
+#include <optional>
+#include <string>
+
+#include "cf/common/plan.hpp"
+#include "cf/shot_executor/controllers.hpp"
+
+namespace cf::executor {
+
+struct VehicleRequest {
+  enum class Kind { TakeOff, Land, GoTo, Hold };
+  Kind kind = Kind::Hold;
+  Vec3 target = Vec3::Zero();
+  double yaw = 0.0;
+  double speed = 0.0;
+};
+
+struct CameraRequest {
+  bool recording = false;
+  double zoom = 1.0;
+  bool autofocus = true;
+  std::uint32_t iso = 100;
+  std::string shot_id;
+};
+
+// What one control step asks of the hardware.
+struct ExecutorOutputs {
+  std::optional<VehicleRequest> vehicle;
+  std::optional<VelocityCommand> velocity;
+  std::optional<Vec3> gimbal_rate;
+  std::optional<CameraRequest> camera;
+  std::optional<ExecutorReport> report;
+};
+
+struct Inputs {
+  const VehicleState& vehicle;
+  const Mat3& camera;       // camera attitude (to ENU)
+  bool gimbal_at_limit = false;
+  bool has_gimbal = false;
+};
+
+enum class Progress { Running, Done, Failed };
+
+struct BehaviourResult {
+  Progress progress = Progress::Running;
+  std::string reason;
+};
+
+class Behaviour {
+ public:
+  virtual ~Behaviour() = default;
+  virtual void activate(const Inputs& in, double now, ExecutorOutputs& out) = 0;
+  virtual BehaviourResult run(const Inputs& in, double now, double dt, ExecutorOutputs& out) = 0;
+  virtual void stop(const Inputs& in, double now, ExecutorOutputs& out) = 0;
+  // The mission time the behaviour really started its work (a shot: its first step at tau >= 0).
+  [[nodiscard]] virtual double started_at() const = 0;
+};
+
+}  // namespace cf::executor

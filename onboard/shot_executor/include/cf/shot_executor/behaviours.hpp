@@ -1,0 +1,101 @@
+#pragma once
+#include <memory>
+
+#include "cf/shot_executor/behaviour.hpp"
+#include "cf/shot_executor/trailer_reference.hpp"
+
+namespace cf::executor {
+
+struct ExecutorSettings {
+  TrackingGains tracking;
+  GimbalGains gimbal;
+  double trailer_length = 5.0;
+  double arrival_radius = 0.6;   // go-to waypoint reached
+  double arrival_speed = 0.6;
+  double takeoff_tolerance = 0.5;
+  double navigation_timeout_margin = 30.0;  // s beyond the expected travel time
+  std::uint32_t iso = 100;
+};
+
+// Take-off to the action's waypoint altitude, via the vehicle layer.
+class TakeOffBehaviour final : public Behaviour {
+ public:
+  TakeOffBehaviour(const PlannedAction& action, const ExecutorSettings& s) : action_(action), s_(s) {}
+  void activate(const Inputs& in, double now, ExecutorOutputs& out) override;
+  BehaviourResult run(const Inputs& in, double now, double dt, ExecutorOutputs& out) override;
+  void stop(const Inputs&, double, ExecutorOutputs&) override {}
+  [[nodiscard]] double started_at() const override { return started_; }
+
+ private:
+  PlannedAction action_;
+  ExecutorSettings s_;
+  double target_z_ = 0.0;
+  double started_ = -1.0;
+};
+
+// Go-to through the action's waypoints in order, via the vehicle layer's go-to.
+class GoToBehaviour final : public Behaviour {
+ public:
+  GoToBehaviour(const PlannedAction& action, const ExecutorSettings& s) : action_(action), s_(s) {}
+  void activate(const Inputs& in, double now, ExecutorOutputs& out) override;
+  BehaviourResult run(const Inputs& in, double now, double dt, ExecutorOutputs& out) override;
+  void stop(const Inputs&, double, ExecutorOutputs&) override {}
+  [[nodiscard]] double started_at() const override { return started_; }
+
+ private:
+  void send(std::size_t i, const Inputs& in, ExecutorOutputs& out) const;
+  PlannedAction action_;
+  ExecutorSettings s_;
+  std::size_t next_ = 0;
+  double started_ = -1.0;
+  double deadline_ = 0.0;
+};
+
+class LandBehaviour final : public Behaviour {
+ public:
+  explicit LandBehaviour(const ExecutorSettings& s) : s_(s) {}
+  void activate(const Inputs& in, double now, ExecutorOutputs& out) override;
+  BehaviourResult run(const Inputs& in, double now, double dt, ExecutorOutputs& out) override;
+  void stop(const Inputs&, double, ExecutorOutputs&) override {}
+  [[nodiscard]] double started_at() const override { return started_; }
+
+ private:
+  ExecutorSettings s_;
+  double started_ = -1.0;
+};
+
+// A shot: before its start time it holds the start pose with the camera on its first framing; from
+// start_time for `duration` it flies the trailer reference and points the gimbal; then it holds the end.
+class ShootingBehaviour final : public Behaviour {
+ public:
+  ShootingBehaviour(const PlannedAction& action, std::optional<double> start_time, const ExecutorSettings& s);
+  void activate(const Inputs& in, double now, ExecutorOutputs& out) override;
+  BehaviourResult run(const Inputs& in, double now, double dt, ExecutorOutputs& out) override;
+  void stop(const Inputs& in, double now, ExecutorOutputs& out) override;
+  [[nodiscard]] double started_at() const override { return started_; }
+  // Sets (or moves) the start time while holding the start pose.
+  void schedule(double start_time) { start_time_ = start_time; }
+
+ private:
+  [[nodiscard]] RtFrame rt_frame(double tau, double dt);
+  [[nodiscard]] std::optional<Vec3> shooting_target(double tau) const;
+  ShotSpec shot_;
+  std::string action_id_;
+  std::optional<double> start_time_;
+  ExecutorSettings s_;
+  ShotGeometry geometry_;
+  VirtualTrajectory rt_;
+  TrailerReference trailer_;
+  DroneTrackingController drone_;
+  GimbalAttitudeController gimbal_;
+  RtFrame start_frame_;
+  double started_ = -1.0;
+  double last_yaw_ref_ = 0.0;
+  bool has_last_yaw_ = false;
+  bool recording_ = false;
+};
+
+std::unique_ptr<Behaviour> make_behaviour(const ExecutorOrder& order, const ExecutorSettings& s);
+double framing_zoom(Framing f);
+
+}  // namespace cf::executor

@@ -1,0 +1,62 @@
+#pragma once
+// Drone and gimbal control of the shot executor (paper section IV.B).
+#include "cf/common/shot_geometry.hpp"
+
+namespace cf::executor {
+
+struct TrackingGains {
+  double kp = 1.0;            // 1/s, horizontal position error -> velocity
+  double kp_z = 1.0;          // 1/s, vertical
+  double max_speed = 5.0;     // m/s horizontal
+  double max_vertical_speed = 2.5;
+  double max_acceleration = 3.0;  // m/s^2 change of the command (smooth setpoints)
+  double kp_yaw = 1.5;
+  double max_yaw_rate = 1.0;  // rad/s
+};
+
+struct VelocityCommand {
+  Vec3 velocity = Vec3::Zero();
+  double yaw_rate = 0.0;
+};
+
+// Saturated proportional control with velocity feed-forward, in 3-D, plus yaw with yaw-rate feed-forward;
+// the command's rate of change is limited so setpoints are smooth.
+class DroneTrackingController {
+ public:
+  explicit DroneTrackingController(const TrackingGains& gains) : g_(gains) {}
+  void reset(const Vec3& current_velocity) { last_ = current_velocity; }
+  VelocityCommand update(const Vec3& position, double yaw, const ShotReference& ref, double yaw_rate_ff, double dt);
+
+ private:
+  TrackingGains g_;
+  Vec3 last_ = Vec3::Zero();
+};
+
+struct GimbalGains {
+  double kp = 6.0;        // 1/s; with ki: s^2 + 6 s + 9, both poles at -3/s (critically damped)
+  double ki = 9.0;        // 1/s^2
+  double integral_limit = 0.1;
+  double max_rate = 2.5;  // rad/s
+};
+
+// Attitude control on SO(3) (Cunha et al.): the error between current and desired camera rotation
+// matrices, with proportional and integral action, gives an angular-rate command in the inertial frame,
+// independent of the drone's motion. The integral freezes while the gimbal is at a joint limit.
+class GimbalAttitudeController {
+ public:
+  explicit GimbalAttitudeController(const GimbalGains& gains) : g_(gains) {}
+  void reset() {
+    integral_ = Vec3::Zero();
+    has_last_ = false;
+  }
+  Vec3 update(const Mat3& current, const Mat3& desired, double dt, bool at_limit);
+  [[nodiscard]] const Vec3& integral() const { return integral_; }
+
+ private:
+  GimbalGains g_;
+  Vec3 integral_ = Vec3::Zero();
+  Mat3 last_desired_ = Mat3::Identity();
+  bool has_last_ = false;
+};
+
+}  // namespace cf::executor

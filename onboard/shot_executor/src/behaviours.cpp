@@ -1,0 +1,182 @@
+#include "cf/shot_executor/behaviours.hpp"
+
+#include <algorithm>
+
+namespace cf::executor {
+namespace {
+
+double horizontal_bearing(const Vec3& from, const Vec3& to, double fallback) {
+  const Vec2 d = (to - from).head<2>();
+  return d.norm() > 1.0 ? std::atan2(d.y(), d.x()) : fallback;
+}
+
+}  // namespace
+
+double framing_zoom(Framing f) {
+  switch (f) {
+    case Framing::ExtremeLong: return 1.0;
+    case Framing::VeryLong: return 1.5;
+    case Framing::Long: return 2.0;
+    case Framing::Medium: return 3.0;
+    case Framing::MediumCloseUp: return 4.0;
+    case Framing::CloseUp: return 6.0;
+    case Framing::OverTheShoulder: return 3.0;
+  }
+  return 1.0;
+}
+
+void TakeOffBehaviour::activate(const Inputs& in, double now, ExecutorOutputs& out) {
+  started_ = now;
+  target_z_ = action_.navigation.waypoints.empty() ? in.vehicle.position.z() + 10.0 : action_.navigation.waypoints.back().z();
+  out.vehicle = VehicleRequest{VehicleRequest::Kind::TakeOff, Vec3(0, 0, target_z_ - in.vehicle.position.z()), 0, 0};
+}
+
+BehaviourResult TakeOffBehaviour::run(const Inputs& in, double now, double, ExecutorOutputs& out) {
+  const auto fs = in.vehicle.flight_state;
+  if (fs == FlightState::FlyingAuto && std::abs(in.vehicle.position.z() - target_z_) < s_.takeoff_tolerance) return {Progress::Done, ""};
+  if (fs == FlightState::Emergency) return {Progress::Failed, "vehicle in emergency during take-off"};
+  // The vehicle layer may have refused (still landed-disarmed): ask again once a second.
+  if (fs == FlightState::LandedDisarmed && now - started_ > 1.0 && std::fmod(now - started_, 1.0) < 0.03) {
+    out.vehicle = VehicleRequest{VehicleRequest::Kind::TakeOff, Vec3(0, 0, target_z_ - in.vehicle.position.z()), 0, 0};
+  }
+  if (now - started_ > s_.navigation_timeout_margin + target_z_) return {Progress::Failed, "take-off did not complete"};
+  return {};
+}
+
+void GoToBehaviour::send(std::size_t i, const Inputs& in, ExecutorOutputs& out) const {
+  const auto& wps = action_.navigation.waypoints;
+  const bool last = i + 1 == wps.size();
+  const Vec3 from = i == 0 ? in.vehicle.position : wps[i - 1];
+  double yaw = horizontal_bearing(from, wps[i], in.vehicle.yaw);
+  if (last && action_.navigation.yaw) yaw = *action_.navigation.yaw;
+  out.vehicle = VehicleRequest{VehicleRequest::Kind::GoTo, wps[i], yaw, action_.navigation.speed};
+}
+
+void GoToBehaviour::activate(const Inputs& in, double now, ExecutorOutputs& out) {
+  started_ = now;
+  double length = 0.0;
+  Vec3 prev = in.vehicle.position;
+  for (const auto& w : action_.navigation.waypoints) {
+    length += (w - prev).norm();
+    prev = w;
+  }
+  const double speed = action_.navigation.speed > 0 ? action_.navigation.speed : 2.0;
+  deadline_ = now + 2.0 * length / speed + s_.navigation_timeout_margin;
+  if (!action_.navigation.waypoints.empty()) send(0, in, out);
+}
+
+BehaviourResult GoToBehaviour::run(const Inputs& in, double now, double, ExecutorOutputs& out) {
+  const auto& wps = action_.navigation.waypoints;
+  if (wps.empty()) return {Progress::Done, ""};
+  if (in.vehicle.flight_state != FlightState::FlyingAuto) return {Progress::Failed, std::string("go-to while ") + to_string(in.vehicle.flight_state)};
+  const bool reached = (in.vehicle.position - wps[next_]).norm() < s_.arrival_radius &&
+                       in.vehicle.velocity.norm() < s_.arrival_speed;
+  if (reached) {
+    if (next_ + 1 == wps.size()) {
+      const bool yaw_ok = !action_.navigation.yaw || std::abs(wrap_angle(*action_.navigation.yaw - in.vehicle.yaw)) < deg2rad(8);
+      if (yaw_ok) return {Progress::Done, ""};
+    } else {
+      send(++next_, in, out);
+    }
+  }
+  if (now > deadline_) return {Progress::Failed, "go-to did not arrive in time"};
+  return {};
+}
+
+void LandBehaviour::activate(const Inputs&, double now, ExecutorOutputs& out) {
+  started_ = now;
+  out.vehicle = VehicleRequest{VehicleRequest::Kind::Land};
+}
+
+BehaviourResult LandBehaviour::run(const Inputs& in, double now, double, ExecutorOutputs&) {
+  if (in.vehicle.flight_state == FlightState::LandedDisarmed) return {Progress::Done, ""};
+  if (now - started_ > s_.navigation_timeout_margin + 120.0) return {Progress::Failed, "landing did not complete"};
+  return {};
+}
+
+ShootingBehaviour::ShootingBehaviour(const PlannedAction& action, std::optional<double> start_time, const ExecutorSettings& s)
+    : shot_(action.shot),
+      action_id_(action.id),
+      start_time_(start_time),
+      s_(s),
+      geometry_(action.shot),
+      rt_(action.shot),
+      trailer_(s.trailer_length),
+      drone_(s.tracking),
+      gimbal_(s.gimbal) {}
+
+RtFrame ShootingBehaviour::rt_frame(double tau, double dt) {
+  const RtFrame raw = rt_.frame_at(std::max(0.0, tau));
+  if (tau <= 0.0) return start_frame_;
+  return trailer_.update(raw.origin, raw.velocity, dt);
+}
+
+std::optional<Vec3> ShootingBehaviour::shooting_target(double tau) const {
+  if (shot_.st_type == StType::None) return std::nullopt;
+  // ST virtual points at the RT; a real ST without a tracker yet points at the RT as well.
+  return rt_.frame_at(std::max(0.0, tau)).origin;
+}
+
+void ShootingBehaviour::activate(const Inputs& in, double now, ExecutorOutputs&) {
+  (void)now;
+  start_frame_ = rt_.frame_at(0.0);
+  trailer_.reset(start_frame_);
+  drone_.reset(in.vehicle.velocity);
+  gimbal_.reset();
+}
+
+BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, ExecutorOutputs& out) {
+  if (in.vehicle.flight_state != FlightState::FlyingAuto) {
+    return {Progress::Failed, std::string("shot while ") + to_string(in.vehicle.flight_state)};
+  }
+  const bool scheduled = start_time_.has_value();
+  const double tau = scheduled ? std::min(now - *start_time_, shot_.duration) : 0.0;
+  if (scheduled && tau >= 0.0 && started_ < 0.0) {
+    started_ = now;
+    recording_ = true;
+    out.camera = CameraRequest{true, framing_zoom(shot_.framing), true, s_.iso, shot_.id};
+  }
+  const RtFrame frame = rt_frame(scheduled ? tau : 0.0, dt);
+  const ShotReference ref = geometry_.reference(frame, start_frame_, std::max(0.0, tau), shooting_target(tau));
+  const double yaw_rate_ff = has_last_yaw_ && dt > 0 ? wrap_angle(ref.yaw - last_yaw_ref_) / dt : 0.0;
+  last_yaw_ref_ = ref.yaw;
+  has_last_yaw_ = true;
+  const VelocityCommand cmd = drone_.update(in.vehicle.position, in.vehicle.yaw, ref, std::clamp(yaw_rate_ff, -1.0, 1.0), dt);
+  std::optional<Vec3> rate;
+  if (in.has_gimbal) {
+    rate = gimbal_.update(in.camera, level_look_rotation(ref.camera_direction, ref.yaw), dt, in.gimbal_at_limit);
+  }
+  if (!all_finite(cmd.velocity) || !std::isfinite(cmd.yaw_rate) || (rate && !all_finite(*rate))) {
+    out.vehicle = VehicleRequest{VehicleRequest::Kind::Hold};
+    out.gimbal_rate = Vec3::Zero();
+    return {Progress::Failed, "non-finite command from shot " + shot_.id + ": stopped"};
+  }
+  out.velocity = cmd;
+  if (rate) out.gimbal_rate = *rate;
+  if (scheduled && now >= *start_time_ + shot_.duration) return {Progress::Done, ""};
+  return {};
+}
+
+void ShootingBehaviour::stop(const Inputs&, double, ExecutorOutputs& out) {
+  if (recording_) out.camera = CameraRequest{false, framing_zoom(shot_.framing), true, s_.iso, ""};
+  recording_ = false;
+}
+
+std::unique_ptr<Behaviour> make_behaviour(const ExecutorOrder& order, const ExecutorSettings& s) {
+  switch (order.kind) {
+    case ExecutorOrderKind::Navigate:
+      switch (order.action.kind) {
+        case ActionKind::TakeOff: return std::make_unique<TakeOffBehaviour>(order.action, s);
+        case ActionKind::GoTo: return std::make_unique<GoToBehaviour>(order.action, s);
+        case ActionKind::Land: return std::make_unique<LandBehaviour>(s);
+        case ActionKind::Shoot: return nullptr;
+      }
+      return nullptr;
+    case ExecutorOrderKind::PrepareShot: return std::make_unique<ShootingBehaviour>(order.action, std::nullopt, s);
+    case ExecutorOrderKind::StartShot: return std::make_unique<ShootingBehaviour>(order.action, order.start_time, s);
+    case ExecutorOrderKind::Stop: return nullptr;
+  }
+  return nullptr;
+}
+
+}  // namespace cf::executor

@@ -1,0 +1,146 @@
+#include "shot_executor_component.hpp"
+
+#include "cf/components/convert.hpp"
+
+namespace cf::executor {
+namespace {
+
+msg::VehicleCommandKind to_msg(VehicleRequest::Kind k) {
+  switch (k) {
+    case VehicleRequest::Kind::TakeOff: return msg::VEHICLE_TAKE_OFF;
+    case VehicleRequest::Kind::Land: return msg::VEHICLE_LAND;
+    case VehicleRequest::Kind::GoTo: return msg::VEHICLE_GO_TO;
+    case VehicleRequest::Kind::Hold: return msg::VEHICLE_HOLD;
+  }
+  return msg::VEHICLE_HOLD;
+}
+
+}  // namespace
+
+Status ShotExecutorComponent::configure() {
+  ConfigReader r(ctx_.config);
+  ExecutorSettings s;  // NOLINT(readability-identifier-length)
+  control_period_ = 1.0 / r.get<double>("shot_executor.control_rate");
+  s.trailer_length = r.get<double>("shot_executor.trailer_length");
+  s.arrival_radius = r.get<double>("shot_executor.arrival_radius");
+  s.arrival_speed = r.get<double>("shot_executor.arrival_speed");
+  s.takeoff_tolerance = r.get<double>("shot_executor.takeoff_tolerance");
+  s.navigation_timeout_margin = r.get<double>("shot_executor.navigation_timeout_margin");
+  s.iso = r.get<std::uint32_t>("shot_executor.camera_iso");
+  s.tracking.kp = r.get<double>("shot_executor.tracking.kp");
+  s.tracking.kp_z = r.get<double>("shot_executor.tracking.kp_z");
+  s.tracking.max_speed = r.get<double>("shot_executor.tracking.max_speed");
+  s.tracking.max_vertical_speed = r.get<double>("shot_executor.tracking.max_vertical_speed");
+  s.tracking.max_acceleration = r.get<double>("shot_executor.tracking.max_acceleration");
+  s.tracking.kp_yaw = r.get<double>("shot_executor.tracking.kp_yaw");
+  s.tracking.max_yaw_rate = r.get<double>("shot_executor.tracking.max_yaw_rate");
+  s.gimbal.kp = r.get<double>("shot_executor.gimbal.kp");
+  s.gimbal.ki = r.get<double>("shot_executor.gimbal.ki");
+  s.gimbal.integral_limit = r.get<double>("shot_executor.gimbal.integral_limit");
+  s.gimbal.max_rate = r.get<double>("shot_executor.gimbal.max_rate");
+  if (auto st = r.status(); !st) return st;
+  executor_ = std::make_unique<ShotExecutor>(s);
+
+  auto& p = ctx_.participant;
+  auto& loop = ctx_.loop;
+  executor_command_in_ = std::make_unique<Reader<msg::ExecutorCommand>>(
+      p, topics::executor_command, loop,
+      [this](const msg::ExecutorCommand& c) {
+        if (c.drone_id() != drone_id_ || !vehicle_) return;
+        ExecutorOutputs out;
+        const ExecutorOrder order = convert::from_msg(c);
+        executor_->on_order(order, inputs(), ctx_.clock.now(), out);
+        publish(out);
+        // Step exactly at a shot's start time, so drones sharing an event start together.
+        if (order.kind == ExecutorOrderKind::StartShot && order.start_time > ctx_.clock.now()) {
+          ctx_.loop.at(order.start_time, [this] { control_step(); });
+        }
+      },
+      [](const auto& c) { return convert::check(c); });
+  vehicle_state_in_ = std::make_unique<Reader<msg::DroneState>>(
+      p, topics::vehicle_state, loop,
+      [this](const msg::DroneState& m) {
+        if (m.drone_id() == drone_id_) vehicle_ = convert::from_msg(m);
+      },
+      [](const auto& m) { return convert::check(m); });
+  gimbal_state_in_ = std::make_unique<Reader<msg::GimbalState>>(
+      p, topics::gimbal_state, loop,
+      [this](const msg::GimbalState& g) {
+        if (g.drone_id() != drone_id_) return;
+        camera_ = convert::from_msg(g.attitude()).normalized().toRotationMatrix();
+        gimbal_at_limit_ = g.at_limit();
+        has_gimbal_ = true;
+      },
+      [](const auto& g) { return convert::check(g); });
+  vehicle_command_out_ = std::make_unique<Writer<msg::VehicleCommand>>(p, topics::vehicle_command);
+  velocity_setpoint_out_ = std::make_unique<Writer<msg::VelocitySetpoint>>(p, topics::velocity_setpoint);
+  gimbal_command_out_ = std::make_unique<Writer<msg::GimbalCommand>>(p, topics::gimbal_command);
+  camera_command_out_ = std::make_unique<Writer<msg::CameraCommand>>(p, topics::camera_command);
+  executor_status_out_ = std::make_unique<Writer<msg::ExecutorStatus>>(p, topics::executor_status);
+  for (const Status& st : {executor_command_in_->status(), vehicle_state_in_->status(), gimbal_state_in_->status(),
+                           vehicle_command_out_->status(), velocity_setpoint_out_->status(), gimbal_command_out_->status(),
+                           camera_command_out_->status(), executor_status_out_->status()}) {
+    if (!st) return st;
+  }
+  return {};
+}
+
+Status ShotExecutorComponent::activate() {
+  ctx_.loop.every(control_period_, [this] { control_step(); });
+  return {};
+}
+
+Inputs ShotExecutorComponent::inputs() const { return Inputs{*vehicle_, camera_, gimbal_at_limit_, has_gimbal_}; }
+
+void ShotExecutorComponent::control_step() {
+  if (!vehicle_) return;
+  ExecutorOutputs out;
+  executor_->step(inputs(), ctx_.clock.now(), out);
+  publish(out);
+}
+
+void ShotExecutorComponent::publish(const ExecutorOutputs& out) {
+  const double now = ctx_.clock.now();
+  if (out.vehicle) {
+    msg::VehicleCommand c;
+    c.drone_id(drone_id_);
+    c.seq(++seq_);
+    c.kind(to_msg(out.vehicle->kind));
+    c.target(convert::to_msg(out.vehicle->target));
+    c.yaw(out.vehicle->yaw);
+    c.speed(out.vehicle->speed);
+    c.stamp(now);
+    vehicle_command_out_->write(c);
+  }
+  if (out.velocity) {
+    msg::VelocitySetpoint sp;
+    sp.drone_id(drone_id_);
+    sp.seq(++seq_);
+    sp.velocity(convert::to_msg(out.velocity->velocity));
+    sp.yaw_rate(out.velocity->yaw_rate);
+    sp.stamp(now);
+    velocity_setpoint_out_->write(sp);
+  }
+  if (out.gimbal_rate) {
+    msg::GimbalCommand g;
+    g.drone_id(drone_id_);
+    g.rate(convert::to_msg(*out.gimbal_rate));
+    g.stamp(now);
+    gimbal_command_out_->write(g);
+  }
+  if (out.camera) {
+    msg::CameraCommand c;
+    c.drone_id(drone_id_);
+    c.recording(out.camera->recording);
+    c.zoom(out.camera->zoom);
+    c.autofocus(out.camera->autofocus);
+    c.iso(out.camera->iso);
+    c.white_balance(msg::WB_AUTO);
+    c.shot_id(out.camera->shot_id);
+    c.stamp(now);
+    camera_command_out_->write(c);
+  }
+  if (out.report) executor_status_out_->write(convert::to_msg(*out.report, drone_id_, now));
+}
+
+}  // namespace cf::executor

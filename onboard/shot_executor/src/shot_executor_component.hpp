@@ -1,0 +1,48 @@
+#pragma once
+// The shot executor component of one drone: orders from the scheduler in, vehicle calls, velocity
+// setpoints, gimbal rates and camera commands out, at the control rate of the mission clock.
+#include <memory>
+#include <optional>
+
+#include "cf/components/component.hpp"
+#include "cf/components/endpoints.hpp"
+#include "cf/shot_executor/shot_executor.hpp"
+
+namespace cf::executor {
+
+class ShotExecutorComponent final : public Component {
+ public:
+  ShotExecutorComponent(ComponentContext& ctx, std::string drone_id) : ctx_(ctx), drone_id_(std::move(drone_id)) {}
+  Status configure() override;
+  Status activate() override;
+  void deactivate() override {}
+
+ private:
+  void control_step();
+  void publish(const ExecutorOutputs& out);
+  [[nodiscard]] Inputs inputs() const;
+
+  ComponentContext& ctx_;
+  std::string drone_id_;
+  std::unique_ptr<ShotExecutor> executor_;
+  double control_period_ = 0.02;
+  std::optional<VehicleState> vehicle_;
+  Mat3 camera_ = Mat3::Identity();
+  bool has_gimbal_ = false;
+  bool gimbal_at_limit_ = false;
+  std::uint64_t seq_ = 0;
+  CameraRequest camera_request_;
+
+  // Reads
+  std::unique_ptr<Reader<msg::ExecutorCommand>> executor_command_in_;
+  std::unique_ptr<Reader<msg::DroneState>> vehicle_state_in_;
+  std::unique_ptr<Reader<msg::GimbalState>> gimbal_state_in_;
+  // Writes
+  std::unique_ptr<Writer<msg::VehicleCommand>> vehicle_command_out_;
+  std::unique_ptr<Writer<msg::VelocitySetpoint>> velocity_setpoint_out_;
+  std::unique_ptr<Writer<msg::GimbalCommand>> gimbal_command_out_;
+  std::unique_ptr<Writer<msg::CameraCommand>> camera_command_out_;
+  std::unique_ptr<Writer<msg::ExecutorStatus>> executor_status_out_;
+};
+
+}  // namespace cf::executor

@@ -1,0 +1,126 @@
+#include <gtest/gtest.h>
+
+#include "cf/shot_executor/shot_executor.hpp"
+
+namespace cf::executor {
+namespace {
+
+// A noise-free vehicle for closed-loop checks: first-order velocity response (tau 0.3 s, 4 m/s^2) and a
+// perfect stabilised gimbal (integrates the commanded inertial rate).
+struct LoopVehicle {
+  VehicleState state;
+  Mat3 camera = Mat3::Identity();
+  void step(const ExecutorOutputs& out, double dt) {
+    if (out.velocity) {
+      Vec3 a = (out.velocity->velocity - state.velocity) / 0.3;
+      if (a.norm() > 4.0) a *= 4.0 / a.norm();
+      state.velocity += a * dt;
+      state.yaw = wrap_angle(state.yaw + out.velocity->yaw_rate * dt);
+    }
+    state.position += state.velocity * dt;
+    if (out.gimbal_rate && out.gimbal_rate->norm() > 1e-12) {
+      camera = Eigen::AngleAxisd(out.gimbal_rate->norm() * dt, out.gimbal_rate->normalized()).toRotationMatrix() * camera;
+    }
+  }
+};
+
+struct ShotRun {
+  double position_rms = 0;
+  double pointing_rms_deg = 0;
+  double lateness = 0;
+};
+
+ShotRun fly(const ShotSpec& shot, const Vec3& start_position) {
+  ExecutorSettings settings;
+  ShotExecutor exec(settings);
+  LoopVehicle veh;
+  veh.state.position = start_position;
+  veh.state.flight_state = FlightState::FlyingAuto;
+  PlannedAction action;
+  action.kind = ActionKind::Shoot;
+  action.shot = shot;
+  const double dt = 0.02;
+  const double start = 1.0;
+  ExecutorOutputs out;
+  Inputs in{veh.state, veh.camera, false, true};
+  exec.on_order({1, ExecutorOrderKind::PrepareShot, action, 0}, in, 0.0, out);
+  const ShotGeometry geometry(shot);
+  const VirtualTrajectory rt(shot);
+  double sq = 0, psq = 0;
+  int n = 0;
+  for (double t = 0; t < start + shot.duration; t += dt) {
+    if (std::abs(t - 0.5) < dt / 2) exec.on_order({2, ExecutorOrderKind::StartShot, action, start}, in, t, out);
+    out = ExecutorOutputs{};
+    exec.step(in, t, out);
+    veh.step(out, dt);
+    const double tau = t + dt - start;
+    if (tau > 2.0) {  // after the settling time, against the ideal reference (exact rail frame)
+      const RtFrame f = rt.frame_at(tau);
+      const ShotReference ideal = geometry.reference(f, rt.frame_at(0), tau, f.origin);
+      sq += (veh.state.position - ideal.position).squaredNorm();
+      const Vec3 axis = veh.camera.col(0);
+      const Vec3 los = shot.st_type == StType::None ? ideal.camera_direction : Vec3(f.origin - veh.state.position);
+      psq += std::pow(rad2deg(angle_between(axis, los)), 2);
+      ++n;
+    }
+  }
+  return {std::sqrt(sq / n), std::sqrt(psq / n), 0};
+}
+
+TEST(ShotClosedLoop, LateralShotTracksTheIdealReferenceAndPointsAtTheRt) {
+  ShotSpec shot;
+  shot.type = ShotType::Lateral;
+  shot.st_type = StType::Virtual;
+  shot.duration = 20;
+  shot.rt_path = {{0, 0, 0}, {80, 0, 0}};
+  shot.rt_speed = 3.0;
+  shot.params.y_0 = -15;
+  shot.params.z_0 = 4;
+  const ShotRun r = fly(shot, Vec3(0, -15, 4));
+  EXPECT_LT(r.position_rms, 0.3);
+  EXPECT_LT(r.pointing_rms_deg, 1.0);
+}
+
+TEST(ShotClosedLoop, StaticShotHoldsAndFollowsPanTiltRamps) {
+  ShotSpec shot;
+  shot.type = ShotType::Static;
+  shot.st_type = StType::None;
+  shot.duration = 20;
+  shot.rt_path = {{30, 0, 0}};
+  shot.params = {.pan_s = -40, .tilt_s = 20, .pan_e = 40, .tilt_e = 30, .z_0 = 15};
+  const ShotRun r = fly(shot, Vec3(30, 0, 15));
+  EXPECT_LT(r.position_rms, 0.3);
+  EXPECT_LT(r.pointing_rms_deg, 1.0);
+}
+
+TEST(ShotExecutor, ReportsTheRealStartAtTheScheduledTimeAndDoneAtTheEnd) {
+  ExecutorSettings settings;
+  ShotExecutor exec(settings);
+  VehicleState st;
+  st.flight_state = FlightState::FlyingAuto;
+  Mat3 cam = Mat3::Identity();
+  Inputs in{st, cam, false, true};
+  PlannedAction action;
+  action.index = 4;
+  action.kind = ActionKind::Shoot;
+  action.shot.type = ShotType::Static;
+  action.shot.duration = 5;
+  action.shot.rt_path = {{0, 0, 0}};
+  ExecutorOutputs out;
+  exec.on_order({9, ExecutorOrderKind::StartShot, action, 10.0}, in, 9.0, out);
+  std::vector<ExecutorReport> reports;
+  for (double t = 9.0; t < 16.0; t += 0.02) {
+    out = ExecutorOutputs{};
+    exec.step(in, t, out);
+    if (out.report) reports.push_back(*out.report);
+  }
+  ASSERT_EQ(reports.size(), 2u);
+  EXPECT_EQ(reports[0].state, ActionState::Running);
+  EXPECT_NEAR(reports[0].start_time, 10.0, 0.021);
+  EXPECT_EQ(reports[1].state, ActionState::Done);
+  EXPECT_NEAR(reports[1].end_time, 15.0, 0.021);
+  EXPECT_EQ(reports[1].action_index, 4u);
+}
+
+}  // namespace
+}  // namespace cf::executor
