@@ -1,0 +1,84 @@
+#pragma once
+// The on-board scheduler (paper section IV.A): runs the drone's action list in order. A shot started by an
+// event is prepared at its start pose, waits there, and starts at event time + delay (not at reception, so
+// drones start together); a late event starts the shot at once and the lateness is reported. Events are
+// idempotent. Nothing moves until a valid plan is held and the vehicle is healthy; a plan that fails
+// validation is rejected and never moves the drone.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cf/common/plan.hpp"
+#include "cf/common/result.hpp"
+
+namespace cf::scheduler {
+
+struct SchedulerSettings {
+  double min_battery = 0.2;
+  double state_timeout = 1.0;
+};
+
+struct ActionProgress {
+  std::uint32_t index = 0;
+  std::string id;
+  ActionKind kind = ActionKind::GoTo;
+  ActionState state = ActionState::Pending;
+  double start = -1.0;
+  double end = -1.0;
+  double scheduled_start = -1.0;
+  double lateness = 0.0;
+  std::string reason;
+};
+
+struct SchedulerOutputs {
+  std::vector<ExecutorOrder> orders;
+  std::vector<ActionProgress> actions;  // actions whose progress changed
+  bool status_changed = false;
+};
+
+// Checks a plan before it may move the drone; the reason names the action and what is wrong.
+Status validate_plan(const DronePlan& plan);
+
+class Scheduler {
+ public:
+  Scheduler(std::string drone_id, const SchedulerSettings& settings);
+
+  void on_plan(const DronePlan& plan, double now, SchedulerOutputs& out);
+  void on_event(const MissionEvent& event, double now, SchedulerOutputs& out);
+  void on_executor_report(const ExecutorReport& report, double now, SchedulerOutputs& out);
+  void on_vehicle_state(const VehicleState& state, double now);
+  void tick(double now, SchedulerOutputs& out);
+
+  [[nodiscard]] SchedulerState state() const { return state_; }
+  [[nodiscard]] const std::string& reason() const { return reason_; }
+  [[nodiscard]] std::uint32_t revision() const { return revision_; }
+  [[nodiscard]] long current_action() const { return current_; }
+  [[nodiscard]] const std::vector<ActionProgress>& progress() const { return progress_; }
+  [[nodiscard]] const std::string& drone_id() const { return drone_id_; }
+
+ private:
+  [[nodiscard]] std::string health_problem(double now) const;
+  void start(std::size_t i, double now, SchedulerOutputs& out);
+  void start_shot(std::size_t i, double scheduled, double now, SchedulerOutputs& out);
+  void finish(double now, SchedulerOutputs& out);
+  void order(ExecutorOrderKind kind, std::size_t i, double start_time, SchedulerOutputs& out);
+  void set_state(SchedulerState s, std::string reason, SchedulerOutputs& out);
+
+  std::string drone_id_;
+  SchedulerSettings settings_;
+  SchedulerState state_ = SchedulerState::Idle;
+  std::string reason_;
+  std::uint32_t revision_ = 0;
+  bool has_plan_ = false;
+  std::vector<PlannedAction> actions_;
+  std::vector<ActionProgress> progress_;
+  long current_ = -1;
+  std::uint64_t seq_ = 0;
+  std::uint64_t current_seq_ = 0;
+  std::map<std::string, double> events_;  // id -> mission time it happened
+  std::optional<VehicleState> vehicle_;
+  double vehicle_time_ = -1e9;
+};
+
+}  // namespace cf::scheduler

@@ -1,0 +1,236 @@
+#include "cf/scheduler/scheduler.hpp"
+
+#include <algorithm>
+
+namespace cf::scheduler {
+
+Status validate_plan(const DronePlan& plan) {
+  for (std::size_t i = 0; i < plan.actions.size(); ++i) {
+    const auto& a = plan.actions[i];
+    const std::string where = "action " + std::to_string(i) + " (" + a.id + ")";
+    if (a.id.empty()) return make_error("action " + std::to_string(i) + " has no id");
+    for (const auto& w : a.navigation.waypoints) {
+      if (!all_finite(w)) return make_error(where + ": non-finite waypoint");
+    }
+    switch (a.kind) {
+      case ActionKind::TakeOff:
+      case ActionKind::GoTo:
+        if (a.navigation.waypoints.empty()) return make_error(where + ": " + to_string(a.kind) + " without a waypoint");
+        break;
+      case ActionKind::Land: break;
+      case ActionKind::Shoot:
+        if (!(a.shot.duration > 0)) return make_error(where + ": shot duration must be > 0");
+        if (a.shot.rt_path.empty() && a.shot.rt_mode != RtMode::ActualTarget) return make_error(where + ": shot without an RT path");
+        if (!std::isfinite(a.shot.start_delay) || a.shot.start_delay < 0) return make_error(where + ": bad start delay");
+        for (const auto& p : a.shot.rt_path) {
+          if (!all_finite(p)) return make_error(where + ": non-finite RT point");
+        }
+        break;
+    }
+  }
+  return {};
+}
+
+Scheduler::Scheduler(std::string drone_id, const SchedulerSettings& settings)
+    : drone_id_(std::move(drone_id)), settings_(settings) {}
+
+void Scheduler::set_state(SchedulerState s, std::string reason, SchedulerOutputs& out) {
+  if (s == state_ && reason == reason_) return;
+  state_ = s;
+  reason_ = std::move(reason);
+  out.status_changed = true;
+}
+
+void Scheduler::on_plan(const DronePlan& plan, double now, SchedulerOutputs& out) {
+  if (plan.drone_id != drone_id_) return;
+  if (has_plan_ && plan.revision <= revision_) return;  // a duplicate or an older plan
+  if (auto st = validate_plan(plan); !st) {
+    if (!has_plan_) set_state(SchedulerState::Rejected, "plan revision " + std::to_string(plan.revision) + " rejected: " + st.error().message, out);
+    return;
+  }
+  const bool running = state_ == SchedulerState::Running && current_ >= 0;
+  revision_ = plan.revision;
+  has_plan_ = true;
+  // A new plan while flying: finish the current action, then the new actions (paper III.A).
+  const std::size_t keep = running ? static_cast<std::size_t>(current_) + 1 : 0;
+  actions_.resize(keep);
+  progress_.resize(keep);
+  for (const auto& a : plan.actions) {
+    PlannedAction copy = a;
+    copy.index = static_cast<std::uint32_t>(actions_.size());
+    actions_.push_back(copy);
+    ActionProgress p;
+    p.index = copy.index;
+    p.id = copy.id;
+    p.kind = copy.kind;
+    progress_.push_back(p);
+    out.actions.push_back(p);
+  }
+  if (actions_.empty()) {
+    set_state(SchedulerState::Completed, "empty plan: nothing to fly", out);
+    return;
+  }
+  if (!running) {
+    current_ = -1;
+    set_state(SchedulerState::Running, "waiting for a healthy vehicle", out);
+    tick(now, out);
+  }
+}
+
+std::string Scheduler::health_problem(double now) const {
+  if (!vehicle_) return "no vehicle state yet";
+  if (now - vehicle_time_ > settings_.state_timeout) return "vehicle state is stale";
+  if (vehicle_->flight_state == FlightState::Emergency) return "vehicle in emergency";
+  if (vehicle_->gps_fix == GpsFix::NoFix || vehicle_->gps_fix == GpsFix::Fix2D) return "no 3-D GPS fix";
+  if (vehicle_->battery < settings_.min_battery) return "battery below " + std::to_string(settings_.min_battery);
+  return {};
+}
+
+void Scheduler::on_vehicle_state(const VehicleState& state, double now) {
+  vehicle_ = state;
+  vehicle_time_ = now;
+}
+
+void Scheduler::tick(double now, SchedulerOutputs& out) {
+  if (state_ != SchedulerState::Running || current_ >= 0) return;
+  const std::string problem = health_problem(now);
+  if (!problem.empty()) {
+    set_state(SchedulerState::Running, "waiting: " + problem, out);
+    return;
+  }
+  const auto& first = actions_.front();
+  const bool landed = vehicle_->flight_state == FlightState::LandedDisarmed || vehicle_->flight_state == FlightState::LandedArmed;
+  if (landed && first.kind != ActionKind::TakeOff) {
+    set_state(SchedulerState::Rejected, "plan starts with " + std::string(to_string(first.kind)) + " but the drone is on the ground", out);
+    return;
+  }
+  set_state(SchedulerState::Running, "", out);
+  start(0, now, out);
+}
+
+void Scheduler::order(ExecutorOrderKind kind, std::size_t i, double start_time, SchedulerOutputs& out) {
+  ExecutorOrder o;
+  o.seq = ++seq_;
+  o.kind = kind;
+  o.action = actions_[i];
+  o.start_time = start_time;
+  current_seq_ = o.seq;
+  out.orders.push_back(o);
+}
+
+void Scheduler::start(std::size_t i, double now, SchedulerOutputs& out) {
+  current_ = static_cast<long>(i);
+  const auto& a = actions_[i];
+  auto& p = progress_[i];
+  if (a.kind != ActionKind::Shoot) {
+    p.state = ActionState::Running;
+    out.actions.push_back(p);
+    order(ExecutorOrderKind::Navigate, i, now, out);
+    return;
+  }
+  if (a.shot.start_event.empty()) {
+    start_shot(i, now, now, out);  // an `after` shot starts right away
+    return;
+  }
+  const auto ev = events_.find(a.shot.start_event);
+  if (ev != events_.end()) {
+    start_shot(i, ev->second + a.shot.start_delay, now, out);
+    return;
+  }
+  p.state = ActionState::WaitingEvent;
+  out.actions.push_back(p);
+  order(ExecutorOrderKind::PrepareShot, i, now, out);
+}
+
+void Scheduler::start_shot(std::size_t i, double scheduled, double now, SchedulerOutputs& out) {
+  auto& p = progress_[i];
+  const bool by_event = !actions_[i].shot.start_event.empty();
+  p.scheduled_start = by_event ? scheduled : -1.0;
+  p.lateness = by_event ? std::max(0.0, now - scheduled) : 0.0;
+  if (p.lateness > 0.0) p.reason = "event arrived late: started " + std::to_string(p.lateness) + " s after event time + delay";
+  p.state = ActionState::Running;
+  out.actions.push_back(p);
+  order(ExecutorOrderKind::StartShot, i, std::max(scheduled, now), out);
+}
+
+void Scheduler::on_event(const MissionEvent& event, double now, SchedulerOutputs& out) {
+  if (!events_.emplace(event.id, event.time).second) return;  // each event triggers once
+  if (state_ != SchedulerState::Running || current_ < 0) return;
+  const auto i = static_cast<std::size_t>(current_);
+  if (progress_[i].state == ActionState::WaitingEvent && actions_[i].shot.start_event == event.id) {
+    start_shot(i, event.time + actions_[i].shot.start_delay, now, out);
+  }
+}
+
+void Scheduler::on_executor_report(const ExecutorReport& report, double now, SchedulerOutputs& out) {
+  if (current_ < 0 || report.command_seq != current_seq_) return;  // about an order since replaced
+  const auto i = static_cast<std::size_t>(current_);
+  auto& p = progress_[i];
+  switch (report.state) {
+    case ActionState::Running:
+      if (p.state == ActionState::Running && report.start_time >= 0) {
+        p.start = report.start_time;
+        out.actions.push_back(p);
+      }
+      break;
+    case ActionState::Done:
+      p.state = ActionState::Done;
+      if (p.start < 0) p.start = report.start_time;
+      p.end = report.end_time;
+      out.actions.push_back(p);
+      if (i + 1 < actions_.size()) {
+        start(i + 1, now, out);
+      } else {
+        finish(now, out);
+      }
+      break;
+    case ActionState::Failed:
+    case ActionState::Cancelled: {
+      p.state = ActionState::Failed;
+      p.end = now;
+      p.reason = report.reason.empty() ? "executor reported failure" : report.reason;
+      out.actions.push_back(p);
+      const bool shot = actions_[i].kind == ActionKind::Shoot;
+      if (shot && i + 1 < actions_.size()) {
+        start(i + 1, now, out);  // a failed shot does not strand the drone: carry on with the plan
+        break;
+      }
+      if (actions_[i].kind == ActionKind::Land) {
+        set_state(SchedulerState::Emergency, "landing failed: " + p.reason, out);
+        break;
+      }
+      // A failed navigation: cancel the rest and land where it is.
+      for (std::size_t k = i + 1; k < actions_.size(); ++k) {
+        progress_[k].state = ActionState::Cancelled;
+        progress_[k].reason = "cancelled: " + p.id + " failed";
+        out.actions.push_back(progress_[k]);
+      }
+      PlannedAction land;
+      land.index = static_cast<std::uint32_t>(actions_.size());
+      land.id = "emergency-land";
+      land.kind = ActionKind::Land;
+      actions_.push_back(land);
+      ActionProgress landing;
+      landing.index = land.index;
+      landing.id = land.id;
+      landing.kind = ActionKind::Land;
+      progress_.push_back(landing);
+      set_state(SchedulerState::Emergency, p.id + " failed (" + p.reason + "): landing in place", out);
+      current_ = static_cast<long>(land.index);
+      progress_.back().state = ActionState::Running;
+      out.actions.push_back(progress_.back());
+      order(ExecutorOrderKind::Navigate, land.index, now, out);
+      break;
+    }
+    default: break;
+  }
+}
+
+void Scheduler::finish(double now, SchedulerOutputs& out) {
+  (void)now;
+  current_ = -1;
+  if (state_ == SchedulerState::Emergency) return;
+  set_state(SchedulerState::Completed, "all actions done", out);
+}
+
+}  // namespace cf::scheduler

@@ -1,0 +1,119 @@
+#include "scheduler_component.hpp"
+
+#include "cf/components/convert.hpp"
+
+namespace cf::scheduler {
+
+Status SchedulerComponent::configure() {
+  ConfigReader r(ctx_.config);
+  SchedulerSettings s;
+  mission_id_ = r.get<std::string>("scheduler.mission_id");
+  s.min_battery = r.get<double>("scheduler.min_battery");
+  s.state_timeout = r.get<double>("scheduler.state_timeout");
+  if (auto st = r.status(); !st) return st;
+  scheduler_ = std::make_unique<Scheduler>(drone_id_, s);
+
+  auto& p = ctx_.participant;
+  auto& loop = ctx_.loop;
+  auto run = [this](auto&& fn) {
+    SchedulerOutputs out;
+    fn(out);
+    publish(out);
+  };
+  plan_in_ = std::make_unique<Reader<msg::Plan>>(
+      p, topics::plan, loop,
+      [this, run](const msg::Plan& m) {
+        if (m.drone_id() != drone_id_ || (!mission_id_.empty() && m.mission_id() != mission_id_)) return;
+        const DronePlan plan = convert::from_msg(m);
+        origin_ = plan.origin;
+        if (mission_id_.empty()) mission_id_ = plan.mission_id;  // from now on, events of this mission only
+        spdlog::info("plan revision {} with {} actions", plan.revision, plan.actions.size());
+        run([&](SchedulerOutputs& out) { scheduler_->on_plan(plan, ctx_.clock.now(), out); });
+      },
+      [](const msg::Plan& m) { return convert::check(m); });
+  event_in_ = std::make_unique<Reader<msg::Event>>(
+      p, topics::event, loop,
+      [this, run](const msg::Event& e) {
+        if (!mission_id_.empty() && e.mission_id() != mission_id_) return;
+        const double now = ctx_.clock.now();
+        spdlog::info("event {} at t={:.3f} (received at {:.3f})", e.event_id(), e.time(), now);
+        run([&](SchedulerOutputs& out) {
+          scheduler_->on_event({e.event_id(), e.time(), convert::from_msg(e.source())}, now, out);
+        });
+      },
+      [](const msg::Event& e) { return convert::check(e); });
+  executor_status_in_ = std::make_unique<Reader<msg::ExecutorStatus>>(
+      p, topics::executor_status, loop, [this, run](const msg::ExecutorStatus& m) {
+        if (m.drone_id() != drone_id_) return;
+        run([&](SchedulerOutputs& out) { scheduler_->on_executor_report(convert::from_msg(m), ctx_.clock.now(), out); });
+      });
+  vehicle_state_in_ = std::make_unique<Reader<msg::DroneState>>(
+      p, topics::vehicle_state, loop,
+      [this](const msg::DroneState& m) {
+        if (m.drone_id() == drone_id_) scheduler_->on_vehicle_state(convert::from_msg(m), ctx_.clock.now());
+      },
+      [](const msg::DroneState& m) { return convert::check(m); });
+  executor_command_out_ = std::make_unique<Writer<msg::ExecutorCommand>>(p, topics::executor_command);
+  action_status_out_ = std::make_unique<Writer<msg::ActionStatus>>(p, topics::action_status);
+  scheduler_status_out_ = std::make_unique<Writer<msg::SchedulerStatus>>(p, topics::scheduler_status);
+  for (const Status& st : {plan_in_->status(), event_in_->status(), executor_status_in_->status(), vehicle_state_in_->status(),
+                           executor_command_out_->status(), action_status_out_->status(), scheduler_status_out_->status()}) {
+    if (!st) return st;
+  }
+  return {};
+}
+
+Status SchedulerComponent::activate() {
+  ConfigReader r(ctx_.config);
+  const double tick = 1.0 / r.get<double>("scheduler.tick_rate");
+  const double status_period = r.get<double>("scheduler.status_period");
+  if (auto st = r.status(); !st) return st;
+  ctx_.loop.every(tick, [this] {
+    SchedulerOutputs out;
+    scheduler_->tick(ctx_.clock.now(), out);
+    publish(out);
+  });
+  ctx_.loop.every(status_period, [this] { publish_status(); });
+  publish_status();
+  return {};
+}
+
+void SchedulerComponent::deactivate() { publish_status(); }
+
+void SchedulerComponent::publish(const SchedulerOutputs& out) {
+  const double now = ctx_.clock.now();
+  for (const auto& o : out.orders) executor_command_out_->write(convert::to_msg(o, drone_id_, origin_));
+  for (const auto& a : out.actions) {
+    msg::ActionStatus m;
+    m.drone_id(drone_id_);
+    m.action_index(a.index);
+    m.plan_revision(scheduler_->revision());
+    m.action_id(a.id);
+    m.kind(convert::to_msg(a.kind));
+    m.state(convert::to_msg(a.state));
+    m.start_time(a.start);
+    m.end_time(a.end);
+    m.scheduled_start(a.scheduled_start);
+    m.lateness(a.lateness);
+    m.reason(a.reason);
+    m.stamp(now);
+    action_status_out_->write(m);
+  }
+  if (out.status_changed) {
+    spdlog::info("scheduler {}{}{}", to_string(scheduler_->state()), scheduler_->reason().empty() ? "" : ": ", scheduler_->reason());
+    publish_status();
+  }
+}
+
+void SchedulerComponent::publish_status() {
+  msg::SchedulerStatus s;
+  s.drone_id(drone_id_);
+  s.plan_revision(scheduler_->revision());
+  s.state(convert::to_msg(scheduler_->state()));
+  s.current_action(static_cast<int32_t>(scheduler_->current_action()));
+  s.reason(scheduler_->reason());
+  s.stamp(ctx_.clock.now());
+  scheduler_status_out_->write(s);
+}
+
+}  // namespace cf::scheduler

@@ -1,0 +1,40 @@
+#pragma once
+// The scheduler component of one drone: plan and events from the ground, the executor's reports and the
+// vehicle state on board; orders to the shot executor; action and scheduler status to the ground.
+#include <memory>
+
+#include "cf/components/component.hpp"
+#include "cf/components/endpoints.hpp"
+#include "cf/scheduler/scheduler.hpp"
+
+namespace cf::scheduler {
+
+class SchedulerComponent final : public Component {
+ public:
+  SchedulerComponent(ComponentContext& ctx, std::string drone_id) : ctx_(ctx), drone_id_(std::move(drone_id)) {}
+  Status configure() override;
+  Status activate() override;
+  void deactivate() override;
+
+ private:
+  void publish(const SchedulerOutputs& out);
+  void publish_status();
+
+  ComponentContext& ctx_;
+  std::string drone_id_;
+  std::string mission_id_;
+  std::unique_ptr<Scheduler> scheduler_;
+  GeoPoint origin_;
+
+  // Reads
+  std::unique_ptr<Reader<msg::Plan>> plan_in_;
+  std::unique_ptr<Reader<msg::Event>> event_in_;
+  std::unique_ptr<Reader<msg::ExecutorStatus>> executor_status_in_;
+  std::unique_ptr<Reader<msg::DroneState>> vehicle_state_in_;
+  // Writes
+  std::unique_ptr<Writer<msg::ExecutorCommand>> executor_command_out_;
+  std::unique_ptr<Writer<msg::ActionStatus>> action_status_out_;
+  std::unique_ptr<Writer<msg::SchedulerStatus>> scheduler_status_out_;
+};
+
+}  // namespace cf::scheduler

@@ -1,0 +1,189 @@
+#include <gtest/gtest.h>
+
+#include "cf/scheduler/scheduler.hpp"
+
+namespace cf::scheduler {
+namespace {
+
+PlannedAction nav(std::uint32_t i, ActionKind k, const Vec3& wp) {
+  PlannedAction a;
+  a.index = i;
+  a.id = std::string(to_string(k)) + "-" + std::to_string(i);
+  a.kind = k;
+  if (k != ActionKind::Land) a.navigation.waypoints = {wp};
+  return a;
+}
+
+PlannedAction shot(std::uint32_t i, const std::string& id, const std::string& event, double delay) {
+  PlannedAction a;
+  a.index = i;
+  a.id = id;
+  a.kind = ActionKind::Shoot;
+  a.shot.id = id;
+  a.shot.type = ShotType::Static;
+  a.shot.duration = 10;
+  a.shot.rt_path = {{0, 0, 0}};
+  a.shot.start_event = event;
+  a.shot.start_delay = delay;
+  return a;
+}
+
+DronePlan plan_with(std::vector<PlannedAction> actions) {
+  DronePlan p;
+  p.drone_id = "d1";
+  p.revision = 1;
+  p.actions = std::move(actions);
+  return p;
+}
+
+VehicleState healthy(FlightState fs = FlightState::LandedDisarmed) {
+  VehicleState s;
+  s.drone_id = "d1";
+  s.battery = 0.9;
+  s.gps_fix = GpsFix::Rtk;
+  s.flight_state = fs;
+  return s;
+}
+
+ExecutorReport done(const ExecutorOrder& o, double start, double end) {
+  return {o.seq, o.action.index, ActionState::Done, start, end, ""};
+}
+
+TEST(Scheduler, WaitsForAHealthyVehicleBeforeMoving) {
+  Scheduler s("d1", SchedulerSettings{});
+  SchedulerOutputs out;
+  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), nav(1, ActionKind::Land, {})}), 0.0, out);
+  EXPECT_TRUE(out.orders.empty());
+  VehicleState low = healthy();
+  low.battery = 0.1;
+  s.on_vehicle_state(low, 0.5);
+  s.tick(0.5, out);
+  EXPECT_TRUE(out.orders.empty());
+  EXPECT_NE(s.reason().find("battery below"), std::string::npos);
+  s.on_vehicle_state(healthy(), 0.6);
+  s.tick(0.6, out);
+  ASSERT_EQ(out.orders.size(), 1u);
+  EXPECT_EQ(out.orders[0].kind, ExecutorOrderKind::Navigate);
+  EXPECT_EQ(out.orders[0].action.kind, ActionKind::TakeOff);
+}
+
+TEST(Scheduler, EmptyPlanCompletesWithoutMoving) {
+  Scheduler s("d1", SchedulerSettings{});
+  SchedulerOutputs out;
+  s.on_vehicle_state(healthy(), 0.0);
+  s.on_plan(plan_with({}), 0.0, out);
+  EXPECT_TRUE(out.orders.empty());
+  EXPECT_EQ(s.state(), SchedulerState::Completed);
+}
+
+TEST(Scheduler, InvalidPlanIsRejectedAndNeverMoves) {
+  Scheduler s("d1", SchedulerSettings{});
+  SchedulerOutputs out;
+  s.on_vehicle_state(healthy(), 0.0);
+  auto bad = shot(1, "s", "GO", 0);
+  bad.shot.duration = -1;
+  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), bad}), 0.0, out);
+  s.tick(0.1, out);
+  EXPECT_TRUE(out.orders.empty());
+  EXPECT_EQ(s.state(), SchedulerState::Rejected);
+  EXPECT_NE(s.reason().find("action 1 (s): shot duration must be > 0"), std::string::npos);
+}
+
+TEST(Scheduler, PlanThatDoesNotTakeOffFromTheGroundIsRejected) {
+  Scheduler s("d1", SchedulerSettings{});
+  SchedulerOutputs out;
+  s.on_vehicle_state(healthy(), 0.0);
+  s.on_plan(plan_with({nav(0, ActionKind::GoTo, {5, 0, 10})}), 0.0, out);
+  EXPECT_TRUE(out.orders.empty());
+  EXPECT_EQ(s.state(), SchedulerState::Rejected);
+}
+
+TEST(Scheduler, ShotWaitsAtItsStartPoseAndStartsAtEventTimePlusDelay) {
+  // Arrange: take-off, then a shot on GO with a 2 s delay.
+  Scheduler s("d1", SchedulerSettings{});
+  SchedulerOutputs out;
+  s.on_vehicle_state(healthy(), 0.0);
+  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), shot(1, "s", "GO", 2.0), nav(2, ActionKind::Land, {})}), 0.0, out);
+  const ExecutorOrder takeoff = out.orders.back();
+  out = {};
+  s.on_executor_report(done(takeoff, 0.0, 6.0), 6.0, out);
+  ASSERT_EQ(out.orders.size(), 1u);
+  EXPECT_EQ(out.orders[0].kind, ExecutorOrderKind::PrepareShot);
+  EXPECT_EQ(s.progress()[1].state, ActionState::WaitingEvent);
+  // Act: the event happened at t = 20.00 and reached this drone 0.3 s later.
+  out = {};
+  s.on_event({"GO", 20.0, EventSource::Manual}, 20.3, out);
+  // Assert: the shot is ordered to start at 22.0, not 22.3; no lateness.
+  ASSERT_EQ(out.orders.size(), 1u);
+  EXPECT_EQ(out.orders[0].kind, ExecutorOrderKind::StartShot);
+  EXPECT_DOUBLE_EQ(out.orders[0].start_time, 22.0);
+  EXPECT_DOUBLE_EQ(s.progress()[1].scheduled_start, 22.0);
+  EXPECT_DOUBLE_EQ(s.progress()[1].lateness, 0.0);
+}
+
+TEST(Scheduler, LateEventStartsAtOnceAndReportsTheLateness) {
+  Scheduler s("d1", SchedulerSettings{});
+  SchedulerOutputs out;
+  s.on_vehicle_state(healthy(), 0.0);
+  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), shot(1, "s", "GO", 0.0)}), 0.0, out);
+  const ExecutorOrder takeoff = out.orders.back();
+  out = {};
+  s.on_event({"GO", 3.0, EventSource::Manual}, 3.0, out);  // while still taking off
+  s.on_executor_report(done(takeoff, 0.0, 7.5), 7.5, out);
+  ASSERT_EQ(out.orders.back().kind, ExecutorOrderKind::StartShot);
+  EXPECT_DOUBLE_EQ(out.orders.back().start_time, 7.5);
+  EXPECT_DOUBLE_EQ(s.progress()[1].lateness, 4.5);
+}
+
+TEST(Scheduler, DuplicateEventTriggersOnce) {
+  Scheduler s("d1", SchedulerSettings{});
+  SchedulerOutputs out;
+  s.on_vehicle_state(healthy(), 0.0);
+  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), shot(1, "a", "GO", 0), shot(2, "b", "GO", 0)}), 0.0, out);
+  const ExecutorOrder takeoff = out.orders.back();
+  s.on_executor_report(done(takeoff, 0, 5), 5.0, out);
+  out = {};
+  s.on_event({"GO", 10.0, EventSource::Manual}, 10.0, out);
+  const ExecutorOrder a = out.orders.back();
+  out = {};
+  s.on_executor_report(done(a, 10, 20), 20.0, out);  // shot b waits for GO, which already happened
+  s.on_event({"GO", 30.0, EventSource::Manual}, 30.0, out);  // a duplicate with another time
+  ASSERT_EQ(out.orders.size(), 1u);
+  EXPECT_DOUBLE_EQ(out.orders[0].start_time, 20.0);
+  EXPECT_DOUBLE_EQ(s.progress()[2].lateness, 10.0);
+}
+
+TEST(Scheduler, StaleExecutorReportsAreIgnoredAndTheLastDoneCompletes) {
+  Scheduler s("d1", SchedulerSettings{});
+  SchedulerOutputs out;
+  s.on_vehicle_state(healthy(), 0.0);
+  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), nav(1, ActionKind::Land, {})}), 0.0, out);
+  ExecutorOrder takeoff = out.orders.back();
+  ExecutorOrder stale = takeoff;
+  stale.seq = 999;
+  s.on_executor_report(done(stale, 0, 1), 1.0, out);
+  EXPECT_EQ(s.current_action(), 0);
+  s.on_executor_report(done(takeoff, 0, 5), 5.0, out);
+  const ExecutorOrder land = out.orders.back();
+  s.on_executor_report(done(land, 5, 15), 15.0, out);
+  EXPECT_EQ(s.state(), SchedulerState::Completed);
+  EXPECT_EQ(s.progress()[1].state, ActionState::Done);
+}
+
+TEST(Scheduler, FailedNavigationLandsInPlace) {
+  Scheduler s("d1", SchedulerSettings{});
+  SchedulerOutputs out;
+  s.on_vehicle_state(healthy(), 0.0);
+  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), nav(1, ActionKind::GoTo, {50, 0, 10}), nav(2, ActionKind::Land, {})}), 0.0, out);
+  s.on_executor_report(done(out.orders.back(), 0, 5), 5.0, out);
+  const ExecutorOrder go = out.orders.back();
+  out = {};
+  s.on_executor_report({go.seq, 1, ActionState::Failed, 5, 40, "go-to did not arrive in time"}, 40.0, out);
+  EXPECT_EQ(s.state(), SchedulerState::Emergency);
+  ASSERT_EQ(out.orders.size(), 1u);
+  EXPECT_EQ(out.orders[0].action.kind, ActionKind::Land);
+  EXPECT_EQ(s.progress()[2].state, ActionState::Cancelled);
+}
+
+}  // namespace
+}  // namespace cf::scheduler
