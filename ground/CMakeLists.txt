@@ -1,1 +1,1 @@
-# components added below
+add_subdirectory(planner)

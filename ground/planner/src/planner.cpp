@@ -1,0 +1,263 @@
+#include "cf/planner/planner.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "cf/common/shot_geometry.hpp"
+
+namespace cf::planner {
+namespace {
+
+// The RT of a shot as planned: the rail for virtual modes (at the target's simulated speed for
+// virtual-path); for actual-target the target's known route, else where the mission says it starts.
+ShotSpec planned_rt(const ShotSpec& shot, const Mission& mission) {
+  ShotSpec s = shot;
+  const TargetSpec* t = shot.rt_target.empty() ? nullptr : mission.target(shot.rt_target);
+  if (shot.rt_mode == RtMode::VirtualPath) s.rt_speed = t && t->has_sim ? t->speed : 0.0;
+  if (shot.rt_mode == RtMode::ActualTarget) {
+    s.rt_path = t && !t->route.empty() ? t->route : std::vector<Vec3>{Vec3::Zero()};
+    s.rt_speed = t ? t->speed : 0.0;
+  }
+  return s;
+}
+
+double travel_time(const Vec3& a, const Vec3& b, double speed) { return (b - a).norm() / speed; }
+
+struct DroneSlot {
+  const DroneSpec* spec;
+  double free_at = 0.0;  // mission time its last sequence ends
+  Vec3 position;
+  bool airborne = false;
+  double flight_time = 0.0;
+  std::vector<std::size_t> sequences;
+};
+
+struct Search {
+  const Mission& mission;
+  const PlannerSettings& s;
+  const std::vector<Sequence>& seqs;
+  std::vector<Pose> start_pose, end_pose;
+  std::vector<DroneSlot> best;
+  int best_late = std::numeric_limits<int>::max();
+  double best_time = std::numeric_limits<double>::infinity();
+  std::size_t visited = 0;
+  std::vector<std::string> first_failure;  // why the deepest unplaced sequence fit no drone
+  std::size_t deepest = 0;
+
+  double speed(const DroneSpec& d) const { return d.max_speed * s.cruise_fraction; }
+  double takeoff_time() const { return s.takeoff_altitude / s.climb_rate; }
+
+  // Flight time if the drone returns home and lands after its current sequences.
+  double with_return(const DroneSlot& d) const {
+    if (!d.airborne) return 0.0;
+    const Vec3 home = d.spec->home;
+    return d.flight_time + travel_time(d.position, home + Vec3(0, 0, s.takeoff_altitude), speed(*d.spec)) +
+           s.takeoff_altitude / s.landing_speed;
+  }
+
+  // Tries sequence i on drone d: empty string on success (slot updated), else the reason it cannot.
+  std::string place(std::size_t i, DroneSlot& d, bool& late) const {
+    const Sequence& q = seqs[i];
+    if (!q.pin.empty() && q.pin != d.spec->id) return "pinned to " + q.pin;
+    if (d.airborne && q.start < d.free_at) return "busy until t=" + std::to_string(static_cast<int>(d.free_at)) + " s";
+    const double v = speed(*d.spec);
+    const Vec3 from = d.airborne ? d.position : Vec3(d.spec->home + Vec3(0, 0, s.takeoff_altitude));
+    const double leave = d.airborne ? d.free_at : takeoff_time();
+    const double arrive = leave + travel_time(from, start_pose[i].position, v);
+    late = arrive + s.arrival_margin > q.start;
+    DroneSlot next = d;
+    const double wait = std::max(0.0, q.start - arrive);
+    next.flight_time += (d.airborne ? 0.0 : takeoff_time()) + travel_time(from, start_pose[i].position, v) + wait + (q.end - q.start);
+    next.airborne = true;
+    next.free_at = std::max(arrive, q.start) + (q.end - q.start);
+    next.position = end_pose[i].position;
+    const double budget = d.spec->endurance * d.spec->battery * (1.0 - s.battery_reserve);
+    if (with_return(next) > budget) {
+      return "needs " + std::to_string(static_cast<int>(with_return(next))) + " s of flight, battery allows " +
+             std::to_string(static_cast<int>(budget)) + " s";
+    }
+    next.sequences.push_back(i);
+    d = next;
+    return {};
+  }
+
+  void dfs(std::size_t i, std::vector<DroneSlot>& drones, int late, double time_so_far) {
+    if (++visited > s.exhaustive_limit && best_late != std::numeric_limits<int>::max()) return;
+    if (i == seqs.size()) {
+      double total = 0;
+      for (const auto& d : drones) total += with_return(d);
+      if (late < best_late || (late == best_late && total < best_time - 1e-9)) {
+        best_late = late;
+        best_time = total;
+        best = drones;
+      }
+      return;
+    }
+    if (late > best_late) return;
+    std::vector<std::string> why;
+    bool placed = false;
+    for (std::size_t k = 0; k < drones.size(); ++k) {
+      DroneSlot saved = drones[k];
+      bool is_late = false;
+      const std::string reason = place(i, drones[k], is_late);
+      if (!reason.empty()) {
+        why.push_back(drones[k].spec->id + ": " + reason);
+        continue;
+      }
+      placed = true;
+      dfs(i + 1, drones, late + (is_late ? 1 : 0), time_so_far);
+      drones[k] = saved;
+    }
+    if (!placed && i >= deepest) {
+      deepest = i;
+      first_failure = why;
+    }
+  }
+};
+
+std::string describe(const Sequence& q) {
+  std::string ids;
+  for (const auto* s : q.shots) ids += (ids.empty() ? "" : " -> ") + s->id;
+  return "sequence [" + ids + "] (starts on " + q.event + " at t~" + std::to_string(static_cast<int>(q.start)) + " s)";
+}
+
+}  // namespace
+
+Pose shot_pose(const ShotSpec& shot, const Mission& mission, double tau) {
+  const ShotSpec s = planned_rt(shot, mission);
+  const VirtualTrajectory rt(s);
+  const ShotGeometry g(s);
+  const RtFrame f = rt.frame_at(tau);
+  const ShotReference ref = g.reference(f, rt.frame_at(0), tau, f.origin);
+  return {ref.position, ref.yaw};
+}
+
+std::vector<Sequence> build_sequences(const Mission& mission, const PlannerSettings& settings) {
+  std::map<std::string, const ShotSpec*> follower;
+  for (const auto& s : mission.shots) {
+    if (!s.after.empty()) follower[s.after] = &s;
+  }
+  std::vector<Sequence> out;
+  for (const auto& s : mission.shots) {
+    if (s.start_event.empty()) continue;
+    Sequence q;
+    q.event = s.start_event;
+    const EventSpec* e = mission.event(s.start_event);
+    q.start = (e ? e->expected_at : 0.0) + s.start_delay;
+    double t = q.start;
+    const ShotSpec* cur = &s;
+    const ShotSpec* prev = nullptr;
+    while (cur) {
+      if (prev) {
+        const double gap = (shot_pose(*cur, mission, 0).position - shot_pose(*prev, mission, prev->duration).position).norm();
+        if (gap > settings.reposition_threshold) t += gap / (5.0 * settings.cruise_fraction);
+      }
+      q.shots.push_back(cur);
+      if (!cur->drone.empty()) q.pin = cur->drone;
+      t += cur->duration;
+      prev = cur;
+      const auto it = follower.find(cur->id);
+      cur = it == follower.end() ? nullptr : it->second;
+    }
+    q.end = t;
+    out.push_back(q);
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Sequence& a, const Sequence& b) { return a.start < b.start; });
+  return out;
+}
+
+Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& settings, std::uint32_t revision) {
+  const auto seqs = build_sequences(mission, settings);
+  Search search{mission, settings, seqs, {}, {}, {}, std::numeric_limits<int>::max(),
+                std::numeric_limits<double>::infinity(), 0, {}, 0};
+  for (const auto& q : seqs) {
+    search.start_pose.push_back(shot_pose(*q.shots.front(), mission, 0));
+    search.end_pose.push_back(shot_pose(*q.shots.back(), mission, q.shots.back()->duration));
+  }
+  // Concurrent sequences beyond the fleet size can never be covered: say so plainly.
+  std::map<std::string, int> per_event;
+  for (const auto& q : seqs) ++per_event[q.event];
+  for (const auto& [event, n] : per_event) {
+    if (n > static_cast<int>(mission.drones.size())) {
+      return make_error("cannot cover the mission: " + std::to_string(n) + " shot sequences start together on " + event +
+                        " but there are only " + std::to_string(mission.drones.size()) + " drones");
+    }
+  }
+  std::vector<DroneSlot> drones;
+  for (const auto& d : mission.drones) drones.push_back({&d, 0.0, d.home, false, 0.0, {}});
+  if (!seqs.empty()) search.dfs(0, drones, 0, 0.0);
+  if (!seqs.empty() && search.best.empty()) {
+    std::string why;
+    for (const auto& w : search.first_failure) why += "\n  " + w;
+    return make_error("cannot cover the mission: no drone can fly " + describe(seqs[search.deepest]) + ":" + why);
+  }
+  if (seqs.empty()) search.best = drones;
+
+  MissionPlan out;
+  const LocalFrame frame(mission.origin);
+  for (const auto& slot : search.best) {
+    const DroneSpec& d = *slot.spec;
+    DronePlan plan;
+    plan.drone_id = d.id;
+    plan.mission_id = mission.id;
+    plan.revision = revision;
+    plan.origin = mission.origin;
+    if (slot.sequences.empty()) {
+      out.plans.push_back(plan);
+      continue;
+    }
+    const double v = d.max_speed * settings.cruise_fraction;
+    auto add = [&](ActionKind kind, std::string id, std::vector<Vec3> wps, std::optional<double> yaw, double start, double end) {
+      PlannedAction a;
+      a.index = static_cast<std::uint32_t>(plan.actions.size());
+      a.id = std::move(id);
+      a.kind = kind;
+      a.navigation.waypoints = std::move(wps);
+      a.navigation.speed = v;
+      a.navigation.yaw = yaw;
+      a.planned_start = start;
+      a.planned_end = end;
+      plan.actions.push_back(a);
+      return &plan.actions.back();
+    };
+    const Vec3 above_home = d.home + Vec3(0, 0, settings.takeoff_altitude);
+    double t = settings.takeoff_altitude / settings.climb_rate;
+    add(ActionKind::TakeOff, "take-off", {above_home}, std::nullopt, 0.0, t);
+    Vec3 at = above_home;
+    for (const std::size_t qi : slot.sequences) {
+      const Sequence& q = seqs[qi];
+      for (std::size_t k = 0; k < q.shots.size(); ++k) {
+        const ShotSpec& shot = *q.shots[k];
+        const Pose start = shot_pose(shot, mission, 0);
+        if (k == 0 || (start.position - at).norm() > settings.reposition_threshold) {
+          const double leg = travel_time(at, start.position, v);
+          add(ActionKind::GoTo, "go-to-" + shot.id, {start.position}, start.yaw, t, t + leg);
+          t += leg;
+        }
+        if (k == 0 && t + settings.arrival_margin > q.start) {
+          out.warnings.push_back(d.id + " reaches the start of " + shot.id + " at t~" + std::to_string(static_cast<int>(t)) +
+                                 " s, after its event's expected time (" + std::to_string(static_cast<int>(q.start)) + " s)");
+        }
+        if (k == 0) t = std::max(t, q.start);
+        PlannedAction* a = add(ActionKind::Shoot, shot.id, {}, std::nullopt, t, t + shot.duration);
+        a->shot = shot;
+        if (k > 0) a->shot.start_event.clear();  // chained: starts when the previous one ends
+        a->shot.after.clear();
+        t += shot.duration;
+        at = shot_pose(shot, mission, shot.duration).position;
+        out.shot_drone[shot.id] = d.id;
+      }
+    }
+    const Vec3 home_high(d.home.x(), d.home.y(), std::max(at.z(), above_home.z()));
+    const double leg = travel_time(at, home_high, v);
+    add(ActionKind::GoTo, "go-to-home", {home_high}, std::nullopt, t, t + leg);
+    t += leg;
+    const double land = (home_high.z() - d.home.z()) / settings.landing_speed;
+    add(ActionKind::Land, "land", {}, std::nullopt, t, t + land);
+    out.expected_end = std::max(out.expected_end, t + land);
+    out.plans.push_back(plan);
+  }
+  return out;
+}
+
+}  // namespace cf::planner
