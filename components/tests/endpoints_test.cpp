@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <set>
 #include <thread>
 
 #include "cf/components/convert.hpp"
@@ -44,6 +45,37 @@ TEST(Endpoints, ValidSamplesReachTheHandlerAndMalformedOnesAreCountedAndDropped)
   EXPECT_EQ(got, (std::vector<std::string>{"d1", "d3"}));
   EXPECT_EQ(reader.dropped(), 1u);
   EXPECT_EQ(reader.received(), 3u);
+}
+
+}  // namespace
+}  // namespace cf
+
+namespace cf {
+namespace {
+
+TEST(Endpoints, KeyedStateTopicKeepsManyMoreThanTenInstances) {
+  // Fast DDS defaults max_instances to 10; the profiles must lift it (12 action statuses were lost once).
+  auto participant = Participant::create({test::unique_domain_id(), "instances-test", "", "cinefleet_participant"});
+  ASSERT_TRUE(participant.ok()) << participant.error().message;
+  const ScaledClock clock(wall_now_ns(), 1.0);
+  EventLoop loop(clock);
+  Writer<msg::ActionStatus> writer(**participant, topics::action_status);
+  for (std::uint32_t i = 0; i < 50; ++i) {
+    msg::ActionStatus s;
+    s.drone_id(i % 2 ? "a" : "b");
+    s.action_index(i);
+    writer.write(s);
+  }
+  // A late joiner (transient local) must get every instance.
+  std::set<std::uint32_t> got;
+  Reader<msg::ActionStatus> reader(**participant, topics::action_status, loop,
+                                   [&](const msg::ActionStatus& s) { got.insert(s.action_index()); });
+  loop.every(0.05, [&] {
+    if (got.size() == 50) loop.stop();
+  });
+  loop.at(5.0, [&] { loop.stop(); });
+  loop.run();
+  EXPECT_EQ(got.size(), 50u);
 }
 
 }  // namespace

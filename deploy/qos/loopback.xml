@@ -1,7 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- QoS profiles for one host over loopback (the simulator run). The profile names are the ones named in
      components/include/cf/components/topic_table.hpp; deploy/qos/lte.xml keeps the same names.
-     UDP only: no shared-memory segments to leak (fastdds-notes pitfall 12), and tshark sees everything. -->
+     UDP only: no shared-memory segments to leak (fastdds-notes pitfall 12), and tshark sees everything.
+     Every keyed profile sets resourceLimitsQos: Fast DDS 2.9 defaults max_instances to 10 and silently
+     drops the 11th instance (an 11th drone's telemetry, a plan's 11th action status). -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
@@ -33,14 +35,16 @@
 
     <!-- Latest state per key, delivered to late joiners: plans, events, statuses. -->
     <data_writer profile_name="mission_state">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>2000</max_samples><max_instances>2000</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos></topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_writer>
     <data_reader profile_name="mission_state">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>2000</max_samples><max_instances>2000</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos></topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -49,14 +53,16 @@
 
     <!-- One-shot commands: every one must arrive, none replayed to a late joiner. -->
     <data_writer profile_name="command">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+        <resourceLimitsQos><max_samples>2048</max_samples><max_instances>128</max_instances><max_samples_per_instance>16</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos></topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_writer>
     <data_reader profile_name="command">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+        <resourceLimitsQos><max_samples>2048</max_samples><max_instances>128</max_instances><max_samples_per_instance>16</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos></topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -65,14 +71,16 @@
 
     <!-- Periodic telemetry that crosses the link: only the newest sample matters. -->
     <data_writer profile_name="telemetry">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos></topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_writer>
     <data_reader profile_name="telemetry">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos></topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -81,14 +89,16 @@
 
     <!-- High-rate on-board streams (setpoints, vehicle and gimbal state): never cross the radio link. -->
     <data_writer profile_name="onboard_stream">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>256</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos></topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_writer>
     <data_reader profile_name="onboard_stream">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
+        <resourceLimitsQos><max_samples>1024</max_samples><max_instances>256</max_instances><max_samples_per_instance>4</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos></topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>

@@ -3,6 +3,10 @@
 #include <algorithm>
 
 namespace cf::scheduler {
+namespace {
+// Below this a start counts as on time (the link's own latency); the lateness is reported either way.
+constexpr double kLateTolerance = 0.05;
+}  // namespace
 
 Status validate_plan(const DronePlan& plan) {
   for (std::size_t i = 0; i < plan.actions.size(); ++i) {
@@ -147,7 +151,7 @@ void Scheduler::start_shot(std::size_t i, double scheduled, double now, Schedule
   const bool by_event = !actions_[i].shot.start_event.empty();
   p.scheduled_start = by_event ? scheduled : -1.0;
   p.lateness = by_event ? std::max(0.0, now - scheduled) : 0.0;
-  if (p.lateness > 0.0) p.reason = "event arrived late: started " + std::to_string(p.lateness) + " s after event time + delay";
+  if (p.lateness > kLateTolerance) p.reason = "event arrived late: started " + std::to_string(p.lateness) + " s after event time + delay";
   p.state = ActionState::Running;
   out.actions.push_back(p);
   order(ExecutorOrderKind::StartShot, i, std::max(scheduled, now), out);

@@ -51,9 +51,14 @@ Status ShotExecutorComponent::configure() {
         const ExecutorOrder order = convert::from_msg(c);
         executor_->on_order(order, inputs(), ctx_.clock.now(), out);
         publish(out);
-        // Step exactly at a shot's start time, so drones sharing an event start together.
-        if (order.kind == ExecutorOrderKind::StartShot && order.start_time > ctx_.clock.now()) {
-          ctx_.loop.at(order.start_time, [this] { control_step(); });
+        // Step exactly at a shot's start time (or now, when it has passed), so drones sharing an event
+        // start together instead of on their own control-loop phase.
+        if (order.kind == ExecutorOrderKind::StartShot) {
+          if (order.start_time > ctx_.clock.now()) {
+            ctx_.loop.at(order.start_time, [this] { control_step(); });
+          } else {
+            control_step();
+          }
         }
       },
       [](const auto& c) { return convert::check(c); });

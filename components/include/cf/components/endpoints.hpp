@@ -40,7 +40,11 @@ class Writer final : public eprosima::fastdds::dds::DataWriterListener {
     if (writer_ == nullptr) return false;
     Msg copy = sample;  // Fast DDS 2.9 takes a non-const pointer
     const bool ok = writer_->write(&copy);
-    if (ok) ++written_;
+    if (ok) {
+      ++written_;
+    } else if (++failed_ <= 5 || failed_ % 100 == 0) {
+      spdlog::warn("write #{} on {} failed", failed_, name_);
+    }
     return ok;
   }
   [[nodiscard]] int matched() const { return matched_.load(); }
@@ -59,6 +63,7 @@ class Writer final : public eprosima::fastdds::dds::DataWriterListener {
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   std::atomic<int> matched_{0};
   std::uint64_t written_ = 0;
+  std::uint64_t failed_ = 0;
 };
 
 template <typename Msg>

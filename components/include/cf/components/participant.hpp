@@ -2,6 +2,7 @@
 // One DomainParticipant per process, its QoS from the XML profiles in deploy/qos/ (or the built-in
 // loopback profile), with one publisher and one subscriber and the topics created on demand.
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
@@ -27,6 +28,8 @@ class Participant {
     std::string name;
     std::string profiles_file;  // empty: built-in loopback profiles
     std::string participant_profile = "cinefleet_participant";
+    // Discovery callbacks (the CLI's `topics`); not owned, must outlive the participant.
+    eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr;
   };
   static Result<std::unique_ptr<Participant>> create(const Options& options);
   ~Participant();

@@ -18,6 +18,7 @@ namespace msg = cinefleet::msg;
 
 template <typename Msg>
 struct TopicSpec {
+  using MsgType = Msg;
   std::string_view name;
   std::string_view qos_profile;
   std::string_view description;

@@ -1,0 +1,28 @@
+#pragma once
+// The CLI's DDS side: inspecting a running mission's domain and talking to it.
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace cf::cli {
+
+struct DdsOptions {
+  int domain = 0;
+  std::string profiles_file;  // empty: built-in loopback profiles
+};
+
+int topics_command(const DdsOptions& o, double seconds);
+int echo_command(const DdsOptions& o, const std::string& topic, int count, double seconds);
+int event_command(const DdsOptions& o, const std::string& event_id, double timeout);
+int status_command(const DdsOptions& o, double seconds);
+
+// Follows a run's mission status (used by `run`).
+class MissionWatch {
+ public:
+  static std::unique_ptr<MissionWatch> create(const DdsOptions& o, std::string& error);
+  virtual ~MissionWatch() = default;
+  // Latest mission state name ("running", "completed", "failed", ...) and message, if any was received.
+  virtual std::optional<std::pair<std::string, std::string>> latest() = 0;
+};
+
+}  // namespace cf::cli

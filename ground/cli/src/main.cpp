@@ -1,0 +1,114 @@
+// cinefleet: the command line of the ground station.
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "cf/common/mission_loader.hpp"
+#include "cf/report/report.hpp"
+#include "dds_tools.hpp"
+#include "run_command.hpp"
+
+namespace {
+
+int last_domain() {
+  std::ifstream in("/tmp/cinefleet-last-domain");
+  int d = 0;
+  return in >> d ? d : 0;
+}
+
+std::string bin_dir(const char* argv0) {
+  std::error_code ec;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return (ec ? std::filesystem::absolute(argv0) : self).parent_path().string();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app("cinefleet: plan and run cinematography missions with a team of drones", "cinefleet");
+  app.require_subcommand(1);
+
+  auto* validate = app.add_subcommand("validate", "check mission files without flying (exit 0 when all are valid)");
+  std::vector<std::string> files;
+  validate->add_option("files", files, "mission files")->required();
+
+  auto* run = app.add_subcommand("run", "run a mission in simulation, every component its own process");
+  cf::cli::RunOptions ro;
+  run->add_option("mission", ro.mission, "mission file")->required();
+  run->add_option("--speed", ro.speed, "mission clock rate (K times real time)")->default_val(1.0)->check(CLI::Range(0.1, 20.0));
+  run->add_option("--out", ro.out_dir, "output folder (default out/<mission>-<time>)");
+  run->add_option("--domain", ro.domain, "DDS domain id (default: a free one)")->check(CLI::Range(0, 232));
+  run->add_option("--timeout", ro.timeout, "give up after this many mission seconds")->default_val(900.0);
+  run->add_flag("--manual-events", ro.manual_events, "do not raise manual events at their expected time: send them with `cinefleet event`");
+  run->add_option("--qos", ro.profiles_file, "QoS profiles XML (default: built-in loopback)");
+
+  int domain = -1;
+  std::string qos;
+  auto add_dds = [&](CLI::App* sub) {
+    sub->add_option("--domain", domain, "DDS domain id (default: the last `cinefleet run`)")->check(CLI::Range(0, 232));
+    sub->add_option("--qos", qos, "QoS profiles XML (default: built-in loopback)");
+  };
+  auto* event = app.add_subcommand("event", "raise an event in a running mission");
+  std::string event_id;
+  double event_timeout = 5.0;
+  event->add_option("name", event_id, "event id")->required();
+  event->add_option("--timeout", event_timeout, "seconds to wait for the mission controller")->default_val(5.0);
+  add_dds(event);
+  auto* status = app.add_subcommand("status", "show the mission and every drone");
+  double status_seconds = 1.5;
+  status->add_option("--seconds", status_seconds, "how long to listen")->default_val(1.5);
+  add_dds(status);
+  auto* topics = app.add_subcommand("topics", "list the topics on the domain: types, writers, readers");
+  double topics_seconds = 2.0;
+  topics->add_option("--seconds", topics_seconds, "how long to listen to discovery")->default_val(2.0);
+  add_dds(topics);
+  auto* echo = app.add_subcommand("echo", "print the samples of a topic as JSON lines");
+  std::string echo_topic;
+  int echo_count = 0;
+  double echo_seconds = 0;
+  echo->add_option("topic", echo_topic, "topic name, e.g. cinefleet/fleet_state")->required();
+  echo->add_option("--count", echo_count, "stop after this many samples (0: never)")->default_val(0);
+  echo->add_option("--seconds", echo_seconds, "stop after this many seconds (0: never)")->default_val(0);
+  add_dds(echo);
+  auto* report = app.add_subcommand("report", "rebuild report.json and report.png of a run's output folder");
+  std::string report_mission, report_dir;
+  report->add_option("mission", report_mission, "mission file")->required();
+  report->add_option("dir", report_dir, "the run's output folder")->required();
+
+  CLI11_PARSE(app, argc, argv);
+  const cf::cli::DdsOptions dds{domain >= 0 ? domain : last_domain(), qos};
+
+  if (validate->parsed()) {
+    int bad = 0;
+    for (const auto& f : files) {
+      const auto load = cf::load_mission_file(f);
+      for (const auto& d : load.diagnostics) std::cout << d.str() << "\n";
+      if (!load.mission) ++bad;
+    }
+    return bad == 0 ? 0 : 1;
+  }
+  if (run->parsed()) {
+    ro.bin_dir = bin_dir(argv[0]);
+    return cf::cli::run_command(ro);
+  }
+  if (event->parsed()) return cf::cli::event_command(dds, event_id, event_timeout);
+  if (status->parsed()) return cf::cli::status_command(dds, status_seconds);
+  if (topics->parsed()) return cf::cli::topics_command(dds, topics_seconds);
+  if (echo->parsed()) return cf::cli::echo_command(dds, echo_topic, echo_count, echo_seconds);
+  if (report->parsed()) {
+    const auto load = cf::load_mission_file(report_mission);
+    if (!load.mission) {
+      for (const auto& d : load.diagnostics) std::cerr << d.str() << "\n";
+      return 1;
+    }
+    auto r = cf::report::write_report(*load.mission, report_dir, cf::report::RunInfo{});
+    if (!r) {
+      std::cerr << "cinefleet report: " << r.error().message << "\n";
+      return 1;
+    }
+    std::cout << report_dir << "/report.json\n" << report_dir << "/report.png\n";
+    return 0;
+  }
+  return 0;
+}

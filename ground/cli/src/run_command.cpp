@@ -1,0 +1,177 @@
+#include "run_command.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <ctime>
+#include <iomanip>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include "cf/common/clock.hpp"
+#include "cf/common/mission_loader.hpp"
+#include "cf/report/report.hpp"
+#include "dds_tools.hpp"
+#include "process_group.hpp"
+
+namespace cf::cli {
+namespace {
+
+std::atomic<bool> g_interrupted{false};  // set from the signal handler only
+void on_signal(int) { g_interrupted = true; }
+
+std::string timestamp() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::localtime(&t));
+  return buf;
+}
+
+std::string tail(const std::string& file, std::size_t lines) {
+  std::ifstream in(file);
+  std::vector<std::string> all;
+  for (std::string l; std::getline(in, l);) all.push_back(l);
+  std::string out;
+  for (std::size_t i = all.size() > lines ? all.size() - lines : 0; i < all.size(); ++i) out += "    " + all[i] + "\n";
+  return out;
+}
+
+}  // namespace
+
+int reserve_domain(int first, int last) {
+  for (int id = first; id <= last; ++id) {
+    const std::string lock = "/tmp/cinefleet-domain-" + std::to_string(id) + ".lock";
+    const int fd = ::open(lock.c_str(), O_CREAT | O_RDWR, 0666);
+    if (fd < 0) continue;
+    if (::flock(fd, LOCK_EX | LOCK_NB) == 0) return id;  // the descriptor stays open until exit
+    ::close(fd);
+  }
+  return -1;
+}
+
+int run_command(const RunOptions& o) {
+  // 1. Nothing starts unless the mission is valid.
+  const auto load = load_mission_file(o.mission);
+  if (!load.mission) {
+    for (const auto& d : load.diagnostics) std::cerr << d.str() << "\n";
+    std::cerr << "cinefleet run: " << o.mission << " is invalid; nothing was started\n";
+    return 1;
+  }
+  const Mission& mission = *load.mission;
+  const int domain = o.domain >= 0 ? o.domain : reserve_domain(1, 99);
+  if (domain < 0) {
+    std::cerr << "cinefleet run: no free DDS domain id\n";
+    return 1;
+  }
+  const std::string out = o.out_dir.empty() ? "out/" + mission.id + "-" + timestamp() : o.out_dir;
+  std::filesystem::create_directories(out + "/logs");
+  {
+    std::ofstream last("/tmp/cinefleet-last-domain");
+    last << domain << "\n";
+  }
+  const std::string mission_abs = std::filesystem::absolute(o.mission).string();
+
+  // 2. Every component its own process, sharing the mission clock (epoch a little ahead, so all are up
+  //    by mission time 0).
+  const std::int64_t epoch = wall_now_ns() + 1'500'000'000;
+  std::vector<std::string> common{"--domain", std::to_string(domain), "--epoch-ns", std::to_string(epoch), "--rate", std::to_string(o.speed)};
+  if (!o.profiles_file.empty()) common.insert(common.end(), {"--set", "dds.profiles_file=" + o.profiles_file});
+  auto args = [&](const std::string& exe, std::vector<std::string> own) {
+    std::vector<std::string> a{o.bin_dir + "/cinefleet-" + exe};
+    a.insert(a.end(), common.begin(), common.end());
+    a.insert(a.end(), own.begin(), own.end());
+    return a;
+  };
+  signal(SIGINT, on_signal);
+  signal(SIGTERM, on_signal);
+  ProcessGroup group;
+  bool started = group.spawn("simulator", args("simulator", {"--mission", mission_abs, "--truth-dir", out}), out + "/logs/simulator.log");
+  started = started && group.spawn("mission-controller",
+                                   args("mission-controller", {"--mission", mission_abs, "--log", out + "/mission_log.json", "--set",
+                                                               std::string("mission_controller.schedule_events=") + (o.manual_events ? "false" : "true")}),
+                                   out + "/logs/mission-controller.log");
+  for (const auto& d : mission.drones) {
+    for (const std::string exe : {"ual", "shot-executor", "scheduler"}) {
+      started = started && group.spawn(exe + "-" + d.id, args(exe, {"--drone", d.id}), out + "/logs/" + exe + "-" + d.id + ".log");
+    }
+  }
+  std::cout << "cinefleet run: mission " << mission.id << " on DDS domain " << domain << ", speed " << o.speed << "x, "
+            << group.children().size() << " processes, output in " << out << std::endl;
+  if (!started) {
+    std::cerr << "cinefleet run: cannot start the components from " << o.bin_dir << "\n";
+    return 1;
+  }
+
+  // 3. Follow the mission until it ends, a component dies, or the time runs out.
+  std::string error;
+  auto watch = MissionWatch::create({domain, o.profiles_file}, error);
+  if (!watch) {
+    std::cerr << "cinefleet run: " << error << "\n";
+    return 1;
+  }
+  const ScaledClock clock(epoch, o.speed);
+  const auto wall_start = std::chrono::steady_clock::now();
+  std::string final_state = "timeout";
+  std::string final_message;
+  std::string last_shown;
+  while (true) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (g_interrupted) {
+      final_state = "interrupted";
+      break;
+    }
+    bool died = false;
+    for (const auto& c : group.poll()) {
+      std::cerr << "cinefleet run: " << c.name << " exited with code " << c.exit_code << "; its log ends:\n" << tail(c.log, 8);
+      died = true;
+    }
+    if (died) {
+      final_state = "component-exited";
+      break;
+    }
+    if (auto s = watch->latest()) {
+      const std::string shown = s->first + ": " + s->second;
+      if (shown != last_shown) {
+        std::cout << "  t=" << static_cast<int>(clock.now()) << " s  mission " << shown << std::endl;
+        last_shown = shown;
+      }
+      if (s->first == "completed" || s->first == "failed") {
+        final_state = s->first;
+        final_message = s->second;
+        break;
+      }
+    }
+    if (clock.now() > o.timeout) break;
+  }
+  const double mission_time = clock.now();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // last log and truth rows
+  watch.reset();
+  const auto killed = group.stop_all(std::chrono::milliseconds(5000));
+  for (const auto& k : killed) std::cerr << "cinefleet run: " << k << " did not stop on SIGTERM and was killed\n";
+  for (const auto& c : group.children()) {
+    if (c.exit_code != 0 && final_state != "component-exited") {
+      std::cerr << "cinefleet run: " << c.name << " ended with code " << c.exit_code << "\n";
+    }
+  }
+
+  // 4. The report, from the mission, the mission log and the simulator's ground truth.
+  report::RunInfo info{o.speed, wall, mission_time, final_state, domain};
+  auto rep = report::write_report(mission, out, info);
+  if (!rep) {
+    std::cerr << "cinefleet run: report failed: " << rep.error().message << "\n";
+    return 1;
+  }
+  std::cout << "cinefleet run: mission " << final_state << (final_message.empty() ? "" : " (" + final_message + ")") << " in "
+            << static_cast<int>(mission_time) << " s of mission time, " << std::fixed << std::setprecision(1) << wall << " s wall\n"
+            << "report: " << out << "/report.json and " << out << "/report.png" << std::endl;
+  return final_state == "completed" && killed.empty() ? 0 : 1;
+}
+
+}  // namespace cf::cli

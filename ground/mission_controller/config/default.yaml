@@ -1,0 +1,13 @@
+# cinefleet-mission-controller: the ground station's mission controller.
+mission_controller:
+  schedule_events: false      # raise manual events at their expected_at (set by `cinefleet run`)
+  status_period: 1.0          # s between mission status publications
+  tick_rate: 10               # Hz
+planner:
+  takeoff_altitude: 10.0      # m above home
+  climb_rate: 2.0             # m/s (time estimates)
+  landing_speed: 1.0          # m/s (time estimates)
+  cruise_fraction: 0.8        # of each drone's max_speed on go-to legs
+  battery_reserve: 0.2        # fraction of endurance never planned
+  reposition_threshold: 2.0   # m between chained shots beyond which a go-to is inserted
+  arrival_margin: 3.0         # s early at a start pose

@@ -1,0 +1,20 @@
+#pragma once
+#include "cf/common/config.hpp"
+#include "cf/planner/planner.hpp"
+
+namespace cf::mission_controller {
+
+// The planner's settings from the `planner.*` keys of the controller's configuration.
+inline planner::PlannerSettings planner_settings(ConfigReader& r) {
+  planner::PlannerSettings s;
+  s.takeoff_altitude = r.get<double>("planner.takeoff_altitude");
+  s.climb_rate = r.get<double>("planner.climb_rate");
+  s.landing_speed = r.get<double>("planner.landing_speed");
+  s.cruise_fraction = r.get<double>("planner.cruise_fraction");
+  s.battery_reserve = r.get<double>("planner.battery_reserve");
+  s.reposition_threshold = r.get<double>("planner.reposition_threshold");
+  s.arrival_margin = r.get<double>("planner.arrival_margin");
+  return s;
+}
+
+}  // namespace cf::mission_controller

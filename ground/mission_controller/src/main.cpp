@@ -1,0 +1,26 @@
+// cinefleet-mission-controller: loads, plans and runs a mission from the ground station.
+#include "cf/common/mission_loader.hpp"
+#include "cf/components/runner.hpp"
+#include "mission_controller_component.hpp"
+
+namespace cf::embedded {
+std::string_view mission_controller_defaults();
+}
+
+int main(int argc, char** argv) {
+  cf::ComponentMain main("mission-controller", "Loads and plans a mission, sends the plans, raises events, follows the drones",
+                         cf::embedded::mission_controller_defaults());
+  std::string mission_file;
+  std::string log_file;
+  main.cli().add_option("--mission", mission_file, "mission file (YAML)")->required();
+  main.cli().add_option("--log", log_file, "mission log (JSON) to keep up to date");
+  return main.run(argc, argv, [&](cf::ComponentContext& ctx) -> cf::Result<std::unique_ptr<cf::Component>> {
+    auto load = cf::load_mission_file(mission_file);
+    if (!load.mission) {
+      std::string msg = "mission is invalid:";
+      for (const auto& d : load.diagnostics) msg += "\n  " + d.str();
+      return cf::make_error(msg);
+    }
+    return std::unique_ptr<cf::Component>(new cf::mission_controller::MissionControllerComponent(ctx, *load.mission, log_file));
+  });
+}

@@ -1,0 +1,131 @@
+#include "mission_controller_component.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include "cf/components/convert.hpp"
+#include "cf/mission_controller/planner_config.hpp"
+
+namespace cf::mission_controller {
+
+Status MissionControllerComponent::configure() {
+  ConfigReader r(ctx_.config);
+  ControllerSettings s;
+  s.schedule_events = r.get<bool>("mission_controller.schedule_events");
+  const auto planner = planner_settings(r);
+  if (auto st = r.status(); !st) return st;
+  auto plan = planner::plan_mission(mission_, planner);
+  if (!plan) return plan.error();
+  for (const auto& w : plan->warnings) spdlog::warn("planner: {}", w);
+  for (const auto& [shot, drone] : plan->shot_drone) spdlog::info("planner: {} -> {}", shot, drone);
+  controller_ = std::make_unique<MissionController>(mission_, *plan, s);
+
+  auto& p = ctx_.participant;
+  auto& loop = ctx_.loop;
+  auto run = [this](auto&& fn) {
+    ControllerOutputs out;
+    fn(out);
+    publish(out);
+  };
+  event_request_in_ = std::make_unique<Reader<msg::EventRequest>>(p, topics::event_request, loop, [this, run](const msg::EventRequest& m) {
+    run([&](ControllerOutputs& out) { controller_->request_event(m.event_id(), m.requester(), ctx_.clock.now(), out); });
+  });
+  scheduler_status_in_ = std::make_unique<Reader<msg::SchedulerStatus>>(p, topics::scheduler_status, loop, [this, run](const msg::SchedulerStatus& m) {
+    run([&](ControllerOutputs& out) {
+      controller_->on_scheduler_status(m.drone_id(), convert::from_msg(m.state()), m.reason(), ctx_.clock.now(), out);
+    });
+  });
+  action_status_in_ = std::make_unique<Reader<msg::ActionStatus>>(p, topics::action_status, loop, [this, run](const msg::ActionStatus& m) {
+    ActionRecord a{m.drone_id(), m.action_index(), m.action_id(), convert::from_msg(m.kind()), convert::from_msg(m.state()),
+                   m.start_time(), m.end_time(), m.scheduled_start(), m.lateness(), m.reason()};
+    run([&](ControllerOutputs& out) { controller_->on_action_status(a, ctx_.clock.now(), out); });
+  });
+  fleet_state_in_ = std::make_unique<Reader<msg::DroneState>>(
+      p, topics::fleet_state, loop,
+      [this](const msg::DroneState& m) { controller_->on_drone_state(convert::from_msg(m), ctx_.clock.now()); },
+      [](const msg::DroneState& m) { return convert::check(m); });
+  plan_out_ = std::make_unique<Writer<msg::Plan>>(p, topics::plan);
+  event_out_ = std::make_unique<Writer<msg::Event>>(p, topics::event);
+  mission_status_out_ = std::make_unique<Writer<msg::MissionStatus>>(p, topics::mission_status);
+  for (const Status& st : {event_request_in_->status(), scheduler_status_in_->status(), action_status_in_->status(),
+                           fleet_state_in_->status(), plan_out_->status(), event_out_->status(), mission_status_out_->status()}) {
+    if (!st) return st;
+  }
+  return {};
+}
+
+Status MissionControllerComponent::activate() {
+  ConfigReader r(ctx_.config);
+  const double status_period = r.get<double>("mission_controller.status_period");
+  const double tick = 1.0 / r.get<double>("mission_controller.tick_rate");
+  if (auto st = r.status(); !st) return st;
+  // Plans go out at mission time 0, when every process of the run shares the clock.
+  ctx_.loop.at(0.0, [this] {
+    ControllerOutputs out;
+    controller_->start(ctx_.clock.now(), out);
+    publish(out);
+  });
+  ctx_.loop.every(tick, [this] {
+    ControllerOutputs out;
+    controller_->tick(ctx_.clock.now(), out);
+    publish(out);
+  });
+  ctx_.loop.every(status_period, [this] { publish_status(); });
+  return {};
+}
+
+void MissionControllerComponent::deactivate() {
+  publish_status();
+  write_log();
+}
+
+void MissionControllerComponent::publish(const ControllerOutputs& out) {
+  for (const auto& plan : out.plans) {
+    spdlog::info("plan for {}: {} actions", plan.drone_id, plan.actions.size());
+    plan_out_->write(convert::to_msg(plan));
+  }
+  for (const auto& e : out.events) {
+    msg::Event m;
+    m.event_id(e.id);
+    m.mission_id(mission_.id);
+    m.time(e.time);
+    m.source(convert::to_msg(e.source));
+    spdlog::info("event {} raised at t={:.3f}", e.id, e.time);
+    event_out_->write(m);
+  }
+  for (const auto& n : out.notices) spdlog::warn("{}", n);
+  if (out.status_changed) {
+    publish_status();
+    write_log();
+  }
+}
+
+void MissionControllerComponent::publish_status() {
+  msg::MissionStatus s;
+  s.mission_id(mission_.id);
+  s.state(static_cast<msg::MissionState>(static_cast<int>(controller_->state())));
+  s.stamp(ctx_.clock.now());
+  s.message(controller_->message());
+  for (const auto& [id, d] : controller_->drones()) {
+    msg::DroneSummary ds;
+    ds.drone_id(id);
+    ds.scheduler(convert::to_msg(d.scheduler));
+    ds.actions_done(static_cast<uint32_t>(controller_->actions_done(id)));
+    ds.actions_total(static_cast<uint32_t>(controller_->actions_total(id)));
+    ds.landed(d.landed());
+    s.drones().push_back(ds);
+  }
+  mission_status_out_->write(s);
+}
+
+void MissionControllerComponent::write_log() const {
+  if (log_file_.empty()) return;
+  const std::string tmp = log_file_ + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << controller_->log().dump(2) << "\n";
+  }
+  std::filesystem::rename(tmp, log_file_);
+}
+
+}  // namespace cf::mission_controller

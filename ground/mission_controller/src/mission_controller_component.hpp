@@ -1,0 +1,41 @@
+#pragma once
+// The mission controller component: plans and events out, scheduler/action status and fleet telemetry in,
+// mission status out; keeps the mission log the report is made from.
+#include <memory>
+
+#include "cf/components/component.hpp"
+#include "cf/components/endpoints.hpp"
+#include "cf/mission_controller/mission_controller.hpp"
+
+namespace cf::mission_controller {
+
+class MissionControllerComponent final : public Component {
+ public:
+  MissionControllerComponent(ComponentContext& ctx, Mission mission, std::string log_file)
+      : ctx_(ctx), mission_(std::move(mission)), log_file_(std::move(log_file)) {}
+  Status configure() override;
+  Status activate() override;
+  void deactivate() override;
+
+ private:
+  void publish(const ControllerOutputs& out);
+  void publish_status();
+  void write_log() const;
+
+  ComponentContext& ctx_;
+  Mission mission_;
+  std::string log_file_;
+  std::unique_ptr<MissionController> controller_;
+
+  // Reads
+  std::unique_ptr<Reader<msg::EventRequest>> event_request_in_;
+  std::unique_ptr<Reader<msg::SchedulerStatus>> scheduler_status_in_;
+  std::unique_ptr<Reader<msg::ActionStatus>> action_status_in_;
+  std::unique_ptr<Reader<msg::DroneState>> fleet_state_in_;
+  // Writes
+  std::unique_ptr<Writer<msg::Plan>> plan_out_;
+  std::unique_ptr<Writer<msg::Event>> event_out_;
+  std::unique_ptr<Writer<msg::MissionStatus>> mission_status_out_;
+};
+
+}  // namespace cf::mission_controller

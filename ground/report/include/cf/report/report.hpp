@@ -1,0 +1,67 @@
+#pragma once
+// The run report: report.json and report.png from the mission, the mission controller's log and the
+// simulator's ground truth. Shot fidelity is measured against the ideal reference computed here from
+// ground truth with the shared shot geometry, independently of the shot executor's code.
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cf/common/mission.hpp"
+#include "cf/common/result.hpp"
+
+namespace cf::report {
+
+struct RunInfo {
+  double speed = 0.0;
+  double wall_seconds = 0.0;
+  double mission_seconds = 0.0;
+  std::string final_state;
+  int domain = -1;
+};
+
+struct DroneSample {
+  double t = 0;
+  Vec3 p = Vec3::Zero(), v = Vec3::Zero(), a = Vec3::Zero();
+  double yaw = 0, battery = 0;
+  std::string flight_state;
+  Quat camera = Quat::Identity();
+  Vec3 gimbal_rate = Vec3::Zero();
+  bool recording = false;
+};
+
+struct TargetSample {
+  double t = 0;
+  Vec3 p = Vec3::Zero(), v = Vec3::Zero();
+};
+
+struct Truth {
+  std::map<std::string, std::vector<DroneSample>> drones;
+  std::map<std::string, std::vector<TargetSample>> targets;
+  [[nodiscard]] std::optional<TargetSample> target_at(const std::string& id, double t) const;
+};
+
+Result<Truth> read_truth(const std::string& dir);
+
+struct ShotMetrics {
+  std::size_t samples = 0;
+  double position_error_rms = 0, position_error_max = 0, position_error_rms_settled = 0;
+  double pointing_error_rms_deg = 0, pointing_error_max_deg = 0, pointing_error_rms_settled_deg = 0;
+  double jerk_rms = 0, gimbal_rate_rms_deg = 0;
+  std::vector<Vec3> ideal_path;  // for the picture
+};
+
+// Fidelity of one shot flown by `drone` over [start, end]; errors after `settle` seconds count as settled.
+ShotMetrics shot_metrics(const ShotSpec& shot, const std::vector<DroneSample>& drone, const Truth& truth, double start,
+                         double end, double settle);
+
+// Smallest distance between two airborne drones at the same instant, and when.
+std::pair<double, double> min_separation(const Truth& truth, const Mission& mission);
+
+Result<nlohmann::json> build_report(const Mission& mission, const nlohmann::json& log, const Truth& truth, const RunInfo& info);
+Status draw_report(const Mission& mission, const nlohmann::json& log, const nlohmann::json& report, const Truth& truth,
+                   const std::string& png_file);
+// Reads DIR/mission_log.json and the truth CSVs, writes DIR/report.json and DIR/report.png.
+Result<nlohmann::json> write_report(const Mission& mission, const std::string& dir, const RunInfo& info);
+
+}  // namespace cf::report

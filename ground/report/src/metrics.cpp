@@ -1,0 +1,134 @@
+#include <algorithm>
+
+#include "cf/common/shot_geometry.hpp"
+#include "cf/report/report.hpp"
+
+namespace cf::report {
+namespace {
+
+// The RT frame that the shot was meant to follow, from ground truth.
+class IdealRt {
+ public:
+  IdealRt(const ShotSpec& shot, const Truth& truth) : shot_(shot), truth_(truth), rt_(shot), rail_(shot.rt_path) {
+    heading_ = deg2rad(shot.rt_heading_deg);
+  }
+  RtFrame at(double t, double tau) {
+    switch (shot_.rt_mode) {
+      case RtMode::VirtualTraj: return rt_.frame_at(tau);
+      case RtMode::VirtualPath: {
+        RtFrame f;
+        const auto target = truth_.target_at(shot_.rt_target, t);
+        const double s = target ? rail_.project(target->p) : 0.0;
+        f.origin = rail_.point_at(s);
+        f.heading = rail_.heading_at(s);
+        if (target) f.velocity = rail_.tangent_at(s) * target->v.dot(rail_.tangent_at(s));
+        return f;
+      }
+      case RtMode::ActualTarget: {
+        RtFrame f;
+        const auto target = truth_.target_at(shot_.rt_target, t);
+        if (!target) return f;
+        if (target->v.head<2>().norm() > 0.3) heading_ = std::atan2(target->v.y(), target->v.x());
+        f.origin = target->p;
+        f.velocity = target->v;
+        f.heading = heading_;
+        return f;
+      }
+    }
+    return {};
+  }
+
+ private:
+  const ShotSpec& shot_;
+  const Truth& truth_;
+  VirtualTrajectory rt_;
+  Rail rail_;
+  double heading_;
+};
+
+double rms(double sum_sq, std::size_t n) { return n > 0 ? std::sqrt(sum_sq / static_cast<double>(n)) : 0.0; }
+
+}  // namespace
+
+ShotMetrics shot_metrics(const ShotSpec& shot, const std::vector<DroneSample>& drone, const Truth& truth, double start,
+                         double end, double settle) {
+  ShotMetrics m;
+  const ShotGeometry geometry(shot);
+  IdealRt rt(shot, truth);
+  const RtFrame start_frame = rt.at(start, 0.0);
+  double pos_sq = 0, pos_settled_sq = 0, point_sq = 0, point_settled_sq = 0, jerk_sq = 0, rate_sq = 0;
+  std::size_t settled = 0, jerks = 0;
+  const DroneSample* prev = nullptr;
+  for (const auto& s : drone) {
+    if (s.t < start || s.t > end) continue;
+    const double tau = s.t - start;
+    const RtFrame f = rt.at(s.t, tau);
+    std::optional<Vec3> st_point;
+    if (shot.st_type == StType::Virtual) st_point = f.origin;
+    if (shot.st_type == StType::Real) {
+      if (const auto target = truth.target_at(shot.st_target, s.t)) st_point = target->p;
+    }
+    const ShotReference ideal = geometry.reference(f, start_frame, tau, st_point);
+    const double e = (s.p - ideal.position).norm();
+    const Vec3 wanted = st_point ? Vec3(*st_point - s.p) : ideal.camera_direction;
+    const double pointing = rad2deg(angle_between(s.camera * Vec3::UnitX(), wanted));
+    pos_sq += e * e;
+    point_sq += pointing * pointing;
+    m.position_error_max = std::max(m.position_error_max, e);
+    m.pointing_error_max_deg = std::max(m.pointing_error_max_deg, pointing);
+    if (tau >= settle) {
+      pos_settled_sq += e * e;
+      point_settled_sq += pointing * pointing;
+      ++settled;
+    }
+    rate_sq += std::pow(rad2deg(s.gimbal_rate.norm()), 2);
+    if (prev && s.t > prev->t) {
+      jerk_sq += ((s.a - prev->a) / (s.t - prev->t)).squaredNorm();
+      ++jerks;
+    }
+    prev = &s;
+    m.ideal_path.push_back(ideal.position);
+    ++m.samples;
+  }
+  m.position_error_rms = rms(pos_sq, m.samples);
+  m.position_error_rms_settled = rms(pos_settled_sq, settled);
+  m.pointing_error_rms_deg = rms(point_sq, m.samples);
+  m.pointing_error_rms_settled_deg = rms(point_settled_sq, settled);
+  m.jerk_rms = rms(jerk_sq, jerks);
+  m.gimbal_rate_rms_deg = rms(rate_sq, m.samples);
+  return m;
+}
+
+std::pair<double, double> min_separation(const Truth& truth, const Mission& mission) {
+  double best = std::numeric_limits<double>::infinity();
+  double when = -1;
+  std::vector<const std::vector<DroneSample>*> tracks;
+  std::vector<double> ground;
+  for (const auto& d : mission.drones) {
+    const auto it = truth.drones.find(d.id);
+    if (it == truth.drones.end()) continue;
+    tracks.push_back(&it->second);
+    ground.push_back(d.home.z());
+  }
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    for (std::size_t j = i + 1; j < tracks.size(); ++j) {
+      const auto& a = *tracks[i];
+      const auto& b = *tracks[j];
+      std::size_t k = 0;
+      for (const auto& sa : a) {
+        while (k < b.size() && b[k].t < sa.t - 1e-6) ++k;
+        if (k >= b.size()) break;
+        if (std::abs(b[k].t - sa.t) > 1e-6) continue;
+        if (sa.p.z() < ground[i] + 0.5 || b[k].p.z() < ground[j] + 0.5) continue;  // on the ground
+        const double d = (sa.p - b[k].p).norm();
+        if (d < best) {
+          best = d;
+          when = sa.t;
+        }
+      }
+    }
+  }
+  return {best, when};
+}
+
+}  // namespace cf::report

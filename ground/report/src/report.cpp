@@ -1,0 +1,122 @@
+#include <filesystem>
+#include <fstream>
+
+#include "cf/report/report.hpp"
+
+namespace cf::report {
+
+using nlohmann::json;
+
+Result<json> build_report(const Mission& mission, const json& log, const Truth& truth, const RunInfo& info) {
+  constexpr double kSettle = 2.0;
+  json r;
+  r["mission"] = mission.id;
+  r["completed"] = log.value("state", "") == "completed";
+  r["final_state"] = info.final_state.empty() ? log.value("state", "") : info.final_state;
+  r["message"] = log.value("message", "");
+  r["speed"] = info.speed;
+  r["wall_duration_s"] = info.wall_seconds;
+  r["mission_duration_s"] = info.mission_seconds;
+  r["warnings"] = log.value("warnings", json::array());
+  r["events"] = json::array();
+  std::map<std::string, double> event_time;
+  for (const auto& e : log.value("events", json::array())) {
+    r["events"].push_back({{"id", e["id"]}, {"time", e["time"]}, {"source", e["source"]}});
+    event_time[e["id"]] = e["time"];
+  }
+  r["shots"] = json::array();
+  std::map<std::string, std::vector<double>> start_offsets;  // event -> actual start - (event time + delay)
+  for (const auto& shot : mission.shots) {
+    json s = {{"id", shot.id}, {"type", to_string(shot.type)}, {"drone", nullptr}, {"status", "not-planned"},
+              {"start", nullptr}, {"end", nullptr}};
+    for (const auto& a : log.value("actions", json::array())) {
+      if (a["kind"] != "shoot" || a["id"] != shot.id) continue;
+      s["drone"] = a["drone"];
+      s["status"] = a["state"];
+      s["reason"] = a["reason"];
+      s["lateness_s"] = a["lateness"];
+      const double start = a["start"];
+      const double end = a["end"];
+      if (start >= 0) s["start"] = start;
+      if (end >= 0) s["end"] = end;
+      if (start >= 0 && a["scheduled_start"].get<double>() >= 0 && !shot.start_event.empty()) {
+        start_offsets[shot.start_event].push_back(start - a["scheduled_start"].get<double>());
+      }
+      const auto track = truth.drones.find(a["drone"].get<std::string>());
+      if (start >= 0 && end > start && track != truth.drones.end()) {
+        const ShotMetrics m = shot_metrics(shot, track->second, truth, start, end, kSettle);
+        s["samples"] = m.samples;
+        s["position_error_rms_m"] = m.position_error_rms;
+        s["position_error_max_m"] = m.position_error_max;
+        s["position_error_rms_settled_m"] = m.position_error_rms_settled;
+        s["pointing_error_rms_deg"] = m.pointing_error_rms_deg;
+        s["pointing_error_max_deg"] = m.pointing_error_max_deg;
+        s["pointing_error_rms_settled_deg"] = m.pointing_error_rms_settled_deg;
+        s["settle_time_s"] = kSettle;
+        s["jerk_rms_m_s3"] = m.jerk_rms;
+        s["gimbal_rate_rms_deg_s"] = m.gimbal_rate_rms_deg;
+      }
+    }
+    r["shots"].push_back(s);
+  }
+  r["event_start_skew_ms"] = json::object();
+  for (const auto& [event, offsets] : start_offsets) {
+    const auto [lo, hi] = std::minmax_element(offsets.begin(), offsets.end());
+    r["event_start_skew_ms"][event] = (*hi - *lo) * 1000.0;
+  }
+  r["drones"] = json::array();
+  for (const auto& d : mission.drones) {
+    json dj = {{"id", d.id}, {"landed", false}, {"battery_end", nullptr}, {"distance_m", 0.0}};
+    const auto it = truth.drones.find(d.id);
+    if (it != truth.drones.end() && !it->second.empty()) {
+      double dist = 0;
+      for (std::size_t i = 1; i < it->second.size(); ++i) dist += (it->second[i].p - it->second[i - 1].p).norm();
+      const auto& last = it->second.back();
+      dj["landed"] = last.flight_state == "landed-disarmed" || last.flight_state == "landed-armed";
+      dj["battery_end"] = last.battery;
+      dj["distance_m"] = dist;
+      dj["flight_state_end"] = last.flight_state;
+    }
+    r["drones"].push_back(dj);
+  }
+  const auto [sep, when] = min_separation(truth, mission);
+  r["min_separation_m"] = std::isfinite(sep) ? json(sep) : json(nullptr);
+  r["min_separation_time_s"] = when;
+  return r;
+}
+
+Result<json> write_report(const Mission& mission, const std::string& dir, const RunInfo& info) {
+  json log;
+  {
+    std::ifstream in(dir + "/mission_log.json");
+    if (!in) return make_error(dir + "/mission_log.json cannot be read (did the mission controller start?)");
+    try {
+      in >> log;
+    } catch (const json::exception& e) {
+      return make_error(dir + "/mission_log.json: " + e.what());
+    }
+  }
+  auto truth = read_truth(dir);
+  if (!truth) return truth.error();
+  RunInfo effective = info;
+  if (effective.final_state.empty()) {  // rebuilding an old run: keep what it recorded
+    std::ifstream old(dir + "/report.json");
+    json prev;
+    if (old && (old >> prev)) {
+      effective.speed = prev.value("speed", 0.0);
+      effective.wall_seconds = prev.value("wall_duration_s", 0.0);
+      effective.mission_seconds = prev.value("mission_duration_s", 0.0);
+      effective.final_state = prev.value("final_state", "");
+    }
+  }
+  auto report = build_report(mission, log, *truth, effective);
+  if (!report) return report.error();
+  {
+    std::ofstream out(dir + "/report.json");
+    out << report->dump(2) << "\n";
+  }
+  if (auto st = draw_report(mission, log, *report, *truth, dir + "/report.png"); !st) return st.error();
+  return report;
+}
+
+}  // namespace cf::report

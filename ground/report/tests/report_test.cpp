@@ -1,0 +1,72 @@
+#include <gtest/gtest.h>
+
+#include "cf/report/report.hpp"
+
+namespace cf::report {
+namespace {
+
+ShotSpec lateral() {
+  ShotSpec s;
+  s.id = "lat";
+  s.type = ShotType::Lateral;
+  s.st_type = StType::Virtual;
+  s.duration = 10;
+  s.rt_path = {{0, 0, 0}, {100, 0, 0}};
+  s.rt_speed = 2;
+  s.params.y_0 = -10;
+  s.params.z_0 = 5;
+  return s;
+}
+
+// A drone flying the lateral exactly, camera looking at the RT; optionally offset.
+std::vector<DroneSample> flown(double start, const Vec3& offset) {
+  std::vector<DroneSample> out;
+  for (double t = start; t <= start + 10; t += 0.1) {
+    DroneSample s;
+    s.t = t;
+    const double x = 2 * (t - start);
+    s.p = Vec3(x, -10, 5) + offset;
+    const Vec3 los = Vec3(x, 0, 0) - s.p;
+    s.camera = Quat(level_look_rotation(los, 0));
+    out.push_back(s);
+  }
+  return out;
+}
+
+TEST(ShotMetrics, PerfectFlightHasNoError) {
+  const Truth truth;
+  const ShotMetrics m = shot_metrics(lateral(), flown(20, Vec3::Zero()), truth, 20, 30, 2);
+  EXPECT_GT(m.samples, 90u);
+  EXPECT_NEAR(m.position_error_rms, 0.0, 1e-9);
+  EXPECT_NEAR(m.pointing_error_rms_deg, 0.0, 1e-6);
+}
+
+TEST(ShotMetrics, ConstantOffsetShowsAsItsLength) {
+  const Truth truth;
+  const ShotMetrics m = shot_metrics(lateral(), flown(20, Vec3(0.3, 0.4, 0)), truth, 20, 30, 2);
+  EXPECT_NEAR(m.position_error_rms, 0.5, 1e-9);
+  EXPECT_NEAR(m.position_error_max, 0.5, 1e-9);
+  EXPECT_NEAR(m.pointing_error_rms_deg, 0.0, 1e-6);  // it still looks at the RT
+}
+
+TEST(MinSeparation, OnlyAirborneDronesCount) {
+  Mission m;
+  m.drones.resize(2);
+  m.drones[0].id = "a";
+  m.drones[1].id = "b";
+  Truth truth;
+  for (double t = 0; t < 3; t += 1) {
+    DroneSample a, b;
+    a.t = b.t = t;
+    a.p = Vec3(0, 0, t < 1 ? 0 : 10);  // on the ground at t = 0, 1 m from b
+    b.p = Vec3(1 + t, 0, t < 1 ? 0 : 10);
+    truth.drones["a"].push_back(a);
+    truth.drones["b"].push_back(b);
+  }
+  const auto [d, when] = min_separation(truth, m);
+  EXPECT_NEAR(d, 2.0, 1e-9);
+  EXPECT_NEAR(when, 1.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace cf::report
