@@ -9,7 +9,9 @@ std::int64_t wall_now_ns() {
 
 ScaledClock::ScaledClock(std::int64_t epoch_ns, double rate) : epoch_ns_(epoch_ns), rate_(rate > 0.0 ? rate : 1.0) {}
 
-double ScaledClock::now() const { return static_cast<double>(wall_now_ns() - epoch_ns_) * 1e-9 * rate_; }
+double ScaledClock::now() const {
+  return static_cast<double>(wall_now_ns() - epoch_ns_) * 1e-9 * rate_;
+}
 
 Clock::WallTime ScaledClock::wall_at(double mission_time) const {
   const auto ns = epoch_ns_ + static_cast<std::int64_t>(mission_time / rate_ * 1e9);

@@ -18,8 +18,8 @@ void flatten(const YAML::Node& node, const std::string& prefix, std::map<std::st
 
 }  // namespace
 
-Result<Config> Config::load(const std::vector<std::string_view>& defaults_yaml, const std::vector<std::string>& overlay_files,
-                            const std::vector<std::string>& sets) {
+Result<Config> Config::load(const std::vector<std::string_view>& defaults_yaml,
+                            const std::vector<std::string>& overlay_files, const std::vector<std::string>& sets) {
   Config cfg;
   try {
     for (const auto& text : defaults_yaml) flatten(YAML::Load(std::string(text)), "", cfg.leaves_);

@@ -10,9 +10,13 @@ double wrap_angle(double a) {
   return a - kPi;
 }
 
-bool all_finite(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+bool all_finite(const Vec3& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
 
-Mat3 yaw_rotation(double yaw) { return Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix(); }
+Mat3 yaw_rotation(double yaw) {
+  return Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix();
+}
 
 Mat3 level_look_rotation(const Vec3& direction, double fallback_yaw) {
   const Vec3 x = direction.normalized();
@@ -49,8 +53,7 @@ bool inside_polygon(const std::vector<Vec3>& polygon, const Vec2& p) {
   for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
     const Vec3& a = polygon[i];
     const Vec3& b = polygon[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) &&
-        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
+    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
       inside = !inside;
     }
   }

@@ -1,8 +1,8 @@
+#include "cf/common/mission.hpp"
+
 #include <algorithm>
 #include <array>
 #include <utility>
-
-#include "cf/common/mission.hpp"
 
 namespace cf {
 namespace {
@@ -38,8 +38,9 @@ constexpr std::array<std::pair<ShotType, const char*>, 9> kShotTypes{{{ShotType:
                                                                       {ShotType::Lateral, "lateral"},
                                                                       {ShotType::Establish, "establish"},
                                                                       {ShotType::Orbit, "orbit"}}};
-constexpr std::array<std::pair<RtMode, const char*>, 3> kRtModes{
-    {{RtMode::VirtualTraj, "virtual-traj"}, {RtMode::VirtualPath, "virtual-path"}, {RtMode::ActualTarget, "actual-target"}}};
+constexpr std::array<std::pair<RtMode, const char*>, 3> kRtModes{{{RtMode::VirtualTraj, "virtual-traj"},
+                                                                  {RtMode::VirtualPath, "virtual-path"},
+                                                                  {RtMode::ActualTarget, "actual-target"}}};
 constexpr std::array<std::pair<StType, const char*>, 3> kStTypes{
     {{StType::None, "none"}, {StType::Virtual, "virtual"}, {StType::Real, "real"}}};
 constexpr std::array<std::pair<Framing, const char*>, 7> kFramings{{{Framing::ExtremeLong, "extreme-long"},
@@ -52,18 +53,42 @@ constexpr std::array<std::pair<Framing, const char*>, 7> kFramings{{{Framing::Ex
 
 }  // namespace
 
-const ShotSpec* Mission::shot(const std::string& key) const { return find_by_id(shots, key); }
-const EventSpec* Mission::event(const std::string& key) const { return find_by_id(events, key); }
-const TargetSpec* Mission::target(const std::string& key) const { return find_by_id(targets, key); }
-const DroneSpec* Mission::drone(const std::string& key) const { return find_by_id(drones, key); }
+const ShotSpec* Mission::shot(const std::string& key) const {
+  return find_by_id(shots, key);
+}
+const EventSpec* Mission::event(const std::string& key) const {
+  return find_by_id(events, key);
+}
+const TargetSpec* Mission::target(const std::string& key) const {
+  return find_by_id(targets, key);
+}
+const DroneSpec* Mission::drone(const std::string& key) const {
+  return find_by_id(drones, key);
+}
 
-const char* to_string(ShotType t) { return name_of(kShotTypes, t); }
-const char* to_string(RtMode m) { return name_of(kRtModes, m); }
-const char* to_string(StType t) { return name_of(kStTypes, t); }
-const char* to_string(Framing f) { return name_of(kFramings, f); }
-std::optional<ShotType> shot_type_from_string(const std::string& s) { return parse(kShotTypes, s); }
-std::optional<RtMode> rt_mode_from_string(const std::string& s) { return parse(kRtModes, s); }
-std::optional<StType> st_type_from_string(const std::string& s) { return parse(kStTypes, s); }
-std::optional<Framing> framing_from_string(const std::string& s) { return parse(kFramings, s); }
+const char* to_string(ShotType t) {
+  return name_of(kShotTypes, t);
+}
+const char* to_string(RtMode m) {
+  return name_of(kRtModes, m);
+}
+const char* to_string(StType t) {
+  return name_of(kStTypes, t);
+}
+const char* to_string(Framing f) {
+  return name_of(kFramings, f);
+}
+std::optional<ShotType> shot_type_from_string(const std::string& s) {
+  return parse(kShotTypes, s);
+}
+std::optional<RtMode> rt_mode_from_string(const std::string& s) {
+  return parse(kRtModes, s);
+}
+std::optional<StType> st_type_from_string(const std::string& s) {
+  return parse(kStTypes, s);
+}
+std::optional<Framing> framing_from_string(const std::string& s) {
+  return parse(kFramings, s);
+}
 
 }  // namespace cf

@@ -1,7 +1,8 @@
+#include "cf/common/mission_loader.hpp"
+
 #include <fstream>
 #include <sstream>
 
-#include "cf/common/mission_loader.hpp"
 #include "cf/common/yaml_reader.hpp"
 
 namespace cf {
@@ -31,7 +32,8 @@ class Loader {
     if (!top.valid()) return std::nullopt;
     Mission m;
     m.file = ctx_.file();
-    if (auto v = top.number("cinefleet"); v && *v != 1.0) top.error("cinefleet", "unsupported format version (this is version 1)");
+    if (auto v = top.number("cinefleet"); v && *v != 1.0)
+      top.error("cinefleet", "unsupported format version (this is version 1)");
     read_mission_header(top, m);
     if (!read_origin(top, m)) {
       top.finish();
@@ -283,9 +285,10 @@ class Loader {
                                  "static, fly-through, elevator, chase, lead, flyby, lateral, establish, orbit")
                  .value_or(ShotType::Static);
     const bool type_ok = r.has("type") && shot_type_from_string(r.node("type").Scalar()).has_value();
-    s.framing = read_enum<Framing>(r, "framing", Framing::Medium, framing_from_string,
-                                   "extreme-long, very-long, long, medium, medium-close-up, close-up, over-the-shoulder")
-                    .value_or(Framing::Medium);
+    s.framing =
+        read_enum<Framing>(r, "framing", Framing::Medium, framing_from_string,
+                           "extreme-long, very-long, long, medium, medium-close-up, close-up, over-the-shoulder")
+            .value_or(Framing::Medium);
     s.duration = r.number("duration").value_or(0.0);
     s.lines["duration"] = r.line_of("duration");
     s.drone = r.string_or("drone", "").value_or("");
@@ -293,8 +296,10 @@ class Loader {
     read_start(r, s);
     read_rt(r, s);
     read_st(r, s);
-    if (type_ok) read_params(r, path, s);
-    else r.node("params");
+    if (type_ok)
+      read_params(r, path, s);
+    else
+      r.node("params");
     m.shots.push_back(s);
   }
 
@@ -336,9 +341,9 @@ class Loader {
     MapReader rt(ctx_, n, r.child_path("rt"));
     if (!rt.valid()) return;
     s.lines["rt"] = rt.line();
-    s.rt_mode = read_enum<RtMode>(rt, "mode", std::nullopt, rt_mode_from_string,
-                                  "virtual-traj, virtual-path, actual-target")
-                    .value_or(RtMode::VirtualTraj);
+    s.rt_mode =
+        read_enum<RtMode>(rt, "mode", std::nullopt, rt_mode_from_string, "virtual-traj, virtual-path, actual-target")
+            .value_or(RtMode::VirtualTraj);
     s.lines["rt.mode"] = rt.line_of("mode");
     s.lines["rt.path"] = rt.line_of("path");
     s.rt_path = positions_key(rt, "path", false).value_or(std::vector<Vec3>{});
@@ -360,8 +365,8 @@ class Loader {
     MapReader st(ctx_, n, r.child_path("st"));
     if (!st.valid()) return;
     s.lines["st"] = st.line();
-    s.st_type = read_enum<StType>(st, "type", std::nullopt, st_type_from_string, "none, virtual, real")
-                    .value_or(StType::None);
+    s.st_type =
+        read_enum<StType>(st, "type", std::nullopt, st_type_from_string, "none, virtual, real").value_or(StType::None);
     s.lines["st.type"] = st.line_of("type");
     s.st_target = st.string_or("target", "").value_or("");
     s.lines["st.target"] = st.line_of("target");
@@ -378,12 +383,19 @@ struct ParamKey {
   double ShotParams::*field;
 };
 
-constexpr ParamKey kParamKeys[] = {
-    {"pan_s", &ShotParams::pan_s}, {"tilt_s", &ShotParams::tilt_s}, {"pan_e", &ShotParams::pan_e},
-    {"tilt_e", &ShotParams::tilt_e}, {"z_0", &ShotParams::z_0}, {"z_s", &ShotParams::z_s},
-    {"z_e", &ShotParams::z_e}, {"x_s", &ShotParams::x_s}, {"x_e", &ShotParams::x_e},
-    {"y_0", &ShotParams::y_0}, {"r_0", &ShotParams::r_0}, {"azimuth_s", &ShotParams::azimuth_s},
-    {"angular_speed", &ShotParams::angular_speed}};
+constexpr ParamKey kParamKeys[] = {{"pan_s", &ShotParams::pan_s},
+                                   {"tilt_s", &ShotParams::tilt_s},
+                                   {"pan_e", &ShotParams::pan_e},
+                                   {"tilt_e", &ShotParams::tilt_e},
+                                   {"z_0", &ShotParams::z_0},
+                                   {"z_s", &ShotParams::z_s},
+                                   {"z_e", &ShotParams::z_e},
+                                   {"x_s", &ShotParams::x_s},
+                                   {"x_e", &ShotParams::x_e},
+                                   {"y_0", &ShotParams::y_0},
+                                   {"r_0", &ShotParams::r_0},
+                                   {"azimuth_s", &ShotParams::azimuth_s},
+                                   {"angular_speed", &ShotParams::angular_speed}};
 
 // Required keys per shot type (mission-format.md); static needs pan/tilt only with st none.
 std::vector<std::string> required_params(ShotType t, StType st) {
@@ -391,14 +403,21 @@ std::vector<std::string> required_params(ShotType t, StType st) {
     case ShotType::Static:
       if (st == StType::None) return {"z_0", "pan_s", "tilt_s", "pan_e", "tilt_e"};
       return {"z_0"};
-    case ShotType::FlyThrough: return {"z_0", "pan_s", "tilt_s", "pan_e", "tilt_e"};
-    case ShotType::Elevator: return {"z_s", "z_e"};
+    case ShotType::FlyThrough:
+      return {"z_0", "pan_s", "tilt_s", "pan_e", "tilt_e"};
+    case ShotType::Elevator:
+      return {"z_s", "z_e"};
     case ShotType::Chase:
-    case ShotType::Lead: return {"x_s", "x_e", "z_0"};
-    case ShotType::Flyby: return {"x_s", "x_e", "y_0", "z_0"};
-    case ShotType::Lateral: return {"y_0", "z_0"};
-    case ShotType::Establish: return {"x_s", "x_e", "z_s", "z_e"};
-    case ShotType::Orbit: return {"r_0", "azimuth_s", "angular_speed", "z_0"};
+    case ShotType::Lead:
+      return {"x_s", "x_e", "z_0"};
+    case ShotType::Flyby:
+      return {"x_s", "x_e", "y_0", "z_0"};
+    case ShotType::Lateral:
+      return {"y_0", "z_0"};
+    case ShotType::Establish:
+      return {"x_s", "x_e", "z_s", "z_e"};
+    case ShotType::Orbit:
+      return {"r_0", "azimuth_s", "angular_speed", "z_0"};
   }
   return {};
 }

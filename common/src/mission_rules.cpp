@@ -66,7 +66,8 @@ class RuleChecker {
       const auto p = "targets[" + std::to_string(i) + "].sim.";
       if (!t.has_sim) continue;
       if (t.route.empty()) add(line(t, "sim.route"), p + "route", "needs at least one point");
-      if (t.route.size() >= 2 && t.speed <= 0) add(line(t, "sim.speed"), p + "speed", "must be > 0 for a route of two or more points");
+      if (t.route.size() >= 2 && t.speed <= 0)
+        add(line(t, "sim.speed"), p + "speed", "must be > 0 for a route of two or more points");
       if (t.gps_noise < 0) add(line(t, "sim.gps_noise"), p + "gps_noise", "must be >= 0");
       if (!t.start_event.empty() && !m_.event(t.start_event)) {
         add(line(t, "sim.start.event"), p + "start.event", "unknown event '" + t.start_event + "'");
@@ -96,8 +97,10 @@ class RuleChecker {
       add(line(s, "start.event"), p + "start.event", "unknown event '" + s.start_event + "'");
     }
     if (s.start_delay < 0) add(line(s, "start.delay"), p + "start.delay", "must be >= 0");
-    if (!s.after.empty() && !m_.shot(s.after)) add(line(s, "start.after"), p + "start.after", "unknown shot '" + s.after + "'");
-    if (!s.after.empty() && s.after == s.id) add(line(s, "start.after"), p + "start.after", "a shot cannot follow itself");
+    if (!s.after.empty() && !m_.shot(s.after))
+      add(line(s, "start.after"), p + "start.after", "unknown shot '" + s.after + "'");
+    if (!s.after.empty() && s.after == s.id)
+      add(line(s, "start.after"), p + "start.after", "a shot cannot follow itself");
     if (!s.drone.empty() && !m_.drone(s.drone)) add(line(s, "drone"), p + "drone", "unknown drone '" + s.drone + "'");
     rt(s, p, type);
     st(s, p, type);
@@ -106,7 +109,8 @@ class RuleChecker {
 
   void rt(const ShotSpec& s, const std::string& p, const std::string& type) {
     const bool has_path = s.rt_path_given;
-    const bool virtual_only = s.type == ShotType::Static || s.type == ShotType::FlyThrough || s.type == ShotType::Elevator;
+    const bool virtual_only =
+        s.type == ShotType::Static || s.type == ShotType::FlyThrough || s.type == ShotType::Elevator;
     if (virtual_only && s.rt_mode != RtMode::VirtualTraj) {
       add(line(s, "rt.mode"), p + "rt.mode", type + " shots need mode virtual-traj");
     }
@@ -114,11 +118,13 @@ class RuleChecker {
       case RtMode::VirtualTraj:
         if (!has_path || s.rt_path.empty()) add(line(s, "rt.path"), p + "rt.path", "required for mode virtual-traj");
         if (s.rt_path.size() >= 2 && s.rt_speed <= 0 && s.type != ShotType::Static && s.type != ShotType::Elevator) {
-          add(line(s, "rt.speed"), p + "rt.speed", "required (> 0) for mode virtual-traj with a path of two or more points");
+          add(line(s, "rt.speed"), p + "rt.speed",
+              "required (> 0) for mode virtual-traj with a path of two or more points");
         }
         break;
       case RtMode::VirtualPath:
-        if (!has_path || s.rt_path.size() < 2) add(line(s, "rt.path"), p + "rt.path", "a rail of two or more points is required for mode virtual-path");
+        if (!has_path || s.rt_path.size() < 2)
+          add(line(s, "rt.path"), p + "rt.path", "a rail of two or more points is required for mode virtual-path");
         if (s.rt_target.empty()) add(line(s, "rt"), p + "rt.target", "required for mode virtual-path");
         break;
       case RtMode::ActualTarget:
@@ -142,7 +148,8 @@ class RuleChecker {
     if (pointing_shot && s.st_type == StType::None) {
       add(line(s, "st.type"), p + "st.type", type + " shots film a target: st type virtual or real");
     }
-    if (s.st_type == StType::Real && s.st_target.empty()) add(line(s, "st"), p + "st.target", "required for st type real");
+    if (s.st_type == StType::Real && s.st_target.empty())
+      add(line(s, "st"), p + "st.target", "required for st type real");
     if (s.st_type != StType::Real && !s.st_target.empty()) {
       add(line(s, "st.target"), p + "st.target", "only st type real has a target");
     }
@@ -160,10 +167,12 @@ class RuleChecker {
     }
     if (s.type == ShotType::Orbit && q.r_0 <= 0) add(at("r_0"), p + "params.r_0", "radius must be > 0");
     if (s.type == ShotType::Chase && (q.x_s > 0 || q.x_e > 0)) {
-      add(at(q.x_s > 0 ? "x_s" : "x_e"), p + (q.x_s > 0 ? "params.x_s" : "params.x_e"), "a chase films from behind: x must be <= 0");
+      add(at(q.x_s > 0 ? "x_s" : "x_e"), p + (q.x_s > 0 ? "params.x_s" : "params.x_e"),
+          "a chase films from behind: x must be <= 0");
     }
     if (s.type == ShotType::Lead && (q.x_s < 0 || q.x_e < 0)) {
-      add(at(q.x_s < 0 ? "x_s" : "x_e"), p + (q.x_s < 0 ? "params.x_s" : "params.x_e"), "a lead films from the front: x must be >= 0");
+      add(at(q.x_s < 0 ? "x_s" : "x_e"), p + (q.x_s < 0 ? "params.x_s" : "params.x_e"),
+          "a lead films from the front: x must be >= 0");
     }
   }
 
@@ -187,7 +196,8 @@ class RuleChecker {
         const ShotSpec* prev = m_.shot(cur->after);
         if (!prev) break;
         if (!visited.insert(prev->id).second) {
-          add(line(s, "start.after"), "shots[" + std::to_string(i) + "].start.after", "'after' chain has a cycle through '" + prev->id + "'");
+          add(line(s, "start.after"), "shots[" + std::to_string(i) + "].start.after",
+              "'after' chain has a cycle through '" + prev->id + "'");
           break;
         }
         if (!pin.empty() && !prev->drone.empty() && prev->drone != pin) {
@@ -207,15 +217,18 @@ class RuleChecker {
 
   void geofence() {
     if (m_.map.geofence.size() < 3) return;
-    for (std::size_t i = 0; i < m_.drones.size(); ++i) inside(m_.drones[i].home, line(m_.drones[i], "home"), "drones[" + std::to_string(i) + "].home");
+    for (std::size_t i = 0; i < m_.drones.size(); ++i)
+      inside(m_.drones[i].home, line(m_.drones[i], "home"), "drones[" + std::to_string(i) + "].home");
     for (std::size_t i = 0; i < m_.shots.size(); ++i) {
       for (std::size_t k = 0; k < m_.shots[i].rt_path.size(); ++k) {
-        inside(m_.shots[i].rt_path[k], line(m_.shots[i], "rt.path"), "shots[" + std::to_string(i) + "].rt.path[" + std::to_string(k) + "]");
+        inside(m_.shots[i].rt_path[k], line(m_.shots[i], "rt.path"),
+               "shots[" + std::to_string(i) + "].rt.path[" + std::to_string(k) + "]");
       }
     }
     for (std::size_t i = 0; i < m_.targets.size(); ++i) {
       for (std::size_t k = 0; k < m_.targets[i].route.size(); ++k) {
-        inside(m_.targets[i].route[k], line(m_.targets[i], "sim.route"), "targets[" + std::to_string(i) + "].sim.route[" + std::to_string(k) + "]");
+        inside(m_.targets[i].route[k], line(m_.targets[i], "sim.route"),
+               "targets[" + std::to_string(i) + "].sim.route[" + std::to_string(k) + "]");
       }
     }
     for (std::size_t i = 0; i < m_.map.landing_sites.size(); ++i) {
@@ -229,6 +242,8 @@ class RuleChecker {
 
 }  // namespace
 
-void check_mission_rules(const Mission& mission, Diagnostics& out) { RuleChecker(mission, out).run(); }
+void check_mission_rules(const Mission& mission, Diagnostics& out) {
+  RuleChecker(mission, out).run();
+}
 
 }  // namespace cf

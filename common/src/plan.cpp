@@ -4,45 +4,66 @@ namespace cf {
 
 const char* to_string(ActionKind k) {
   switch (k) {
-    case ActionKind::TakeOff: return "take-off";
-    case ActionKind::Land: return "land";
-    case ActionKind::GoTo: return "go-to";
-    case ActionKind::Shoot: return "shoot";
+    case ActionKind::TakeOff:
+      return "take-off";
+    case ActionKind::Land:
+      return "land";
+    case ActionKind::GoTo:
+      return "go-to";
+    case ActionKind::Shoot:
+      return "shoot";
   }
   return "?";
 }
 
 const char* to_string(ActionState s) {
   switch (s) {
-    case ActionState::Pending: return "pending";
-    case ActionState::Running: return "running";
-    case ActionState::WaitingEvent: return "waiting-event";
-    case ActionState::Done: return "done";
-    case ActionState::Failed: return "failed";
-    case ActionState::Cancelled: return "cancelled";
+    case ActionState::Pending:
+      return "pending";
+    case ActionState::Running:
+      return "running";
+    case ActionState::WaitingEvent:
+      return "waiting-event";
+    case ActionState::Done:
+      return "done";
+    case ActionState::Failed:
+      return "failed";
+    case ActionState::Cancelled:
+      return "cancelled";
   }
   return "?";
 }
 
 const char* to_string(SchedulerState s) {
   switch (s) {
-    case SchedulerState::Idle: return "idle";
-    case SchedulerState::Running: return "running";
-    case SchedulerState::Completed: return "completed";
-    case SchedulerState::Rejected: return "rejected";
-    case SchedulerState::Emergency: return "emergency";
+    case SchedulerState::Idle:
+      return "idle";
+    case SchedulerState::Running:
+      return "running";
+    case SchedulerState::Completed:
+      return "completed";
+    case SchedulerState::Rejected:
+      return "rejected";
+    case SchedulerState::Emergency:
+      return "emergency";
   }
   return "?";
 }
 
 const char* to_string(FlightState s) {
   switch (s) {
-    case FlightState::LandedDisarmed: return "landed-disarmed";
-    case FlightState::LandedArmed: return "landed-armed";
-    case FlightState::TakingOff: return "taking-off";
-    case FlightState::FlyingAuto: return "flying-auto";
-    case FlightState::Landing: return "landing";
-    case FlightState::Emergency: return "emergency";
+    case FlightState::LandedDisarmed:
+      return "landed-disarmed";
+    case FlightState::LandedArmed:
+      return "landed-armed";
+    case FlightState::TakingOff:
+      return "taking-off";
+    case FlightState::FlyingAuto:
+      return "flying-auto";
+    case FlightState::Landing:
+      return "landing";
+    case FlightState::Emergency:
+      return "emergency";
   }
   return "?";
 }

@@ -32,14 +32,18 @@ double ShotGeometry::ramp_rate(double start, double end) const {
 Vec3 ShotGeometry::position(const RtFrame& frame, const RtFrame& start, double tau) const {
   const auto& p = shot_.params;
   switch (shot_.type) {
-    case ShotType::Static: return start.origin + Vec3(0, 0, p.z_0);
-    case ShotType::Elevator: return start.origin + Vec3(0, 0, ramp(p.z_s, p.z_e, tau));
-    case ShotType::FlyThrough: return frame.origin + Vec3(0, 0, p.z_0);
+    case ShotType::Static:
+      return start.origin + Vec3(0, 0, p.z_0);
+    case ShotType::Elevator:
+      return start.origin + Vec3(0, 0, ramp(p.z_s, p.z_e, tau));
+    case ShotType::FlyThrough:
+      return frame.origin + Vec3(0, 0, p.z_0);
     case ShotType::Orbit: {
       const double az = frame.heading + deg2rad(p.azimuth_s + p.angular_speed * tau);
       return frame.origin + Vec3(p.r_0 * std::cos(az), p.r_0 * std::sin(az), p.z_0);
     }
-    default: break;
+    default:
+      break;
   }
   const double x = shot_.type == ShotType::Lateral ? 0.0 : ramp(p.x_s, p.x_e, tau);
   const double y = (shot_.type == ShotType::Lateral || shot_.type == ShotType::Flyby) ? p.y_0 : 0.0;
@@ -51,15 +55,19 @@ Vec3 ShotGeometry::velocity(const RtFrame& frame, double tau) const {
   const auto& p = shot_.params;
   const bool running = tau >= 0 && tau < shot_.duration;
   switch (shot_.type) {
-    case ShotType::Static: return Vec3::Zero();
-    case ShotType::Elevator: return Vec3(0, 0, running ? ramp_rate(p.z_s, p.z_e) : 0.0);
-    case ShotType::FlyThrough: return frame.velocity;
+    case ShotType::Static:
+      return Vec3::Zero();
+    case ShotType::Elevator:
+      return Vec3(0, 0, running ? ramp_rate(p.z_s, p.z_e) : 0.0);
+    case ShotType::FlyThrough:
+      return frame.velocity;
     case ShotType::Orbit: {
       const double az = frame.heading + deg2rad(p.azimuth_s + p.angular_speed * tau);
       const double rate = frame.heading_rate + (running ? deg2rad(p.angular_speed) : 0.0);
       return frame.velocity + rate * p.r_0 * Vec3(-std::sin(az), std::cos(az), 0);
     }
-    default: break;
+    default:
+      break;
   }
   if (!offset_shot(shot_.type)) return frame.velocity;
   const double x = shot_.type == ShotType::Lateral ? 0.0 : ramp(p.x_s, p.x_e, tau);

@@ -18,9 +18,13 @@ MapReader::MapReader(YamlContext& ctx, const YAML::Node& node, std::string path)
   if (!valid_) ctx_.error(node, path_.empty() ? "(top level)" : path_, "expected a mapping of keys");
 }
 
-MapReader::~MapReader() { finish(); }
+MapReader::~MapReader() {
+  finish();
+}
 
-bool MapReader::has(const std::string& key) const { return valid_ && node_[key].IsDefined() && !node_[key].IsNull(); }
+bool MapReader::has(const std::string& key) const {
+  return valid_ && node_[key].IsDefined() && !node_[key].IsNull();
+}
 
 int MapReader::line_of(const std::string& key) const {
   if (!valid_) return line();

@@ -1,8 +1,8 @@
+#include "cf/common/clock.hpp"
+
 #include <gtest/gtest.h>
 
 #include <thread>
-
-#include "cf/common/clock.hpp"
 
 namespace cf {
 namespace {

@@ -1,6 +1,7 @@
+#include "cf/common/config.hpp"
+
 #include <gtest/gtest.h>
 
-#include "cf/common/config.hpp"
 #include "cf/test/support.hpp"
 
 namespace cf {

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "cf/common/geodesy.hpp"
+
+#include <gtest/gtest.h>
 
 namespace cf {
 namespace {

@@ -1,9 +1,10 @@
+#include "cf/common/mission_loader.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "cf/common/mission_loader.hpp"
 #include "cf/test/support.hpp"
 
 namespace cf {
@@ -54,7 +55,8 @@ TEST_P(InvalidMission, IsRejectedAtTheRightLineAndKey) {
   EXPECT_FALSE(load.mission.has_value());
   bool found = false;
   for (const auto& d : load.diagnostics) {
-    found = found || (d.line == line && d.path == key && d.message.find(message) != std::string::npos && d.file == path);
+    found =
+        found || (d.line == line && d.path == key && d.message.find(message) != std::string::npos && d.file == path);
   }
   std::string all;
   for (const auto& d : load.diagnostics) all += d.str() + "\n";
@@ -63,7 +65,8 @@ TEST_P(InvalidMission, IsRejectedAtTheRightLineAndKey) {
 
 std::vector<std::string> invalid_fixtures() {
   std::vector<std::string> out;
-  for (const auto& e : std::filesystem::directory_iterator(CF_FIXTURES_DIR "/invalid")) out.push_back(e.path().string());
+  for (const auto& e : std::filesystem::directory_iterator(CF_FIXTURES_DIR "/invalid"))
+    out.push_back(e.path().string());
   std::sort(out.begin(), out.end());
   return out;
 }

@@ -9,35 +9,61 @@ msg::Vec3 to_msg(const Vec3& v) {
   m.x(v.x()), m.y(v.y()), m.z(v.z());
   return m;
 }
-Vec3 from_msg(const msg::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+Vec3 from_msg(const msg::Vec3& v) {
+  return {v.x(), v.y(), v.z()};
+}
 msg::GeoPoint to_msg(const GeoPoint& g) {
   msg::GeoPoint m;
   m.lat(g.lat), m.lon(g.lon), m.alt(g.alt);
   return m;
 }
-GeoPoint from_msg(const msg::GeoPoint& g) { return {g.lat(), g.lon(), g.alt()}; }
+GeoPoint from_msg(const msg::GeoPoint& g) {
+  return {g.lat(), g.lon(), g.alt()};
+}
 msg::Quaternion to_msg(const Quat& q) {
   msg::Quaternion m;
   m.w(q.w()), m.x(q.x()), m.y(q.y()), m.z(q.z());
   return m;
 }
-Quat from_msg(const msg::Quaternion& q) { return Quat(q.w(), q.x(), q.y(), q.z()); }
+Quat from_msg(const msg::Quaternion& q) {
+  return Quat(q.w(), q.x(), q.y(), q.z());
+}
 
 // Enums map one-to-one by position: the IDL and the model list them in the same order.
 template <typename To, typename From>
 To same_order(From v) {
   return static_cast<To>(static_cast<int>(v));
 }
-msg::ActionKind to_msg(ActionKind k) { return same_order<msg::ActionKind>(k); }
-ActionKind from_msg(msg::ActionKind k) { return same_order<ActionKind>(k); }
-msg::ActionState to_msg(ActionState s) { return same_order<msg::ActionState>(s); }
-ActionState from_msg(msg::ActionState s) { return same_order<ActionState>(s); }
-msg::SchedulerState to_msg(SchedulerState s) { return same_order<msg::SchedulerState>(s); }
-SchedulerState from_msg(msg::SchedulerState s) { return same_order<SchedulerState>(s); }
-msg::FlightState to_msg(FlightState s) { return same_order<msg::FlightState>(s); }
-FlightState from_msg(msg::FlightState s) { return same_order<FlightState>(s); }
-msg::EventSource to_msg(EventSource s) { return same_order<msg::EventSource>(s); }
-EventSource from_msg(msg::EventSource s) { return same_order<EventSource>(s); }
+msg::ActionKind to_msg(ActionKind k) {
+  return same_order<msg::ActionKind>(k);
+}
+ActionKind from_msg(msg::ActionKind k) {
+  return same_order<ActionKind>(k);
+}
+msg::ActionState to_msg(ActionState s) {
+  return same_order<msg::ActionState>(s);
+}
+ActionState from_msg(msg::ActionState s) {
+  return same_order<ActionState>(s);
+}
+msg::SchedulerState to_msg(SchedulerState s) {
+  return same_order<msg::SchedulerState>(s);
+}
+SchedulerState from_msg(msg::SchedulerState s) {
+  return same_order<SchedulerState>(s);
+}
+msg::FlightState to_msg(FlightState s) {
+  return same_order<msg::FlightState>(s);
+}
+FlightState from_msg(msg::FlightState s) {
+  return same_order<FlightState>(s);
+}
+msg::EventSource to_msg(EventSource s) {
+  return same_order<msg::EventSource>(s);
+}
+EventSource from_msg(msg::EventSource s) {
+  return same_order<EventSource>(s);
+}
 
 namespace {
 
@@ -69,8 +95,12 @@ std::vector<Vec3> to_enu(const std::vector<msg::GeoPoint>& pts, const LocalFrame
   return out;
 }
 
-bool finite(const msg::Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
-bool finite(const msg::GeoPoint& g) { return std::isfinite(g.lat()) && std::isfinite(g.lon()) && std::isfinite(g.alt()); }
+bool finite(const msg::Vec3& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
+bool finite(const msg::GeoPoint& g) {
+  return std::isfinite(g.lat()) && std::isfinite(g.lon()) && std::isfinite(g.alt());
+}
 
 }  // namespace
 
@@ -295,7 +325,8 @@ std::string check(const msg::GimbalCommand& c) {
 
 std::string check(const msg::GimbalState& s) {
   const auto& q = s.attitude();
-  if (!std::isfinite(q.w()) || !std::isfinite(q.x()) || !std::isfinite(q.y()) || !std::isfinite(q.z())) return "non-finite gimbal attitude";
+  if (!std::isfinite(q.w()) || !std::isfinite(q.x()) || !std::isfinite(q.y()) || !std::isfinite(q.z()))
+    return "non-finite gimbal attitude";
   return {};
 }
 

@@ -31,11 +31,13 @@ Result<std::unique_ptr<Participant>> Participant::create(const Options& options)
   std::unique_ptr<Participant> p(new Participant());
   p->domain_ = options.domain;
   p->participant_ = factory->create_participant(static_cast<dds::DomainId_t>(options.domain), qos, options.listener,
-                                                 dds::StatusMask::none());
-  if (p->participant_ == nullptr) return make_error("cannot create a DDS participant on domain " + std::to_string(options.domain));
+                                                dds::StatusMask::none());
+  if (p->participant_ == nullptr)
+    return make_error("cannot create a DDS participant on domain " + std::to_string(options.domain));
   p->publisher_ = p->participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   p->subscriber_ = p->participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-  if (p->publisher_ == nullptr || p->subscriber_ == nullptr) return make_error("cannot create DDS publisher/subscriber");
+  if (p->publisher_ == nullptr || p->subscriber_ == nullptr)
+    return make_error("cannot create DDS publisher/subscriber");
   return p;
 }
 

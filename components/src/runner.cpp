@@ -21,7 +21,8 @@ ComponentMain::ComponentMain(std::string name, const std::string& description, s
   app_.add_option("--set", sets_, "override one configuration key: key=value (repeatable)");
   app_.add_option("--epoch-ns", epoch_ns_, "wall time (ns since 1970) of mission time 0; default: now");
   app_.add_option("--rate", rate_, "mission clock rate (simulation faster than real time)")
-      ->default_val(1.0)->check(CLI::PositiveNumber);
+      ->default_val(1.0)
+      ->check(CLI::PositiveNumber);
   app_.add_flag("--print-config", print_config_, "print the effective configuration and exit");
 }
 

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "cf/components/convert.hpp"
+
+#include <gtest/gtest.h>
 
 namespace cf {
 namespace {

@@ -1,3 +1,5 @@
+#include "cf/components/endpoints.hpp"
+
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -5,7 +7,6 @@
 #include <thread>
 
 #include "cf/components/convert.hpp"
-#include "cf/components/endpoints.hpp"
 #include "cf/test/support.hpp"
 
 namespace cf {
@@ -18,9 +19,9 @@ TEST(Endpoints, ValidSamplesReachTheHandlerAndMalformedOnesAreCountedAndDropped)
   const ScaledClock clock(wall_now_ns(), 1.0);
   EventLoop loop(clock);
   std::vector<std::string> got;
-  Reader<msg::DroneState> reader(**participant, topics::fleet_state, loop,
-                                 [&](const msg::DroneState& s) { got.push_back(s.drone_id()); },
-                                 [](const msg::DroneState& s) { return convert::check(s); });
+  Reader<msg::DroneState> reader(
+      **participant, topics::fleet_state, loop, [&](const msg::DroneState& s) { got.push_back(s.drone_id()); },
+      [](const msg::DroneState& s) { return convert::check(s); });
   Writer<msg::DroneState> writer(**participant, topics::fleet_state);
   ASSERT_TRUE(reader.status().ok() && writer.status().ok());
   ASSERT_TRUE(test::wait_until([&] { return writer.matched() > 0; }, std::chrono::seconds(5)));

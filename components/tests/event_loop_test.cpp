@@ -1,8 +1,8 @@
+#include "cf/components/event_loop.hpp"
+
 #include <gtest/gtest.h>
 
 #include <thread>
-
-#include "cf/components/event_loop.hpp"
 
 namespace cf {
 namespace {
@@ -13,7 +13,10 @@ TEST(EventLoop, OneShotTimersFireInMissionTimeOrder) {
   EventLoop loop(clock);
   std::vector<int> order;
   std::vector<double> fired_at;
-  loop.at(1.5, [&] { order.push_back(3), fired_at.push_back(clock.now()); loop.stop(); });
+  loop.at(1.5, [&] {
+    order.push_back(3), fired_at.push_back(clock.now());
+    loop.stop();
+  });
   loop.at(0.5, [&] { order.push_back(1), fired_at.push_back(clock.now()); });
   loop.at(1.0, [&] { order.push_back(2), fired_at.push_back(clock.now()); });
   // Act
@@ -43,7 +46,12 @@ TEST(EventLoop, PostedTasksRunOnTheLoopThread) {
   const ScaledClock clock(wall_now_ns(), 1.0);
   EventLoop loop(clock);
   std::thread::id ran_on;
-  std::thread poster([&] { loop.post([&] { ran_on = std::this_thread::get_id(); loop.stop(); }); });
+  std::thread poster([&] {
+    loop.post([&] {
+      ran_on = std::this_thread::get_id();
+      loop.stop();
+    });
+  });
   loop.run();
   poster.join();
   EXPECT_EQ(ran_on, std::this_thread::get_id());

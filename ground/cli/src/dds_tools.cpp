@@ -108,8 +108,9 @@ int topics_command(const DdsOptions& o, double seconds) {
     std::cout << "no topics on domain " << o.domain << " (is a mission running there?)\n";
     return 1;
   }
-  std::cout << std::left << std::setw(32) << "TOPIC" << std::setw(34) << "TYPE" << std::setw(8) << "WRITERS" << std::setw(8)
-            << "READERS" << "PARTICIPANTS (writers -> readers)\n";
+  std::cout << std::left << std::setw(32) << "TOPIC" << std::setw(34) << "TYPE" << std::setw(8) << "WRITERS"
+            << std::setw(8) << "READERS"
+            << "PARTICIPANTS (writers -> readers)\n";
   for (const auto& [name, t] : discovery.topics) {
     std::cout << std::left << std::setw(32) << name << std::setw(34) << t.type << std::setw(8) << t.writers.size()
               << std::setw(8) << t.readers.size() << participants(t.writer_hosts, discovery.names) << " -> "
@@ -179,11 +180,12 @@ int event_command(const DdsOptions& o, const std::string& event_id, double timeo
   loop.at(timeout, [&] { loop.stop(); });
   loop.run();
   if (!raised) {
-    std::cerr << "cinefleet event: no mission controller raised " << event_id << " on domain " << o.domain
-              << " within " << timeout << " s (unknown event, or no mission running there)\n";
+    std::cerr << "cinefleet event: no mission controller raised " << event_id << " on domain " << o.domain << " within "
+              << timeout << " s (unknown event, or no mission running there)\n";
     return 1;
   }
-  std::cout << "event " << event_id << " raised at mission time " << std::fixed << std::setprecision(3) << raised->time() << " s\n";
+  std::cout << "event " << event_id << " raised at mission time " << std::fixed << std::setprecision(3)
+            << raised->time() << " s\n";
   return 0;
 }
 
@@ -199,8 +201,10 @@ int status_command(const DdsOptions& o, double seconds) {
   std::map<std::string, msg::SchedulerStatus> schedulers;
   std::map<std::string, msg::DroneState> states;
   Reader<msg::MissionStatus> m_in(**p, topics::mission_status, loop, [&](const msg::MissionStatus& m) { mission = m; });
-  Reader<msg::SchedulerStatus> s_in(**p, topics::scheduler_status, loop, [&](const msg::SchedulerStatus& s) { schedulers[s.drone_id()] = s; });
-  Reader<msg::DroneState> d_in(**p, topics::fleet_state, loop, [&](const msg::DroneState& s) { states[s.drone_id()] = s; });
+  Reader<msg::SchedulerStatus> s_in(**p, topics::scheduler_status, loop,
+                                    [&](const msg::SchedulerStatus& s) { schedulers[s.drone_id()] = s; });
+  Reader<msg::DroneState> d_in(**p, topics::fleet_state, loop,
+                               [&](const msg::DroneState& s) { states[s.drone_id()] = s; });
   loop.at(seconds, [&] { loop.stop(); });
   loop.run();
   if (!mission && schedulers.empty()) {
@@ -209,10 +213,12 @@ int status_command(const DdsOptions& o, double seconds) {
   }
   if (mission) {
     std::cout << "mission " << mission->mission_id() << ": " << mission_state_name(static_cast<int>(mission->state()))
-              << " at t=" << std::fixed << std::setprecision(1) << mission->stamp() << " s — " << mission->message() << "\n";
+              << " at t=" << std::fixed << std::setprecision(1) << mission->stamp() << " s — " << mission->message()
+              << "\n";
   }
   std::cout << std::left << std::setw(12) << "DRONE" << std::setw(12) << "SCHEDULER" << std::setw(9) << "ACTION"
-            << std::setw(17) << "FLIGHT" << std::setw(9) << "BATTERY" << "POSITION (ENU m)\n";
+            << std::setw(17) << "FLIGHT" << std::setw(9) << "BATTERY"
+            << "POSITION (ENU m)\n";
   for (const auto& [id, s] : schedulers) {
     std::cout << std::left << std::setw(12) << id << std::setw(12) << scheduler_state_name(static_cast<int>(s.state()))
               << std::setw(9) << s.current_action();
@@ -220,7 +226,8 @@ int status_command(const DdsOptions& o, double seconds) {
     if (it != states.end()) {
       const auto& st = it->second;
       std::ostringstream pos;
-      pos << std::fixed << std::setprecision(1) << st.position().x() << ", " << st.position().y() << ", " << st.position().z();
+      pos << std::fixed << std::setprecision(1) << st.position().x() << ", " << st.position().y() << ", "
+          << st.position().z();
       std::cout << std::setw(17) << flight_state_name(static_cast<int>(st.flight_state())) << std::setw(9)
                 << std::setprecision(0) << st.battery() * 100 << pos.str();
     }
@@ -234,11 +241,14 @@ namespace {
 class DdsMissionWatch final : public MissionWatch {
  public:
   DdsMissionWatch(std::unique_ptr<Participant> p)
-      : participant_(std::move(p)), clock_(wall_now_ns(), 1.0), loop_(clock_),
-        reader_(*participant_, topics::mission_status, loop_, [this](const msg::MissionStatus& m) {
-          std::lock_guard l(m_);
-          latest_ = {mission_state_name(static_cast<int>(m.state())), m.message()};
-        }),
+      : participant_(std::move(p)),
+        clock_(wall_now_ns(), 1.0),
+        loop_(clock_),
+        reader_(*participant_, topics::mission_status, loop_,
+                [this](const msg::MissionStatus& m) {
+                  std::lock_guard l(m_);
+                  latest_ = {mission_state_name(static_cast<int>(m.state())), m.message()};
+                }),
         thread_([this] { loop_.run(); }) {}
   ~DdsMissionWatch() override {
     loop_.stop();

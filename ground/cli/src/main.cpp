@@ -36,11 +36,14 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "run a mission in simulation, every component its own process");
   cf::cli::RunOptions ro;
   run->add_option("mission", ro.mission, "mission file")->required();
-  run->add_option("--speed", ro.speed, "mission clock rate (K times real time)")->default_val(1.0)->check(CLI::Range(0.1, 20.0));
+  run->add_option("--speed", ro.speed, "mission clock rate (K times real time)")
+      ->default_val(1.0)
+      ->check(CLI::Range(0.1, 20.0));
   run->add_option("--out", ro.out_dir, "output folder (default out/<mission>-<time>)");
   run->add_option("--domain", ro.domain, "DDS domain id (default: a free one)")->check(CLI::Range(0, 232));
   run->add_option("--timeout", ro.timeout, "give up after this many mission seconds")->default_val(900.0);
-  run->add_flag("--manual-events", ro.manual_events, "do not raise manual events at their expected time: send them with `cinefleet event`");
+  run->add_flag("--manual-events", ro.manual_events,
+                "do not raise manual events at their expected time: send them with `cinefleet event`");
   run->add_option("--qos", ro.profiles_file, "QoS profiles XML (default: built-in loopback)");
 
   int domain = -1;

@@ -9,7 +9,9 @@
 
 namespace cf::cli {
 
-ProcessGroup::~ProcessGroup() { stop_all(std::chrono::milliseconds(3000)); }
+ProcessGroup::~ProcessGroup() {
+  stop_all(std::chrono::milliseconds(3000));
+}
 
 bool ProcessGroup::spawn(const std::string& name, const std::vector<std::string>& argv, const std::string& log_file) {
   const pid_t pid = ::fork();
@@ -61,7 +63,8 @@ std::vector<std::string> ProcessGroup::stop_all(std::chrono::milliseconds grace)
     }
     return false;
   };
-  while (any_running() && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  while (any_running() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   std::vector<std::string> killed;
   for (auto& c : children_) {
     if (!c.running) continue;

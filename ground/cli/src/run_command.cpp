@@ -8,9 +8,9 @@
 #include <atomic>
 #include <chrono>
 #include <ctime>
-#include <iomanip>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <thread>
 
@@ -24,7 +24,9 @@ namespace cf::cli {
 namespace {
 
 std::atomic<bool> g_interrupted{false};  // set from the signal handler only
-void on_signal(int) { g_interrupted = true; }
+void on_signal(int) {
+  g_interrupted = true;
+}
 
 std::string timestamp() {
   const std::time_t t = std::time(nullptr);
@@ -80,7 +82,8 @@ int run_command(const RunOptions& o) {
   // 2. Every component its own process, sharing the mission clock (epoch a little ahead, so all are up
   //    by mission time 0).
   const std::int64_t epoch = wall_now_ns() + 1'500'000'000;
-  std::vector<std::string> common{"--domain", std::to_string(domain), "--epoch-ns", std::to_string(epoch), "--rate", std::to_string(o.speed)};
+  std::vector<std::string> common{"--domain", std::to_string(domain), "--epoch-ns", std::to_string(epoch),
+                                  "--rate",   std::to_string(o.speed)};
   if (!o.profiles_file.empty()) common.insert(common.end(), {"--set", "dds.profiles_file=" + o.profiles_file});
   auto args = [&](const std::string& exe, std::vector<std::string> own) {
     std::vector<std::string> a{o.bin_dir + "/cinefleet-" + exe};
@@ -91,14 +94,19 @@ int run_command(const RunOptions& o) {
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
   ProcessGroup group;
-  bool started = group.spawn("simulator", args("simulator", {"--mission", mission_abs, "--truth-dir", out}), out + "/logs/simulator.log");
-  started = started && group.spawn("mission-controller",
-                                   args("mission-controller", {"--mission", mission_abs, "--log", out + "/mission_log.json", "--set",
-                                                               std::string("mission_controller.schedule_events=") + (o.manual_events ? "false" : "true")}),
-                                   out + "/logs/mission-controller.log");
+  bool started = group.spawn("simulator", args("simulator", {"--mission", mission_abs, "--truth-dir", out}),
+                             out + "/logs/simulator.log");
+  started =
+      started &&
+      group.spawn("mission-controller",
+                  args("mission-controller",
+                       {"--mission", mission_abs, "--log", out + "/mission_log.json", "--set",
+                        std::string("mission_controller.schedule_events=") + (o.manual_events ? "false" : "true")}),
+                  out + "/logs/mission-controller.log");
   for (const auto& d : mission.drones) {
     for (const std::string exe : {"ual", "shot-executor", "scheduler"}) {
-      started = started && group.spawn(exe + "-" + d.id, args(exe, {"--drone", d.id}), out + "/logs/" + exe + "-" + d.id + ".log");
+      started = started &&
+                group.spawn(exe + "-" + d.id, args(exe, {"--drone", d.id}), out + "/logs/" + exe + "-" + d.id + ".log");
     }
   }
   std::cout << "cinefleet run: mission " << mission.id << " on DDS domain " << domain << ", speed " << o.speed << "x, "
@@ -128,7 +136,8 @@ int run_command(const RunOptions& o) {
     }
     bool died = false;
     for (const auto& c : group.poll()) {
-      std::cerr << "cinefleet run: " << c.name << " exited with code " << c.exit_code << "; its log ends:\n" << tail(c.log, 8);
+      std::cerr << "cinefleet run: " << c.name << " exited with code " << c.exit_code << "; its log ends:\n"
+                << tail(c.log, 8);
       died = true;
     }
     if (died) {
@@ -168,8 +177,9 @@ int run_command(const RunOptions& o) {
     std::cerr << "cinefleet run: report failed: " << rep.error().message << "\n";
     return 1;
   }
-  std::cout << "cinefleet run: mission " << final_state << (final_message.empty() ? "" : " (" + final_message + ")") << " in "
-            << static_cast<int>(mission_time) << " s of mission time, " << std::fixed << std::setprecision(1) << wall << " s wall\n"
+  std::cout << "cinefleet run: mission " << final_state << (final_message.empty() ? "" : " (" + final_message + ")")
+            << " in " << static_cast<int>(mission_time) << " s of mission time, " << std::fixed << std::setprecision(1)
+            << wall << " s wall\n"
             << "report: " << out << "/report.json and " << out << "/report.png" << std::endl;
   return final_state == "completed" && killed.empty() ? 0 : 1;
 }

@@ -6,12 +6,12 @@ namespace cf::cli {
 struct RunOptions {
   std::string mission;
   double speed = 1.0;
-  std::string out_dir;        // default: out/<mission id>-<time>
-  int domain = -1;            // -1: pick a free one
-  double timeout = 900.0;     // mission seconds
-  bool manual_events = false; // do not raise manual events at their expected time
+  std::string out_dir;         // default: out/<mission id>-<time>
+  int domain = -1;             // -1: pick a free one
+  double timeout = 900.0;      // mission seconds
+  bool manual_events = false;  // do not raise manual events at their expected time
   std::string profiles_file;
-  std::string bin_dir;        // where the component executables are
+  std::string bin_dir;  // where the component executables are
 };
 
 // Runs a whole mission in simulation, each component its own process; writes the report.

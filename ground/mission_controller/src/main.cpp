@@ -8,7 +8,8 @@ std::string_view mission_controller_defaults();
 }
 
 int main(int argc, char** argv) {
-  cf::ComponentMain main("mission-controller", "Loads and plans a mission, sends the plans, raises events, follows the drones",
+  cf::ComponentMain main("mission-controller",
+                         "Loads and plans a mission, sends the plans, raises events, follows the drones",
                          cf::embedded::mission_controller_defaults());
   std::string mission_file;
   std::string log_file;
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
       for (const auto& d : load.diagnostics) msg += "\n  " + d.str();
       return cf::make_error(msg);
     }
-    return std::unique_ptr<cf::Component>(new cf::mission_controller::MissionControllerComponent(ctx, *load.mission, log_file));
+    return std::unique_ptr<cf::Component>(
+        new cf::mission_controller::MissionControllerComponent(ctx, *load.mission, log_file));
   });
 }

@@ -6,17 +6,23 @@ namespace cf::mission_controller {
 
 const char* to_string(MissionState s) {
   switch (s) {
-    case MissionState::Loading: return "loading";
-    case MissionState::Planned: return "planned";
-    case MissionState::Running: return "running";
-    case MissionState::Completed: return "completed";
-    case MissionState::Failed: return "failed";
+    case MissionState::Loading:
+      return "loading";
+    case MissionState::Planned:
+      return "planned";
+    case MissionState::Running:
+      return "running";
+    case MissionState::Completed:
+      return "completed";
+    case MissionState::Failed:
+      return "failed";
   }
   return "?";
 }
 
 bool DroneRecord::landed() const {
-  return state && (state->flight_state == FlightState::LandedDisarmed || state->flight_state == FlightState::LandedArmed);
+  return state &&
+         (state->flight_state == FlightState::LandedDisarmed || state->flight_state == FlightState::LandedArmed);
 }
 
 MissionController::MissionController(Mission mission, planner::MissionPlan plan, const ControllerSettings& settings)
@@ -57,12 +63,14 @@ void MissionController::raise(const std::string& id, double now, EventSource sou
 void MissionController::request_event(const std::string& event_id, const std::string& requester, double now,
                                       ControllerOutputs& out) {
   if (!mission_.event(event_id)) {
-    out.notices.push_back("event request '" + event_id + "' from " + requester + " refused: the mission has no such event");
+    out.notices.push_back("event request '" + event_id + "' from " + requester +
+                          " refused: the mission has no such event");
     return;
   }
   const auto it = std::find_if(raised_.begin(), raised_.end(), [&](const MissionEvent& e) { return e.id == event_id; });
   if (it != raised_.end()) {
-    out.notices.push_back("event '" + event_id + "' was already raised at t=" + std::to_string(it->time) + ": not raised again");
+    out.notices.push_back("event '" + event_id + "' was already raised at t=" + std::to_string(it->time) +
+                          ": not raised again");
     return;
   }
   raise(event_id, now, EventSource::Manual, out);
@@ -99,15 +107,17 @@ void MissionController::tick(double now, ControllerOutputs& out) {
   if (settings_.schedule_events) {
     for (const auto& e : mission_.events) {
       if (e.automatic || now < e.expected_at) continue;
-      const bool done = std::any_of(raised_.begin(), raised_.end(), [&](const MissionEvent& r) { return r.id == e.id; });
+      const bool done =
+          std::any_of(raised_.begin(), raised_.end(), [&](const MissionEvent& r) { return r.id == e.id; });
       if (!done) raise(e.id, now, EventSource::Scheduled, out);
     }
   }
   bool all_over = true;
   bool trouble = false;
   for (const auto& [id, d] : drones_) {
-    const bool finished = d.has_status && (d.scheduler == SchedulerState::Completed || d.scheduler == SchedulerState::Rejected ||
-                                           d.scheduler == SchedulerState::Emergency);
+    const bool finished =
+        d.has_status && (d.scheduler == SchedulerState::Completed || d.scheduler == SchedulerState::Rejected ||
+                         d.scheduler == SchedulerState::Emergency);
     all_over = all_over && finished && d.landed();
     trouble = trouble || d.scheduler == SchedulerState::Rejected || d.scheduler == SchedulerState::Emergency;
   }
@@ -119,7 +129,8 @@ void MissionController::tick(double now, ControllerOutputs& out) {
     if (a.state == ActionState::Done) ++shots_done;
   }
   ended_at_ = now;
-  const std::string summary = std::to_string(shots_done) + "/" + std::to_string(shots) + " shots done, all drones landed";
+  const std::string summary =
+      std::to_string(shots_done) + "/" + std::to_string(shots) + " shots done, all drones landed";
   if (trouble || shots_done < shots) {
     set_state(MissionState::Failed, summary, out);
   } else {
@@ -149,13 +160,24 @@ nlohmann::json MissionController::log() const {
   j["warnings"] = plan_.warnings;
   j["events"] = json::array();
   for (const auto& e : raised_) {
-    j["events"].push_back({{"id", e.id}, {"time", e.time}, {"source", e.source == EventSource::Manual ? "manual" : e.source == EventSource::Auto ? "auto" : "scheduled"}});
+    j["events"].push_back({{"id", e.id},
+                           {"time", e.time},
+                           {"source", e.source == EventSource::Manual ? "manual"
+                                      : e.source == EventSource::Auto ? "auto"
+                                                                      : "scheduled"}});
   }
   j["actions"] = json::array();
   for (const auto& [key, a] : actions_) {
-    j["actions"].push_back({{"drone", a.drone}, {"index", a.index}, {"id", a.id}, {"kind", cf::to_string(a.kind)},
-                            {"state", cf::to_string(a.state)}, {"start", a.start}, {"end", a.end},
-                            {"scheduled_start", a.scheduled_start}, {"lateness", a.lateness}, {"reason", a.reason}});
+    j["actions"].push_back({{"drone", a.drone},
+                            {"index", a.index},
+                            {"id", a.id},
+                            {"kind", cf::to_string(a.kind)},
+                            {"state", cf::to_string(a.state)},
+                            {"start", a.start},
+                            {"end", a.end},
+                            {"scheduled_start", a.scheduled_start},
+                            {"lateness", a.lateness},
+                            {"reason", a.reason}});
   }
   j["drones"] = json::array();
   for (const auto& [id, d] : drones_) {
@@ -170,8 +192,11 @@ nlohmann::json MissionController::log() const {
   for (const auto& p : plan_.plans) {
     json pj = {{"drone", p.drone_id}, {"actions", json::array()}};
     for (const auto& a : p.actions) {
-      pj["actions"].push_back({{"index", a.index}, {"id", a.id}, {"kind", cf::to_string(a.kind)},
-                               {"planned_start", a.planned_start}, {"planned_end", a.planned_end}});
+      pj["actions"].push_back({{"index", a.index},
+                               {"id", a.id},
+                               {"kind", cf::to_string(a.kind)},
+                               {"planned_start", a.planned_start},
+                               {"planned_end", a.planned_end}});
     }
     j["plans"].push_back(pj);
   }

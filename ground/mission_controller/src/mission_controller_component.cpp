@@ -27,19 +27,33 @@ Status MissionControllerComponent::configure() {
     fn(out);
     publish(out);
   };
-  event_request_in_ = std::make_unique<Reader<msg::EventRequest>>(p, topics::event_request, loop, [this, run](const msg::EventRequest& m) {
-    run([&](ControllerOutputs& out) { controller_->request_event(m.event_id(), m.requester(), ctx_.clock.now(), out); });
-  });
-  scheduler_status_in_ = std::make_unique<Reader<msg::SchedulerStatus>>(p, topics::scheduler_status, loop, [this, run](const msg::SchedulerStatus& m) {
-    run([&](ControllerOutputs& out) {
-      controller_->on_scheduler_status(m.drone_id(), convert::from_msg(m.state()), m.reason(), ctx_.clock.now(), out);
-    });
-  });
-  action_status_in_ = std::make_unique<Reader<msg::ActionStatus>>(p, topics::action_status, loop, [this, run](const msg::ActionStatus& m) {
-    ActionRecord a{m.drone_id(), m.action_index(), m.action_id(), convert::from_msg(m.kind()), convert::from_msg(m.state()),
-                   m.start_time(), m.end_time(), m.scheduled_start(), m.lateness(), m.reason()};
-    run([&](ControllerOutputs& out) { controller_->on_action_status(a, ctx_.clock.now(), out); });
-  });
+  event_request_in_ = std::make_unique<Reader<msg::EventRequest>>(
+      p, topics::event_request, loop, [this, run](const msg::EventRequest& m) {
+        run([&](ControllerOutputs& out) {
+          controller_->request_event(m.event_id(), m.requester(), ctx_.clock.now(), out);
+        });
+      });
+  scheduler_status_in_ = std::make_unique<Reader<msg::SchedulerStatus>>(
+      p, topics::scheduler_status, loop, [this, run](const msg::SchedulerStatus& m) {
+        run([&](ControllerOutputs& out) {
+          controller_->on_scheduler_status(m.drone_id(), convert::from_msg(m.state()), m.reason(), ctx_.clock.now(),
+                                           out);
+        });
+      });
+  action_status_in_ = std::make_unique<Reader<msg::ActionStatus>>(
+      p, topics::action_status, loop, [this, run](const msg::ActionStatus& m) {
+        ActionRecord a{m.drone_id(),
+                       m.action_index(),
+                       m.action_id(),
+                       convert::from_msg(m.kind()),
+                       convert::from_msg(m.state()),
+                       m.start_time(),
+                       m.end_time(),
+                       m.scheduled_start(),
+                       m.lateness(),
+                       m.reason()};
+        run([&](ControllerOutputs& out) { controller_->on_action_status(a, ctx_.clock.now(), out); });
+      });
   fleet_state_in_ = std::make_unique<Reader<msg::DroneState>>(
       p, topics::fleet_state, loop,
       [this](const msg::DroneState& m) { controller_->on_drone_state(convert::from_msg(m), ctx_.clock.now()); },
@@ -47,8 +61,9 @@ Status MissionControllerComponent::configure() {
   plan_out_ = std::make_unique<Writer<msg::Plan>>(p, topics::plan);
   event_out_ = std::make_unique<Writer<msg::Event>>(p, topics::event);
   mission_status_out_ = std::make_unique<Writer<msg::MissionStatus>>(p, topics::mission_status);
-  for (const Status& st : {event_request_in_->status(), scheduler_status_in_->status(), action_status_in_->status(),
-                           fleet_state_in_->status(), plan_out_->status(), event_out_->status(), mission_status_out_->status()}) {
+  for (const Status& st :
+       {event_request_in_->status(), scheduler_status_in_->status(), action_status_in_->status(),
+        fleet_state_in_->status(), plan_out_->status(), event_out_->status(), mission_status_out_->status()}) {
     if (!st) return st;
   }
   return {};

@@ -1,7 +1,8 @@
+#include "cf/mission_controller/mission_controller.hpp"
+
 #include <gtest/gtest.h>
 
 #include "cf/common/mission_loader.hpp"
-#include "cf/mission_controller/mission_controller.hpp"
 #include "cf/test/support.hpp"
 
 namespace cf::mission_controller {
@@ -73,7 +74,8 @@ TEST(MissionController, CompletesOnlyWhenEveryDroneLandedWithEveryShotDone) {
   MissionController ok(f.mission, f.plan, ControllerSettings{});
   ok.start(0.0, out);
   for (const auto& p : f.plan.plans) {
-    for (const auto& a : p.actions) ok.on_action_status({p.drone_id, a.index, a.id, a.kind, ActionState::Done, 1, 2, -1, 0, ""}, 80, out);
+    for (const auto& a : p.actions)
+      ok.on_action_status({p.drone_id, a.index, a.id, a.kind, ActionState::Done, 1, 2, -1, 0, ""}, 80, out);
     ok.on_scheduler_status(p.drone_id, SchedulerState::Completed, "", 90, out);
     ok.tick(90, out);
     EXPECT_EQ(ok.state(), MissionState::Running);  // not until the drone has landed

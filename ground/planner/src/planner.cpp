@@ -21,7 +21,9 @@ ShotSpec planned_rt(const ShotSpec& shot, const Mission& mission) {
   return s;
 }
 
-double travel_time(const Vec3& a, const Vec3& b, double speed) { return (b - a).norm() / speed; }
+double travel_time(const Vec3& a, const Vec3& b, double speed) {
+  return (b - a).norm() / speed;
+}
 
 struct DroneSlot {
   const DroneSpec* spec;
@@ -67,7 +69,8 @@ struct Search {
     late = arrive + s.arrival_margin > q.start;
     DroneSlot next = d;
     const double wait = std::max(0.0, q.start - arrive);
-    next.flight_time += (d.airborne ? 0.0 : takeoff_time()) + travel_time(from, start_pose[i].position, v) + wait + (q.end - q.start);
+    next.flight_time +=
+        (d.airborne ? 0.0 : takeoff_time()) + travel_time(from, start_pose[i].position, v) + wait + (q.end - q.start);
     next.airborne = true;
     next.free_at = std::max(arrive, q.start) + (q.end - q.start);
     next.position = end_pose[i].position;
@@ -149,7 +152,8 @@ std::vector<Sequence> build_sequences(const Mission& mission, const PlannerSetti
     const ShotSpec* prev = nullptr;
     while (cur) {
       if (prev) {
-        const double gap = (shot_pose(*cur, mission, 0).position - shot_pose(*prev, mission, prev->duration).position).norm();
+        const double gap =
+            (shot_pose(*cur, mission, 0).position - shot_pose(*prev, mission, prev->duration).position).norm();
         if (gap > settings.reposition_threshold) t += gap / (5.0 * settings.cruise_fraction);
       }
       q.shots.push_back(cur);
@@ -168,8 +172,9 @@ std::vector<Sequence> build_sequences(const Mission& mission, const PlannerSetti
 
 Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& settings, std::uint32_t revision) {
   const auto seqs = build_sequences(mission, settings);
-  Search search{mission, settings, seqs, {}, {}, {}, std::numeric_limits<int>::max(),
-                std::numeric_limits<double>::infinity(), 0, {}, 0};
+  Search search{
+      mission, settings, seqs, {}, {}, {}, std::numeric_limits<int>::max(), std::numeric_limits<double>::infinity(),
+      0,       {},       0};
   for (const auto& q : seqs) {
     search.start_pose.push_back(shot_pose(*q.shots.front(), mission, 0));
     search.end_pose.push_back(shot_pose(*q.shots.back(), mission, q.shots.back()->duration));
@@ -179,8 +184,8 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
   for (const auto& q : seqs) ++per_event[q.event];
   for (const auto& [event, n] : per_event) {
     if (n > static_cast<int>(mission.drones.size())) {
-      return make_error("cannot cover the mission: " + std::to_string(n) + " shot sequences start together on " + event +
-                        " but there are only " + std::to_string(mission.drones.size()) + " drones");
+      return make_error("cannot cover the mission: " + std::to_string(n) + " shot sequences start together on " +
+                        event + " but there are only " + std::to_string(mission.drones.size()) + " drones");
     }
   }
   std::vector<DroneSlot> drones;
@@ -207,7 +212,8 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
       continue;
     }
     const double v = d.max_speed * settings.cruise_fraction;
-    auto add = [&](ActionKind kind, std::string id, std::vector<Vec3> wps, std::optional<double> yaw, double start, double end) {
+    auto add = [&](ActionKind kind, std::string id, std::vector<Vec3> wps, std::optional<double> yaw, double start,
+                   double end) {
       PlannedAction a;
       a.index = static_cast<std::uint32_t>(plan.actions.size());
       a.id = std::move(id);
@@ -235,8 +241,9 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
           t += leg;
         }
         if (k == 0 && t + settings.arrival_margin > q.start) {
-          out.warnings.push_back(d.id + " reaches the start of " + shot.id + " at t~" + std::to_string(static_cast<int>(t)) +
-                                 " s, after its event's expected time (" + std::to_string(static_cast<int>(q.start)) + " s)");
+          out.warnings.push_back(d.id + " reaches the start of " + shot.id + " at t~" +
+                                 std::to_string(static_cast<int>(t)) + " s, after its event's expected time (" +
+                                 std::to_string(static_cast<int>(q.start)) + " s)");
         }
         if (k == 0) t = std::max(t, q.start);
         PlannedAction* a = add(ActionKind::Shoot, shot.id, {}, std::nullopt, t, t + shot.duration);

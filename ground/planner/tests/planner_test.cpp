@@ -1,7 +1,8 @@
+#include "cf/planner/planner.hpp"
+
 #include <gtest/gtest.h>
 
 #include "cf/common/mission_loader.hpp"
-#include "cf/planner/planner.hpp"
 #include "cf/test/support.hpp"
 
 namespace cf::planner {
@@ -16,14 +17,15 @@ Mission load(const std::string& text) {
 }
 
 std::string mission_text(const std::string& drones, const std::string& events, const std::string& shots) {
-  return "cinefleet: 1\nmission: {id: t}\norigin: {lat: 54.17, lon: 10.13, alt: 0}\ndrones:\n" + drones +
-         "events:\n" + events + "shots:\n" + shots;
+  return "cinefleet: 1\nmission: {id: t}\norigin: {lat: 54.17, lon: 10.13, alt: 0}\ndrones:\n" + drones + "events:\n" +
+         events + "shots:\n" + shots;
 }
 
 std::string lateral(const std::string& id, const std::string& start, double x0, const std::string& extra = "") {
-  return "  - {id: " + id + ", type: lateral, start: " + start + ", duration: 10, rt: {mode: virtual-traj, path: [{x: " +
-         std::to_string(x0) + ", y: 0}, {x: " + std::to_string(x0 + 30) + ", y: 0}], speed: 3}, st: {type: virtual}, params: {y_0: -10, z_0: 5}" +
-         extra + "}\n";
+  return "  - {id: " + id + ", type: lateral, start: " + start +
+         ", duration: 10, rt: {mode: virtual-traj, path: [{x: " + std::to_string(x0) +
+         ", y: 0}, {x: " + std::to_string(x0 + 30) +
+         ", y: 0}], speed: 3}, st: {type: virtual}, params: {y_0: -10, z_0: 5}" + extra + "}\n";
 }
 
 const std::string kTwoDrones = "  - {id: d1, home: {x: 0, y: -20}}\n  - {id: d2, home: {x: 5, y: -20}}\n";
@@ -41,7 +43,8 @@ TEST(Planner, ConcurrentShotsGoToDifferentDronesWithTakeOffGoToAndLand) {
   ASSERT_TRUE(plan.ok()) << plan.error().message;
   EXPECT_NE(plan->shot_drone.at("a"), plan->shot_drone.at("b"));
   for (const auto& p : plan->plans) {
-    EXPECT_EQ(kinds(p), (std::vector{ActionKind::TakeOff, ActionKind::GoTo, ActionKind::Shoot, ActionKind::GoTo, ActionKind::Land}));
+    EXPECT_EQ(kinds(p), (std::vector{ActionKind::TakeOff, ActionKind::GoTo, ActionKind::Shoot, ActionKind::GoTo,
+                                     ActionKind::Land}));
     // The go-to ends exactly at the shot's start pose: RT start + 10 m to its right, 5 m up.
     const auto& go = p.actions[1].navigation.waypoints.back();
     const double x0 = p.actions[2].shot.id == "a" ? 0.0 : 40.0;
@@ -61,16 +64,19 @@ TEST(Planner, PinsAreRespected) {
 }
 
 TEST(Planner, RefusesMoreConcurrentSequencesThanDrones) {
-  const Mission m = load(mission_text(kTwoDrones, "  - {id: GO, expected_at: 30}\n",
-                                      lateral("a", "{event: GO}", 0) + lateral("b", "{event: GO}", 40) + lateral("c", "{event: GO}", 80)));
+  const Mission m = load(
+      mission_text(kTwoDrones, "  - {id: GO, expected_at: 30}\n",
+                   lateral("a", "{event: GO}", 0) + lateral("b", "{event: GO}", 40) + lateral("c", "{event: GO}", 80)));
   const auto plan = plan_mission(m, PlannerSettings{});
   ASSERT_FALSE(plan.ok());
-  EXPECT_NE(plan.error().message.find("3 shot sequences start together on GO but there are only 2 drones"), std::string::npos);
+  EXPECT_NE(plan.error().message.find("3 shot sequences start together on GO but there are only 2 drones"),
+            std::string::npos);
 }
 
 TEST(Planner, RefusesConcurrentSequencesPinnedToTheSameDrone) {
-  const Mission m = load(mission_text(kTwoDrones, "  - {id: GO, expected_at: 30}\n",
-                                      lateral("a", "{event: GO}", 0, ", drone: d1") + lateral("b", "{event: GO}", 40, ", drone: d1")));
+  const Mission m = load(
+      mission_text(kTwoDrones, "  - {id: GO, expected_at: 30}\n",
+                   lateral("a", "{event: GO}", 0, ", drone: d1") + lateral("b", "{event: GO}", 40, ", drone: d1")));
   const auto plan = plan_mission(m, PlannerSettings{});
   ASSERT_FALSE(plan.ok());
   EXPECT_NE(plan.error().message.find("d1: busy until"), std::string::npos) << plan.error().message;
@@ -78,23 +84,24 @@ TEST(Planner, RefusesConcurrentSequencesPinnedToTheSameDrone) {
 }
 
 TEST(Planner, RefusesWhatTheBatteryCannotFly) {
-  const Mission m = load(mission_text("  - {id: d1, home: {x: 0, y: -20}, battery: 0.02}\n", "  - {id: GO, expected_at: 30}\n",
-                                      lateral("a", "{event: GO}", 0)));
+  const Mission m = load(mission_text("  - {id: d1, home: {x: 0, y: -20}, battery: 0.02}\n",
+                                      "  - {id: GO, expected_at: 30}\n", lateral("a", "{event: GO}", 0)));
   const auto plan = plan_mission(m, PlannerSettings{});
   ASSERT_FALSE(plan.ok());
   EXPECT_NE(plan.error().message.find("battery allows"), std::string::npos) << plan.error().message;
 }
 
 TEST(Planner, OneDroneFliesSequentialEventsAndChainedShotsInOrder) {
-  const Mission m = load(mission_text("  - {id: d1, home: {x: 0, y: -20}}\n",
-                                      "  - {id: GO, expected_at: 30}\n  - {id: LATER, expected_at: 200}\n",
-                                      lateral("a", "{event: GO}", 0) + lateral("a2", "{after: a}", 100) + lateral("b", "{event: LATER}", 0)));
+  const Mission m = load(mission_text(
+      "  - {id: d1, home: {x: 0, y: -20}}\n", "  - {id: GO, expected_at: 30}\n  - {id: LATER, expected_at: 200}\n",
+      lateral("a", "{event: GO}", 0) + lateral("a2", "{after: a}", 100) + lateral("b", "{event: LATER}", 0)));
   const auto plan = plan_mission(m, PlannerSettings{});
   ASSERT_TRUE(plan.ok()) << plan.error().message;
   const auto& p = plan->plans.front();
   std::vector<std::string> ids;
   for (const auto& a : p.actions) ids.push_back(a.id);
-  EXPECT_EQ(ids, (std::vector<std::string>{"take-off", "go-to-a", "a", "go-to-a2", "a2", "go-to-b", "b", "go-to-home", "land"}));
+  EXPECT_EQ(ids, (std::vector<std::string>{"take-off", "go-to-a", "a", "go-to-a2", "a2", "go-to-b", "b", "go-to-home",
+                                           "land"}));
   EXPECT_EQ(p.actions[4].shot.start_event, "");  // the chained shot starts when `a` ends
   EXPECT_EQ(p.actions[6].shot.start_event, "LATER");
 }

@@ -14,7 +14,8 @@ class IdealRt {
   }
   RtFrame at(double t, double tau) {
     switch (shot_.rt_mode) {
-      case RtMode::VirtualTraj: return rt_.frame_at(tau);
+      case RtMode::VirtualTraj:
+        return rt_.frame_at(tau);
       case RtMode::VirtualPath: {
         RtFrame f;
         const auto target = truth_.target_at(shot_.rt_target, t);
@@ -46,7 +47,9 @@ class IdealRt {
   double heading_;
 };
 
-double rms(double sum_sq, std::size_t n) { return n > 0 ? std::sqrt(sum_sq / static_cast<double>(n)) : 0.0; }
+double rms(double sum_sq, std::size_t n) {
+  return n > 0 ? std::sqrt(sum_sq / static_cast<double>(n)) : 0.0;
+}
 
 }  // namespace
 

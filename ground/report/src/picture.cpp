@@ -10,10 +10,13 @@ namespace {
 
 using nlohmann::json;
 
-const cv::Scalar kDroneColours[] = {{200, 90, 30}, {40, 40, 210}, {40, 150, 40}, {0, 140, 255}, {160, 40, 160}, {120, 120, 0}};
+const cv::Scalar kDroneColours[] = {{200, 90, 30}, {40, 40, 210},  {40, 150, 40},
+                                    {0, 140, 255}, {160, 40, 160}, {120, 120, 0}};
 const cv::Scalar kBlack(30, 30, 30), kGrey(150, 150, 150), kLight(225, 225, 225), kWhite(255, 255, 255);
 
-cv::Scalar colour(std::size_t i) { return kDroneColours[i % std::size(kDroneColours)]; }
+cv::Scalar colour(std::size_t i) {
+  return kDroneColours[i % std::size(kDroneColours)];
+}
 
 cv::Scalar lighter(const cv::Scalar& c, double f) {
   return {c[0] + (255 - c[0]) * f, c[1] + (255 - c[1]) * f, c[2] + (255 - c[2]) * f};
@@ -59,7 +62,8 @@ void top_view(cv::Mat& img, const cv::Rect& area, const Mission& mission, const 
   pts.insert(pts.end(), mission.map.geofence.begin(), mission.map.geofence.end());
   double xmin = 1e9, xmax = -1e9, ymin = 1e9, ymax = -1e9;
   for (const auto& p : pts) {
-    xmin = std::min(xmin, p.x()), xmax = std::max(xmax, p.x()), ymin = std::min(ymin, p.y()), ymax = std::max(ymax, p.y());
+    xmin = std::min(xmin, p.x()), xmax = std::max(xmax, p.x()), ymin = std::min(ymin, p.y()),
+    ymax = std::max(ymax, p.y());
   }
   if (pts.empty()) xmin = ymin = -10, xmax = ymax = 10;
   const double margin = 0.08 * std::max(xmax - xmin, ymax - ymin) + 5;
@@ -101,14 +105,17 @@ void top_view(cv::Mat& img, const cv::Rect& area, const Mission& mission, const 
   }
   // RT paths (dashed, with the shot's name) and the targets' true paths.
   for (const auto& s : mission.shots) {
-    for (std::size_t i = 0; i + 1 < s.rt_path.size(); ++i) dashed(img, v(s.rt_path[i]), v(s.rt_path[i + 1]), kBlack, 1, 6);
+    for (std::size_t i = 0; i + 1 < s.rt_path.size(); ++i)
+      dashed(img, v(s.rt_path[i]), v(s.rt_path[i + 1]), kBlack, 1, 6);
     if (s.rt_path.size() >= 2) {
-      cv::arrowedLine(img, v(s.rt_path[s.rt_path.size() - 2]), v(s.rt_path.back()), kBlack, 1, cv::LINE_AA, 0, 0.5 * 12 / std::max(12.0, cv::norm(v(s.rt_path.back()) - v(s.rt_path[s.rt_path.size() - 2]))));
+      cv::arrowedLine(img, v(s.rt_path[s.rt_path.size() - 2]), v(s.rt_path.back()), kBlack, 1, cv::LINE_AA, 0,
+                      0.5 * 12 / std::max(12.0, cv::norm(v(s.rt_path.back()) - v(s.rt_path[s.rt_path.size() - 2]))));
     }
     if (!s.rt_path.empty()) cv::circle(img, v(s.rt_path.front()), 3, kBlack, cv::FILLED);
   }
   for (const auto& [id, track] : truth.targets) {
-    for (std::size_t i = 1; i < track.size(); i += 1) cv::line(img, v(track[i - 1].p), v(track[i].p), cv::Scalar(140, 60, 140), 1, cv::LINE_AA);
+    for (std::size_t i = 1; i < track.size(); i += 1)
+      cv::line(img, v(track[i - 1].p), v(track[i].p), cv::Scalar(140, 60, 140), 1, cv::LINE_AA);
     if (!track.empty()) text(img, "target " + id, v(track.back().p) + cv::Point(5, 12), 0.4, cv::Scalar(140, 60, 140));
   }
   // Drone paths: thin in transit, thick while shooting; homes as squares.
@@ -125,7 +132,8 @@ void top_view(cv::Mat& img, const cv::Rect& area, const Mission& mission, const 
       }
       const auto& track = it->second;
       for (std::size_t i = 1; i < track.size(); ++i) {
-        const bool shooting = std::any_of(shots.begin(), shots.end(), [&](const auto& s) { return track[i].t >= s.first && track[i].t <= s.second; });
+        const bool shooting = std::any_of(
+            shots.begin(), shots.end(), [&](const auto& s) { return track[i].t >= s.first && track[i].t <= s.second; });
         cv::line(img, v(track[i - 1].p), v(track[i].p), shooting ? c : lighter(c, 0.45), shooting ? 4 : 1, cv::LINE_AA);
       }
     }
@@ -182,16 +190,25 @@ void timeline(cv::Mat& img, const cv::Rect& area, const Mission& mission, const 
       if (kind == "shoot" && prev_end >= 0 && s > prev_end + 0.5) {
         const cv::Rect wait(tx(prev_end), y + 10, std::max(1, tx(s) - tx(prev_end)), row_h - 20);
         cv::rectangle(img, wait, cv::Scalar(190, 240, 250), cv::FILLED);
-        for (int hx = wait.x; hx < wait.x + wait.width; hx += 6) cv::line(img, {hx, wait.y + wait.height}, {std::min(hx + 6, wait.x + wait.width), wait.y}, cv::Scalar(60, 170, 210), 1);
+        for (int hx = wait.x; hx < wait.x + wait.width; hx += 6)
+          cv::line(img, {hx, wait.y + wait.height}, {std::min(hx + 6, wait.x + wait.width), wait.y},
+                   cv::Scalar(60, 170, 210), 1);
         if (wait.width > 30) text(img, "wait", {wait.x + 2, wait.y + wait.height - 3}, 0.33, kBlack);
       }
-      const cv::Rect bar(tx(s), y + (kind == "shoot" ? 4 : 10), std::max(2, tx(e) - tx(s)), row_h - (kind == "shoot" ? 8 : 20));
-      const cv::Scalar fill = kind == "shoot" ? c : kind == "take-off" || kind == "land" ? cv::Scalar(110, 110, 110) : cv::Scalar(185, 185, 185);
+      const cv::Rect bar(tx(s), y + (kind == "shoot" ? 4 : 10), std::max(2, tx(e) - tx(s)),
+                         row_h - (kind == "shoot" ? 8 : 20));
+      const cv::Scalar fill = kind == "shoot"                        ? c
+                              : kind == "take-off" || kind == "land" ? cv::Scalar(110, 110, 110)
+                                                                     : cv::Scalar(185, 185, 185);
       cv::rectangle(img, bar, a["state"] == "failed" ? cv::Scalar(0, 0, 200) : fill, cv::FILLED);
       cv::rectangle(img, bar, kBlack, 1);
-      std::string label = kind == "shoot" ? a["id"].get<std::string>() : kind == "take-off" ? "T/O" : kind == "land" ? "L" : "";
+      std::string label = kind == "shoot"      ? a["id"].get<std::string>()
+                          : kind == "take-off" ? "T/O"
+                          : kind == "land"     ? "L"
+                                               : "";
       if (!label.empty() && bar.width > 8 * static_cast<int>(label.size()) / 2) {
-        text(img, label, {bar.x + 3, bar.y + bar.height / 2 + 5}, 0.4, kind == "shoot" ? kWhite : kBlack, kind == "shoot" ? 2 : 1);
+        text(img, label, {bar.x + 3, bar.y + bar.height / 2 + 5}, 0.4, kind == "shoot" ? kWhite : kBlack,
+             kind == "shoot" ? 2 : 1);
       }
       prev_end = e;
     }
@@ -199,13 +216,15 @@ void timeline(cv::Mat& img, const cv::Rect& area, const Mission& mission, const 
   for (const auto& e : log.value("events", json::array())) {
     const int x = tx(e["time"].get<double>());
     dashed(img, {x, area.y - 6}, {x, axis_y}, cv::Scalar(0, 0, 220), 2, 5);
-    text(img, e["id"].get<std::string>() + " t=" + std::to_string(static_cast<int>(e["time"].get<double>())), {x + 4, area.y - 8}, 0.42, cv::Scalar(0, 0, 220), 1);
+    text(img, e["id"].get<std::string>() + " t=" + std::to_string(static_cast<int>(e["time"].get<double>())),
+         {x + 4, area.y - 8}, 0.42, cv::Scalar(0, 0, 220), 1);
   }
 }
 
 }  // namespace
 
-Status draw_report(const Mission& mission, const json& log, const json& report, const Truth& truth, const std::string& png_file) {
+Status draw_report(const Mission& mission, const json& log, const json& report, const Truth& truth,
+                   const std::string& png_file) {
   const int W = 1400, H = 1050;
   cv::Mat img(H, W, CV_8UC3, kWhite);
   const bool ok = report.value("completed", false);
@@ -218,7 +237,8 @@ Status draw_report(const Mission& mission, const json& log, const json& report, 
     sub += buf;
   }
   text(img, sub, {20, 58}, 0.5, kBlack);
-  text(img, "Top view (ENU): drone paths thin in transit, thick while shooting; dashed: RT paths; squares: homes", {20, 84}, 0.45, kGrey);
+  text(img, "Top view (ENU): drone paths thin in transit, thick while shooting; dashed: RT paths; squares: homes",
+       {20, 84}, 0.45, kGrey);
   top_view(img, cv::Rect(40, 100, W - 440, 600), mission, log, truth);
   // Shot table on the right.
   int y = 120;
@@ -228,8 +248,8 @@ Status draw_report(const Mission& mission, const json& log, const json& report, 
     char line[160];
     const double pe = s.value("position_error_rms_settled_m", -1.0);
     const double pt = s.value("pointing_error_rms_settled_deg", -1.0);
-    std::snprintf(line, sizeof line, "%s (%s) %s", s["id"].get<std::string>().c_str(), s["type"].get<std::string>().c_str(),
-                  s["status"].get<std::string>().c_str());
+    std::snprintf(line, sizeof line, "%s (%s) %s", s["id"].get<std::string>().c_str(),
+                  s["type"].get<std::string>().c_str(), s["status"].get<std::string>().c_str());
     text(img, line, {W - 380, y}, 0.45, s["status"] == "done" ? kBlack : cv::Scalar(0, 0, 200));
     if (pe >= 0) {
       y += 18;
@@ -245,10 +265,12 @@ Status draw_report(const Mission& mission, const json& log, const json& report, 
     char line[160];
     std::snprintf(line, sizeof line, "%s  %s  battery %.0f%%  %.0f m", d["id"].get<std::string>().c_str(),
                   d.value("landed", false) ? "landed" : "NOT landed",
-                  d["battery_end"].is_number() ? d["battery_end"].get<double>() * 100 : 0.0, d.value("distance_m", 0.0));
+                  d["battery_end"].is_number() ? d["battery_end"].get<double>() * 100 : 0.0,
+                  d.value("distance_m", 0.0));
     text(img, line, {W - 380, y}, 0.42, colour(di++));
   }
-  text(img, "Timeline: grey = navigation (T/O take-off, L land), colour = shots, hatched = waiting for the event", {20, 745}, 0.45, kGrey);
+  text(img, "Timeline: grey = navigation (T/O take-off, L land), colour = shots, hatched = waiting for the event",
+       {20, 745}, 0.45, kGrey);
   timeline(img, cv::Rect(40, 775, W - 80, 250), mission, log);
   if (!cv::imwrite(png_file, img)) return make_error("cannot write " + png_file);
   return {};

@@ -1,7 +1,7 @@
+#include "cf/report/report.hpp"
+
 #include <filesystem>
 #include <fstream>
-
-#include "cf/report/report.hpp"
 
 namespace cf::report {
 
@@ -27,7 +27,8 @@ Result<json> build_report(const Mission& mission, const json& log, const Truth& 
   r["shots"] = json::array();
   std::map<std::string, std::vector<double>> start_offsets;  // event -> actual start - (event time + delay)
   for (const auto& shot : mission.shots) {
-    json s = {{"id", shot.id}, {"type", to_string(shot.type)}, {"drone", nullptr}, {"status", "not-planned"},
+    json s = {{"id", shot.id},    {"type", to_string(shot.type)},
+              {"drone", nullptr}, {"status", "not-planned"},
               {"start", nullptr}, {"end", nullptr}};
     for (const auto& a : log.value("actions", json::array())) {
       if (a["kind"] != "shoot" || a["id"] != shot.id) continue;

@@ -18,7 +18,8 @@ double num(const std::vector<std::string>& c, std::size_t i) {
   const std::string& cell = c.at(i);
   char* end = nullptr;
   const double v = std::strtod(cell.c_str(), &end);
-  if (end == cell.c_str()) throw std::invalid_argument("column " + std::to_string(i + 1) + " is not a number: '" + cell + "'");
+  if (end == cell.c_str())
+    throw std::invalid_argument("column " + std::to_string(i + 1) + " is not a number: '" + cell + "'");
   return v;
 }
 

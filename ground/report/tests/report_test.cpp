@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "cf/report/report.hpp"
+
+#include <gtest/gtest.h>
 
 namespace cf::report {
 namespace {

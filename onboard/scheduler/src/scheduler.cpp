@@ -21,11 +21,14 @@ Status validate_plan(const DronePlan& plan) {
       case ActionKind::GoTo:
         if (a.navigation.waypoints.empty()) return make_error(where + ": " + to_string(a.kind) + " without a waypoint");
         break;
-      case ActionKind::Land: break;
+      case ActionKind::Land:
+        break;
       case ActionKind::Shoot:
         if (!(a.shot.duration > 0)) return make_error(where + ": shot duration must be > 0");
-        if (a.shot.rt_path.empty() && a.shot.rt_mode != RtMode::ActualTarget) return make_error(where + ": shot without an RT path");
-        if (!std::isfinite(a.shot.start_delay) || a.shot.start_delay < 0) return make_error(where + ": bad start delay");
+        if (a.shot.rt_path.empty() && a.shot.rt_mode != RtMode::ActualTarget)
+          return make_error(where + ": shot without an RT path");
+        if (!std::isfinite(a.shot.start_delay) || a.shot.start_delay < 0)
+          return make_error(where + ": bad start delay");
         for (const auto& p : a.shot.rt_path) {
           if (!all_finite(p)) return make_error(where + ": non-finite RT point");
         }
@@ -49,7 +52,9 @@ void Scheduler::on_plan(const DronePlan& plan, double now, SchedulerOutputs& out
   if (plan.drone_id != drone_id_) return;
   if (has_plan_ && plan.revision <= revision_) return;  // a duplicate or an older plan
   if (auto st = validate_plan(plan); !st) {
-    if (!has_plan_) set_state(SchedulerState::Rejected, "plan revision " + std::to_string(plan.revision) + " rejected: " + st.error().message, out);
+    if (!has_plan_)
+      set_state(SchedulerState::Rejected,
+                "plan revision " + std::to_string(plan.revision) + " rejected: " + st.error().message, out);
     return;
   }
   const bool running = state_ == SchedulerState::Running && current_ >= 0;
@@ -103,9 +108,11 @@ void Scheduler::tick(double now, SchedulerOutputs& out) {
     return;
   }
   const auto& first = actions_.front();
-  const bool landed = vehicle_->flight_state == FlightState::LandedDisarmed || vehicle_->flight_state == FlightState::LandedArmed;
+  const bool landed =
+      vehicle_->flight_state == FlightState::LandedDisarmed || vehicle_->flight_state == FlightState::LandedArmed;
   if (landed && first.kind != ActionKind::TakeOff) {
-    set_state(SchedulerState::Rejected, "plan starts with " + std::string(to_string(first.kind)) + " but the drone is on the ground", out);
+    set_state(SchedulerState::Rejected,
+              "plan starts with " + std::string(to_string(first.kind)) + " but the drone is on the ground", out);
     return;
   }
   set_state(SchedulerState::Running, "", out);
@@ -151,7 +158,8 @@ void Scheduler::start_shot(std::size_t i, double scheduled, double now, Schedule
   const bool by_event = !actions_[i].shot.start_event.empty();
   p.scheduled_start = by_event ? scheduled : -1.0;
   p.lateness = by_event ? std::max(0.0, now - scheduled) : 0.0;
-  if (p.lateness > kLateTolerance) p.reason = "event arrived late: started " + std::to_string(p.lateness) + " s after event time + delay";
+  if (p.lateness > kLateTolerance)
+    p.reason = "event arrived late: started " + std::to_string(p.lateness) + " s after event time + delay";
   p.state = ActionState::Running;
   out.actions.push_back(p);
   order(ExecutorOrderKind::StartShot, i, std::max(scheduled, now), out);
@@ -226,7 +234,8 @@ void Scheduler::on_executor_report(const ExecutorReport& report, double now, Sch
       order(ExecutorOrderKind::Navigate, land.index, now, out);
       break;
     }
-    default: break;
+    default:
+      break;
   }
 }
 

@@ -45,7 +45,9 @@ Status SchedulerComponent::configure() {
   executor_status_in_ = std::make_unique<Reader<msg::ExecutorStatus>>(
       p, topics::executor_status, loop, [this, run](const msg::ExecutorStatus& m) {
         if (m.drone_id() != drone_id_) return;
-        run([&](SchedulerOutputs& out) { scheduler_->on_executor_report(convert::from_msg(m), ctx_.clock.now(), out); });
+        run([&](SchedulerOutputs& out) {
+          scheduler_->on_executor_report(convert::from_msg(m), ctx_.clock.now(), out);
+        });
       });
   vehicle_state_in_ = std::make_unique<Reader<msg::DroneState>>(
       p, topics::vehicle_state, loop,
@@ -56,8 +58,9 @@ Status SchedulerComponent::configure() {
   executor_command_out_ = std::make_unique<Writer<msg::ExecutorCommand>>(p, topics::executor_command);
   action_status_out_ = std::make_unique<Writer<msg::ActionStatus>>(p, topics::action_status);
   scheduler_status_out_ = std::make_unique<Writer<msg::SchedulerStatus>>(p, topics::scheduler_status);
-  for (const Status& st : {plan_in_->status(), event_in_->status(), executor_status_in_->status(), vehicle_state_in_->status(),
-                           executor_command_out_->status(), action_status_out_->status(), scheduler_status_out_->status()}) {
+  for (const Status& st :
+       {plan_in_->status(), event_in_->status(), executor_status_in_->status(), vehicle_state_in_->status(),
+        executor_command_out_->status(), action_status_out_->status(), scheduler_status_out_->status()}) {
     if (!st) return st;
   }
   return {};
@@ -78,7 +81,9 @@ Status SchedulerComponent::activate() {
   return {};
 }
 
-void SchedulerComponent::deactivate() { publish_status(); }
+void SchedulerComponent::deactivate() {
+  publish_status();
+}
 
 void SchedulerComponent::publish(const SchedulerOutputs& out) {
   const double now = ctx_.clock.now();
@@ -100,7 +105,8 @@ void SchedulerComponent::publish(const SchedulerOutputs& out) {
     action_status_out_->write(m);
   }
   if (out.status_changed) {
-    spdlog::info("scheduler {}{}{}", to_string(scheduler_->state()), scheduler_->reason().empty() ? "" : ": ", scheduler_->reason());
+    spdlog::info("scheduler {}{}{}", to_string(scheduler_->state()), scheduler_->reason().empty() ? "" : ": ",
+                 scheduler_->reason());
     publish_status();
   }
 }

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "cf/scheduler/scheduler.hpp"
+
+#include <gtest/gtest.h>
 
 namespace cf::scheduler {
 namespace {
@@ -45,14 +45,33 @@ VehicleState healthy(FlightState fs = FlightState::LandedDisarmed) {
   return s;
 }
 
+MissionEvent event(const std::string& id, double time) {
+  MissionEvent e;
+  e.id = id;
+  e.time = time;
+  return e;
+}
+
+ExecutorReport report(const ExecutorOrder& o, ActionState state, double start, double end,
+                      const std::string& reason = "") {
+  ExecutorReport r;
+  r.command_seq = o.seq;
+  r.action_index = o.action.index;
+  r.state = state;
+  r.start_time = start;
+  r.end_time = end;
+  r.reason = reason;
+  return r;
+}
+
 ExecutorReport done(const ExecutorOrder& o, double start, double end) {
-  return {o.seq, o.action.index, ActionState::Done, start, end, ""};
+  return report(o, ActionState::Done, start, end);
 }
 
 TEST(Scheduler, WaitsForAHealthyVehicleBeforeMoving) {
   Scheduler s("d1", SchedulerSettings{});
   SchedulerOutputs out;
-  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), nav(1, ActionKind::Land, {})}), 0.0, out);
+  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), nav(1, ActionKind::Land, Vec3::Zero())}), 0.0, out);
   EXPECT_TRUE(out.orders.empty());
   VehicleState low = healthy();
   low.battery = 0.1;
@@ -103,7 +122,8 @@ TEST(Scheduler, ShotWaitsAtItsStartPoseAndStartsAtEventTimePlusDelay) {
   Scheduler s("d1", SchedulerSettings{});
   SchedulerOutputs out;
   s.on_vehicle_state(healthy(), 0.0);
-  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), shot(1, "s", "GO", 2.0), nav(2, ActionKind::Land, {})}), 0.0, out);
+  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), shot(1, "s", "GO", 2.0), nav(2, ActionKind::Land, Vec3::Zero())}),
+            0.0, out);
   const ExecutorOrder takeoff = out.orders.back();
   out = {};
   s.on_executor_report(done(takeoff, 0.0, 6.0), 6.0, out);
@@ -112,7 +132,7 @@ TEST(Scheduler, ShotWaitsAtItsStartPoseAndStartsAtEventTimePlusDelay) {
   EXPECT_EQ(s.progress()[1].state, ActionState::WaitingEvent);
   // Act: the event happened at t = 20.00 and reached this drone 0.3 s later.
   out = {};
-  s.on_event({"GO", 20.0, EventSource::Manual}, 20.3, out);
+  s.on_event(event("GO", 20.0), 20.3, out);
   // Assert: the shot is ordered to start at 22.0, not 22.3; no lateness.
   ASSERT_EQ(out.orders.size(), 1u);
   EXPECT_EQ(out.orders[0].kind, ExecutorOrderKind::StartShot);
@@ -128,7 +148,7 @@ TEST(Scheduler, LateEventStartsAtOnceAndReportsTheLateness) {
   s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), shot(1, "s", "GO", 0.0)}), 0.0, out);
   const ExecutorOrder takeoff = out.orders.back();
   out = {};
-  s.on_event({"GO", 3.0, EventSource::Manual}, 3.0, out);  // while still taking off
+  s.on_event(event("GO", 3.0), 3.0, out);  // while still taking off
   s.on_executor_report(done(takeoff, 0.0, 7.5), 7.5, out);
   ASSERT_EQ(out.orders.back().kind, ExecutorOrderKind::StartShot);
   EXPECT_DOUBLE_EQ(out.orders.back().start_time, 7.5);
@@ -139,15 +159,16 @@ TEST(Scheduler, DuplicateEventTriggersOnce) {
   Scheduler s("d1", SchedulerSettings{});
   SchedulerOutputs out;
   s.on_vehicle_state(healthy(), 0.0);
-  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), shot(1, "a", "GO", 0), shot(2, "b", "GO", 0)}), 0.0, out);
+  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), shot(1, "a", "GO", 0), shot(2, "b", "GO", 0)}), 0.0,
+            out);
   const ExecutorOrder takeoff = out.orders.back();
   s.on_executor_report(done(takeoff, 0, 5), 5.0, out);
   out = {};
-  s.on_event({"GO", 10.0, EventSource::Manual}, 10.0, out);
+  s.on_event(event("GO", 10.0), 10.0, out);
   const ExecutorOrder a = out.orders.back();
   out = {};
   s.on_executor_report(done(a, 10, 20), 20.0, out);  // shot b waits for GO, which already happened
-  s.on_event({"GO", 30.0, EventSource::Manual}, 30.0, out);  // a duplicate with another time
+  s.on_event(event("GO", 30.0), 30.0, out);          // a duplicate with another time
   ASSERT_EQ(out.orders.size(), 1u);
   EXPECT_DOUBLE_EQ(out.orders[0].start_time, 20.0);
   EXPECT_DOUBLE_EQ(s.progress()[2].lateness, 10.0);
@@ -157,7 +178,7 @@ TEST(Scheduler, StaleExecutorReportsAreIgnoredAndTheLastDoneCompletes) {
   Scheduler s("d1", SchedulerSettings{});
   SchedulerOutputs out;
   s.on_vehicle_state(healthy(), 0.0);
-  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), nav(1, ActionKind::Land, {})}), 0.0, out);
+  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), nav(1, ActionKind::Land, Vec3::Zero())}), 0.0, out);
   ExecutorOrder takeoff = out.orders.back();
   ExecutorOrder stale = takeoff;
   stale.seq = 999;
@@ -174,11 +195,13 @@ TEST(Scheduler, FailedNavigationLandsInPlace) {
   Scheduler s("d1", SchedulerSettings{});
   SchedulerOutputs out;
   s.on_vehicle_state(healthy(), 0.0);
-  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), nav(1, ActionKind::GoTo, {50, 0, 10}), nav(2, ActionKind::Land, {})}), 0.0, out);
+  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), nav(1, ActionKind::GoTo, {50, 0, 10}),
+                       nav(2, ActionKind::Land, Vec3::Zero())}),
+            0.0, out);
   s.on_executor_report(done(out.orders.back(), 0, 5), 5.0, out);
   const ExecutorOrder go = out.orders.back();
   out = {};
-  s.on_executor_report({go.seq, 1, ActionState::Failed, 5, 40, "go-to did not arrive in time"}, 40.0, out);
+  s.on_executor_report(report(go, ActionState::Failed, 5, 40, "go-to did not arrive in time"), 40.0, out);
   EXPECT_EQ(s.state(), SchedulerState::Emergency);
   ASSERT_EQ(out.orders.size(), 1u);
   EXPECT_EQ(out.orders[0].action.kind, ActionKind::Land);

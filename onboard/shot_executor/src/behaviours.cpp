@@ -14,26 +14,35 @@ double horizontal_bearing(const Vec3& from, const Vec3& to, double fallback) {
 
 double framing_zoom(Framing f) {
   switch (f) {
-    case Framing::ExtremeLong: return 1.0;
-    case Framing::VeryLong: return 1.5;
-    case Framing::Long: return 2.0;
-    case Framing::Medium: return 3.0;
-    case Framing::MediumCloseUp: return 4.0;
-    case Framing::CloseUp: return 6.0;
-    case Framing::OverTheShoulder: return 3.0;
+    case Framing::ExtremeLong:
+      return 1.0;
+    case Framing::VeryLong:
+      return 1.5;
+    case Framing::Long:
+      return 2.0;
+    case Framing::Medium:
+      return 3.0;
+    case Framing::MediumCloseUp:
+      return 4.0;
+    case Framing::CloseUp:
+      return 6.0;
+    case Framing::OverTheShoulder:
+      return 3.0;
   }
   return 1.0;
 }
 
 void TakeOffBehaviour::activate(const Inputs& in, double now, ExecutorOutputs& out) {
   started_ = now;
-  target_z_ = action_.navigation.waypoints.empty() ? in.vehicle.position.z() + 10.0 : action_.navigation.waypoints.back().z();
+  target_z_ =
+      action_.navigation.waypoints.empty() ? in.vehicle.position.z() + 10.0 : action_.navigation.waypoints.back().z();
   out.vehicle = VehicleRequest{VehicleRequest::Kind::TakeOff, Vec3(0, 0, target_z_ - in.vehicle.position.z()), 0, 0};
 }
 
 BehaviourResult TakeOffBehaviour::run(const Inputs& in, double now, double, ExecutorOutputs& out) {
   const auto fs = in.vehicle.flight_state;
-  if (fs == FlightState::FlyingAuto && std::abs(in.vehicle.position.z() - target_z_) < s_.takeoff_tolerance) return {Progress::Done, ""};
+  if (fs == FlightState::FlyingAuto && std::abs(in.vehicle.position.z() - target_z_) < s_.takeoff_tolerance)
+    return {Progress::Done, ""};
   if (fs == FlightState::Emergency) return {Progress::Failed, "vehicle in emergency during take-off"};
   // The vehicle layer may have refused (still landed-disarmed): ask again once a second.
   if (fs == FlightState::LandedDisarmed && now - started_ > 1.0 && std::fmod(now - started_, 1.0) < 0.03) {
@@ -68,12 +77,14 @@ void GoToBehaviour::activate(const Inputs& in, double now, ExecutorOutputs& out)
 BehaviourResult GoToBehaviour::run(const Inputs& in, double now, double, ExecutorOutputs& out) {
   const auto& wps = action_.navigation.waypoints;
   if (wps.empty()) return {Progress::Done, ""};
-  if (in.vehicle.flight_state != FlightState::FlyingAuto) return {Progress::Failed, std::string("go-to while ") + to_string(in.vehicle.flight_state)};
-  const bool reached = (in.vehicle.position - wps[next_]).norm() < s_.arrival_radius &&
-                       in.vehicle.velocity.norm() < s_.arrival_speed;
+  if (in.vehicle.flight_state != FlightState::FlyingAuto)
+    return {Progress::Failed, std::string("go-to while ") + to_string(in.vehicle.flight_state)};
+  const bool reached =
+      (in.vehicle.position - wps[next_]).norm() < s_.arrival_radius && in.vehicle.velocity.norm() < s_.arrival_speed;
   if (reached) {
     if (next_ + 1 == wps.size()) {
-      const bool yaw_ok = !action_.navigation.yaw || std::abs(wrap_angle(*action_.navigation.yaw - in.vehicle.yaw)) < deg2rad(8);
+      const bool yaw_ok =
+          !action_.navigation.yaw || std::abs(wrap_angle(*action_.navigation.yaw - in.vehicle.yaw)) < deg2rad(8);
       if (yaw_ok) return {Progress::Done, ""};
     } else {
       send(++next_, in, out);
@@ -94,7 +105,8 @@ BehaviourResult LandBehaviour::run(const Inputs& in, double now, double, Executo
   return {};
 }
 
-ShootingBehaviour::ShootingBehaviour(const PlannedAction& action, std::optional<double> start_time, const ExecutorSettings& s)
+ShootingBehaviour::ShootingBehaviour(const PlannedAction& action, std::optional<double> start_time,
+                                     const ExecutorSettings& s)
     : shot_(action.shot),
       action_id_(action.id),
       start_time_(start_time),
@@ -141,7 +153,8 @@ BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, 
   const double yaw_rate_ff = has_last_yaw_ && dt > 0 ? wrap_angle(ref.yaw - last_yaw_ref_) / dt : 0.0;
   last_yaw_ref_ = ref.yaw;
   has_last_yaw_ = true;
-  const VelocityCommand cmd = drone_.update(in.vehicle.position, in.vehicle.yaw, ref, std::clamp(yaw_rate_ff, -1.0, 1.0), dt);
+  const VelocityCommand cmd =
+      drone_.update(in.vehicle.position, in.vehicle.yaw, ref, std::clamp(yaw_rate_ff, -1.0, 1.0), dt);
   std::optional<Vec3> rate;
   if (in.has_gimbal) {
     rate = gimbal_.update(in.camera, level_look_rotation(ref.camera_direction, ref.yaw), dt, in.gimbal_at_limit);
@@ -166,15 +179,22 @@ std::unique_ptr<Behaviour> make_behaviour(const ExecutorOrder& order, const Exec
   switch (order.kind) {
     case ExecutorOrderKind::Navigate:
       switch (order.action.kind) {
-        case ActionKind::TakeOff: return std::make_unique<TakeOffBehaviour>(order.action, s);
-        case ActionKind::GoTo: return std::make_unique<GoToBehaviour>(order.action, s);
-        case ActionKind::Land: return std::make_unique<LandBehaviour>(s);
-        case ActionKind::Shoot: return nullptr;
+        case ActionKind::TakeOff:
+          return std::make_unique<TakeOffBehaviour>(order.action, s);
+        case ActionKind::GoTo:
+          return std::make_unique<GoToBehaviour>(order.action, s);
+        case ActionKind::Land:
+          return std::make_unique<LandBehaviour>(s);
+        case ActionKind::Shoot:
+          return nullptr;
       }
       return nullptr;
-    case ExecutorOrderKind::PrepareShot: return std::make_unique<ShootingBehaviour>(order.action, std::nullopt, s);
-    case ExecutorOrderKind::StartShot: return std::make_unique<ShootingBehaviour>(order.action, order.start_time, s);
-    case ExecutorOrderKind::Stop: return nullptr;
+    case ExecutorOrderKind::PrepareShot:
+      return std::make_unique<ShootingBehaviour>(order.action, std::nullopt, s);
+    case ExecutorOrderKind::StartShot:
+      return std::make_unique<ShootingBehaviour>(order.action, order.start_time, s);
+    case ExecutorOrderKind::Stop:
+      return nullptr;
   }
   return nullptr;
 }

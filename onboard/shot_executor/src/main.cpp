@@ -7,7 +7,8 @@ std::string_view shot_executor_defaults();
 }
 
 int main(int argc, char** argv) {
-  cf::ComponentMain main("shot-executor", "Executes navigation and shooting actions: trailer reference, drone and gimbal control",
+  cf::ComponentMain main("shot-executor",
+                         "Executes navigation and shooting actions: trailer reference, drone and gimbal control",
                          cf::embedded::shot_executor_defaults());
   std::string drone;
   main.cli().add_option("--drone", drone, "id of the drone")->required();

@@ -65,7 +65,8 @@ void ShotExecutor::step(const Inputs& in, double now, ExecutorOutputs& out) {
   finished_ = true;
   current_->stop(in, now, out);
   if (shot_ != nullptr && r.progress == Progress::Done) out.vehicle = VehicleRequest{VehicleRequest::Kind::Hold};
-  out.report = report(r.progress == Progress::Done ? ActionState::Done : ActionState::Failed, current_->started_at(), now, r.reason);
+  out.report = report(r.progress == Progress::Done ? ActionState::Done : ActionState::Failed, current_->started_at(),
+                      now, r.reason);
 }
 
 }  // namespace cf::executor

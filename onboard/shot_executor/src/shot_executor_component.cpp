@@ -7,10 +7,14 @@ namespace {
 
 msg::VehicleCommandKind to_msg(VehicleRequest::Kind k) {
   switch (k) {
-    case VehicleRequest::Kind::TakeOff: return msg::VEHICLE_TAKE_OFF;
-    case VehicleRequest::Kind::Land: return msg::VEHICLE_LAND;
-    case VehicleRequest::Kind::GoTo: return msg::VEHICLE_GO_TO;
-    case VehicleRequest::Kind::Hold: return msg::VEHICLE_HOLD;
+    case VehicleRequest::Kind::TakeOff:
+      return msg::VEHICLE_TAKE_OFF;
+    case VehicleRequest::Kind::Land:
+      return msg::VEHICLE_LAND;
+    case VehicleRequest::Kind::GoTo:
+      return msg::VEHICLE_GO_TO;
+    case VehicleRequest::Kind::Hold:
+      return msg::VEHICLE_HOLD;
   }
   return msg::VEHICLE_HOLD;
 }
@@ -82,9 +86,10 @@ Status ShotExecutorComponent::configure() {
   gimbal_command_out_ = std::make_unique<Writer<msg::GimbalCommand>>(p, topics::gimbal_command);
   camera_command_out_ = std::make_unique<Writer<msg::CameraCommand>>(p, topics::camera_command);
   executor_status_out_ = std::make_unique<Writer<msg::ExecutorStatus>>(p, topics::executor_status);
-  for (const Status& st : {executor_command_in_->status(), vehicle_state_in_->status(), gimbal_state_in_->status(),
-                           vehicle_command_out_->status(), velocity_setpoint_out_->status(), gimbal_command_out_->status(),
-                           camera_command_out_->status(), executor_status_out_->status()}) {
+  for (const Status& st :
+       {executor_command_in_->status(), vehicle_state_in_->status(), gimbal_state_in_->status(),
+        vehicle_command_out_->status(), velocity_setpoint_out_->status(), gimbal_command_out_->status(),
+        camera_command_out_->status(), executor_status_out_->status()}) {
     if (!st) return st;
   }
   return {};
@@ -95,7 +100,9 @@ Status ShotExecutorComponent::activate() {
   return {};
 }
 
-Inputs ShotExecutorComponent::inputs() const { return Inputs{*vehicle_, camera_, gimbal_at_limit_, has_gimbal_}; }
+Inputs ShotExecutorComponent::inputs() const {
+  return Inputs{*vehicle_, camera_, gimbal_at_limit_, has_gimbal_};
+}
 
 void ShotExecutorComponent::control_step() {
   if (!vehicle_) return;

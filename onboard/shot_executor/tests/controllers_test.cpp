@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "cf/shot_executor/controllers.hpp"
+
+#include <gtest/gtest.h>
 
 namespace cf::executor {
 namespace {

@@ -19,7 +19,8 @@ struct LoopVehicle {
     }
     state.position += state.velocity * dt;
     if (out.gimbal_rate && out.gimbal_rate->norm() > 1e-12) {
-      camera = Eigen::AngleAxisd(out.gimbal_rate->norm() * dt, out.gimbal_rate->normalized()).toRotationMatrix() * camera;
+      camera =
+          Eigen::AngleAxisd(out.gimbal_rate->norm() * dt, out.gimbal_rate->normalized()).toRotationMatrix() * camera;
     }
   }
 };

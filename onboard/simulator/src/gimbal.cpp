@@ -35,7 +35,8 @@ void GimbalModel::step(double dt, const Vec3& rate_command, const Quat& body) {
   Vec3 j = joint_angles(body_r.transpose() * r_);
   const Vec3 alt(wrap_angle(j.x() + kPi), kPi - j.y(), wrap_angle(j.z() + kPi));
   auto distance = [&](const Vec3& c) {
-    return std::abs(wrap_angle(c.x() - joints_.x())) + std::abs(c.y() - joints_.y()) + std::abs(wrap_angle(c.z() - joints_.z()));
+    return std::abs(wrap_angle(c.x() - joints_.x())) + std::abs(c.y() - joints_.y()) +
+           std::abs(wrap_angle(c.z() - joints_.z()));
   };
   if (distance(alt) < distance(j)) j = alt;
   const Vec3 clamped(std::clamp(j.x(), -limits_.roll_limit, limits_.roll_limit),

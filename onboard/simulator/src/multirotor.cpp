@@ -27,14 +27,16 @@ void MultirotorModel::step(double dt, const Vec3& velocity_setpoint, double yaw_
     a_ = Vec3::Zero();
   }
 
-  const double yr_sp = (armed && !on_ground_) ? std::clamp(yaw_rate_setpoint, -limits_.max_yaw_rate, limits_.max_yaw_rate) : 0.0;
+  const double yr_sp =
+      (armed && !on_ground_) ? std::clamp(yaw_rate_setpoint, -limits_.max_yaw_rate, limits_.max_yaw_rate) : 0.0;
   yaw_rate_ += (yr_sp - yaw_rate_) * std::min(1.0, dt / limits_.yaw_time_constant);
   yaw_ = wrap_angle(yaw_ + yaw_rate_ * dt);
 
   if (armed) {
     const double speed_effort = std::pow(v_.head<2>().norm() / limits_.max_horizontal_speed, 2);
     const double climb_effort = std::max(0.0, v_.z()) / limits_.max_climb_rate;
-    const double effort = on_ground_ ? battery_.idle_fraction : 1.0 + battery_.effort_gain * (speed_effort + climb_effort);
+    const double effort =
+        on_ground_ ? battery_.idle_fraction : 1.0 + battery_.effort_gain * (speed_effort + climb_effort);
     charge_ = std::max(0.0, charge_ - effort * dt / battery_.endurance);
   }
 }
@@ -42,8 +44,8 @@ void MultirotorModel::step(double dt, const Vec3& velocity_setpoint, double yaw_
 Quat MultirotorModel::attitude() const {
   constexpr double g = 9.81;
   const Vec3 a_body = yaw_rotation(-yaw_) * a_;
-  const double pitch = std::atan2(a_body.x(), g);   // accelerating forward pitches the nose down
-  const double roll = std::atan2(-a_body.y(), g);   // accelerating left rolls left
+  const double pitch = std::atan2(a_body.x(), g);  // accelerating forward pitches the nose down
+  const double roll = std::atan2(-a_body.y(), g);  // accelerating left rolls left
   return Quat(Eigen::AngleAxisd(yaw_, Vec3::UnitZ()) * Eigen::AngleAxisd(pitch, Vec3::UnitY()) *
               Eigen::AngleAxisd(roll, Vec3::UnitX()));
 }
@@ -108,14 +110,17 @@ Vec3 SimAutopilot::approach(const Vec3& target, double speed) const {
   return e / d * v;
 }
 
-double SimAutopilot::yaw_rate_to(double yaw) const { return s_.yaw_gain * wrap_angle(yaw - model_.yaw()); }
+double SimAutopilot::yaw_rate_to(double yaw) const {
+  return s_.yaw_gain * wrap_angle(yaw - model_.yaw());
+}
 
 void SimAutopilot::step(double now, double dt) {
   Vec3 v = Vec3::Zero();
   double yr = 0.0;
   switch (mode_) {
     case AutopilotMode::Disarmed:
-    case AutopilotMode::Idle: break;
+    case AutopilotMode::Idle:
+      break;
     case AutopilotMode::TakeOff:
       v = approach(target_, s_.takeoff_speed);
       if (std::abs(model_.position().z() - target_.z()) < s_.arrival_radius) {
@@ -156,11 +161,16 @@ void SimAutopilot::step(double now, double dt) {
 
 FlightState SimAutopilot::flight_state() const {
   switch (mode_) {
-    case AutopilotMode::Disarmed: return FlightState::LandedDisarmed;
-    case AutopilotMode::Idle: return FlightState::LandedArmed;
-    case AutopilotMode::TakeOff: return FlightState::TakingOff;
-    case AutopilotMode::Land: return FlightState::Landing;
-    default: return FlightState::FlyingAuto;
+    case AutopilotMode::Disarmed:
+      return FlightState::LandedDisarmed;
+    case AutopilotMode::Idle:
+      return FlightState::LandedArmed;
+    case AutopilotMode::TakeOff:
+      return FlightState::TakingOff;
+    case AutopilotMode::Land:
+      return FlightState::Landing;
+    default:
+      return FlightState::FlyingAuto;
   }
 }
 

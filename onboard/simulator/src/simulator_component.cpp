@@ -47,7 +47,8 @@ Status SimulatorComponent::configure() {
   autopilot_setpoint_in_ = std::make_unique<Reader<msg::VelocitySetpoint>>(
       p, topics::autopilot_setpoint, loop,
       [this](const msg::VelocitySetpoint& c) {
-        if (auto* d = world_->drone(c.drone_id())) d->autopilot.velocity(convert::from_msg(c.velocity()), c.yaw_rate(), ctx_.clock.now());
+        if (auto* d = world_->drone(c.drone_id()))
+          d->autopilot.velocity(convert::from_msg(c.velocity()), c.yaw_rate(), ctx_.clock.now());
       },
       [](const auto& c) { return convert::check(c); });
   gimbal_command_in_ = std::make_unique<Reader<msg::GimbalCommand>>(
@@ -57,7 +58,7 @@ Status SimulatorComponent::configure() {
       },
       [](const auto& c) { return convert::check(c); });
   camera_command_in_ = std::make_unique<Reader<msg::CameraCommand>>(p, topics::camera_command, loop,
-                                                                     [this](const auto& c) { on_camera_command(c); });
+                                                                    [this](const auto& c) { on_camera_command(c); });
   event_in_ = std::make_unique<Reader<msg::Event>>(
       p, topics::event, loop, [this](const msg::Event& e) { world_->on_event(e.event_id(), e.time()); },
       [](const auto& e) { return convert::check(e); });
@@ -65,9 +66,10 @@ Status SimulatorComponent::configure() {
   gimbal_state_out_ = std::make_unique<Writer<msg::GimbalState>>(p, topics::gimbal_state);
   camera_state_out_ = std::make_unique<Writer<msg::CameraState>>(p, topics::camera_state);
   target_measurement_out_ = std::make_unique<Writer<msg::TargetMeasurement>>(p, topics::target_measurement);
-  for (const Status& st : {autopilot_command_in_->status(), autopilot_setpoint_in_->status(), gimbal_command_in_->status(),
-                           camera_command_in_->status(), event_in_->status(), autopilot_state_out_->status(),
-                           gimbal_state_out_->status(), camera_state_out_->status(), target_measurement_out_->status()}) {
+  for (const Status& st :
+       {autopilot_command_in_->status(), autopilot_setpoint_in_->status(), gimbal_command_in_->status(),
+        camera_command_in_->status(), event_in_->status(), autopilot_state_out_->status(), gimbal_state_out_->status(),
+        camera_state_out_->status(), target_measurement_out_->status()}) {
     if (!st) return st;
   }
   return {};
@@ -82,7 +84,9 @@ Status SimulatorComponent::activate() {
   return {};
 }
 
-void SimulatorComponent::deactivate() { truth_->flush(); }
+void SimulatorComponent::deactivate() {
+  truth_->flush();
+}
 
 void SimulatorComponent::physics_step() {
   // Fixed steps of mission time; after a stall (a loaded machine) catch up by stepping several times.
@@ -127,12 +131,24 @@ void SimulatorComponent::on_autopilot_command(const msg::VehicleCommand& c) {
   const double now = ctx_.clock.now();
   auto& ap = d->autopilot;
   switch (c.kind()) {
-    case msg::VEHICLE_ARM: ap.arm(now); break;
-    case msg::VEHICLE_DISARM: ap.disarm(); break;
-    case msg::VEHICLE_TAKE_OFF: ap.take_off(c.target().z(), now); break;
-    case msg::VEHICLE_LAND: ap.land(); break;
-    case msg::VEHICLE_GO_TO: ap.go_to(convert::from_msg(c.target()), c.yaw(), c.speed()); break;
-    case msg::VEHICLE_HOLD: ap.hold(); break;
+    case msg::VEHICLE_ARM:
+      ap.arm(now);
+      break;
+    case msg::VEHICLE_DISARM:
+      ap.disarm();
+      break;
+    case msg::VEHICLE_TAKE_OFF:
+      ap.take_off(c.target().z(), now);
+      break;
+    case msg::VEHICLE_LAND:
+      ap.land();
+      break;
+    case msg::VEHICLE_GO_TO:
+      ap.go_to(convert::from_msg(c.target()), c.yaw(), c.speed());
+      break;
+    case msg::VEHICLE_HOLD:
+      ap.hold();
+      break;
   }
 }
 

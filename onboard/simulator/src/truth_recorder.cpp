@@ -6,7 +6,8 @@ TruthRecorder::TruthRecorder(const std::string& dir) {
   if (dir.empty()) return;
   drones_.open(dir + "/truth_drones.csv");
   targets_.open(dir + "/truth_targets.csv");
-  drones_ << "t,drone,x,y,z,vx,vy,vz,ax,ay,az,yaw,battery,flight_state,cam_qw,cam_qx,cam_qy,cam_qz,gimbal_wx,gimbal_wy,gimbal_wz,recording\n";
+  drones_ << "t,drone,x,y,z,vx,vy,vz,ax,ay,az,yaw,battery,flight_state,cam_qw,cam_qx,cam_qy,cam_qz,gimbal_wx,gimbal_wy,"
+             "gimbal_wz,recording\n";
   targets_ << "t,target,x,y,z,vx,vy,vz\n";
   drones_.precision(10);
   targets_.precision(10);
@@ -18,17 +19,18 @@ void TruthRecorder::record(double now, SimWorld& world) {
     const auto& m = d->model;
     const Quat cam(d->gimbal.camera());
     const Vec3& w = d->gimbal.rate();
-    drones_ << now << ',' << d->id << ',' << m.position().x() << ',' << m.position().y() << ',' << m.position().z() << ','
-            << m.velocity().x() << ',' << m.velocity().y() << ',' << m.velocity().z() << ',' << m.acceleration().x() << ','
-            << m.acceleration().y() << ',' << m.acceleration().z() << ',' << m.yaw() << ',' << m.battery() << ','
-            << to_string(d->autopilot.flight_state()) << ',' << cam.w() << ',' << cam.x() << ',' << cam.y() << ',' << cam.z()
-            << ',' << w.x() << ',' << w.y() << ',' << w.z() << ',' << (d->camera.recording ? 1 : 0) << '\n';
+    drones_ << now << ',' << d->id << ',' << m.position().x() << ',' << m.position().y() << ',' << m.position().z()
+            << ',' << m.velocity().x() << ',' << m.velocity().y() << ',' << m.velocity().z() << ','
+            << m.acceleration().x() << ',' << m.acceleration().y() << ',' << m.acceleration().z() << ',' << m.yaw()
+            << ',' << m.battery() << ',' << to_string(d->autopilot.flight_state()) << ',' << cam.w() << ',' << cam.x()
+            << ',' << cam.y() << ',' << cam.z() << ',' << w.x() << ',' << w.y() << ',' << w.z() << ','
+            << (d->camera.recording ? 1 : 0) << '\n';
   }
   for (const auto& t : world.targets()) {
     const Vec3 p = t.position(now);
     const Vec3 v = t.velocity(now);
-    targets_ << now << ',' << t.spec().id << ',' << p.x() << ',' << p.y() << ',' << p.z() << ',' << v.x() << ',' << v.y()
-             << ',' << v.z() << '\n';
+    targets_ << now << ',' << t.spec().id << ',' << p.x() << ',' << p.y() << ',' << p.z() << ',' << v.x() << ','
+             << v.y() << ',' << v.z() << '\n';
   }
 }
 

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "cf/simulator/gimbal.hpp"
+
+#include <gtest/gtest.h>
 
 namespace cf::sim {
 namespace {

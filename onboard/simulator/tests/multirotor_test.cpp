@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "cf/simulator/multirotor.hpp"
+
+#include <gtest/gtest.h>
 
 namespace cf::sim {
 namespace {

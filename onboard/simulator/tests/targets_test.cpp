@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "cf/simulator/targets.hpp"
+
+#include <gtest/gtest.h>
 
 namespace cf::sim {
 namespace {
@@ -14,7 +14,7 @@ TEST(TargetModel, WaitsForItsEventThenMovesAtItsSpeedAlongTheRoute) {
   EXPECT_TRUE(t.position(50).isApprox(Vec3(0, 0, 0)));
   t.start(20.0);
   EXPECT_TRUE(t.position(30).isApprox(Vec3(30, 0, 0)));   // 30 m after 10 s
-  EXPECT_TRUE(t.position(35).isApprox(Vec3(30, 15, 0)));   // round the corner
+  EXPECT_TRUE(t.position(35).isApprox(Vec3(30, 15, 0)));  // round the corner
   EXPECT_TRUE(t.velocity(35).isApprox(Vec3(0, 3, 0)));
 }
 

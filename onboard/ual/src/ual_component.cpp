@@ -13,7 +13,8 @@ Status UalComponent::configure() {
   settings.min_takeoff_altitude = r.get<double>("ual.min_takeoff_altitude");
   fleet_period_ = 1.0 / r.get<double>("ual.fleet_state_rate");
   if (auto st = r.status(); !st) return st;
-  if (backend != "simulator") return make_error("ual.backend: unknown backend '" + backend + "' (available: simulator)");
+  if (backend != "simulator")
+    return make_error("ual.backend: unknown backend '" + backend + "' (available: simulator)");
   vehicle_ = std::make_unique<SimBackendVehicle>(settings, *this);
 
   auto& p = ctx_.participant;
@@ -44,9 +45,10 @@ Status UalComponent::configure() {
   autopilot_setpoint_out_ = std::make_unique<Writer<msg::VelocitySetpoint>>(p, topics::autopilot_setpoint);
   vehicle_state_out_ = std::make_unique<Writer<msg::DroneState>>(p, topics::vehicle_state);
   fleet_state_out_ = std::make_unique<Writer<msg::DroneState>>(p, topics::fleet_state);
-  for (const Status& st : {vehicle_command_in_->status(), velocity_setpoint_in_->status(), autopilot_state_in_->status(),
-                           autopilot_command_out_->status(), autopilot_setpoint_out_->status(),
-                           vehicle_state_out_->status(), fleet_state_out_->status()}) {
+  for (const Status& st :
+       {vehicle_command_in_->status(), velocity_setpoint_in_->status(), autopilot_state_in_->status(),
+        autopilot_command_out_->status(), autopilot_setpoint_out_->status(), vehicle_state_out_->status(),
+        fleet_state_out_->status()}) {
     if (!st) return st;
   }
   return {};
@@ -64,11 +66,21 @@ void UalComponent::on_vehicle_command(const msg::VehicleCommand& c) {
   const double now = ctx_.clock.now();
   Status st;
   switch (c.kind()) {
-    case msg::VEHICLE_TAKE_OFF: st = vehicle_->take_off(c.target().z(), now); break;
-    case msg::VEHICLE_LAND: st = vehicle_->land(now); break;
-    case msg::VEHICLE_GO_TO: st = vehicle_->go_to(convert::from_msg(c.target()), c.yaw(), c.speed(), now); break;
-    case msg::VEHICLE_HOLD: st = vehicle_->hold(now); break;
-    default: st = make_error("arm/disarm are not vehicle-layer calls; take-off arms and landing disarms"); break;
+    case msg::VEHICLE_TAKE_OFF:
+      st = vehicle_->take_off(c.target().z(), now);
+      break;
+    case msg::VEHICLE_LAND:
+      st = vehicle_->land(now);
+      break;
+    case msg::VEHICLE_GO_TO:
+      st = vehicle_->go_to(convert::from_msg(c.target()), c.yaw(), c.speed(), now);
+      break;
+    case msg::VEHICLE_HOLD:
+      st = vehicle_->hold(now);
+      break;
+    default:
+      st = make_error("arm/disarm are not vehicle-layer calls; take-off arms and landing disarms");
+      break;
   }
   if (!st) spdlog::warn("command {} refused: {}", static_cast<int>(c.kind()), st.error().message);
 }

@@ -33,7 +33,8 @@ Status Vehicle::land(double now) {
 Status Vehicle::go_to(const Vec3& target, double yaw, double speed, double now) {
   (void)now;
   if (auto st = require(flight_state_ == FlightState::FlyingAuto, "go-to"); !st) return st;
-  if (!all_finite(target) || !std::isfinite(yaw) || !std::isfinite(speed)) return make_error("go-to with non-finite values");
+  if (!all_finite(target) || !std::isfinite(yaw) || !std::isfinite(speed))
+    return make_error("go-to with non-finite values");
   backend_go_to(target, yaw, speed);
   velocity_mode_ = false;
   return {};

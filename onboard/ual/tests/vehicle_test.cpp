@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "cf/ual/vehicle.hpp"
+
+#include <gtest/gtest.h>
 
 namespace cf::ual {
 namespace {

@@ -67,7 +67,8 @@ ProcessResult run_process(const std::vector<std::string>& argv, std::chrono::sec
   bool exited = false;
   while (!exited) {
     ssize_t n;
-    while ((n = ::read(pipefd[0], buf.data(), buf.size())) > 0) result.output.append(buf.data(), static_cast<size_t>(n));
+    while ((n = ::read(pipefd[0], buf.data(), buf.size())) > 0)
+      result.output.append(buf.data(), static_cast<size_t>(n));
     if (::waitpid(pid, &status, WNOHANG) == pid) {
       exited = true;
       break;
@@ -100,8 +101,12 @@ bool wait_until(const std::function<bool()>& condition, std::chrono::millisecond
   return condition();
 }
 
-std::string bin(const std::string& name) { return std::string(CF_BIN_DIR) + "/" + name; }
-std::string source(const std::string& rel) { return std::string(CF_SOURCE_DIR) + "/" + rel; }
+std::string bin(const std::string& name) {
+  return std::string(CF_BIN_DIR) + "/" + name;
+}
+std::string source(const std::string& rel) {
+  return std::string(CF_SOURCE_DIR) + "/" + rel;
+}
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path);

@@ -15,8 +15,8 @@ namespace cf {
 
 class Config {
  public:
-  static Result<Config> load(const std::vector<std::string_view>& defaults_yaml, const std::vector<std::string>& overlay_files,
-                             const std::vector<std::string>& sets);
+  static Result<Config> load(const std::vector<std::string_view>& defaults_yaml,
+                             const std::vector<std::string>& overlay_files, const std::vector<std::string>& sets);
 
   [[nodiscard]] bool has(const std::string& key) const { return leaves_.count(key) != 0; }
   [[nodiscard]] std::vector<std::string> keys() const;

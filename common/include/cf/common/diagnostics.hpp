@@ -10,9 +10,7 @@ struct Diagnostic {
   int line = 0;
   std::string path;
   std::string message;
-  [[nodiscard]] std::string str() const {
-    return file + ":" + std::to_string(line) + ": " + path + ": " + message;
-  }
+  [[nodiscard]] std::string str() const { return file + ":" + std::to_string(line) + ": " + path + ": " + message; }
 };
 
 using Diagnostics = std::vector<Diagnostic>;

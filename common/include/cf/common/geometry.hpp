@@ -13,8 +13,12 @@ using Mat3 = Eigen::Matrix3d;
 using Quat = Eigen::Quaterniond;
 
 constexpr double kPi = std::numbers::pi;
-constexpr double deg2rad(double deg) { return deg * kPi / 180.0; }
-constexpr double rad2deg(double rad) { return rad * 180.0 / kPi; }
+constexpr double deg2rad(double deg) {
+  return deg * kPi / 180.0;
+}
+constexpr double rad2deg(double rad) {
+  return rad * 180.0 / kPi;
+}
 
 // Wraps an angle to (-pi, pi].
 double wrap_angle(double a);

@@ -37,7 +37,9 @@ class MapReader {
   [[nodiscard]] bool has(const std::string& key) const;
   [[nodiscard]] int line() const { return YamlContext::line_of(node_); }
   [[nodiscard]] int line_of(const std::string& key) const;
-  [[nodiscard]] std::string child_path(const std::string& key) const { return path_ + (path_.empty() ? "" : ".") + key; }
+  [[nodiscard]] std::string child_path(const std::string& key) const {
+    return path_ + (path_.empty() ? "" : ".") + key;
+  }
 
   // The raw child node (marks the key as known); null node when absent.
   YAML::Node node(const std::string& key);

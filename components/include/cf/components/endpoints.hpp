@@ -2,12 +2,12 @@
 // Typed DDS endpoints. A Writer<Msg> publishes one topic of the table; a Reader<Msg> delivers every valid
 // sample to a handler on the component's event loop. A sample that fails the reader's validator
 // (malformed, non-finite, foreign) is dropped and counted, never handed to the logic.
+#include <atomic>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <atomic>
 #include <functional>
 #include <string>
 
@@ -27,7 +27,8 @@ class Writer final : public eprosima::fastdds::dds::DataWriterListener {
       return;
     }
     writer_ = participant.publisher()->create_datawriter_with_profile(*topic, std::string(spec.qos_profile), this);
-    if (writer_ == nullptr) error_ = "cannot create writer for " + name_ + " with QoS profile " + std::string(spec.qos_profile);
+    if (writer_ == nullptr)
+      error_ = "cannot create writer for " + name_ + " with QoS profile " + std::string(spec.qos_profile);
   }
   ~Writer() override {
     if (writer_ != nullptr) participant_.publisher()->delete_datawriter(writer_);
@@ -75,7 +76,10 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener {
 
   Reader(Participant& participant, const TopicSpec<Msg>& spec, EventLoop& loop, Handler handler,
          Validator validator = {})
-      : participant_(participant), loop_(loop), handler_(std::move(handler)), validator_(std::move(validator)),
+      : participant_(participant),
+        loop_(loop),
+        handler_(std::move(handler)),
+        validator_(std::move(validator)),
         name_(spec.name) {
     auto topic = participant.topic(spec);
     if (!topic) {
@@ -83,7 +87,8 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener {
       return;
     }
     reader_ = participant.subscriber()->create_datareader_with_profile(*topic, std::string(spec.qos_profile), this);
-    if (reader_ == nullptr) error_ = "cannot create reader for " + name_ + " with QoS profile " + std::string(spec.qos_profile);
+    if (reader_ == nullptr)
+      error_ = "cannot create reader for " + name_ + " with QoS profile " + std::string(spec.qos_profile);
   }
   ~Reader() override {
     if (reader_ != nullptr) {

@@ -58,9 +58,9 @@ class Participant {
   int domain_ = 0;
 };
 
-#define CF_BIND_MSG(T)                      \
-  template <>                               \
-  struct MsgTraits<cinefleet::msg::T> {     \
+#define CF_BIND_MSG(T)                            \
+  template <>                                     \
+  struct MsgTraits<cinefleet::msg::T> {           \
     using PubSub = cinefleet::msg::T##PubSubType; \
   };
 

@@ -35,29 +35,49 @@ namespace topics {
 // Ground <-> drones (cross the radio link).
 inline constexpr TopicSpec<msg::Plan> plan{"cinefleet/plan", qos::kMissionState, "per-drone action list"};
 inline constexpr TopicSpec<msg::Event> event{"cinefleet/event", qos::kMissionState, "mission events with their time"};
-inline constexpr TopicSpec<msg::EventRequest> event_request{"cinefleet/event_request", qos::kCommand, "ask the ground to raise an event"};
-inline constexpr TopicSpec<msg::DroneState> fleet_state{"cinefleet/fleet_state", qos::kTelemetry, "drone telemetry, 10 Hz"};
-inline constexpr TopicSpec<msg::ActionStatus> action_status{"cinefleet/action_status", qos::kMissionState, "state of each planned action"};
-inline constexpr TopicSpec<msg::SchedulerStatus> scheduler_status{"cinefleet/scheduler_status", qos::kMissionState, "state of each drone's scheduler"};
-inline constexpr TopicSpec<msg::MissionStatus> mission_status{"cinefleet/mission_status", qos::kMissionState, "state of the mission"};
+inline constexpr TopicSpec<msg::EventRequest> event_request{"cinefleet/event_request", qos::kCommand,
+                                                            "ask the ground to raise an event"};
+inline constexpr TopicSpec<msg::DroneState> fleet_state{"cinefleet/fleet_state", qos::kTelemetry,
+                                                        "drone telemetry, 10 Hz"};
+inline constexpr TopicSpec<msg::ActionStatus> action_status{"cinefleet/action_status", qos::kMissionState,
+                                                            "state of each planned action"};
+inline constexpr TopicSpec<msg::SchedulerStatus> scheduler_status{"cinefleet/scheduler_status", qos::kMissionState,
+                                                                  "state of each drone's scheduler"};
+inline constexpr TopicSpec<msg::MissionStatus> mission_status{"cinefleet/mission_status", qos::kMissionState,
+                                                              "state of the mission"};
 inline constexpr TopicSpec<msg::Alarm> alarm{"cinefleet/alarm", qos::kMissionState, "contingencies, both directions"};
-inline constexpr TopicSpec<msg::TargetMeasurement> target_measurement{"cinefleet/target_measurement", qos::kTelemetry, "GPS fixes from target devices"};
-inline constexpr TopicSpec<msg::TargetEstimate> target_estimate{"cinefleet/target_estimate", qos::kTelemetry, "filtered target estimates"};
-inline constexpr TopicSpec<msg::ConflictWarning> conflict_warning{"cinefleet/conflict_warning", qos::kTelemetry, "collision-avoidance warnings"};
-inline constexpr TopicSpec<msg::CameraState> camera_state{"cinefleet/camera_state", qos::kMissionState, "camera settings and recording"};
+inline constexpr TopicSpec<msg::TargetMeasurement> target_measurement{"cinefleet/target_measurement", qos::kTelemetry,
+                                                                      "GPS fixes from target devices"};
+inline constexpr TopicSpec<msg::TargetEstimate> target_estimate{"cinefleet/target_estimate", qos::kTelemetry,
+                                                                "filtered target estimates"};
+inline constexpr TopicSpec<msg::ConflictWarning> conflict_warning{"cinefleet/conflict_warning", qos::kTelemetry,
+                                                                  "collision-avoidance warnings"};
+inline constexpr TopicSpec<msg::CameraState> camera_state{"cinefleet/camera_state", qos::kMissionState,
+                                                          "camera settings and recording"};
 // On board one drone.
-inline constexpr TopicSpec<msg::DroneState> vehicle_state{"onboard/vehicle_state", qos::kOnboardStream, "vehicle state, 50 Hz"};
-inline constexpr TopicSpec<msg::VehicleCommand> vehicle_command{"onboard/vehicle_command", qos::kCommand, "take-off, land, go-to, hold"};
-inline constexpr TopicSpec<msg::VelocitySetpoint> velocity_setpoint{"onboard/velocity_setpoint", qos::kOnboardStream, "velocity setpoints"};
-inline constexpr TopicSpec<msg::ExecutorCommand> executor_command{"onboard/executor_command", qos::kCommand, "scheduler -> shot executor"};
-inline constexpr TopicSpec<msg::ExecutorStatus> executor_status{"onboard/executor_status", qos::kCommand, "shot executor -> scheduler"};
-inline constexpr TopicSpec<msg::GimbalCommand> gimbal_command{"onboard/gimbal_command", qos::kOnboardStream, "inertial angular rates"};
-inline constexpr TopicSpec<msg::GimbalState> gimbal_state{"onboard/gimbal_state", qos::kOnboardStream, "camera attitude and joints"};
-inline constexpr TopicSpec<msg::CameraCommand> camera_command{"onboard/camera_command", qos::kMissionState, "camera settings"};
+inline constexpr TopicSpec<msg::DroneState> vehicle_state{"onboard/vehicle_state", qos::kOnboardStream,
+                                                          "vehicle state, 50 Hz"};
+inline constexpr TopicSpec<msg::VehicleCommand> vehicle_command{"onboard/vehicle_command", qos::kCommand,
+                                                                "take-off, land, go-to, hold"};
+inline constexpr TopicSpec<msg::VelocitySetpoint> velocity_setpoint{"onboard/velocity_setpoint", qos::kOnboardStream,
+                                                                    "velocity setpoints"};
+inline constexpr TopicSpec<msg::ExecutorCommand> executor_command{"onboard/executor_command", qos::kCommand,
+                                                                  "scheduler -> shot executor"};
+inline constexpr TopicSpec<msg::ExecutorStatus> executor_status{"onboard/executor_status", qos::kCommand,
+                                                                "shot executor -> scheduler"};
+inline constexpr TopicSpec<msg::GimbalCommand> gimbal_command{"onboard/gimbal_command", qos::kOnboardStream,
+                                                              "inertial angular rates"};
+inline constexpr TopicSpec<msg::GimbalState> gimbal_state{"onboard/gimbal_state", qos::kOnboardStream,
+                                                          "camera attitude and joints"};
+inline constexpr TopicSpec<msg::CameraCommand> camera_command{"onboard/camera_command", qos::kMissionState,
+                                                              "camera settings"};
 // Vehicle layer <-> autopilot (the simulator's, in simulation).
-inline constexpr TopicSpec<msg::VehicleCommand> autopilot_command{"sim/autopilot_command", qos::kCommand, "autopilot modes"};
-inline constexpr TopicSpec<msg::VelocitySetpoint> autopilot_setpoint{"sim/autopilot_setpoint", qos::kOnboardStream, "autopilot velocity setpoints"};
-inline constexpr TopicSpec<msg::DroneState> autopilot_state{"sim/autopilot_state", qos::kOnboardStream, "autopilot state"};
+inline constexpr TopicSpec<msg::VehicleCommand> autopilot_command{"sim/autopilot_command", qos::kCommand,
+                                                                  "autopilot modes"};
+inline constexpr TopicSpec<msg::VelocitySetpoint> autopilot_setpoint{"sim/autopilot_setpoint", qos::kOnboardStream,
+                                                                     "autopilot velocity setpoints"};
+inline constexpr TopicSpec<msg::DroneState> autopilot_state{"sim/autopilot_state", qos::kOnboardStream,
+                                                            "autopilot state"};
 
 // Calls f(spec) for every topic of the table (the CLI's `topics` and `echo` use this).
 template <typename F>
@@ -65,7 +85,8 @@ void for_each_topic(F&& f) {
   f(plan), f(event), f(event_request), f(fleet_state), f(action_status), f(scheduler_status), f(mission_status);
   f(alarm), f(target_measurement), f(target_estimate), f(conflict_warning), f(camera_state);
   f(vehicle_state), f(vehicle_command), f(velocity_setpoint), f(executor_command), f(executor_status);
-  f(gimbal_command), f(gimbal_state), f(camera_command), f(autopilot_command), f(autopilot_setpoint), f(autopilot_state);
+  f(gimbal_command), f(gimbal_state), f(camera_command), f(autopilot_command), f(autopilot_setpoint),
+      f(autopilot_state);
 }
 }  // namespace topics
 

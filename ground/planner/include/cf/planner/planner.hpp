@@ -15,13 +15,13 @@
 namespace cf::planner {
 
 struct PlannerSettings {
-  double takeoff_altitude = 10.0;    // m above home
-  double climb_rate = 2.0;           // m/s, for time estimates
-  double landing_speed = 1.0;        // m/s
-  double cruise_fraction = 0.8;      // of the drone's max_speed, for go-to legs
-  double battery_reserve = 0.2;      // fraction of the endurance never planned
-  double reposition_threshold = 2.0; // m between chained shots beyond which a go-to is inserted
-  double arrival_margin = 3.0;       // s: arrive at least this early at a start pose
+  double takeoff_altitude = 10.0;            // m above home
+  double climb_rate = 2.0;                   // m/s, for time estimates
+  double landing_speed = 1.0;                // m/s
+  double cruise_fraction = 0.8;              // of the drone's max_speed, for go-to legs
+  double battery_reserve = 0.2;              // fraction of the endurance never planned
+  double reposition_threshold = 2.0;         // m between chained shots beyond which a go-to is inserted
+  double arrival_margin = 3.0;               // s: arrive at least this early at a start pose
   std::size_t exhaustive_limit = 2'000'000;  // assignments examined before falling back to greedy
 };
 
@@ -36,16 +36,16 @@ Pose shot_pose(const ShotSpec& shot, const Mission& mission, double tau);
 struct Sequence {
   std::vector<const ShotSpec*> shots;
   std::string event;
-  double start = 0.0;   // expected start of the first shot
-  double end = 0.0;     // expected end of the last shot (with repositioning between shots)
+  double start = 0.0;  // expected start of the first shot
+  double end = 0.0;    // expected end of the last shot (with repositioning between shots)
   std::string pin;
 };
 
 struct MissionPlan {
-  std::vector<DronePlan> plans;                 // one per drone, possibly empty
-  std::map<std::string, std::string> shot_drone; // shot id -> drone id
+  std::vector<DronePlan> plans;                   // one per drone, possibly empty
+  std::map<std::string, std::string> shot_drone;  // shot id -> drone id
   std::vector<std::string> warnings;
-  double expected_end = 0.0;                    // mission time when the last drone should have landed
+  double expected_end = 0.0;  // mission time when the last drone should have landed
 };
 
 std::vector<Sequence> build_sequences(const Mission& mission, const PlannerSettings& settings);

@@ -58,7 +58,8 @@ ShotMetrics shot_metrics(const ShotSpec& shot, const std::vector<DroneSample>& d
 // Smallest distance between two airborne drones at the same instant, and when.
 std::pair<double, double> min_separation(const Truth& truth, const Mission& mission);
 
-Result<nlohmann::json> build_report(const Mission& mission, const nlohmann::json& log, const Truth& truth, const RunInfo& info);
+Result<nlohmann::json> build_report(const Mission& mission, const nlohmann::json& log, const Truth& truth,
+                                    const RunInfo& info);
 Status draw_report(const Mission& mission, const nlohmann::json& log, const nlohmann::json& report, const Truth& truth,
                    const std::string& png_file);
 // Reads DIR/mission_log.json and the truth CSVs, writes DIR/report.json and DIR/report.png.

@@ -36,7 +36,7 @@ struct ExecutorOutputs {
 
 struct Inputs {
   const VehicleState& vehicle;
-  const Mat3& camera;       // camera attitude (to ENU)
+  const Mat3& camera;  // camera attitude (to ENU)
   bool gimbal_at_limit = false;
   bool has_gimbal = false;
 };

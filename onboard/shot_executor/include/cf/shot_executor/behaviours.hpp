@@ -10,7 +10,7 @@ struct ExecutorSettings {
   TrackingGains tracking;
   GimbalGains gimbal;
   double trailer_length = 5.0;
-  double arrival_radius = 0.6;   // go-to waypoint reached
+  double arrival_radius = 0.6;  // go-to waypoint reached
   double arrival_speed = 0.6;
   double takeoff_tolerance = 0.5;
   double navigation_timeout_margin = 30.0;  // s beyond the expected travel time

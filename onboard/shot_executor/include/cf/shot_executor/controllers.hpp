@@ -5,9 +5,9 @@
 namespace cf::executor {
 
 struct TrackingGains {
-  double kp = 1.0;            // 1/s, horizontal position error -> velocity
-  double kp_z = 1.0;          // 1/s, vertical
-  double max_speed = 5.0;     // m/s horizontal
+  double kp = 1.0;         // 1/s, horizontal position error -> velocity
+  double kp_z = 1.0;       // 1/s, vertical
+  double max_speed = 5.0;  // m/s horizontal
   double max_vertical_speed = 2.5;
   double max_acceleration = 3.0;  // m/s^2 change of the command (smooth setpoints)
   double kp_yaw = 1.5;
@@ -33,8 +33,8 @@ class DroneTrackingController {
 };
 
 struct GimbalGains {
-  double kp = 6.0;        // 1/s; with ki: s^2 + 6 s + 9, both poles at -3/s (critically damped)
-  double ki = 9.0;        // 1/s^2
+  double kp = 6.0;  // 1/s; with ki: s^2 + 6 s + 9, both poles at -3/s (critically damped)
+  double ki = 9.0;  // 1/s^2
   double integral_limit = 0.1;
   double max_rate = 2.5;  // rad/s
 };

@@ -8,9 +8,9 @@ namespace cf::sim {
 
 struct GimbalLimits {
   double rate_time_constant = 0.04;
-  double max_rate = 3.0;                 // rad/s
-  double pan_limit = deg2rad(175.0);     // |pan| relative to the body
-  double tilt_min = deg2rad(-30.0);      // tilt is positive down
+  double max_rate = 3.0;              // rad/s
+  double pan_limit = deg2rad(175.0);  // |pan| relative to the body
+  double tilt_min = deg2rad(-30.0);   // tilt is positive down
   double tilt_max = deg2rad(100.0);
   double roll_limit = deg2rad(40.0);
 };
@@ -21,7 +21,7 @@ class GimbalModel {
   void step(double dt, const Vec3& rate_command, const Quat& body);
 
   [[nodiscard]] const Mat3& camera() const { return r_; }  // camera (x optical axis, y left, z up) to ENU
-  [[nodiscard]] Vec3 joints() const { return joints_; }   // roll, tilt, pan relative to the body
+  [[nodiscard]] Vec3 joints() const { return joints_; }    // roll, tilt, pan relative to the body
   [[nodiscard]] const Vec3& rate() const { return rate_; }
   [[nodiscard]] bool at_limit() const { return at_limit_; }
   void reset(const Quat& body);

@@ -20,9 +20,9 @@ struct VehicleLimits {
 };
 
 struct BatteryModel {
-  double endurance = 1200.0;   // s of hover on a full battery
-  double effort_gain = 0.3;    // extra drain at full speed / full climb, relative to hover
-  double idle_fraction = 0.03; // drain on the ground while armed, relative to hover
+  double endurance = 1200.0;    // s of hover on a full battery
+  double effort_gain = 0.3;     // extra drain at full speed / full climb, relative to hover
+  double idle_fraction = 0.03;  // drain on the ground while armed, relative to hover
 };
 
 class MultirotorModel {

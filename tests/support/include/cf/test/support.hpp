@@ -36,8 +36,8 @@ ProcessResult run_process(const std::vector<std::string>& argv, std::chrono::sec
 // Polls `condition` until it holds or `timeout` passes.
 bool wait_until(const std::function<bool()>& condition, std::chrono::milliseconds timeout);
 
-std::string bin(const std::string& name);       // path of build/bin/NAME
-std::string source(const std::string& rel);     // path in the source tree
+std::string bin(const std::string& name);    // path of build/bin/NAME
+std::string source(const std::string& rel);  // path in the source tree
 std::string read_file(const std::string& path);
 void write_file(const std::string& path, const std::string& text);
 

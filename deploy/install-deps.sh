@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages cinefleet builds and runs with (only the missing ones).
+set -euo pipefail
+packages=(
+  cmake g++ ninja-build pkg-config
+  libfastrtps-dev fastddsgen          # Fast DDS 2.9 and its IDL code generator
+  libyaml-cpp-dev                     # configuration and mission files (with line numbers)
+  libgeographiclib-dev                # geodetic <-> local ENU
+  libcli11-dev libspdlog-dev nlohmann-json3-dev
+  libeigen3-dev                       # geometry
+  libopencv-imgproc-dev libopencv-imgcodecs-dev   # report picture (and the camera image later)
+  libgtest-dev libgmock-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+echo "cinefleet: installing ${missing[*]}"
+sudo_cmd=()
+[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,96 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "cf/test/support.hpp"
+
+namespace cf::test {
+namespace {
+
+using nlohmann::json;
+
+const json* shot(const json& report, const std::string& id) {
+  for (const auto& s : report["shots"]) {
+    if (s["id"] == id) return &s;
+  }
+  return nullptr;
+}
+
+// ground + simulator + two drone stacks (ual, shot executor, scheduler) as separate processes.
+TEST(RunMission, TwoDronesStartTheirEventShotsTogetherFlyThemAccuratelyAndLand) {
+  // Arrange
+  TempDir dir;
+  const int domain = unique_domain_id();
+  // Act
+  const auto r = run_process({bin("cinefleet"), "run", source("tests/missions/two_drones_one_event.yaml"), "--speed",
+                              "4", "--domain", std::to_string(domain), "--out", dir.path(), "--timeout", "150"},
+                             std::chrono::seconds(120));
+  // Assert
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json report = json::parse(read_file(dir.file("report.json")));
+  EXPECT_TRUE(report["completed"].get<bool>());
+  const json* hover = shot(report, "hover");
+  const json* track = shot(report, "track");
+  ASSERT_TRUE(hover && track);
+  EXPECT_EQ((*hover)["status"], "done");
+  EXPECT_EQ((*track)["status"], "done");
+  EXPECT_NE((*hover)["drone"], (*track)["drone"]);
+  // Started together: at event time + 0.5 s, within 50 ms of each other.
+  const double start_gap = std::abs((*hover)["start"].get<double>() - (*track)["start"].get<double>());
+  EXPECT_LT(start_gap, 0.050);
+  EXPECT_LT(report["event_start_skew_ms"]["GO"].get<double>(), 50.0);
+  EXPECT_NEAR((*hover)["start"].get<double>(), report["events"][0]["time"].get<double>() + 0.5, 0.05);
+  // Noise-free static and lateral: position error RMS below 0.3 m after the first 2 s.
+  EXPECT_LT((*hover)["position_error_rms_settled_m"].get<double>(), 0.3);
+  EXPECT_LT((*track)["position_error_rms_settled_m"].get<double>(), 0.3);
+  EXPECT_LT((*hover)["pointing_error_rms_settled_deg"].get<double>(), 1.0);
+  EXPECT_LT((*track)["pointing_error_rms_settled_deg"].get<double>(), 1.0);
+  for (const auto& d : report["drones"]) {
+    EXPECT_TRUE(d["landed"].get<bool>()) << d["id"];
+    EXPECT_GT(d["distance_m"].get<double>(), 20.0);
+  }
+  // At --speed 4 the mission takes about a quarter of its mission time on the wall clock.
+  const double ratio = report["mission_duration_s"].get<double>() / report["wall_duration_s"].get<double>();
+  EXPECT_NEAR(ratio, 4.0, 0.6);
+  EXPECT_TRUE(std::filesystem::file_size(dir.file("report.png")) > 10000);
+}
+
+TEST(RunMission, InvalidMissionStartsNothing) {
+  TempDir dir;
+  const auto r = run_process({bin("cinefleet"), "run", source("tests/fixtures/invalid/unknown_event.yaml"), "--out",
+                              dir.file("run"), "--domain", std::to_string(unique_domain_id())},
+                             std::chrono::seconds(30));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("shots[0].start.event: unknown event 'GOO'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("nothing was started"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("run")));  // no process ever wrote anything
+}
+
+TEST(RunMission, MissionThePlannerCannotCoverMovesNoDrone) {
+  TempDir dir;
+  // Three concurrent shots for two drones.
+  std::string text = read_file(source("tests/missions/two_drones_one_event.yaml"));
+  text += R"(  - id: third
+    type: lateral
+    start: {event: GO}
+    duration: 10
+    rt: {mode: virtual-traj, path: [{x: -10, y: 5}, {x: 30, y: 5}], speed: 2.5}
+    st: {type: virtual}
+    params: {y_0: 8, z_0: 3}
+)";
+  write_file(dir.file("three.yaml"), text);
+  const auto r = run_process({bin("cinefleet"), "run", dir.file("three.yaml"), "--speed", "4", "--out", dir.file("run"),
+                              "--domain", std::to_string(unique_domain_id())},
+                             std::chrono::seconds(60));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("3 shot sequences start together on GO but there are only 2 drones"), std::string::npos)
+      << r.output;
+  // Ground truth shows both drones never left the ground.
+  const std::string truth = read_file(dir.file("run/truth_drones.csv"));
+  EXPECT_EQ(truth.find("taking-off"), std::string::npos);
+  EXPECT_EQ(truth.find("flying-auto"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace cf::test
