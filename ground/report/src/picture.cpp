@@ -50,7 +50,8 @@ double nice_step(double span) {
   return 2000.0;
 }
 
-void top_view(cv::Mat& img, const cv::Rect& area, const Mission& mission, const json& log, const Truth& truth) {
+// Draws into the panel `area` of img; everything outside the panel (a large geofence) is clipped.
+void top_view(cv::Mat& full, const cv::Rect& area, const Mission& mission, const json& log, const Truth& truth) {
   // Extent: everything drawn.
   std::vector<Vec3> pts;
   for (const auto& d : mission.drones) pts.push_back(d.home);
@@ -59,7 +60,6 @@ void top_view(cv::Mat& img, const cv::Rect& area, const Mission& mission, const 
     for (const auto& s : track) pts.push_back(s.p);
   }
   for (const auto& z : mission.map.no_fly_zones) pts.insert(pts.end(), z.polygon.begin(), z.polygon.end());
-  pts.insert(pts.end(), mission.map.geofence.begin(), mission.map.geofence.end());
   double xmin = 1e9, xmax = -1e9, ymin = 1e9, ymax = -1e9;
   for (const auto& p : pts) {
     xmin = std::min(xmin, p.x()), xmax = std::max(xmax, p.x()), ymin = std::min(ymin, p.y()),
@@ -69,9 +69,11 @@ void top_view(cv::Mat& img, const cv::Rect& area, const Mission& mission, const 
   const double margin = 0.08 * std::max(xmax - xmin, ymax - ymin) + 5;
   xmin -= margin, xmax += margin, ymin -= margin, ymax += margin;
   const double scale = std::min(area.width / (xmax - xmin), area.height / (ymax - ymin));
-  const View v{xmin, ymin, scale, area.x, area.y, static_cast<int>((ymax - ymin) * scale)};
   const int w = static_cast<int>((xmax - xmin) * scale);
-  cv::rectangle(img, cv::Rect(area.x, area.y, w, v.height), kWhite, cv::FILLED);
+  const int h = static_cast<int>((ymax - ymin) * scale);
+  cv::Mat img = full(cv::Rect(area.x, area.y, w, h));
+  const View v{xmin, ymin, scale, 0, 0, h};
+  cv::rectangle(img, cv::Rect(0, 0, w, h), kWhite, cv::FILLED);
   // Grid every nice step, labelled in metres.
   const double step = nice_step(std::max(xmax - xmin, ymax - ymin));
   for (double x = std::ceil(xmin / step) * step; x <= xmax; x += step) {
@@ -82,9 +84,9 @@ void top_view(cv::Mat& img, const cv::Rect& area, const Mission& mission, const 
     cv::line(img, v({xmin, y, 0}), v({xmax, y, 0}), kLight, 1);
     text(img, std::to_string(static_cast<int>(y)), v({xmin, y, 0}) + cv::Point(3, -3), 0.35, kGrey);
   }
-  cv::rectangle(img, cv::Rect(area.x, area.y, w, v.height), kGrey, 1);
-  text(img, "x east (m)", cv::Point(area.x + w - 80, area.y + v.height + 16), 0.4, kBlack);
-  text(img, "y north (m)", cv::Point(area.x + 4, area.y - 6), 0.4, kBlack);
+  cv::rectangle(img, cv::Rect(0, 0, w, h), kGrey, 1);
+  text(full, "x east (m)", cv::Point(area.x + w - 80, area.y + h + 16), 0.4, kBlack);
+  text(full, "y north (m)", cv::Point(area.x + 4, area.y - 6), 0.4, kBlack);
   // Map: geofence, no-fly zones.
   auto polyline = [&](const std::vector<Vec3>& poly) {
     std::vector<cv::Point> p;
@@ -137,9 +139,9 @@ void top_view(cv::Mat& img, const cv::Rect& area, const Mission& mission, const 
         cv::line(img, v(track[i - 1].p), v(track[i].p), shooting ? c : lighter(c, 0.45), shooting ? 4 : 1, cv::LINE_AA);
       }
     }
-    const cv::Point h = v(d.home);
-    cv::rectangle(img, cv::Rect(h.x - 5, h.y - 5, 10, 10), c, cv::FILLED);
-    text(img, d.id, h + cv::Point(-20, di % 2 == 0 ? 20 : -10), 0.45, c, 1);  // alternate sides: homes are often close
+    const cv::Point home = v(d.home);
+    cv::rectangle(img, cv::Rect(home.x - 5, home.y - 5, 10, 10), c, cv::FILLED);
+    text(img, d.id, home + cv::Point(-20, di % 2 == 0 ? 20 : -10), 0.45, c, 1);  // alternate sides: homes are often close
   }
   // Shot labels at the start of each shot's flown segment.
   for (const auto& a : log.value("actions", json::array())) {
