@@ -1,5 +1,6 @@
 #include "cf/common/mission_loader.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -155,6 +156,13 @@ class Loader {
     MapReader r(ctx_, n, "map");
     if (!r.valid()) return;
     m.map.kml = r.string_or("kml", "").value_or("");
+    if (!m.map.kml.empty()) {
+      // Relative to the mission file's folder.
+      const auto base = std::filesystem::path(ctx_.file()).parent_path();
+      const auto kml = std::filesystem::path(m.map.kml).is_absolute() ? std::filesystem::path(m.map.kml) : base / m.map.kml;
+      if (!std::filesystem::exists(kml)) r.error("kml", "file '" + kml.string() + "' not found");
+      m.map.kml = kml.string();
+    }
     if (auto g = positions_key(r, "geofence", false)) {
       m.map.geofence = *g;
       if (g->size() < 3) r.error("geofence", "a polygon needs at least 3 points");
