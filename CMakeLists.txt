@@ -40,7 +40,6 @@ function(cf_embed_text TARGET NAME FILE)
   target_sources(${TARGET} PRIVATE ${out})
 endfunction()
 
-# A component: logic library NAME_logic (no DDS), executable cinefleet-EXE from main.cpp + adapter sources.
 enable_testing()
 include(GoogleTest)
 function(cf_add_test NAME)
@@ -48,6 +47,23 @@ function(cf_add_test NAME)
   target_compile_options(${NAME} PRIVATE ${CF_WARNINGS})
   target_link_libraries(${NAME} PRIVATE GTest::gtest_main GTest::gmock cf_test_support)
   gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
+endfunction()
+
+# A component: its logic library cf_NAME_logic (no DDS), its executable cinefleet-EXE (adapter + main, with
+# config/default.yaml built in as NAME_defaults()), and its unit tests NAME_tests.
+# cf_add_component(NAME EXE exe LOGIC srcs... ADAPTER srcs... TESTS srcs... [LOGIC_LIBS libs...])
+function(cf_add_component name)
+  cmake_parse_arguments(C "" "EXE" "LOGIC;ADAPTER;TESTS;LOGIC_LIBS" ${ARGN})
+  add_library(cf_${name}_logic STATIC ${C_LOGIC})
+  target_include_directories(cf_${name}_logic PUBLIC include)
+  target_compile_options(cf_${name}_logic PRIVATE ${CF_WARNINGS})
+  target_link_libraries(cf_${name}_logic PUBLIC cf_common ${C_LOGIC_LIBS})
+  add_executable(cinefleet-${C_EXE} ${C_ADAPTER})
+  target_compile_options(cinefleet-${C_EXE} PRIVATE ${CF_WARNINGS})
+  target_link_libraries(cinefleet-${C_EXE} PRIVATE cf_${name}_logic cf_components)
+  cf_embed_text(cinefleet-${C_EXE} ${name}_defaults ${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml)
+  cf_add_test(${name}_tests ${C_TESTS})
+  target_link_libraries(${name}_tests PRIVATE cf_${name}_logic)
 endfunction()
 
 add_subdirectory(idl)

@@ -159,7 +159,8 @@ class Loader {
     if (!m.map.kml.empty()) {
       // Relative to the mission file's folder.
       const auto base = std::filesystem::path(ctx_.file()).parent_path();
-      const auto kml = std::filesystem::path(m.map.kml).is_absolute() ? std::filesystem::path(m.map.kml) : base / m.map.kml;
+      const auto kml =
+          std::filesystem::path(m.map.kml).is_absolute() ? std::filesystem::path(m.map.kml) : base / m.map.kml;
       if (!std::filesystem::exists(kml)) r.error("kml", "file '" + kml.string() + "' not found");
       m.map.kml = kml.string();
     }
@@ -491,6 +492,14 @@ MissionLoad load_mission_file(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return load_mission_text(ss.str(), path);
+}
+
+Result<Mission> load_valid_mission(const std::string& path) {
+  auto load = load_mission_file(path);
+  if (load.mission) return std::move(*load.mission);
+  std::string msg = "mission " + path + " is invalid:";
+  for (const auto& d : load.diagnostics) msg += "\n  " + d.str();
+  return make_error(msg);
 }
 
 }  // namespace cf

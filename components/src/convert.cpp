@@ -240,6 +240,38 @@ ExecutorReport from_msg(const msg::ExecutorStatus& s) {
   return r;
 }
 
+msg::ActionStatus to_msg(const ActionReport& a, std::uint32_t plan_revision, double stamp) {
+  msg::ActionStatus m;
+  m.drone_id(a.drone);
+  m.action_index(a.index);
+  m.plan_revision(plan_revision);
+  m.action_id(a.id);
+  m.kind(to_msg(a.kind));
+  m.state(to_msg(a.state));
+  m.start_time(a.start);
+  m.end_time(a.end);
+  m.scheduled_start(a.scheduled_start);
+  m.lateness(a.lateness);
+  m.reason(a.reason);
+  m.stamp(stamp);
+  return m;
+}
+
+ActionReport from_msg(const msg::ActionStatus& m) {
+  ActionReport a;
+  a.drone = m.drone_id();
+  a.index = m.action_index();
+  a.id = m.action_id();
+  a.kind = from_msg(m.kind());
+  a.state = from_msg(m.state());
+  a.start = m.start_time();
+  a.end = m.end_time();
+  a.scheduled_start = m.scheduled_start();
+  a.lateness = m.lateness();
+  a.reason = m.reason();
+  return a;
+}
+
 msg::DroneState to_msg(const VehicleState& s, const LocalFrame& frame) {
   msg::DroneState m;
   m.drone_id(s.drone_id);

@@ -1,12 +1,5 @@
-add_library(cf_mission_controller_logic STATIC src/mission_controller.cpp)
-target_include_directories(cf_mission_controller_logic PUBLIC include)
-target_compile_options(cf_mission_controller_logic PRIVATE ${CF_WARNINGS})
-target_link_libraries(cf_mission_controller_logic PUBLIC cf_common cf_planner nlohmann_json::nlohmann_json)
-
-add_executable(cinefleet-mission-controller src/main.cpp src/mission_controller_component.cpp)
-target_compile_options(cinefleet-mission-controller PRIVATE ${CF_WARNINGS})
-target_link_libraries(cinefleet-mission-controller PRIVATE cf_mission_controller_logic cf_components)
-cf_embed_text(cinefleet-mission-controller mission_controller_defaults ${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml)
-
-cf_add_test(mission_controller_tests tests/mission_controller_test.cpp)
-target_link_libraries(mission_controller_tests PRIVATE cf_mission_controller_logic)
+cf_add_component(mission_controller EXE mission-controller
+  LOGIC src/mission_controller.cpp
+  ADAPTER src/main.cpp src/mission_controller_component.cpp
+  TESTS tests/mission_controller_test.cpp
+  LOGIC_LIBS cf_planner nlohmann_json::nlohmann_json)

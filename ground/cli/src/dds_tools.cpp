@@ -56,26 +56,21 @@ class Discovery final : public dds::DomainParticipantListener {
     names[prefix.str()] = info.info.m_participantName.to_string();
   }
   void on_publisher_discovery(dds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
-    if (info.status != rtps::WriterDiscoveryInfo::DISCOVERED_WRITER) return;
-    std::lock_guard l(m);
-    auto& t = topics[info.info.topicName().to_string()];
-    t.type = info.info.typeName().to_string();
-    std::ostringstream g, prefix;
-    g << info.info.guid();
-    prefix << info.info.guid().guidPrefix;
-    t.writers.insert(g.str());
-    t.writer_hosts.insert(prefix.str());
+    if (info.status == rtps::WriterDiscoveryInfo::DISCOVERED_WRITER) record(info.info, true);
   }
   void on_subscriber_discovery(dds::DomainParticipant*, rtps::ReaderDiscoveryInfo&& info) override {
-    if (info.status != rtps::ReaderDiscoveryInfo::DISCOVERED_READER) return;
+    if (info.status == rtps::ReaderDiscoveryInfo::DISCOVERED_READER) record(info.info, false);
+  }
+  template <typename ProxyData>
+  void record(const ProxyData& data, bool writer) {
     std::lock_guard l(m);
-    auto& t = topics[info.info.topicName().to_string()];
-    t.type = info.info.typeName().to_string();
+    auto& t = topics[data.topicName().to_string()];
+    t.type = data.typeName().to_string();
     std::ostringstream g, prefix;
-    g << info.info.guid();
-    prefix << info.info.guid().guidPrefix;
-    t.readers.insert(g.str());
-    t.reader_hosts.insert(prefix.str());
+    g << data.guid();
+    prefix << data.guid().guidPrefix;
+    (writer ? t.writers : t.readers).insert(g.str());
+    (writer ? t.writer_hosts : t.reader_hosts).insert(prefix.str());
   }
   std::mutex m;
   std::map<std::string, Topic> topics;

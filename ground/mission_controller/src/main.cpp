@@ -16,13 +16,9 @@ int main(int argc, char** argv) {
   main.cli().add_option("--mission", mission_file, "mission file (YAML)")->required();
   main.cli().add_option("--log", log_file, "mission log (JSON) to keep up to date");
   return main.run(argc, argv, [&](cf::ComponentContext& ctx) -> cf::Result<std::unique_ptr<cf::Component>> {
-    auto load = cf::load_mission_file(mission_file);
-    if (!load.mission) {
-      std::string msg = "mission is invalid:";
-      for (const auto& d : load.diagnostics) msg += "\n  " + d.str();
-      return cf::make_error(msg);
-    }
+    auto mission = cf::load_valid_mission(mission_file);
+    if (!mission) return mission.error();
     return std::unique_ptr<cf::Component>(
-        new cf::mission_controller::MissionControllerComponent(ctx, *load.mission, log_file));
+        new cf::mission_controller::MissionControllerComponent(ctx, *mission, log_file));
   });
 }

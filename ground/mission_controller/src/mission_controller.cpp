@@ -30,7 +30,7 @@ MissionController::MissionController(Mission mission, planner::MissionPlan plan,
   for (const auto& d : mission_.drones) drones_[d.id].id = d.id;
   for (const auto& p : plan_.plans) {
     for (const auto& a : p.actions) {
-      ActionRecord r;
+      ActionReport r;
       r.drone = p.drone_id;
       r.index = a.index;
       r.id = a.id;
@@ -88,7 +88,7 @@ void MissionController::on_scheduler_status(const std::string& drone, SchedulerS
   d.last_seen = now;
 }
 
-void MissionController::on_action_status(const ActionRecord& record, double now, ControllerOutputs& out) {
+void MissionController::on_action_status(const ActionReport& record, double now, ControllerOutputs& out) {
   (void)now;
   if (drones_.count(record.drone) == 0) return;
   actions_[{record.drone, record.index}] = record;

@@ -42,16 +42,7 @@ Status MissionControllerComponent::configure() {
       });
   action_status_in_ = std::make_unique<Reader<msg::ActionStatus>>(
       p, topics::action_status, loop, [this, run](const msg::ActionStatus& m) {
-        ActionRecord a{m.drone_id(),
-                       m.action_index(),
-                       m.action_id(),
-                       convert::from_msg(m.kind()),
-                       convert::from_msg(m.state()),
-                       m.start_time(),
-                       m.end_time(),
-                       m.scheduled_start(),
-                       m.lateness(),
-                       m.reason()};
+        const ActionReport a = convert::from_msg(m);
         run([&](ControllerOutputs& out) { controller_->on_action_status(a, ctx_.clock.now(), out); });
       });
   fleet_state_in_ = std::make_unique<Reader<msg::DroneState>>(

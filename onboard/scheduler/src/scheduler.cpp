@@ -68,7 +68,8 @@ void Scheduler::on_plan(const DronePlan& plan, double now, SchedulerOutputs& out
     PlannedAction copy = a;
     copy.index = static_cast<std::uint32_t>(actions_.size());
     actions_.push_back(copy);
-    ActionProgress p;
+    ActionReport p;
+    p.drone = drone_id_;
     p.index = copy.index;
     p.id = copy.id;
     p.kind = copy.kind;
@@ -222,7 +223,8 @@ void Scheduler::on_executor_report(const ExecutorReport& report, double now, Sch
       land.id = "emergency-land";
       land.kind = ActionKind::Land;
       actions_.push_back(land);
-      ActionProgress landing;
+      ActionReport landing;
+      landing.drone = drone_id_;
       landing.index = land.index;
       landing.id = land.id;
       landing.kind = ActionKind::Land;

@@ -88,22 +88,7 @@ void SchedulerComponent::deactivate() {
 void SchedulerComponent::publish(const SchedulerOutputs& out) {
   const double now = ctx_.clock.now();
   for (const auto& o : out.orders) executor_command_out_->write(convert::to_msg(o, drone_id_, origin_));
-  for (const auto& a : out.actions) {
-    msg::ActionStatus m;
-    m.drone_id(drone_id_);
-    m.action_index(a.index);
-    m.plan_revision(scheduler_->revision());
-    m.action_id(a.id);
-    m.kind(convert::to_msg(a.kind));
-    m.state(convert::to_msg(a.state));
-    m.start_time(a.start);
-    m.end_time(a.end);
-    m.scheduled_start(a.scheduled_start);
-    m.lateness(a.lateness);
-    m.reason(a.reason);
-    m.stamp(now);
-    action_status_out_->write(m);
-  }
+  for (const auto& a : out.actions) action_status_out_->write(convert::to_msg(a, scheduler_->revision(), now));
   if (out.status_changed) {
     spdlog::info("scheduler {}{}{}", to_string(scheduler_->state()), scheduler_->reason().empty() ? "" : ": ",
                  scheduler_->reason());

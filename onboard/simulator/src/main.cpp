@@ -17,12 +17,8 @@ int main(int argc, char** argv) {
   main.cli().add_option("--mission", mission_file, "mission file (YAML)")->required();
   main.cli().add_option("--truth-dir", truth_dir, "folder for the ground-truth CSV files (none if empty)");
   return main.run(argc, argv, [&](cf::ComponentContext& ctx) -> cf::Result<std::unique_ptr<cf::Component>> {
-    auto load = cf::load_mission_file(mission_file);
-    if (!load.mission) {
-      std::string msg = "mission is invalid:";
-      for (const auto& d : load.diagnostics) msg += "\n  " + d.str();
-      return cf::make_error(msg);
-    }
-    return std::unique_ptr<cf::Component>(new cf::sim::SimulatorComponent(ctx, *load.mission, truth_dir));
+    auto mission = cf::load_valid_mission(mission_file);
+    if (!mission) return mission.error();
+    return std::unique_ptr<cf::Component>(new cf::sim::SimulatorComponent(ctx, *mission, truth_dir));
   });
 }

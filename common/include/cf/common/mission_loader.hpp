@@ -6,6 +6,7 @@
 
 #include "cf/common/diagnostics.hpp"
 #include "cf/common/mission.hpp"
+#include "cf/common/result.hpp"
 
 namespace cf {
 
@@ -16,6 +17,9 @@ struct MissionLoad {
 
 MissionLoad load_mission_file(const std::string& path);
 MissionLoad load_mission_text(const std::string& text, const std::string& file_name);
+
+// The mission, or an error listing every diagnostic (for start-up of the components that need one).
+Result<Mission> load_valid_mission(const std::string& path);
 
 // The semantic rules of the format (references, combinations, ranges, geofence); appends to `out`.
 void check_mission_rules(const Mission& mission, Diagnostics& out);

@@ -63,6 +63,20 @@ struct MissionEvent {
   EventSource source = EventSource::Manual;
 };
 
+// What a scheduler reports of one action of its plan (the ActionStatus topic).
+struct ActionReport {
+  std::string drone;
+  std::uint32_t index = 0;
+  std::string id;
+  ActionKind kind = ActionKind::GoTo;
+  ActionState state = ActionState::Pending;
+  double start = -1.0;
+  double end = -1.0;
+  double scheduled_start = -1.0;  // event-triggered shots: event time + delay
+  double lateness = 0.0;          // how much later than scheduled_start it started
+  std::string reason;
+};
+
 // On board: what the scheduler asks of the shot executor, and what the executor reports back.
 enum class ExecutorOrderKind { Navigate, PrepareShot, StartShot, Stop };
 

@@ -25,6 +25,9 @@ ExecutorOrder from_msg(const msg::ExecutorCommand& c);
 msg::ExecutorStatus to_msg(const ExecutorReport& r, const std::string& drone_id, double stamp);
 ExecutorReport from_msg(const msg::ExecutorStatus& s);
 
+msg::ActionStatus to_msg(const ActionReport& a, std::uint32_t plan_revision, double stamp);
+ActionReport from_msg(const msg::ActionStatus& m);
+
 msg::ActionKind to_msg(ActionKind k);
 ActionKind from_msg(msg::ActionKind k);
 msg::ActionState to_msg(ActionState s);

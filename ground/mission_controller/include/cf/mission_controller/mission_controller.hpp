@@ -21,19 +21,6 @@ struct ControllerSettings {
   bool schedule_events = false;  // raise manual events at their expected_at (demo and test runs)
 };
 
-struct ActionRecord {
-  std::string drone;
-  std::uint32_t index = 0;
-  std::string id;
-  ActionKind kind = ActionKind::GoTo;
-  ActionState state = ActionState::Pending;
-  double start = -1.0;
-  double end = -1.0;
-  double scheduled_start = -1.0;
-  double lateness = 0.0;
-  std::string reason;
-};
-
 struct DroneRecord {
   std::string id;
   bool has_status = false;
@@ -59,7 +46,7 @@ class MissionController {
   void request_event(const std::string& event_id, const std::string& requester, double now, ControllerOutputs& out);
   void on_scheduler_status(const std::string& drone, SchedulerState state, const std::string& reason, double now,
                            ControllerOutputs& out);
-  void on_action_status(const ActionRecord& record, double now, ControllerOutputs& out);
+  void on_action_status(const ActionReport& record, double now, ControllerOutputs& out);
   void on_drone_state(const VehicleState& state, double now);
   void tick(double now, ControllerOutputs& out);
 
@@ -81,7 +68,7 @@ class MissionController {
   MissionState state_ = MissionState::Planned;
   std::string message_;
   std::map<std::string, DroneRecord> drones_;
-  std::map<std::pair<std::string, std::uint32_t>, ActionRecord> actions_;
+  std::map<std::pair<std::string, std::uint32_t>, ActionReport> actions_;
   std::vector<MissionEvent> raised_;
   double started_at_ = -1.0;
   double ended_at_ = -1.0;

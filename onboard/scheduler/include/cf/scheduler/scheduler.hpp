@@ -19,21 +19,9 @@ struct SchedulerSettings {
   double state_timeout = 1.0;
 };
 
-struct ActionProgress {
-  std::uint32_t index = 0;
-  std::string id;
-  ActionKind kind = ActionKind::GoTo;
-  ActionState state = ActionState::Pending;
-  double start = -1.0;
-  double end = -1.0;
-  double scheduled_start = -1.0;
-  double lateness = 0.0;
-  std::string reason;
-};
-
 struct SchedulerOutputs {
   std::vector<ExecutorOrder> orders;
-  std::vector<ActionProgress> actions;  // actions whose progress changed
+  std::vector<ActionReport> actions;  // actions whose progress changed
   bool status_changed = false;
 };
 
@@ -54,7 +42,7 @@ class Scheduler {
   [[nodiscard]] const std::string& reason() const { return reason_; }
   [[nodiscard]] std::uint32_t revision() const { return revision_; }
   [[nodiscard]] long current_action() const { return current_; }
-  [[nodiscard]] const std::vector<ActionProgress>& progress() const { return progress_; }
+  [[nodiscard]] const std::vector<ActionReport>& progress() const { return progress_; }
   [[nodiscard]] const std::string& drone_id() const { return drone_id_; }
 
  private:
@@ -72,7 +60,7 @@ class Scheduler {
   std::uint32_t revision_ = 0;
   bool has_plan_ = false;
   std::vector<PlannedAction> actions_;
-  std::vector<ActionProgress> progress_;
+  std::vector<ActionReport> progress_;
   long current_ = -1;
   std::uint64_t seq_ = 0;
   std::uint64_t current_seq_ = 0;
