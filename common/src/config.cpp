@@ -8,8 +8,10 @@ namespace {
 void flatten(const YAML::Node& node, const std::string& prefix, std::map<std::string, YAML::Node>& out) {
   if (node.IsMap()) {
     for (const auto& kv : node) {
-      const auto key = kv.first.as<std::string>();
-      flatten(kv.second, prefix.empty() ? key : prefix + "." + key, out);
+      std::string key = prefix;
+      if (!key.empty()) key += '.';
+      key += kv.first.as<std::string>();
+      flatten(kv.second, key, out);
     }
     return;
   }

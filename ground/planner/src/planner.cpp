@@ -84,7 +84,7 @@ struct Search {
     return {};
   }
 
-  void dfs(std::size_t i, std::vector<DroneSlot>& drones, int late, double time_so_far) {
+  void dfs(std::size_t i, std::vector<DroneSlot>& drones, int late) {
     if (++visited > s.exhaustive_limit && best_late != std::numeric_limits<int>::max()) return;
     if (i == seqs.size()) {
       double total = 0;
@@ -108,7 +108,7 @@ struct Search {
         continue;
       }
       placed = true;
-      dfs(i + 1, drones, late + (is_late ? 1 : 0), time_so_far);
+      dfs(i + 1, drones, late + (is_late ? 1 : 0));
       drones[k] = saved;
     }
     if (!placed && i >= deepest) {
@@ -190,7 +190,7 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
   }
   std::vector<DroneSlot> drones;
   for (const auto& d : mission.drones) drones.push_back({&d, 0.0, d.home, false, 0.0, {}});
-  if (!seqs.empty()) search.dfs(0, drones, 0, 0.0);
+  if (!seqs.empty()) search.dfs(0, drones, 0);
   if (!seqs.empty() && search.best.empty()) {
     std::string why;
     for (const auto& w : search.first_failure) why += "\n  " + w;

@@ -34,6 +34,7 @@ double framing_zoom(Framing f) {
 
 void TakeOffBehaviour::activate(const Inputs& in, double now, ExecutorOutputs& out) {
   started_ = now;
+  last_request_ = now;
   target_z_ =
       action_.navigation.waypoints.empty() ? in.vehicle.position.z() + 10.0 : action_.navigation.waypoints.back().z();
   out.vehicle = VehicleRequest{VehicleRequest::Kind::TakeOff, Vec3(0, 0, target_z_ - in.vehicle.position.z()), 0, 0};
@@ -45,7 +46,8 @@ BehaviourResult TakeOffBehaviour::run(const Inputs& in, double now, double, Exec
     return {Progress::Done, ""};
   if (fs == FlightState::Emergency) return {Progress::Failed, "vehicle in emergency during take-off"};
   // The vehicle layer may have refused (still landed-disarmed): ask again once a second.
-  if (fs == FlightState::LandedDisarmed && now - started_ > 1.0 && std::fmod(now - started_, 1.0) < 0.03) {
+  if (fs == FlightState::LandedDisarmed && now - last_request_ > 1.0) {
+    last_request_ = now;
     out.vehicle = VehicleRequest{VehicleRequest::Kind::TakeOff, Vec3(0, 0, target_z_ - in.vehicle.position.z()), 0, 0};
   }
   if (now - started_ > s_.navigation_timeout_margin + target_z_) return {Progress::Failed, "take-off did not complete"};

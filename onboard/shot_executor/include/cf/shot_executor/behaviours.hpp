@@ -31,6 +31,7 @@ class TakeOffBehaviour final : public Behaviour {
   ExecutorSettings s_;
   double target_z_ = 0.0;
   double started_ = -1.0;
+  double last_request_ = -1.0;
 };
 
 // Go-to through the action's waypoints in order, via the vehicle layer's go-to.
