@@ -34,36 +34,27 @@ template <typename To, typename From>
 To same_order(From v) {
   return static_cast<To>(static_cast<int>(v));
 }
-msg::ActionKind to_msg(ActionKind k) {
-  return same_order<msg::ActionKind>(k);
-}
-ActionKind from_msg(msg::ActionKind k) {
-  return same_order<ActionKind>(k);
-}
-msg::ActionState to_msg(ActionState s) {
-  return same_order<msg::ActionState>(s);
-}
-ActionState from_msg(msg::ActionState s) {
-  return same_order<ActionState>(s);
-}
-msg::SchedulerState to_msg(SchedulerState s) {
-  return same_order<msg::SchedulerState>(s);
-}
-SchedulerState from_msg(msg::SchedulerState s) {
-  return same_order<SchedulerState>(s);
-}
-msg::FlightState to_msg(FlightState s) {
-  return same_order<msg::FlightState>(s);
-}
-FlightState from_msg(msg::FlightState s) {
-  return same_order<FlightState>(s);
-}
-msg::EventSource to_msg(EventSource s) {
-  return same_order<msg::EventSource>(s);
-}
-EventSource from_msg(msg::EventSource s) {
-  return same_order<EventSource>(s);
-}
+// Each pair of enums is listed in the same order in the IDL and in the model; the assertion on the last
+// enumerator turns a reordering or an addition on one side only into a build error.
+#define CF_SAME_ORDER_ENUM(Model, Msg, model_last, msg_last)                              \
+  static_assert(static_cast<int>(Model::model_last) == static_cast<int>(msg::msg_last), \
+                #Model " and msg::" #Msg " differ");                                     \
+  msg::Msg to_msg(Model v) { return same_order<msg::Msg>(v); }                            \
+  Model from_msg(msg::Msg v) { return same_order<Model>(v); }
+
+CF_SAME_ORDER_ENUM(ActionKind, ActionKind, Shoot, ACTION_SHOOT)
+CF_SAME_ORDER_ENUM(ActionState, ActionState, Cancelled, ACTION_CANCELLED)
+CF_SAME_ORDER_ENUM(SchedulerState, SchedulerState, Emergency, SCHEDULER_EMERGENCY)
+CF_SAME_ORDER_ENUM(FlightState, FlightState, Emergency, FLIGHT_EMERGENCY)
+CF_SAME_ORDER_ENUM(EventSource, EventSource, Scheduled, EVENT_SCHEDULED)
+#undef CF_SAME_ORDER_ENUM
+
+static_assert(static_cast<int>(ShotType::Orbit) == static_cast<int>(msg::SHOT_ORBIT));
+static_assert(static_cast<int>(Framing::OverTheShoulder) == static_cast<int>(msg::FRAMING_OVER_THE_SHOULDER));
+static_assert(static_cast<int>(RtMode::ActualTarget) == static_cast<int>(msg::RT_ACTUAL_TARGET));
+static_assert(static_cast<int>(StType::Real) == static_cast<int>(msg::ST_REAL));
+static_assert(static_cast<int>(GpsFix::Rtk) == static_cast<int>(msg::GPS_RTK));
+static_assert(static_cast<int>(ExecutorOrderKind::Stop) == static_cast<int>(msg::EXEC_STOP));
 
 namespace {
 
