@@ -79,6 +79,20 @@ Vec3 ShotGeometry::velocity(const RtFrame& frame, double tau) const {
          yaw_rotation(frame.heading) * Vec3(dx, 0, dz);
 }
 
+// The drone's heading, by shot: along an orbit's tangent, along the trailer heading for shots that fly
+// forward with the action (fly-through, chase), else toward what the camera films (so the gimbal pan
+// stays near its centre).
+double ShotGeometry::drone_yaw(const RtFrame& frame, double tau, const Vec3& camera_direction) const {
+  const auto& p = shot_.params;
+  if (shot_.type == ShotType::Orbit && p.angular_speed != 0.0) {
+    const double az = frame.heading + deg2rad(p.azimuth_s + p.angular_speed * tau);
+    return wrap_angle(az + (p.angular_speed > 0 ? kPi / 2 : -kPi / 2));
+  }
+  if (shot_.type == ShotType::FlyThrough || shot_.type == ShotType::Chase) return frame.heading;
+  const Vec2 h = camera_direction.head<2>();
+  return h.norm() > 1e-3 ? std::atan2(h.y(), h.x()) : frame.heading;
+}
+
 ShotReference ShotGeometry::reference(const RtFrame& frame, const RtFrame& start, double tau,
                                       const std::optional<Vec3>& st_point) const {
   ShotReference ref;
@@ -93,8 +107,7 @@ ShotReference ShotGeometry::reference(const RtFrame& frame, const RtFrame& start
     const Vec3 los = *st_point - ref.position;
     ref.camera_direction = los.norm() > 1e-6 ? Vec3(los.normalized()) : Vec3(-Vec3::UnitZ());
   }
-  const Vec2 h = ref.camera_direction.head<2>();
-  ref.yaw = h.norm() > 1e-3 ? std::atan2(h.y(), h.x()) : frame.heading;
+  ref.yaw = drone_yaw(frame, tau, ref.camera_direction);
   return ref;
 }
 

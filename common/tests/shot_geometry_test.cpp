@@ -83,3 +83,117 @@ TEST(VirtualTrajectory, StopsAtTheEndOfTheRail) {
 
 }  // namespace
 }  // namespace cf
+
+namespace cf {
+namespace {
+
+ShotSpec moving(ShotType type, double duration = 20) {
+  ShotSpec s;
+  s.type = type;
+  s.st_type = StType::Virtual;
+  s.duration = duration;
+  s.rt_path = {{0, 0, 0}, {200, 0, 0}};  // east at 2 m/s
+  s.rt_speed = 2.0;
+  return s;
+}
+
+ShotReference at(const ShotSpec& s, double tau) {
+  const ShotGeometry g(s);
+  const VirtualTrajectory rt(s);
+  const RtFrame f = rt.frame_at(tau);
+  return g.reference(f, rt.frame_at(0), tau, f.origin);
+}
+
+TEST(ShotTypes, OrbitKeepsItsRadiusAndTurnsAtTheAskedAzimuthRate) {
+  ShotSpec s = moving(ShotType::Orbit, 30);
+  s.rt_path = {{50, 50, 0}};
+  s.params.r_0 = 20, s.params.azimuth_s = 90, s.params.angular_speed = 3, s.params.z_0 = 10;
+  double prev_az = kPi / 2;
+  for (double tau = 0.5; tau < 30; tau += 0.5) {
+    const ShotReference r = at(s, tau);
+    const Vec3 rel = r.position - Vec3(50, 50, 10);
+    EXPECT_NEAR(rel.norm(), 20.0, 0.2);  // within 1 %
+    const double az = std::atan2(rel.y(), rel.x());
+    EXPECT_NEAR(rad2deg(wrap_angle(az - prev_az)) / 0.5, 3.0, 1e-6);  // deg/s
+    prev_az = az;
+    EXPECT_NEAR(wrap_angle(r.yaw - (az + kPi / 2)), 0.0, 1e-9);      // flying along the tangent
+  }
+}
+
+TEST(ShotTypes, ChaseDistanceRampsLinearlyFromXsToXe) {
+  ShotSpec s = moving(ShotType::Chase);
+  s.params.x_s = -20, s.params.x_e = -8, s.params.z_0 = 4;
+  for (double tau : {0.0, 5.0, 10.0, 20.0}) {
+    const ShotReference r = at(s, tau);
+    EXPECT_NEAR(r.position.x() - 2 * tau, -20 + 12 * tau / 20, 1e-9);  // behind the RT, closing in
+    EXPECT_NEAR(r.position.y(), 0.0, 1e-12);
+    EXPECT_NEAR(r.position.z(), 4.0, 1e-12);
+    EXPECT_NEAR(r.yaw, 0.0, 1e-12);  // along the trailer heading
+  }
+  EXPECT_NEAR(at(s, 10).velocity.x(), 2.0 + 12.0 / 20.0, 1e-9);
+}
+
+TEST(ShotTypes, LeadStaysAheadAndLooksBack) {
+  ShotSpec s = moving(ShotType::Lead);
+  s.params.x_s = 15, s.params.x_e = 15, s.params.z_0 = 2;
+  const ShotReference r = at(s, 8);
+  EXPECT_NEAR(r.position.x(), 16 + 15, 1e-9);
+  EXPECT_NEAR(std::abs(r.yaw), kPi, 1e-9);
+}
+
+TEST(ShotTypes, FlybyPassesAtConstantSideDistance) {
+  ShotSpec s = moving(ShotType::Flyby);
+  s.params.x_s = -10, s.params.x_e = 10, s.params.y_0 = 6, s.params.z_0 = 3;
+  for (double tau : {0.0, 10.0, 20.0}) {
+    const ShotReference r = at(s, tau);
+    EXPECT_NEAR(r.position.y(), 6.0, 1e-12);
+    EXPECT_NEAR(r.position.x() - 2 * tau, -10 + tau, 1e-9);
+  }
+}
+
+TEST(ShotTypes, ElevatorMovesPurelyVertically) {
+  ShotSpec s = moving(ShotType::Elevator, 10);
+  s.rt_path = {{5, 5, 0}};
+  s.params.z_s = 2, s.params.z_e = 22;
+  for (double tau : {0.0, 2.5, 5.0, 10.0}) {
+    const ShotReference r = at(s, tau);
+    EXPECT_NEAR(r.position.x(), 5.0, 1e-12);
+    EXPECT_NEAR(r.position.y(), 5.0, 1e-12);
+    EXPECT_NEAR(r.position.z(), 2 + 2 * tau, 1e-9);
+  }
+  const ShotReference mid = at(s, 5);
+  EXPECT_NEAR(mid.velocity.head<2>().norm(), 0.0, 1e-12);
+  EXPECT_NEAR(mid.velocity.z(), 2.0, 1e-12);
+}
+
+TEST(ShotTypes, EstablishEndsAtXeZeInFrontOfTheRt) {
+  ShotSpec s = moving(ShotType::Establish, 15);
+  s.params.x_s = 40, s.params.x_e = 10, s.params.z_s = 25, s.params.z_e = 5;
+  const ShotReference end = at(s, 15);
+  EXPECT_NEAR(end.position.x() - 30.0, 10.0, 1e-9);  // RT at x = 30 after 15 s
+  EXPECT_NEAR(end.position.z(), 5.0, 1e-9);
+  const ShotReference start = at(s, 0);
+  EXPECT_NEAR(start.position.x(), 40.0, 1e-9);
+  EXPECT_NEAR(start.position.z(), 25.0, 1e-9);
+}
+
+TEST(ShotTypes, FlyThroughHonoursEveryWaypointOfABentRail) {
+  ShotSpec s;
+  s.type = ShotType::FlyThrough;
+  s.st_type = StType::None;
+  s.duration = 40;
+  s.rt_path = {{0, 0, 0}, {30, 0, 0}, {30, 40, 0}, {0, 40, 0}};  // 100 m of rail
+  s.rt_speed = 2.5;
+  s.params.z_0 = 7;
+  const ShotGeometry g(s);
+  const VirtualTrajectory rt(s);
+  // At 2.5 m/s the drone is over waypoint k when the rail's arc length reaches it: 0, 30, 70, 100 m.
+  const std::vector<std::pair<double, Vec3>> expect{{0, {0, 0, 7}}, {12, {30, 0, 7}}, {28, {30, 40, 7}}, {40, {0, 40, 7}}};
+  for (const auto& [tau, p] : expect) {
+    const ShotReference r = g.reference(rt.frame_at(tau), rt.frame_at(0), tau, std::nullopt);
+    EXPECT_NEAR((r.position - p).norm(), 0.0, 1e-9) << "tau " << tau;
+  }
+}
+
+}  // namespace
+}  // namespace cf

@@ -23,7 +23,7 @@ struct ShotReference {
   Vec3 velocity = Vec3::Zero();
   // Unit line of sight the camera should have; for ST none it follows the pan/tilt ramps.
   Vec3 camera_direction = Vec3::UnitX();
-  double yaw = 0.0;  // drone heading: the horizontal part of the camera direction
+  double yaw = 0.0;  // drone heading: orbit tangent, trailer heading or bearing to the ST, by shot
 };
 
 class ShotGeometry {
@@ -44,6 +44,7 @@ class ShotGeometry {
  private:
   [[nodiscard]] Vec3 position(const RtFrame& frame, const RtFrame& start, double tau) const;
   [[nodiscard]] Vec3 velocity(const RtFrame& frame, double tau) const;
+  [[nodiscard]] double drone_yaw(const RtFrame& frame, double tau, const Vec3& camera_direction) const;
   ShotSpec shot_;
 };
 
