@@ -27,7 +27,10 @@ Vec3 GimbalAttitudeController::update(const Mat3& current, const Mat3& desired, 
   if (has_last_ && dt > 0) ff = skew_vee(desired * last_desired_.transpose()) / dt;
   last_desired_ = desired;
   has_last_ = true;
-  const Vec3 e = skew_vee(current * desired.transpose());  // sin(angle) * axis, inertial frame
+  // Error rotation in the inertial frame as angle * axis (the log map). The skew-symmetric part alone,
+  // sin(angle) * axis, vanishes near 180 deg: a camera facing away from its target would never turn.
+  const Eigen::AngleAxisd err(Mat3(current * desired.transpose()));
+  const Vec3 e = err.angle() * err.axis();
   Vec3 w = ff - g_.kp * e - g_.ki * integral_;
   const bool saturated = w.norm() > g_.max_rate;
   if (saturated) w *= g_.max_rate / w.norm();

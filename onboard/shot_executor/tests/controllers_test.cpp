@@ -65,6 +65,20 @@ TEST(GimbalAttitudeController, ConvergesOnSo3FromA40DegreeError) {
   EXPECT_LT(rad2deg(err), 0.5);
 }
 
+TEST(GimbalAttitudeController, TurnsAroundFromFacingAwayFromItsTarget) {
+  // 179 deg from the desired attitude: sin(179 deg) is tiny, the log-map error is not.
+  GimbalAttitudeController c(GimbalGains{});
+  const Mat3 desired = level_look_rotation(Vec3(-1, 0.02, 0), 0);
+  Mat3 r = level_look_rotation(Vec3(1, 0, 0), 0);
+  const Vec3 first = c.update(r, desired, 0.02, false);
+  EXPECT_NEAR(first.norm(), GimbalGains{}.max_rate, 1e-9);  // full rate at once
+  for (int i = 0; i < 150; ++i) {
+    const Vec3 w = c.update(r, desired, 0.02, false);
+    if (w.norm() > 1e-12) r = Eigen::AngleAxisd(w.norm() * 0.02, w.normalized()).toRotationMatrix() * r;
+  }
+  EXPECT_LT(rad2deg(Eigen::AngleAxisd(Mat3(r * desired.transpose())).angle()), 0.5);
+}
+
 TEST(GimbalAttitudeController, IntegralDoesNotWindUpAtAJointLimit) {
   GimbalAttitudeController c(GimbalGains{});
   const Mat3 desired = level_look_rotation(Vec3(0, 1, 0), 0);

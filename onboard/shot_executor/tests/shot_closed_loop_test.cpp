@@ -125,3 +125,75 @@ TEST(ShotExecutor, ReportsTheRealStartAtTheScheduledTimeAndDoneAtTheEnd) {
 
 }  // namespace
 }  // namespace cf::executor
+
+namespace cf::executor {
+namespace {
+
+struct ShotCase {
+  const char* name;
+  ShotSpec shot;
+  bool check_pointing;
+};
+
+ShotSpec base(ShotType type, StType st, std::vector<Vec3> path, double speed, double duration = 20) {
+  ShotSpec s;
+  s.type = type;
+  s.st_type = st;
+  s.duration = duration;
+  s.rt_path = std::move(path);
+  s.rt_speed = speed;
+  return s;
+}
+
+std::vector<ShotCase> every_shot_type() {
+  std::vector<ShotCase> out;
+  ShotSpec s = base(ShotType::Static, StType::Virtual, {{0, 0, 0}, {40, 0, 0}}, 2.0);  // hovers, films the moving RT
+  s.params.z_0 = 12;
+  out.push_back({"static_virtual", s, true});
+  s = base(ShotType::FlyThrough, StType::None, {{0, 0, 0}, {60, 0, 0}}, 2.5);
+  s.params = {.pan_s = -20, .tilt_s = 10, .pan_e = 20, .tilt_e = 20, .z_0 = 6};
+  out.push_back({"fly_through", s, true});
+  s = base(ShotType::Elevator, StType::Virtual, {{10, 0, 0}}, 0.0);
+  s.params.z_s = 3, s.params.z_e = 15;
+  out.push_back({"elevator", s, false});  // camera straight down at the RT below: pointing is degenerate
+  s = base(ShotType::Chase, StType::Virtual, {{0, 0, 0}, {100, 0, 0}}, 3.0);
+  s.params.x_s = -15, s.params.x_e = -8, s.params.z_0 = 4;
+  out.push_back({"chase", s, true});
+  s = base(ShotType::Lead, StType::Virtual, {{0, 0, 0}, {100, 0, 0}}, 3.0);
+  s.params.x_s = 10, s.params.x_e = 15, s.params.z_0 = 3;
+  out.push_back({"lead", s, true});
+  s = base(ShotType::Flyby, StType::Virtual, {{0, 0, 0}, {100, 0, 0}}, 2.0);
+  s.params.x_s = -10, s.params.x_e = 10, s.params.y_0 = 8, s.params.z_0 = 4;
+  out.push_back({"flyby", s, true});
+  s = base(ShotType::Lateral, StType::Virtual, {{0, 0, 0}, {100, 0, 0}}, 3.0);
+  s.params.y_0 = -12, s.params.z_0 = 3;
+  out.push_back({"lateral", s, true});
+  s = base(ShotType::Establish, StType::Virtual, {{0, 0, 0}, {100, 0, 0}}, 2.0);
+  s.params.x_s = 40, s.params.x_e = 12, s.params.z_s = 20, s.params.z_e = 5;
+  out.push_back({"establish", s, true});
+  s = base(ShotType::Orbit, StType::Virtual, {{20, 20, 0}}, 0.0, 30);
+  s.params.r_0 = 15, s.params.azimuth_s = -90, s.params.angular_speed = 6, s.params.z_0 = 8;
+  out.push_back({"orbit", s, true});
+  return out;
+}
+
+class EveryShotType : public ::testing::TestWithParam<ShotCase> {};
+
+TEST_P(EveryShotType, TracksItsIdealReferenceOnVirtualTraj) {
+  const ShotCase& c = GetParam();
+  const ShotGeometry g(c.shot);
+  const VirtualTrajectory rt(c.shot);
+  const RtFrame f0 = rt.frame_at(0);
+  const Vec3 start = g.reference(f0, f0, 0, f0.origin).position;
+  const ShotRun r = fly(c.shot, start);
+  EXPECT_LT(r.position_rms, 0.3) << c.name;
+  if (c.check_pointing) {
+    EXPECT_LT(r.pointing_rms_deg, 1.0) << c.name;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shots, EveryShotType, ::testing::ValuesIn(every_shot_type()),
+                         [](const ::testing::TestParamInfo<ShotCase>& param_info) { return std::string(param_info.param.name); });
+
+}  // namespace
+}  // namespace cf::executor

@@ -40,7 +40,7 @@ struct GimbalGains {
 };
 
 // Attitude control on SO(3) (Cunha et al.): the error between current and desired camera rotation
-// matrices, with proportional and integral action, gives an angular-rate command in the inertial frame,
+// matrices (as angle * axis), with proportional and integral action, gives an angular-rate command in the inertial frame,
 // independent of the drone's motion. The integral freezes while the gimbal is at a joint limit.
 class GimbalAttitudeController {
  public:
