@@ -104,7 +104,7 @@ int run_command(const RunOptions& o) {
                         std::string("mission_controller.schedule_events=") + (o.manual_events ? "false" : "true")}),
                   out + "/logs/mission-controller.log");
   for (const auto& d : mission.drones) {
-    for (const std::string exe : {"ual", "shot-executor", "scheduler"}) {
+    for (const std::string exe : {"ual", "target-tracker", "shot-executor", "scheduler"}) {
       started = started &&
                 group.spawn(exe + "-" + d.id, args(exe, {"--drone", d.id}), out + "/logs/" + exe + "-" + d.id + ".log");
     }

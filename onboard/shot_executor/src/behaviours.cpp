@@ -115,25 +115,70 @@ ShootingBehaviour::ShootingBehaviour(const PlannedAction& action, std::optional<
       s_(s),
       geometry_(action.shot),
       rt_(action.shot),
+      rail_(action.shot.rt_path, deg2rad(action.shot.rt_heading_deg)),
       trailer_(s.trailer_length),
       drone_(s.tracking),
       gimbal_(s.gimbal) {}
 
-RtFrame ShootingBehaviour::rt_frame(double tau, double dt) {
-  const RtFrame raw = rt_.frame_at(std::max(0.0, tau));
-  if (tau <= 0.0) return start_frame_;
-  return trailer_.update(raw.origin, raw.velocity, dt);
+std::optional<TargetTrack> ShootingBehaviour::target(const std::string& id, double now, const Inputs& in) {
+  if (in.targets != nullptr) {
+    const auto it = in.targets->find(id);
+    if (it != in.targets->end() && !it->second.stale) last_good_[id] = it->second;
+  }
+  const auto good = last_good_.find(id);
+  if (good == last_good_.end() || now - good->second.stamp > s_.target_hold_time) return std::nullopt;
+  TargetTrack t = good->second;
+  t.position += t.velocity * (now - t.stamp);  // the estimate is a little old: bring it to now
+  return t;
 }
 
-std::optional<Vec3> ShootingBehaviour::shooting_target(double tau) const {
-  if (shot_.st_type == StType::None) return std::nullopt;
-  // ST virtual points at the RT; a real ST without a tracker yet points at the RT as well.
-  return rt_.frame_at(std::max(0.0, tau)).origin;
+std::optional<RtFrame> ShootingBehaviour::raw_rt(double tau, double now, const Inputs& in) {
+  switch (shot_.rt_mode) {
+    case RtMode::VirtualTraj: return rt_.frame_at(std::max(0.0, tau));
+    case RtMode::VirtualPath: {
+      const auto t = target(shot_.rt_target, now, in);
+      if (!t) return std::nullopt;
+      const double s = rail_.project(t->position);
+      RtFrame f;
+      f.origin = rail_.point_at(s);
+      f.heading = rail_.heading_at(s);
+      const Vec3 tangent = rail_.tangent_at(s);
+      const bool on_rail = s > 0.0 && s < rail_.length();
+      f.velocity = on_rail ? Vec3(tangent * std::max(0.0, t->velocity.dot(tangent))) : Vec3::Zero();
+      return f;
+    }
+    case RtMode::ActualTarget: {
+      const auto t = target(shot_.rt_target, now, in);
+      if (!t) return std::nullopt;
+      RtFrame f;
+      f.origin = t->position;
+      f.velocity = t->velocity;
+      f.heading = t->velocity.head<2>().norm() > 0.5 ? std::atan2(t->velocity.y(), t->velocity.x()) : trailer_.heading();
+      return f;
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<Vec3> ShootingBehaviour::shooting_target(const RtFrame& frame, double now, const Inputs& in) {
+  switch (shot_.st_type) {
+    case StType::None: return std::nullopt;
+    case StType::Virtual: return frame.origin;
+    case StType::Real: {
+      const auto t = target(shot_.st_target, now, in);
+      if (t) return t->position;
+      return std::nullopt;
+    }
+  }
+  return std::nullopt;
 }
 
 void ShootingBehaviour::activate(const Inputs& in, double now, ExecutorOutputs&) {
-  (void)now;
-  start_frame_ = rt_.frame_at(0.0);
+  start_frame_ = rt_.frame_at(0.0);  // the plan's RT start until a target estimate gives the real one
+  start_frame_.heading = rail_.empty() ? deg2rad(shot_.rt_heading_deg) : start_frame_.heading;
+  if (shot_.rt_mode != RtMode::VirtualTraj) {
+    if (const auto f = raw_rt(0.0, now, in)) start_frame_ = *f;
+  }
   trailer_.reset(start_frame_);
   drone_.reset(in.vehicle.velocity);
   gimbal_.reset();
@@ -150,8 +195,19 @@ BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, 
     recording_ = true;
     out.camera = CameraRequest{true, framing_zoom(shot_.framing), true, s_.iso, shot_.id};
   }
-  const RtFrame frame = rt_frame(scheduled ? tau : 0.0, dt);
-  const ShotReference ref = geometry_.reference(frame, start_frame_, std::max(0.0, tau), shooting_target(tau));
+  const auto raw = raw_rt(tau, now, in);
+  if (!raw) return {Progress::Failed, "shot " + shot_.id + " lost its target '" + shot_.rt_target + "'"};
+  if (!scheduled || tau <= 0.0) {
+    // Holding the start pose: the frame follows the RT's current start (a real target may still move).
+    if (shot_.rt_mode != RtMode::VirtualTraj) start_frame_ = *raw;
+    trailer_.reset(start_frame_);
+  }
+  const RtFrame frame = (scheduled && tau > 0.0) ? trailer_.update(raw->origin, raw->velocity, dt) : start_frame_;
+  const auto st_point = shooting_target(frame, now, in);
+  if (shot_.st_type == StType::Real && !st_point) {
+    return {Progress::Failed, "shot " + shot_.id + " lost its shooting target '" + shot_.st_target + "'"};
+  }
+  const ShotReference ref = geometry_.reference(frame, start_frame_, std::max(0.0, tau), st_point);
   const double yaw_rate_ff = has_last_yaw_ && dt > 0 ? wrap_angle(ref.yaw - last_yaw_ref_) / dt : 0.0;
   last_yaw_ref_ = ref.yaw;
   has_last_yaw_ = true;

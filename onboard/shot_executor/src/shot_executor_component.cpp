@@ -31,6 +31,7 @@ Status ShotExecutorComponent::configure() {
   s.takeoff_tolerance = r.get<double>("shot_executor.takeoff_tolerance");
   s.navigation_timeout_margin = r.get<double>("shot_executor.navigation_timeout_margin");
   s.iso = r.get<std::uint32_t>("shot_executor.camera_iso");
+  s.target_hold_time = r.get<double>("shot_executor.target_hold_time");
   s.tracking.kp = r.get<double>("shot_executor.tracking.kp");
   s.tracking.kp_z = r.get<double>("shot_executor.tracking.kp_z");
   s.tracking.max_speed = r.get<double>("shot_executor.tracking.max_speed");
@@ -81,6 +82,17 @@ Status ShotExecutorComponent::configure() {
         has_gimbal_ = true;
       },
       [](const auto& g) { return convert::check(g); });
+  target_estimate_in_ = std::make_unique<Reader<msg::TargetEstimate>>(
+      p, topics::target_estimate, loop,
+      [this](const msg::TargetEstimate& e) {
+        if (e.estimator_drone() != drone_id_) return;  // this drone's own tracker
+        targets_[e.target_id()] = {convert::from_msg(e.position()), convert::from_msg(e.velocity()), e.stamp(), e.stale()};
+      },
+      [](const msg::TargetEstimate& e) {
+        const bool finite = std::isfinite(e.position().x()) && std::isfinite(e.position().y()) && std::isfinite(e.position().z()) &&
+                            std::isfinite(e.velocity().x()) && std::isfinite(e.velocity().y()) && std::isfinite(e.velocity().z());
+        return finite ? std::string() : "non-finite estimate of " + e.target_id();
+      });
   vehicle_command_out_ = std::make_unique<Writer<msg::VehicleCommand>>(p, topics::vehicle_command);
   velocity_setpoint_out_ = std::make_unique<Writer<msg::VelocitySetpoint>>(p, topics::velocity_setpoint);
   gimbal_command_out_ = std::make_unique<Writer<msg::GimbalCommand>>(p, topics::gimbal_command);

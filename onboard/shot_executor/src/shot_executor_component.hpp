@@ -31,12 +31,13 @@ class ShotExecutorComponent final : public Component {
   bool has_gimbal_ = false;
   bool gimbal_at_limit_ = false;
   std::uint64_t seq_ = 0;
-  CameraRequest camera_request_;
+  TargetTracks targets_;
 
   // Reads
   std::unique_ptr<Reader<msg::ExecutorCommand>> executor_command_in_;
   std::unique_ptr<Reader<msg::DroneState>> vehicle_state_in_;
   std::unique_ptr<Reader<msg::GimbalState>> gimbal_state_in_;
+  std::unique_ptr<Reader<msg::TargetEstimate>> target_estimate_in_;
   // Writes
   std::unique_ptr<Writer<msg::VehicleCommand>> vehicle_command_out_;
   std::unique_ptr<Writer<msg::VelocitySetpoint>> velocity_setpoint_out_;

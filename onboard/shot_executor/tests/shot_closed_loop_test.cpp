@@ -197,3 +197,100 @@ INSTANTIATE_TEST_SUITE_P(Shots, EveryShotType, ::testing::ValuesIn(every_shot_ty
 
 }  // namespace
 }  // namespace cf::executor
+
+namespace cf::executor {
+namespace {
+
+// Flies a shot whose RT/ST is an actual target moving at `speed` east along y = target_y from x = 0,
+// with perfect estimates at 20 Hz; returns the drone's states after the shot started.
+struct TargetRun {
+  std::vector<VehicleState> states;
+  std::vector<double> times;
+  std::optional<ExecutorReport> end;
+};
+
+TargetRun fly_with_target(const ShotSpec& shot, const Vec3& start, double speed, double target_y, double lose_target_at = 1e9) {
+  ShotExecutor exec(ExecutorSettings{});
+  LoopVehicle veh;
+  veh.state.position = start;
+  veh.state.flight_state = FlightState::FlyingAuto;
+  TargetTracks tracks;
+  Inputs in{veh.state, veh.camera, false, true, &tracks};
+  PlannedAction action;
+  action.kind = ActionKind::Shoot;
+  action.shot = shot;
+  ExecutorOutputs out;
+  TargetRun run;
+  const double dt = 0.02;
+  auto target_at = [&](double t) { return Vec3(speed * std::max(0.0, t - 1.0), target_y, 0); };
+  tracks["boat"] = {target_at(0), Vec3::Zero(), 0.0, false};
+  exec.on_order({1, ExecutorOrderKind::StartShot, action, 1.0}, in, 0.0, out);
+  for (double t = 0; t < 1.0 + shot.duration + 0.1; t += dt) {
+    if (t < lose_target_at && std::fmod(t, 0.05) < dt) tracks["boat"] = {target_at(t), Vec3(t > 1.0 ? speed : 0, 0, 0), t, false};
+    out = ExecutorOutputs{};
+    exec.step(in, t, out);
+    veh.step(out, dt);
+    if (out.report && out.report->state != ActionState::Running) run.end = out.report;
+    if (t > 1.0) run.states.push_back(veh.state), run.times.push_back(t);
+    if (run.end) break;
+  }
+  return run;
+}
+
+TEST(ShotWithTarget, VirtualPathRtMovesAlongTheRailAtTheTargetsSpeed) {
+  // Rail along y = 0; the target runs at 1.7 m/s along y = 6 (beside the rail); lateral at 10 m.
+  ShotSpec s;
+  s.type = ShotType::Lateral;
+  s.st_type = StType::Real;
+  s.st_target = "boat";
+  s.rt_mode = RtMode::VirtualPath;
+  s.rt_target = "boat";
+  s.rt_path = {{0, 0, 0}, {100, 0, 0}};
+  s.duration = 20;
+  s.params.y_0 = -10, s.params.z_0 = 4;
+  const TargetRun r = fly_with_target(s, Vec3(0, -10, 4), 1.7, 6.0);
+  ASSERT_TRUE(r.end && r.end->state == ActionState::Done);
+  // After settling: drone speed = target speed, on the rail's offset line (y = -10), not the target's.
+  const auto& mid = r.states[r.states.size() / 2];
+  EXPECT_NEAR(mid.velocity.x(), 1.7, 0.05);
+  EXPECT_NEAR(mid.position.y(), -10.0, 0.1);
+  EXPECT_NEAR(mid.position.x(), 1.7 * (r.times[r.states.size() / 2] - 1.0), 0.5);
+}
+
+TEST(ShotWithTarget, ActualTargetLateralKeepsItsOffsetFromTheTarget) {
+  ShotSpec s;
+  s.type = ShotType::Lateral;
+  s.st_type = StType::Real;
+  s.st_target = "boat";
+  s.rt_mode = RtMode::ActualTarget;
+  s.rt_target = "boat";
+  s.duration = 20;
+  s.params.y_0 = -12, s.params.z_0 = 3;
+  const TargetRun r = fly_with_target(s, Vec3(0, 20 - 12, 3), 2.5, 20.0);
+  ASSERT_TRUE(r.end && r.end->state == ActionState::Done);
+  for (std::size_t i = r.states.size() / 3; i < r.states.size(); i += 50) {
+    const Vec3 target(2.5 * (r.times[i] - 1.0), 20.0, 0);
+    EXPECT_NEAR(r.states[i].position.y(), 8.0, 0.2);  // 12 m to the target's right
+    EXPECT_NEAR(r.states[i].position.x() - target.x(), 0.0, 0.3);
+  }
+}
+
+TEST(ShotWithTarget, LostTargetIsHeldThenTheShotStopsWithAReason) {
+  ShotSpec s;
+  s.id = "boat-lateral";
+  s.type = ShotType::Lateral;
+  s.st_type = StType::Real;
+  s.st_target = "boat";
+  s.rt_mode = RtMode::ActualTarget;
+  s.rt_target = "boat";
+  s.duration = 30;
+  s.params.y_0 = -12, s.params.z_0 = 3;
+  const TargetRun r = fly_with_target(s, Vec3(0, 8, 3), 2.0, 20.0, /*lose_target_at=*/6.0);
+  ASSERT_TRUE(r.end.has_value());
+  EXPECT_EQ(r.end->state, ActionState::Failed);
+  EXPECT_NE(r.end->reason.find("lost its target 'boat'"), std::string::npos) << r.end->reason;
+  EXPECT_NEAR(r.end->end_time, 6.0 + ExecutorSettings{}.target_hold_time, 0.1);  // held for 3 s first
+}
+
+}  // namespace
+}  // namespace cf::executor

@@ -1,6 +1,7 @@
 #pragma once
 // Every action the executor runs is a behaviour with activate / run / stop: navigation behaviours use
 // the vehicle layer's own calls; shooting behaviours drive the drone and the gimbal together.
+#include <map>
 #include <optional>
 #include <string>
 
@@ -34,11 +35,22 @@ struct ExecutorOutputs {
   std::optional<ExecutorReport> report;
 };
 
+// The latest estimate of an actual target (from this drone's target tracker).
+struct TargetTrack {
+  Vec3 position = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+  double stamp = 0.0;  // mission time the estimate is for
+  bool stale = false;
+};
+
+using TargetTracks = std::map<std::string, TargetTrack>;
+
 struct Inputs {
   const VehicleState& vehicle;
   const Mat3& camera;  // camera attitude (to ENU)
   bool gimbal_at_limit = false;
   bool has_gimbal = false;
+  const TargetTracks* targets = nullptr;
 };
 
 enum class Progress { Running, Done, Failed };

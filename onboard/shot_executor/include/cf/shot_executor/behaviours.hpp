@@ -15,6 +15,7 @@ struct ExecutorSettings {
   double takeoff_tolerance = 0.5;
   double navigation_timeout_margin = 30.0;  // s beyond the expected travel time
   std::uint32_t iso = 100;
+  double target_hold_time = 3.0;  // s a shot keeps the last good estimate of a lost target
 };
 
 // Take-off to the action's waypoint altitude, via the vehicle layer.
@@ -78,14 +79,18 @@ class ShootingBehaviour final : public Behaviour {
   void schedule(double start_time) { start_time_ = start_time; }
 
  private:
-  [[nodiscard]] RtFrame rt_frame(double tau, double dt);
-  [[nodiscard]] std::optional<Vec3> shooting_target(double tau) const;
+  // The RT now: the rail at the planned speed, the target's projection on the rail, or the target.
+  [[nodiscard]] std::optional<RtFrame> raw_rt(double tau, double now, const Inputs& in);
+  [[nodiscard]] std::optional<TargetTrack> target(const std::string& id, double now, const Inputs& in);
+  [[nodiscard]] std::optional<Vec3> shooting_target(const RtFrame& frame, double now, const Inputs& in);
   ShotSpec shot_;
   std::string action_id_;
   std::optional<double> start_time_;
   ExecutorSettings s_;
   ShotGeometry geometry_;
   VirtualTrajectory rt_;
+  Rail rail_;
+  std::map<std::string, TargetTrack> last_good_;  // per target: the last estimate that was not stale
   TrailerReference trailer_;
   DroneTrackingController drone_;
   GimbalAttitudeController gimbal_;
