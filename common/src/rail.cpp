@@ -45,6 +45,14 @@ double Rail::heading_at(double s) const {
   return std::atan2(t.y(), t.x());
 }
 
+std::vector<Vec3> Rail::from(double s) const {
+  std::vector<Vec3> out{point_at(s)};
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    if (cumulative_[i] > s + 1e-9) out.push_back(points_[i]);
+  }
+  return out;
+}
+
 double Rail::project(const Vec3& p) const {
   if (points_.size() < 2) return 0.0;
   double best_s = 0.0;

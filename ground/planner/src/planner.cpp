@@ -8,15 +8,28 @@
 namespace cf::planner {
 namespace {
 
-// The RT of a shot as planned: the rail for virtual modes (at the target's simulated speed for
-// virtual-path); for actual-target the target's known route, else where the mission says it starts.
-ShotSpec planned_rt(const ShotSpec& shot, const Mission& mission) {
+// The RT of a shot as planned, for a shot expected to start at mission time `start`: the rail for
+// virtual-traj; for the modes that follow a target, where the target's route and speed say it will be
+// (from its start event's expected time): its projection on the rail (virtual-path) or itself.
+ShotSpec planned_rt(const ShotSpec& shot, const Mission& mission, double start) {
   ShotSpec s = shot;
+  if (shot.rt_mode == RtMode::VirtualTraj) return s;
   const TargetSpec* t = shot.rt_target.empty() ? nullptr : mission.target(shot.rt_target);
-  if (shot.rt_mode == RtMode::VirtualPath) s.rt_speed = t && t->has_sim ? t->speed : 0.0;
+  if (t == nullptr || !t->has_sim || t->route.empty()) {
+    if (shot.rt_mode == RtMode::ActualTarget) s.rt_path = {Vec3::Zero()};
+    s.rt_speed = 0.0;
+    return s;
+  }
+  const EventSpec* e = t->start_event.empty() ? nullptr : mission.event(t->start_event);
+  const double moving_since = e ? e->expected_at : 0.0;
+  const Rail route(t->route);
+  const double travelled = t->speed * std::max(0.0, start - moving_since);
+  s.rt_speed = t->speed;
   if (shot.rt_mode == RtMode::ActualTarget) {
-    s.rt_path = t && !t->route.empty() ? t->route : std::vector<Vec3>{Vec3::Zero()};
-    s.rt_speed = t ? t->speed : 0.0;
+    s.rt_path = route.from(travelled);
+  } else {
+    const Rail rail(shot.rt_path);
+    s.rt_path = rail.from(rail.project(route.point_at(travelled)));
   }
   return s;
 }
@@ -126,8 +139,8 @@ std::string describe(const Sequence& q) {
 
 }  // namespace
 
-Pose shot_pose(const ShotSpec& shot, const Mission& mission, double tau) {
-  const ShotSpec s = planned_rt(shot, mission);
+Pose shot_pose(const ShotSpec& shot, const Mission& mission, double start, double tau) {
+  const ShotSpec s = planned_rt(shot, mission, start);
   const VirtualTrajectory rt(s);
   const ShotGeometry g(s);
   const RtFrame f = rt.frame_at(tau);
@@ -152,10 +165,11 @@ std::vector<Sequence> build_sequences(const Mission& mission, const PlannerSetti
     const ShotSpec* prev = nullptr;
     while (cur) {
       if (prev) {
-        const double gap =
-            (shot_pose(*cur, mission, 0).position - shot_pose(*prev, mission, prev->duration).position).norm();
+        const Vec3 from = shot_pose(*prev, mission, q.shot_starts.back(), prev->duration).position;
+        const double gap = (shot_pose(*cur, mission, t, 0).position - from).norm();
         if (gap > settings.reposition_threshold) t += gap / (5.0 * settings.cruise_fraction);
       }
+      q.shot_starts.push_back(t);
       q.shots.push_back(cur);
       if (!cur->drone.empty()) q.pin = cur->drone;
       t += cur->duration;
@@ -176,8 +190,8 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
       mission, settings, seqs, {}, {}, {}, std::numeric_limits<int>::max(), std::numeric_limits<double>::infinity(),
       0,       {},       0};
   for (const auto& q : seqs) {
-    search.start_pose.push_back(shot_pose(*q.shots.front(), mission, 0));
-    search.end_pose.push_back(shot_pose(*q.shots.back(), mission, q.shots.back()->duration));
+    search.start_pose.push_back(shot_pose(*q.shots.front(), mission, q.shot_starts.front(), 0));
+    search.end_pose.push_back(shot_pose(*q.shots.back(), mission, q.shot_starts.back(), q.shots.back()->duration));
   }
   // Concurrent sequences beyond the fleet size can never be covered: say so plainly.
   std::map<std::string, int> per_event;
@@ -234,7 +248,8 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
       const Sequence& q = seqs[qi];
       for (std::size_t k = 0; k < q.shots.size(); ++k) {
         const ShotSpec& shot = *q.shots[k];
-        const Pose start = shot_pose(shot, mission, 0);
+        const double expected = std::max(t, q.shot_starts[k]);
+        const Pose start = shot_pose(shot, mission, expected, 0);
         if (k == 0 || (start.position - at).norm() > settings.reposition_threshold) {
           const double leg = travel_time(at, start.position, v);
           add(ActionKind::GoTo, "go-to-" + shot.id, {start.position}, start.yaw, t, t + leg);
@@ -251,7 +266,7 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
         if (k > 0) a->shot.start_event.clear();  // chained: starts when the previous one ends
         a->shot.after.clear();
         t += shot.duration;
-        at = shot_pose(shot, mission, shot.duration).position;
+        at = shot_pose(shot, mission, t - shot.duration, shot.duration).position;
         out.shot_drone[shot.id] = d.id;
       }
     }

@@ -12,6 +12,14 @@ double horizontal_bearing(const Vec3& from, const Vec3& to, double fallback) {
 
 }  // namespace
 
+// The bar must be long against the offset it carries: the frame's heading noise (target noise / bar)
+// is multiplied by the offset at the drone.
+double trailer_length(const ShotSpec& shot, const ExecutorSettings& s) {
+  const auto& p = shot.params;
+  const double offset = std::max({std::abs(p.y_0), std::abs(p.x_s), std::abs(p.x_e), std::abs(p.r_0)});
+  return std::max(s.trailer_length, s.trailer_length_per_offset * offset);
+}
+
 double framing_zoom(Framing f) {
   switch (f) {
     case Framing::ExtremeLong:
@@ -116,17 +124,23 @@ ShootingBehaviour::ShootingBehaviour(const PlannedAction& action, std::optional<
       geometry_(action.shot),
       rt_(action.shot),
       rail_(action.shot.rt_path, deg2rad(action.shot.rt_heading_deg)),
-      trailer_(s.trailer_length),
+      trailer_(trailer_length(action.shot, s)),
       drone_(s.tracking),
       gimbal_(s.gimbal) {}
 
 std::optional<TargetTrack> ShootingBehaviour::target(const std::string& id, double now, const Inputs& in) {
-  if (in.targets != nullptr) {
-    const auto it = in.targets->find(id);
-    if (it != in.targets->end() && !it->second.stale) last_good_[id] = it->second;
-  }
+  const auto it = in.targets.find(id);
+  if (it != in.targets.end() && !it->second.stale) last_good_[id] = it->second;
   const auto good = last_good_.find(id);
-  if (good == last_good_.end() || now - good->second.stamp > s_.target_hold_time) return std::nullopt;
+  if (good == last_good_.end()) {
+    const bool known = in.targets.count(id) != 0;
+    target_problem_ = known ? "its estimate is stale" : "no estimate received";
+    return std::nullopt;
+  }
+  if (now - good->second.stamp > s_.target_hold_time) {
+    target_problem_ = "last good estimate " + std::to_string(now - good->second.stamp) + " s old";
+    return std::nullopt;
+  }
   TargetTrack t = good->second;
   t.position += t.velocity * (now - t.stamp);  // the estimate is a little old: bring it to now
   return t;
@@ -153,7 +167,9 @@ std::optional<RtFrame> ShootingBehaviour::raw_rt(double tau, double now, const I
       RtFrame f;
       f.origin = t->position;
       f.velocity = t->velocity;
-      f.heading = t->velocity.head<2>().norm() > 0.5 ? std::atan2(t->velocity.y(), t->velocity.x()) : trailer_.heading();
+      // The bar gives the heading; before the shot (tau <= 0) it stays as planned: the velocity of a
+      // target waiting at its start is noise.
+      f.heading = trailer_.heading();
       return f;
     }
   }
@@ -175,9 +191,13 @@ std::optional<Vec3> ShootingBehaviour::shooting_target(const RtFrame& frame, dou
 
 void ShootingBehaviour::activate(const Inputs& in, double now, ExecutorOutputs&) {
   start_frame_ = rt_.frame_at(0.0);  // the plan's RT start until a target estimate gives the real one
-  start_frame_.heading = rail_.empty() ? deg2rad(shot_.rt_heading_deg) : start_frame_.heading;
+  if (shot_.rt_mode == RtMode::ActualTarget) start_frame_.heading = deg2rad(shot_.rt_heading_deg);
+  trailer_.reset(start_frame_);
   if (shot_.rt_mode != RtMode::VirtualTraj) {
-    if (const auto f = raw_rt(0.0, now, in)) start_frame_ = *f;
+    if (const auto f = raw_rt(0.0, now, in)) {
+      start_frame_.origin = f->origin;
+      if (shot_.rt_mode == RtMode::VirtualPath) start_frame_.heading = f->heading;
+    }
   }
   trailer_.reset(start_frame_);
   drone_.reset(in.vehicle.velocity);
@@ -196,16 +216,19 @@ BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, 
     out.camera = CameraRequest{true, framing_zoom(shot_.framing), true, s_.iso, shot_.id};
   }
   const auto raw = raw_rt(tau, now, in);
-  if (!raw) return {Progress::Failed, "shot " + shot_.id + " lost its target '" + shot_.rt_target + "'"};
+  if (!raw) return {Progress::Failed, "shot " + shot_.id + " lost its target '" + shot_.rt_target + "': " + target_problem_};
   if (!scheduled || tau <= 0.0) {
     // Holding the start pose: the frame follows the RT's current start (a real target may still move).
-    if (shot_.rt_mode != RtMode::VirtualTraj) start_frame_ = *raw;
+    if (shot_.rt_mode != RtMode::VirtualTraj) {
+      start_frame_.origin = raw->origin;
+      start_frame_.velocity = raw->velocity;
+    }
     trailer_.reset(start_frame_);
   }
   const RtFrame frame = (scheduled && tau > 0.0) ? trailer_.update(raw->origin, raw->velocity, dt) : start_frame_;
   const auto st_point = shooting_target(frame, now, in);
   if (shot_.st_type == StType::Real && !st_point) {
-    return {Progress::Failed, "shot " + shot_.id + " lost its shooting target '" + shot_.st_target + "'"};
+    return {Progress::Failed, "shot " + shot_.id + " lost its shooting target '" + shot_.st_target + "': " + target_problem_};
   }
   const ShotReference ref = geometry_.reference(frame, start_frame_, std::max(0.0, tau), st_point);
   const double yaw_rate_ff = has_last_yaw_ && dt > 0 ? wrap_angle(ref.yaw - last_yaw_ref_) / dt : 0.0;

@@ -26,6 +26,7 @@ Status ShotExecutorComponent::configure() {
   ExecutorSettings s;  // NOLINT(readability-identifier-length)
   control_period_ = 1.0 / r.get<double>("shot_executor.control_rate");
   s.trailer_length = r.get<double>("shot_executor.trailer_length");
+  s.trailer_length_per_offset = r.get<double>("shot_executor.trailer_length_per_offset");
   s.arrival_radius = r.get<double>("shot_executor.arrival_radius");
   s.arrival_speed = r.get<double>("shot_executor.arrival_speed");
   s.takeoff_tolerance = r.get<double>("shot_executor.takeoff_tolerance");
@@ -113,7 +114,7 @@ Status ShotExecutorComponent::activate() {
 }
 
 Inputs ShotExecutorComponent::inputs() const {
-  return Inputs{*vehicle_, camera_, gimbal_at_limit_, has_gimbal_};
+  return Inputs{*vehicle_, camera_, targets_, gimbal_at_limit_, has_gimbal_};
 }
 
 void ShotExecutorComponent::control_step() {
@@ -164,7 +165,12 @@ void ShotExecutorComponent::publish(const ExecutorOutputs& out) {
     c.stamp(now);
     camera_command_out_->write(c);
   }
-  if (out.report) executor_status_out_->write(convert::to_msg(*out.report, drone_id_, now));
+  if (out.report) {
+    if (out.report->state == ActionState::Failed) {
+      spdlog::warn("action {} failed: {} ({} target estimates known)", out.report->action_index, out.report->reason, targets_.size());
+    }
+    executor_status_out_->write(convert::to_msg(*out.report, drone_id_, now));
+  }
 }
 
 }  // namespace cf::executor

@@ -43,7 +43,8 @@ ShotRun fly(const ShotSpec& shot, const Vec3& start_position) {
   const double dt = 0.02;
   const double start = 1.0;
   ExecutorOutputs out;
-  Inputs in{veh.state, veh.camera, false, true};
+  const TargetTracks no_targets;
+  Inputs in{veh.state, veh.camera, no_targets, false, true};
   exec.on_order({1, ExecutorOrderKind::PrepareShot, action, 0}, in, 0.0, out);
   const ShotGeometry geometry(shot);
   const VirtualTrajectory rt(shot);
@@ -100,7 +101,8 @@ TEST(ShotExecutor, ReportsTheRealStartAtTheScheduledTimeAndDoneAtTheEnd) {
   VehicleState st;
   st.flight_state = FlightState::FlyingAuto;
   Mat3 cam = Mat3::Identity();
-  Inputs in{st, cam, false, true};
+  const TargetTracks no_targets;
+  Inputs in{st, cam, no_targets, false, true};
   PlannedAction action;
   action.index = 4;
   action.kind = ActionKind::Shoot;
@@ -215,7 +217,7 @@ TargetRun fly_with_target(const ShotSpec& shot, const Vec3& start, double speed,
   veh.state.position = start;
   veh.state.flight_state = FlightState::FlyingAuto;
   TargetTracks tracks;
-  Inputs in{veh.state, veh.camera, false, true, &tracks};
+  Inputs in{veh.state, veh.camera, tracks, false, true};
   PlannedAction action;
   action.kind = ActionKind::Shoot;
   action.shot = shot;

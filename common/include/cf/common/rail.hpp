@@ -21,6 +21,8 @@ class Rail {
   [[nodiscard]] Vec3 tangent_at(double s) const;
   // Heading (horizontal direction of the tangent), or the static heading for a degenerate rail.
   [[nodiscard]] double heading_at(double s) const;
+  // The part of the rail from arc length s on (its first point is point_at(s)).
+  [[nodiscard]] std::vector<Vec3> from(double s) const;
   // Arc length of the point of the rail closest to p.
   [[nodiscard]] double project(const Vec3& p) const;
 

@@ -30,11 +30,14 @@ struct Pose {
   double yaw = 0.0;
 };
 
-// Where the drone is (and faces) tau seconds into a shot, with the RT moving as planned.
-Pose shot_pose(const ShotSpec& shot, const Mission& mission, double tau);
+// Where the drone is (and faces) tau seconds into a shot expected to start at mission time `start`, with
+// the RT moving as planned: along its rail, or (virtual-path, actual-target) with its target as the
+// target's route and speed predict.
+Pose shot_pose(const ShotSpec& shot, const Mission& mission, double start, double tau);
 
 struct Sequence {
   std::vector<const ShotSpec*> shots;
+  std::vector<double> shot_starts;  // expected start of each shot
   std::string event;
   double start = 0.0;  // expected start of the first shot
   double end = 0.0;    // expected end of the last shot (with repositioning between shots)

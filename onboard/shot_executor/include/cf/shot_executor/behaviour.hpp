@@ -47,10 +47,10 @@ using TargetTracks = std::map<std::string, TargetTrack>;
 
 struct Inputs {
   const VehicleState& vehicle;
-  const Mat3& camera;  // camera attitude (to ENU)
+  const Mat3& camera;           // camera attitude (to ENU)
+  const TargetTracks& targets;  // this drone's estimates of the actual targets
   bool gimbal_at_limit = false;
   bool has_gimbal = false;
-  const TargetTracks* targets = nullptr;
 };
 
 enum class Progress { Running, Done, Failed };

@@ -9,7 +9,8 @@ namespace cf::executor {
 struct ExecutorSettings {
   TrackingGains tracking;
   GimbalGains gimbal;
-  double trailer_length = 5.0;
+  double trailer_length = 5.0;            // m, the shortest bar
+  double trailer_length_per_offset = 0.5;  // bar at least this fraction of the shot's largest offset
   double arrival_radius = 0.6;  // go-to waypoint reached
   double arrival_speed = 0.6;
   double takeoff_tolerance = 0.5;
@@ -91,6 +92,7 @@ class ShootingBehaviour final : public Behaviour {
   VirtualTrajectory rt_;
   Rail rail_;
   std::map<std::string, TargetTrack> last_good_;  // per target: the last estimate that was not stale
+  std::string target_problem_;                     // why the last target() call found nothing
   TrailerReference trailer_;
   DroneTrackingController drone_;
   GimbalAttitudeController gimbal_;
@@ -101,6 +103,7 @@ class ShootingBehaviour final : public Behaviour {
   bool recording_ = false;
 };
 
+double trailer_length(const ShotSpec& shot, const ExecutorSettings& s);
 std::unique_ptr<Behaviour> make_behaviour(const ExecutorOrder& order, const ExecutorSettings& s);
 double framing_zoom(Framing f);
 
