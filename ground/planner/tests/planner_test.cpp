@@ -127,3 +127,34 @@ TEST(Planner, DemoMissionPlans) {
 
 }  // namespace
 }  // namespace cf::planner
+
+namespace cf::planner {
+namespace {
+
+TEST(Planner, StartPoseOfATargetFollowingShotIsWhereTheTargetWillBe) {
+  // The boat leaves x = 0 at 3 m/s on GO (expected at 20 s); a lateral on it starts 10 s after GO.
+  const std::string text = R"(cinefleet: 1
+mission: {id: t}
+origin: {lat: 54.17, lon: 10.13, alt: 0}
+drones: [{id: d1, home: {x: 0, y: -60}}]
+targets: [{id: boat, sim: {route: [{x: 0, y: 0}, {x: 300, y: 0}], speed: 3, start: {event: GO}}}]
+events: [{id: GO, expected_at: 20}]
+shots:
+  - {id: follow, type: lateral, start: {event: GO, delay: 10}, duration: 20, rt: {mode: actual-target, target: boat},
+     st: {type: real, target: boat}, params: {y_0: -40, z_0: 3}}
+  - {id: rail, type: lateral, start: {after: follow}, duration: 10, rt: {mode: virtual-path, target: boat,
+     path: [{x: 0, y: 10}, {x: 300, y: 10}]}, st: {type: real, target: boat}, params: {y_0: -30, z_0: 3}}
+)";
+  const Mission m = load(text);
+  // follow: at t = 30 the boat is at x = 30, the drone 40 m to its right.
+  const Pose start = shot_pose(*m.shot("follow"), m, 30.0, 0.0);
+  EXPECT_NEAR((start.position - Vec3(30, -40, 3)).norm(), 0.0, 1e-9);
+  // rail: the RT is the boat's projection on the rail y = 10: at t = 50, x = 90.
+  const Pose rail = shot_pose(*m.shot("rail"), m, 50.0, 0.0);
+  EXPECT_NEAR((rail.position - Vec3(90, -20, 3)).norm(), 0.0, 1e-9);
+  const Pose rail_end = shot_pose(*m.shot("rail"), m, 50.0, 10.0);  // moving with the boat's speed
+  EXPECT_NEAR(rail_end.position.x(), 120.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace cf::planner
