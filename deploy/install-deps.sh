@@ -9,7 +9,7 @@ packages=(
   libcli11-dev libspdlog-dev nlohmann-json3-dev
   libeigen3-dev                       # geometry
   libopencv-imgproc-dev libopencv-imgcodecs-dev   # report picture (and the camera image later)
-  libgtest-dev libgmock-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
 )
 missing=()
 for p in "${packages[@]}"; do

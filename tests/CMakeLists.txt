@@ -4,3 +4,11 @@ target_compile_options(integration_tests PRIVATE ${CF_WARNINGS})
 target_link_libraries(integration_tests PRIVATE GTest::gtest_main cf_test_support nlohmann_json::nlohmann_json)
 add_dependencies(integration_tests cinefleet)
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS integration TIMEOUT 240)
+
+# Benchmarks: built with the tests, run by hand (docs/benchmarks.md), never timed in ctest.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(executor_bench bench/executor_bench.cpp)
+  target_compile_options(executor_bench PRIVATE ${CF_WARNINGS})
+  target_link_libraries(executor_bench PRIVATE cf_shot_executor_logic cf_target_tracker_logic benchmark::benchmark)
+endif()

@@ -125,6 +125,7 @@ ShootingBehaviour::ShootingBehaviour(const PlannedAction& action, std::optional<
       rt_(action.shot),
       rail_(action.shot.rt_path, deg2rad(action.shot.rt_heading_deg)),
       trailer_(trailer_length(action.shot, s)),
+      smoother_(s.rt_smoothing_bandwidth),
       drone_(s.tracking),
       gimbal_(s.gimbal) {}
 
@@ -196,10 +197,12 @@ void ShootingBehaviour::activate(const Inputs& in, double now, ExecutorOutputs&)
   if (shot_.rt_mode != RtMode::VirtualTraj) {
     if (const auto f = raw_rt(0.0, now, in)) {
       start_frame_.origin = f->origin;
+      start_frame_.velocity = f->velocity;
       if (shot_.rt_mode == RtMode::VirtualPath) start_frame_.heading = f->heading;
     }
   }
   trailer_.reset(start_frame_);
+  smoother_.reset(start_frame_.origin, start_frame_.velocity);  // a chained shot's first step may be past tau 0
   drone_.reset(in.vehicle.velocity);
   gimbal_.reset();
 }
@@ -224,8 +227,16 @@ BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, 
       start_frame_.velocity = raw->velocity;
     }
     trailer_.reset(start_frame_);
+    smoother_.reset(start_frame_.origin, start_frame_.velocity);
   }
-  const RtFrame frame = (scheduled && tau > 0.0) ? trailer_.update(raw->origin, raw->velocity, dt) : start_frame_;
+  RtFrame frame = start_frame_;
+  if (scheduled && tau > 0.0) {
+    // A rail known in advance is exact; an RT from a target estimate is smoothed first.
+    const bool exact = shot_.rt_mode == RtMode::VirtualTraj;
+    const Vec3 origin = exact ? raw->origin : smoother_.update(raw->origin, raw->velocity, dt);
+    const Vec3 velocity = exact ? raw->velocity : smoother_.velocity();
+    frame = trailer_.update(origin, velocity, dt);
+  }
   const auto st_point = shooting_target(frame, now, in);
   if (shot_.st_type == StType::Real && !st_point) {
     return {Progress::Failed, "shot " + shot_.id + " lost its shooting target '" + shot_.st_target + "': " + target_problem_};

@@ -27,6 +27,7 @@ Status ShotExecutorComponent::configure() {
   control_period_ = 1.0 / r.get<double>("shot_executor.control_rate");
   s.trailer_length = r.get<double>("shot_executor.trailer_length");
   s.trailer_length_per_offset = r.get<double>("shot_executor.trailer_length_per_offset");
+  s.rt_smoothing_bandwidth = r.get<double>("shot_executor.rt_smoothing_bandwidth");
   s.arrival_radius = r.get<double>("shot_executor.arrival_radius");
   s.arrival_speed = r.get<double>("shot_executor.arrival_speed");
   s.takeoff_tolerance = r.get<double>("shot_executor.takeoff_tolerance");

@@ -211,7 +211,8 @@ struct TargetRun {
   std::optional<ExecutorReport> end;
 };
 
-TargetRun fly_with_target(const ShotSpec& shot, const Vec3& start, double speed, double target_y, double lose_target_at = 1e9) {
+TargetRun fly_with_target(const ShotSpec& shot, const Vec3& start, double speed, double target_y, double lose_target_at = 1e9,
+                          double target_x0 = 0.0, double start_time = 1.0) {
   ShotExecutor exec(ExecutorSettings{});
   LoopVehicle veh;
   veh.state.position = start;
@@ -224,9 +225,9 @@ TargetRun fly_with_target(const ShotSpec& shot, const Vec3& start, double speed,
   ExecutorOutputs out;
   TargetRun run;
   const double dt = 0.02;
-  auto target_at = [&](double t) { return Vec3(speed * std::max(0.0, t - 1.0), target_y, 0); };
+  auto target_at = [&](double t) { return Vec3(target_x0 + speed * std::max(0.0, t - 1.0), target_y, 0); };
   tracks["boat"] = {target_at(0), Vec3::Zero(), 0.0, false};
-  exec.on_order({1, ExecutorOrderKind::StartShot, action, 1.0}, in, 0.0, out);
+  exec.on_order({1, ExecutorOrderKind::StartShot, action, start_time}, in, 0.0, out);
   for (double t = 0; t < 1.0 + shot.duration + 0.1; t += dt) {
     if (t < lose_target_at && std::fmod(t, 0.05) < dt) tracks["boat"] = {target_at(t), Vec3(t > 1.0 ? speed : 0, 0, 0), t, false};
     out = ExecutorOutputs{};
@@ -275,6 +276,23 @@ TEST(ShotWithTarget, ActualTargetLateralKeepsItsOffsetFromTheTarget) {
     EXPECT_NEAR(r.states[i].position.y(), 8.0, 0.2);  // 12 m to the target's right
     EXPECT_NEAR(r.states[i].position.x() - target.x(), 0.0, 0.3);
   }
+}
+
+TEST(ShotWithTarget, ChainedShotWhoseFirstStepIsPastItsStartKeepsToTheTarget) {
+  // A shot that follows another starts "now": its first control step already has tau > 0. The RT
+  // smoother must start at the target, 500 m from the origin, not at the origin.
+  ShotSpec s;
+  s.type = ShotType::Lateral;
+  s.st_type = StType::Real;
+  s.st_target = "boat";
+  s.rt_mode = RtMode::ActualTarget;
+  s.rt_target = "boat";
+  s.duration = 10;
+  s.params.y_0 = -12, s.params.z_0 = 3;
+  const TargetRun r = fly_with_target(s, Vec3(500, 8, 3), 2.0, 20.0, 1e9, /*target_x0=*/500.0, /*start_time=*/-0.05);
+  ASSERT_TRUE(r.end && r.end->state == ActionState::Done);
+  for (const auto& st : r.states) EXPECT_LT((st.position - Vec3(500, 8, 3)).head<1>().norm(), 25.0);
+  EXPECT_GT(r.states.back().position.x(), 505.0);  // moved with the boat
 }
 
 TEST(ShotWithTarget, LostTargetIsHeldThenTheShotStopsWithAReason) {

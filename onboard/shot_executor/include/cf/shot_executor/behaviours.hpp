@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "cf/shot_executor/behaviour.hpp"
+#include "cf/shot_executor/rt_smoother.hpp"
 #include "cf/shot_executor/trailer_reference.hpp"
 
 namespace cf::executor {
@@ -11,6 +12,7 @@ struct ExecutorSettings {
   GimbalGains gimbal;
   double trailer_length = 5.0;            // m, the shortest bar
   double trailer_length_per_offset = 0.5;  // bar at least this fraction of the shot's largest offset
+  double rt_smoothing_bandwidth = 0.8;     // rad/s, smoother of a target-following RT's position
   double arrival_radius = 0.6;  // go-to waypoint reached
   double arrival_speed = 0.6;
   double takeoff_tolerance = 0.5;
@@ -94,6 +96,7 @@ class ShootingBehaviour final : public Behaviour {
   std::map<std::string, TargetTrack> last_good_;  // per target: the last estimate that was not stale
   std::string target_problem_;                     // why the last target() call found nothing
   TrailerReference trailer_;
+  RtSmoother smoother_;
   DroneTrackingController drone_;
   GimbalAttitudeController gimbal_;
   RtFrame start_frame_;
