@@ -114,6 +114,8 @@ msg::Plan to_msg(const DronePlan& plan) {
     nav.speed(a.navigation.speed);
     nav.has_yaw(a.navigation.yaw.has_value());
     nav.yaw_deg(a.navigation.yaw ? rad2deg(*a.navigation.yaw) : 0.0);
+    nav.has_look_at(a.navigation.look_at.has_value());
+    if (a.navigation.look_at) nav.look_at(to_msg(frame.to_geo(*a.navigation.look_at)));
     ma.navigation(nav);
     if (a.kind == ActionKind::Shoot) {
       const ShotSpec& s = a.shot;
@@ -156,6 +158,7 @@ DronePlan from_msg(const msg::Plan& m) {
     a.navigation.waypoints = to_enu(ma.navigation().waypoints(), frame);
     a.navigation.speed = ma.navigation().speed();
     if (ma.navigation().has_yaw()) a.navigation.yaw = deg2rad(ma.navigation().yaw_deg());
+    if (ma.navigation().has_look_at()) a.navigation.look_at = frame.to_enu(from_msg(ma.navigation().look_at()));
     if (a.kind == ActionKind::Shoot) {
       const auto& sh = ma.shooting();
       ShotSpec& s = a.shot;

@@ -145,7 +145,9 @@ Pose shot_pose(const ShotSpec& shot, const Mission& mission, double start, doubl
   const ShotGeometry g(s);
   const RtFrame f = rt.frame_at(tau);
   const ShotReference ref = g.reference(f, rt.frame_at(0), tau, f.origin);
-  return {ref.position, ref.yaw};
+  // What the camera films first: the ST (virtual or real: the RT), or 20 m along the pan/tilt direction.
+  const Vec3 look = shot.st_type == StType::None ? Vec3(ref.position + 20.0 * ref.camera_direction) : f.origin;
+  return {ref.position, ref.yaw, look};
 }
 
 std::vector<Sequence> build_sequences(const Mission& mission, const PlannerSettings& settings) {
@@ -226,8 +228,8 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
       continue;
     }
     const double v = d.max_speed * settings.cruise_fraction;
-    auto add = [&](ActionKind kind, std::string id, std::vector<Vec3> wps, std::optional<double> yaw, double start,
-                   double end) {
+    auto add = [&](ActionKind kind, std::string id, std::vector<Vec3> wps, std::optional<double> yaw, double start, double end,
+                   std::optional<Vec3> look_at = std::nullopt) {
       PlannedAction a;
       a.index = static_cast<std::uint32_t>(plan.actions.size());
       a.id = std::move(id);
@@ -235,6 +237,7 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
       a.navigation.waypoints = std::move(wps);
       a.navigation.speed = v;
       a.navigation.yaw = yaw;
+      a.navigation.look_at = look_at;
       a.planned_start = start;
       a.planned_end = end;
       plan.actions.push_back(a);
@@ -252,7 +255,7 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
         const Pose start = shot_pose(shot, mission, expected, 0);
         if (k == 0 || (start.position - at).norm() > settings.reposition_threshold) {
           const double leg = travel_time(at, start.position, v);
-          add(ActionKind::GoTo, "go-to-" + shot.id, {start.position}, start.yaw, t, t + leg);
+          add(ActionKind::GoTo, "go-to-" + shot.id, {start.position}, start.yaw, t, t + leg, start.look_at);
           t += leg;
         }
         if (k == 0 && t + settings.arrival_margin > q.start) {

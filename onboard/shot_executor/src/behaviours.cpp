@@ -84,9 +84,17 @@ void GoToBehaviour::activate(const Inputs& in, double now, ExecutorOutputs& out)
   if (!action_.navigation.waypoints.empty()) send(0, in, out);
 }
 
-BehaviourResult GoToBehaviour::run(const Inputs& in, double now, double, ExecutorOutputs& out) {
+BehaviourResult GoToBehaviour::run(const Inputs& in, double now, double dt, ExecutorOutputs& out) {
   const auto& wps = action_.navigation.waypoints;
   if (wps.empty()) return {Progress::Done, ""};
+  // On the way to a shot, the camera already turns to the shot's first framing.
+  if (action_.navigation.look_at && in.has_gimbal) {
+    const Vec3 los = *action_.navigation.look_at - in.vehicle.position;
+    if (los.norm() > 1.0) {
+      const Vec3 rate = gimbal_.update(in.camera, level_look_rotation(los, in.vehicle.yaw), dt, in.gimbal_at_limit);
+      if (all_finite(rate)) out.gimbal_rate = rate;
+    }
+  }
   if (in.vehicle.flight_state != FlightState::FlyingAuto)
     return {Progress::Failed, std::string("go-to while ") + to_string(in.vehicle.flight_state)};
   const bool reached =

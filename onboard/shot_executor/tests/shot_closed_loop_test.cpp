@@ -314,3 +314,31 @@ TEST(ShotWithTarget, LostTargetIsHeldThenTheShotStopsWithAReason) {
 
 }  // namespace
 }  // namespace cf::executor
+
+namespace cf::executor {
+namespace {
+
+TEST(GoToBehaviour, PointsTheCameraAtTheNextShotsFirstFramingOnTheWay) {
+  ShotExecutor exec(ExecutorSettings{});
+  LoopVehicle veh;
+  veh.state.position = Vec3(0, 0, 10);
+  veh.state.flight_state = FlightState::FlyingAuto;
+  const TargetTracks none;
+  Inputs in{veh.state, veh.camera, none, false, true};
+  PlannedAction go;
+  go.kind = ActionKind::GoTo;
+  go.navigation.waypoints = {{50, 0, 10}};
+  go.navigation.look_at = Vec3(0, -40, 0);  // behind-right of the direction of travel, below
+  ExecutorOutputs out;
+  exec.on_order({1, ExecutorOrderKind::Navigate, go, 0}, in, 0.0, out);
+  for (double t = 0; t < 3.0; t += 0.02) {
+    out = ExecutorOutputs{};
+    exec.step(in, t, out);
+    veh.step(out, 0.02);  // the vehicle layer flies the go-to; here only the gimbal rates matter
+  }
+  const Vec3 los = Vec3(0, -40, 0) - veh.state.position;
+  EXPECT_LT(rad2deg(angle_between(veh.camera.col(0), los)), 1.0);
+}
+
+}  // namespace
+}  // namespace cf::executor

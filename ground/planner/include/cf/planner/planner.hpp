@@ -28,6 +28,7 @@ struct PlannerSettings {
 struct Pose {
   Vec3 position = Vec3::Zero();
   double yaw = 0.0;
+  Vec3 look_at = Vec3::Zero();  // what the camera films at that moment
 };
 
 // Where the drone is (and faces) tau seconds into a shot expected to start at mission time `start`, with

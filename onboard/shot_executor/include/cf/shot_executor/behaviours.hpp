@@ -51,6 +51,7 @@ class GoToBehaviour final : public Behaviour {
   void send(std::size_t i, const Inputs& in, ExecutorOutputs& out) const;
   PlannedAction action_;
   ExecutorSettings s_;
+  GimbalAttitudeController gimbal_{s_.gimbal};
   std::size_t next_ = 0;
   double started_ = -1.0;
   double deadline_ = 0.0;
