@@ -139,6 +139,18 @@ std::string describe(const Sequence& q) {
 
 }  // namespace
 
+double max_reference_speed(const ShotSpec& shot, const Mission& mission, double start) {
+  constexpr double kStep = 0.5;
+  double fastest = 0.0;
+  Vec3 prev = shot_pose(shot, mission, start, 0.0).position;
+  for (double tau = kStep; tau <= shot.duration + 1e-9; tau += kStep) {
+    const Vec3 p = shot_pose(shot, mission, start, tau).position;
+    fastest = std::max(fastest, (p - prev).head<2>().norm() / kStep);
+    prev = p;
+  }
+  return fastest;
+}
+
 Pose shot_pose(const ShotSpec& shot, const Mission& mission, double start, double tau) {
   const ShotSpec s = planned_rt(shot, mission, start);
   const VirtualTrajectory rt(s);
@@ -268,6 +280,11 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
         a->shot = shot;
         if (k > 0) a->shot.start_event.clear();  // chained: starts when the previous one ends
         a->shot.after.clear();
+        const double fastest = max_reference_speed(shot, mission, t);
+        if (fastest > d.max_speed) {
+          out.warnings.push_back("shot " + shot.id + " needs up to " + std::to_string(fastest).substr(0, 4) + " m/s but " + d.id +
+                                 " flies at most " + std::to_string(d.max_speed).substr(0, 4) + " m/s: it will lag its reference");
+        }
         t += shot.duration;
         at = shot_pose(shot, mission, t - shot.duration, shot.duration).position;
         out.shot_drone[shot.id] = d.id;

@@ -36,6 +36,9 @@ struct Pose {
 // target's route and speed predict.
 Pose shot_pose(const ShotSpec& shot, const Mission& mission, double start, double tau);
 
+// The fastest horizontal speed the shot's reference asks for (sampled every 0.5 s).
+double max_reference_speed(const ShotSpec& shot, const Mission& mission, double start);
+
 struct Sequence {
   std::vector<const ShotSpec*> shots;
   std::vector<double> shot_starts;  // expected start of each shot
