@@ -240,6 +240,20 @@ TargetRun fly_with_target(const ShotSpec& shot, const Vec3& start, double speed,
   return run;
 }
 
+// A lateral 12 m to the right of, and 3 m above, the target "boat" (actual-target RT, real ST).
+ShotSpec boat_lateral(double duration) {
+  ShotSpec s;
+  s.id = "boat-lateral";
+  s.type = ShotType::Lateral;
+  s.st_type = StType::Real;
+  s.st_target = "boat";
+  s.rt_mode = RtMode::ActualTarget;
+  s.rt_target = "boat";
+  s.duration = duration;
+  s.params.y_0 = -12, s.params.z_0 = 3;
+  return s;
+}
+
 TEST(ShotWithTarget, VirtualPathRtMovesAlongTheRailAtTheTargetsSpeed) {
   // Rail along y = 0; the target runs at 1.7 m/s along y = 6 (beside the rail); lateral at 10 m.
   ShotSpec s;
@@ -261,14 +275,7 @@ TEST(ShotWithTarget, VirtualPathRtMovesAlongTheRailAtTheTargetsSpeed) {
 }
 
 TEST(ShotWithTarget, ActualTargetLateralKeepsItsOffsetFromTheTarget) {
-  ShotSpec s;
-  s.type = ShotType::Lateral;
-  s.st_type = StType::Real;
-  s.st_target = "boat";
-  s.rt_mode = RtMode::ActualTarget;
-  s.rt_target = "boat";
-  s.duration = 20;
-  s.params.y_0 = -12, s.params.z_0 = 3;
+  const ShotSpec s = boat_lateral(20);
   const TargetRun r = fly_with_target(s, Vec3(0, 20 - 12, 3), 2.5, 20.0);
   ASSERT_TRUE(r.end && r.end->state == ActionState::Done);
   for (std::size_t i = r.states.size() / 3; i < r.states.size(); i += 50) {
@@ -281,14 +288,7 @@ TEST(ShotWithTarget, ActualTargetLateralKeepsItsOffsetFromTheTarget) {
 TEST(ShotWithTarget, ChainedShotWhoseFirstStepIsPastItsStartKeepsToTheTarget) {
   // A shot that follows another starts "now": its first control step already has tau > 0. The RT
   // smoother must start at the target, 500 m from the origin, not at the origin.
-  ShotSpec s;
-  s.type = ShotType::Lateral;
-  s.st_type = StType::Real;
-  s.st_target = "boat";
-  s.rt_mode = RtMode::ActualTarget;
-  s.rt_target = "boat";
-  s.duration = 10;
-  s.params.y_0 = -12, s.params.z_0 = 3;
+  const ShotSpec s = boat_lateral(10);
   const TargetRun r = fly_with_target(s, Vec3(500, 8, 3), 2.0, 20.0, 1e9, /*target_x0=*/500.0, /*start_time=*/-0.05);
   ASSERT_TRUE(r.end && r.end->state == ActionState::Done);
   for (const auto& st : r.states) EXPECT_LT((st.position - Vec3(500, 8, 3)).head<1>().norm(), 25.0);
@@ -296,15 +296,7 @@ TEST(ShotWithTarget, ChainedShotWhoseFirstStepIsPastItsStartKeepsToTheTarget) {
 }
 
 TEST(ShotWithTarget, LostTargetIsHeldThenTheShotStopsWithAReason) {
-  ShotSpec s;
-  s.id = "boat-lateral";
-  s.type = ShotType::Lateral;
-  s.st_type = StType::Real;
-  s.st_target = "boat";
-  s.rt_mode = RtMode::ActualTarget;
-  s.rt_target = "boat";
-  s.duration = 30;
-  s.params.y_0 = -12, s.params.z_0 = 3;
+  const ShotSpec s = boat_lateral(30);
   const TargetRun r = fly_with_target(s, Vec3(0, 8, 3), 2.0, 20.0, /*lose_target_at=*/6.0);
   ASSERT_TRUE(r.end.has_value());
   EXPECT_EQ(r.end->state, ActionState::Failed);
