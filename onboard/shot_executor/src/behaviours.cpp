@@ -89,9 +89,15 @@ BehaviourResult GoToBehaviour::run(const Inputs& in, double now, double dt, Exec
   if (wps.empty()) return {Progress::Done, ""};
   // On the way to a shot, the camera already turns to the shot's first framing.
   if (action_.navigation.look_at && in.has_gimbal) {
-    const Vec3 los = *action_.navigation.look_at - in.vehicle.position;
-    if (los.norm() > 1.0) {
-      const Vec3 rate = gimbal_.update(in.camera, level_look_rotation(los, in.vehicle.yaw), dt, in.gimbal_at_limit);
+    Vec3 los = *action_.navigation.look_at - in.vehicle.position;
+    // Flying over the point would take the camera through the nadir, where a 3-axis gimbal can lock
+    // against its roll stop: on the way the camera looks at most 60 deg down.
+    const double horizontal = los.head<2>().norm();
+    const double max_drop = horizontal * std::tan(deg2rad(60.0));
+    if (-los.z() > max_drop) los.z() = -max_drop;
+    if (horizontal > 1.0) {
+      const Vec3 rate = gimbal_.update(in.camera, level_look_rotation(los, in.vehicle.yaw), dt, in.gimbal_at_limit,
+                                       in.vehicle.yaw);
       if (all_finite(rate)) out.gimbal_rate = rate;
     }
   }
@@ -257,7 +263,8 @@ BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, 
       drone_.update(in.vehicle.position, in.vehicle.yaw, ref, std::clamp(yaw_rate_ff, -1.0, 1.0), dt);
   std::optional<Vec3> rate;
   if (in.has_gimbal) {
-    rate = gimbal_.update(in.camera, level_look_rotation(ref.camera_direction, ref.yaw), dt, in.gimbal_at_limit);
+    rate = gimbal_.update(in.camera, level_look_rotation(ref.camera_direction, ref.yaw), dt, in.gimbal_at_limit,
+                          in.vehicle.yaw);
   }
   if (!all_finite(cmd.velocity) || !std::isfinite(cmd.yaw_rate) || (rate && !all_finite(*rate))) {
     out.vehicle = VehicleRequest{VehicleRequest::Kind::Hold};

@@ -21,7 +21,8 @@ VelocityCommand DroneTrackingController::update(const Vec3& position, double yaw
   return cmd;
 }
 
-Vec3 GimbalAttitudeController::update(const Mat3& current, const Mat3& desired, double dt, bool at_limit) {
+Vec3 GimbalAttitudeController::update(const Mat3& current, const Mat3& desired, double dt, bool at_limit,
+                                      double body_yaw) {
   // Feed-forward: the desired attitude's own angular velocity (a moving line of sight).
   Vec3 ff = Vec3::Zero();
   if (has_last_ && dt > 0) ff = skew_vee(desired * last_desired_.transpose()) / dt;
@@ -37,6 +38,20 @@ Vec3 GimbalAttitudeController::update(const Mat3& current, const Mat3& desired, 
   if (!saturated && !at_limit) {
     integral_ += e * dt;
     if (integral_.norm() > g_.integral_limit) integral_ *= g_.integral_limit / integral_.norm();
+  }
+  if (at_limit) {
+    // Headings relative to the body lie in (-pi, pi]; their difference is the turn in front of the body.
+    // When it is not the shortest turn, the shortest one crosses the stop behind the body.
+    const Vec3 cx = current.col(0), dx = desired.col(0);
+    if (cx.head<2>().norm() > 0.1 && dx.head<2>().norm() > 0.1) {
+      const double cur = wrap_angle(std::atan2(cx.y(), cx.x()) - body_yaw);
+      const double want = wrap_angle(std::atan2(dx.y(), dx.x()) - body_yaw);
+      const double through_front = want - cur;
+      if (std::abs(through_front) > kPi) {
+        w.z() = std::clamp(g_.kp * through_front, -g_.max_rate, g_.max_rate);
+        integral_.z() = 0.0;
+      }
+    }
   }
   return w;
 }

@@ -58,7 +58,7 @@ TEST(GimbalAttitudeController, ConvergesOnSo3FromA40DegreeError) {
   Mat3 r = level_look_rotation(Vec3(1, 0, 0), 0);
   const double dt = 0.02;
   for (int i = 0; i < 150; ++i) {  // 3 s
-    const Vec3 w = c.update(r, desired, dt, false);
+    const Vec3 w = c.update(r, desired, dt, false, 0.0);
     if (w.norm() > 1e-12) r = Eigen::AngleAxisd(w.norm() * dt, w.normalized()).toRotationMatrix() * r;
   }
   const double err = Eigen::AngleAxisd(r * desired.transpose()).angle();
@@ -70,20 +70,30 @@ TEST(GimbalAttitudeController, TurnsAroundFromFacingAwayFromItsTarget) {
   GimbalAttitudeController c(GimbalGains{});
   const Mat3 desired = level_look_rotation(Vec3(-1, 0.02, 0), 0);
   Mat3 r = level_look_rotation(Vec3(1, 0, 0), 0);
-  const Vec3 first = c.update(r, desired, 0.02, false);
+  const Vec3 first = c.update(r, desired, 0.02, false, 0.0);
   EXPECT_NEAR(first.norm(), GimbalGains{}.max_rate, 1e-9);  // full rate at once
   for (int i = 0; i < 150; ++i) {
-    const Vec3 w = c.update(r, desired, 0.02, false);
+    const Vec3 w = c.update(r, desired, 0.02, false, 0.0);
     if (w.norm() > 1e-12) r = Eigen::AngleAxisd(w.norm() * 0.02, w.normalized()).toRotationMatrix() * r;
   }
   EXPECT_LT(rad2deg(Eigen::AngleAxisd(Mat3(r * desired.transpose())).angle()), 0.5);
+}
+
+TEST(GimbalAttitudeController, PinnedAtThePanStopItTurnsBackThroughTheFront) {
+  // Body facing east; camera pinned at pan -175 deg, wanted at +170 deg: the short way (15 deg) is
+  // through the stop behind the body; the pan must turn +345 deg through the front instead.
+  GimbalAttitudeController c(GimbalGains{});
+  const Mat3 current = level_look_rotation(direction_from_pan_tilt(deg2rad(-175), deg2rad(10)), 0);
+  const Mat3 desired = level_look_rotation(direction_from_pan_tilt(deg2rad(170), deg2rad(10)), 0);
+  EXPECT_LT(c.update(current, desired, 0.02, false, 0.0).z(), 0.0);  // free: the short way
+  EXPECT_GT(c.update(current, desired, 0.02, true, 0.0).z(), 1.0);   // pinned: through the front
 }
 
 TEST(GimbalAttitudeController, IntegralDoesNotWindUpAtAJointLimit) {
   GimbalAttitudeController c(GimbalGains{});
   const Mat3 desired = level_look_rotation(Vec3(0, 1, 0), 0);
   const Mat3 stuck = level_look_rotation(Vec3(1, 0, 0), 0);
-  for (int i = 0; i < 500; ++i) c.update(stuck, desired, 0.02, true);
+  for (int i = 0; i < 500; ++i) c.update(stuck, desired, 0.02, true, 0.0);
   EXPECT_NEAR(c.integral().norm(), 0.0, 1e-12);
 }
 

@@ -49,7 +49,9 @@ class GimbalAttitudeController {
     integral_ = Vec3::Zero();
     has_last_ = false;
   }
-  Vec3 update(const Mat3& current, const Mat3& desired, double dt, bool at_limit);
+  // at_limit: the gimbal is pinned at a joint stop. body_yaw: the drone's heading. Pinned at the pan stop
+  // with the shortest turn leading behind the body (into the stop), the pan goes round through the front.
+  Vec3 update(const Mat3& current, const Mat3& desired, double dt, bool at_limit, double body_yaw);
   [[nodiscard]] const Vec3& integral() const { return integral_; }
 
  private:
