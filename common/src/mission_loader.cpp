@@ -42,10 +42,10 @@ class Loader {
     }
     frame_.emplace(m.origin);
     read_map(top, m);
-    read_list(top, "drones", true, [&](MapReader& r, const std::string& path) { read_drone(r, path, m); });
-    read_list(top, "targets", false, [&](MapReader& r, const std::string& path) { read_target(r, path, m); });
-    read_list(top, "events", false, [&](MapReader& r, const std::string& path) { read_event(r, path, m); });
-    read_list(top, "shots", false, [&](MapReader& r, const std::string& path) { read_shot(r, path, m); });
+    read_list(top, "drones", true, [&](MapReader& r) { read_drone(r, m); });
+    read_list(top, "targets", false, [&](MapReader& r) { read_target(r, m); });
+    read_list(top, "events", false, [&](MapReader& r) { read_event(r, m); });
+    read_list(top, "shots", false, [&](MapReader& r) { read_shot(r, m); });
     return m;
   }
 
@@ -146,7 +146,7 @@ class Loader {
     for (std::size_t i = 0; i < n.size(); ++i) {
       const std::string path = key + "[" + std::to_string(i) + "]";
       MapReader r(ctx_, n[i], path);
-      if (r.valid()) item(r, path);
+      if (r.valid()) item(r);
     }
   }
 
@@ -199,8 +199,7 @@ class Loader {
     }
   }
 
-  void read_drone(MapReader& r, const std::string& path, Mission& m) {
-    (void)path;
+  void read_drone(MapReader& r, Mission& m) {
     DroneSpec d;
     d.line = r.line();
     d.id = r.string("id").value_or("");
@@ -222,8 +221,7 @@ class Loader {
     m.drones.push_back(d);
   }
 
-  void read_target(MapReader& r, const std::string& path, Mission& m) {
-    (void)path;
+  void read_target(MapReader& r, Mission& m) {
     TargetSpec t;
     t.line = r.line();
     t.id = r.string("id").value_or("");
@@ -259,8 +257,7 @@ class Loader {
     m.targets.push_back(t);
   }
 
-  void read_event(MapReader& r, const std::string& path, Mission& m) {
-    (void)path;
+  void read_event(MapReader& r, Mission& m) {
     EventSpec e;
     e.line = r.line();
     e.id = r.string("id").value_or("");
@@ -285,7 +282,7 @@ class Loader {
     m.events.push_back(e);
   }
 
-  void read_shot(MapReader& r, const std::string& path, Mission& m) {
+  void read_shot(MapReader& r, Mission& m) {
     ShotSpec s;
     s.line = r.line();
     s.id = r.string("id").value_or("");
@@ -306,7 +303,7 @@ class Loader {
     read_rt(r, s);
     read_st(r, s);
     if (type_ok)
-      read_params(r, path, s);
+      read_params(r, s);
     else
       r.node("params");
     m.shots.push_back(s);
@@ -381,7 +378,7 @@ class Loader {
     s.lines["st.target"] = st.line_of("target");
   }
 
-  void read_params(MapReader& r, const std::string& path, ShotSpec& s);
+  void read_params(MapReader& r, ShotSpec& s);
 
   YamlContext ctx_;
   std::optional<LocalFrame> frame_;
@@ -436,8 +433,7 @@ std::vector<std::string> allowed_params(ShotType t) {
   return required_params(t, StType::None);
 }
 
-void Loader::read_params(MapReader& r, const std::string& path, ShotSpec& s) {
-  (void)path;
+void Loader::read_params(MapReader& r, ShotSpec& s) {
   const YAML::Node n = r.node("params");
   if (!n.IsDefined() || n.IsNull()) {
     r.error_here(std::string("'params' is required for ") + to_string(s.type) + " shots");

@@ -194,7 +194,7 @@ void Scheduler::on_executor_report(const ExecutorReport& report, double now, Sch
       if (i + 1 < actions_.size()) {
         start(i + 1, now, out);
       } else {
-        finish(now, out);
+        finish(out);
       }
       break;
     case ActionState::Failed:
@@ -241,8 +241,7 @@ void Scheduler::on_executor_report(const ExecutorReport& report, double now, Sch
   }
 }
 
-void Scheduler::finish(double now, SchedulerOutputs& out) {
-  (void)now;
+void Scheduler::finish(SchedulerOutputs& out) {
   current_ = -1;
   if (state_ == SchedulerState::Emergency) return;
   set_state(SchedulerState::Completed, "all actions done", out);

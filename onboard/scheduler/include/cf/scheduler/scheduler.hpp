@@ -49,7 +49,7 @@ class Scheduler {
   [[nodiscard]] std::string health_problem(double now) const;
   void start(std::size_t i, double now, SchedulerOutputs& out);
   void start_shot(std::size_t i, double scheduled, double now, SchedulerOutputs& out);
-  void finish(double now, SchedulerOutputs& out);
+  void finish(SchedulerOutputs& out);
   void order(ExecutorOrderKind kind, std::size_t i, double start_time, SchedulerOutputs& out);
   void set_state(SchedulerState s, std::string reason, SchedulerOutputs& out);
 
