@@ -8,7 +8,7 @@ target_link_libraries(cf_common PUBLIC Eigen3::Eigen yaml-cpp spdlog::spdlog ${G
 target_include_directories(cf_common SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS})
 set_target_properties(cf_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-cf_add_test(common_tests tests/geodesy_test.cpp tests/config_test.cpp tests/rail_test.cpp
+cf_add_test(common_tests tests/geometry_test.cpp tests/geodesy_test.cpp tests/config_test.cpp tests/rail_test.cpp
   tests/shot_geometry_test.cpp tests/mission_loader_test.cpp tests/clock_test.cpp)
 target_link_libraries(common_tests PRIVATE cf_common)
 target_compile_definitions(common_tests PRIVATE CF_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/tests/fixtures")

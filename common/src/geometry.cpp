@@ -20,15 +20,43 @@ Mat3 yaw_rotation(double yaw) {
 
 Mat3 level_look_rotation(const Vec3& direction, double fallback_yaw) {
   const Vec3 x = direction.normalized();
-  Vec3 y = Vec3::UnitZ().cross(x);
-  if (y.norm() < 1e-6) y = yaw_rotation(fallback_yaw) * Vec3::UnitY();
-  y.normalize();
+  const Vec3 level = Vec3::UnitZ().cross(x);  // its norm is the horizontal part of x
+  const double h = level.norm();
+  Vec3 y;
+  if (h >= std::sin(kNadirCone)) {
+    y = level / h;
+  } else {
+    const Vec3 fallback = yaw_rotation(fallback_yaw) * Vec3::UnitY();
+    const Vec3 start = (fallback - fallback.dot(x) * x).normalized();
+    // Turn about the line of sight from the fallback's y to the level y by the fraction h / sin(cone):
+    // continuous in the direction, and equal to the level y at the cone's edge.
+    double angle = 0.0;
+    if (h > 1e-12) {
+      const Vec3 end = level / h;
+      angle = std::atan2(start.cross(end).dot(x), start.dot(end)) * (h / std::sin(kNadirCone));
+    }
+    y = Eigen::AngleAxisd(angle, x) * start;
+  }
   const Vec3 z = x.cross(y);
   Mat3 r;
   r.col(0) = x;
   r.col(1) = y;
   r.col(2) = z;
   return r;
+}
+
+PanTilt pan_tilt_of(const Mat3& camera) {
+  const Vec3 x = camera.col(0);
+  const Vec3 heading = x + camera.col(2);
+  PanTilt pt;
+  pt.pan = std::atan2(heading.y(), heading.x());
+  const double forward = x.x() * std::cos(pt.pan) + x.y() * std::sin(pt.pan);
+  pt.tilt = std::atan2(-x.z(), forward);
+  return pt;
+}
+
+Mat3 pan_tilt_rotation(const PanTilt& pt) {
+  return (Eigen::AngleAxisd(pt.pan, Vec3::UnitZ()) * Eigen::AngleAxisd(pt.tilt, Vec3::UnitY())).toRotationMatrix();
 }
 
 Vec3 direction_from_pan_tilt(double heading, double tilt) {

@@ -23,3 +23,4 @@ shot_executor:
     ki: 9.0
     integral_limit: 0.1
     max_rate: 2.5
+    shaping_step_deg: 20.0    # a turn larger than this follows a level pan/tilt path (no roll lock at the nadir)

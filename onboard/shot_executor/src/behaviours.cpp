@@ -89,13 +89,8 @@ BehaviourResult GoToBehaviour::run(const Inputs& in, double now, double dt, Exec
   if (wps.empty()) return {Progress::Done, ""};
   // On the way to a shot, the camera already turns to the shot's first framing.
   if (action_.navigation.look_at && in.has_gimbal) {
-    Vec3 los = *action_.navigation.look_at - in.vehicle.position;
-    // Flying over the point would take the camera through the nadir, where a 3-axis gimbal can lock
-    // against its roll stop: on the way the camera looks at most 60 deg down.
-    const double horizontal = los.head<2>().norm();
-    const double max_drop = horizontal * std::tan(deg2rad(60.0));
-    if (-los.z() > max_drop) los.z() = -max_drop;
-    if (horizontal > 1.0) {
+    const Vec3 los = *action_.navigation.look_at - in.vehicle.position;
+    if (los.norm() > 1.0) {
       const Vec3 rate = gimbal_.update(in.camera, level_look_rotation(los, in.vehicle.yaw), dt, in.gimbal_at_limit,
                                        in.vehicle.yaw);
       if (all_finite(rate)) out.gimbal_rate = rate;

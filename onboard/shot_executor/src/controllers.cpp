@@ -21,6 +21,21 @@ VelocityCommand DroneTrackingController::update(const Vec3& position, double yaw
   return cmd;
 }
 
+Mat3 GimbalAttitudeController::setpoint(const Mat3& current, const Mat3& desired, double body_yaw) {
+  // Far from the desired attitude the geodesic on SO(3) rolls the camera, and from near the nadir it can
+  // need more roll than the stop allows: pinned there, the error never shrinks. So the setpoint walks
+  // from the current pan and tilt towards the desired ones with the horizon level, at most
+  // shaping_step ahead; the pan turns through the front of the body, never across the stop behind it.
+  const PanTilt c = pan_tilt_of(current), d = pan_tilt_of(desired);
+  const double d_pan = wrap_angle(d.pan - body_yaw) - wrap_angle(c.pan - body_yaw);
+  const double d_tilt = d.tilt - c.tilt;
+  const double span = std::max(std::abs(d_pan), std::abs(d_tilt));
+  shaping_ = span > g_.shaping_step;
+  if (!shaping_) return desired;
+  const double k = g_.shaping_step / span;
+  return pan_tilt_rotation({c.pan + k * d_pan, c.tilt + k * d_tilt});
+}
+
 Vec3 GimbalAttitudeController::update(const Mat3& current, const Mat3& desired, double dt, bool at_limit,
                                       double body_yaw) {
   // Feed-forward: the desired attitude's own angular velocity (a moving line of sight).
@@ -30,28 +45,14 @@ Vec3 GimbalAttitudeController::update(const Mat3& current, const Mat3& desired, 
   has_last_ = true;
   // Error rotation in the inertial frame as angle * axis (the log map). The skew-symmetric part alone,
   // sin(angle) * axis, vanishes near 180 deg: a camera facing away from its target would never turn.
-  const Eigen::AngleAxisd err(Mat3(current * desired.transpose()));
+  const Eigen::AngleAxisd err(Mat3(current * setpoint(current, desired, body_yaw).transpose()));
   const Vec3 e = err.angle() * err.axis();
   Vec3 w = ff - g_.kp * e - g_.ki * integral_;
   const bool saturated = w.norm() > g_.max_rate;
   if (saturated) w *= g_.max_rate / w.norm();
-  if (!saturated && !at_limit) {
+  if (!saturated && !at_limit && !shaping_) {
     integral_ += e * dt;
     if (integral_.norm() > g_.integral_limit) integral_ *= g_.integral_limit / integral_.norm();
-  }
-  if (at_limit) {
-    // Headings relative to the body lie in (-pi, pi]; their difference is the turn in front of the body.
-    // When it is not the shortest turn, the shortest one crosses the stop behind the body.
-    const Vec3 cx = current.col(0), dx = desired.col(0);
-    if (cx.head<2>().norm() > 0.1 && dx.head<2>().norm() > 0.1) {
-      const double cur = wrap_angle(std::atan2(cx.y(), cx.x()) - body_yaw);
-      const double want = wrap_angle(std::atan2(dx.y(), dx.x()) - body_yaw);
-      const double through_front = want - cur;
-      if (std::abs(through_front) > kPi) {
-        w.z() = std::clamp(g_.kp * through_front, -g_.max_rate, g_.max_rate);
-        integral_.z() = 0.0;
-      }
-    }
   }
   return w;
 }

@@ -16,6 +16,8 @@ ExecutorReport ShotExecutor::report(ActionState state, double start, double end,
 }
 
 void ShotExecutor::on_order(const ExecutorOrder& order, const Inputs& in, double now, ExecutorOutputs& out) {
+  if (has_order_ && order.seq == order_.seq) return;  // the same order again (a durable topic replays it)
+  has_order_ = true;
   // Starting the shot that is already holding its start pose keeps its controllers' state.
   if (order.kind == ExecutorOrderKind::StartShot && shot_ != nullptr && !finished_ &&
       order_.action.index == order.action.index && order_.kind == ExecutorOrderKind::PrepareShot) {

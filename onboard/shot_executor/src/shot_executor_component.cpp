@@ -45,6 +45,7 @@ Status ShotExecutorComponent::configure() {
   s.gimbal.ki = r.get<double>("shot_executor.gimbal.ki");
   s.gimbal.integral_limit = r.get<double>("shot_executor.gimbal.integral_limit");
   s.gimbal.max_rate = r.get<double>("shot_executor.gimbal.max_rate");
+  s.gimbal.shaping_step = deg2rad(r.get<double>("shot_executor.gimbal.shaping_step_deg"));
   if (auto st = r.status(); !st) return st;
   executor_ = std::make_unique<ShotExecutor>(s);
 

@@ -66,27 +66,46 @@ TEST(GimbalAttitudeController, ConvergesOnSo3FromA40DegreeError) {
 }
 
 TEST(GimbalAttitudeController, TurnsAroundFromFacingAwayFromItsTarget) {
-  // 179 deg from the desired attitude: sin(179 deg) is tiny, the log-map error is not.
+  // 179 deg from the desired attitude, body facing north: the turn runs at kp * shaping_step
+  // (6 * 0.35 = 2.1 rad/s) through the front of the body and settles on the target.
   GimbalAttitudeController c(GimbalGains{});
+  const double body_yaw = deg2rad(90.0);
   const Mat3 desired = level_look_rotation(Vec3(-1, 0.02, 0), 0);
   Mat3 r = level_look_rotation(Vec3(1, 0, 0), 0);
-  const Vec3 first = c.update(r, desired, 0.02, false, 0.0);
-  EXPECT_NEAR(first.norm(), GimbalGains{}.max_rate, 1e-9);  // full rate at once
+  const Vec3 first = c.update(r, desired, 0.02, false, body_yaw);
+  EXPECT_NEAR(first.z(), 2.1, 1e-9);
   for (int i = 0; i < 150; ++i) {
-    const Vec3 w = c.update(r, desired, 0.02, false, 0.0);
+    const Vec3 w = c.update(r, desired, 0.02, false, body_yaw);
     if (w.norm() > 1e-12) r = Eigen::AngleAxisd(w.norm() * 0.02, w.normalized()).toRotationMatrix() * r;
   }
   EXPECT_LT(rad2deg(Eigen::AngleAxisd(Mat3(r * desired.transpose())).angle()), 0.5);
 }
 
-TEST(GimbalAttitudeController, PinnedAtThePanStopItTurnsBackThroughTheFront) {
-  // Body facing east; camera pinned at pan -175 deg, wanted at +170 deg: the short way (15 deg) is
-  // through the stop behind the body; the pan must turn +345 deg through the front instead.
+TEST(GimbalAttitudeController, TurnsThePanThroughTheFrontNeverAcrossTheStopBehindTheBody) {
+  // Body facing east; camera at pan -175 deg, wanted at +170 deg: the short way (15 deg) crosses the
+  // stop behind the body, so the pan turns +345 deg through the front instead, pinned or not.
   GimbalAttitudeController c(GimbalGains{});
   const Mat3 current = level_look_rotation(direction_from_pan_tilt(deg2rad(-175), deg2rad(10)), 0);
   const Mat3 desired = level_look_rotation(direction_from_pan_tilt(deg2rad(170), deg2rad(10)), 0);
-  EXPECT_LT(c.update(current, desired, 0.02, false, 0.0).z(), 0.0);  // free: the short way
-  EXPECT_GT(c.update(current, desired, 0.02, true, 0.0).z(), 1.0);   // pinned: through the front
+  EXPECT_GT(c.update(current, desired, 0.02, false, 0.0).z(), 1.0);
+  EXPECT_GT(c.update(current, desired, 0.02, true, 0.0).z(), 1.0);
+}
+
+TEST(GimbalAttitudeController, LeavesTheNadirWithTheHorizonLevel) {
+  // Straight down with the camera top to the north, to 30 deg down looking south (the orbit after an
+  // elevator): a 180 deg pan. The geodesic would roll the camera past any roll stop; the shaped turn
+  // keeps the horizon within a few degrees of level all the way.
+  GimbalAttitudeController c(GimbalGains{});
+  Mat3 r = pan_tilt_rotation({deg2rad(90), deg2rad(90)});
+  const Mat3 desired = pan_tilt_rotation({deg2rad(-90), deg2rad(30)});
+  double worst_roll = 0.0;
+  for (int i = 0; i < 200; ++i) {  // 4 s
+    const Vec3 w = c.update(r, desired, 0.02, false, 0.0);
+    if (w.norm() > 1e-12) r = Eigen::AngleAxisd(w.norm() * 0.02, w.normalized()).toRotationMatrix() * r;
+    worst_roll = std::max(worst_roll, rad2deg(std::asin(std::abs(r.col(1).z()))));
+  }
+  EXPECT_LT(worst_roll, 5.0);
+  EXPECT_LT(rad2deg(Eigen::AngleAxisd(Mat3(r * desired.transpose())).angle()), 0.5);
 }
 
 TEST(GimbalAttitudeController, IntegralDoesNotWindUpAtAJointLimit) {

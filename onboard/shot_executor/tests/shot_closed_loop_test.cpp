@@ -125,6 +125,30 @@ TEST(ShotExecutor, ReportsTheRealStartAtTheScheduledTimeAndDoneAtTheEnd) {
   EXPECT_EQ(reports[1].action_index, 4u);
 }
 
+TEST(ShotExecutor, TheSameOrderReplayedIsIgnoredNotRestarted) {
+  // The order topic is durable: a late-matching reader can see the order it already runs once more.
+  ShotExecutor exec(ExecutorSettings{});
+  VehicleState st;
+  st.flight_state = FlightState::FlyingAuto;
+  const Mat3 cam = Mat3::Identity();
+  const TargetTracks no_targets;
+  const Inputs in{st, cam, no_targets, false, true};
+  PlannedAction action;
+  action.kind = ActionKind::Shoot;
+  action.shot.type = ShotType::Static;
+  action.shot.duration = 5;
+  action.shot.rt_path = {{0, 0, 0}};
+  ExecutorOutputs out;
+  exec.on_order({3, ExecutorOrderKind::StartShot, action, 0.0}, in, 0.0, out);
+  out = ExecutorOutputs{};
+  exec.on_order({3, ExecutorOrderKind::StartShot, action, 0.0}, in, 2.0, out);
+  EXPECT_FALSE(out.report.has_value());  // no "cancelled, replaced by a new order"
+  out = ExecutorOutputs{};
+  exec.on_order({4, ExecutorOrderKind::Stop, action, 0.0}, in, 2.5, out);
+  ASSERT_TRUE(out.report.has_value());
+  EXPECT_EQ(out.report->state, ActionState::Cancelled);
+}
+
 }  // namespace
 }  // namespace cf::executor
 

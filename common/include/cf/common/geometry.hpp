@@ -29,8 +29,22 @@ bool all_finite(const Vec3& v);
 Mat3 yaw_rotation(double yaw);
 
 // Camera/body orientation whose x axis is `direction` and whose y axis is horizontal (level horizon).
-// Falls back to `fallback_yaw` for the y axis when direction is (nearly) vertical.
+// Within kNadirCone of the vertical the azimuth of the line of sight is noise (a target right below):
+// there the y axis turns continuously towards that of `fallback_yaw`, which it equals on the vertical.
+constexpr double kNadirCone = deg2rad(10.0);
 Mat3 level_look_rotation(const Vec3& direction, double fallback_yaw);
+
+// Pan (heading of the optical axis, CCW from east) and tilt (below the horizon, beyond 90 deg when the
+// camera looks down and back over the top) of a camera rotation (x optical axis, y left, z up). The
+// heading comes from the horizontal parts of both x and z, so it stays defined at the nadir
+// (for tilts in (-45, 135) deg, which covers every gimbal here).
+struct PanTilt {
+  double pan = 0.0;
+  double tilt = 0.0;
+};
+PanTilt pan_tilt_of(const Mat3& camera);
+// The level camera rotation Rz(pan) Ry(tilt).
+Mat3 pan_tilt_rotation(const PanTilt& pt);
 
 // Unit direction from a heading (CCW from east) and a tilt below the horizon.
 Vec3 direction_from_pan_tilt(double heading, double tilt);

@@ -61,10 +61,12 @@ inline constexpr TopicSpec<msg::VehicleCommand> vehicle_command{"onboard/vehicle
                                                                 "take-off, land, go-to, hold"};
 inline constexpr TopicSpec<msg::VelocitySetpoint> velocity_setpoint{"onboard/velocity_setpoint", qos::kOnboardStream,
                                                                     "velocity setpoints"};
-inline constexpr TopicSpec<msg::ExecutorCommand> executor_command{"onboard/executor_command", qos::kCommand,
-                                                                  "scheduler -> shot executor"};
-inline constexpr TopicSpec<msg::ExecutorStatus> executor_status{"onboard/executor_status", qos::kCommand,
-                                                                "shot executor -> scheduler"};
+// The current order and its progress are state, not one-shot commands: an executor that matches late
+// (or restarts) must still get the order the scheduler sent before it was discovered.
+inline constexpr TopicSpec<msg::ExecutorCommand> executor_command{"onboard/executor_command", qos::kMissionState,
+                                                                  "scheduler -> shot executor: the current order"};
+inline constexpr TopicSpec<msg::ExecutorStatus> executor_status{"onboard/executor_status", qos::kMissionState,
+                                                                "shot executor -> scheduler: its progress"};
 inline constexpr TopicSpec<msg::GimbalCommand> gimbal_command{"onboard/gimbal_command", qos::kOnboardStream,
                                                               "inertial angular rates"};
 inline constexpr TopicSpec<msg::GimbalState> gimbal_state{"onboard/gimbal_state", qos::kOnboardStream,

@@ -37,11 +37,13 @@ struct GimbalGains {
   double ki = 9.0;  // 1/s^2
   double integral_limit = 0.1;
   double max_rate = 2.5;  // rad/s
+  double shaping_step = 0.35;  // rad: how far ahead of the camera a large turn's setpoint runs
 };
 
 // Attitude control on SO(3) (Cunha et al.): the error between current and desired camera rotation
 // matrices (as angle * axis), with proportional and integral action, gives an angular-rate command in the inertial frame,
-// independent of the drone's motion. The integral freezes while the gimbal is at a joint limit.
+// independent of the drone's motion. A large turn follows a level-horizon pan/tilt path (see setpoint).
+// The integral freezes while the gimbal is at a joint limit or on such a turn.
 class GimbalAttitudeController {
  public:
   explicit GimbalAttitudeController(const GimbalGains& gains) : g_(gains) {}
@@ -49,16 +51,20 @@ class GimbalAttitudeController {
     integral_ = Vec3::Zero();
     has_last_ = false;
   }
-  // at_limit: the gimbal is pinned at a joint stop. body_yaw: the drone's heading. Pinned at the pan stop
-  // with the shortest turn leading behind the body (into the stop), the pan goes round through the front.
+  // at_limit: the gimbal is pinned at a joint stop. body_yaw: the drone's heading (pans are turned
+  // through the front of the body).
   Vec3 update(const Mat3& current, const Mat3& desired, double dt, bool at_limit, double body_yaw);
   [[nodiscard]] const Vec3& integral() const { return integral_; }
+  [[nodiscard]] bool shaping() const { return shaping_; }
 
  private:
+  Mat3 setpoint(const Mat3& current, const Mat3& desired, double body_yaw);
+
   GimbalGains g_;
   Vec3 integral_ = Vec3::Zero();
   Mat3 last_desired_ = Mat3::Identity();
   bool has_last_ = false;
+  bool shaping_ = false;
 };
 
 }  // namespace cf::executor

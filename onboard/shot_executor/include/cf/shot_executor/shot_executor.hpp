@@ -21,6 +21,7 @@ class ShotExecutor {
   std::unique_ptr<Behaviour> current_;
   ShootingBehaviour* shot_ = nullptr;  // current_ when it is a shot
   ExecutorOrder order_;
+  bool has_order_ = false;
   double last_step_ = -1.0;
   bool finished_ = false;
   bool start_reported_ = false;
