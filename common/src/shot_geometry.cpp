@@ -63,7 +63,7 @@ Vec3 ShotGeometry::velocity(const RtFrame& frame, double tau) const {
       return frame.velocity;
     case ShotType::Orbit: {
       const double az = frame.heading + deg2rad(p.azimuth_s + p.angular_speed * tau);
-      const double rate = frame.heading_rate + (running ? deg2rad(p.angular_speed) : 0.0);
+      const double rate = frame.heading_rate + (tau < shot_.duration ? deg2rad(p.angular_speed) : 0.0);
       return frame.velocity + rate * p.r_0 * Vec3(-std::sin(az), std::cos(az), 0);
     }
     default:
@@ -89,8 +89,12 @@ double ShotGeometry::drone_yaw(const RtFrame& frame, double tau, const Vec3& cam
     return wrap_angle(az + (p.angular_speed > 0 ? kPi / 2 : -kPi / 2));
   }
   if (shot_.type == ShotType::FlyThrough || shot_.type == ShotType::Chase) return frame.heading;
+  // Filming straight down, the bearing of the line of sight is noise: within the nadir cone the heading
+  // blends back to the RT's, as the camera's own up does (level_look_rotation).
   const Vec2 h = camera_direction.head<2>();
-  return h.norm() > 1e-3 ? std::atan2(h.y(), h.x()) : frame.heading;
+  if (h.norm() < 1e-9) return frame.heading;
+  const double share = std::min(1.0, h.norm() / std::sin(kNadirCone));
+  return wrap_angle(frame.heading + share * wrap_angle(std::atan2(h.y(), h.x()) - frame.heading));
 }
 
 ShotReference ShotGeometry::reference(const RtFrame& frame, const RtFrame& start, double tau,
@@ -114,8 +118,23 @@ ShotReference ShotGeometry::reference(const RtFrame& frame, const RtFrame& start
 VirtualTrajectory::VirtualTrajectory(const ShotSpec& shot)
     : rail_(shot.rt_path, deg2rad(shot.rt_heading_deg)), speed_(shot.rt_speed) {}
 
+ShotClock run_up_clock(double tau, double run_up) {
+  if (tau >= 0.0) return {tau, 1.0};
+  if (run_up <= 0.0) return {0.0, 0.0};
+  const double x = std::clamp((tau + run_up) / run_up, 0.0, 1.0);
+  return {-run_up * (0.5 - x * x * x + 0.5 * x * x * x * x), x * x * (3.0 - 2.0 * x)};
+}
+
 RtFrame VirtualTrajectory::frame_at(double tau) const {
   RtFrame f;
+  if (tau < 0.0) {
+    const Vec3 tangent = rail_.tangent_at(0.0);
+    const double speed = rail_.length() > 0.0 ? speed_ : 0.0;
+    f.origin = rail_.point_at(0.0) + speed * tau * tangent;
+    f.heading = rail_.heading_at(0.0);
+    f.velocity = speed * tangent;
+    return f;
+  }
   const double s = std::max(0.0, speed_ * tau);
   f.origin = rail_.point_at(s);
   f.heading = rail_.heading_at(std::min(s, rail_.length()));

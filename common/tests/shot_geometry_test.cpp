@@ -197,3 +197,56 @@ TEST(ShotTypes, FlyThroughHonoursEveryWaypointOfABentRail) {
 
 }  // namespace
 }  // namespace cf
+
+namespace cf {
+namespace {
+
+TEST(RunUpClock, RunsFromStandstillToFullSpeedOverTheRunUp) {
+  // T = 3 s: x = (tau + 3) / 3; rate = 3x^2 - 2x^3; shot tau = -3 (1/2 - x^3 + x^4 / 2).
+  const ShotClock before = run_up_clock(-5.0, 3.0);
+  EXPECT_DOUBLE_EQ(before.tau, -1.5);
+  EXPECT_DOUBLE_EQ(before.rate, 0.0);
+  const ShotClock mid = run_up_clock(-1.5, 3.0);  // x = 1/2
+  EXPECT_DOUBLE_EQ(mid.rate, 0.5);
+  EXPECT_DOUBLE_EQ(mid.tau, -3.0 * (0.5 - 0.125 + 0.03125));
+  const ShotClock at_start = run_up_clock(0.0, 3.0);
+  EXPECT_DOUBLE_EQ(at_start.tau, 0.0);
+  EXPECT_DOUBLE_EQ(at_start.rate, 1.0);
+  // Its rate is the derivative of its time.
+  const double h = 1e-5;
+  EXPECT_NEAR((run_up_clock(-1.0 + h, 3.0).tau - run_up_clock(-1.0 - h, 3.0).tau) / (2 * h),
+              run_up_clock(-1.0, 3.0).rate, 1e-8);
+}
+
+TEST(RunUpClock, WithoutARunUpTheClockWaitsAtZero) {
+  EXPECT_DOUBLE_EQ(run_up_clock(-2.0, 0.0).tau, 0.0);
+  EXPECT_DOUBLE_EQ(run_up_clock(-2.0, 0.0).rate, 0.0);
+  EXPECT_DOUBLE_EQ(run_up_clock(4.0, 0.0).tau, 4.0);
+}
+
+TEST(VirtualTrajectory, BeforeItsStartTheRtComesAlongTheRailsFirstDirection) {
+  ShotSpec s;
+  s.rt_path = {{0, 0, 0}, {0, 50, 0}, {50, 50, 0}};  // north first
+  s.rt_speed = 2.0;
+  const RtFrame f = VirtualTrajectory(s).frame_at(-1.5);
+  EXPECT_NEAR((f.origin - Vec3(0, -3, 0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((f.velocity - Vec3(0, 2, 0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(f.heading, kPi / 2, 1e-12);
+}
+
+TEST(ShotTypes, FilmingStraightDownTheDroneKeepsTheRtHeading) {
+  // Elevator over its RT, the target 1 cm beside the nadir: its bearing is noise, the yaw stays put.
+  ShotSpec s = moving(ShotType::Elevator, 10);
+  s.rt_path = {{5, 5, 0}};
+  s.rt_heading_deg = 90;
+  s.params.z_s = 4, s.params.z_e = 16;
+  const ShotGeometry g(s);
+  const RtFrame f = VirtualTrajectory(s).frame_at(0);
+  const ShotReference west = g.reference(f, f, 0, Vec3(4.99, 5, 0));
+  const ShotReference east = g.reference(f, f, 0, Vec3(5.01, 5, 0));
+  EXPECT_NEAR(rad2deg(west.yaw), 90.0, 1.5);
+  EXPECT_NEAR(rad2deg(east.yaw), 90.0, 1.5);
+}
+
+}  // namespace
+}  // namespace cf

@@ -109,6 +109,7 @@ msg::Plan to_msg(const DronePlan& plan) {
     ma.kind(to_msg(a.kind));
     ma.planned_start(a.planned_start);
     ma.planned_end(a.planned_end);
+    ma.run_up(a.run_up);
     msg::NavigationAction nav;
     nav.waypoints(to_geo(a.navigation.waypoints, frame));
     nav.speed(a.navigation.speed);
@@ -155,6 +156,7 @@ DronePlan from_msg(const msg::Plan& m) {
     a.kind = from_msg(ma.kind());
     a.planned_start = ma.planned_start();
     a.planned_end = ma.planned_end();
+    a.run_up = ma.run_up();
     a.navigation.waypoints = to_enu(ma.navigation().waypoints(), frame);
     a.navigation.speed = ma.navigation().speed();
     if (ma.navigation().has_yaw()) a.navigation.yaw = deg2rad(ma.navigation().yaw_deg());
@@ -314,6 +316,7 @@ std::string check(const msg::Plan& plan) {
     for (const auto& w : a.shooting().rt_path()) {
       if (!finite(w)) return "non-finite RT point in action " + a.action_id();
     }
+    if (!std::isfinite(a.run_up()) || a.run_up() < 0.0) return "bad run-up in action " + a.action_id();
   }
   return {};
 }

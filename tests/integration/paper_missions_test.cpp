@@ -1,7 +1,6 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
-#include <set>
 
 #include "cf/test/support.hpp"
 
@@ -54,36 +53,25 @@ class EveryShotType : public ::testing::Test {
 };
 
 TEST_F(EveryShotType, AllNineAreDoneAndTrackTheirIdealReferences) {
+  // The issue's bar, after the 2 s settling time: position RMS < 0.3 m, pointing RMS < 1 deg (static and
+  // virtual STs). Chained shots fly a run-up, so they are on their moving reference from their start.
   ASSERT_EQ(exit_code_, 0) << output_;
   ASSERT_EQ(report_["shots"].size(), 9u);
-  // Shots started by the event wait at their start pose, so the issue's bar holds after 2 s. A chained
-  // shot starts from rest under a reference already moving at up to 3 m/s: its catch-up takes about
-  // 3.5 s (peak 2 m at 1 s, measured), so it is held to a looser bar until the executor starts such
-  // shots in motion (issue 3, open).
-  const std::set<std::string> chained{"elevator", "orbit", "lead", "establish", "lateral", "flyby"};
-  const std::set<std::string> nadir_prone{"lead", "establish", "orbit"};
   for (const auto& s : report_["shots"]) {
     const std::string id = s["id"];
     EXPECT_EQ(s["status"], "done") << id;
-    const bool first = chained.count(id) == 0;
-    EXPECT_LT(s["position_error_rms_settled_m"].get<double>(), first ? 0.3 : 0.6) << id;
-    if (id != "elevator" && nadir_prone.count(id) == 0) {  // the elevator films straight down at its own RT
-      EXPECT_LT(s["pointing_error_rms_settled_deg"].get<double>(), first ? 1.0 : 2.0) << id;
-    }
+    EXPECT_LT(s["position_error_rms_settled_m"].get<double>(), 0.3) << id;
+    EXPECT_LT(s["pointing_error_rms_settled_deg"].get<double>(), 1.0) << id;
   }
 }
 
-// Known defect (issue 3, open): in some runs (1 in 3) a shot whose camera passed near the nadir keeps it
-// 55-80 deg off for the whole shot (other runs: < 0.4 deg). Truth shows the camera stuck at 80-85 deg of
-// tilt: near the nadir the 3-axis gimbal's roll and pan are degenerate and the roll stop (+-40 deg)
-// pins it. Go-to legs now look at most 60 deg down, which cured lead and establish in 6 runs of 6; the
-// orbit after the (nadir-looking) elevator still fails in 1 run of 3.
-TEST_F(EveryShotType, DISABLED_ShotsAfterTheNadirPointAtTheirTarget) {
+TEST_F(EveryShotType, EveryShotStartsWithTheCameraAlreadyOnItsTarget) {
+  // The go-to before each shot turns the camera to the shot's first framing, including after the
+  // elevator's straight-down view (the gimbal's lock point): no shot begins looking elsewhere. A camera
+  // left locked near the nadir used to start the orbit 68 deg off.
   ASSERT_EQ(exit_code_, 0) << output_;
   for (const auto& s : report_["shots"]) {
-    if (s["id"] == "lead" || s["id"] == "establish" || s["id"] == "orbit") {
-      EXPECT_LT(s["pointing_error_rms_settled_deg"].get<double>(), 2.0) << s["id"];
-    }
+    EXPECT_LT(s["pointing_error_max_deg"].get<double>(), 5.0) << s["id"];
   }
 }
 

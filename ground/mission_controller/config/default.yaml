@@ -11,3 +11,4 @@ planner:
   battery_reserve: 0.2        # fraction of endurance never planned
   reposition_threshold: 2.0   # m between chained shots beyond which a go-to is inserted
   arrival_margin: 3.0         # s early at a start pose
+  run_up: 3.0                 # s of flying start for a rail shot already moving at its start

@@ -151,6 +151,16 @@ double max_reference_speed(const ShotSpec& shot, const Mission& mission, double 
   return fastest;
 }
 
+double shot_run_up(const ShotSpec& shot, bool chained, const PlannerSettings& settings) {
+  if (shot.rt_mode != RtMode::VirtualTraj) return 0.0;
+  const double run_up = chained ? settings.run_up : std::min(settings.run_up, shot.start_delay);
+  if (run_up <= 0.0) return 0.0;
+  const VirtualTrajectory rt(shot);
+  const RtFrame f = rt.frame_at(0.0);
+  constexpr double kStandingStill = 0.2;  // m/s
+  return ShotGeometry(shot).reference(f, f, 0.0, f.origin).velocity.norm() > kStandingStill ? run_up : 0.0;
+}
+
 Pose shot_pose(const ShotSpec& shot, const Mission& mission, double start, double tau) {
   const ShotSpec s = planned_rt(shot, mission, start);
   const VirtualTrajectory rt(s);
@@ -179,9 +189,11 @@ std::vector<Sequence> build_sequences(const Mission& mission, const PlannerSetti
     const ShotSpec* prev = nullptr;
     while (cur) {
       if (prev) {
+        const double run_up = shot_run_up(*cur, true, settings);
         const Vec3 from = shot_pose(*prev, mission, q.shot_starts.back(), prev->duration).position;
-        const double gap = (shot_pose(*cur, mission, t, 0).position - from).norm();
+        const double gap = (shot_pose(*cur, mission, t, -run_up / 2).position - from).norm();
         if (gap > settings.reposition_threshold) t += gap / (5.0 * settings.cruise_fraction);
+        t += run_up;
       }
       q.shot_starts.push_back(t);
       q.shots.push_back(cur);
@@ -204,7 +216,8 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
       mission, settings, seqs, {}, {}, {}, std::numeric_limits<int>::max(), std::numeric_limits<double>::infinity(),
       0,       {},       0};
   for (const auto& q : seqs) {
-    search.start_pose.push_back(shot_pose(*q.shots.front(), mission, q.shot_starts.front(), 0));
+    const double run_up = shot_run_up(*q.shots.front(), false, settings);
+    search.start_pose.push_back(shot_pose(*q.shots.front(), mission, q.shot_starts.front(), -run_up / 2));
     search.end_pose.push_back(shot_pose(*q.shots.back(), mission, q.shot_starts.back(), q.shots.back()->duration));
   }
   // Concurrent sequences beyond the fleet size can never be covered: say so plainly.
@@ -264,20 +277,24 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
       for (std::size_t k = 0; k < q.shots.size(); ++k) {
         const ShotSpec& shot = *q.shots[k];
         const double expected = std::max(t, q.shot_starts[k]);
-        const Pose start = shot_pose(shot, mission, expected, 0);
+        // A chained shot starts when the drone is ready, so it always has time for its run-up; one started
+        // by an event only within its delay.
+        const double run_up = shot_run_up(shot, k > 0, settings);
+        const Pose start = shot_pose(shot, mission, expected, -run_up / 2);
         if (k == 0 || (start.position - at).norm() > settings.reposition_threshold) {
           const double leg = travel_time(at, start.position, v);
           add(ActionKind::GoTo, "go-to-" + shot.id, {start.position}, start.yaw, t, t + leg, start.look_at);
           t += leg;
         }
-        if (k == 0 && t + settings.arrival_margin > q.start) {
+        if (k == 0 && t + settings.arrival_margin > q.start - run_up) {
           out.warnings.push_back(d.id + " reaches the start of " + shot.id + " at t~" +
                                  std::to_string(static_cast<int>(t)) + " s, after its event's expected time (" +
                                  std::to_string(static_cast<int>(q.start)) + " s)");
         }
-        if (k == 0) t = std::max(t, q.start);
+        t = k == 0 ? std::max(t + run_up, q.start) : t + run_up;
         PlannedAction* a = add(ActionKind::Shoot, shot.id, {}, std::nullopt, t, t + shot.duration);
         a->shot = shot;
+        a->run_up = run_up;
         if (k > 0) a->shot.start_event.clear();  // chained: starts when the previous one ends
         a->shot.after.clear();
         const double fastest = max_reference_speed(shot, mission, t);

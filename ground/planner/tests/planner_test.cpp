@@ -106,6 +106,33 @@ TEST(Planner, OneDroneFliesSequentialEventsAndChainedShotsInOrder) {
   EXPECT_EQ(p.actions[6].shot.start_event, "LATER");
 }
 
+TEST(Planner, AChainedMovingShotGetsARunUpFromBehindItsStartPose) {
+  // a2 rides a rail east at 3 m/s from x = 100: with the 3 s run-up its drone waits 3 * 3 / 2 = 4.5 m
+  // back along the rail (x = 95.5), 10 m to the right, 5 m up, and the shot starts 3 s after arrival.
+  // `a` starts on its event with no delay: no run-up, it waits at its start pose.
+  const Mission m = load(mission_text("  - {id: d1, home: {x: 0, y: -20}}\n", "  - {id: GO, expected_at: 30}\n",
+                                      lateral("a", "{event: GO}", 0) + lateral("a2", "{after: a}", 100)));
+  const auto plan = plan_mission(m, PlannerSettings{});
+  ASSERT_TRUE(plan.ok()) << plan.error().message;
+  const auto& p = plan->plans.front();
+  ASSERT_EQ(p.actions[3].id, "go-to-a2");
+  EXPECT_NEAR((p.actions[3].navigation.waypoints.back() - Vec3(95.5, -10, 5)).norm(), 0.0, 1e-9);
+  EXPECT_DOUBLE_EQ(p.actions[4].run_up, 3.0);
+  EXPECT_NEAR(p.actions[4].planned_start, p.actions[3].planned_end + 3.0, 1e-9);
+  EXPECT_DOUBLE_EQ(p.actions[2].run_up, 0.0);
+  EXPECT_NEAR((p.actions[1].navigation.waypoints.back() - Vec3(0, -10, 5)).norm(), 0.0, 1e-9);
+}
+
+TEST(Planner, AnEventShotGetsARunUpOnlyWithinItsDelay) {
+  const Mission m = load(mission_text("  - {id: d1, home: {x: 0, y: -20}}\n", "  - {id: GO, expected_at: 30}\n",
+                                      lateral("a", "{event: GO, delay: 2}", 0)));
+  const auto plan = plan_mission(m, PlannerSettings{});
+  ASSERT_TRUE(plan.ok()) << plan.error().message;
+  const auto& p = plan->plans.front();
+  EXPECT_DOUBLE_EQ(p.actions[2].run_up, 2.0);  // run-up pose: shot tau -1 s, 3 m back
+  EXPECT_NEAR((p.actions[1].navigation.waypoints.back() - Vec3(-3, -10, 5)).norm(), 0.0, 1e-9);
+}
+
 TEST(Planner, WarnsWhenADroneCannotArriveBeforeTheEvent) {
   const Mission m = load(mission_text("  - {id: d1, home: {x: 0, y: -20}}\n", "  - {id: GO, expected_at: 2}\n",
                                       lateral("a", "{event: GO}", 0)));

@@ -141,7 +141,7 @@ void Scheduler::start(std::size_t i, double now, SchedulerOutputs& out) {
     return;
   }
   if (a.shot.start_event.empty()) {
-    start_shot(i, now, now, out);  // an `after` shot starts right away
+    start_shot(i, now + a.run_up, now, out);  // an `after` shot starts once its run-up is flown
     return;
   }
   const auto ev = events_.find(a.shot.start_event);

@@ -11,11 +11,11 @@ shot_executor:
   camera_iso: 100
   target_hold_time: 3.0       # s a shot keeps the last good estimate of a lost target, then stops
   tracking:
-    kp: 1.0
-    kp_z: 1.0
+    kp: 1.5
+    kp_z: 1.5
     max_speed: 6.0
     max_vertical_speed: 2.5
-    max_acceleration: 3.0
+    max_acceleration: 4.0
     kp_yaw: 1.5
     max_yaw_rate: 1.0
   gimbal:

@@ -129,6 +129,7 @@ ShootingBehaviour::ShootingBehaviour(const PlannedAction& action, std::optional<
     : shot_(action.shot),
       action_id_(action.id),
       start_time_(start_time),
+      run_up_(action.shot.rt_mode == RtMode::VirtualTraj ? action.run_up : 0.0),
       s_(s),
       geometry_(action.shot),
       rt_(action.shot),
@@ -158,7 +159,7 @@ std::optional<TargetTrack> ShootingBehaviour::target(const std::string& id, doub
 
 std::optional<RtFrame> ShootingBehaviour::raw_rt(double tau, double now, const Inputs& in) {
   switch (shot_.rt_mode) {
-    case RtMode::VirtualTraj: return rt_.frame_at(std::max(0.0, tau));
+    case RtMode::VirtualTraj: return rt_.frame_at(tau);
     case RtMode::VirtualPath: {
       const auto t = target(shot_.rt_target, now, in);
       if (!t) return std::nullopt;
@@ -202,15 +203,18 @@ std::optional<Vec3> ShootingBehaviour::shooting_target(const RtFrame& frame, dou
 void ShootingBehaviour::activate(const Inputs& in, double now, ExecutorOutputs&) {
   start_frame_ = rt_.frame_at(0.0);  // the plan's RT start until a target estimate gives the real one
   if (shot_.rt_mode == RtMode::ActualTarget) start_frame_.heading = deg2rad(shot_.rt_heading_deg);
-  trailer_.reset(start_frame_);
+  trailer_.reset(start_frame_);  // raw_rt takes an actual target's heading from the bar
   if (shot_.rt_mode != RtMode::VirtualTraj) {
     if (const auto f = raw_rt(0.0, now, in)) {
       start_frame_.origin = f->origin;
       start_frame_.velocity = f->velocity;
       if (shot_.rt_mode == RtMode::VirtualPath) start_frame_.heading = f->heading;
     }
+    trailer_.reset(start_frame_);
+  } else {
+    // On a rail the trailer starts where the drone waits: at the run-up pose, if there is a run-up.
+    trailer_.reset(rt_.frame_at(run_up_clock(-run_up_ - 1.0, run_up_).tau));
   }
-  trailer_.reset(start_frame_);
   smoother_.reset(start_frame_.origin, start_frame_.velocity);  // a chained shot's first step may be past tau 0
   drone_.reset(in.vehicle.velocity);
   gimbal_.reset();
@@ -221,36 +225,41 @@ BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, 
     return {Progress::Failed, std::string("shot while ") + to_string(in.vehicle.flight_state)};
   }
   const bool scheduled = start_time_.has_value();
-  const double tau = scheduled ? std::min(now - *start_time_, shot_.duration) : 0.0;
+  const double tau = scheduled ? std::min(now - *start_time_, shot_.duration) : -run_up_ - 1.0;
   if (scheduled && tau >= 0.0 && started_ < 0.0) {
     started_ = now;
     recording_ = true;
     out.camera = CameraRequest{true, framing_zoom(shot_.framing), true, s_.iso, shot_.id};
   }
-  const auto raw = raw_rt(tau, now, in);
+  const ShotClock clock = run_up_clock(tau, run_up_);
+  const bool exact = shot_.rt_mode == RtMode::VirtualTraj;  // a rail known in advance
+  const auto raw = raw_rt(clock.tau, now, in);
   if (!raw) return {Progress::Failed, "shot " + shot_.id + " lost its target '" + shot_.rt_target + "': " + target_problem_};
-  if (!scheduled || tau <= 0.0) {
-    // Holding the start pose: the frame follows the RT's current start (a real target may still move).
-    if (shot_.rt_mode != RtMode::VirtualTraj) {
+  RtFrame frame;
+  if (tau <= -run_up_ || (run_up_ <= 0.0 && tau <= 0.0)) {
+    // Holding: on a rail, its run-up (or start) pose; with a target, the frame follows the RT's current
+    // start (a real target may still move).
+    if (!exact) {
       start_frame_.origin = raw->origin;
       start_frame_.velocity = raw->velocity;
     }
-    trailer_.reset(start_frame_);
+    frame = exact ? *raw : start_frame_;
+    trailer_.reset(frame);
     smoother_.reset(start_frame_.origin, start_frame_.velocity);
-  }
-  RtFrame frame = start_frame_;
-  if (scheduled && tau > 0.0) {
-    // A rail known in advance is exact; an RT from a target estimate is smoothed first.
-    const bool exact = shot_.rt_mode == RtMode::VirtualTraj;
+  } else {
+    // An RT from a target estimate is smoothed first. A rail's frame is kept in shot-clock time (its
+    // trailer advances by dt * clock.rate); its rates become mission-time rates below.
     const Vec3 origin = exact ? raw->origin : smoother_.update(raw->origin, raw->velocity, dt);
     const Vec3 velocity = exact ? raw->velocity : smoother_.velocity();
-    frame = trailer_.update(origin, velocity, dt);
+    frame = trailer_.update(origin, velocity, exact ? dt * clock.rate : dt);
   }
   const auto st_point = shooting_target(frame, now, in);
   if (shot_.st_type == StType::Real && !st_point) {
     return {Progress::Failed, "shot " + shot_.id + " lost its shooting target '" + shot_.st_target + "': " + target_problem_};
   }
-  const ShotReference ref = geometry_.reference(frame, start_frame_, std::max(0.0, tau), st_point);
+  ShotReference ref = geometry_.reference(frame, start_frame_, clock.tau, st_point);
+  // On a rail every motion of the reference runs on the shot clock (still while holding).
+  if (exact) ref.velocity *= clock.rate;
   const double yaw_rate_ff = has_last_yaw_ && dt > 0 ? wrap_angle(ref.yaw - last_yaw_ref_) / dt : 0.0;
   last_yaw_ref_ = ref.yaw;
   has_last_yaw_ = true;

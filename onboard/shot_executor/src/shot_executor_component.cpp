@@ -54,26 +54,19 @@ Status ShotExecutorComponent::configure() {
   executor_command_in_ = std::make_unique<Reader<msg::ExecutorCommand>>(
       p, topics::executor_command, loop,
       [this](const msg::ExecutorCommand& c) {
-        if (c.drone_id() != drone_id_ || !vehicle_) return;
-        ExecutorOutputs out;
-        const ExecutorOrder order = convert::from_msg(c);
-        executor_->on_order(order, inputs(), ctx_.clock.now(), out);
-        publish(out);
-        // Step exactly at a shot's start time (or now, when it has passed), so drones sharing an event
-        // start together instead of on their own control-loop phase.
-        if (order.kind == ExecutorOrderKind::StartShot) {
-          if (order.start_time > ctx_.clock.now()) {
-            ctx_.loop.at(order.start_time, [this] { control_step(); });
-          } else {
-            control_step();
-          }
-        }
+        if (c.drone_id() != drone_id_) return;
+        // The scheduler's view of the vehicle can be ahead of ours: an order that comes before our first
+        // vehicle state waits for it instead of being lost.
+        pending_order_ = convert::from_msg(c);
+        if (vehicle_) take_pending_order();
       },
       [](const auto& c) { return convert::check(c); });
   vehicle_state_in_ = std::make_unique<Reader<msg::DroneState>>(
       p, topics::vehicle_state, loop,
       [this](const msg::DroneState& m) {
-        if (m.drone_id() == drone_id_) vehicle_ = convert::from_msg(m);
+        if (m.drone_id() != drone_id_) return;
+        vehicle_ = convert::from_msg(m);
+        if (pending_order_) take_pending_order();
       },
       [](const auto& m) { return convert::check(m); });
   gimbal_state_in_ = std::make_unique<Reader<msg::GimbalState>>(
@@ -117,6 +110,23 @@ Status ShotExecutorComponent::activate() {
 
 Inputs ShotExecutorComponent::inputs() const {
   return Inputs{*vehicle_, camera_, targets_, gimbal_at_limit_, has_gimbal_};
+}
+
+void ShotExecutorComponent::take_pending_order() {
+  const ExecutorOrder order = *pending_order_;
+  pending_order_.reset();
+  ExecutorOutputs out;
+  executor_->on_order(order, inputs(), ctx_.clock.now(), out);
+  publish(out);
+  // Step exactly at a shot's start time (or now, when it has passed), so drones sharing an event start
+  // together instead of on their own control-loop phase.
+  if (order.kind == ExecutorOrderKind::StartShot) {
+    if (order.start_time > ctx_.clock.now()) {
+      ctx_.loop.at(order.start_time, [this] { control_step(); });
+    } else {
+      control_step();
+    }
+  }
 }
 
 void ShotExecutorComponent::control_step() {

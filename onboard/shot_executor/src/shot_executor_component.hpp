@@ -19,6 +19,7 @@ class ShotExecutorComponent final : public Component {
 
  private:
   void control_step();
+  void take_pending_order();
   void publish(const ExecutorOutputs& out);
   [[nodiscard]] Inputs inputs() const;
 
@@ -27,6 +28,7 @@ class ShotExecutorComponent final : public Component {
   std::unique_ptr<ShotExecutor> executor_;
   double control_period_ = 0.02;
   std::optional<VehicleState> vehicle_;
+  std::optional<ExecutorOrder> pending_order_;  // received before the first vehicle state
   Mat3 camera_ = Mat3::Identity();
   bool has_gimbal_ = false;
   bool gimbal_at_limit_ = false;

@@ -8,6 +8,7 @@ namespace {
 TEST(DroneTrackingController, FeedForwardPlusProportionalIsExactForHandNumbers) {
   TrackingGains g;
   g.kp = 0.5;
+  g.kp_z = 1.0;
   g.max_acceleration = 1e9;
   DroneTrackingController c(g);
   ShotReference ref;
@@ -27,7 +28,7 @@ TEST(DroneTrackingController, SaturatesSpeedAndLimitsCommandRate) {
   ShotReference ref;
   ref.position = Vec3(1000, 0, 0);
   const VelocityCommand first = c.update(Vec3::Zero(), 0, ref, 0, 0.02);
-  EXPECT_NEAR(first.velocity.norm(), g.max_acceleration * 0.02, 1e-12);  // 0.06 m/s after one step
+  EXPECT_NEAR(first.velocity.norm(), g.max_acceleration * 0.02, 1e-12);  // 0.08 m/s after one step
   VelocityCommand cmd;
   for (int i = 0; i < 500; ++i) cmd = c.update(Vec3::Zero(), 0, ref, 0, 0.02);
   EXPECT_NEAR(cmd.velocity.norm(), g.max_speed, 1e-9);

@@ -26,12 +26,14 @@ struct LoopVehicle {
 };
 
 struct ShotRun {
-  double position_rms = 0;
+  double position_rms = 0;  // after the 2 s settling time
   double pointing_rms_deg = 0;
   double lateness = 0;
+  double position_max_from_start = 0;  // over the whole shot, from tau = 0
 };
 
-ShotRun fly(const ShotSpec& shot, const Vec3& start_position) {
+// Flies the shot from rest at start_position; with a run-up the drone sets off run_up s before tau = 0.
+ShotRun fly(const ShotSpec& shot, const Vec3& start_position, double run_up = 0.0) {
   ExecutorSettings settings;
   ShotExecutor exec(settings);
   LoopVehicle veh;
@@ -40,15 +42,16 @@ ShotRun fly(const ShotSpec& shot, const Vec3& start_position) {
   PlannedAction action;
   action.kind = ActionKind::Shoot;
   action.shot = shot;
+  action.run_up = run_up;
   const double dt = 0.02;
-  const double start = 1.0;
+  const double start = 1.0 + run_up;
   ExecutorOutputs out;
   const TargetTracks no_targets;
   Inputs in{veh.state, veh.camera, no_targets, false, true};
   exec.on_order({1, ExecutorOrderKind::PrepareShot, action, 0}, in, 0.0, out);
   const ShotGeometry geometry(shot);
   const VirtualTrajectory rt(shot);
-  double sq = 0, psq = 0;
+  double sq = 0, psq = 0, worst = 0;
   int n = 0;
   for (double t = 0; t < start + shot.duration; t += dt) {
     if (std::abs(t - 0.5) < dt / 2) exec.on_order({2, ExecutorOrderKind::StartShot, action, start}, in, t, out);
@@ -56,9 +59,10 @@ ShotRun fly(const ShotSpec& shot, const Vec3& start_position) {
     exec.step(in, t, out);
     veh.step(out, dt);
     const double tau = t + dt - start;
+    const RtFrame f = rt.frame_at(tau);
+    const ShotReference ideal = geometry.reference(f, rt.frame_at(0), tau, f.origin);
+    if (tau >= 0.0) worst = std::max(worst, (veh.state.position - ideal.position).norm());
     if (tau > 2.0) {  // after the settling time, against the ideal reference (exact rail frame)
-      const RtFrame f = rt.frame_at(tau);
-      const ShotReference ideal = geometry.reference(f, rt.frame_at(0), tau, f.origin);
       sq += (veh.state.position - ideal.position).squaredNorm();
       const Vec3 axis = veh.camera.col(0);
       const Vec3 los = shot.st_type == StType::None ? ideal.camera_direction : Vec3(f.origin - veh.state.position);
@@ -66,7 +70,26 @@ ShotRun fly(const ShotSpec& shot, const Vec3& start_position) {
       ++n;
     }
   }
-  return {std::sqrt(sq / n), std::sqrt(psq / n), 0};
+  return {std::sqrt(sq / n), std::sqrt(psq / n), 0, worst};
+}
+
+TEST(ShotClosedLoop, ARunUpPutsTheDroneOnAMovingReferenceFromTheShotsFirstInstant) {
+  // Lateral at 3 m/s. From rest at the start pose the drone lags by up to v^2 / 2a + v * 0.3 s (the
+  // vehicle's lag) ~ 2 m before it catches up (measured: 1.78 m); with a 3 s run-up from the run-up
+  // pose (shot tau -1.5 s, 4.5 m back along the rail) it stays within 0.25 m from tau = 0 on (0.19 m).
+  ShotSpec shot;
+  shot.type = ShotType::Lateral;
+  shot.st_type = StType::Virtual;
+  shot.duration = 10;
+  shot.rt_path = {{0, 0, 0}, {80, 0, 0}};
+  shot.rt_speed = 3.0;
+  shot.params.y_0 = -15;
+  shot.params.z_0 = 4;
+  const ShotRun from_rest = fly(shot, Vec3(0, -15, 4));
+  const ShotRun flying = fly(shot, Vec3(-4.5, -15, 4), 3.0);
+  EXPECT_GT(from_rest.position_max_from_start, 1.0);
+  EXPECT_LT(flying.position_max_from_start, 0.25);
+  EXPECT_LT(flying.position_rms, 0.05);
 }
 
 TEST(ShotClosedLoop, LateralShotTracksTheIdealReferenceAndPointsAtTheRt) {

@@ -33,6 +33,9 @@ struct PlannedAction {
   ShotSpec shot;  // kind == Shoot: every Table I attribute (start_event empty: start on arrival)
   double planned_start = 0.0;
   double planned_end = 0.0;
+  // Shoot: seconds before its start at which the drone sets off from the run-up pose (a flying start,
+  // see run_up_clock); 0: it waits at the start pose and starts from rest.
+  double run_up = 0.0;
 };
 
 struct DronePlan {

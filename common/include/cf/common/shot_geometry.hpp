@@ -35,7 +35,8 @@ class ShotGeometry {
   [[nodiscard]] double ramp_rate(double start, double end) const;
 
   // frame: the RT frame now; start: the RT frame at tau = 0; st_point: where the shooting target is
-  // (ST virtual / real); ignored for ST none.
+  // (ST virtual / real); ignored for ST none. Before tau = 0 (a run-up) the ramps hold their _s values
+  // and an orbit's azimuth runs on backwards, so the drone arrives at tau = 0 on the shot's own path.
   [[nodiscard]] ShotReference reference(const RtFrame& frame, const RtFrame& start, double tau,
                                         const std::optional<Vec3>& st_point) const;
 
@@ -48,7 +49,19 @@ class ShotGeometry {
   ShotSpec shot_;
 };
 
+// The shot's own clock during a flying start (run-up). Over tau in [-T, 0) it runs from standstill to
+// full speed: shot_tau' = rate = smoothstep((tau + T) / T), so shot_tau = -T/2 at tau = -T. A drone at
+// rest at the run-up pose (shot_tau = -T/2) is under way at the shot's own speed at tau = 0, with no
+// jump in the reference's velocity or acceleration. Before the run-up (or without one, T = 0, before
+// tau = 0) the clock stands still at its first value.
+struct ShotClock {
+  double tau = 0.0;   // where the shot's geometry is evaluated
+  double rate = 1.0;  // d(shot tau) / d(mission time): the factor on the reference's velocity
+};
+ShotClock run_up_clock(double tau, double run_up);
+
 // The RT of a virtual-traj shot: the rail travelled at rt.speed from its first point, stopping at the end.
+// Before tau = 0 (a run-up) the RT comes along the rail's first direction at the same speed.
 class VirtualTrajectory {
  public:
   explicit VirtualTrajectory(const ShotSpec& shot);

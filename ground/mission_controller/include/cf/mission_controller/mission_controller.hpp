@@ -66,7 +66,7 @@ class MissionController {
   planner::MissionPlan plan_;
   ControllerSettings settings_;
   MissionState state_ = MissionState::Planned;
-  std::string message_;
+  std::string message_ = "plans ready, not sent yet";
   std::map<std::string, DroneRecord> drones_;
   std::map<std::pair<std::string, std::uint32_t>, ActionReport> actions_;
   std::vector<MissionEvent> raised_;

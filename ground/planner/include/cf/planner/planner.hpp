@@ -22,6 +22,9 @@ struct PlannerSettings {
   double battery_reserve = 0.2;              // fraction of the endurance never planned
   double reposition_threshold = 2.0;         // m between chained shots beyond which a go-to is inserted
   double arrival_margin = 3.0;               // s: arrive at least this early at a start pose
+  // s of flying start for a virtual-traj shot whose reference moves at its start: the drone waits at the
+  // run-up pose and sets off this long before the shot (a shot started by an event: at most its delay).
+  double run_up = 3.0;
   std::size_t exhaustive_limit = 2'000'000;  // assignments examined before falling back to greedy
 };
 
@@ -35,6 +38,10 @@ struct Pose {
 // the RT moving as planned: along its rail, or (virtual-path, actual-target) with its target as the
 // target's route and speed predict.
 Pose shot_pose(const ShotSpec& shot, const Mission& mission, double start, double tau);
+
+// The run-up a shot gets (seconds, 0 for none): only a rail known in advance can be flown before the
+// shot starts, and only if its reference is moving then.
+double shot_run_up(const ShotSpec& shot, bool chained, const PlannerSettings& settings);
 
 // The fastest horizontal speed the shot's reference asks for (sampled every 0.5 s).
 double max_reference_speed(const ShotSpec& shot, const Mission& mission, double start);

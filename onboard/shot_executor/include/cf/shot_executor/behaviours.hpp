@@ -70,8 +70,10 @@ class LandBehaviour final : public Behaviour {
   double started_ = -1.0;
 };
 
-// A shot: before its start time it holds the start pose with the camera on its first framing; from
-// start_time for `duration` it flies the trailer reference and points the gimbal; then it holds the end.
+// A shot: before its start time it holds the start pose (or, with a run-up, the run-up pose) with the
+// camera on its first framing; a run-up flies the shot's path from run_up seconds before start_time on
+// the shot clock (run_up_clock); from start_time for `duration` it flies the trailer reference and
+// points the gimbal; then it holds the end.
 class ShootingBehaviour final : public Behaviour {
  public:
   ShootingBehaviour(const PlannedAction& action, std::optional<double> start_time, const ExecutorSettings& s);
@@ -90,6 +92,7 @@ class ShootingBehaviour final : public Behaviour {
   ShotSpec shot_;
   std::string action_id_;
   std::optional<double> start_time_;
+  double run_up_;
   ExecutorSettings s_;
   ShotGeometry geometry_;
   VirtualTrajectory rt_;

@@ -5,11 +5,11 @@
 namespace cf::executor {
 
 struct TrackingGains {
-  double kp = 1.0;         // 1/s, horizontal position error -> velocity
-  double kp_z = 1.0;       // 1/s, vertical
+  double kp = 1.5;         // 1/s, horizontal position error -> velocity
+  double kp_z = 1.5;       // 1/s, vertical
   double max_speed = 5.0;  // m/s horizontal
   double max_vertical_speed = 2.5;
-  double max_acceleration = 3.0;  // m/s^2 change of the command (smooth setpoints)
+  double max_acceleration = 4.0;  // m/s^2 change of the command (smooth setpoints)
   double kp_yaw = 1.5;
   double max_yaw_rate = 1.0;  // rad/s
 };

@@ -1,7 +1,12 @@
 #pragma once
-// A 3-axis stabilised gimbal (roll, tilt, pan joints on the drone body) driven by angular-rate commands
-// in the inertial frame, as the paper's BaseCam controller: the camera keeps its inertial attitude while
-// the body moves, until a joint reaches its limit.
+// A 3-axis stabilised gimbal (pan, tilt, roll joints in that order from the drone body) driven by
+// angular-rate commands in the inertial frame, as the paper's BaseCam controller: the camera keeps its
+// inertial attitude while the body moves, until a joint reaches its stop.
+//
+// The joints are the state, as on the real mechanism: each step solves for the joint motion that best
+// gives the commanded inertial rotation (damped, weighted least squares). Near the tilt's gimbal lock
+// (optical axis along the pan axis) pan and roll turn about the same axis; the weights give that motion
+// to the pan, so the roll does not wander onto its stop.
 #include "cf/common/geometry.hpp"
 
 namespace cf::sim {
@@ -34,8 +39,7 @@ class GimbalModel {
   bool at_limit_ = false;
 };
 
-// Roll, tilt (pitch, positive down), pan (yaw) of R = Rz(pan) Ry(tilt) Rx(roll).
-Vec3 joint_angles(const Mat3& relative);
+// R = Rz(pan) Ry(tilt) Rx(roll) of joints (roll, tilt, pan).
 Mat3 from_joint_angles(const Vec3& joints);
 
 }  // namespace cf::sim
