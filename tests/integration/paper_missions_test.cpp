@@ -52,9 +52,12 @@ class EveryShotType : public ::testing::Test {
   static inline nlohmann::json report_;
 };
 
-TEST_F(EveryShotType, AllNineAreDoneAndTrackTheirIdealReferences) {
+TEST_F(EveryShotType, AllNineAreDoneAndTrackTheirIdealReferencesFromTheStart) {
   // The bar, after the 2 s settling time: position RMS < 0.3 m, pointing RMS < 1 deg (static and
   // virtual STs). Chained shots fly a run-up, so they are on their moving reference from their start.
+  // And the go-to before each shot turns the camera to the shot's first framing, also after the
+  // elevator's straight-down view (the gimbal's lock point): no shot begins looking elsewhere (a camera
+  // left locked near the nadir used to start the orbit 68 deg off).
   ASSERT_EQ(exit_code_, 0) << output_;
   ASSERT_EQ(report_["shots"].size(), 9u);
   for (const auto& s : report_["shots"]) {
@@ -62,16 +65,7 @@ TEST_F(EveryShotType, AllNineAreDoneAndTrackTheirIdealReferences) {
     EXPECT_EQ(s["status"], "done") << id;
     EXPECT_LT(s["position_error_rms_settled_m"].get<double>(), 0.3) << id;
     EXPECT_LT(s["pointing_error_rms_settled_deg"].get<double>(), 1.0) << id;
-  }
-}
-
-TEST_F(EveryShotType, EveryShotStartsWithTheCameraAlreadyOnItsTarget) {
-  // The go-to before each shot turns the camera to the shot's first framing, including after the
-  // elevator's straight-down view (the gimbal's lock point): no shot begins looking elsewhere. A camera
-  // left locked near the nadir used to start the orbit 68 deg off.
-  ASSERT_EQ(exit_code_, 0) << output_;
-  for (const auto& s : report_["shots"]) {
-    EXPECT_LT(s["pointing_error_max_deg"].get<double>(), 5.0) << s["id"];
+    EXPECT_LT(s["pointing_error_max_deg"].get<double>(), 5.0) << id;
   }
 }
 
