@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "cf/test/support.hpp"
@@ -32,8 +34,8 @@ INSTANTIATE_TEST_SUITE_P(Missions, PaperMission, ::testing::Values("parkour", "r
 namespace cf::test {
 namespace {
 
-// Issue 3: every shot type flown by the real processes, noise-free, measured on ground truth. One run
-// for the whole suite.
+// Issue 3: every shot type flown by the real processes, noise-free, measured on ground truth, and a
+// real ST filmed through noisy GPS. One mission run, one test (ctest runs each test in its own process).
 class EveryShotType : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -52,21 +54,32 @@ class EveryShotType : public ::testing::Test {
   static inline nlohmann::json report_;
 };
 
-TEST_F(EveryShotType, AllNineAreDoneAndTrackTheirIdealReferencesFromTheStart) {
+TEST_F(EveryShotType, EveryShotIsDoneOnItsIdealReferenceFromItsStart) {
   // The issue's bar, after the 2 s settling time: position RMS < 0.3 m, pointing RMS < 1 deg (static and
   // virtual STs). Chained shots fly a run-up, so they are on their moving reference from their start.
   // And the go-to before each shot turns the camera to the shot's first framing, also after the
   // elevator's straight-down view (the gimbal's lock point): no shot begins looking elsewhere (a camera
   // left locked near the nadir used to start the orbit 68 deg off).
   ASSERT_EQ(exit_code_, 0) << output_;
-  ASSERT_EQ(report_["shots"].size(), 9u);
+  ASSERT_EQ(report_["shots"].size(), 10u);
+  int rail_shots = 0;
   for (const auto& s : report_["shots"]) {
     const std::string id = s["id"];
     EXPECT_EQ(s["status"], "done") << id;
+    if (id == "real-st") continue;
+    ++rail_shots;
     EXPECT_LT(s["position_error_rms_settled_m"].get<double>(), 0.3) << id;
     EXPECT_LT(s["pointing_error_rms_settled_deg"].get<double>(), 1.0) << id;
     EXPECT_LT(s["pointing_error_max_deg"].get<double>(), 5.0) << id;
   }
+  EXPECT_EQ(rail_shots, 9);
+  // A real ST 40 m away, its GPS device at sigma 1.5 m, 10 Hz, 100 ms late: pointing (against the
+  // target's true position) RMS < 3 deg.
+  const auto& shots = report_["shots"];
+  const auto it = std::find_if(shots.begin(), shots.end(), [](const auto& s) { return s["id"] == "real-st"; });
+  ASSERT_NE(it, shots.end());
+  EXPECT_EQ((*it)["status"], "done");
+  EXPECT_LT((*it)["pointing_error_rms_settled_deg"].get<double>(), 3.0);
 }
 
 }  // namespace

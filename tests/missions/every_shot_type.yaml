@@ -1,4 +1,5 @@
-# Every canonical shot type, noise-free, on virtual-traj: three drones, three chained shots each, on GO.
+# Every canonical shot type, noise-free, on virtual-traj: three drones, three chained shots each, on GO;
+# and a fourth drone filming a GPS-tracked target (sigma 1.5 m at 10 Hz) from 40 m.
 cinefleet: 1
 mission: {id: every-shot-type}
 origin: {lat: 37.4106, lon: -6.0016, alt: 10}
@@ -6,6 +7,11 @@ drones:
   - {id: d1, home: {x: -60, y: -20}, sim: {gps_noise: 0}}
   - {id: d2, home: {x: 0, y: 40}, sim: {gps_noise: 0}}
   - {id: d3, home: {x: 0, y: -80}, sim: {gps_noise: 0}}
+  - {id: d4, home: {x: -80, y: -150}, sim: {gps_noise: 0}}
+targets:
+  - id: runner
+    source: gps
+    sim: {route: [{x: -80, y: -110}, {x: 100, y: -110}], speed: 3.0, start: {event: GO}, gps_noise: 1.5}
 events:
   - {id: GO, expected_at: 22}
 shots:
@@ -27,3 +33,6 @@ shots:
      st: {type: virtual}, params: {y_0: -12, z_0: 3}}
   - {id: flyby, type: flyby, start: {after: lateral}, duration: 15, rt: {mode: virtual-traj, path: [{x: 90, y: -60}, {x: 150, y: -60}], speed: 2},
      st: {type: virtual}, params: {x_s: -10, x_e: 10, y_0: 9, z_0: 4}}
+  # A real ST: a lateral 40 m beside a GPS-tracked runner (sigma 1.5 m at 10 Hz), RT and ST the target.
+  - {id: real-st, type: lateral, start: {event: GO}, duration: 30, rt: {mode: actual-target, target: runner},
+     st: {type: real, target: runner}, params: {y_0: -40, z_0: 3}}
