@@ -1,13 +1,19 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs the demo mission (missions/demo.yaml) in simulation: the
-# simulator, the mission controller and, per drone, the vehicle layer, shot executor and scheduler, each
-# its own process over loopback DDS. Arguments go to `cinefleet run` (e.g. --speed 4).
+# Installs what is missing, builds, and flies the paper's parkour mission (missions/parkour.yaml: two
+# drones, five shots on START_RACE) in simulation: the simulator, the mission controller and, per drone,
+# the vehicle layer, target tracker, shot executor and scheduler, each its own process over loopback
+# DDS. Arguments go to `cinefleet run` (e.g. --speed 4, or another mission with --mission FILE).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./deploy/build.sh cinefleet
-out="out/demo-$(date +%Y%m%d-%H%M%S)"
+mission=missions/parkour.yaml
+if [[ "${1:-}" == "--mission" ]]; then
+  mission="$2"
+  shift 2
+fi
+out="out/$(basename "$mission" .yaml)-$(date +%Y%m%d-%H%M%S)"
 status=0
-./build/bin/cinefleet run missions/demo.yaml --out "$out" "$@" || status=$?
+./build/bin/cinefleet run "$mission" --out "$out" "$@" || status=$?
 echo
 echo "report: $PWD/$out/report.json"
 echo "picture: $PWD/$out/report.png"

@@ -1,18 +1,33 @@
 #include <algorithm>
 
 #include "cf/common/shot_geometry.hpp"
+#include "cf/common/trailer_reference.hpp"
 #include "cf/report/report.hpp"
 
 namespace cf::report {
 namespace {
 
-// The RT frame that the shot was meant to follow, from ground truth.
+// The RT frame that the shot was meant to follow, from ground truth: the true RT (the rail, the true
+// target's projection on it, or the true target) towing the shot's trailer, whose bar is the frame's
+// heading. Calls go forward in time; the first one places the trailer.
 class IdealRt {
  public:
-  IdealRt(const ShotSpec& shot, const Truth& truth) : shot_(shot), truth_(truth), rt_(shot), rail_(shot.rt_path) {
-    heading_ = deg2rad(shot.rt_heading_deg);
-  }
+  IdealRt(const ShotSpec& shot, const Truth& truth)
+      : shot_(shot), truth_(truth), rt_(shot), rail_(shot.rt_path), trailer_(trailer_length(shot)) {}
   RtFrame at(double t, double tau) {
+    const RtFrame raw = true_rt(t, tau);
+    if (!last_t_) {
+      trailer_.reset(raw);
+      last_t_ = t;
+      return raw;
+    }
+    const double dt = t - *last_t_;
+    last_t_ = t;
+    return trailer_.update(raw.origin, raw.velocity, dt);
+  }
+
+ private:
+  RtFrame true_rt(double t, double tau) const {
     switch (shot_.rt_mode) {
       case RtMode::VirtualTraj:
         return rt_.frame_at(tau);
@@ -22,29 +37,29 @@ class IdealRt {
         const double s = target ? rail_.project(target->p) : 0.0;
         f.origin = rail_.point_at(s);
         f.heading = rail_.heading_at(s);
-        if (target) f.velocity = rail_.tangent_at(s) * target->v.dot(rail_.tangent_at(s));
+        const bool on_rail = s > 0.0 && s < rail_.length();
+        if (target && on_rail) f.velocity = rail_.tangent_at(s) * std::max(0.0, target->v.dot(rail_.tangent_at(s)));
         return f;
       }
       case RtMode::ActualTarget: {
         RtFrame f;
+        f.heading = deg2rad(shot_.rt_heading_deg);  // as planned, until the bar turns
         const auto target = truth_.target_at(shot_.rt_target, t);
         if (!target) return f;
-        if (target->v.head<2>().norm() > 0.3) heading_ = std::atan2(target->v.y(), target->v.x());
         f.origin = target->p;
         f.velocity = target->v;
-        f.heading = heading_;
         return f;
       }
     }
     return {};
   }
 
- private:
   const ShotSpec& shot_;
   const Truth& truth_;
   VirtualTrajectory rt_;
   Rail rail_;
-  double heading_;
+  TrailerReference trailer_;
+  std::optional<double> last_t_;
 };
 
 double rms(double sum_sq, std::size_t n) {

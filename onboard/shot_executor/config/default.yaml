@@ -1,8 +1,6 @@
 # cinefleet-shot-executor: drone and gimbal control for the actions the scheduler orders.
 shot_executor:
   control_rate: 50            # Hz of drone and gimbal control (mission time)
-  trailer_length: 5.0         # m, shortest bar of the virtual trailer
-  trailer_length_per_offset: 0.5   # bar >= this x the shot's largest offset (heading noise x offset)
   rt_smoothing_bandwidth: 0.8      # rad/s: smoother of an RT that follows a real target
   arrival_radius: 0.6         # m, go-to waypoint reached
   arrival_speed: 0.6          # m/s, and nearly stopped

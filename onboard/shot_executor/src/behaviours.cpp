@@ -14,12 +14,6 @@ double horizontal_bearing(const Vec3& from, const Vec3& to, double fallback) {
 
 // The bar must be long against the offset it carries: the frame's heading noise (target noise / bar)
 // is multiplied by the offset at the drone.
-double trailer_length(const ShotSpec& shot, const ExecutorSettings& s) {
-  const auto& p = shot.params;
-  const double offset = std::max({std::abs(p.y_0), std::abs(p.x_s), std::abs(p.x_e), std::abs(p.r_0)});
-  return std::max(s.trailer_length, s.trailer_length_per_offset * offset);
-}
-
 double framing_zoom(Framing f) {
   switch (f) {
     case Framing::ExtremeLong:
@@ -134,7 +128,7 @@ ShootingBehaviour::ShootingBehaviour(const PlannedAction& action, std::optional<
       geometry_(action.shot),
       rt_(action.shot),
       rail_(action.shot.rt_path, deg2rad(action.shot.rt_heading_deg)),
-      trailer_(trailer_length(action.shot, s)),
+      trailer_(trailer_length(action.shot)),
       smoother_(s.rt_smoothing_bandwidth),
       drone_(s.tracking),
       gimbal_(s.gimbal) {}

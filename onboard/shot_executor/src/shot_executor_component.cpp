@@ -25,8 +25,6 @@ Status ShotExecutorComponent::configure() {
   ConfigReader r(ctx_.config);
   ExecutorSettings s;  // NOLINT(readability-identifier-length)
   control_period_ = 1.0 / r.get<double>("shot_executor.control_rate");
-  s.trailer_length = r.get<double>("shot_executor.trailer_length");
-  s.trailer_length_per_offset = r.get<double>("shot_executor.trailer_length_per_offset");
   s.rt_smoothing_bandwidth = r.get<double>("shot_executor.rt_smoothing_bandwidth");
   s.arrival_radius = r.get<double>("shot_executor.arrival_radius");
   s.arrival_speed = r.get<double>("shot_executor.arrival_speed");

@@ -3,15 +3,13 @@
 
 #include "cf/shot_executor/behaviour.hpp"
 #include "cf/shot_executor/rt_smoother.hpp"
-#include "cf/shot_executor/trailer_reference.hpp"
+#include "cf/common/trailer_reference.hpp"
 
 namespace cf::executor {
 
 struct ExecutorSettings {
   TrackingGains tracking;
   GimbalGains gimbal;
-  double trailer_length = 5.0;            // m, the shortest bar
-  double trailer_length_per_offset = 0.5;  // bar at least this fraction of the shot's largest offset
   double rt_smoothing_bandwidth = 0.8;     // rad/s, smoother of a target-following RT's position
   double arrival_radius = 0.6;  // go-to waypoint reached
   double arrival_speed = 0.6;
@@ -110,7 +108,6 @@ class ShootingBehaviour final : public Behaviour {
   bool recording_ = false;
 };
 
-double trailer_length(const ShotSpec& shot, const ExecutorSettings& s);
 std::unique_ptr<Behaviour> make_behaviour(const ExecutorOrder& order, const ExecutorSettings& s);
 double framing_zoom(Framing f);
 

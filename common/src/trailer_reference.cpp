@@ -1,6 +1,16 @@
-#include "cf/shot_executor/trailer_reference.hpp"
+#include "cf/common/trailer_reference.hpp"
 
-namespace cf::executor {
+#include <algorithm>
+
+namespace cf {
+
+double trailer_length(const ShotSpec& shot) {
+  constexpr double kShortest = 5.0;
+  constexpr double kPerOffset = 0.5;
+  const auto& p = shot.params;
+  const double offset = std::max({std::abs(p.y_0), std::abs(p.x_s), std::abs(p.x_e), std::abs(p.r_0)});
+  return std::max(kShortest, kPerOffset * offset);
+}
 
 void TrailerReference::reset(const RtFrame& rt) {
   heading_ = rt.heading;
@@ -28,4 +38,4 @@ RtFrame TrailerReference::update(const Vec3& rt_position, const Vec3& rt_velocit
   return f;
 }
 
-}  // namespace cf::executor
+}  // namespace cf

@@ -5,7 +5,12 @@
 // RT motion along itself, so noisy or waypoint-defined RT paths give a smooth frame without flips.
 #include "cf/common/shot_geometry.hpp"
 
-namespace cf::executor {
+namespace cf {
+
+// The bar of a shot's trailer, part of the shot's geometry (the executor flies it, the report measures
+// against it): at least 5 m, and at least half the shot's largest offset from its RT, so that RT noise
+// turning the bar (about sigma / length rad) moves the drone at the end of its lever by at most ~2 sigma.
+double trailer_length(const ShotSpec& shot);
 
 class TrailerReference {
  public:
@@ -25,4 +30,4 @@ class TrailerReference {
   double heading_ = 0.0;
 };
 
-}  // namespace cf::executor
+}  // namespace cf

@@ -2,9 +2,9 @@
 
 #include <random>
 
-#include "cf/shot_executor/trailer_reference.hpp"
+#include "cf/common/trailer_reference.hpp"
 
-namespace cf::executor {
+namespace cf {
 namespace {
 
 constexpr double kDt = 0.02;
@@ -79,4 +79,4 @@ TEST(TrailerReference, NoisyRtGivesAFarSteadierHeadingThanTheRawVelocity) {
 }
 
 }  // namespace
-}  // namespace cf::executor
+}  // namespace cf
