@@ -7,6 +7,7 @@ shot_executor:
   takeoff_tolerance: 0.5      # m
   navigation_timeout_margin: 30.0
   camera_iso: 100
+  camera_white_balance: auto  # auto, daylight, cloudy, tungsten or fluorescent
   target_hold_time: 3.0       # s a shot keeps the last good estimate of a lost target, then stops
   tracking:
     kp: 1.5

@@ -223,7 +223,7 @@ BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, 
   if (scheduled && tau >= 0.0 && started_ < 0.0) {
     started_ = now;
     recording_ = true;
-    out.camera = CameraRequest{true, framing_zoom(shot_.framing), true, s_.iso, shot_.id};
+    out.camera = CameraRequest{true, framing_zoom(shot_.framing), true, s_.iso, s_.white_balance, shot_.id};
   }
   const ShotClock clock = run_up_clock(tau, run_up_);
   const bool exact = shot_.rt_mode == RtMode::VirtualTraj;  // a rail known in advance
@@ -276,7 +276,7 @@ BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, 
 }
 
 void ShootingBehaviour::stop(const Inputs&, double, ExecutorOutputs& out) {
-  if (recording_) out.camera = CameraRequest{false, framing_zoom(shot_.framing), true, s_.iso, ""};
+  if (recording_) out.camera = CameraRequest{false, framing_zoom(shot_.framing), true, s_.iso, s_.white_balance, ""};
   recording_ = false;
 }
 

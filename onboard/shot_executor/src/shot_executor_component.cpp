@@ -1,5 +1,8 @@
 #include "shot_executor_component.hpp"
 
+#include <array>
+#include <string_view>
+
 #include "cf/components/convert.hpp"
 
 namespace cf::executor {
@@ -19,6 +22,32 @@ msg::VehicleCommandKind to_msg(VehicleRequest::Kind k) {
   return msg::VEHICLE_HOLD;
 }
 
+constexpr std::array<std::pair<std::string_view, WhiteBalance>, 5> kWhiteBalances{{{"auto", WhiteBalance::Auto},
+                                                                                 {"daylight", WhiteBalance::Daylight},
+                                                                                 {"cloudy", WhiteBalance::Cloudy},
+                                                                                 {"tungsten", WhiteBalance::Tungsten},
+                                                                                 {"fluorescent", WhiteBalance::Fluorescent}}};
+
+Result<WhiteBalance> parse_white_balance(const std::string& key, const std::string& text) {
+  std::string names;
+  for (const auto& [name, value] : kWhiteBalances) {
+    if (name == text) return value;
+    names += (names.empty() ? "" : ", ") + std::string(name);
+  }
+  return make_error(key + ": unknown white balance '" + text + "' (one of " + names + ")");
+}
+
+msg::WhiteBalance to_msg(WhiteBalance w) {
+  switch (w) {
+    case WhiteBalance::Auto: return msg::WB_AUTO;
+    case WhiteBalance::Daylight: return msg::WB_DAYLIGHT;
+    case WhiteBalance::Cloudy: return msg::WB_CLOUDY;
+    case WhiteBalance::Tungsten: return msg::WB_TUNGSTEN;
+    case WhiteBalance::Fluorescent: return msg::WB_FLUORESCENT;
+  }
+  return msg::WB_AUTO;
+}
+
 }  // namespace
 
 Status ShotExecutorComponent::configure() {
@@ -31,6 +60,10 @@ Status ShotExecutorComponent::configure() {
   s.takeoff_tolerance = r.get<double>("shot_executor.takeoff_tolerance");
   s.navigation_timeout_margin = r.get<double>("shot_executor.navigation_timeout_margin");
   s.iso = r.get<std::uint32_t>("shot_executor.camera_iso");
+  const auto white_balance =
+      parse_white_balance("shot_executor.camera_white_balance", r.get<std::string>("shot_executor.camera_white_balance"));
+  if (!white_balance) return make_error(white_balance.error().message);
+  s.white_balance = *white_balance;
   s.target_hold_time = r.get<double>("shot_executor.target_hold_time");
   s.tracking.kp = r.get<double>("shot_executor.tracking.kp");
   s.tracking.kp_z = r.get<double>("shot_executor.tracking.kp_z");
@@ -170,7 +203,7 @@ void ShotExecutorComponent::publish(const ExecutorOutputs& out) {
     c.zoom(out.camera->zoom);
     c.autofocus(out.camera->autofocus);
     c.iso(out.camera->iso);
-    c.white_balance(msg::WB_AUTO);
+    c.white_balance(to_msg(out.camera->white_balance));
     c.shot_id(out.camera->shot_id);
     c.stamp(now);
     camera_command_out_->write(c);

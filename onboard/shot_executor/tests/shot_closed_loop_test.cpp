@@ -148,6 +148,42 @@ TEST(ShotExecutor, ReportsTheRealStartAtTheScheduledTimeAndDoneAtTheEnd) {
   EXPECT_EQ(reports[1].action_index, 4u);
 }
 
+TEST(ShotExecutor, TheCameraRecordsExactlyTheShotWithTheFramingsZoomAndTheHostsSettings) {
+  ExecutorSettings settings;
+  settings.iso = 400;
+  settings.white_balance = WhiteBalance::Cloudy;
+  ShotExecutor exec(settings);
+  VehicleState st;
+  st.flight_state = FlightState::FlyingAuto;
+  const Mat3 cam = Mat3::Identity();
+  const TargetTracks no_targets;
+  const Inputs in{st, cam, no_targets, false, true};
+  PlannedAction action;
+  action.kind = ActionKind::Shoot;
+  action.shot.id = "wide";
+  action.shot.type = ShotType::Static;
+  action.shot.framing = Framing::Medium;
+  action.shot.duration = 2;
+  action.shot.rt_path = {{0, 0, 0}};
+  ExecutorOutputs out;
+  exec.on_order({1, ExecutorOrderKind::StartShot, action, 1.0}, in, 0.0, out);
+  std::vector<std::pair<double, CameraRequest>> requests;
+  for (double t = 0; t < 4.0; t += 0.02) {
+    out = ExecutorOutputs{};
+    exec.step(in, t, out);
+    if (out.camera) requests.emplace_back(t, *out.camera);
+  }
+  ASSERT_EQ(requests.size(), 2u);
+  EXPECT_NEAR(requests[0].first, 1.0, 0.021);  // on at the shot's start ...
+  EXPECT_TRUE(requests[0].second.recording);
+  EXPECT_EQ(requests[0].second.shot_id, "wide");
+  EXPECT_DOUBLE_EQ(requests[0].second.zoom, framing_zoom(Framing::Medium));
+  EXPECT_EQ(requests[0].second.iso, 400u);
+  EXPECT_EQ(requests[0].second.white_balance, WhiteBalance::Cloudy);
+  EXPECT_NEAR(requests[1].first, 3.0, 0.021);  // ... off at its end
+  EXPECT_FALSE(requests[1].second.recording);
+}
+
 TEST(ShotExecutor, TheSameOrderReplayedIsIgnoredNotRestarted) {
   // The order topic is durable: a late-matching reader can see the order it already runs once more.
   ShotExecutor exec(ExecutorSettings{});

@@ -18,11 +18,14 @@ struct VehicleRequest {
   double speed = 0.0;
 };
 
+enum class WhiteBalance { Auto, Daylight, Cloudy, Tungsten, Fluorescent };
+
 struct CameraRequest {
   bool recording = false;
   double zoom = 1.0;
   bool autofocus = true;
   std::uint32_t iso = 100;
+  WhiteBalance white_balance = WhiteBalance::Auto;
   std::string shot_id;
 };
 

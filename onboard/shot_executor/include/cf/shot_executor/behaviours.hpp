@@ -16,6 +16,7 @@ struct ExecutorSettings {
   double takeoff_tolerance = 0.5;
   double navigation_timeout_margin = 30.0;  // s beyond the expected travel time
   std::uint32_t iso = 100;
+  WhiteBalance white_balance = WhiteBalance::Auto;  // the day's light, set per host (auto: the camera's)
   double target_hold_time = 3.0;  // s a shot keeps the last good estimate of a lost target
 };
 
