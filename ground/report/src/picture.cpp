@@ -188,14 +188,21 @@ void timeline(cv::Mat& img, const cv::Rect& area, const Mission& mission, const 
       if (s < 0) continue;
       if (e < 0) e = t_end;
       const std::string kind = a["kind"];
-      // A shot whose event came after the arrival: the wait at the start pose, hatched.
+      // Between arriving and the shot's start: a chained shot's run-up (light, in the drone's colour), or
+      // the wait at the start pose for the event (hatched).
       if (kind == "shoot" && prev_end >= 0 && s > prev_end + 0.5) {
-        const cv::Rect wait(tx(prev_end), y + 10, std::max(1, tx(s) - tx(prev_end)), row_h - 20);
-        cv::rectangle(img, wait, cv::Scalar(190, 240, 250), cv::FILLED);
-        for (int hx = wait.x; hx < wait.x + wait.width; hx += 6)
-          cv::line(img, {hx, wait.y + wait.height}, {std::min(hx + 6, wait.x + wait.width), wait.y},
-                   cv::Scalar(60, 170, 210), 1);
-        if (wait.width > 30) text(img, "wait", {wait.x + 2, wait.y + wait.height - 3}, 0.33, kBlack);
+        const cv::Rect gap(tx(prev_end), y + 10, std::max(1, tx(s) - tx(prev_end)), row_h - 20);
+        const ShotSpec* spec = mission.shot(a["id"].get<std::string>());
+        if (spec != nullptr && !spec->after.empty()) {
+          cv::rectangle(img, gap, 0.35 * c + 0.65 * cv::Scalar(255, 255, 255), cv::FILLED);
+          cv::rectangle(img, gap, c, 1);
+        } else {
+          cv::rectangle(img, gap, cv::Scalar(190, 240, 250), cv::FILLED);
+          for (int hx = gap.x; hx < gap.x + gap.width; hx += 6)
+            cv::line(img, {hx, gap.y + gap.height}, {std::min(hx + 6, gap.x + gap.width), gap.y},
+                     cv::Scalar(60, 170, 210), 1);
+          if (gap.width > 30) text(img, "wait", {gap.x + 2, gap.y + gap.height - 3}, 0.33, kBlack);
+        }
       }
       const cv::Rect bar(tx(s), y + (kind == "shoot" ? 4 : 10), std::max(2, tx(e) - tx(s)),
                          row_h - (kind == "shoot" ? 8 : 20));
@@ -271,7 +278,7 @@ Status draw_report(const Mission& mission, const json& log, const json& report, 
                   d.value("distance_m", 0.0));
     text(img, line, {W - 380, y}, 0.42, colour(di++));
   }
-  text(img, "Timeline: grey = navigation (T/O take-off, L land), colour = shots, hatched = waiting for the event",
+  text(img, "Timeline: grey = navigation (T/O take-off, L land), colour = shots, light = run-up, hatched = waiting for the event",
        {20, 745}, 0.45, kGrey);
   timeline(img, cv::Rect(40, 775, W - 80, 250), mission, log);
   if (!cv::imwrite(png_file, img)) return make_error("cannot write " + png_file);
