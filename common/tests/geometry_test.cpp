@@ -11,7 +11,7 @@ double degrees_between(const Vec3& a, const Vec3& b) {
 
 TEST(LevelLookRotation, KeepsTheHorizonLevelAwayFromTheVertical) {
   const Mat3 r = level_look_rotation(Vec3(1, 1, -1), 0.0);
-  EXPECT_NEAR(r.col(1).z(), 0.0, 1e-12);                          // y horizontal
+  EXPECT_NEAR(r.col(1).z(), 0.0, 1e-12);                              // y horizontal
   EXPECT_NEAR(degrees_between(r.col(0), Vec3(1, 1, -1)), 0.0, 1e-9);  // x on the line of sight
   EXPECT_NEAR((r.transpose() * r - Mat3::Identity()).norm(), 0.0, 1e-12);
   EXPECT_GT(r.col(2).z(), 0.0);  // z up

@@ -116,7 +116,7 @@ TEST(ShotTypes, OrbitKeepsItsRadiusAndTurnsAtTheAskedAzimuthRate) {
     const double az = std::atan2(rel.y(), rel.x());
     EXPECT_NEAR(rad2deg(wrap_angle(az - prev_az)) / 0.5, 3.0, 1e-6);  // deg/s
     prev_az = az;
-    EXPECT_NEAR(wrap_angle(r.yaw - (az + kPi / 2)), 0.0, 1e-9);      // flying along the tangent
+    EXPECT_NEAR(wrap_angle(r.yaw - (az + kPi / 2)), 0.0, 1e-9);  // flying along the tangent
   }
 }
 
@@ -188,7 +188,8 @@ TEST(ShotTypes, FlyThroughHonoursEveryWaypointOfABentRail) {
   const ShotGeometry g(s);
   const VirtualTrajectory rt(s);
   // At 2.5 m/s the drone is over waypoint k when the rail's arc length reaches it: 0, 30, 70, 100 m.
-  const std::vector<std::pair<double, Vec3>> expect{{0, {0, 0, 7}}, {12, {30, 0, 7}}, {28, {30, 40, 7}}, {40, {0, 40, 7}}};
+  const std::vector<std::pair<double, Vec3>> expect{
+      {0, {0, 0, 7}}, {12, {30, 0, 7}}, {28, {30, 40, 7}}, {40, {0, 40, 7}}};
   for (const auto& [tau, p] : expect) {
     const ShotReference r = g.reference(rt.frame_at(tau), rt.frame_at(0), tau, std::nullopt);
     EXPECT_NEAR((r.position - p).norm(), 0.0, 1e-9) << "tau " << tau;

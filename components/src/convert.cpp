@@ -36,11 +36,15 @@ To same_order(From v) {
 }
 // Each pair of enums is listed in the same order in the IDL and in the model; the assertion on the last
 // enumerator turns a reordering or an addition on one side only into a build error.
-#define CF_SAME_ORDER_ENUM(Model, Msg, model_last, msg_last)                              \
+#define CF_SAME_ORDER_ENUM(Model, Msg, model_last, msg_last)                            \
   static_assert(static_cast<int>(Model::model_last) == static_cast<int>(msg::msg_last), \
-                #Model " and msg::" #Msg " differ");                                     \
-  msg::Msg to_msg(Model v) { return same_order<msg::Msg>(v); }                            \
-  Model from_msg(msg::Msg v) { return same_order<Model>(v); }
+                #Model " and msg::" #Msg " differ");                                    \
+  msg::Msg to_msg(Model v) {                                                            \
+    return same_order<msg::Msg>(v);                                                     \
+  }                                                                                     \
+  Model from_msg(msg::Msg v) {                                                          \
+    return same_order<Model>(v);                                                        \
+  }
 
 CF_SAME_ORDER_ENUM(ActionKind, ActionKind, Shoot, ACTION_SHOOT)
 CF_SAME_ORDER_ENUM(ActionState, ActionState, Cancelled, ACTION_CANCELLED)

@@ -23,15 +23,33 @@ ShotSpec make_shot(ShotType type) {
   s.rt_speed = 3.0;
   auto& p = s.params;
   switch (type) {
-    case ShotType::Static: p.z_0 = 10; break;
-    case ShotType::FlyThrough: s.st_type = StType::None, p.z_0 = 5, p.tilt_s = 10, p.tilt_e = 20; break;
-    case ShotType::Elevator: s.rt_path = {{0, 0, 0}}, p.z_s = 2, p.z_e = 30; break;
-    case ShotType::Chase: p.x_s = -10, p.x_e = -5, p.z_0 = 3; break;
-    case ShotType::Lead: p.x_s = 10, p.x_e = 5, p.z_0 = 3; break;
-    case ShotType::Flyby: p.x_s = -10, p.x_e = 10, p.y_0 = 8, p.z_0 = 3; break;
-    case ShotType::Lateral: p.y_0 = -10, p.z_0 = 3; break;
-    case ShotType::Establish: p.x_s = 40, p.x_e = 10, p.z_s = 20, p.z_e = 3; break;
-    case ShotType::Orbit: s.rt_path = {{0, 0, 0}}, p.r_0 = 15, p.angular_speed = 5, p.z_0 = 5; break;
+    case ShotType::Static:
+      p.z_0 = 10;
+      break;
+    case ShotType::FlyThrough:
+      s.st_type = StType::None, p.z_0 = 5, p.tilt_s = 10, p.tilt_e = 20;
+      break;
+    case ShotType::Elevator:
+      s.rt_path = {{0, 0, 0}}, p.z_s = 2, p.z_e = 30;
+      break;
+    case ShotType::Chase:
+      p.x_s = -10, p.x_e = -5, p.z_0 = 3;
+      break;
+    case ShotType::Lead:
+      p.x_s = 10, p.x_e = 5, p.z_0 = 3;
+      break;
+    case ShotType::Flyby:
+      p.x_s = -10, p.x_e = 10, p.y_0 = 8, p.z_0 = 3;
+      break;
+    case ShotType::Lateral:
+      p.y_0 = -10, p.z_0 = 3;
+      break;
+    case ShotType::Establish:
+      p.x_s = 40, p.x_e = 10, p.z_s = 20, p.z_e = 3;
+      break;
+    case ShotType::Orbit:
+      s.rt_path = {{0, 0, 0}}, p.r_0 = 15, p.angular_speed = 5, p.z_0 = 5;
+      break;
   }
   return s;
 }
@@ -132,9 +150,11 @@ void print_smoothing() {
     std::sort(runs.begin(), runs.end());
     med[variant] = runs[runs.size() / 2];
   }
-  std::cout << "\nLateral shot (y_0 = -20 m) on a target at 3 m/s with GPS sigma 1.5 m at 10 Hz, 9 seeds, median drone jerk RMS:\n";
+  std::cout << "\nLateral shot (y_0 = -20 m) on a target at 3 m/s with GPS sigma 1.5 m at 10 Hz, 9 seeds, median drone "
+               "jerk RMS:\n";
   for (int variant = 0; variant < 4; ++variant) {
-    std::cout << "  " << names[variant] << ": " << med[variant] << " m/s^3  (raw / this = " << med[0] / med[variant] << "x)\n";
+    std::cout << "  " << names[variant] << ": " << med[variant] << " m/s^3  (raw / this = " << med[0] / med[variant]
+              << "x)\n";
   }
   std::cout << std::endl;
 }

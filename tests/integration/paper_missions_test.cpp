@@ -1,7 +1,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
 #include <nlohmann/json.hpp>
 
 #include "cf/test/support.hpp"
@@ -14,8 +13,8 @@ class PaperMission : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PaperMission, CompletesWithEveryShotDone) {
   TempDir dir;
-  const auto r = run_process({bin("cinefleet"), "run", source("missions/" + GetParam() + ".yaml"), "--speed", "4", "--domain",
-                              std::to_string(unique_domain_id()), "--out", dir.path(), "--timeout", "300"},
+  const auto r = run_process({bin("cinefleet"), "run", source("missions/" + GetParam() + ".yaml"), "--speed", "4",
+                              "--domain", std::to_string(unique_domain_id()), "--out", dir.path(), "--timeout", "300"},
                              std::chrono::seconds(180));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto report = nlohmann::json::parse(read_file(dir.file("report.json")));
@@ -40,9 +39,10 @@ class EveryShotType : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new TempDir();
-    const auto r = run_process({bin("cinefleet"), "run", source("tests/missions/every_shot_type.yaml"), "--speed", "4", "--domain",
-                                std::to_string(unique_domain_id()), "--out", dir_->path(), "--timeout", "300"},
-                               std::chrono::seconds(180));
+    const auto r =
+        run_process({bin("cinefleet"), "run", source("tests/missions/every_shot_type.yaml"), "--speed", "4", "--domain",
+                     std::to_string(unique_domain_id()), "--out", dir_->path(), "--timeout", "300"},
+                    std::chrono::seconds(180));
     exit_code_ = r.exit_code;
     output_ = r.output;
     if (r.exit_code == 0) report_ = nlohmann::json::parse(read_file(dir_->file("report.json")));

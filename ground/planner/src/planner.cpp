@@ -253,8 +253,8 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
       continue;
     }
     const double v = d.max_speed * settings.cruise_fraction;
-    auto add = [&](ActionKind kind, std::string id, std::vector<Vec3> wps, std::optional<double> yaw, double start, double end,
-                   std::optional<Vec3> look_at = std::nullopt) {
+    auto add = [&](ActionKind kind, std::string id, std::vector<Vec3> wps, std::optional<double> yaw, double start,
+                   double end, std::optional<Vec3> look_at = std::nullopt) {
       PlannedAction a;
       a.index = static_cast<std::uint32_t>(plan.actions.size());
       a.id = std::move(id);
@@ -299,8 +299,9 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
         a->shot.after.clear();
         const double fastest = max_reference_speed(shot, mission, t);
         if (fastest > d.max_speed) {
-          out.warnings.push_back("shot " + shot.id + " needs up to " + std::to_string(fastest).substr(0, 4) + " m/s but " + d.id +
-                                 " flies at most " + std::to_string(d.max_speed).substr(0, 4) + " m/s: it will lag its reference");
+          out.warnings.push_back("shot " + shot.id + " needs up to " + std::to_string(fastest).substr(0, 4) +
+                                 " m/s but " + d.id + " flies at most " + std::to_string(d.max_speed).substr(0, 4) +
+                                 " m/s: it will lag its reference");
         }
         t += shot.duration;
         at = shot_pose(shot, mission, t - shot.duration, shot.duration).position;

@@ -191,9 +191,10 @@ namespace {
 
 TEST(Planner, WarnsWhenAShotIsFasterThanItsDrone) {
   // A flyby on a rail at 4 m/s whose x ramps 50 m in 25 s: 6 m/s, the drone does 5.
-  const Mission m = load(mission_text("  - {id: d1, home: {x: 0, y: -20}}\n", "  - {id: GO, expected_at: 30}\n",
-                                      "  - {id: fast, type: flyby, start: {event: GO}, duration: 25, rt: {mode: virtual-traj, path: [{x: 0, y: 0}, "
-                                      "{x: 300, y: 0}], speed: 4}, st: {type: virtual}, params: {x_s: -25, x_e: 25, y_0: 10, z_0: 5}}\n"));
+  const Mission m = load(mission_text(
+      "  - {id: d1, home: {x: 0, y: -20}}\n", "  - {id: GO, expected_at: 30}\n",
+      "  - {id: fast, type: flyby, start: {event: GO}, duration: 25, rt: {mode: virtual-traj, path: [{x: 0, y: 0}, "
+      "{x: 300, y: 0}], speed: 4}, st: {type: virtual}, params: {x_s: -25, x_e: 25, y_0: 10, z_0: 5}}\n"));
   const auto plan = plan_mission(m, PlannerSettings{});
   ASSERT_TRUE(plan.ok());
   EXPECT_NEAR(max_reference_speed(*m.shot("fast"), m, 30.0), 6.0, 1e-6);

@@ -141,7 +141,8 @@ void top_view(cv::Mat& full, const cv::Rect& area, const Mission& mission, const
     }
     const cv::Point home = v(d.home);
     cv::rectangle(img, cv::Rect(home.x - 5, home.y - 5, 10, 10), c, cv::FILLED);
-    text(img, d.id, home + cv::Point(-20, di % 2 == 0 ? 20 : -10), 0.45, c, 1);  // alternate sides: homes are often close
+    text(img, d.id, home + cv::Point(-20, di % 2 == 0 ? 20 : -10), 0.45, c,
+         1);  // alternate sides: homes are often close
   }
   // Shot labels at the start of each shot's flown segment.
   for (const auto& a : log.value("actions", json::array())) {
@@ -278,7 +279,9 @@ Status draw_report(const Mission& mission, const json& log, const json& report, 
                   d.value("distance_m", 0.0));
     text(img, line, {W - 380, y}, 0.42, colour(di++));
   }
-  text(img, "Timeline: grey = navigation (T/O take-off, L land), colour = shots, light = run-up, hatched = waiting for the event",
+  text(img,
+       "Timeline: grey = navigation (T/O take-off, L land), colour = shots, light = run-up, hatched = waiting for the "
+       "event",
        {20, 745}, 0.45, kGrey);
   timeline(img, cv::Rect(40, 775, W - 80, 250), mission, log);
   if (!cv::imwrite(png_file, img)) return make_error("cannot write " + png_file);

@@ -122,7 +122,8 @@ TEST(Scheduler, ShotWaitsAtItsStartPoseAndStartsAtEventTimePlusDelay) {
   Scheduler s("d1", SchedulerSettings{});
   SchedulerOutputs out;
   s.on_vehicle_state(healthy(), 0.0);
-  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), shot(1, "s", "GO", 2.0), nav(2, ActionKind::Land, Vec3::Zero())}),
+  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), shot(1, "s", "GO", 2.0),
+                       nav(2, ActionKind::Land, Vec3::Zero())}),
             0.0, out);
   const ExecutorOrder takeoff = out.orders.back();
   out = {};

@@ -85,8 +85,8 @@ BehaviourResult GoToBehaviour::run(const Inputs& in, double now, double dt, Exec
   if (action_.navigation.look_at && in.has_gimbal) {
     const Vec3 los = *action_.navigation.look_at - in.vehicle.position;
     if (los.norm() > 1.0) {
-      const Vec3 rate = gimbal_.update(in.camera, level_look_rotation(los, in.vehicle.yaw), dt, in.gimbal_at_limit,
-                                       in.vehicle.yaw);
+      const Vec3 rate =
+          gimbal_.update(in.camera, level_look_rotation(los, in.vehicle.yaw), dt, in.gimbal_at_limit, in.vehicle.yaw);
       if (all_finite(rate)) out.gimbal_rate = rate;
     }
   }
@@ -153,7 +153,8 @@ std::optional<TargetTrack> ShootingBehaviour::target(const std::string& id, doub
 
 std::optional<RtFrame> ShootingBehaviour::raw_rt(double tau, double now, const Inputs& in) {
   switch (shot_.rt_mode) {
-    case RtMode::VirtualTraj: return rt_.frame_at(tau);
+    case RtMode::VirtualTraj:
+      return rt_.frame_at(tau);
     case RtMode::VirtualPath: {
       const auto t = target(shot_.rt_target, now, in);
       if (!t) return std::nullopt;
@@ -183,8 +184,10 @@ std::optional<RtFrame> ShootingBehaviour::raw_rt(double tau, double now, const I
 
 std::optional<Vec3> ShootingBehaviour::shooting_target(const RtFrame& frame, double now, const Inputs& in) {
   switch (shot_.st_type) {
-    case StType::None: return std::nullopt;
-    case StType::Virtual: return frame.origin;
+    case StType::None:
+      return std::nullopt;
+    case StType::Virtual:
+      return frame.origin;
     case StType::Real: {
       const auto t = target(shot_.st_target, now, in);
       if (t) return t->position;
@@ -228,7 +231,8 @@ BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, 
   const ShotClock clock = run_up_clock(tau, run_up_);
   const bool exact = shot_.rt_mode == RtMode::VirtualTraj;  // a rail known in advance
   const auto raw = raw_rt(clock.tau, now, in);
-  if (!raw) return {Progress::Failed, "shot " + shot_.id + " lost its target '" + shot_.rt_target + "': " + target_problem_};
+  if (!raw)
+    return {Progress::Failed, "shot " + shot_.id + " lost its target '" + shot_.rt_target + "': " + target_problem_};
   RtFrame frame;
   if (tau <= -run_up_ || (run_up_ <= 0.0 && tau <= 0.0)) {
     // Holding: on a rail, its run-up (or start) pose; with a target, the frame follows the RT's current
@@ -249,7 +253,8 @@ BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, 
   }
   const auto st_point = shooting_target(frame, now, in);
   if (shot_.st_type == StType::Real && !st_point) {
-    return {Progress::Failed, "shot " + shot_.id + " lost its shooting target '" + shot_.st_target + "': " + target_problem_};
+    return {Progress::Failed,
+            "shot " + shot_.id + " lost its shooting target '" + shot_.st_target + "': " + target_problem_};
   }
   ShotReference ref = geometry_.reference(frame, start_frame_, clock.tau, st_point);
   // On a rail every motion of the reference runs on the shot clock (still while holding).

@@ -22,11 +22,12 @@ msg::VehicleCommandKind to_msg(VehicleRequest::Kind k) {
   return msg::VEHICLE_HOLD;
 }
 
-constexpr std::array<std::pair<std::string_view, WhiteBalance>, 5> kWhiteBalances{{{"auto", WhiteBalance::Auto},
-                                                                                 {"daylight", WhiteBalance::Daylight},
-                                                                                 {"cloudy", WhiteBalance::Cloudy},
-                                                                                 {"tungsten", WhiteBalance::Tungsten},
-                                                                                 {"fluorescent", WhiteBalance::Fluorescent}}};
+constexpr std::array<std::pair<std::string_view, WhiteBalance>, 5> kWhiteBalances{
+    {{"auto", WhiteBalance::Auto},
+     {"daylight", WhiteBalance::Daylight},
+     {"cloudy", WhiteBalance::Cloudy},
+     {"tungsten", WhiteBalance::Tungsten},
+     {"fluorescent", WhiteBalance::Fluorescent}}};
 
 Result<WhiteBalance> parse_white_balance(const std::string& key, const std::string& text) {
   std::string names;
@@ -39,11 +40,16 @@ Result<WhiteBalance> parse_white_balance(const std::string& key, const std::stri
 
 msg::WhiteBalance to_msg(WhiteBalance w) {
   switch (w) {
-    case WhiteBalance::Auto: return msg::WB_AUTO;
-    case WhiteBalance::Daylight: return msg::WB_DAYLIGHT;
-    case WhiteBalance::Cloudy: return msg::WB_CLOUDY;
-    case WhiteBalance::Tungsten: return msg::WB_TUNGSTEN;
-    case WhiteBalance::Fluorescent: return msg::WB_FLUORESCENT;
+    case WhiteBalance::Auto:
+      return msg::WB_AUTO;
+    case WhiteBalance::Daylight:
+      return msg::WB_DAYLIGHT;
+    case WhiteBalance::Cloudy:
+      return msg::WB_CLOUDY;
+    case WhiteBalance::Tungsten:
+      return msg::WB_TUNGSTEN;
+    case WhiteBalance::Fluorescent:
+      return msg::WB_FLUORESCENT;
   }
   return msg::WB_AUTO;
 }
@@ -60,8 +66,8 @@ Status ShotExecutorComponent::configure() {
   s.takeoff_tolerance = r.get<double>("shot_executor.takeoff_tolerance");
   s.navigation_timeout_margin = r.get<double>("shot_executor.navigation_timeout_margin");
   s.iso = r.get<std::uint32_t>("shot_executor.camera_iso");
-  const auto white_balance =
-      parse_white_balance("shot_executor.camera_white_balance", r.get<std::string>("shot_executor.camera_white_balance"));
+  const auto white_balance = parse_white_balance("shot_executor.camera_white_balance",
+                                                 r.get<std::string>("shot_executor.camera_white_balance"));
   if (!white_balance) return make_error(white_balance.error().message);
   s.white_balance = *white_balance;
   s.target_hold_time = r.get<double>("shot_executor.target_hold_time");
@@ -113,11 +119,13 @@ Status ShotExecutorComponent::configure() {
       p, topics::target_estimate, loop,
       [this](const msg::TargetEstimate& e) {
         if (e.estimator_drone() != drone_id_) return;  // this drone's own tracker
-        targets_[e.target_id()] = {convert::from_msg(e.position()), convert::from_msg(e.velocity()), e.stamp(), e.stale()};
+        targets_[e.target_id()] = {convert::from_msg(e.position()), convert::from_msg(e.velocity()), e.stamp(),
+                                   e.stale()};
       },
       [](const msg::TargetEstimate& e) {
-        const bool finite = std::isfinite(e.position().x()) && std::isfinite(e.position().y()) && std::isfinite(e.position().z()) &&
-                            std::isfinite(e.velocity().x()) && std::isfinite(e.velocity().y()) && std::isfinite(e.velocity().z());
+        const bool finite = std::isfinite(e.position().x()) && std::isfinite(e.position().y()) &&
+                            std::isfinite(e.position().z()) && std::isfinite(e.velocity().x()) &&
+                            std::isfinite(e.velocity().y()) && std::isfinite(e.velocity().z());
         return finite ? std::string() : "non-finite estimate of " + e.target_id();
       });
   vehicle_command_out_ = std::make_unique<Writer<msg::VehicleCommand>>(p, topics::vehicle_command);
@@ -210,7 +218,8 @@ void ShotExecutorComponent::publish(const ExecutorOutputs& out) {
   }
   if (out.report) {
     if (out.report->state == ActionState::Failed) {
-      spdlog::warn("action {} failed: {} ({} target estimates known)", out.report->action_index, out.report->reason, targets_.size());
+      spdlog::warn("action {} failed: {} ({} target estimates known)", out.report->action_index, out.report->reason,
+                   targets_.size());
     }
     executor_status_out_->write(convert::to_msg(*out.report, drone_id_, now));
   }

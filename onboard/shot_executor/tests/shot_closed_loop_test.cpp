@@ -278,7 +278,9 @@ TEST_P(EveryShotType, TracksItsIdealReferenceOnVirtualTraj) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shots, EveryShotType, ::testing::ValuesIn(every_shot_type()),
-                         [](const ::testing::TestParamInfo<ShotCase>& param_info) { return std::string(param_info.param.name); });
+                         [](const ::testing::TestParamInfo<ShotCase>& param_info) {
+                           return std::string(param_info.param.name);
+                         });
 
 }  // namespace
 }  // namespace cf::executor
@@ -294,8 +296,8 @@ struct TargetRun {
   std::optional<ExecutorReport> end;
 };
 
-TargetRun fly_with_target(const ShotSpec& shot, const Vec3& start, double speed, double target_y, double lose_target_at = 1e9,
-                          double target_x0 = 0.0, double start_time = 1.0) {
+TargetRun fly_with_target(const ShotSpec& shot, const Vec3& start, double speed, double target_y,
+                          double lose_target_at = 1e9, double target_x0 = 0.0, double start_time = 1.0) {
   ShotExecutor exec(ExecutorSettings{});
   LoopVehicle veh;
   veh.state.position = start;
@@ -312,7 +314,8 @@ TargetRun fly_with_target(const ShotSpec& shot, const Vec3& start, double speed,
   tracks["boat"] = {target_at(0), Vec3::Zero(), 0.0, false};
   exec.on_order({1, ExecutorOrderKind::StartShot, action, start_time}, in, 0.0, out);
   for (double t = 0; t < 1.0 + shot.duration + 0.1; t += dt) {
-    if (t < lose_target_at && std::fmod(t, 0.05) < dt) tracks["boat"] = {target_at(t), Vec3(t > 1.0 ? speed : 0, 0, 0), t, false};
+    if (t < lose_target_at && std::fmod(t, 0.05) < dt)
+      tracks["boat"] = {target_at(t), Vec3(t > 1.0 ? speed : 0, 0, 0), t, false};
     out = ExecutorOutputs{};
     exec.step(in, t, out);
     veh.step(out, dt);

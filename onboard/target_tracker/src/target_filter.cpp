@@ -67,7 +67,8 @@ void TargetFilter::replay() {
 
 FixOutcome TargetFilter::add(const Fix& fix) {
   for (const auto& e : history_) {
-    if (e.fix.seq == fix.seq || (e.fix.stamp == fix.stamp && e.fix.position == fix.position)) return FixOutcome::Duplicate;
+    if (e.fix.seq == fix.seq || (e.fix.stamp == fix.stamp && e.fix.position == fix.position))
+      return FixOutcome::Duplicate;
   }
   if (checkpoint_.initialised && fix.stamp <= checkpoint_.t) return FixOutcome::TooOld;
   const auto pos = std::upper_bound(history_.begin(), history_.end(), fix.stamp,
@@ -84,7 +85,8 @@ FixOutcome TargetFilter::add(const Fix& fix) {
     }
     history_.pop_front();
   }
-  const auto it = std::find_if(history_.begin(), history_.end(), [&](const Entry& e) { return e.fix.seq == fix.seq && e.fix.stamp == fix.stamp; });
+  const auto it = std::find_if(history_.begin(), history_.end(),
+                               [&](const Entry& e) { return e.fix.seq == fix.seq && e.fix.stamp == fix.stamp; });
   if (it != history_.end() && it->outlier) {
     ++rejected_;
     return FixOutcome::Outlier;

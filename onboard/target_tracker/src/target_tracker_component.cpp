@@ -58,7 +58,8 @@ void TargetTrackerComponent::publish() {
     m.position(convert::to_msg(e->position));
     m.velocity(convert::to_msg(e->velocity));
     for (int i = 0; i < 6; ++i) {
-      for (int j = 0; j < 6; ++j) m.covariance()[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = e->covariance(i, j);
+      for (int j = 0; j < 6; ++j)
+        m.covariance()[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = e->covariance(i, j);
     }
     m.stale(e->stale);
     m.last_fix(e->last_fix);

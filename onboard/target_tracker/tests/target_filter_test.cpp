@@ -1,9 +1,9 @@
+#include "cf/target_tracker/target_filter.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
-
-#include "cf/target_tracker/target_filter.hpp"
 
 namespace cf::tracker {
 namespace {

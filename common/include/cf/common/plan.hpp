@@ -21,7 +21,7 @@ enum class EventSource { Manual, Auto, Scheduled };
 struct NavigationAction {
   std::vector<Vec3> waypoints;  // ENU; take-off: one point whose z is the altitude
   double speed = 0.0;
-  std::optional<double> yaw;  // rad at the last waypoint
+  std::optional<double> yaw;    // rad at the last waypoint
   std::optional<Vec3> look_at;  // camera on this point on the way: the next shot's first framing
 };
 

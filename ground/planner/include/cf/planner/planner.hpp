@@ -15,13 +15,13 @@
 namespace cf::planner {
 
 struct PlannerSettings {
-  double takeoff_altitude = 10.0;            // m above home
-  double climb_rate = 2.0;                   // m/s, for time estimates
-  double landing_speed = 1.0;                // m/s
-  double cruise_fraction = 0.8;              // of the drone's max_speed, for go-to legs
-  double battery_reserve = 0.2;              // fraction of the endurance never planned
-  double reposition_threshold = 2.0;         // m between chained shots beyond which a go-to is inserted
-  double arrival_margin = 3.0;               // s: arrive at least this early at a start pose
+  double takeoff_altitude = 10.0;     // m above home
+  double climb_rate = 2.0;            // m/s, for time estimates
+  double landing_speed = 1.0;         // m/s
+  double cruise_fraction = 0.8;       // of the drone's max_speed, for go-to legs
+  double battery_reserve = 0.2;       // fraction of the endurance never planned
+  double reposition_threshold = 2.0;  // m between chained shots beyond which a go-to is inserted
+  double arrival_margin = 3.0;        // s: arrive at least this early at a start pose
   // s of flying start for a virtual-traj shot whose reference moves at its start: the drone waits at the
   // run-up pose and sets off this long before the shot (a shot started by an event: at most its delay).
   double run_up = 3.0;

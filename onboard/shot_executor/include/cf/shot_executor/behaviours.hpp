@@ -1,23 +1,23 @@
 #pragma once
 #include <memory>
 
+#include "cf/common/trailer_reference.hpp"
 #include "cf/shot_executor/behaviour.hpp"
 #include "cf/shot_executor/rt_smoother.hpp"
-#include "cf/common/trailer_reference.hpp"
 
 namespace cf::executor {
 
 struct ExecutorSettings {
   TrackingGains tracking;
   GimbalGains gimbal;
-  double rt_smoothing_bandwidth = 0.8;     // rad/s, smoother of a target-following RT's position
-  double arrival_radius = 0.6;  // go-to waypoint reached
+  double rt_smoothing_bandwidth = 0.8;  // rad/s, smoother of a target-following RT's position
+  double arrival_radius = 0.6;          // go-to waypoint reached
   double arrival_speed = 0.6;
   double takeoff_tolerance = 0.5;
   double navigation_timeout_margin = 30.0;  // s beyond the expected travel time
   std::uint32_t iso = 100;
   WhiteBalance white_balance = WhiteBalance::Auto;  // the day's light, set per host (auto: the camera's)
-  double target_hold_time = 3.0;  // s a shot keeps the last good estimate of a lost target
+  double target_hold_time = 3.0;                    // s a shot keeps the last good estimate of a lost target
 };
 
 // Take-off to the action's waypoint altitude, via the vehicle layer.
@@ -97,7 +97,7 @@ class ShootingBehaviour final : public Behaviour {
   VirtualTrajectory rt_;
   Rail rail_;
   std::map<std::string, TargetTrack> last_good_;  // per target: the last estimate that was not stale
-  std::string target_problem_;                     // why the last target() call found nothing
+  std::string target_problem_;                    // why the last target() call found nothing
   TrailerReference trailer_;
   RtSmoother smoother_;
   DroneTrackingController drone_;

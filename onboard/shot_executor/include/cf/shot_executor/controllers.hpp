@@ -36,14 +36,14 @@ struct GimbalGains {
   double kp = 6.0;  // 1/s; with ki: s^2 + 6 s + 9, both poles at -3/s (critically damped)
   double ki = 9.0;  // 1/s^2
   double integral_limit = 0.1;
-  double max_rate = 2.5;  // rad/s
+  double max_rate = 2.5;       // rad/s
   double shaping_step = 0.35;  // rad: how far ahead of the camera a large turn's setpoint runs
 };
 
 // Attitude control on SO(3) (Cunha et al.): the error between current and desired camera rotation
-// matrices (as angle * axis), with proportional and integral action, gives an angular-rate command in the inertial frame,
-// independent of the drone's motion. A large turn follows a level-horizon pan/tilt path (see setpoint).
-// The integral freezes while the gimbal is at a joint limit or on such a turn.
+// matrices (as angle * axis), with proportional and integral action, gives an angular-rate command in the inertial
+// frame, independent of the drone's motion. A large turn follows a level-horizon pan/tilt path (see setpoint). The
+// integral freezes while the gimbal is at a joint limit or on such a turn.
 class GimbalAttitudeController {
  public:
   explicit GimbalAttitudeController(const GimbalGains& gains) : g_(gains) {}

@@ -20,9 +20,9 @@ struct FilterSettings {
   double initial_speed_sigma = 5.0;  // m/s
   double gate_chi2 = 16.27;          // 3 dof, 99.9 %
   int restart_after_rejections = 5;
-  double history = 2.0;              // s of fixes kept for out-of-order replay
-  double stale_after = 2.0;          // s without an accepted fix
-  double min_sigma = 0.05;           // m, floor on a fix's stated accuracy
+  double history = 2.0;      // s of fixes kept for out-of-order replay
+  double stale_after = 2.0;  // s without an accepted fix
+  double min_sigma = 0.05;   // m, floor on a fix's stated accuracy
 };
 
 struct Fix {
@@ -70,8 +70,8 @@ class TargetFilter {
   void replay();
 
   FilterSettings s_;
-  State checkpoint_;        // state before the oldest fix in history_
-  State current_;           // state after the newest fix
+  State checkpoint_;           // state before the oldest fix in history_
+  State current_;              // state after the newest fix
   std::deque<Entry> history_;  // sorted by stamp
   int rejected_ = 0;
 };
