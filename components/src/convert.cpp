@@ -80,12 +80,14 @@ ShotParams params_from_msg(const msg::ShotParams& m) {
 
 std::vector<msg::GeoPoint> to_geo(const std::vector<Vec3>& pts, const LocalFrame& frame) {
   std::vector<msg::GeoPoint> out;
+  out.reserve(pts.size());
   for (const auto& p : pts) out.push_back(to_msg(frame.to_geo(p)));
   return out;
 }
 
 std::vector<Vec3> to_enu(const std::vector<msg::GeoPoint>& pts, const LocalFrame& frame) {
   std::vector<Vec3> out;
+  out.reserve(pts.size());
   for (const auto& p : pts) out.push_back(frame.to_enu(from_msg(p)));
   return out;
 }

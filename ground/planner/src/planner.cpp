@@ -254,7 +254,7 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
     }
     const double v = d.max_speed * settings.cruise_fraction;
     auto add = [&](ActionKind kind, std::string id, std::vector<Vec3> wps, std::optional<double> yaw, double start,
-                   double end, std::optional<Vec3> look_at = std::nullopt) {
+                   double end, const std::optional<Vec3>& look_at = std::nullopt) {
       PlannedAction a;
       a.index = static_cast<std::uint32_t>(plan.actions.size());
       a.id = std::move(id);

@@ -15,7 +15,7 @@ class IdealRt {
   IdealRt(const ShotSpec& shot, const Truth& truth)
       : shot_(shot), truth_(truth), rt_(shot), rail_(shot.rt_path), trailer_(trailer_length(shot)) {}
   RtFrame at(double t, double tau) {
-    const RtFrame raw = true_rt(t, tau);
+    RtFrame raw = true_rt(t, tau);
     if (!last_t_) {
       trailer_.reset(raw);
       last_t_ = t;

@@ -90,6 +90,7 @@ void top_view(cv::Mat& full, const cv::Rect& area, const Mission& mission, const
   // Map: geofence, no-fly zones.
   auto polyline = [&](const std::vector<Vec3>& poly) {
     std::vector<cv::Point> p;
+    p.reserve(poly.size());
     for (const auto& q : poly) p.push_back(v(q));
     return p;
   };
