@@ -1,4 +1,5 @@
 add_subdirectory(planner)
 add_subdirectory(report)
 add_subdirectory(mission_controller)
+add_subdirectory(event_detector)
 add_subdirectory(cli)

@@ -1,7 +1,8 @@
 # The paper's rowing mission (section V.B, Fig. 9): two drones, three shots, both tracks on START_RACE.
 # Boats row east along the lake (y = 0); one carries a GPS device (boat1, sigma 1.5 m at 10 Hz).
 # Drone 1: a fly-through from the bank over the water, then a static shot 10 m higher panning left.
-# Drone 2: a lateral over the green area beside the bank, 50 m from the GPS boat and 3 m up, tracking it.
+# Drone 2: a lateral over the green area beside the bank, 50 m from the GPS boat and 3 m up, tracking it;
+# then, when the boat's estimate reaches the finish line (an `auto` event), a static shot filming it cross.
 cinefleet: 1
 mission: {id: rowing, description: "Bothkamp lake rowing mock-up: 2 drones, 3 shots, a GPS boat"}
 origin: {lat: 54.1985, lon: 10.1242, alt: 25}
@@ -17,6 +18,7 @@ targets:
     sim: {route: [{x: 0, y: 0}, {x: 250, y: 0}], speed: 3.0, start: {event: START_RACE}, gps_noise: 1.5}
 events:
   - {id: START_RACE, expected_at: 25, trigger: manual}
+  - {id: FINISH_LINE, expected_at: 83, trigger: auto, when: {target: boat1, reaches: {x: 180, y: 0}, radius: 5}}
 shots:
   - id: over-water
     type: fly-through
@@ -42,3 +44,11 @@ shots:
     rt: {mode: actual-target, target: boat1}
     st: {type: real, target: boat1}
     params: {y_0: -50, z_0: 3}
+  - id: finish-line
+    type: static
+    framing: medium
+    start: {event: FINISH_LINE}
+    duration: 15
+    rt: {mode: virtual-traj, path: [{x: 180, y: -30}], heading: 90}
+    st: {type: real, target: boat1}
+    params: {z_0: 10}

@@ -1,12 +1,32 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "cf/test/support.hpp"
 
 namespace cf::test {
 namespace {
+
+// When the true track of a target first comes within `radius` (horizontally) of a point, from the
+// simulator's truth_targets.csv (t,target,x,y,...); -1 if never.
+double truth_reaches(const std::string& csv, const std::string& target, double px, double py, double radius) {
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string t, id, x, y;
+    std::getline(row, t, ',');
+    std::getline(row, id, ',');
+    std::getline(row, x, ',');
+    std::getline(row, y, ',');
+    if (id == target && std::hypot(std::stod(x) - px, std::stod(y) - py) <= radius) return std::stod(t);
+  }
+  return -1.0;
+}
 
 // The paper's three missions (section V.B) fly to completion with every shot done.
 class PaperMission : public ::testing::TestWithParam<std::string> {};
@@ -22,6 +42,23 @@ TEST_P(PaperMission, CompletesWithEveryShotDone) {
   for (const auto& s : report["shots"]) {
     EXPECT_EQ(s["status"], "done") << s["id"];
     EXPECT_LT(s["position_error_rms_settled_m"].get<double>(), 2.0) << s["id"];
+  }
+  if (GetParam() == "rowing") {
+    // FINISH_LINE is `auto`: the event detector raised it from the boat's estimate, at the time the boat
+    // truly reached the line (within 0.5 s: the estimate's along-track error at 3 m/s), and the
+    // finish-line shot started on it.
+    const auto& events = report["events"];
+    const auto finish =
+        std::find_if(events.begin(), events.end(), [](const auto& e) { return e["id"] == "FINISH_LINE"; });
+    ASSERT_NE(finish, events.end());
+    EXPECT_EQ((*finish)["source"], "auto");
+    const double reached = truth_reaches(read_file(dir.file("truth_targets.csv")), "boat1", 180, 0, 5);
+    ASSERT_GT(reached, 0.0);
+    EXPECT_NEAR((*finish)["time"].get<double>(), reached, 0.5);
+    const auto& shots = report["shots"];
+    const auto shot = std::find_if(shots.begin(), shots.end(), [](const auto& s) { return s["id"] == "finish-line"; });
+    ASSERT_NE(shot, shots.end());
+    EXPECT_NEAR((*shot)["start"].get<double>(), (*finish)["time"].get<double>(), 0.2);
   }
 }
 

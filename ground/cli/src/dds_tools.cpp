@@ -167,6 +167,8 @@ int event_command(const DdsOptions& o, const std::string& event_id, double timeo
       msg::EventRequest r;
       r.event_id(event_id);
       r.requester("cinefleet-cli");
+      r.source(msg::EVENT_MANUAL);
+      r.time(clock.now());
       r.stamp(clock.now());
       requests.write(r);
       sent = true;

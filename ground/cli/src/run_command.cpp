@@ -5,6 +5,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <ctime>
@@ -103,6 +104,11 @@ int run_command(const RunOptions& o) {
                        {"--mission", mission_abs, "--log", out + "/mission_log.json", "--set",
                         std::string("mission_controller.schedule_events=") + (o.manual_events ? "false" : "true")}),
                   out + "/logs/mission-controller.log");
+  // The event detector only has work when the mission has an `auto` event.
+  if (std::any_of(mission.events.begin(), mission.events.end(), [](const EventSpec& e) { return e.automatic; })) {
+    started = started && group.spawn("event-detector", args("event-detector", {"--mission", mission_abs}),
+                                     out + "/logs/event-detector.log");
+  }
   for (const auto& d : mission.drones) {
     for (const std::string exe : {"ual", "target-tracker", "shot-executor", "scheduler"}) {
       started = started &&

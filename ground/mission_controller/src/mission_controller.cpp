@@ -53,18 +53,25 @@ void MissionController::start(double now, ControllerOutputs& out) {
   set_state(MissionState::Running, "plans sent to " + std::to_string(plan_.plans.size()) + " drones", out);
 }
 
-void MissionController::raise(const std::string& id, double now, EventSource source, ControllerOutputs& out) {
-  const MissionEvent e{id, now, source};
+void MissionController::raise(const std::string& id, double time, EventSource source, ControllerOutputs& out) {
+  const MissionEvent e{id, time, source};
   raised_.push_back(e);
   out.events.push_back(e);
   out.status_changed = true;
 }
 
-void MissionController::request_event(const std::string& event_id, const std::string& requester, double now,
+void MissionController::request_event(const MissionEvent& request, const std::string& requester, double now,
                                       ControllerOutputs& out) {
-  if (!mission_.event(event_id)) {
+  const std::string& event_id = request.id;
+  const EventSpec* spec = mission_.event(event_id);
+  if (spec == nullptr) {
     out.notices.push_back("event request '" + event_id + "' from " + requester +
                           " refused: the mission has no such event");
+    return;
+  }
+  if (request.source == EventSource::Auto && !spec->automatic) {
+    out.notices.push_back("auto event request '" + event_id + "' from " + requester +
+                          " refused: the mission triggers it manually");
     return;
   }
   const auto it = std::find_if(raised_.begin(), raised_.end(), [&](const MissionEvent& e) { return e.id == event_id; });
@@ -73,7 +80,9 @@ void MissionController::request_event(const std::string& event_id, const std::st
                           ": not raised again");
     return;
   }
-  raise(event_id, now, EventSource::Manual, out);
+  const bool automatic = request.source == EventSource::Auto;
+  const double time = automatic && std::isfinite(request.time) ? std::min(request.time, now) : now;
+  raise(event_id, time, automatic ? EventSource::Auto : EventSource::Manual, out);
 }
 
 void MissionController::on_scheduler_status(const std::string& drone, SchedulerState state, const std::string& reason,

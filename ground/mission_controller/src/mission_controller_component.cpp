@@ -30,7 +30,8 @@ Status MissionControllerComponent::configure() {
   event_request_in_ = std::make_unique<Reader<msg::EventRequest>>(
       p, topics::event_request, loop, [this, run](const msg::EventRequest& m) {
         run([&](ControllerOutputs& out) {
-          controller_->request_event(m.event_id(), m.requester(), ctx_.clock.now(), out);
+          controller_->request_event({m.event_id(), m.time(), convert::from_msg(m.source())}, m.requester(),
+                                     ctx_.clock.now(), out);
         });
       });
   scheduler_status_in_ = std::make_unique<Reader<msg::SchedulerStatus>>(

@@ -38,14 +38,39 @@ TEST(MissionController, RaisesEachEventOnceAndRefusesUnknownOnes) {
   MissionController mc(f.mission, f.plan, ControllerSettings{});
   ControllerOutputs out;
   mc.start(0.0, out);
-  mc.request_event("START_RACE", "cli", 12.5, out);
-  mc.request_event("START_RACE", "cli", 13.0, out);
-  mc.request_event("NOPE", "cli", 13.0, out);
+  mc.request_event({"START_RACE", 12.5, EventSource::Manual}, "cli", 12.5, out);
+  mc.request_event({"START_RACE", 13.0, EventSource::Manual}, "cli", 13.0, out);
+  mc.request_event({"NOPE", 13.0, EventSource::Manual}, "cli", 13.0, out);
   ASSERT_EQ(out.events.size(), 1u);
   EXPECT_DOUBLE_EQ(out.events[0].time, 12.5);
   ASSERT_EQ(out.notices.size(), 2u);
   EXPECT_NE(out.notices[0].find("already raised"), std::string::npos);
   EXPECT_NE(out.notices[1].find("the mission has no such event"), std::string::npos);
+}
+
+TEST(MissionController, AnAutoEventIsRaisedAtTheTimeItsTargetReachedThePoint) {
+  Fixture f;
+  EventSpec finish;
+  finish.id = "FINISH";
+  finish.automatic = true;
+  finish.when_target = "boat1";
+  f.mission.events.push_back(finish);
+  MissionController mc(f.mission, f.plan, ControllerSettings{true});
+  ControllerOutputs out;
+  mc.start(0.0, out);
+  mc.tick(500.0, out);  // a scheduled run never raises an auto event by its expected time
+  out = ControllerOutputs{};
+  mc.request_event({"FINISH", 41.2, EventSource::Auto}, "event-detector", 41.3, out);
+  mc.request_event({"START_RACE", 41.2, EventSource::Auto}, "event-detector", 41.3, out);  // START_RACE is manual
+  ASSERT_EQ(out.events.size(), 1u);
+  EXPECT_EQ(out.events[0].id, "FINISH");
+  EXPECT_DOUBLE_EQ(out.events[0].time, 41.2);  // when it happened, not when the request arrived
+  EXPECT_EQ(out.events[0].source, EventSource::Auto);
+  ASSERT_EQ(out.notices.size(), 1u);
+  EXPECT_NE(out.notices[0].find("triggers it manually"), std::string::npos);
+  out = ControllerOutputs{};
+  mc.request_event({"FINISH", 45.0, EventSource::Auto}, "event-detector", 45.0, out);
+  EXPECT_TRUE(out.events.empty());  // once
 }
 
 TEST(MissionController, ScheduledRunRaisesManualEventsAtTheirExpectedTime) {

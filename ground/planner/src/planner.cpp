@@ -11,19 +11,27 @@ namespace {
 // The RT of a shot as planned, for a shot expected to start at mission time `start`: the rail for
 // virtual-traj; for the modes that follow a target, where the target's route and speed say it will be
 // (from its start event's expected time): its projection on the rail (virtual-path) or itself.
+// How far along its route a target is expected at mission time t (its start event at its expected time),
+// or nothing for a target without a route (a real one: it goes where it goes).
+std::optional<double> expected_travel(const TargetSpec* t, const Mission& mission, double time) {
+  if (t == nullptr || !t->has_sim || t->route.empty()) return std::nullopt;
+  const EventSpec* e = t->start_event.empty() ? nullptr : mission.event(t->start_event);
+  const double moving_since = e ? e->expected_at : 0.0;
+  return t->speed * std::max(0.0, time - moving_since);
+}
+
 ShotSpec planned_rt(const ShotSpec& shot, const Mission& mission, double start) {
   ShotSpec s = shot;
   if (shot.rt_mode == RtMode::VirtualTraj) return s;
   const TargetSpec* t = shot.rt_target.empty() ? nullptr : mission.target(shot.rt_target);
-  if (t == nullptr || !t->has_sim || t->route.empty()) {
+  const auto expected = expected_travel(t, mission, start);
+  if (!expected) {
     if (shot.rt_mode == RtMode::ActualTarget) s.rt_path = {Vec3::Zero()};
     s.rt_speed = 0.0;
     return s;
   }
-  const EventSpec* e = t->start_event.empty() ? nullptr : mission.event(t->start_event);
-  const double moving_since = e ? e->expected_at : 0.0;
   const Rail route(t->route);
-  const double travelled = t->speed * std::max(0.0, start - moving_since);
+  const double travelled = *expected;
   s.rt_speed = t->speed;
   if (shot.rt_mode == RtMode::ActualTarget) {
     s.rt_path = route.from(travelled);
@@ -166,9 +174,14 @@ Pose shot_pose(const ShotSpec& shot, const Mission& mission, double start, doubl
   const VirtualTrajectory rt(s);
   const ShotGeometry g(s);
   const RtFrame f = rt.frame_at(tau);
-  const ShotReference ref = g.reference(f, rt.frame_at(0), tau, f.origin);
-  // What the camera films first: the ST (virtual or real: the RT), or 20 m along the pan/tilt direction.
-  const Vec3 look = shot.st_type == StType::None ? Vec3(ref.position + 20.0 * ref.camera_direction) : f.origin;
+  // What the camera films: the RT (ST virtual), or where the real ST is expected then.
+  Vec3 st = f.origin;
+  if (shot.st_type == StType::Real) {
+    const TargetSpec* t = mission.target(shot.st_target);
+    if (const auto travelled = expected_travel(t, mission, start + tau)) st = Rail(t->route).point_at(*travelled);
+  }
+  const ShotReference ref = g.reference(f, rt.frame_at(0), tau, st);
+  const Vec3 look = shot.st_type == StType::None ? Vec3(ref.position + 20.0 * ref.camera_direction) : st;
   return {ref.position, ref.yaw, look};
 }
 

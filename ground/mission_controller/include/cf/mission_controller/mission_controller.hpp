@@ -43,7 +43,9 @@ class MissionController {
   MissionController(Mission mission, planner::MissionPlan plan, const ControllerSettings& settings);
 
   void start(double now, ControllerOutputs& out);
-  void request_event(const std::string& event_id, const std::string& requester, double now, ControllerOutputs& out);
+  // A manual request raises its event now; the event detector's (auto) at the time the target reached
+  // the point (never in the future). Either way once: a repeated request is refused with a notice.
+  void request_event(const MissionEvent& request, const std::string& requester, double now, ControllerOutputs& out);
   void on_scheduler_status(const std::string& drone, SchedulerState state, const std::string& reason, double now,
                            ControllerOutputs& out);
   void on_action_status(const ActionReport& record, double now, ControllerOutputs& out);
@@ -60,7 +62,7 @@ class MissionController {
   [[nodiscard]] nlohmann::json log() const;
 
  private:
-  void raise(const std::string& id, double now, EventSource source, ControllerOutputs& out);
+  void raise(const std::string& id, double time, EventSource source, ControllerOutputs& out);
   void set_state(MissionState s, std::string message, ControllerOutputs& out);
   Mission mission_;
   planner::MissionPlan plan_;
