@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cf/common/target_motion.hpp"
 #include "cf/common/yaml_reader.hpp"
 
 namespace cf {
@@ -241,7 +242,18 @@ class Loader {
       MapReader s(ctx_, sim, r.child_path("sim"));
       if (!s.valid()) return;
       t.has_sim = true;
-      t.route = positions_key(s, "route", true).value_or(std::vector<Vec3>{});
+      if (const auto track = s.string_or("track", ""); track && !track->empty()) {
+        // Relative to the mission file, as a user moving the two together expects.
+        const std::filesystem::path file = std::filesystem::path(ctx_.file()).parent_path() / *track;
+        t.track_file = file.lexically_normal().string();
+        t.lines["sim.track"] = s.line_of("track");
+        if (!std::filesystem::is_regular_file(file)) {
+          s.error("track", "cannot read the track file '" + t.track_file + "'");
+        } else {
+          t.track = read_track_csv(t.track_file, *frame_, s.child_path("track"), ctx_.diagnostics());
+        }
+      }
+      t.route = positions_key(s, "route", t.track_file.empty()).value_or(std::vector<Vec3>{});
       t.lines["sim.route"] = s.line_of("route");
       t.speed = s.number_or("speed", 0.0).value_or(0.0);
       t.lines["sim.speed"] = s.line_of("speed");

@@ -65,7 +65,11 @@ class RuleChecker {
       const auto& t = m_.targets[i];
       const auto p = "targets[" + std::to_string(i) + "].sim.";
       if (!t.has_sim) continue;
-      if (t.route.empty()) add(line(t, "sim.route"), p + "route", "needs at least one point");
+      if (!t.track_file.empty()) {
+        if (!t.route.empty()) add(line(t, "sim.route"), p + "route", "give a route or a track, not both");
+        continue;
+      }
+      if (t.route.empty()) add(line(t, "sim.route"), p + "route", "needs at least one point (or a track)");
       if (t.route.size() >= 2 && t.speed <= 0)
         add(line(t, "sim.speed"), p + "speed", "must be > 0 for a route of two or more points");
       if (t.gps_noise < 0) add(line(t, "sim.gps_noise"), p + "gps_noise", "must be >= 0");
@@ -229,6 +233,10 @@ class RuleChecker {
       for (std::size_t k = 0; k < m_.targets[i].route.size(); ++k) {
         inside(m_.targets[i].route[k], line(m_.targets[i], "sim.route"),
                "targets[" + std::to_string(i) + "].sim.route[" + std::to_string(k) + "]");
+      }
+      for (std::size_t k = 0; k < m_.targets[i].track.size(); ++k) {
+        inside(m_.targets[i].track[k].position, line(m_.targets[i], "sim.track"),
+               "targets[" + std::to_string(i) + "].sim.track (row " + std::to_string(k + 1) + ")");
       }
     }
     for (std::size_t i = 0; i < m_.map.landing_sites.size(); ++i) {

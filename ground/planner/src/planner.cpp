@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "cf/common/shot_geometry.hpp"
+#include "cf/common/target_motion.hpp"
 
 namespace cf::planner {
 namespace {
@@ -11,33 +12,32 @@ namespace {
 // The RT of a shot as planned, for a shot expected to start at mission time `start`: the rail for
 // virtual-traj; for the modes that follow a target, where the target's route and speed say it will be
 // (from its start event's expected time): its projection on the rail (virtual-path) or itself.
-// How far along its route a target is expected at mission time t (its start event at its expected time),
-// or nothing for a target without a route (a real one: it goes where it goes).
-std::optional<double> expected_travel(const TargetSpec* t, const Mission& mission, double time) {
-  if (t == nullptr || !t->has_sim || t->route.empty()) return std::nullopt;
+// How long a target is expected to have been moving at mission time t (its start event at its expected
+// time), or nothing for a target with neither route nor track (a real one: it goes where it goes).
+std::optional<double> expected_moving_for(const TargetSpec* t, const Mission& mission, double time) {
+  if (t == nullptr || !t->has_sim || (t->route.empty() && t->track.empty())) return std::nullopt;
   const EventSpec* e = t->start_event.empty() ? nullptr : mission.event(t->start_event);
   const double moving_since = e ? e->expected_at : 0.0;
-  return t->speed * std::max(0.0, time - moving_since);
+  return std::max(0.0, time - moving_since);
 }
 
 ShotSpec planned_rt(const ShotSpec& shot, const Mission& mission, double start) {
   ShotSpec s = shot;
   if (shot.rt_mode == RtMode::VirtualTraj) return s;
   const TargetSpec* t = shot.rt_target.empty() ? nullptr : mission.target(shot.rt_target);
-  const auto expected = expected_travel(t, mission, start);
-  if (!expected) {
+  const auto since = expected_moving_for(t, mission, start);
+  if (!since) {
     if (shot.rt_mode == RtMode::ActualTarget) s.rt_path = {Vec3::Zero()};
     s.rt_speed = 0.0;
     return s;
   }
-  const Rail route(t->route);
-  const double travelled = *expected;
-  s.rt_speed = t->speed;
+  const TargetMotion motion(*t);
+  s.rt_speed = motion.mean_speed();
   if (shot.rt_mode == RtMode::ActualTarget) {
-    s.rt_path = route.from(travelled);
+    s.rt_path = motion.path_from(*since);
   } else {
     const Rail rail(shot.rt_path);
-    s.rt_path = rail.from(rail.project(route.point_at(travelled)));
+    s.rt_path = rail.from(rail.project(motion.position(*since)));
   }
   return s;
 }
@@ -178,7 +178,7 @@ Pose shot_pose(const ShotSpec& shot, const Mission& mission, double start, doubl
   Vec3 st = f.origin;
   if (shot.st_type == StType::Real) {
     const TargetSpec* t = mission.target(shot.st_target);
-    if (const auto travelled = expected_travel(t, mission, start + tau)) st = Rail(t->route).point_at(*travelled);
+    if (const auto since = expected_moving_for(t, mission, start + tau)) st = TargetMotion(*t).position(*since);
   }
   const ShotReference ref = g.reference(f, rt.frame_at(0), tau, st);
   const Vec3 look = shot.st_type == StType::None ? Vec3(ref.position + 20.0 * ref.camera_direction) : st;

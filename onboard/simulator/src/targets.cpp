@@ -2,7 +2,7 @@
 
 namespace cf::sim {
 
-TargetModel::TargetModel(const TargetSpec& spec) : spec_(spec), route_(spec.route) {
+TargetModel::TargetModel(const TargetSpec& spec) : spec_(spec), motion_(spec) {
   if (spec.start_event.empty()) start_ = 0.0;
 }
 
@@ -11,16 +11,11 @@ void TargetModel::start(double t) {
 }
 
 Vec3 TargetModel::position(double t) const {
-  if (route_.empty()) return Vec3::Zero();
-  const double travelled = start_ >= 0 && t > start_ ? spec_.speed * (t - start_) : 0.0;
-  return route_.point_at(travelled);
+  return motion_.position(start_ >= 0 ? t - start_ : 0.0);
 }
 
 Vec3 TargetModel::velocity(double t) const {
-  if (start_ < 0 || t <= start_ || route_.points().size() < 2) return Vec3::Zero();
-  const double s = spec_.speed * (t - start_);
-  if (s >= route_.length()) return Vec3::Zero();
-  return spec_.speed * route_.tangent_at(s);
+  return start_ >= 0 ? motion_.velocity(t - start_) : Vec3::Zero();
 }
 
 GpsDevice::GpsDevice(double rate, double delay, double sigma, unsigned seed)

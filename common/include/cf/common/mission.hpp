@@ -59,12 +59,20 @@ struct DroneSpec {
   std::map<std::string, int> lines;  // line of each key that later rules refer to
 };
 
+// A row of a recorded target track, in the mission's local frame.
+struct TrackPoint {
+  double t = 0.0;  // seconds from the track's first row
+  Vec3 position = Vec3::Zero();
+};
+
 struct TargetSpec {
   std::string id;
   TargetSource source = TargetSource::Gps;
   bool has_sim = false;
   std::vector<Vec3> route;
   double speed = 0.0;
+  std::string track_file;          // sim.track: a recorded track instead of route + speed
+  std::vector<TrackPoint> track;
   std::string start_event;  // empty: moves from mission start
   double gps_noise = 1.0;
   int line = 0;

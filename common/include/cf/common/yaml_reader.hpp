@@ -18,6 +18,8 @@ class YamlContext {
   void error(const YAML::Node& at, const std::string& path, const std::string& message);
   void error_line(int line, const std::string& path, const std::string& message);
   [[nodiscard]] const std::string& file() const { return file_; }
+  // For errors found in a file the YAML refers to (a track CSV): they name that file.
+  [[nodiscard]] Diagnostics& diagnostics() { return diags_; }
   static int line_of(const YAML::Node& n) { return n.Mark().line + 1; }
 
  private:

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "cf/common/mission.hpp"
-#include "cf/common/rail.hpp"
+#include "cf/common/target_motion.hpp"
 
 namespace cf::sim {
 
@@ -20,7 +20,7 @@ class TargetModel {
 
  private:
   TargetSpec spec_;
-  Rail route_;
+  TargetMotion motion_;
   double start_ = -1.0;
 };
 

@@ -1,0 +1,37 @@
+#pragma once
+// How a simulated target moves once it starts: along its `route` at its `speed`, or along a recorded
+// `track` (a real GPS log: times relative to its first row, linear between rows, still after the last).
+// The simulator moves its targets with it; the planner predicts where they will be with it.
+#include <string>
+#include <vector>
+
+#include "cf/common/diagnostics.hpp"
+#include "cf/common/geodesy.hpp"
+#include "cf/common/mission.hpp"
+#include "cf/common/rail.hpp"
+
+namespace cf {
+
+class TargetMotion {
+ public:
+  explicit TargetMotion(const TargetSpec& spec);
+  // `since`: seconds since the target started moving (<= 0: at its first point).
+  [[nodiscard]] Vec3 position(double since) const;
+  [[nodiscard]] Vec3 velocity(double since) const;
+  // Where it goes from `since` on (first point: position(since)), and its mean speed along it.
+  [[nodiscard]] std::vector<Vec3> path_from(double since) const;
+  [[nodiscard]] double mean_speed() const;
+
+ private:
+  std::vector<TrackPoint> track_;
+  Rail route_;
+  double speed_;
+};
+
+// Reads a track CSV: rows "time,lat,lon,alt" (seconds, degrees, degrees, metres; a first row that is not
+// numbers is a header; '#' starts a comment), times strictly increasing, at least two rows. Positions
+// come out in the mission's local frame. Errors name the CSV file, its line and `key_path`.
+std::vector<TrackPoint> read_track_csv(const std::string& path, const LocalFrame& frame, const std::string& key_path,
+                                       Diagnostics& diags);
+
+}  // namespace cf
