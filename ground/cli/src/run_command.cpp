@@ -109,10 +109,19 @@ int run_command(const RunOptions& o) {
     started = started && group.spawn("event-detector", args("event-detector", {"--mission", mission_abs}),
                                      out + "/logs/event-detector.log");
   }
+  // Camera images are rendered and searched only when a target is to be seen (source visual or gps+visual).
+  const bool vision = std::any_of(mission.targets.begin(), mission.targets.end(),
+                                  [](const TargetSpec& t) { return t.source != TargetSource::Gps; });
   for (const auto& d : mission.drones) {
     for (const std::string exe : {"ual", "target-tracker", "shot-executor", "scheduler"}) {
       started = started &&
                 group.spawn(exe + "-" + d.id, args(exe, {"--drone", d.id}), out + "/logs/" + exe + "-" + d.id + ".log");
+    }
+    if (vision) {
+      started = started &&
+                group.spawn("visual-detector-" + d.id,
+                            args("visual-detector", {"--drone", d.id, "--snapshot", out + "/camera-" + d.id + ".png"}),
+                            out + "/logs/visual-detector-" + d.id + ".log");
     }
   }
   std::cout << "cinefleet run: mission " << mission.id << " on DDS domain " << domain << ", speed " << o.speed << "x, "

@@ -30,3 +30,6 @@ simulator:
   gps:
     rate: 10                # target GPS fixes per second
     delay: 0.1              # seconds from fix to delivery
+  camera:
+    image_rate: 10          # rendered camera images per second and drone (only while a reader is matched)
+    jpeg_quality: 85

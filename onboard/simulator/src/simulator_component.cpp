@@ -1,6 +1,9 @@
 #include "simulator_component.hpp"
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "cf/components/convert.hpp"
+#include "cf/simulator/camera_renderer.hpp"
 
 namespace cf::sim {
 
@@ -35,6 +38,8 @@ Status SimulatorComponent::configure() {
   s.gimbal_command_timeout = r.get<double>("simulator.gimbal.command_timeout");
   s.gps_rate = r.get<double>("simulator.gps.rate");
   s.gps_delay = r.get<double>("simulator.gps.delay");
+  image_period_ = 1.0 / r.get<double>("simulator.camera.image_rate");
+  jpeg_quality_ = r.get<int>("simulator.camera.jpeg_quality");
   if (auto st = r.status(); !st) return st;
   world_ = std::make_unique<SimWorld>(mission_, s);
   truth_ = std::make_unique<TruthRecorder>(truth_dir_);
@@ -66,10 +71,11 @@ Status SimulatorComponent::configure() {
   gimbal_state_out_ = std::make_unique<Writer<msg::GimbalState>>(p, topics::gimbal_state);
   camera_state_out_ = std::make_unique<Writer<msg::CameraState>>(p, topics::camera_state);
   target_measurement_out_ = std::make_unique<Writer<msg::TargetMeasurement>>(p, topics::target_measurement);
+  camera_image_out_ = std::make_unique<Writer<msg::CameraImage>>(p, topics::camera_image);
   for (const Status& st :
        {autopilot_command_in_->status(), autopilot_setpoint_in_->status(), gimbal_command_in_->status(),
         camera_command_in_->status(), event_in_->status(), autopilot_state_out_->status(), gimbal_state_out_->status(),
-        camera_state_out_->status(), target_measurement_out_->status()}) {
+        camera_state_out_->status(), target_measurement_out_->status(), camera_image_out_->status()}) {
     if (!st) return st;
   }
   return {};
@@ -81,6 +87,7 @@ Status SimulatorComponent::activate() {
   ctx_.loop.every(state_period_, [this] { publish_state(); });
   ctx_.loop.every(truth_period_, [this] { truth_->record(ctx_.clock.now(), *world_); });
   ctx_.loop.every(1.0, [this] { truth_->flush(); });
+  ctx_.loop.every(image_period_, [this] { publish_images(); });
   return {};
 }
 
@@ -122,6 +129,37 @@ void SimulatorComponent::publish_state() {
     g.rate(convert::to_msg(d->gimbal.rate()));
     g.at_limit(d->gimbal.at_limit());
     gimbal_state_out_->write(g);
+  }
+}
+
+void SimulatorComponent::publish_images() {
+  if (camera_image_out_->matched() == 0) return;  // rendering costs; nobody looks
+  const double now = ctx_.clock.now();
+  std::vector<TargetAppearance> targets;
+  for (std::size_t i = 0; i < world_->targets().size(); ++i) {
+    targets.push_back({world_->targets()[i].position(now), 1.0, target_colour(i)});
+  }
+  std::vector<uchar> jpeg;
+  for (auto& d : world_->drones()) {
+    const CameraIntrinsics k = intrinsics_for_zoom(d->camera.zoom);
+    const Mat3 camera = d->gimbal.camera();
+    const Vec3 position = d->model.position();
+    const cv::Mat view = render_view(k, camera, position, targets);
+    cv::imencode(".jpg", view, jpeg, {cv::IMWRITE_JPEG_QUALITY, jpeg_quality_});
+    msg::CameraImage m;
+    m.drone_id(d->id);
+    m.stamp(now);
+    m.intrinsics().width(static_cast<std::uint32_t>(k.width));
+    m.intrinsics().height(static_cast<std::uint32_t>(k.height));
+    m.intrinsics().fx(k.fx);
+    m.intrinsics().fy(k.fy);
+    m.intrinsics().cx(k.cx);
+    m.intrinsics().cy(k.cy);
+    m.pose().attitude(convert::to_msg(Quat(camera)));
+    m.pose().position(convert::to_msg(position));
+    m.encoding("jpeg");
+    m.data(std::vector<std::uint8_t>(jpeg.begin(), jpeg.end()));
+    camera_image_out_->write(m);
   }
 }
 

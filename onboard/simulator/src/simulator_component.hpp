@@ -22,6 +22,7 @@ class SimulatorComponent final : public Component {
  private:
   void physics_step();
   void publish_state();
+  void publish_images();
   void on_autopilot_command(const msg::VehicleCommand& c);
   void on_camera_command(const msg::CameraCommand& c);
 
@@ -34,6 +35,8 @@ class SimulatorComponent final : public Component {
   double physics_dt_ = 0.01;
   double state_period_ = 0.02;
   double truth_period_ = 0.02;
+  double image_period_ = 0.1;
+  int jpeg_quality_ = 85;
   double last_step_ = 0.0;
   std::uint64_t fix_seq_ = 0;
 
@@ -48,6 +51,7 @@ class SimulatorComponent final : public Component {
   std::unique_ptr<Writer<msg::GimbalState>> gimbal_state_out_;
   std::unique_ptr<Writer<msg::CameraState>> camera_state_out_;
   std::unique_ptr<Writer<msg::TargetMeasurement>> target_measurement_out_;
+  std::unique_ptr<Writer<msg::CameraImage>> camera_image_out_;  // rendered only while someone reads
 };
 
 }  // namespace cf::sim

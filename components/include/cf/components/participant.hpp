@@ -74,6 +74,7 @@ class Participant {
 #include "cinefleet/msg/statusPubSubTypes.h"
 #include "cinefleet/msg/targetPubSubTypes.h"
 #include "cinefleet/msg/vehiclePubSubTypes.h"
+#include "cinefleet/msg/visionPubSubTypes.h"
 
 namespace cf {
 CF_BIND_MSG(Plan)
@@ -95,4 +96,6 @@ CF_BIND_MSG(ExecutorCommand)
 CF_BIND_MSG(ExecutorStatus)
 CF_BIND_MSG(GimbalCommand)
 CF_BIND_MSG(GimbalState)
+CF_BIND_MSG(CameraImage)
+CF_BIND_MSG(ImageDetections)
 }  // namespace cf

@@ -11,6 +11,7 @@
 #include "cinefleet/msg/status.h"
 #include "cinefleet/msg/target.h"
 #include "cinefleet/msg/vehicle.h"
+#include "cinefleet/msg/vision.h"
 
 namespace cf {
 
@@ -29,6 +30,7 @@ inline constexpr std::string_view kMissionState = "mission_state";
 inline constexpr std::string_view kCommand = "command";
 inline constexpr std::string_view kTelemetry = "telemetry";
 inline constexpr std::string_view kOnboardStream = "onboard_stream";
+inline constexpr std::string_view kImageStream = "image_stream";
 }  // namespace qos
 
 namespace topics {
@@ -71,6 +73,10 @@ inline constexpr TopicSpec<msg::GimbalCommand> gimbal_command{"onboard/gimbal_co
                                                               "inertial angular rates"};
 inline constexpr TopicSpec<msg::GimbalState> gimbal_state{"onboard/gimbal_state", qos::kOnboardStream,
                                                           "camera attitude and joints"};
+inline constexpr TopicSpec<msg::CameraImage> camera_image{"onboard/camera_image", qos::kImageStream,
+                                                          "camera images (JPEG), 10 Hz"};
+inline constexpr TopicSpec<msg::ImageDetections> image_detections{"onboard/image_detections", qos::kOnboardStream,
+                                                                  "target-like blobs in each image"};
 inline constexpr TopicSpec<msg::CameraCommand> camera_command{"onboard/camera_command", qos::kMissionState,
                                                               "camera settings"};
 // Vehicle layer <-> autopilot (the simulator's, in simulation).
