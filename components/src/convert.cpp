@@ -51,6 +51,7 @@ CF_SAME_ORDER_ENUM(ActionState, ActionState, Cancelled, ACTION_CANCELLED)
 CF_SAME_ORDER_ENUM(SchedulerState, SchedulerState, Emergency, SCHEDULER_EMERGENCY)
 CF_SAME_ORDER_ENUM(FlightState, FlightState, Emergency, FLIGHT_EMERGENCY)
 CF_SAME_ORDER_ENUM(EventSource, EventSource, Scheduled, EVENT_SCHEDULED)
+CF_SAME_ORDER_ENUM(TargetSource, TargetSource, GpsVisual, TARGET_GPS_VISUAL)
 #undef CF_SAME_ORDER_ENUM
 
 static_assert(static_cast<int>(ShotType::Orbit) == static_cast<int>(msg::SHOT_ORBIT));
@@ -140,6 +141,7 @@ msg::Plan to_msg(const DronePlan& plan) {
       sh.rt_heading_deg(s.rt_heading_deg);
       sh.st_type(same_order<msg::StType>(s.st_type));
       sh.st_id(s.st_target);
+      sh.st_source(to_msg(s.st_source));
       sh.params(params_to_msg(s.params));
       ma.shooting(sh);
     }
@@ -183,6 +185,7 @@ DronePlan from_msg(const msg::Plan& m) {
       s.rt_heading_deg = sh.rt_heading_deg();
       s.st_type = same_order<StType>(sh.st_type());
       s.st_target = sh.st_id();
+      s.st_source = from_msg(sh.st_source());
       s.params = params_from_msg(sh.params());
     }
     plan.actions.push_back(a);

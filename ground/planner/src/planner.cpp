@@ -308,6 +308,7 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
         PlannedAction* a = add(ActionKind::Shoot, shot.id, {}, std::nullopt, t, t + shot.duration);
         a->shot = shot;
         a->run_up = run_up;
+        if (const TargetSpec* st = mission.target(shot.st_target)) a->shot.st_source = st->source;
         if (k > 0) a->shot.start_event.clear();  // chained: starts when the previous one ends
         a->shot.after.clear();
         const double fastest = max_reference_speed(shot, mission, t);

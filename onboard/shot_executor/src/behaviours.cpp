@@ -182,6 +182,35 @@ std::optional<RtFrame> ShootingBehaviour::raw_rt(double tau, double now, const I
   return std::nullopt;
 }
 
+std::optional<Vec3> ShootingBehaviour::visual_line_of_sight(const std::optional<Vec3>& gps_point, double now,
+                                                            const Inputs& in) const {
+  if (shot_.st_type != StType::Real || shot_.st_source == TargetSource::Gps || in.vision == nullptr)
+    return std::nullopt;
+  if (now - in.vision->stamp > s_.vision_timeout) return std::nullopt;  // the target is not (or no longer) seen
+  const VisualBlob* best = nullptr;
+  if (gps_point) {
+    // GPS to find the target in the image: the blob nearest the estimate's direction, within the gate.
+    const Vec3 gps_los = *gps_point - in.vehicle.position;
+    double nearest = s_.vision_gate;
+    for (const auto& b : in.vision->blobs) {
+      const double off = angle_between(b.line_of_sight, gps_los);
+      if (b.confidence >= s_.vision_min_confidence && off < nearest) {
+        nearest = off;
+        best = &b;
+      }
+    }
+  } else if (shot_.st_source == TargetSource::Visual) {
+    for (const auto& b : in.vision->blobs) {  // largest first: the first confident one
+      if (b.confidence >= s_.vision_min_confidence) {
+        best = &b;
+        break;
+      }
+    }
+  }
+  if (best == nullptr) return std::nullopt;
+  return best->line_of_sight;
+}
+
 std::optional<Vec3> ShootingBehaviour::shooting_target(const RtFrame& frame, double now, const Inputs& in) {
   switch (shot_.st_type) {
     case StType::None:
@@ -252,11 +281,14 @@ BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, 
     frame = trailer_.update(origin, velocity, exact ? dt * clock.rate : dt);
   }
   const auto st_point = shooting_target(frame, now, in);
-  if (shot_.st_type == StType::Real && !st_point) {
+  const auto seen = visual_line_of_sight(st_point, now, in);
+  if (shot_.st_type == StType::Real && !st_point && !seen) {
     return {Progress::Failed,
             "shot " + shot_.id + " lost its shooting target '" + shot_.st_target + "': " + target_problem_};
   }
   ShotReference ref = geometry_.reference(frame, start_frame_, clock.tau, st_point);
+  // Vision points the camera where the target is seen; the GPS estimate only finds it in the image.
+  if (seen) ref.camera_direction = *seen;
   // On a rail every motion of the reference runs on the shot clock (still while holding).
   if (exact) ref.velocity *= clock.rate;
   const double yaw_rate_ff = has_last_yaw_ && dt > 0 ? wrap_angle(ref.yaw - last_yaw_ref_) / dt : 0.0;

@@ -71,6 +71,9 @@ Status ShotExecutorComponent::configure() {
   if (!white_balance) return make_error(white_balance.error().message);
   s.white_balance = *white_balance;
   s.target_hold_time = r.get<double>("shot_executor.target_hold_time");
+  s.vision_timeout = r.get<double>("shot_executor.vision.timeout");
+  s.vision_gate = deg2rad(r.get<double>("shot_executor.vision.gate_deg"));
+  s.vision_min_confidence = r.get<double>("shot_executor.vision.min_confidence");
   s.tracking.kp = r.get<double>("shot_executor.tracking.kp");
   s.tracking.kp_z = r.get<double>("shot_executor.tracking.kp_z");
   s.tracking.max_speed = r.get<double>("shot_executor.tracking.max_speed");
@@ -115,6 +118,26 @@ Status ShotExecutorComponent::configure() {
         has_gimbal_ = true;
       },
       [](const auto& g) { return convert::check(g); });
+  image_detections_in_ = std::make_unique<Reader<msg::ImageDetections>>(
+      p, topics::image_detections, loop,
+      [this](const msg::ImageDetections& d) {
+        if (d.drone_id() != drone_id_) return;
+        const auto& k = d.intrinsics();
+        const Mat3 camera = convert::from_msg(d.pose().attitude()).normalized().toRotationMatrix();
+        VisualFix fix;
+        fix.stamp = d.stamp();
+        for (const auto& b : d.blobs()) {
+          const Vec3 ray(1.0, (k.cx() - b.u()) / k.fx(), (k.cy() - b.v()) / k.fy());
+          fix.blobs.push_back({(camera * ray).normalized(), b.confidence(), b.area()});
+        }
+        vision_ = std::move(fix);
+      },
+      [](const msg::ImageDetections& d) {
+        const auto& k = d.intrinsics();
+        return k.fx() > 0 && k.fy() > 0 && std::isfinite(k.cx()) && std::isfinite(k.cy())
+                   ? std::string()
+                   : std::string("bad intrinsics");
+      });
   target_estimate_in_ = std::make_unique<Reader<msg::TargetEstimate>>(
       p, topics::target_estimate, loop,
       [this](const msg::TargetEstimate& e) {
@@ -133,10 +156,10 @@ Status ShotExecutorComponent::configure() {
   gimbal_command_out_ = std::make_unique<Writer<msg::GimbalCommand>>(p, topics::gimbal_command);
   camera_command_out_ = std::make_unique<Writer<msg::CameraCommand>>(p, topics::camera_command);
   executor_status_out_ = std::make_unique<Writer<msg::ExecutorStatus>>(p, topics::executor_status);
-  for (const Status& st :
-       {executor_command_in_->status(), vehicle_state_in_->status(), gimbal_state_in_->status(),
-        vehicle_command_out_->status(), velocity_setpoint_out_->status(), gimbal_command_out_->status(),
-        camera_command_out_->status(), executor_status_out_->status()}) {
+  for (const Status& st : {executor_command_in_->status(), vehicle_state_in_->status(), gimbal_state_in_->status(),
+                           vehicle_command_out_->status(), velocity_setpoint_out_->status(),
+                           gimbal_command_out_->status(), camera_command_out_->status(), executor_status_out_->status(),
+                           target_estimate_in_->status(), image_detections_in_->status()}) {
     if (!st) return st;
   }
   return {};
@@ -148,7 +171,7 @@ Status ShotExecutorComponent::activate() {
 }
 
 Inputs ShotExecutorComponent::inputs() const {
-  return Inputs{*vehicle_, camera_, targets_, gimbal_at_limit_, has_gimbal_};
+  return Inputs{*vehicle_, camera_, targets_, gimbal_at_limit_, has_gimbal_, vision_ ? &*vision_ : nullptr};
 }
 
 void ShotExecutorComponent::take_pending_order() {

@@ -34,12 +34,14 @@ class ShotExecutorComponent final : public Component {
   bool gimbal_at_limit_ = false;
   std::uint64_t seq_ = 0;
   TargetTracks targets_;
+  std::optional<VisualFix> vision_;  // the latest image's blobs, once a visual detector reports
 
   // Reads
   std::unique_ptr<Reader<msg::ExecutorCommand>> executor_command_in_;
   std::unique_ptr<Reader<msg::DroneState>> vehicle_state_in_;
   std::unique_ptr<Reader<msg::GimbalState>> gimbal_state_in_;
   std::unique_ptr<Reader<msg::TargetEstimate>> target_estimate_in_;
+  std::unique_ptr<Reader<msg::ImageDetections>> image_detections_in_;
   // Writes
   std::unique_ptr<Writer<msg::VehicleCommand>> vehicle_command_out_;
   std::unique_ptr<Writer<msg::VelocitySetpoint>> velocity_setpoint_out_;

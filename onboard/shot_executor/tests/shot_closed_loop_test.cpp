@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "cf/shot_executor/shot_executor.hpp"
 
 namespace cf::executor {
@@ -416,6 +418,108 @@ TEST(GoToBehaviour, PointsTheCameraAtTheNextShotsFirstFramingOnTheWay) {
   }
   const Vec3 los = Vec3(0, -40, 0) - veh.state.position;
   EXPECT_LT(rad2deg(angle_between(veh.camera.col(0), los)), 1.0);
+}
+
+}  // namespace
+}  // namespace cf::executor
+
+namespace cf::executor {
+namespace {
+
+// A static shot 40 m south of a boat moving east at 2 m/s from x = -20; its GPS estimate is 3 m off to
+// the east, across the line of sight (3 * cos(az) / d: 3.3 deg at the ends, 4.3 deg in the middle); the
+// camera (when `seen`) reports the true line of sight at 10 Hz, 0.1 s late. Returns the camera's pointing error (deg)
+// against the true boat, sampled every step.
+std::vector<double> point_at_boat(TargetSource source, const std::function<bool(double)>& seen) {
+  ShotExecutor exec(ExecutorSettings{});
+  LoopVehicle veh;
+  veh.state.position = Vec3(0, -40, 5);
+  veh.state.yaw = kPi / 2;
+  veh.state.flight_state = FlightState::FlyingAuto;
+  veh.camera = level_look_rotation(Vec3(0, 40, -5), kPi / 2);
+  TargetTracks tracks;
+  VisualFix vision;
+  Inputs in{veh.state, veh.camera, tracks, false, true, &vision};
+  PlannedAction action;
+  action.kind = ActionKind::Shoot;
+  action.shot.type = ShotType::Static;
+  action.shot.duration = 20;
+  action.shot.rt_path = {{0, -40, 0}};
+  action.shot.rt_heading_deg = 90;
+  action.shot.params.z_0 = 5;
+  action.shot.st_type = StType::Real;
+  action.shot.st_target = "boat";
+  action.shot.st_source = source;
+  ExecutorOutputs out;
+  const auto boat = [](double t) { return Vec3(-20 + 2 * t, 0, 0); };
+  tracks["boat"] = {boat(0) + Vec3(3, 0, 0), Vec3(2, 0, 0), 0.0, false};
+  exec.on_order({1, ExecutorOrderKind::StartShot, action, 0.0}, in, 0.0, out);
+  std::vector<double> errors;
+  const double dt = 0.02;
+  for (double t = 0; t < 20.0; t += dt) {
+    tracks["boat"] = {boat(t) + Vec3(3, 0, 0), Vec3(2, 0, 0), t, false};
+    if (seen(t) && std::fmod(t, 0.1) < dt) {
+      const double exposure = t - 0.1;
+      vision = VisualFix{exposure, {{(boat(exposure) - veh.state.position).normalized(), 0.95, 300}}};
+    }
+    out = ExecutorOutputs{};
+    exec.step(in, t, out);
+    veh.step(out, dt);
+    errors.push_back(rad2deg(angle_between(veh.camera.col(0), boat(t + dt) - veh.state.position)));
+  }
+  return errors;
+}
+
+double rms_over(const std::vector<double>& e, double from, double to) {
+  double sq = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    const double t = i * 0.02;
+    if (t >= from && t < to) {
+      sq += e[i] * e[i];
+      ++n;
+    }
+  }
+  return std::sqrt(sq / n);
+}
+
+TEST(ShotWithVision, GpsFindsTheTargetVisionPointsAtItAndGpsTakesOverWhileItIsHidden) {
+  const auto gps_only = point_at_boat(TargetSource::Gps, [](double) { return false; });
+  const auto combined = point_at_boat(TargetSource::GpsVisual, [](double t) { return t < 8.0 || t >= 10.0; });
+  EXPECT_GT(rms_over(gps_only, 2, 8), 3.3);    // the GPS bias, all the way
+  EXPECT_LT(rms_over(combined, 2, 8), 0.5);    // vision removes it
+  EXPECT_GT(rms_over(combined, 9, 10), 3.3);   // hidden 8..10 s: back on the GPS estimate
+  EXPECT_LT(rms_over(combined, 11, 20), 0.5);  // seen again: recovered within 1 s
+}
+
+TEST(ShotWithVision, ABlobFarFromTheGpsEstimateIsNotTheTarget) {
+  // Another target 30 deg away is the only blob in view: the camera stays on the GPS estimate.
+  ShotExecutor exec(ExecutorSettings{});
+  LoopVehicle veh;
+  veh.state.position = Vec3(0, -40, 5);
+  veh.state.flight_state = FlightState::FlyingAuto;
+  TargetTracks tracks{{"boat", {Vec3(0, 0, 0), Vec3::Zero(), 0.0, false}}};
+  VisualFix vision{0.0, {{Vec3(std::sin(deg2rad(30.0)), std::cos(deg2rad(30.0)), 0).normalized(), 0.99, 500}}};
+  Inputs in{veh.state, veh.camera, tracks, false, true, &vision};
+  PlannedAction action;
+  action.kind = ActionKind::Shoot;
+  action.shot.type = ShotType::Static;
+  action.shot.duration = 10;
+  action.shot.rt_path = {{0, -40, 0}};
+  action.shot.params.z_0 = 5;
+  action.shot.st_type = StType::Real;
+  action.shot.st_target = "boat";
+  action.shot.st_source = TargetSource::GpsVisual;
+  ExecutorOutputs out;
+  exec.on_order({1, ExecutorOrderKind::StartShot, action, 0.0}, in, 0.0, out);
+  for (double t = 0; t < 4.0; t += 0.02) {
+    tracks["boat"].stamp = t;
+    vision.stamp = t;
+    out = ExecutorOutputs{};
+    exec.step(in, t, out);
+    veh.step(out, 0.02);
+  }
+  EXPECT_LT(rad2deg(angle_between(veh.camera.col(0), Vec3(0, 0, 0) - veh.state.position)), 1.0);
 }
 
 }  // namespace

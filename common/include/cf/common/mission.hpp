@@ -42,6 +42,7 @@ struct ShotSpec {
   double rt_heading_deg = 0.0;
   StType st_type = StType::None;
   std::string st_target;
+  TargetSource st_source = TargetSource::Gps;  // the ST's sensing (from its target; set by the planner)
   ShotParams params;
   std::string drone;  // pin, empty when free
   int line = 0;
@@ -71,7 +72,7 @@ struct TargetSpec {
   bool has_sim = false;
   std::vector<Vec3> route;
   double speed = 0.0;
-  std::string track_file;          // sim.track: a recorded track instead of route + speed
+  std::string track_file;  // sim.track: a recorded track instead of route + speed
   std::vector<TrackPoint> track;
   std::string start_event;  // empty: moves from mission start
   double gps_noise = 1.0;

@@ -38,6 +38,8 @@ msg::FlightState to_msg(FlightState s);
 FlightState from_msg(msg::FlightState s);
 msg::EventSource to_msg(EventSource s);
 EventSource from_msg(msg::EventSource s);
+msg::TargetSource to_msg(TargetSource s);
+TargetSource from_msg(msg::TargetSource s);
 
 // Validators for readers: empty string when the sample is well-formed, else the reason to drop it.
 std::string check(const msg::Plan& plan);

@@ -48,12 +48,25 @@ struct TargetTrack {
 
 using TargetTracks = std::map<std::string, TargetTrack>;
 
+// What the visual detector saw in one image, as lines of sight: a pixel and the camera's attitude at
+// the exposure (which carries the gravity direction) are all it takes; no 3-D position (paper IV).
+struct VisualBlob {
+  Vec3 line_of_sight = Vec3::UnitX();  // unit, ENU
+  double confidence = 0.0;
+  double area = 0.0;  // pixels
+};
+struct VisualFix {
+  double stamp = -1e9;            // exposure time
+  std::vector<VisualBlob> blobs;  // largest first
+};
+
 struct Inputs {
   const VehicleState& vehicle;
   const Mat3& camera;           // camera attitude (to ENU)
   const TargetTracks& targets;  // this drone's estimates of the actual targets
   bool gimbal_at_limit = false;
   bool has_gimbal = false;
+  const VisualFix* vision = nullptr;  // the latest image's detections, if a detector runs
 };
 
 enum class Progress { Running, Done, Failed };

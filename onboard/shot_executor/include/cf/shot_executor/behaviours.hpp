@@ -17,7 +17,10 @@ struct ExecutorSettings {
   double navigation_timeout_margin = 30.0;  // s beyond the expected travel time
   std::uint32_t iso = 100;
   WhiteBalance white_balance = WhiteBalance::Auto;  // the day's light, set per host (auto: the camera's)
-  double target_hold_time = 3.0;                    // s a shot keeps the last good estimate of a lost target
+  double vision_timeout = 0.5;                      // s: a detection older than this no longer points the camera
+  double vision_gate = deg2rad(8.0);                // a blob this far from the GPS estimate's direction is not the ST
+  double vision_min_confidence = 0.5;
+  double target_hold_time = 3.0;  // s a shot keeps the last good estimate of a lost target
 };
 
 // Take-off to the action's waypoint altitude, via the vehicle layer.
@@ -88,6 +91,9 @@ class ShootingBehaviour final : public Behaviour {
   [[nodiscard]] std::optional<RtFrame> raw_rt(double tau, double now, const Inputs& in);
   [[nodiscard]] std::optional<TargetTrack> target(const std::string& id, double now, const Inputs& in);
   [[nodiscard]] std::optional<Vec3> shooting_target(const RtFrame& frame, double now, const Inputs& in);
+  // A real ST sensed by the camera: the line of sight to its blob in the latest image, if fresh.
+  [[nodiscard]] std::optional<Vec3> visual_line_of_sight(const std::optional<Vec3>& gps_point, double now,
+                                                         const Inputs& in) const;
   ShotSpec shot_;
   std::string action_id_;
   std::optional<double> start_time_;
