@@ -93,6 +93,7 @@ cv::Mat render_view(const CameraIntrinsics& k, const Mat3& camera, const Vec3& p
   }
   // Targets, far ones first: a disc facing the camera, radius in pixels from its distance.
   std::vector<const TargetAppearance*> order;
+  order.reserve(targets.size());
   for (const auto& t : targets) order.push_back(&t);
   std::sort(order.begin(), order.end(), [&](const auto* a, const auto* b) {
     return (a->position - position).squaredNorm() > (b->position - position).squaredNorm();
