@@ -43,6 +43,16 @@ TEST_P(PaperMission, CompletesWithEveryShotDone) {
     EXPECT_EQ(s["status"], "done") << s["id"];
     EXPECT_LT(s["position_error_rms_settled_m"].get<double>(), 2.0) << s["id"];
   }
+  if (GetParam() == "regatta") {
+    // The leaders are seen by GPS and camera: vision keeps them in the middle of the frame (issue 4:
+    // the central third in >= 95 % of the frames, from ground truth). Pointing RMS measured 0.53 deg on
+    // an idle machine against 1.42 deg on GPS alone, but 1.15-1.85 deg with two missions and a build
+    // sharing the 2 cores, so it is not asserted here.
+    const auto& shots = report["shots"];
+    const auto flyby = std::find_if(shots.begin(), shots.end(), [](const auto& s) { return s["id"] == "boats-flyby"; });
+    ASSERT_NE(flyby, shots.end());
+    EXPECT_GE((*flyby)["st_in_central_third"].get<double>(), 0.95);
+  }
   if (GetParam() == "rowing") {
     // FINISH_LINE is `auto`: the event detector raised it from the boat's estimate, at the time the boat
     // truly reached the line (within 0.5 s: the estimate's along-track error at 3 m/s), and the

@@ -1,5 +1,6 @@
 #include <algorithm>
 
+#include "cf/common/camera_model.hpp"
 #include "cf/common/shot_geometry.hpp"
 #include "cf/common/trailer_reference.hpp"
 #include "cf/report/report.hpp"
@@ -75,7 +76,8 @@ ShotMetrics shot_metrics(const ShotSpec& shot, const std::vector<DroneSample>& d
   IdealRt rt(shot, truth);
   const RtFrame start_frame = rt.at(start, 0.0);
   double pos_sq = 0, pos_settled_sq = 0, point_sq = 0, point_settled_sq = 0, jerk_sq = 0, rate_sq = 0;
-  std::size_t settled = 0, jerks = 0;
+  std::size_t settled = 0, jerks = 0, framed = 0, central = 0;
+  const CameraIntrinsics lens = intrinsics_for_zoom(framing_zoom(shot.framing));
   const DroneSample* prev = nullptr;
   for (const auto& s : drone) {
     if (s.t < start || s.t > end) continue;
@@ -98,6 +100,11 @@ ShotMetrics shot_metrics(const ShotSpec& shot, const std::vector<DroneSample>& d
       pos_settled_sq += e * e;
       point_settled_sq += pointing * pointing;
       ++settled;
+      if (st_point) {
+        ++framed;
+        const auto pixel = project(lens, s.camera.toRotationMatrix(), s.p, *st_point);
+        if (pixel && in_central_third(lens, *pixel)) ++central;
+      }
     }
     rate_sq += std::pow(rad2deg(s.gimbal_rate.norm()), 2);
     if (prev && s.t > prev->t) {
@@ -114,6 +121,7 @@ ShotMetrics shot_metrics(const ShotSpec& shot, const std::vector<DroneSample>& d
   m.pointing_error_rms_settled_deg = rms(point_settled_sq, settled);
   m.jerk_rms = rms(jerk_sq, jerks);
   m.gimbal_rate_rms_deg = rms(rate_sq, m.samples);
+  if (framed > 0) m.st_in_central_third = static_cast<double>(central) / static_cast<double>(framed);
   return m;
 }
 

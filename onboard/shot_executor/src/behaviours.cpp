@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "cf/common/camera_model.hpp"
+
 namespace cf::executor {
 namespace {
 
@@ -14,26 +16,6 @@ double horizontal_bearing(const Vec3& from, const Vec3& to, double fallback) {
 
 // The bar must be long against the offset it carries: the frame's heading noise (target noise / bar)
 // is multiplied by the offset at the drone.
-double framing_zoom(Framing f) {
-  switch (f) {
-    case Framing::ExtremeLong:
-      return 1.0;
-    case Framing::VeryLong:
-      return 1.5;
-    case Framing::Long:
-      return 2.0;
-    case Framing::Medium:
-      return 3.0;
-    case Framing::MediumCloseUp:
-      return 4.0;
-    case Framing::CloseUp:
-      return 6.0;
-    case Framing::OverTheShoulder:
-      return 3.0;
-  }
-  return 1.0;
-}
-
 void TakeOffBehaviour::activate(const Inputs& in, double now, ExecutorOutputs& out) {
   started_ = now;
   last_request_ = now;
@@ -183,23 +165,32 @@ std::optional<RtFrame> ShootingBehaviour::raw_rt(double tau, double now, const I
 }
 
 std::optional<Vec3> ShootingBehaviour::visual_line_of_sight(const std::optional<Vec3>& gps_point, double now,
-                                                            const Inputs& in) const {
+                                                            const Inputs& in) {
   if (shot_.st_type != StType::Real || shot_.st_source == TargetSource::Gps || in.vision == nullptr)
     return std::nullopt;
   if (now - in.vision->stamp > s_.vision_timeout) return std::nullopt;  // the target is not (or no longer) seen
   const VisualBlob* best = nullptr;
-  if (gps_point) {
-    // GPS to find the target in the image: the blob nearest the estimate's direction, within the gate.
-    const Vec3 gps_los = *gps_point - in.vehicle.position;
+  const auto track = gps_point ? target(shot_.st_target, now, in) : std::nullopt;
+  if (track) {
+    // GPS to find the target in the image: the blob nearest the direction the estimate had at the
+    // exposure (the estimate taken back to then, seen from where the camera was), within the gate.
+    const Vec3 then = track->position - track->velocity * (now - in.vision->stamp);
+    const Vec3 gps_then = then - in.vision->camera_position;
     double nearest = s_.vision_gate;
     for (const auto& b : in.vision->blobs) {
-      const double off = angle_between(b.line_of_sight, gps_los);
+      const double off = angle_between(b.line_of_sight, gps_then);
       if (b.confidence >= s_.vision_min_confidence && off < nearest) {
         nearest = off;
         best = &b;
       }
     }
-  } else if (shot_.st_source == TargetSource::Visual) {
+    if (best == nullptr) return std::nullopt;
+    // Vision measures the estimate's error as seen then; the image is old, so the camera points along
+    // today's estimate corrected by that error, not along the old line of sight.
+    const Quat correction = Quat::FromTwoVectors(gps_then, best->line_of_sight);
+    return (correction * Vec3(*gps_point - in.vehicle.position)).normalized();
+  }
+  if (shot_.st_source == TargetSource::Visual) {
     for (const auto& b : in.vision->blobs) {  // largest first: the first confident one
       if (b.confidence >= s_.vision_min_confidence) {
         best = &b;

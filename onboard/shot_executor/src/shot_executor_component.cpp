@@ -126,6 +126,7 @@ Status ShotExecutorComponent::configure() {
         const Mat3 camera = convert::from_msg(d.pose().attitude()).normalized().toRotationMatrix();
         VisualFix fix;
         fix.stamp = d.stamp();
+        fix.camera_position = convert::from_msg(d.pose().position());
         for (const auto& b : d.blobs()) {
           const Vec3 ray(1.0, (k.cx() - b.u()) / k.fx(), (k.cy() - b.v()) / k.fy());
           fix.blobs.push_back({(camera * ray).normalized(), b.confidence(), b.area()});

@@ -2,6 +2,7 @@
 
 #include <functional>
 
+#include "cf/common/camera_model.hpp"
 #include "cf/shot_executor/shot_executor.hpp"
 
 namespace cf::executor {
@@ -460,7 +461,8 @@ std::vector<double> point_at_boat(TargetSource source, const std::function<bool(
     tracks["boat"] = {boat(t) + Vec3(3, 0, 0), Vec3(2, 0, 0), t, false};
     if (seen(t) && std::fmod(t, 0.1) < dt) {
       const double exposure = t - 0.1;
-      vision = VisualFix{exposure, {{(boat(exposure) - veh.state.position).normalized(), 0.95, 300}}};
+      vision =
+          VisualFix{exposure, veh.state.position, {{(boat(exposure) - veh.state.position).normalized(), 0.95, 300}}};
     }
     out = ExecutorOutputs{};
     exec.step(in, t, out);
@@ -474,7 +476,7 @@ double rms_over(const std::vector<double>& e, double from, double to) {
   double sq = 0;
   int n = 0;
   for (std::size_t i = 0; i < e.size(); ++i) {
-    const double t = i * 0.02;
+    const double t = static_cast<double>(i) * 0.02;
     if (t >= from && t < to) {
       sq += e[i] * e[i];
       ++n;
@@ -499,7 +501,8 @@ TEST(ShotWithVision, ABlobFarFromTheGpsEstimateIsNotTheTarget) {
   veh.state.position = Vec3(0, -40, 5);
   veh.state.flight_state = FlightState::FlyingAuto;
   TargetTracks tracks{{"boat", {Vec3(0, 0, 0), Vec3::Zero(), 0.0, false}}};
-  VisualFix vision{0.0, {{Vec3(std::sin(deg2rad(30.0)), std::cos(deg2rad(30.0)), 0).normalized(), 0.99, 500}}};
+  VisualFix vision{
+      0.0, Vec3(0, -40, 5), {{Vec3(std::sin(deg2rad(30.0)), std::cos(deg2rad(30.0)), 0).normalized(), 0.99, 500}}};
   Inputs in{veh.state, veh.camera, tracks, false, true, &vision};
   PlannedAction action;
   action.kind = ActionKind::Shoot;

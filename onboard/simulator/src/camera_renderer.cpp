@@ -27,29 +27,6 @@ cv::Point2d pixel_of(const CameraIntrinsics& k, const Vec3& c) {
 
 }  // namespace
 
-CameraIntrinsics intrinsics_for_zoom(double zoom, int width, int height, double wide_hfov) {
-  CameraIntrinsics k;
-  k.width = width;
-  k.height = height;
-  const double half = std::atan(std::tan(wide_hfov / 2.0) / std::max(1.0, zoom));
-  k.fx = k.fy = (width / 2.0) / std::tan(half);
-  k.cx = width / 2.0;
-  k.cy = height / 2.0;
-  return k;
-}
-
-std::optional<Vec2> project(const CameraIntrinsics& k, const Mat3& camera, const Vec3& position, const Vec3& point) {
-  const Vec3 c = camera.transpose() * (point - position);
-  if (c.x() < kNear) return std::nullopt;
-  const cv::Point2d p = pixel_of(k, c);
-  return Vec2(p.x, p.y);
-}
-
-Vec3 line_of_sight(const CameraIntrinsics& k, const Mat3& camera, const Vec2& pixel) {
-  const Vec3 c(1.0, (k.cx - pixel.x()) / k.fx, (k.cy - pixel.y()) / k.fy);
-  return (camera * c).normalized();
-}
-
 cv::Scalar target_colour(std::size_t index) {
   static const std::array<cv::Scalar, 4> palette{cv::Scalar(0, 110, 255), cv::Scalar(255, 0, 200),
                                                  cv::Scalar(0, 230, 255), cv::Scalar(40, 40, 230)};

@@ -48,6 +48,9 @@ struct ShotMetrics {
   double position_error_rms = 0, position_error_max = 0, position_error_rms_settled = 0;
   double pointing_error_rms_deg = 0, pointing_error_max_deg = 0, pointing_error_rms_settled_deg = 0;
   double jerk_rms = 0, gimbal_rate_rms_deg = 0;
+  // Share of the samples (after settling) in which the ST, from ground truth, projects into the middle
+  // cell of a 3 x 3 grid of the frame (pinhole at the framing's zoom); -1 for ST none.
+  double st_in_central_third = -1.0;
   std::vector<Vec3> ideal_path;  // for the picture
 };
 

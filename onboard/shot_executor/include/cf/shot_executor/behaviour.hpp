@@ -56,8 +56,9 @@ struct VisualBlob {
   double area = 0.0;  // pixels
 };
 struct VisualFix {
-  double stamp = -1e9;            // exposure time
-  std::vector<VisualBlob> blobs;  // largest first
+  double stamp = -1e9;                  // exposure time
+  Vec3 camera_position = Vec3::Zero();  // where the camera was then (ENU)
+  std::vector<VisualBlob> blobs;        // largest first
 };
 
 struct Inputs {

@@ -93,7 +93,7 @@ class ShootingBehaviour final : public Behaviour {
   [[nodiscard]] std::optional<Vec3> shooting_target(const RtFrame& frame, double now, const Inputs& in);
   // A real ST sensed by the camera: the line of sight to its blob in the latest image, if fresh.
   [[nodiscard]] std::optional<Vec3> visual_line_of_sight(const std::optional<Vec3>& gps_point, double now,
-                                                         const Inputs& in) const;
+                                                         const Inputs& in);
   ShotSpec shot_;
   std::string action_id_;
   std::optional<double> start_time_;
@@ -116,6 +116,5 @@ class ShootingBehaviour final : public Behaviour {
 };
 
 std::unique_ptr<Behaviour> make_behaviour(const ExecutorOrder& order, const ExecutorSettings& s);
-double framing_zoom(Framing f);
 
 }  // namespace cf::executor
