@@ -76,18 +76,24 @@ ShotRun fly(const ShotSpec& shot, const Vec3& start_position, double run_up = 0.
   return {std::sqrt(sq / n), std::sqrt(psq / n), 0, worst};
 }
 
-TEST(ShotClosedLoop, ARunUpPutsTheDroneOnAMovingReferenceFromTheShotsFirstInstant) {
-  // Lateral at 3 m/s. From rest at the start pose the drone lags by up to v^2 / 2a + v * 0.3 s (the
-  // vehicle's lag) ~ 2 m before it catches up (measured: 1.78 m); with a 3 s run-up from the run-up
-  // pose (shot tau -1.5 s, 4.5 m back along the rail) it stays within 0.25 m from tau = 0 on (0.19 m).
+// A lateral 15 m to the right and 4 m up of a rail east along y = 0 at 3 m/s.
+ShotSpec rail_lateral(double duration) {
   ShotSpec shot;
   shot.type = ShotType::Lateral;
   shot.st_type = StType::Virtual;
-  shot.duration = 10;
+  shot.duration = duration;
   shot.rt_path = {{0, 0, 0}, {80, 0, 0}};
   shot.rt_speed = 3.0;
   shot.params.y_0 = -15;
   shot.params.z_0 = 4;
+  return shot;
+}
+
+TEST(ShotClosedLoop, ARunUpPutsTheDroneOnAMovingReferenceFromTheShotsFirstInstant) {
+  // Lateral at 3 m/s. From rest at the start pose the drone lags by up to v^2 / 2a + v * 0.3 s (the
+  // vehicle's lag) ~ 2 m before it catches up (measured: 1.78 m); with a 3 s run-up from the run-up
+  // pose (shot tau -1.5 s, 4.5 m back along the rail) it stays within 0.25 m from tau = 0 on (0.19 m).
+  const ShotSpec shot = rail_lateral(10);
   const ShotRun from_rest = fly(shot, Vec3(0, -15, 4));
   const ShotRun flying = fly(shot, Vec3(-4.5, -15, 4), 3.0);
   EXPECT_GT(from_rest.position_max_from_start, 1.0);
@@ -96,15 +102,7 @@ TEST(ShotClosedLoop, ARunUpPutsTheDroneOnAMovingReferenceFromTheShotsFirstInstan
 }
 
 TEST(ShotClosedLoop, LateralShotTracksTheIdealReferenceAndPointsAtTheRt) {
-  ShotSpec shot;
-  shot.type = ShotType::Lateral;
-  shot.st_type = StType::Virtual;
-  shot.duration = 20;
-  shot.rt_path = {{0, 0, 0}, {80, 0, 0}};
-  shot.rt_speed = 3.0;
-  shot.params.y_0 = -15;
-  shot.params.z_0 = 4;
-  const ShotRun r = fly(shot, Vec3(0, -15, 4));
+  const ShotRun r = fly(rail_lateral(20), Vec3(0, -15, 4));
   EXPECT_LT(r.position_rms, 0.3);
   EXPECT_LT(r.pointing_rms_deg, 1.0);
 }
@@ -431,6 +429,21 @@ namespace {
 // the east, across the line of sight (3 * cos(az) / d: 3.3 deg at the ends, 4.3 deg in the middle); the
 // camera (when `seen`) reports the true line of sight at 10 Hz, 0.1 s late. Returns the camera's pointing error (deg)
 // against the true boat, sampled every step.
+// A static shot 5 m above (0, -40) filming the real ST "boat", sensed as `source`.
+PlannedAction film_the_boat(TargetSource source, double duration) {
+  PlannedAction action;
+  action.kind = ActionKind::Shoot;
+  action.shot.type = ShotType::Static;
+  action.shot.duration = duration;
+  action.shot.rt_path = {{0, -40, 0}};
+  action.shot.rt_heading_deg = 90;
+  action.shot.params.z_0 = 5;
+  action.shot.st_type = StType::Real;
+  action.shot.st_target = "boat";
+  action.shot.st_source = source;
+  return action;
+}
+
 std::vector<double> point_at_boat(TargetSource source, const std::function<bool(double)>& seen) {
   ShotExecutor exec(ExecutorSettings{});
   LoopVehicle veh;
@@ -441,16 +454,7 @@ std::vector<double> point_at_boat(TargetSource source, const std::function<bool(
   TargetTracks tracks;
   VisualFix vision;
   Inputs in{veh.state, veh.camera, tracks, false, true, &vision};
-  PlannedAction action;
-  action.kind = ActionKind::Shoot;
-  action.shot.type = ShotType::Static;
-  action.shot.duration = 20;
-  action.shot.rt_path = {{0, -40, 0}};
-  action.shot.rt_heading_deg = 90;
-  action.shot.params.z_0 = 5;
-  action.shot.st_type = StType::Real;
-  action.shot.st_target = "boat";
-  action.shot.st_source = source;
+  const PlannedAction action = film_the_boat(source, 20);
   ExecutorOutputs out;
   const auto boat = [](double t) { return Vec3(-20 + 2 * t, 0, 0); };
   tracks["boat"] = {boat(0) + Vec3(3, 0, 0), Vec3(2, 0, 0), 0.0, false};
@@ -504,15 +508,7 @@ TEST(ShotWithVision, ABlobFarFromTheGpsEstimateIsNotTheTarget) {
   VisualFix vision{
       0.0, Vec3(0, -40, 5), {{Vec3(std::sin(deg2rad(30.0)), std::cos(deg2rad(30.0)), 0).normalized(), 0.99, 500}}};
   Inputs in{veh.state, veh.camera, tracks, false, true, &vision};
-  PlannedAction action;
-  action.kind = ActionKind::Shoot;
-  action.shot.type = ShotType::Static;
-  action.shot.duration = 10;
-  action.shot.rt_path = {{0, -40, 0}};
-  action.shot.params.z_0 = 5;
-  action.shot.st_type = StType::Real;
-  action.shot.st_target = "boat";
-  action.shot.st_source = TargetSource::GpsVisual;
+  const PlannedAction action = film_the_boat(TargetSource::GpsVisual, 10);
   ExecutorOutputs out;
   exec.on_order({1, ExecutorOrderKind::StartShot, action, 0.0}, in, 0.0, out);
   for (double t = 0; t < 4.0; t += 0.02) {
