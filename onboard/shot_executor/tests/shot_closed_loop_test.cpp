@@ -149,6 +149,16 @@ TEST(ShotExecutor, ReportsTheRealStartAtTheScheduledTimeAndDoneAtTheEnd) {
   EXPECT_EQ(reports[1].action_index, 4u);
 }
 
+// A static shot over the origin, for tests of the executor's bookkeeping rather than its flying.
+PlannedAction static_shot(double duration) {
+  PlannedAction action;
+  action.kind = ActionKind::Shoot;
+  action.shot.type = ShotType::Static;
+  action.shot.duration = duration;
+  action.shot.rt_path = {{0, 0, 0}};
+  return action;
+}
+
 TEST(ShotExecutor, TheCameraRecordsExactlyTheShotWithTheFramingsZoomAndTheHostsSettings) {
   ExecutorSettings settings;
   settings.iso = 400;
@@ -159,13 +169,9 @@ TEST(ShotExecutor, TheCameraRecordsExactlyTheShotWithTheFramingsZoomAndTheHostsS
   const Mat3 cam = Mat3::Identity();
   const TargetTracks no_targets;
   const Inputs in{st, cam, no_targets, false, true};
-  PlannedAction action;
-  action.kind = ActionKind::Shoot;
+  PlannedAction action = static_shot(2);
   action.shot.id = "wide";
-  action.shot.type = ShotType::Static;
   action.shot.framing = Framing::Medium;
-  action.shot.duration = 2;
-  action.shot.rt_path = {{0, 0, 0}};
   ExecutorOutputs out;
   exec.on_order({1, ExecutorOrderKind::StartShot, action, 1.0}, in, 0.0, out);
   std::vector<std::pair<double, CameraRequest>> requests;
@@ -193,11 +199,7 @@ TEST(ShotExecutor, TheSameOrderReplayedIsIgnoredNotRestarted) {
   const Mat3 cam = Mat3::Identity();
   const TargetTracks no_targets;
   const Inputs in{st, cam, no_targets, false, true};
-  PlannedAction action;
-  action.kind = ActionKind::Shoot;
-  action.shot.type = ShotType::Static;
-  action.shot.duration = 5;
-  action.shot.rt_path = {{0, 0, 0}};
+  const PlannedAction action = static_shot(5);
   ExecutorOutputs out;
   exec.on_order({3, ExecutorOrderKind::StartShot, action, 0.0}, in, 0.0, out);
   out = ExecutorOutputs{};
