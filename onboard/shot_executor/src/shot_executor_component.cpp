@@ -3,6 +3,7 @@
 #include <array>
 #include <string_view>
 
+#include "cf/common/camera_model.hpp"
 #include "cf/components/convert.hpp"
 
 namespace cf::executor {
@@ -122,14 +123,19 @@ Status ShotExecutorComponent::configure() {
       p, topics::image_detections, loop,
       [this](const msg::ImageDetections& d) {
         if (d.drone_id() != drone_id_) return;
-        const auto& k = d.intrinsics();
+        CameraIntrinsics k;
+        k.width = static_cast<int>(d.intrinsics().width());
+        k.height = static_cast<int>(d.intrinsics().height());
+        k.fx = d.intrinsics().fx();
+        k.fy = d.intrinsics().fy();
+        k.cx = d.intrinsics().cx();
+        k.cy = d.intrinsics().cy();
         const Mat3 camera = convert::from_msg(d.pose().attitude()).normalized().toRotationMatrix();
         VisualFix fix;
         fix.stamp = d.stamp();
         fix.camera_position = convert::from_msg(d.pose().position());
         for (const auto& b : d.blobs()) {
-          const Vec3 ray(1.0, (k.cx() - b.u()) / k.fx(), (k.cy() - b.v()) / k.fy());
-          fix.blobs.push_back({(camera * ray).normalized(), b.confidence(), b.area()});
+          fix.blobs.push_back({line_of_sight(k, camera, Vec2(b.u(), b.v())), b.confidence(), b.area()});
         }
         vision_ = std::move(fix);
       },

@@ -55,7 +55,6 @@ class GimbalAttitudeController {
   // through the front of the body).
   Vec3 update(const Mat3& current, const Mat3& desired, double dt, bool at_limit, double body_yaw);
   [[nodiscard]] const Vec3& integral() const { return integral_; }
-  [[nodiscard]] bool shaping() const { return shaping_; }
 
  private:
   Mat3 setpoint(const Mat3& current, const Mat3& desired, double body_yaw);
