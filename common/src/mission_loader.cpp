@@ -259,6 +259,7 @@ class Loader {
       t.lines["sim.speed"] = s.line_of("speed");
       t.gps_noise = s.number_or("gps_noise", 1.0).value_or(1.0);
       t.lines["sim.gps_noise"] = s.line_of("gps_noise");
+      read_hidden(s, t);
       const YAML::Node start = s.node("start");
       if (start.IsDefined() && !start.IsNull()) {
         MapReader st(ctx_, start, s.child_path("start"));
@@ -267,6 +268,25 @@ class Loader {
       }
     }
     m.targets.push_back(t);
+  }
+
+  void read_hidden(MapReader& s, TargetSpec& t) {
+    const YAML::Node hidden = s.node("hidden");
+    if (!hidden.IsDefined() || hidden.IsNull()) return;
+    if (!hidden.IsSequence()) {
+      s.error("hidden", "expected a list of {after, for}");
+      return;
+    }
+    for (std::size_t i = 0; i < hidden.size(); ++i) {
+      MapReader h(ctx_, hidden[i], s.child_path("hidden") + "[" + std::to_string(i) + "]");
+      if (!h.valid()) continue;
+      HiddenInterval w;
+      w.after = h.number("after").value_or(0.0);
+      w.duration = h.number("for").value_or(0.0);
+      if (w.after < 0.0) h.error("after", "must be >= 0 (seconds since the target starts moving)");
+      if (w.duration <= 0.0) h.error("for", "must be > 0 seconds");
+      t.hidden.push_back(w);
+    }
   }
 
   void read_event(MapReader& r, Mission& m) {

@@ -45,6 +45,9 @@ int main(int argc, char** argv) {
   run->add_flag("--manual-events", ro.manual_events,
                 "do not raise manual events at their expected time: send them with `cinefleet event`");
   run->add_option("--qos", ro.profiles_file, "QoS profiles XML (default: built-in loopback)");
+  run->add_option("--set", ro.settings,
+                  "[DRONE:]KEY=VALUE: a component setting, on every drone or on DRONE only "
+                  "(e.g. drone2:shot_executor.vision.enabled=false)");
 
   int domain = -1;
   std::string qos;

@@ -20,6 +20,7 @@
 #include "cf/report/report.hpp"
 #include "dds_tools.hpp"
 #include "process_group.hpp"
+#include "run_settings.hpp"
 
 namespace cf::cli {
 namespace {
@@ -67,6 +68,11 @@ int run_command(const RunOptions& o) {
     return 1;
   }
   const Mission& mission = *load.mission;
+  const auto settings = route_settings(mission, o.settings);
+  if (!settings) {
+    std::cerr << "cinefleet run: " << settings.error().message << "; nothing was started\n";
+    return 1;
+  }
   const int domain = o.domain >= 0 ? o.domain : reserve_domain(1, 99);
   if (domain < 0) {
     std::cerr << "cinefleet run: no free DDS domain id\n";
@@ -86,10 +92,12 @@ int run_command(const RunOptions& o) {
   std::vector<std::string> common{"--domain", std::to_string(domain), "--epoch-ns", std::to_string(epoch),
                                   "--rate",   std::to_string(o.speed)};
   if (!o.profiles_file.empty()) common.insert(common.end(), {"--set", "dds.profiles_file=" + o.profiles_file});
-  auto args = [&](const std::string& exe, std::vector<std::string> own) {
+  auto args = [&](const std::string& exe, std::vector<std::string> own, const std::string& drone = "") {
     std::vector<std::string> a{o.bin_dir + "/cinefleet-" + exe};
     a.insert(a.end(), common.begin(), common.end());
     a.insert(a.end(), own.begin(), own.end());
+    const auto set = settings->arguments(exe, drone);
+    a.insert(a.end(), set.begin(), set.end());
     return a;
   };
   signal(SIGINT, on_signal);
@@ -114,14 +122,14 @@ int run_command(const RunOptions& o) {
                                   [](const TargetSpec& t) { return t.source != TargetSource::Gps; });
   for (const auto& d : mission.drones) {
     for (const std::string exe : {"ual", "target-tracker", "shot-executor", "scheduler"}) {
-      started = started &&
-                group.spawn(exe + "-" + d.id, args(exe, {"--drone", d.id}), out + "/logs/" + exe + "-" + d.id + ".log");
+      started = started && group.spawn(exe + "-" + d.id, args(exe, {"--drone", d.id}, d.id),
+                                       out + "/logs/" + exe + "-" + d.id + ".log");
     }
     if (vision) {
-      started = started &&
-                group.spawn("visual-detector-" + d.id,
-                            args("visual-detector", {"--drone", d.id, "--snapshot", out + "/camera-" + d.id + ".png"}),
-                            out + "/logs/visual-detector-" + d.id + ".log");
+      started = started && group.spawn("visual-detector-" + d.id,
+                                       args("visual-detector",
+                                            {"--drone", d.id, "--snapshot", out + "/camera-" + d.id + ".png"}, d.id),
+                                       out + "/logs/visual-detector-" + d.id + ".log");
     }
   }
   std::cout << "cinefleet run: mission " << mission.id << " on DDS domain " << domain << ", speed " << o.speed << "x, "

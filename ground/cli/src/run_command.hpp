@@ -1,5 +1,6 @@
 #pragma once
 #include <string>
+#include <vector>
 
 namespace cf::cli {
 
@@ -11,7 +12,8 @@ struct RunOptions {
   double timeout = 900.0;      // mission seconds
   bool manual_events = false;  // do not raise manual events at their expected time
   std::string profiles_file;
-  std::string bin_dir;  // where the component executables are
+  std::vector<std::string> settings;  // --set [DRONE:]KEY=VALUE, routed to the components that read KEY
+  std::string bin_dir;                // where the component executables are
 };
 
 // Runs a whole mission in simulation, each component its own process; writes the report.

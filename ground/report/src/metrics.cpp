@@ -79,6 +79,7 @@ ShotMetrics shot_metrics(const ShotSpec& shot, const std::vector<DroneSample>& d
   std::size_t settled = 0, jerks = 0, framed = 0, central = 0;
   const CameraIntrinsics lens = intrinsics_for_zoom(framing_zoom(shot.framing));
   const DroneSample* prev = nullptr;
+  std::vector<std::pair<double, std::size_t>> by_second;  // sum of squares, samples
   for (const auto& s : drone) {
     if (s.t < start || s.t > end) continue;
     const double tau = s.t - start;
@@ -94,6 +95,10 @@ ShotMetrics shot_metrics(const ShotSpec& shot, const std::vector<DroneSample>& d
     const double pointing = rad2deg(angle_between(s.camera * Vec3::UnitX(), wanted));
     pos_sq += e * e;
     point_sq += pointing * pointing;
+    const auto second = static_cast<std::size_t>(tau);
+    if (by_second.size() <= second) by_second.resize(second + 1, {0.0, 0});
+    by_second[second].first += pointing * pointing;
+    ++by_second[second].second;
     m.position_error_max = std::max(m.position_error_max, e);
     m.pointing_error_max_deg = std::max(m.pointing_error_max_deg, pointing);
     if (tau >= settle) {
@@ -121,6 +126,7 @@ ShotMetrics shot_metrics(const ShotSpec& shot, const std::vector<DroneSample>& d
   m.pointing_error_rms_settled_deg = rms(point_settled_sq, settled);
   m.jerk_rms = rms(jerk_sq, jerks);
   m.gimbal_rate_rms_deg = rms(rate_sq, m.samples);
+  for (const auto& [sum_sq, n] : by_second) m.pointing_error_by_second_deg.push_back(rms(sum_sq, n));
   if (framed > 0) m.st_in_central_third = static_cast<double>(central) / static_cast<double>(framed);
   return m;
 }

@@ -49,6 +49,20 @@ TEST(ShotMetrics, ConstantOffsetShowsAsItsLength) {
   EXPECT_NEAR(m.pointing_error_rms_deg, 0.0, 1e-6);  // it still looks at the RT
 }
 
+TEST(ShotMetrics, PointingErrorBySecondShowsWhenTheCameraWasOff) {
+  auto samples = flown(20, Vec3::Zero());
+  for (auto& s : samples) {
+    const double tau = s.t - 20;
+    if (tau >= 4.0 && tau < 5.0)
+      s.camera = s.camera * Quat(Eigen::AngleAxisd(deg2rad(2.0), Vec3::UnitZ()));  // 2 deg off its axis
+  }
+  const ShotMetrics m = shot_metrics(lateral(), samples, Truth{}, 20, 30, 2);
+  ASSERT_GE(m.pointing_error_by_second_deg.size(), 10u);
+  EXPECT_NEAR(m.pointing_error_by_second_deg[4], 2.0, 1e-6);
+  EXPECT_NEAR(m.pointing_error_by_second_deg[3], 0.0, 1e-6);
+  EXPECT_NEAR(m.pointing_error_by_second_deg[5], 0.0, 1e-6);
+}
+
 TEST(MinSeparation, OnlyAirborneDronesCount) {
   Mission m;
   m.drones.resize(2);

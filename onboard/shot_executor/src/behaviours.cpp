@@ -1,6 +1,8 @@
 #include "cf/shot_executor/behaviours.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 #include "cf/common/camera_model.hpp"
 
@@ -166,7 +168,8 @@ std::optional<RtFrame> ShootingBehaviour::raw_rt(double tau, double now, const I
 
 std::optional<Vec3> ShootingBehaviour::visual_line_of_sight(const std::optional<Vec3>& gps_point, double now,
                                                             const Inputs& in) {
-  if (shot_.st_type != StType::Real || shot_.st_source == TargetSource::Gps || in.vision == nullptr)
+  if (!s_.vision_enabled || shot_.st_type != StType::Real || shot_.st_source == TargetSource::Gps ||
+      in.vision == nullptr)
     return std::nullopt;
   if (now - in.vision->stamp > s_.vision_timeout) return std::nullopt;  // the target is not (or no longer) seen
   const VisualBlob* best = nullptr;
@@ -280,6 +283,9 @@ BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, 
   ShotReference ref = geometry_.reference(frame, start_frame_, clock.tau, st_point);
   // Vision points the camera where the target is seen; the GPS estimate only finds it in the image.
   if (seen) ref.camera_direction = *seen;
+  if (recording_ && s_.vision_enabled && shot_.st_type == StType::Real && shot_.st_source != TargetSource::Gps) {
+    pointing_log_.step(seen.has_value(), now, shot_.id, shot_.st_target, out);
+  }
   // On a rail every motion of the reference runs on the shot clock (still while holding).
   if (exact) ref.velocity *= clock.rate;
   const double yaw_rate_ff = has_last_yaw_ && dt > 0 ? wrap_angle(ref.yaw - last_yaw_ref_) / dt : 0.0;
@@ -304,8 +310,32 @@ BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, 
 }
 
 void ShootingBehaviour::stop(const Inputs&, double, ExecutorOutputs& out) {
+  pointing_log_.finish(shot_.id, out);
   if (recording_) out.camera = CameraRequest{false, framing_zoom(shot_.framing), true, s_.iso, s_.white_balance, ""};
   recording_ = false;
+}
+
+void PointingSourceLog::step(bool by_vision, double now, const std::string& shot, const std::string& target,
+                             ExecutorOutputs& out) {
+  ++steps_;
+  if (by_vision) ++vision_steps_;
+  if (by_vision_ == by_vision) return;
+  const bool first = !by_vision_.has_value();
+  by_vision_ = by_vision;
+  if (first && by_vision) return;  // the normal case needs no note
+  char when[32];
+  std::snprintf(when, sizeof when, "%.2f", now);
+  out.notes.push_back("shot " + shot + ": " +
+                      (by_vision ? "vision sees '" + target + "' again at t=" + when + " s"
+                                 : "vision does not see '" + target + "' at t=" + when + " s: GPS points the camera"));
+}
+
+void PointingSourceLog::finish(const std::string& shot, ExecutorOutputs& out) const {
+  if (steps_ == 0) return;
+  out.notes.push_back("shot " + shot + ": vision pointed the camera " +
+                      std::to_string(static_cast<int>(
+                          std::lround(100.0 * static_cast<double>(vision_steps_) / static_cast<double>(steps_)))) +
+                      " % of the shot");
 }
 
 std::unique_ptr<Behaviour> make_behaviour(const ExecutorOrder& order, const ExecutorSettings& s) {

@@ -75,6 +75,7 @@ Status ShotExecutorComponent::configure() {
   s.vision_timeout = r.get<double>("shot_executor.vision.timeout");
   s.vision_gate = deg2rad(r.get<double>("shot_executor.vision.gate_deg"));
   s.vision_min_confidence = r.get<double>("shot_executor.vision.min_confidence");
+  s.vision_enabled = r.get<bool>("shot_executor.vision.enabled");
   s.tracking.kp = r.get<double>("shot_executor.tracking.kp");
   s.tracking.kp_z = r.get<double>("shot_executor.tracking.kp_z");
   s.tracking.max_speed = r.get<double>("shot_executor.tracking.max_speed");
@@ -246,6 +247,7 @@ void ShotExecutorComponent::publish(const ExecutorOutputs& out) {
     c.stamp(now);
     camera_command_out_->write(c);
   }
+  for (const auto& note : out.notes) spdlog::info("{}", note);
   if (out.report) {
     if (out.report->state == ActionState::Failed) {
       spdlog::warn("action {} failed: {} ({} target estimates known)", out.report->action_index, out.report->reason,

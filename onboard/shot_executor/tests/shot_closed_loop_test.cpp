@@ -446,8 +446,14 @@ PlannedAction film_the_boat(TargetSource source, double duration) {
   return action;
 }
 
-std::vector<double> point_at_boat(TargetSource source, const std::function<bool(double)>& seen) {
-  ShotExecutor exec(ExecutorSettings{});
+struct Pointing {
+  std::vector<double> errors;      // deg, every step
+  std::vector<std::string> notes;  // the executor's notes for the log
+};
+
+Pointing point_at_boat(TargetSource source, const std::function<bool(double)>& seen,
+                       const ExecutorSettings& settings = {}) {
+  ShotExecutor exec(settings);
   LoopVehicle veh;
   veh.state.position = Vec3(0, -40, 5);
   veh.state.yaw = kPi / 2;
@@ -461,9 +467,9 @@ std::vector<double> point_at_boat(TargetSource source, const std::function<bool(
   const auto boat = [](double t) { return Vec3(-20 + 2 * t, 0, 0); };
   tracks["boat"] = {boat(0) + Vec3(3, 0, 0), Vec3(2, 0, 0), 0.0, false};
   exec.on_order({1, ExecutorOrderKind::StartShot, action, 0.0}, in, 0.0, out);
-  std::vector<double> errors;
+  Pointing result;
   const double dt = 0.02;
-  for (double t = 0; t < 20.0; t += dt) {
+  for (double t = 0; t < 20.5; t += dt) {
     tracks["boat"] = {boat(t) + Vec3(3, 0, 0), Vec3(2, 0, 0), t, false};
     if (seen(t) && std::fmod(t, 0.1) < dt) {
       const double exposure = t - 0.1;
@@ -473,9 +479,10 @@ std::vector<double> point_at_boat(TargetSource source, const std::function<bool(
     out = ExecutorOutputs{};
     exec.step(in, t, out);
     veh.step(out, dt);
-    errors.push_back(rad2deg(angle_between(veh.camera.col(0), boat(t + dt) - veh.state.position)));
+    result.errors.push_back(rad2deg(angle_between(veh.camera.col(0), boat(t + dt) - veh.state.position)));
+    result.notes.insert(result.notes.end(), out.notes.begin(), out.notes.end());
   }
-  return errors;
+  return result;
 }
 
 double rms_over(const std::vector<double>& e, double from, double to) {
@@ -492,12 +499,27 @@ double rms_over(const std::vector<double>& e, double from, double to) {
 }
 
 TEST(ShotWithVision, GpsFindsTheTargetVisionPointsAtItAndGpsTakesOverWhileItIsHidden) {
-  const auto gps_only = point_at_boat(TargetSource::Gps, [](double) { return false; });
+  const auto gps_only = point_at_boat(TargetSource::Gps, [](double) { return false; }).errors;
   const auto combined = point_at_boat(TargetSource::GpsVisual, [](double t) { return t < 8.0 || t >= 10.0; });
-  EXPECT_GT(rms_over(gps_only, 2, 8), 3.3);    // the GPS bias, all the way
-  EXPECT_LT(rms_over(combined, 2, 8), 0.5);    // vision removes it
-  EXPECT_GT(rms_over(combined, 9, 10), 3.3);   // hidden 8..10 s: back on the GPS estimate
-  EXPECT_LT(rms_over(combined, 11, 20), 0.5);  // seen again: recovered within 1 s
+  EXPECT_GT(rms_over(gps_only, 2, 8), 3.3);           // the GPS bias, all the way
+  EXPECT_LT(rms_over(combined.errors, 2, 8), 0.5);    // vision removes it
+  EXPECT_GT(rms_over(combined.errors, 9, 10), 3.3);   // hidden 8..10 s: back on the GPS estimate
+  EXPECT_LT(rms_over(combined.errors, 11, 20), 0.5);  // seen again: recovered within 1 s
+  // The log says when: the last image before 8 s (exposed at 7.84 s on the 0.02 s step grid) times out
+  // 0.5 s later; the first image after 10 s arrives at 10.02 s. Vision: 20 s - 1.68 s of 20 s = 92 %.
+  ASSERT_EQ(combined.notes.size(), 3U);
+  EXPECT_EQ(combined.notes[0], "shot : vision does not see 'boat' at t=8.34 s: GPS points the camera");
+  EXPECT_EQ(combined.notes[1], "shot : vision sees 'boat' again at t=10.02 s");
+  EXPECT_EQ(combined.notes[2], "shot : vision pointed the camera 92 % of the shot");
+}
+
+TEST(ShotWithVision, WithVisionDisabledGpsPointsTheCameraThoughTheTargetIsSeen) {
+  ExecutorSettings settings;
+  settings.vision_enabled = false;
+  const auto r = point_at_boat(
+      TargetSource::GpsVisual, [](double) { return true; }, settings);
+  EXPECT_GT(rms_over(r.errors, 2, 8), 3.3);  // the GPS bias stays
+  EXPECT_TRUE(r.notes.empty());
 }
 
 TEST(ShotWithVision, ABlobFarFromTheGpsEstimateIsNotTheTarget) {

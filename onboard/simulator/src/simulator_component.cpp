@@ -137,7 +137,8 @@ void SimulatorComponent::publish_images() {
   const double now = ctx_.clock.now();
   std::vector<TargetAppearance> targets;
   for (std::size_t i = 0; i < world_->targets().size(); ++i) {
-    targets.push_back({world_->targets()[i].position(now), 1.0, target_colour(i)});
+    const auto& target = world_->targets()[i];
+    if (!target.hidden(now)) targets.push_back({target.position(now), 1.0, target_colour(i)});
   }
   std::vector<uchar> jpeg;
   for (auto& d : world_->drones()) {

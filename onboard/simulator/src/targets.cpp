@@ -18,6 +18,15 @@ Vec3 TargetModel::velocity(double t) const {
   return start_ >= 0 ? motion_.velocity(t - start_) : Vec3::Zero();
 }
 
+bool TargetModel::hidden(double t) const {
+  if (start_ < 0) return false;
+  const double since = t - start_;
+  for (const auto& h : spec_.hidden) {
+    if (since >= h.after && since < h.after + h.duration) return true;
+  }
+  return false;
+}
+
 GpsDevice::GpsDevice(double rate, double delay, double sigma, unsigned seed)
     : period_(1.0 / rate), delay_(delay), sigma_(sigma), rng_(seed) {}
 

@@ -18,6 +18,23 @@ TEST(TargetModel, WaitsForItsEventThenMovesAtItsSpeedAlongTheRoute) {
   EXPECT_TRUE(t.velocity(35).isApprox(Vec3(0, 3, 0)));
 }
 
+TEST(TargetModel, IsHiddenOnlyWithinItsIntervalsCountedFromItsStart) {
+  TargetSpec spec;
+  spec.route = {{0, 0, 0}, {30, 0, 0}};
+  spec.speed = 3.0;
+  spec.start_event = "GO";
+  spec.hidden = {{2.0, 1.0}, {6.0, 0.5}};
+  TargetModel t(spec);
+  EXPECT_FALSE(t.hidden(12.5));  // not started: its intervals have not begun
+  t.start(10.0);
+  EXPECT_FALSE(t.hidden(11.99));
+  EXPECT_TRUE(t.hidden(12.0));
+  EXPECT_TRUE(t.hidden(12.99));
+  EXPECT_FALSE(t.hidden(13.0));
+  EXPECT_TRUE(t.hidden(16.2));
+  EXPECT_FALSE(t.hidden(16.5));
+}
+
 TEST(GpsDevice, FixesArriveAfterTheDelayAtTheRateWithTheirNoise) {
   GpsDevice dev(10.0, 0.1, 2.0, 7);
   std::vector<GpsFix> got;

@@ -66,6 +66,12 @@ struct TrackPoint {
   Vec3 position = Vec3::Zero();
 };
 
+// A while the simulated target cannot be seen by any camera (under a bridge, behind trees).
+struct HiddenInterval {
+  double after = 0.0;     // seconds since the target started moving
+  double duration = 0.0;  // seconds
+};
+
 struct TargetSpec {
   std::string id;
   TargetSource source = TargetSource::Gps;
@@ -76,6 +82,7 @@ struct TargetSpec {
   std::vector<TrackPoint> track;
   std::string start_event;  // empty: moves from mission start
   double gps_noise = 1.0;
+  std::vector<HiddenInterval> hidden;  // sim.hidden: the cameras do not see it then (GPS goes on)
   int line = 0;
   std::map<std::string, int> lines;  // line of each key that later rules refer to
 };

@@ -51,6 +51,8 @@ struct ShotMetrics {
   // Share of the samples (after settling) in which the ST, from ground truth, projects into the middle
   // cell of a 3 x 3 grid of the frame (pinhole at the framing's zoom); -1 for ST none.
   double st_in_central_third = -1.0;
+  // RMS pointing error of each second of the shot (entry k: [k, k+1) s after its start): when it was good.
+  std::vector<double> pointing_error_by_second_deg;
   std::vector<Vec3> ideal_path;  // for the picture
 };
 

@@ -36,6 +36,7 @@ struct ExecutorOutputs {
   std::optional<Vec3> gimbal_rate;
   std::optional<CameraRequest> camera;
   std::optional<ExecutorReport> report;
+  std::vector<std::string> notes;  // for the operator's log: what changed in how the shot is flown
 };
 
 // The latest estimate of an actual target (from this drone's target tracker).

@@ -20,6 +20,7 @@ struct ExecutorSettings {
   double vision_timeout = 0.5;                      // s: a detection older than this no longer points the camera
   double vision_gate = deg2rad(8.0);                // a blob this far from the GPS estimate's direction is not the ST
   double vision_min_confidence = 0.5;
+  bool vision_enabled = true;     // false: GPS points the camera even when the target is seen (to compare)
   double target_hold_time = 3.0;  // s a shot keeps the last good estimate of a lost target
 };
 
@@ -72,6 +73,19 @@ class LandBehaviour final : public Behaviour {
   double started_ = -1.0;
 };
 
+// Whether vision or GPS points the camera during a shot with a real ST: a note when that changes
+// (vision lost the target, saw it again) and, at the end, the share of the shot vision pointed.
+class PointingSourceLog {
+ public:
+  void step(bool by_vision, double now, const std::string& shot, const std::string& target, ExecutorOutputs& out);
+  void finish(const std::string& shot, ExecutorOutputs& out) const;
+
+ private:
+  std::optional<bool> by_vision_;
+  long vision_steps_ = 0;
+  long steps_ = 0;
+};
+
 // A shot: before its start time it holds the start pose (or, with a run-up, the run-up pose) with the
 // camera on its first framing; a run-up flies the shot's path from run_up seconds before start_time on
 // the shot clock (run_up_clock); from start_time for `duration` it flies the trailer reference and
@@ -109,6 +123,7 @@ class ShootingBehaviour final : public Behaviour {
   DroneTrackingController drone_;
   GimbalAttitudeController gimbal_;
   RtFrame start_frame_;
+  PointingSourceLog pointing_log_;
   double started_ = -1.0;
   double last_yaw_ref_ = 0.0;
   bool has_last_yaw_ = false;

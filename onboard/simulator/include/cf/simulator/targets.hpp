@@ -15,6 +15,8 @@ class TargetModel {
   void start(double t);  // begins moving (its start event happened at t)
   [[nodiscard]] Vec3 position(double t) const;
   [[nodiscard]] Vec3 velocity(double t) const;
+  // Out of every camera's sight at t (the mission's sim.hidden intervals); its GPS device goes on.
+  [[nodiscard]] bool hidden(double t) const;
   [[nodiscard]] const TargetSpec& spec() const { return spec_; }
   [[nodiscard]] bool started() const { return start_ >= 0; }
 

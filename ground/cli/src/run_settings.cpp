@@ -1,0 +1,85 @@
+#include "run_settings.hpp"
+
+#include <algorithm>
+#include <array>
+#include <utility>
+
+namespace cf::cli {
+namespace {
+
+struct ComponentSections {
+  const char* component;
+  std::vector<std::string> sections;
+  bool per_drone;
+};
+
+const std::array<ComponentSections, 8>& components() {
+  static const std::array<ComponentSections, 8> table{{
+      {"simulator", {"simulator"}, false},
+      {"mission-controller", {"mission_controller", "planner"}, false},
+      {"event-detector", {"event_detector"}, false},
+      {"ual", {"ual"}, true},
+      {"target-tracker", {"target_tracker"}, true},
+      {"shot-executor", {"shot_executor"}, true},
+      {"scheduler", {"scheduler"}, true},
+      {"visual-detector", {"visual_detector"}, true},
+  }};
+  return table;
+}
+
+}  // namespace
+
+std::vector<std::string> RunSettings::arguments(const std::string& component, const std::string& drone) const {
+  std::vector<std::string> out;
+  auto add = [&](const std::map<std::string, std::vector<std::string>>& from, const std::string& key) {
+    if (const auto it = from.find(key); it != from.end()) {
+      for (const auto& s : it->second) out.insert(out.end(), {"--set", s});
+    }
+  };
+  add(by_component, "*");
+  add(by_component, component);
+  if (!drone.empty()) {
+    add(by_drone_component, drone + "/*");
+    add(by_drone_component, drone + "/" + component);
+  }
+  return out;
+}
+
+Result<RunSettings> route_settings(const Mission& mission, const std::vector<std::string>& sets) {
+  RunSettings out;
+  for (const auto& arg : sets) {
+    const auto fail = [&](const std::string& why) { return Error{"--set " + arg + ": " + why}; };
+    std::string setting = arg;
+    std::string drone;
+    const auto colon = arg.find(':');
+    const auto equals = arg.find('=');
+    if (equals == std::string::npos) return fail("expected [DRONE:]KEY=VALUE");
+    if (colon != std::string::npos && colon < equals) {
+      drone = arg.substr(0, colon);
+      setting = arg.substr(colon + 1);
+      const bool known =
+          std::any_of(mission.drones.begin(), mission.drones.end(), [&](const DroneSpec& d) { return d.id == drone; });
+      if (!known) return fail("the mission has no drone '" + drone + "'");
+    }
+    const std::string key = setting.substr(0, setting.find('='));
+    const std::string section = key.substr(0, key.find('.'));
+    if (section == key || key.empty()) return fail("expected a dotted key, e.g. shot_executor.vision.enabled");
+    if (section == "dds" || section == "log") {
+      (drone.empty() ? out.by_component["*"] : out.by_drone_component[drone + "/*"]).push_back(setting);
+      continue;
+    }
+    const auto& table = components();
+    const auto* c = std::find_if(table.begin(), table.end(), [&](const ComponentSections& cs) {
+      return std::find(cs.sections.begin(), cs.sections.end(), section) != cs.sections.end();
+    });
+    if (c == table.end()) return fail("no component reads the section '" + section + "'");
+    if (!drone.empty() && !c->per_drone) {
+      return fail(std::string("the ") + c->component + " is not a drone's component: drop '" + drone + ":'");
+    }
+    (drone.empty() ? out.by_component[c->component] : out.by_drone_component[drone + "/" + c->component])
+        .push_back(setting);
+  }
+  return out;
+}
+
+}  // namespace cf::cli

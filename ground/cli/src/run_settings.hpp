@@ -1,0 +1,23 @@
+#pragma once
+// `cinefleet run --set [DRONE:]KEY=VALUE`: a setting for the components that read KEY's section (its
+// first dotted part), on every drone or only on DRONE. `dds.*` and `log.*` go to every component.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cf/common/mission.hpp"
+#include "cf/common/result.hpp"
+
+namespace cf::cli {
+
+struct RunSettings {
+  std::map<std::string, std::vector<std::string>> by_component;        // "shot-executor" -> {"k=v", ...}
+  std::map<std::string, std::vector<std::string>> by_drone_component;  // "drone2/shot-executor" -> ...
+
+  // The --set arguments for one process (`drone` empty for the ground and the simulator).
+  [[nodiscard]] std::vector<std::string> arguments(const std::string& component, const std::string& drone) const;
+};
+
+Result<RunSettings> route_settings(const Mission& mission, const std::vector<std::string>& sets);
+
+}  // namespace cf::cli

@@ -1,0 +1,85 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <regex>
+
+#include "cf/test/support.hpp"
+
+namespace cf::test {
+namespace {
+
+// Issue 4: vision against GPS on the same run. Two drones film one cyclist with the same lateral shot
+// from either side of the road; drone2 is told to point by GPS only. The cyclist is hidden from the
+// cameras 15..17 s after the start. One mission run, one test (ctest runs each test in its own process).
+class VisionAgainstGps : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir();
+    const auto r = run_process({bin("cinefleet"), "run", source("tests/missions/vision_vs_gps.yaml"), "--speed", "2",
+                                "--domain", std::to_string(unique_domain_id()), "--out", dir_->path(), "--timeout",
+                                "200", "--set", "drone2:shot_executor.vision.enabled=false"},
+                               std::chrono::seconds(180));
+    exit_code_ = r.exit_code;
+    output_ = r.output;
+    if (r.exit_code == 0) report_ = nlohmann::json::parse(read_file(dir_->file("report.json")));
+  }
+  static void TearDownTestSuite() { delete dir_; }
+
+  static const nlohmann::json& shot(const std::string& id) {
+    const auto& shots = report_["shots"];
+    const auto it = std::find_if(shots.begin(), shots.end(), [&](const auto& s) { return s["id"] == id; });
+    static const nlohmann::json none;
+    return it == shots.end() ? none : *it;
+  }
+  // RMS of the report's per-second pointing errors over seconds [from, to) of a shot.
+  static double rms_between(const nlohmann::json& s, std::size_t from, std::size_t to) {
+    const auto by_second = s["pointing_error_by_second_deg"].get<std::vector<double>>();
+    double sq = 0;
+    std::size_t n = 0;
+    for (std::size_t k = from; k < to && k < by_second.size(); ++k, ++n) sq += by_second[k] * by_second[k];
+    return n > 0 ? std::sqrt(sq / static_cast<double>(n)) : -1.0;
+  }
+
+  static inline TempDir* dir_ = nullptr;
+  static inline int exit_code_ = -1;
+  static inline std::string output_;
+  static inline nlohmann::json report_;
+};
+
+TEST_F(VisionAgainstGps, KeepsTheTargetCentredBeatsGpsAndRecoversAfterItWasHidden) {
+  ASSERT_EQ(exit_code_, 0) << output_;
+  const auto& vision = shot("vision-side");
+  const auto& gps = shot("gps-side");
+  ASSERT_EQ(vision["status"], "done");
+  ASSERT_EQ(gps["status"], "done");
+  // Both drones see the same GPS fixes. Measured on an idle machine: vision 0.37 deg RMS, GPS only 1.62.
+  std::cout << "pointing RMS after settling: vision " << vision["pointing_error_rms_settled_deg"] << " deg, GPS only "
+            << gps["pointing_error_rms_settled_deg"] << " deg; central third: vision " << vision["st_in_central_third"]
+            << ", GPS only " << gps["st_in_central_third"] << "\n";
+  EXPECT_GE(vision["st_in_central_third"].get<double>(), 0.95);
+  EXPECT_LT(vision["pointing_error_rms_settled_deg"].get<double>(),
+            0.7 * gps["pointing_error_rms_settled_deg"].get<double>());
+
+  // Hidden for 2 s, vision takes the camera back. The executor's log says when vision lost the cyclist
+  // and saw it again: within half a second of the bridge's ends (15 and 17 s after the start), as the
+  // detector reports every image, blob or none.
+  const double start = vision["start"].get<double>();
+  const std::string log = read_file(dir_->file("logs/shot-executor-drone1.log"));
+  std::smatch lost, seen;
+  ASSERT_TRUE(std::regex_search(log, lost, std::regex("vision does not see 'cyclist' at t=([0-9.]+) s"))) << log;
+  ASSERT_TRUE(std::regex_search(log, seen, std::regex("vision sees 'cyclist' again at t=([0-9.]+) s"))) << log;
+  EXPECT_NEAR(std::stod(lost[1]) - start, 15.25, 0.25);
+  EXPECT_NEAR(std::stod(seen[1]) - start, 17.25, 0.25);
+  // Pointing in the 10 s after it came back is as good as in the 10 s before it was hidden.
+  const double before = rms_between(vision, 5, 15);
+  const double after = rms_between(vision, 18, 28);
+  EXPECT_LT(after, 1.0);
+  EXPECT_LT(after, 2.0 * before + 0.2);
+  EXPECT_LT(after, rms_between(shot("gps-side"), 18, 28));
+}
+
+}  // namespace
+}  // namespace cf::test
