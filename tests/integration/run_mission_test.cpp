@@ -67,6 +67,25 @@ TEST(RunMission, InvalidMissionStartsNothing) {
   EXPECT_FALSE(std::filesystem::exists(dir.file("run")));  // no process ever wrote anything
 }
 
+TEST(RunMission, ASettingNoComponentReadsOrForAnUnknownDroneStartsNothing) {
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"shot_exector.vision.enabled=false", "--set shot_exector.vision.enabled=false: no component reads the section "
+                                            "'shot_exector'"},
+      {"drone9:shot_executor.vision.enabled=false", "the mission has no drone 'drone9'"},
+      {"drone1:planner.run_up=2", "the mission-controller is not a drone's component: drop 'drone1:'"},
+      {"shot_executor.vision.enabled", "expected [DRONE:]KEY=VALUE"},
+  };
+  for (const auto& [setting, message] : cases) {
+    TempDir dir;
+    const auto r = run_process({bin("cinefleet"), "run", source("tests/missions/vision_vs_gps.yaml"), "--out",
+                                dir.file("run"), "--domain", std::to_string(unique_domain_id()), "--set", setting},
+                               std::chrono::seconds(30));
+    EXPECT_EQ(r.exit_code, 1) << setting;
+    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("run"))) << setting;
+  }
+}
+
 TEST(RunMission, MissionThePlannerCannotCoverMovesNoDrone) {
   TempDir dir;
   // Three concurrent shots for two drones.
