@@ -1,5 +1,6 @@
 // report.png: a top view of the mission (like the paper's Figs. 8a/9a) over a timeline of every drone's
 // actions (Figs. 8b/9b).
+#include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -234,6 +235,24 @@ void timeline(cv::Mat& img, const cv::Rect& area, const Mission& mission, const 
 
 }  // namespace
 
+// One drone's camera, as the visual detector kept it (its best frame, the detection drawn), in the right
+// column under the tables when there is room: what the vision path saw.
+void camera_frame(cv::Mat& img, const Mission& mission, const std::string& dir, int top) {
+  const cv::Rect area(img.cols - 380, std::max(top, 430), 320, 240);
+  if (area.y + 16 + area.height > 725) return;
+  for (const auto& d : mission.drones) {
+    const std::string file = dir + "/camera-" + d.id + ".png";
+    if (!std::filesystem::exists(file)) continue;
+    const cv::Mat frame = cv::imread(file);
+    if (frame.empty()) continue;
+    text(img, "camera of " + d.id + ": its best frame, detection drawn", {area.x, area.y}, 0.42, kBlack);
+    const cv::Rect at(area.x, area.y + 8, area.width, area.height);
+    cv::resize(frame, img(at), at.size(), 0, 0, cv::INTER_AREA);
+    cv::rectangle(img, at, kGrey, 1);
+    return;
+  }
+}
+
 Status draw_report(const Mission& mission, const json& log, const json& report, const Truth& truth,
                    const std::string& png_file) {
   const int W = 1400, H = 1050;
@@ -280,6 +299,7 @@ Status draw_report(const Mission& mission, const json& log, const json& report, 
                   d.value("distance_m", 0.0));
     text(img, line, {W - 380, y}, 0.42, colour(di++));
   }
+  camera_frame(img, mission, std::filesystem::path(png_file).parent_path().string(), y + 30);
   text(img,
        "Timeline: grey = navigation (T/O take-off, L land), colour = shots, light = run-up, hatched = waiting for the "
        "event",
