@@ -48,6 +48,46 @@ TEST(Endpoints, ValidSamplesReachTheHandlerAndMalformedOnesAreCountedAndDropped)
   EXPECT_EQ(reader.received(), 3u);
 }
 
+TEST(Endpoints, ANewestOnlyReaderHandsTheLatestOfABacklogAndIgnoresOthersSamples) {
+  // Arrange: a newest-only reader for drone d1's samples; the loop is not running (busy elsewhere).
+  auto participant = Participant::create({test::unique_domain_id(), "endpoints-test", "", "cinefleet_participant"});
+  ASSERT_TRUE(participant.ok()) << participant.error().message;
+  const ScaledClock clock(wall_now_ns(), 1.0);
+  EventLoop loop(clock);
+  std::vector<double> handled;
+  Reader<msg::DroneState> reader(
+      **participant, topics::fleet_state, loop, [&](const msg::DroneState& s) { handled.push_back(s.stamp()); },
+      ReaderOptions<msg::DroneState>{[](const msg::DroneState& s) { return convert::check(s); },
+                                     [](const msg::DroneState& s) { return s.drone_id() == "d1"; }, true});
+  Writer<msg::DroneState> writer(**participant, topics::fleet_state);
+  ASSERT_TRUE(test::wait_until([&] { return writer.matched() > 0; }, std::chrono::seconds(5)));
+
+  // Act: ten samples of d1, then one of d2, all before the loop runs; then a last d1 after it ran.
+  msg::DroneState s;
+  for (int i = 1; i <= 10; ++i) {
+    s.drone_id("d1");
+    s.stamp(i);
+    writer.write(s);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  s.drone_id("d2");
+  s.stamp(99);
+  writer.write(s);
+  ASSERT_TRUE(test::wait_until([&] { return reader.received() == 11; }, std::chrono::seconds(5)));
+  loop.at(0.2, [&] {
+    s.drone_id("d1");
+    s.stamp(11);
+    writer.write(s);
+  });
+  loop.at(0.6, [&] { loop.stop(); });
+  loop.run();
+
+  // Assert: the newest of the backlog (10), then 11; d2's sample neither handled nor in d1's place.
+  EXPECT_EQ(handled, (std::vector<double>{10, 11}));
+  EXPECT_EQ(reader.skipped(), 9u);
+  EXPECT_EQ(reader.dropped(), 0u);
+}
+
 }  // namespace
 }  // namespace cf
 

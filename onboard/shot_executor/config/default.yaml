@@ -11,7 +11,7 @@ shot_executor:
   target_hold_time: 3.0       # s a shot keeps the last good estimate of a lost target, then stops
   vision:                     # a real ST whose source is visual or gps+visual
     enabled: true             # false: GPS points the camera even when the target is seen (to compare)
-    timeout: 0.5              # s: older detections no longer point the camera (back to GPS)
+    timeout: 1.0              # s without a fresh image (detector behind or stopped): back to GPS
     gate_deg: 8.0             # a blob this far from the GPS estimate's direction is not the ST
     min_confidence: 0.5
   tracking:

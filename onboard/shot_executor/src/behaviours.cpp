@@ -9,6 +9,12 @@
 namespace cf::executor {
 namespace {
 
+std::string fixed(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
 double horizontal_bearing(const Vec3& from, const Vec3& to, double fallback) {
   const Vec2 d = (to - from).head<2>();
   return d.norm() > 1.0 ? std::atan2(d.y(), d.x()) : fallback;
@@ -171,7 +177,10 @@ std::optional<Vec3> ShootingBehaviour::visual_line_of_sight(const std::optional<
   if (!s_.vision_enabled || shot_.st_type != StType::Real || shot_.st_source == TargetSource::Gps ||
       in.vision == nullptr)
     return std::nullopt;
-  if (now - in.vision->stamp > s_.vision_timeout) return std::nullopt;  // the target is not (or no longer) seen
+  if (now - in.vision->stamp > s_.vision_timeout) {  // no recent image: the detector is behind or stopped
+    vision_problem_ = "the newest image is " + fixed(now - in.vision->stamp) + " s old";
+    return std::nullopt;
+  }
   const VisualBlob* best = nullptr;
   const auto track = gps_point ? target(shot_.st_target, now, in) : std::nullopt;
   if (track) {
@@ -180,14 +189,22 @@ std::optional<Vec3> ShootingBehaviour::visual_line_of_sight(const std::optional<
     const Vec3 then = track->position - track->velocity * (now - in.vision->stamp);
     const Vec3 gps_then = then - in.vision->camera_position;
     double nearest = s_.vision_gate;
+    double nearest_any = kPi;
     for (const auto& b : in.vision->blobs) {
       const double off = angle_between(b.line_of_sight, gps_then);
+      if (b.confidence >= s_.vision_min_confidence) nearest_any = std::min(nearest_any, off);
       if (b.confidence >= s_.vision_min_confidence && off < nearest) {
         nearest = off;
         best = &b;
       }
     }
-    if (best == nullptr) return std::nullopt;
+    if (best == nullptr) {
+      vision_problem_ = in.vision->blobs.empty() ? "no blob in the image"
+                        : nearest_any < kPi
+                            ? "the nearest blob is " + fixed(rad2deg(nearest_any)) + " deg from the GPS direction"
+                            : "no confident blob";
+      return std::nullopt;
+    }
     // Vision measures the estimate's error as seen then; the image is old, so the camera points along
     // today's estimate corrected by that error, not along the old line of sight.
     const Quat correction = Quat::FromTwoVectors(gps_then, best->line_of_sight);
@@ -201,7 +218,10 @@ std::optional<Vec3> ShootingBehaviour::visual_line_of_sight(const std::optional<
       }
     }
   }
-  if (best == nullptr) return std::nullopt;
+  if (best == nullptr) {
+    vision_problem_ = "no confident blob";
+    return std::nullopt;
+  }
   return best->line_of_sight;
 }
 
@@ -284,7 +304,7 @@ BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, 
   // Vision points the camera where the target is seen; the GPS estimate only finds it in the image.
   if (seen) ref.camera_direction = *seen;
   if (recording_ && s_.vision_enabled && shot_.st_type == StType::Real && shot_.st_source != TargetSource::Gps) {
-    pointing_log_.step(seen.has_value(), now, shot_.id, shot_.st_target, out);
+    pointing_log_.step(seen.has_value(), now, shot_.id, shot_.st_target, vision_problem_, out);
   }
   // On a rail every motion of the reference runs on the shot clock (still while holding).
   if (exact) ref.velocity *= clock.rate;
@@ -316,18 +336,18 @@ void ShootingBehaviour::stop(const Inputs&, double, ExecutorOutputs& out) {
 }
 
 void PointingSourceLog::step(bool by_vision, double now, const std::string& shot, const std::string& target,
-                             ExecutorOutputs& out) {
+                             const std::string& why_not, ExecutorOutputs& out) {
   ++steps_;
   if (by_vision) ++vision_steps_;
   if (by_vision_ == by_vision) return;
   const bool first = !by_vision_.has_value();
   by_vision_ = by_vision;
   if (first && by_vision) return;  // the normal case needs no note
-  char when[32];
-  std::snprintf(when, sizeof when, "%.2f", now);
+  const std::string when = fixed(now);
   out.notes.push_back("shot " + shot + ": " +
                       (by_vision ? "vision sees '" + target + "' again at t=" + when + " s"
-                                 : "vision does not see '" + target + "' at t=" + when + " s: GPS points the camera"));
+                                 : "vision does not see '" + target + "' at t=" + when + " s (" + why_not +
+                                       "): GPS points the camera"));
 }
 
 void PointingSourceLog::finish(const std::string& shot, ExecutorOutputs& out) const {

@@ -451,8 +451,10 @@ struct Pointing {
   std::vector<std::string> notes;  // the executor's notes for the log
 };
 
-Pointing point_at_boat(TargetSource source, const std::function<bool(double)>& seen,
-                       const ExecutorSettings& settings = {}) {
+// `seen(exposure)`: the boat is in the image; `images(t)`: the detector delivers images at t.
+Pointing point_at_boat(
+    TargetSource source, const std::function<bool(double)>& seen, const ExecutorSettings& settings = {},
+    const std::function<bool(double)>& images = [](double) { return true; }) {
   ShotExecutor exec(settings);
   LoopVehicle veh;
   veh.state.position = Vec3(0, -40, 5);
@@ -471,10 +473,10 @@ Pointing point_at_boat(TargetSource source, const std::function<bool(double)>& s
   const double dt = 0.02;
   for (double t = 0; t < 20.5; t += dt) {
     tracks["boat"] = {boat(t) + Vec3(3, 0, 0), Vec3(2, 0, 0), t, false};
-    if (seen(t) && std::fmod(t, 0.1) < dt) {
+    if (images(t) && std::fmod(t, 0.1) < dt) {  // each image, blob or none, arrives 0.1 s after its exposure
       const double exposure = t - 0.1;
-      vision =
-          VisualFix{exposure, veh.state.position, {{(boat(exposure) - veh.state.position).normalized(), 0.95, 300}}};
+      vision = VisualFix{exposure, veh.state.position, {}};
+      if (seen(exposure)) vision.blobs.push_back({(boat(exposure) - veh.state.position).normalized(), 0.95, 300});
     }
     out = ExecutorOutputs{};
     exec.step(in, t, out);
@@ -505,12 +507,25 @@ TEST(ShotWithVision, GpsFindsTheTargetVisionPointsAtItAndGpsTakesOverWhileItIsHi
   EXPECT_LT(rms_over(combined.errors, 2, 8), 0.5);    // vision removes it
   EXPECT_GT(rms_over(combined.errors, 9, 10), 3.3);   // hidden 8..10 s: back on the GPS estimate
   EXPECT_LT(rms_over(combined.errors, 11, 20), 0.5);  // seen again: recovered within 1 s
-  // The log says when: the last image before 8 s (exposed at 7.84 s on the 0.02 s step grid) times out
-  // 0.5 s later; the first image after 10 s arrives at 10.02 s. Vision: 20 s - 1.68 s of 20 s = 92 %.
+  // The log says when: the first image without the boat (exposed at 8.0 s) arrives at 8.1 s; the first
+  // with it again (exposed at 10.0 s) at 10.1 s (on the 0.02 s step grid). Vision: 18 s of 20 s = 90 %.
   ASSERT_EQ(combined.notes.size(), 3U);
-  EXPECT_EQ(combined.notes[0], "shot : vision does not see 'boat' at t=8.34 s: GPS points the camera");
-  EXPECT_EQ(combined.notes[1], "shot : vision sees 'boat' again at t=10.02 s");
-  EXPECT_EQ(combined.notes[2], "shot : vision pointed the camera 92 % of the shot");
+  EXPECT_EQ(combined.notes[0],
+            "shot : vision does not see 'boat' at t=8.12 s (no blob in the image): GPS points the camera");
+  EXPECT_EQ(combined.notes[1], "shot : vision sees 'boat' again at t=10.12 s");
+  EXPECT_EQ(combined.notes[2], "shot : vision pointed the camera 90 % of the shot");
+}
+
+TEST(ShotWithVision, WhenImagesStopComingGpsTakesOverAfterTheTimeout) {
+  // The detector stops at 8 s (its last image, on the 0.02 s step grid, was exposed at 7.82 s): after
+  // the timeout (1 s) the GPS estimate points the camera again.
+  const auto r = point_at_boat(
+      TargetSource::GpsVisual, [](double) { return true; }, ExecutorSettings{}, [](double t) { return t < 8.0; });
+  EXPECT_LT(rms_over(r.errors, 2, 8), 0.5);
+  EXPECT_GT(rms_over(r.errors, 10, 20), 3.3);
+  ASSERT_GE(r.notes.size(), 1U);
+  EXPECT_NE(r.notes[0].find("vision does not see 'boat' at t=8.84 s"), std::string::npos) << r.notes[0];
+  EXPECT_NE(r.notes[0].find("(the newest image is 1.02 s old)"), std::string::npos) << r.notes[0];
 }
 
 TEST(ShotWithVision, WithVisionDisabledGpsPointsTheCameraThoughTheTargetIsSeen) {

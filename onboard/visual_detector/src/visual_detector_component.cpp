@@ -15,12 +15,17 @@ Status VisualDetectorComponent::configure() {
   image_detections_out_ = std::make_unique<Writer<msg::ImageDetections>>(p, topics::image_detections);
   camera_image_in_ = std::make_unique<Reader<msg::CameraImage>>(
       p, topics::camera_image, ctx_.loop, [this](const msg::CameraImage& m) { on_image(m); },
-      [](const msg::CameraImage& m) {
-        if (m.encoding() != "jpeg") return "unsupported image encoding '" + m.encoding() + "'";
-        if (m.data().empty()) return std::string("empty image");
-        if (!(m.intrinsics().fx() > 0) || !(m.intrinsics().fy() > 0)) return std::string("bad intrinsics");
-        return std::string();
-      });
+      // Decoding and searching an image may take longer than the next one takes to come (a loaded CPU,
+      // a fast clock): the newest frame is searched, older ones skipped, so detections stay fresh.
+      ReaderOptions<msg::CameraImage>{[](const msg::CameraImage& m) {
+                                        if (m.encoding() != "jpeg")
+                                          return "unsupported image encoding '" + m.encoding() + "'";
+                                        if (m.data().empty()) return std::string("empty image");
+                                        if (!(m.intrinsics().fx() > 0) || !(m.intrinsics().fy() > 0))
+                                          return std::string("bad intrinsics");
+                                        return std::string();
+                                      },
+                                      [this](const msg::CameraImage& m) { return m.drone_id() == drone_id_; }, true});
   for (const Status& st : {image_detections_out_->status(), camera_image_in_->status()}) {
     if (!st) return st;
   }
@@ -28,7 +33,6 @@ Status VisualDetectorComponent::configure() {
 }
 
 void VisualDetectorComponent::on_image(const msg::CameraImage& m) {
-  if (m.drone_id() != drone_id_) return;
   ++images_;
   const cv::Mat bytes(1, static_cast<int>(m.data().size()), CV_8UC1, const_cast<std::uint8_t*>(m.data().data()));
   const cv::Mat image = cv::imdecode(bytes, cv::IMREAD_COLOR);
@@ -71,7 +75,8 @@ void VisualDetectorComponent::on_image(const msg::CameraImage& m) {
 }
 
 void VisualDetectorComponent::deactivate() {
-  spdlog::info("{} images, {} undecodable dropped", images_, undecodable_);
+  spdlog::info("{} images searched, {} skipped (a newer one had come), {} undecodable dropped", images_,
+               camera_image_in_->skipped(), undecodable_);
 }
 
 }  // namespace cf::vision

@@ -1,7 +1,9 @@
 #pragma once
 // Typed DDS endpoints. A Writer<Msg> publishes one topic of the table; a Reader<Msg> delivers every valid
 // sample to a handler on the component's event loop. A sample that fails the reader's validator
-// (malformed, non-finite, foreign) is dropped and counted, never handed to the logic.
+// (malformed, non-finite, foreign) is dropped and counted, never handed to the logic. A stream whose
+// handler may be slower than its rate (camera images) reads newest-only: a sample still waiting for
+// the loop when a newer one arrives is skipped and counted, so the backlog (and the latency) stays one.
 #include <atomic>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
@@ -9,6 +11,8 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <functional>
+#include <mutex>
+#include <optional>
 #include <string>
 
 #include "cf/common/log.hpp"
@@ -68,18 +72,32 @@ class Writer final : public eprosima::fastdds::dds::DataWriterListener {
 };
 
 template <typename Msg>
+struct ReaderOptions {
+  // Returns an empty string for a valid sample, else why it is dropped (counted, logged).
+  std::function<std::string(const Msg&)> validator;
+  // False for a valid sample meant for someone else (another drone's): ignored quietly, on the DDS
+  // thread, before it can take the place of one of ours.
+  std::function<bool(const Msg&)> wanted;
+  bool newest_only = false;
+};
+
+template <typename Msg>
 class Reader final : public eprosima::fastdds::dds::DataReaderListener {
  public:
   using Handler = std::function<void(const Msg&)>;
-  // Returns an empty string for a valid sample, else why it is dropped.
   using Validator = std::function<std::string(const Msg&)>;
 
   Reader(Participant& participant, const TopicSpec<Msg>& spec, EventLoop& loop, Handler handler,
          Validator validator = {})
+      : Reader(participant, spec, loop, std::move(handler), ReaderOptions<Msg>{std::move(validator), {}, false}) {}
+  Reader(Participant& participant, const TopicSpec<Msg>& spec, EventLoop& loop, Handler handler,
+         ReaderOptions<Msg> options)
       : participant_(participant),
         loop_(loop),
         handler_(std::move(handler)),
-        validator_(std::move(validator)),
+        validator_(std::move(options.validator)),
+        wanted_(std::move(options.wanted)),
+        newest_only_(options.newest_only),
         name_(spec.name) {
     auto topic = participant.topic(spec);
     if (!topic) {
@@ -102,6 +120,8 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener {
   [[nodiscard]] Status status() const { return error_.empty() ? Status{} : Status(make_error(error_)); }
   [[nodiscard]] std::uint64_t received() const { return received_.load(); }
   [[nodiscard]] std::uint64_t dropped() const { return dropped_.load(); }
+  // Newest-only readers: samples a newer one overtook before the loop handled them.
+  [[nodiscard]] std::uint64_t skipped() const { return skipped_.load(); }
   [[nodiscard]] int matched() const { return matched_.load(); }
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
@@ -118,7 +138,12 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener {
           continue;
         }
       }
-      loop_.post([this, s = std::move(sample)] { handler_(s); });
+      if (wanted_ && !wanted_(sample)) continue;
+      if (newest_only_) {
+        keep_newest(std::move(sample));
+      } else {
+        loop_.post([this, s = std::move(sample)] { handler_(s); });
+      }
       sample = Msg();
     }
   }
@@ -128,15 +153,38 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener {
   }
 
  private:
+  void keep_newest(Msg sample) {
+    const std::lock_guard<std::mutex> lock(pending_mutex_);
+    if (pending_) ++skipped_;
+    pending_ = std::move(sample);
+    if (posted_) return;
+    posted_ = true;
+    loop_.post([this] {
+      std::optional<Msg> s;
+      {
+        const std::lock_guard<std::mutex> l(pending_mutex_);
+        s.swap(pending_);
+        posted_ = false;
+      }
+      if (s) handler_(*s);
+    });
+  }
+
   Participant& participant_;
   EventLoop& loop_;
   Handler handler_;
   Validator validator_;
+  std::function<bool(const Msg&)> wanted_;
+  bool newest_only_;
   std::string name_;
   std::string error_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   std::atomic<std::uint64_t> received_{0};
   std::atomic<std::uint64_t> dropped_{0};
+  std::atomic<std::uint64_t> skipped_{0};
+  std::mutex pending_mutex_;
+  std::optional<Msg> pending_;  // newest-only: the sample waiting for the loop
+  bool posted_ = false;
   std::atomic<int> matched_{0};
 };
 

@@ -17,7 +17,7 @@ struct ExecutorSettings {
   double navigation_timeout_margin = 30.0;  // s beyond the expected travel time
   std::uint32_t iso = 100;
   WhiteBalance white_balance = WhiteBalance::Auto;  // the day's light, set per host (auto: the camera's)
-  double vision_timeout = 0.5;                      // s: a detection older than this no longer points the camera
+  double vision_timeout = 1.0;                      // s: a detection older than this no longer points the camera
   double vision_gate = deg2rad(8.0);                // a blob this far from the GPS estimate's direction is not the ST
   double vision_min_confidence = 0.5;
   bool vision_enabled = true;     // false: GPS points the camera even when the target is seen (to compare)
@@ -77,7 +77,8 @@ class LandBehaviour final : public Behaviour {
 // (vision lost the target, saw it again) and, at the end, the share of the shot vision pointed.
 class PointingSourceLog {
  public:
-  void step(bool by_vision, double now, const std::string& shot, const std::string& target, ExecutorOutputs& out);
+  void step(bool by_vision, double now, const std::string& shot, const std::string& target, const std::string& why_not,
+            ExecutorOutputs& out);
   void finish(const std::string& shot, ExecutorOutputs& out) const;
 
  private:
@@ -118,6 +119,7 @@ class ShootingBehaviour final : public Behaviour {
   Rail rail_;
   std::map<std::string, TargetTrack> last_good_;  // per target: the last estimate that was not stale
   std::string target_problem_;                    // why the last target() call found nothing
+  std::string vision_problem_;                    // why the last image did not point the camera
   TrailerReference trailer_;
   RtSmoother smoother_;
   DroneTrackingController drone_;
