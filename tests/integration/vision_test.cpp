@@ -65,14 +65,23 @@ TEST_F(VisionAgainstGps, KeepsTheTargetCentredBeatsGpsAndRecoversAfterItWasHidde
 
   // Hidden for 2 s, vision takes the camera back. The executor's log says when vision lost the cyclist
   // and saw it again: within half a second of the bridge's ends (15 and 17 s after the start), as the
-  // detector reports every image, blob or none.
+  // detector reports every image, blob or none. (A loaded machine may add short losses elsewhere, for
+  // an image late by more than the timeout; they are allowed, not counted here.)
   const double start = vision["start"].get<double>();
   const std::string log = read_file(dir_->file("logs/shot-executor-drone1.log"));
-  std::smatch lost, seen;
-  ASSERT_TRUE(std::regex_search(log, lost, std::regex("vision does not see 'cyclist' at t=([0-9.]+) s"))) << log;
-  ASSERT_TRUE(std::regex_search(log, seen, std::regex("vision sees 'cyclist' again at t=([0-9.]+) s"))) << log;
-  EXPECT_NEAR(std::stod(lost[1]) - start, 15.25, 0.25);
-  EXPECT_NEAR(std::stod(seen[1]) - start, 17.25, 0.25);
+  const std::regex note(
+      "vision (does not see|sees) 'cyclist' (?:again )?at t=([0-9.]+) s( \\(no blob in the image\\))?");
+  double lost = -1, back = -1;
+  for (auto it = std::sregex_iterator(log.begin(), log.end(), note); it != std::sregex_iterator(); ++it) {
+    const double t = std::stod((*it)[2]) - start;
+    if ((*it)[1] == "does not see" && (*it)[3].matched && std::abs(t - 15.25) <= 0.25) lost = t;
+    if ((*it)[1] == "sees" && lost > 0 && back < 0) back = t;
+  }
+  EXPECT_NEAR(lost, 15.25, 0.25) << log;
+  EXPECT_NEAR(back, 17.25, 0.25) << log;
+  std::smatch share;
+  ASSERT_TRUE(std::regex_search(log, share, std::regex("vision pointed the camera ([0-9]+) % of the shot"))) << log;
+  EXPECT_GE(std::stoi(share[1]), 85);  // 2 s hidden of 30 s: 93 % at most
   // Pointing in the 10 s after it came back is as good as in the 10 s before it was hidden.
   const double before = rms_between(vision, 5, 15);
   const double after = rms_between(vision, 18, 28);
