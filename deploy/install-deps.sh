@@ -7,6 +7,7 @@ packages=(
   libyaml-cpp-dev                     # configuration and mission files (with line numbers)
   libgeographiclib-dev                # geodetic <-> local ENU
   libcli11-dev libspdlog-dev nlohmann-json3-dev
+  libtinyxml2-dev                     # KML maps and the original MultiDrone mission XML
   libeigen3-dev                       # geometry
   libopencv-imgproc-dev libopencv-imgcodecs-dev   # report picture (and the camera image later)
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -2,8 +2,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
+#include "cf/common/kml_map.hpp"
 #include "cf/common/target_motion.hpp"
 #include "cf/common/yaml_reader.hpp"
 
@@ -162,8 +164,17 @@ class Loader {
       const auto base = std::filesystem::path(ctx_.file()).parent_path();
       const auto kml =
           std::filesystem::path(m.map.kml).is_absolute() ? std::filesystem::path(m.map.kml) : base / m.map.kml;
-      if (!std::filesystem::exists(kml)) r.error("kml", "file '" + kml.string() + "' not found");
-      m.map.kml = kml.string();
+      m.map.kml = kml.lexically_normal().string();
+      if (!std::filesystem::exists(kml)) {
+        r.error("kml", "file '" + kml.string() + "' not found");
+      } else {
+        // The KML's placemarks first; the mission's own entries add to them (and its geofence wins).
+        std::ifstream in(kml);
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        if (const auto parsed = parse_kml(text, m.map.kml, "map.kml", ctx_.diagnostics())) {
+          add_kml_to_map(*parsed, *frame_, m.map);
+        }
+      }
     }
     if (auto g = positions_key(r, "geofence", false)) {
       m.map.geofence = *g;
