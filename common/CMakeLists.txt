@@ -1,6 +1,6 @@
 add_library(cf_common STATIC
   src/config.cpp src/geodesy.cpp src/clock.cpp src/geometry.cpp
-  src/mission.cpp src/plan.cpp src/mission_loader.cpp src/mission_rules.cpp src/yaml_reader.cpp src/rail.cpp src/shot_geometry.cpp src/trailer_reference.cpp src/target_motion.cpp src/camera_model.cpp src/kml_map.cpp
+  src/mission.cpp src/plan.cpp src/mission_loader.cpp src/mission_rules.cpp src/yaml_reader.cpp src/rail.cpp src/shot_geometry.cpp src/trailer_reference.cpp src/target_motion.cpp src/camera_model.cpp src/kml_map.cpp src/mission_xml_import.cpp
   src/log.cpp)
 target_include_directories(cf_common PUBLIC include)
 target_compile_options(cf_common PRIVATE ${CF_WARNINGS})
@@ -9,6 +9,6 @@ target_include_directories(cf_common SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS}
 set_target_properties(cf_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 cf_add_test(common_tests tests/geometry_test.cpp tests/geodesy_test.cpp tests/config_test.cpp tests/rail_test.cpp
-  tests/shot_geometry_test.cpp tests/trailer_test.cpp tests/target_motion_test.cpp tests/camera_model_test.cpp tests/kml_map_test.cpp tests/mission_loader_test.cpp tests/clock_test.cpp)
+  tests/shot_geometry_test.cpp tests/trailer_test.cpp tests/target_motion_test.cpp tests/camera_model_test.cpp tests/kml_map_test.cpp tests/mission_xml_import_test.cpp tests/mission_loader_test.cpp tests/clock_test.cpp)
 target_link_libraries(common_tests PRIVATE cf_common)
 target_compile_definitions(common_tests PRIVATE CF_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/tests/fixtures")

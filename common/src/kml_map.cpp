@@ -52,7 +52,8 @@ const XMLElement* find(const XMLElement* e, const char* name) {
   return nullptr;
 }
 
-KmlResult<KmlPlacemark> placemark(const XMLElement* p) {
+// nullopt: a placemark without geometry (legal KML: a name or a note), which no map needs.
+KmlResult<std::optional<KmlPlacemark>> placemark(const XMLElement* p) {
   KmlPlacemark out;
   out.line = p->GetLineNum();
   if (const XMLElement* name = p->FirstChildElement("name"); name != nullptr && name->GetText() != nullptr) {
@@ -72,7 +73,7 @@ KmlResult<KmlPlacemark> placemark(const XMLElement* p) {
   } else if ((geometry = find(p, "Point")) != nullptr) {
     out.geometry = KmlGeometry::Point;
   } else {
-    return KmlProblem{out.line, "Placemark '" + out.name + "': no Point, LineString or Polygon"};
+    return std::optional<KmlPlacemark>{};
   }
   const XMLElement* coords = find(geometry, "coordinates");
   if (coords == nullptr) return KmlProblem{geometry->GetLineNum(), "coordinates missing"};
@@ -87,7 +88,7 @@ KmlResult<KmlPlacemark> placemark(const XMLElement* p) {
       return KmlProblem{coords->GetLineNum(), "a polygon needs at least three points"};
     }
   }
-  return out;
+  return std::optional<KmlPlacemark>(std::move(out));
 }
 
 void collect(const XMLElement* e, KmlMap& map, std::optional<KmlProblem>& problem) {
@@ -98,7 +99,7 @@ void collect(const XMLElement* e, KmlMap& map, std::optional<KmlProblem>& proble
         problem = *bad;
         return;
       }
-      map.placemarks.push_back(std::move(std::get<KmlPlacemark>(p)));
+      if (auto& found = std::get<std::optional<KmlPlacemark>>(p)) map.placemarks.push_back(std::move(*found));
     } else {
       collect(c, map, problem);
     }

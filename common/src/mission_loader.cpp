@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cf/common/kml_map.hpp"
+#include "cf/common/mission_xml_import.hpp"
 #include "cf/common/target_motion.hpp"
 #include "cf/common/yaml_reader.hpp"
 
@@ -530,7 +531,16 @@ MissionLoad load_mission_file(const std::string& path) {
   if (!in) return {std::nullopt, {{path, 0, "(file)", "cannot be read"}}};
   std::stringstream ss;
   ss << in.rdbuf();
+  if (is_mission_xml(path)) return load_mission_xml_text(ss.str(), path, XmlImportOptions{});
   return load_mission_text(ss.str(), path);
+}
+
+MissionLoad load_mission_xml_text(const std::string& xml, const std::string& path, const XmlImportOptions& options) {
+  XmlImport imported = import_multidrone_xml(xml, path, options);
+  if (!imported.yaml) return {std::nullopt, imported.diagnostics};
+  // Problems of the converted mission name the XML, marked as imported (their lines are the YAML's,
+  // as `cinefleet import` prints it).
+  return load_mission_text(*imported.yaml, path + " (as imported)");
 }
 
 Result<Mission> load_valid_mission(const std::string& path) {

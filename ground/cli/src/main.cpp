@@ -7,6 +7,7 @@
 #include "cf/common/mission_loader.hpp"
 #include "cf/report/report.hpp"
 #include "dds_tools.hpp"
+#include "import_command.hpp"
 #include "run_command.hpp"
 
 namespace {
@@ -48,6 +49,19 @@ int main(int argc, char** argv) {
   run->add_option("--set", ro.settings,
                   "[DRONE:]KEY=VALUE: a component setting, on every drone or on DRONE only "
                   "(e.g. drone2:shot_executor.vision.enabled=false)");
+
+  auto* import = app.add_subcommand("import", "convert a MultiDrone dashboard mission (XML) into cinefleet YAML");
+  std::string import_file, import_out, import_home;
+  cf::XmlImportOptions import_options;
+  import->add_option("file", import_file, "mission XML")->required()->check(CLI::ExistingFile);
+  import->add_option("-o,--output", import_out, "write the YAML here (default: standard output)");
+  import->add_option("--home", import_home,
+                     "X,Y: the first drone's home in the mission's local frame (metres east, north of the origin)");
+  import->add_option("--expected-at", import_options.expected_at, "planning estimate of the event's time (s)")
+      ->default_val(60.0)
+      ->check(CLI::Range(0.0, 86400.0));
+  import->add_option("--target-speed", import_options.target_speed,
+                     "m/s of the simulated targets (default: the formation speed)");
 
   int domain = -1;
   std::string qos;
@@ -94,6 +108,7 @@ int main(int argc, char** argv) {
     }
     return bad == 0 ? 0 : 1;
   }
+  if (import->parsed()) return cf::cli::import_command(import_file, import_out, import_home, import_options);
   if (run->parsed()) {
     ro.bin_dir = bin_dir(argv[0]);
     return cf::cli::run_command(ro);

@@ -40,7 +40,8 @@ struct KmlMap {
 
 // Parses KML text; a problem is added to `diags` with `source` (the KML's file), its line and
 // `key_path` (where the mission refers to it), and nothing comes back. Unknown codes are kept (code None
-// or the number's enum value); a placemark without coordinates is an error.
+// or the number's enum value); a placemark without geometry is skipped, a geometry without coordinates
+// is an error.
 std::optional<KmlMap> parse_kml(const std::string& text, const std::string& source, const std::string& key_path,
                                 Diagnostics& diags);
 

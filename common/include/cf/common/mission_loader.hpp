@@ -6,6 +6,7 @@
 
 #include "cf/common/diagnostics.hpp"
 #include "cf/common/mission.hpp"
+#include "cf/common/mission_xml_import.hpp"
 #include "cf/common/result.hpp"
 
 namespace cf {
@@ -15,7 +16,9 @@ struct MissionLoad {
   Diagnostics diagnostics;
 };
 
+// A `.xml` file is a MultiDrone dashboard mission: imported (default options) and loaded.
 MissionLoad load_mission_file(const std::string& path);
+MissionLoad load_mission_xml_text(const std::string& xml, const std::string& path, const XmlImportOptions& options);
 MissionLoad load_mission_text(const std::string& text, const std::string& file_name);
 
 // The mission, or an error listing every diagnostic (for start-up of the components that need one).
