@@ -466,7 +466,8 @@ class Importer {
     y << "drones:\n";
     for (std::size_t i = 0; i < names.size(); ++i) {
       const Vec2 home = !o_.home && i < bases.size() ? bases[i] : first + Vec2(8.0 * static_cast<double>(i), 0.0);
-      y << "  - {id: " << names[i] << ", home: " << xy(home) << "}\n";
+      y << "  - {id: " << names[i] << ", home: " << xy(home)
+        << (o_.endurance > 0 ? ", endurance: " + fixed(o_.endurance) : std::string()) << "}\n";
     }
   }
 

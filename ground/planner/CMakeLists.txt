@@ -5,3 +5,4 @@ target_link_libraries(cf_planner PUBLIC cf_common)
 
 cf_add_test(planner_tests tests/planner_test.cpp)
 target_link_libraries(planner_tests PRIVATE cf_planner)
+target_compile_definitions(planner_tests PRIVATE CF_MULTIDRONE_DIR="${PROJECT_SOURCE_DIR}/tests/fixtures/multidrone/missions")

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -32,6 +33,29 @@ TEST(CliValidate, ValidMissionsExitZeroSilently) {
       std::chrono::seconds(30));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output, "");
+}
+
+TEST(CliImport, ConvertsAnOriginalMissionSaysWhatItFixedAndTheResultValidates) {
+  TempDir dir;
+  const auto r = run_process(
+      {bin("cinefleet"), "import", source("tests/fixtures/multidrone/missions/04_kar_lateral_main_main.xml"), "-o",
+       dir.file("m.yaml"), "--home", "-30,-20"},
+      std::chrono::seconds(30));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("note: decimal commas read as decimal points"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1 shots, 1 drones -> " + dir.file("m.yaml")), std::string::npos) << r.output;
+  const std::string yaml = read_file(dir.file("m.yaml"));
+  EXPECT_NE(yaml.find("home: {x: -30, y: -20}"), std::string::npos) << yaml;
+  const auto v = run_process({bin("cinefleet"), "validate", dir.file("m.yaml")}, std::chrono::seconds(30));
+  EXPECT_EQ(v.exit_code, 0) << v.output;
+}
+
+TEST(CliImport, ABrokenXmlIsRefusedAtItsLine) {
+  TempDir dir;
+  { std::ofstream(dir.file("bad.xml")) << "<mission eventRef=\"GO\">\n<shootingActionSequences>\n</mission>\n"; }
+  const auto r = run_process({bin("cinefleet"), "import", dir.file("bad.xml")}, std::chrono::seconds(30));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find(dir.file("bad.xml") + ":2: mission: not valid XML"), std::string::npos) << r.output;
 }
 
 TEST(CliHelp, EveryExecutableHasHelp) {

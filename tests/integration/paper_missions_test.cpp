@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -128,6 +129,39 @@ TEST_F(EveryShotType, EveryShotIsDoneOnItsIdealReferenceFromItsStart) {
   EXPECT_EQ((*it)["status"], "done");
   EXPECT_LT((*it)["pointing_error_rms_settled_deg"].get<double>(), 3.0);
 }
+
+}  // namespace
+}  // namespace cf::test
+
+namespace cf::test {
+namespace {
+
+// Issue 5: missions of the original system, run from their XML as the dashboard wrote them (imported on
+// the fly; the converted mission is kept beside the report), fly to completion in the simulator.
+class OriginalMission : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(OriginalMission, RunsFromItsXmlToCompletion) {
+  TempDir dir;
+  std::string xml;
+  for (const auto& e : std::filesystem::directory_iterator(source("tests/fixtures/multidrone/missions"))) {
+    if (e.path().filename().string().rfind(GetParam() + "_", 0) == 0) xml = e.path().string();
+  }
+  ASSERT_FALSE(xml.empty()) << GetParam();
+  const auto r = run_process({bin("cinefleet"), "run", xml, "--speed", "8", "--domain",
+                              std::to_string(unique_domain_id()), "--out", dir.path(), "--timeout", "400"},
+                             std::chrono::seconds(150));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir.file("mission.yaml")));
+  const auto report = nlohmann::json::parse(read_file(dir.file("report.json")));
+  EXPECT_TRUE(report["completed"].get<bool>());
+  ASSERT_FALSE(report["shots"].empty());
+  for (const auto& s : report["shots"]) EXPECT_EQ(s["status"], "done") << s["id"];
+  for (const auto& d : report["drones"]) {
+    if (d["distance_m"].get<double>() > 0) EXPECT_TRUE(d["landed"].get<bool>()) << d["id"];
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Xml, OriginalMission, ::testing::Values("01", "05", "06", "09", "12"));
 
 }  // namespace
 }  // namespace cf::test

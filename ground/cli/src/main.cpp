@@ -60,6 +60,8 @@ int main(int argc, char** argv) {
   import->add_option("--expected-at", import_options.expected_at, "planning estimate of the event's time (s)")
       ->default_val(60.0)
       ->check(CLI::Range(0.0, 86400.0));
+  import->add_option("--endurance", import_options.endurance,
+                     "seconds of flight of each drone on a full battery (default: the format's 1200)");
   import->add_option("--target-speed", import_options.target_speed,
                      "m/s of the simulated targets (default: the formation speed)");
 

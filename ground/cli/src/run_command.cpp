@@ -13,10 +13,12 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <iterator>
 #include <thread>
 
 #include "cf/common/clock.hpp"
 #include "cf/common/mission_loader.hpp"
+#include "cf/common/mission_xml_import.hpp"
 #include "cf/report/report.hpp"
 #include "dds_tools.hpp"
 #include "process_group.hpp"
@@ -84,7 +86,16 @@ int run_command(const RunOptions& o) {
     std::ofstream last("/tmp/cinefleet-last-domain");
     last << domain << "\n";
   }
-  const std::string mission_abs = std::filesystem::absolute(o.mission).string();
+  std::string mission_abs = std::filesystem::absolute(o.mission).string();
+  if (is_mission_xml(o.mission)) {
+    // The components fly the converted mission, kept beside the report (what was flown).
+    std::ifstream in(o.mission);
+    const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto imported = import_multidrone_xml(xml, o.mission, XmlImportOptions{});
+    mission_abs = std::filesystem::absolute(out + "/mission.yaml").string();
+    std::ofstream(mission_abs) << *imported.yaml;
+    for (const auto& n : imported.notes) std::cout << "cinefleet run: import note: " << n << "\n";
+  }
 
   // 2. Every component its own process, sharing the mission clock (epoch a little ahead, so all are up
   //    by mission time 0).

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
 #include "cf/common/mission_loader.hpp"
 #include "cf/test/support.hpp"
 
@@ -201,6 +205,42 @@ TEST(Planner, WarnsWhenAShotIsFasterThanItsDrone) {
   ASSERT_EQ(plan->warnings.size(), 1u);
   EXPECT_NE(plan->warnings[0].find("shot fast needs up to 6.00 m/s but d1 flies at most 5.00 m/s"), std::string::npos)
       << plan->warnings[0];
+}
+
+}  // namespace
+}  // namespace cf::planner
+
+namespace cf::planner {
+namespace {
+
+// Issue 5: every mission of the original system, imported, is planned with all its shots covered; but
+// 15, three 1000 s shots, which no drone of the format's default endurance (1200 s, 20 % reserve) can
+// fly: refused, saying so.
+TEST(PlannerOnOriginalMissions, EveryImportedMissionIsPlannedWithEveryShotCovered) {
+  int planned = 0;
+  for (const auto& e : std::filesystem::directory_iterator(CF_MULTIDRONE_DIR)) {
+    const auto load = load_mission_file(e.path().string());
+    ASSERT_TRUE(load.mission.has_value()) << e.path();
+    const auto plan = plan_mission(*load.mission, PlannerSettings{});
+    if (e.path().filename().string().rfind("15_", 0) == 0) {
+      ASSERT_FALSE(plan.ok());
+      EXPECT_NE(plan.error().message.find("needs 1076 s of flight, battery allows 960 s"), std::string::npos)
+          << plan.error().message;
+      // Drones of 1500 s (`cinefleet import --endurance 1500`) fly it.
+      XmlImportOptions longer;
+      longer.endurance = 1500;
+      std::ifstream in(e.path());
+      const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      const auto again = load_mission_xml_text(xml, e.path().string(), longer);
+      ASSERT_TRUE(again.mission.has_value());
+      EXPECT_TRUE(plan_mission(*again.mission, PlannerSettings{}).ok());
+      continue;
+    }
+    ASSERT_TRUE(plan.ok()) << e.path() << ": " << plan.error().message;
+    EXPECT_EQ(plan->shot_drone.size(), load.mission->shots.size()) << e.path();
+    ++planned;
+  }
+  EXPECT_EQ(planned, 20);
 }
 
 }  // namespace

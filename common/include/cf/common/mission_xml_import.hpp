@@ -19,6 +19,7 @@ struct XmlImportOptions {
   // point (or the KML's take-off sites when there are). Further drones stand 8 m apart to the east.
   std::optional<Vec2> home;
   double target_speed = -1.0;  // m/s of the simulated GPS targets; < 0: the formation speed
+  double endurance = -1.0;     // s of flight per drone (the XML has none); < 0: the format's default
 };
 
 struct XmlImport {
