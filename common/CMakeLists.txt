@@ -8,7 +8,17 @@ target_link_libraries(cf_common PUBLIC Eigen3::Eigen yaml-cpp spdlog::spdlog ${G
 target_include_directories(cf_common SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS})
 set_target_properties(cf_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# Path planning is its own library: only the planners need FCL.
+add_library(cf_path_planning STATIC src/path_planner.cpp)
+target_include_directories(cf_path_planning PUBLIC include)
+target_compile_options(cf_path_planning PRIVATE ${CF_WARNINGS})
+target_link_libraries(cf_path_planning PUBLIC cf_common PRIVATE fcl)
+set_target_properties(cf_path_planning PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 cf_add_test(common_tests tests/geometry_test.cpp tests/geodesy_test.cpp tests/config_test.cpp tests/rail_test.cpp
   tests/shot_geometry_test.cpp tests/trailer_test.cpp tests/target_motion_test.cpp tests/camera_model_test.cpp tests/kml_map_test.cpp tests/mission_xml_import_test.cpp tests/mission_loader_test.cpp tests/clock_test.cpp)
 target_link_libraries(common_tests PRIVATE cf_common)
 target_compile_definitions(common_tests PRIVATE CF_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/tests/fixtures")
+
+cf_add_test(path_planner_tests tests/path_planner_test.cpp)
+target_link_libraries(path_planner_tests PRIVATE cf_path_planning)

@@ -9,6 +9,7 @@ packages=(
   libcli11-dev libspdlog-dev nlohmann-json3-dev
   libtinyxml2-dev                     # KML maps and the original MultiDrone mission XML
   libeigen3-dev                       # geometry
+  libfcl-dev                          # collision checks of planned paths against no-fly zones
   libopencv-imgproc-dev libopencv-imgcodecs-dev   # report picture (and the camera image later)
   libgtest-dev libgmock-dev libbenchmark-dev
 )
