@@ -1,7 +1,7 @@
 add_library(cf_planner STATIC src/planner.cpp)
 target_include_directories(cf_planner PUBLIC include)
 target_compile_options(cf_planner PRIVATE ${CF_WARNINGS})
-target_link_libraries(cf_planner PUBLIC cf_common)
+target_link_libraries(cf_planner PUBLIC cf_common PRIVATE cf_path_planning)
 
 cf_add_test(planner_tests tests/planner_test.cpp)
 target_link_libraries(planner_tests PRIVATE cf_planner)

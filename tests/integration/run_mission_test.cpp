@@ -2,6 +2,8 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <iostream>
+#include <sstream>
 
 #include "cf/test/support.hpp"
 
@@ -69,8 +71,9 @@ TEST(RunMission, InvalidMissionStartsNothing) {
 
 TEST(RunMission, ASettingNoComponentReadsOrForAnUnknownDroneStartsNothing) {
   const std::vector<std::pair<std::string, std::string>> cases{
-      {"shot_exector.vision.enabled=false", "--set shot_exector.vision.enabled=false: no component reads the section "
-                                            "'shot_exector'"},
+      {"shot_exector.vision.enabled=false",
+       "--set shot_exector.vision.enabled=false: no component reads the section "
+       "'shot_exector'"},
       {"drone9:shot_executor.vision.enabled=false", "the mission has no drone 'drone9'"},
       {"drone1:planner.run_up=2", "the mission-controller is not a drone's component: drop 'drone1:'"},
       {"shot_executor.vision.enabled", "expected [DRONE:]KEY=VALUE"},
@@ -109,6 +112,47 @@ TEST(RunMission, MissionThePlannerCannotCoverMovesNoDrone) {
   const std::string truth = read_file(dir.file("run/truth_drones.csv"));
   EXPECT_EQ(truth.find("taking-off"), std::string::npos);
   EXPECT_EQ(truth.find("flying-auto"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace cf::test
+
+namespace cf::test {
+namespace {
+
+// Issue 5: the go-to crosses a no-fly zone in a straight line; flown, no ground-truth sample of the drone
+// is inside the zone (nor within 2 m of it), and the shot is done on time.
+TEST(RunMission, TheDroneFliesAroundTheNoFlyZone) {
+  TempDir dir;
+  const auto r = run_process({bin("cinefleet"), "run", source("tests/missions/no_fly_detour.yaml"), "--speed", "8",
+                              "--domain", std::to_string(unique_domain_id()), "--out", dir.path()},
+                             std::chrono::seconds(120));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::istringstream truth(read_file(dir.file("truth_drones.csv")));
+  std::string line;
+  std::getline(truth, line);
+  int samples = 0, beside = 0;
+  double closest = 1e9;
+  while (std::getline(truth, line)) {
+    std::istringstream row(line);
+    std::string t, id, x, y;
+    std::getline(row, t, ',');
+    std::getline(row, id, ',');
+    std::getline(row, x, ',');
+    std::getline(row, y, ',');
+    const double px = std::stod(x), py = std::stod(y);
+    const double dx = std::max({-15.0 - px, 0.0, px - 15.0}), dy = std::max({-20.0 - py, 0.0, py - 20.0});
+    closest = std::min(closest, std::hypot(dx, dy));
+    ++samples;
+    if (px > -15 && px < 15) ++beside;  // passing the zone's side
+  }
+  std::cout << "closest approach to the zone: " << closest << " m\n";
+  EXPECT_GT(samples, 1000);
+  EXPECT_GT(beside, 50);    // it did pass the zone (there and back)
+  EXPECT_GE(closest, 2.0);  // the plan keeps 3 m; the flight stays outside with room to spare
+  const auto report = nlohmann::json::parse(read_file(dir.file("report.json")));
+  EXPECT_EQ(report["shots"][0]["status"], "done");
+  EXPECT_LT(report["shots"][0]["lateness_s"].get<double>(), 0.5);
 }
 
 }  // namespace

@@ -12,3 +12,4 @@ planner:
   reposition_threshold: 2.0   # m between chained shots beyond which a go-to is inserted
   arrival_margin: 3.0         # s early at a start pose
   run_up: 3.0                 # s of flying start for a rail shot already moving at its start
+  zone_margin: 3.0            # m a go-to keeps from no-fly zones and inside the geofence

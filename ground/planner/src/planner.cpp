@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "cf/common/path_planner.hpp"
 #include "cf/common/shot_geometry.hpp"
 #include "cf/common/target_motion.hpp"
 
@@ -42,13 +43,31 @@ ShotSpec planned_rt(const ShotSpec& shot, const Mission& mission, double start) 
   return s;
 }
 
-double travel_time(const Vec3& a, const Vec3& b, double speed) {
-  return (b - a).norm() / speed;
+constexpr double kTurnStop = 2.0;  // s a go-to spends at each intermediate waypoint (it stops there)
+
+// A go-to path around the no-fly zones: its length (infinite: there is none) and its turns, where the
+// drone stops. Precomputed once for every leg the search may choose, since it tries each many times.
+struct Leg {
+  double length = std::numeric_limits<double>::infinity();
+  int turns = 0;
+  [[nodiscard]] double time(double speed) const { return length / speed + kTurnStop * turns; }
+};
+struct LegTimes {
+  std::vector<std::vector<Leg>> home_to_start;  // [drone][sequence]
+  std::vector<std::vector<Leg>> end_to_start;   // [sequence][sequence]
+  std::vector<std::vector<Leg>> end_to_home;    // [sequence][drone]
+};
+
+Leg leg(const AirspaceMap& air, const Vec3& a, const Vec3& b) {
+  const auto path = air.plan(a, b);
+  if (!path) return {};
+  return {path_length(*path), static_cast<int>(path->size()) - 2};
 }
 
 struct DroneSlot {
   const DroneSpec* spec;
-  double free_at = 0.0;  // mission time its last sequence ends
+  std::size_t index = 0;  // in the mission's drones
+  double free_at = 0.0;   // mission time its last sequence ends
   Vec3 position;
   bool airborne = false;
   double flight_time = 0.0;
@@ -59,6 +78,7 @@ struct Search {
   const Mission& mission;
   const PlannerSettings& s;
   const std::vector<Sequence>& seqs;
+  const LegTimes& legs;
   std::vector<Pose> start_pose, end_pose;
   std::vector<DroneSlot> best;
   int best_late = std::numeric_limits<int>::max();
@@ -73,8 +93,7 @@ struct Search {
   // Flight time if the drone returns home and lands after its current sequences.
   double with_return(const DroneSlot& d) const {
     if (!d.airborne) return 0.0;
-    const Vec3 home = d.spec->home;
-    return d.flight_time + travel_time(d.position, home + Vec3(0, 0, s.takeoff_altitude), speed(*d.spec)) +
+    return d.flight_time + legs.end_to_home[d.sequences.back()][d.index].time(speed(*d.spec)) +
            s.takeoff_altitude / s.landing_speed;
   }
 
@@ -83,24 +102,24 @@ struct Search {
     const Sequence& q = seqs[i];
     if (!q.pin.empty() && q.pin != d.spec->id) return "pinned to " + q.pin;
     if (d.airborne && q.start < d.free_at) return "busy until t=" + std::to_string(static_cast<int>(d.free_at)) + " s";
-    const double v = speed(*d.spec);
-    const Vec3 from = d.airborne ? d.position : Vec3(d.spec->home + Vec3(0, 0, s.takeoff_altitude));
     const double leave = d.airborne ? d.free_at : takeoff_time();
-    const double arrive = leave + travel_time(from, start_pose[i].position, v);
+    const double travel =
+        (d.airborne ? legs.end_to_start[d.sequences.back()][i] : legs.home_to_start[d.index][i]).time(speed(*d.spec));
+    if (!std::isfinite(travel)) return "no path around the no-fly zones to its start";
+    const double arrive = leave + travel;
     late = arrive + s.arrival_margin > q.start;
     DroneSlot next = d;
     const double wait = std::max(0.0, q.start - arrive);
-    next.flight_time +=
-        (d.airborne ? 0.0 : takeoff_time()) + travel_time(from, start_pose[i].position, v) + wait + (q.end - q.start);
+    next.flight_time += (d.airborne ? 0.0 : takeoff_time()) + travel + wait + (q.end - q.start);
     next.airborne = true;
     next.free_at = std::max(arrive, q.start) + (q.end - q.start);
     next.position = end_pose[i].position;
     const double budget = d.spec->endurance * d.spec->battery * (1.0 - s.battery_reserve);
+    next.sequences.push_back(i);
     if (with_return(next) > budget) {
       return "needs " + std::to_string(static_cast<int>(with_return(next))) + " s of flight, battery allows " +
              std::to_string(static_cast<int>(budget)) + " s";
     }
-    next.sequences.push_back(i);
     d = next;
     return {};
   }
@@ -225,13 +244,40 @@ std::vector<Sequence> build_sequences(const Mission& mission, const PlannerSetti
 
 Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& settings, std::uint32_t revision) {
   const auto seqs = build_sequences(mission, settings);
-  Search search{
-      mission, settings, seqs, {}, {}, {}, std::numeric_limits<int>::max(), std::numeric_limits<double>::infinity(),
-      0,       {},       0};
+  // Navigation legs go around the no-fly zones, inside the geofence.
+  const AirspaceMap airspace(mission.map, PathPlannerSettings{settings.zone_margin});
+  LegTimes legs;
+  Search search{mission,
+                settings,
+                seqs,
+                legs,
+                {},
+                {},
+                {},
+                std::numeric_limits<int>::max(),
+                std::numeric_limits<double>::infinity(),
+                0,
+                {},
+                0};
   for (const auto& q : seqs) {
     const double run_up = shot_run_up(*q.shots.front(), false, settings);
     search.start_pose.push_back(shot_pose(*q.shots.front(), mission, q.shot_starts.front(), -run_up / 2));
     search.end_pose.push_back(shot_pose(*q.shots.back(), mission, q.shot_starts.back(), q.shots.back()->duration));
+  }
+  legs.home_to_start.assign(mission.drones.size(), std::vector<Leg>(seqs.size()));
+  legs.end_to_home.assign(seqs.size(), std::vector<Leg>(mission.drones.size()));
+  legs.end_to_start.assign(seqs.size(), std::vector<Leg>(seqs.size()));
+  for (std::size_t k = 0; k < mission.drones.size(); ++k) {
+    const Vec3 above_home = mission.drones[k].home + Vec3(0, 0, settings.takeoff_altitude);
+    for (std::size_t i = 0; i < seqs.size(); ++i) {
+      legs.home_to_start[k][i] = leg(airspace, above_home, search.start_pose[i].position);
+      legs.end_to_home[i][k] = leg(airspace, search.end_pose[i].position, above_home);
+    }
+  }
+  for (std::size_t i = 0; i < seqs.size(); ++i) {
+    for (std::size_t j = 0; j < seqs.size(); ++j) {
+      if (i != j) legs.end_to_start[i][j] = leg(airspace, search.end_pose[i].position, search.start_pose[j].position);
+    }
   }
   // Concurrent sequences beyond the fleet size can never be covered: say so plainly.
   std::map<std::string, int> per_event;
@@ -243,7 +289,9 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
     }
   }
   std::vector<DroneSlot> drones;
-  for (const auto& d : mission.drones) drones.push_back({&d, 0.0, d.home, false, 0.0, {}});
+  for (std::size_t k = 0; k < mission.drones.size(); ++k) {
+    drones.push_back({&mission.drones[k], k, 0.0, mission.drones[k].home, false, 0.0, {}});
+  }
   if (!seqs.empty()) search.dfs(0, drones, 0);
   if (!seqs.empty() && search.best.empty()) {
     std::string why;
@@ -254,6 +302,7 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
 
   MissionPlan out;
   const LocalFrame frame(mission.origin);
+  std::string leg_error;
   for (const auto& slot : search.best) {
     const DroneSpec& d = *slot.spec;
     DronePlan plan;
@@ -295,8 +344,14 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
         const double run_up = shot_run_up(shot, k > 0, settings);
         const Pose start = shot_pose(shot, mission, expected, -run_up / 2);
         if (k == 0 || (start.position - at).norm() > settings.reposition_threshold) {
-          const double leg = travel_time(at, start.position, v);
-          add(ActionKind::GoTo, "go-to-" + shot.id, {start.position}, start.yaw, t, t + leg, start.look_at);
+          const auto path = airspace.plan(at, start.position);
+          if (!path) {
+            leg_error = d.id + " cannot reach the start of " + shot.id + ": " + path.error().message;
+            break;
+          }
+          const double leg = path_length(*path) / v + kTurnStop * static_cast<double>(path->size() - 2);
+          add(ActionKind::GoTo, "go-to-" + shot.id, std::vector<Vec3>(path->begin() + 1, path->end()), start.yaw, t,
+              t + leg, start.look_at);
           t += leg;
         }
         if (k == 0 && t + settings.arrival_margin > q.start - run_up) {
@@ -322,9 +377,14 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
         out.shot_drone[shot.id] = d.id;
       }
     }
+    if (!leg_error.empty()) return make_error("cannot cover the mission: " + leg_error);
     const Vec3 home_high(d.home.x(), d.home.y(), std::max(at.z(), above_home.z()));
-    const double leg = travel_time(at, home_high, v);
-    add(ActionKind::GoTo, "go-to-home", {home_high}, std::nullopt, t, t + leg);
+    const auto home_path = airspace.plan(at, home_high);
+    if (!home_path)
+      return make_error("cannot cover the mission: " + d.id + " cannot fly home: " + home_path.error().message);
+    const double leg = path_length(*home_path) / v + kTurnStop * static_cast<double>(home_path->size() - 2);
+    add(ActionKind::GoTo, "go-to-home", std::vector<Vec3>(home_path->begin() + 1, home_path->end()), std::nullopt, t,
+        t + leg);
     t += leg;
     const double land = (home_high.z() - d.home.z()) / settings.landing_speed;
     add(ActionKind::Land, "land", {}, std::nullopt, t, t + land);

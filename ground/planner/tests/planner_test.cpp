@@ -245,3 +245,39 @@ TEST(PlannerOnOriginalMissions, EveryImportedMissionIsPlannedWithEveryShotCovere
 
 }  // namespace
 }  // namespace cf::planner
+
+namespace cf::planner {
+namespace {
+
+// Issue 5: a go-to whose straight line crosses a no-fly zone is planned around it, and so is the way
+// home; the detour's time is in the plan (no late-arrival warning with the event at 60 s).
+TEST(PlannerWithZones, GoToLegsGoAroundTheNoFlyZone) {
+  const auto load = load_mission_file(test::source("tests/missions/no_fly_detour.yaml"));
+  ASSERT_TRUE(load.mission.has_value());
+  const auto plan = plan_mission(*load.mission, PlannerSettings{});
+  ASSERT_TRUE(plan.ok()) << plan.error().message;
+  EXPECT_TRUE(plan->warnings.empty()) << plan->warnings.front();
+  const auto& actions = plan->plans.at(0).actions;
+  const auto& zone = load.mission->map.no_fly_zones.at(0).polygon;  // x in [-15, 15], y in [-20, 20]
+  Vec3 at = actions.front().navigation.waypoints.front();           // above home, after the take-off
+  int turns = 0;
+  for (const auto& a : actions) {
+    if (a.kind != ActionKind::GoTo) continue;
+    turns += static_cast<int>(a.navigation.waypoints.size()) - 1;
+    for (const auto& w : a.navigation.waypoints) {
+      // Sample the segment: no point within 3 m of the zone's rectangle.
+      for (double f = 0; f <= 1.0; f += 0.01) {
+        const Vec3 p = at + f * (w - at);
+        const double dx = std::max({-15.0 - p.x(), 0.0, p.x() - 15.0});
+        const double dy = std::max({-20.0 - p.y(), 0.0, p.y() - 20.0});
+        EXPECT_GE(std::hypot(dx, dy), 3.0 - 1e-6) << a.id << " at " << p.transpose();
+      }
+      at = w;
+    }
+  }
+  EXPECT_EQ(zone.size(), 4u);
+  EXPECT_GE(turns, 4);  // two corners there, two back
+}
+
+}  // namespace
+}  // namespace cf::planner

@@ -15,6 +15,7 @@ inline planner::PlannerSettings planner_settings(ConfigReader& r) {
   s.reposition_threshold = r.get<double>("planner.reposition_threshold");
   s.arrival_margin = r.get<double>("planner.arrival_margin");
   s.run_up = r.get<double>("planner.run_up");
+  s.zone_margin = r.get<double>("planner.zone_margin");
   return s;
 }
 

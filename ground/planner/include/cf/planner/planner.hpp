@@ -26,6 +26,7 @@ struct PlannerSettings {
   // run-up pose and sets off this long before the shot (a shot started by an event: at most its delay).
   double run_up = 3.0;
   std::size_t exhaustive_limit = 2'000'000;  // assignments examined before falling back to greedy
+  double zone_margin = 3.0;                  // m a navigation leg keeps from no-fly zones and the geofence
 };
 
 struct Pose {
