@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iomanip>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -387,13 +388,33 @@ class Importer {
     body << "origin: {lat: " << fixed(origin_.lat, 7) << ", lon: " << fixed(origin_.lon, 7) << ", alt: 0}\n";
     emit_map_and_drones(body);
     emit_targets(body);
-    body << "events:\n  - {id: " << quoted(event_) << ", expected_at: " << fixed(o_.expected_at)
+    body << "events:\n  - {id: " << quoted(event_) << ", expected_at: " << fixed(expected_at())
          << ", trigger: manual}\n";
     body << "shots:\n";
     emit_shots(body);
     for (const auto& n : out_.notes) y << "# note: " << n << "\n";
     y << body.str();
     return y.str();
+  }
+
+  // The event's planning estimate: the XML has none. Long enough for every drone to take off and reach
+  // the farthest first shot from the nearest home at 4 m/s (with 15 s to spare for the shots' offsets),
+  // in tens of seconds, and never below --expected-at (default 60 s).
+  double expected_at() {
+    double farthest = 0.0;
+    for (const auto& s : sequences_) {
+      const Vec2 start = rt_path(s.actions.front()).front();
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const auto& h : homes_) nearest = std::min(nearest, (start - h).norm());
+      if (std::isfinite(nearest)) farthest = std::max(farthest, nearest);
+    }
+    const double needed = 10.0 * std::ceil((5.0 + farthest / 4.0 + 15.0) / 10.0);
+    if (needed > o_.expected_at) {
+      note("the event is expected at " + fixed(needed) + " s (not " + fixed(o_.expected_at) +
+           "): a drone needs that long to reach the farthest first shot");
+      return needed;
+    }
+    return o_.expected_at;
   }
 
   void emit_map_and_drones(std::ostringstream& y) {
@@ -466,6 +487,7 @@ class Importer {
     y << "drones:\n";
     for (std::size_t i = 0; i < names.size(); ++i) {
       const Vec2 home = !o_.home && i < bases.size() ? bases[i] : first + Vec2(8.0 * static_cast<double>(i), 0.0);
+      homes_.push_back(home);
       y << "  - {id: " << names[i] << ", home: " << xy(home)
         << (o_.endurance > 0 ? ", endurance: " + fixed(o_.endurance) : std::string()) << "}\n";
     }
@@ -692,6 +714,7 @@ class Importer {
   XmlImport& out_;
   std::string event_, id_, uuid_;
   std::vector<std::string> team_;
+  std::vector<Vec2> homes_;
   std::vector<Sequence> sequences_;
   GeoPoint origin_;
   std::map<int, TargetUse> targets_;

@@ -138,8 +138,11 @@ void MissionController::tick(double now, ControllerOutputs& out) {
     if (a.state == ActionState::Done) ++shots_done;
   }
   ended_at_ = now;
-  const std::string summary =
-      std::to_string(shots_done) + "/" + std::to_string(shots) + " shots done, all drones landed";
+  std::string summary = std::to_string(shots_done) + "/" + std::to_string(shots) + " shots done";
+  if (!plan_.uncovered.empty()) {
+    summary += " (" + std::to_string(plan_.uncovered.size()) + " more not covered by the plan)";
+  }
+  summary += ", all drones landed";
   if (trouble || shots_done < shots) {
     set_state(MissionState::Failed, summary, out);
   } else {
@@ -167,6 +170,8 @@ nlohmann::json MissionController::log() const {
   j["started_at"] = started_at_;
   j["ended_at"] = ended_at_;
   j["warnings"] = plan_.warnings;
+  j["uncovered"] = json::array();
+  for (const auto& u : plan_.uncovered) j["uncovered"].push_back({{"shot", u.shot_id}, {"reason", u.reason}});
   j["events"] = json::array();
   for (const auto& e : raised_) {
     j["events"].push_back({{"id", e.id},

@@ -17,6 +17,8 @@ Status MissionControllerComponent::configure() {
   auto plan = planner::plan_mission(mission_, planner);
   if (!plan) return plan.error();
   for (const auto& w : plan->warnings) spdlog::warn("planner: {}", w);
+  for (const auto& u : plan->uncovered) spdlog::warn("planner: shot {} not covered: {}", u.shot_id, u.reason);
+  if (!plan->optimal) spdlog::info("planner: search stopped at planner.search_nodes: the best plan found is flown");
   for (const auto& [shot, drone] : plan->shot_drone) spdlog::info("planner: {} -> {}", shot, drone);
   controller_ = std::make_unique<MissionController>(mission_, *plan, s);
 

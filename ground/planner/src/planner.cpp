@@ -6,6 +6,7 @@
 #include "cf/common/path_planner.hpp"
 #include "cf/common/shot_geometry.hpp"
 #include "cf/common/target_motion.hpp"
+#include "cf/planner/assignment.hpp"
 
 namespace cf::planner {
 namespace {
@@ -42,121 +43,6 @@ ShotSpec planned_rt(const ShotSpec& shot, const Mission& mission, double start) 
   }
   return s;
 }
-
-constexpr double kTurnStop = 2.0;  // s a go-to spends at each intermediate waypoint (it stops there)
-
-// A go-to path around the no-fly zones: its length (infinite: there is none) and its turns, where the
-// drone stops. Precomputed once for every leg the search may choose, since it tries each many times.
-struct Leg {
-  double length = std::numeric_limits<double>::infinity();
-  int turns = 0;
-  [[nodiscard]] double time(double speed) const { return length / speed + kTurnStop * turns; }
-};
-struct LegTimes {
-  std::vector<std::vector<Leg>> home_to_start;  // [drone][sequence]
-  std::vector<std::vector<Leg>> end_to_start;   // [sequence][sequence]
-  std::vector<std::vector<Leg>> end_to_home;    // [sequence][drone]
-};
-
-Leg leg(const AirspaceMap& air, const Vec3& a, const Vec3& b) {
-  const auto path = air.plan(a, b);
-  if (!path) return {};
-  return {path_length(*path), static_cast<int>(path->size()) - 2};
-}
-
-struct DroneSlot {
-  const DroneSpec* spec;
-  std::size_t index = 0;  // in the mission's drones
-  double free_at = 0.0;   // mission time its last sequence ends
-  Vec3 position;
-  bool airborne = false;
-  double flight_time = 0.0;
-  std::vector<std::size_t> sequences;
-};
-
-struct Search {
-  const Mission& mission;
-  const PlannerSettings& s;
-  const std::vector<Sequence>& seqs;
-  const LegTimes& legs;
-  std::vector<Pose> start_pose, end_pose;
-  std::vector<DroneSlot> best;
-  int best_late = std::numeric_limits<int>::max();
-  double best_time = std::numeric_limits<double>::infinity();
-  std::size_t visited = 0;
-  std::vector<std::string> first_failure;  // why the deepest unplaced sequence fit no drone
-  std::size_t deepest = 0;
-
-  double speed(const DroneSpec& d) const { return d.max_speed * s.cruise_fraction; }
-  double takeoff_time() const { return s.takeoff_altitude / s.climb_rate; }
-
-  // Flight time if the drone returns home and lands after its current sequences.
-  double with_return(const DroneSlot& d) const {
-    if (!d.airborne) return 0.0;
-    return d.flight_time + legs.end_to_home[d.sequences.back()][d.index].time(speed(*d.spec)) +
-           s.takeoff_altitude / s.landing_speed;
-  }
-
-  // Tries sequence i on drone d: empty string on success (slot updated), else the reason it cannot.
-  std::string place(std::size_t i, DroneSlot& d, bool& late) const {
-    const Sequence& q = seqs[i];
-    if (!q.pin.empty() && q.pin != d.spec->id) return "pinned to " + q.pin;
-    if (d.airborne && q.start < d.free_at) return "busy until t=" + std::to_string(static_cast<int>(d.free_at)) + " s";
-    const double leave = d.airborne ? d.free_at : takeoff_time();
-    const double travel =
-        (d.airborne ? legs.end_to_start[d.sequences.back()][i] : legs.home_to_start[d.index][i]).time(speed(*d.spec));
-    if (!std::isfinite(travel)) return "no path around the no-fly zones to its start";
-    const double arrive = leave + travel;
-    late = arrive + s.arrival_margin > q.start;
-    DroneSlot next = d;
-    const double wait = std::max(0.0, q.start - arrive);
-    next.flight_time += (d.airborne ? 0.0 : takeoff_time()) + travel + wait + (q.end - q.start);
-    next.airborne = true;
-    next.free_at = std::max(arrive, q.start) + (q.end - q.start);
-    next.position = end_pose[i].position;
-    const double budget = d.spec->endurance * d.spec->battery * (1.0 - s.battery_reserve);
-    next.sequences.push_back(i);
-    if (with_return(next) > budget) {
-      return "needs " + std::to_string(static_cast<int>(with_return(next))) + " s of flight, battery allows " +
-             std::to_string(static_cast<int>(budget)) + " s";
-    }
-    d = next;
-    return {};
-  }
-
-  void dfs(std::size_t i, std::vector<DroneSlot>& drones, int late) {
-    if (++visited > s.exhaustive_limit && best_late != std::numeric_limits<int>::max()) return;
-    if (i == seqs.size()) {
-      double total = 0;
-      for (const auto& d : drones) total += with_return(d);
-      if (late < best_late || (late == best_late && total < best_time - 1e-9)) {
-        best_late = late;
-        best_time = total;
-        best = drones;
-      }
-      return;
-    }
-    if (late > best_late) return;
-    std::vector<std::string> why;
-    bool placed = false;
-    for (std::size_t k = 0; k < drones.size(); ++k) {
-      DroneSlot saved = drones[k];
-      bool is_late = false;
-      const std::string reason = place(i, drones[k], is_late);
-      if (!reason.empty()) {
-        why.push_back(drones[k].spec->id + ": " + reason);
-        continue;
-      }
-      placed = true;
-      dfs(i + 1, drones, late + (is_late ? 1 : 0));
-      drones[k] = saved;
-    }
-    if (!placed && i >= deepest) {
-      deepest = i;
-      first_failure = why;
-    }
-  }
-};
 
 std::string describe(const Sequence& q) {
   std::string ids;
@@ -242,75 +128,65 @@ std::vector<Sequence> build_sequences(const Mission& mission, const PlannerSetti
   return out;
 }
 
-Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& settings, std::uint32_t revision) {
-  const auto seqs = build_sequences(mission, settings);
-  // Navigation legs go around the no-fly zones, inside the geofence.
-  const AirspaceMap airspace(mission.map, PathPlannerSettings{settings.zone_margin});
-  LegTimes legs;
-  Search search{mission,
-                settings,
-                seqs,
-                legs,
-                {},
-                {},
-                {},
-                std::numeric_limits<int>::max(),
-                std::numeric_limits<double>::infinity(),
-                0,
-                {},
-                0};
-  for (const auto& q : seqs) {
+PlanningInput planning_input(const Mission& mission, const PlannerSettings& settings) {
+  PlanningInput in;
+  in.sequences = build_sequences(mission, settings);
+  for (const auto& q : in.sequences) {
     const double run_up = shot_run_up(*q.shots.front(), false, settings);
-    search.start_pose.push_back(shot_pose(*q.shots.front(), mission, q.shot_starts.front(), -run_up / 2));
-    search.end_pose.push_back(shot_pose(*q.shots.back(), mission, q.shot_starts.back(), q.shots.back()->duration));
+    in.start_pose.push_back(shot_pose(*q.shots.front(), mission, q.shot_starts.front(), -run_up / 2));
+    in.end_pose.push_back(shot_pose(*q.shots.back(), mission, q.shot_starts.back(), q.shots.back()->duration));
   }
-  legs.home_to_start.assign(mission.drones.size(), std::vector<Leg>(seqs.size()));
-  legs.end_to_home.assign(seqs.size(), std::vector<Leg>(mission.drones.size()));
-  legs.end_to_start.assign(seqs.size(), std::vector<Leg>(seqs.size()));
-  for (std::size_t k = 0; k < mission.drones.size(); ++k) {
-    const Vec3 above_home = mission.drones[k].home + Vec3(0, 0, settings.takeoff_altitude);
-    for (std::size_t i = 0; i < seqs.size(); ++i) {
-      legs.home_to_start[k][i] = leg(airspace, above_home, search.start_pose[i].position);
-      legs.end_to_home[i][k] = leg(airspace, search.end_pose[i].position, above_home);
-    }
-  }
-  for (std::size_t i = 0; i < seqs.size(); ++i) {
-    for (std::size_t j = 0; j < seqs.size(); ++j) {
-      if (i != j) legs.end_to_start[i][j] = leg(airspace, search.end_pose[i].position, search.start_pose[j].position);
-    }
-  }
-  // Concurrent sequences beyond the fleet size can never be covered: say so plainly.
-  std::map<std::string, int> per_event;
-  for (const auto& q : seqs) ++per_event[q.event];
-  for (const auto& [event, n] : per_event) {
-    if (n > static_cast<int>(mission.drones.size())) {
-      return make_error("cannot cover the mission: " + std::to_string(n) + " shot sequences start together on " +
-                        event + " but there are only " + std::to_string(mission.drones.size()) + " drones");
-    }
-  }
-  std::vector<DroneSlot> drones;
-  for (std::size_t k = 0; k < mission.drones.size(); ++k) {
-    drones.push_back({&mission.drones[k], k, 0.0, mission.drones[k].home, false, 0.0, {}});
-  }
-  if (!seqs.empty()) search.dfs(0, drones, 0);
-  if (!seqs.empty() && search.best.empty()) {
-    std::string why;
-    for (const auto& w : search.first_failure) why += "\n  " + w;
-    return make_error("cannot cover the mission: no drone can fly " + describe(seqs[search.deepest]) + ":" + why);
-  }
-  if (seqs.empty()) search.best = drones;
+  return in;
+}
 
+Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& settings, std::uint32_t revision) {
+  const PlanningInput input = planning_input(mission, settings);
+  const auto& seqs = input.sequences;
+  if (!settings.allow_partial) {
+    // Concurrent sequences beyond the fleet size can never all be covered: say so plainly.
+    std::map<std::string, int> per_event;
+    for (const auto& q : seqs) ++per_event[q.event];
+    for (const auto& [event, n] : per_event) {
+      if (n > static_cast<int>(mission.drones.size())) {
+        return make_error("cannot cover the mission: " + std::to_string(n) + " shot sequences start together on " +
+                          event + " but there are only " + std::to_string(mission.drones.size()) + " drones");
+      }
+    }
+  }
+  const AssignmentProblem problem(mission, settings, seqs, input.start_pose, input.end_pose);
   MissionPlan out;
+  std::size_t visited = 0;
+  out.assignment = problem.solve(settings.exhaustive_limit, out.score, visited);
+  out.optimal = visited <= settings.exhaustive_limit;
+  int total_shots = 0;
+  for (const auto& q : seqs) total_shots += static_cast<int>(q.shots.size());
+  std::string why;
+  for (std::size_t i = 0; i < seqs.size(); ++i) {
+    if (out.assignment[i] >= 0) continue;
+    const std::string reason = problem.why_not(out.assignment, i);
+    for (const auto* shot : seqs[i].shots) out.uncovered.push_back({shot->id, reason});
+    why += "\n  " + describe(seqs[i]) + ": " + reason;
+  }
+  if (!seqs.empty() && (out.score.covered_shots == 0 || (!settings.allow_partial && !out.uncovered.empty()))) {
+    return make_error("cannot cover the mission: " + std::to_string(out.score.covered_shots) + " of " +
+                      std::to_string(total_shots) + " shots can be flown; not covered:" + why);
+  }
+
   const LocalFrame frame(mission.origin);
+  const AirspaceMap airspace(mission.map, PathPlannerSettings{settings.zone_margin});
   std::string leg_error;
-  for (const auto& slot : search.best) {
-    const DroneSpec& d = *slot.spec;
+  for (std::size_t di = 0; di < mission.drones.size(); ++di) {
+    const DroneSpec& d = mission.drones[di];
+    std::vector<std::size_t> flies;
+    for (std::size_t i = 0; i < seqs.size(); ++i) {
+      if (out.assignment[i] == static_cast<int>(di)) flies.push_back(i);
+    }
     DronePlan plan;
     plan.drone_id = d.id;
     plan.mission_id = mission.id;
     plan.revision = revision;
     plan.origin = mission.origin;
-    if (slot.sequences.empty()) {
+    if (flies.empty()) {
       out.plans.push_back(plan);
       continue;
     }
@@ -334,7 +210,7 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
     double t = settings.takeoff_altitude / settings.climb_rate;
     add(ActionKind::TakeOff, "take-off", {above_home}, std::nullopt, 0.0, t);
     Vec3 at = above_home;
-    for (const std::size_t qi : slot.sequences) {
+    for (const std::size_t qi : flies) {
       const Sequence& q = seqs[qi];
       for (std::size_t k = 0; k < q.shots.size(); ++k) {
         const ShotSpec& shot = *q.shots[k];

@@ -5,9 +5,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <random>
 
 #include "cf/common/mission_loader.hpp"
 #include "cf/test/support.hpp"
+#include "random_missions.hpp"
 
 namespace cf::planner {
 namespace {
@@ -77,14 +79,32 @@ TEST(Planner, RefusesMoreConcurrentSequencesThanDrones) {
             std::string::npos);
 }
 
+TEST(Planner, WithAllowPartialItFliesWhatItCanAndSaysWhyNotTheRest) {
+  const Mission m = load(
+      mission_text(kTwoDrones, "  - {id: GO, expected_at: 30}\n",
+                   lateral("a", "{event: GO}", 0) + lateral("b", "{event: GO}", 40) + lateral("c", "{event: GO}", 80)));
+  PlannerSettings settings;
+  settings.allow_partial = true;
+  const auto plan = plan_mission(m, settings);
+  ASSERT_TRUE(plan.ok()) << plan.error().message;
+  EXPECT_EQ(plan->score.covered_shots, 2);
+  ASSERT_EQ(plan->uncovered.size(), 1u);
+  const auto& u = plan->uncovered.front();
+  // Whichever is left out, each drone is busy with another shot of GO then.
+  EXPECT_NE(u.reason.find("d1, at "), std::string::npos) << u.reason;
+  EXPECT_NE(u.reason.find("d2, at "), std::string::npos) << u.reason;
+  EXPECT_NE(u.reason.find("busy until t="), std::string::npos) << u.reason;
+  EXPECT_EQ(plan->shot_drone.count(u.shot_id), 0u);
+}
+
 TEST(Planner, RefusesConcurrentSequencesPinnedToTheSameDrone) {
   const Mission m = load(
       mission_text(kTwoDrones, "  - {id: GO, expected_at: 30}\n",
                    lateral("a", "{event: GO}", 0, ", drone: d1") + lateral("b", "{event: GO}", 40, ", drone: d1")));
   const auto plan = plan_mission(m, PlannerSettings{});
   ASSERT_FALSE(plan.ok());
-  EXPECT_NE(plan.error().message.find("d1: busy until"), std::string::npos) << plan.error().message;
-  EXPECT_NE(plan.error().message.find("d2: pinned to d1"), std::string::npos);
+  EXPECT_NE(plan.error().message.find("d1, at b: busy until t=40 s"), std::string::npos) << plan.error().message;
+  EXPECT_NE(plan.error().message.find("d2, at b: pinned to d1"), std::string::npos);
 }
 
 TEST(Planner, RefusesWhatTheBatteryCannotFly) {
@@ -137,13 +157,16 @@ TEST(Planner, AnEventShotGetsARunUpOnlyWithinItsDelay) {
   EXPECT_NEAR((p.actions[1].navigation.waypoints.back() - Vec3(-3, -10, 5)).norm(), 0.0, 1e-9);
 }
 
-TEST(Planner, WarnsWhenADroneCannotArriveBeforeTheEvent) {
+TEST(Planner, RefusesAShotNoDroneCanReachBeforeItsEvent) {
+  // Take-off 5 s, then 10.2 m to the start pose at 4 m/s: at its start at t~8 s, after the event at 2 s.
   const Mission m = load(mission_text("  - {id: d1, home: {x: 0, y: -20}}\n", "  - {id: GO, expected_at: 2}\n",
                                       lateral("a", "{event: GO}", 0)));
   const auto plan = plan_mission(m, PlannerSettings{});
-  ASSERT_TRUE(plan.ok());
-  ASSERT_EQ(plan->warnings.size(), 1u);
-  EXPECT_NE(plan->warnings[0].find("after its event's expected time"), std::string::npos);
+  ASSERT_FALSE(plan.ok());
+  EXPECT_NE(plan.error().message.find("0 of 1 shots can be flown; not covered:\n  sequence [a]"), std::string::npos)
+      << plan.error().message;
+  EXPECT_NE(plan.error().message.find("d1, at a: reaches its start at t~8 s, after t~2 s"), std::string::npos)
+      << plan.error().message;
 }
 
 TEST(Planner, DemoMissionPlans) {
@@ -277,6 +300,63 @@ TEST(PlannerWithZones, GoToLegsGoAroundTheNoFlyZone) {
   }
   EXPECT_EQ(zone.size(), 4u);
   EXPECT_GE(turns, 4);  // two corners there, two back
+}
+
+}  // namespace
+}  // namespace cf::planner
+
+namespace cf::planner {
+namespace {
+
+std::string random_instance(std::mt19937& rng) {
+  const int drones = 1 + static_cast<int>(rng() % 4), shots = 2 + static_cast<int>(rng() % 7);
+  return random_mission_text(rng, drones, shots, 2 + static_cast<int>(rng() % 2));
+}
+
+// Every assignment (each sequence to a drone or to none), scored by the same rules: the best of them.
+AssignmentScore brute_force(const AssignmentProblem& problem, std::size_t sequences, int drones) {
+  std::vector<int> a(sequences, -1);
+  AssignmentScore best{-1, 0, 0};
+  while (true) {
+    if (const auto s = problem.score(a); s && (best.covered_shots < 0 || s->better_than(best))) best = *s;
+    std::size_t k = 0;
+    while (k < a.size() && ++a[k] == drones) a[k++] = -1;
+    if (k == a.size()) break;
+  }
+  return best;
+}
+
+TEST(PlannerOptimality, MatchesTheExhaustiveOptimumOnFiftyRandomSmallInstances) {
+  std::mt19937 rng(2026);
+  PlannerSettings settings;
+  settings.allow_partial = true;
+  int partial = 0, instances = 0;
+  for (int trial = 0; trial < 50; ++trial) {
+    const auto load = load_mission_text(random_instance(rng), "random.yaml");
+    ASSERT_TRUE(load.mission.has_value()) << (load.diagnostics.empty() ? "" : load.diagnostics[0].str());
+    const Mission& m = *load.mission;
+    const PlanningInput in = planning_input(m, settings);
+    const AssignmentProblem problem(m, settings, in.sequences, in.start_pose, in.end_pose);
+    const AssignmentScore best = brute_force(problem, in.sequences.size(), static_cast<int>(m.drones.size()));
+    const auto plan = plan_mission(m, settings);
+    ++instances;
+    if (best.covered_shots == 0) {
+      EXPECT_FALSE(plan.ok()) << "trial " << trial;
+      continue;
+    }
+    ASSERT_TRUE(plan.ok()) << "trial " << trial << ": " << plan.error().message;
+    EXPECT_TRUE(plan->optimal);
+    EXPECT_EQ(plan->score.covered_shots, best.covered_shots) << "trial " << trial;
+    EXPECT_EQ(plan->score.late, best.late) << "trial " << trial;
+    EXPECT_NEAR(plan->score.flight_time, best.flight_time, 1e-6) << "trial " << trial;
+    // The plan's own assignment scores what it says.
+    const auto again = problem.score(plan->assignment);
+    ASSERT_TRUE(again.has_value());
+    EXPECT_NEAR(again->flight_time, plan->score.flight_time, 1e-9);
+    if (!plan->uncovered.empty()) ++partial;
+  }
+  EXPECT_EQ(instances, 50);
+  EXPECT_GE(partial, 5);  // the instances really constrain: some shots cannot be covered
 }
 
 }  // namespace

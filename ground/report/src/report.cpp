@@ -30,6 +30,9 @@ Result<json> build_report(const Mission& mission, const json& log, const Truth& 
     json s = {{"id", shot.id},    {"type", to_string(shot.type)},
               {"drone", nullptr}, {"status", "not-planned"},
               {"start", nullptr}, {"end", nullptr}};
+    for (const auto& u : log.value("uncovered", json::array())) {
+      if (u["shot"] == shot.id) s["reason"] = "not covered by the plan: " + u["reason"].get<std::string>();
+    }
     for (const auto& a : log.value("actions", json::array())) {
       if (a["kind"] != "shoot" || a["id"] != shot.id) continue;
       s["drone"] = a["drone"];

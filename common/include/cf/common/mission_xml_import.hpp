@@ -14,7 +14,8 @@
 namespace cf {
 
 struct XmlImportOptions {
-  double expected_at = 60.0;  // s after mission start: the event's planning estimate (the XML has none)
+  double expected_at = 60.0;  // s: the event's planning estimate at least (the XML has none; later if
+                              // the drones need longer to reach their first shots)
   // Where the first drone's home is, in the mission's local frame; unset: 20 m south of the first RT
   // point (or the KML's take-off sites when there are). Further drones stand 8 m apart to the east.
   std::optional<Vec2> home;

@@ -16,6 +16,8 @@ inline planner::PlannerSettings planner_settings(ConfigReader& r) {
   s.arrival_margin = r.get<double>("planner.arrival_margin");
   s.run_up = r.get<double>("planner.run_up");
   s.zone_margin = r.get<double>("planner.zone_margin");
+  s.allow_partial = r.get<bool>("planner.allow_partial");
+  s.exhaustive_limit = static_cast<std::size_t>(r.get<int>("planner.search_nodes"));
   return s;
 }
 

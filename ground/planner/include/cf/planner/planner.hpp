@@ -1,9 +1,8 @@
 #pragma once
-// Planner v1: assigns every `after`-sequence of shots to one drone and inserts the navigation actions.
-// Hard constraints: pins, one sequence at a time per drone (so concurrent shots go to different drones),
-// endurance (battery x endurance, less a reserve). Among feasible assignments it picks, exhaustively,
-// the one with the fewest late arrivals at a start pose, then the least flight time. A mission it
-// cannot cover is refused with the reason.
+// The mission planner: assigns the `after`-sequences of shots to drones (assignment.hpp: the most shots
+// covered, then the fewest arrivals within the margin, then the least flight time) and inserts the
+// navigation actions, whose go-to legs follow paths around the no-fly zones. Shots it cannot cover are
+// reported with the reason; the mission is refused unless allow_partial.
 #include <map>
 #include <string>
 #include <vector>
@@ -11,6 +10,7 @@
 #include "cf/common/mission.hpp"
 #include "cf/common/plan.hpp"
 #include "cf/common/result.hpp"
+#include "cf/planner/assignment.hpp"
 
 namespace cf::planner {
 
@@ -25,9 +25,13 @@ struct PlannerSettings {
   // s of flying start for a virtual-traj shot whose reference moves at its start: the drone waits at the
   // run-up pose and sets off this long before the shot (a shot started by an event: at most its delay).
   double run_up = 3.0;
-  std::size_t exhaustive_limit = 2'000'000;  // assignments examined before falling back to greedy
-  double zone_margin = 3.0;                  // m a navigation leg keeps from no-fly zones and the geofence
+  std::size_t exhaustive_limit =
+      1'000'000;               // search nodes; beyond, the best plan found so far (100 shots x 10 drones: < 1 s)
+  double zone_margin = 3.0;    // m a navigation leg keeps from no-fly zones and the geofence
+  bool allow_partial = false;  // plan what can be covered (the rest reported) instead of refusing the mission
 };
+
+inline constexpr double kTurnStop = 2.0;  // s a go-to spends at each intermediate waypoint (it stops there)
 
 struct Pose {
   Vec3 position = Vec3::Zero();
@@ -56,14 +60,30 @@ struct Sequence {
   std::string pin;
 };
 
+struct UncoveredShot {
+  std::string shot_id;
+  std::string reason;  // why no drone can take its sequence, drone by drone
+};
+
 struct MissionPlan {
   std::vector<DronePlan> plans;                   // one per drone, possibly empty
   std::map<std::string, std::string> shot_drone;  // shot id -> drone id
   std::vector<std::string> warnings;
+  std::vector<UncoveredShot> uncovered;  // only with allow_partial (else the mission is refused)
+  std::vector<int> assignment;           // per sequence (build_sequences order): drone index, or -1
+  AssignmentScore score;
+  bool optimal = true;        // the search was exhaustive (below exhaustive_limit nodes)
   double expected_end = 0.0;  // mission time when the last drone should have landed
 };
 
 std::vector<Sequence> build_sequences(const Mission& mission, const PlannerSettings& settings);
+
+// What the assignment is chosen over: the sequences and where each starts (its run-up pose) and ends.
+struct PlanningInput {
+  std::vector<Sequence> sequences;
+  std::vector<Pose> start_pose, end_pose;
+};
+PlanningInput planning_input(const Mission& mission, const PlannerSettings& settings);
 Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& settings, std::uint32_t revision = 1);
 
 }  // namespace cf::planner

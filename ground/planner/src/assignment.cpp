@@ -1,0 +1,222 @@
+#include "cf/planner/assignment.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cf/common/path_planner.hpp"
+#include "cf/planner/planner.hpp"
+
+namespace cf::planner {
+namespace {
+
+// A go-to path around the no-fly zones: its length (infinite: there is none) and its turns, where the
+// drone stops. Precomputed once for every leg, since the search tries each many times.
+struct Leg {
+  double length = std::numeric_limits<double>::infinity();
+  int turns = 0;
+  [[nodiscard]] double time(double speed) const { return length / speed + kTurnStop * turns; }
+};
+
+Leg leg(const AirspaceMap& air, const Vec3& a, const Vec3& b) {
+  const auto path = air.plan(a, b);
+  if (!path) return {};
+  return {path_length(*path), static_cast<int>(path->size()) - 2};
+}
+
+struct DroneSlot {
+  double free_at = 0.0;  // mission time its last sequence ends
+  int last = -1;         // its last sequence (-1: still at home, on the ground)
+  double flight_time = 0.0;
+};
+
+}  // namespace
+
+bool AssignmentScore::better_than(const AssignmentScore& o) const {
+  if (covered_shots != o.covered_shots) return covered_shots > o.covered_shots;
+  if (late != o.late) return late < o.late;
+  return flight_time < o.flight_time - 1e-9;
+}
+
+struct AssignmentProblem::Impl {
+  const Mission& mission;
+  const PlannerSettings& s;
+  const std::vector<Sequence>& seqs;
+  std::vector<std::vector<Leg>> home_to_start;  // [drone][sequence]
+  std::vector<std::vector<Leg>> end_to_start;   // [sequence][sequence]
+  std::vector<std::vector<Leg>> end_to_home;    // [sequence][drone]
+  std::vector<int> shots_from;                  // shots in sequences i.. (for the bound)
+
+  double speed(std::size_t d) const { return mission.drones[d].max_speed * s.cruise_fraction; }
+  double takeoff_time() const { return s.takeoff_altitude / s.climb_rate; }
+  double budget(std::size_t d) const {
+    const auto& spec = mission.drones[d];
+    return spec.endurance * spec.battery * (1.0 - s.battery_reserve);
+  }
+  double with_return(const DroneSlot& slot, std::size_t d) const {
+    if (slot.last < 0) return 0.0;
+    return slot.flight_time + end_to_home[static_cast<std::size_t>(slot.last)][d].time(speed(d)) +
+           s.takeoff_altitude / s.landing_speed;
+  }
+
+  // Sequence i on drone d: empty on success (slot updated, `late` set), else why not.
+  std::string place(std::size_t i, std::size_t d, DroneSlot& slot, bool& late) const {
+    const Sequence& q = seqs[i];
+    const std::string& id = mission.drones[d].id;
+    if (!q.pin.empty() && q.pin != id) return "pinned to " + q.pin;
+    if (slot.last >= 0 && q.start < slot.free_at) {
+      return "busy until t=" + std::to_string(static_cast<int>(slot.free_at)) + " s";
+    }
+    const bool airborne = slot.last >= 0;
+    const double leave = airborne ? slot.free_at : takeoff_time();
+    const Leg& l = airborne ? end_to_start[static_cast<std::size_t>(slot.last)][i] : home_to_start[d][i];
+    if (!std::isfinite(l.length)) return "no path around the no-fly zones to its start";
+    const double travel = l.time(speed(d));
+    const double arrive = leave + travel;
+    if (arrive > q.start + 1e-9) {
+      return "reaches its start at t~" + std::to_string(static_cast<int>(std::ceil(arrive))) + " s, after t~" +
+             std::to_string(static_cast<int>(q.start)) + " s";
+    }
+    DroneSlot next = slot;
+    next.flight_time += (airborne ? 0.0 : takeoff_time()) + travel + (q.start - arrive) + (q.end - q.start);
+    next.free_at = q.end;
+    next.last = static_cast<int>(i);
+    if (with_return(next, d) > budget(d)) {
+      return "needs " + std::to_string(static_cast<int>(with_return(next, d))) + " s of flight, battery allows " +
+             std::to_string(static_cast<int>(budget(d))) + " s";
+    }
+    late = arrive + s.arrival_margin > q.start;
+    slot = next;
+    return {};
+  }
+
+  struct Dfs {
+    const Impl& p;
+    std::size_t limit;
+    std::vector<DroneSlot> drones;
+    std::vector<int> assignment, best;
+    AssignmentScore best_score{-1, 0, 0};
+    std::size_t visited = 0;
+    double flight = 0.0;  // flight time (home to home) of the drones as placed so far
+
+    void run(std::size_t i, int covered, int late) {
+      if (++visited > limit && best_score.covered_shots >= 0) return;
+      if (i == p.seqs.size()) {
+        AssignmentScore sc{covered, late, 0.0};
+        for (std::size_t d = 0; d < drones.size(); ++d) sc.flight_time += p.with_return(drones[d], d);
+        if (best_score.covered_shots < 0 || sc.better_than(best_score)) {
+          best_score = sc;
+          best = assignment;
+        }
+        return;
+      }
+      // Bound: even covering everything left cannot beat the best (or only tie it with more late arrivals).
+      const int could = covered + p.shots_from[i];
+      if (could < best_score.covered_shots) return;
+      if (could == best_score.covered_shots && late > best_score.late) return;
+      // Flight time only grows: once nothing better can be covered, a costlier branch is done.
+      if (could == best_score.covered_shots && late == best_score.late && flight >= best_score.flight_time - 1e-9) {
+        return;
+      }
+      // The drones that can take it, cheapest (least added flight time) first: the first leaf is the
+      // greedy plan, and good plans come early for the bound.
+      std::vector<std::pair<double, std::size_t>> options;
+      for (std::size_t d = 0; d < drones.size(); ++d) {
+        DroneSlot trial = drones[d];
+        bool is_late = false;
+        if (p.place(i, d, trial, is_late).empty()) {
+          options.emplace_back(p.with_return(trial, d) - p.with_return(drones[d], d), d);
+        }
+      }
+      std::sort(options.begin(), options.end());
+      for (const auto& [cost, d] : options) {
+        const DroneSlot saved = drones[d];
+        bool is_late = false;
+        (void)p.place(i, d, drones[d], is_late);
+        assignment[i] = static_cast<int>(d);
+        flight += cost;
+        run(i + 1, covered + static_cast<int>(p.seqs[i].shots.size()), late + (is_late ? 1 : 0));
+        flight -= cost;
+        drones[d] = saved;
+      }
+      assignment[i] = -1;
+      run(i + 1, covered, late);
+    }
+  };
+};
+
+AssignmentProblem::AssignmentProblem(const Mission& mission, const PlannerSettings& settings,
+                                     const std::vector<Sequence>& sequences, const std::vector<Pose>& start_pose,
+                                     const std::vector<Pose>& end_pose)
+    : impl_(new Impl{mission, settings, sequences, {}, {}, {}, {}}) {
+  const AirspaceMap airspace(mission.map, PathPlannerSettings{settings.zone_margin});
+  const std::size_t n = sequences.size(), m = mission.drones.size();
+  impl_->home_to_start.assign(m, std::vector<Leg>(n));
+  impl_->end_to_home.assign(n, std::vector<Leg>(m));
+  impl_->end_to_start.assign(n, std::vector<Leg>(n));
+  for (std::size_t k = 0; k < m; ++k) {
+    const Vec3 above_home = mission.drones[k].home + Vec3(0, 0, settings.takeoff_altitude);
+    for (std::size_t i = 0; i < n; ++i) {
+      impl_->home_to_start[k][i] = leg(airspace, above_home, start_pose[i].position);
+      impl_->end_to_home[i][k] = leg(airspace, end_pose[i].position, above_home);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) {
+      if (i != j) impl_->end_to_start[i][j] = leg(airspace, end_pose[i].position, start_pose[j].position);
+    }
+  }
+  impl_->shots_from.assign(n + 1, 0);
+  for (std::size_t i = n; i-- > 0;) {
+    impl_->shots_from[i] = impl_->shots_from[i + 1] + static_cast<int>(sequences[i].shots.size());
+  }
+}
+
+AssignmentProblem::~AssignmentProblem() {
+  delete impl_;
+}
+
+std::optional<AssignmentScore> AssignmentProblem::score(const std::vector<int>& assignment, std::string* why) const {
+  std::vector<DroneSlot> drones(impl_->mission.drones.size());
+  AssignmentScore sc;
+  for (std::size_t i = 0; i < impl_->seqs.size(); ++i) {
+    if (assignment[i] < 0) continue;
+    const auto d = static_cast<std::size_t>(assignment[i]);
+    bool late = false;
+    const std::string reason = impl_->place(i, d, drones[d], late);
+    if (!reason.empty()) {
+      if (why != nullptr)
+        *why = impl_->mission.drones[d].id + ", at " + impl_->seqs[i].shots.front()->id + ": " + reason;
+      return std::nullopt;
+    }
+    sc.covered_shots += static_cast<int>(impl_->seqs[i].shots.size());
+    sc.late += late ? 1 : 0;
+  }
+  for (std::size_t d = 0; d < drones.size(); ++d) sc.flight_time += impl_->with_return(drones[d], d);
+  return sc;
+}
+
+std::vector<int> AssignmentProblem::solve(std::size_t node_limit, AssignmentScore& best, std::size_t& visited) const {
+  Impl::Dfs dfs{*impl_, node_limit, std::vector<DroneSlot>(impl_->mission.drones.size()),
+                std::vector<int>(impl_->seqs.size(), -1), std::vector<int>(impl_->seqs.size(), -1)};
+  dfs.run(0, 0, 0);
+  best = dfs.best_score;
+  visited = dfs.visited;
+  return dfs.best;
+}
+
+std::string AssignmentProblem::why_not(const std::vector<int>& assignment, std::size_t i) const {
+  // Give it to each drone in turn, the rest as assigned: what breaks.
+  std::string out;
+  for (std::size_t d = 0; d < impl_->mission.drones.size(); ++d) {
+    std::vector<int> trial = assignment;
+    trial[i] = static_cast<int>(d);
+    std::string why;
+    if (score(trial, &why)) {
+      why = impl_->mission.drones[d].id + ": could take it, but the search stopped before finding that";
+    }
+    out += (out.empty() ? "" : "; ") + why;
+  }
+  return out;
+}
+
+}  // namespace cf::planner
