@@ -48,7 +48,13 @@ std::vector<std::string> RunSettings::arguments(const std::string& component, co
 Result<RunSettings> route_settings(const Mission& mission, const std::vector<std::string>& sets) {
   RunSettings out;
   for (const auto& arg : sets) {
-    const auto fail = [&](const std::string& why) { return Error{"--set " + arg + ": " + why}; };
+    const auto fail = [&](const std::string& why) {
+      std::string message = "--set ";
+      message += arg;
+      message += ": ";
+      message += why;
+      return Error{message};
+    };
     std::string setting = arg;
     std::string drone;
     const auto colon = arg.find(':');
