@@ -147,6 +147,17 @@ msg::Plan to_msg(const DronePlan& plan) {
     }
     m.actions().push_back(ma);
   }
+  msg::SafetyMap safety;
+  safety.landing_sites(to_geo(plan.safety.landing_sites, frame));
+  safety.geofence(to_geo(plan.safety.geofence, frame));
+  for (const auto& z : plan.safety.no_fly_zones) {
+    msg::ZonePrism prism;
+    prism.polygon(to_geo(z.polygon, frame));
+    prism.floor(z.floor);
+    prism.ceiling(z.ceiling);
+    safety.no_fly_zones().push_back(prism);
+  }
+  m.safety(safety);
   return m;
 }
 
@@ -189,6 +200,11 @@ DronePlan from_msg(const msg::Plan& m) {
       s.params = params_from_msg(sh.params());
     }
     plan.actions.push_back(a);
+  }
+  plan.safety.landing_sites = to_enu(m.safety().landing_sites(), frame);
+  plan.safety.geofence = to_enu(m.safety().geofence(), frame);
+  for (const auto& z : m.safety().no_fly_zones()) {
+    plan.safety.no_fly_zones.push_back({"", to_enu(z.polygon(), frame), z.floor(), z.ceiling()});
   }
   return plan;
 }
@@ -326,6 +342,19 @@ std::string check(const msg::Plan& plan) {
       if (!finite(w)) return "non-finite RT point in action " + a.action_id();
     }
     if (!std::isfinite(a.run_up()) || a.run_up() < 0.0) return "bad run-up in action " + a.action_id();
+  }
+  const auto& safety = plan.safety();
+  for (const auto& p : safety.landing_sites()) {
+    if (!finite(p)) return "non-finite landing site";
+  }
+  for (const auto& p : safety.geofence()) {
+    if (!finite(p)) return "non-finite geofence point";
+  }
+  for (const auto& z : safety.no_fly_zones()) {
+    if (!std::isfinite(z.floor()) || std::isnan(z.ceiling())) return "non-finite no-fly zone";
+    for (const auto& p : z.polygon()) {
+      if (!finite(p)) return "non-finite no-fly zone";
+    }
   }
   return {};
 }

@@ -36,6 +36,9 @@ TEST(Convert, PlanSurvivesTheWireWithEveryShotAttribute) {
   shoot.shot.params.r_0 = 20;
   shoot.shot.params.angular_speed = -4.5;
   plan.actions = {go, shoot};
+  plan.safety.landing_sites = {{0, -20, 0}, {50, 60, 0}};
+  plan.safety.no_fly_zones = {{"z", {{0, 0, 0}, {10, 0, 0}, {10, 10, 0}}, 0.0, 40.0}};
+  plan.safety.geofence = {{-100, -100, 0}, {100, -100, 0}, {100, 100, 0}};
   // Act
   const DronePlan back = convert::from_msg(convert::to_msg(plan));
   // Assert
@@ -54,6 +57,20 @@ TEST(Convert, PlanSurvivesTheWireWithEveryShotAttribute) {
   EXPECT_EQ(s.rt_target, "boat");
   EXPECT_NEAR((s.rt_path[1] - Vec3(100, -50, 3)).norm(), 0.0, 1e-6);
   EXPECT_DOUBLE_EQ(s.params.angular_speed, -4.5);
+  // The safety map, for landing without the ground.
+  ASSERT_EQ(back.safety.landing_sites.size(), 2u);
+  EXPECT_NEAR((back.safety.landing_sites[1] - Vec3(50, 60, 0)).norm(), 0.0, 1e-6);
+  ASSERT_EQ(back.safety.no_fly_zones.size(), 1u);
+  EXPECT_NEAR((back.safety.no_fly_zones[0].polygon[2] - Vec3(10, 10, 0)).norm(), 0.0, 1e-6);
+  EXPECT_DOUBLE_EQ(back.safety.no_fly_zones[0].ceiling, 40.0);
+  EXPECT_EQ(back.safety.geofence.size(), 3u);
+}
+
+TEST(Convert, PlanWithANonFiniteSafetyMapIsRejected) {
+  DronePlan plan;
+  plan.drone_id = "d";
+  plan.safety.landing_sites = {{std::nan(""), 0, 0}};
+  EXPECT_EQ(convert::check(convert::to_msg(plan)), "non-finite landing site");
 }
 
 TEST(Convert, PlanWithNonFiniteWaypointIsRejected) {

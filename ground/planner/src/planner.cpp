@@ -186,6 +186,10 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
     plan.mission_id = mission.id;
     plan.revision = revision;
     plan.origin = mission.origin;
+    plan.safety.landing_sites.push_back(d.home);
+    for (const auto& site : mission.map.landing_sites) plan.safety.landing_sites.push_back(site.position);
+    plan.safety.no_fly_zones = mission.map.no_fly_zones;
+    plan.safety.geofence = mission.map.geofence;
     if (flies.empty()) {
       out.plans.push_back(plan);
       continue;

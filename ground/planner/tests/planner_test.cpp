@@ -300,6 +300,12 @@ TEST(PlannerWithZones, GoToLegsGoAroundTheNoFlyZone) {
   }
   EXPECT_EQ(zone.size(), 4u);
   EXPECT_GE(turns, 4);  // two corners there, two back
+  // The drone carries what it needs to land safely on its own: its home, the zone, the fence.
+  const auto& safety = plan->plans.at(0).safety;
+  ASSERT_EQ(safety.landing_sites.size(), 1u);
+  EXPECT_NEAR((safety.landing_sites[0] - load.mission->drones[0].home).norm(), 0.0, 1e-9);
+  EXPECT_EQ(safety.no_fly_zones.size(), 1u);
+  EXPECT_EQ(safety.geofence.size(), 4u);
 }
 
 }  // namespace

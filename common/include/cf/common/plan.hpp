@@ -38,12 +38,20 @@ struct PlannedAction {
   double run_up = 0.0;
 };
 
+// Where a drone may land on its own and what it must avoid on the way (local ENU).
+struct SafetyMap {
+  std::vector<Vec3> landing_sites;  // its home first, then the mission's landing sites
+  std::vector<NoFlyZone> no_fly_zones;
+  std::vector<Vec3> geofence;
+};
+
 struct DronePlan {
   std::string drone_id;
   std::string mission_id;
   std::uint32_t revision = 0;
   GeoPoint origin;
   std::vector<PlannedAction> actions;
+  SafetyMap safety;
 };
 
 struct VehicleState {
