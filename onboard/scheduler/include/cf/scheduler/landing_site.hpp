@@ -1,0 +1,23 @@
+#pragma once
+// Where a drone in trouble lands: of the landing sites its plan carries (its home first), the one at the
+// end of the shortest safe path (around the no-fly zones, inside the geofence, at the drone's height,
+// then down), if it can fly that far with what it has left. Chosen on board: the ground may be gone.
+#include <string>
+#include <vector>
+
+#include "cf/common/plan.hpp"
+#include "cf/common/result.hpp"
+
+namespace cf::scheduler {
+
+struct LandingChoice {
+  std::size_t site = 0;    // index into SafetyMap::landing_sites
+  std::vector<Vec3> path;  // from the drone to above the site, at the drone's height
+  double length = 0.0;     // m, the path's
+};
+
+// `range`: metres the drone can still fly (battery); `margin`: clearance from zones and fence.
+Result<LandingChoice> closest_reachable_landing_site(const SafetyMap& map, const Vec3& from, double range,
+                                                     double margin);
+
+}  // namespace cf::scheduler
