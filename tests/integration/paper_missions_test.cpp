@@ -14,17 +14,8 @@ namespace {
 // When the true track of a target first comes within `radius` (horizontally) of a point, from the
 // simulator's truth_targets.csv (t,target,x,y,...); -1 if never.
 double truth_reaches(const std::string& csv, const std::string& target, double px, double py, double radius) {
-  std::istringstream in(csv);
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    std::istringstream row(line);
-    std::string t, id, x, y;
-    std::getline(row, t, ',');
-    std::getline(row, id, ',');
-    std::getline(row, x, ',');
-    std::getline(row, y, ',');
-    if (id == target && std::hypot(std::stod(x) - px, std::stod(y) - py) <= radius) return std::stod(t);
+  for (const auto& r : truth_rows(csv)) {
+    if (r.id == target && std::hypot(r.x - px, r.y - py) <= radius) return r.t;
   }
   return -1.0;
 }
@@ -157,7 +148,9 @@ TEST_P(OriginalMission, RunsFromItsXmlToCompletion) {
   ASSERT_FALSE(report["shots"].empty());
   for (const auto& s : report["shots"]) EXPECT_EQ(s["status"], "done") << s["id"];
   for (const auto& d : report["drones"]) {
-    if (d["distance_m"].get<double>() > 0) EXPECT_TRUE(d["landed"].get<bool>()) << d["id"];
+    if (d["distance_m"].get<double>() > 0) {
+      EXPECT_TRUE(d["landed"].get<bool>()) << d["id"];
+    }
   }
 }
 

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cf/test/support.hpp"
@@ -128,19 +128,10 @@ TEST(RunMission, TheDroneFliesAroundTheNoFlyZone) {
                               "--domain", std::to_string(unique_domain_id()), "--out", dir.path()},
                              std::chrono::seconds(120));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  std::istringstream truth(read_file(dir.file("truth_drones.csv")));
-  std::string line;
-  std::getline(truth, line);
   int samples = 0, beside = 0;
   double closest = 1e9;
-  while (std::getline(truth, line)) {
-    std::istringstream row(line);
-    std::string t, id, x, y;
-    std::getline(row, t, ',');
-    std::getline(row, id, ',');
-    std::getline(row, x, ',');
-    std::getline(row, y, ',');
-    const double px = std::stod(x), py = std::stod(y);
+  for (const auto& row : truth_rows(read_file(dir.file("truth_drones.csv")))) {
+    const double px = row.x, py = row.y;
     const double dx = std::max({-15.0 - px, 0.0, px - 15.0}), dy = std::max({-20.0 - py, 0.0, py - 20.0});
     closest = std::min(closest, std::hypot(dx, dy));
     ++samples;

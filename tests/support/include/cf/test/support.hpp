@@ -39,6 +39,14 @@ bool wait_until(const std::function<bool()>& condition, std::chrono::millisecond
 std::string bin(const std::string& name);    // path of build/bin/NAME
 std::string source(const std::string& rel);  // path in the source tree
 std::string read_file(const std::string& path);
+
+// One row of the simulator's truth_drones.csv or truth_targets.csv: time, id and horizontal position.
+struct TruthRow {
+  double t = 0.0;
+  std::string id;
+  double x = 0.0, y = 0.0;
+};
+std::vector<TruthRow> truth_rows(const std::string& csv_text);
 void write_file(const std::string& path, const std::string& text);
 
 }  // namespace cf::test
