@@ -146,7 +146,6 @@ class Importer {
     event_ = m->Attribute("eventRef") != nullptr ? m->Attribute("eventRef") : "";
     if (event_.empty()) error(m->GetLineNum(), "mission", "eventRef (the mission's event) is missing");
     id_ = text(m, "name");
-    uuid_ = text(m, "uuid");
     if (const XMLElement* team = m->FirstChildElement("droneTeam")) {
       if (const XMLElement* drones = team->FirstChildElement("drones")) {
         for (const XMLElement* d = drones->FirstChildElement("drone"); d; d = d->NextSiblingElement("drone")) {
@@ -362,7 +361,7 @@ class Importer {
     for (const auto& s : sequences_) {
       for (const auto& a : s.actions) {
         const RtChoice rt = action_rt(a);
-        if (rt.mode > 0) targets_[*rt.target].rt = true;
+        if (rt.mode > 0) targets_.try_emplace(*rt.target);  // an RT target, even if no role films it
         for (const auto& r : a.roles) {
           if (r.identifier != "GPS" && r.identifier != "VISUAL" && r.identifier != "VISUAL_GPS") continue;
           const int id = target_id(r.identifier_params).value_or(rt.target.value_or(1));
@@ -706,13 +705,13 @@ class Importer {
   }
 
   struct TargetUse {
-    bool gps = false, visual = false, rt = false;
+    bool gps = false, visual = false;
   };
 
   std::string file_;
   const XmlImportOptions& o_;
   XmlImport& out_;
-  std::string event_, id_, uuid_;
+  std::string event_, id_;
   std::vector<std::string> team_;
   std::vector<Vec2> homes_;
   std::vector<Sequence> sequences_;

@@ -147,7 +147,7 @@ struct AssignmentProblem::Impl {
 AssignmentProblem::AssignmentProblem(const Mission& mission, const PlannerSettings& settings,
                                      const std::vector<Sequence>& sequences, const std::vector<Pose>& start_pose,
                                      const std::vector<Pose>& end_pose)
-    : impl_(new Impl{mission, settings, sequences, {}, {}, {}, {}}) {
+    : impl_(std::make_unique<Impl>(Impl{mission, settings, sequences, {}, {}, {}, {}})) {
   const AirspaceMap airspace(mission.map, PathPlannerSettings{settings.zone_margin});
   const std::size_t n = sequences.size(), m = mission.drones.size();
   impl_->home_to_start.assign(m, std::vector<Leg>(n));
@@ -171,9 +171,7 @@ AssignmentProblem::AssignmentProblem(const Mission& mission, const PlannerSettin
   }
 }
 
-AssignmentProblem::~AssignmentProblem() {
-  delete impl_;
-}
+AssignmentProblem::~AssignmentProblem() = default;
 
 std::optional<AssignmentScore> AssignmentProblem::score(const std::vector<int>& assignment, std::string* why) const {
   std::vector<DroneSlot> drones(impl_->mission.drones.size());

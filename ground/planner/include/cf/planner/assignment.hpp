@@ -6,6 +6,7 @@
 // least flight time. Branch and bound over "each sequence to a drone or to none", exhaustive up to a node
 // limit, placements tried before skipping (its first leaf is the greedy plan).
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,7 +43,7 @@ class AssignmentProblem {
 
  private:
   struct Impl;
-  Impl* impl_;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace cf::planner
