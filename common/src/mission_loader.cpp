@@ -230,8 +230,42 @@ class Loader {
       MapReader s(ctx_, sim, r.child_path("sim"));
       d.gps_noise = s.number_or("gps_noise", 0.02).value_or(0.02);
       d.lines["sim.gps_noise"] = s.line_of("gps_noise");
+      read_faults(s, d);
     }
     m.drones.push_back(d);
+  }
+
+  void read_faults(MapReader& s, DroneSpec& d) {
+    const YAML::Node faults = s.node("faults");
+    if (!faults.IsDefined() || faults.IsNull()) return;
+    if (!faults.IsSequence()) {
+      s.error("faults", "expected a list of {at, battery} or {at, gps_loss}");
+      return;
+    }
+    for (std::size_t i = 0; i < faults.size(); ++i) {
+      MapReader f(ctx_, faults[i], s.child_path("faults") + "[" + std::to_string(i) + "]");
+      if (!f.valid()) continue;
+      SimFault fault;
+      fault.at = f.number("at").value_or(0.0);
+      if (fault.at < 0.0) f.error("at", "must be >= 0 (mission time, seconds)");
+      const bool battery = f.has("battery");
+      const auto charge = f.number_or("battery", 0.0);
+      const auto outage = f.number_or("gps_loss", 0.0);
+      if (battery == f.has("gps_loss")) {
+        f.error_here("a fault is either {at, battery} (the charge it drops to) or {at, gps_loss} (seconds without a fix)");
+        continue;
+      }
+      if (battery) {
+        fault.kind = SimFault::Kind::BatteryDrop;
+        fault.battery = charge.value_or(0.0);
+        if (fault.battery < 0.0 || fault.battery > 1.0) f.error("battery", "must be in 0..1");
+      } else {
+        fault.kind = SimFault::Kind::GpsLoss;
+        fault.duration = outage.value_or(0.0);
+        if (fault.duration <= 0.0) f.error("gps_loss", "must be > 0 seconds");
+      }
+      d.faults.push_back(fault);
+    }
   }
 
   void read_target(MapReader& r, Mission& m) {

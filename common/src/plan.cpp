@@ -34,6 +34,24 @@ const char* to_string(ActionState s) {
   return "?";
 }
 
+const char* to_string(AlarmKind k) {
+  switch (k) {
+    case AlarmKind::LowBattery:
+      return "low-battery";
+    case AlarmKind::GpsLoss:
+      return "gps-loss";
+    case AlarmKind::LinkLoss:
+      return "link-loss";
+    case AlarmKind::NonFinite:
+      return "non-finite";
+    case AlarmKind::Operator:
+      return "operator";
+    case AlarmKind::Other:
+      return "other";
+  }
+  return "?";
+}
+
 const char* to_string(SchedulerState s) {
   switch (s) {
     case SchedulerState::Idle:

@@ -52,6 +52,7 @@ CF_SAME_ORDER_ENUM(SchedulerState, SchedulerState, Emergency, SCHEDULER_EMERGENC
 CF_SAME_ORDER_ENUM(FlightState, FlightState, Emergency, FLIGHT_EMERGENCY)
 CF_SAME_ORDER_ENUM(EventSource, EventSource, Scheduled, EVENT_SCHEDULED)
 CF_SAME_ORDER_ENUM(TargetSource, TargetSource, GpsVisual, TARGET_GPS_VISUAL)
+CF_SAME_ORDER_ENUM(AlarmKind, AlarmKind, Other, ALARM_OTHER)
 #undef CF_SAME_ORDER_ENUM
 
 static_assert(static_cast<int>(ShotType::Orbit) == static_cast<int>(msg::SHOT_ORBIT));
@@ -157,6 +158,9 @@ msg::Plan to_msg(const DronePlan& plan) {
     prism.ceiling(z.ceiling);
     safety.no_fly_zones().push_back(prism);
   }
+  safety.endurance(plan.safety.endurance);
+  safety.cruise_speed(plan.safety.cruise_speed);
+  safety.margin(plan.safety.margin);
   m.safety(safety);
   return m;
 }
@@ -206,6 +210,9 @@ DronePlan from_msg(const msg::Plan& m) {
   for (const auto& z : m.safety().no_fly_zones()) {
     plan.safety.no_fly_zones.push_back({"", to_enu(z.polygon(), frame), z.floor(), z.ceiling()});
   }
+  plan.safety.endurance = m.safety().endurance();
+  plan.safety.cruise_speed = m.safety().cruise_speed();
+  plan.safety.margin = m.safety().margin();
   return plan;
 }
 
@@ -246,6 +253,7 @@ msg::ExecutorStatus to_msg(const ExecutorReport& r, const std::string& drone_id,
   s.start_time(r.start_time);
   s.end_time(r.end_time);
   s.reason(r.reason);
+  s.non_finite(r.non_finite);
   s.stamp(stamp);
   return s;
 }
@@ -258,7 +266,29 @@ ExecutorReport from_msg(const msg::ExecutorStatus& s) {
   r.start_time = s.start_time();
   r.end_time = s.end_time();
   r.reason = s.reason();
+  r.non_finite = s.non_finite();
   return r;
+}
+
+msg::Alarm to_msg(const AlarmReport& a) {
+  msg::Alarm m;
+  m.source(a.source);
+  m.kind(to_msg(a.kind));
+  m.target_drone(a.target_drone);
+  m.message(a.message);
+  m.stamp(a.stamp);
+  return m;
+}
+
+AlarmReport from_msg(const msg::Alarm& m) {
+  return {m.source(), from_msg(m.kind()), m.target_drone(), m.message(), m.stamp()};
+}
+
+std::string check(const msg::Alarm& a) {
+  if (a.source().empty()) return "alarm without a source";
+  if (static_cast<int>(a.kind()) > static_cast<int>(msg::ALARM_OTHER)) return "unknown alarm kind";
+  if (!std::isfinite(a.stamp())) return "non-finite alarm stamp";
+  return {};
 }
 
 msg::ActionStatus to_msg(const ActionReport& a, std::uint32_t plan_revision, double stamp) {
@@ -355,6 +385,9 @@ std::string check(const msg::Plan& plan) {
     for (const auto& p : z.polygon()) {
       if (!finite(p)) return "non-finite no-fly zone";
     }
+  }
+  for (const double v : {safety.endurance(), safety.cruise_speed(), safety.margin()}) {
+    if (!std::isfinite(v) || v < 0.0) return "bad flight budget in the safety map";
   }
   return {};
 }

@@ -190,6 +190,9 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
     for (const auto& site : mission.map.landing_sites) plan.safety.landing_sites.push_back(site.position);
     plan.safety.no_fly_zones = mission.map.no_fly_zones;
     plan.safety.geofence = mission.map.geofence;
+    plan.safety.endurance = d.endurance;
+    plan.safety.cruise_speed = d.max_speed * settings.cruise_fraction;
+    plan.safety.margin = settings.zone_margin;
     if (flies.empty()) {
       out.plans.push_back(plan);
       continue;

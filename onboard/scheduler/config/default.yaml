@@ -5,3 +5,11 @@ scheduler:
   state_timeout: 1.0        # s: older vehicle state counts as unhealthy
   tick_rate: 10             # Hz
   status_period: 1.0        # s between scheduler status publications (liveliness for the ground)
+  contingency:
+    low_battery: 0.15       # in flight, below this charge: land at the closest reachable landing site
+    gps_loss_timeout: 1.0   # s without a 3-D fix: land where it is (no position to fly anywhere by)
+    # The ground link is watched through the mission controller's 1 Hz mission status. These two are
+    # wall-clock seconds: a network's silences do not speed up with a simulation run at K times real time.
+    link_timeout: 3.0       # s without a mission status: the link is lost
+    link_policy: continue   # continue (fly the plan on) | hold (hover where it is) | land (at once)
+    link_land_after: 60.0   # s of lost link after which continue and hold land too

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include <spdlog/fmt/fmt.h>
+
 #include "cf/common/path_planner.hpp"
 
 namespace cf::scheduler {
@@ -40,6 +42,28 @@ Result<LandingChoice> closest_reachable_landing_site(const SafetyMap& map, const
                       std::to_string(static_cast<int>(std::ceil(nearest_out_of_range))) + " m away");
   }
   return make_error("no landing site can be reached: " + unreachable);
+}
+
+double remaining_range(const SafetyMap& map, double battery, double height) {
+  constexpr double kDescentRate = 1.0;  // m/s, the autopilot's landing speed
+  const double seconds = battery * map.endurance - std::max(0.0, height) / kDescentRate;
+  return std::max(0.0, seconds) * map.cruise_speed;
+}
+
+EmergencyRoute emergency_route(const SafetyMap& map, const Vec3& from, double battery, bool position_known) {
+  if (!position_known) return {{}, "landing where it is (no position to navigate by)"};
+  const double ground = map.landing_sites.empty() ? 0.0 : map.landing_sites.front().z();
+  const double range = remaining_range(map, battery, from.z() - ground);
+  auto choice = closest_reachable_landing_site(map, from, range, map.margin);
+  if (!choice) return {{}, "landing where it is: " + choice.error().message};
+  const Vec3& site = map.landing_sites[choice->site];
+  const std::string name = choice->site == 0 ? "its home" : fmt::format("landing site {}", choice->site);
+  if (choice->length < 1.0) return {{}, "landing on " + name + ", right below"};
+  EmergencyRoute route;
+  route.waypoints.assign(choice->path.begin() + 1, choice->path.end());
+  route.decision = fmt::format("flying {:.0f} m to {} ({:.0f}, {:.0f}), then landing", choice->length, name,
+                               site.x(), site.y());
+  return route;
 }
 
 }  // namespace cf::scheduler

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "cf/scheduler/landing_site.hpp"
+
 namespace cf::scheduler {
 namespace {
 // Below this a start counts as on time (the link's own latency); the lateness is reported either way.
@@ -39,7 +41,7 @@ Status validate_plan(const DronePlan& plan) {
 }
 
 Scheduler::Scheduler(std::string drone_id, const SchedulerSettings& settings)
-    : drone_id_(std::move(drone_id)), settings_(settings) {}
+    : drone_id_(std::move(drone_id)), settings_(settings), monitor_(settings.contingency) {}
 
 void Scheduler::set_state(SchedulerState s, std::string reason, SchedulerOutputs& out) {
   if (s == state_ && reason == reason_) return;
@@ -50,7 +52,9 @@ void Scheduler::set_state(SchedulerState s, std::string reason, SchedulerOutputs
 
 void Scheduler::on_plan(const DronePlan& plan, double now, SchedulerOutputs& out) {
   if (plan.drone_id != drone_id_) return;
+  monitor_.on_ground_contact(now);
   if (has_plan_ && plan.revision <= revision_) return;  // a duplicate or an older plan
+  if (state_ == SchedulerState::Emergency) return;     // landing: no plan can be flown any more
   if (auto st = validate_plan(plan); !st) {
     if (!has_plan_)
       set_state(SchedulerState::Rejected,
@@ -60,6 +64,7 @@ void Scheduler::on_plan(const DronePlan& plan, double now, SchedulerOutputs& out
   const bool running = state_ == SchedulerState::Running && current_ >= 0;
   revision_ = plan.revision;
   has_plan_ = true;
+  safety_ = plan.safety;
   // A new plan while flying: finish the current action, then the new actions (paper III.A).
   const std::size_t keep = running ? static_cast<std::size_t>(current_) + 1 : 0;
   actions_.resize(keep);
@@ -99,9 +104,165 @@ std::string Scheduler::health_problem(double now) const {
 void Scheduler::on_vehicle_state(const VehicleState& state, double now) {
   vehicle_ = state;
   vehicle_time_ = now;
+  monitor_.on_vehicle_state(state, now);
+}
+
+void Scheduler::on_ground_contact(double now) { monitor_.on_ground_contact(now); }
+
+bool Scheduler::airborne() const {
+  if (!vehicle_) return false;
+  const FlightState f = vehicle_->flight_state;
+  return f == FlightState::TakingOff || f == FlightState::FlyingAuto || f == FlightState::Landing;
+}
+
+void Scheduler::on_alarm(const AlarmReport& a, double now, SchedulerOutputs& out) {
+  if (a.source != kGroundSource) return;  // another drone's alarm: for the ground, not for us
+  if (!a.target_drone.empty() && a.target_drone != drone_id_) return;
+  monitor_.on_ground_contact(now);
+  emergency(a.kind, "alarm from the ground: " + (a.message.empty() ? std::string(to_string(a.kind)) : a.message),
+            now, out);
+}
+
+void Scheduler::alarm(AlarmKind kind, const std::string& message, double now, SchedulerOutputs& out) {
+  out.alarms.push_back({drone_id_, kind, "", message, now});
+}
+
+void Scheduler::watch(double now, SchedulerOutputs& out) {
+  if (!has_plan_) return;
+  switch (monitor_.link_change(now)) {
+    case LinkChange::Lost:
+      on_link_lost(now, out);
+      break;
+    case LinkChange::Back:
+      on_link_back(now, out);
+      break;
+    case LinkChange::None:
+      break;
+  }
+  if (auto trigger = monitor_.check(now, airborne())) emergency(trigger->kind, trigger->message, now, out);
+}
+
+void Scheduler::on_link_lost(double now, SchedulerOutputs& out) {
+  link_lost_at_ = now - monitor_.link_silence(now);
+  const auto& c = monitor_.settings();
+  if (c.link_policy == LinkLossPolicy::Land || !airborne() || state_ != SchedulerState::Running) return;
+  const std::string lost = "ground link lost at t=" + std::to_string(link_lost_at_).substr(0, 6) + " s";
+  const std::string later = " (landing if it is not back within " + std::to_string(static_cast<int>(c.link_land_after)) + " s)";
+  if (c.link_policy == LinkLossPolicy::Continue) {
+    alarm(AlarmKind::LinkLoss, lost + ": the plan goes on" + later, now, out);
+    return;
+  }
+  const bool interruptible = current_ >= 0 && actions_[static_cast<std::size_t>(current_)].kind != ActionKind::Land;
+  if (!interruptible) return;
+  auto& p = progress_[static_cast<std::size_t>(current_)];
+  p.state = ActionState::Failed;
+  p.end = now;
+  p.reason = "interrupted: " + lost + ", holding";
+  out.actions.push_back(p);
+  holding_ = true;
+  order(ExecutorOrderKind::Stop, static_cast<std::size_t>(current_), now, out);
+  set_state(SchedulerState::Running, "holding: " + lost, out);
+  alarm(AlarmKind::LinkLoss, lost + ": holding where it is" + later, now, out);
+}
+
+void Scheduler::on_link_back(double now, SchedulerOutputs& out) {
+  alarm(AlarmKind::LinkLoss,
+        "ground link back after " + std::to_string(static_cast<int>(now - link_lost_at_ + 0.5)) + " s", now, out);
+  if (!holding_) return;
+  holding_ = false;
+  const auto next = static_cast<std::size_t>(current_) + 1;
+  set_state(SchedulerState::Running, "", out);
+  if (next < actions_.size()) {
+    start(next, now, out);
+  } else {
+    finish(out);
+  }
+}
+
+void Scheduler::abandon_plan(const std::string& why, double now, SchedulerOutputs& out, bool interrupt_current) {
+  const std::size_t first_pending = current_ >= 0 ? static_cast<std::size_t>(current_) + 1 : 0;
+  if (current_ >= 0 && interrupt_current) {
+    auto& p = progress_[static_cast<std::size_t>(current_)];
+    if (p.state == ActionState::Running || p.state == ActionState::WaitingEvent || p.state == ActionState::Pending) {
+      p.state = ActionState::Failed;
+      p.end = now;
+      p.reason = "interrupted: " + why;
+      out.actions.push_back(p);
+    }
+  }
+  for (std::size_t k = first_pending; k < progress_.size(); ++k) {
+    if (progress_[k].state != ActionState::Pending) continue;
+    progress_[k].state = ActionState::Cancelled;
+    progress_[k].reason = "cancelled: " + why;
+    out.actions.push_back(progress_[k]);
+  }
+}
+
+void Scheduler::append(ActionKind kind, const std::string& id, std::vector<Vec3> waypoints) {
+  PlannedAction a;
+  a.index = static_cast<std::uint32_t>(actions_.size());
+  a.id = id;
+  a.kind = kind;
+  a.navigation.waypoints = std::move(waypoints);
+  a.navigation.speed = safety_.cruise_speed;
+  actions_.push_back(a);
+  ActionReport r;
+  r.drone = drone_id_;
+  r.index = a.index;
+  r.id = a.id;
+  r.kind = kind;
+  progress_.push_back(r);
+}
+
+void Scheduler::fly_emergency_landing(std::vector<Vec3> route, double now, SchedulerOutputs& out) {
+  const std::size_t first = actions_.size();
+  if (!route.empty()) append(ActionKind::GoTo, "emergency-go-to", std::move(route));
+  append(ActionKind::Land, "emergency-land", {});
+  for (std::size_t k = first; k < progress_.size(); ++k) out.actions.push_back(progress_[k]);
+  start(first, now, out);
+}
+
+void Scheduler::emergency(AlarmKind kind, const std::string& why, double now, SchedulerOutputs& out) {
+  if (state_ == SchedulerState::Emergency) {
+    // Flying to a site needs a position: without one, land where it is after all.
+    const bool on_the_way = current_ >= 0 && actions_[static_cast<std::size_t>(current_)].id == "emergency-go-to";
+    if (kind == AlarmKind::GpsLoss && emergency_kind_ != AlarmKind::GpsLoss && on_the_way) {
+      emergency_kind_ = kind;
+      abandon_plan(why, now, out);
+      const std::string decision = why + ": landing where it is (no position to navigate by)";
+      set_state(SchedulerState::Emergency, decision, out);
+      alarm(kind, decision, now, out);
+      fly_emergency_landing({}, now, out);
+    }
+    return;
+  }
+  emergency_kind_ = kind;
+  holding_ = false;
+  if (current_ >= 0 && actions_[static_cast<std::size_t>(current_)].kind == ActionKind::Land) {
+    const std::string decision = why + ": already landing";
+    set_state(SchedulerState::Emergency, decision, out);
+    alarm(kind, decision, now, out);
+    abandon_plan(why, now, out, /*interrupt_current=*/false);
+    return;
+  }
+  abandon_plan(why, now, out);
+  if (!airborne()) {
+    current_ = -1;
+    const std::string decision = why + ": on the ground, staying there";
+    set_state(SchedulerState::Emergency, decision, out);
+    alarm(kind, decision, now, out);
+    return;
+  }
+  const bool position_known = kind != AlarmKind::GpsLoss;
+  EmergencyRoute route = emergency_route(safety_, vehicle_->position, vehicle_->battery, position_known);
+  const std::string decision = why + ": " + route.decision;
+  set_state(SchedulerState::Emergency, decision, out);
+  alarm(kind, decision, now, out);
+  fly_emergency_landing(std::move(route.waypoints), now, out);
 }
 
 void Scheduler::tick(double now, SchedulerOutputs& out) {
+  watch(now, out);
   if (state_ != SchedulerState::Running || current_ >= 0) return;
   const std::string problem = health_problem(now);
   if (!problem.empty()) {
@@ -203,6 +364,10 @@ void Scheduler::on_executor_report(const ExecutorReport& report, double now, Sch
       p.end = now;
       p.reason = report.reason.empty() ? "executor reported failure" : report.reason;
       out.actions.push_back(p);
+      if (report.non_finite) {
+        emergency(AlarmKind::NonFinite, p.reason, now, out);
+        break;
+      }
       const bool shot = actions_[i].kind == ActionKind::Shoot;
       if (shot && i + 1 < actions_.size()) {
         start(i + 1, now, out);  // a failed shot does not strand the drone: carry on with the plan
@@ -212,28 +377,13 @@ void Scheduler::on_executor_report(const ExecutorReport& report, double now, Sch
         set_state(SchedulerState::Emergency, "landing failed: " + p.reason, out);
         break;
       }
-      // A failed navigation: cancel the rest and land where it is.
-      for (std::size_t k = i + 1; k < actions_.size(); ++k) {
-        progress_[k].state = ActionState::Cancelled;
-        progress_[k].reason = "cancelled: " + p.id + " failed";
-        out.actions.push_back(progress_[k]);
-      }
-      PlannedAction land;
-      land.index = static_cast<std::uint32_t>(actions_.size());
-      land.id = "emergency-land";
-      land.kind = ActionKind::Land;
-      actions_.push_back(land);
-      ActionReport landing;
-      landing.drone = drone_id_;
-      landing.index = land.index;
-      landing.id = land.id;
-      landing.kind = ActionKind::Land;
-      progress_.push_back(landing);
-      set_state(SchedulerState::Emergency, p.id + " failed (" + p.reason + "): landing in place", out);
-      current_ = static_cast<long>(land.index);
-      progress_.back().state = ActionState::Running;
-      out.actions.push_back(progress_.back());
-      order(ExecutorOrderKind::Navigate, land.index, now, out);
+      // A failed navigation: the way is not what the plan thought, so cancel the rest and land in place.
+      const std::string why = p.id + " failed (" + p.reason + ")";
+      abandon_plan(why, now, out);
+      set_state(SchedulerState::Emergency, why + ": landing in place", out);
+      emergency_kind_ = AlarmKind::Other;
+      alarm(AlarmKind::Other, why + ": landing in place", now, out);
+      fly_emergency_landing({}, now, out);
       break;
     }
     default:

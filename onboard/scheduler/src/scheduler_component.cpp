@@ -10,7 +10,16 @@ Status SchedulerComponent::configure() {
   mission_id_ = r.get<std::string>("scheduler.mission_id");
   s.min_battery = r.get<double>("scheduler.min_battery");
   s.state_timeout = r.get<double>("scheduler.state_timeout");
+  auto& c = s.contingency;
+  c.low_battery = r.get<double>("scheduler.contingency.low_battery");
+  c.gps_loss_timeout = r.get<double>("scheduler.contingency.gps_loss_timeout");
+  const double rate = ctx_.clock.rate();  // wall seconds to mission seconds
+  c.link_timeout = rate * r.get<double>("scheduler.contingency.link_timeout");
+  c.link_land_after = rate * r.get<double>("scheduler.contingency.link_land_after");
+  const auto policy = parse_link_loss_policy(r.get<std::string>("scheduler.contingency.link_policy"));
   if (auto st = r.status(); !st) return st;
+  if (!policy) return make_error("scheduler.contingency.link_policy: " + policy.error().message);
+  c.link_policy = *policy;
   scheduler_ = std::make_unique<Scheduler>(drone_id_, s);
 
   auto& p = ctx_.participant;
@@ -55,12 +64,27 @@ Status SchedulerComponent::configure() {
         if (m.drone_id() == drone_id_) scheduler_->on_vehicle_state(convert::from_msg(m), ctx_.clock.now());
       },
       [](const msg::DroneState& m) { return convert::check(m); });
+  mission_status_in_ = std::make_unique<Reader<msg::MissionStatus>>(
+      p, topics::mission_status, loop, [this](const msg::MissionStatus& m) {
+        if (mission_id_.empty() || m.mission_id() == mission_id_) scheduler_->on_ground_contact(ctx_.clock.now());
+      });
+  alarm_in_ = std::make_unique<Reader<msg::Alarm>>(
+      p, topics::alarm, loop,
+      [this, run](const msg::Alarm& m) {
+        if (m.source() != kGroundSource) return;
+        spdlog::warn("alarm from the ground ({}): {}", m.target_drone().empty() ? "all drones" : m.target_drone(),
+                     m.message());
+        run([&](SchedulerOutputs& out) { scheduler_->on_alarm(convert::from_msg(m), ctx_.clock.now(), out); });
+      },
+      [](const msg::Alarm& m) { return convert::check(m); });
   executor_command_out_ = std::make_unique<Writer<msg::ExecutorCommand>>(p, topics::executor_command);
+  alarm_out_ = std::make_unique<Writer<msg::Alarm>>(p, topics::alarm);
   action_status_out_ = std::make_unique<Writer<msg::ActionStatus>>(p, topics::action_status);
   scheduler_status_out_ = std::make_unique<Writer<msg::SchedulerStatus>>(p, topics::scheduler_status);
   for (const Status& st :
        {plan_in_->status(), event_in_->status(), executor_status_in_->status(), vehicle_state_in_->status(),
-        executor_command_out_->status(), action_status_out_->status(), scheduler_status_out_->status()}) {
+        mission_status_in_->status(), alarm_in_->status(), executor_command_out_->status(), alarm_out_->status(),
+        action_status_out_->status(), scheduler_status_out_->status()}) {
     if (!st) return st;
   }
   return {};
@@ -89,6 +113,10 @@ void SchedulerComponent::publish(const SchedulerOutputs& out) {
   const double now = ctx_.clock.now();
   for (const auto& o : out.orders) executor_command_out_->write(convert::to_msg(o, drone_id_, origin_));
   for (const auto& a : out.actions) action_status_out_->write(convert::to_msg(a, scheduler_->revision(), now));
+  for (const auto& a : out.alarms) {
+    spdlog::warn("contingency ({}): {}", to_string(a.kind), a.message);
+    alarm_out_->write(convert::to_msg(a));
+  }
   if (out.status_changed) {
     spdlog::info("scheduler {}{}{}", to_string(scheduler_->state()), scheduler_->reason().empty() ? "" : ": ",
                  scheduler_->reason());

@@ -1,6 +1,7 @@
 #pragma once
 // The scheduler component of one drone: plan and events from the ground, the executor's reports and the
-// vehicle state on board; orders to the shot executor; action and scheduler status to the ground.
+// vehicle state on board, the ground's mission status (the link) and alarms; orders to the shot executor;
+// action and scheduler status and its own alarms to the ground.
 #include <memory>
 
 #include "cf/components/component.hpp"
@@ -31,8 +32,11 @@ class SchedulerComponent final : public Component {
   std::unique_ptr<Reader<msg::Event>> event_in_;
   std::unique_ptr<Reader<msg::ExecutorStatus>> executor_status_in_;
   std::unique_ptr<Reader<msg::DroneState>> vehicle_state_in_;
+  std::unique_ptr<Reader<msg::MissionStatus>> mission_status_in_;  // the ground link's heartbeat
+  std::unique_ptr<Reader<msg::Alarm>> alarm_in_;                   // the ground's (others' ignored)
   // Writes
   std::unique_ptr<Writer<msg::ExecutorCommand>> executor_command_out_;
+  std::unique_ptr<Writer<msg::Alarm>> alarm_out_;
   std::unique_ptr<Writer<msg::ActionStatus>> action_status_out_;
   std::unique_ptr<Writer<msg::SchedulerStatus>> scheduler_status_out_;
 };

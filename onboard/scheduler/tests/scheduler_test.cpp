@@ -2,71 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include "scheduler_fixtures.hpp"
+
 namespace cf::scheduler {
 namespace {
-
-PlannedAction nav(std::uint32_t i, ActionKind k, const Vec3& wp) {
-  PlannedAction a;
-  a.index = i;
-  a.id = std::string(to_string(k)) + "-" + std::to_string(i);
-  a.kind = k;
-  if (k != ActionKind::Land) a.navigation.waypoints = {wp};
-  return a;
-}
-
-PlannedAction shot(std::uint32_t i, const std::string& id, const std::string& event, double delay) {
-  PlannedAction a;
-  a.index = i;
-  a.id = id;
-  a.kind = ActionKind::Shoot;
-  a.shot.id = id;
-  a.shot.type = ShotType::Static;
-  a.shot.duration = 10;
-  a.shot.rt_path = {{0, 0, 0}};
-  a.shot.start_event = event;
-  a.shot.start_delay = delay;
-  return a;
-}
-
-DronePlan plan_with(std::vector<PlannedAction> actions) {
-  DronePlan p;
-  p.drone_id = "d1";
-  p.revision = 1;
-  p.actions = std::move(actions);
-  return p;
-}
-
-VehicleState healthy(FlightState fs = FlightState::LandedDisarmed) {
-  VehicleState s;
-  s.drone_id = "d1";
-  s.battery = 0.9;
-  s.gps_fix = GpsFix::Rtk;
-  s.flight_state = fs;
-  return s;
-}
-
-MissionEvent event(const std::string& id, double time) {
-  MissionEvent e;
-  e.id = id;
-  e.time = time;
-  return e;
-}
-
-ExecutorReport report(const ExecutorOrder& o, ActionState state, double start, double end,
-                      const std::string& reason = "") {
-  ExecutorReport r;
-  r.command_seq = o.seq;
-  r.action_index = o.action.index;
-  r.state = state;
-  r.start_time = start;
-  r.end_time = end;
-  r.reason = reason;
-  return r;
-}
-
-ExecutorReport done(const ExecutorOrder& o, double start, double end) {
-  return report(o, ActionState::Done, start, end);
-}
+using namespace fixtures;  // NOLINT(google-build-using-namespace): this file's own fixtures
 
 TEST(Scheduler, WaitsForAHealthyVehicleBeforeMoving) {
   Scheduler s("d1", SchedulerSettings{});

@@ -321,7 +321,7 @@ BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, 
   if (!all_finite(cmd.velocity) || !std::isfinite(cmd.yaw_rate) || (rate && !all_finite(*rate))) {
     out.vehicle = VehicleRequest{VehicleRequest::Kind::Hold};
     out.gimbal_rate = Vec3::Zero();
-    return {Progress::Failed, "non-finite command from shot " + shot_.id + ": stopped"};
+    return {Progress::Failed, "non-finite command from shot " + shot_.id + ": stopped", true};
   }
   out.velocity = cmd;
   if (rate) out.gimbal_rate = *rate;

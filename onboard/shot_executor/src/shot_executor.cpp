@@ -69,6 +69,7 @@ void ShotExecutor::step(const Inputs& in, double now, ExecutorOutputs& out) {
   if (shot_ != nullptr && r.progress == Progress::Done) out.vehicle = VehicleRequest{VehicleRequest::Kind::Hold};
   out.report = report(r.progress == Progress::Done ? ActionState::Done : ActionState::Failed, current_->started_at(),
                       now, r.reason);
+  out.report->non_finite = r.non_finite;
 }
 
 }  // namespace cf::executor

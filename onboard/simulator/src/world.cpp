@@ -1,5 +1,7 @@
 #include "cf/simulator/world.hpp"
 
+#include <algorithm>
+
 namespace cf::sim {
 
 SimDrone::SimDrone(const DroneSpec& spec, const SimSettings& settings, unsigned seed)
@@ -9,6 +11,9 @@ SimDrone::SimDrone(const DroneSpec& spec, const SimSettings& settings, unsigned 
       gimbal(settings.gimbal),
       settings_(settings),
       gps_noise_(spec.gps_noise),
+      faults_(spec.faults),
+      fault_applied_(spec.faults.size(), false),
+      last_fix_(spec.home),
       rng_(seed) {
   gimbal.reset(model.attitude());
 }
@@ -19,10 +24,22 @@ void SimDrone::command_gimbal(const Vec3& rate, double now) {
 }
 
 void SimDrone::step(double now, double dt) {
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    const SimFault& f = faults_[i];
+    if (fault_applied_[i] || now < f.at || f.kind != SimFault::Kind::BatteryDrop) continue;
+    fault_applied_[i] = true;
+    model.set_battery(std::min(model.battery(), f.battery));
+  }
   autopilot.step(now, dt);
   // A gimbal controller without fresh commands holds the camera's inertial attitude.
   const bool fresh = now - gimbal_cmd_stamp_ <= settings_.gimbal_command_timeout;
   gimbal.step(dt, fresh ? gimbal_rate_cmd_ : Vec3::Zero(), model.attitude());
+}
+
+bool SimDrone::gps_lost(double now) const {
+  return std::any_of(faults_.begin(), faults_.end(), [now](const SimFault& f) {
+    return f.kind == SimFault::Kind::GpsLoss && now >= f.at && now < f.at + f.duration;
+  });
 }
 
 VehicleState SimDrone::sensed(double now) {
@@ -37,6 +54,14 @@ VehicleState SimDrone::sensed(double now) {
   s.gps_fix = gps_noise_ <= 0.05 ? cf::GpsFix::Rtk : cf::GpsFix::Fix3D;
   s.satellites = 14;
   s.hdop = 0.7;
+  if (gps_lost(now)) {
+    s.position = Vec3(last_fix_.x(), last_fix_.y(), model.position().z());
+    s.gps_fix = cf::GpsFix::NoFix;
+    s.satellites = 2;
+    s.hdop = 99.0;
+  } else {
+    last_fix_ = s.position;
+  }
   s.flight_state = autopilot.flight_state();
   return s;
 }

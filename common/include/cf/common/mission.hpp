@@ -49,6 +49,15 @@ struct ShotSpec {
   std::map<std::string, int> lines;  // line of each key that later rules refer to
 };
 
+// A failure the simulator injects into a drone (drones[].sim.faults), to rehearse the contingencies.
+struct SimFault {
+  enum class Kind { BatteryDrop, GpsLoss };
+  Kind kind = Kind::BatteryDrop;
+  double at = 0.0;        // mission time, s
+  double battery = 0.0;   // BatteryDrop: the charge it drops to (a failing cell)
+  double duration = 0.0;  // GpsLoss: seconds without a fix
+};
+
 struct DroneSpec {
   std::string id;
   Vec3 home = Vec3::Zero();
@@ -56,6 +65,7 @@ struct DroneSpec {
   double battery = 1.0;
   double max_speed = 5.0;
   double gps_noise = 0.02;
+  std::vector<SimFault> faults;
   int line = 0;
   std::map<std::string, int> lines;  // line of each key that later rules refer to
 };

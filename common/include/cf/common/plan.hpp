@@ -43,6 +43,10 @@ struct SafetyMap {
   std::vector<Vec3> landing_sites;  // its home first, then the mission's landing sites
   std::vector<NoFlyZone> no_fly_zones;
   std::vector<Vec3> geofence;
+  // What the drone can still fly: range = battery x endurance x cruise_speed (less the descent).
+  double endurance = 0.0;     // s of flight on a full battery
+  double cruise_speed = 0.0;  // m/s on the way to a landing site
+  double margin = 3.0;        // m the way keeps from the zones and inside the fence
 };
 
 struct DronePlan {
@@ -106,8 +110,23 @@ struct ExecutorReport {
   double start_time = -1.0;
   double end_time = -1.0;
   std::string reason;
+  bool non_finite = false;  // failed because a controller produced NaN/inf: a contingency, not a shot failure
 };
 
+// A contingency: raised on board (the drone's own, source = its id) or by the ground (source "ground",
+// target_drone empty: every drone).
+enum class AlarmKind { LowBattery, GpsLoss, LinkLoss, NonFinite, Operator, Other };
+inline constexpr const char* kGroundSource = "ground";
+
+struct AlarmReport {
+  std::string source;
+  AlarmKind kind = AlarmKind::Other;
+  std::string target_drone;
+  std::string message;
+  double stamp = 0.0;
+};
+
+const char* to_string(AlarmKind k);
 const char* to_string(ActionKind k);
 const char* to_string(ActionState s);
 const char* to_string(SchedulerState s);

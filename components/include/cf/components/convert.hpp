@@ -28,6 +28,9 @@ ExecutorReport from_msg(const msg::ExecutorStatus& s);
 msg::ActionStatus to_msg(const ActionReport& a, std::uint32_t plan_revision, double stamp);
 ActionReport from_msg(const msg::ActionStatus& m);
 
+msg::Alarm to_msg(const AlarmReport& a);
+AlarmReport from_msg(const msg::Alarm& m);
+
 msg::ActionKind to_msg(ActionKind k);
 ActionKind from_msg(msg::ActionKind k);
 msg::ActionState to_msg(ActionState s);
@@ -40,6 +43,8 @@ msg::EventSource to_msg(EventSource s);
 EventSource from_msg(msg::EventSource s);
 msg::TargetSource to_msg(TargetSource s);
 TargetSource from_msg(msg::TargetSource s);
+msg::AlarmKind to_msg(AlarmKind k);
+AlarmKind from_msg(msg::AlarmKind k);
 
 // Validators for readers: empty string when the sample is well-formed, else the reason to drop it.
 std::string check(const msg::Plan& plan);
@@ -50,5 +55,6 @@ std::string check(const msg::VehicleCommand& c);
 std::string check(const msg::GimbalCommand& c);
 std::string check(const msg::GimbalState& s);
 std::string check(const msg::ExecutorCommand& c);
+std::string check(const msg::Alarm& a);
 
 }  // namespace cf::convert

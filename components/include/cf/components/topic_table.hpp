@@ -47,7 +47,7 @@ inline constexpr TopicSpec<msg::SchedulerStatus> scheduler_status{"cinefleet/sch
                                                                   "state of each drone's scheduler"};
 inline constexpr TopicSpec<msg::MissionStatus> mission_status{"cinefleet/mission_status", qos::kMissionState,
                                                               "state of the mission"};
-inline constexpr TopicSpec<msg::Alarm> alarm{"cinefleet/alarm", qos::kMissionState, "contingencies, both directions"};
+inline constexpr TopicSpec<msg::Alarm> alarm{"cinefleet/alarm", qos::kCommand, "contingencies, both directions"};
 inline constexpr TopicSpec<msg::TargetMeasurement> target_measurement{"cinefleet/target_measurement", qos::kTelemetry,
                                                                       "GPS fixes from target devices"};
 inline constexpr TopicSpec<msg::TargetEstimate> target_estimate{"cinefleet/target_estimate", qos::kTelemetry,

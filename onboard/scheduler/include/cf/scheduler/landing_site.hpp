@@ -20,4 +20,16 @@ struct LandingChoice {
 Result<LandingChoice> closest_reachable_landing_site(const SafetyMap& map, const Vec3& from, double range,
                                                      double margin);
 
+// Metres a drone at `height` above the ground with `battery` (0..1) left can still fly level: what
+// remains after the descent (at ~1 m/s), at the map's cruise speed.
+double remaining_range(const SafetyMap& map, double battery, double height);
+
+// Where an emergency takes the drone: the waypoints to above the closest reachable site (empty: it lands
+// where it is) and the decision in words, for the alarm and the log.
+struct EmergencyRoute {
+  std::vector<Vec3> waypoints;
+  std::string decision;
+};
+EmergencyRoute emergency_route(const SafetyMap& map, const Vec3& from, double battery, bool position_known);
+
 }  // namespace cf::scheduler

@@ -3,7 +3,10 @@
 // event is prepared at its start pose, waits there, and starts at event time + delay (not at reception, so
 // drones start together); a late event starts the shot at once and the lateness is reported. Events are
 // idempotent. Nothing moves until a valid plan is held and the vehicle is healthy; a plan that fails
-// validation is rejected and never moves the drone.
+// validation is rejected and never moves the drone. A contingency in flight (contingency_monitor.hpp, a
+// non-finite command from the executor, an alarm from the ground) abandons the plan: the running action is
+// reported interrupted, the rest cancelled, an alarm says why and what it does, and the drone flies its
+// safe way to the closest reachable landing site and lands (where it is, without a position).
 #include <map>
 #include <optional>
 #include <string>
@@ -11,17 +14,20 @@
 
 #include "cf/common/plan.hpp"
 #include "cf/common/result.hpp"
+#include "cf/scheduler/contingency_monitor.hpp"
 
 namespace cf::scheduler {
 
 struct SchedulerSettings {
   double min_battery = 0.2;
   double state_timeout = 1.0;
+  ContingencySettings contingency;
 };
 
 struct SchedulerOutputs {
   std::vector<ExecutorOrder> orders;
   std::vector<ActionReport> actions;  // actions whose progress changed
+  std::vector<AlarmReport> alarms;  // contingencies, for the ground
   bool status_changed = false;
 };
 
@@ -36,6 +42,9 @@ class Scheduler {
   void on_event(const MissionEvent& event, double now, SchedulerOutputs& out);
   void on_executor_report(const ExecutorReport& report, double now, SchedulerOutputs& out);
   void on_vehicle_state(const VehicleState& state, double now);
+  // The ground's mission status (or anything else from it): the link is alive.
+  void on_ground_contact(double now);
+  void on_alarm(const AlarmReport& alarm, double now, SchedulerOutputs& out);
   void tick(double now, SchedulerOutputs& out);
 
   [[nodiscard]] SchedulerState state() const { return state_; }
@@ -47,6 +56,17 @@ class Scheduler {
 
  private:
   [[nodiscard]] std::string health_problem(double now) const;
+  [[nodiscard]] bool airborne() const;
+  void watch(double now, SchedulerOutputs& out);
+  void on_link_lost(double now, SchedulerOutputs& out);
+  void on_link_back(double now, SchedulerOutputs& out);
+  void emergency(AlarmKind kind, const std::string& why, double now, SchedulerOutputs& out);
+  // The running action ends as failed with `why` (unless it is left to finish), every later one is cancelled.
+  void abandon_plan(const std::string& why, double now, SchedulerOutputs& out, bool interrupt_current = true);
+  // Appends a go-to along `route` (if any) and a landing, and starts them.
+  void fly_emergency_landing(std::vector<Vec3> route, double now, SchedulerOutputs& out);
+  void append(ActionKind kind, const std::string& id, std::vector<Vec3> waypoints);
+  void alarm(AlarmKind kind, const std::string& message, double now, SchedulerOutputs& out);
   void start(std::size_t i, double now, SchedulerOutputs& out);
   void start_shot(std::size_t i, double scheduled, double now, SchedulerOutputs& out);
   void finish(SchedulerOutputs& out);
@@ -67,6 +87,11 @@ class Scheduler {
   std::map<std::string, double> events_;  // id -> mission time it happened
   std::optional<VehicleState> vehicle_;
   double vehicle_time_ = -1e9;
+  SafetyMap safety_;
+  ContingencyMonitor monitor_;
+  std::optional<AlarmKind> emergency_kind_;
+  bool holding_ = false;   // link lost under the hold policy: hovering until it is back
+  double link_lost_at_ = 0.0;
 };
 
 }  // namespace cf::scheduler

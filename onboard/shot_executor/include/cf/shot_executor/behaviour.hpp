@@ -76,6 +76,7 @@ enum class Progress { Running, Done, Failed };
 struct BehaviourResult {
   Progress progress = Progress::Running;
   std::string reason;
+  bool non_finite = false;  // a controller produced NaN/inf: the scheduler treats it as a contingency
 };
 
 class Behaviour {

@@ -44,7 +44,10 @@ class SimDrone {
   void step(double now, double dt);
   void command_gimbal(const Vec3& rate, double now);
   // What the autopilot reports: the true state seen through its GPS (noise of the mission's gps_noise).
+  // During an injected GPS loss: no fix, and the horizontal position frozen at the last fix (what an
+  // estimator without GPS can still say), the height from the barometer.
   [[nodiscard]] VehicleState sensed(double now);
+  [[nodiscard]] bool gps_lost(double now) const;
 
   std::string id;
   MultirotorModel model;
@@ -55,6 +58,9 @@ class SimDrone {
  private:
   SimSettings settings_;
   double gps_noise_;
+  std::vector<SimFault> faults_;
+  std::vector<bool> fault_applied_;
+  Vec3 last_fix_ = Vec3::Zero();
   Vec3 gimbal_rate_cmd_ = Vec3::Zero();
   double gimbal_cmd_stamp_ = -1e9;
   std::mt19937 rng_;
