@@ -41,6 +41,7 @@ struct AssignmentProblem::Impl {
   const Mission& mission;
   const PlannerSettings& s;
   const std::vector<Sequence>& seqs;
+  std::vector<DroneStart> starts;
   std::vector<std::vector<Leg>> home_to_start;  // [drone][sequence]
   std::vector<std::vector<Leg>> end_to_start;   // [sequence][sequence]
   std::vector<std::vector<Leg>> end_to_home;    // [sequence][drone]
@@ -48,10 +49,12 @@ struct AssignmentProblem::Impl {
 
   double speed(std::size_t d) const { return mission.drones[d].max_speed * s.cruise_fraction; }
   double takeoff_time() const { return s.takeoff_altitude / s.climb_rate; }
+  // The reserve is a share of a full battery, kept whatever the charge at the start.
   double budget(std::size_t d) const {
-    const auto& spec = mission.drones[d];
-    return spec.endurance * spec.battery * (1.0 - s.battery_reserve);
+    return mission.drones[d].endurance * std::max(0.0, starts[d].battery - s.battery_reserve);
   }
+  // When the drone can set off towards its first sequence.
+  double first_leave(std::size_t d) const { return starts[d].time + (starts[d].airborne ? 0.0 : takeoff_time()); }
   double with_return(const DroneSlot& slot, std::size_t d) const {
     if (slot.last < 0) return 0.0;
     return slot.flight_time + end_to_home[static_cast<std::size_t>(slot.last)][d].time(speed(d)) +
@@ -67,17 +70,18 @@ struct AssignmentProblem::Impl {
       return "busy until t=" + std::to_string(static_cast<int>(slot.free_at)) + " s";
     }
     const bool airborne = slot.last >= 0;
-    const double leave = airborne ? slot.free_at : takeoff_time();
+    const double leave = airborne ? slot.free_at : first_leave(d);
     const Leg& l = airborne ? end_to_start[static_cast<std::size_t>(slot.last)][i] : home_to_start[d][i];
     if (!std::isfinite(l.length)) return "no path around the no-fly zones to its start";
     const double travel = l.time(speed(d));
     const double arrive = leave + travel;
-    if (arrive > q.start + 1e-9) {
+    if (arrive > q.start + s.start_tolerance + 1e-9) {
       return "reaches its start at t~" + std::to_string(static_cast<int>(std::ceil(arrive))) + " s, after t~" +
              std::to_string(static_cast<int>(q.start)) + " s";
     }
     DroneSlot next = slot;
-    next.flight_time += (airborne ? 0.0 : takeoff_time()) + travel + (q.start - arrive) + (q.end - q.start);
+    const double climb = airborne || starts[d].airborne ? 0.0 : takeoff_time();
+    next.flight_time += climb + travel + std::max(0.0, q.start - arrive) + (q.end - q.start);
     next.free_at = q.end;
     next.last = static_cast<int>(i);
     if (with_return(next, d) > budget(d)) {
@@ -146,8 +150,9 @@ struct AssignmentProblem::Impl {
 
 AssignmentProblem::AssignmentProblem(const Mission& mission, const PlannerSettings& settings,
                                      const std::vector<Sequence>& sequences, const std::vector<Pose>& start_pose,
-                                     const std::vector<Pose>& end_pose)
-    : impl_(std::make_unique<Impl>(Impl{mission, settings, sequences, {}, {}, {}, {}})) {
+                                     const std::vector<Pose>& end_pose, const std::vector<DroneStart>& starts)
+    : impl_(std::make_unique<Impl>(
+          Impl{mission, settings, sequences, starts.empty() ? default_starts(mission) : starts, {}, {}, {}, {}})) {
   const AirspaceMap airspace(mission.map, PathPlannerSettings{settings.zone_margin});
   const std::size_t n = sequences.size(), m = mission.drones.size();
   impl_->home_to_start.assign(m, std::vector<Leg>(n));
@@ -155,8 +160,9 @@ AssignmentProblem::AssignmentProblem(const Mission& mission, const PlannerSettin
   impl_->end_to_start.assign(n, std::vector<Leg>(n));
   for (std::size_t k = 0; k < m; ++k) {
     const Vec3 above_home = mission.drones[k].home + Vec3(0, 0, settings.takeoff_altitude);
+    const Vec3 first = impl_->starts[k].airborne ? impl_->starts[k].position : above_home;
     for (std::size_t i = 0; i < n; ++i) {
-      impl_->home_to_start[k][i] = leg(airspace, above_home, start_pose[i].position);
+      impl_->home_to_start[k][i] = leg(airspace, first, start_pose[i].position);
       impl_->end_to_home[i][k] = leg(airspace, end_pose[i].position, above_home);
     }
   }

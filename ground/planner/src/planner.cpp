@@ -139,7 +139,16 @@ PlanningInput planning_input(const Mission& mission, const PlannerSettings& sett
   return in;
 }
 
-Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& settings, std::uint32_t revision) {
+std::vector<DroneStart> default_starts(const Mission& mission) {
+  std::vector<DroneStart> out;
+  for (const auto& d : mission.drones) out.push_back({d.home, 0.0, false, d.battery});
+  return out;
+}
+
+Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& settings, std::uint32_t revision,
+                                 const std::vector<DroneStart>& given_starts) {
+  const std::vector<DroneStart> starts = given_starts.empty() ? default_starts(mission) : given_starts;
+  if (starts.size() != mission.drones.size()) return make_error("planner: one start per drone expected");
   const PlanningInput input = planning_input(mission, settings);
   const auto& seqs = input.sequences;
   if (!settings.allow_partial) {
@@ -153,7 +162,7 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
       }
     }
   }
-  const AssignmentProblem problem(mission, settings, seqs, input.start_pose, input.end_pose);
+  const AssignmentProblem problem(mission, settings, seqs, input.start_pose, input.end_pose, starts);
   MissionPlan out;
   std::size_t visited = 0;
   out.assignment = problem.solve(settings.exhaustive_limit, out.score, visited);
@@ -193,7 +202,8 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
     plan.safety.endurance = d.endurance;
     plan.safety.cruise_speed = d.max_speed * settings.cruise_fraction;
     plan.safety.margin = settings.zone_margin;
-    if (flies.empty()) {
+    const DroneStart& from = starts[di];
+    if (flies.empty() && !from.airborne) {
       out.plans.push_back(plan);
       continue;
     }
@@ -214,9 +224,13 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
       return &plan.actions.back();
     };
     const Vec3 above_home = d.home + Vec3(0, 0, settings.takeoff_altitude);
-    double t = settings.takeoff_altitude / settings.climb_rate;
-    add(ActionKind::TakeOff, "take-off", {above_home}, std::nullopt, 0.0, t);
-    Vec3 at = above_home;
+    double t = from.time;
+    Vec3 at = from.position;
+    if (!from.airborne) {  // an airborne drone's new actions follow the one it is flying
+      t += settings.takeoff_altitude / settings.climb_rate;
+      add(ActionKind::TakeOff, "take-off", {above_home}, std::nullopt, from.time, t);
+      at = above_home;
+    }
     for (const std::size_t qi : flies) {
       const Sequence& q = seqs[qi];
       for (std::size_t k = 0; k < q.shots.size(); ++k) {

@@ -9,32 +9,12 @@
 
 #include "cf/common/mission_loader.hpp"
 #include "cf/test/support.hpp"
+#include "mission_text.hpp"
 #include "random_missions.hpp"
 
 namespace cf::planner {
 namespace {
-
-Mission load(const std::string& text) {
-  auto m = load_mission_text(text, "test.yaml");
-  if (!m.mission) {
-    for (const auto& d : m.diagnostics) ADD_FAILURE() << d.str();
-  }
-  return *m.mission;
-}
-
-std::string mission_text(const std::string& drones, const std::string& events, const std::string& shots) {
-  return "cinefleet: 1\nmission: {id: t}\norigin: {lat: 54.17, lon: 10.13, alt: 0}\ndrones:\n" + drones + "events:\n" +
-         events + "shots:\n" + shots;
-}
-
-std::string lateral(const std::string& id, const std::string& start, double x0, const std::string& extra = "") {
-  return "  - {id: " + id + ", type: lateral, start: " + start +
-         ", duration: 10, rt: {mode: virtual-traj, path: [{x: " + std::to_string(x0) +
-         ", y: 0}, {x: " + std::to_string(x0 + 30) +
-         ", y: 0}], speed: 3}, st: {type: virtual}, params: {y_0: -10, z_0: 5}" + extra + "}\n";
-}
-
-const std::string kTwoDrones = "  - {id: d1, home: {x: 0, y: -20}}\n  - {id: d2, home: {x: 5, y: -20}}\n";
+using namespace fixtures;  // NOLINT(google-build-using-namespace): this component's test missions
 
 std::vector<ActionKind> kinds(const DronePlan& p) {
   std::vector<ActionKind> out;

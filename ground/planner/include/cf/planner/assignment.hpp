@@ -18,6 +18,7 @@ namespace cf::planner {
 struct PlannerSettings;
 struct Sequence;
 struct Pose;
+struct DroneStart;
 
 struct AssignmentScore {
   int covered_shots = 0;
@@ -28,8 +29,10 @@ struct AssignmentScore {
 
 class AssignmentProblem {
  public:
+  // starts: one per mission drone (empty: each on the ground at its home at mission start).
   AssignmentProblem(const Mission& mission, const PlannerSettings& settings, const std::vector<Sequence>& sequences,
-                    const std::vector<Pose>& start_pose, const std::vector<Pose>& end_pose);
+                    const std::vector<Pose>& start_pose, const std::vector<Pose>& end_pose,
+                    const std::vector<DroneStart>& starts = {});
   ~AssignmentProblem();
 
   // assignment[i]: index of the drone flying sequence i, or -1. The score, or nullopt when some drone

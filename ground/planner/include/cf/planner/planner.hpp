@@ -29,7 +29,21 @@ struct PlannerSettings {
       1'000'000;               // search nodes; beyond, the best plan found so far (100 shots x 10 drones: < 1 s)
   double zone_margin = 3.0;    // m a navigation leg keeps from no-fly zones and the geofence
   bool allow_partial = false;  // plan what can be covered (the rest reported) instead of refusing the mission
+  // s an arrival may come after a shot's start and still count (late): 0 when planning a mission;
+  // re-planning in flight works from estimates of when running actions end, so it allows a little.
+  double start_tolerance = 0.0;
 };
+
+// Where a drone is when it is planned: on the ground at its home at mission start (the default), or,
+// when the rest of a mission is re-planned, airborne where its running action ends (its new actions
+// follow that one) or on the ground where it landed (the mission's home of it is then that spot).
+struct DroneStart {
+  Vec3 position = Vec3::Zero();  // airborne: where it will be when free; on the ground: unused (home)
+  double time = 0.0;             // mission time it is free from
+  bool airborne = false;
+  double battery = 1.0;          // charge then, 0..1
+};
+std::vector<DroneStart> default_starts(const Mission& mission);
 
 inline constexpr double kTurnStop = 2.0;  // s a go-to spends at each intermediate waypoint (it stops there)
 
@@ -84,6 +98,8 @@ struct PlanningInput {
   std::vector<Pose> start_pose, end_pose;
 };
 PlanningInput planning_input(const Mission& mission, const PlannerSettings& settings);
-Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& settings, std::uint32_t revision = 1);
+// starts: one per mission drone, or empty for default_starts.
+Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& settings, std::uint32_t revision = 1,
+                                 const std::vector<DroneStart>& starts = {});
 
 }  // namespace cf::planner
