@@ -3,6 +3,7 @@ mission_controller:
   schedule_events: false      # raise manual events at their expected_at (set by `cinefleet run`)
   status_period: 1.0          # s between mission status publications
   tick_rate: 10               # Hz
+  drone_timeout: 1.5          # wall-clock s without a drone's scheduler status (2 Hz): its stack is lost
 planner:
   takeoff_altitude: 10.0      # m above home
   climb_rate: 2.0             # m/s (time estimates)

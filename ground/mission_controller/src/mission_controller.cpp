@@ -1,6 +1,11 @@
 #include "cf/mission_controller/mission_controller.hpp"
 
 #include <algorithm>
+#include <set>
+
+#include <spdlog/fmt/fmt.h>
+
+#include "cf/planner/replan.hpp"
 
 namespace cf::mission_controller {
 
@@ -29,7 +34,8 @@ MissionController::MissionController(Mission mission, planner::MissionPlan plan,
     : mission_(std::move(mission)), plan_(std::move(plan)), settings_(settings) {
   for (const auto& d : mission_.drones) drones_[d.id].id = d.id;
   for (const auto& p : plan_.plans) {
-    for (const auto& a : p.actions) {
+    revision_ = std::max(revision_, p.revision);
+    for (const auto& a : flown_.send(p, -1)) {
       ActionReport r;
       r.drone = p.drone_id;
       r.index = a.index;
@@ -38,6 +44,14 @@ MissionController::MissionController(Mission mission, planner::MissionPlan plan,
       actions_[{p.drone_id, a.index}] = r;
     }
   }
+  for (const auto& u : plan_.uncovered) uncovered_[u.shot_id] = u.reason;
+}
+
+void MissionController::record(double now, const std::string& drone, const std::string& kind,
+                               const std::string& message, ControllerOutputs& out) {
+  contingencies_.push_back({now, drone, kind, message});
+  out.notices.push_back((drone.empty() ? "" : drone + ": ") + kind + ": " + message);
+  out.status_changed = true;
 }
 
 void MissionController::set_state(MissionState s, std::string message, ControllerOutputs& out) {
@@ -86,15 +100,148 @@ void MissionController::request_event(const MissionEvent& request, const std::st
 }
 
 void MissionController::on_scheduler_status(const std::string& drone, SchedulerState state, const std::string& reason,
-                                            double now, ControllerOutputs& out) {
+                                            long current_action, double now, ControllerOutputs& out) {
   auto it = drones_.find(drone);
   if (it == drones_.end()) return;  // not a drone of this mission
   auto& d = it->second;
   if (!d.has_status || d.scheduler != state || d.reason != reason) out.status_changed = true;
+  const bool new_emergency = state == SchedulerState::Emergency && d.scheduler != SchedulerState::Emergency;
   d.has_status = true;
   d.scheduler = state;
   d.reason = reason;
+  d.current_action = current_action;
   d.last_seen = now;
+  if (d.lost) {
+    d.lost = false;
+    record(now, drone, "rejoined", "its scheduler reports again (" + std::string(cf::to_string(state)) + ")", out);
+    replan_due_ = true;
+    replan_why_ = drone + " is back";
+  }
+  if (new_emergency && state_ == MissionState::Running) {
+    replan_due_ = true;
+    replan_why_ = drone + " in emergency (" + reason + ")";
+  }
+}
+
+void MissionController::on_alarm(const AlarmReport& alarm, double now, ControllerOutputs& out) {
+  if (drones_.count(alarm.source) == 0) return;  // the ground's own, or not of this mission
+  record(std::isfinite(alarm.stamp) ? alarm.stamp : now, alarm.source, cf::to_string(alarm.kind), alarm.message, out);
+}
+
+bool MissionController::available(const DroneRecord& d) const {
+  return d.has_status && !d.lost && d.state && d.scheduler != SchedulerState::Emergency;
+}
+
+std::vector<std::string> MissionController::shots_to_replan() const {
+  std::vector<std::string> out;
+  for (const auto& shot : mission_.shots) {
+    bool done = false, flying = false, failed = false;
+    for (const auto& [key, a] : actions_) {
+      if (a.kind != ActionKind::Shoot || a.id != shot.id) continue;
+      done = done || a.state == ActionState::Done;
+      failed = failed || a.state == ActionState::Failed;  // interrupted: its moment has passed
+      const bool active = a.state == ActionState::Running || a.state == ActionState::WaitingEvent;
+      flying = flying || (active && available(drones_.at(a.drone)));
+    }
+    if (!done && !flying && !failed) out.push_back(shot.id);
+  }
+  return out;
+}
+
+void MissionController::send(const DronePlan& plan, long running, ControllerOutputs& out) {
+  const auto keep = static_cast<std::uint32_t>(running + 1);
+  for (auto it = actions_.begin(); it != actions_.end();) {
+    const bool replaced = it->first.first == plan.drone_id && it->first.second >= keep &&
+                          it->second.state == ActionState::Pending;
+    it = replaced ? actions_.erase(it) : std::next(it);
+  }
+  for (const auto& a : flown_.send(plan, running)) {
+    if (a.index < keep) continue;
+    ActionReport r;
+    r.drone = plan.drone_id;
+    r.index = a.index;
+    r.id = a.id;
+    r.kind = a.kind;
+    actions_[{plan.drone_id, a.index}] = r;
+  }
+  out.plans.push_back(plan);
+}
+
+void MissionController::notice_lost_drones(double now, ControllerOutputs& out) {
+  for (auto& [id, d] : drones_) {
+    const bool over = (d.scheduler == SchedulerState::Completed || d.scheduler == SchedulerState::Emergency) &&
+                      d.landed();
+    if (!d.has_status || d.lost || over || now - d.last_seen <= settings_.drone_timeout) continue;
+    d.lost = true;
+    record(now, id, "lost",
+           fmt::format("no scheduler status for {:.1f} s (the last at t={:.1f} s)", now - d.last_seen, d.last_seen),
+           out);
+    for (auto& [key, a] : actions_) {
+      if (key.first != id) continue;
+      if (a.state == ActionState::Running || a.state == ActionState::WaitingEvent) {
+        a.state = ActionState::Failed;
+        a.reason = fmt::format("drone lost at t={:.1f} s", now);
+      } else if (a.state == ActionState::Pending) {
+        a.state = ActionState::Cancelled;
+        a.reason = fmt::format("drone lost at t={:.1f} s", now);
+      }
+    }
+    // A stack that comes back must not fly its old plan again: its plan becomes the way home.
+    planner::ReplanRequest home;
+    home.now = now;
+    if (d.state) home.drones[id] = free_from(mission_, id, nullptr, -1, {}, *d.state, now);
+    auto plan = planner::replan_mission(mission_, home, settings_.planner, ++revision_);
+    if (plan && !plan->plans.empty()) send(plan->plans.front(), -1, out);
+    replan_due_ = true;
+    replan_why_ = id + " lost";
+  }
+}
+
+void MissionController::replan(const std::string& why, double now, ControllerOutputs& out) {
+  planner::ReplanRequest r;
+  r.now = now;
+  r.shots = shots_to_replan();
+  for (const auto& e : raised_) r.raised[e.id] = e.time;
+  for (const auto& shot : r.shots) {
+    if (const auto t = flown_.planned_start(shot)) r.planned_start[shot] = *t;
+  }
+  for (const auto& [id, d] : drones_) {
+    if (!available(d)) continue;
+    const bool running = d.scheduler == SchedulerState::Running && d.current_action >= 0;
+    const PlannedAction* current = running ? flown_.action(id, d.current_action) : nullptr;
+    const auto rec = actions_.find({id, static_cast<std::uint32_t>(std::max(0L, d.current_action))});
+    const double started = current != nullptr && rec != actions_.end() ? rec->second.start : -1.0;
+    r.drones[id] = free_from(mission_, id, current, started, r.raised, *d.state, now);
+  }
+  if (r.shots.empty()) {
+    record(now, "", "re-planned", why + ": no shot is left to re-plan", out);
+    return;
+  }
+  if (r.drones.empty()) {
+    for (const auto& shot : r.shots) uncovered_[shot] = "no drone is left to fly it";
+    record(now, "", "re-planned", why + ": no drone is left for " + std::to_string(r.shots.size()) + " shots", out);
+    return;
+  }
+  auto plan = planner::replan_mission(mission_, r, settings_.planner, ++revision_);
+  if (!plan) {
+    record(now, "", "re-planned", why + ": planner failed: " + plan.error().message, out);
+    return;
+  }
+  for (const auto& p : plan->plans) {
+    const auto& d = drones_.at(p.drone_id);
+    const bool running = d.scheduler == SchedulerState::Running && d.current_action >= 0 && !d.landed();
+    send(p, running ? d.current_action : -1, out);
+  }
+  std::string moved;
+  for (const auto& shot : r.shots) {
+    uncovered_.erase(shot);
+    const auto it = plan->shot_drone.find(shot);
+    if (it != plan->shot_drone.end()) moved += (moved.empty() ? "" : ", ") + shot + " -> " + it->second;
+  }
+  for (const auto& u : plan->uncovered) uncovered_[u.shot_id] = u.reason;
+  std::string text = why + ": " + (moved.empty() ? "no shot could be placed" : moved);
+  if (!plan->uncovered.empty()) text += "; " + std::to_string(plan->uncovered.size()) + " not covered";
+  record(now, "", "re-planned", text + " (revision " + std::to_string(revision_) + ")", out);
 }
 
 void MissionController::on_action_status(const ActionReport& record, double now, ControllerOutputs& out) {
@@ -105,10 +252,10 @@ void MissionController::on_action_status(const ActionReport& record, double now,
 }
 
 void MissionController::on_drone_state(const VehicleState& state, double now) {
+  (void)now;  // liveness is the scheduler's status: telemetry alone does not fly a plan
   auto it = drones_.find(state.drone_id);
   if (it == drones_.end()) return;
   it->second.state = state;
-  it->second.last_seen = now;
 }
 
 void MissionController::tick(double now, ControllerOutputs& out) {
@@ -121,9 +268,23 @@ void MissionController::tick(double now, ControllerOutputs& out) {
       if (!done) raise(e.id, now, EventSource::Scheduled, out);
     }
   }
+  notice_lost_drones(now, out);
+  if (replan_due_) {
+    replan_due_ = false;
+    replan(replan_why_, now, out);
+  }
+  check_end(now, out);
+}
+
+void MissionController::check_end(double now, ControllerOutputs& out) {
   bool all_over = true;
   bool trouble = false;
+  std::vector<std::string> lost;
   for (const auto& [id, d] : drones_) {
+    if (d.lost) {
+      lost.push_back(id);
+      continue;
+    }
     const bool finished =
         d.has_status && (d.scheduler == SchedulerState::Completed || d.scheduler == SchedulerState::Rejected ||
                          d.scheduler == SchedulerState::Emergency);
@@ -131,19 +292,25 @@ void MissionController::tick(double now, ControllerOutputs& out) {
     trouble = trouble || d.scheduler == SchedulerState::Rejected || d.scheduler == SchedulerState::Emergency;
   }
   if (!all_over) return;
-  std::size_t shots = 0, shots_done = 0;
+  std::set<std::string> done;
   for (const auto& [key, a] : actions_) {
-    if (a.kind != ActionKind::Shoot) continue;
-    ++shots;
-    if (a.state == ActionState::Done) ++shots_done;
+    if (a.kind == ActionKind::Shoot && a.state == ActionState::Done) done.insert(a.id);
   }
+  std::size_t shots = 0;
+  for (const auto& shot : mission_.shots) shots += uncovered_.count(shot.id) == 0 || done.count(shot.id) > 0 ? 1 : 0;
   ended_at_ = now;
-  std::string summary = std::to_string(shots_done) + "/" + std::to_string(shots) + " shots done";
-  if (!plan_.uncovered.empty()) {
-    summary += " (" + std::to_string(plan_.uncovered.size()) + " more not covered by the plan)";
+  std::string summary = std::to_string(done.size()) + "/" + std::to_string(shots) + " shots done";
+  if (shots < mission_.shots.size()) {
+    summary += " (" + std::to_string(mission_.shots.size() - shots) + " more not covered by the plan)";
   }
-  summary += ", all drones landed";
-  if (trouble || shots_done < shots) {
+  if (lost.empty()) {
+    summary += ", all drones landed";
+  } else {
+    std::string names;
+    for (const auto& id : lost) names += (names.empty() ? "" : ", ") + id;
+    summary += ", " + names + " lost, the others landed";
+  }
+  if (trouble || !lost.empty() || done.size() < shots) {
     set_state(MissionState::Failed, summary, out);
   } else {
     set_state(MissionState::Completed, summary, out);
@@ -171,7 +338,11 @@ nlohmann::json MissionController::log() const {
   j["ended_at"] = ended_at_;
   j["warnings"] = plan_.warnings;
   j["uncovered"] = json::array();
-  for (const auto& u : plan_.uncovered) j["uncovered"].push_back({{"shot", u.shot_id}, {"reason", u.reason}});
+  for (const auto& [shot, reason] : uncovered_) j["uncovered"].push_back({{"shot", shot}, {"reason", reason}});
+  j["contingencies"] = json::array();
+  for (const auto& c : contingencies_) {
+    j["contingencies"].push_back({{"time", c.time}, {"drone", c.drone}, {"kind", c.kind}, {"message", c.message}});
+  }
   j["events"] = json::array();
   for (const auto& e : raised_) {
     j["events"].push_back({{"id", e.id},
@@ -195,7 +366,11 @@ nlohmann::json MissionController::log() const {
   }
   j["drones"] = json::array();
   for (const auto& [id, d] : drones_) {
-    json dj = {{"id", id}, {"scheduler", cf::to_string(d.scheduler)}, {"reason", d.reason}, {"landed", d.landed()}};
+    json dj = {{"id", id},
+               {"scheduler", cf::to_string(d.scheduler)},
+               {"reason", d.reason},
+               {"landed", d.landed()},
+               {"lost", d.lost}};
     if (d.state) {
       dj["battery"] = d.state->battery;
       dj["flight_state"] = cf::to_string(d.state->flight_state);

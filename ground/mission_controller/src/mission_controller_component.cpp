@@ -12,7 +12,10 @@ Status MissionControllerComponent::configure() {
   ConfigReader r(ctx_.config);
   ControllerSettings s;
   s.schedule_events = r.get<bool>("mission_controller.schedule_events");
+  // Wall-clock seconds: a stack's silence does not speed up with a simulation run at K times real time.
+  s.drone_timeout = ctx_.clock.rate() * r.get<double>("mission_controller.drone_timeout");
   const auto planner = planner_settings(r);
+  s.planner = planner;
   if (auto st = r.status(); !st) return st;
   auto plan = planner::plan_mission(mission_, planner);
   if (!plan) return plan.error();
@@ -39,8 +42,8 @@ Status MissionControllerComponent::configure() {
   scheduler_status_in_ = std::make_unique<Reader<msg::SchedulerStatus>>(
       p, topics::scheduler_status, loop, [this, run](const msg::SchedulerStatus& m) {
         run([&](ControllerOutputs& out) {
-          controller_->on_scheduler_status(m.drone_id(), convert::from_msg(m.state()), m.reason(), ctx_.clock.now(),
-                                           out);
+          controller_->on_scheduler_status(m.drone_id(), convert::from_msg(m.state()), m.reason(),
+                                           m.current_action(), ctx_.clock.now(), out);
         });
       });
   action_status_in_ = std::make_unique<Reader<msg::ActionStatus>>(
@@ -52,12 +55,18 @@ Status MissionControllerComponent::configure() {
       p, topics::fleet_state, loop,
       [this](const msg::DroneState& m) { controller_->on_drone_state(convert::from_msg(m), ctx_.clock.now()); },
       [](const msg::DroneState& m) { return convert::check(m); });
+  alarm_in_ = std::make_unique<Reader<msg::Alarm>>(
+      p, topics::alarm, loop,
+      [this, run](const msg::Alarm& m) {
+        run([&](ControllerOutputs& out) { controller_->on_alarm(convert::from_msg(m), ctx_.clock.now(), out); });
+      },
+      [](const msg::Alarm& m) { return convert::check(m); });
   plan_out_ = std::make_unique<Writer<msg::Plan>>(p, topics::plan);
   event_out_ = std::make_unique<Writer<msg::Event>>(p, topics::event);
   mission_status_out_ = std::make_unique<Writer<msg::MissionStatus>>(p, topics::mission_status);
   for (const Status& st :
        {event_request_in_->status(), scheduler_status_in_->status(), action_status_in_->status(),
-        fleet_state_in_->status(), plan_out_->status(), event_out_->status(), mission_status_out_->status()}) {
+        fleet_state_in_->status(), alarm_in_->status(), plan_out_->status(), event_out_->status(), mission_status_out_->status()}) {
     if (!st) return st;
   }
   return {};
@@ -90,7 +99,7 @@ void MissionControllerComponent::deactivate() {
 
 void MissionControllerComponent::publish(const ControllerOutputs& out) {
   for (const auto& plan : out.plans) {
-    spdlog::info("plan for {}: {} actions", plan.drone_id, plan.actions.size());
+    spdlog::info("plan revision {} for {}: {} actions", plan.revision, plan.drone_id, plan.actions.size());
     plan_out_->write(convert::to_msg(plan));
   }
   for (const auto& e : out.events) {

@@ -32,6 +32,7 @@ class MissionControllerComponent final : public Component {
   std::unique_ptr<Reader<msg::SchedulerStatus>> scheduler_status_in_;
   std::unique_ptr<Reader<msg::ActionStatus>> action_status_in_;
   std::unique_ptr<Reader<msg::DroneState>> fleet_state_in_;
+  std::unique_ptr<Reader<msg::Alarm>> alarm_in_;  // the drones' contingencies, for the log
   // Writes
   std::unique_ptr<Writer<msg::Plan>> plan_out_;
   std::unique_ptr<Writer<msg::Event>> event_out_;

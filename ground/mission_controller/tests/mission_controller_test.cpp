@@ -91,7 +91,7 @@ TEST(MissionController, CompletesOnlyWhenEveryDroneLandedWithEveryShotDone) {
   ControllerOutputs out;
   mc.start(0.0, out);
   for (const auto& p : f.plan.plans) {
-    mc.on_scheduler_status(p.drone_id, SchedulerState::Completed, "", 90, out);
+    mc.on_scheduler_status(p.drone_id, SchedulerState::Completed, "", -1, 90, out);
     mc.on_drone_state(landed(p.drone_id), 90);
   }
   mc.tick(90, out);
@@ -101,7 +101,7 @@ TEST(MissionController, CompletesOnlyWhenEveryDroneLandedWithEveryShotDone) {
   for (const auto& p : f.plan.plans) {
     for (const auto& a : p.actions)
       ok.on_action_status({p.drone_id, a.index, a.id, a.kind, ActionState::Done, 1, 2, -1, 0, ""}, 80, out);
-    ok.on_scheduler_status(p.drone_id, SchedulerState::Completed, "", 90, out);
+    ok.on_scheduler_status(p.drone_id, SchedulerState::Completed, "", -1, 90, out);
     ok.tick(90, out);
     EXPECT_EQ(ok.state(), MissionState::Running);  // not until the drone has landed
     ok.on_drone_state(landed(p.drone_id), 91);

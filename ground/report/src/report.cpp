@@ -25,6 +25,7 @@ Result<json> build_report(const Mission& mission, const json& log, const Truth& 
     event_time[e["id"]] = e["time"];
   }
   r["shots"] = json::array();
+  const json actions = log.value("actions", json::array());
   std::map<std::string, std::vector<double>> start_offsets;  // event -> actual start - (event time + delay)
   for (const auto& shot : mission.shots) {
     json s = {{"id", shot.id},    {"type", to_string(shot.type)},
@@ -33,8 +34,21 @@ Result<json> build_report(const Mission& mission, const json& log, const Truth& 
     for (const auto& u : log.value("uncovered", json::array())) {
       if (u["shot"] == shot.id) s["reason"] = "not covered by the plan: " + u["reason"].get<std::string>();
     }
-    for (const auto& a : log.value("actions", json::array())) {
+    // A re-planned shot has a record on each drone it was given to: the one that got furthest tells.
+    const auto rank = [](const json& a) {
+      const std::string st = a["state"];
+      return st == "done" ? 4 : st == "running" ? 3 : st == "waiting-event" ? 2 : st == "failed" ? 1 : 0;
+    };
+    const json* best = nullptr;
+    json history = json::array();
+    for (const auto& a : actions) {
       if (a["kind"] != "shoot" || a["id"] != shot.id) continue;
+      history.push_back({{"drone", a["drone"]}, {"state", a["state"]}, {"reason", a["reason"]}});
+      if (best == nullptr || rank(a) >= rank(*best)) best = &a;
+    }
+    if (history.size() > 1) s["history"] = history;
+    if (best != nullptr) {
+      const json& a = *best;
       s["drone"] = a["drone"];
       s["status"] = a["state"];
       s["reason"] = a["reason"];
@@ -82,9 +96,11 @@ Result<json> build_report(const Mission& mission, const json& log, const Truth& 
       dj["battery_end"] = last.battery;
       dj["distance_m"] = dist;
       dj["flight_state_end"] = last.flight_state;
+      dj["end_position"] = {last.p.x(), last.p.y(), last.p.z()};
     }
     r["drones"].push_back(dj);
   }
+  r["contingencies"] = log.value("contingencies", json::array());
   const auto [sep, when] = min_separation(truth, mission);
   r["min_separation_m"] = std::isfinite(sep) ? json(sep) : json(nullptr);
   r["min_separation_time_s"] = when;

@@ -4,7 +4,7 @@ scheduler:
   min_battery: 0.2          # below this the first action does not start
   state_timeout: 1.0        # s: older vehicle state counts as unhealthy
   tick_rate: 10             # Hz
-  status_period: 1.0        # s between scheduler status publications (liveliness for the ground)
+  status_period: 0.5        # s between scheduler status publications (the ground's sign of life: 3 per timeout)
   contingency:
     low_battery: 0.15       # in flight, below this charge: land at the closest reachable landing site
     gps_loss_timeout: 1.0   # s without a 3-D fix: land where it is (no position to fly anywhere by)

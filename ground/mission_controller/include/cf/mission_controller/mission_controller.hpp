@@ -1,7 +1,10 @@
 #pragma once
 // The ground's mission controller (paper section III.A): holds the mission and its plan, publishes the
 // plans, raises each event once (from the director, or at its expected time in a scheduled demo run),
-// follows every drone's scheduler and actions, and decides when the mission is over.
+// follows every drone's scheduler and actions, and decides when the mission is over. When a drone reports
+// an emergency or its stack goes silent (lost), the shots not started anywhere are re-planned on the drones
+// left (replan.hpp), whose schedulers append them after the action they are running; a lost drone gets a
+// plan home, so a stack that restarts does not fly its old shots, and once back it may take shots again.
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -10,6 +13,7 @@
 
 #include "cf/common/mission.hpp"
 #include "cf/common/plan.hpp"
+#include "cf/mission_controller/flown_plans.hpp"
 #include "cf/planner/planner.hpp"
 
 namespace cf::mission_controller {
@@ -19,6 +23,17 @@ const char* to_string(MissionState s);
 
 struct ControllerSettings {
   bool schedule_events = false;  // raise manual events at their expected_at (demo and test runs)
+  double drone_timeout = 1.5;    // s without scheduler status or telemetry: the drone's stack is lost
+  planner::PlannerSettings planner;  // for re-planning
+};
+
+// Something that went wrong and what was done, for the report: an alarm a drone raised, a drone lost or
+// back, a re-plan.
+struct ContingencyRecord {
+  double time = 0.0;
+  std::string drone;
+  std::string kind;  // an AlarmKind's name, "lost", "rejoined", "re-planned"
+  std::string message;
 };
 
 struct DroneRecord {
@@ -28,6 +43,8 @@ struct DroneRecord {
   std::string reason;
   std::optional<VehicleState> state;
   double last_seen = -1.0;
+  long current_action = -1;
+  bool lost = false;
   [[nodiscard]] bool landed() const;
 };
 
@@ -46,8 +63,9 @@ class MissionController {
   // A manual request raises its event now; the event detector's (auto) at the time the target reached
   // the point (never in the future). Either way once: a repeated request is refused with a notice.
   void request_event(const MissionEvent& request, const std::string& requester, double now, ControllerOutputs& out);
-  void on_scheduler_status(const std::string& drone, SchedulerState state, const std::string& reason, double now,
-                           ControllerOutputs& out);
+  void on_scheduler_status(const std::string& drone, SchedulerState state, const std::string& reason,
+                           long current_action, double now, ControllerOutputs& out);
+  void on_alarm(const AlarmReport& alarm, double now, ControllerOutputs& out);
   void on_action_status(const ActionReport& record, double now, ControllerOutputs& out);
   void on_drone_state(const VehicleState& state, double now);
   void tick(double now, ControllerOutputs& out);
@@ -58,12 +76,21 @@ class MissionController {
   [[nodiscard]] std::size_t actions_done(const std::string& drone) const;
   [[nodiscard]] std::size_t actions_total(const std::string& drone) const;
   [[nodiscard]] const Mission& mission() const { return mission_; }
+  [[nodiscard]] const std::vector<ContingencyRecord>& contingencies() const { return contingencies_; }
   // Everything the report needs, as JSON (written to the mission log).
   [[nodiscard]] nlohmann::json log() const;
 
  private:
   void raise(const std::string& id, double time, EventSource source, ControllerOutputs& out);
   void set_state(MissionState s, std::string message, ControllerOutputs& out);
+  void notice_lost_drones(double now, ControllerOutputs& out);
+  void replan(const std::string& why, double now, ControllerOutputs& out);
+  void send(const DronePlan& plan, long running, ControllerOutputs& out);
+  void record(double now, const std::string& drone, const std::string& kind, const std::string& message,
+              ControllerOutputs& out);
+  [[nodiscard]] bool available(const DroneRecord& d) const;
+  [[nodiscard]] std::vector<std::string> shots_to_replan() const;
+  void check_end(double now, ControllerOutputs& out);
   Mission mission_;
   planner::MissionPlan plan_;
   ControllerSettings settings_;
@@ -72,6 +99,12 @@ class MissionController {
   std::map<std::string, DroneRecord> drones_;
   std::map<std::pair<std::string, std::uint32_t>, ActionReport> actions_;
   std::vector<MissionEvent> raised_;
+  FlownPlans flown_;
+  std::uint32_t revision_ = 1;
+  std::map<std::string, std::string> uncovered_;  // shot id -> why no plan holds it now
+  std::vector<ContingencyRecord> contingencies_;
+  bool replan_due_ = false;
+  std::string replan_why_;
   double started_at_ = -1.0;
   double ended_at_ = -1.0;
 };
