@@ -252,7 +252,8 @@ class Loader {
       const auto charge = f.number_or("battery", 0.0);
       const auto outage = f.number_or("gps_loss", 0.0);
       if (battery == f.has("gps_loss")) {
-        f.error_here("a fault is either {at, battery} (the charge it drops to) or {at, gps_loss} (seconds without a fix)");
+        f.error_here(
+            "a fault is either {at, battery} (the charge it drops to) or {at, gps_loss} (seconds without a fix)");
         continue;
       }
       if (battery) {

@@ -15,7 +15,7 @@ drones:
   - {id: drone2, home: {x: -60, y: 10}}
 events:
   - {id: GO, expected_at: 40}
-  - {id: FINISH, expected_at: 95}
+  - {id: FINISH, expected_at: 115}
 shots:
   - {id: tower, type: static, start: {event: GO}, duration: 25, drone: drone1,
      rt: {mode: virtual-traj, path: [{x: 60, y: 0}], heading: 180}, st: {type: none},

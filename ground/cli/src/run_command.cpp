@@ -170,9 +170,15 @@ int run_command(const RunOptions& o) {
     }
     bool died = false;
     for (const auto& c : group.poll()) {
-      std::cerr << "cinefleet run: " << c.name << " exited with code " << c.exit_code << "; its log ends:\n"
+      // A drone's stack may fail like a real one (the ground notices and re-plans); the ground's may not.
+      const bool onboard = std::any_of(mission.drones.begin(), mission.drones.end(), [&](const DroneSpec& d) {
+        return c.name.size() > d.id.size() &&
+               c.name.compare(c.name.size() - d.id.size() - 1, std::string::npos, "-" + d.id) == 0;
+      });
+      std::cerr << "cinefleet run: " << c.name << " exited with code " << c.exit_code
+                << (onboard ? " (on board: the mission goes on without it)" : "") << "; its log ends:\n"
                 << tail(c.log, 8);
-      died = true;
+      died = died || !onboard;
     }
     if (died) {
       final_state = "component-exited";

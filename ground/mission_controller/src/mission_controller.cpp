@@ -1,9 +1,9 @@
 #include "cf/mission_controller/mission_controller.hpp"
 
+#include <spdlog/fmt/fmt.h>
+
 #include <algorithm>
 #include <set>
-
-#include <spdlog/fmt/fmt.h>
 
 #include "cf/planner/replan.hpp"
 
@@ -151,8 +151,8 @@ std::vector<std::string> MissionController::shots_to_replan() const {
 void MissionController::send(const DronePlan& plan, long running, ControllerOutputs& out) {
   const auto keep = static_cast<std::uint32_t>(running + 1);
   for (auto it = actions_.begin(); it != actions_.end();) {
-    const bool replaced = it->first.first == plan.drone_id && it->first.second >= keep &&
-                          it->second.state == ActionState::Pending;
+    const bool replaced =
+        it->first.first == plan.drone_id && it->first.second >= keep && it->second.state == ActionState::Pending;
     it = replaced ? actions_.erase(it) : std::next(it);
   }
   for (const auto& a : flown_.send(plan, running)) {
@@ -169,8 +169,8 @@ void MissionController::send(const DronePlan& plan, long running, ControllerOutp
 
 void MissionController::notice_lost_drones(double now, ControllerOutputs& out) {
   for (auto& [id, d] : drones_) {
-    const bool over = (d.scheduler == SchedulerState::Completed || d.scheduler == SchedulerState::Emergency) &&
-                      d.landed();
+    const bool over =
+        (d.scheduler == SchedulerState::Completed || d.scheduler == SchedulerState::Emergency) && d.landed();
     if (!d.has_status || d.lost || over || now - d.last_seen <= settings_.drone_timeout) continue;
     d.lost = true;
     record(now, id, "lost",

@@ -42,8 +42,8 @@ Status MissionControllerComponent::configure() {
   scheduler_status_in_ = std::make_unique<Reader<msg::SchedulerStatus>>(
       p, topics::scheduler_status, loop, [this, run](const msg::SchedulerStatus& m) {
         run([&](ControllerOutputs& out) {
-          controller_->on_scheduler_status(m.drone_id(), convert::from_msg(m.state()), m.reason(),
-                                           m.current_action(), ctx_.clock.now(), out);
+          controller_->on_scheduler_status(m.drone_id(), convert::from_msg(m.state()), m.reason(), m.current_action(),
+                                           ctx_.clock.now(), out);
         });
       });
   action_status_in_ = std::make_unique<Reader<msg::ActionStatus>>(
@@ -64,9 +64,9 @@ Status MissionControllerComponent::configure() {
   plan_out_ = std::make_unique<Writer<msg::Plan>>(p, topics::plan);
   event_out_ = std::make_unique<Writer<msg::Event>>(p, topics::event);
   mission_status_out_ = std::make_unique<Writer<msg::MissionStatus>>(p, topics::mission_status);
-  for (const Status& st :
-       {event_request_in_->status(), scheduler_status_in_->status(), action_status_in_->status(),
-        fleet_state_in_->status(), alarm_in_->status(), plan_out_->status(), event_out_->status(), mission_status_out_->status()}) {
+  for (const Status& st : {event_request_in_->status(), scheduler_status_in_->status(), action_status_in_->status(),
+                           fleet_state_in_->status(), alarm_in_->status(), plan_out_->status(), event_out_->status(),
+                           mission_status_out_->status()}) {
     if (!st) return st;
   }
   return {};

@@ -4,8 +4,12 @@
 
 namespace cf::scheduler {
 namespace {
-std::string fixed(double v, int decimals) { return fmt::format("{:.{}f}", v, decimals); }
-bool has_3d_fix(const VehicleState& s) { return s.gps_fix == GpsFix::Fix3D || s.gps_fix == GpsFix::Rtk; }
+std::string fixed(double v, int decimals) {
+  return fmt::format("{:.{}f}", v, decimals);
+}
+bool has_3d_fix(const VehicleState& s) {
+  return s.gps_fix == GpsFix::Fix3D || s.gps_fix == GpsFix::Rtk;
+}
 }  // namespace
 
 Result<LinkLossPolicy> parse_link_loss_policy(const std::string& text) {
@@ -45,8 +49,7 @@ std::optional<ContingencyTrigger> ContingencyMonitor::check(double now, bool air
   }
   if (vehicle_->battery < s_.low_battery) {
     return ContingencyTrigger{AlarmKind::LowBattery, "low battery: " + fixed(100 * vehicle_->battery, 0) +
-                                                         " % left, threshold " + fixed(100 * s_.low_battery, 0) +
-                                                         " %"};
+                                                         " % left, threshold " + fixed(100 * s_.low_battery, 0) + " %"};
   }
   if (link_lost_) {
     const double silence = now - last_ground_;

@@ -1,9 +1,9 @@
 #include "cf/scheduler/landing_site.hpp"
 
+#include <spdlog/fmt/fmt.h>
+
 #include <cmath>
 #include <limits>
-
-#include <spdlog/fmt/fmt.h>
 
 #include "cf/common/path_planner.hpp"
 
@@ -61,8 +61,8 @@ EmergencyRoute emergency_route(const SafetyMap& map, const Vec3& from, double ba
   if (choice->length < 1.0) return {{}, "landing on " + name + ", right below"};
   EmergencyRoute route;
   route.waypoints.assign(choice->path.begin() + 1, choice->path.end());
-  route.decision = fmt::format("flying {:.0f} m to {} ({:.0f}, {:.0f}), then landing", choice->length, name,
-                               site.x(), site.y());
+  route.decision =
+      fmt::format("flying {:.0f} m to {} ({:.0f}, {:.0f}), then landing", choice->length, name, site.x(), site.y());
   return route;
 }
 

@@ -54,7 +54,7 @@ void Scheduler::on_plan(const DronePlan& plan, double now, SchedulerOutputs& out
   if (plan.drone_id != drone_id_) return;
   monitor_.on_ground_contact(now);
   if (has_plan_ && plan.revision <= revision_) return;  // a duplicate or an older plan
-  if (state_ == SchedulerState::Emergency) return;     // landing: no plan can be flown any more
+  if (state_ == SchedulerState::Emergency) return;      // landing: no plan can be flown any more
   if (auto st = validate_plan(plan); !st) {
     if (!has_plan_)
       set_state(SchedulerState::Rejected,
@@ -107,7 +107,9 @@ void Scheduler::on_vehicle_state(const VehicleState& state, double now) {
   monitor_.on_vehicle_state(state, now);
 }
 
-void Scheduler::on_ground_contact(double now) { monitor_.on_ground_contact(now); }
+void Scheduler::on_ground_contact(double now) {
+  monitor_.on_ground_contact(now);
+}
 
 bool Scheduler::airborne() const {
   if (!vehicle_) return false;
@@ -119,8 +121,8 @@ void Scheduler::on_alarm(const AlarmReport& a, double now, SchedulerOutputs& out
   if (a.source != kGroundSource) return;  // another drone's alarm: for the ground, not for us
   if (!a.target_drone.empty() && a.target_drone != drone_id_) return;
   monitor_.on_ground_contact(now);
-  emergency(a.kind, "alarm from the ground: " + (a.message.empty() ? std::string(to_string(a.kind)) : a.message),
-            now, out);
+  emergency(a.kind, "alarm from the ground: " + (a.message.empty() ? std::string(to_string(a.kind)) : a.message), now,
+            out);
 }
 
 void Scheduler::alarm(AlarmKind kind, const std::string& message, double now, SchedulerOutputs& out) {
@@ -147,7 +149,8 @@ void Scheduler::on_link_lost(double now, SchedulerOutputs& out) {
   const auto& c = monitor_.settings();
   if (c.link_policy == LinkLossPolicy::Land || !airborne() || state_ != SchedulerState::Running) return;
   const std::string lost = "ground link lost at t=" + std::to_string(link_lost_at_).substr(0, 6) + " s";
-  const std::string later = " (landing if it is not back within " + std::to_string(static_cast<int>(c.link_land_after)) + " s)";
+  const std::string later =
+      " (landing if it is not back within " + std::to_string(static_cast<int>(c.link_land_after)) + " s)";
   if (c.link_policy == LinkLossPolicy::Continue) {
     alarm(AlarmKind::LinkLoss, lost + ": the plan goes on" + later, now, out);
     return;

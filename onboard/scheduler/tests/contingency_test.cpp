@@ -31,9 +31,8 @@ VehicleState flying_at(const Vec3& p, double battery = 0.8) {
 // A drone 15 m up at the origin, in shot "a" (started by GO), with "b" and the way home still to come.
 struct InShot {
   explicit InShot(SchedulerSettings settings = {}) : s("d1", settings) {
-    DronePlan plan = plan_with({nav(0, ActionKind::TakeOff, {0, 0, 15}), shot(1, "a", "GO", 0),
-                                shot(2, "b", "", 0), nav(3, ActionKind::GoTo, {-60, 0, 15}),
-                                nav(4, ActionKind::Land, Vec3::Zero())});
+    DronePlan plan = plan_with({nav(0, ActionKind::TakeOff, {0, 0, 15}), shot(1, "a", "GO", 0), shot(2, "b", "", 0),
+                                nav(3, ActionKind::GoTo, {-60, 0, 15}), nav(4, ActionKind::Land, Vec3::Zero())});
     plan.safety = field_behind_a_wall();
     s.on_vehicle_state(healthy(), 0.0);
     s.on_plan(plan, 0.0, out);

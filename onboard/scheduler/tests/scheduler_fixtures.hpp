@@ -55,7 +55,7 @@ inline MissionEvent event(const std::string& id, double time) {
 }
 
 inline ExecutorReport report(const ExecutorOrder& o, ActionState state, double start, double end,
-                      const std::string& reason = "") {
+                             const std::string& reason = "") {
   ExecutorReport r;
   r.command_seq = o.seq;
   r.action_index = o.action.index;

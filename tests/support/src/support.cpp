@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <filesystem>
@@ -139,6 +140,28 @@ std::vector<TruthRow> truth_rows(const std::string& csv_text) {
     out.push_back({std::stod(t), id, std::stod(x), std::stod(y)});
   }
   return out;
+}
+
+std::vector<ProcessInfo> processes_with(const std::vector<std::string>& args) {
+  std::vector<ProcessInfo> out;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream in(entry.path() / "cmdline");
+    ProcessInfo p;
+    p.pid = std::stoi(name);
+    for (std::string arg; std::getline(in, arg, '\0');) p.argv.push_back(arg);
+    const bool all = std::all_of(args.begin(), args.end(), [&](const std::string& a) {
+      return std::find(p.argv.begin(), p.argv.end(), a) != p.argv.end();
+    });
+    if (all && !p.argv.empty()) out.push_back(p);
+  }
+  return out;
+}
+
+std::string argument_after(const std::vector<std::string>& argv, const std::string& flag) {
+  const auto it = std::find(argv.begin(), argv.end(), flag);
+  return it != argv.end() && std::next(it) != argv.end() ? *std::next(it) : std::string();
 }
 
 }  // namespace cf::test

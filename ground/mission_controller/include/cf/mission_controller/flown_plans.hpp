@@ -31,7 +31,7 @@ class FlownPlans {
 // last waypoint), what it will have left then; a landing or no action: where it is, now. `started`: when
 // the running action really started (-1: not yet), `raised`: the events so far.
 planner::DroneStart free_from(const Mission& mission, const std::string& drone, const PlannedAction* running,
-                              double started, const std::map<std::string, double>& raised,
-                              const VehicleState& state, double now);
+                              double started, const std::map<std::string, double>& raised, const VehicleState& state,
+                              double now);
 
 }  // namespace cf::mission_controller

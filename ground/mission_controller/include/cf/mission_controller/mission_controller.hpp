@@ -22,8 +22,8 @@ enum class MissionState { Loading, Planned, Running, Completed, Failed };
 const char* to_string(MissionState s);
 
 struct ControllerSettings {
-  bool schedule_events = false;  // raise manual events at their expected_at (demo and test runs)
-  double drone_timeout = 1.5;    // s without scheduler status or telemetry: the drone's stack is lost
+  bool schedule_events = false;      // raise manual events at their expected_at (demo and test runs)
+  double drone_timeout = 1.5;        // s without scheduler status or telemetry: the drone's stack is lost
   planner::PlannerSettings planner;  // for re-planning
 };
 

@@ -41,7 +41,7 @@ struct DroneStart {
   Vec3 position = Vec3::Zero();  // airborne: where it will be when free; on the ground: unused (home)
   double time = 0.0;             // mission time it is free from
   bool airborne = false;
-  double battery = 1.0;          // charge then, 0..1
+  double battery = 1.0;  // charge then, 0..1
 };
 std::vector<DroneStart> default_starts(const Mission& mission);
 

@@ -17,11 +17,11 @@ Result<LinkLossPolicy> parse_link_loss_policy(const std::string& text);
 const char* to_string(LinkLossPolicy p);
 
 struct ContingencySettings {
-  double low_battery = 0.15;       // charge below which the drone lands at the closest reachable site
-  double gps_loss_timeout = 1.0;   // s without a 3-D fix before it lands where it is
-  double link_timeout = 3.0;       // s without the ground's mission status: the link is lost
+  double low_battery = 0.15;      // charge below which the drone lands at the closest reachable site
+  double gps_loss_timeout = 1.0;  // s without a 3-D fix before it lands where it is
+  double link_timeout = 3.0;      // s without the ground's mission status: the link is lost
   LinkLossPolicy link_policy = LinkLossPolicy::Continue;
-  double link_land_after = 60.0;   // s of lost link after which continue and hold land too
+  double link_land_after = 60.0;  // s of lost link after which continue and hold land too
 };
 
 struct ContingencyTrigger {

@@ -27,7 +27,7 @@ struct SchedulerSettings {
 struct SchedulerOutputs {
   std::vector<ExecutorOrder> orders;
   std::vector<ActionReport> actions;  // actions whose progress changed
-  std::vector<AlarmReport> alarms;  // contingencies, for the ground
+  std::vector<AlarmReport> alarms;    // contingencies, for the ground
   bool status_changed = false;
 };
 
@@ -90,7 +90,7 @@ class Scheduler {
   SafetyMap safety_;
   ContingencyMonitor monitor_;
   std::optional<AlarmKind> emergency_kind_;
-  bool holding_ = false;   // link lost under the hold policy: hovering until it is back
+  bool holding_ = false;  // link lost under the hold policy: hovering until it is back
   double link_lost_at_ = 0.0;
 };
 

@@ -33,6 +33,16 @@ struct ProcessResult {
 // Runs a command (argv[0] a path) to completion, capturing its output; kills it after `timeout`.
 ProcessResult run_process(const std::vector<std::string>& argv, std::chrono::seconds timeout);
 
+// The processes of this machine whose command line holds every one of `args` (e.g. {"--domain", "7"}),
+// with their argument vectors: to find and kill one component of a run.
+struct ProcessInfo {
+  int pid = 0;
+  std::vector<std::string> argv;
+};
+std::vector<ProcessInfo> processes_with(const std::vector<std::string>& args);
+// The value after `flag` in argv, or empty.
+std::string argument_after(const std::vector<std::string>& argv, const std::string& flag);
+
 // Polls `condition` until it holds or `timeout` passes.
 bool wait_until(const std::function<bool()>& condition, std::chrono::milliseconds timeout);
 

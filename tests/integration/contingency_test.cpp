@@ -1,0 +1,168 @@
+// Issue 5 fault tests, every component its own process over DDS: drone1 fails in the middle of its shot
+// "tower" (tests/missions/contingency_battery.yaml) — its battery drops, its GPS goes, or its whole
+// stack is SIGKILLed — and its next shot, "finish", must be flown by drone2 after a re-plan.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <cmath>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "cf/test/support.hpp"
+
+namespace cf::test {
+namespace {
+
+using nlohmann::json;
+
+constexpr double kSpeed = 8.0;
+
+// The fault test mission with drone1's fault replaced (empty: none).
+std::string mission_with_fault(const std::string& fault) {
+  std::string text = read_file(source("tests/missions/contingency_battery.yaml"));
+  const std::string battery = "sim: {faults: [{at: 50, battery: 0.10}]}";
+  const auto at = text.find(battery);
+  if (at == std::string::npos) return {};
+  text.replace(at, battery.size(), fault.empty() ? "sim: {}" : "sim: {faults: [" + fault + "]}");
+  return text;
+}
+
+ProcessResult run(const std::string& mission, const TempDir& dir, int domain) {
+  return run_process({bin("cinefleet"), "run", mission, "--speed", std::to_string(kSpeed), "--domain",
+                      std::to_string(domain), "--out", dir.file("out"), "--timeout", "200"},
+                     std::chrono::seconds(120));
+}
+
+const json* find(const json& list, const std::string& key, const std::string& value) {
+  for (const auto& item : list) {
+    if (item[key] == value) return &item;
+  }
+  return nullptr;
+}
+
+const json* contingency(const json& report, const std::string& drone, const std::string& kind) {
+  for (const auto& c : report["contingencies"]) {
+    if (c["drone"] == drone && c["kind"] == kind) return &c;
+  }
+  return nullptr;
+}
+
+// What every variant must show: tower interrupted with a reason, finish re-planned onto drone2 and done,
+// a re-plan recorded within 2 s of `detected`, and (unless its stack is dead) drone1 on the ground.
+void expect_the_fleet_recovered(const json& report, double detected, bool drone1_lands = true) {
+  const json* tower = find(report["shots"], "id", "tower");
+  ASSERT_NE(tower, nullptr);
+  EXPECT_EQ((*tower)["status"], "failed");
+  const json* finish = find(report["shots"], "id", "finish");
+  ASSERT_NE(finish, nullptr);
+  EXPECT_EQ((*finish)["status"], "done");
+  EXPECT_EQ((*finish)["drone"], "drone2");
+  const json* replanned = contingency(report, "", "re-planned");
+  ASSERT_NE(replanned, nullptr) << report["contingencies"].dump(1);
+  EXPECT_EQ((*finish)["status"], "done") << report["contingencies"].dump(1) << (*finish).dump(1);
+  EXPECT_NE((*replanned)["message"].get<std::string>().find("finish -> drone2"), std::string::npos);
+  EXPECT_GE((*replanned)["time"].get<double>(), detected - 1e-6);
+  EXPECT_LT((*replanned)["time"].get<double>() - detected, 2.0 * kSpeed);
+  const json* drone1 = find(report["drones"], "id", "drone1");
+  ASSERT_NE(drone1, nullptr);
+  if (drone1_lands) EXPECT_EQ((*drone1)["landed"], true);
+}
+
+// Distance from (x, y) to the audience zone's rectangle (x 45..75, y -32..-20).
+double from_the_zone(double x, double y) {
+  const double dx = std::max({45.0 - x, 0.0, x - 75.0}), dy = std::max({-32.0 - y, 0.0, y + 20.0});
+  return std::hypot(dx, dy);
+}
+
+TEST(Contingency, BatteryDropMidShotLandsAtTheNearestSiteRoundTheZoneAndTheOtherDroneTakesItsShot) {
+  // Arrange: at t=50 s drone1's charge drops to 10 %, under the 15 % threshold.
+  TempDir dir;
+  // Act
+  const auto r = run(source("tests/missions/contingency_battery.yaml"), dir, unique_domain_id());
+  // Assert
+  ASSERT_NE(r.exit_code, -1) << r.output;
+  const json report = json::parse(read_file(dir.file("out/report.json")));
+  const json* alarm = contingency(report, "drone1", "low-battery");
+  ASSERT_NE(alarm, nullptr) << report["contingencies"].dump(1);
+  const double raised = (*alarm)["time"];
+  std::cout << "low battery raised at t=" << raised << " s: " << (*alarm)["message"] << "\n";
+  EXPECT_GE(raised, 50.0);
+  EXPECT_LT(raised, 50.0 + 0.5 * kSpeed);  // within half a wall second
+  EXPECT_NE((*alarm)["message"].get<std::string>().find("landing site 1 (60, -55)"), std::string::npos);
+  expect_the_fleet_recovered(report, raised);
+  // It landed on the bank, 55 m south, and never came within 2 m of the audience zone in between
+  // (the straight way crosses it).
+  const json* drone1 = find(report["drones"], "id", "drone1");
+  const auto& end = (*drone1)["end_position"];
+  EXPECT_LT(std::hypot(end[0].get<double>() - 60.0, end[1].get<double>() + 55.0), 2.0) << end.dump();
+  double closest = 1e9;
+  for (const auto& row : truth_rows(read_file(dir.file("out/truth_drones.csv")))) {
+    if (row.id == "drone1") closest = std::min(closest, from_the_zone(row.x, row.y));
+  }
+  std::cout << "drone1's closest approach to the zone: " << closest << " m\n";
+  EXPECT_GE(closest, 2.0);
+}
+
+TEST(Contingency, GpsLossLandsWhereTheDroneIsAndTheOtherDroneTakesItsShot) {
+  TempDir dir;
+  const std::string mission = dir.file("gps_loss.yaml");
+  write_file(mission, mission_with_fault("{at: 50, gps_loss: 1000}"));
+  const auto r = run(mission, dir, unique_domain_id());
+  ASSERT_NE(r.exit_code, -1) << r.output;
+  const json report = json::parse(read_file(dir.file("out/report.json")));
+  const json* alarm = contingency(report, "drone1", "gps-loss");
+  ASSERT_NE(alarm, nullptr) << report["contingencies"].dump(1);
+  const double raised = (*alarm)["time"];
+  std::cout << "GPS loss raised at t=" << raised << " s: " << (*alarm)["message"] << "\n";
+  EXPECT_GE(raised, 50.9);  // 1 s after the last state with a fix (50 Hz, just before t=50)
+  EXPECT_LT(raised, 51.0 + 0.5 * kSpeed);
+  EXPECT_NE((*alarm)["message"].get<std::string>().find("landing where it is"), std::string::npos);
+  expect_the_fleet_recovered(report, raised);
+  // Straight down from its shot pose over the tower (60, 0): within 3 m of it.
+  const auto& end = (*find(report["drones"], "id", "drone1"))["end_position"];
+  EXPECT_LT(std::hypot(end[0].get<double>() - 60.0, end[1].get<double>()), 3.0) << end.dump();
+}
+
+TEST(Contingency, ADroneStackKilledMidShotIsNoticedWithinTwoSecondsAndItsShotReplanned) {
+  // Arrange
+  TempDir dir;
+  const std::string mission = dir.file("kill.yaml");
+  write_file(mission, mission_with_fault(""));
+  const int domain = unique_domain_id();
+  ProcessResult result;
+  std::thread runner([&] { result = run(mission, dir, domain); });
+  // Act: SIGKILL every process of drone1's stack at mission time 48 s, in the middle of "tower".
+  double killed_at = -1.0;
+  const bool found = wait_until(
+      [&] {
+        const auto stack = processes_with({"--domain", std::to_string(domain), "--drone", "drone1"});
+        if (stack.size() < 4) return false;
+        const double epoch_s = std::stod(argument_after(stack[0].argv, "--epoch-ns")) * 1e-9;
+        const double rate = std::stod(argument_after(stack[0].argv, "--rate"));
+        const auto now = std::chrono::system_clock::now().time_since_epoch();
+        const double mission_time = (std::chrono::duration<double>(now).count() - epoch_s) * rate;
+        if (mission_time < 48.0) return false;
+        for (const auto& p : stack) kill(p.pid, SIGKILL);
+        killed_at = mission_time;
+        return true;
+      },
+      std::chrono::seconds(60));
+  runner.join();
+  // Assert
+  ASSERT_TRUE(found) << result.output;
+  const json report = json::parse(read_file(dir.file("out/report.json")));
+  const json* lost = contingency(report, "drone1", "lost");
+  ASSERT_NE(lost, nullptr) << report["contingencies"].dump(1);
+  const double noticed_after = ((*lost)["time"].get<double>() - killed_at) / kSpeed;
+  std::cout << "killed at t=" << killed_at << " s, noticed " << noticed_after << " s (wall) later\n";
+  EXPECT_GT(noticed_after, 0.0);
+  EXPECT_LT(noticed_after, 2.0);
+  // Its vehicle hovers on (the simulated autopilot holds without setpoints); the mission ends without it.
+  expect_the_fleet_recovered(report, (*lost)["time"].get<double>(), /*drone1_lands=*/false);
+  EXPECT_EQ(report["final_state"], "failed");  // a drone was lost: said, not hidden
+  EXPECT_NE(report["message"].get<std::string>().find("drone1 lost"), std::string::npos) << report["message"];
+}
+
+}  // namespace
+}  // namespace cf::test
