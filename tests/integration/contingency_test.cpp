@@ -66,7 +66,9 @@ void expect_the_fleet_recovered(const json& report, double detected, bool drone1
   EXPECT_LT((*replanned)["time"].get<double>() - detected, 2.0 * kSpeed);
   const json* drone1 = find(report["drones"], "id", "drone1");
   ASSERT_NE(drone1, nullptr);
-  if (drone1_lands) EXPECT_EQ((*drone1)["landed"], true);
+  if (drone1_lands) {
+    EXPECT_EQ((*drone1)["landed"], true);
+  }
 }
 
 // Distance from (x, y) to the audience zone's rectangle (x 45..75, y -32..-20).

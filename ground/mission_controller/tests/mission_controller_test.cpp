@@ -17,6 +17,12 @@ struct Fixture {
   }
 };
 
+ControllerSettings scheduled_run() {
+  ControllerSettings s;
+  s.schedule_events = true;
+  return s;
+}
+
 VehicleState landed(const std::string& id) {
   VehicleState s;
   s.drone_id = id;
@@ -55,7 +61,7 @@ TEST(MissionController, AnAutoEventIsRaisedAtTheTimeItsTargetReachedThePoint) {
   finish.automatic = true;
   finish.when_target = "boat1";
   f.mission.events.push_back(finish);
-  MissionController mc(f.mission, f.plan, ControllerSettings{true});
+  MissionController mc(f.mission, f.plan, scheduled_run());
   ControllerOutputs out;
   mc.start(0.0, out);
   mc.tick(500.0, out);  // a scheduled run never raises an auto event by its expected time
@@ -75,7 +81,7 @@ TEST(MissionController, AnAutoEventIsRaisedAtTheTimeItsTargetReachedThePoint) {
 
 TEST(MissionController, ScheduledRunRaisesManualEventsAtTheirExpectedTime) {
   Fixture f;
-  MissionController mc(f.mission, f.plan, ControllerSettings{true});
+  MissionController mc(f.mission, f.plan, scheduled_run());
   ControllerOutputs out;
   mc.start(0.0, out);
   mc.tick(24.9, out);
