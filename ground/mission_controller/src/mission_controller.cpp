@@ -178,7 +178,9 @@ void MissionController::notice_lost_drones(double now, ControllerOutputs& out) {
            out);
     for (auto& [key, a] : actions_) {
       if (key.first != id) continue;
-      if (a.state == ActionState::Running || a.state == ActionState::WaitingEvent) {
+      // The action its last status named was running, whatever its own (maybe lagging) report says.
+      const bool running = static_cast<long>(key.second) == d.current_action && a.state == ActionState::Pending;
+      if (running || a.state == ActionState::Running || a.state == ActionState::WaitingEvent) {
         a.state = ActionState::Failed;
         a.reason = fmt::format("drone lost at t={:.1f} s", now);
       } else if (a.state == ActionState::Pending) {

@@ -119,3 +119,84 @@ TEST(MissionController, CompletesOnlyWhenEveryDroneLandedWithEveryShotDone) {
 
 }  // namespace
 }  // namespace cf::mission_controller
+
+namespace cf::mission_controller {
+namespace {
+
+// Two drones, "a" and "b" on GO (30 s) pinned one each, "late" on LATE (200 s) for either.
+Mission two_drones_and_a_late_shot() {
+  const std::string shot =
+      ", duration: 10, rt: {mode: virtual-traj, path: [{x: 0, y: 0}], heading: 0}, st: {type: none}, "
+      "params: {z_0: 10, pan_s: 0, tilt_s: 20, pan_e: 0, tilt_e: 20}}\n";
+  const std::string text =
+      "cinefleet: 1\nmission: {id: t}\norigin: {lat: 54.17, lon: 10.13, alt: 0}\ndrones:\n"
+      "  - {id: d1, home: {x: 0, y: -20}}\n  - {id: d2, home: {x: 5, y: -20}}\n"
+      "events:\n  - {id: GO, expected_at: 30}\n  - {id: LATE, expected_at: 200}\n"
+      "shots:\n  - {id: a, type: static, start: {event: GO}, drone: d1" +
+      shot + "  - {id: b, type: static, start: {event: GO}, drone: d2" + shot +
+      "  - {id: late, type: static, start: {event: LATE}" + shot;
+  auto loaded = load_mission_text(text, "t.yaml");
+  return *loaded.mission;
+}
+
+VehicleState flying(const std::string& id) {
+  VehicleState s = landed(id);
+  s.flight_state = FlightState::FlyingAuto;
+  s.position = Vec3(0, 0, 10);
+  s.battery = 0.9;
+  return s;
+}
+
+TEST(Replanning, ALostDroneIsNoticedItsShotGoesToTheOtherAndItsPlanBecomesTheWayHome) {
+  // Arrange: both drones flying their GO shots (action 2: take-off, go-to, shot).
+  const Mission m = two_drones_and_a_late_shot();
+  const auto plan = *planner::plan_mission(m, planner::PlannerSettings{});
+  const std::string gone = plan.shot_drone.at("late");
+  const std::string other = gone == "d1" ? "d2" : "d1";
+  MissionController mc(m, plan, ControllerSettings{});
+  ControllerOutputs out;
+  mc.start(0.0, out);
+  for (const std::string id : {"d1", "d2"}) {
+    mc.on_drone_state(flying(id), 31.0);
+    mc.on_scheduler_status(id, SchedulerState::Running, "", 2, 31.0, out);
+  }
+  // Act: `gone` falls silent after 31 s; `other` keeps reporting.
+  out = {};
+  mc.on_scheduler_status(other, SchedulerState::Running, "", 2, 32.4, out);
+  mc.tick(32.4, out);
+  EXPECT_TRUE(out.plans.empty());  // 1.4 s: not yet
+  mc.on_scheduler_status(other, SchedulerState::Running, "", 2, 32.6, out);
+  mc.tick(32.6, out);
+  // Assert: lost, its shot interrupted, its plan the way home, "late" re-planned after `other`'s shot.
+  ASSERT_GE(mc.contingencies().size(), 2u);
+  EXPECT_EQ(mc.contingencies()[0].kind, "lost");
+  EXPECT_EQ(mc.contingencies()[0].drone, gone);
+  EXPECT_EQ(mc.contingencies()[0].message, "no scheduler status for 1.6 s (the last at t=31.0 s)");
+  EXPECT_EQ(mc.contingencies()[1].kind, "re-planned");
+  EXPECT_NE(mc.contingencies()[1].message.find("late -> " + other), std::string::npos) << mc.contingencies()[1].message;
+  ASSERT_EQ(out.plans.size(), 2u);
+  EXPECT_EQ(out.plans[0].drone_id, gone);
+  ASSERT_EQ(out.plans[0].actions.size(), 2u);
+  EXPECT_EQ(out.plans[0].actions[0].id, "go-to-home");
+  EXPECT_EQ(out.plans[1].drone_id, other);
+  EXPECT_GT(out.plans[1].revision, out.plans[0].revision);
+  EXPECT_EQ(out.plans[1].actions[0].kind, ActionKind::GoTo);  // no take-off: it follows the running shot
+  const auto log = mc.log();
+  int interrupted = 0;
+  for (const auto& a : log["actions"]) {
+    if (a["drone"] == gone && a["id"] == (gone == "d1" ? "a" : "b")) {
+      EXPECT_EQ(a["state"], "failed");
+      EXPECT_EQ(a["reason"], "drone lost at t=32.6 s");
+      ++interrupted;
+    }
+  }
+  EXPECT_EQ(interrupted, 1);
+  // ... and when its scheduler reports again, it is counted back in.
+  out = {};
+  mc.on_scheduler_status(gone, SchedulerState::Running, "", 0, 40.0, out);
+  EXPECT_EQ(mc.contingencies()[2].kind, "rejoined");
+  EXPECT_FALSE(mc.drones().at(gone).lost);
+}
+
+}  // namespace
+}  // namespace cf::mission_controller
