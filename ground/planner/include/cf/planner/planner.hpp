@@ -34,15 +34,6 @@ struct PlannerSettings {
   double start_tolerance = 0.0;
 };
 
-// Where a drone is when it is planned: on the ground at its home at mission start (the default), or,
-// when the rest of a mission is re-planned, airborne where its running action ends (its new actions
-// follow that one) or on the ground where it landed (the mission's home of it is then that spot).
-struct DroneStart {
-  Vec3 position = Vec3::Zero();  // airborne: where it will be when free; on the ground: unused (home)
-  double time = 0.0;             // mission time it is free from
-  bool airborne = false;
-  double battery = 1.0;  // charge then, 0..1
-};
 std::vector<DroneStart> default_starts(const Mission& mission);
 
 inline constexpr double kTurnStop = 2.0;  // s a go-to spends at each intermediate waypoint (it stops there)
