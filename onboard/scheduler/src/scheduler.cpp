@@ -1,6 +1,7 @@
 #include "cf/scheduler/scheduler.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "cf/scheduler/landing_site.hpp"
 
@@ -170,7 +171,7 @@ void Scheduler::on_link_lost(double now, SchedulerOutputs& out) {
 
 void Scheduler::on_link_back(double now, SchedulerOutputs& out) {
   alarm(AlarmKind::LinkLoss,
-        "ground link back after " + std::to_string(static_cast<int>(now - link_lost_at_ + 0.5)) + " s", now, out);
+        "ground link back after " + std::to_string(std::lround(now - link_lost_at_)) + " s", now, out);
   if (!holding_) return;
   holding_ = false;
   const auto next = static_cast<std::size_t>(current_) + 1;
