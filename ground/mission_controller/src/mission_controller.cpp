@@ -25,6 +25,18 @@ const char* to_string(MissionState s) {
   return "?";
 }
 
+namespace {
+// The record of an action sent and not yet reported on.
+ActionReport pending(const std::string& drone, const PlannedAction& a) {
+  ActionReport r;
+  r.drone = drone;
+  r.index = a.index;
+  r.id = a.id;
+  r.kind = a.kind;
+  return r;
+}
+}  // namespace
+
 bool DroneRecord::landed() const {
   return state &&
          (state->flight_state == FlightState::LandedDisarmed || state->flight_state == FlightState::LandedArmed);
@@ -35,14 +47,7 @@ MissionController::MissionController(Mission mission, planner::MissionPlan plan,
   for (const auto& d : mission_.drones) drones_[d.id].id = d.id;
   for (const auto& p : plan_.plans) {
     revision_ = std::max(revision_, p.revision);
-    for (const auto& a : flown_.send(p, -1)) {
-      ActionReport r;
-      r.drone = p.drone_id;
-      r.index = a.index;
-      r.id = a.id;
-      r.kind = a.kind;
-      actions_[{p.drone_id, a.index}] = r;
-    }
+    for (const auto& a : flown_.send(p, -1)) actions_[{p.drone_id, a.index}] = pending(p.drone_id, a);
   }
   for (const auto& u : plan_.uncovered) uncovered_[u.shot_id] = u.reason;
 }
@@ -156,13 +161,7 @@ void MissionController::send(const DronePlan& plan, long running, ControllerOutp
     it = replaced ? actions_.erase(it) : std::next(it);
   }
   for (const auto& a : flown_.send(plan, running)) {
-    if (a.index < keep) continue;
-    ActionReport r;
-    r.drone = plan.drone_id;
-    r.index = a.index;
-    r.id = a.id;
-    r.kind = a.kind;
-    actions_[{plan.drone_id, a.index}] = r;
+    if (a.index >= keep) actions_[{plan.drone_id, a.index}] = pending(plan.drone_id, a);
   }
   out.plans.push_back(plan);
 }

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "cf/common/mission_loader.hpp"
+#include "cf/common/plan.hpp"
 
 namespace cf::planner::fixtures {
 
@@ -29,5 +31,11 @@ inline std::string lateral(const std::string& id, const std::string& start, doub
 }
 
 inline const std::string kTwoDrones = "  - {id: d1, home: {x: 0, y: -20}}\n  - {id: d2, home: {x: 5, y: -20}}\n";
+
+inline std::vector<ActionKind> kinds(const DronePlan& p) {
+  std::vector<ActionKind> out;
+  for (const auto& a : p.actions) out.push_back(a.kind);
+  return out;
+}
 
 }  // namespace cf::planner::fixtures

@@ -16,12 +16,6 @@ namespace cf::planner {
 namespace {
 using namespace fixtures;  // NOLINT(google-build-using-namespace): this component's test missions
 
-std::vector<ActionKind> kinds(const DronePlan& p) {
-  std::vector<ActionKind> out;
-  for (const auto& a : p.actions) out.push_back(a.kind);
-  return out;
-}
-
 TEST(Planner, ConcurrentShotsGoToDifferentDronesWithTakeOffGoToAndLand) {
   const Mission m = load(mission_text(kTwoDrones, "  - {id: GO, expected_at: 30}\n",
                                       lateral("a", "{event: GO}", 0) + lateral("b", "{event: GO}", 40)));

@@ -8,12 +8,6 @@ namespace cf::planner {
 namespace {
 using namespace fixtures;  // NOLINT(google-build-using-namespace): this component's test missions
 
-std::vector<ActionKind> kinds(const DronePlan& p) {
-  std::vector<ActionKind> out;
-  for (const auto& a : p.actions) out.push_back(a.kind);
-  return out;
-}
-
 // GO at 30 s: "a" then "b" right after it, and "c" far east; LATE at 120 s: "late".
 Mission three_shots_and_a_late_one() {
   return load(mission_text(kTwoDrones, "  - {id: GO, expected_at: 30}\n  - {id: LATE, expected_at: 120}\n",
