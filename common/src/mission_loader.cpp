@@ -235,16 +235,23 @@ class Loader {
     m.drones.push_back(d);
   }
 
-  void read_faults(MapReader& s, DroneSpec& d) {
-    const YAML::Node faults = s.node("faults");
-    if (!faults.IsDefined() || faults.IsNull()) return;
-    if (!faults.IsSequence()) {
-      s.error("faults", "expected a list of {at, battery} or {at, gps_loss}");
+  // Each entry of the optional list `key` of `s`, a map, read by `read`; anything but a list is an error.
+  template <typename ReadEntry>
+  void for_each_map(MapReader& s, const std::string& key, const std::string& expected, ReadEntry&& read) {
+    const YAML::Node list = s.node(key);
+    if (!list.IsDefined() || list.IsNull()) return;
+    if (!list.IsSequence()) {
+      s.error(key, "expected a list of " + expected);
       return;
     }
-    for (std::size_t i = 0; i < faults.size(); ++i) {
-      MapReader f(ctx_, faults[i], s.child_path("faults") + "[" + std::to_string(i) + "]");
-      if (!f.valid()) continue;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      MapReader entry(ctx_, list[i], s.child_path(key) + "[" + std::to_string(i) + "]");
+      if (entry.valid()) read(entry);
+    }
+  }
+
+  void read_faults(MapReader& s, DroneSpec& d) {
+    for_each_map(s, "faults", "{at, battery} or {at, gps_loss}", [&](MapReader& f) {
       SimFault fault;
       fault.at = f.number("at").value_or(0.0);
       if (fault.at < 0.0) f.error("at", "must be >= 0 (mission time, seconds)");
@@ -254,7 +261,7 @@ class Loader {
       if (battery == f.has("gps_loss")) {
         f.error_here(
             "a fault is either {at, battery} (the charge it drops to) or {at, gps_loss} (seconds without a fix)");
-        continue;
+        return;
       }
       if (battery) {
         fault.kind = SimFault::Kind::BatteryDrop;
@@ -266,7 +273,7 @@ class Loader {
         if (fault.duration <= 0.0) f.error("gps_loss", "must be > 0 seconds");
       }
       d.faults.push_back(fault);
-    }
+    });
   }
 
   void read_target(MapReader& r, Mission& m) {
@@ -318,22 +325,14 @@ class Loader {
   }
 
   void read_hidden(MapReader& s, TargetSpec& t) {
-    const YAML::Node hidden = s.node("hidden");
-    if (!hidden.IsDefined() || hidden.IsNull()) return;
-    if (!hidden.IsSequence()) {
-      s.error("hidden", "expected a list of {after, for}");
-      return;
-    }
-    for (std::size_t i = 0; i < hidden.size(); ++i) {
-      MapReader h(ctx_, hidden[i], s.child_path("hidden") + "[" + std::to_string(i) + "]");
-      if (!h.valid()) continue;
+    for_each_map(s, "hidden", "{after, for}", [&](MapReader& h) {
       HiddenInterval w;
       w.after = h.number("after").value_or(0.0);
       w.duration = h.number("for").value_or(0.0);
       if (w.after < 0.0) h.error("after", "must be >= 0 (seconds since the target starts moving)");
       if (w.duration <= 0.0) h.error("for", "must be > 0 seconds");
       t.hidden.push_back(w);
-    }
+    });
   }
 
   void read_event(MapReader& r, Mission& m) {

@@ -34,8 +34,7 @@ std::optional<double> FlownPlans::planned_start(const std::string& shot) const {
 planner::DroneStart free_from(const Mission& mission, const std::string& drone, const PlannedAction* running,
                               double started, const std::map<std::string, double>& raised, const VehicleState& state,
                               double now) {
-  const bool landed =
-      state.flight_state == FlightState::LandedDisarmed || state.flight_state == FlightState::LandedArmed;
+  const bool landed = on_ground(state.flight_state);
   planner::DroneStart d{state.position, now, !landed, state.battery};
   const DroneSpec* spec = mission.drone(drone);
   if (landed || running == nullptr || spec == nullptr) return d;

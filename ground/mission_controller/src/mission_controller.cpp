@@ -38,8 +38,7 @@ ActionReport pending(const std::string& drone, const PlannedAction& a) {
 }  // namespace
 
 bool DroneRecord::landed() const {
-  return state &&
-         (state->flight_state == FlightState::LandedDisarmed || state->flight_state == FlightState::LandedArmed);
+  return state && on_ground(state->flight_state);
 }
 
 MissionController::MissionController(Mission mission, planner::MissionPlan plan, const ControllerSettings& settings)
@@ -119,12 +118,10 @@ void MissionController::on_scheduler_status(const std::string& drone, SchedulerS
   if (d.lost) {
     d.lost = false;
     record(now, drone, "rejoined", "its scheduler reports again (" + std::string(cf::to_string(state)) + ")", out);
-    replan_due_ = true;
-    replan_why_ = drone + " is back";
+    replan_due_ = drone + " is back";
   }
   if (new_emergency && state_ == MissionState::Running) {
-    replan_due_ = true;
-    replan_why_ = drone + " in emergency (" + reason + ")";
+    replan_due_ = drone + " in emergency (" + reason + ")";
   }
 }
 
@@ -193,8 +190,7 @@ void MissionController::notice_lost_drones(double now, ControllerOutputs& out) {
     if (d.state) home.drones[id] = free_from(mission_, id, nullptr, -1, {}, *d.state, now);
     auto plan = planner::replan_mission(mission_, home, settings_.planner, ++revision_);
     if (plan && !plan->plans.empty()) send(plan->plans.front(), -1, out);
-    replan_due_ = true;
-    replan_why_ = id + " lost";
+    replan_due_ = id + " lost";
   }
 }
 
@@ -271,8 +267,9 @@ void MissionController::tick(double now, ControllerOutputs& out) {
   }
   notice_lost_drones(now, out);
   if (replan_due_) {
-    replan_due_ = false;
-    replan(replan_why_, now, out);
+    const std::string why = *replan_due_;
+    replan_due_.reset();
+    replan(why, now, out);
   }
   check_end(now, out);
 }

@@ -70,18 +70,7 @@ void Scheduler::on_plan(const DronePlan& plan, double now, SchedulerOutputs& out
   const std::size_t keep = running ? static_cast<std::size_t>(current_) + 1 : 0;
   actions_.resize(keep);
   progress_.resize(keep);
-  for (const auto& a : plan.actions) {
-    PlannedAction copy = a;
-    copy.index = static_cast<std::uint32_t>(actions_.size());
-    actions_.push_back(copy);
-    ActionReport p;
-    p.drone = drone_id_;
-    p.index = copy.index;
-    p.id = copy.id;
-    p.kind = copy.kind;
-    progress_.push_back(p);
-    out.actions.push_back(p);
-  }
+  for (const auto& a : plan.actions) out.actions.push_back(append(a));
   if (actions_.empty()) {
     set_state(SchedulerState::Completed, "empty plan: nothing to fly", out);
     return;
@@ -170,8 +159,8 @@ void Scheduler::on_link_lost(double now, SchedulerOutputs& out) {
 }
 
 void Scheduler::on_link_back(double now, SchedulerOutputs& out) {
-  alarm(AlarmKind::LinkLoss,
-        "ground link back after " + std::to_string(std::lround(now - link_lost_at_)) + " s", now, out);
+  alarm(AlarmKind::LinkLoss, "ground link back after " + std::to_string(std::lround(now - link_lost_at_)) + " s", now,
+        out);
   if (!holding_) return;
   holding_ = false;
   const auto next = static_cast<std::size_t>(current_) + 1;
@@ -202,66 +191,65 @@ void Scheduler::abandon_plan(const std::string& why, double now, SchedulerOutput
   }
 }
 
-void Scheduler::append(ActionKind kind, const std::string& id, std::vector<Vec3> waypoints) {
-  PlannedAction a;
+const ActionReport& Scheduler::append(PlannedAction a) {
   a.index = static_cast<std::uint32_t>(actions_.size());
-  a.id = id;
-  a.kind = kind;
-  a.navigation.waypoints = std::move(waypoints);
-  a.navigation.speed = safety_.cruise_speed;
-  actions_.push_back(a);
   ActionReport r;
   r.drone = drone_id_;
   r.index = a.index;
   r.id = a.id;
-  r.kind = kind;
+  r.kind = a.kind;
+  actions_.push_back(std::move(a));
   progress_.push_back(r);
+  return progress_.back();
 }
 
 void Scheduler::fly_emergency_landing(std::vector<Vec3> route, double now, SchedulerOutputs& out) {
   const std::size_t first = actions_.size();
-  if (!route.empty()) append(ActionKind::GoTo, "emergency-go-to", std::move(route));
-  append(ActionKind::Land, "emergency-land", {});
-  for (std::size_t k = first; k < progress_.size(); ++k) out.actions.push_back(progress_[k]);
+  auto emergency_action = [&](ActionKind kind, const char* id, std::vector<Vec3> waypoints) {
+    PlannedAction a;
+    a.id = id;
+    a.kind = kind;
+    a.navigation.waypoints = std::move(waypoints);
+    a.navigation.speed = safety_.cruise_speed;
+    out.actions.push_back(append(std::move(a)));
+  };
+  if (!route.empty()) emergency_action(ActionKind::GoTo, "emergency-go-to", std::move(route));
+  emergency_action(ActionKind::Land, "emergency-land", {});
   start(first, now, out);
+}
+
+void Scheduler::declare_emergency(AlarmKind kind, const std::string& decision, double now, SchedulerOutputs& out) {
+  set_state(SchedulerState::Emergency, decision, out);
+  alarm(kind, decision, now, out);
 }
 
 void Scheduler::emergency(AlarmKind kind, const std::string& why, double now, SchedulerOutputs& out) {
   if (state_ == SchedulerState::Emergency) {
-    // Flying to a site needs a position: without one, land where it is after all.
+    // Flying to a site needs a position: without one, land where it is after all (once: from then on the
+    // running action is the landing).
     const bool on_the_way = current_ >= 0 && actions_[static_cast<std::size_t>(current_)].id == "emergency-go-to";
-    if (kind == AlarmKind::GpsLoss && emergency_kind_ != AlarmKind::GpsLoss && on_the_way) {
-      emergency_kind_ = kind;
+    if (kind == AlarmKind::GpsLoss && on_the_way) {
       abandon_plan(why, now, out);
-      const std::string decision = why + ": landing where it is (no position to navigate by)";
-      set_state(SchedulerState::Emergency, decision, out);
-      alarm(kind, decision, now, out);
+      declare_emergency(kind, why + ": landing where it is (no position to navigate by)", now, out);
       fly_emergency_landing({}, now, out);
     }
     return;
   }
-  emergency_kind_ = kind;
   holding_ = false;
   if (current_ >= 0 && actions_[static_cast<std::size_t>(current_)].kind == ActionKind::Land) {
-    const std::string decision = why + ": already landing";
-    set_state(SchedulerState::Emergency, decision, out);
-    alarm(kind, decision, now, out);
+    declare_emergency(kind, why + ": already landing", now, out);
     abandon_plan(why, now, out, /*interrupt_current=*/false);
     return;
   }
   abandon_plan(why, now, out);
   if (!airborne()) {
     current_ = -1;
-    const std::string decision = why + ": on the ground, staying there";
-    set_state(SchedulerState::Emergency, decision, out);
-    alarm(kind, decision, now, out);
+    declare_emergency(kind, why + ": on the ground, staying there", now, out);
     return;
   }
   const bool position_known = kind != AlarmKind::GpsLoss;
   EmergencyRoute route = emergency_route(safety_, vehicle_->position, vehicle_->battery, position_known);
-  const std::string decision = why + ": " + route.decision;
-  set_state(SchedulerState::Emergency, decision, out);
-  alarm(kind, decision, now, out);
+  declare_emergency(kind, why + ": " + route.decision, now, out);
   fly_emergency_landing(std::move(route.waypoints), now, out);
 }
 
@@ -274,8 +262,7 @@ void Scheduler::tick(double now, SchedulerOutputs& out) {
     return;
   }
   const auto& first = actions_.front();
-  const bool landed =
-      vehicle_->flight_state == FlightState::LandedDisarmed || vehicle_->flight_state == FlightState::LandedArmed;
+  const bool landed = on_ground(vehicle_->flight_state);
   if (landed && first.kind != ActionKind::TakeOff) {
     set_state(SchedulerState::Rejected,
               "plan starts with " + std::string(to_string(first.kind)) + " but the drone is on the ground", out);
@@ -384,9 +371,7 @@ void Scheduler::on_executor_report(const ExecutorReport& report, double now, Sch
       // A failed navigation: the way is not what the plan thought, so cancel the rest and land in place.
       const std::string why = p.id + " failed (" + p.reason + ")";
       abandon_plan(why, now, out);
-      set_state(SchedulerState::Emergency, why + ": landing in place", out);
-      emergency_kind_ = AlarmKind::Other;
-      alarm(AlarmKind::Other, why + ": landing in place", now, out);
+      declare_emergency(AlarmKind::Other, why + ": landing in place", now, out);
       fly_emergency_landing({}, now, out);
       break;
     }

@@ -11,7 +11,7 @@ Status Vehicle::require(bool ok, const std::string& call) const {
 
 Status Vehicle::take_off(double altitude, double now) {
   (void)now;
-  const bool landed = flight_state_ == FlightState::LandedDisarmed || flight_state_ == FlightState::LandedArmed;
+  const bool landed = on_ground(flight_state_);
   if (auto st = require(landed && has_state_, "take-off"); !st) return st;
   if (altitude < settings_.min_takeoff_altitude || !std::isfinite(altitude)) {
     return make_error("take-off altitude " + std::to_string(altitude) + " m is below the minimum");

@@ -126,6 +126,11 @@ struct AlarmReport {
   double stamp = 0.0;
 };
 
+// Landed (armed or not): the only states in which a drone is not flying.
+inline bool on_ground(FlightState s) {
+  return s == FlightState::LandedDisarmed || s == FlightState::LandedArmed;
+}
+
 const char* to_string(AlarmKind k);
 const char* to_string(ActionKind k);
 const char* to_string(ActionState s);

@@ -103,8 +103,7 @@ class MissionController {
   std::uint32_t revision_ = 1;
   std::map<std::string, std::string> uncovered_;  // shot id -> why no plan holds it now
   std::vector<ContingencyRecord> contingencies_;
-  bool replan_due_ = false;
-  std::string replan_why_;
+  std::optional<std::string> replan_due_;  // why the shots left must be planned again, at the next tick
   double started_at_ = -1.0;
   double ended_at_ = -1.0;
 };

@@ -65,7 +65,10 @@ class Scheduler {
   void abandon_plan(const std::string& why, double now, SchedulerOutputs& out, bool interrupt_current = true);
   // Appends a go-to along `route` (if any) and a landing, and starts them.
   void fly_emergency_landing(std::vector<Vec3> route, double now, SchedulerOutputs& out);
-  void append(ActionKind kind, const std::string& id, std::vector<Vec3> waypoints);
+  // Adds an action at the end of the list, numbered after the others; returns its (pending) record.
+  const ActionReport& append(PlannedAction a);
+  // The scheduler's state and an alarm to the ground, both saying `decision`.
+  void declare_emergency(AlarmKind kind, const std::string& decision, double now, SchedulerOutputs& out);
   void alarm(AlarmKind kind, const std::string& message, double now, SchedulerOutputs& out);
   void start(std::size_t i, double now, SchedulerOutputs& out);
   void start_shot(std::size_t i, double scheduled, double now, SchedulerOutputs& out);
@@ -89,7 +92,6 @@ class Scheduler {
   double vehicle_time_ = -1e9;
   SafetyMap safety_;
   ContingencyMonitor monitor_;
-  std::optional<AlarmKind> emergency_kind_;
   bool holding_ = false;  // link lost under the hold policy: hovering until it is back
   double link_lost_at_ = 0.0;
 };
