@@ -10,11 +10,11 @@ namespace cf::planner {
 namespace {
 
 // A go-to path around the no-fly zones: its length (infinite: there is none) and its turns, where the
-// drone stops. Precomputed once for every leg, since the search tries each many times.
+// drone slows (kCornerTime each). Precomputed once for every leg, since the search tries each many times.
 struct Leg {
   double length = std::numeric_limits<double>::infinity();
   int turns = 0;
-  [[nodiscard]] double time(double speed) const { return length / speed + kTurnStop * turns; }
+  [[nodiscard]] double time(double speed) const { return leg_time(length, static_cast<std::size_t>(turns), speed); }
 };
 
 Leg leg(const AirspaceMap& air, const Vec3& a, const Vec3& b) {

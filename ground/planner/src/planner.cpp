@@ -139,6 +139,10 @@ PlanningInput planning_input(const Mission& mission, const PlannerSettings& sett
   return in;
 }
 
+double leg_time(double length, std::size_t corners, double speed) {
+  return length / speed + kCornerTime * static_cast<double>(corners);
+}
+
 std::vector<DroneStart> default_starts(const Mission& mission) {
   std::vector<DroneStart> out;
   for (const auto& d : mission.drones) out.push_back({d.home, 0.0, false, d.battery});
@@ -246,7 +250,7 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
             leg_error = d.id + " cannot reach the start of " + shot.id + ": " + path.error().message;
             break;
           }
-          const double leg = path_length(*path) / v + kTurnStop * static_cast<double>(path->size() - 2);
+          const double leg = leg_time(path_length(*path), path->size() - 2, v);
           add(ActionKind::GoTo, "go-to-" + shot.id, std::vector<Vec3>(path->begin() + 1, path->end()), start.yaw, t,
               t + leg, start.look_at);
           t += leg;
@@ -279,7 +283,7 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
     const auto home_path = airspace.plan(at, home_high);
     if (!home_path)
       return make_error("cannot cover the mission: " + d.id + " cannot fly home: " + home_path.error().message);
-    const double leg = path_length(*home_path) / v + kTurnStop * static_cast<double>(home_path->size() - 2);
+    const double leg = leg_time(path_length(*home_path), home_path->size() - 2, v);
     add(ActionKind::GoTo, "go-to-home", std::vector<Vec3>(home_path->begin() + 1, home_path->end()), std::nullopt, t,
         t + leg);
     t += leg;

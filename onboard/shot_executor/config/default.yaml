@@ -4,6 +4,8 @@ shot_executor:
   rt_smoothing_bandwidth: 0.8      # rad/s: smoother of an RT that follows a real target
   arrival_radius: 0.6         # m, go-to waypoint reached
   arrival_speed: 0.6          # m/s, and nearly stopped
+  corner_radius: 2.0          # m: a go-to corner (round a no-fly zone) is flown through this close ...
+  corner_max_turn_deg: 100    # ... if the path turns there by less than this; a sharper turn stops there
   takeoff_tolerance: 0.5      # m
   navigation_timeout_margin: 30.0
   camera_iso: 100

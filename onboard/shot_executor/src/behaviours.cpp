@@ -65,6 +65,14 @@ void GoToBehaviour::activate(const Inputs& in, double now, ExecutorOutputs& out)
   }
   const double speed = action_.navigation.speed > 0 ? action_.navigation.speed : 2.0;
   deadline_ = now + 2.0 * length / speed + s_.navigation_timeout_margin;
+  const auto& wps = action_.navigation.waypoints;
+  pass_through_.assign(wps.size(), false);
+  for (std::size_t i = 0; i + 1 < wps.size(); ++i) {
+    const Vec3 in_dir = wps[i] - (i == 0 ? in.vehicle.position : wps[i - 1]);
+    const Vec3 out_dir = wps[i + 1] - wps[i];
+    pass_through_[i] = in_dir.norm() > 1e-6 && out_dir.norm() > 1e-6 &&
+                       angle_between(in_dir, out_dir) < deg2rad(s_.corner_max_turn_deg);
+  }
   if (!action_.navigation.waypoints.empty()) send(0, in, out);
 }
 
@@ -82,8 +90,9 @@ BehaviourResult GoToBehaviour::run(const Inputs& in, double now, double dt, Exec
   }
   if (in.vehicle.flight_state != FlightState::FlyingAuto)
     return {Progress::Failed, std::string("go-to while ") + to_string(in.vehicle.flight_state)};
-  const bool reached =
-      (in.vehicle.position - wps[next_]).norm() < s_.arrival_radius && in.vehicle.velocity.norm() < s_.arrival_speed;
+  const double distance = (in.vehicle.position - wps[next_]).norm();
+  const bool reached = (distance < s_.arrival_radius && in.vehicle.velocity.norm() < s_.arrival_speed) ||
+                       (pass_through_[next_] && distance < s_.corner_radius);
   if (reached) {
     if (next_ + 1 == wps.size()) {
       const bool yaw_ok =

@@ -63,6 +63,8 @@ Status ShotExecutorComponent::configure() {
   control_period_ = 1.0 / r.get<double>("shot_executor.control_rate");
   s.rt_smoothing_bandwidth = r.get<double>("shot_executor.rt_smoothing_bandwidth");
   s.arrival_radius = r.get<double>("shot_executor.arrival_radius");
+  s.corner_radius = r.get<double>("shot_executor.corner_radius");
+  s.corner_max_turn_deg = r.get<double>("shot_executor.corner_max_turn_deg");
   s.arrival_speed = r.get<double>("shot_executor.arrival_speed");
   s.takeoff_tolerance = r.get<double>("shot_executor.takeoff_tolerance");
   s.navigation_timeout_margin = r.get<double>("shot_executor.navigation_timeout_margin");

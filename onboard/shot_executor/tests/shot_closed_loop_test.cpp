@@ -562,3 +562,45 @@ TEST(ShotWithVision, ABlobFarFromTheGpsEstimateIsNotTheTarget) {
 
 }  // namespace
 }  // namespace cf::executor
+
+namespace cf::executor {
+namespace {
+
+// East 10 m to A, on to B with a gentle 11 deg turn, then back west to C: a turn of 169 deg.
+TEST(GoToBehaviour, FliesGentleCornersThroughAndStopsAtSharpOnes) {
+  // Arrange
+  GoToBehaviour go(
+      [] {
+        PlannedAction a;
+        a.kind = ActionKind::GoTo;
+        a.navigation.waypoints = {{10, 0, 10}, {20, 2, 10}, {10, 2, 10}};
+        a.navigation.speed = 4.0;
+        return a;
+      }(),
+      ExecutorSettings{});
+  LoopVehicle veh;
+  veh.state.position = Vec3(0, 0, 10);
+  veh.state.flight_state = FlightState::FlyingAuto;
+  const TargetTracks none;
+  Inputs in{veh.state, veh.camera, none, false, false};
+  ExecutorOutputs out;
+  go.activate(in, 0.0, out);
+  ASSERT_TRUE(out.vehicle);
+  EXPECT_EQ(out.vehicle->target, Vec3(10, 0, 10));
+  auto target_after = [&](const Vec3& position, const Vec3& velocity) -> std::optional<Vec3> {
+    veh.state.position = position;
+    veh.state.velocity = velocity;
+    out = ExecutorOutputs{};
+    (void)go.run(in, 1.0, 0.02, out);
+    return out.vehicle ? std::optional<Vec3>(out.vehicle->target) : std::nullopt;
+  };
+  // Act + Assert: 1.5 m before A at full speed (inside the 2 m corner radius): on to B without stopping.
+  EXPECT_EQ(target_after({8.5, 0, 10}, {4, 0, 0}), std::optional<Vec3>(Vec3(20, 2, 10)));
+  // 1.5 m before B, still fast: B is a sharp turn, so it is not left yet ...
+  EXPECT_EQ(target_after({18.5, 1.7, 10}, {4, 0.8, 0}), std::nullopt);
+  // ... only once the drone has stopped there.
+  EXPECT_EQ(target_after({19.8, 2, 10}, {0.1, 0, 0}), std::optional<Vec3>(Vec3(10, 2, 10)));
+}
+
+}  // namespace
+}  // namespace cf::executor

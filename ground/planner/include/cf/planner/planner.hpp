@@ -36,7 +36,12 @@ struct PlannerSettings {
 
 std::vector<DroneStart> default_starts(const Mission& mission);
 
-inline constexpr double kTurnStop = 2.0;  // s a go-to spends at each intermediate waypoint (it stops there)
+// s a go-to loses at each intermediate waypoint: it flies gentle corners through, slowing for the turn
+// (0.5 s a corner measured round no_fly_detour's zone at 4 m/s), and stops at sharp ones; an estimate on
+// the safe side.
+inline constexpr double kCornerTime = 1.0;
+// Time to fly a go-to path (from its first point) at `speed`.
+double leg_time(double length, std::size_t corners, double speed);
 
 struct Pose {
   Vec3 position = Vec3::Zero();

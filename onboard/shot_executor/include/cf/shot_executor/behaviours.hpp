@@ -12,6 +12,10 @@ struct ExecutorSettings {
   GimbalGains gimbal;
   double rt_smoothing_bandwidth = 0.8;  // rad/s, smoother of a target-following RT's position
   double arrival_radius = 0.6;          // go-to waypoint reached
+  // An intermediate go-to waypoint (a corner round a no-fly zone) is passed this close, without stopping,
+  // when the path turns there by less than corner_max_turn_deg; a sharper turn stops there first.
+  double corner_radius = 2.0;
+  double corner_max_turn_deg = 100.0;
   double arrival_speed = 0.6;
   double takeoff_tolerance = 0.5;
   double navigation_timeout_margin = 30.0;  // s beyond the expected travel time
@@ -55,6 +59,7 @@ class GoToBehaviour final : public Behaviour {
   PlannedAction action_;
   ExecutorSettings s_;
   GimbalAttitudeController gimbal_{s_.gimbal};
+  std::vector<bool> pass_through_;  // per waypoint: a gentle corner, flown through
   std::size_t next_ = 0;
   double started_ = -1.0;
   double deadline_ = 0.0;
