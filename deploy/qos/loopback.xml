@@ -41,6 +41,9 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
+      <!-- A lost sample (a loaded host drops loopback datagrams too) waits for the next heartbeat to be
+           repaired: Fast DDS's default period, 3 s, could hold an emergency's status back that long. -->
+      <times><heartbeatPeriod><sec>0</sec><nanosec>200000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="mission_state">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
@@ -59,6 +62,9 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
+      <!-- A lost sample (a loaded host drops loopback datagrams too) waits for the next heartbeat to be
+           repaired: Fast DDS's default period, 3 s, could hold an emergency's status back that long. -->
+      <times><heartbeatPeriod><sec>0</sec><nanosec>200000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="command">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>

@@ -5,6 +5,7 @@
 #include <signal.h>
 
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -62,6 +63,8 @@ void expect_the_fleet_recovered(const json& report, double detected, bool drone1
   ASSERT_NE(replanned, nullptr) << report["contingencies"].dump(1);
   EXPECT_EQ((*finish)["status"], "done") << report["contingencies"].dump(1) << (*finish).dump(1);
   EXPECT_NE((*replanned)["message"].get<std::string>().find("finish -> drone2"), std::string::npos);
+  std::cout << "re-planned " << ((*replanned)["time"].get<double>() - detected) / kSpeed
+            << " s (wall) after it was detected: " << (*replanned)["message"] << "\n";
   EXPECT_GE((*replanned)["time"].get<double>(), detected - 1e-6);
   EXPECT_LT((*replanned)["time"].get<double>() - detected, 2.0 * kSpeed);
   const json* drone1 = find(report["drones"], "id", "drone1");
@@ -75,6 +78,24 @@ void expect_the_fleet_recovered(const json& report, double detected, bool drone1
 double from_the_zone(double x, double y) {
   const double dx = std::max({45.0 - x, 0.0, x - 75.0}), dy = std::max({-32.0 - y, 0.0, y + 20.0});
   return std::hypot(dx, dy);
+}
+
+// Waits for the run on `domain` to reach mission time `t` (read from drone1's processes' --epoch-ns and
+// --rate), then calls `act` with those processes and the mission time. False if it never got there.
+bool at_mission_time(int domain, double t, const std::function<void(const std::vector<ProcessInfo>&, double)>& act) {
+  return wait_until(
+      [&] {
+        const auto stack = processes_with({"--domain", std::to_string(domain), "--drone", "drone1"});
+        if (stack.size() < 4) return false;
+        const double epoch_s = std::stod(argument_after(stack[0].argv, "--epoch-ns")) * 1e-9;
+        const double rate = std::stod(argument_after(stack[0].argv, "--rate"));
+        const auto now = std::chrono::system_clock::now().time_since_epoch();
+        const double mission_time = (std::chrono::duration<double>(now).count() - epoch_s) * rate;
+        if (mission_time < t) return false;
+        act(stack, mission_time);
+        return true;
+      },
+      std::chrono::seconds(60));
 }
 
 TEST(Contingency, BatteryDropMidShotLandsAtTheNearestSiteRoundTheZoneAndTheOtherDroneTakesItsShot) {
@@ -136,20 +157,10 @@ TEST(Contingency, ADroneStackKilledMidShotIsNoticedWithinTwoSecondsAndItsShotRep
   std::thread runner([&] { result = run(mission, dir, domain); });
   // Act: SIGKILL every process of drone1's stack at mission time 48 s, in the middle of "tower".
   double killed_at = -1.0;
-  const bool found = wait_until(
-      [&] {
-        const auto stack = processes_with({"--domain", std::to_string(domain), "--drone", "drone1"});
-        if (stack.size() < 4) return false;
-        const double epoch_s = std::stod(argument_after(stack[0].argv, "--epoch-ns")) * 1e-9;
-        const double rate = std::stod(argument_after(stack[0].argv, "--rate"));
-        const auto now = std::chrono::system_clock::now().time_since_epoch();
-        const double mission_time = (std::chrono::duration<double>(now).count() - epoch_s) * rate;
-        if (mission_time < 48.0) return false;
-        for (const auto& p : stack) kill(p.pid, SIGKILL);
-        killed_at = mission_time;
-        return true;
-      },
-      std::chrono::seconds(60));
+  const bool found = at_mission_time(domain, 48.0, [&](const std::vector<ProcessInfo>& stack, double t) {
+    for (const auto& p : stack) kill(p.pid, SIGKILL);
+    killed_at = t;
+  });
   runner.join();
   // Assert
   ASSERT_TRUE(found) << result.output;
@@ -164,6 +175,39 @@ TEST(Contingency, ADroneStackKilledMidShotIsNoticedWithinTwoSecondsAndItsShotRep
   expect_the_fleet_recovered(report, (*lost)["time"].get<double>(), /*drone1_lands=*/false);
   EXPECT_EQ(report["final_state"], "failed");  // a drone was lost: said, not hidden
   EXPECT_NE(report["message"].get<std::string>().find("drone1 lost"), std::string::npos) << report["message"];
+}
+
+TEST(Contingency, TheDirectorsAlarmLandsTheDroneItNamesAndItsShotIsReplanned) {
+  // Arrange
+  TempDir dir;
+  const std::string mission = dir.file("alarm.yaml");
+  write_file(mission, mission_with_fault(""));
+  const int domain = unique_domain_id();
+  ProcessResult result;
+  std::thread runner([&] { result = run(mission, dir, domain); });
+  // Act: at mission time 45 s, in the middle of "tower", the director lands drone1.
+  ProcessResult alarm;
+  const bool reached = at_mission_time(domain, 45.0, [&](const std::vector<ProcessInfo>&, double) {
+    alarm = run_process(
+        {bin("cinefleet"), "alarm", "drone1", "--message", "director's abort", "--domain", std::to_string(domain)},
+        std::chrono::seconds(20));
+  });
+  runner.join();
+  // Assert: the CLI had drone1's confirmation; drone1 landed on the bank (closest reachable); drone2 filmed
+  // "finish".
+  ASSERT_TRUE(reached) << result.output;
+  EXPECT_EQ(alarm.exit_code, 0) << alarm.output;
+  EXPECT_NE(alarm.output.find("alarm sent: drone1 in emergency, landing"), std::string::npos) << alarm.output;
+  const json report = json::parse(read_file(dir.file("out/report.json")));
+  const json* sent = contingency(report, "drone1", "ground-alarm");
+  ASSERT_NE(sent, nullptr) << report["contingencies"].dump(1);
+  const json* taken = contingency(report, "drone1", "operator");
+  ASSERT_NE(taken, nullptr) << report["contingencies"].dump(1);
+  EXPECT_EQ((*taken)["message"].get<std::string>().rfind("alarm from the ground: director's abort: flying", 0), 0u)
+      << (*taken)["message"];
+  expect_the_fleet_recovered(report, (*taken)["time"].get<double>());
+  const auto& end = (*find(report["drones"], "id", "drone1"))["end_position"];
+  EXPECT_LT(std::hypot(end[0].get<double>() - 60.0, end[1].get<double>() + 55.0), 2.0) << end.dump();
 }
 
 }  // namespace

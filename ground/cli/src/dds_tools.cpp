@@ -1,5 +1,6 @@
 #include "dds_tools.hpp"
 
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -183,6 +184,54 @@ int event_command(const DdsOptions& o, const std::string& event_id, double timeo
   }
   std::cout << "event " << event_id << " raised at mission time " << std::fixed << std::setprecision(3)
             << raised->time() << " s\n";
+  return 0;
+}
+
+int alarm_command(const DdsOptions& o, const std::string& drone, const std::string& message, double timeout) {
+  auto p = make_participant(o, "cinefleet-alarm");
+  if (!p) {
+    std::cerr << "cinefleet alarm: " << p.error().message << "\n";
+    return 1;
+  }
+  const ScaledClock clock(wall_now_ns(), 1.0);
+  EventLoop loop(clock);
+  std::map<std::string, msg::SchedulerState> schedulers;  // every drone heard of, and its state
+  Reader<msg::SchedulerStatus> status_in(**p, topics::scheduler_status, loop,
+                                         [&](const msg::SchedulerStatus& s) { schedulers[s.drone_id()] = s.state(); });
+  Writer<msg::Alarm> alarms(**p, topics::alarm);
+  bool sent = false;
+  auto concerned = [&](const std::string& id) { return drone.empty() || id == drone; };
+  auto all_confirmed = [&] {
+    std::size_t n = 0;
+    for (const auto& [id, state] : schedulers) {
+      if (!concerned(id)) continue;
+      if (state != msg::SCHEDULER_EMERGENCY) return false;
+      ++n;
+    }
+    return n > 0;
+  };
+  loop.every(0.05, [&] {
+    // The alarm topic keeps no history: send once every scheduler heard of can read it (the mission
+    // controller reads it too, so also give discovery half a second).
+    const auto matched = static_cast<std::size_t>(std::max(0, alarms.matched()));
+    if (!sent && !schedulers.empty() && matched >= schedulers.size() && clock.now() > 0.5) {
+      alarms.write(convert::to_msg(AlarmReport{kGroundSource, AlarmKind::Operator, drone, message, clock.now()}));
+      sent = true;
+    }
+    if (sent && all_confirmed()) loop.stop();
+  });
+  loop.at(timeout, [&] { loop.stop(); });
+  loop.run();
+  const std::string who = drone.empty() ? "every drone" : drone;
+  if (!drone.empty() && schedulers.count(drone) == 0) {
+    std::cerr << "cinefleet alarm: no drone " << drone << " on domain " << o.domain << "\n";
+    return 1;
+  }
+  if (!sent || !all_confirmed()) {
+    std::cerr << "cinefleet alarm: " << who << " did not confirm the emergency within " << timeout << " s\n";
+    return 1;
+  }
+  std::cout << "alarm sent: " << who << " in emergency, landing\n";
   return 0;
 }
 

@@ -14,6 +14,9 @@ struct DdsOptions {
 int topics_command(const DdsOptions& o, double seconds);
 int echo_command(const DdsOptions& o, const std::string& topic, int count, double seconds);
 int event_command(const DdsOptions& o, const std::string& event_id, double timeout);
+// Sends the ground's alarm to `drone` (empty: all) and waits until its scheduler (every one) reports the
+// emergency.
+int alarm_command(const DdsOptions& o, const std::string& drone, const std::string& message, double timeout);
 int status_command(const DdsOptions& o, double seconds);
 
 // Follows a run's mission status (used by `run`).

@@ -77,6 +77,14 @@ int main(int argc, char** argv) {
   event->add_option("name", event_id, "event id")->required();
   event->add_option("--timeout", event_timeout, "seconds to wait for the mission controller")->default_val(5.0);
   add_dds(event);
+  auto* alarm = app.add_subcommand(
+      "alarm", "land a drone (or every drone) now: it abandons its plan and lands at its closest reachable site");
+  std::string alarm_drone, alarm_message = "operator alarm";
+  double alarm_timeout = 5.0;
+  alarm->add_option("drone", alarm_drone, "drone id (empty: every drone)");
+  alarm->add_option("--message", alarm_message, "why, for the drones' log and the report");
+  alarm->add_option("--timeout", alarm_timeout, "seconds to wait for the drones to confirm")->default_val(5.0);
+  add_dds(alarm);
   auto* status = app.add_subcommand("status", "show the mission and every drone");
   double status_seconds = 1.5;
   status->add_option("--seconds", status_seconds, "how long to listen")->default_val(1.5);
@@ -116,6 +124,7 @@ int main(int argc, char** argv) {
     return cf::cli::run_command(ro);
   }
   if (event->parsed()) return cf::cli::event_command(dds, event_id, event_timeout);
+  if (alarm->parsed()) return cf::cli::alarm_command(dds, alarm_drone, alarm_message, alarm_timeout);
   if (status->parsed()) return cf::cli::status_command(dds, status_seconds);
   if (topics->parsed()) return cf::cli::topics_command(dds, topics_seconds);
   if (echo->parsed()) return cf::cli::echo_command(dds, echo_topic, echo_count, echo_seconds);
