@@ -21,7 +21,7 @@ shots:
      rt: {mode: virtual-traj, path: [{x: 60, y: 0}], heading: 180}, st: {type: none},
      params: {z_0: 10, pan_s: 0, tilt_s: 20, pan_e: 20, tilt_e: 20}}
   - {id: start_line, type: static, start: {event: GO}, duration: 10, drone: drone2,
-     rt: {mode: virtual-traj, path: [{x: -40, y: 0}], heading: 0}, st: {type: none},
+     rt: {mode: virtual-traj, path: [{x: -40, y: 25}], heading: 0}, st: {type: none},
      params: {z_0: 10, pan_s: 0, tilt_s: 20, pan_e: 20, tilt_e: 20}}
   - {id: finish, type: static, start: {event: FINISH}, duration: 10,
      rt: {mode: virtual-traj, path: [{x: 50, y: 10}], heading: 180}, st: {type: none},

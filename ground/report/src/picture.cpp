@@ -225,6 +225,17 @@ void timeline(cv::Mat& img, const cv::Rect& area, const Mission& mission, const 
       prev_end = e;
     }
   }
+  // Contingencies: a red mark in the drone's row at the time it happened (re-plans: on the axis).
+  for (const auto& c : log.value("contingencies", json::array())) {
+    const int x = tx(c["time"].get<double>());
+    const auto row = std::find_if(mission.drones.begin(), mission.drones.end(),
+                                  [&](const DroneSpec& d) { return d.id == c["drone"]; });
+    const int y =
+        row == mission.drones.end() ? axis_y - 4 : area.y + static_cast<int>(row - mission.drones.begin()) * row_h + 2;
+    const std::vector<cv::Point> mark{{x, y + 10}, {x - 6, y}, {x + 6, y}};
+    cv::fillConvexPoly(img, mark, cv::Scalar(0, 0, 230));
+    text(img, c["kind"].get<std::string>(), {x + 7, y + 9}, 0.36, cv::Scalar(0, 0, 230));
+  }
   for (const auto& e : log.value("events", json::array())) {
     const int x = tx(e["time"].get<double>());
     dashed(img, {x, area.y - 6}, {x, axis_y}, cv::Scalar(0, 0, 220), 2, 5);
@@ -298,6 +309,21 @@ Status draw_report(const Mission& mission, const json& log, const json& report, 
                   d["battery_end"].is_number() ? d["battery_end"].get<double>() * 100 : 0.0,
                   d.value("distance_m", 0.0));
     text(img, line, {W - 380, y}, 0.42, colour(di++));
+  }
+  const auto contingencies = report.value("contingencies", json::array());
+  if (!contingencies.empty()) {
+    y += 34;
+    text(img, "contingencies", {W - 380, y}, 0.55, cv::Scalar(0, 0, 200), 2);
+    for (const auto& c : contingencies) {
+      y += 18;
+      char line[200];
+      std::snprintf(line, sizeof line, "t=%.1f %s %s: %s", c["time"].get<double>(),
+                    c["drone"].get<std::string>().c_str(), c["kind"].get<std::string>().c_str(),
+                    c["message"].get<std::string>().c_str());
+      std::string shown = line;
+      if (shown.size() > 62) shown = shown.substr(0, 59) + "...";
+      text(img, shown, {W - 380, y}, 0.34, kBlack);
+    }
   }
   camera_frame(img, mission, std::filesystem::path(png_file).parent_path().string(), y + 30);
   text(img,
