@@ -80,17 +80,22 @@ double from_the_zone(double x, double y) {
   return std::hypot(dx, dy);
 }
 
-// Waits for the run on `domain` to reach mission time `t` (read from drone1's processes' --epoch-ns and
-// --rate), then calls `act` with those processes and the mission time. False if it never got there.
+// The mission time now of the run a component belongs to (from its --epoch-ns and --rate).
+double mission_time_of(const ProcessInfo& component) {
+  const double epoch_s = std::stod(argument_after(component.argv, "--epoch-ns")) * 1e-9;
+  const double rate = std::stod(argument_after(component.argv, "--rate"));
+  const auto now = std::chrono::system_clock::now().time_since_epoch();
+  return (std::chrono::duration<double>(now).count() - epoch_s) * rate;
+}
+
+// Waits for the run on `domain` to reach mission time `t`, then calls `act` with drone1's processes and
+// the mission time. False if it never got there.
 bool at_mission_time(int domain, double t, const std::function<void(const std::vector<ProcessInfo>&, double)>& act) {
   return wait_until(
       [&] {
         const auto stack = processes_with({"--domain", std::to_string(domain), "--drone", "drone1"});
         if (stack.size() < 4) return false;
-        const double epoch_s = std::stod(argument_after(stack[0].argv, "--epoch-ns")) * 1e-9;
-        const double rate = std::stod(argument_after(stack[0].argv, "--rate"));
-        const auto now = std::chrono::system_clock::now().time_since_epoch();
-        const double mission_time = (std::chrono::duration<double>(now).count() - epoch_s) * rate;
+        const double mission_time = mission_time_of(stack[0]);
         if (mission_time < t) return false;
         act(stack, mission_time);
         return true;
@@ -208,6 +213,45 @@ TEST(Contingency, TheDirectorsAlarmLandsTheDroneItNamesAndItsShotIsReplanned) {
   expect_the_fleet_recovered(report, (*taken)["time"].get<double>());
   const auto& end = (*find(report["drones"], "id", "drone1"))["end_position"];
   EXPECT_LT(std::hypot(end[0].get<double>() - 60.0, end[1].get<double>() + 55.0), 2.0) << end.dump();
+}
+
+TEST(Contingency, AKilledStackThatIsStartedAgainRejoinsAndLands) {
+  // Arrange: drone1's stack is SIGKILLed at t=48 s as above ...
+  TempDir dir;
+  const std::string mission = dir.file("rejoin.yaml");
+  write_file(mission, mission_with_fault(""));
+  const int domain = unique_domain_id();
+  ProcessResult result;
+  std::thread runner([&] { result = run(mission, dir, domain); });
+  std::vector<ProcessInfo> stack;
+  const bool killed = at_mission_time(domain, 48.0, [&](const std::vector<ProcessInfo>& s, double) {
+    stack = s;
+    for (const auto& p : stack) kill(p.pid, SIGKILL);
+  });
+  // Act: ... and started again, the same commands, 3 s (wall) later: after the ground gave it up.
+  std::vector<int> restarted;
+  if (killed) {
+    wait_until([&] { return mission_time_of(stack[0]) >= 48.0 + 3.0 * kSpeed; }, std::chrono::seconds(10));
+    for (const auto& p : stack) {
+      restarted.push_back(start_process(p.argv, dir.file("restarted-" + std::to_string(p.pid) + ".log")));
+    }
+  }
+  runner.join();
+  for (const int pid : restarted) stop_process(pid);
+  // Assert: lost, then back; it flew the plan it was given (its way home, or a shot and home) and landed;
+  // the mission ended with no drone lost and "finish" filmed.
+  ASSERT_TRUE(killed) << result.output;
+  const json report = json::parse(read_file(dir.file("out/report.json")));
+  ASSERT_NE(contingency(report, "drone1", "lost"), nullptr) << report["contingencies"].dump(1);
+  const json* back = contingency(report, "drone1", "rejoined");
+  ASSERT_NE(back, nullptr) << report["contingencies"].dump(1);
+  std::cout << "drone1 back at t=" << (*back)["time"] << " s; " << report["message"] << "\n";
+  const json* drone1 = find(report["drones"], "id", "drone1");
+  EXPECT_EQ((*drone1)["landed"], true) << result.output;
+  EXPECT_EQ(report["message"].get<std::string>().find("lost"), std::string::npos) << report["message"];
+  const json* finish = find(report["shots"], "id", "finish");
+  EXPECT_EQ((*finish)["status"], "done") << (*finish).dump(1);
+  std::cout << "finish flown by " << (*finish)["drone"] << "\n";
 }
 
 }  // namespace

@@ -144,13 +144,13 @@ std::vector<std::string> MissionController::shots_to_replan() const {
   std::vector<std::string> out;
   for (const auto& shot : mission_.shots) {
     bool done = false, flying = false, failed = false;
-    for (const auto& [key, a] : actions_) {
-      if (a.kind != ActionKind::Shoot || a.id != shot.id) continue;
+    for_each_record([&](const ActionReport& a) {
+      if (a.kind != ActionKind::Shoot || a.id != shot.id) return;
       done = done || a.state == ActionState::Done;
       failed = failed || a.state == ActionState::Failed;  // interrupted: its moment has passed
       const bool active = a.state == ActionState::Running || a.state == ActionState::WaitingEvent;
       flying = flying || (active && available(drones_.at(a.drone)));
-    }
+    });
     if (!done && !flying && !failed) out.push_back(shot.id);
   }
   return out;
@@ -159,8 +159,11 @@ std::vector<std::string> MissionController::shots_to_replan() const {
 void MissionController::send(const DronePlan& plan, long running, ControllerOutputs& out) {
   const auto keep = static_cast<std::uint32_t>(running + 1);
   for (auto it = actions_.begin(); it != actions_.end();) {
-    const bool replaced =
-        it->first.first == plan.drone_id && it->first.second >= keep && it->second.state == ActionState::Pending;
+    const bool ours = it->first.first == plan.drone_id;
+    // A scheduler that starts over (restarted, or landed) numbers from 0 again: what it did before is
+    // kept aside for the log. Actions not started are replaced either way.
+    if (ours && running < 0 && it->second.state != ActionState::Pending) retired_.push_back(it->second);
+    const bool replaced = ours && it->first.second >= keep && (running < 0 || it->second.state == ActionState::Pending);
     it = replaced ? actions_.erase(it) : std::next(it);
   }
   for (const auto& a : flown_.send(plan, running)) {
@@ -297,9 +300,9 @@ void MissionController::check_end(double now, ControllerOutputs& out) {
   }
   if (!all_over) return;
   std::set<std::string> done;
-  for (const auto& [key, a] : actions_) {
+  for_each_record([&](const ActionReport& a) {
     if (a.kind == ActionKind::Shoot && a.state == ActionState::Done) done.insert(a.id);
-  }
+  });
   std::size_t shots = 0;
   for (const auto& shot : mission_.shots) shots += uncovered_.count(shot.id) == 0 || done.count(shot.id) > 0 ? 1 : 0;
   ended_at_ = now;
@@ -356,7 +359,7 @@ nlohmann::json MissionController::log() const {
                                                                       : "scheduled"}});
   }
   j["actions"] = json::array();
-  for (const auto& [key, a] : actions_) {
+  for_each_record([&](const ActionReport& a) {
     j["actions"].push_back({{"drone", a.drone},
                             {"index", a.index},
                             {"id", a.id},
@@ -367,7 +370,7 @@ nlohmann::json MissionController::log() const {
                             {"scheduled_start", a.scheduled_start},
                             {"lateness", a.lateness},
                             {"reason", a.reason}});
-  }
+  });
   j["drones"] = json::array();
   for (const auto& [id, d] : drones_) {
     json dj = {{"id", id},

@@ -44,6 +44,39 @@ TempDir::~TempDir() {
   if (std::getenv("CF_KEEP_TEST_DIRS") == nullptr) std::filesystem::remove_all(path_);
 }
 
+namespace {
+// In a forked child: stdout and stderr to `fd`, then argv (never returns).
+[[noreturn]] void exec_with_output(const std::vector<std::string>& argv, int fd) {
+  ::dup2(fd, 1);
+  ::dup2(fd, 2);
+  ::close(fd);
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  ::execv(args[0], args.data());
+  std::_Exit(127);
+}
+}  // namespace
+
+int start_process(const std::vector<std::string>& argv, const std::string& log) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    exec_with_output(argv, fd >= 0 ? fd : 2);
+  }
+  return pid;
+}
+
+void stop_process(int pid) {
+  ::kill(pid, SIGTERM);
+  for (int i = 0; i < 150; ++i) {
+    if (::waitpid(pid, nullptr, WNOHANG) == pid) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+}
+
 ProcessResult run_process(const std::vector<std::string>& argv, std::chrono::seconds timeout) {
   ProcessResult result;
   int pipefd[2];
@@ -51,15 +84,8 @@ ProcessResult run_process(const std::vector<std::string>& argv, std::chrono::sec
   const auto start = std::chrono::steady_clock::now();
   const pid_t pid = ::fork();
   if (pid == 0) {
-    ::dup2(pipefd[1], 1);
-    ::dup2(pipefd[1], 2);
     ::close(pipefd[0]);
-    ::close(pipefd[1]);
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    ::execv(args[0], args.data());
-    std::_Exit(127);
+    exec_with_output(argv, pipefd[1]);
   }
   ::close(pipefd[1]);
   ::fcntl(pipefd[0], F_SETFL, O_NONBLOCK);

@@ -89,6 +89,11 @@ class MissionController {
   void record(double now, const std::string& drone, const std::string& kind, const std::string& message,
               ControllerOutputs& out);
   [[nodiscard]] bool available(const DroneRecord& d) const;
+  template <typename Fn>
+  void for_each_record(Fn&& fn) const {
+    for (const auto& a : retired_) fn(a);
+    for (const auto& [key, a] : actions_) fn(a);
+  }
   [[nodiscard]] std::vector<std::string> shots_to_replan() const;
   void check_end(double now, ControllerOutputs& out);
   Mission mission_;
@@ -98,6 +103,7 @@ class MissionController {
   std::string message_ = "plans ready, not sent yet";
   std::map<std::string, DroneRecord> drones_;
   std::map<std::pair<std::string, std::uint32_t>, ActionReport> actions_;
+  std::vector<ActionReport> retired_;  // a drone's records from before its scheduler started over
   std::vector<MissionEvent> raised_;
   FlownPlans flown_;
   std::uint32_t revision_ = 1;

@@ -30,6 +30,11 @@ struct ProcessResult {
   double seconds = 0.0;
 };
 
+// Starts a command in the background, its output to the file `log`; returns its pid. Stop it with
+// stop_process (SIGTERM, SIGKILL after 3 s, reaped).
+int start_process(const std::vector<std::string>& argv, const std::string& log);
+void stop_process(int pid);
+
 // Runs a command (argv[0] a path) to completion, capturing its output; kills it after `timeout`.
 ProcessResult run_process(const std::vector<std::string>& argv, std::chrono::seconds timeout);
 
