@@ -198,6 +198,9 @@ int alarm_command(const DdsOptions& o, const std::string& drone, const std::stri
   std::map<std::string, msg::SchedulerState> schedulers;  // every drone heard of, and its state
   Reader<msg::SchedulerStatus> status_in(**p, topics::scheduler_status, loop,
                                          [&](const msg::SchedulerStatus& s) { schedulers[s.drone_id()] = s.state(); });
+  bool controller = false;  // a mission controller is up: it reads the alarm too (for the log)
+  Reader<msg::MissionStatus> mission_in(**p, topics::mission_status, loop,
+                                        [&](const msg::MissionStatus&) { controller = true; });
   Writer<msg::Alarm> alarms(**p, topics::alarm);
   bool sent = false;
   auto concerned = [&](const std::string& id) { return drone.empty() || id == drone; };
@@ -211,10 +214,11 @@ int alarm_command(const DdsOptions& o, const std::string& drone, const std::stri
     return n > 0;
   };
   loop.every(0.05, [&] {
-    // The alarm topic keeps no history: send once every scheduler heard of can read it (the mission
-    // controller reads it too, so also give discovery half a second).
+    // The alarm topic keeps no history: send once every scheduler heard of, and the mission controller if
+    // there is one, can read it.
     const auto matched = static_cast<std::size_t>(std::max(0, alarms.matched()));
-    if (!sent && !schedulers.empty() && matched >= schedulers.size() && clock.now() > 0.5) {
+    const std::size_t readers = schedulers.size() + (controller ? 1 : 0);
+    if (!sent && !schedulers.empty() && matched >= readers && clock.now() > 0.5) {
       alarms.write(convert::to_msg(AlarmReport{kGroundSource, AlarmKind::Operator, drone, message, clock.now()}));
       sent = true;
     }

@@ -126,14 +126,13 @@ void MissionController::on_scheduler_status(const std::string& drone, SchedulerS
 }
 
 void MissionController::on_alarm(const AlarmReport& alarm, double now, ControllerOutputs& out) {
-  const double when = std::isfinite(alarm.stamp) ? alarm.stamp : now;
-  if (alarm.source == kGroundSource) {  // the director's (cinefleet alarm): to one drone or all
-    record(when, alarm.target_drone, "ground-alarm",
+  if (alarm.source == kGroundSource) {  // the director's (cinefleet alarm, whose clock is not the mission's)
+    record(now, alarm.target_drone, "ground-alarm",
            (alarm.target_drone.empty() ? "to every drone: " : "") + alarm.message, out);
     return;
   }
   if (drones_.count(alarm.source) == 0) return;  // not a drone of this mission
-  record(when, alarm.source, cf::to_string(alarm.kind), alarm.message, out);
+  record(std::isfinite(alarm.stamp) ? alarm.stamp : now, alarm.source, cf::to_string(alarm.kind), alarm.message, out);
 }
 
 bool MissionController::available(const DroneRecord& d) const {
