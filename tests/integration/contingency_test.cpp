@@ -193,9 +193,9 @@ TEST(Contingency, TheDirectorsAlarmLandsTheDroneItNamesAndItsShotIsReplanned) {
   // Act: at mission time 45 s, in the middle of "tower", the director lands drone1.
   ProcessResult alarm;
   const bool reached = at_mission_time(domain, 45.0, [&](const std::vector<ProcessInfo>&, double) {
-    alarm = run_process(
-        {bin("cinefleet"), "alarm", "drone1", "--message", "director's abort", "--domain", std::to_string(domain)},
-        std::chrono::seconds(20));
+    alarm = run_process({bin("cinefleet"), "alarm", "drone1", "--message", "director's abort", "--timeout", "10",
+                         "--domain", std::to_string(domain)},
+                        std::chrono::seconds(20));
   });
   runner.join();
   // Assert: the CLI had drone1's confirmation; drone1 landed on the bank (closest reachable); drone2 filmed
