@@ -93,7 +93,7 @@ double mission_time_of(const ProcessInfo& component) {
 bool at_mission_time(int domain, double t, const std::function<void(const std::vector<ProcessInfo>&, double)>& act) {
   return wait_until(
       [&] {
-        const auto stack = processes_with({"--domain", std::to_string(domain), "--drone", "drone1"});
+        const auto stack = processes_with({{"--domain", std::to_string(domain)}, {"--drone", "drone1"}});
         if (stack.size() < 4) return false;
         const double mission_time = mission_time_of(stack[0]);
         if (mission_time < t) return false;

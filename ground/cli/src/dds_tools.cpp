@@ -232,7 +232,10 @@ int alarm_command(const DdsOptions& o, const std::string& drone, const std::stri
     return 1;
   }
   if (!sent || !all_confirmed()) {
-    std::cerr << "cinefleet alarm: " << who << " did not confirm the emergency within " << timeout << " s\n";
+    std::cerr << "cinefleet alarm: " << who << " did not confirm the emergency within " << timeout << " s ("
+              << (sent ? "sent" : "not sent") << "; " << schedulers.size() << " schedulers heard of, "
+              << alarms.matched() << " alarm readers matched, mission controller "
+              << (controller ? "seen" : "not seen") << ")\n";
     return 1;
   }
   std::cout << "alarm sent: " << who << " in emergency, landing\n";

@@ -168,7 +168,7 @@ std::vector<TruthRow> truth_rows(const std::string& csv_text) {
   return out;
 }
 
-std::vector<ProcessInfo> processes_with(const std::vector<std::string>& args) {
+std::vector<ProcessInfo> processes_with(const std::map<std::string, std::string>& flags) {
   std::vector<ProcessInfo> out;
   for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
     const std::string name = entry.path().filename().string();
@@ -177,9 +177,8 @@ std::vector<ProcessInfo> processes_with(const std::vector<std::string>& args) {
     ProcessInfo p;
     p.pid = std::stoi(name);
     for (std::string arg; std::getline(in, arg, '\0');) p.argv.push_back(arg);
-    const bool all = std::all_of(args.begin(), args.end(), [&](const std::string& a) {
-      return std::find(p.argv.begin(), p.argv.end(), a) != p.argv.end();
-    });
+    const bool all = std::all_of(flags.begin(), flags.end(),
+                                 [&](const auto& f) { return argument_after(p.argv, f.first) == f.second; });
     if (all && !p.argv.empty()) out.push_back(p);
   }
   return out;

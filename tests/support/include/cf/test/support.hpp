@@ -2,6 +2,7 @@
 // Shared helpers for tests: unique DDS domain ids, temporary folders, running real processes, waiting.
 #include <chrono>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -38,13 +39,13 @@ void stop_process(int pid);
 // Runs a command (argv[0] a path) to completion, capturing its output; kills it after `timeout`.
 ProcessResult run_process(const std::vector<std::string>& argv, std::chrono::seconds timeout);
 
-// The processes of this machine whose command line holds every one of `args` (e.g. {"--domain", "7"}),
-// with their argument vectors: to find and kill one component of a run.
+// The processes of this machine whose command line gives each flag its value (e.g. {{"--domain", "7"}}:
+// "--domain" followed by "7"), with their argument vectors: to find and kill one component of a run.
 struct ProcessInfo {
   int pid = 0;
   std::vector<std::string> argv;
 };
-std::vector<ProcessInfo> processes_with(const std::vector<std::string>& args);
+std::vector<ProcessInfo> processes_with(const std::map<std::string, std::string>& flags);
 // The value after `flag` in argv, or empty.
 std::string argument_after(const std::vector<std::string>& argv, const std::string& flag);
 
