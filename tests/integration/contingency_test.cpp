@@ -152,24 +152,41 @@ TEST(Contingency, GpsLossLandsWhereTheDroneIsAndTheOtherDroneTakesItsShot) {
   EXPECT_LT(std::hypot(end[0].get<double>() - 60.0, end[1].get<double>()), 3.0) << end.dump();
 }
 
+// The fault mission without a fault, run in the background while the test acts on it.
+struct BackgroundRun {
+  TempDir dir;
+  int domain = unique_domain_id();
+  ProcessResult result;
+  std::thread runner;
+  BackgroundRun() {
+    const std::string mission = dir.file("no_fault.yaml");
+    write_file(mission, mission_with_fault(""));
+    runner = std::thread([this, mission] { result = run(mission, dir, domain); });
+  }
+  ~BackgroundRun() {
+    if (runner.joinable()) runner.join();
+  }
+  BackgroundRun(const BackgroundRun&) = delete;
+  BackgroundRun& operator=(const BackgroundRun&) = delete;
+  // Waits for the run to end; its report.
+  json finish() {
+    runner.join();
+    return json::parse(read_file(dir.file("out/report.json")));
+  }
+};
+
 TEST(Contingency, ADroneStackKilledMidShotIsNoticedWithinTwoSecondsAndItsShotReplanned) {
   // Arrange
-  TempDir dir;
-  const std::string mission = dir.file("kill.yaml");
-  write_file(mission, mission_with_fault(""));
-  const int domain = unique_domain_id();
-  ProcessResult result;
-  std::thread runner([&] { result = run(mission, dir, domain); });
+  BackgroundRun r;
   // Act: SIGKILL every process of drone1's stack at mission time 48 s, in the middle of "tower".
   double killed_at = -1.0;
-  const bool found = at_mission_time(domain, 48.0, [&](const std::vector<ProcessInfo>& stack, double t) {
+  const bool found = at_mission_time(r.domain, 48.0, [&](const std::vector<ProcessInfo>& stack, double t) {
     for (const auto& p : stack) kill(p.pid, SIGKILL);
     killed_at = t;
   });
-  runner.join();
+  const json report = r.finish();
   // Assert
-  ASSERT_TRUE(found) << result.output;
-  const json report = json::parse(read_file(dir.file("out/report.json")));
+  ASSERT_TRUE(found) << r.result.output;
   const json* lost = contingency(report, "drone1", "lost");
   ASSERT_NE(lost, nullptr) << report["contingencies"].dump(1);
   const double noticed_after = ((*lost)["time"].get<double>() - killed_at) / kSpeed;
@@ -184,26 +201,20 @@ TEST(Contingency, ADroneStackKilledMidShotIsNoticedWithinTwoSecondsAndItsShotRep
 
 TEST(Contingency, TheDirectorsAlarmLandsTheDroneItNamesAndItsShotIsReplanned) {
   // Arrange
-  TempDir dir;
-  const std::string mission = dir.file("alarm.yaml");
-  write_file(mission, mission_with_fault(""));
-  const int domain = unique_domain_id();
-  ProcessResult result;
-  std::thread runner([&] { result = run(mission, dir, domain); });
+  BackgroundRun r;
   // Act: at mission time 45 s, in the middle of "tower", the director lands drone1.
   ProcessResult alarm;
-  const bool reached = at_mission_time(domain, 45.0, [&](const std::vector<ProcessInfo>&, double) {
+  const bool reached = at_mission_time(r.domain, 45.0, [&](const std::vector<ProcessInfo>&, double) {
     alarm = run_process({bin("cinefleet"), "alarm", "drone1", "--message", "director's abort", "--timeout", "10",
-                         "--domain", std::to_string(domain)},
+                         "--domain", std::to_string(r.domain)},
                         std::chrono::seconds(20));
   });
-  runner.join();
+  const json report = r.finish();
   // Assert: the CLI had drone1's confirmation; drone1 landed on the bank (closest reachable); drone2 filmed
   // "finish".
-  ASSERT_TRUE(reached) << result.output;
+  ASSERT_TRUE(reached) << r.result.output;
   EXPECT_EQ(alarm.exit_code, 0) << alarm.output;
   EXPECT_NE(alarm.output.find("alarm sent: drone1 in emergency, landing"), std::string::npos) << alarm.output;
-  const json report = json::parse(read_file(dir.file("out/report.json")));
   const json* sent = contingency(report, "drone1", "ground-alarm");
   ASSERT_NE(sent, nullptr) << report["contingencies"].dump(1);
   const json* taken = contingency(report, "drone1", "operator");
@@ -217,14 +228,9 @@ TEST(Contingency, TheDirectorsAlarmLandsTheDroneItNamesAndItsShotIsReplanned) {
 
 TEST(Contingency, AKilledStackThatIsStartedAgainRejoinsAndLands) {
   // Arrange: drone1's stack is SIGKILLed at t=48 s as above ...
-  TempDir dir;
-  const std::string mission = dir.file("rejoin.yaml");
-  write_file(mission, mission_with_fault(""));
-  const int domain = unique_domain_id();
-  ProcessResult result;
-  std::thread runner([&] { result = run(mission, dir, domain); });
+  BackgroundRun r;
   std::vector<ProcessInfo> stack;
-  const bool killed = at_mission_time(domain, 48.0, [&](const std::vector<ProcessInfo>& s, double) {
+  const bool killed = at_mission_time(r.domain, 48.0, [&](const std::vector<ProcessInfo>& s, double) {
     stack = s;
     for (const auto& p : stack) kill(p.pid, SIGKILL);
   });
@@ -233,21 +239,20 @@ TEST(Contingency, AKilledStackThatIsStartedAgainRejoinsAndLands) {
   if (killed) {
     wait_until([&] { return mission_time_of(stack[0]) >= 48.0 + 3.0 * kSpeed; }, std::chrono::seconds(10));
     for (const auto& p : stack) {
-      restarted.push_back(start_process(p.argv, dir.file("restarted-" + std::to_string(p.pid) + ".log")));
+      restarted.push_back(start_process(p.argv, r.dir.file("restarted-" + std::to_string(p.pid) + ".log")));
     }
   }
-  runner.join();
+  const json report = r.finish();
   for (const int pid : restarted) stop_process(pid);
   // Assert: lost, then back; it flew the plan it was given (its way home, or a shot and home) and landed;
   // the mission ended with no drone lost and "finish" filmed.
-  ASSERT_TRUE(killed) << result.output;
-  const json report = json::parse(read_file(dir.file("out/report.json")));
+  ASSERT_TRUE(killed) << r.result.output;
   ASSERT_NE(contingency(report, "drone1", "lost"), nullptr) << report["contingencies"].dump(1);
   const json* back = contingency(report, "drone1", "rejoined");
   ASSERT_NE(back, nullptr) << report["contingencies"].dump(1);
   std::cout << "drone1 back at t=" << (*back)["time"] << " s; " << report["message"] << "\n";
   const json* drone1 = find(report["drones"], "id", "drone1");
-  EXPECT_EQ((*drone1)["landed"], true) << result.output;
+  EXPECT_EQ((*drone1)["landed"], true) << r.result.output;
   EXPECT_EQ(report["message"].get<std::string>().find("lost"), std::string::npos) << report["message"];
   const json* finish = find(report["shots"], "id", "finish");
   EXPECT_EQ((*finish)["status"], "done") << (*finish).dump(1);
