@@ -161,8 +161,11 @@ json to_json(const msg::ConflictWarning& m) {
   return {{"drone_id", m.drone_id()},
           {"other_drone", m.other_drone()},
           {"active", m.active()},
+          {"enforced", m.enforced()},
           {"time_to_closest", m.time_to_closest()},
           {"closest_distance", m.closest_distance()},
+          {"distance", m.distance()},
+          {"neighbours", m.neighbours()},
           {"avoidance_velocity", v3(m.avoidance_velocity())},
           {"stamp", m.stamp()}};
 }

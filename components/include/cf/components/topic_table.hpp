@@ -63,6 +63,8 @@ inline constexpr TopicSpec<msg::VehicleCommand> vehicle_command{"onboard/vehicle
                                                                 "take-off, land, go-to, hold"};
 inline constexpr TopicSpec<msg::VelocitySetpoint> velocity_setpoint{"onboard/velocity_setpoint", qos::kOnboardStream,
                                                                     "velocity setpoints"};
+inline constexpr TopicSpec<msg::VelocitySetpoint> preferred_velocity{
+    "onboard/preferred_velocity", qos::kOnboardStream, "what the running action would fly without avoidance"};
 // The current order and its progress are state, not one-shot commands: an executor that matches late
 // (or restarts) must still get the order the scheduler sent before it was discovered.
 inline constexpr TopicSpec<msg::ExecutorCommand> executor_command{"onboard/executor_command", qos::kMissionState,
@@ -92,7 +94,7 @@ template <typename F>
 void for_each_topic(F&& f) {
   f(plan), f(event), f(event_request), f(fleet_state), f(action_status), f(scheduler_status), f(mission_status);
   f(alarm), f(target_measurement), f(target_estimate), f(conflict_warning), f(camera_state);
-  f(vehicle_state), f(vehicle_command), f(velocity_setpoint), f(executor_command), f(executor_status);
+  f(vehicle_state), f(vehicle_command), f(velocity_setpoint), f(preferred_velocity), f(executor_command), f(executor_status);
   f(gimbal_command), f(gimbal_state), f(camera_command), f(autopilot_command), f(autopilot_setpoint),
       f(autopilot_state);
 }

@@ -1,0 +1,74 @@
+#pragma once
+// The reactive avoidance of one drone: the neighbours' telemetry, brought to now with their velocity
+// (the link is late and lossy), predicts conflicts over a horizon; ORCA turns them into the velocity
+// closest to what the shot wants that keeps every pair apart.
+#include <map>
+#include <optional>
+#include <string>
+
+#include "cf/collision_avoidance/orca.hpp"
+#include "cf/common/plan.hpp"
+
+namespace cf::avoidance {
+
+struct AvoidanceSettings {
+  double min_separation = 3.0;     // m that must always stay between two drones
+  double buffer = 2.0;             // m kept on top: tracking error, the other's unknown acceleration
+  double age_inflation = 2.0;      // m of radius per second of a neighbour state's age
+  double neighbour_timeout = 1.0;  // s: older states are dropped (that drone is silent)
+  double range = 80.0;             // m: drones further than this are not considered
+  double max_speed = 6.0;          // m/s of an avoidance velocity
+  double activation_delta = 0.1;   // m/s: ORCA changing the wanted velocity by more than this is a conflict
+  double hold_time = 1.0;          // s a warning stays active after its last conflict (no chattering)
+  OrcaSettings orca;
+};
+
+// The latest telemetry of one other drone.
+struct NeighbourState {
+  Vec3 position = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+  double stamp = 0.0;  // mission time of the measurement
+  FlightState flight_state = FlightState::FlyingAuto;
+};
+
+struct ClosestApproach {
+  double time = 0.0;      // s from now, within [0, horizon]
+  double distance = 0.0;  // m
+};
+
+// Where two points moving at constant velocity come closest, within [0, horizon].
+ClosestApproach closest_approach(const Vec3& relative_position, const Vec3& relative_velocity, double horizon);
+
+struct AvoidanceDecision {
+  bool active = false;
+  std::string other;  // the drone of the most urgent conflict
+  double time_to_closest = 0.0;
+  double closest_distance = 0.0;  // predicted, with the wanted velocity
+  double distance = 0.0;          // now
+  Vec3 velocity = Vec3::Zero();   // to be flown instead of the wanted one while active
+  std::size_t neighbours = 0;     // drones taken into account
+};
+
+class CollisionAvoider {
+ public:
+  explicit CollisionAvoider(const AvoidanceSettings& settings) : s_(settings) {}
+
+  // A neighbour's telemetry; an older sample than the one held is ignored (reordered by the link).
+  void on_neighbour(const std::string& id, const NeighbourState& state);
+  // One avoidance step for this drone flying `own` and wanting `wanted`.
+  AvoidanceDecision step(const VehicleState& own, const Vec3& wanted, double now);
+
+  [[nodiscard]] std::size_t known() const { return neighbours_.size(); }
+  [[nodiscard]] std::uint64_t reordered() const { return reordered_; }
+
+ private:
+  AvoidanceSettings s_;
+  std::map<std::string, NeighbourState> neighbours_;
+  std::vector<OrcaPlane> planes_;                             // reused between steps
+  std::vector<std::pair<std::string, double>> plane_owners_;  // neighbour and distance of each plane
+  double last_conflict_ = -1e9;
+  std::string last_other_;
+  std::uint64_t reordered_ = 0;
+};
+
+}  // namespace cf::avoidance

@@ -1,0 +1,87 @@
+#include "cf/collision_avoidance/collision_avoider.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace cf::avoidance {
+
+ClosestApproach closest_approach(const Vec3& relative_position, const Vec3& relative_velocity, double horizon) {
+  const double speed_sq = relative_velocity.squaredNorm();
+  const double t =
+      speed_sq > 1e-12 ? std::clamp(-relative_position.dot(relative_velocity) / speed_sq, 0.0, horizon) : 0.0;
+  return {t, (relative_position + t * relative_velocity).norm()};
+}
+
+void CollisionAvoider::on_neighbour(const std::string& id, const NeighbourState& state) {
+  auto [it, inserted] = neighbours_.try_emplace(id, state);
+  if (inserted) return;
+  if (state.stamp < it->second.stamp) {
+    ++reordered_;
+    return;
+  }
+  it->second = state;
+}
+
+AvoidanceDecision CollisionAvoider::step(const VehicleState& own, const Vec3& wanted, double now) {
+  AvoidanceDecision d;
+  planes_.clear();
+  plane_owners_.clear();
+  const Vec3 own_position = own.position + own.velocity * std::max(0.0, now - own.stamp);
+  double soonest = std::numeric_limits<double>::infinity();
+  for (auto it = neighbours_.begin(); it != neighbours_.end();) {
+    const NeighbourState& n = it->second;
+    const double age = std::max(0.0, now - n.stamp);
+    if (age > s_.neighbour_timeout) {
+      it = neighbours_.erase(it);
+      continue;
+    }
+    const std::string& id = it->first;
+    ++it;
+    if (on_ground(n.flight_state) || id == own.drone_id) continue;
+    const Vec3 relative = n.position + n.velocity * age - own_position;
+    if (relative.norm() > s_.range) continue;
+    ++d.neighbours;
+    // The older the state, the further the neighbour may be from where its velocity takes it.
+    const double radius = s_.min_separation + s_.buffer + s_.age_inflation * age;
+    // A drone taking off, landing or in trouble does not avoid: this one does all of it.
+    const double share = n.flight_state == FlightState::FlyingAuto ? 0.5 : 1.0;
+    planes_.push_back(orca_plane({relative, n.velocity, radius, share}, own.velocity, s_.orca));
+    plane_owners_.push_back({id, relative.norm()});
+    const ClosestApproach ca = closest_approach(relative, n.velocity - wanted, s_.orca.time_horizon);
+    if (ca.distance < radius && ca.time < soonest) {
+      soonest = ca.time;
+      d.other = id;
+      d.time_to_closest = ca.time;
+      d.closest_distance = ca.distance;
+      d.distance = relative.norm();
+    }
+  }
+  d.velocity = solve_velocity(planes_, wanted, s_.max_speed);
+  const double wanted_speed = wanted.norm();
+  const Vec3 capped = wanted_speed > s_.max_speed ? Vec3(wanted * (s_.max_speed / wanted_speed)) : wanted;
+  const bool changed = (d.velocity - capped).norm() > s_.activation_delta;
+  if (changed && d.other.empty()) {
+    // No straight-line conflict, but ORCA still bends the velocity: name the plane it cuts deepest.
+    double deepest = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < planes_.size(); ++i) {
+      const double depth = planes_[i].normal.dot(planes_[i].point - wanted);
+      if (depth > deepest) {
+        deepest = depth;
+        d.other = plane_owners_[i].first;
+        d.distance = plane_owners_[i].second;
+      }
+    }
+  }
+  const bool conflict = !d.other.empty();
+  if (conflict) {
+    last_conflict_ = now;
+    last_other_ = d.other;
+  }
+  d.active = now - last_conflict_ <= s_.hold_time && !last_other_.empty();
+  if (d.active && d.other.empty()) d.other = last_other_;  // held: still the last conflict's drone
+  if (!d.active) last_other_.clear();
+  return d;
+}
+
+}  // namespace cf::avoidance
