@@ -1,5 +1,5 @@
 # Multi-process tests: real component processes over real DDS on loopback, a unique domain per test.
-add_executable(integration_tests integration/run_mission_test.cpp integration/cli_test.cpp integration/paper_missions_test.cpp
+add_executable(integration_tests integration/avoidance_test.cpp integration/run_mission_test.cpp integration/cli_test.cpp integration/paper_missions_test.cpp
   integration/vision_test.cpp integration/contingency_test.cpp)
 target_compile_options(integration_tests PRIVATE ${CF_WARNINGS})
 target_link_libraries(integration_tests PRIVATE GTest::gtest_main cf_test_support nlohmann_json::nlohmann_json)

@@ -1,4 +1,4 @@
-add_library(cf_report STATIC src/truth.cpp src/metrics.cpp src/report.cpp src/picture.cpp)
+add_library(cf_report STATIC src/truth.cpp src/metrics.cpp src/conflicts.cpp src/report.cpp src/picture.cpp)
 target_include_directories(cf_report PUBLIC include)
 target_compile_options(cf_report PRIVATE ${CF_WARNINGS} -Wno-conversion)
 target_link_libraries(cf_report PUBLIC cf_common nlohmann_json::nlohmann_json PRIVATE cf_opencv)

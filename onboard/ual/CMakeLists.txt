@@ -1,4 +1,4 @@
 cf_add_component(ual EXE ual
-  LOGIC src/vehicle.cpp
+  LOGIC src/vehicle.cpp src/radio_impairment.cpp
   ADAPTER src/main.cpp src/ual_component.cpp
-  TESTS tests/vehicle_test.cpp)
+  TESTS tests/vehicle_test.cpp tests/radio_impairment_test.cpp)

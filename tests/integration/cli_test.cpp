@@ -60,7 +60,7 @@ TEST(CliImport, ABrokenXmlIsRefusedAtItsLine) {
 
 TEST(CliHelp, EveryExecutableHasHelp) {
   for (const std::string exe : {"cinefleet", "cinefleet-simulator", "cinefleet-mission-controller", "cinefleet-ual",
-                                "cinefleet-shot-executor", "cinefleet-scheduler"}) {
+                                "cinefleet-shot-executor", "cinefleet-scheduler", "cinefleet-collision-avoidance"}) {
     const auto r = run_process({bin(exe), "--help"}, std::chrono::seconds(10));
     EXPECT_EQ(r.exit_code, 0) << exe;
     EXPECT_NE(r.output.find("Usage"), std::string::npos) << exe << r.output;

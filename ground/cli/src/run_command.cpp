@@ -132,7 +132,7 @@ int run_command(const RunOptions& o) {
   const bool vision = std::any_of(mission.targets.begin(), mission.targets.end(),
                                   [](const TargetSpec& t) { return t.source != TargetSource::Gps; });
   for (const auto& d : mission.drones) {
-    for (const std::string exe : {"ual", "target-tracker", "shot-executor", "scheduler"}) {
+    for (const std::string exe : {"ual", "target-tracker", "shot-executor", "scheduler", "collision-avoidance"}) {
       started = started && group.spawn(exe + "-" + d.id, args(exe, {"--drone", d.id}, d.id),
                                        out + "/logs/" + exe + "-" + d.id + ".log");
     }

@@ -13,8 +13,8 @@ struct ComponentSections {
   bool per_drone;
 };
 
-const std::array<ComponentSections, 8>& components() {
-  static const std::array<ComponentSections, 8> table{{
+const std::array<ComponentSections, 9>& components() {
+  static const std::array<ComponentSections, 9> table{{
       {"simulator", {"simulator"}, false},
       {"mission-controller", {"mission_controller", "planner"}, false},
       {"event-detector", {"event_detector"}, false},
@@ -22,6 +22,7 @@ const std::array<ComponentSections, 8>& components() {
       {"target-tracker", {"target_tracker"}, true},
       {"shot-executor", {"shot_executor"}, true},
       {"scheduler", {"scheduler"}, true},
+      {"collision-avoidance", {"collision_avoidance"}, true},
       {"visual-detector", {"visual_detector"}, true},
   }};
   return table;

@@ -61,12 +61,21 @@ Status MissionControllerComponent::configure() {
         run([&](ControllerOutputs& out) { controller_->on_alarm(convert::from_msg(m), ctx_.clock.now(), out); });
       },
       [](const msg::Alarm& m) { return convert::check(m); });
+  conflict_warning_in_ = std::make_unique<Reader<msg::ConflictWarning>>(
+      p, topics::conflict_warning, loop,
+      [this](const msg::ConflictWarning& w) {
+        conflicts_.on_warning(w.drone_id(), w.other_drone(), w.active(), w.enforced(), w.distance(), w.stamp());
+      },
+      [](const msg::ConflictWarning& w) {
+        return std::isfinite(w.stamp()) && std::isfinite(w.distance()) ? std::string()
+                                                                       : "non-finite warning from " + w.drone_id();
+      });
   plan_out_ = std::make_unique<Writer<msg::Plan>>(p, topics::plan);
   event_out_ = std::make_unique<Writer<msg::Event>>(p, topics::event);
   mission_status_out_ = std::make_unique<Writer<msg::MissionStatus>>(p, topics::mission_status);
   for (const Status& st : {event_request_in_->status(), scheduler_status_in_->status(), action_status_in_->status(),
-                           fleet_state_in_->status(), alarm_in_->status(), plan_out_->status(), event_out_->status(),
-                           mission_status_out_->status()}) {
+                           fleet_state_in_->status(), alarm_in_->status(), conflict_warning_in_->status(),
+                           plan_out_->status(), event_out_->status(), mission_status_out_->status()}) {
     if (!st) return st;
   }
   return {};
@@ -141,7 +150,9 @@ void MissionControllerComponent::write_log() const {
   const std::string tmp = log_file_ + ".tmp";
   {
     std::ofstream out(tmp);
-    out << controller_->log().dump(2) << "\n";
+    auto log = controller_->log();
+    log["conflicts"] = conflicts_.to_json();
+    out << log.dump(2) << "\n";
   }
   std::filesystem::rename(tmp, log_file_);
 }

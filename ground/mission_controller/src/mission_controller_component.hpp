@@ -5,6 +5,7 @@
 
 #include "cf/components/component.hpp"
 #include "cf/components/endpoints.hpp"
+#include "cf/mission_controller/conflict_log.hpp"
 #include "cf/mission_controller/mission_controller.hpp"
 
 namespace cf::mission_controller {
@@ -26,13 +27,15 @@ class MissionControllerComponent final : public Component {
   Mission mission_;
   std::string log_file_;
   std::unique_ptr<MissionController> controller_;
+  ConflictLog conflicts_;
 
   // Reads
   std::unique_ptr<Reader<msg::EventRequest>> event_request_in_;
   std::unique_ptr<Reader<msg::SchedulerStatus>> scheduler_status_in_;
   std::unique_ptr<Reader<msg::ActionStatus>> action_status_in_;
   std::unique_ptr<Reader<msg::DroneState>> fleet_state_in_;
-  std::unique_ptr<Reader<msg::Alarm>> alarm_in_;  // the drones' contingencies, for the log
+  std::unique_ptr<Reader<msg::Alarm>> alarm_in_;                       // the drones' contingencies, for the log
+  std::unique_ptr<Reader<msg::ConflictWarning>> conflict_warning_in_;  // for the log
   // Writes
   std::unique_ptr<Writer<msg::Plan>> plan_out_;
   std::unique_ptr<Writer<msg::Event>> event_out_;

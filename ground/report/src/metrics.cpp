@@ -131,36 +131,37 @@ ShotMetrics shot_metrics(const ShotSpec& shot, const std::vector<DroneSample>& d
   return m;
 }
 
-std::pair<double, double> min_separation(const Truth& truth, const Mission& mission) {
-  double best = std::numeric_limits<double>::infinity();
-  double when = -1;
-  std::vector<const std::vector<DroneSample>*> tracks;
-  std::vector<double> ground;
-  for (const auto& d : mission.drones) {
-    const auto it = truth.drones.find(d.id);
-    if (it == truth.drones.end()) continue;
-    tracks.push_back(&it->second);
-    ground.push_back(d.home.z());
+Closest closest_pair(const std::vector<DroneSample>& a, double ground_a, const std::vector<DroneSample>& b,
+                     double ground_b, double from, double to) {
+  Closest c;
+  std::size_t k = 0;
+  for (const auto& sa : a) {
+    if (sa.t < from - 1e-6) continue;
+    if (sa.t > to + 1e-6) break;
+    while (k < b.size() && b[k].t < sa.t - 1e-6) ++k;
+    if (k >= b.size()) break;
+    if (std::abs(b[k].t - sa.t) > 1e-6) continue;
+    if (sa.p.z() < ground_a + 0.5 || b[k].p.z() < ground_b + 0.5) continue;  // on the ground
+    const double d = (sa.p - b[k].p).norm();
+    if (d < c.distance) c = {d, sa.t};
   }
-  for (std::size_t i = 0; i < tracks.size(); ++i) {
-    for (std::size_t j = i + 1; j < tracks.size(); ++j) {
-      const auto& a = *tracks[i];
-      const auto& b = *tracks[j];
-      std::size_t k = 0;
-      for (const auto& sa : a) {
-        while (k < b.size() && b[k].t < sa.t - 1e-6) ++k;
-        if (k >= b.size()) break;
-        if (std::abs(b[k].t - sa.t) > 1e-6) continue;
-        if (sa.p.z() < ground[i] + 0.5 || b[k].p.z() < ground[j] + 0.5) continue;  // on the ground
-        const double d = (sa.p - b[k].p).norm();
-        if (d < best) {
-          best = d;
-          when = sa.t;
-        }
-      }
+  return c;
+}
+
+std::pair<double, double> min_separation(const Truth& truth, const Mission& mission) {
+  Closest best;
+  for (std::size_t i = 0; i < mission.drones.size(); ++i) {
+    const auto a = truth.drones.find(mission.drones[i].id);
+    if (a == truth.drones.end()) continue;
+    for (std::size_t j = i + 1; j < mission.drones.size(); ++j) {
+      const auto b = truth.drones.find(mission.drones[j].id);
+      if (b == truth.drones.end()) continue;
+      const Closest c = closest_pair(a->second, mission.drones[i].home.z(), b->second, mission.drones[j].home.z(),
+                                     -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+      if (c.distance < best.distance) best = c;
     }
   }
-  return {best, when};
+  return {best.distance, best.time};
 }
 
 }  // namespace cf::report

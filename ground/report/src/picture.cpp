@@ -236,6 +236,17 @@ void timeline(cv::Mat& img, const cv::Rect& area, const Mission& mission, const 
     cv::fillConvexPoly(img, mark, cv::Scalar(0, 0, 230));
     text(img, c["kind"].get<std::string>(), {x + 7, y + 9}, 0.36, cv::Scalar(0, 0, 230));
   }
+  // Conflicts: an orange line under each of the pair's rows while their avoidance worked on it.
+  for (const auto& c : log.value("conflicts", json::array())) {
+    for (const auto& drone : c["drones"]) {
+      const auto row =
+          std::find_if(mission.drones.begin(), mission.drones.end(), [&](const DroneSpec& d) { return d.id == drone; });
+      if (row == mission.drones.end()) continue;
+      const int y = area.y + static_cast<int>(row - mission.drones.begin() + 1) * row_h - 3;
+      cv::line(img, {tx(c["start"].get<double>()), y}, {std::max(tx(c["end"].get<double>()), tx(c["start"]) + 2), y},
+               cv::Scalar(0, 140, 255), 3);
+    }
+  }
   for (const auto& e : log.value("events", json::array())) {
     const int x = tx(e["time"].get<double>());
     dashed(img, {x, area.y - 6}, {x, axis_y}, cv::Scalar(0, 0, 220), 2, 5);
@@ -323,6 +334,27 @@ Status draw_report(const Mission& mission, const json& log, const json& report, 
       std::string shown = line;
       if (shown.size() > 62) shown = shown.substr(0, 59) + "...";
       text(img, shown, {W - 380, y}, 0.34, kBlack);
+    }
+  }
+  const auto conflicts = report.value("conflicts", json::array());
+  if (!conflicts.empty()) {
+    y += 34;
+    text(img, "conflicts (orange on the timeline)", {W - 380, y}, 0.55, cv::Scalar(0, 110, 230), 2);
+    constexpr std::size_t kShown = 6;
+    for (std::size_t i = 0; i < std::min(kShown, conflicts.size()); ++i) {
+      const auto& c = conflicts[i];
+      y += 18;
+      char line[200];
+      std::snprintf(line, sizeof line, "t=%.1f-%.1f %s/%s closest %.1f m%s", c["start"].get<double>(),
+                    c["end"].get<double>(), c["drones"][0].get<std::string>().c_str(),
+                    c["drones"][1].get<std::string>().c_str(), c.value("min_distance_m", -1.0),
+                    c.value("avoided", true) ? "" : " (not avoided)");
+      text(img, line, {W - 380, y}, 0.34, kBlack);
+    }
+    if (conflicts.size() > kShown) {
+      y += 18;
+      text(img, "... and " + std::to_string(conflicts.size() - kShown) + " more in report.json", {W - 380, y}, 0.34,
+           kGrey);
     }
   }
   camera_frame(img, mission, std::filesystem::path(png_file).parent_path().string(), y + 30);

@@ -101,6 +101,7 @@ Result<json> build_report(const Mission& mission, const json& log, const Truth& 
     r["drones"].push_back(dj);
   }
   r["contingencies"] = log.value("contingencies", json::array());
+  r["conflicts"] = conflict_report(mission, log, truth, 1.0);
   const auto [sep, when] = min_separation(truth, mission);
   r["min_separation_m"] = std::isfinite(sep) ? json(sep) : json(nullptr);
   r["min_separation_time_s"] = when;

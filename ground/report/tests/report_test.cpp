@@ -82,5 +82,38 @@ TEST(MinSeparation, OnlyAirborneDronesCount) {
   EXPECT_NEAR(when, 1.0, 1e-9);
 }
 
+TEST(ConflictReport, AddsTheTrueClosestDistanceAndTheShotTimeFlownUnderAvoidance) {
+  // Arrange: a and b pass each other on parallel lines 4 m apart, closest at t = 10; the log has their
+  // conflict from 8 to 11 s; a's shot runs 5-20 s, b's 10.5-30 s.
+  Mission m;
+  m.drones.resize(2);
+  m.drones[0].id = "a";
+  m.drones[1].id = "b";
+  Truth truth;
+  for (double t = 0; t <= 20; t += 0.5) {
+    DroneSample a, b;
+    a.t = b.t = t;
+    a.p = Vec3(2 * (t - 10), 0, 10);
+    b.p = Vec3(-2 * (t - 10), 4, 10);
+    truth.drones["a"].push_back(a);
+    truth.drones["b"].push_back(b);
+  }
+  const nlohmann::json log = {
+      {"conflicts", {{{"drones", {"a", "b"}}, {"start", 8.0}, {"end", 11.0}, {"avoided", true}}}},
+      {"actions",
+       {{{"drone", "a"}, {"kind", "shoot"}, {"id", "s1"}, {"start", 5.0}, {"end", 20.0}},
+        {{"drone", "b"}, {"kind", "shoot"}, {"id", "s2"}, {"start", 10.5}, {"end", 30.0}},
+        {{"drone", "b"}, {"kind", "go-to"}, {"id", "g"}, {"start", 0.0}, {"end", 10.5}}}}};
+  // Act
+  const auto conflicts = conflict_report(m, log, truth, 1.0);
+  // Assert
+  ASSERT_EQ(conflicts.size(), 1u);
+  EXPECT_NEAR(conflicts[0]["min_distance_m"].get<double>(), 4.0, 1e-9);
+  EXPECT_NEAR(conflicts[0]["min_distance_time_s"].get<double>(), 10.0, 1e-9);
+  EXPECT_NEAR(conflicts[0]["shot_time_lost_s"]["a"].get<double>(), 3.0, 1e-9);
+  EXPECT_NEAR(conflicts[0]["shot_time_lost_s"]["b"].get<double>(), 0.5, 1e-9);
+  EXPECT_EQ(conflicts[0]["shots"], nlohmann::json({"s1", "s2"}));
+}
+
 }  // namespace
 }  // namespace cf::report

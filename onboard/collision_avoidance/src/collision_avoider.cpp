@@ -47,8 +47,8 @@ AvoidanceDecision CollisionAvoider::step(const VehicleState& own, const Vec3& wa
     // A drone taking off, landing or in trouble does not avoid: this one does all of it.
     const double share = n.flight_state == FlightState::FlyingAuto ? 0.5 : 1.0;
     planes_.push_back(orca_plane({relative, n.velocity, radius, share}, own.velocity, s_.orca));
-    plane_owners_.push_back({id, relative.norm()});
     const ClosestApproach ca = closest_approach(relative, n.velocity - wanted, s_.orca.time_horizon);
+    plane_owners_.push_back({id, relative.norm(), ca});
     if (ca.distance < radius && ca.time < soonest) {
       soonest = ca.time;
       d.other = id;
@@ -68,8 +68,10 @@ AvoidanceDecision CollisionAvoider::step(const VehicleState& own, const Vec3& wa
       const double depth = planes_[i].normal.dot(planes_[i].point - wanted);
       if (depth > deepest) {
         deepest = depth;
-        d.other = plane_owners_[i].first;
-        d.distance = plane_owners_[i].second;
+        d.other = plane_owners_[i].id;
+        d.distance = plane_owners_[i].distance;
+        d.time_to_closest = plane_owners_[i].approach.time;
+        d.closest_distance = plane_owners_[i].approach.distance;
       }
     }
   }

@@ -16,6 +16,8 @@ shot_executor:
     timeout: 1.0              # s without a fresh image (detector behind or stopped): back to GPS
     gate_deg: 8.0             # a blob this far from the GPS estimate's direction is not the ST
     min_confidence: 0.5
+  avoidance:
+    warning_timeout: 0.3      # s an enforced conflict warning counts without a newer one
   tracking:
     kp: 1.5
     kp_z: 1.5

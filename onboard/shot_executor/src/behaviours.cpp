@@ -90,7 +90,12 @@ BehaviourResult GoToBehaviour::run(const Inputs& in, double now, double dt, Exec
   }
   if (in.vehicle.flight_state != FlightState::FlyingAuto)
     return {Progress::Failed, std::string("go-to while ") + to_string(in.vehicle.flight_state)};
-  const double distance = (in.vehicle.position - wps[next_]).norm();
+  const Vec3 to_next = wps[next_] - in.vehicle.position;
+  const double distance = to_next.norm();
+  // As the autopilot flies a go-to: straight at the waypoint, slowing down on the last metres.
+  const double cruise = action_.navigation.speed > 0 ? action_.navigation.speed : 2.0;
+  out.preferred_velocity =
+      distance > 1e-6 ? Vec3(to_next * (std::min(cruise, s_.tracking.kp * distance) / distance)) : Vec3::Zero();
   const bool reached = (distance < s_.arrival_radius && in.vehicle.velocity.norm() < s_.arrival_speed) ||
                        (pass_through_[next_] && distance < s_.corner_radius);
   if (reached) {

@@ -55,6 +55,36 @@ void ShotExecutor::on_order(const ExecutorOrder& order, const Inputs& in, double
 }
 
 void ShotExecutor::step(const Inputs& in, double now, ExecutorOutputs& out) {
+  run_behaviour(in, now, out);
+  avoid(in, out);
+}
+
+void ShotExecutor::avoid(const Inputs& in, ExecutorOutputs& out) {
+  const bool running = current_ && !finished_;
+  if (!out.preferred_velocity) out.preferred_velocity = out.velocity ? out.velocity->velocity : Vec3::Zero();
+  const bool may_avoid = in.vehicle.flight_state == FlightState::FlyingAuto && (!running || current_->avoidable());
+  if (in.avoidance != nullptr && may_avoid) {
+    if (!avoiding_) out.notes.push_back("avoiding " + in.avoidance->other + ": the avoidance velocity comes first");
+    avoiding_ = true;
+    // The camera keeps filming: the behaviour's yaw rate and gimbal rates stay.
+    const double yaw_rate = out.velocity ? out.velocity->yaw_rate : 0.0;
+    out.velocity = VelocityCommand{in.avoidance->velocity, yaw_rate};
+    if (out.vehicle &&
+        (out.vehicle->kind == VehicleRequest::Kind::GoTo || out.vehicle->kind == VehicleRequest::Kind::Hold))
+      out.vehicle.reset();
+    return;
+  }
+  if (!avoiding_) return;
+  avoiding_ = false;
+  out.notes.emplace_back("conflict over: back to the action");
+  if (running) {
+    current_->resume(in, out);
+  } else if (in.vehicle.flight_state == FlightState::FlyingAuto) {
+    out.vehicle = VehicleRequest{VehicleRequest::Kind::Hold};
+  }
+}
+
+void ShotExecutor::run_behaviour(const Inputs& in, double now, ExecutorOutputs& out) {
   if (!current_ || finished_) return;
   const double dt = std::clamp(now - last_step_, 1e-3, 0.1);
   last_step_ = now;

@@ -90,6 +90,7 @@ Status ShotExecutorComponent::configure() {
   s.gimbal.integral_limit = r.get<double>("shot_executor.gimbal.integral_limit");
   s.gimbal.max_rate = r.get<double>("shot_executor.gimbal.max_rate");
   s.gimbal.shaping_step = deg2rad(r.get<double>("shot_executor.gimbal.shaping_step_deg"));
+  warning_timeout_ = r.get<double>("shot_executor.avoidance.warning_timeout");
   if (auto st = r.status(); !st) return st;
   executor_ = std::make_unique<ShotExecutor>(s);
 
@@ -161,15 +162,27 @@ Status ShotExecutorComponent::configure() {
                             std::isfinite(e.velocity().y()) && std::isfinite(e.velocity().z());
         return finite ? std::string() : "non-finite estimate of " + e.target_id();
       });
+  conflict_warning_in_ = std::make_unique<Reader<msg::ConflictWarning>>(
+      p, topics::conflict_warning, loop, [this](const msg::ConflictWarning& w) { on_warning(w); },
+      ReaderOptions<msg::ConflictWarning>{
+          [](const msg::ConflictWarning& w) {
+            const auto& v = w.avoidance_velocity();
+            return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()) && std::isfinite(w.stamp())
+                       ? std::string()
+                       : "non-finite avoidance velocity from " + w.drone_id();
+          },
+          [this](const msg::ConflictWarning& w) { return w.drone_id() == drone_id_; }, false});
+  preferred_velocity_out_ = std::make_unique<Writer<msg::VelocitySetpoint>>(p, topics::preferred_velocity);
   vehicle_command_out_ = std::make_unique<Writer<msg::VehicleCommand>>(p, topics::vehicle_command);
   velocity_setpoint_out_ = std::make_unique<Writer<msg::VelocitySetpoint>>(p, topics::velocity_setpoint);
   gimbal_command_out_ = std::make_unique<Writer<msg::GimbalCommand>>(p, topics::gimbal_command);
   camera_command_out_ = std::make_unique<Writer<msg::CameraCommand>>(p, topics::camera_command);
   executor_status_out_ = std::make_unique<Writer<msg::ExecutorStatus>>(p, topics::executor_status);
-  for (const Status& st : {executor_command_in_->status(), vehicle_state_in_->status(), gimbal_state_in_->status(),
-                           vehicle_command_out_->status(), velocity_setpoint_out_->status(),
-                           gimbal_command_out_->status(), camera_command_out_->status(), executor_status_out_->status(),
-                           target_estimate_in_->status(), image_detections_in_->status()}) {
+  for (const Status& st :
+       {executor_command_in_->status(), vehicle_state_in_->status(), gimbal_state_in_->status(),
+        vehicle_command_out_->status(), velocity_setpoint_out_->status(), gimbal_command_out_->status(),
+        camera_command_out_->status(), executor_status_out_->status(), target_estimate_in_->status(),
+        image_detections_in_->status(), conflict_warning_in_->status(), preferred_velocity_out_->status()}) {
     if (!st) return st;
   }
   return {};
@@ -181,7 +194,24 @@ Status ShotExecutorComponent::activate() {
 }
 
 Inputs ShotExecutorComponent::inputs() const {
-  return Inputs{*vehicle_, camera_, targets_, gimbal_at_limit_, has_gimbal_, vision_ ? &*vision_ : nullptr};
+  // A warning counts while fresh: the "over" message may be lost (telemetry QoS), or its writer gone.
+  const bool avoiding = ctx_.clock.now() <= avoidance_until_;
+  return Inputs{*vehicle_,
+                camera_,
+                targets_,
+                gimbal_at_limit_,
+                has_gimbal_,
+                vision_ ? &*vision_ : nullptr,
+                avoiding ? &avoidance_ : nullptr};
+}
+
+void ShotExecutorComponent::on_warning(const msg::ConflictWarning& w) {
+  if (!w.active() || !w.enforced()) {
+    avoidance_until_ = -1e9;
+    return;
+  }
+  avoidance_ = AvoidanceCommand{convert::from_msg(w.avoidance_velocity()), w.other_drone()};
+  avoidance_until_ = w.stamp() + warning_timeout_;
 }
 
 void ShotExecutorComponent::take_pending_order() {
@@ -220,6 +250,14 @@ void ShotExecutorComponent::publish(const ExecutorOutputs& out) {
     c.speed(out.vehicle->speed);
     c.stamp(now);
     vehicle_command_out_->write(c);
+  }
+  if (out.preferred_velocity) {
+    msg::VelocitySetpoint sp;
+    sp.drone_id(drone_id_);
+    sp.seq(seq_);
+    sp.velocity(convert::to_msg(*out.preferred_velocity));
+    sp.stamp(now);
+    preferred_velocity_out_->write(sp);
   }
   if (out.velocity) {
     msg::VelocitySetpoint sp;

@@ -22,6 +22,7 @@ class ShotExecutorComponent final : public Component {
   void take_pending_order();
   void publish(const ExecutorOutputs& out);
   [[nodiscard]] Inputs inputs() const;
+  void on_warning(const msg::ConflictWarning& w);
 
   ComponentContext& ctx_;
   std::string drone_id_;
@@ -35,6 +36,9 @@ class ShotExecutorComponent final : public Component {
   std::uint64_t seq_ = 0;
   TargetTracks targets_;
   std::optional<VisualFix> vision_;  // the latest image's blobs, once a visual detector reports
+  AvoidanceCommand avoidance_;
+  double avoidance_until_ = -1e9;  // mission time the latest enforced warning stops counting
+  double warning_timeout_ = 0.3;
 
   // Reads
   std::unique_ptr<Reader<msg::ExecutorCommand>> executor_command_in_;
@@ -42,9 +46,11 @@ class ShotExecutorComponent final : public Component {
   std::unique_ptr<Reader<msg::GimbalState>> gimbal_state_in_;
   std::unique_ptr<Reader<msg::TargetEstimate>> target_estimate_in_;
   std::unique_ptr<Reader<msg::ImageDetections>> image_detections_in_;
+  std::unique_ptr<Reader<msg::ConflictWarning>> conflict_warning_in_;
   // Writes
   std::unique_ptr<Writer<msg::VehicleCommand>> vehicle_command_out_;
   std::unique_ptr<Writer<msg::VelocitySetpoint>> velocity_setpoint_out_;
+  std::unique_ptr<Writer<msg::VelocitySetpoint>> preferred_velocity_out_;
   std::unique_ptr<Writer<msg::GimbalCommand>> gimbal_command_out_;
   std::unique_ptr<Writer<msg::CameraCommand>> camera_command_out_;
   std::unique_ptr<Writer<msg::ExecutorStatus>> executor_status_out_;

@@ -12,7 +12,18 @@ Status UalComponent::configure() {
   settings.state_timeout = r.get<double>("ual.state_timeout");
   settings.min_takeoff_altitude = r.get<double>("ual.min_takeoff_altitude");
   fleet_period_ = 1.0 / r.get<double>("ual.fleet_state_rate");
+  RadioImpairmentSettings radio;
+  radio.loss = r.get<double>("ual.sim_radio.loss");
+  radio.delay = r.get<double>("ual.sim_radio.delay");
+  radio.jitter = r.get<double>("ual.sim_radio.jitter");
   if (auto st = r.status(); !st) return st;
+  if (radio.loss < 0 || radio.loss > 1 || radio.delay < 0 || radio.jitter < 0 || radio.jitter > radio.delay)
+    return make_error("ual.sim_radio: loss must be in [0, 1], delay >= jitter >= 0");
+  radio_ = std::make_unique<RadioImpairment>(radio, drone_id_);
+  if (radio_->active()) {
+    spdlog::warn("simulated radio: fleet telemetry loses {:.0f} %, arrives {:.0f} +- {:.0f} ms late", radio.loss * 100,
+                 radio.delay * 1000, radio.jitter * 1000);
+  }
   if (backend != "simulator")
     return make_error("ual.backend: unknown backend '" + backend + "' (available: simulator)");
   vehicle_ = std::make_unique<SimBackendVehicle>(settings, *this);
@@ -94,7 +105,23 @@ void UalComponent::on_autopilot_state(const msg::DroneState& s) {
   vehicle_state_out_->write(out);
   if (now - last_fleet_ >= fleet_period_ - 1e-6) {
     last_fleet_ = now;
-    fleet_state_out_->write(out);
+    send_fleet_state(out);
+  }
+}
+
+void UalComponent::send_fleet_state(const msg::DroneState& s) {
+  const auto delay = radio_->pass();
+  if (!delay) return;
+  if (*delay <= 0.0) {
+    fleet_state_out_->write(s);
+    return;
+  }
+  ctx_.loop.at(ctx_.clock.now() + *delay, [this, s] { fleet_state_out_->write(s); });
+}
+
+void UalComponent::deactivate() {
+  if (radio_ && radio_->active()) {
+    spdlog::info("simulated radio: {} fleet states sent, {} lost", radio_->passed(), radio_->lost());
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include "cf/components/component.hpp"
 #include "cf/components/endpoints.hpp"
+#include "cf/ual/radio_impairment.hpp"
 #include "cf/ual/vehicle.hpp"
 
 namespace cf::ual {
@@ -15,17 +16,19 @@ class UalComponent final : public Component, public AutopilotLink {
   UalComponent(ComponentContext& ctx, std::string drone_id) : ctx_(ctx), drone_id_(std::move(drone_id)) {}
   Status configure() override;
   Status activate() override;
-  void deactivate() override {}
+  void deactivate() override;
 
  private:
   void send_command(const AutopilotCommand& command) override;
   void send_velocity(const Vec3& velocity, double yaw_rate) override;
   void on_vehicle_command(const msg::VehicleCommand& c);
   void on_autopilot_state(const msg::DroneState& s);
+  void send_fleet_state(const msg::DroneState& s);
 
   ComponentContext& ctx_;
   std::string drone_id_;
   std::unique_ptr<Vehicle> vehicle_;
+  std::unique_ptr<RadioImpairment> radio_;
   double fleet_period_ = 0.1;
   double last_fleet_ = -1e9;
   std::uint64_t seq_ = 0;

@@ -2,6 +2,7 @@
 // The run report: report.json and report.png from the mission, the mission controller's log and the
 // simulator's ground truth. Shot fidelity is measured against the ideal reference computed here from
 // ground truth with the shared shot geometry, independently of the shot executor's code.
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -60,8 +61,20 @@ struct ShotMetrics {
 ShotMetrics shot_metrics(const ShotSpec& shot, const std::vector<DroneSample>& drone, const Truth& truth, double start,
                          double end, double settle);
 
+struct Closest {
+  double distance = std::numeric_limits<double>::infinity();
+  double time = -1.0;
+};
+// Smallest distance between two drones at the same instant within [from, to], both airborne.
+Closest closest_pair(const std::vector<DroneSample>& a, double ground_a, const std::vector<DroneSample>& b,
+                     double ground_b, double from, double to);
 // Smallest distance between two airborne drones at the same instant, and when.
 std::pair<double, double> min_separation(const Truth& truth, const Mission& mission);
+
+// The log's conflicts with what ground truth adds: the pair's real closest distance over the conflict
+// (and `after` seconds beyond its last warning) and, per drone, the seconds of its shots flown under
+// avoidance (the shot time lost).
+nlohmann::json conflict_report(const Mission& mission, const nlohmann::json& log, const Truth& truth, double after);
 
 Result<nlohmann::json> build_report(const Mission& mission, const nlohmann::json& log, const Truth& truth,
                                     const RunInfo& info);

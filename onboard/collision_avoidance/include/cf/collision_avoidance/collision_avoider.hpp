@@ -64,8 +64,13 @@ class CollisionAvoider {
  private:
   AvoidanceSettings s_;
   std::map<std::string, NeighbourState> neighbours_;
-  std::vector<OrcaPlane> planes_;                             // reused between steps
-  std::vector<std::pair<std::string, double>> plane_owners_;  // neighbour and distance of each plane
+  std::vector<OrcaPlane> planes_;  // reused between steps
+  struct PlaneOwner {
+    std::string id;
+    double distance = 0.0;
+    ClosestApproach approach;
+  };
+  std::vector<PlaneOwner> plane_owners_;  // the neighbour of each plane
   double last_conflict_ = -1e9;
   std::string last_other_;
   std::uint64_t reordered_ = 0;

@@ -37,6 +37,14 @@ struct ExecutorOutputs {
   std::optional<CameraRequest> camera;
   std::optional<ExecutorReport> report;
   std::vector<std::string> notes;  // for the operator's log: what changed in how the shot is flown
+  // What the action would fly if no other drone were in the way: collision avoidance starts from it.
+  std::optional<Vec3> preferred_velocity;
+};
+
+// An enforced, fresh conflict warning from this drone's collision avoidance: its velocity comes first.
+struct AvoidanceCommand {
+  Vec3 velocity = Vec3::Zero();
+  std::string other;  // the drone avoided
 };
 
 // The latest estimate of an actual target (from this drone's target tracker).
@@ -69,6 +77,7 @@ struct Inputs {
   bool gimbal_at_limit = false;
   bool has_gimbal = false;
   const VisualFix* vision = nullptr;  // the latest image's detections, if a detector runs
+  const AvoidanceCommand* avoidance = nullptr;
 };
 
 enum class Progress { Running, Done, Failed };
@@ -87,6 +96,11 @@ class Behaviour {
   virtual void stop(const Inputs& in, double now, ExecutorOutputs& out) = 0;
   // The mission time the behaviour really started its work (a shot: its first step at tau >= 0).
   [[nodiscard]] virtual double started_at() const = 0;
+  // Whether collision avoidance may take over (not during take-off and landing: they are vertical, over
+  // a base station planned apart from the others).
+  [[nodiscard]] virtual bool avoidable() const { return true; }
+  // Avoidance has let go: take the vehicle back (a go-to sends its waypoint again).
+  virtual void resume(const Inputs& /*in*/, ExecutorOutputs& /*out*/) {}
 };
 
 }  // namespace cf::executor

@@ -36,6 +36,7 @@ class TakeOffBehaviour final : public Behaviour {
   BehaviourResult run(const Inputs& in, double now, double dt, ExecutorOutputs& out) override;
   void stop(const Inputs&, double, ExecutorOutputs&) override {}
   [[nodiscard]] double started_at() const override { return started_; }
+  [[nodiscard]] bool avoidable() const override { return false; }
 
  private:
   PlannedAction action_;
@@ -53,6 +54,7 @@ class GoToBehaviour final : public Behaviour {
   BehaviourResult run(const Inputs& in, double now, double dt, ExecutorOutputs& out) override;
   void stop(const Inputs&, double, ExecutorOutputs&) override {}
   [[nodiscard]] double started_at() const override { return started_; }
+  void resume(const Inputs& in, ExecutorOutputs& out) override { send(next_, in, out); }
 
  private:
   void send(std::size_t i, const Inputs& in, ExecutorOutputs& out) const;
@@ -72,6 +74,7 @@ class LandBehaviour final : public Behaviour {
   BehaviourResult run(const Inputs& in, double now, double dt, ExecutorOutputs& out) override;
   void stop(const Inputs&, double, ExecutorOutputs&) override {}
   [[nodiscard]] double started_at() const override { return started_; }
+  [[nodiscard]] bool avoidable() const override { return false; }
 
  private:
   ExecutorSettings s_;

@@ -14,9 +14,13 @@ class ShotExecutor {
   void step(const Inputs& in, double now, ExecutorOutputs& out);
   [[nodiscard]] bool busy() const { return current_ != nullptr && !finished_; }
   [[nodiscard]] const ExecutorOrder& order() const { return order_; }
+  [[nodiscard]] bool avoiding() const { return avoiding_; }
 
  private:
   ExecutorReport report(ActionState state, double start, double end, std::string reason = {}) const;
+  void run_behaviour(const Inputs& in, double now, ExecutorOutputs& out);
+  // Collision avoidance over the behaviour's outputs: its velocity replaces theirs while it lasts.
+  void avoid(const Inputs& in, ExecutorOutputs& out);
   ExecutorSettings s_;
   std::unique_ptr<Behaviour> current_;
   ShootingBehaviour* shot_ = nullptr;  // current_ when it is a shot
@@ -25,6 +29,7 @@ class ShotExecutor {
   double last_step_ = -1.0;
   bool finished_ = false;
   bool start_reported_ = false;
+  bool avoiding_ = false;
 };
 
 }  // namespace cf::executor

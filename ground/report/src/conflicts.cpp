@@ -1,0 +1,49 @@
+#include <algorithm>
+
+#include "cf/report/report.hpp"
+
+namespace cf::report {
+
+using nlohmann::json;
+
+json conflict_report(const Mission& mission, const json& log, const Truth& truth, double after) {
+  const auto home_z = [&](const std::string& id) {
+    const auto d =
+        std::find_if(mission.drones.begin(), mission.drones.end(), [&](const DroneSpec& s) { return s.id == id; });
+    return d == mission.drones.end() ? 0.0 : d->home.z();
+  };
+  json out = json::array();
+  for (const auto& c : log.value("conflicts", json::array())) {
+    const std::string a = c["drones"][0], b = c["drones"][1];
+    const double start = c["start"], end = c["end"];
+    json r = c;
+    const auto ta = truth.drones.find(a), tb = truth.drones.find(b);
+    if (ta != truth.drones.end() && tb != truth.drones.end()) {
+      const Closest closest = closest_pair(ta->second, home_z(a), tb->second, home_z(b), start, end + after);
+      if (closest.time >= 0) {
+        r["min_distance_m"] = closest.distance;
+        r["min_distance_time_s"] = closest.time;
+      }
+    }
+    json lost = json::object();
+    json shots = json::array();
+    for (const std::string& drone : {a, b}) {
+      double seconds = 0.0;
+      for (const auto& act : log.value("actions", json::array())) {
+        if (act["kind"] != "shoot" || act["drone"] != drone || act["start"].get<double>() < 0) continue;
+        const double shot_end = act["end"].get<double>() >= 0 ? act["end"].get<double>() : end;
+        const double overlap = std::min(end, shot_end) - std::max(start, act["start"].get<double>());
+        if (overlap <= 0) continue;
+        seconds += overlap;
+        shots.push_back(act["id"]);
+      }
+      lost[drone] = c.value("avoided", true) ? seconds : 0.0;
+    }
+    r["shot_time_lost_s"] = lost;
+    r["shots"] = shots;
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace cf::report
