@@ -9,7 +9,7 @@ map:
     - {id: audience, polygon: [{x: 20, y: 25}, {x: 70, y: 25}, {x: 70, y: 40}, {x: 20, y: 40}], floor: 0, ceiling: 60}
 drones:
   - {id: drone1, home: {x: -10, y: -30, z: 0}}
-  - {id: drone2, home: {x: -4, y: -30, z: 0}}
+  - {id: drone2, home: {x: 2, y: -30, z: 0}}
 targets:
   - id: runner
     source: gps

@@ -26,6 +26,12 @@ ComponentMain::ComponentMain(std::string name, const std::string& description, s
   app_.add_flag("--print-config", print_config_, "print the effective configuration and exit");
 }
 
+void ComponentMain::add_offline_mode(const std::string& flag, const std::string& description,
+                                     std::function<int(const Config&)> fn) {
+  app_.add_flag(flag, offline_, description);
+  offline_fn_ = std::move(fn);
+}
+
 int ComponentMain::run(int argc, char** argv, const Factory& make) {
   try {
     app_.parse(argc, argv);
@@ -41,6 +47,7 @@ int ComponentMain::run(int argc, char** argv, const Factory& make) {
     std::cout << config->dump();
     return 0;
   }
+  if (offline_ && offline_fn_) return offline_fn_(*config);
   ConfigReader kit(*config);
   const auto level = kit.get<std::string>("log.level");
   Participant::Options dds_options;

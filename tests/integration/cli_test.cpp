@@ -35,6 +35,27 @@ TEST(CliValidate, ValidMissionsExitZeroSilently) {
   EXPECT_EQ(r.output, "");
 }
 
+TEST(CliPlan, ShowsThePlanAndItsConflictsBeforeFlight) {
+  const auto r = run_process({bin("cinefleet"), "plan", source("tests/missions/avoidance/head_on.yaml")},
+                             std::chrono::seconds(30));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("mission avoid-head-on: 2 of 2 shots planned"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("2 planned conflict(s)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("planned conflict: west (eastbound) and east (westbound) come within"), std::string::npos)
+      << r.output;
+  // A smaller separation than the drones' closest (0.8 m) finds nothing; a mistyped key stops it.
+  const auto none = run_process({bin("cinefleet"), "plan", source("tests/missions/avoidance/head_on.yaml"), "--set",
+                                 "planner.conflict_separation=0.5"},
+                                std::chrono::seconds(30));
+  EXPECT_NE(none.output.find("0 planned conflict(s)"), std::string::npos) << none.output;
+  const auto typo = run_process({bin("cinefleet"), "plan", source("tests/missions/avoidance/head_on.yaml"), "--set",
+                                 "planner.conflict_seperation=3"},
+                                std::chrono::seconds(30));
+  EXPECT_NE(typo.exit_code, 0);
+  EXPECT_NE(typo.output.find("unknown configuration key 'planner.conflict_seperation'"), std::string::npos)
+      << typo.output;
+}
+
 TEST(CliImport, ConvertsAnOriginalMissionSaysWhatItFixedAndTheResultValidates) {
   TempDir dir;
   const auto r = run_process(

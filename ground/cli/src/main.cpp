@@ -1,4 +1,6 @@
 // cinefleet: the command line of the ground station.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <fstream>
@@ -49,6 +51,13 @@ int main(int argc, char** argv) {
   run->add_option("--set", ro.settings,
                   "[DRONE:]KEY=VALUE: a component setting, on every drone or on DRONE only "
                   "(e.g. drone2:shot_executor.vision.enabled=false)");
+
+  auto* plan =
+      app.add_subcommand("plan", "plan a mission without flying: who flies what, when, and the planned conflicts");
+  std::string plan_mission;
+  std::vector<std::string> plan_sets;
+  plan->add_option("mission", plan_mission, "mission file (YAML)")->required()->check(CLI::ExistingFile);
+  plan->add_option("--set", plan_sets, "planner.KEY=VALUE: a planner setting (repeatable)");
 
   auto* import = app.add_subcommand("import", "convert a MultiDrone dashboard mission (XML) into cinefleet YAML");
   std::string import_file, import_out, import_home;
@@ -117,6 +126,18 @@ int main(int argc, char** argv) {
       if (!load.mission) ++bad;
     }
     return bad == 0 ? 0 : 1;
+  }
+  if (plan->parsed()) {
+    // The mission controller plans with its own configuration: the same plan as a run would fly.
+    std::vector<std::string> args{bin_dir(argv[0]) + "/cinefleet-mission-controller", "--mission", plan_mission,
+                                  "--plan-only"};
+    for (const auto& s : plan_sets) args.insert(args.end(), {"--set", s});
+    std::vector<char*> c_args;
+    for (auto& a : args) c_args.push_back(a.data());
+    c_args.push_back(nullptr);
+    ::execv(c_args[0], c_args.data());
+    std::cerr << "cinefleet plan: cannot start " << args[0] << "\n";
+    return 1;
   }
   if (import->parsed()) return cf::cli::import_command(import_file, import_out, import_home, import_options);
   if (run->parsed()) {

@@ -15,4 +15,5 @@ planner:
   run_up: 3.0                 # s of flying start for a rail shot already moving at its start
   zone_margin: 3.0            # m a go-to keeps from no-fly zones and inside the geofence
   allow_partial: false        # true: fly the shots that can be covered, report the others (else refuse)
+  conflict_separation: 5.0    # m: planned paths or shot references closer than this are reported as conflicts
   search_nodes: 1000000       # branch-and-bound nodes; beyond, the best assignment found (100 x 10: < 1 s)

@@ -1,6 +1,7 @@
 #include "cf/planner/planner.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <limits>
 
 #include "cf/common/path_planner.hpp"
@@ -292,6 +293,29 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
     out.expected_end = std::max(out.expected_end, t + land);
     out.plans.push_back(plan);
   }
+  out.conflicts = planned_conflicts(mission, out.plans, settings.conflict_separation);
+  for (const auto& c : out.conflicts) out.warnings.push_back(describe(c));
+  return out;
+}
+
+std::string summary(const Mission& mission, const MissionPlan& plan) {
+  std::string out = "mission " + mission.id + ": " + std::to_string(plan.shot_drone.size()) + " of " +
+                    std::to_string(mission.shots.size()) + " shots planned" +
+                    (plan.optimal ? "" : " (search stopped at its node limit: best plan found)") +
+                    ", last landing at t~" + std::to_string(static_cast<int>(plan.expected_end)) + " s\n";
+  char line[200];
+  for (const auto& p : plan.plans) {
+    out += p.drone_id + ":\n";
+    for (const auto& a : p.actions) {
+      std::snprintf(line, sizeof line, "  %6.1f - %6.1f  %-9s %s\n", a.planned_start, a.planned_end, to_string(a.kind),
+                    a.id.c_str());
+      out += line;
+    }
+  }
+  for (const auto& u : plan.uncovered) out += "not covered: " + u.shot_id + ": " + u.reason + "\n";
+  out += std::to_string(plan.conflicts.size()) + " planned conflict(s), " + std::to_string(plan.warnings.size()) +
+         " warning(s)\n";
+  for (const auto& w : plan.warnings) out += "warning: " + w + "\n";
   return out;
 }
 

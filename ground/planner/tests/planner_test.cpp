@@ -150,7 +150,7 @@ TEST(Planner, DemoMissionPlans) {
   ASSERT_TRUE(plan.ok()) << plan.error().message;
   EXPECT_NE(plan->shot_drone.at("overview"), plan->shot_drone.at("side-run"));
   EXPECT_EQ(plan->shot_drone.at("finish-side"), plan->shot_drone.at("overview"));
-  EXPECT_TRUE(plan->warnings.empty()) << plan->warnings.front();
+  EXPECT_TRUE(plan->warnings.empty()) << (plan->warnings.empty() ? "" : plan->warnings.front());
 }
 
 }  // namespace

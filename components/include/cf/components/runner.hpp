@@ -19,6 +19,9 @@ class ComponentMain {
   ComponentMain(std::string name, const std::string& description, std::string_view defaults_yaml);
   // Component-specific options are added here before run().
   CLI::App& cli() { return app_; }
+  // A flag that, instead of starting the component, runs `fn` on the effective configuration (no DDS)
+  // and exits with what it returns: the component's logic offline (the mission controller's --plan-only).
+  void add_offline_mode(const std::string& flag, const std::string& description, std::function<int(const Config&)> fn);
   int run(int argc, char** argv, const Factory& make);
 
  private:
@@ -31,6 +34,8 @@ class ComponentMain {
   std::int64_t epoch_ns_ = 0;
   double rate_ = 1.0;
   bool print_config_ = false;
+  bool offline_ = false;
+  std::function<int(const Config&)> offline_fn_;
 };
 
 }  // namespace cf

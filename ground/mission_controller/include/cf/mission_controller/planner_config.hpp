@@ -17,6 +17,7 @@ inline planner::PlannerSettings planner_settings(ConfigReader& r) {
   s.run_up = r.get<double>("planner.run_up");
   s.zone_margin = r.get<double>("planner.zone_margin");
   s.allow_partial = r.get<bool>("planner.allow_partial");
+  s.conflict_separation = r.get<double>("planner.conflict_separation");
   s.exhaustive_limit = static_cast<std::size_t>(r.get<int>("planner.search_nodes"));
   return s;
 }

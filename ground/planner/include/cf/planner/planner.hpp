@@ -11,6 +11,7 @@
 #include "cf/common/plan.hpp"
 #include "cf/common/result.hpp"
 #include "cf/planner/assignment.hpp"
+#include "cf/planner/conflict_check.hpp"
 
 namespace cf::planner {
 
@@ -32,6 +33,9 @@ struct PlannerSettings {
   // s an arrival may come after a shot's start and still count (late): 0 when planning a mission;
   // re-planning in flight works from estimates of when running actions end, so it allows a little.
   double start_tolerance = 0.0;
+  // m: planned paths and shot references closer than this at the same instant are reported as
+  // conflicts (the avoidance radius in flight: min separation 3 m + buffer 2 m)
+  double conflict_separation = 5.0;
 };
 
 std::vector<DroneStart> default_starts(const Mission& mission);
@@ -82,8 +86,9 @@ struct MissionPlan {
   std::vector<UncoveredShot> uncovered;  // only with allow_partial (else the mission is refused)
   std::vector<int> assignment;           // per sequence (build_sequences order): drone index, or -1
   AssignmentScore score;
-  bool optimal = true;        // the search was exhaustive (below exhaustive_limit nodes)
-  double expected_end = 0.0;  // mission time when the last drone should have landed
+  bool optimal = true;                     // the search was exhaustive (below exhaustive_limit nodes)
+  double expected_end = 0.0;               // mission time when the last drone should have landed
+  std::vector<PlannedConflict> conflicts;  // inter-drone conflicts of the plan as planned (also in warnings)
 };
 
 std::vector<Sequence> build_sequences(const Mission& mission, const PlannerSettings& settings);
@@ -97,5 +102,9 @@ PlanningInput planning_input(const Mission& mission, const PlannerSettings& sett
 // starts: one per mission drone, or empty for default_starts.
 Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& settings, std::uint32_t revision = 1,
                                  const std::vector<DroneStart>& starts = {});
+
+// The plan for a person to read before flight: who flies which shot, each drone's actions with their
+// planned times, the warnings and the planned conflicts.
+std::string summary(const Mission& mission, const MissionPlan& plan);
 
 }  // namespace cf::planner

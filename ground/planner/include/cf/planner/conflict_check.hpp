@@ -1,0 +1,50 @@
+#pragma once
+// Inter-drone conflicts in a plan, before flight: every drone flies its plan as planned (take-off,
+// go-to legs over their planned times, shots along their predicted references, hovering in between) and
+// every pair closer than the separation at the same instant is one conflict per interval. In flight,
+// collision avoidance resolves them at the cost of shot time; a director may rather move a shot.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cf/common/mission.hpp"
+#include "cf/common/plan.hpp"
+
+namespace cf::planner {
+
+// Where a drone is at a mission time if it flies its plan exactly (nothing while on the ground).
+class PlannedTrajectory {
+ public:
+  PlannedTrajectory(const DronePlan& plan, const Mission& mission, const Vec3& home);
+  [[nodiscard]] std::optional<Vec3> position(double t) const;
+  // The id of the action running (or waited for) at t.
+  [[nodiscard]] std::string action_at(double t) const;
+  [[nodiscard]] double end() const { return end_; }
+
+ private:
+  struct Segment {
+    double start = 0.0, end = 0.0;
+    const PlannedAction* action = nullptr;
+    std::vector<Vec3> path;  // go-to, take-off, land: flown over [start, end] at constant speed
+    bool shot = false;       // shoot: the predicted reference from start (run-up included)
+  };
+  const Mission& mission_;
+  std::vector<Segment> segments_;
+  double end_ = 0.0;
+};
+
+struct PlannedConflict {
+  std::string first, second;                // drones, in mission order
+  std::string first_action, second_action;  // what each flies then (at the closest)
+  double start = 0.0, end = 0.0;            // mission time of the interval
+  double min_distance = 0.0;
+  double at = 0.0;  // when the closest comes
+  Vec3 where = Vec3::Zero();
+};
+
+std::vector<PlannedConflict> planned_conflicts(const Mission& mission, const std::vector<DronePlan>& plans,
+                                               double separation, double step = 0.2);
+
+std::string describe(const PlannedConflict& c);
+
+}  // namespace cf::planner

@@ -1,0 +1,142 @@
+#include "cf/planner/conflict_check.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "cf/planner/planner.hpp"
+
+namespace cf::planner {
+namespace {
+
+Vec3 along(const std::vector<Vec3>& path, double fraction) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
+  double left = std::clamp(fraction, 0.0, 1.0) * length;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const double leg = (path[i] - path[i - 1]).norm();
+    if (left <= leg && leg > 1e-9) return path[i - 1] + (path[i] - path[i - 1]) * (left / leg);
+    left -= leg;
+  }
+  return path.back();
+}
+
+}  // namespace
+
+PlannedTrajectory::PlannedTrajectory(const DronePlan& plan, const Mission& mission, const Vec3& home)
+    : mission_(mission) {
+  Vec3 at = home;
+  for (const auto& a : plan.actions) {
+    Segment s;
+    s.action = &a;
+    s.end = a.planned_end;
+    switch (a.kind) {
+      case ActionKind::TakeOff: {
+        const double z = a.navigation.waypoints.empty() ? at.z() + 10.0 : a.navigation.waypoints.back().z();
+        s.start = a.planned_start;
+        s.path = {at, Vec3(at.x(), at.y(), z)};
+        break;
+      }
+      case ActionKind::GoTo:
+        s.start = a.planned_start;
+        s.path = {at};
+        s.path.insert(s.path.end(), a.navigation.waypoints.begin(), a.navigation.waypoints.end());
+        break;
+      case ActionKind::Land:
+        s.start = a.planned_start;
+        s.path = {at, Vec3(at.x(), at.y(), home.z())};
+        break;
+      case ActionKind::Shoot:
+        s.start = a.planned_start - a.run_up;
+        s.shot = true;
+        break;
+    }
+    segments_.push_back(s);
+    at = s.shot ? shot_pose(a.shot, mission, a.planned_start, a.shot.duration).position : s.path.back();
+    end_ = std::max(end_, s.end);
+  }
+}
+
+std::optional<Vec3> PlannedTrajectory::position(double t) const {
+  if (segments_.empty() || t < segments_.front().start || t > end_) return std::nullopt;  // on the ground
+  // The last segment started by t; before its start, hovering where the one before left the drone.
+  const auto it = std::find_if(segments_.rbegin(), segments_.rend(), [&](const Segment& s) { return s.start <= t; });
+  const Segment& s = *it;
+  if (s.shot) {
+    const double start = s.action->planned_start;
+    return shot_pose(s.action->shot, mission_, start, std::min(t, s.end) - start).position;
+  }
+  if (s.action->kind == ActionKind::Land && t >= s.end) return std::nullopt;
+  const double span = s.end - s.start;
+  return along(s.path, span > 1e-9 ? (t - s.start) / span : 1.0);
+}
+
+std::string PlannedTrajectory::action_at(double t) const {
+  std::string id;
+  for (const auto& s : segments_) {
+    if (s.start <= t) id = s.action->id;
+  }
+  return id;
+}
+
+std::vector<PlannedConflict> planned_conflicts(const Mission& mission, const std::vector<DronePlan>& plans,
+                                               double separation, double step) {
+  std::vector<PlannedTrajectory> tracks;
+  std::vector<std::string> ids;
+  double end = 0.0;
+  for (const auto& d : mission.drones) {
+    const auto plan = std::find_if(plans.begin(), plans.end(), [&](const DronePlan& p) { return p.drone_id == d.id; });
+    if (plan == plans.end() || plan->actions.empty()) continue;
+    tracks.emplace_back(*plan, mission, d.home);
+    ids.push_back(d.id);
+    end = std::max(end, tracks.back().end());
+  }
+  // Each track sampled once on a common grid; the pairs compare samples.
+  const auto samples = static_cast<std::size_t>(end / step) + 2;
+  std::vector<std::vector<std::optional<Vec3>>> at(tracks.size());
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    at[i].reserve(samples);
+    for (std::size_t k = 0; k < samples; ++k) at[i].push_back(tracks[i].position(static_cast<double>(k) * step));
+  }
+  std::vector<PlannedConflict> out;
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    for (std::size_t j = i + 1; j < tracks.size(); ++j) {
+      std::optional<PlannedConflict> open;
+      for (std::size_t k = 0; k < samples; ++k) {
+        const double t = static_cast<double>(k) * step;
+        const auto& a = at[i][k];
+        const auto& b = at[j][k];
+        const double d = a && b ? (*a - *b).norm() : separation;
+        if (d < separation) {
+          if (!open) open = PlannedConflict{ids[i], ids[j], "", "", t, t, separation, t, Vec3::Zero()};
+          open->end = t;
+          if (d <= open->min_distance) {
+            open->min_distance = d;
+            open->at = t;
+            open->where = 0.5 * (*a + *b);
+            open->first_action = tracks[i].action_at(t);
+            open->second_action = tracks[j].action_at(t);
+          }
+        } else if (open) {
+          out.push_back(*open);
+          open.reset();
+        }
+      }
+      if (open) out.push_back(*open);
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return x.at < y.at; });
+  return out;
+}
+
+std::string describe(const PlannedConflict& c) {
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "planned conflict: %s (%s) and %s (%s) come within %.1f m of each other at t~%.1f s near (%.0f, %.0f, "
+                "%.0f), closer than the separation from t~%.1f to %.1f s; collision avoidance will give way in "
+                "flight",
+                c.first.c_str(), c.first_action.c_str(), c.second.c_str(), c.second_action.c_str(), c.min_distance,
+                c.at, c.where.x(), c.where.y(), c.where.z(), c.start, c.end);
+  return buf;
+}
+
+}  // namespace cf::planner
