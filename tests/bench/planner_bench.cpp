@@ -1,7 +1,7 @@
 // Benchmark of the mission planner (run: docs/benchmarks.md): plan_mission on random missions of
 // S shots for D drones (ground/planner/tests/random_missions.hpp: 100 shots on 10 events), reporting
-// the wall time, the nodes the branch and bound visited, whether it finished (optimal) and the share of
-// shots covered.
+// the wall time, whether the branch and bound finished (optimal), the share of shots covered and the
+// planned conflicts found; 100 x 10 also without the conflict check, side by side.
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -23,19 +23,29 @@ void BM_PlanMission(benchmark::State& state) {
   }
   PlannerSettings settings;
   settings.allow_partial = true;
-  double covered = 0, optimal = 0;
+  if (state.range(2) == 0) settings.conflict_separation = 0.0;  // without the conflict check, to compare
+  double covered = 0, optimal = 0, conflicts = 0;
   for (auto _ : state) {
     auto plan = plan_mission(*load.mission, settings);
     benchmark::DoNotOptimize(plan);
     if (plan) {
       covered = static_cast<double>(plan->score.covered_shots) / shots;
       optimal = plan->optimal ? 1 : 0;
+      conflicts = static_cast<double>(plan->conflicts.size());
     }
   }
   state.counters["covered"] = covered;
   state.counters["optimal"] = optimal;
+  state.counters["conflicts"] = conflicts;
 }
-BENCHMARK(BM_PlanMission)->Args({8, 4})->Args({25, 5})->Args({50, 10})->Args({100, 10})->Unit(benchmark::kMillisecond);
+// Third argument: 1 with the plan's conflict check (the default), 0 without.
+BENCHMARK(BM_PlanMission)
+    ->Args({8, 4, 1})
+    ->Args({25, 5, 1})
+    ->Args({50, 10, 1})
+    ->Args({100, 10, 1})
+    ->Args({100, 10, 0})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace cf::planner

@@ -293,7 +293,8 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
     out.expected_end = std::max(out.expected_end, t + land);
     out.plans.push_back(plan);
   }
-  out.conflicts = planned_conflicts(mission, out.plans, settings.conflict_separation);
+  if (settings.conflict_separation > 0.0)
+    out.conflicts = planned_conflicts(mission, out.plans, settings.conflict_separation);
   for (const auto& c : out.conflicts) out.warnings.push_back(describe(c));
   return out;
 }

@@ -171,6 +171,14 @@ TEST(CollisionAvoiderLoop, EightDronesCrossingTheCentreKeepTheMinimumAndAllArriv
   EXPECT_LT(fly(starts, goals, false, 0.05, 0.1).min_separation, 1.0);
 }
 
+TEST(CollisionAvoiderLoop, TwentyDronesCrossingTheCentreKeepTheMinimumAndAllArrive) {
+  const auto starts = circle(20, 40, 0.0), goals = circle(20, 40, kPi);
+  const Flight with = fly(starts, goals, true, 0.05, 0.1);
+  std::printf("twenty: min separation %.2f m, all arrived by %.1f s\n", with.min_separation, with.last_arrival);
+  EXPECT_GE(with.min_separation, 3.0);
+  EXPECT_TRUE(with.all_arrived) << "deadlock: not every drone reached its goal in 60 s";
+}
+
 TEST(CollisionAvoiderLoop, FourCornersSwapKeepTheMinimum) {
   const auto starts = circle(4, 25, kPi / 4), goals = circle(4, 25, kPi / 4 + kPi);
   const Flight with = fly(starts, goals, true, 0.05, 0.1);

@@ -34,7 +34,7 @@ struct PlannerSettings {
   // re-planning in flight works from estimates of when running actions end, so it allows a little.
   double start_tolerance = 0.0;
   // m: planned paths and shot references closer than this at the same instant are reported as
-  // conflicts (the avoidance radius in flight: min separation 3 m + buffer 2 m)
+  // conflicts (the avoidance radius in flight: min separation 3 m + buffer 2 m); 0: no check
   double conflict_separation = 5.0;
 };
 
