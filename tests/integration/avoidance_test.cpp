@@ -19,6 +19,10 @@ struct Scenario {
   const char* speed;  // eight drones are 42 processes: slower, so 2 cores keep the control rates
   std::size_t drones;
 };
+// gtest prints the parameter in test names and messages: the scenario's name, not its bytes.
+void PrintTo(const Scenario& s, std::ostream* os) {
+  *os << s.name;
+}
 
 class AvoidanceScenario : public ::testing::TestWithParam<Scenario> {
  protected:
@@ -63,7 +67,8 @@ TEST_P(AvoidanceScenario, WithoutAvoidanceTheDronesComeCloserThanTheMinimum) {
   TempDir dir;
   const json report = fly(s, false, dir);
   ASSERT_TRUE(report["min_separation_m"].is_number());
-  EXPECT_LT(report["min_separation_m"].get<double>(), 3.0);
+  EXPECT_LT(report["min_separation_m"].get<double>(), 3.0)
+      << "at t=" << report["min_separation_time_s"] << "; shot starts skewed by " << report["event_start_skew_ms"];
   // The conflicts are still predicted and logged, as not avoided.
   ASSERT_FALSE(report["conflicts"].empty());
   EXPECT_FALSE(report["conflicts"][0]["avoided"].get<bool>());

@@ -18,6 +18,7 @@ shot_executor:
     min_confidence: 0.5
   avoidance:
     warning_timeout: 0.3      # s an enforced conflict warning counts without a newer one
+    preferred_velocity_rate: 20  # Hz (mission time) the wanted velocity goes to the avoidance
   tracking:
     kp: 1.5
     kp_z: 1.5

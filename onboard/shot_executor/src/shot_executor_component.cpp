@@ -91,6 +91,7 @@ Status ShotExecutorComponent::configure() {
   s.gimbal.max_rate = r.get<double>("shot_executor.gimbal.max_rate");
   s.gimbal.shaping_step = deg2rad(r.get<double>("shot_executor.gimbal.shaping_step_deg"));
   warning_timeout_ = r.get<double>("shot_executor.avoidance.warning_timeout");
+  preferred_period_ = 1.0 / r.get<double>("shot_executor.avoidance.preferred_velocity_rate");
   if (auto st = r.status(); !st) return st;
   executor_ = std::make_unique<ShotExecutor>(s);
 
@@ -251,7 +252,8 @@ void ShotExecutorComponent::publish(const ExecutorOutputs& out) {
     c.stamp(now);
     vehicle_command_out_->write(c);
   }
-  if (out.preferred_velocity) {
+  if (out.preferred_velocity && now - last_preferred_ >= preferred_period_ - 1e-6) {
+    last_preferred_ = now;
     msg::VelocitySetpoint sp;
     sp.drone_id(drone_id_);
     sp.seq(seq_);

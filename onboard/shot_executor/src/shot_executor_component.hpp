@@ -39,6 +39,8 @@ class ShotExecutorComponent final : public Component {
   AvoidanceCommand avoidance_;
   double avoidance_until_ = -1e9;  // mission time the latest enforced warning stops counting
   double warning_timeout_ = 0.3;
+  double preferred_period_ = 0.05;  // the avoidance's rate is enough; every receiver pays for each sample
+  double last_preferred_ = -1e9;
 
   // Reads
   std::unique_ptr<Reader<msg::ExecutorCommand>> executor_command_in_;
