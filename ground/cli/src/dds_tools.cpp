@@ -216,9 +216,12 @@ int alarm_command(const DdsOptions& o, const std::string& drone, const std::stri
   loop.every(0.05, [&] {
     // The alarm topic keeps no history: send once every scheduler heard of, and the mission controller if
     // there is one, can read it.
+    // The schedulers' statuses may come before the controller's: a controller not seen yet gets until 2 s
+    // (its status is durable and comes at 1 Hz), or the alarm would go out before its reader matched.
     const auto matched = static_cast<std::size_t>(std::max(0, alarms.matched()));
     const std::size_t readers = schedulers.size() + (controller ? 1 : 0);
-    if (!sent && !schedulers.empty() && matched >= readers && clock.now() > 0.5) {
+    const bool controller_known = controller || clock.now() > 2.0;
+    if (!sent && !schedulers.empty() && matched >= readers && controller_known && clock.now() > 0.5) {
       alarms.write(convert::to_msg(AlarmReport{kGroundSource, AlarmKind::Operator, drone, message, clock.now()}));
       sent = true;
     }
