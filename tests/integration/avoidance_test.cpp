@@ -16,7 +16,9 @@ using nlohmann::json;
 struct Scenario {
   const char* name;
   const char* mission;
-  const char* speed;  // eight drones are 42 processes: slower, so 2 cores keep the control rates
+  // Eight drones are 42 processes and take both cores at 4x as at 2x (most of it DDS: every on-board
+  // stream reaches every drone's processes), so the slower clock would only take longer.
+  const char* speed;
   std::size_t drones;
 };
 // gtest prints the parameter in test names and messages: the scenario's name, not its bytes.
