@@ -3,6 +3,7 @@
 // scenario is a real conflict. Separation is measured on the simulator's ground truth.
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -36,7 +37,11 @@ class AvoidanceScenario : public ::testing::TestWithParam<Scenario> {
                      std::string("collision_avoidance.enabled=") + (avoid ? "true" : "false")},
                     std::chrono::seconds(150));
     EXPECT_EQ(r.exit_code, 0) << r.output;
-    return json::parse(read_file(dir.file("report.json")));
+    json report = json::parse(read_file(dir.file("report.json")));
+    std::cout << s.name << (avoid ? " with" : " without") << " avoidance: min separation " << report["min_separation_m"]
+              << " m at t=" << report["min_separation_time_s"] << ", " << report["conflicts"].size()
+              << " conflict records, shot start skew " << report["event_start_skew_ms"] << " ms\n";
+    return report;
   }
 };
 

@@ -85,14 +85,16 @@ TEST(CollisionAvoider, StaysActiveForTheHoldTimeThenClears) {
 }
 
 // A closed loop on one thread: drones with the simulator's velocity response (first order, 0.3 s,
-// 4 m/s^2), each flying at 5 m/s to its goal, telemetry at 10 Hz with loss and delay, avoidance at 20 Hz.
+// 4 m/s^2), each flying at 5 m/s to its goal, telemetry every `telemetry_every` 10 ms steps (10 Hz by
+// default) with loss and delay, avoidance at 20 Hz.
 struct Flight {
   double min_separation = 1e9;
   double last_arrival = 0.0;
   bool all_arrived = false;
 };
 
-Flight fly(const std::vector<Vec3>& starts, const std::vector<Vec3>& goals, bool avoid, double loss, double delay) {
+Flight fly(const std::vector<Vec3>& starts, const std::vector<Vec3>& goals, bool avoid, double loss, double delay,
+           int telemetry_every = 10) {
   const std::size_t n = starts.size();
   std::vector<Vec3> p = starts, v(n, Vec3::Zero()), cmd(n, Vec3::Zero());
   std::vector<CollisionAvoider> avoiders(n, CollisionAvoider(AvoidanceSettings{}));
@@ -109,7 +111,7 @@ Flight fly(const std::vector<Vec3>& starts, const std::vector<Vec3>& goals, bool
   std::vector<double> arrived(n, -1.0);
   for (int k = 0; k < 6000; ++k) {
     const double t = k * dt;
-    if (k % 10 == 0) {
+    if (k % telemetry_every == 0) {
       for (std::size_t i = 0; i < n; ++i) {
         if (!lost(rng)) link.push_back({t + delay, i, {p[i], v[i], t, FlightState::FlyingAuto}});
       }
@@ -177,6 +179,15 @@ TEST(CollisionAvoiderLoop, TwentyDronesCrossingTheCentreKeepTheMinimumAndAllArri
   std::printf("twenty: min separation %.2f m, all arrived by %.1f s\n", with.min_separation, with.last_arrival);
   EXPECT_GE(with.min_separation, 3.0);
   EXPECT_TRUE(with.all_arrived) << "deadlock: not every drone reached its goal in 60 s";
+}
+
+TEST(CollisionAvoiderLoop, TelemetryAt5HzIsEnough) {
+  const Flight head_on = fly({{-30, 0, 10}, {30, 0, 10}}, {{30, 0, 10}, {-30, 0, 10}}, true, 0.05, 0.1, 20);
+  const Flight eight = fly(circle(8, 30, 0.0), circle(8, 30, kPi), true, 0.05, 0.1, 20);
+  std::printf("5 Hz: head-on %.2f m, eight %.2f m\n", head_on.min_separation, eight.min_separation);
+  EXPECT_GE(head_on.min_separation, 3.0);
+  EXPECT_GE(eight.min_separation, 3.0);
+  EXPECT_TRUE(eight.all_arrived);
 }
 
 TEST(CollisionAvoiderLoop, FourCornersSwapKeepTheMinimum) {
