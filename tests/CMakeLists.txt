@@ -4,7 +4,12 @@ add_executable(integration_tests integration/avoidance_test.cpp integration/run_
 target_compile_options(integration_tests PRIVATE ${CF_WARNINGS})
 target_link_libraries(integration_tests PRIVATE GTest::gtest_main cf_test_support nlohmann_json::nlohmann_json)
 add_dependencies(integration_tests cinefleet)
-gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS integration TIMEOUT 240)
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "-*EightConverging*"
+                     PROPERTIES LABELS integration TIMEOUT 240)
+# Eight drones are 42 processes that take both cores: alone, so neither they nor the test beside them
+# run on a starved machine (a 2-drone scenario beside them once started its shots 3.7 s apart).
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "*EightConverging*"
+                     PROPERTIES LABELS integration TIMEOUT 240 RUN_SERIAL TRUE)
 
 # Benchmarks: built with the tests, run by hand (docs/benchmarks.md), never timed in ctest.
 find_package(benchmark QUIET)
@@ -20,3 +25,18 @@ if(benchmark_FOUND)
   target_compile_options(avoidance_bench PRIVATE ${CF_WARNINGS})
   target_link_libraries(avoidance_bench PRIVATE cf_collision_avoidance_logic benchmark::benchmark)
 endif()
+
+# The link emulator (multi-host tests, issue 7): a test tool, tested on its own.
+add_library(cf_link_emulator_logic STATIC tools/link_emulator/link_model.cpp tools/link_emulator/ipv4_router.cpp)
+target_compile_options(cf_link_emulator_logic PRIVATE ${CF_WARNINGS})
+add_executable(cinefleet-link-emulator tools/link_emulator/main.cpp)
+target_compile_options(cinefleet-link-emulator PRIVATE ${CF_WARNINGS})
+target_link_libraries(cinefleet-link-emulator PRIVATE cf_link_emulator_logic CLI11::CLI11)
+cf_add_test(link_emulator_tests tools/link_emulator/link_emulator_test.cpp)
+target_link_libraries(link_emulator_tests PRIVATE cf_link_emulator_logic)
+add_executable(cinefleet-udp-probe tools/link_emulator/udp_probe.cpp)
+target_compile_options(cinefleet-udp-probe PRIVATE ${CF_WARNINGS})
+add_test(NAME LinkEmulator.BetweenTwoNetworkNamespaces
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/link_emulator/netns_test.sh ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(LinkEmulator.BetweenTwoNetworkNamespaces PROPERTIES SKIP_RETURN_CODE 77 LABELS integration
+                     TIMEOUT 120)

@@ -7,7 +7,7 @@ drones:
   - {id: alpha, home: {x: -44, y: 10}, sim: {gps_noise: 0}}
   - {id: bravo, home: {x: -10, y: -24}, sim: {gps_noise: 0}}
 events:
-  - {id: GO, expected_at: 35}
+  - {id: GO, expected_at: 45}
 shots:
   - id: along-x
     type: lateral

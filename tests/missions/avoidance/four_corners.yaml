@@ -9,7 +9,7 @@ drones:
   - {id: d3, home: {x: -28.0, y: -28.0}, sim: {gps_noise: 0}}
   - {id: d4, home: {x: 28.0, y: -28.0}, sim: {gps_noise: 0}}
 events:
-  - {id: GO, expected_at: 40}
+  - {id: GO, expected_at: 45}
 shots:
   - id: through1
     type: fly-through

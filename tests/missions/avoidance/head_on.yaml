@@ -7,7 +7,7 @@ drones:
   - {id: west, home: {x: -34, y: 0}, sim: {gps_noise: 0}}
   - {id: east, home: {x: 34, y: 0}, sim: {gps_noise: 0}}
 events:
-  - {id: GO, expected_at: 35}
+  - {id: GO, expected_at: 45}
 shots:
   - id: eastbound
     type: fly-through

@@ -1,0 +1,238 @@
+// cinefleet-link-emulator: a userspace router between network namespaces, for multi-host tests on one
+// machine (these kernels have no netem). It owns a TUN device `cf0` in each host's namespace, gives it
+// the host's address, and forwards the IPv4 packets between them through one impaired link per
+// direction: delay, jitter, loss, rate, outages. Multicast and broadcast go to every other host.
+//
+//   cinefleet-link-emulator --host ground=cfns-ground=192.0.2.1 --host drone1=cfns-d1=192.0.2.11
+//       --delay 0.05 --jitter 0.02 --loss 0.03 --rate 5e6 --control /tmp/link.ctl --stats /tmp/link.json
+//
+// Control (one line per command written to the FIFO): "down [HOST]" / "up [HOST]" take a host's link
+// (or every link) out and back. Needs root (setns, TUN).
+#include <fcntl.h>
+#include <linux/if.h>
+#include <linux/if_tun.h>
+#include <poll.h>
+#include <sched.h>
+#include <signal.h>
+#include <sys/ioctl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <queue>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "ipv4_router.hpp"
+#include "link_model.hpp"
+
+namespace {
+
+using cf::linkemu::Link;
+using cf::linkemu::LinkSettings;
+
+std::atomic<bool> g_stop{false};
+void on_signal(int) {
+  g_stop = true;
+}
+
+struct Host {
+  std::string name, netns, address;
+  int tun = -1;
+  bool out = false;  // taken down by the control FIFO
+  std::vector<cf::linkemu::Outage> outages;
+};
+
+// Opens a TUN device in `netns` (the descriptor stays bound to that namespace) and configures it.
+int open_tun_in(const std::string& netns, const std::string& address, std::string& error) {
+  const int self = ::open("/proc/self/ns/net", O_RDONLY);
+  const int target = ::open(("/var/run/netns/" + netns).c_str(), O_RDONLY);
+  if (self < 0 || target < 0 || ::setns(target, CLONE_NEWNET) != 0) {
+    error = "cannot enter network namespace " + netns + ": " + std::strerror(errno);
+    return -1;
+  }
+  const int fd = ::open("/dev/net/tun", O_RDWR | O_NONBLOCK);
+  ifreq ifr{};
+  ifr.ifr_flags = IFF_TUN | IFF_NO_PI;
+  std::strncpy(ifr.ifr_name, "cf0", IFNAMSIZ - 1);
+  if (fd < 0 || ::ioctl(fd, TUNSETIFF, &ifr) != 0) error = std::string("cannot create cf0: ") + std::strerror(errno);
+  ::setns(self, CLONE_NEWNET);
+  ::close(self);
+  ::close(target);
+  if (!error.empty()) return -1;
+  const std::string ip = "ip -n " + netns + " ";
+  for (const std::string& cmd : {ip + "addr add " + address + "/24 dev cf0", ip + "link set cf0 multicast on",
+                                 ip + "link set cf0 up", ip + "link set lo up", ip + "route add 224.0.0.0/4 dev cf0"}) {
+    if (std::system((cmd + " 2>/dev/null").c_str()) != 0 && cmd.find("route") == std::string::npos) {
+      error = "failed: " + cmd;
+      return -1;
+    }
+  }
+  return fd;
+}
+
+struct Delivery {
+  double time;
+  std::uint64_t seq;
+  std::size_t to;
+  std::vector<std::uint8_t> packet;
+  bool operator>(const Delivery& o) const { return time != o.time ? time > o.time : seq > o.seq; }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app("Emulates a lossy, late radio link between network namespaces (TUN, userspace)",
+               "cinefleet-link-emulator");
+  std::vector<std::string> host_args, outage_args;
+  LinkSettings link;
+  std::string control, stats_file;
+  std::uint64_t seed = 1;
+  app.add_option("--host", host_args, "NAME=NETNS=ADDRESS (repeat; 2 or more)")->required();
+  app.add_option("--delay", link.delay, "one-way delay, s")->default_val(0.0);
+  app.add_option("--jitter", link.jitter, "uniform +- jitter, s")->default_val(0.0);
+  app.add_option("--loss", link.loss, "share of packets lost, per direction")
+      ->default_val(0.0)
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--rate", link.rate_bps, "bit/s per direction, 0 unlimited")->default_val(0.0);
+  app.add_option("--outage", outage_args, "[HOST@]START+DURATION: a link out, s after start (repeat)");
+  app.add_option("--control", control, "FIFO to create and read \"down [HOST]\" / \"up [HOST]\" from");
+  app.add_option("--stats", stats_file, "write per-host counters (JSON) here on exit");
+  app.add_option("--seed", seed, "random seed")->default_val(1);
+  CLI11_PARSE(app, argc, argv);
+
+  std::vector<Host> hosts;
+  cf::linkemu::Ipv4Router router;
+  for (const auto& a : host_args) {
+    const auto p1 = a.find('='), p2 = a.find('=', p1 + 1);
+    const auto address = p2 == std::string::npos ? std::nullopt : cf::linkemu::parse_ipv4(a.substr(p2 + 1));
+    if (!address) {
+      std::cerr << "--host " << a << ": expected NAME=NETNS=ADDRESS\n";
+      return 2;
+    }
+    router.add_host(hosts.size(), *address);
+    Host h;
+    h.name = a.substr(0, p1);
+    h.netns = a.substr(p1 + 1, p2 - p1 - 1);
+    h.address = a.substr(p2 + 1);
+    hosts.push_back(h);
+  }
+  for (const auto& o : outage_args) {
+    const auto at = o.find('@'), plus = o.find('+');
+    if (plus == std::string::npos) {
+      std::cerr << "--outage " << o << ": expected [HOST@]START+DURATION\n";
+      return 2;
+    }
+    const std::string who = at == std::string::npos ? "" : o.substr(0, at);
+    const double start = std::stod(o.substr(at == std::string::npos ? 0 : at + 1));
+    const cf::linkemu::Outage out{start, start + std::stod(o.substr(plus + 1))};
+    for (auto& h : hosts) {
+      if (who.empty() || h.name == who) h.outages.push_back(out);
+    }
+  }
+  for (auto& h : hosts) {
+    std::string error;
+    h.tun = open_tun_in(h.netns, h.address, error);
+    if (h.tun < 0) {
+      std::cerr << "cinefleet-link-emulator: " << h.name << ": " << error << "\n";
+      return 1;
+    }
+  }
+  // One link per direction, each with its own random stream.
+  std::vector<std::vector<Link>> links(hosts.size());
+  for (std::size_t i = 0; i < hosts.size(); ++i) {
+    for (std::size_t j = 0; j < hosts.size(); ++j) links[i].emplace_back(link, seed * 1000 + i * 31 + j);
+  }
+  int control_fd = -1;
+  if (!control.empty()) {
+    ::unlink(control.c_str());
+    ::mkfifo(control.c_str(), 0600);
+    control_fd = ::open(control.c_str(), O_RDWR | O_NONBLOCK);  // RDWR: no EOF when a writer closes
+  }
+  signal(SIGINT, on_signal);
+  signal(SIGTERM, on_signal);
+  std::cout << "link emulator up: " << hosts.size() << " hosts" << std::endl;
+
+  const auto t0 = std::chrono::steady_clock::now();
+  auto now = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  std::priority_queue<Delivery, std::vector<Delivery>, std::greater<>> pending;
+  std::uint64_t seq = 0, unroutable = 0;
+  std::vector<std::uint64_t> sent_bytes(hosts.size(), 0);  // read from each host's TUN, once per packet
+  std::vector<pollfd> fds;
+  for (const auto& h : hosts) fds.push_back({h.tun, POLLIN, 0});
+  if (control_fd >= 0) fds.push_back({control_fd, POLLIN, 0});
+  std::vector<std::uint8_t> buf(65536);
+  std::string control_line;
+  while (!g_stop) {
+    const double wait = pending.empty() ? 0.1 : std::max(0.0, pending.top().time - now());
+    const timespec ts{static_cast<time_t>(wait),
+                      static_cast<long>((wait - static_cast<double>(static_cast<time_t>(wait))) * 1e9)};
+    ::ppoll(fds.data(), fds.size(), &ts, nullptr);
+    for (std::size_t i = 0; i < hosts.size(); ++i) {
+      if ((fds[i].revents & POLLIN) == 0) continue;
+      for (;;) {
+        const ssize_t n = ::read(hosts[i].tun, buf.data(), buf.size());
+        if (n <= 0) break;
+        const double t = now();
+        const auto size = static_cast<std::size_t>(n);
+        sent_bytes[i] += size;
+        const auto to = router.targets(i, buf.data(), size);
+        if (to.empty()) ++unroutable;
+        for (const std::size_t j : to) {
+          const bool out = hosts[i].out || hosts[j].out || cf::linkemu::in_outage(hosts[i].outages, t) ||
+                           cf::linkemu::in_outage(hosts[j].outages, t);
+          if (const auto at = links[i][j].offer(t, size, out)) {
+            pending.push({*at, seq++, j, std::vector<std::uint8_t>(buf.begin(), buf.begin() + n)});
+          }
+        }
+      }
+    }
+    if (control_fd >= 0 && (fds.back().revents & POLLIN) != 0) {
+      char c[256];
+      for (ssize_t n; (n = ::read(control_fd, c, sizeof c)) > 0;) control_line.append(c, static_cast<std::size_t>(n));
+      for (auto nl = control_line.find('\n'); nl != std::string::npos; nl = control_line.find('\n')) {
+        std::istringstream cmd(control_line.substr(0, nl));
+        control_line.erase(0, nl + 1);
+        std::string verb, who;
+        cmd >> verb >> who;
+        for (auto& h : hosts) {
+          if (who.empty() || h.name == who) h.out = verb == "down";
+        }
+        std::cout << "t=" << now() << " s: " << verb << " " << (who.empty() ? "every link" : who) << std::endl;
+      }
+    }
+    const double t = now();
+    while (!pending.empty() && pending.top().time <= t) {
+      const Delivery& d = pending.top();
+      (void)!::write(hosts[d.to].tun, d.packet.data(), d.packet.size());
+      pending.pop();
+    }
+  }
+  if (!stats_file.empty()) {
+    std::ofstream out(stats_file);
+    const double elapsed = now();
+    out << "{\"seconds\": " << elapsed << ", \"unroutable\": " << unroutable << ", \"hosts\": {";
+    for (std::size_t i = 0; i < hosts.size(); ++i) {
+      std::uint64_t received = 0, lost = 0, lost_outage = 0, lost_queue = 0;
+      const std::uint64_t sent = sent_bytes[i];
+      for (std::size_t j = 0; j < hosts.size(); ++j) {
+        received += links[j][i].stats().delivered_bytes;
+        lost += links[i][j].stats().lost;
+        lost_outage += links[i][j].stats().lost_outage;
+        lost_queue += links[i][j].stats().lost_queue;
+      }
+      out << (i ? ", " : "") << "\"" << hosts[i].name << "\": {\"sent_bytes\": " << sent
+          << ", \"received_bytes\": " << received << ", \"lost\": " << lost << ", \"lost_outage\": " << lost_outage
+          << ", \"lost_queue\": " << lost_queue << "}";
+    }
+    out << "}}\n";
+  }
+  if (!control.empty()) ::unlink(control.c_str());
+  return 0;
+}
