@@ -12,7 +12,6 @@ packages=(
   libfcl-dev                          # collision checks of planned paths against no-fly zones
   libopencv-imgproc-dev libopencv-imgcodecs-dev   # report picture (and the camera image later)
   libgtest-dev libgmock-dev libbenchmark-dev
-  iproute2                            # network namespaces of the multi-host tests (ip netns)
 )
 missing=()
 for p in "${packages[@]}"; do

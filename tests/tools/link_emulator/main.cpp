@@ -8,13 +8,17 @@
 //
 // Control (one line per command written to the FIFO): "down [HOST]" / "up [HOST]" take a host's link
 // (or every link) out and back. Needs root (setns, TUN).
+#include <arpa/inet.h>
 #include <fcntl.h>
 #include <linux/if.h>
 #include <linux/if_tun.h>
+#include <net/route.h>
+#include <netinet/in.h>
 #include <poll.h>
 #include <sched.h>
 #include <signal.h>
 #include <sys/ioctl.h>
+#include <sys/socket.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -49,32 +53,74 @@ struct Host {
   std::vector<cf::linkemu::Outage> outages;
 };
 
+// Sets an interface's flags from inside the current namespace (no `ip`: it remounts /sys, which a
+// chroot may not allow).
+bool set_up(int sock, const char* name, short extra, std::string& error) {
+  ifreq ifr{};
+  std::strncpy(ifr.ifr_name, name, IFNAMSIZ - 1);
+  bool ok = ::ioctl(sock, SIOCGIFFLAGS, &ifr) == 0;
+  ifr.ifr_flags = static_cast<short>(ifr.ifr_flags | IFF_UP | extra);
+  ok = ok && ::ioctl(sock, SIOCSIFFLAGS, &ifr) == 0;
+  if (!ok) error = std::string("cannot bring ") + name + " up: " + std::strerror(errno);
+  return ok;
+}
+
+bool configure(const std::string& address, std::string& error) {
+  const int sock = ::socket(AF_INET, SOCK_DGRAM, 0);
+  ifreq ifr{};
+  std::strncpy(ifr.ifr_name, "cf0", IFNAMSIZ - 1);
+  auto* in = reinterpret_cast<sockaddr_in*>(&ifr.ifr_addr);
+  in->sin_family = AF_INET;
+  ::inet_pton(AF_INET, address.c_str(), &in->sin_addr);
+  bool ok = ::ioctl(sock, SIOCSIFADDR, &ifr) == 0;
+  ::inet_pton(AF_INET, "255.255.255.0", &in->sin_addr);
+  ok = ok && ::ioctl(sock, SIOCSIFNETMASK, &ifr) == 0;
+  if (!ok) error = "cannot give cf0 the address " + address + ": " + std::strerror(errno);
+  ok = ok && set_up(sock, "cf0", IFF_MULTICAST, error) && set_up(sock, "lo", 0, error);
+  if (ok) {
+    // Multicast (DDS discovery) out through cf0.
+    rtentry route{};
+    auto* dst = reinterpret_cast<sockaddr_in*>(&route.rt_dst);
+    auto* mask = reinterpret_cast<sockaddr_in*>(&route.rt_genmask);
+    dst->sin_family = mask->sin_family = AF_INET;
+    ::inet_pton(AF_INET, "224.0.0.0", &dst->sin_addr);
+    ::inet_pton(AF_INET, "240.0.0.0", &mask->sin_addr);
+    route.rt_flags = RTF_UP;
+    char dev[] = "cf0";
+    route.rt_dev = dev;
+    if (::ioctl(sock, SIOCADDRT, &route) != 0 && errno != EEXIST) {
+      error = std::string("cannot route multicast through cf0: ") + std::strerror(errno);
+      ok = false;
+    }
+  }
+  ::close(sock);
+  return ok;
+}
+
 // Opens a TUN device in `netns` (the descriptor stays bound to that namespace) and configures it.
 int open_tun_in(const std::string& netns, const std::string& address, std::string& error) {
   const int self = ::open("/proc/self/ns/net", O_RDONLY);
-  const int target = ::open(("/var/run/netns/" + netns).c_str(), O_RDONLY);
+  // A name made by `ip netns add`, or a path such as /proc/PID/ns/net (no mount needed).
+  const std::string path = netns.rfind('/', 0) == 0 ? netns : "/var/run/netns/" + netns;
+  const int target = ::open(path.c_str(), O_RDONLY);
   if (self < 0 || target < 0 || ::setns(target, CLONE_NEWNET) != 0) {
     error = "cannot enter network namespace " + netns + ": " + std::strerror(errno);
     return -1;
   }
-  const int fd = ::open("/dev/net/tun", O_RDWR | O_NONBLOCK);
+  int fd = ::open("/dev/net/tun", O_RDWR | O_NONBLOCK);
   ifreq ifr{};
   ifr.ifr_flags = IFF_TUN | IFF_NO_PI;
   std::strncpy(ifr.ifr_name, "cf0", IFNAMSIZ - 1);
-  if (fd < 0 || ::ioctl(fd, TUNSETIFF, &ifr) != 0) error = std::string("cannot create cf0: ") + std::strerror(errno);
+  if (fd < 0 || ::ioctl(fd, TUNSETIFF, &ifr) != 0) {
+    error = std::string("cannot create cf0 (/dev/net/tun): ") + std::strerror(errno);
+  } else if (!configure(address, error)) {
+    ::close(fd);
+    fd = -1;
+  }
   ::setns(self, CLONE_NEWNET);
   ::close(self);
   ::close(target);
-  if (!error.empty()) return -1;
-  const std::string ip = "ip -n " + netns + " ";
-  for (const std::string& cmd : {ip + "addr add " + address + "/24 dev cf0", ip + "link set cf0 multicast on",
-                                 ip + "link set cf0 up", ip + "link set lo up", ip + "route add 224.0.0.0/4 dev cf0"}) {
-    if (std::system((cmd + " 2>/dev/null").c_str()) != 0 && cmd.find("route") == std::string::npos) {
-      error = "failed: " + cmd;
-      return -1;
-    }
-  }
-  return fd;
+  return error.empty() ? fd : -1;
 }
 
 struct Delivery {
@@ -94,7 +140,9 @@ int main(int argc, char** argv) {
   LinkSettings link;
   std::string control, stats_file;
   std::uint64_t seed = 1;
-  app.add_option("--host", host_args, "NAME=NETNS=ADDRESS (repeat; 2 or more)")->required();
+  app.add_option("--host", host_args,
+                 "NAME=NETNS=ADDRESS (repeat; 2 or more); NETNS: an `ip netns` name or a path like /proc/PID/ns/net")
+      ->required();
   app.add_option("--delay", link.delay, "one-way delay, s")->default_val(0.0);
   app.add_option("--jitter", link.jitter, "uniform +- jitter, s")->default_val(0.0);
   app.add_option("--loss", link.loss, "share of packets lost, per direction")

@@ -1,22 +1,36 @@
 #!/usr/bin/env bash
 # The link emulator between two network namespaces: round trip = 2 x delay, loss, and an outage from
-# the control FIFO. Needs root and `ip netns`; exits 77 (ctest: skipped) with the reason otherwise.
+# the control FIFO. Needs root, unshare and nsenter (util-linux); exits 77 (ctest: skipped) with the
+# reason otherwise.
 # Usage: netns_test.sh BIN_DIR
 set -euo pipefail
 bin=$1
 if [[ $(id -u) != 0 ]]; then echo "SKIP: needs root (network namespaces, TUN)"; exit 77; fi
-a=cfe$$a b=cfe$$b
-if ! ip netns add "$a" 2>/dev/null; then echo "SKIP: cannot create network namespaces here"; exit 77; fi
-ip netns add "$b"
+# Each host is the network namespace of a process that only waits (`unshare --net`): no `ip netns`
+# mount is left behind, and the namespace goes when the process does.
 dir=$(mktemp -d)
+holders=()
 emu=
 cleanup() {
   [[ -n $emu ]] && kill "$emu" 2>/dev/null && wait "$emu" 2>/dev/null || true
-  ip netns del "$a" 2>/dev/null || true
-  ip netns del "$b" 2>/dev/null || true
+  for p in "${holders[@]}"; do kill "$p" 2>/dev/null || true; done
   rm -rf "$dir"
 }
 trap cleanup EXIT
+new_ns() {  # -> sets ns to /proc/PID/ns/net of a new namespace
+  unshare --net sleep 600 &
+  holders+=($!)
+  ns=/proc/$!/ns/net
+  for _ in $(seq 50); do [[ $(readlink "$ns" 2>/dev/null) != $(readlink /proc/self/ns/net) ]] && return 0; sleep 0.02; done
+  return 1
+}
+if ! new_ns 2>/dev/null; then echo "SKIP: cannot create network namespaces here (unshare --net)"; exit 77; fi
+a=$ns
+new_ns
+b=$ns
+in_ns() { local ns=$1; shift; nsenter "--net=$ns" "$@"; }
+if ! in_ns "$a" true 2>/dev/null; then echo "SKIP: cannot enter a network namespace (nsenter)"; exit 77; fi
+if [[ ! -c /dev/net/tun ]]; then echo "SKIP: no /dev/net/tun"; exit 77; fi
 fail() { echo "FAIL: $*"; exit 1; }
 
 start() {  # extra emulator options...
@@ -28,10 +42,10 @@ start() {  # extra emulator options...
   cat "$dir/emu.log"; fail "the emulator did not come up"
 }
 probe() {  # count interval -> "sent N received M rtt_median_ms X rtt_max_ms Y"
-  ip netns exec "$b" "$bin/cinefleet-udp-probe" echo 7400 "$(awk -v n="$1" -v i="$2" 'BEGIN { print n * i + 2 }')" &
+  in_ns "$b" "$bin/cinefleet-udp-probe" echo 7400 "$(awk -v n="$1" -v i="$2" 'BEGIN { print n * i + 2 }')" &
   local echo_pid=$!
   sleep 0.3
-  ip netns exec "$a" "$bin/cinefleet-udp-probe" ping 192.0.2.2 7400 "$1" "$2"
+  in_ns "$a" "$bin/cinefleet-udp-probe" ping 192.0.2.2 7400 "$1" "$2"
   wait "$echo_pid"
 }
 field() { awk -v k="$2" '{for (i = 1; i < NF; i++) if ($i == k) print $(i + 1)}' <<<"$1"; }
