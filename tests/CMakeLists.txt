@@ -4,8 +4,14 @@ add_executable(integration_tests integration/avoidance_test.cpp integration/run_
 target_compile_options(integration_tests PRIVATE ${CF_WARNINGS})
 target_link_libraries(integration_tests PRIVATE GTest::gtest_main cf_test_support nlohmann_json::nlohmann_json)
 add_dependencies(integration_tests cinefleet)
-gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "-*EightConverging*"
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30
+                     TEST_FILTER "-*EightConverging*:Missions/PaperMission.*:VisionAgainstGps.*"
                      PROPERTIES LABELS integration TIMEOUT 240)
+# The paper's missions (regatta renders and searches camera images) and the vision test never run beside
+# each other: two camera pipelines on 2 cores once kept regatta's boats in the central third only 79 %
+# of the time (100 % alone).
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "Missions/PaperMission.*:VisionAgainstGps.*"
+                     PROPERTIES LABELS integration TIMEOUT 240 RESOURCE_LOCK camera_pipelines)
 # Eight drones are 42 processes that take both cores: alone, so neither they nor the test beside them
 # run on a starved machine (a 2-drone scenario beside them once started its shots 3.7 s apart).
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "*EightConverging*"

@@ -6,21 +6,6 @@
 #include "cf/planner/planner.hpp"
 
 namespace cf::planner {
-namespace {
-
-Vec3 along(const std::vector<Vec3>& path, double fraction) {
-  double length = 0.0;
-  for (std::size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
-  double left = std::clamp(fraction, 0.0, 1.0) * length;
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    const double leg = (path[i] - path[i - 1]).norm();
-    if (left <= leg && leg > 1e-9) return path[i - 1] + (path[i] - path[i - 1]) * (left / leg);
-    left -= leg;
-  }
-  return path.back();
-}
-
-}  // namespace
 
 PlannedTrajectory::PlannedTrajectory(const DronePlan& plan, const Mission& mission, const Vec3& home)
     : mission_(mission) {
@@ -33,17 +18,20 @@ PlannedTrajectory::PlannedTrajectory(const DronePlan& plan, const Mission& missi
       case ActionKind::TakeOff: {
         const double z = a.navigation.waypoints.empty() ? at.z() + 10.0 : a.navigation.waypoints.back().z();
         s.start = a.planned_start;
-        s.path = {at, Vec3(at.x(), at.y(), z)};
+        s.path = Rail({at, Vec3(at.x(), at.y(), z)});
         break;
       }
       case ActionKind::GoTo:
         s.start = a.planned_start;
-        s.path = {at};
-        s.path.insert(s.path.end(), a.navigation.waypoints.begin(), a.navigation.waypoints.end());
-        break;
+        {
+          std::vector<Vec3> points{at};
+          points.insert(points.end(), a.navigation.waypoints.begin(), a.navigation.waypoints.end());
+          s.path = Rail(points);
+          break;
+        }
       case ActionKind::Land:
         s.start = a.planned_start;
-        s.path = {at, Vec3(at.x(), at.y(), home.z())};
+        s.path = Rail({at, Vec3(at.x(), at.y(), home.z())});
         break;
       case ActionKind::Shoot:
         s.start = a.planned_start - a.run_up;
@@ -51,7 +39,8 @@ PlannedTrajectory::PlannedTrajectory(const DronePlan& plan, const Mission& missi
         break;
     }
     segments_.push_back(s);
-    at = s.shot ? shot_pose(a.shot, mission, a.planned_start, a.shot.duration).position : s.path.back();
+    at = s.shot ? shot_pose(a.shot, mission, a.planned_start, a.shot.duration).position
+                : s.path.point_at(s.path.length());
     end_ = std::max(end_, s.end);
   }
 }
@@ -67,7 +56,8 @@ std::optional<Vec3> PlannedTrajectory::position(double t) const {
   }
   if (s.action->kind == ActionKind::Land && t >= s.end) return std::nullopt;
   const double span = s.end - s.start;
-  return along(s.path, span > 1e-9 ? (t - s.start) / span : 1.0);
+  const double fraction = span > 1e-9 ? std::clamp((t - s.start) / span, 0.0, 1.0) : 1.0;
+  return s.path.point_at(fraction * s.path.length());
 }
 
 std::string PlannedTrajectory::action_at(double t) const {

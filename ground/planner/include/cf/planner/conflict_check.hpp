@@ -9,6 +9,7 @@
 
 #include "cf/common/mission.hpp"
 #include "cf/common/plan.hpp"
+#include "cf/common/rail.hpp"
 
 namespace cf::planner {
 
@@ -25,8 +26,8 @@ class PlannedTrajectory {
   struct Segment {
     double start = 0.0, end = 0.0;
     const PlannedAction* action = nullptr;
-    std::vector<Vec3> path;  // go-to, take-off, land: flown over [start, end] at constant speed
-    bool shot = false;       // shoot: the predicted reference from start (run-up included)
+    Rail path{{}};      // go-to, take-off, land: flown over [start, end] at constant speed
+    bool shot = false;  // shoot: the predicted reference from start (run-up included)
   };
   const Mission& mission_;
   std::vector<Segment> segments_;
