@@ -291,6 +291,15 @@ std::string check(const msg::Alarm& a) {
   return {};
 }
 
+std::string check(const msg::ConflictWarning& w) {
+  if (w.drone_id().empty()) return "conflict warning without a drone";
+  const auto& v = w.avoidance_velocity();
+  const bool finite = std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()) &&
+                      std::isfinite(w.stamp()) && std::isfinite(w.distance()) && std::isfinite(w.closest_distance()) &&
+                      std::isfinite(w.time_to_closest());
+  return finite ? std::string() : "non-finite conflict warning from " + w.drone_id();
+}
+
 msg::ActionStatus to_msg(const ActionReport& a, std::uint32_t plan_revision, double stamp) {
   msg::ActionStatus m;
   m.drone_id(a.drone);

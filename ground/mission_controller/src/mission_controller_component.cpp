@@ -66,10 +66,7 @@ Status MissionControllerComponent::configure() {
       [this](const msg::ConflictWarning& w) {
         conflicts_.on_warning(w.drone_id(), w.other_drone(), w.active(), w.enforced(), w.distance(), w.stamp());
       },
-      [](const msg::ConflictWarning& w) {
-        return std::isfinite(w.stamp()) && std::isfinite(w.distance()) ? std::string()
-                                                                       : "non-finite warning from " + w.drone_id();
-      });
+      [](const msg::ConflictWarning& w) { return convert::check(w); });
   plan_out_ = std::make_unique<Writer<msg::Plan>>(p, topics::plan);
   event_out_ = std::make_unique<Writer<msg::Event>>(p, topics::event);
   mission_status_out_ = std::make_unique<Writer<msg::MissionStatus>>(p, topics::mission_status);

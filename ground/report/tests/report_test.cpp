@@ -63,11 +63,16 @@ TEST(ShotMetrics, PointingErrorBySecondShowsWhenTheCameraWasOff) {
   EXPECT_NEAR(m.pointing_error_by_second_deg[5], 0.0, 1e-6);
 }
 
-TEST(MinSeparation, OnlyAirborneDronesCount) {
+Mission drones_a_and_b() {
   Mission m;
   m.drones.resize(2);
   m.drones[0].id = "a";
   m.drones[1].id = "b";
+  return m;
+}
+
+TEST(MinSeparation, OnlyAirborneDronesCount) {
+  const Mission m = drones_a_and_b();
   Truth truth;
   for (double t = 0; t < 3; t += 1) {
     DroneSample a, b;
@@ -85,10 +90,7 @@ TEST(MinSeparation, OnlyAirborneDronesCount) {
 TEST(ConflictReport, AddsTheTrueClosestDistanceAndTheShotTimeFlownUnderAvoidance) {
   // Arrange: a and b pass each other on parallel lines 4 m apart, closest at t = 10; the log has their
   // conflict from 8 to 11 s; a's shot runs 5-20 s, b's 10.5-30 s.
-  Mission m;
-  m.drones.resize(2);
-  m.drones[0].id = "a";
-  m.drones[1].id = "b";
+  const Mission m = drones_a_and_b();
   Truth truth;
   for (double t = 0; t <= 20; t += 0.5) {
     DroneSample a, b;

@@ -165,14 +165,9 @@ Status ShotExecutorComponent::configure() {
       });
   conflict_warning_in_ = std::make_unique<Reader<msg::ConflictWarning>>(
       p, topics::conflict_warning, loop, [this](const msg::ConflictWarning& w) { on_warning(w); },
-      ReaderOptions<msg::ConflictWarning>{
-          [](const msg::ConflictWarning& w) {
-            const auto& v = w.avoidance_velocity();
-            return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()) && std::isfinite(w.stamp())
-                       ? std::string()
-                       : "non-finite avoidance velocity from " + w.drone_id();
-          },
-          [this](const msg::ConflictWarning& w) { return w.drone_id() == drone_id_; }, false});
+      ReaderOptions<msg::ConflictWarning>{[](const auto& w) { return convert::check(w); },
+                                          [this](const msg::ConflictWarning& w) { return w.drone_id() == drone_id_; },
+                                          false});
   preferred_velocity_out_ = std::make_unique<Writer<msg::VelocitySetpoint>>(p, topics::preferred_velocity);
   vehicle_command_out_ = std::make_unique<Writer<msg::VehicleCommand>>(p, topics::vehicle_command);
   velocity_setpoint_out_ = std::make_unique<Writer<msg::VelocitySetpoint>>(p, topics::velocity_setpoint);

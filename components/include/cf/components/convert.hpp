@@ -56,5 +56,6 @@ std::string check(const msg::GimbalCommand& c);
 std::string check(const msg::GimbalState& s);
 std::string check(const msg::ExecutorCommand& c);
 std::string check(const msg::Alarm& a);
+std::string check(const msg::ConflictWarning& w);
 
 }  // namespace cf::convert
