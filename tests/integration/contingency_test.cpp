@@ -18,11 +18,14 @@ namespace {
 using nlohmann::json;
 
 constexpr double kSpeed = 8.0;
+// "tower" runs from GO (t=55 s, 20 s after drone1 is planned to be over the tower: slack for a loaded
+// machine, where the processes come up late on the mission clock) to t=80 s; faults strike at t=65 s.
+constexpr double kFaultAt = 65.0;
 
 // The fault test mission with drone1's fault replaced (empty: none).
 std::string mission_with_fault(const std::string& fault) {
   std::string text = read_file(source("tests/missions/contingency_battery.yaml"));
-  const std::string battery = "sim: {faults: [{at: 50, battery: 0.10}]}";
+  const std::string battery = "sim: {faults: [{at: 65, battery: 0.10}]}";
   const auto at = text.find(battery);
   if (at == std::string::npos) return {};
   text.replace(at, battery.size(), fault.empty() ? "sim: {}" : "sim: {faults: [" + fault + "]}");
@@ -104,7 +107,7 @@ bool at_mission_time(int domain, double t, const std::function<void(const std::v
 }
 
 TEST(Contingency, BatteryDropMidShotLandsAtTheNearestSiteRoundTheZoneAndTheOtherDroneTakesItsShot) {
-  // Arrange: at t=50 s drone1's charge drops to 10 %, under the 15 % threshold.
+  // Arrange: at t=65 s drone1's charge drops to 10 %, under the 15 % threshold.
   TempDir dir;
   // Act
   const auto r = run(source("tests/missions/contingency_battery.yaml"), dir, unique_domain_id());
@@ -115,8 +118,8 @@ TEST(Contingency, BatteryDropMidShotLandsAtTheNearestSiteRoundTheZoneAndTheOther
   ASSERT_NE(alarm, nullptr) << report["contingencies"].dump(1);
   const double raised = (*alarm)["time"];
   std::cout << "low battery raised at t=" << raised << " s: " << (*alarm)["message"] << "\n";
-  EXPECT_GE(raised, 50.0);
-  EXPECT_LT(raised, 50.0 + 0.5 * kSpeed);  // within half a wall second
+  EXPECT_GE(raised, kFaultAt);
+  EXPECT_LT(raised, kFaultAt + 0.5 * kSpeed);  // within half a wall second
   EXPECT_NE((*alarm)["message"].get<std::string>().find("landing site 1 (60, -55)"), std::string::npos);
   expect_the_fleet_recovered(report, raised);
   // It landed on the bank, 55 m south, and never came within 2 m of the audience zone in between
@@ -135,7 +138,7 @@ TEST(Contingency, BatteryDropMidShotLandsAtTheNearestSiteRoundTheZoneAndTheOther
 TEST(Contingency, GpsLossLandsWhereTheDroneIsAndTheOtherDroneTakesItsShot) {
   TempDir dir;
   const std::string mission = dir.file("gps_loss.yaml");
-  write_file(mission, mission_with_fault("{at: 50, gps_loss: 1000}"));
+  write_file(mission, mission_with_fault("{at: 65, gps_loss: 1000}"));
   const auto r = run(mission, dir, unique_domain_id());
   ASSERT_NE(r.exit_code, -1) << r.output;
   const json report = json::parse(read_file(dir.file("out/report.json")));
@@ -143,8 +146,8 @@ TEST(Contingency, GpsLossLandsWhereTheDroneIsAndTheOtherDroneTakesItsShot) {
   ASSERT_NE(alarm, nullptr) << report["contingencies"].dump(1);
   const double raised = (*alarm)["time"];
   std::cout << "GPS loss raised at t=" << raised << " s: " << (*alarm)["message"] << "\n";
-  EXPECT_GE(raised, 50.9);  // 1 s after the last state with a fix (50 Hz, just before t=50)
-  EXPECT_LT(raised, 51.0 + 0.5 * kSpeed);
+  EXPECT_GE(raised, kFaultAt + 0.9);  // 1 s after the last state with a fix (50 Hz, just before the fault)
+  EXPECT_LT(raised, kFaultAt + 1.0 + 0.5 * kSpeed);
   EXPECT_NE((*alarm)["message"].get<std::string>().find("landing where it is"), std::string::npos);
   expect_the_fleet_recovered(report, raised);
   // Straight down from its shot pose over the tower (60, 0): within 3 m of it.
@@ -178,9 +181,9 @@ struct BackgroundRun {
 TEST(Contingency, ADroneStackKilledMidShotIsNoticedWithinTwoSecondsAndItsShotReplanned) {
   // Arrange
   BackgroundRun r;
-  // Act: SIGKILL every process of drone1's stack at mission time 48 s, in the middle of "tower".
+  // Act: SIGKILL every process of drone1's stack at mission time 63 s, in the middle of "tower".
   double killed_at = -1.0;
-  const bool found = at_mission_time(r.domain, 48.0, [&](const std::vector<ProcessInfo>& stack, double t) {
+  const bool found = at_mission_time(r.domain, kFaultAt - 2.0, [&](const std::vector<ProcessInfo>& stack, double t) {
     for (const auto& p : stack) kill(p.pid, SIGKILL);
     killed_at = t;
   });
@@ -202,9 +205,9 @@ TEST(Contingency, ADroneStackKilledMidShotIsNoticedWithinTwoSecondsAndItsShotRep
 TEST(Contingency, TheDirectorsAlarmLandsTheDroneItNamesAndItsShotIsReplanned) {
   // Arrange
   BackgroundRun r;
-  // Act: at mission time 45 s, in the middle of "tower", the director lands drone1.
+  // Act: at mission time 60 s, in the middle of "tower", the director lands drone1.
   ProcessResult alarm;
-  const bool reached = at_mission_time(r.domain, 45.0, [&](const std::vector<ProcessInfo>&, double) {
+  const bool reached = at_mission_time(r.domain, kFaultAt - 5.0, [&](const std::vector<ProcessInfo>&, double) {
     alarm = run_process({bin("cinefleet"), "alarm", "drone1", "--message", "director's abort", "--timeout", "10",
                          "--domain", std::to_string(r.domain)},
                         std::chrono::seconds(20));
@@ -227,17 +230,17 @@ TEST(Contingency, TheDirectorsAlarmLandsTheDroneItNamesAndItsShotIsReplanned) {
 }
 
 TEST(Contingency, AKilledStackThatIsStartedAgainRejoinsAndLands) {
-  // Arrange: drone1's stack is SIGKILLed at t=48 s as above ...
+  // Arrange: drone1's stack is SIGKILLed at t=63 s as above ...
   BackgroundRun r;
   std::vector<ProcessInfo> stack;
-  const bool killed = at_mission_time(r.domain, 48.0, [&](const std::vector<ProcessInfo>& s, double) {
+  const bool killed = at_mission_time(r.domain, kFaultAt - 2.0, [&](const std::vector<ProcessInfo>& s, double) {
     stack = s;
     for (const auto& p : stack) kill(p.pid, SIGKILL);
   });
   // Act: ... and started again, the same commands, 3 s (wall) later: after the ground gave it up.
   std::vector<int> restarted;
   if (killed) {
-    wait_until([&] { return mission_time_of(stack[0]) >= 48.0 + 3.0 * kSpeed; }, std::chrono::seconds(10));
+    wait_until([&] { return mission_time_of(stack[0]) >= kFaultAt - 2.0 + 3.0 * kSpeed; }, std::chrono::seconds(10));
     for (const auto& p : stack) {
       restarted.push_back(start_process(p.argv, r.dir.file("restarted-" + std::to_string(p.pid) + ".log")));
     }

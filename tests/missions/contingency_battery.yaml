@@ -11,10 +11,10 @@ map:
   landing_sites:
     - {id: bank, position: {x: 60, y: -55}}
 drones:
-  - {id: drone1, home: {x: -60, y: 0}, sim: {faults: [{at: 50, battery: 0.10}]}}
+  - {id: drone1, home: {x: -60, y: 0}, sim: {faults: [{at: 65, battery: 0.10}]}}
   - {id: drone2, home: {x: -60, y: 10}}
 events:
-  - {id: GO, expected_at: 40}
+  - {id: GO, expected_at: 55}
   - {id: FINISH, expected_at: 115}
 shots:
   - {id: tower, type: static, start: {event: GO}, duration: 25, drone: drone1,
