@@ -34,11 +34,31 @@ Result<std::unique_ptr<Participant>> Participant::create(const Options& options)
                                                 dds::StatusMask::none());
   if (p->participant_ == nullptr)
     return make_error("cannot create a DDS participant on domain " + std::to_string(options.domain));
-  p->publisher_ = p->participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
-  p->subscriber_ = p->participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-  if (p->publisher_ == nullptr || p->subscriber_ == nullptr)
+  if (p->publisher() == nullptr || p->subscriber() == nullptr)
     return make_error("cannot create DDS publisher/subscriber");
   return p;
+}
+
+dds::Publisher* Participant::publisher(const std::vector<std::string>& partitions) {
+  std::lock_guard lock(mutex_);
+  auto& publisher = publishers_[partitions];
+  if (publisher == nullptr) {
+    dds::PublisherQos qos = dds::PUBLISHER_QOS_DEFAULT;
+    for (const auto& name : partitions) qos.partition().push_back(name.c_str());
+    publisher = participant_->create_publisher(qos);
+  }
+  return publisher;
+}
+
+dds::Subscriber* Participant::subscriber(const std::vector<std::string>& partitions) {
+  std::lock_guard lock(mutex_);
+  auto& subscriber = subscribers_[partitions];
+  if (subscriber == nullptr) {
+    dds::SubscriberQos qos = dds::SUBSCRIBER_QOS_DEFAULT;
+    for (const auto& name : partitions) qos.partition().push_back(name.c_str());
+    subscriber = participant_->create_subscriber(qos);
+  }
+  return subscriber;
 }
 
 Participant::~Participant() {

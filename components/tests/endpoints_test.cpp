@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <map>
 #include <set>
 #include <thread>
 
@@ -117,6 +118,64 @@ TEST(Endpoints, KeyedStateTopicKeepsManyMoreThanTenInstances) {
   loop.at(5.0, [&] { loop.stop(); });
   loop.run();
   EXPECT_EQ(got.size(), 50u);
+}
+
+TEST(Endpoints, AnOnBoardStreamReachesOnlyItsOwnDronesProcessesAndObservers) {
+  // Arrange: drone d1's vehicle state written on board d1; readers on board d1, on board d2, on board
+  // d1 and d2 (a simulator serving both) and on board any drone (the CLI's echo); all on one domain.
+  const int domain = test::unique_domain_id();
+  auto writer_side = Participant::create({domain, "d1-ual", "", "cinefleet_participant"});
+  auto reader_side = Participant::create({domain, "readers", "", "cinefleet_participant"});
+  ASSERT_TRUE(writer_side.ok() && reader_side.ok());
+  const ScaledClock clock(wall_now_ns(), 1.0);
+  EventLoop loop(clock);
+  std::map<std::string, int> got;
+  auto count = [&](const std::string& who) { return [&got, who](const msg::DroneState&) { ++got[who]; }; };
+  Reader<msg::DroneState> own(**reader_side, topics::vehicle_state.on("d1"), loop, count("d1"));
+  Reader<msg::DroneState> other(**reader_side, topics::vehicle_state.on("d2"), loop, count("d2"));
+  Reader<msg::DroneState> both(**reader_side, topics::vehicle_state.on(std::vector<std::string>{"d2", "d1"}), loop,
+                               count("d1+d2"));
+  Reader<msg::DroneState> any(**reader_side, topics::vehicle_state.on_any_vehicle(), loop, count("any"));
+  Writer<msg::DroneState> writer(**writer_side, topics::vehicle_state.on("d1"));
+  ASSERT_TRUE(own.status().ok() && other.status().ok() && both.status().ok() && any.status().ok() &&
+              writer.status().ok());
+  ASSERT_TRUE(test::wait_until(
+      [&] { return writer.matched() == 3 && own.matched() == 1 && both.matched() == 1 && any.matched() == 1; },
+      std::chrono::seconds(5)))
+      << writer.matched();
+
+  // Act
+  msg::DroneState s;
+  s.drone_id("d1");
+  for (int i = 0; i < 5; ++i) {
+    writer.write(s);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  loop.at(0.5, [&] { loop.stop(); });
+  loop.run();
+
+  // Assert
+  EXPECT_EQ(got["d1"], 5);
+  EXPECT_EQ(got["d2"], 0);
+  EXPECT_EQ(got["d1+d2"], 5);
+  EXPECT_EQ(got["any"], 5);
+  EXPECT_EQ(other.matched(), 0);
+}
+
+TEST(Endpoints, AnOnBoardTopicWithoutItsDroneAndAFleetTopicWithOneAreRefusedByName) {
+  // Arrange
+  auto participant = Participant::create({test::unique_domain_id(), "endpoints-test", "", "cinefleet_participant"});
+  ASSERT_TRUE(participant.ok());
+  // Act
+  Writer<msg::DroneState> no_drone(**participant, topics::vehicle_state);
+  Writer<msg::DroneState> fleet_on_drone(**participant, topics::fleet_state.on("d1"));
+  // Assert
+  ASSERT_FALSE(no_drone.status().ok());
+  EXPECT_EQ(no_drone.status().error().message,
+            "onboard/vehicle_state is on board one drone: its endpoint must name the drone (topic.on(id))");
+  ASSERT_FALSE(fleet_on_drone.status().ok());
+  EXPECT_EQ(fleet_on_drone.status().error().message,
+            "cinefleet/fleet_state is a fleet topic: it has no drone partition");
 }
 
 }  // namespace

@@ -115,7 +115,7 @@ int topics_command(const DdsOptions& o, double seconds) {
   return 0;
 }
 
-int echo_command(const DdsOptions& o, const std::string& topic, int count, double seconds) {
+int echo_command(const DdsOptions& o, const std::string& topic, const std::string& drone, int count, double seconds) {
   auto p = make_participant(o, "cinefleet-echo");
   if (!p) {
     std::cerr << "cinefleet echo: " << p.error().message << "\n";
@@ -130,7 +130,11 @@ int echo_command(const DdsOptions& o, const std::string& topic, int count, doubl
     if (spec.name != topic) return;
     known = true;
     using Msg = typename std::decay_t<decltype(spec)>::MsgType;
-    reader = std::make_shared<Reader<Msg>>(**p, spec, loop, [&](const Msg& m) {
+    const bool onboard = spec.scope == TopicScope::Vehicle;
+    const TopicBinding<Msg> binding = !onboard        ? TopicBinding<Msg>(spec)
+                                      : drone.empty() ? spec.on_any_vehicle()
+                                                      : spec.on(drone);
+    reader = std::make_shared<Reader<Msg>>(**p, binding, loop, [&](const Msg& m) {
       std::cout << to_json(m).dump() << std::endl;
       if (count > 0 && ++printed >= count) loop.stop();
     });
@@ -237,8 +241,8 @@ int alarm_command(const DdsOptions& o, const std::string& drone, const std::stri
   if (!sent || !all_confirmed()) {
     std::cerr << "cinefleet alarm: " << who << " did not confirm the emergency within " << timeout << " s ("
               << (sent ? "sent" : "not sent") << "; " << schedulers.size() << " schedulers heard of, "
-              << alarms.matched() << " alarm readers matched, mission controller "
-              << (controller ? "seen" : "not seen") << ")\n";
+              << alarms.matched() << " alarm readers matched, mission controller " << (controller ? "seen" : "not seen")
+              << ")\n";
     return 1;
   }
   std::cout << "alarm sent: " << who << " in emergency, landing\n";

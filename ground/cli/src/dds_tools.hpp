@@ -12,7 +12,8 @@ struct DdsOptions {
 };
 
 int topics_command(const DdsOptions& o, double seconds);
-int echo_command(const DdsOptions& o, const std::string& topic, int count, double seconds);
+// An on-board topic is read on board `drone` (empty: on board every drone).
+int echo_command(const DdsOptions& o, const std::string& topic, const std::string& drone, int count, double seconds);
 int event_command(const DdsOptions& o, const std::string& event_id, double timeout);
 // Sends the ground's alarm to `drone` (empty: all) and waits until its scheduler (every one) reports the
 // emergency.

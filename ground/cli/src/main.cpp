@@ -109,6 +109,8 @@ int main(int argc, char** argv) {
   echo->add_option("topic", echo_topic, "topic name, e.g. cinefleet/fleet_state")->required();
   echo->add_option("--count", echo_count, "stop after this many samples (0: never)")->default_val(0);
   echo->add_option("--seconds", echo_seconds, "stop after this many seconds (0: never)")->default_val(0);
+  std::string echo_drone;
+  echo->add_option("--drone", echo_drone, "an on-board topic: on board this drone only (default: every drone)");
   add_dds(echo);
   auto* report = app.add_subcommand("report", "rebuild report.json and report.png of a run's output folder");
   std::string report_mission, report_dir;
@@ -148,7 +150,7 @@ int main(int argc, char** argv) {
   if (alarm->parsed()) return cf::cli::alarm_command(dds, alarm_drone, alarm_message, alarm_timeout);
   if (status->parsed()) return cf::cli::status_command(dds, status_seconds);
   if (topics->parsed()) return cf::cli::topics_command(dds, topics_seconds);
-  if (echo->parsed()) return cf::cli::echo_command(dds, echo_topic, echo_count, echo_seconds);
+  if (echo->parsed()) return cf::cli::echo_command(dds, echo_topic, echo_drone, echo_count, echo_seconds);
   if (report->parsed()) {
     const auto load = cf::load_mission_file(report_mission);
     if (!load.mission) {

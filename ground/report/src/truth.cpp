@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -38,10 +40,11 @@ std::optional<TargetSample> Truth::target_at(const std::string& id, double t) co
   return TargetSample{t, a.p + u * (b.p - a.p), a.v + u * (b.v - a.v)};
 }
 
-Result<Truth> read_truth(const std::string& dir) {
-  Truth truth;
-  std::ifstream drones(dir + "/truth_drones.csv");
-  if (!drones) return make_error(dir + "/truth_drones.csv cannot be read");
+namespace {
+
+Status read_drones(const std::string& file, Truth& truth) {
+  std::ifstream drones(file);
+  if (!drones) return make_error(file + " cannot be read");
   std::string line;
   std::getline(drones, line);  // header
   int lineno = 1;
@@ -64,8 +67,29 @@ Result<Truth> read_truth(const std::string& dir) {
       truth.drones[c[1]].push_back(s);
     }
   } catch (const std::exception& e) {
-    return make_error(dir + "/truth_drones.csv:" + std::to_string(lineno) + ": " + e.what());
+    return make_error(file + ":" + std::to_string(lineno) + ": " + e.what());
   }
+  return {};
+}
+
+}  // namespace
+
+Result<Truth> read_truth(const std::string& dir) {
+  Truth truth;
+  // truth_drones.csv from a whole-fleet simulator, or one truth_drones-ID.csv per drone host.
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("truth_drones", 0) == 0 && entry.path().extension() == ".csv")
+      files.push_back(entry.path().string());
+  }
+  if (files.empty()) return make_error(dir + "/truth_drones.csv cannot be read");
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) {
+    if (auto st = read_drones(f, truth); !st) return st.error();
+  }
+  std::string line;
   std::ifstream targets(dir + "/truth_targets.csv");
   if (targets) {
     std::getline(targets, line);

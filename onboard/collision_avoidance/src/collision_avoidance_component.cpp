@@ -39,11 +39,11 @@ Status CollisionAvoidanceComponent::configure() {
       ReaderOptions<msg::DroneState>{[](const auto& m) { return convert::check(m); },
                                      [this](const msg::DroneState& m) { return m.drone_id() != drone_id_; }, false});
   vehicle_state_in_ = std::make_unique<Reader<msg::DroneState>>(
-      p, topics::vehicle_state, loop, [this](const msg::DroneState& m) { own_ = convert::from_msg(m); },
+      p, topics::vehicle_state.on(drone_id_), loop, [this](const msg::DroneState& m) { own_ = convert::from_msg(m); },
       ReaderOptions<msg::DroneState>{[](const auto& m) { return convert::check(m); },
                                      [this](const msg::DroneState& m) { return m.drone_id() == drone_id_; }, false});
   preferred_velocity_in_ = std::make_unique<Reader<msg::VelocitySetpoint>>(
-      p, topics::preferred_velocity, loop,
+      p, topics::preferred_velocity.on(drone_id_), loop,
       [this](const msg::VelocitySetpoint& m) {
         wanted_ = convert::from_msg(m.velocity());
         wanted_stamp_ = m.stamp();

@@ -52,14 +52,14 @@ Status SchedulerComponent::configure() {
       },
       [](const msg::Event& e) { return convert::check(e); });
   executor_status_in_ = std::make_unique<Reader<msg::ExecutorStatus>>(
-      p, topics::executor_status, loop, [this, run](const msg::ExecutorStatus& m) {
+      p, topics::executor_status.on(drone_id_), loop, [this, run](const msg::ExecutorStatus& m) {
         if (m.drone_id() != drone_id_) return;
         run([&](SchedulerOutputs& out) {
           scheduler_->on_executor_report(convert::from_msg(m), ctx_.clock.now(), out);
         });
       });
   vehicle_state_in_ = std::make_unique<Reader<msg::DroneState>>(
-      p, topics::vehicle_state, loop,
+      p, topics::vehicle_state.on(drone_id_), loop,
       [this](const msg::DroneState& m) {
         if (m.drone_id() == drone_id_) scheduler_->on_vehicle_state(convert::from_msg(m), ctx_.clock.now());
       },
@@ -77,7 +77,7 @@ Status SchedulerComponent::configure() {
         run([&](SchedulerOutputs& out) { scheduler_->on_alarm(convert::from_msg(m), ctx_.clock.now(), out); });
       },
       [](const msg::Alarm& m) { return convert::check(m); });
-  executor_command_out_ = std::make_unique<Writer<msg::ExecutorCommand>>(p, topics::executor_command);
+  executor_command_out_ = std::make_unique<Writer<msg::ExecutorCommand>>(p, topics::executor_command.on(drone_id_));
   alarm_out_ = std::make_unique<Writer<msg::Alarm>>(p, topics::alarm);
   action_status_out_ = std::make_unique<Writer<msg::ActionStatus>>(p, topics::action_status);
   scheduler_status_out_ = std::make_unique<Writer<msg::SchedulerStatus>>(p, topics::scheduler_status);

@@ -98,7 +98,7 @@ Status ShotExecutorComponent::configure() {
   auto& p = ctx_.participant;
   auto& loop = ctx_.loop;
   executor_command_in_ = std::make_unique<Reader<msg::ExecutorCommand>>(
-      p, topics::executor_command, loop,
+      p, topics::executor_command.on(drone_id_), loop,
       [this](const msg::ExecutorCommand& c) {
         if (c.drone_id() != drone_id_) return;
         // The scheduler's view of the vehicle can be ahead of ours: an order that comes before our first
@@ -108,7 +108,7 @@ Status ShotExecutorComponent::configure() {
       },
       [](const auto& c) { return convert::check(c); });
   vehicle_state_in_ = std::make_unique<Reader<msg::DroneState>>(
-      p, topics::vehicle_state, loop,
+      p, topics::vehicle_state.on(drone_id_), loop,
       [this](const msg::DroneState& m) {
         if (m.drone_id() != drone_id_) return;
         vehicle_ = convert::from_msg(m);
@@ -116,7 +116,7 @@ Status ShotExecutorComponent::configure() {
       },
       [](const auto& m) { return convert::check(m); });
   gimbal_state_in_ = std::make_unique<Reader<msg::GimbalState>>(
-      p, topics::gimbal_state, loop,
+      p, topics::gimbal_state.on(drone_id_), loop,
       [this](const msg::GimbalState& g) {
         if (g.drone_id() != drone_id_) return;
         camera_ = convert::from_msg(g.attitude()).normalized().toRotationMatrix();
@@ -125,7 +125,7 @@ Status ShotExecutorComponent::configure() {
       },
       [](const auto& g) { return convert::check(g); });
   image_detections_in_ = std::make_unique<Reader<msg::ImageDetections>>(
-      p, topics::image_detections, loop,
+      p, topics::image_detections.on(drone_id_), loop,
       [this](const msg::ImageDetections& d) {
         if (d.drone_id() != drone_id_) return;
         CameraIntrinsics k;
@@ -168,12 +168,13 @@ Status ShotExecutorComponent::configure() {
       ReaderOptions<msg::ConflictWarning>{[](const auto& w) { return convert::check(w); },
                                           [this](const msg::ConflictWarning& w) { return w.drone_id() == drone_id_; },
                                           false});
-  preferred_velocity_out_ = std::make_unique<Writer<msg::VelocitySetpoint>>(p, topics::preferred_velocity);
-  vehicle_command_out_ = std::make_unique<Writer<msg::VehicleCommand>>(p, topics::vehicle_command);
-  velocity_setpoint_out_ = std::make_unique<Writer<msg::VelocitySetpoint>>(p, topics::velocity_setpoint);
-  gimbal_command_out_ = std::make_unique<Writer<msg::GimbalCommand>>(p, topics::gimbal_command);
-  camera_command_out_ = std::make_unique<Writer<msg::CameraCommand>>(p, topics::camera_command);
-  executor_status_out_ = std::make_unique<Writer<msg::ExecutorStatus>>(p, topics::executor_status);
+  preferred_velocity_out_ =
+      std::make_unique<Writer<msg::VelocitySetpoint>>(p, topics::preferred_velocity.on(drone_id_));
+  vehicle_command_out_ = std::make_unique<Writer<msg::VehicleCommand>>(p, topics::vehicle_command.on(drone_id_));
+  velocity_setpoint_out_ = std::make_unique<Writer<msg::VelocitySetpoint>>(p, topics::velocity_setpoint.on(drone_id_));
+  gimbal_command_out_ = std::make_unique<Writer<msg::GimbalCommand>>(p, topics::gimbal_command.on(drone_id_));
+  camera_command_out_ = std::make_unique<Writer<msg::CameraCommand>>(p, topics::camera_command.on(drone_id_));
+  executor_status_out_ = std::make_unique<Writer<msg::ExecutorStatus>>(p, topics::executor_status.on(drone_id_));
   for (const Status& st :
        {executor_command_in_->status(), vehicle_state_in_->status(), gimbal_state_in_->status(),
         vehicle_command_out_->status(), velocity_setpoint_out_->status(), gimbal_command_out_->status(),

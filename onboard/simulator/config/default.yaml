@@ -1,10 +1,13 @@
-# cinefleet-simulator: the embedded default "hardware" — vehicles with their autopilots, gimbals,
-# cameras, and targets with GPS devices.
+#cinefleet - simulator : the embedded default "hardware" — vehicles with their autopilots, gimbals,
+#cameras, and targets with GPS devices.
 simulator:
   physics_rate: 100         # Hz of mission time
   state_rate: 50            # autopilot and gimbal state publications, Hz
   truth_rate: 50            # ground-truth rows, Hz
   seed: 1
+  vehicles: all             # whose vehicles it is: all, none, or drone ids separated by commas (a
+#several - host run : each drone host simulates its own)
+  target_devices: true      # it is the targets' GPS devices (one simulator of a several-host run)
   vehicle:
     max_horizontal_speed: 10.0
     max_climb_rate: 3.0

@@ -1,11 +1,36 @@
 #include "simulator_component.hpp"
 
+#include <algorithm>
 #include <opencv2/imgcodecs.hpp>
 
 #include "cf/components/convert.hpp"
 #include "cf/simulator/camera_renderer.hpp"
 
 namespace cf::sim {
+namespace {
+
+// simulator.vehicles: "all" (nullopt), "none" (empty) or drone ids separated by commas.
+Result<std::optional<std::vector<std::string>>> served_vehicles(const std::string& setting, const Mission& mission) {
+  if (setting == "all") return std::optional<std::vector<std::string>>{};
+  std::vector<std::string> ids;
+  if (setting == "none") return std::optional<std::vector<std::string>>{ids};
+  std::size_t from = 0;
+  while (from <= setting.size()) {
+    const auto comma = std::min(setting.find(',', from), setting.size());
+    const std::string id = setting.substr(from, comma - from);
+    const bool known =
+        std::any_of(mission.drones.begin(), mission.drones.end(), [&](const DroneSpec& d) { return d.id == id; });
+    if (!known) {
+      return make_error("simulator.vehicles: '" + id + "' is not a drone of mission " + mission.id +
+                        " (expected all, none, or drone ids separated by commas)");
+    }
+    ids.push_back(id);
+    from = comma + 1;
+  }
+  return std::optional<std::vector<std::string>>{ids};
+}
+
+}  // namespace
 
 SimulatorComponent::SimulatorComponent(ComponentContext& ctx, Mission mission, std::string truth_dir)
     : ctx_(ctx), mission_(std::move(mission)), frame_(mission_.origin), truth_dir_(std::move(truth_dir)) {}
@@ -40,42 +65,71 @@ Status SimulatorComponent::configure() {
   s.gps_delay = r.get<double>("simulator.gps.delay");
   image_period_ = 1.0 / r.get<double>("simulator.camera.image_rate");
   jpeg_quality_ = r.get<int>("simulator.camera.jpeg_quality");
+  const auto vehicles = r.get<std::string>("simulator.vehicles");
+  target_devices_ = r.get<bool>("simulator.target_devices");
   if (auto st = r.status(); !st) return st;
+  auto only = served_vehicles(vehicles, mission_);
+  if (!only) return only.error();
+  s.only_vehicles = *only;
   world_ = std::make_unique<SimWorld>(mission_, s);
-  truth_ = std::make_unique<TruthRecorder>(truth_dir_);
+  // One simulator of several sharing the folder (a host's own vehicle) names its file by its drones.
+  std::string drones_file = only->has_value() ? "" : "truth_drones.csv";
+  if (only->has_value() && !only->value().empty()) {
+    drones_file = "truth_drones";
+    for (const auto& id : only->value()) drones_file += "-" + id;
+    drones_file += ".csv";
+  }
+  truth_ = std::make_unique<TruthRecorder>(truth_dir_, drones_file, target_devices_);
 
+  return make_endpoints();
+}
+
+Status SimulatorComponent::make_endpoints() {
   auto& p = ctx_.participant;
   auto& loop = ctx_.loop;
-  autopilot_command_in_ = std::make_unique<Reader<msg::VehicleCommand>>(
-      p, topics::autopilot_command, loop, [this](const auto& c) { on_autopilot_command(c); },
-      [](const auto& c) { return convert::check(c); });
-  autopilot_setpoint_in_ = std::make_unique<Reader<msg::VelocitySetpoint>>(
-      p, topics::autopilot_setpoint, loop,
-      [this](const msg::VelocitySetpoint& c) {
-        if (auto* d = world_->drone(c.drone_id()))
-          d->autopilot.velocity(convert::from_msg(c.velocity()), c.yaw_rate(), ctx_.clock.now());
-      },
-      [](const auto& c) { return convert::check(c); });
-  gimbal_command_in_ = std::make_unique<Reader<msg::GimbalCommand>>(
-      p, topics::gimbal_command, loop,
-      [this](const msg::GimbalCommand& c) {
-        if (auto* d = world_->drone(c.drone_id())) d->command_gimbal(convert::from_msg(c.rate()), ctx_.clock.now());
-      },
-      [](const auto& c) { return convert::check(c); });
-  camera_command_in_ = std::make_unique<Reader<msg::CameraCommand>>(p, topics::camera_command, loop,
-                                                                    [this](const auto& c) { on_camera_command(c); });
+  std::vector<std::string> served;
+  for (const auto& d : world_->drones()) served.push_back(d->id);
+  std::vector<Status> made;
+  if (!served.empty()) {
+    autopilot_command_in_ = std::make_unique<Reader<msg::VehicleCommand>>(
+        p, topics::autopilot_command.on(served), loop, [this](const auto& c) { on_autopilot_command(c); },
+        [](const auto& c) { return convert::check(c); });
+    autopilot_setpoint_in_ = std::make_unique<Reader<msg::VelocitySetpoint>>(
+        p, topics::autopilot_setpoint.on(served), loop,
+        [this](const msg::VelocitySetpoint& c) {
+          if (auto* d = world_->drone(c.drone_id()))
+            d->autopilot.velocity(convert::from_msg(c.velocity()), c.yaw_rate(), ctx_.clock.now());
+        },
+        [](const auto& c) { return convert::check(c); });
+    gimbal_command_in_ = std::make_unique<Reader<msg::GimbalCommand>>(
+        p, topics::gimbal_command.on(served), loop,
+        [this](const msg::GimbalCommand& c) {
+          if (auto* d = world_->drone(c.drone_id())) d->command_gimbal(convert::from_msg(c.rate()), ctx_.clock.now());
+        },
+        [](const auto& c) { return convert::check(c); });
+    camera_command_in_ = std::make_unique<Reader<msg::CameraCommand>>(p, topics::camera_command.on(served), loop,
+                                                                      [this](const auto& c) { on_camera_command(c); });
+    made = {autopilot_command_in_->status(), autopilot_setpoint_in_->status(), gimbal_command_in_->status(),
+            camera_command_in_->status()};
+  }
   event_in_ = std::make_unique<Reader<msg::Event>>(
       p, topics::event, loop, [this](const msg::Event& e) { world_->on_event(e.event_id(), e.time()); },
       [](const auto& e) { return convert::check(e); });
-  autopilot_state_out_ = std::make_unique<Writer<msg::DroneState>>(p, topics::autopilot_state);
-  gimbal_state_out_ = std::make_unique<Writer<msg::GimbalState>>(p, topics::gimbal_state);
   camera_state_out_ = std::make_unique<Writer<msg::CameraState>>(p, topics::camera_state);
-  target_measurement_out_ = std::make_unique<Writer<msg::TargetMeasurement>>(p, topics::target_measurement);
-  camera_image_out_ = std::make_unique<Writer<msg::CameraImage>>(p, topics::camera_image);
-  for (const Status& st :
-       {autopilot_command_in_->status(), autopilot_setpoint_in_->status(), gimbal_command_in_->status(),
-        camera_command_in_->status(), event_in_->status(), autopilot_state_out_->status(), gimbal_state_out_->status(),
-        camera_state_out_->status(), target_measurement_out_->status(), camera_image_out_->status()}) {
+  made.insert(made.end(), {event_in_->status(), camera_state_out_->status()});
+  if (target_devices_) {
+    target_measurement_out_ = std::make_unique<Writer<msg::TargetMeasurement>>(p, topics::target_measurement);
+    made.push_back(target_measurement_out_->status());
+  }
+  for (const auto& id : served) {
+    auto& out = vehicle_out_[id];
+    out.autopilot_state_out = std::make_unique<Writer<msg::DroneState>>(p, topics::autopilot_state.on(id));
+    out.gimbal_state_out = std::make_unique<Writer<msg::GimbalState>>(p, topics::gimbal_state.on(id));
+    out.camera_image_out = std::make_unique<Writer<msg::CameraImage>>(p, topics::camera_image.on(id));
+    made.insert(made.end(),
+                {out.autopilot_state_out->status(), out.gimbal_state_out->status(), out.camera_image_out->status()});
+  }
+  for (const Status& st : made) {
     if (!st) return st;
   }
   return {};
@@ -105,7 +159,9 @@ void SimulatorComponent::physics_step() {
     ++steps;
   }
   if (steps == 50) last_step_ = now;
-  for (const auto& f : world_->deliver_fixes(now)) {
+  const auto fixes = world_->deliver_fixes(now);
+  if (!target_measurement_out_) return;  // another simulator is the targets' GPS devices
+  for (const auto& f : fixes) {
     msg::TargetMeasurement m;
     m.target_id(f.target_id);
     m.seq(++fix_seq_);
@@ -120,7 +176,8 @@ void SimulatorComponent::physics_step() {
 void SimulatorComponent::publish_state() {
   const double now = ctx_.clock.now();
   for (auto& d : world_->drones()) {
-    autopilot_state_out_->write(convert::to_msg(d->sensed(now), frame_));
+    auto& out = vehicle_out_.at(d->id);
+    out.autopilot_state_out->write(convert::to_msg(d->sensed(now), frame_));
     msg::GimbalState g;
     g.drone_id(d->id);
     g.stamp(now);
@@ -128,12 +185,11 @@ void SimulatorComponent::publish_state() {
     g.joints(convert::to_msg(d->gimbal.joints()));
     g.rate(convert::to_msg(d->gimbal.rate()));
     g.at_limit(d->gimbal.at_limit());
-    gimbal_state_out_->write(g);
+    out.gimbal_state_out->write(g);
   }
 }
 
 void SimulatorComponent::publish_images() {
-  if (camera_image_out_->matched() == 0) return;  // rendering costs; nobody looks
   const double now = ctx_.clock.now();
   std::vector<TargetAppearance> targets;
   for (std::size_t i = 0; i < world_->targets().size(); ++i) {
@@ -142,6 +198,8 @@ void SimulatorComponent::publish_images() {
   }
   std::vector<uchar> jpeg;
   for (auto& d : world_->drones()) {
+    auto& out = vehicle_out_.at(d->id);
+    if (out.camera_image_out->matched() == 0) continue;  // rendering costs; nobody looks
     const CameraIntrinsics k = intrinsics_for_zoom(d->camera.zoom);
     const Mat3 camera = d->gimbal.camera();
     const Vec3 position = d->model.position();
@@ -160,7 +218,7 @@ void SimulatorComponent::publish_images() {
     m.pose().position(convert::to_msg(position));
     m.encoding("jpeg");
     m.data(std::vector<std::uint8_t>(jpeg.begin(), jpeg.end()));
-    camera_image_out_->write(m);
+    out.camera_image_out->write(m);
   }
 }
 

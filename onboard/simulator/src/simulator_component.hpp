@@ -1,7 +1,9 @@
 #pragma once
 // The simulator component: steps the SimWorld on the mission clock and talks to the rest of the system
 // exactly as the hardware would — autopilot commands and state, gimbal and camera, target GPS devices.
+#include <map>
 #include <memory>
+#include <string>
 
 #include "cf/common/geodesy.hpp"
 #include "cf/common/mission.hpp"
@@ -11,6 +13,14 @@
 #include "cf/simulator/world.hpp"
 
 namespace cf::sim {
+
+// What one simulated vehicle says on board its drone (each in that drone's partition, so a drone's
+// processes hear only their own vehicle).
+struct VehicleOutputs {
+  std::unique_ptr<Writer<msg::DroneState>> autopilot_state_out;
+  std::unique_ptr<Writer<msg::GimbalState>> gimbal_state_out;
+  std::unique_ptr<Writer<msg::CameraImage>> camera_image_out;  // rendered only while someone reads
+};
 
 class SimulatorComponent final : public Component {
  public:
@@ -25,6 +35,7 @@ class SimulatorComponent final : public Component {
   void publish_images();
   void on_autopilot_command(const msg::VehicleCommand& c);
   void on_camera_command(const msg::CameraCommand& c);
+  Status make_endpoints();
 
   ComponentContext& ctx_;
   Mission mission_;
@@ -39,19 +50,18 @@ class SimulatorComponent final : public Component {
   int jpeg_quality_ = 85;
   double last_step_ = 0.0;
   std::uint64_t fix_seq_ = 0;
+  bool target_devices_ = true;
 
-  // Reads
+  // Reads (the on-board ones from every served vehicle's partition)
   std::unique_ptr<Reader<msg::VehicleCommand>> autopilot_command_in_;
   std::unique_ptr<Reader<msg::VelocitySetpoint>> autopilot_setpoint_in_;
   std::unique_ptr<Reader<msg::GimbalCommand>> gimbal_command_in_;
   std::unique_ptr<Reader<msg::CameraCommand>> camera_command_in_;
   std::unique_ptr<Reader<msg::Event>> event_in_;
   // Writes
-  std::unique_ptr<Writer<msg::DroneState>> autopilot_state_out_;
-  std::unique_ptr<Writer<msg::GimbalState>> gimbal_state_out_;
+  std::map<std::string, VehicleOutputs> vehicle_out_;  // by drone id
   std::unique_ptr<Writer<msg::CameraState>> camera_state_out_;
-  std::unique_ptr<Writer<msg::TargetMeasurement>> target_measurement_out_;
-  std::unique_ptr<Writer<msg::CameraImage>> camera_image_out_;  // rendered only while someone reads
+  std::unique_ptr<Writer<msg::TargetMeasurement>> target_measurement_out_;  // when it is the target devices
 };
 
 }  // namespace cf::sim

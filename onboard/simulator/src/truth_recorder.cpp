@@ -2,20 +2,22 @@
 
 namespace cf::sim {
 
-TruthRecorder::TruthRecorder(const std::string& dir) {
+TruthRecorder::TruthRecorder(const std::string& dir, const std::string& drones_file, bool targets) {
   if (dir.empty()) return;
-  drones_.open(dir + "/truth_drones.csv");
-  targets_.open(dir + "/truth_targets.csv");
-  drones_ << "t,drone,x,y,z,vx,vy,vz,ax,ay,az,yaw,battery,flight_state,cam_qw,cam_qx,cam_qy,cam_qz,gimbal_wx,gimbal_wy,"
-             "gimbal_wz,recording\n";
-  targets_ << "t,target,x,y,z,vx,vy,vz\n";
+  if (!drones_file.empty()) drones_.open(dir + "/" + drones_file);
+  if (targets) targets_.open(dir + "/truth_targets.csv");
+  if (drones_.is_open())
+    drones_
+        << "t,drone,x,y,z,vx,vy,vz,ax,ay,az,yaw,battery,flight_state,cam_qw,cam_qx,cam_qy,cam_qz,gimbal_wx,gimbal_wy,"
+           "gimbal_wz,recording\n";
+  if (targets_.is_open()) targets_ << "t,target,x,y,z,vx,vy,vz\n";
   drones_.precision(10);
   targets_.precision(10);
 }
 
 void TruthRecorder::record(double now, SimWorld& world) {
-  if (!drones_.is_open()) return;
   for (auto& d : world.drones()) {
+    if (!drones_.is_open()) break;
     const auto& m = d->model;
     const Quat cam(d->gimbal.camera());
     const Vec3& w = d->gimbal.rate();
@@ -26,6 +28,7 @@ void TruthRecorder::record(double now, SimWorld& world) {
             << ',' << cam.y() << ',' << cam.z() << ',' << w.x() << ',' << w.y() << ',' << w.z() << ','
             << (d->camera.recording ? 1 : 0) << '\n';
   }
+  if (!targets_.is_open()) return;
   for (const auto& t : world.targets()) {
     const Vec3 p = t.position(now);
     const Vec3 v = t.velocity(now);

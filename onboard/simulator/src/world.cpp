@@ -68,7 +68,12 @@ VehicleState SimDrone::sensed(double now) {
 
 SimWorld::SimWorld(const Mission& mission, const SimSettings& settings) {
   unsigned seed = settings.seed;
-  for (const auto& d : mission.drones) drones_.push_back(std::make_unique<SimDrone>(d, settings, seed++));
+  const auto& only = settings.only_vehicles;
+  for (const auto& d : mission.drones) {
+    const bool served = !only || std::find(only->begin(), only->end(), d.id) != only->end();
+    if (served) drones_.push_back(std::make_unique<SimDrone>(d, settings, seed));
+    ++seed;
+  }
   for (const auto& t : mission.targets) {
     if (!t.has_sim) continue;
     targets_.emplace_back(t);

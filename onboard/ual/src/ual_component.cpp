@@ -32,13 +32,13 @@ Status UalComponent::configure() {
   auto& loop = ctx_.loop;
   const auto mine = [this](const std::string& id) { return id == drone_id_; };
   vehicle_command_in_ = std::make_unique<Reader<msg::VehicleCommand>>(
-      p, topics::vehicle_command, loop,
+      p, topics::vehicle_command.on(drone_id_), loop,
       [this, mine](const msg::VehicleCommand& c) {
         if (mine(c.drone_id())) on_vehicle_command(c);
       },
       [](const auto& c) { return convert::check(c); });
   velocity_setpoint_in_ = std::make_unique<Reader<msg::VelocitySetpoint>>(
-      p, topics::velocity_setpoint, loop,
+      p, topics::velocity_setpoint.on(drone_id_), loop,
       [this, mine](const msg::VelocitySetpoint& c) {
         if (!mine(c.drone_id())) return;
         if (auto st = vehicle_->set_velocity(convert::from_msg(c.velocity()), c.yaw_rate(), ctx_.clock.now()); !st) {
@@ -47,14 +47,15 @@ Status UalComponent::configure() {
       },
       [](const auto& c) { return convert::check(c); });
   autopilot_state_in_ = std::make_unique<Reader<msg::DroneState>>(
-      p, topics::autopilot_state, loop,
+      p, topics::autopilot_state.on(drone_id_), loop,
       [this, mine](const msg::DroneState& s) {
         if (mine(s.drone_id())) on_autopilot_state(s);
       },
       [](const auto& s) { return convert::check(s); });
-  autopilot_command_out_ = std::make_unique<Writer<msg::VehicleCommand>>(p, topics::autopilot_command);
-  autopilot_setpoint_out_ = std::make_unique<Writer<msg::VelocitySetpoint>>(p, topics::autopilot_setpoint);
-  vehicle_state_out_ = std::make_unique<Writer<msg::DroneState>>(p, topics::vehicle_state);
+  autopilot_command_out_ = std::make_unique<Writer<msg::VehicleCommand>>(p, topics::autopilot_command.on(drone_id_));
+  autopilot_setpoint_out_ =
+      std::make_unique<Writer<msg::VelocitySetpoint>>(p, topics::autopilot_setpoint.on(drone_id_));
+  vehicle_state_out_ = std::make_unique<Writer<msg::DroneState>>(p, topics::vehicle_state.on(drone_id_));
   fleet_state_out_ = std::make_unique<Writer<msg::DroneState>>(p, topics::fleet_state);
   for (const Status& st :
        {vehicle_command_in_->status(), velocity_setpoint_in_->status(), autopilot_state_in_->status(),

@@ -12,9 +12,9 @@ Status VisualDetectorComponent::configure() {
   settings_.min_area = r.get<int>("visual_detector.min_area");
   if (auto st = r.status(); !st) return st;
   auto& p = ctx_.participant;
-  image_detections_out_ = std::make_unique<Writer<msg::ImageDetections>>(p, topics::image_detections);
+  image_detections_out_ = std::make_unique<Writer<msg::ImageDetections>>(p, topics::image_detections.on(drone_id_));
   camera_image_in_ = std::make_unique<Reader<msg::CameraImage>>(
-      p, topics::camera_image, ctx_.loop, [this](const msg::CameraImage& m) { on_image(m); },
+      p, topics::camera_image.on(drone_id_), ctx_.loop, [this](const msg::CameraImage& m) { on_image(m); },
       // Decoding and searching an image may take longer than the next one takes to come (a loaded CPU,
       // a fast clock): the newest frame is searched, older ones skipped, so detections stay fresh.
       ReaderOptions<msg::CameraImage>{[](const msg::CameraImage& m) {

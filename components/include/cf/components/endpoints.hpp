@@ -24,18 +24,23 @@ namespace cf {
 template <typename Msg>
 class Writer final : public eprosima::fastdds::dds::DataWriterListener {
  public:
-  Writer(Participant& participant, const TopicSpec<Msg>& spec) : participant_(participant), name_(spec.name) {
-    auto topic = participant.topic(spec);
-    if (!topic) {
-      error_ = topic.error().message;
+  Writer(Participant& participant, const TopicBinding<Msg>& binding)
+      : participant_(participant), name_(binding.spec.name) {
+    error_ = binding.misuse();
+    auto topic = participant.topic(binding.spec);
+    if (!error_.empty() || !topic) {
+      if (error_.empty()) error_ = topic.error().message;
       return;
     }
-    writer_ = participant.publisher()->create_datawriter_with_profile(*topic, std::string(spec.qos_profile), this);
+    publisher_ = participant.publisher(binding.partitions);
+    if (publisher_ != nullptr) {
+      writer_ = publisher_->create_datawriter_with_profile(*topic, std::string(binding.spec.qos_profile), this);
+    }
     if (writer_ == nullptr)
-      error_ = "cannot create writer for " + name_ + " with QoS profile " + std::string(spec.qos_profile);
+      error_ = "cannot create writer for " + name_ + " with QoS profile " + std::string(binding.spec.qos_profile);
   }
   ~Writer() override {
-    if (writer_ != nullptr) participant_.publisher()->delete_datawriter(writer_);
+    if (writer_ != nullptr) publisher_->delete_datawriter(writer_);
   }
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
@@ -65,6 +70,7 @@ class Writer final : public eprosima::fastdds::dds::DataWriterListener {
   Participant& participant_;
   std::string name_;
   std::string error_;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   std::atomic<int> matched_{0};
   std::uint64_t written_ = 0;
@@ -87,10 +93,10 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener {
   using Handler = std::function<void(const Msg&)>;
   using Validator = std::function<std::string(const Msg&)>;
 
-  Reader(Participant& participant, const TopicSpec<Msg>& spec, EventLoop& loop, Handler handler,
+  Reader(Participant& participant, const TopicBinding<Msg>& binding, EventLoop& loop, Handler handler,
          Validator validator = {})
-      : Reader(participant, spec, loop, std::move(handler), ReaderOptions<Msg>{std::move(validator), {}, false}) {}
-  Reader(Participant& participant, const TopicSpec<Msg>& spec, EventLoop& loop, Handler handler,
+      : Reader(participant, binding, loop, std::move(handler), ReaderOptions<Msg>{std::move(validator), {}, false}) {}
+  Reader(Participant& participant, const TopicBinding<Msg>& binding, EventLoop& loop, Handler handler,
          ReaderOptions<Msg> options)
       : participant_(participant),
         loop_(loop),
@@ -98,20 +104,24 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener {
         validator_(std::move(options.validator)),
         wanted_(std::move(options.wanted)),
         newest_only_(options.newest_only),
-        name_(spec.name) {
-    auto topic = participant.topic(spec);
-    if (!topic) {
-      error_ = topic.error().message;
+        name_(binding.spec.name) {
+    error_ = binding.misuse();
+    auto topic = participant.topic(binding.spec);
+    if (!error_.empty() || !topic) {
+      if (error_.empty()) error_ = topic.error().message;
       return;
     }
-    reader_ = participant.subscriber()->create_datareader_with_profile(*topic, std::string(spec.qos_profile), this);
+    subscriber_ = participant.subscriber(binding.partitions);
+    if (subscriber_ != nullptr) {
+      reader_ = subscriber_->create_datareader_with_profile(*topic, std::string(binding.spec.qos_profile), this);
+    }
     if (reader_ == nullptr)
-      error_ = "cannot create reader for " + name_ + " with QoS profile " + std::string(spec.qos_profile);
+      error_ = "cannot create reader for " + name_ + " with QoS profile " + std::string(binding.spec.qos_profile);
   }
   ~Reader() override {
     if (reader_ != nullptr) {
       reader_->set_listener(nullptr);
-      participant_.subscriber()->delete_datareader(reader_);
+      subscriber_->delete_datareader(reader_);
     }
   }
   Reader(const Reader&) = delete;
@@ -178,6 +188,7 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener {
   bool newest_only_;
   std::string name_;
   std::string error_;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   std::atomic<std::uint64_t> received_{0};
   std::atomic<std::uint64_t> dropped_{0};

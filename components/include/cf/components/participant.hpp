@@ -1,6 +1,7 @@
 #pragma once
 // One DomainParticipant per process, its QoS from the XML profiles in deploy/qos/ (or the built-in
-// loopback profile), with one publisher and one subscriber and the topics created on demand.
+// loopback profile), with a publisher and a subscriber per partition set and the topics created on
+// demand.
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -11,6 +12,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "cf/common/result.hpp"
 #include "cf/components/topic_table.hpp"
@@ -43,16 +45,18 @@ class Participant {
   }
 
   eprosima::fastdds::dds::DomainParticipant* dds() { return participant_; }
-  eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
-  eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
+  // The publisher / subscriber in exactly these partitions (none: the default partition); null if the
+  // middleware refuses one.
+  eprosima::fastdds::dds::Publisher* publisher(const std::vector<std::string>& partitions = {});
+  eprosima::fastdds::dds::Subscriber* subscriber(const std::vector<std::string>& partitions = {});
   [[nodiscard]] int domain() const { return domain_; }
 
  private:
   Participant() = default;
   Result<eprosima::fastdds::dds::Topic*> topic_for(const std::string& name, eprosima::fastdds::dds::TypeSupport type);
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
-  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
-  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::vector<std::string>, eprosima::fastdds::dds::Publisher*> publishers_;
+  std::map<std::vector<std::string>, eprosima::fastdds::dds::Subscriber*> subscribers_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::mutex mutex_;
   int domain_ = 0;

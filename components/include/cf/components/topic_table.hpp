@@ -1,7 +1,9 @@
 #pragma once
 // The one table of topics: name, IDL type and QoS profile of every topic in the system. Topic names and
 // QoS profile names are spelled here and nowhere else (the profiles themselves live in deploy/qos/*.xml).
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "cinefleet/msg/conflict.h"
 #include "cinefleet/msg/drone_state.h"
@@ -17,12 +19,52 @@ namespace cf {
 
 namespace msg = cinefleet::msg;
 
+// Fleet topics cross the radio link and live in the default partition. A vehicle's on-board topics live
+// in that vehicle's partition, so they match only endpoints of the same drone: its 50 Hz streams never
+// reach another drone's processes or the ground, wherever discovery finds them.
+enum class TopicScope { Fleet, Vehicle };
+
+inline std::string vehicle_partition(std::string_view drone) {
+  return "cinefleet.vehicle." + std::string(drone);
+}
+inline constexpr std::string_view kAnyVehiclePartition = "cinefleet.vehicle.*";
+
+template <typename Msg>
+struct TopicBinding;
+
 template <typename Msg>
 struct TopicSpec {
   using MsgType = Msg;
   std::string_view name;
   std::string_view qos_profile;
   std::string_view description;
+  TopicScope scope = TopicScope::Fleet;
+
+  // The topic on board one drone, on several (a simulator serving them), or on any (an observer).
+  [[nodiscard]] TopicBinding<Msg> on(std::string_view drone) const { return {*this, {vehicle_partition(drone)}}; }
+  [[nodiscard]] TopicBinding<Msg> on(const std::vector<std::string>& drones) const {
+    TopicBinding<Msg> b{*this, {}};
+    for (const auto& d : drones) b.partitions.push_back(vehicle_partition(d));
+    return b;
+  }
+  [[nodiscard]] TopicBinding<Msg> on_any_vehicle() const { return {*this, {std::string(kAnyVehiclePartition)}}; }
+};
+
+// A topic and the partitions an endpoint joins (none: the default partition of the fleet topics).
+template <typename Msg>
+struct TopicBinding {
+  TopicSpec<Msg> spec;
+  std::vector<std::string> partitions;
+  TopicBinding(const TopicSpec<Msg>& s) : spec(s) {}  // NOLINT(google-explicit-constructor): fleet topics
+  TopicBinding(const TopicSpec<Msg>& s, std::vector<std::string> p) : spec(s), partitions(std::move(p)) {}
+  // Why this binding cannot make an endpoint (an on-board topic needs its drone), or empty.
+  [[nodiscard]] std::string misuse() const {
+    if (spec.scope == TopicScope::Vehicle && partitions.empty())
+      return std::string(spec.name) + " is on board one drone: its endpoint must name the drone (topic.on(id))";
+    if (spec.scope == TopicScope::Fleet && !partitions.empty())
+      return std::string(spec.name) + " is a fleet topic: it has no drone partition";
+    return {};
+  }
 };
 
 namespace qos {
@@ -58,43 +100,46 @@ inline constexpr TopicSpec<msg::CameraState> camera_state{"cinefleet/camera_stat
                                                           "camera settings and recording"};
 // On board one drone.
 inline constexpr TopicSpec<msg::DroneState> vehicle_state{"onboard/vehicle_state", qos::kOnboardStream,
-                                                          "vehicle state, 50 Hz"};
+                                                          "vehicle state, 50 Hz", TopicScope::Vehicle};
 inline constexpr TopicSpec<msg::VehicleCommand> vehicle_command{"onboard/vehicle_command", qos::kCommand,
-                                                                "take-off, land, go-to, hold"};
+                                                                "take-off, land, go-to, hold", TopicScope::Vehicle};
 inline constexpr TopicSpec<msg::VelocitySetpoint> velocity_setpoint{"onboard/velocity_setpoint", qos::kOnboardStream,
-                                                                    "velocity setpoints"};
+                                                                    "velocity setpoints", TopicScope::Vehicle};
 inline constexpr TopicSpec<msg::VelocitySetpoint> preferred_velocity{
-    "onboard/preferred_velocity", qos::kOnboardStream, "what the running action would fly without avoidance"};
+    "onboard/preferred_velocity", qos::kOnboardStream, "what the running action would fly without avoidance",
+    TopicScope::Vehicle};
 // The current order and its progress are state, not one-shot commands: an executor that matches late
 // (or restarts) must still get the order the scheduler sent before it was discovered.
 inline constexpr TopicSpec<msg::ExecutorCommand> executor_command{"onboard/executor_command", qos::kMissionState,
-                                                                  "scheduler -> shot executor: the current order"};
-inline constexpr TopicSpec<msg::ExecutorStatus> executor_status{"onboard/executor_status", qos::kMissionState,
-                                                                "shot executor -> scheduler: its progress"};
+                                                                  "scheduler -> shot executor: the current order",
+                                                                  TopicScope::Vehicle};
+inline constexpr TopicSpec<msg::ExecutorStatus> executor_status{
+    "onboard/executor_status", qos::kMissionState, "shot executor -> scheduler: its progress", TopicScope::Vehicle};
 inline constexpr TopicSpec<msg::GimbalCommand> gimbal_command{"onboard/gimbal_command", qos::kOnboardStream,
-                                                              "inertial angular rates"};
+                                                              "inertial angular rates", TopicScope::Vehicle};
 inline constexpr TopicSpec<msg::GimbalState> gimbal_state{"onboard/gimbal_state", qos::kOnboardStream,
-                                                          "camera attitude and joints"};
+                                                          "camera attitude and joints", TopicScope::Vehicle};
 inline constexpr TopicSpec<msg::CameraImage> camera_image{"onboard/camera_image", qos::kImageStream,
-                                                          "camera images (JPEG), 10 Hz"};
-inline constexpr TopicSpec<msg::ImageDetections> image_detections{"onboard/image_detections", qos::kOnboardStream,
-                                                                  "target-like blobs in each image"};
+                                                          "camera images (JPEG), 10 Hz", TopicScope::Vehicle};
+inline constexpr TopicSpec<msg::ImageDetections> image_detections{
+    "onboard/image_detections", qos::kOnboardStream, "target-like blobs in each image", TopicScope::Vehicle};
 inline constexpr TopicSpec<msg::CameraCommand> camera_command{"onboard/camera_command", qos::kMissionState,
-                                                              "camera settings"};
+                                                              "camera settings", TopicScope::Vehicle};
 // Vehicle layer <-> autopilot (the simulator's, in simulation).
 inline constexpr TopicSpec<msg::VehicleCommand> autopilot_command{"sim/autopilot_command", qos::kCommand,
-                                                                  "autopilot modes"};
-inline constexpr TopicSpec<msg::VelocitySetpoint> autopilot_setpoint{"sim/autopilot_setpoint", qos::kOnboardStream,
-                                                                     "autopilot velocity setpoints"};
+                                                                  "autopilot modes", TopicScope::Vehicle};
+inline constexpr TopicSpec<msg::VelocitySetpoint> autopilot_setpoint{
+    "sim/autopilot_setpoint", qos::kOnboardStream, "autopilot velocity setpoints", TopicScope::Vehicle};
 inline constexpr TopicSpec<msg::DroneState> autopilot_state{"sim/autopilot_state", qos::kOnboardStream,
-                                                            "autopilot state"};
+                                                            "autopilot state", TopicScope::Vehicle};
 
 // Calls f(spec) for every topic of the table (the CLI's `topics` and `echo` use this).
 template <typename F>
 void for_each_topic(F&& f) {
   f(plan), f(event), f(event_request), f(fleet_state), f(action_status), f(scheduler_status), f(mission_status);
   f(alarm), f(target_measurement), f(target_estimate), f(conflict_warning), f(camera_state);
-  f(vehicle_state), f(vehicle_command), f(velocity_setpoint), f(preferred_velocity), f(executor_command), f(executor_status);
+  f(vehicle_state), f(vehicle_command), f(velocity_setpoint), f(preferred_velocity), f(executor_command),
+      f(executor_status);
   f(gimbal_command), f(gimbal_state), f(camera_command), f(autopilot_command), f(autopilot_setpoint),
       f(autopilot_state);
 }

@@ -9,8 +9,9 @@ namespace cf::sim {
 
 class TruthRecorder {
  public:
-  // Writes DIR/truth_drones.csv and DIR/truth_targets.csv; an empty dir records nothing.
-  explicit TruthRecorder(const std::string& dir);
+  // Writes DIR/DRONES_FILE (none if empty) and, with `targets`, DIR/truth_targets.csv; an empty dir
+  // records nothing.
+  TruthRecorder(const std::string& dir, const std::string& drones_file, bool targets);
   void record(double now, SimWorld& world);
   void flush();
 

@@ -23,6 +23,10 @@ struct SimSettings {
   double gps_delay = 0.1;
   double gimbal_command_timeout = 0.3;
   unsigned seed = 1;
+  // The drones whose vehicles this simulator is (none: every drone of the mission). A host of a
+  // several-host run simulates its own vehicle only; each drone keeps the noise seed it has in a
+  // whole-fleet run.
+  std::optional<std::vector<std::string>> only_vehicles;
 };
 
 struct CameraSim {
