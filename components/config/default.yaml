@@ -4,3 +4,4 @@ log:
 dds:
   profiles_file: ""      # QoS profiles XML; empty = the built-in deploy/qos/loopback.xml
   participant_profile: cinefleet_participant
+  initial_peers: []      # IPv4 addresses of the other hosts, for discovery without multicast (deploy/hosts/)

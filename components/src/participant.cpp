@@ -2,6 +2,8 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/rtps/common/Locator.h>
+#include <fastrtps/utils/IPLocator.h>
 
 #include "cf/common/log.hpp"
 
@@ -28,6 +30,16 @@ Result<std::unique_ptr<Participant>> Participant::create(const Options& options)
     return make_error("no participant QoS profile named '" + options.participant_profile + "'");
   }
   qos.name(options.name);
+  for (const auto& address : options.initial_peers) {
+    eprosima::fastrtps::rtps::Locator_t peer;
+    if (!eprosima::fastrtps::rtps::IPLocator::setIPv4(peer, address) || address.empty() ||
+        eprosima::fastrtps::rtps::IPLocator::isAny(peer)) {
+      return make_error("dds.initial_peers: '" + address + "' is not an IPv4 address");
+    }
+    peer.kind = LOCATOR_KIND_UDPv4;
+    peer.port = 0;  // every well-known participant port of the domain on that host
+    qos.wire_protocol().builtin.initialPeersList.push_back(peer);
+  }
   std::unique_ptr<Participant> p(new Participant());
   p->domain_ = options.domain;
   p->participant_ = factory->create_participant(static_cast<dds::DomainId_t>(options.domain), qos, options.listener,

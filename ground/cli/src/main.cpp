@@ -48,6 +48,12 @@ int main(int argc, char** argv) {
   run->add_flag("--manual-events", ro.manual_events,
                 "do not raise manual events at their expected time: send them with `cinefleet event`");
   run->add_option("--qos", ro.profiles_file, "QoS profiles XML (default: built-in loopback)");
+  run->add_option("--host", ro.host,
+                  "the processes this host runs: all (one machine), ground, or a drone id (deploy/README)")
+      ->default_val("all");
+  run->add_option("--host-file", ro.host_file, "this host's settings (deploy/hosts/*.yaml), before --set")
+      ->check(CLI::ExistingFile);
+  run->add_option("--epoch-ns", ro.epoch_ns, "mission time 0, wall ns since 1970 (required with --host)");
   run->add_option("--set", ro.settings,
                   "[DRONE:]KEY=VALUE: a component setting, on every drone or on DRONE only "
                   "(e.g. drone2:shot_executor.vision.enabled=false)");

@@ -22,6 +22,7 @@
 #include "cf/report/report.hpp"
 #include "dds_tools.hpp"
 #include "process_group.hpp"
+#include "host_layout.hpp"
 #include "run_settings.hpp"
 
 namespace cf::cli {
@@ -70,7 +71,23 @@ int run_command(const RunOptions& o) {
     return 1;
   }
   const Mission& mission = *load.mission;
-  const auto settings = route_settings(mission, o.settings);
+  const bool one_host = o.host == kAllHosts;
+  if (!one_host && (o.domain < 0 || o.epoch_ns == 0)) {
+    std::cerr << "cinefleet run --host " << o.host
+              << ": a host of several needs --domain and --epoch-ns, the same on every host; nothing was started\n";
+    return 1;
+  }
+  std::vector<std::string> sets;
+  if (!o.host_file.empty()) {
+    auto from_file = host_file_settings(o.host_file);
+    if (!from_file) {
+      std::cerr << "cinefleet run: " << from_file.error().message << "; nothing was started\n";
+      return 1;
+    }
+    sets = *from_file;
+  }
+  sets.insert(sets.end(), o.settings.begin(), o.settings.end());
+  const auto settings = route_settings(mission, sets);
   if (!settings) {
     std::cerr << "cinefleet run: " << settings.error().message << "; nothing was started\n";
     return 1;
@@ -82,7 +99,7 @@ int run_command(const RunOptions& o) {
   }
   const std::string out = o.out_dir.empty() ? "out/" + mission.id + "-" + timestamp() : o.out_dir;
   std::filesystem::create_directories(out + "/logs");
-  {
+  if (one_host) {
     std::ofstream last("/tmp/cinefleet-last-domain");
     last << domain << "\n";
   }
@@ -92,59 +109,39 @@ int run_command(const RunOptions& o) {
     std::ifstream in(o.mission);
     const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     const auto imported = import_multidrone_xml(xml, o.mission, XmlImportOptions{});
-    mission_abs = std::filesystem::absolute(out + "/mission.yaml").string();
+    mission_abs = std::filesystem::absolute(out + "/mission" + (one_host ? "" : "-" + o.host) + ".yaml").string();
     std::ofstream(mission_abs) << *imported.yaml;
     for (const auto& n : imported.notes) std::cout << "cinefleet run: import note: " << n << "\n";
   }
+  const auto launches = host_components(mission, o.host, {mission_abs, out, o.manual_events});
+  if (!launches) {
+    std::cerr << "cinefleet run: " << launches.error().message << "; nothing was started\n";
+    return 1;
+  }
+  const bool controls = std::any_of(launches->begin(), launches->end(),
+                                    [](const ComponentLaunch& c) { return c.exe == "mission-controller"; });
 
-  // 2. Every component its own process, sharing the mission clock (epoch a little ahead, so all are up
-  //    by mission time 0).
-  const std::int64_t epoch = wall_now_ns() + 1'500'000'000;
+  // 2. Every component its own process, sharing the mission clock (by default the epoch is a little
+  //    ahead, so all are up by mission time 0).
+  const std::int64_t epoch = o.epoch_ns != 0 ? o.epoch_ns : wall_now_ns() + 1'500'000'000;
   std::vector<std::string> common{"--domain", std::to_string(domain), "--epoch-ns", std::to_string(epoch),
                                   "--rate",   std::to_string(o.speed)};
   if (!o.profiles_file.empty()) common.insert(common.end(), {"--set", "dds.profiles_file=" + o.profiles_file});
-  auto args = [&](const std::string& exe, std::vector<std::string> own, const std::string& drone = "") {
-    std::vector<std::string> a{o.bin_dir + "/cinefleet-" + exe};
-    a.insert(a.end(), common.begin(), common.end());
-    a.insert(a.end(), own.begin(), own.end());
-    const auto set = settings->arguments(exe, drone);
-    a.insert(a.end(), set.begin(), set.end());
-    return a;
-  };
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
   ProcessGroup group;
-  bool started = group.spawn("simulator", args("simulator", {"--mission", mission_abs, "--truth-dir", out}),
-                             out + "/logs/simulator.log");
-  started =
-      started &&
-      group.spawn("mission-controller",
-                  args("mission-controller",
-                       {"--mission", mission_abs, "--log", out + "/mission_log.json", "--set",
-                        std::string("mission_controller.schedule_events=") + (o.manual_events ? "false" : "true")}),
-                  out + "/logs/mission-controller.log");
-  // The event detector only has work when the mission has an `auto` event.
-  if (std::any_of(mission.events.begin(), mission.events.end(), [](const EventSpec& e) { return e.automatic; })) {
-    started = started && group.spawn("event-detector", args("event-detector", {"--mission", mission_abs}),
-                                     out + "/logs/event-detector.log");
+  bool started = true;
+  for (const auto& c : *launches) {
+    std::vector<std::string> argv{o.bin_dir + "/cinefleet-" + c.exe};
+    argv.insert(argv.end(), common.begin(), common.end());
+    argv.insert(argv.end(), c.args.begin(), c.args.end());
+    const auto set = settings->arguments(c.exe, c.drone);
+    argv.insert(argv.end(), set.begin(), set.end());
+    started = started && group.spawn(c.name, argv, out + "/logs/" + c.name + ".log");
   }
-  // Camera images are rendered and searched only when a target is to be seen (source visual or gps+visual).
-  const bool vision = std::any_of(mission.targets.begin(), mission.targets.end(),
-                                  [](const TargetSpec& t) { return t.source != TargetSource::Gps; });
-  for (const auto& d : mission.drones) {
-    for (const std::string exe : {"ual", "target-tracker", "shot-executor", "scheduler", "collision-avoidance"}) {
-      started = started && group.spawn(exe + "-" + d.id, args(exe, {"--drone", d.id}, d.id),
-                                       out + "/logs/" + exe + "-" + d.id + ".log");
-    }
-    if (vision) {
-      started = started && group.spawn("visual-detector-" + d.id,
-                                       args("visual-detector",
-                                            {"--drone", d.id, "--snapshot", out + "/camera-" + d.id + ".png"}, d.id),
-                                       out + "/logs/visual-detector-" + d.id + ".log");
-    }
-  }
-  std::cout << "cinefleet run: mission " << mission.id << " on DDS domain " << domain << ", speed " << o.speed << "x, "
-            << group.children().size() << " processes, output in " << out << std::endl;
+  std::cout << "cinefleet run: mission " << mission.id << (one_host ? "" : ", host " + o.host) << " on DDS domain "
+            << domain << ", speed " << o.speed << "x, " << group.children().size() << " processes, output in " << out
+            << std::endl;
   if (!started) {
     std::cerr << "cinefleet run: cannot start the components from " << o.bin_dir << "\n";
     return 1;
@@ -170,11 +167,9 @@ int run_command(const RunOptions& o) {
     }
     bool died = false;
     for (const auto& c : group.poll()) {
-      // A drone's stack may fail like a real one (the ground notices and re-plans); the ground's may not.
-      const bool onboard = std::any_of(mission.drones.begin(), mission.drones.end(), [&](const DroneSpec& d) {
-        return c.name.size() > d.id.size() &&
-               c.name.compare(c.name.size() - d.id.size() - 1, std::string::npos, "-" + d.id) == 0;
-      });
+      const auto launch = std::find_if(launches->begin(), launches->end(),
+                                       [&](const ComponentLaunch& l) { return l.name == c.name; });
+      const bool onboard = launch != launches->end() && !ends_the_run_when_it_dies(*launch);
       std::cerr << "cinefleet run: " << c.name << " exited with code " << c.exit_code
                 << (onboard ? " (on board: the mission goes on without it)" : "") << "; its log ends:\n"
                 << tail(c.log, 8);
@@ -210,7 +205,13 @@ int run_command(const RunOptions& o) {
     }
   }
 
-  // 4. The report, from the mission, the mission log and the simulator's ground truth.
+  if (!controls) {
+    std::cout << "cinefleet run: host " << o.host << ": mission " << final_state << " after "
+              << static_cast<int>(mission_time) << " s of mission time" << std::endl;
+    return final_state == "completed" && killed.empty() ? 0 : 1;
+  }
+
+  // 4. The report, from the mission, the mission log and the simulators' ground truth.
   report::RunInfo info{o.speed, wall, mission_time, final_state, domain};
   auto rep = report::write_report(mission, out, info);
   if (!rep) {

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -14,9 +15,14 @@ struct RunOptions {
   std::string profiles_file;
   std::vector<std::string> settings;  // --set [DRONE:]KEY=VALUE, routed to the components that read KEY
   std::string bin_dir;                // where the component executables are
+  std::string host = "all";           // all | ground | a drone id: the processes this host runs
+  std::string host_file;              // deploy/hosts/*.yaml: settings of this host (before --set)
+  std::int64_t epoch_ns = 0;          // mission time 0 (wall ns); 0: 1.5 s from now (one host only)
 };
 
-// Runs a whole mission in simulation, each component its own process; writes the report.
+// Runs a mission in simulation, each component its own process: the whole system on one machine, or
+// one host's share of it (the same mission, domain and epoch on every host). The host that runs the
+// mission controller writes the report.
 int run_command(const RunOptions& o);
 
 // A DDS domain id no other cinefleet run on this machine holds (kept while the process lives).

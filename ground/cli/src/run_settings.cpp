@@ -1,7 +1,10 @@
 #include "run_settings.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <array>
+#include <filesystem>
 #include <utility>
 
 namespace cf::cli {
@@ -85,6 +88,41 @@ Result<RunSettings> route_settings(const Mission& mission, const std::vector<std
     }
     (drone.empty() ? out.by_component[c->component] : out.by_drone_component[drone + "/" + c->component])
         .push_back(setting);
+  }
+  return out;
+}
+
+namespace {
+
+void flatten(const YAML::Node& node, const std::string& key, std::vector<std::pair<std::string, YAML::Node>>& out) {
+  if (!node.IsMap()) {
+    out.emplace_back(key, node);
+    return;
+  }
+  for (const auto& kv : node) flatten(kv.second, (key.empty() ? "" : key + ".") + kv.first.as<std::string>(), out);
+}
+
+}  // namespace
+
+Result<std::vector<std::string>> host_file_settings(const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::Exception& e) {
+    return make_error("host file " + file + ": " + e.what());
+  }
+  std::vector<std::pair<std::string, YAML::Node>> leaves;
+  if (!root.IsNull()) flatten(root, "", leaves);
+  std::vector<std::string> out;
+  for (auto& [key, value] : leaves) {
+    if (key == "dds.profiles_file" && value.IsScalar() && !value.as<std::string>().empty()) {
+      const std::filesystem::path p(value.as<std::string>());
+      value = YAML::Node(p.is_absolute() ? p.string()
+                                         : (std::filesystem::absolute(file).parent_path() / p).lexically_normal().string());
+    }
+    YAML::Emitter flow;
+    flow << YAML::Flow << value;
+    out.push_back(key + "=" + flow.c_str());
   }
   return out;
 }

@@ -20,4 +20,9 @@ struct RunSettings {
 
 Result<RunSettings> route_settings(const Mission& mission, const std::vector<std::string>& sets);
 
+// A host file (deploy/hosts/*.yaml: what differs per host, in the components' own sections) as KEY=VALUE
+// settings, in file order, to be routed like --set. A relative dds.profiles_file is taken from the host
+// file's folder. Errors name the file.
+Result<std::vector<std::string>> host_file_settings(const std::string& file);
+
 }  // namespace cf::cli

@@ -99,7 +99,8 @@ void MissionController::request_event(const MissionEvent& request, const std::st
     return;
   }
   const bool automatic = request.source == EventSource::Auto;
-  const double time = automatic && std::isfinite(request.time) ? std::min(request.time, now) : now;
+  // A detector's event happened when it says (the drones that hear of it late start late, and say so).
+  const double time = automatic && std::isfinite(request.time) ? std::min(request.time, now) : now + settings_.event_lead;
   raise(event_id, time, automatic ? EventSource::Auto : EventSource::Manual, out);
 }
 
@@ -267,10 +268,10 @@ void MissionController::tick(double now, ControllerOutputs& out) {
   if (state_ != MissionState::Running) return;
   if (settings_.schedule_events) {
     for (const auto& e : mission_.events) {
-      if (e.automatic || now < e.expected_at) continue;
+      if (e.automatic || now + settings_.event_lead < e.expected_at) continue;
       const bool done =
           std::any_of(raised_.begin(), raised_.end(), [&](const MissionEvent& r) { return r.id == e.id; });
-      if (!done) raise(e.id, now, EventSource::Scheduled, out);
+      if (!done) raise(e.id, now + settings_.event_lead, EventSource::Scheduled, out);
     }
   }
   notice_lost_drones(now, out);

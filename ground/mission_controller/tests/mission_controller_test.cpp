@@ -91,6 +91,31 @@ TEST(MissionController, ScheduledRunRaisesManualEventsAtTheirExpectedTime) {
   EXPECT_EQ(out.events[0].source, EventSource::Scheduled);
 }
 
+TEST(MissionController, WithALeadEventsTheGroundTimesAreSentThatLongBeforeTheirTime) {
+  // Arrange: a 0.4 s lead (an LTE link); START_RACE is expected at 25 s.
+  Fixture f;
+  ControllerSettings s = scheduled_run();
+  s.event_lead = 0.4;
+  MissionController mc(f.mission, f.plan, s);
+  ControllerOutputs out;
+  mc.start(0.0, out);
+  // Act: ticks at 24.5 s and 24.6 s; then the director asks for it again, and a second mission's
+  // director asks for it at 30 s.
+  mc.tick(24.5, out);
+  const bool none_before = out.events.empty();
+  mc.tick(24.6, out);
+  MissionController manual(f.mission, f.plan, s);
+  ControllerOutputs manual_out;
+  manual.start(0.0, manual_out);
+  manual.request_event({"START_RACE", 30.0, EventSource::Manual}, "cli", 30.0, manual_out);
+  // Assert: sent 0.4 s ahead, with the time it takes effect.
+  EXPECT_TRUE(none_before);
+  ASSERT_EQ(out.events.size(), 1u);
+  EXPECT_NEAR(out.events[0].time, 25.0, 1e-9);
+  ASSERT_EQ(manual_out.events.size(), 1u);
+  EXPECT_NEAR(manual_out.events[0].time, 30.4, 1e-9);
+}
+
 TEST(MissionController, CompletesOnlyWhenEveryDroneLandedWithEveryShotDone) {
   Fixture f;
   MissionController mc(f.mission, f.plan, ControllerSettings{});

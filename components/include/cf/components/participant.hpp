@@ -30,6 +30,9 @@ class Participant {
     std::string name;
     std::string profiles_file;  // empty: built-in loopback profiles
     std::string participant_profile = "cinefleet_participant";
+    // IPv4 addresses discovery announces itself to by unicast (a network without multicast: LTE), added
+    // to the profile's initial peers; each covers the transport's maxInitialPeersRange participants.
+    std::vector<std::string> initial_peers;
     // Discovery callbacks (the CLI's `topics`); not owned, must outlive the participant.
     eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr;
   };

@@ -23,6 +23,9 @@ const char* to_string(MissionState s);
 
 struct ControllerSettings {
   bool schedule_events = false;      // raise manual events at their expected_at (demo and test runs)
+  // Mission s between sending an event the ground times (scheduled or the director's) and its time: every
+  // drone has it before it takes effect, so their shots start together despite the link's delay.
+  double event_lead = 0.0;
   double drone_timeout = 1.5;        // s without scheduler status or telemetry: the drone's stack is lost
   planner::PlannerSettings planner;  // for re-planning
 };

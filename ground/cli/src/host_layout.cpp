@@ -1,0 +1,75 @@
+#include "host_layout.hpp"
+
+#include <algorithm>
+
+namespace cf::cli {
+namespace {
+
+bool has_auto_event(const Mission& m) {
+  return std::any_of(m.events.begin(), m.events.end(), [](const EventSpec& e) { return e.automatic; });
+}
+
+// Camera images are rendered and searched only when a target is to be seen (source visual or gps+visual).
+bool uses_vision(const Mission& m) {
+  return std::any_of(m.targets.begin(), m.targets.end(),
+                     [](const TargetSpec& t) { return t.source != TargetSource::Gps; });
+}
+
+void add_drone_stack(const Mission& mission, const DroneSpec& d, const LaunchPaths& paths,
+                     std::vector<ComponentLaunch>& out) {
+  for (const std::string exe : {"ual", "target-tracker", "shot-executor", "scheduler", "collision-avoidance"}) {
+    out.push_back({exe + "-" + d.id, exe, {"--drone", d.id}, d.id});
+  }
+  if (uses_vision(mission)) {
+    out.push_back({"visual-detector-" + d.id,
+                   "visual-detector",
+                   {"--drone", d.id, "--snapshot", paths.out + "/camera-" + d.id + ".png"},
+                   d.id});
+  }
+}
+
+void add_ground(const Mission& mission, const LaunchPaths& paths, std::vector<ComponentLaunch>& out) {
+  out.push_back({"mission-controller",
+                 "mission-controller",
+                 {"--mission", paths.mission, "--log", paths.out + "/mission_log.json", "--set",
+                  std::string("mission_controller.schedule_events=") + (paths.manual_events ? "false" : "true")},
+                 ""});
+  if (has_auto_event(mission)) out.push_back({"event-detector", "event-detector", {"--mission", paths.mission}, ""});
+}
+
+}  // namespace
+
+Result<std::vector<ComponentLaunch>> host_components(const Mission& mission, const std::string& host,
+                                                     const LaunchPaths& paths) {
+  std::vector<ComponentLaunch> out;
+  const std::vector<std::string> sim{"--mission", paths.mission, "--truth-dir", paths.out};
+  auto simulator = [&](const std::string& name, const std::string& vehicles, bool target_devices) {
+    auto args = sim;
+    args.insert(args.end(), {"--set", "simulator.vehicles=" + vehicles, "--set",
+                             std::string("simulator.target_devices=") + (target_devices ? "true" : "false")});
+    out.push_back({name, "simulator", args, ""});
+  };
+  if (host == kAllHosts) {
+    simulator("simulator", "all", true);
+    add_ground(mission, paths, out);
+    for (const auto& d : mission.drones) add_drone_stack(mission, d, paths, out);
+    return out;
+  }
+  if (host == kGroundHost) {
+    simulator("simulator-ground", "none", true);
+    add_ground(mission, paths, out);
+    return out;
+  }
+  const auto* d = mission.drone(host);
+  if (d == nullptr) {
+    std::string known;
+    for (const auto& x : mission.drones) known += " " + x.id;
+    return make_error("--host " + host + ": not 'all', 'ground' or a drone of mission " + mission.id +
+                      " (its drones:" + known + ")");
+  }
+  simulator("simulator-" + d->id, d->id, false);
+  add_drone_stack(mission, *d, paths, out);
+  return out;
+}
+
+}  // namespace cf::cli

@@ -1,0 +1,40 @@
+#pragma once
+// Which processes a host runs. One machine runs them all; in a deployment the ground station runs the
+// mission controller (and the event detector), each drone its own stack, and in simulation every host
+// also runs a simulator of its own hardware: each drone host its vehicle, the ground the targets' GPS
+// devices.
+#include <string>
+#include <vector>
+
+#include "cf/common/mission.hpp"
+#include "cf/common/result.hpp"
+
+namespace cf::cli {
+
+inline constexpr const char* kAllHosts = "all";
+inline constexpr const char* kGroundHost = "ground";
+
+struct ComponentLaunch {
+  std::string name;               // unique on the host: its log file is logs/NAME.log
+  std::string exe;                // cinefleet-EXE
+  std::vector<std::string> args;  // its own arguments (the common ones are added by the launcher)
+  std::string drone;              // the drone it is on board (empty: ground)
+};
+
+struct LaunchPaths {
+  std::string mission;  // absolute, the file the components load
+  std::string out;      // the run's output folder
+  bool manual_events = false;
+};
+
+// The processes of `host` (kAllHosts, kGroundHost or a drone id of the mission), in start order.
+Result<std::vector<ComponentLaunch>> host_components(const Mission& mission, const std::string& host,
+                                                     const LaunchPaths& paths);
+
+// A drone's stack may fail like a real one (the ground notices and re-plans): the run goes on without
+// it. The ground's processes and the simulators (the world itself) may not.
+inline bool ends_the_run_when_it_dies(const ComponentLaunch& c) {
+  return c.drone.empty();
+}
+
+}  // namespace cf::cli
