@@ -1,11 +1,11 @@
 # Multi-process tests: real component processes over real DDS on loopback, a unique domain per test.
 add_executable(integration_tests integration/avoidance_test.cpp integration/run_mission_test.cpp integration/cli_test.cpp integration/paper_missions_test.cpp
-  integration/vision_test.cpp integration/contingency_test.cpp)
+  integration/vision_test.cpp integration/contingency_test.cpp integration/multi_host_test.cpp)
 target_compile_options(integration_tests PRIVATE ${CF_WARNINGS})
 target_link_libraries(integration_tests PRIVATE GTest::gtest_main cf_test_support nlohmann_json::nlohmann_json)
 add_dependencies(integration_tests cinefleet)
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30
-                     TEST_FILTER "-*EightConverging*:Missions/PaperMission.*:VisionAgainstGps.*"
+                     TEST_FILTER "-*EightConverging*:Missions/PaperMission.*:VisionAgainstGps.*:MultiHost.*"
                      PROPERTIES LABELS integration TIMEOUT 240)
 # The paper's missions (regatta renders and searches camera images) and the vision test never run beside
 # each other: two camera pipelines on 2 cores once kept regatta's boats in the central third only 79 %
@@ -16,6 +16,11 @@ gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "Mission
 # run on a starved machine (a 2-drone scenario beside them once started its shots 3.7 s apart).
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "*EightConverging*"
                      PROPERTIES LABELS integration TIMEOUT 240 RUN_SERIAL TRUE)
+
+# Several hosts in network namespaces: real-time runs (the emulated link's delays are real time), light
+# on the CPU; skipped where namespaces cannot be made.
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "MultiHost.*"
+                     PROPERTIES LABELS integration TIMEOUT 400)
 
 # Benchmarks: built with the tests, run by hand (docs/benchmarks.md), never timed in ctest.
 find_package(benchmark QUIET)

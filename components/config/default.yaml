@@ -5,3 +5,4 @@ dds:
   profiles_file: ""      # QoS profiles XML; empty = the built-in deploy/qos/loopback.xml
   participant_profile: cinefleet_participant
   initial_peers: []      # IPv4 addresses of the other hosts, for discovery without multicast (deploy/hosts/)
+  discovery_servers: []  # "ADDRESS:PORT" of discovery servers (position = server id); empty: SIMPLE discovery

@@ -3,6 +3,7 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/rtps/common/Locator.h>
+#include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastrtps/utils/IPLocator.h>
 
 #include "cf/common/log.hpp"
@@ -14,6 +15,42 @@ std::string_view loopback_qos_xml();
 namespace cf {
 
 namespace dds = eprosima::fastdds::dds;
+
+namespace {
+
+Status use_discovery_servers(const Participant::Options& options, dds::DomainParticipantQos& qos) {
+  namespace rtps = eprosima::fastdds::rtps;
+  if (options.discovery_servers.empty()) {
+    if (options.discovery_server_id >= 0) return make_error("dds.discovery_servers: empty, so there is no server to be");
+    return {};
+  }
+  std::string list;
+  for (const auto& s : options.discovery_servers) list += (list.empty() ? "" : ";") + s;
+  rtps::RemoteServerList_t servers;
+  if (!rtps::load_environment_server_info(list, servers) || servers.size() != options.discovery_servers.size()) {
+    return make_error("dds.discovery_servers: expected ADDRESS:PORT entries, got '" + list + "'");
+  }
+  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  const int id = options.discovery_server_id;
+  if (id < 0) {
+    discovery.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;
+    discovery.m_DiscoveryServers = servers;
+    return {};
+  }
+  if (static_cast<std::size_t>(id) >= servers.size()) {
+    return make_error("dds.discovery_server_id " + std::to_string(id) + ": dds.discovery_servers has " +
+                      std::to_string(servers.size()) + " entries");
+  }
+  auto own = std::next(servers.begin(), id);
+  discovery.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::SERVER;
+  qos.wire_protocol().prefix = own->guidPrefix;
+  qos.wire_protocol().builtin.metatrafficUnicastLocatorList = own->metatrafficUnicastLocatorList;
+  servers.erase(own);
+  discovery.m_DiscoveryServers = servers;  // the other servers, which share what their clients announce
+  return {};
+}
+
+}  // namespace
 
 Result<std::unique_ptr<Participant>> Participant::create(const Options& options) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
@@ -40,6 +77,7 @@ Result<std::unique_ptr<Participant>> Participant::create(const Options& options)
     peer.port = 0;  // every well-known participant port of the domain on that host
     qos.wire_protocol().builtin.initialPeersList.push_back(peer);
   }
+  if (auto st = use_discovery_servers(options, qos); !st) return st.error();
   std::unique_ptr<Participant> p(new Participant());
   p->domain_ = options.domain;
   p->participant_ = factory->create_participant(static_cast<dds::DomainId_t>(options.domain), qos, options.listener,

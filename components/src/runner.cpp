@@ -56,6 +56,8 @@ int ComponentMain::run(int argc, char** argv, const Factory& make) {
   dds_options.profiles_file = kit.get<std::string>("dds.profiles_file");
   dds_options.participant_profile = kit.get<std::string>("dds.participant_profile");
   dds_options.initial_peers = kit.get<std::vector<std::string>>("dds.initial_peers");
+  dds_options.discovery_servers = kit.get<std::vector<std::string>>("dds.discovery_servers");
+  if (participant_options_) participant_options_(*config, dds_options);
   if (auto st = kit.status(); !st) {
     std::cerr << "cinefleet-" << name_ << ": " << st.error().message << "\n";
     return 2;

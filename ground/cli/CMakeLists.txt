@@ -3,4 +3,4 @@ target_compile_options(cinefleet PRIVATE ${CF_WARNINGS})
 target_link_libraries(cinefleet PRIVATE cf_report cf_components nlohmann_json::nlohmann_json)
 # `cinefleet run` starts these; build them with it.
 add_dependencies(cinefleet cinefleet-simulator cinefleet-mission-controller cinefleet-ual cinefleet-shot-executor cinefleet-scheduler
-  cinefleet-target-tracker cinefleet-event-detector cinefleet-visual-detector cinefleet-collision-avoidance)
+  cinefleet-target-tracker cinefleet-event-detector cinefleet-visual-detector cinefleet-collision-avoidance cinefleet-discovery-server)

@@ -1,5 +1,7 @@
 #include "dds_tools.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <iomanip>
 #include <iostream>
@@ -11,6 +13,7 @@
 #include "cf/components/convert.hpp"
 #include "cf/components/endpoints.hpp"
 #include "dds_json.hpp"
+#include "run_settings.hpp"
 
 namespace cf::cli {
 namespace {
@@ -24,6 +27,8 @@ Result<std::unique_ptr<Participant>> make_participant(const DdsOptions& o, const
   po.domain = o.domain;
   po.name = name;
   po.profiles_file = o.profiles_file;
+  po.initial_peers = o.initial_peers;
+  po.discovery_servers = o.discovery_servers;
   po.listener = listener;
   return Participant::create(po);
 }
@@ -338,6 +343,25 @@ std::unique_ptr<MissionWatch> MissionWatch::create(const DdsOptions& o, std::str
     return nullptr;
   }
   return std::make_unique<DdsMissionWatch>(std::move(*p));
+}
+
+Status apply_host_file(const std::string& file, DdsOptions& o) {
+  auto settings = host_file_settings(file);
+  if (!settings) return settings.error();
+  for (const auto& s : *settings) {
+    const auto eq = s.find('=');
+    const std::string key = s.substr(0, eq);
+    if (key != "dds.profiles_file" && key != "dds.initial_peers" && key != "dds.discovery_servers") continue;
+    try {
+      const YAML::Node value = YAML::Load(s.substr(eq + 1));
+      if (key == "dds.profiles_file") o.profiles_file = value.as<std::string>();
+      if (key == "dds.initial_peers") o.initial_peers = value.as<std::vector<std::string>>();
+      if (key == "dds.discovery_servers") o.discovery_servers = value.as<std::vector<std::string>>();
+    } catch (const YAML::Exception& e) {
+      return make_error("host file " + file + ": " + key + ": " + e.what());
+    }
+  }
+  return {};
 }
 
 }  // namespace cf::cli

@@ -3,13 +3,22 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include "cf/common/result.hpp"
 
 namespace cf::cli {
 
 struct DdsOptions {
   int domain = 0;
-  std::string profiles_file;  // empty: built-in loopback profiles
+  std::string profiles_file;               // empty: built-in loopback profiles
+  std::vector<std::string> initial_peers;      // unicast discovery (a network without multicast)
+  std::vector<std::string> discovery_servers;  // or through discovery servers
 };
+
+// Takes a host file's DDS settings (deploy/hosts/*.yaml: dds.profiles_file, dds.initial_peers), so a
+// tool on that host finds the others as its components do.
+Status apply_host_file(const std::string& file, DdsOptions& o);
 
 int topics_command(const DdsOptions& o, double seconds);
 // An on-board topic is read on board `drone` (empty: on board every drone).

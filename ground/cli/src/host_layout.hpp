@@ -25,6 +25,7 @@ struct LaunchPaths {
   std::string mission;  // absolute, the file the components load
   std::string out;      // the run's output folder
   bool manual_events = false;
+  bool discovery_server = false;  // this host serves DDS discovery (its host file has a discovery_server section)
 };
 
 // The processes of `host` (kAllHosts, kGroundHost or a drone id of the mission), in start order.

@@ -82,9 +82,12 @@ int main(int argc, char** argv) {
 
   int domain = -1;
   std::string qos;
+  std::string dds_host_file;
   auto add_dds = [&](CLI::App* sub) {
     sub->add_option("--domain", domain, "DDS domain id (default: the last `cinefleet run`)")->check(CLI::Range(0, 232));
     sub->add_option("--qos", qos, "QoS profiles XML (default: built-in loopback)");
+    sub->add_option("--host-file", dds_host_file, "this host's file (deploy/hosts/*.yaml): its QoS and peers")
+        ->check(CLI::ExistingFile);
   };
   auto* event = app.add_subcommand("event", "raise an event in a running mission");
   std::string event_id;
@@ -124,7 +127,14 @@ int main(int argc, char** argv) {
   report->add_option("dir", report_dir, "the run's output folder")->required();
 
   CLI11_PARSE(app, argc, argv);
-  const cf::cli::DdsOptions dds{domain >= 0 ? domain : last_domain(), qos};
+  cf::cli::DdsOptions dds{domain >= 0 ? domain : last_domain(), {}, {}};
+  if (!dds_host_file.empty()) {
+    if (auto st = cf::cli::apply_host_file(dds_host_file, dds); !st) {
+      std::cerr << "cinefleet: " << st.error().message << "\n";
+      return 2;
+    }
+  }
+  if (!qos.empty()) dds.profiles_file = qos;
 
   if (validate->parsed()) {
     int bad = 0;

@@ -113,7 +113,8 @@ int run_command(const RunOptions& o) {
     std::ofstream(mission_abs) << *imported.yaml;
     for (const auto& n : imported.notes) std::cout << "cinefleet run: import note: " << n << "\n";
   }
-  const auto launches = host_components(mission, o.host, {mission_abs, out, o.manual_events});
+  const bool serves_discovery = settings->by_component.count("discovery-server") != 0;
+  const auto launches = host_components(mission, o.host, {mission_abs, out, o.manual_events, serves_discovery});
   if (!launches) {
     std::cerr << "cinefleet run: " << launches.error().message << "; nothing was started\n";
     return 1;
@@ -149,7 +150,10 @@ int run_command(const RunOptions& o) {
 
   // 3. Follow the mission until it ends, a component dies, or the time runs out.
   std::string error;
-  auto watch = MissionWatch::create({domain, o.profiles_file}, error);
+  DdsOptions watch_dds{domain, {}, {}};
+  if (!o.host_file.empty()) (void)apply_host_file(o.host_file, watch_dds);  // read once already, above
+  if (!o.profiles_file.empty()) watch_dds.profiles_file = o.profiles_file;
+  auto watch = MissionWatch::create(watch_dds, error);
   if (!watch) {
     std::cerr << "cinefleet run: " << error << "\n";
     return 1;

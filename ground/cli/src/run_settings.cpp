@@ -16,8 +16,9 @@ struct ComponentSections {
   bool per_drone;
 };
 
-const std::array<ComponentSections, 9>& components() {
-  static const std::array<ComponentSections, 9> table{{
+const std::array<ComponentSections, 10>& components() {
+  static const std::array<ComponentSections, 10> table{{
+      {"discovery-server", {"discovery_server"}, false},
       {"simulator", {"simulator"}, false},
       {"mission-controller", {"mission_controller", "planner"}, false},
       {"event-detector", {"event_detector"}, false},

@@ -1,7 +1,7 @@
 # cinefleet-mission-controller: the ground station's mission controller.
 mission_controller:
   schedule_events: false      # raise manual events at their expected_at (set by `cinefleet run`)
-  event_lead: 0.0             # mission s from sending an event the ground times to its time: more than the
+  event_lead: 0.0             # wall s from sending an event the ground times to its time: more than the
                               # link's delay and one repair (deploy/hosts/*.yaml: 0.4 on LTE), so drones start together
   status_period: 1.0          # s between mission status publications
   tick_rate: 10               # Hz

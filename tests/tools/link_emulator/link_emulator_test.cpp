@@ -35,6 +35,43 @@ TEST(Ipv4Router, UnicastGoesToItsHostMulticastToEveryOtherHost) {
   EXPECT_FALSE(ipv4_destination(unicast.data(), 10));  // truncated
 }
 
+TEST(Ipv4Router, WithoutMulticastOnlyUnicastIsRouted) {
+  // Arrange
+  Ipv4Router r;
+  r.add_host(0, *parse_ipv4("192.0.2.1"));
+  r.add_host(1, *parse_ipv4("192.0.2.11"));
+  r.drop_multicast(true);
+  // Act
+  const auto multicast = packet_to(*parse_ipv4("239.255.0.1"));
+  const auto broadcast = packet_to(*parse_ipv4("192.0.2.255"));
+  const auto unicast = packet_to(*parse_ipv4("192.0.2.11"));
+  // Assert
+  EXPECT_TRUE(r.targets(0, multicast.data(), multicast.size()).empty());
+  EXPECT_TRUE(r.targets(0, broadcast.data(), broadcast.size()).empty());
+  EXPECT_EQ(r.targets(0, unicast.data(), unicast.size()), std::vector<std::size_t>{1});
+}
+
+TEST(RtpsTraffic, TheUdpPortSaysDiscoveryOrUserData) {
+  // Arrange: UDP datagrams to domain 5's ports: 8650 (multicast discovery), 8660 / 8661 (participant
+  // 0's discovery / user data), 8663 (participant 1's user data); and a TCP segment.
+  auto to_port = [](unsigned port, std::uint8_t protocol) {
+    auto p = packet_to(*parse_ipv4("192.0.2.11"));
+    p[9] = protocol;
+    p[22] = static_cast<std::uint8_t>(port >> 8);
+    p[23] = static_cast<std::uint8_t>(port);
+    return p;
+  };
+  // Act / Assert
+  const auto a = to_port(8650, 17), b = to_port(8660, 17), c = to_port(8661, 17), d = to_port(8663, 17),
+             e = to_port(8661, 6), f = to_port(53, 17);
+  EXPECT_EQ(rtps_traffic(a.data(), a.size()), RtpsTraffic::Discovery);
+  EXPECT_EQ(rtps_traffic(b.data(), b.size()), RtpsTraffic::Discovery);
+  EXPECT_EQ(rtps_traffic(c.data(), c.size()), RtpsTraffic::UserData);
+  EXPECT_EQ(rtps_traffic(d.data(), d.size()), RtpsTraffic::UserData);
+  EXPECT_EQ(rtps_traffic(e.data(), e.size()), RtpsTraffic::Other);
+  EXPECT_EQ(rtps_traffic(f.data(), f.size()), RtpsTraffic::Other);
+}
+
 TEST(Link, DelaysByTheDelayWithinTheJitter) {
   Link l({0.05, 0.02, 0.0, 0.0}, 3);
   double lo = 1, hi = 0;

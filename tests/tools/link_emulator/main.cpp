@@ -1,7 +1,8 @@
 // cinefleet-link-emulator: a userspace router between network namespaces, for multi-host tests on one
 // machine (these kernels have no netem). It owns a TUN device `cf0` in each host's namespace, gives it
 // the host's address, and forwards the IPv4 packets between them through one impaired link per
-// direction: delay, jitter, loss, rate, outages. Multicast and broadcast go to every other host.
+// direction: delay, jitter, loss, rate, outages. Multicast and broadcast go to every other host (or,
+// with --no-multicast, nowhere: counted as unroutable).
 //
 //   cinefleet-link-emulator --host ground=cfns-ground=192.0.2.1 --host drone1=cfns-d1=192.0.2.11
 //       --delay 0.05 --jitter 0.02 --loss 0.03 --rate 5e6 --control /tmp/link.ctl --stats /tmp/link.json
@@ -153,10 +154,13 @@ int main(int argc, char** argv) {
   app.add_option("--control", control, "FIFO to create and read \"down [HOST]\" / \"up [HOST]\" from");
   app.add_option("--stats", stats_file, "write per-host counters (JSON) here on exit");
   app.add_option("--seed", seed, "random seed")->default_val(1);
+  bool no_multicast = false;
+  app.add_flag("--no-multicast", no_multicast, "drop multicast and broadcast, as an LTE network does");
   CLI11_PARSE(app, argc, argv);
 
   std::vector<Host> hosts;
   cf::linkemu::Ipv4Router router;
+  router.drop_multicast(no_multicast);
   for (const auto& a : host_args) {
     const auto p1 = a.find('='), p2 = a.find('=', p1 + 1);
     const auto address = p2 == std::string::npos ? std::nullopt : cf::linkemu::parse_ipv4(a.substr(p2 + 1));
@@ -212,6 +216,7 @@ int main(int argc, char** argv) {
   std::priority_queue<Delivery, std::vector<Delivery>, std::greater<>> pending;
   std::uint64_t seq = 0, unroutable = 0;
   std::vector<std::uint64_t> sent_bytes(hosts.size(), 0);  // read from each host's TUN, once per packet
+  std::vector<std::uint64_t> discovery_bytes(hosts.size(), 0), user_bytes(hosts.size(), 0);
   std::vector<pollfd> fds;
   for (const auto& h : hosts) fds.push_back({h.tun, POLLIN, 0});
   if (control_fd >= 0) fds.push_back({control_fd, POLLIN, 0});
@@ -230,6 +235,9 @@ int main(int argc, char** argv) {
         const double t = now();
         const auto size = static_cast<std::size_t>(n);
         sent_bytes[i] += size;
+        const auto kind = cf::linkemu::rtps_traffic(buf.data(), size);
+        if (kind == cf::linkemu::RtpsTraffic::Discovery) discovery_bytes[i] += size;
+        if (kind == cf::linkemu::RtpsTraffic::UserData) user_bytes[i] += size;
         const auto to = router.targets(i, buf.data(), size);
         if (to.empty()) ++unroutable;
         for (const std::size_t j : to) {
@@ -276,6 +284,7 @@ int main(int argc, char** argv) {
         lost_queue += links[i][j].stats().lost_queue;
       }
       out << (i ? ", " : "") << "\"" << hosts[i].name << "\": {\"sent_bytes\": " << sent
+          << ", \"sent_discovery_bytes\": " << discovery_bytes[i] << ", \"sent_user_data_bytes\": " << user_bytes[i]
           << ", \"received_bytes\": " << received << ", \"lost\": " << lost << ", \"lost_outage\": " << lost_outage
           << ", \"lost_queue\": " << lost_queue << "}";
     }

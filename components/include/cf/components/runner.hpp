@@ -22,6 +22,11 @@ class ComponentMain {
   // A flag that, instead of starting the component, runs `fn` on the effective configuration (no DDS)
   // and exits with what it returns: the component's logic offline (the mission controller's --plan-only).
   void add_offline_mode(const std::string& flag, const std::string& description, std::function<int(const Config&)> fn);
+  // Adjusts the participant's options from the configuration before it is created (the discovery server
+  // makes its participant a server).
+  void set_participant_options(std::function<void(const Config&, Participant::Options&)> fn) {
+    participant_options_ = std::move(fn);
+  }
   int run(int argc, char** argv, const Factory& make);
 
  private:
@@ -36,6 +41,7 @@ class ComponentMain {
   bool print_config_ = false;
   bool offline_ = false;
   std::function<int(const Config&)> offline_fn_;
+  std::function<void(const Config&, Participant::Options&)> participant_options_;
 };
 
 }  // namespace cf

@@ -1,0 +1,5 @@
+# Drone 2 of the three-host deployment in docs/deployment.md: 192.0.2.12 on the LTE network.
+# `cinefleet run --host drone2 --host-file deploy/hosts/drone2.yaml`.
+dds:
+  profiles_file: ../qos/lte.xml
+  discovery_servers: ["192.0.2.1:11811"]         # the ground's

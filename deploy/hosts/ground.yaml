@@ -1,0 +1,15 @@
+# The ground station of the three-host deployment in docs/deployment.md: 192.0.2.1 on the LTE network,
+# the drones 192.0.2.11 and 192.0.2.12 (documentation addresses: put your own). What differs per host
+# only; `cinefleet run --host ground --host-file deploy/hosts/ground.yaml` routes each section to the
+# processes that read it.
+dds:
+  profiles_file: ../qos/lte.xml                  # relative to this file
+  # No multicast on LTE: every process announces itself to the ground's discovery server only (about a
+  # tenth of the traffic of unicast announcements to every peer, dds.initial_peers).
+  discovery_servers: ["192.0.2.1:11811"]
+discovery_server:
+  id: 0                                          # this host runs it: cinefleet-discovery-server
+mission_controller:
+  # Events the ground times are sent 0.4 s before they take effect: the link's 50 +- 20 ms and one
+  # repair of a lost sample (heartbeat 250 ms) fit in it, so both drones start their shots together.
+  event_lead: 0.4
