@@ -173,10 +173,37 @@ void MissionController::send(const DronePlan& plan, long running, ControllerOutp
 }
 
 void MissionController::notice_lost_drones(double now, ControllerOutputs& out) {
+  const auto over = [](const DroneRecord& d) {
+    return (d.scheduler == SchedulerState::Completed || d.scheduler == SchedulerState::Emergency) && d.landed();
+  };
+  const auto silent = [&](const DroneRecord& d) {
+    return d.has_status && !d.lost && !over(d) && now - d.last_seen > settings_.drone_timeout;
+  };
+  // The drones that still talk. When none does, the link to all of them is down (the ground's own), not
+  // every stack at once: nobody is given up, the plans stay, and each drone goes on with its own (its
+  // scheduler's link-loss policy). A drone is lost only while others are still heard after it fell silent.
+  double latest = -1e300;
+  bool any_silent = false, all_silent = true;
+  for (const auto& [id, d] : drones_) {
+    if (!d.has_status || d.lost || over(d)) continue;
+    latest = std::max(latest, d.last_seen);
+    any_silent = any_silent || silent(d);
+    all_silent = all_silent && silent(d);
+  }
+  if (any_silent && all_silent) {
+    if (!link_down_) {
+      record(now, "", "link-down",
+             fmt::format("no drone heard for {:.1f} s: the ground's link is down; every plan kept", now - latest), out);
+    }
+    link_down_ = true;
+    return;
+  }
+  if (link_down_ && !any_silent) {
+    link_down_ = false;
+    record(now, "", "link-up", "the drones are heard again", out);
+  }
   for (auto& [id, d] : drones_) {
-    const bool over =
-        (d.scheduler == SchedulerState::Completed || d.scheduler == SchedulerState::Emergency) && d.landed();
-    if (!d.has_status || d.lost || over || now - d.last_seen <= settings_.drone_timeout) continue;
+    if (!silent(d) || latest - d.last_seen <= 0.5 * settings_.drone_timeout) continue;
     d.lost = true;
     record(now, id, "lost",
            fmt::format("no scheduler status for {:.1f} s (the last at t={:.1f} s)", now - d.last_seen, d.last_seen),

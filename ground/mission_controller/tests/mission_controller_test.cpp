@@ -223,5 +223,34 @@ TEST(Replanning, ALostDroneIsNoticedItsShotGoesToTheOtherAndItsPlanBecomesTheWay
   EXPECT_FALSE(mc.drones().at(gone).lost);
 }
 
+TEST(Replanning, WhenEveryDroneFallsSilentAtOnceTheGroundsLinkIsDownAndNoPlanChanges) {
+  // Arrange: both drones flying their shots, last heard at 31.0 and 31.4 s (2 Hz statuses).
+  const Mission m = two_drones_and_a_late_shot();
+  const auto plan = *planner::plan_mission(m, planner::PlannerSettings{});
+  MissionController mc(m, plan, ControllerSettings{});
+  ControllerOutputs out;
+  mc.start(0.0, out);
+  mc.on_drone_state(flying("d1"), 31.0);
+  mc.on_drone_state(flying("d2"), 31.0);
+  mc.on_scheduler_status("d1", SchedulerState::Running, "", 2, 31.0, out);
+  mc.on_scheduler_status("d2", SchedulerState::Running, "", 2, 31.4, out);
+  // Act: 10 s of silence from both (ticks every 0.1 s), then both report again.
+  out = {};
+  for (double t = 31.1; t < 41.0; t += 0.1) mc.tick(t, out);
+  const auto during = out;
+  mc.on_scheduler_status("d1", SchedulerState::Running, "", 2, 41.0, out);
+  mc.on_scheduler_status("d2", SchedulerState::Running, "", 2, 41.0, out);
+  mc.tick(41.1, out);
+  // Assert: one "link-down" (once d2 too was silent), no drone lost, no plan sent; then "link-up".
+  EXPECT_TRUE(during.plans.empty());
+  ASSERT_EQ(mc.contingencies().size(), 2u);
+  EXPECT_EQ(mc.contingencies()[0].kind, "link-down");
+  EXPECT_NEAR(mc.contingencies()[0].time, 32.95, 0.06);  // d2's 31.4 + 1.5 s
+  EXPECT_EQ(mc.contingencies()[1].kind, "link-up");
+  EXPECT_FALSE(mc.drones().at("d1").lost);
+  EXPECT_FALSE(mc.drones().at("d2").lost);
+  EXPECT_TRUE(out.plans.empty());
+}
+
 }  // namespace
 }  // namespace cf::mission_controller

@@ -115,6 +115,7 @@ class MissionController {
   std::optional<std::string> replan_due_;  // why the shots left must be planned again, at the next tick
   double started_at_ = -1.0;
   double ended_at_ = -1.0;
+  bool link_down_ = false;  // every drone fell silent at once: the ground's own link, not their stacks
 };
 
 }  // namespace cf::mission_controller
