@@ -4,6 +4,7 @@
 // the deployment's own host files (deploy/hosts/*.yaml: LTE QoS, unicast discovery).
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -28,14 +29,18 @@ struct HostRun {
   int exit_code = -1;
 };
 
-// Starts `cinefleet run --host H` in every host's namespace with one domain and epoch; waits for all.
+// Runs `act(mission time)` calls at their mission times while the hosts run.
+using Script = std::vector<std::pair<double, std::function<void()>>>;
+
+// Starts `cinefleet run --host H` in every host's namespace with one domain and epoch (real time); plays
+// the script; waits for all.
 std::vector<HostRun> run_on_every_host(const EmulatedNetwork& net, const std::string& mission, const TempDir& dir,
-                                       double speed, std::chrono::seconds timeout) {
+                                       std::chrono::seconds timeout, const Script& script = {}) {
   const int domain = unique_domain_id();
-  // Unicast discovery across a 50 ms link: give the 14 processes 4 s to find each other.
-  const auto epoch = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                         std::chrono::system_clock::now().time_since_epoch() + std::chrono::seconds(4))
-                         .count();
+  // Discovery across a 50 ms link: give the 14 processes 4 s to find each other.
+  const auto epoch_time = std::chrono::system_clock::now() + std::chrono::seconds(4);
+  const auto epoch =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(epoch_time.time_since_epoch()).count();
   std::vector<HostRun> runs;
   for (const auto& h : kHosts) {
     const std::vector<std::string> argv{bin("cinefleet"),
@@ -49,13 +54,16 @@ std::vector<HostRun> run_on_every_host(const EmulatedNetwork& net, const std::st
                                         std::to_string(domain),
                                         "--epoch-ns",
                                         std::to_string(epoch),
-                                        "--speed",
-                                        std::to_string(speed),
                                         "--out",
                                         dir.file("out"),
                                         "--timeout",
                                         "400"};
     runs.push_back({h.name, start_process(net.in(h.name, argv), dir.file(h.name + ".log"))});
+  }
+  for (const auto& [t, act] : script) {
+    std::this_thread::sleep_until(epoch_time + std::chrono::duration_cast<std::chrono::system_clock::duration>(
+                                                   std::chrono::duration<double>(t)));
+    act();
   }
   for (auto& r : runs) r.exit_code = wait_process(r.pid, timeout);
   return runs;
@@ -74,7 +82,7 @@ TEST(MultiHost, ParkourCompletesAcrossThreeHostsOverALossyLateLteLink) {
   if (!net.why_not().empty()) GTEST_SKIP() << net.why_not();
 
   // Act: the whole mission in real time (the link's delays are real time too).
-  const auto runs = run_on_every_host(net, source("missions/parkour.yaml"), dir, 1.0, std::chrono::seconds(300));
+  const auto runs = run_on_every_host(net, source("missions/parkour.yaml"), dir, std::chrono::seconds(300));
   const json stats = json::parse(net.stop());
   // The ground's report was written while the drone hosts still flushed their truth: rebuild it.
   const auto rebuilt = run_process({bin("cinefleet"), "report", source("missions/parkour.yaml"), dir.file("out")},
@@ -102,6 +110,51 @@ TEST(MultiHost, ParkourCompletesAcrossThreeHostsOverALossyLateLteLink) {
     EXPECT_GT(stats["hosts"][h.name]["lost"].get<int>(), 0) << h.name << ": the link was not lossy";
   }
   std::cout << "link: " << stats.dump() << "\n";
+}
+
+const json* find_contingency(const json& report, const std::string& drone, const std::string& kind) {
+  for (const auto& c : report["contingencies"]) {
+    if (c["drone"] == drone && c["kind"] == kind) return &c;
+  }
+  return nullptr;
+}
+
+TEST(MultiHost, ATenSecondOutageOfTheGroundsLinkKeepsTheShotsAndDeliversItsEventLate) {
+  // Arrange: tests/missions/link_outage.yaml over the LTE link.
+  TempDir dir;
+  EmulatedNetwork net(kHosts, kLte, dir);
+  if (!net.why_not().empty()) GTEST_SKIP() << net.why_not();
+  const std::string mission = source("tests/missions/link_outage.yaml");
+
+  // Act: every link down from t=26 to t=36 s: GO's shots (16-31 s) are flying, LATER (34 s) is raised.
+  const auto runs = run_on_every_host(net, mission, dir, std::chrono::seconds(200),
+                                      {{26.0, [&] { net.control("down"); }}, {36.0, [&] { net.control("up"); }}});
+  const json stats = json::parse(net.stop());
+  const auto rebuilt = run_process({bin("cinefleet"), "report", mission, dir.file("out")}, std::chrono::seconds(60));
+
+  // Assert: nothing lost; the ground saw its link go and come back and gave no drone up; each drone
+  // flew on (its link-loss policy: continue); the LATER shots started late, saying so.
+  for (const auto& r : runs) EXPECT_EQ(r.exit_code, 0) << r.host << ":\n" << read_file(dir.file(r.host + ".log"));
+  ASSERT_EQ(rebuilt.exit_code, 0) << rebuilt.output;
+  const json report = json::parse(read_file(dir.file("out/report.json")));
+  EXPECT_EQ(report["final_state"], "completed") << report["message"];
+  EXPECT_GT(stats["hosts"]["drone1"]["lost_outage"].get<int>(), 0) << stats.dump();
+  ASSERT_NE(find_contingency(report, "", "link-down"), nullptr) << report["contingencies"].dump(1);
+  ASSERT_NE(find_contingency(report, "", "link-up"), nullptr) << report["contingencies"].dump(1);
+  for (const std::string drone : {"drone1", "drone2"}) {
+    EXPECT_EQ(find_contingency(report, drone, "lost"), nullptr) << report["contingencies"].dump(1);
+    const json* alarm = find_contingency(report, drone, "link-loss");
+    ASSERT_NE(alarm, nullptr) << drone << ": " << report["contingencies"].dump(1);
+    EXPECT_NE((*alarm)["message"].get<std::string>().find("the plan goes on"), std::string::npos) << (*alarm);
+  }
+  std::cout << "contingencies: " << report["contingencies"].dump() << "\n";
+  for (const auto& shot : report["shots"]) {
+    EXPECT_EQ(shot["status"], "done") << shot.dump();
+    if (shot["id"].get<std::string>().rfind("later", 0) != 0) continue;
+    std::cout << shot["id"] << " started " << shot["lateness_s"] << " s late: " << shot["reason"] << "\n";
+    EXPECT_GE(shot["lateness_s"].get<double>(), 1.5) << shot.dump();
+    EXPECT_NE(shot["reason"].get<std::string>().find("event arrived late"), std::string::npos) << shot.dump();
+  }
 }
 
 }  // namespace

@@ -176,8 +176,11 @@ void MissionController::notice_lost_drones(double now, ControllerOutputs& out) {
   const auto over = [](const DroneRecord& d) {
     return (d.scheduler == SchedulerState::Completed || d.scheduler == SchedulerState::Emergency) && d.landed();
   };
+  // After the link came back, every drone has a full timeout to be heard again (their statuses queued
+  // behind the outage arrive one by one).
+  const auto heard = [&](const DroneRecord& d) { return std::max(d.last_seen, link_back_at_); };
   const auto silent = [&](const DroneRecord& d) {
-    return d.has_status && !d.lost && !over(d) && now - d.last_seen > settings_.drone_timeout;
+    return d.has_status && !d.lost && !over(d) && now - heard(d) > settings_.drone_timeout;
   };
   // The drones that still talk. When none does, the link to all of them is down (the ground's own), not
   // every stack at once: nobody is given up, the plans stay, and each drone goes on with its own (its
@@ -192,18 +195,21 @@ void MissionController::notice_lost_drones(double now, ControllerOutputs& out) {
   }
   if (any_silent && all_silent) {
     if (!link_down_) {
+      link_lost_at_ = latest;
       record(now, "", "link-down",
              fmt::format("no drone heard for {:.1f} s: the ground's link is down; every plan kept", now - latest), out);
     }
     link_down_ = true;
     return;
   }
-  if (link_down_ && !any_silent) {
+  if (link_down_) {
     link_down_ = false;
-    record(now, "", "link-up", "the drones are heard again", out);
+    link_back_at_ = now;
+    record(now, "", "link-up", fmt::format("drones heard again after {:.1f} s of silence", now - link_lost_at_), out);
+    return;
   }
   for (auto& [id, d] : drones_) {
-    if (!silent(d) || latest - d.last_seen <= 0.5 * settings_.drone_timeout) continue;
+    if (!silent(d) || latest - heard(d) <= 0.5 * settings_.drone_timeout) continue;
     d.lost = true;
     record(now, id, "lost",
            fmt::format("no scheduler status for {:.1f} s (the last at t={:.1f} s)", now - d.last_seen, d.last_seen),

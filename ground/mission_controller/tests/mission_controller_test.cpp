@@ -239,14 +239,18 @@ TEST(Replanning, WhenEveryDroneFallsSilentAtOnceTheGroundsLinkIsDownAndNoPlanCha
   for (double t = 31.1; t < 41.0; t += 0.1) mc.tick(t, out);
   const auto during = out;
   mc.on_scheduler_status("d1", SchedulerState::Running, "", 2, 41.0, out);
-  mc.on_scheduler_status("d2", SchedulerState::Running, "", 2, 41.0, out);
   mc.tick(41.1, out);
-  // Assert: one "link-down" (once d2 too was silent), no drone lost, no plan sent; then "link-up".
+  for (double t = 41.2; t < 42.5; t += 0.1) mc.tick(t, out);  // d2's first status comes 1.4 s after d1's
+  mc.on_scheduler_status("d2", SchedulerState::Running, "", 2, 42.4, out);
+  mc.tick(42.5, out);
+  // Assert: one "link-down" (once d2 too was silent), no drone lost (d2 had a full timeout from the
+  // link's return), no plan sent; "link-up".
   EXPECT_TRUE(during.plans.empty());
   ASSERT_EQ(mc.contingencies().size(), 2u);
   EXPECT_EQ(mc.contingencies()[0].kind, "link-down");
   EXPECT_NEAR(mc.contingencies()[0].time, 32.95, 0.06);  // d2's 31.4 + 1.5 s
   EXPECT_EQ(mc.contingencies()[1].kind, "link-up");
+  EXPECT_EQ(mc.contingencies()[1].message, "drones heard again after 9.7 s of silence");  // 31.4 to 41.1 s
   EXPECT_FALSE(mc.drones().at("d1").lost);
   EXPECT_FALSE(mc.drones().at("d2").lost);
   EXPECT_TRUE(out.plans.empty());

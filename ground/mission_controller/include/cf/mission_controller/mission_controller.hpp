@@ -116,6 +116,8 @@ class MissionController {
   double started_at_ = -1.0;
   double ended_at_ = -1.0;
   bool link_down_ = false;  // every drone fell silent at once: the ground's own link, not their stacks
+  double link_lost_at_ = 0.0;     // the last status before the silence
+  double link_back_at_ = -1e300;  // when the first drone was heard again
 };
 
 }  // namespace cf::mission_controller
