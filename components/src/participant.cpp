@@ -1,10 +1,11 @@
 #include "cf/components/participant.hpp"
 
+#include <fastdds/rtps/attributes/ServerAttributes.h>
+#include <fastdds/rtps/common/Locator.h>
+#include <fastrtps/utils/IPLocator.h>
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
-#include <fastdds/rtps/common/Locator.h>
-#include <fastdds/rtps/attributes/ServerAttributes.h>
-#include <fastrtps/utils/IPLocator.h>
 
 #include "cf/common/log.hpp"
 
@@ -21,7 +22,8 @@ namespace {
 Status use_discovery_servers(const Participant::Options& options, dds::DomainParticipantQos& qos) {
   namespace rtps = eprosima::fastdds::rtps;
   if (options.discovery_servers.empty()) {
-    if (options.discovery_server_id >= 0) return make_error("dds.discovery_servers: empty, so there is no server to be");
+    if (options.discovery_server_id >= 0)
+      return make_error("dds.discovery_servers: empty, so there is no server to be");
     return {};
   }
   std::string list;

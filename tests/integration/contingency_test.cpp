@@ -83,14 +83,6 @@ double from_the_zone(double x, double y) {
   return std::hypot(dx, dy);
 }
 
-// The mission time now of the run a component belongs to (from its --epoch-ns and --rate).
-double mission_time_of(const ProcessInfo& component) {
-  const double epoch_s = std::stod(argument_after(component.argv, "--epoch-ns")) * 1e-9;
-  const double rate = std::stod(argument_after(component.argv, "--rate"));
-  const auto now = std::chrono::system_clock::now().time_since_epoch();
-  return (std::chrono::duration<double>(now).count() - epoch_s) * rate;
-}
-
 // Waits for the run on `domain` to reach mission time `t`, then calls `act` with drone1's processes and
 // the mission time. False if it never got there.
 bool at_mission_time(int domain, double t, const std::function<void(const std::vector<ProcessInfo>&, double)>& act) {

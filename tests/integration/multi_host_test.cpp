@@ -20,7 +20,7 @@ using nlohmann::json;
 const std::vector<EmulatedHost> kHosts{{"ground", "192.0.2.1"}, {"drone1", "192.0.2.11"}, {"drone2", "192.0.2.12"}};
 
 // The LTE link: 50 ms +- 20 ms one way, 3 % loss, 5 Mbit/s each way, no multicast.
-const std::vector<std::string> kLte{"--delay", "0.05", "--jitter", "0.02", "--loss", "0.03",
+const std::vector<std::string> kLte{"--delay", "0.05", "--jitter", "0.02", "--loss",        "0.03",
                                     "--rate",  "5e6",  "--seed",   "7",    "--no-multicast"};
 
 struct HostRun {
@@ -39,8 +39,7 @@ std::vector<HostRun> run_on_every_host(const EmulatedNetwork& net, const std::st
   const int domain = unique_domain_id();
   // Discovery across a 50 ms link: give the 14 processes 4 s to find each other.
   const auto epoch_time = std::chrono::system_clock::now() + std::chrono::seconds(4);
-  const auto epoch =
-      std::chrono::duration_cast<std::chrono::nanoseconds>(epoch_time.time_since_epoch()).count();
+  const auto epoch = std::chrono::duration_cast<std::chrono::nanoseconds>(epoch_time.time_since_epoch()).count();
   std::vector<HostRun> runs;
   for (const auto& h : kHosts) {
     const std::vector<std::string> argv{bin("cinefleet"),
@@ -61,8 +60,8 @@ std::vector<HostRun> run_on_every_host(const EmulatedNetwork& net, const std::st
     runs.push_back({h.name, start_process(net.in(h.name, argv), dir.file(h.name + ".log"))});
   }
   for (const auto& [t, act] : script) {
-    std::this_thread::sleep_until(epoch_time + std::chrono::duration_cast<std::chrono::system_clock::duration>(
-                                                   std::chrono::duration<double>(t)));
+    std::this_thread::sleep_until(
+        epoch_time + std::chrono::duration_cast<std::chrono::system_clock::duration>(std::chrono::duration<double>(t)));
     act();
   }
   for (auto& r : runs) r.exit_code = wait_process(r.pid, timeout);
@@ -72,7 +71,8 @@ std::vector<HostRun> run_on_every_host(const EmulatedNetwork& net, const std::st
 // Bytes per second one host sent into and received from the link.
 std::pair<double, double> rates(const json& stats, const std::string& host) {
   const double s = stats["seconds"];
-  return {stats["hosts"][host]["sent_bytes"].get<double>() / s, stats["hosts"][host]["received_bytes"].get<double>() / s};
+  return {stats["hosts"][host]["sent_bytes"].get<double>() / s,
+          stats["hosts"][host]["received_bytes"].get<double>() / s};
 }
 
 TEST(MultiHost, ParkourCompletesAcrossThreeHostsOverALossyLateLteLink) {

@@ -11,7 +11,7 @@ namespace cf::cli {
 
 struct DdsOptions {
   int domain = 0;
-  std::string profiles_file;               // empty: built-in loopback profiles
+  std::string profiles_file;                   // empty: built-in loopback profiles
   std::vector<std::string> initial_peers;      // unicast discovery (a network without multicast)
   std::vector<std::string> discovery_servers;  // or through discovery servers
 };

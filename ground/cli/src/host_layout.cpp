@@ -42,7 +42,8 @@ void add_ground(const Mission& mission, const LaunchPaths& paths, std::vector<Co
 Result<std::vector<ComponentLaunch>> host_components(const Mission& mission, const std::string& host,
                                                      const LaunchPaths& paths) {
   std::vector<ComponentLaunch> out;
-  if (paths.discovery_server) out.push_back({"discovery-server", "discovery-server", {}, ""});  // first: the others ask it
+  if (paths.discovery_server)
+    out.push_back({"discovery-server", "discovery-server", {}, ""});  // first: the others ask it
   const std::vector<std::string> sim{"--mission", paths.mission, "--truth-dir", paths.out};
   auto simulator = [&](const std::string& name, const std::string& vehicles, bool target_devices) {
     auto args = sim;

@@ -21,8 +21,8 @@
 #include "cf/common/mission_xml_import.hpp"
 #include "cf/report/report.hpp"
 #include "dds_tools.hpp"
-#include "process_group.hpp"
 #include "host_layout.hpp"
+#include "process_group.hpp"
 #include "run_settings.hpp"
 
 namespace cf::cli {
@@ -171,8 +171,8 @@ int run_command(const RunOptions& o) {
     }
     bool died = false;
     for (const auto& c : group.poll()) {
-      const auto launch = std::find_if(launches->begin(), launches->end(),
-                                       [&](const ComponentLaunch& l) { return l.name == c.name; });
+      const auto launch =
+          std::find_if(launches->begin(), launches->end(), [&](const ComponentLaunch& l) { return l.name == c.name; });
       const bool onboard = launch != launches->end() && !ends_the_run_when_it_dies(*launch);
       std::cerr << "cinefleet run: " << c.name << " exited with code " << c.exit_code
                 << (onboard ? " (on board: the mission goes on without it)" : "") << "; its log ends:\n"

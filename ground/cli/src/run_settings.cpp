@@ -118,8 +118,9 @@ Result<std::vector<std::string>> host_file_settings(const std::string& file) {
   for (auto& [key, value] : leaves) {
     if (key == "dds.profiles_file" && value.IsScalar() && !value.as<std::string>().empty()) {
       const std::filesystem::path p(value.as<std::string>());
-      value = YAML::Node(p.is_absolute() ? p.string()
-                                         : (std::filesystem::absolute(file).parent_path() / p).lexically_normal().string());
+      value =
+          YAML::Node(p.is_absolute() ? p.string()
+                                     : (std::filesystem::absolute(file).parent_path() / p).lexically_normal().string());
     }
     YAML::Emitter flow;
     flow << YAML::Flow << value;

@@ -1,7 +1,7 @@
 // cinefleet-discovery-server: a DDS discovery server (Fast DDS's SERVER protocol, the GUID prefix of
 // `fastdds discovery -i ID`) for networks without multicast, logging who joins and leaves.
-#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <chrono>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <mutex>
 #include <sstream>
 

@@ -100,7 +100,8 @@ void MissionController::request_event(const MissionEvent& request, const std::st
   }
   const bool automatic = request.source == EventSource::Auto;
   // A detector's event happened when it says (the drones that hear of it late start late, and say so).
-  const double time = automatic && std::isfinite(request.time) ? std::min(request.time, now) : now + settings_.event_lead;
+  const double time =
+      automatic && std::isfinite(request.time) ? std::min(request.time, now) : now + settings_.event_lead;
   raise(event_id, time, automatic ? EventSource::Auto : EventSource::Manual, out);
 }
 

@@ -56,6 +56,7 @@ Result<json> build_report(const Mission& mission, const json& log, const Truth& 
       const double start = a["start"];
       const double end = a["end"];
       if (start >= 0) s["start"] = start;
+      if (a["scheduled_start"].get<double>() >= 0) s["scheduled_start"] = a["scheduled_start"];
       if (end >= 0) s["end"] = end;
       if (start >= 0 && a["scheduled_start"].get<double>() >= 0 && !shot.start_event.empty()) {
         start_offsets[shot.start_event].push_back(start - a["scheduled_start"].get<double>());

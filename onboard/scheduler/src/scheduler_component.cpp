@@ -45,6 +45,11 @@ Status SchedulerComponent::configure() {
       [this, run](const msg::Event& e) {
         if (!mission_id_.empty() && e.mission_id() != mission_id_) return;
         const double now = ctx_.clock.now();
+        if (const auto first = scheduler_->event_time(e.event_id())) {
+          spdlog::warn("event {} again (t={:.3f}, received at {:.3f}): ignored, it happened at t={:.3f} (#{})",
+                       e.event_id(), e.time(), now, *first, ++duplicate_events_);
+          return;
+        }
         spdlog::info("event {} at t={:.3f} (received at {:.3f})", e.event_id(), e.time(), now);
         run([&](SchedulerOutputs& out) {
           scheduler_->on_event({e.event_id(), e.time(), convert::from_msg(e.source())}, now, out);

@@ -24,6 +24,7 @@ class SchedulerComponent final : public Component {
   ComponentContext& ctx_;
   std::string drone_id_;
   std::string mission_id_;
+  std::uint64_t duplicate_events_ = 0;  // copies of an event already had (a second sender, a replay)
   std::unique_ptr<Scheduler> scheduler_;
   GeoPoint origin_;
 

@@ -43,7 +43,8 @@ EmulatedNetwork::EmulatedNetwork(std::vector<EmulatedHost> hosts, const std::vec
     const int pid = start_process({"/usr/bin/unshare", "--net", "sleep", "3600"}, dir.file("netns-" + h.name + ".log"));
     holders_.push_back(pid);
     if (!wait_until([&] { return own_namespace(pid); }, std::chrono::seconds(3))) {
-      why_not_ = "cannot create network namespaces here (unshare --net): " + read_file(dir.file("netns-" + h.name + ".log"));
+      why_not_ =
+          "cannot create network namespaces here (unshare --net): " + read_file(dir.file("netns-" + h.name + ".log"));
       return;
     }
   }
@@ -92,7 +93,8 @@ int wait_process(int pid, std::chrono::seconds timeout) {
   const auto until = std::chrono::steady_clock::now() + timeout;
   int status = 0;
   while (std::chrono::steady_clock::now() < until) {
-    if (::waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    if (::waitpid(pid, &status, WNOHANG) == pid)
+      return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   stop_process(pid);

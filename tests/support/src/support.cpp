@@ -189,4 +189,11 @@ std::string argument_after(const std::vector<std::string>& argv, const std::stri
   return it != argv.end() && std::next(it) != argv.end() ? *std::next(it) : std::string();
 }
 
+double mission_time_of(const ProcessInfo& component) {
+  const double epoch_s = std::stod(argument_after(component.argv, "--epoch-ns")) * 1e-9;
+  const double rate = std::stod(argument_after(component.argv, "--rate"));
+  const auto now = std::chrono::system_clock::now().time_since_epoch();
+  return (std::chrono::duration<double>(now).count() - epoch_s) * rate;
+}
+
 }  // namespace cf::test

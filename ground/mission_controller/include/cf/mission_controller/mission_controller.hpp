@@ -22,7 +22,7 @@ enum class MissionState { Loading, Planned, Running, Completed, Failed };
 const char* to_string(MissionState s);
 
 struct ControllerSettings {
-  bool schedule_events = false;      // raise manual events at their expected_at (demo and test runs)
+  bool schedule_events = false;  // raise manual events at their expected_at (demo and test runs)
   // Mission s between sending an event the ground times (scheduled or the director's) and its time: every
   // drone has it before it takes effect, so their shots start together despite the link's delay.
   double event_lead = 0.0;
@@ -115,7 +115,7 @@ class MissionController {
   std::optional<std::string> replan_due_;  // why the shots left must be planned again, at the next tick
   double started_at_ = -1.0;
   double ended_at_ = -1.0;
-  bool link_down_ = false;  // every drone fell silent at once: the ground's own link, not their stacks
+  bool link_down_ = false;        // every drone fell silent at once: the ground's own link, not their stacks
   double link_lost_at_ = 0.0;     // the last status before the silence
   double link_back_at_ = -1e300;  // when the first drone was heard again
 };

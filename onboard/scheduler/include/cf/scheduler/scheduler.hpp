@@ -39,7 +39,13 @@ class Scheduler {
   Scheduler(std::string drone_id, const SchedulerSettings& settings);
 
   void on_plan(const DronePlan& plan, double now, SchedulerOutputs& out);
+  // Each event triggers once: a copy that comes again (another time, another order) changes nothing.
   void on_event(const MissionEvent& event, double now, SchedulerOutputs& out);
+  // When an event happened, if it has.
+  [[nodiscard]] std::optional<double> event_time(const std::string& id) const {
+    const auto it = events_.find(id);
+    return it == events_.end() ? std::nullopt : std::optional<double>(it->second);
+  }
   void on_executor_report(const ExecutorReport& report, double now, SchedulerOutputs& out);
   void on_vehicle_state(const VehicleState& state, double now);
   // The ground's mission status (or anything else from it): the link is alive.

@@ -49,6 +49,9 @@ std::vector<ProcessInfo> processes_with(const std::map<std::string, std::string>
 // The value after `flag` in argv, or empty.
 std::string argument_after(const std::vector<std::string>& argv, const std::string& flag);
 
+// The mission time now of the run a component belongs to (from its --epoch-ns and --rate).
+double mission_time_of(const ProcessInfo& component);
+
 // Polls `condition` until it holds or `timeout` passes.
 bool wait_until(const std::function<bool()>& condition, std::chrono::milliseconds timeout);
 

@@ -1,0 +1,98 @@
+// Issue 7 fault: events that come twice and out of order. A second sender of cinefleet/event (as a
+// restarted or backup ground station would be) sends LATER before GO, then each again with other
+// times. Each event must trigger once, at the time of the copy that came first, and an event that came
+// early must wait for the action that needs it.
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "cf/components/endpoints.hpp"
+#include "cf/test/support.hpp"
+
+namespace cf::test {
+namespace {
+
+using nlohmann::json;
+
+constexpr double kSpeed = 4.0;
+
+msg::Event event(const std::string& id, double time) {
+  msg::Event e;
+  e.event_id(id);
+  e.mission_id("link-outage");
+  e.time(time);
+  e.source(msg::EVENT_MANUAL);
+  return e;
+}
+
+// Waits until the run on `domain` reaches mission time `t`.
+bool reach(int domain, double t) {
+  return wait_until(
+      [&] {
+        const auto any = processes_with({{"--domain", std::to_string(domain)}, {"--drone", "drone1"}});
+        return !any.empty() && mission_time_of(any.front()) >= t;
+      },
+      std::chrono::seconds(60));
+}
+
+const json* shot(const json& report, const std::string& id) {
+  for (const auto& s : report["shots"]) {
+    if (s["id"] == id) return &s;
+  }
+  return nullptr;
+}
+
+TEST(EventDelivery, EachEventTriggersOnceAtItsFirstTimeAndOneThatCameEarlyWaitsForItsAction) {
+  // Arrange: tests/missions/link_outage.yaml (GO's shots, then LATER's) with nobody raising events but
+  // the test's own sender.
+  TempDir dir;
+  const int domain = unique_domain_id();
+  ProcessResult result;
+  std::thread runner([&] {
+    result = run_process(
+        {bin("cinefleet"), "run", source("tests/missions/link_outage.yaml"), "--manual-events", "--speed",
+         std::to_string(kSpeed), "--domain", std::to_string(domain), "--out", dir.file("out"), "--timeout", "150"},
+        std::chrono::seconds(90));
+  });
+  auto participant = Participant::create({domain, "second-sender", "", "cinefleet_participant"});
+  ASSERT_TRUE(participant.ok()) << participant.error().message;
+  Writer<msg::Event> sender(**participant, topics::event);
+  ASSERT_TRUE(sender.status().ok());
+
+  // Act: at t=10 s LATER (for t=36) and then GO (for t=16); at t=20 s GO again, for t=20; at t=38 s
+  // LATER again, for t=38.
+  const bool at10 = reach(domain, 10.0) && wait_until([&] { return sender.matched() >= 2; }, std::chrono::seconds(5));
+  sender.write(event("LATER", 36.0));
+  sender.write(event("GO", 16.0));
+  const bool at20 = reach(domain, 20.0);
+  sender.write(event("GO", 20.0));
+  const bool at38 = reach(domain, 38.0);
+  sender.write(event("LATER", 38.0));
+  runner.join();
+
+  // Assert: GO's shots at 16 s, LATER's at 36 s; every shot done; each scheduler said it ignored the copies.
+  ASSERT_TRUE(at10 && at20 && at38) << result.output;
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const json report = json::parse(read_file(dir.file("out/report.json")));
+  for (const auto& [id, when] : std::vector<std::pair<std::string, double>>{
+           {"hover-1", 16.0}, {"track-2", 16.0}, {"later-1", 36.0}, {"later-2", 36.0}}) {
+    const json* s = shot(report, id);
+    ASSERT_NE(s, nullptr) << id;
+    EXPECT_EQ((*s)["status"], "done") << s->dump();
+    EXPECT_NEAR((*s)["scheduled_start"].get<double>(), when, 1e-6) << s->dump();
+    EXPECT_NEAR((*s)["start"].get<double>(), when, 0.1) << s->dump();
+  }
+  for (const std::string drone : {"drone1", "drone2"}) {
+    const std::string log = read_file(dir.file("out/logs/scheduler-" + drone + ".log"));
+    EXPECT_NE(log.find("event GO again (t=20.000"), std::string::npos) << log;
+    EXPECT_NE(log.find("event LATER again (t=38.000"), std::string::npos) << log;
+  }
+  std::cout << "GO's shots started at " << (*shot(report, "hover-1"))["start"] << " and "
+            << (*shot(report, "track-2"))["start"] << " s, LATER's at " << (*shot(report, "later-1"))["start"]
+            << " and " << (*shot(report, "later-2"))["start"] << " s\n";
+}
+
+}  // namespace
+}  // namespace cf::test
