@@ -11,9 +11,9 @@ namespace cf::cli {
 
 struct DdsOptions {
   int domain = 0;
-  std::string profiles_file;                   // empty: built-in loopback profiles
-  std::vector<std::string> initial_peers;      // unicast discovery (a network without multicast)
-  std::vector<std::string> discovery_servers;  // or through discovery servers
+  std::string profiles_file;                     // empty: built-in loopback profiles
+  std::vector<std::string> initial_peers{};      // unicast discovery (a network without multicast)
+  std::vector<std::string> discovery_servers{};  // or through discovery servers
 };
 
 // Takes a host file's DDS settings (deploy/hosts/*.yaml: dds.profiles_file, dds.initial_peers), so a

@@ -32,11 +32,11 @@ class Participant {
     std::string participant_profile = "cinefleet_participant";
     // IPv4 addresses discovery announces itself to by unicast (a network without multicast: LTE), added
     // to the profile's initial peers; each covers the transport's maxInitialPeersRange participants.
-    std::vector<std::string> initial_peers;
+    std::vector<std::string> initial_peers{};
     // Discovery through servers instead of announcements to everyone: their "ADDRESS:PORT", the position
     // in the list being the server's id (as `fastdds discovery -i ID`, whose GUID prefixes they share).
     // Empty: SIMPLE discovery.
-    std::vector<std::string> discovery_servers;
+    std::vector<std::string> discovery_servers{};
     // >= 0: this participant is the server of that id (listening on its entry of discovery_servers).
     int discovery_server_id = -1;
     // Discovery callbacks (the CLI's `topics`); not owned, must outlive the participant.
