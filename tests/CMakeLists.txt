@@ -18,10 +18,11 @@ gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "Mission
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "*EightConverging*"
                      PROPERTIES LABELS integration TIMEOUT 240 RUN_SERIAL TRUE)
 
-# Several hosts in network namespaces: real-time runs (the emulated link's delays are real time), light
-# on the CPU; skipped where namespaces cannot be made.
+# Several hosts in network namespaces: real-time runs (the emulated link's delays are real time) of 14
+# processes, skipped where namespaces cannot be made. They hold the camera lock too: beside one, regatta's
+# boats were in the central third 90 % of the time (bar 95 %, 100 % alone).
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "MultiHost.*"
-                     PROPERTIES LABELS integration TIMEOUT 400)
+                     PROPERTIES LABELS integration TIMEOUT 400 RESOURCE_LOCK camera_pipelines)
 
 # Benchmarks: built with the tests, run by hand (docs/benchmarks.md), never timed in ctest.
 find_package(benchmark QUIET)
