@@ -14,7 +14,7 @@ std::string ParticipantRoster::joined(const std::string& guid, const std::string
 std::string ParticipantRoster::left(const std::string& guid, const std::string& why, double now) {
   const auto it = members_.find(guid);
   if (it == members_.end()) return {};
-  const std::string line = fmt::format("{} left ({}) after {:.1f} s, {} served", it->second.name, why,
+  std::string line = fmt::format("{} left ({}) after {:.1f} s, {} served", it->second.name, why,
                                        now - it->second.since, members_.size() - 1);
   members_.erase(it);
   return line;
