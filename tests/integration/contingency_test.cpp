@@ -254,5 +254,39 @@ TEST(Contingency, AKilledStackThatIsStartedAgainRejoinsAndLands) {
   std::cout << "finish flown by " << (*finish)["drone"] << "\n";
 }
 
+TEST(Contingency, AShotExecutorRestartedMidShotTakesItsOrderAgainAndTheShotGoesOn) {
+  // Arrange: drone1's shot executor alone is SIGKILLed at t=63 s, in the middle of "tower" ...
+  BackgroundRun r;
+  std::vector<std::string> argv;
+  const bool killed = at_mission_time(r.domain, kFaultAt - 2.0, [&](const std::vector<ProcessInfo>& stack, double) {
+    for (const auto& p : stack) {
+      if (p.argv.empty() || p.argv[0].find("cinefleet-shot-executor") == std::string::npos) continue;
+      argv = p.argv;
+      kill(p.pid, SIGKILL);
+    }
+  });
+  // Act: ... and started again, the same command, half a second (wall) later.
+  int restarted = -1;
+  if (killed && !argv.empty()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    restarted = start_process(argv, r.dir.file("restarted-shot-executor.log"));
+  }
+  const json report = r.finish();
+  if (restarted > 0) stop_process(restarted);
+  // Assert: its scheduler's current order (transient local) reached the new executor, which went on
+  // with tower from the shot's own start; nobody noticed a lost drone; everything done, drone1 landed.
+  ASSERT_TRUE(killed && !argv.empty()) << r.result.output;
+  const std::string log = read_file(r.dir.file("restarted-shot-executor.log"));
+  const json* tower = find(report["shots"], "id", "tower");
+  ASSERT_NE(tower, nullptr);
+  EXPECT_EQ((*tower)["status"], "done") << tower->dump() << "\n" << log;
+  EXPECT_EQ((*tower)["drone"], "drone1");
+  EXPECT_EQ(contingency(report, "drone1", "lost"), nullptr) << report["contingencies"].dump(1);
+  EXPECT_EQ(report["final_state"], "completed") << report["message"];
+  EXPECT_EQ((*find(report["drones"], "id", "drone1"))["landed"], true);
+  std::cout << "tower after the restart: " << (*tower)["status"] << ", position error RMS "
+            << (*tower)["position_error_rms_m"] << " m (max " << (*tower)["position_error_max_m"] << " m)\n";
+}
+
 }  // namespace
 }  // namespace cf::test
