@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <iostream>
@@ -254,13 +255,19 @@ TEST(Contingency, AKilledStackThatIsStartedAgainRejoinsAndLands) {
   std::cout << "finish flown by " << (*finish)["drone"] << "\n";
 }
 
-TEST(Contingency, AShotExecutorRestartedMidShotTakesItsOrderAgainAndTheShotGoesOn) {
-  // Arrange: drone1's shot executor alone is SIGKILLed at t=63 s, in the middle of "tower" ...
+// One process of drone1's stack SIGKILLed in the middle of "tower" and started again: the shot executor
+// (its current order is its scheduler's, transient local) and the vehicle layer (its state is the
+// autopilot's, which held the vehicle meanwhile).
+class OneProcessRestarted : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(OneProcessRestarted, TakesItsStateAgainAndTheShotGoesOn) {
+  // Arrange: drone1's GetParam() alone is SIGKILLed at t=63 s, in the middle of "tower" ...
+  const std::string exe = "cinefleet-" + GetParam();
   BackgroundRun r;
   std::vector<std::string> argv;
   const bool killed = at_mission_time(r.domain, kFaultAt - 2.0, [&](const std::vector<ProcessInfo>& stack, double) {
     for (const auto& p : stack) {
-      if (p.argv.empty() || p.argv[0].find("cinefleet-shot-executor") == std::string::npos) continue;
+      if (p.argv.empty() || p.argv[0].find(exe) == std::string::npos) continue;
       argv = p.argv;
       kill(p.pid, SIGKILL);
     }
@@ -269,14 +276,14 @@ TEST(Contingency, AShotExecutorRestartedMidShotTakesItsOrderAgainAndTheShotGoesO
   int restarted = -1;
   if (killed && !argv.empty()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
-    restarted = start_process(argv, r.dir.file("restarted-shot-executor.log"));
+    restarted = start_process(argv, r.dir.file("restarted.log"));
   }
   const json report = r.finish();
   if (restarted > 0) stop_process(restarted);
-  // Assert: its scheduler's current order (transient local) reached the new executor, which went on
-  // with tower from the shot's own start; nobody noticed a lost drone; everything done, drone1 landed.
+  // Assert: the new process went on with tower, on the shot's own clock; nobody noticed a lost drone;
+  // everything done, drone1 landed.
   ASSERT_TRUE(killed && !argv.empty()) << r.result.output;
-  const std::string log = read_file(r.dir.file("restarted-shot-executor.log"));
+  const std::string log = read_file(r.dir.file("restarted.log"));
   const json* tower = find(report["shots"], "id", "tower");
   ASSERT_NE(tower, nullptr);
   EXPECT_EQ((*tower)["status"], "done") << tower->dump() << "\n" << log;
@@ -284,9 +291,16 @@ TEST(Contingency, AShotExecutorRestartedMidShotTakesItsOrderAgainAndTheShotGoesO
   EXPECT_EQ(contingency(report, "drone1", "lost"), nullptr) << report["contingencies"].dump(1);
   EXPECT_EQ(report["final_state"], "completed") << report["message"];
   EXPECT_EQ((*find(report["drones"], "id", "drone1"))["landed"], true);
-  std::cout << "tower after the restart: " << (*tower)["status"] << ", position error RMS "
+  std::cout << GetParam() << " restarted: tower " << (*tower)["status"] << ", position error RMS "
             << (*tower)["position_error_rms_m"] << " m (max " << (*tower)["position_error_max_m"] << " m)\n";
 }
+
+INSTANTIATE_TEST_SUITE_P(Contingency, OneProcessRestarted, ::testing::Values("shot-executor", "ual"),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           name.erase(std::remove(name.begin(), name.end(), '-'), name.end());
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace cf::test
