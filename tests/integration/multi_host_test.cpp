@@ -105,8 +105,10 @@ TEST(MultiHost, ParkourCompletesAcrossThreeHostsOverALossyLateLteLink) {
               << stats["hosts"][h.name]["lost"] << " packets\n";
     // On-board streams stay on board, and discovery goes through the ground's server: a drone's link
     // carries its telemetry and statuses (10 kB/s measured; announcements to every peer cost 60 kB/s).
-    EXPECT_LT(sent, 20000.0) << h.name;
-    EXPECT_LT(received, 25000.0) << h.name;
+    // The ground also serves discovery to every host (18-20 kB/s measured).
+    const double budget = h.name == "ground" ? 40000.0 : 20000.0;
+    EXPECT_LT(sent, budget) << h.name;
+    EXPECT_LT(received, budget + 5000.0) << h.name;
     EXPECT_GT(stats["hosts"][h.name]["lost"].get<int>(), 0) << h.name << ": the link was not lossy";
   }
   std::cout << "link: " << stats.dump() << "\n";
