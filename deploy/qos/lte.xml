@@ -11,9 +11,12 @@
        are repaired one by one, instead of IP fragments where one lost fragment loses the datagram.
      - maxInitialPeersRange 8: unicast announcements go to 8 participant ports of every peer host (a drone
        host runs 6 processes). Every port is one datagram per announcement, so the range is kept small.
-     - Discovery: announcements every 3 s and a 15 s lease: four lost in a row before a participant is
-       dropped (at 5 % loss, about once in 160 000 leases). The mission does not wait for DDS to notice a
-       dead host: schedulers report every 0.5 s and the ground gives a drone up after 1.5 s.
+     - Discovery: announcements every 3 s and a 30 s lease. The lease must outlast a link outage plus
+       one announcement period: with the discovery server, a client whose lease expires during an outage
+       is announced as gone to every other client, its own host's processes included, and they unmatch
+       it even though they still hear it directly (a 15 s lease did exactly that to a drone's vehicle
+       layer after a 10 s outage). The mission does not wait for DDS to notice a dead host: schedulers
+       report every 0.5 s and the ground gives a drone up after 1.5 s.
        Five initial announcements 200 ms apart, so start-up does not wait 3 s for one lost datagram.
      - Reliable state (plans, events, statuses): heartbeats every 250 ms while a sample is unacknowledged,
        about 2.5 round trips, so a lost event is repaired within ~0.35 s. The mission controller's
@@ -42,7 +45,7 @@
       <rtps>
         <builtin>
           <discovery_config>
-            <leaseDuration><sec>15</sec></leaseDuration>
+            <leaseDuration><sec>30</sec></leaseDuration>
             <leaseAnnouncement><sec>3</sec></leaseAnnouncement>
             <initialAnnouncements><count>5</count><period><nanosec>200000000</nanosec></period></initialAnnouncements>
           </discovery_config>
