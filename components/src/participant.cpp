@@ -91,26 +91,32 @@ Result<std::unique_ptr<Participant>> Participant::create(const Options& options)
   return p;
 }
 
+namespace {
+
+// The entity of `cache` for these partitions, created with the default QoS and them on first use.
+template <typename Entity, typename Qos, typename Create>
+Entity* in_partitions(std::map<std::vector<std::string>, Entity*>& cache, const std::vector<std::string>& partitions,
+                      Qos qos, Create create) {
+  auto& entity = cache[partitions];
+  if (entity == nullptr) {
+    for (const auto& name : partitions) qos.partition().push_back(name.c_str());
+    entity = create(qos);
+  }
+  return entity;
+}
+
+}  // namespace
+
 dds::Publisher* Participant::publisher(const std::vector<std::string>& partitions) {
   std::lock_guard lock(mutex_);
-  auto& publisher = publishers_[partitions];
-  if (publisher == nullptr) {
-    dds::PublisherQos qos = dds::PUBLISHER_QOS_DEFAULT;
-    for (const auto& name : partitions) qos.partition().push_back(name.c_str());
-    publisher = participant_->create_publisher(qos);
-  }
-  return publisher;
+  return in_partitions(publishers_, partitions, dds::PUBLISHER_QOS_DEFAULT,
+                       [this](const dds::PublisherQos& q) { return participant_->create_publisher(q); });
 }
 
 dds::Subscriber* Participant::subscriber(const std::vector<std::string>& partitions) {
   std::lock_guard lock(mutex_);
-  auto& subscriber = subscribers_[partitions];
-  if (subscriber == nullptr) {
-    dds::SubscriberQos qos = dds::SUBSCRIBER_QOS_DEFAULT;
-    for (const auto& name : partitions) qos.partition().push_back(name.c_str());
-    subscriber = participant_->create_subscriber(qos);
-  }
-  return subscriber;
+  return in_partitions(subscribers_, partitions, dds::SUBSCRIBER_QOS_DEFAULT,
+                       [this](const dds::SubscriberQos& q) { return participant_->create_subscriber(q); });
 }
 
 Participant::~Participant() {
