@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "cf/test/report_json.hpp"
 #include "cf/test/support.hpp"
 
 namespace cf::test {
@@ -46,13 +47,6 @@ const json* find(const json& list, const std::string& key, const std::string& va
   return nullptr;
 }
 
-const json* contingency(const json& report, const std::string& drone, const std::string& kind) {
-  for (const auto& c : report["contingencies"]) {
-    if (c["drone"] == drone && c["kind"] == kind) return &c;
-  }
-  return nullptr;
-}
-
 // What every variant must show: tower interrupted with a reason, finish re-planned onto drone2 and done,
 // a re-plan recorded within 2 s of `detected`, and (unless its stack is dead) drone1 on the ground.
 void expect_the_fleet_recovered(const json& report, double detected, bool drone1_lands = true) {
@@ -63,7 +57,7 @@ void expect_the_fleet_recovered(const json& report, double detected, bool drone1
   ASSERT_NE(finish, nullptr);
   EXPECT_EQ((*finish)["status"], "done");
   EXPECT_EQ((*finish)["drone"], "drone2");
-  const json* replanned = contingency(report, "", "re-planned");
+  const json* replanned = report_contingency(report, "", "re-planned");
   ASSERT_NE(replanned, nullptr) << report["contingencies"].dump(1);
   EXPECT_EQ((*finish)["status"], "done") << report["contingencies"].dump(1) << (*finish).dump(1);
   EXPECT_NE((*replanned)["message"].get<std::string>().find("finish -> drone2"), std::string::npos);
@@ -107,7 +101,7 @@ TEST(Contingency, BatteryDropMidShotLandsAtTheNearestSiteRoundTheZoneAndTheOther
   // Assert
   ASSERT_NE(r.exit_code, -1) << r.output;
   const json report = json::parse(read_file(dir.file("out/report.json")));
-  const json* alarm = contingency(report, "drone1", "low-battery");
+  const json* alarm = report_contingency(report, "drone1", "low-battery");
   ASSERT_NE(alarm, nullptr) << report["contingencies"].dump(1);
   const double raised = (*alarm)["time"];
   std::cout << "low battery raised at t=" << raised << " s: " << (*alarm)["message"] << "\n";
@@ -135,7 +129,7 @@ TEST(Contingency, GpsLossLandsWhereTheDroneIsAndTheOtherDroneTakesItsShot) {
   const auto r = run(mission, dir, unique_domain_id());
   ASSERT_NE(r.exit_code, -1) << r.output;
   const json report = json::parse(read_file(dir.file("out/report.json")));
-  const json* alarm = contingency(report, "drone1", "gps-loss");
+  const json* alarm = report_contingency(report, "drone1", "gps-loss");
   ASSERT_NE(alarm, nullptr) << report["contingencies"].dump(1);
   const double raised = (*alarm)["time"];
   std::cout << "GPS loss raised at t=" << raised << " s: " << (*alarm)["message"] << "\n";
@@ -183,7 +177,7 @@ TEST(Contingency, ADroneStackKilledMidShotIsNoticedWithinTwoSecondsAndItsShotRep
   const json report = r.finish();
   // Assert
   ASSERT_TRUE(found) << r.result.output;
-  const json* lost = contingency(report, "drone1", "lost");
+  const json* lost = report_contingency(report, "drone1", "lost");
   ASSERT_NE(lost, nullptr) << report["contingencies"].dump(1);
   const double noticed_after = ((*lost)["time"].get<double>() - killed_at) / kSpeed;
   std::cout << "killed at t=" << killed_at << " s, noticed " << noticed_after << " s (wall) later\n";
@@ -211,9 +205,9 @@ TEST(Contingency, TheDirectorsAlarmLandsTheDroneItNamesAndItsShotIsReplanned) {
   ASSERT_TRUE(reached) << r.result.output;
   EXPECT_EQ(alarm.exit_code, 0) << alarm.output;
   EXPECT_NE(alarm.output.find("alarm sent: drone1 in emergency, landing"), std::string::npos) << alarm.output;
-  const json* sent = contingency(report, "drone1", "ground-alarm");
+  const json* sent = report_contingency(report, "drone1", "ground-alarm");
   ASSERT_NE(sent, nullptr) << report["contingencies"].dump(1);
-  const json* taken = contingency(report, "drone1", "operator");
+  const json* taken = report_contingency(report, "drone1", "operator");
   ASSERT_NE(taken, nullptr) << report["contingencies"].dump(1);
   EXPECT_EQ((*taken)["message"].get<std::string>().rfind("alarm from the ground: director's abort: flying", 0), 0u)
       << (*taken)["message"];
@@ -243,8 +237,8 @@ TEST(Contingency, AKilledStackThatIsStartedAgainRejoinsAndLands) {
   // Assert: lost, then back; it flew the plan it was given (its way home, or a shot and home) and landed;
   // the mission ended with no drone lost and "finish" filmed.
   ASSERT_TRUE(killed) << r.result.output;
-  ASSERT_NE(contingency(report, "drone1", "lost"), nullptr) << report["contingencies"].dump(1);
-  const json* back = contingency(report, "drone1", "rejoined");
+  ASSERT_NE(report_contingency(report, "drone1", "lost"), nullptr) << report["contingencies"].dump(1);
+  const json* back = report_contingency(report, "drone1", "rejoined");
   ASSERT_NE(back, nullptr) << report["contingencies"].dump(1);
   std::cout << "drone1 back at t=" << (*back)["time"] << " s; " << report["message"] << "\n";
   const json* drone1 = find(report["drones"], "id", "drone1");
@@ -288,7 +282,7 @@ TEST_P(OneProcessRestarted, TakesItsStateAgainAndTheShotGoesOn) {
   ASSERT_NE(tower, nullptr);
   EXPECT_EQ((*tower)["status"], "done") << tower->dump() << "\n" << log;
   EXPECT_EQ((*tower)["drone"], "drone1");
-  EXPECT_EQ(contingency(report, "drone1", "lost"), nullptr) << report["contingencies"].dump(1);
+  EXPECT_EQ(report_contingency(report, "drone1", "lost"), nullptr) << report["contingencies"].dump(1);
   EXPECT_EQ(report["final_state"], "completed") << report["message"];
   EXPECT_EQ((*find(report["drones"], "id", "drone1"))["landed"], true);
   std::cout << GetParam() << " restarted: tower " << (*tower)["status"] << ", position error RMS "

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "cf/components/endpoints.hpp"
+#include "cf/test/report_json.hpp"
 #include "cf/test/support.hpp"
 
 namespace cf::test {
@@ -35,13 +36,6 @@ bool reach(int domain, double t) {
         return !any.empty() && mission_time_of(any.front()) >= t;
       },
       std::chrono::seconds(60));
-}
-
-const json* shot(const json& report, const std::string& id) {
-  for (const auto& s : report["shots"]) {
-    if (s["id"] == id) return &s;
-  }
-  return nullptr;
 }
 
 TEST(EventDelivery, EachEventTriggersOnceAtItsFirstTimeAndOneThatCameEarlyWaitsForItsAction) {
@@ -78,7 +72,7 @@ TEST(EventDelivery, EachEventTriggersOnceAtItsFirstTimeAndOneThatCameEarlyWaitsF
   const json report = json::parse(read_file(dir.file("out/report.json")));
   for (const auto& [id, when] : std::vector<std::pair<std::string, double>>{
            {"hover-1", 16.0}, {"track-2", 16.0}, {"later-1", 36.0}, {"later-2", 36.0}}) {
-    const json* s = shot(report, id);
+    const json* s = report_shot(report, id);
     ASSERT_NE(s, nullptr) << id;
     EXPECT_EQ((*s)["status"], "done") << s->dump();
     EXPECT_NEAR((*s)["scheduled_start"].get<double>(), when, 1e-6) << s->dump();
@@ -89,9 +83,10 @@ TEST(EventDelivery, EachEventTriggersOnceAtItsFirstTimeAndOneThatCameEarlyWaitsF
     EXPECT_NE(log.find("event GO again (t=20.000"), std::string::npos) << log;
     EXPECT_NE(log.find("event LATER again (t=38.000"), std::string::npos) << log;
   }
-  std::cout << "GO's shots started at " << (*shot(report, "hover-1"))["start"] << " and "
-            << (*shot(report, "track-2"))["start"] << " s, LATER's at " << (*shot(report, "later-1"))["start"]
-            << " and " << (*shot(report, "later-2"))["start"] << " s\n";
+  std::cout << "GO's shots started at " << (*report_shot(report, "hover-1"))["start"] << " and "
+            << (*report_shot(report, "track-2"))["start"] << " s, LATER's at "
+            << (*report_shot(report, "later-1"))["start"] << " and " << (*report_shot(report, "later-2"))["start"]
+            << " s\n";
 }
 
 }  // namespace

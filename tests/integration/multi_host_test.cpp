@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "cf/test/emulated_network.hpp"
+#include "cf/test/report_json.hpp"
 #include "cf/test/support.hpp"
 
 namespace cf::test {
@@ -114,13 +115,6 @@ TEST(MultiHost, ParkourCompletesAcrossThreeHostsOverALossyLateLteLink) {
   std::cout << "link: " << stats.dump() << "\n";
 }
 
-const json* find_contingency(const json& report, const std::string& drone, const std::string& kind) {
-  for (const auto& c : report["contingencies"]) {
-    if (c["drone"] == drone && c["kind"] == kind) return &c;
-  }
-  return nullptr;
-}
-
 TEST(MultiHost, ATenSecondOutageOfTheGroundsLinkKeepsTheShotsAndDeliversItsEventLate) {
   // Arrange: tests/missions/link_outage.yaml over the LTE link.
   TempDir dir;
@@ -141,11 +135,11 @@ TEST(MultiHost, ATenSecondOutageOfTheGroundsLinkKeepsTheShotsAndDeliversItsEvent
   const json report = json::parse(read_file(dir.file("out/report.json")));
   EXPECT_EQ(report["final_state"], "completed") << report["message"];
   EXPECT_GT(stats["hosts"]["drone1"]["lost_outage"].get<int>(), 0) << stats.dump();
-  ASSERT_NE(find_contingency(report, "", "link-down"), nullptr) << report["contingencies"].dump(1);
-  ASSERT_NE(find_contingency(report, "", "link-up"), nullptr) << report["contingencies"].dump(1);
+  ASSERT_NE(report_contingency(report, "", "link-down"), nullptr) << report["contingencies"].dump(1);
+  ASSERT_NE(report_contingency(report, "", "link-up"), nullptr) << report["contingencies"].dump(1);
   for (const std::string drone : {"drone1", "drone2"}) {
-    EXPECT_EQ(find_contingency(report, drone, "lost"), nullptr) << report["contingencies"].dump(1);
-    const json* alarm = find_contingency(report, drone, "link-loss");
+    EXPECT_EQ(report_contingency(report, drone, "lost"), nullptr) << report["contingencies"].dump(1);
+    const json* alarm = report_contingency(report, drone, "link-loss");
     ASSERT_NE(alarm, nullptr) << drone << ": " << report["contingencies"].dump(1);
     EXPECT_NE((*alarm)["message"].get<std::string>().find("the plan goes on"), std::string::npos) << (*alarm);
   }

@@ -5,19 +5,13 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cf/test/report_json.hpp"
 #include "cf/test/support.hpp"
 
 namespace cf::test {
 namespace {
 
 using nlohmann::json;
-
-const json* shot(const json& report, const std::string& id) {
-  for (const auto& s : report["shots"]) {
-    if (s["id"] == id) return &s;
-  }
-  return nullptr;
-}
 
 // ground + simulator + two drone stacks (ual, shot executor, scheduler) as separate processes.
 TEST(RunMission, TwoDronesStartTheirEventShotsTogetherFlyThemAccuratelyAndLand) {
@@ -32,8 +26,8 @@ TEST(RunMission, TwoDronesStartTheirEventShotsTogetherFlyThemAccuratelyAndLand) 
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const json report = json::parse(read_file(dir.file("report.json")));
   EXPECT_TRUE(report["completed"].get<bool>());
-  const json* hover = shot(report, "hover");
-  const json* track = shot(report, "track");
+  const json* hover = report_shot(report, "hover");
+  const json* track = report_shot(report, "track");
   ASSERT_TRUE(hover && track);
   EXPECT_EQ((*hover)["status"], "done");
   EXPECT_EQ((*track)["status"], "done");
