@@ -1,7 +1,7 @@
 # Multi-process tests: real component processes over real DDS on loopback, a unique domain per test.
 add_executable(integration_tests integration/avoidance_test.cpp integration/run_mission_test.cpp integration/cli_test.cpp integration/paper_missions_test.cpp
   integration/vision_test.cpp integration/contingency_test.cpp integration/multi_host_test.cpp
-  integration/event_delivery_test.cpp)
+  integration/event_delivery_test.cpp integration/ground_restart_test.cpp)
 target_compile_options(integration_tests PRIVATE ${CF_WARNINGS})
 target_link_libraries(integration_tests PRIVATE GTest::gtest_main cf_test_support cf_components nlohmann_json::nlohmann_json)
 add_dependencies(integration_tests cinefleet)

@@ -109,6 +109,7 @@ msg::Plan to_msg(const DronePlan& plan) {
   m.drone_id(plan.drone_id);
   m.mission_id(plan.mission_id);
   m.revision(plan.revision);
+  m.stamp(plan.stamp);
   m.origin(to_msg(plan.origin));
   for (const auto& a : plan.actions) {
     msg::Action ma;
@@ -170,6 +171,7 @@ DronePlan from_msg(const msg::Plan& m) {
   plan.drone_id = m.drone_id();
   plan.mission_id = m.mission_id();
   plan.revision = m.revision();
+  plan.stamp = m.stamp();
   plan.origin = from_msg(m.origin());
   const LocalFrame frame(plan.origin);
   for (const auto& ma : m.actions()) {
@@ -332,6 +334,37 @@ ActionReport from_msg(const msg::ActionStatus& m) {
   return a;
 }
 
+msg::SchedulerStatus to_msg(const SchedulerReport& r, double stamp) {
+  msg::SchedulerStatus m;
+  m.drone_id(r.drone);
+  m.plan_revision(r.revision);
+  m.state(to_msg(r.state));
+  m.current_action(static_cast<int32_t>(r.current_action));
+  m.reason(r.reason);
+  m.started_at(r.started_at);
+  for (const auto& e : r.events) {
+    msg::HeardEvent h;
+    h.event_id(e.id);
+    h.time(e.time);
+    h.source(to_msg(e.source));
+    m.events().push_back(h);
+  }
+  m.stamp(stamp);
+  return m;
+}
+
+SchedulerReport from_msg(const msg::SchedulerStatus& m) {
+  SchedulerReport r;
+  r.drone = m.drone_id();
+  r.revision = m.plan_revision();
+  r.state = from_msg(m.state());
+  r.current_action = m.current_action();
+  r.reason = m.reason();
+  r.started_at = m.started_at();
+  for (const auto& h : m.events()) r.events.push_back({h.event_id(), h.time(), from_msg(h.source())});
+  return r;
+}
+
 msg::DroneState to_msg(const VehicleState& s, const LocalFrame& frame) {
   msg::DroneState m;
   m.drone_id(s.drone_id);
@@ -397,6 +430,17 @@ std::string check(const msg::Plan& plan) {
   }
   for (const double v : {safety.endurance(), safety.cruise_speed(), safety.margin()}) {
     if (!std::isfinite(v) || v < 0.0) return "bad flight budget in the safety map";
+  }
+  return {};
+}
+
+std::string check(const msg::SchedulerStatus& s) {
+  if (s.drone_id().empty()) return "scheduler status without drone id";
+  if (static_cast<int>(s.state()) > static_cast<int>(msg::SCHEDULER_EMERGENCY)) return "unknown scheduler state";
+  if (std::isnan(s.started_at())) return "scheduler status of " + s.drone_id() + " with no start time";
+  for (const auto& e : s.events()) {
+    if (e.event_id().empty() || !std::isfinite(e.time()))
+      return "scheduler status of " + s.drone_id() + " with a bad event";
   }
   return {};
 }

@@ -13,3 +13,6 @@ mission_controller:
   # Events the ground times are sent 0.4 s before they take effect: the link's 50 +- 20 ms and one
   # repair of a lost sample (heartbeat 250 ms) fit in it, so both drones start their shots together.
   event_lead: 0.4
+  # A controller restarted mid-mission listens this long at most before it takes the mission up: on LTE
+  # the drones' statuses and plans need discovery through the server first.
+  adopt_window: 6.0

@@ -34,10 +34,21 @@ std::string mission_with_fault(const std::string& fault) {
   return text;
 }
 
-ProcessResult run(const std::string& mission, const TempDir& dir, int domain) {
-  return run_process({bin("cinefleet"), "run", mission, "--speed", std::to_string(kSpeed), "--domain",
-                      std::to_string(domain), "--out", dir.file("out"), "--timeout", "200"},
-                     std::chrono::seconds(120));
+ProcessResult run(const std::string& mission, const TempDir& dir, int domain,
+                  const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> argv{bin("cinefleet"),
+                                "run",
+                                mission,
+                                "--speed",
+                                std::to_string(kSpeed),
+                                "--domain",
+                                std::to_string(domain),
+                                "--out",
+                                dir.file("out"),
+                                "--timeout",
+                                "200"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return run_process(argv, std::chrono::seconds(120));
 }
 
 const json* find(const json& list, const std::string& key, const std::string& value) {
@@ -148,10 +159,10 @@ struct BackgroundRun {
   int domain = unique_domain_id();
   ProcessResult result;
   std::thread runner;
-  BackgroundRun() {
+  explicit BackgroundRun(std::vector<std::string> extra = {}) {
     const std::string mission = dir.file("no_fault.yaml");
     write_file(mission, mission_with_fault(""));
-    runner = std::thread([this, mission] { result = run(mission, dir, domain); });
+    runner = std::thread([this, mission, extra] { result = run(mission, dir, domain, extra); });
   }
   ~BackgroundRun() {
     if (runner.joinable()) runner.join();
@@ -247,6 +258,55 @@ TEST(Contingency, AKilledStackThatIsStartedAgainRejoinsAndLands) {
   const json* finish = find(report["shots"], "id", "finish");
   EXPECT_EQ((*finish)["status"], "done") << (*finish).dump(1);
   std::cout << "finish flown by " << (*finish)["drone"] << "\n";
+}
+
+TEST(Contingency, ASchedulerRestartedMidShotIsGivenWhatIsLeftAndTheShotIsReportedInterrupted) {
+  // Arrange: drone1's scheduler alone is SIGKILLed at t=63 s, in the middle of "tower" ... (a drone is
+  // given up after 4 wall s of silence here, not 1.5: the new process is heard before, even on a loaded
+  // machine, and the ground sees a restart, not a loss and a return)
+  BackgroundRun r({"--set", "mission_controller.drone_timeout=4"});
+  std::vector<std::string> argv;
+  const bool killed = at_mission_time(r.domain, kFaultAt - 2.0, [&](const std::vector<ProcessInfo>& stack, double) {
+    for (const auto& p : stack) {
+      if (p.argv.empty() || p.argv[0].find("cinefleet-scheduler") == std::string::npos) continue;
+      argv = p.argv;
+      kill(p.pid, SIGKILL);
+    }
+  });
+  // Act: ... and started again, the same command, half a second (wall) later.
+  int restarted = -1;
+  if (killed && !argv.empty()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    restarted = start_process(argv, r.dir.file("restarted.log"));
+  }
+  const json report = r.finish();
+  if (restarted > 0) stop_process(restarted);
+  // Assert: the new scheduler did not fly the old plan again; the ground saw the restart, reported tower
+  // interrupted (not silently dropped, not done), gave drone1 what was left, and "finish" was filmed;
+  // drone1 never counted lost, and landed. The mission fails: one shot was not filmed whole.
+  ASSERT_TRUE(killed && !argv.empty()) << r.result.output;
+  const std::string log = read_file(r.dir.file("restarted.log"));
+  // The old plan (revision 1) is refused if it comes at all: the ground's durable copy may be revision 2 by then.
+  EXPECT_TRUE(log.find("plan revision 1 with") == std::string::npos ||
+              log.find("was for the stack that ran before") != std::string::npos)
+      << log;
+  const json* restart = report_contingency(report, "drone1", "restarted");
+  ASSERT_NE(restart, nullptr) << report["contingencies"].dump(1);
+  std::cout << "t=" << (*restart)["time"] << " s: " << (*restart)["message"] << "\n";
+  EXPECT_NE((*restart)["message"].get<std::string>().find("mid-mission (tower interrupted)"), std::string::npos);
+  const json* tower = find(report["shots"], "id", "tower");
+  ASSERT_NE(tower, nullptr);
+  EXPECT_EQ((*tower)["status"], "failed") << tower->dump();
+  EXPECT_NE((*tower)["reason"].get<std::string>().find("drone1's scheduler restarted at t="), std::string::npos)
+      << tower->dump();
+  const json* finish = find(report["shots"], "id", "finish");
+  ASSERT_NE(finish, nullptr);
+  EXPECT_EQ((*finish)["status"], "done") << finish->dump();
+  EXPECT_EQ(report_contingency(report, "drone1", "lost"), nullptr) << report["contingencies"].dump(1);
+  EXPECT_EQ((*find(report["drones"], "id", "drone1"))["landed"], true);
+  EXPECT_EQ(report["final_state"], "failed");
+  EXPECT_NE(report["message"].get<std::string>().find("2/3 shots done"), std::string::npos) << report["message"];
+  std::cout << "finish flown by " << (*finish)["drone"] << "; " << report["message"] << "\n";
 }
 
 // One process of drone1's stack SIGKILLed in the middle of "tower" and started again: the shot executor

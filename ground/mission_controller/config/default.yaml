@@ -5,6 +5,8 @@ mission_controller:
                               # link's delay and one repair (deploy/hosts/*.yaml: 0.4 on LTE), so drones start together
   status_period: 1.0          # s between mission status publications
   tick_rate: 10               # Hz
+  adopt_window: 2.0           # wall s a controller started mid-mission listens to the drones before it takes
+                              # the mission up (their statuses come at 2 Hz; on LTE, discovery takes longer)
   drone_timeout: 1.5          # wall-clock s without a drone's scheduler status (2 Hz): its stack is lost
 planner:
   takeoff_altitude: 10.0      # m above home

@@ -67,8 +67,75 @@ void MissionController::set_state(MissionState s, std::string message, Controlle
 
 void MissionController::start(double now, ControllerOutputs& out) {
   started_at_ = now;
-  out.plans = plan_.plans;
+  for (auto p : plan_.plans) {
+    p.stamp = now;
+    drones_[p.drone_id].plan_sent_at = now;
+    last_sent_[p.drone_id] = p;
+    out.plans.push_back(std::move(p));
+  }
   set_state(MissionState::Running, "plans sent to " + std::to_string(plan_.plans.size()) + " drones", out);
+}
+
+void MissionController::begin_recovery(double now, double window) {
+  recovering_ = true;
+  recover_by_ = now + window;
+  actions_.clear();
+  flown_.clear();
+  state_ = MissionState::Planned;
+  message_ = fmt::format("restarted at t={:.1f} s: learning the mission under way from the drones", now);
+}
+
+void MissionController::on_flown_plan(const DronePlan& plan, double now) {
+  (void)now;
+  if (!recovering_ || drones_.count(plan.drone_id) == 0 || plan.mission_id != mission_.id) return;
+  heard_plans_[plan.drone_id] = plan;
+}
+
+bool MissionController::every_drone_heard() const {
+  return std::all_of(drones_.begin(), drones_.end(), [&](const auto& kv) {
+    const auto& d = kv.second;
+    return d.has_status && (d.revision == 0 || heard_plans_.count(kv.first) > 0);
+  });
+}
+
+void MissionController::recover(double now, ControllerOutputs& out) {
+  recovering_ = false;
+  if (heard_plans_.empty()) {
+    for (const auto& p : plan_.plans) {
+      for (const auto& a : flown_.send(p, -1)) actions_.try_emplace({p.drone_id, a.index}, pending(p.drone_id, a));
+    }
+    start(now, out);
+    record(now, "", "ground-restarted", "no drone flies a plan yet: the plans were sent", out);
+    return;
+  }
+  started_at_ = now;
+  std::string flying;
+  for (const auto& [id, p] : heard_plans_) {
+    auto& d = drones_.at(id);
+    d.plan_sent_at = p.stamp;
+    started_at_ = std::min(started_at_, p.stamp);
+    revision_ = std::max(revision_, p.revision);
+    last_sent_[id] = p;
+    flown_.adopt(id, p.actions);
+    for (const auto& a : p.actions) actions_.try_emplace({id, a.index}, pending(id, a));
+    flying += fmt::format("{}{} at action {} of {} (revision {})", flying.empty() ? "" : ", ", id, d.current_action,
+                          p.actions.size(), p.revision);
+  }
+  for (const auto& [id, d] : drones_) {
+    if (d.has_status && heard_plans_.count(id) == 0) {
+      needs_plan_.insert(id);
+      replan_due_ = id + " flies no plan";
+    }
+  }
+  std::string events;
+  for (const auto& e : raised_) {
+    out.events.push_back(e);  // again, with their first times: the old writer took them along
+    events += fmt::format("{}{} (t={:.1f})", events.empty() ? "" : ", ", e.id, e.time);
+  }
+  heard_plans_.clear();
+  set_state(MissionState::Running, "taken up under way: " + flying, out);
+  record(now, "", "ground-restarted",
+         "took the mission up from the drones: " + flying + "; events " + (events.empty() ? "none" : events), out);
 }
 
 void MissionController::raise(const std::string& id, double time, EventSource source, ControllerOutputs& out) {
@@ -105,26 +172,73 @@ void MissionController::request_event(const MissionEvent& request, const std::st
   raise(event_id, time, automatic ? EventSource::Auto : EventSource::Manual, out);
 }
 
-void MissionController::on_scheduler_status(const std::string& drone, SchedulerState state, const std::string& reason,
-                                            long current_action, double now, ControllerOutputs& out) {
-  auto it = drones_.find(drone);
+void MissionController::on_scheduler_status(const SchedulerReport& r, double now, ControllerOutputs& out) {
+  auto it = drones_.find(r.drone);
   if (it == drones_.end()) return;  // not a drone of this mission
   auto& d = it->second;
-  if (!d.has_status || d.scheduler != state || d.reason != reason) out.status_changed = true;
-  const bool new_emergency = state == SchedulerState::Emergency && d.scheduler != SchedulerState::Emergency;
+  if (!d.has_status || d.scheduler != r.state || d.reason != r.reason) out.status_changed = true;
+  const bool new_emergency = r.state == SchedulerState::Emergency && d.scheduler != SchedulerState::Emergency;
+  const bool new_start = r.started_at != d.started_at;
   d.has_status = true;
-  d.scheduler = state;
-  d.reason = reason;
-  d.current_action = current_action;
+  d.scheduler = r.state;
+  d.reason = r.reason;
+  d.current_action = r.current_action;
+  d.revision = r.revision;
+  d.started_at = r.started_at;
   d.last_seen = now;
+  if (recovering_) {
+    for (const auto& e : r.events) {
+      const bool known =
+          std::any_of(raised_.begin(), raised_.end(), [&](const MissionEvent& x) { return x.id == e.id; });
+      if (!known) raised_.push_back(e);
+    }
+    return;
+  }
   if (d.lost) {
     d.lost = false;
-    record(now, drone, "rejoined", "its scheduler reports again (" + std::string(cf::to_string(state)) + ")", out);
-    replan_due_ = drone + " is back";
+    record(now, r.drone, "rejoined", "its scheduler reports again (" + std::string(cf::to_string(r.state)) + ")", out);
+    replan_due_ = r.drone + " is back";
   }
-  if (new_emergency && state_ == MissionState::Running) {
-    replan_due_ = drone + " in emergency (" + reason + ")";
+  if (state_ != MissionState::Running) return;
+  if (new_emergency) replan_due_ = r.drone + " in emergency (" + r.reason + ")";
+  // It started after its plan was sent, so it does not fly it: a restart, or a stack that came up late.
+  if (new_start && r.started_at > d.plan_sent_at) on_scheduler_restart(d, now, out);
+}
+
+void MissionController::on_scheduler_restart(DroneRecord& d, double now, ControllerOutputs& out) {
+  const auto last = last_sent_.find(d.id);
+  if (last == last_sent_.end()) return;  // this controller never gave it a plan: nothing to send again
+  std::vector<std::string> interrupted;
+  bool progressed = false;
+  for (auto& [key, a] : actions_) {
+    if (key.first != d.id || a.state == ActionState::Pending) continue;
+    progressed = true;
+    if (a.state == ActionState::Running || a.state == ActionState::WaitingEvent) {
+      a.state = ActionState::Failed;
+      a.reason = fmt::format("interrupted: {}'s scheduler restarted at t={:.1f} s", d.id, d.started_at);
+      interrupted.push_back(a.id);
+    }
   }
+  if (!progressed && replan_due_) {  // a re-plan is coming anyway (it rejoined): it gets its plan from that
+    needs_plan_.insert(d.id);
+    return;
+  }
+  if (!progressed) {
+    record(now, d.id, "restarted",
+           fmt::format("its scheduler started at t={:.1f} s, after its plan: revision {} sent again", d.started_at,
+                       last->second.revision),
+           out);
+    send(last->second, -1, now, out);
+    return;
+  }
+  std::string what;
+  for (const auto& id : interrupted) what += (what.empty() ? "" : ", ") + id;
+  record(now, d.id, "restarted",
+         fmt::format("its scheduler restarted at t={:.1f} s mid-mission{}: what is left is planned again", d.started_at,
+                     what.empty() ? "" : " (" + what + " interrupted)"),
+         out);
+  needs_plan_.insert(d.id);
+  replan_due_ = d.id + "'s scheduler restarted";
 }
 
 void MissionController::on_alarm(const AlarmReport& alarm, double now, ControllerOutputs& out) {
@@ -157,7 +271,7 @@ std::vector<std::string> MissionController::shots_to_replan() const {
   return out;
 }
 
-void MissionController::send(const DronePlan& plan, long running, ControllerOutputs& out) {
+void MissionController::send(DronePlan plan, long running, double now, ControllerOutputs& out) {
   const auto keep = static_cast<std::uint32_t>(running + 1);
   for (auto it = actions_.begin(); it != actions_.end();) {
     const bool ours = it->first.first == plan.drone_id;
@@ -170,7 +284,29 @@ void MissionController::send(const DronePlan& plan, long running, ControllerOutp
   for (const auto& a : flown_.send(plan, running)) {
     if (a.index >= keep) actions_[{plan.drone_id, a.index}] = pending(plan.drone_id, a);
   }
-  out.plans.push_back(plan);
+  plan.stamp = now;
+  drones_[plan.drone_id].plan_sent_at = now;
+  needs_plan_.erase(plan.drone_id);
+  last_sent_[plan.drone_id] = plan;
+  out.plans.push_back(std::move(plan));
+}
+
+void MissionController::send_home(const std::string& drone, double now, ControllerOutputs& out) {
+  const auto& d = drones_.at(drone);
+  planner::ReplanRequest home;
+  home.now = now;
+  if (d.state) home.drones[drone] = free_from(mission_, drone, nullptr, -1, {}, *d.state, now);
+  auto plan = planner::replan_mission(mission_, home, settings_.planner, ++revision_);
+  if (plan && !plan->plans.empty()) {
+    send(plan->plans.front(), -1, now, out);
+    return;
+  }
+  DronePlan nothing;  // on the ground: nothing to fly
+  nothing.drone_id = drone;
+  nothing.mission_id = mission_.id;
+  nothing.revision = revision_;
+  nothing.origin = mission_.origin;
+  send(nothing, -1, now, out);
 }
 
 void MissionController::notice_lost_drones(double now, ControllerOutputs& out) {
@@ -228,11 +364,7 @@ void MissionController::notice_lost_drones(double now, ControllerOutputs& out) {
       }
     }
     // A stack that comes back must not fly its old plan again: its plan becomes the way home.
-    planner::ReplanRequest home;
-    home.now = now;
-    if (d.state) home.drones[id] = free_from(mission_, id, nullptr, -1, {}, *d.state, now);
-    auto plan = planner::replan_mission(mission_, home, settings_.planner, ++revision_);
-    if (plan && !plan->plans.empty()) send(plan->plans.front(), -1, out);
+    send_home(id, now, out);
     replan_due_ = id + " lost";
   }
 }
@@ -254,6 +386,8 @@ void MissionController::replan(const std::string& why, double now, ControllerOut
     r.drones[id] = free_from(mission_, id, current, started, r.raised, *d.state, now);
   }
   if (r.shots.empty()) {
+    const auto waiting = needs_plan_;
+    for (const auto& id : waiting) send_home(id, now, out);
     record(now, "", "re-planned", why + ": no shot is left to re-plan", out);
     return;
   }
@@ -270,8 +404,10 @@ void MissionController::replan(const std::string& why, double now, ControllerOut
   for (const auto& p : plan->plans) {
     const auto& d = drones_.at(p.drone_id);
     const bool running = d.scheduler == SchedulerState::Running && d.current_action >= 0 && !d.landed();
-    send(p, running ? d.current_action : -1, out);
+    send(p, running ? d.current_action : -1, now, out);
   }
+  const auto waiting = needs_plan_;  // given no shot, and not airborne (the planner plans their way home)
+  for (const auto& id : waiting) send_home(id, now, out);
   std::string moved;
   for (const auto& shot : r.shots) {
     uncovered_.erase(shot);
@@ -299,6 +435,7 @@ void MissionController::on_drone_state(const VehicleState& state, double now) {
 }
 
 void MissionController::tick(double now, ControllerOutputs& out) {
+  if (recovering_ && (every_drone_heard() || now >= recover_by_)) recover(now, out);
   if (state_ != MissionState::Running) return;
   if (settings_.schedule_events) {
     for (const auto& e : mission_.events) {

@@ -41,12 +41,17 @@ Status MissionControllerComponent::configure() {
         });
       });
   scheduler_status_in_ = std::make_unique<Reader<msg::SchedulerStatus>>(
-      p, topics::scheduler_status, loop, [this, run](const msg::SchedulerStatus& m) {
+      p, topics::scheduler_status, loop,
+      [this, run](const msg::SchedulerStatus& m) {
         run([&](ControllerOutputs& out) {
-          controller_->on_scheduler_status(m.drone_id(), convert::from_msg(m.state()), m.reason(), m.current_action(),
-                                           ctx_.clock.now(), out);
+          controller_->on_scheduler_status(convert::from_msg(m), ctx_.clock.now(), out);
         });
-      });
+      },
+      [](const msg::SchedulerStatus& m) { return convert::check(m); });
+  flown_plan_in_ = std::make_unique<Reader<msg::Plan>>(
+      p, topics::flown_plan, loop,
+      [this](const msg::Plan& m) { controller_->on_flown_plan(convert::from_msg(m), ctx_.clock.now()); },
+      [](const msg::Plan& m) { return convert::check(m); });
   action_status_in_ = std::make_unique<Reader<msg::ActionStatus>>(
       p, topics::action_status, loop, [this, run](const msg::ActionStatus& m) {
         const ActionReport a = convert::from_msg(m);
@@ -71,9 +76,10 @@ Status MissionControllerComponent::configure() {
   plan_out_ = std::make_unique<Writer<msg::Plan>>(p, topics::plan);
   event_out_ = std::make_unique<Writer<msg::Event>>(p, topics::event);
   mission_status_out_ = std::make_unique<Writer<msg::MissionStatus>>(p, topics::mission_status);
-  for (const Status& st : {event_request_in_->status(), scheduler_status_in_->status(), action_status_in_->status(),
-                           fleet_state_in_->status(), alarm_in_->status(), conflict_warning_in_->status(),
-                           plan_out_->status(), event_out_->status(), mission_status_out_->status()}) {
+  for (const Status& st :
+       {event_request_in_->status(), scheduler_status_in_->status(), flown_plan_in_->status(),
+        action_status_in_->status(), fleet_state_in_->status(), alarm_in_->status(), conflict_warning_in_->status(),
+        plan_out_->status(), event_out_->status(), mission_status_out_->status()}) {
     if (!st) return st;
   }
   return {};
@@ -83,13 +89,22 @@ Status MissionControllerComponent::activate() {
   ConfigReader r(ctx_.config);
   const double status_period = r.get<double>("mission_controller.status_period");
   const double tick = 1.0 / r.get<double>("mission_controller.tick_rate");
+  const double adopt_window = ctx_.clock.rate() * r.get<double>("mission_controller.adopt_window");
   if (auto st = r.status(); !st) return st;
-  // Plans go out at mission time 0, when every process of the run shares the clock.
-  ctx_.loop.at(0.0, [this] {
-    ControllerOutputs out;
-    controller_->start(ctx_.clock.now(), out);
-    publish(out);
-  });
+  const double now = ctx_.clock.now();
+  if (now < 0.0) {
+    // Plans go out at mission time 0, when every process of the run shares the clock.
+    ctx_.loop.at(0.0, [this] {
+      ControllerOutputs out;
+      controller_->start(ctx_.clock.now(), out);
+      publish(out);
+    });
+  } else {
+    // Started mid-mission (the ground station restarted): the drones may be flying plans already.
+    spdlog::warn("started at t={:.1f} s, after the mission began: listening to the drones (at most {:.1f} s) first",
+                 now, adopt_window);
+    controller_->begin_recovery(now, adopt_window);
+  }
   ctx_.loop.every(tick, [this] {
     ControllerOutputs out;
     controller_->tick(ctx_.clock.now(), out);

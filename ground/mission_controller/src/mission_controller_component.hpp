@@ -32,6 +32,7 @@ class MissionControllerComponent final : public Component {
   // Reads
   std::unique_ptr<Reader<msg::EventRequest>> event_request_in_;
   std::unique_ptr<Reader<msg::SchedulerStatus>> scheduler_status_in_;
+  std::unique_ptr<Reader<msg::Plan>> flown_plan_in_;  // what each drone flies, for a restarted controller
   std::unique_ptr<Reader<msg::ActionStatus>> action_status_in_;
   std::unique_ptr<Reader<msg::DroneState>> fleet_state_in_;
   std::unique_ptr<Reader<msg::Alarm>> alarm_in_;                       // the drones' contingencies, for the log

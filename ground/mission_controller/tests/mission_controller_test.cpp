@@ -30,6 +30,15 @@ VehicleState landed(const std::string& id) {
   return s;
 }
 
+SchedulerReport status(const std::string& id, SchedulerState state, long current, std::uint32_t revision = 1) {
+  SchedulerReport r;
+  r.drone = id;
+  r.state = state;
+  r.current_action = current;
+  r.revision = revision;
+  return r;
+}
+
 TEST(MissionController, SendsEveryPlanAtStart) {
   Fixture f;
   MissionController mc(f.mission, f.plan, ControllerSettings{});
@@ -122,7 +131,7 @@ TEST(MissionController, CompletesOnlyWhenEveryDroneLandedWithEveryShotDone) {
   ControllerOutputs out;
   mc.start(0.0, out);
   for (const auto& p : f.plan.plans) {
-    mc.on_scheduler_status(p.drone_id, SchedulerState::Completed, "", -1, 90, out);
+    mc.on_scheduler_status(status(p.drone_id, SchedulerState::Completed, -1), 90, out);
     mc.on_drone_state(landed(p.drone_id), 90);
   }
   mc.tick(90, out);
@@ -132,7 +141,7 @@ TEST(MissionController, CompletesOnlyWhenEveryDroneLandedWithEveryShotDone) {
   for (const auto& p : f.plan.plans) {
     for (const auto& a : p.actions)
       ok.on_action_status({p.drone_id, a.index, a.id, a.kind, ActionState::Done, 1, 2, -1, 0, ""}, 80, out);
-    ok.on_scheduler_status(p.drone_id, SchedulerState::Completed, "", -1, 90, out);
+    ok.on_scheduler_status(status(p.drone_id, SchedulerState::Completed, -1), 90, out);
     ok.tick(90, out);
     EXPECT_EQ(ok.state(), MissionState::Running);  // not until the drone has landed
     ok.on_drone_state(landed(p.drone_id), 91);
@@ -183,14 +192,14 @@ TEST(Replanning, ALostDroneIsNoticedItsShotGoesToTheOtherAndItsPlanBecomesTheWay
   mc.start(0.0, out);
   for (const std::string id : {"d1", "d2"}) {
     mc.on_drone_state(flying(id), 31.0);
-    mc.on_scheduler_status(id, SchedulerState::Running, "", 2, 31.0, out);
+    mc.on_scheduler_status(status(id, SchedulerState::Running, 2), 31.0, out);
   }
   // Act: `gone` falls silent after 31 s; `other` keeps reporting.
   out = {};
-  mc.on_scheduler_status(other, SchedulerState::Running, "", 2, 32.4, out);
+  mc.on_scheduler_status(status(other, SchedulerState::Running, 2), 32.4, out);
   mc.tick(32.4, out);
   EXPECT_TRUE(out.plans.empty());  // 1.4 s: not yet
-  mc.on_scheduler_status(other, SchedulerState::Running, "", 2, 32.6, out);
+  mc.on_scheduler_status(status(other, SchedulerState::Running, 2), 32.6, out);
   mc.tick(32.6, out);
   // Assert: lost, its shot interrupted, its plan the way home, "late" re-planned after `other`'s shot.
   ASSERT_GE(mc.contingencies().size(), 2u);
@@ -218,7 +227,7 @@ TEST(Replanning, ALostDroneIsNoticedItsShotGoesToTheOtherAndItsPlanBecomesTheWay
   EXPECT_EQ(interrupted, 1);
   // ... and when its scheduler reports again, it is counted back in.
   out = {};
-  mc.on_scheduler_status(gone, SchedulerState::Running, "", 0, 40.0, out);
+  mc.on_scheduler_status(status(gone, SchedulerState::Running, 0), 40.0, out);
   EXPECT_EQ(mc.contingencies()[2].kind, "rejoined");
   EXPECT_FALSE(mc.drones().at(gone).lost);
 }
@@ -232,16 +241,16 @@ TEST(Replanning, WhenEveryDroneFallsSilentAtOnceTheGroundsLinkIsDownAndNoPlanCha
   mc.start(0.0, out);
   mc.on_drone_state(flying("d1"), 31.0);
   mc.on_drone_state(flying("d2"), 31.0);
-  mc.on_scheduler_status("d1", SchedulerState::Running, "", 2, 31.0, out);
-  mc.on_scheduler_status("d2", SchedulerState::Running, "", 2, 31.4, out);
+  mc.on_scheduler_status(status("d1", SchedulerState::Running, 2), 31.0, out);
+  mc.on_scheduler_status(status("d2", SchedulerState::Running, 2), 31.4, out);
   // Act: 10 s of silence from both (ticks every 0.1 s), then both report again.
   out = {};
   for (double t = 31.1; t < 41.0; t += 0.1) mc.tick(t, out);
   const auto during = out;
-  mc.on_scheduler_status("d1", SchedulerState::Running, "", 2, 41.0, out);
+  mc.on_scheduler_status(status("d1", SchedulerState::Running, 2), 41.0, out);
   mc.tick(41.1, out);
   for (double t = 41.2; t < 42.5; t += 0.1) mc.tick(t, out);  // d2's first status comes 1.4 s after d1's
-  mc.on_scheduler_status("d2", SchedulerState::Running, "", 2, 42.4, out);
+  mc.on_scheduler_status(status("d2", SchedulerState::Running, 2), 42.4, out);
   mc.tick(42.5, out);
   // Assert: one "link-down" (once d2 too was silent), no drone lost (d2 had a full timeout from the
   // link's return), no plan sent; "link-up".
@@ -254,6 +263,166 @@ TEST(Replanning, WhenEveryDroneFallsSilentAtOnceTheGroundsLinkIsDownAndNoPlanCha
   EXPECT_FALSE(mc.drones().at("d1").lost);
   EXPECT_FALSE(mc.drones().at("d2").lost);
   EXPECT_TRUE(out.plans.empty());
+}
+
+// d1 and d2 flying the plan of t=0: take-off and go-to done, their GO shot (action 2) running; GO at 30 s.
+struct UnderWay {
+  Mission m = two_drones_and_a_late_shot();
+  planner::MissionPlan plan = *planner::plan_mission(m, planner::PlannerSettings{});
+  void report_progress(MissionController& mc, double now, ControllerOutputs& out) const {
+    for (const auto& p : plan.plans) {
+      mc.on_drone_state(flying(p.drone_id), now);
+      for (const auto& a : p.actions) {
+        const ActionState st = a.index < 2    ? ActionState::Done
+                               : a.index == 2 ? ActionState::Running
+                                              : ActionState::Pending;
+        mc.on_action_status({p.drone_id, a.index, a.id, a.kind, st, a.index < 3 ? 1.0 : -1.0, -1, -1, 0, ""}, now, out);
+      }
+    }
+  }
+  [[nodiscard]] SchedulerReport flying_status(const std::string& id) const {
+    SchedulerReport r = status(id, SchedulerState::Running, 2);
+    r.started_at = -1.5;
+    r.events = {{"GO", 30.0, EventSource::Scheduled}};
+    return r;
+  }
+};
+
+TEST(Recovery, ARestartedControllerTakesTheMissionUpFromTheDronesAndSendsNoPlan) {
+  // Arrange: a controller started at t=50 s hears both drones' flown plans, statuses and progress.
+  UnderWay w;
+  MissionController mc(w.m, w.plan, scheduled_run());
+  mc.begin_recovery(50.0, 2.0);
+  ControllerOutputs out;
+  for (const auto& p : w.plan.plans) mc.on_flown_plan(p, 50.1);
+  mc.on_scheduler_status(w.flying_status("d1"), 50.2, out);
+  mc.tick(50.2, out);
+  const bool waited_for_d2 = mc.recovering();
+  mc.on_scheduler_status(w.flying_status("d2"), 50.3, out);
+  w.report_progress(mc, 50.3, out);
+  // Act
+  mc.tick(50.4, out);
+  // Assert: running, no plan sent, GO sent again with its first time, nobody lost or re-planned.
+  EXPECT_TRUE(waited_for_d2);
+  EXPECT_FALSE(mc.recovering());
+  EXPECT_EQ(mc.state(), MissionState::Running);
+  EXPECT_TRUE(out.plans.empty());
+  ASSERT_EQ(out.events.size(), 1u);
+  EXPECT_EQ(out.events[0].id, "GO");
+  EXPECT_DOUBLE_EQ(out.events[0].time, 30.0);
+  ASSERT_EQ(mc.contingencies().size(), 1u);
+  EXPECT_EQ(mc.contingencies()[0].kind, "ground-restarted");
+  const std::string d1 = "d1 at action 2 of " + std::to_string(w.plan.plans[0].actions.size()) + " (revision 1)";
+  EXPECT_NE(mc.contingencies()[0].message.find(d1), std::string::npos) << mc.contingencies()[0].message;
+  EXPECT_NE(mc.contingencies()[0].message.find("events GO (t=30.0)"), std::string::npos);
+  EXPECT_EQ(mc.actions_done("d1"), 2u);
+  EXPECT_EQ(mc.actions_total("d1"), w.plan.plans[0].actions.size());
+  // ... GO is not raised again, LATE is at its time.
+  out = {};
+  mc.request_event({"GO", 60.0, EventSource::Manual}, "cli", 60.0, out);
+  mc.tick(200.0, out);
+  ASSERT_EQ(out.events.size(), 1u);
+  EXPECT_EQ(out.events[0].id, "LATE");
+  EXPECT_NE(out.notices.at(0).find("already raised at t=30.0"), std::string::npos);
+}
+
+TEST(Recovery, WhenNoDroneFliesAPlanYetTheRestartedControllerSendsThePlans) {
+  UnderWay w;
+  MissionController mc(w.m, w.plan, ControllerSettings{});
+  mc.begin_recovery(5.0, 2.0);
+  ControllerOutputs out;
+  for (const std::string id : {"d1", "d2"}) mc.on_scheduler_status(status(id, SchedulerState::Idle, -1, 0), 5.2, out);
+  mc.tick(5.3, out);
+  ASSERT_EQ(out.plans.size(), 2u);
+  EXPECT_DOUBLE_EQ(out.plans[0].stamp, 5.3);
+  EXPECT_EQ(mc.state(), MissionState::Running);
+  EXPECT_EQ(mc.contingencies().at(0).message, "no drone flies a plan yet: the plans were sent");
+}
+
+TEST(Recovery, ADroneWhosePlanHasNotComeIsWaitedForUntilTheWindowCloses) {
+  // Arrange: d1 reports revision 1 but its flown plan never arrives; d2's does.
+  UnderWay w;
+  MissionController mc(w.m, w.plan, ControllerSettings{});
+  mc.begin_recovery(50.0, 2.0);
+  ControllerOutputs out;
+  mc.on_flown_plan(w.plan.plans[1], 50.1);
+  for (const std::string id : {"d1", "d2"}) {
+    mc.on_drone_state(flying(id), 50.2);
+    mc.on_scheduler_status(w.flying_status(id), 50.2, out);
+  }
+  // Act
+  mc.tick(51.9, out);
+  const bool still = mc.recovering();
+  mc.tick(52.0, out);
+  // Assert: taken up at the window's end; d1, with no known plan, is given what is left.
+  EXPECT_TRUE(still);
+  EXPECT_FALSE(mc.recovering());
+  const auto sent =
+      std::find_if(out.plans.begin(), out.plans.end(), [](const DronePlan& p) { return p.drone_id == "d1"; });
+  ASSERT_NE(sent, out.plans.end());
+  EXPECT_DOUBLE_EQ(sent->stamp, 52.0);
+  EXPECT_EQ(sent->actions.front().kind, ActionKind::GoTo);  // it is flying: no take-off
+}
+
+TEST(SchedulerRestart, MidShotItsShotIsReportedInterruptedAndItIsGivenWhatIsLeft) {
+  // Arrange: the mission under way since t=0.
+  UnderWay w;
+  MissionController mc(w.m, w.plan, ControllerSettings{});
+  ControllerOutputs out;
+  mc.start(0.0, out);
+  for (const std::string id : {"d1", "d2"}) mc.on_scheduler_status(w.flying_status(id), 31.0, out);
+  w.report_progress(mc, 31.0, out);
+  // Act: d1's scheduler reports from a process started at t=40 s, flying nothing.
+  out = {};
+  SchedulerReport fresh = status("d1", SchedulerState::Idle, -1, 0);
+  fresh.started_at = 40.0;
+  mc.on_scheduler_status(fresh, 40.5, out);
+  mc.on_scheduler_status(w.flying_status("d2"), 40.5, out);
+  mc.tick(40.6, out);
+  // Assert: its shot "a" failed with the reason, and it got a plan sent after its start.
+  ASSERT_GE(mc.contingencies().size(), 2u);
+  EXPECT_EQ(mc.contingencies()[0].kind, "restarted");
+  EXPECT_EQ(mc.contingencies()[0].message,
+            "its scheduler restarted at t=40.0 s mid-mission (a interrupted): what is left is planned again");
+  EXPECT_EQ(mc.contingencies()[1].kind, "re-planned");
+  const auto sent =
+      std::find_if(out.plans.begin(), out.plans.end(), [](const DronePlan& p) { return p.drone_id == "d1"; });
+  ASSERT_NE(sent, out.plans.end());
+  EXPECT_GT(sent->stamp, 40.0);
+  EXPECT_EQ(sent->actions.front().kind, ActionKind::GoTo);
+  bool reported = false;
+  const auto log = mc.log();
+  for (const auto& a : log["actions"]) {
+    if (a["drone"] == "d1" && a["id"] == "a") {
+      EXPECT_EQ(a["state"], "failed");
+      EXPECT_EQ(a["reason"], "interrupted: d1's scheduler restarted at t=40.0 s");
+      reported = true;
+    }
+  }
+  EXPECT_TRUE(reported) << log["actions"].dump();
+  // ... and only once: its next statuses (same start) change nothing.
+  out = {};
+  mc.on_scheduler_status(fresh, 41.0, out);
+  mc.tick(41.1, out);
+  EXPECT_TRUE(out.plans.empty());
+}
+
+TEST(SchedulerRestart, AStackThatStartedAfterItsPlanWasSentGetsItAgain) {
+  UnderWay w;
+  MissionController mc(w.m, w.plan, ControllerSettings{});
+  ControllerOutputs out;
+  mc.start(0.0, out);
+  out = {};
+  SchedulerReport late = status("d2", SchedulerState::Idle, -1, 0);
+  late.started_at = 3.0;
+  mc.on_scheduler_status(late, 3.5, out);
+  ASSERT_EQ(out.plans.size(), 1u);
+  EXPECT_EQ(out.plans[0].drone_id, "d2");
+  EXPECT_EQ(out.plans[0].revision, w.plan.plans[1].revision);
+  EXPECT_EQ(out.plans[0].actions.size(), w.plan.plans[1].actions.size());
+  EXPECT_DOUBLE_EQ(out.plans[0].stamp, 3.5);
+  EXPECT_EQ(mc.contingencies().at(0).message,
+            "its scheduler started at t=3.0 s, after its plan: revision 1 sent again");
 }
 
 }  // namespace

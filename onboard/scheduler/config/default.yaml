@@ -4,6 +4,9 @@ scheduler:
   min_battery: 0.2          # below this the first action does not start
   state_timeout: 1.0        # s: older vehicle state counts as unhealthy
   tick_rate: 10             # Hz
+  restart_policy: resume    # started in flight (a restart): resume = fly the ground's plan of what is left,
+                            # land = land at once at the closest reachable site
+  plan_wait: 10.0           # wall s a scheduler started in flight waits for that plan before it lands
   status_period: 0.5        # s between scheduler status publications (the ground's sign of life: 3 per timeout)
   contingency:
     low_battery: 0.15       # in flight, below this charge: land at the closest reachable landing site

@@ -1,5 +1,7 @@
 #include "cf/scheduler/scheduler.hpp"
 
+#include <spdlog/fmt/fmt.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -41,8 +43,32 @@ Status validate_plan(const DronePlan& plan) {
   return {};
 }
 
-Scheduler::Scheduler(std::string drone_id, const SchedulerSettings& settings)
-    : drone_id_(std::move(drone_id)), settings_(settings), monitor_(settings.contingency) {}
+Result<RestartPolicy> parse_restart_policy(const std::string& text) {
+  if (text == "resume") return RestartPolicy::Resume;
+  if (text == "land") return RestartPolicy::Land;
+  return make_error("'" + text + "' is not resume or land");
+}
+
+Scheduler::Scheduler(std::string drone_id, const SchedulerSettings& settings, double started_at)
+    : drone_id_(std::move(drone_id)), settings_(settings), started_at_(started_at), monitor_(settings.contingency) {}
+
+SchedulerReport Scheduler::report() const {
+  SchedulerReport r{drone_id_, revision_, state_, reason_, current_, started_at_, {}};
+  for (const auto& [id, e] : events_) r.events.push_back(e);
+  std::sort(r.events.begin(), r.events.end(),
+            [](const MissionEvent& a, const MissionEvent& b) { return a.time < b.time; });
+  return r;
+}
+
+DronePlan Scheduler::flown_plan() const {
+  DronePlan p;
+  p.drone_id = drone_id_;
+  p.revision = revision_;
+  p.stamp = plan_stamp_;
+  p.actions = actions_;
+  p.safety = safety_;
+  return p;
+}
 
 void Scheduler::set_state(SchedulerState s, std::string reason, SchedulerOutputs& out) {
   if (s == state_ && reason == reason_) return;
@@ -56,6 +82,19 @@ void Scheduler::on_plan(const DronePlan& plan, double now, SchedulerOutputs& out
   monitor_.on_ground_contact(now);
   if (has_plan_ && plan.revision <= revision_) return;  // a duplicate or an older plan
   if (state_ == SchedulerState::Emergency) return;      // landing: no plan can be flown any more
+  if (plan.stamp < started_at_) {
+    if (has_plan_) return;
+    // Its safety map still holds (the landing sites): what to land by if no fresh plan comes.
+    if (validate_plan(plan)) safety_ = plan.safety;
+    stale_plan_ = true;
+    set_state(SchedulerState::Idle,
+              fmt::format("started at t={:.1f} s: plan revision {} (sent at t={:.1f} s) was for the stack that ran "
+                          "before; waiting for the ground's plan of what is left",
+                          started_at_, plan.revision, plan.stamp),
+              out);
+    tick(now, out);
+    return;
+  }
   if (auto st = validate_plan(plan); !st) {
     if (!has_plan_)
       set_state(SchedulerState::Rejected,
@@ -64,8 +103,10 @@ void Scheduler::on_plan(const DronePlan& plan, double now, SchedulerOutputs& out
   }
   const bool running = state_ == SchedulerState::Running && current_ >= 0;
   revision_ = plan.revision;
+  plan_stamp_ = plan.stamp;
   has_plan_ = true;
   safety_ = plan.safety;
+  out.flown_changed = true;
   // A new plan while flying: finish the current action, then the new actions (paper III.A).
   const std::size_t keep = running ? static_cast<std::size_t>(current_) + 1 : 0;
   actions_.resize(keep);
@@ -215,6 +256,7 @@ void Scheduler::fly_emergency_landing(std::vector<Vec3> route, double now, Sched
   };
   if (!route.empty()) emergency_action(ActionKind::GoTo, "emergency-go-to", std::move(route));
   emergency_action(ActionKind::Land, "emergency-land", {});
+  out.flown_changed = true;
   start(first, now, out);
 }
 
@@ -253,7 +295,19 @@ void Scheduler::emergency(AlarmKind kind, const std::string& why, double now, Sc
   fly_emergency_landing(std::move(route.waypoints), now, out);
 }
 
+void Scheduler::check_restart(double now, SchedulerOutputs& out) {
+  if (has_plan_ || !stale_plan_ || state_ == SchedulerState::Emergency || !airborne()) return;
+  const bool land_now = settings_.restart_policy == RestartPolicy::Land;
+  if (!land_now && now - started_at_ < settings_.plan_wait) return;
+  emergency(AlarmKind::Other,
+            land_now ? std::string("restarted in flight (restart policy: land)")
+                     : "restarted in flight and no plan from the ground within " +
+                           std::to_string(static_cast<int>(settings_.plan_wait)) + " s",
+            now, out);
+}
+
 void Scheduler::tick(double now, SchedulerOutputs& out) {
+  check_restart(now, out);
   watch(now, out);
   if (state_ != SchedulerState::Running || current_ >= 0) return;
   const std::string problem = health_problem(now);
@@ -298,7 +352,7 @@ void Scheduler::start(std::size_t i, double now, SchedulerOutputs& out) {
   }
   const auto ev = events_.find(a.shot.start_event);
   if (ev != events_.end()) {
-    start_shot(i, ev->second + a.shot.start_delay, now, out);
+    start_shot(i, ev->second.time + a.shot.start_delay, now, out);
     return;
   }
   p.state = ActionState::WaitingEvent;
@@ -319,7 +373,8 @@ void Scheduler::start_shot(std::size_t i, double scheduled, double now, Schedule
 }
 
 void Scheduler::on_event(const MissionEvent& event, double now, SchedulerOutputs& out) {
-  if (!events_.emplace(event.id, event.time).second) return;  // each event triggers once
+  if (!events_.emplace(event.id, event).second) return;  // each event triggers once
+  out.status_changed = true;
   if (state_ != SchedulerState::Running || current_ < 0) return;
   const auto i = static_cast<std::size_t>(current_);
   if (progress_[i].state == ActionState::WaitingEvent && actions_[i].shot.start_event == event.id) {
@@ -328,6 +383,9 @@ void Scheduler::on_event(const MissionEvent& event, double now, SchedulerOutputs
 }
 
 void Scheduler::on_executor_report(const ExecutorReport& report, double now, SchedulerOutputs& out) {
+  // The executor may hold an order of the process before this one: number ours after it (the executor
+  // takes an order with the number it already has for a copy).
+  seq_ = std::max(seq_, report.command_seq);
   if (current_ < 0 || report.command_seq != current_seq_) return;  // about an order since replaced
   const auto i = static_cast<std::size_t>(current_);
   auto& p = progress_[i];

@@ -20,7 +20,12 @@ Status SchedulerComponent::configure() {
   if (auto st = r.status(); !st) return st;
   if (!policy) return make_error("scheduler.contingency.link_policy: " + policy.error().message);
   c.link_policy = *policy;
-  scheduler_ = std::make_unique<Scheduler>(drone_id_, s);
+  const auto restart = parse_restart_policy(r.get<std::string>("scheduler.restart_policy"));
+  s.plan_wait = rate * r.get<double>("scheduler.plan_wait");
+  if (auto st = r.status(); !st) return st;
+  if (!restart) return make_error("scheduler.restart_policy: " + restart.error().message);
+  s.restart_policy = *restart;
+  scheduler_ = std::make_unique<Scheduler>(drone_id_, s, ctx_.clock.now());
 
   auto& p = ctx_.participant;
   auto& loop = ctx_.loop;
@@ -86,10 +91,11 @@ Status SchedulerComponent::configure() {
   alarm_out_ = std::make_unique<Writer<msg::Alarm>>(p, topics::alarm);
   action_status_out_ = std::make_unique<Writer<msg::ActionStatus>>(p, topics::action_status);
   scheduler_status_out_ = std::make_unique<Writer<msg::SchedulerStatus>>(p, topics::scheduler_status);
+  flown_plan_out_ = std::make_unique<Writer<msg::Plan>>(p, topics::flown_plan);
   for (const Status& st :
        {plan_in_->status(), event_in_->status(), executor_status_in_->status(), vehicle_state_in_->status(),
         mission_status_in_->status(), alarm_in_->status(), executor_command_out_->status(), alarm_out_->status(),
-        action_status_out_->status(), scheduler_status_out_->status()}) {
+        action_status_out_->status(), scheduler_status_out_->status(), flown_plan_out_->status()}) {
     if (!st) return st;
   }
   return {};
@@ -122,6 +128,12 @@ void SchedulerComponent::publish(const SchedulerOutputs& out) {
     spdlog::warn("contingency ({}): {}", to_string(a.kind), a.message);
     alarm_out_->write(convert::to_msg(a));
   }
+  if (out.flown_changed) {
+    DronePlan flown = scheduler_->flown_plan();
+    flown.mission_id = mission_id_;
+    flown.origin = origin_;
+    flown_plan_out_->write(convert::to_msg(flown));
+  }
   if (out.status_changed) {
     spdlog::info("scheduler {}{}{}", to_string(scheduler_->state()), scheduler_->reason().empty() ? "" : ": ",
                  scheduler_->reason());
@@ -130,14 +142,7 @@ void SchedulerComponent::publish(const SchedulerOutputs& out) {
 }
 
 void SchedulerComponent::publish_status() {
-  msg::SchedulerStatus s;
-  s.drone_id(drone_id_);
-  s.plan_revision(scheduler_->revision());
-  s.state(convert::to_msg(scheduler_->state()));
-  s.current_action(static_cast<int32_t>(scheduler_->current_action()));
-  s.reason(scheduler_->reason());
-  s.stamp(ctx_.clock.now());
-  scheduler_status_out_->write(s);
+  scheduler_status_out_->write(convert::to_msg(scheduler_->report(), ctx_.clock.now()));
 }
 
 }  // namespace cf::scheduler

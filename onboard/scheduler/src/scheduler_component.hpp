@@ -1,7 +1,7 @@
 #pragma once
 // The scheduler component of one drone: plan and events from the ground, the executor's reports and the
 // vehicle state on board, the ground's mission status (the link) and alarms; orders to the shot executor;
-// action and scheduler status and its own alarms to the ground.
+// action and scheduler status, the plan it flies and its own alarms to the ground.
 #include <memory>
 
 #include "cf/components/component.hpp"
@@ -40,6 +40,7 @@ class SchedulerComponent final : public Component {
   std::unique_ptr<Writer<msg::Alarm>> alarm_out_;
   std::unique_ptr<Writer<msg::ActionStatus>> action_status_out_;
   std::unique_ptr<Writer<msg::SchedulerStatus>> scheduler_status_out_;
+  std::unique_ptr<Writer<msg::Plan>> flown_plan_out_;  // for a ground station that restarts
 };
 
 }  // namespace cf::scheduler

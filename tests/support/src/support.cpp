@@ -177,6 +177,14 @@ std::vector<ProcessInfo> processes_with(const std::map<std::string, std::string>
     ProcessInfo p;
     p.pid = std::stoi(name);
     for (std::string arg; std::getline(in, arg, '\0');) p.argv.push_back(arg);
+    std::ifstream stat(entry.path() / "stat");
+    const std::string line((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+    const auto after_name = line.rfind(')');  // the name may hold spaces and parentheses
+    if (after_name != std::string::npos) {
+      std::istringstream fields(line.substr(after_name + 1));
+      std::string state;
+      fields >> state >> p.ppid;
+    }
     const bool all = std::all_of(flags.begin(), flags.end(),
                                  [&](const auto& f) { return argument_after(p.argv, f.first) == f.second; });
     if (all && !p.argv.empty()) out.push_back(p);

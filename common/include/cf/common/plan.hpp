@@ -56,6 +56,7 @@ struct DronePlan {
   GeoPoint origin;
   std::vector<PlannedAction> actions;
   SafetyMap safety;
+  double stamp = 0.0;  // mission time the ground sent it
 };
 
 struct VehicleState {
@@ -91,6 +92,17 @@ struct ActionReport {
   double scheduled_start = -1.0;  // event-triggered shots: event time + delay
   double lateness = 0.0;          // how much later than scheduled_start it started
   std::string reason;
+};
+
+// What a scheduler reports of itself (the SchedulerStatus topic).
+struct SchedulerReport {
+  std::string drone;
+  std::uint32_t revision = 0;
+  SchedulerState state = SchedulerState::Idle;
+  std::string reason;
+  long current_action = -1;
+  double started_at = -1e300;        // mission time its process started
+  std::vector<MissionEvent> events;  // as it heard them first
 };
 
 // On board: what the scheduler asks of the shot executor, and what the executor reports back.

@@ -28,6 +28,9 @@ ExecutorReport from_msg(const msg::ExecutorStatus& s);
 msg::ActionStatus to_msg(const ActionReport& a, std::uint32_t plan_revision, double stamp);
 ActionReport from_msg(const msg::ActionStatus& m);
 
+msg::SchedulerStatus to_msg(const SchedulerReport& r, double stamp);
+SchedulerReport from_msg(const msg::SchedulerStatus& m);
+
 msg::Alarm to_msg(const AlarmReport& a);
 AlarmReport from_msg(const msg::Alarm& m);
 
@@ -49,6 +52,7 @@ AlarmKind from_msg(msg::AlarmKind k);
 // Validators for readers: empty string when the sample is well-formed, else the reason to drop it.
 std::string check(const msg::Plan& plan);
 std::string check(const msg::DroneState& s);
+std::string check(const msg::SchedulerStatus& s);
 std::string check(const msg::Event& e);
 std::string check(const msg::VelocitySetpoint& s);
 std::string check(const msg::VehicleCommand& c);

@@ -85,6 +85,10 @@ inline constexpr TopicSpec<msg::DroneState> fleet_state{"cinefleet/fleet_state",
                                                         "drone telemetry, 10 Hz"};
 inline constexpr TopicSpec<msg::ActionStatus> action_status{"cinefleet/action_status", qos::kMissionState,
                                                             "state of each planned action"};
+// The same type as plan: what a scheduler flies, numbered as it runs the actions (a plan sent while it
+// flies follows the running action). A ground station that restarts takes the mission up from these.
+inline constexpr TopicSpec<msg::Plan> flown_plan{"cinefleet/flown_plan", qos::kMissionState,
+                                                 "the action list each scheduler is flying"};
 inline constexpr TopicSpec<msg::SchedulerStatus> scheduler_status{"cinefleet/scheduler_status", qos::kMissionState,
                                                                   "state of each drone's scheduler"};
 inline constexpr TopicSpec<msg::MissionStatus> mission_status{"cinefleet/mission_status", qos::kMissionState,
@@ -136,7 +140,8 @@ inline constexpr TopicSpec<msg::DroneState> autopilot_state{"sim/autopilot_state
 // Calls f(spec) for every topic of the table (the CLI's `topics` and `echo` use this).
 template <typename F>
 void for_each_topic(F&& f) {
-  f(plan), f(event), f(event_request), f(fleet_state), f(action_status), f(scheduler_status), f(mission_status);
+  f(plan), f(flown_plan), f(event), f(event_request), f(fleet_state), f(action_status), f(scheduler_status);
+  f(mission_status);
   f(alarm), f(target_measurement), f(target_estimate), f(conflict_warning), f(camera_state);
   f(vehicle_state), f(vehicle_command), f(velocity_setpoint), f(preferred_velocity), f(executor_command),
       f(executor_status);

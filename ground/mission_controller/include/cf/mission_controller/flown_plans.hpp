@@ -19,6 +19,9 @@ class FlownPlans {
   // The drone is running action `running` (-1: none, the plan starts over): the new plan follows it.
   // Returns the actions as the scheduler will number them.
   const std::vector<PlannedAction>& send(const DronePlan& plan, long running);
+  // What the drone's scheduler says it flies, numbered as it runs them (a controller that restarted).
+  void adopt(const std::string& drone, std::vector<PlannedAction> actions) { actions_[drone] = std::move(actions); }
+  void clear() { actions_.clear(); }
   [[nodiscard]] const PlannedAction* action(const std::string& drone, long index) const;
   // Where the shot was planned to start in the newest plan that holds it.
   [[nodiscard]] std::optional<double> planned_start(const std::string& shot) const;

@@ -5,9 +5,13 @@
 // an emergency or its stack goes silent (lost), the shots not started anywhere are re-planned on the drones
 // left (replan.hpp), whose schedulers append them after the action they are running; a lost drone gets a
 // plan home, so a stack that restarts does not fly its old shots, and once back it may take shots again.
+// A scheduler that restarts is given what is left (what it was running is reported interrupted). A
+// controller that restarts mid-mission sends nothing at first: it takes the mission up from what the
+// drones say (the plans they fly, the events they heard, their actions' progress), then goes on.
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -47,7 +51,10 @@ struct DroneRecord {
   std::optional<VehicleState> state;
   double last_seen = -1.0;
   long current_action = -1;
+  std::uint32_t revision = 0;  // of the plan its scheduler flies (0: none)
   bool lost = false;
+  double started_at = -1e300;    // its scheduler process's start
+  double plan_sent_at = -1e300;  // the newest plan it was sent (a scheduler started after it ignores it)
   [[nodiscard]] bool landed() const;
 };
 
@@ -63,11 +70,17 @@ class MissionController {
   MissionController(Mission mission, planner::MissionPlan plan, const ControllerSettings& settings);
 
   void start(double now, ControllerOutputs& out);
+  // A controller started mid-mission: listen first (on_flown_plan and the statuses), send nothing; tick
+  // takes the mission up once every drone is accounted for (its status, and its plan if it has one) or
+  // `window` s have passed (a drone still silent then is handled as usual: lost, or late).
+  void begin_recovery(double now, double window);
+  [[nodiscard]] bool recovering() const { return recovering_; }
+  // What a drone's scheduler flies (while recovering; the controller's own plans are the truth after).
+  void on_flown_plan(const DronePlan& plan, double now);
   // A manual request raises its event now; the event detector's (auto) at the time the target reached
   // the point (never in the future). Either way once: a repeated request is refused with a notice.
   void request_event(const MissionEvent& request, const std::string& requester, double now, ControllerOutputs& out);
-  void on_scheduler_status(const std::string& drone, SchedulerState state, const std::string& reason,
-                           long current_action, double now, ControllerOutputs& out);
+  void on_scheduler_status(const SchedulerReport& report, double now, ControllerOutputs& out);
   void on_alarm(const AlarmReport& alarm, double now, ControllerOutputs& out);
   void on_action_status(const ActionReport& record, double now, ControllerOutputs& out);
   void on_drone_state(const VehicleState& state, double now);
@@ -88,7 +101,13 @@ class MissionController {
   void set_state(MissionState s, std::string message, ControllerOutputs& out);
   void notice_lost_drones(double now, ControllerOutputs& out);
   void replan(const std::string& why, double now, ControllerOutputs& out);
-  void send(const DronePlan& plan, long running, ControllerOutputs& out);
+  void send(DronePlan plan, long running, double now, ControllerOutputs& out);
+  // The way home (or, on the ground, an empty plan): for a drone that must not fly its old plan.
+  void send_home(const std::string& drone, double now, ControllerOutputs& out);
+  void on_scheduler_restart(DroneRecord& d, double now, ControllerOutputs& out);
+  [[nodiscard]] bool every_drone_heard() const;
+  // Takes the mission up from what was heard (or starts it, if no drone flies a plan yet).
+  void recover(double now, ControllerOutputs& out);
   void record(double now, const std::string& drone, const std::string& kind, const std::string& message,
               ControllerOutputs& out);
   [[nodiscard]] bool available(const DroneRecord& d) const;
@@ -111,6 +130,11 @@ class MissionController {
   FlownPlans flown_;
   std::uint32_t revision_ = 1;
   std::map<std::string, std::string> uncovered_;  // shot id -> why no plan holds it now
+  std::map<std::string, DronePlan> last_sent_;    // per drone
+  std::map<std::string, DronePlan> heard_plans_;  // while recovering: what each scheduler flies
+  std::set<std::string> needs_plan_;              // drones that must get a plan at the next re-plan
+  bool recovering_ = false;
+  double recover_by_ = 0.0;
   std::vector<ContingencyRecord> contingencies_;
   std::optional<std::string> replan_due_;  // why the shots left must be planned again, at the next tick
   double started_at_ = -1.0;

@@ -7,6 +7,9 @@
 // non-finite command from the executor, an alarm from the ground) abandons the plan: the running action is
 // reported interrupted, the rest cancelled, an alarm says why and what it does, and the drone flies its
 // safe way to the closest reachable landing site and lands (where it is, without a position).
+// A plan the ground sent before this scheduler started was meant for the stack that ran before (which
+// may have flown part of it): it is not flown. The scheduler waits for the ground's plan of what is left
+// (the ground sends one when its status shows the new start), and lands per policy if none comes.
 #include <map>
 #include <optional>
 #include <string>
@@ -18,10 +21,16 @@
 
 namespace cf::scheduler {
 
+// A scheduler started in flight (a restart): wait for the ground's plan of what is left, or land at once.
+enum class RestartPolicy { Resume, Land };
+Result<RestartPolicy> parse_restart_policy(const std::string& text);
+
 struct SchedulerSettings {
   double min_battery = 0.2;
   double state_timeout = 1.0;
   ContingencySettings contingency;
+  RestartPolicy restart_policy = RestartPolicy::Resume;
+  double plan_wait = 10.0;  // s a scheduler started in flight waits for a fresh plan before it lands
 };
 
 struct SchedulerOutputs {
@@ -29,6 +38,7 @@ struct SchedulerOutputs {
   std::vector<ActionReport> actions;  // actions whose progress changed
   std::vector<AlarmReport> alarms;    // contingencies, for the ground
   bool status_changed = false;
+  bool flown_changed = false;  // the action list changed (flown_plan())
 };
 
 // Checks a plan before it may move the drone; the reason names the action and what is wrong.
@@ -36,7 +46,8 @@ Status validate_plan(const DronePlan& plan);
 
 class Scheduler {
  public:
-  Scheduler(std::string drone_id, const SchedulerSettings& settings);
+  // `started_at`: mission time this process started (plans sent before it are not flown).
+  Scheduler(std::string drone_id, const SchedulerSettings& settings, double started_at = -1e300);
 
   void on_plan(const DronePlan& plan, double now, SchedulerOutputs& out);
   // Each event triggers once: a copy that comes again (another time, another order) changes nothing.
@@ -44,7 +55,7 @@ class Scheduler {
   // When an event happened, if it has.
   [[nodiscard]] std::optional<double> event_time(const std::string& id) const {
     const auto it = events_.find(id);
-    return it == events_.end() ? std::nullopt : std::optional<double>(it->second);
+    return it == events_.end() ? std::nullopt : std::optional<double>(it->second.time);
   }
   void on_executor_report(const ExecutorReport& report, double now, SchedulerOutputs& out);
   void on_vehicle_state(const VehicleState& state, double now);
@@ -59,10 +70,15 @@ class Scheduler {
   [[nodiscard]] long current_action() const { return current_; }
   [[nodiscard]] const std::vector<ActionReport>& progress() const { return progress_; }
   [[nodiscard]] const std::string& drone_id() const { return drone_id_; }
+  // What it reports of itself, and the action list it flies, numbered as it runs them.
+  [[nodiscard]] SchedulerReport report() const;
+  [[nodiscard]] DronePlan flown_plan() const;
 
  private:
   [[nodiscard]] std::string health_problem(double now) const;
   [[nodiscard]] bool airborne() const;
+  // Started in flight with only a plan meant for the stack before: land per policy.
+  void check_restart(double now, SchedulerOutputs& out);
   void watch(double now, SchedulerOutputs& out);
   void on_link_lost(double now, SchedulerOutputs& out);
   void on_link_back(double now, SchedulerOutputs& out);
@@ -86,14 +102,17 @@ class Scheduler {
   SchedulerSettings settings_;
   SchedulerState state_ = SchedulerState::Idle;
   std::string reason_;
+  double started_at_;
   std::uint32_t revision_ = 0;
+  double plan_stamp_ = 0.0;
   bool has_plan_ = false;
+  bool stale_plan_ = false;  // only a plan sent before this process started has come
   std::vector<PlannedAction> actions_;
   std::vector<ActionReport> progress_;
   long current_ = -1;
   std::uint64_t seq_ = 0;
   std::uint64_t current_seq_ = 0;
-  std::map<std::string, double> events_;  // id -> mission time it happened
+  std::map<std::string, MissionEvent> events_;  // as first heard
   std::optional<VehicleState> vehicle_;
   double vehicle_time_ = -1e9;
   SafetyMap safety_;

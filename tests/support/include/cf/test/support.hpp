@@ -43,6 +43,7 @@ ProcessResult run_process(const std::vector<std::string>& argv, std::chrono::sec
 // "--domain" followed by "7"), with their argument vectors: to find and kill one component of a run.
 struct ProcessInfo {
   int pid = 0;
+  int ppid = 0;  // its parent (a run's components are children of `cinefleet run`)
   std::vector<std::string> argv;
 };
 std::vector<ProcessInfo> processes_with(const std::map<std::string, std::string>& flags);
