@@ -6,3 +6,6 @@ dds:
   participant_profile: cinefleet_participant
   initial_peers: []      # IPv4 addresses of the other hosts, for discovery without multicast (deploy/hosts/)
   discovery_servers: []  # "ADDRESS:PORT" of discovery servers (position = server id); empty: SIMPLE discovery
+  security:
+    dir: ""              # DDS Security: the PKI folder (deploy/security/make-pki.sh); empty = no security
+    identity: ""         # this host's name in it (ground, drone1, ...): its certificate, key, permissions

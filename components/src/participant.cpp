@@ -2,10 +2,15 @@
 
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/common/Locator.h>
+#include <fastrtps/config.h>
 #include <fastrtps/utils/IPLocator.h>
 
+#include <algorithm>
+#include <atomic>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <filesystem>
+#include <sstream>
 
 #include "cf/common/log.hpp"
 
@@ -52,7 +57,112 @@ Status use_discovery_servers(const Participant::Options& options, dds::DomainPar
   return {};
 }
 
+// The built-in plugins (authentication PKI-DH, access control, AES-GCM) on the files of `dir`; the
+// statistics build's fastdds.physical_data.* (host, user, process id, sent in clear) dropped.
+Status use_security(const Participant::Options& options, dds::DomainParticipantQos& qos) {
+  namespace fs = std::filesystem;
+  if (options.security_identity.empty())
+    return make_error("dds.security.identity: empty (whose certificate? ground or a drone id)");
+  if (!options.discovery_servers.empty())
+    return make_error(
+        "dds.security with dds.discovery_servers: not supported (Fast DDS 2.9's server is not "
+        "secured here); use dds.initial_peers");
+  const fs::path dir = fs::absolute(options.security_dir);
+  const fs::path own = dir / options.security_identity;
+  const std::vector<std::pair<std::string, fs::path>> files{
+      {"dds.sec.auth.builtin.PKI-DH.identity_ca", dir / "identity_ca_cert.pem"},
+      {"dds.sec.auth.builtin.PKI-DH.identity_certificate", own / "cert.pem"},
+      {"dds.sec.auth.builtin.PKI-DH.private_key", own / "key.pem"},
+      {"dds.sec.access.builtin.Access-Permissions.permissions_ca", dir / "permissions_ca_cert.pem"},
+      {"dds.sec.access.builtin.Access-Permissions.governance", dir / "governance.smime"},
+      {"dds.sec.access.builtin.Access-Permissions.permissions", own / "permissions.smime"}};
+  auto& props = qos.properties().properties();
+  props.erase(std::remove_if(props.begin(), props.end(),
+                             [](const auto& p) { return p.name().rfind("fastdds.physical_data.", 0) == 0; }),
+              props.end());
+  props.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  props.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+  props.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+  for (const auto& [name, path] : files) {
+    if (!fs::is_regular_file(path))
+      return make_error("dds.security: " + path.string() + " (" + name + ") does not exist");
+    props.emplace_back(name, "file://" + path.string());
+  }
+  return {};
+}
+
+// A participant that authenticates has a GUID prefix derived from its certificate; a host-based one
+// (01.0f...) means the plugins were not loaded, which Fast DDS does not report (a misspelled plugin name
+// gives a participant without security).
+bool authenticated_prefix(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) {
+  return !(prefix.value[0] == 0x01 && prefix.value[1] == 0x0f);
+}
+
 }  // namespace
+
+// Discovery callbacks come before the endpoints they announce are matched (PDP::addWriterProxyData, then
+// the pairing), so a writer's partitions are known before its first sample can arrive.
+class Participant::DiscoveryRelay final : public dds::DomainParticipantListener {
+ public:
+  explicit DiscoveryRelay(dds::DomainParticipantListener* next) : next_(next) {}
+  void on_participant_discovery(dds::DomainParticipant* p,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    if (next_ != nullptr) next_->on_participant_discovery(p, std::move(info));
+  }
+  void on_subscriber_discovery(dds::DomainParticipant* p,
+                               eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+    if (next_ != nullptr) next_->on_subscriber_discovery(p, std::move(info));
+  }
+  void on_publisher_discovery(dds::DomainParticipant* p,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    // Kept after the writer goes: its last samples may still wait in a reader's queue.
+    if (info.status == eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERED_WRITER ||
+        info.status == eprosima::fastrtps::rtps::WriterDiscoveryInfo::CHANGED_QOS_WRITER) {
+      auto names = std::make_shared<std::vector<std::string>>();
+      for (const auto& name : info.info.m_qos.m_partition.names()) names->push_back(name);
+      std::lock_guard lock(mutex_);
+      writers_[info.info.guid()] = std::move(names);
+    }
+    if (next_ != nullptr) next_->on_publisher_discovery(p, std::move(info));
+  }
+#if HAVE_SECURITY
+  void onParticipantAuthentication(dds::DomainParticipant* p,
+                                   eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
+    using Info = eprosima::fastrtps::rtps::ParticipantAuthenticationInfo;
+    std::ostringstream guid;
+    guid << info.guid.guidPrefix;
+    if (info.status == Info::AUTHORIZED_PARTICIPANT) {
+      spdlog::debug("security: participant {} authenticated", guid.str());
+    } else if (const auto n = ++refused_; n <= 5 || n % 100 == 0) {
+      spdlog::warn("security: participant {} refused (no valid certificate or permissions; #{})", guid.str(), n);
+    }
+    if (next_ != nullptr) next_->onParticipantAuthentication(p, std::move(info));
+  }
+#endif
+  [[nodiscard]] std::shared_ptr<const std::vector<std::string>> partitions(
+      const eprosima::fastrtps::rtps::GUID_t& writer) const {
+    std::lock_guard lock(mutex_);
+    const auto it = writers_.find(writer);
+    return it == writers_.end() ? nullptr : it->second;
+  }
+
+ private:
+  dds::DomainParticipantListener* next_;
+  std::atomic<std::uint64_t> refused_{0};
+  mutable std::mutex mutex_;
+  std::map<eprosima::fastrtps::rtps::GUID_t, std::shared_ptr<const std::vector<std::string>>> writers_;
+};
+
+Participant::Participant() = default;
+
+std::shared_ptr<const std::vector<std::string>> Participant::writer_partitions(
+    const eprosima::fastrtps::rtps::InstanceHandle_t& publication) const {
+  return relay_->partitions(eprosima::fastrtps::rtps::iHandle2GUID(publication));
+}
+
+bool Participant::is_own(const eprosima::fastrtps::rtps::InstanceHandle_t& publication) const {
+  return eprosima::fastrtps::rtps::iHandle2GUID(publication).guidPrefix == participant_->guid().guidPrefix;
+}
 
 Result<std::unique_ptr<Participant>> Participant::create(const Options& options) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
@@ -80,12 +190,33 @@ Result<std::unique_ptr<Participant>> Participant::create(const Options& options)
     qos.wire_protocol().builtin.initialPeersList.push_back(peer);
   }
   if (auto st = use_discovery_servers(options, qos); !st) return st.error();
+  const bool secure = !options.security_dir.empty();
+  if (secure) {
+    if (auto st = use_security(options, qos); !st) return st.error();
+  }
   std::unique_ptr<Participant> p(new Participant());
   p->domain_ = options.domain;
-  p->participant_ = factory->create_participant(static_cast<dds::DomainId_t>(options.domain), qos, options.listener,
+  p->secure_ = secure;
+  p->relay_ = std::make_unique<DiscoveryRelay>(options.listener);
+  p->participant_ = factory->create_participant(static_cast<dds::DomainId_t>(options.domain), qos, p->relay_.get(),
                                                 dds::StatusMask::none());
-  if (p->participant_ == nullptr)
-    return make_error("cannot create a DDS participant on domain " + std::to_string(options.domain));
+  if (p->participant_ == nullptr) {
+    return make_error("cannot create a DDS participant on domain " + std::to_string(options.domain) +
+                      (secure ? " with security (check the PKI: openssl verify / openssl smime -verify, "
+                                "deploy/security/make-pki.sh --check)"
+                              : ""));
+  }
+  if (secure && !authenticated_prefix(p->participant_->guid().guidPrefix)) {
+    return make_error(
+        "DDS Security is not active on this participant (host-based GUID prefix): refusing to "
+        "start without it");
+  }
+  if (secure) {
+    std::ostringstream prefix;
+    prefix << p->participant_->guid().guidPrefix;
+    spdlog::info("DDS Security active: identity {}, GUID prefix {} (from its certificate)", options.security_identity,
+                 prefix.str());
+  }
   if (p->publisher() == nullptr || p->subscriber() == nullptr)
     return make_error("cannot create DDS publisher/subscriber");
   return p;

@@ -57,6 +57,8 @@ int ComponentMain::run(int argc, char** argv, const Factory& make) {
   dds_options.participant_profile = kit.get<std::string>("dds.participant_profile");
   dds_options.initial_peers = kit.get<std::vector<std::string>>("dds.initial_peers");
   dds_options.discovery_servers = kit.get<std::vector<std::string>>("dds.discovery_servers");
+  dds_options.security_dir = kit.get<std::string>("dds.security.dir");
+  dds_options.security_identity = kit.get<std::string>("dds.security.identity");
   if (participant_options_) participant_options_(*config, dds_options);
   if (auto st = kit.status(); !st) {
     std::cerr << "cinefleet-" << name_ << ": " << st.error().message << "\n";

@@ -118,7 +118,22 @@ json to_json(const msg::SchedulerStatus& m) {
           {"state", static_cast<int>(m.state())},
           {"current_action", m.current_action()},
           {"reason", m.reason()},
+          {"started_at", m.started_at()},
+          {"events",
+           [&] {
+             json events = json::array();
+             for (const auto& e : m.events()) events.push_back({{"id", e.event_id()}, {"time", e.time()}});
+             return events;
+           }()},
           {"stamp", m.stamp()}};
+}
+json to_json(const msg::CameraImage& m) {
+  return {{"drone_id", m.drone_id()}, {"stamp", m.stamp()}, {"encoding", m.encoding()}, {"bytes", m.data().size()}};
+}
+json to_json(const msg::ImageDetections& m) {
+  json blobs = json::array();
+  for (const auto& b : m.blobs()) blobs.push_back({{"u", b.u()}, {"v", b.v()}, {"area", b.area()}, {"hue", b.hue()}});
+  return {{"drone_id", m.drone_id()}, {"stamp", m.stamp()}, {"blobs", blobs}};
 }
 json to_json(const msg::MissionStatus& m) {
   json drones = json::array();

@@ -26,5 +26,7 @@ nlohmann::json to_json(const msg::ExecutorCommand& m);
 nlohmann::json to_json(const msg::ExecutorStatus& m);
 nlohmann::json to_json(const msg::GimbalCommand& m);
 nlohmann::json to_json(const msg::GimbalState& m);
+nlohmann::json to_json(const msg::CameraImage& m);  // without the image: its size
+nlohmann::json to_json(const msg::ImageDetections& m);
 
 }  // namespace cf::cli

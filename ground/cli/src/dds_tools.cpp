@@ -29,6 +29,8 @@ Result<std::unique_ptr<Participant>> make_participant(const DdsOptions& o, const
   po.profiles_file = o.profiles_file;
   po.initial_peers = o.initial_peers;
   po.discovery_servers = o.discovery_servers;
+  po.security_dir = o.security_dir;
+  po.security_identity = o.security_identity;
   po.listener = listener;
   return Participant::create(po);
 }
@@ -205,12 +207,12 @@ int alarm_command(const DdsOptions& o, const std::string& drone, const std::stri
   const ScaledClock clock(wall_now_ns(), 1.0);
   EventLoop loop(clock);
   std::map<std::string, msg::SchedulerState> schedulers;  // every drone heard of, and its state
-  Reader<msg::SchedulerStatus> status_in(**p, topics::scheduler_status, loop,
+  Reader<msg::SchedulerStatus> status_in(**p, topics::scheduler_status.on_any_vehicle(), loop,
                                          [&](const msg::SchedulerStatus& s) { schedulers[s.drone_id()] = s.state(); });
   bool controller = false;  // a mission controller is up: it reads the alarm too (for the log)
   Reader<msg::MissionStatus> mission_in(**p, topics::mission_status, loop,
                                         [&](const msg::MissionStatus&) { controller = true; });
-  Writer<msg::Alarm> alarms(**p, topics::alarm);
+  Writer<msg::Alarm> alarms(**p, topics::ground_alarm);
   bool sent = false;
   auto concerned = [&](const std::string& id) { return drone.empty() || id == drone; };
   auto all_confirmed = [&] {
@@ -266,9 +268,9 @@ int status_command(const DdsOptions& o, double seconds) {
   std::map<std::string, msg::SchedulerStatus> schedulers;
   std::map<std::string, msg::DroneState> states;
   Reader<msg::MissionStatus> m_in(**p, topics::mission_status, loop, [&](const msg::MissionStatus& m) { mission = m; });
-  Reader<msg::SchedulerStatus> s_in(**p, topics::scheduler_status, loop,
+  Reader<msg::SchedulerStatus> s_in(**p, topics::scheduler_status.on_any_vehicle(), loop,
                                     [&](const msg::SchedulerStatus& s) { schedulers[s.drone_id()] = s; });
-  Reader<msg::DroneState> d_in(**p, topics::fleet_state, loop,
+  Reader<msg::DroneState> d_in(**p, topics::fleet_state.on_any_vehicle(), loop,
                                [&](const msg::DroneState& s) { states[s.drone_id()] = s; });
   loop.at(seconds, [&] { loop.stop(); });
   loop.run();

@@ -14,6 +14,8 @@ struct DdsOptions {
   std::string profiles_file;                     // empty: built-in loopback profiles
   std::vector<std::string> initial_peers{};      // unicast discovery (a network without multicast)
   std::vector<std::string> discovery_servers{};  // or through discovery servers
+  std::string security_dir{};                    // DDS Security PKI folder (empty: none)
+  std::string security_identity = "ground";      // whose certificate in it
 };
 
 // Takes a host file's DDS settings (deploy/hosts/*.yaml: dds.profiles_file, dds.initial_peers), so a

@@ -49,8 +49,16 @@ Result<std::vector<ComponentLaunch>> host_components(const Mission& mission, con
     auto args = sim;
     args.insert(args.end(), {"--set", "simulator.vehicles=" + vehicles, "--set",
                              std::string("simulator.target_devices=") + (target_devices ? "true" : "false")});
-    out.push_back({name, "simulator", args, ""});
+    const bool one_drone = vehicles != "all" && vehicles != "none";
+    out.push_back({name, "simulator", args, "", one_drone ? vehicles : ""});
   };
+  if (host == kAllHosts && paths.simulator_per_drone) {
+    simulator("simulator-ground", "none", true);
+    for (const auto& d : mission.drones) simulator("simulator-" + d.id, d.id, false);
+    add_ground(mission, paths, out);
+    for (const auto& d : mission.drones) add_drone_stack(mission, d, paths, out);
+    return out;
+  }
   if (host == kAllHosts) {
     simulator("simulator", "all", true);
     add_ground(mission, paths, out);

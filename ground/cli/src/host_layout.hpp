@@ -19,6 +19,7 @@ struct ComponentLaunch {
   std::string exe;                // cinefleet-EXE
   std::vector<std::string> args;  // its own arguments (the common ones are added by the launcher)
   std::string drone;              // the drone it is on board (empty: ground)
+  std::string serves{};           // a simulator standing for this drone's hardware (its DDS Security identity)
 };
 
 struct LaunchPaths {
@@ -26,6 +27,9 @@ struct LaunchPaths {
   std::string out;      // the run's output folder
   bool manual_events = false;
   bool discovery_server = false;  // this host serves DDS discovery (its host file has a discovery_server section)
+  // One host: a simulator per drone (and one for the targets' devices), as on several hosts; with DDS
+  // Security each writes only its own drone's topics.
+  bool simulator_per_drone = false;
 };
 
 // The processes of `host` (kAllHosts, kGroundHost or a drone id of the mission), in start order.
@@ -36,6 +40,12 @@ Result<std::vector<ComponentLaunch>> host_components(const Mission& mission, con
 // it. The ground's processes and the simulators (the world itself) may not.
 inline bool ends_the_run_when_it_dies(const ComponentLaunch& c) {
   return c.drone.empty();
+}
+
+// Whose certificate the process uses under DDS Security: its drone's, or the ground's.
+inline std::string security_identity(const ComponentLaunch& c) {
+  if (!c.serves.empty()) return c.serves;
+  return c.drone.empty() ? kGroundHost : c.drone;
 }
 
 }  // namespace cf::cli

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "cf/common/mission_loader.hpp"
+#include "cf/components/security_documents.hpp"
 #include "cf/report/report.hpp"
 #include "dds_tools.hpp"
 #include "import_command.hpp"
@@ -53,6 +54,9 @@ int main(int argc, char** argv) {
       ->default_val("all");
   run->add_option("--host-file", ro.host_file, "this host's settings (deploy/hosts/*.yaml), before --set")
       ->check(CLI::ExistingFile);
+  run->add_option("--secure", ro.security_dir,
+                  "DDS Security on, with this PKI folder (deploy/security/make-pki.sh DIR ground DRONE...)")
+      ->check(CLI::ExistingDirectory);
   run->add_option("--epoch-ns", ro.epoch_ns, "mission time 0, wall ns since 1970 (required with --host)");
   run->add_option("--set", ro.settings,
                   "[DRONE:]KEY=VALUE: a component setting, on every drone or on DRONE only "
@@ -83,11 +87,15 @@ int main(int argc, char** argv) {
   int domain = -1;
   std::string qos;
   std::string dds_host_file;
+  std::string secure_dir, secure_identity = "ground";
   auto add_dds = [&](CLI::App* sub) {
     sub->add_option("--domain", domain, "DDS domain id (default: the last `cinefleet run`)")->check(CLI::Range(0, 232));
     sub->add_option("--qos", qos, "QoS profiles XML (default: built-in loopback)");
     sub->add_option("--host-file", dds_host_file, "this host's file (deploy/hosts/*.yaml): its QoS and peers")
         ->check(CLI::ExistingFile);
+    sub->add_option("--secure", secure_dir, "DDS Security PKI folder (the run's --secure)")
+        ->check(CLI::ExistingDirectory);
+    sub->add_option("--identity", secure_identity, "whose certificate in it")->default_val("ground");
   };
   auto* event = app.add_subcommand("event", "raise an event in a running mission");
   std::string event_id;
@@ -126,7 +134,33 @@ int main(int argc, char** argv) {
   report->add_option("mission", report_mission, "mission file")->required();
   report->add_option("dir", report_dir, "the run's output folder")->required();
 
+  auto* security =
+      app.add_subcommand("security", "the DDS Security documents of the topic table (make-pki.sh signs them)");
+  security->require_subcommand(1);
+  auto* governance = security->add_subcommand("governance", "print the governance (every topic encrypted)");
+  auto* permissions = security->add_subcommand("permissions", "print what a host may publish and read");
+  std::string security_host;
+  permissions->add_option("host", security_host, "ground, or a drone id")->required();
+  auto* subject = security->add_subcommand("subject", "print a host's certificate subject (RFC 2253)");
+  subject->add_option("host", security_host, "ground, or a drone id")->required();
+  bool openssl_form = false;
+  subject->add_flag("--openssl", openssl_form, "in openssl's -subj form");
+
   CLI11_PARSE(app, argc, argv);
+  if (governance->parsed()) {
+    std::cout << cf::security::governance_xml();
+    return 0;
+  }
+  if (permissions->parsed()) {
+    std::cout << cf::security::permissions_xml(security_host);
+    return 0;
+  }
+  if (subject->parsed()) {
+    std::cout << (openssl_form ? cf::security::openssl_subject_of(security_host)
+                               : cf::security::subject_of(security_host))
+              << "\n";
+    return 0;
+  }
   cf::cli::DdsOptions dds{domain >= 0 ? domain : last_domain(), {}, {}};
   if (!dds_host_file.empty()) {
     if (auto st = cf::cli::apply_host_file(dds_host_file, dds); !st) {
@@ -135,6 +169,8 @@ int main(int argc, char** argv) {
     }
   }
   if (!qos.empty()) dds.profiles_file = qos;
+  dds.security_dir = secure_dir;
+  dds.security_identity = secure_identity;
 
   if (validate->parsed()) {
     int bad = 0;

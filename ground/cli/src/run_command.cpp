@@ -114,7 +114,8 @@ int run_command(const RunOptions& o) {
     for (const auto& n : imported.notes) std::cout << "cinefleet run: import note: " << n << "\n";
   }
   const bool serves_discovery = settings->by_component.count("discovery-server") != 0;
-  const auto launches = host_components(mission, o.host, {mission_abs, out, o.manual_events, serves_discovery});
+  const auto launches =
+      host_components(mission, o.host, {mission_abs, out, o.manual_events, serves_discovery, !o.security_dir.empty()});
   if (!launches) {
     std::cerr << "cinefleet run: " << launches.error().message << "; nothing was started\n";
     return 1;
@@ -130,6 +131,8 @@ int run_command(const RunOptions& o) {
   if (!o.profiles_file.empty()) common.insert(common.end(), {"--set", "dds.profiles_file=" + o.profiles_file});
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
+  const std::string security =
+      o.security_dir.empty() ? std::string() : std::filesystem::absolute(o.security_dir).string();
   ProcessGroup group;
   bool started = true;
   for (const auto& c : *launches) {
@@ -138,6 +141,10 @@ int run_command(const RunOptions& o) {
     argv.insert(argv.end(), c.args.begin(), c.args.end());
     const auto set = settings->arguments(c.exe, c.drone);
     argv.insert(argv.end(), set.begin(), set.end());
+    if (!security.empty()) {
+      argv.insert(argv.end(),
+                  {"--set", "dds.security.dir=" + security, "--set", "dds.security.identity=" + security_identity(c)});
+    }
     started = started && group.spawn(c.name, argv, out + "/logs/" + c.name + ".log");
   }
   std::cout << "cinefleet run: mission " << mission.id << (one_host ? "" : ", host " + o.host) << " on DDS domain "
@@ -153,6 +160,8 @@ int run_command(const RunOptions& o) {
   DdsOptions watch_dds{domain, {}, {}};
   if (!o.host_file.empty()) (void)apply_host_file(o.host_file, watch_dds);  // read once already, above
   if (!o.profiles_file.empty()) watch_dds.profiles_file = o.profiles_file;
+  watch_dds.security_dir = security;
+  if (o.host != kAllHosts) watch_dds.security_identity = o.host;
   auto watch = MissionWatch::create(watch_dds, error);
   if (!watch) {
     std::cerr << "cinefleet run: " << error << "\n";

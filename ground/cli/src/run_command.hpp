@@ -18,6 +18,7 @@ struct RunOptions {
   std::string host = "all";           // all | ground | a drone id: the processes this host runs
   std::string host_file;              // deploy/hosts/*.yaml: settings of this host (before --set)
   std::int64_t epoch_ns = 0;          // mission time 0 (wall ns); 0: 1.5 s from now (one host only)
+  std::string security_dir;           // --secure: the PKI folder (deploy/security/make-pki.sh)
 };
 
 // Runs a mission in simulation, each component its own process: the whole system on one machine, or

@@ -18,7 +18,7 @@ Status EventDetectorComponent::configure() {
     if (e.mission_id() == mission_.id) detector_->on_raised(e.event_id());
   });
   target_estimate_in_ = std::make_unique<Reader<msg::TargetEstimate>>(
-      p, topics::target_estimate, ctx_.loop,
+      p, topics::target_estimate.on_any_vehicle(), ctx_.loop,
       [this](const msg::TargetEstimate& e) {
         const TargetFix fix{e.target_id(), e.estimator_drone(), convert::from_msg(e.position()), e.stamp(), e.stale()};
         for (const auto& d : detector_->on_estimate(fix)) {

@@ -41,7 +41,7 @@ Status MissionControllerComponent::configure() {
         });
       });
   scheduler_status_in_ = std::make_unique<Reader<msg::SchedulerStatus>>(
-      p, topics::scheduler_status, loop,
+      p, topics::scheduler_status.on_any_vehicle(), loop,
       [this, run](const msg::SchedulerStatus& m) {
         run([&](ControllerOutputs& out) {
           controller_->on_scheduler_status(convert::from_msg(m), ctx_.clock.now(), out);
@@ -49,26 +49,26 @@ Status MissionControllerComponent::configure() {
       },
       [](const msg::SchedulerStatus& m) { return convert::check(m); });
   flown_plan_in_ = std::make_unique<Reader<msg::Plan>>(
-      p, topics::flown_plan, loop,
+      p, topics::flown_plan.on_any_vehicle(), loop,
       [this](const msg::Plan& m) { controller_->on_flown_plan(convert::from_msg(m), ctx_.clock.now()); },
       [](const msg::Plan& m) { return convert::check(m); });
   action_status_in_ = std::make_unique<Reader<msg::ActionStatus>>(
-      p, topics::action_status, loop, [this, run](const msg::ActionStatus& m) {
+      p, topics::action_status.on_any_vehicle(), loop, [this, run](const msg::ActionStatus& m) {
         const ActionReport a = convert::from_msg(m);
         run([&](ControllerOutputs& out) { controller_->on_action_status(a, ctx_.clock.now(), out); });
       });
   fleet_state_in_ = std::make_unique<Reader<msg::DroneState>>(
-      p, topics::fleet_state, loop,
+      p, topics::fleet_state.on_any_vehicle(), loop,
       [this](const msg::DroneState& m) { controller_->on_drone_state(convert::from_msg(m), ctx_.clock.now()); },
       [](const msg::DroneState& m) { return convert::check(m); });
-  alarm_in_ = std::make_unique<Reader<msg::Alarm>>(
-      p, topics::alarm, loop,
-      [this, run](const msg::Alarm& m) {
-        run([&](ControllerOutputs& out) { controller_->on_alarm(convert::from_msg(m), ctx_.clock.now(), out); });
-      },
-      [](const msg::Alarm& m) { return convert::check(m); });
+  const auto on_alarm = [this, run](const msg::Alarm& m) {
+    run([&](ControllerOutputs& out) { controller_->on_alarm(convert::from_msg(m), ctx_.clock.now(), out); });
+  };
+  const auto check_alarm = [](const msg::Alarm& m) { return convert::check(m); };
+  alarm_in_ = std::make_unique<Reader<msg::Alarm>>(p, topics::alarm.on_any_vehicle(), loop, on_alarm, check_alarm);
+  ground_alarm_in_ = std::make_unique<Reader<msg::Alarm>>(p, topics::ground_alarm, loop, on_alarm, check_alarm);
   conflict_warning_in_ = std::make_unique<Reader<msg::ConflictWarning>>(
-      p, topics::conflict_warning, loop,
+      p, topics::conflict_warning.on_any_vehicle(), loop,
       [this](const msg::ConflictWarning& w) {
         conflicts_.on_warning(w.drone_id(), w.other_drone(), w.active(), w.enforced(), w.distance(), w.stamp());
       },
@@ -78,8 +78,8 @@ Status MissionControllerComponent::configure() {
   mission_status_out_ = std::make_unique<Writer<msg::MissionStatus>>(p, topics::mission_status);
   for (const Status& st :
        {event_request_in_->status(), scheduler_status_in_->status(), flown_plan_in_->status(),
-        action_status_in_->status(), fleet_state_in_->status(), alarm_in_->status(), conflict_warning_in_->status(),
-        plan_out_->status(), event_out_->status(), mission_status_out_->status()}) {
+        action_status_in_->status(), fleet_state_in_->status(), alarm_in_->status(), ground_alarm_in_->status(),
+        conflict_warning_in_->status(), plan_out_->status(), event_out_->status(), mission_status_out_->status()}) {
     if (!st) return st;
   }
   return {};

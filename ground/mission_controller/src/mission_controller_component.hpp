@@ -36,6 +36,7 @@ class MissionControllerComponent final : public Component {
   std::unique_ptr<Reader<msg::ActionStatus>> action_status_in_;
   std::unique_ptr<Reader<msg::DroneState>> fleet_state_in_;
   std::unique_ptr<Reader<msg::Alarm>> alarm_in_;                       // the drones' contingencies, for the log
+  std::unique_ptr<Reader<msg::Alarm>> ground_alarm_in_;                // the director's, for the log
   std::unique_ptr<Reader<msg::ConflictWarning>> conflict_warning_in_;  // for the log
   // Writes
   std::unique_ptr<Writer<msg::Plan>> plan_out_;

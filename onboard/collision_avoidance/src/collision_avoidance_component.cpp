@@ -30,7 +30,7 @@ Status CollisionAvoidanceComponent::configure() {
   auto& p = ctx_.participant;
   auto& loop = ctx_.loop;
   fleet_state_in_ = std::make_unique<Reader<msg::DroneState>>(
-      p, topics::fleet_state, loop,
+      p, topics::fleet_state.on_any_vehicle(), loop,
       [this](const msg::DroneState& m) {
         avoider_->on_neighbour(
             m.drone_id(), NeighbourState{convert::from_msg(m.position()), convert::from_msg(m.velocity()), m.stamp(),
@@ -51,7 +51,7 @@ Status CollisionAvoidanceComponent::configure() {
       ReaderOptions<msg::VelocitySetpoint>{[](const auto& m) { return convert::check(m); },
                                            [this](const msg::VelocitySetpoint& m) { return m.drone_id() == drone_id_; },
                                            false});
-  conflict_warning_out_ = std::make_unique<Writer<msg::ConflictWarning>>(p, topics::conflict_warning);
+  conflict_warning_out_ = std::make_unique<Writer<msg::ConflictWarning>>(p, topics::conflict_warning.on(drone_id_));
   for (const Status& st : {fleet_state_in_->status(), vehicle_state_in_->status(), preferred_velocity_in_->status(),
                            conflict_warning_out_->status()}) {
     if (!st) return st;

@@ -79,7 +79,7 @@ Status SchedulerComponent::configure() {
         if (mission_id_.empty() || m.mission_id() == mission_id_) scheduler_->on_ground_contact(ctx_.clock.now());
       });
   alarm_in_ = std::make_unique<Reader<msg::Alarm>>(
-      p, topics::alarm, loop,
+      p, topics::ground_alarm, loop,
       [this, run](const msg::Alarm& m) {
         if (m.source() != kGroundSource) return;
         spdlog::warn("alarm from the ground ({}): {}", m.target_drone().empty() ? "all drones" : m.target_drone(),
@@ -88,10 +88,10 @@ Status SchedulerComponent::configure() {
       },
       [](const msg::Alarm& m) { return convert::check(m); });
   executor_command_out_ = std::make_unique<Writer<msg::ExecutorCommand>>(p, topics::executor_command.on(drone_id_));
-  alarm_out_ = std::make_unique<Writer<msg::Alarm>>(p, topics::alarm);
-  action_status_out_ = std::make_unique<Writer<msg::ActionStatus>>(p, topics::action_status);
-  scheduler_status_out_ = std::make_unique<Writer<msg::SchedulerStatus>>(p, topics::scheduler_status);
-  flown_plan_out_ = std::make_unique<Writer<msg::Plan>>(p, topics::flown_plan);
+  alarm_out_ = std::make_unique<Writer<msg::Alarm>>(p, topics::alarm.on(drone_id_));
+  action_status_out_ = std::make_unique<Writer<msg::ActionStatus>>(p, topics::action_status.on(drone_id_));
+  scheduler_status_out_ = std::make_unique<Writer<msg::SchedulerStatus>>(p, topics::scheduler_status.on(drone_id_));
+  flown_plan_out_ = std::make_unique<Writer<msg::Plan>>(p, topics::flown_plan.on(drone_id_));
   for (const Status& st :
        {plan_in_->status(), event_in_->status(), executor_status_in_->status(), vehicle_state_in_->status(),
         mission_status_in_->status(), alarm_in_->status(), executor_command_out_->status(), alarm_out_->status(),

@@ -151,7 +151,7 @@ Status ShotExecutorComponent::configure() {
                    : std::string("bad intrinsics");
       });
   target_estimate_in_ = std::make_unique<Reader<msg::TargetEstimate>>(
-      p, topics::target_estimate, loop,
+      p, topics::target_estimate.on(drone_id_), loop,
       [this](const msg::TargetEstimate& e) {
         if (e.estimator_drone() != drone_id_) return;  // this drone's own tracker
         targets_[e.target_id()] = {convert::from_msg(e.position()), convert::from_msg(e.velocity()), e.stamp(),
@@ -164,7 +164,7 @@ Status ShotExecutorComponent::configure() {
         return finite ? std::string() : "non-finite estimate of " + e.target_id();
       });
   conflict_warning_in_ = std::make_unique<Reader<msg::ConflictWarning>>(
-      p, topics::conflict_warning, loop, [this](const msg::ConflictWarning& w) { on_warning(w); },
+      p, topics::conflict_warning.on(drone_id_), loop, [this](const msg::ConflictWarning& w) { on_warning(w); },
       ReaderOptions<msg::ConflictWarning>{[](const auto& w) { return convert::check(w); },
                                           [this](const msg::ConflictWarning& w) { return w.drone_id() == drone_id_; },
                                           false});

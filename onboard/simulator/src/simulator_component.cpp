@@ -115,8 +115,7 @@ Status SimulatorComponent::make_endpoints() {
   event_in_ = std::make_unique<Reader<msg::Event>>(
       p, topics::event, loop, [this](const msg::Event& e) { world_->on_event(e.event_id(), e.time()); },
       [](const auto& e) { return convert::check(e); });
-  camera_state_out_ = std::make_unique<Writer<msg::CameraState>>(p, topics::camera_state);
-  made.insert(made.end(), {event_in_->status(), camera_state_out_->status()});
+  made.push_back(event_in_->status());
   if (target_devices_) {
     target_measurement_out_ = std::make_unique<Writer<msg::TargetMeasurement>>(p, topics::target_measurement);
     made.push_back(target_measurement_out_->status());
@@ -126,8 +125,9 @@ Status SimulatorComponent::make_endpoints() {
     out.autopilot_state_out = std::make_unique<Writer<msg::DroneState>>(p, topics::autopilot_state.on(id));
     out.gimbal_state_out = std::make_unique<Writer<msg::GimbalState>>(p, topics::gimbal_state.on(id));
     out.camera_image_out = std::make_unique<Writer<msg::CameraImage>>(p, topics::camera_image.on(id));
-    made.insert(made.end(),
-                {out.autopilot_state_out->status(), out.gimbal_state_out->status(), out.camera_image_out->status()});
+    out.camera_state_out = std::make_unique<Writer<msg::CameraState>>(p, topics::camera_state.on(id));
+    made.insert(made.end(), {out.autopilot_state_out->status(), out.gimbal_state_out->status(),
+                             out.camera_image_out->status(), out.camera_state_out->status()});
   }
   for (const Status& st : made) {
     if (!st) return st;
@@ -272,7 +272,7 @@ void SimulatorComponent::on_camera_command(const msg::CameraCommand& c) {
   s.shot_id(cam.shot_id);
   s.recording_since(cam.recording_since);
   s.stamp(now);
-  camera_state_out_->write(s);
+  vehicle_out_.at(d->id).camera_state_out->write(s);
 }
 
 }  // namespace cf::sim

@@ -20,6 +20,7 @@ struct VehicleOutputs {
   std::unique_ptr<Writer<msg::DroneState>> autopilot_state_out;
   std::unique_ptr<Writer<msg::GimbalState>> gimbal_state_out;
   std::unique_ptr<Writer<msg::CameraImage>> camera_image_out;  // rendered only while someone reads
+  std::unique_ptr<Writer<msg::CameraState>> camera_state_out;
 };
 
 class SimulatorComponent final : public Component {
@@ -59,8 +60,7 @@ class SimulatorComponent final : public Component {
   std::unique_ptr<Reader<msg::CameraCommand>> camera_command_in_;
   std::unique_ptr<Reader<msg::Event>> event_in_;
   // Writes
-  std::map<std::string, VehicleOutputs> vehicle_out_;  // by drone id
-  std::unique_ptr<Writer<msg::CameraState>> camera_state_out_;
+  std::map<std::string, VehicleOutputs> vehicle_out_;                       // by drone id
   std::unique_ptr<Writer<msg::TargetMeasurement>> target_measurement_out_;  // when it is the target devices
 };
 

@@ -36,7 +36,8 @@ Status TargetTrackerComponent::configure() {
         if (outcome == FixOutcome::TooOld) ++too_old_;
       },
       check);
-  target_estimate_out_ = std::make_unique<Writer<msg::TargetEstimate>>(ctx_.participant, topics::target_estimate);
+  target_estimate_out_ =
+      std::make_unique<Writer<msg::TargetEstimate>>(ctx_.participant, topics::target_estimate.on(drone_id_));
   if (auto st = target_measurement_in_->status(); !st) return st;
   return target_estimate_out_->status();
 }

@@ -56,7 +56,7 @@ Status UalComponent::configure() {
   autopilot_setpoint_out_ =
       std::make_unique<Writer<msg::VelocitySetpoint>>(p, topics::autopilot_setpoint.on(drone_id_));
   vehicle_state_out_ = std::make_unique<Writer<msg::DroneState>>(p, topics::vehicle_state.on(drone_id_));
-  fleet_state_out_ = std::make_unique<Writer<msg::DroneState>>(p, topics::fleet_state);
+  fleet_state_out_ = std::make_unique<Writer<msg::DroneState>>(p, topics::fleet_state.on(drone_id_));
   for (const Status& st :
        {vehicle_command_in_->status(), velocity_setpoint_in_->status(), autopilot_state_in_->status(),
         autopilot_command_out_->status(), autopilot_setpoint_out_->status(), vehicle_state_out_->status(),

@@ -4,6 +4,8 @@
 // (malformed, non-finite, foreign) is dropped and counted, never handed to the logic. A stream whose
 // handler may be slower than its rate (camera images) reads newest-only: a sample still waiting for
 // the loop when a newer one arrives is skipped and counted, so the backlog (and the latency) stays one.
+// A sample of a drone's topic (vehicle scope) that names another drone than the partition its writer
+// writes in (a drone speaking for another) is dropped and counted as well.
 #include <atomic>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
@@ -14,12 +16,32 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <type_traits>
 
 #include "cf/common/log.hpp"
 #include "cf/components/event_loop.hpp"
 #include "cf/components/participant.hpp"
 
 namespace cf {
+
+template <typename Msg, typename = void>
+struct HasDroneId : std::false_type {};
+template <typename Msg>
+struct HasDroneId<Msg, std::void_t<decltype(std::declval<const Msg&>().drone_id())>> : std::true_type {};
+
+// The drone a sample speaks for (empty for types that name none).
+template <typename Msg>
+std::string sample_drone(const Msg& m) {
+  if constexpr (std::is_same_v<Msg, msg::Alarm>) {
+    return m.source();
+  } else if constexpr (std::is_same_v<Msg, msg::TargetEstimate>) {
+    return m.estimator_drone();
+  } else if constexpr (HasDroneId<Msg>::value) {
+    return m.drone_id();
+  } else {
+    return {};
+  }
+}
 
 template <typename Msg>
 class Writer final : public eprosima::fastdds::dds::DataWriterListener {
@@ -37,7 +59,8 @@ class Writer final : public eprosima::fastdds::dds::DataWriterListener {
       writer_ = publisher_->create_datawriter_with_profile(*topic, std::string(binding.spec.qos_profile), this);
     }
     if (writer_ == nullptr)
-      error_ = "cannot create writer for " + name_ + " with QoS profile " + std::string(binding.spec.qos_profile);
+      error_ = "cannot create writer for " + name_ + " with QoS profile " + std::string(binding.spec.qos_profile) +
+               (participant.secure() ? " (or this identity's DDS Security permissions do not allow it)" : "");
   }
   ~Writer() override {
     if (writer_ != nullptr) publisher_->delete_datawriter(writer_);
@@ -104,6 +127,7 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener {
         validator_(std::move(options.validator)),
         wanted_(std::move(options.wanted)),
         newest_only_(options.newest_only),
+        drones_topic_(binding.spec.scope == TopicScope::Vehicle),
         name_(binding.spec.name) {
     error_ = binding.misuse();
     auto topic = participant.topic(binding.spec);
@@ -116,7 +140,8 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener {
       reader_ = subscriber_->create_datareader_with_profile(*topic, std::string(binding.spec.qos_profile), this);
     }
     if (reader_ == nullptr)
-      error_ = "cannot create reader for " + name_ + " with QoS profile " + std::string(binding.spec.qos_profile);
+      error_ = "cannot create reader for " + name_ + " with QoS profile " + std::string(binding.spec.qos_profile) +
+               (participant.secure() ? " (or this identity's DDS Security permissions do not allow it)" : "");
   }
   ~Reader() override {
     if (reader_ != nullptr) {
@@ -140,13 +165,12 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener {
     while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       ++received_;
-      if (validator_) {
-        const std::string why = validator_(sample);
-        if (!why.empty()) {
-          const auto n = ++dropped_;
-          if (n <= 5 || n % 100 == 0) spdlog::warn("dropped sample #{} on {}: {}", n, name_, why);
-          continue;
-        }
+      std::string why = drones_topic_ ? impostor(sample, info) : std::string();
+      if (why.empty() && validator_) why = validator_(sample);
+      if (!why.empty()) {
+        const auto n = ++dropped_;
+        if (n <= 5 || n % 100 == 0) spdlog::warn("dropped sample #{} on {}: {}", n, name_, why);
+        continue;
       }
       if (wanted_ && !wanted_(sample)) continue;
       if (newest_only_) {
@@ -180,12 +204,28 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener {
     });
   }
 
+  // Why the sample is not its writer's drone's to send, or empty.
+  std::string impostor(const Msg& sample, const eprosima::fastdds::dds::SampleInfo& info) const {
+    if (participant_.is_own(info.publication_handle)) return {};  // this process's own writer
+    const std::string drone = sample_drone(sample);
+    const auto partitions = participant_.writer_partitions(info.publication_handle);
+    if (partitions == nullptr) return "sample of '" + drone + "' from a writer never discovered";
+    const std::string own = vehicle_partition(drone);
+    for (const auto& p : *partitions) {
+      if (p == own) return {};
+    }
+    std::string from;
+    for (const auto& p : *partitions) from += (from.empty() ? "" : ", ") + p;
+    return "sample of '" + drone + "' from a writer in partition(s) '" + from + "': another drone's";
+  }
+
   Participant& participant_;
   EventLoop& loop_;
   Handler handler_;
   Validator validator_;
   std::function<bool(const Msg&)> wanted_;
   bool newest_only_;
+  bool drones_topic_;  // vehicle scope: each drone writes its own samples only
   std::string name_;
   std::string error_;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

@@ -39,6 +39,10 @@ class Participant {
     std::vector<std::string> discovery_servers{};
     // >= 0: this participant is the server of that id (listening on its entry of discovery_servers).
     int discovery_server_id = -1;
+    // DDS Security: the PKI folder (deploy/security/make-pki.sh; empty: none) and this host's identity in
+    // it. With it, the participant authenticates, is access-controlled and encrypts, or is not created.
+    std::string security_dir{};
+    std::string security_identity{};
     // Discovery callbacks (the CLI's `topics`); not owned, must outlive the participant.
     eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr;
   };
@@ -54,14 +58,22 @@ class Participant {
   }
 
   eprosima::fastdds::dds::DomainParticipant* dds() { return participant_; }
+  // Whose a sample is: the partitions of the remote writer `publication` as discovery announced them
+  // (null: a writer this participant never heard of), and whether it is one of this participant's own.
+  [[nodiscard]] std::shared_ptr<const std::vector<std::string>> writer_partitions(
+      const eprosima::fastrtps::rtps::InstanceHandle_t& publication) const;
+  [[nodiscard]] bool is_own(const eprosima::fastrtps::rtps::InstanceHandle_t& publication) const;
   // The publisher / subscriber in exactly these partitions (none: the default partition); null if the
   // middleware refuses one.
   eprosima::fastdds::dds::Publisher* publisher(const std::vector<std::string>& partitions = {});
   eprosima::fastdds::dds::Subscriber* subscriber(const std::vector<std::string>& partitions = {});
   [[nodiscard]] int domain() const { return domain_; }
+  // DDS Security is on: an endpoint can also be refused by the permissions.
+  [[nodiscard]] bool secure() const { return secure_; }
 
  private:
-  Participant() = default;
+  class DiscoveryRelay;
+  Participant();
   Result<eprosima::fastdds::dds::Topic*> topic_for(const std::string& name, eprosima::fastdds::dds::TypeSupport type);
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   std::map<std::vector<std::string>, eprosima::fastdds::dds::Publisher*> publishers_;
@@ -69,6 +81,8 @@ class Participant {
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::mutex mutex_;
   int domain_ = 0;
+  bool secure_ = false;
+  std::unique_ptr<DiscoveryRelay> relay_;  // records remote writers' partitions, then calls Options::listener
 };
 
 #define CF_BIND_MSG(T)                            \

@@ -19,9 +19,12 @@ namespace cf {
 
 namespace msg = cinefleet::msg;
 
-// Fleet topics cross the radio link and live in the default partition. A vehicle's on-board topics live
-// in that vehicle's partition, so they match only endpoints of the same drone: its 50 Hz streams never
-// reach another drone's processes or the ground, wherever discovery finds them.
+// Fleet topics are the ground's (and the director's tools'), in the default partition. Everything a drone
+// writes lives in that drone's partition: its on-board topics match only endpoints of the same drone (its
+// 50 Hz streams never reach another drone or the ground, wherever discovery finds them), and what it
+// tells the others (cinefleet/* topics of this scope) is read from every drone's partition. The partition
+// is what DDS Security's permissions grant (only drone N writes in drone N's), and a reader drops a
+// sample naming another drone than its writer's partition (a drone speaking for another).
 enum class TopicScope { Fleet, Vehicle };
 
 inline std::string vehicle_partition(std::string_view drone) {
@@ -76,32 +79,35 @@ inline constexpr std::string_view kImageStream = "image_stream";
 }  // namespace qos
 
 namespace topics {
-// Ground <-> drones (cross the radio link).
+// Across the radio link: the ground's (fleet scope) and the drones' (vehicle scope: in each one's partition).
 inline constexpr TopicSpec<msg::Plan> plan{"cinefleet/plan", qos::kMissionState, "per-drone action list"};
 inline constexpr TopicSpec<msg::Event> event{"cinefleet/event", qos::kMissionState, "mission events with their time"};
 inline constexpr TopicSpec<msg::EventRequest> event_request{"cinefleet/event_request", qos::kCommand,
                                                             "ask the ground to raise an event"};
 inline constexpr TopicSpec<msg::DroneState> fleet_state{"cinefleet/fleet_state", qos::kTelemetry,
-                                                        "drone telemetry, 10 Hz"};
+                                                        "drone telemetry, 10 Hz", TopicScope::Vehicle};
 inline constexpr TopicSpec<msg::ActionStatus> action_status{"cinefleet/action_status", qos::kMissionState,
-                                                            "state of each planned action"};
+                                                            "state of each planned action", TopicScope::Vehicle};
 // The same type as plan: what a scheduler flies, numbered as it runs the actions (a plan sent while it
 // flies follows the running action). A ground station that restarts takes the mission up from these.
 inline constexpr TopicSpec<msg::Plan> flown_plan{"cinefleet/flown_plan", qos::kMissionState,
-                                                 "the action list each scheduler is flying"};
-inline constexpr TopicSpec<msg::SchedulerStatus> scheduler_status{"cinefleet/scheduler_status", qos::kMissionState,
-                                                                  "state of each drone's scheduler"};
+                                                 "the action list each scheduler is flying", TopicScope::Vehicle};
+inline constexpr TopicSpec<msg::SchedulerStatus> scheduler_status{
+    "cinefleet/scheduler_status", qos::kMissionState, "state of each drone's scheduler", TopicScope::Vehicle};
 inline constexpr TopicSpec<msg::MissionStatus> mission_status{"cinefleet/mission_status", qos::kMissionState,
                                                               "state of the mission"};
-inline constexpr TopicSpec<msg::Alarm> alarm{"cinefleet/alarm", qos::kCommand, "contingencies, both directions"};
+inline constexpr TopicSpec<msg::Alarm> alarm{"cinefleet/alarm", qos::kCommand, "a drone's contingencies",
+                                             TopicScope::Vehicle};
+inline constexpr TopicSpec<msg::Alarm> ground_alarm{"cinefleet/ground_alarm", qos::kCommand,
+                                                    "the director's orders to land (source ground)"};
 inline constexpr TopicSpec<msg::TargetMeasurement> target_measurement{"cinefleet/target_measurement", qos::kTelemetry,
                                                                       "GPS fixes from target devices"};
 inline constexpr TopicSpec<msg::TargetEstimate> target_estimate{"cinefleet/target_estimate", qos::kTelemetry,
-                                                                "filtered target estimates"};
+                                                                "filtered target estimates", TopicScope::Vehicle};
 inline constexpr TopicSpec<msg::ConflictWarning> conflict_warning{"cinefleet/conflict_warning", qos::kTelemetry,
-                                                                  "collision-avoidance warnings"};
+                                                                  "collision-avoidance warnings", TopicScope::Vehicle};
 inline constexpr TopicSpec<msg::CameraState> camera_state{"cinefleet/camera_state", qos::kMissionState,
-                                                          "camera settings and recording"};
+                                                          "camera settings and recording", TopicScope::Vehicle};
 // On board one drone.
 inline constexpr TopicSpec<msg::DroneState> vehicle_state{"onboard/vehicle_state", qos::kOnboardStream,
                                                           "vehicle state, 50 Hz", TopicScope::Vehicle};
@@ -142,11 +148,11 @@ template <typename F>
 void for_each_topic(F&& f) {
   f(plan), f(flown_plan), f(event), f(event_request), f(fleet_state), f(action_status), f(scheduler_status);
   f(mission_status);
-  f(alarm), f(target_measurement), f(target_estimate), f(conflict_warning), f(camera_state);
+  f(alarm), f(ground_alarm), f(target_measurement), f(target_estimate), f(conflict_warning), f(camera_state);
   f(vehicle_state), f(vehicle_command), f(velocity_setpoint), f(preferred_velocity), f(executor_command),
       f(executor_status);
-  f(gimbal_command), f(gimbal_state), f(camera_command), f(autopilot_command), f(autopilot_setpoint),
-      f(autopilot_state);
+  f(gimbal_command), f(gimbal_state), f(camera_image), f(image_detections), f(camera_command);
+  f(autopilot_command), f(autopilot_setpoint), f(autopilot_state);
 }
 }  // namespace topics
 
