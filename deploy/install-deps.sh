@@ -12,6 +12,8 @@ packages=(
   libfcl-dev                          # collision checks of planned paths against no-fly zones
   libopencv-imgproc-dev libopencv-imgcodecs-dev   # report picture (and the camera image later)
   libgtest-dev libgmock-dev libbenchmark-dev
+  openssl                             # the DDS Security PKI (deploy/security/make-pki.sh)
+  tshark                              # tests: no payload in clear on the wire with DDS Security
 )
 missing=()
 for p in "${packages[@]}"; do

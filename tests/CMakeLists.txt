@@ -1,7 +1,7 @@
 # Multi-process tests: real component processes over real DDS on loopback, a unique domain per test.
 add_executable(integration_tests integration/avoidance_test.cpp integration/run_mission_test.cpp integration/cli_test.cpp integration/paper_missions_test.cpp
   integration/vision_test.cpp integration/contingency_test.cpp integration/multi_host_test.cpp
-  integration/event_delivery_test.cpp integration/ground_restart_test.cpp)
+  integration/event_delivery_test.cpp integration/ground_restart_test.cpp integration/security_test.cpp)
 target_compile_options(integration_tests PRIVATE ${CF_WARNINGS})
 target_link_libraries(integration_tests PRIVATE GTest::gtest_main cf_test_support cf_components nlohmann_json::nlohmann_json)
 add_dependencies(integration_tests cinefleet)
@@ -23,6 +23,12 @@ gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "*EightC
 # boats were in the central third 90 % of the time (bar 95 %, 100 % alone).
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "MultiHost.*"
                      PROPERTIES LABELS integration TIMEOUT 400 RESOURCE_LOCK camera_pipelines)
+
+# A participant that tries to read and inject, for the DDS Security tests.
+add_executable(cinefleet-rogue tools/rogue/rogue_participant.cpp)
+target_compile_options(cinefleet-rogue PRIVATE ${CF_WARNINGS})
+target_link_libraries(cinefleet-rogue PRIVATE cf_components CLI11::CLI11 nlohmann_json::nlohmann_json)
+add_dependencies(integration_tests cinefleet-rogue)
 
 # Benchmarks: built with the tests, run by hand (docs/benchmarks.md), never timed in ctest.
 find_package(benchmark QUIET)

@@ -125,7 +125,10 @@ int run_command(const RunOptions& o) {
 
   // 2. Every component its own process, sharing the mission clock (by default the epoch is a little
   //    ahead, so all are up by mission time 0).
-  const std::int64_t epoch = o.epoch_ns != 0 ? o.epoch_ns : wall_now_ns() + 1'500'000'000;
+  // With DDS Security every participant loads and checks its PKI and authenticates with every other
+  // (DH-2048 per pair) before its endpoints match: give them longer.
+  const std::int64_t lead = o.security_dir.empty() ? 1'500'000'000 : 5'000'000'000;
+  const std::int64_t epoch = o.epoch_ns != 0 ? o.epoch_ns : wall_now_ns() + lead;
   std::vector<std::string> common{"--domain", std::to_string(domain), "--epoch-ns", std::to_string(epoch),
                                   "--rate",   std::to_string(o.speed)};
   if (!o.profiles_file.empty()) common.insert(common.end(), {"--set", "dds.profiles_file=" + o.profiles_file});
