@@ -29,6 +29,10 @@ add_executable(cinefleet-rogue tools/rogue/rogue_participant.cpp)
 target_compile_options(cinefleet-rogue PRIVATE ${CF_WARNINGS})
 target_link_libraries(cinefleet-rogue PRIVATE cf_components CLI11::CLI11 nlohmann_json::nlohmann_json)
 add_dependencies(integration_tests cinefleet-rogue)
+# The latency cost of DDS Security (docs/security.md), run by hand.
+add_executable(cinefleet-security-bench bench/security_latency_bench.cpp)
+target_compile_options(cinefleet-security-bench PRIVATE ${CF_WARNINGS})
+target_link_libraries(cinefleet-security-bench PRIVATE cf_components CLI11::CLI11)
 
 # Benchmarks: built with the tests, run by hand (docs/benchmarks.md), never timed in ctest.
 find_package(benchmark QUIET)

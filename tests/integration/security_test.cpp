@@ -137,7 +137,7 @@ TEST_F(Security, RoguesGetNoDataAndInjectNothingWhileTheSecureMissionCompletes) 
         rogue(run.domain, {"--secure", pki(), "--identity", "drone1", "--as", "drone2", "--marker", "ROGUE_DRONE1"});
   });
   // drone1's own certificate, naming drone2 in its own partition: what the readers must drop.
-  std::thread e([&] {
+  std::thread claims([&] {
     impostor = rogue(run.domain,
                      {"--secure", pki(), "--identity", "drone1", "--claim", "drone2", "--marker", "ROGUE_CLAIM"}, 10.0);
   });
@@ -145,7 +145,7 @@ TEST_F(Security, RoguesGetNoDataAndInjectNothingWhileTheSecureMissionCompletes) 
     self_signed = rogue(run.domain, {"--secure", forged(), "--identity", "drone1", "--marker", "ROGUE_SELF"});
     shared = rogue(run.domain, {"--secure", shared_ca(), "--identity", "drone1", "--marker", "ROGUE_SHARED"}, 4.0);
   });
-  for (auto* t : {&a, &b, &c, &d, &e}) t->join();
+  for (auto* t : {&a, &b, &c, &d, &claims}) t->join();
   const json report = run.finish();
   const std::string logs = run.logs();
 
