@@ -6,7 +6,7 @@ target_compile_options(integration_tests PRIVATE ${CF_WARNINGS})
 target_link_libraries(integration_tests PRIVATE GTest::gtest_main cf_test_support cf_components nlohmann_json::nlohmann_json)
 add_dependencies(integration_tests cinefleet)
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30
-                     TEST_FILTER "-*EightConverging*:Missions/PaperMission.*:VisionAgainstGps.*:MultiHost.*"
+                     TEST_FILTER "-*EightConverging*:Missions/PaperMission.*:VisionAgainstGps.*:MultiHost.*:Security.*"
                      PROPERTIES LABELS integration TIMEOUT 240)
 # The paper's missions (regatta renders and searches camera images) and the vision test never run beside
 # each other: two camera pipelines on 2 cores once kept regatta's boats in the central third only 79 %
@@ -16,6 +16,12 @@ gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "Mission
 # Eight drones are 42 processes that take both cores: alone, so neither they nor the test beside them
 # run on a starved machine (a 2-drone scenario beside them once started its shots 3.7 s apart).
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "*EightConverging*"
+                     PROPERTIES LABELS integration TIMEOUT 240 RUN_SERIAL TRUE)
+
+# DDS Security runs: 16 processes that each authenticate with every other (DH-2048 per pair) and then
+# encrypt everything, and rogues beside them, took both cores: beside them other runs started late (load
+# average 20; five fault tests and three missions failed on timing). Alone.
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "Security.*"
                      PROPERTIES LABELS integration TIMEOUT 240 RUN_SERIAL TRUE)
 
 # Several hosts in network namespaces: real-time runs (the emulated link's delays are real time) of 14

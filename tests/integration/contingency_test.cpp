@@ -169,12 +169,32 @@ struct BackgroundRun {
   }
   BackgroundRun(const BackgroundRun&) = delete;
   BackgroundRun& operator=(const BackgroundRun&) = delete;
+  std::vector<std::function<void()>> after;  // once the run has ended
   // Waits for the run to end; its report.
   json finish() {
     runner.join();
+    for (auto& f : after) f();
     return json::parse(read_file(dir.file("out/report.json")));
   }
 };
+
+// SIGKILLs drone1's process `exe` 2 s before the fault time, starts the same command again half a
+// second (wall) later (its log: restarted.log), and stops it once the run is over. False if not found.
+bool restart_at_fault(BackgroundRun& r, const std::string& exe) {
+  std::vector<std::string> argv;
+  const bool killed = at_mission_time(r.domain, kFaultAt - 2.0, [&](const std::vector<ProcessInfo>& stack, double) {
+    for (const auto& p : stack) {
+      if (p.argv.empty() || p.argv[0].find(exe) == std::string::npos) continue;
+      argv = p.argv;
+      kill(p.pid, SIGKILL);
+    }
+  });
+  if (!killed || argv.empty()) return false;
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const int restarted = start_process(argv, r.dir.file("restarted.log"));
+  r.after.push_back([restarted] { stop_process(restarted); });
+  return true;
+}
 
 TEST(Contingency, ADroneStackKilledMidShotIsNoticedWithinTwoSecondsAndItsShotReplanned) {
   // Arrange
@@ -265,26 +285,13 @@ TEST(Contingency, ASchedulerRestartedMidShotIsGivenWhatIsLeftAndTheShotIsReporte
   // given up after 4 wall s of silence here, not 1.5: the new process is heard before, even on a loaded
   // machine, and the ground sees a restart, not a loss and a return)
   BackgroundRun r({"--set", "mission_controller.drone_timeout=4"});
-  std::vector<std::string> argv;
-  const bool killed = at_mission_time(r.domain, kFaultAt - 2.0, [&](const std::vector<ProcessInfo>& stack, double) {
-    for (const auto& p : stack) {
-      if (p.argv.empty() || p.argv[0].find("cinefleet-scheduler") == std::string::npos) continue;
-      argv = p.argv;
-      kill(p.pid, SIGKILL);
-    }
-  });
   // Act: ... and started again, the same command, half a second (wall) later.
-  int restarted = -1;
-  if (killed && !argv.empty()) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
-    restarted = start_process(argv, r.dir.file("restarted.log"));
-  }
+  const bool killed = restart_at_fault(r, "cinefleet-scheduler");
   const json report = r.finish();
-  if (restarted > 0) stop_process(restarted);
   // Assert: the new scheduler did not fly the old plan again; the ground saw the restart, reported tower
   // interrupted (not silently dropped, not done), gave drone1 what was left, and "finish" was filmed;
   // drone1 never counted lost, and landed. The mission fails: one shot was not filmed whole.
-  ASSERT_TRUE(killed && !argv.empty()) << r.result.output;
+  ASSERT_TRUE(killed) << r.result.output;
   const std::string log = read_file(r.dir.file("restarted.log"));
   // The old plan (revision 1) is refused if it comes at all: the ground's durable copy may be revision 2 by then.
   EXPECT_TRUE(log.find("plan revision 1 with") == std::string::npos ||
@@ -318,25 +325,12 @@ TEST_P(OneProcessRestarted, TakesItsStateAgainAndTheShotGoesOn) {
   // Arrange: drone1's GetParam() alone is SIGKILLed at t=63 s, in the middle of "tower" ...
   const std::string exe = "cinefleet-" + GetParam();
   BackgroundRun r;
-  std::vector<std::string> argv;
-  const bool killed = at_mission_time(r.domain, kFaultAt - 2.0, [&](const std::vector<ProcessInfo>& stack, double) {
-    for (const auto& p : stack) {
-      if (p.argv.empty() || p.argv[0].find(exe) == std::string::npos) continue;
-      argv = p.argv;
-      kill(p.pid, SIGKILL);
-    }
-  });
   // Act: ... and started again, the same command, half a second (wall) later.
-  int restarted = -1;
-  if (killed && !argv.empty()) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
-    restarted = start_process(argv, r.dir.file("restarted.log"));
-  }
+  const bool killed = restart_at_fault(r, exe);
   const json report = r.finish();
-  if (restarted > 0) stop_process(restarted);
   // Assert: the new process went on with tower, on the shot's own clock; nobody noticed a lost drone;
   // everything done, drone1 landed.
-  ASSERT_TRUE(killed && !argv.empty()) << r.result.output;
+  ASSERT_TRUE(killed) << r.result.output;
   const std::string log = read_file(r.dir.file("restarted.log"));
   const json* tower = find(report["shots"], "id", "tower");
   ASSERT_NE(tower, nullptr);
@@ -350,8 +344,8 @@ TEST_P(OneProcessRestarted, TakesItsStateAgainAndTheShotGoesOn) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Contingency, OneProcessRestarted, ::testing::Values("shot-executor", "ual"),
-                         [](const auto& info) {
-                           std::string name = info.param;
+                         [](const auto& param_info) {
+                           std::string name = param_info.param;
                            name.erase(std::remove(name.begin(), name.end(), '-'), name.end());
                            return name;
                          });

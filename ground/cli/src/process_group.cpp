@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,6 +18,9 @@ bool ProcessGroup::spawn(const std::string& name, const std::vector<std::string>
   const pid_t pid = ::fork();
   if (pid < 0) return false;
   if (pid == 0) {
+    // A run killed outright (SIGKILL, a crashed test) must not leave its components flying on, unseen.
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() == 1) ::_exit(1);  // the parent was gone before the line above
     const int fd = ::open(log_file.c_str(), O_CREAT | O_WRONLY | O_TRUNC, 0644);
     if (fd >= 0) {
       ::dup2(fd, 1);

@@ -5,6 +5,8 @@ mission_controller:
                               # link's delay and one repair (deploy/hosts/*.yaml: 0.4 on LTE), so drones start together
   status_period: 1.0          # s between mission status publications
   tick_rate: 10               # Hz
+  takeover_after: 2.0         # wall s after mission time 0: a controller started later is a restart and takes
+                              # the mission up from the drones; one started before sends the plans
   adopt_window: 2.0           # wall s a controller started mid-mission listens to the drones before it takes
                               # the mission up (their statuses come at 2 Hz; on LTE, discovery takes longer)
   drone_timeout: 1.5          # wall-clock s without a drone's scheduler status (2 Hz): its stack is lost

@@ -90,9 +90,12 @@ Status MissionControllerComponent::activate() {
   const double status_period = r.get<double>("mission_controller.status_period");
   const double tick = 1.0 / r.get<double>("mission_controller.tick_rate");
   const double adopt_window = ctx_.clock.rate() * r.get<double>("mission_controller.adopt_window");
+  const double takeover_after = ctx_.clock.rate() * r.get<double>("mission_controller.takeover_after");
   if (auto st = r.status(); !st) return st;
   const double now = ctx_.clock.now();
-  if (now < 0.0) {
+  // Up late on a loaded machine is not a restart: the plans go out now (a scheduler that has them already
+  // takes the same revision as a copy).
+  if (now < takeover_after) {
     // Plans go out at mission time 0, when every process of the run shares the clock.
     ctx_.loop.at(0.0, [this] {
       ControllerOutputs out;
