@@ -214,6 +214,7 @@ int alarm_command(const DdsOptions& o, const std::string& drone, const std::stri
                                         [&](const msg::MissionStatus&) { controller = true; });
   Writer<msg::Alarm> alarms(**p, topics::ground_alarm);
   bool sent = false;
+  double sent_at = 0.0;
   auto concerned = [&](const std::string& id) { return drone.empty() || id == drone; };
   auto all_confirmed = [&] {
     std::size_t n = 0;
@@ -232,9 +233,13 @@ int alarm_command(const DdsOptions& o, const std::string& drone, const std::stri
     const auto matched = static_cast<std::size_t>(std::max(0, alarms.matched()));
     const std::size_t readers = schedulers.size() + (controller ? 1 : 0);
     const bool controller_known = controller || clock.now() > 2.0;
-    if (!sent && !schedulers.empty() && matched >= readers && controller_known && clock.now() > 0.5) {
+    // Unconfirmed after a second: again (a reader matched on one side only may miss a volatile sample;
+    // a scheduler already in emergency ignores the copy).
+    const bool due = !sent || clock.now() - sent_at > 1.0;
+    if (due && !all_confirmed() && !schedulers.empty() && matched >= readers && controller_known && clock.now() > 0.5) {
       alarms.write(convert::to_msg(AlarmReport{kGroundSource, AlarmKind::Operator, drone, message, clock.now()}));
       sent = true;
+      sent_at = clock.now();
     }
     if (sent && all_confirmed()) loop.stop();
   });
