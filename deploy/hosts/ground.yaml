@@ -10,9 +10,12 @@ dds:
 discovery_server:
   id: 0                                          # this host runs it: cinefleet-discovery-server
 mission_controller:
-  # Events the ground times are sent 0.4 s before they take effect: the link's 50 +- 20 ms and one
+  # The director's events are sent 0.4 s before they take effect: the link's 50 +- 20 ms and one
   # repair of a lost sample (heartbeat 250 ms) fit in it, so both drones start their shots together.
   event_lead: 0.4
+  # The events the mission times (expected_at) are known in advance: 2 s ahead outlasts several lost
+  # repairs (the CI once saw a drone get START_RACE 0.26 s after its time with a 0.4 s lead: two rounds).
+  scheduled_event_lead: 2.0
   # A controller restarted mid-mission listens this long at most before it takes the mission up: on LTE
   # the drones' statuses and plans need discovery through the server first.
   adopt_window: 6.0

@@ -20,7 +20,7 @@
        Five initial announcements 200 ms apart, so start-up does not wait 3 s for one lost datagram.
      - Reliable state (plans, events, statuses): heartbeats every 250 ms while a sample is unacknowledged,
        about 2.5 round trips, so a lost event is repaired within ~0.35 s. The mission controller's
-       event_lead (0.4 s in the host files) covers that, and the drones start their shots together.
+       event_lead (0.4 s in the host files; 2 s for the events the mission times) covers that, and the drones start their shots together.
        KEEP_LAST 1 per instance, so a repair never resends more than the latest state.
      - Commands (alarms, event requests): KEEP_LAST 16, volatile, same heartbeat.
      - Telemetry: best effort, depth 1: a lost sample is replaced by the next (10 Hz), never resent.

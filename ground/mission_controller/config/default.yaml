@@ -3,6 +3,8 @@ mission_controller:
   schedule_events: false      # raise manual events at their expected_at (set by `cinefleet run`)
   event_lead: 0.0             # wall s from sending an event the ground times to its time: more than the
                               # link's delay and one repair (deploy/hosts/*.yaml: 0.4 on LTE), so drones start together
+  scheduled_event_lead: 0.0   # wall s ahead an event is sent at its expected_at (schedule_events), at least
+                              # event_lead: its time is known, so a longer lead costs nothing (2 on LTE)
   status_period: 1.0          # s between mission status publications
   tick_rate: 10               # Hz
   takeover_after: 2.0         # wall s after mission time 0: a controller started later is a restart and takes

@@ -438,11 +438,12 @@ void MissionController::tick(double now, ControllerOutputs& out) {
   if (recovering_ && (every_drone_heard() || now >= recover_by_)) recover(now, out);
   if (state_ != MissionState::Running) return;
   if (settings_.schedule_events) {
+    const double lead = std::max(settings_.event_lead, settings_.scheduled_event_lead);
     for (const auto& e : mission_.events) {
-      if (e.automatic || now + settings_.event_lead < e.expected_at) continue;
+      if (e.automatic || now + lead < e.expected_at) continue;
       const bool done =
           std::any_of(raised_.begin(), raised_.end(), [&](const MissionEvent& r) { return r.id == e.id; });
-      if (!done) raise(e.id, now + settings_.event_lead, EventSource::Scheduled, out);
+      if (!done) raise(e.id, std::max(e.expected_at, now + settings_.event_lead), EventSource::Scheduled, out);
     }
   }
   notice_lost_drones(now, out);

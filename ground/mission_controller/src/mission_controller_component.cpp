@@ -13,6 +13,7 @@ Status MissionControllerComponent::configure() {
   ControllerSettings s;
   s.schedule_events = r.get<bool>("mission_controller.schedule_events");
   s.event_lead = ctx_.clock.rate() * r.get<double>("mission_controller.event_lead");  // the link's delay is wall time
+  s.scheduled_event_lead = ctx_.clock.rate() * r.get<double>("mission_controller.scheduled_event_lead");
   // Wall-clock seconds: a stack's silence does not speed up with a simulation run at K times real time.
   s.drone_timeout = ctx_.clock.rate() * r.get<double>("mission_controller.drone_timeout");
   const auto planner = planner_settings(r);

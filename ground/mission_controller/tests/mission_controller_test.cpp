@@ -125,6 +125,26 @@ TEST(MissionController, WithALeadEventsTheGroundTimesAreSentThatLongBeforeTheirT
   EXPECT_NEAR(manual_out.events[0].time, 30.4, 1e-9);
 }
 
+TEST(MissionController, AnEventTheMissionTimesIsSentTheScheduledLeadAheadWithItsExpectedTime) {
+  // Arrange: LTE's leads, 0.4 s for the director's events and 2 s for those the mission times;
+  // START_RACE is expected at 25 s.
+  Fixture f;
+  ControllerSettings s = scheduled_run();
+  s.event_lead = 0.4;
+  s.scheduled_event_lead = 2.0;
+  MissionController mc(f.mission, f.plan, s);
+  ControllerOutputs out;
+  mc.start(0.0, out);
+  // Act: ticks at 22.9 s and 23.05 s.
+  mc.tick(22.9, out);
+  const bool none_before = out.events.empty();
+  mc.tick(23.05, out);
+  // Assert: sent 1.95 s ahead, carrying 25 s (not the tick's time plus a lead).
+  EXPECT_TRUE(none_before);
+  ASSERT_EQ(out.events.size(), 1u);
+  EXPECT_NEAR(out.events[0].time, 25.0, 1e-9);
+}
+
 TEST(MissionController, CompletesOnlyWhenEveryDroneLandedWithEveryShotDone) {
   Fixture f;
   MissionController mc(f.mission, f.plan, ControllerSettings{});

@@ -30,6 +30,9 @@ struct ControllerSettings {
   // Mission s between sending an event the ground times (scheduled or the director's) and its time: every
   // drone has it before it takes effect, so their shots start together despite the link's delay.
   double event_lead = 0.0;
+  // Mission s ahead an event the mission times (expected_at) is sent, at least event_lead: its time is
+  // known in advance, so a longer lead costs nothing and outlasts several repairs of a lost sample.
+  double scheduled_event_lead = 0.0;
   double drone_timeout = 1.5;        // s without scheduler status or telemetry: the drone's stack is lost
   planner::PlannerSettings planner;  // for re-planning
 };
