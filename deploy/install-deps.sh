@@ -14,6 +14,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   openssl                             # the DDS Security PKI (deploy/security/make-pki.sh)
   tshark                              # tests: no payload in clear on the wire with DDS Security
+  cyclonedds-dev cyclonedds-tools     # tests: another vendor's DDS (idlc) reads and writes our topics
 )
 missing=()
 for p in "${packages[@]}"; do
