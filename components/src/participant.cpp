@@ -94,6 +94,17 @@ Status use_security(const Participant::Options& options, dds::DomainParticipantQ
 // A participant that authenticates has a GUID prefix derived from its certificate; a host-based one
 // (01.0f...) means the plugins were not loaded, which Fast DDS does not report (a misspelled plugin name
 // gives a participant without security).
+// Topic name -> type name of every topic in the table.
+std::map<std::string, std::string> table_types() {
+  std::map<std::string, std::string> types;
+  topics::for_each_topic([&](const auto& spec) {
+    using Msg = typename std::decay_t<decltype(spec)>::MsgType;
+    const typename MsgTraits<Msg>::PubSub type;
+    types[std::string(spec.name)] = type.getName();
+  });
+  return types;
+}
+
 bool authenticated_prefix(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) {
   return !(prefix.value[0] == 0x01 && prefix.value[1] == 0x0f);
 }
@@ -104,18 +115,22 @@ bool authenticated_prefix(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) 
 // the pairing), so a writer's partitions are known before its first sample can arrive.
 class Participant::DiscoveryRelay final : public dds::DomainParticipantListener {
  public:
-  explicit DiscoveryRelay(dds::DomainParticipantListener* next) : next_(next) {}
+  DiscoveryRelay(dds::DomainParticipantListener* next, WireGuard& guard) : next_(next), guard_(guard) {}
   void on_participant_discovery(dds::DomainParticipant* p,
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
     if (next_ != nullptr) next_->on_participant_discovery(p, std::move(info));
   }
   void on_subscriber_discovery(dds::DomainParticipant* p,
                                eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+    if (info.status == eprosima::fastrtps::rtps::ReaderDiscoveryInfo::DISCOVERED_READER)
+      guard_.remote_endpoint(info.info.topicName().to_string(), info.info.typeName().to_string(), "reader");
     if (next_ != nullptr) next_->on_subscriber_discovery(p, std::move(info));
   }
   void on_publisher_discovery(dds::DomainParticipant* p,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
     // Kept after the writer goes: its last samples may still wait in a reader's queue.
+    if (info.status == eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERED_WRITER)
+      guard_.remote_endpoint(info.info.topicName().to_string(), info.info.typeName().to_string(), "writer");
     if (info.status == eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERED_WRITER ||
         info.status == eprosima::fastrtps::rtps::WriterDiscoveryInfo::CHANGED_QOS_WRITER) {
       auto names = std::make_shared<std::vector<std::string>>();
@@ -148,6 +163,7 @@ class Participant::DiscoveryRelay final : public dds::DomainParticipantListener 
 
  private:
   dds::DomainParticipantListener* next_;
+  WireGuard& guard_;
   std::atomic<std::uint64_t> refused_{0};
   mutable std::mutex mutex_;
   std::map<eprosima::fastrtps::rtps::GUID_t, std::shared_ptr<const std::vector<std::string>>> writers_;
@@ -166,12 +182,17 @@ bool Participant::is_own(const eprosima::fastrtps::rtps::InstanceHandle_t& publi
 
 Result<std::unique_ptr<Participant>> Participant::create(const Options& options) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
-  if (options.profiles_file.empty()) {
+  // A second participant of the process (a test tool's) finds the profiles loaded, those of the first:
+  // loading them again only makes Fast DDS log an error per profile.
+  dds::DomainParticipantQos loaded;
+  const bool known =
+      factory->get_participant_qos_from_profile(options.participant_profile, loaded) == ReturnCode_t::RETCODE_OK;
+  if (!known && options.profiles_file.empty()) {
     const auto xml = embedded::loopback_qos_xml();
     if (factory->load_XML_profiles_string(xml.data(), xml.size()) != ReturnCode_t::RETCODE_OK) {
       return make_error("the built-in QoS profiles do not load");
     }
-  } else if (factory->load_XML_profiles_file(options.profiles_file) != ReturnCode_t::RETCODE_OK) {
+  } else if (!known && factory->load_XML_profiles_file(options.profiles_file) != ReturnCode_t::RETCODE_OK) {
     return make_error("QoS profiles file '" + options.profiles_file + "' does not load");
   }
   dds::DomainParticipantQos qos;
@@ -197,7 +218,8 @@ Result<std::unique_ptr<Participant>> Participant::create(const Options& options)
   std::unique_ptr<Participant> p(new Participant());
   p->domain_ = options.domain;
   p->secure_ = secure;
-  p->relay_ = std::make_unique<DiscoveryRelay>(options.listener);
+  p->guard_ = std::make_unique<WireGuard>(table_types());
+  p->relay_ = std::make_unique<DiscoveryRelay>(options.listener, *p->guard_);
   p->participant_ = factory->create_participant(static_cast<dds::DomainId_t>(options.domain), qos, p->relay_.get(),
                                                 dds::StatusMask::none());
   if (p->participant_ == nullptr) {

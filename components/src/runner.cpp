@@ -99,6 +99,8 @@ int ComponentMain::run(int argc, char** argv, const Factory& make) {
         spdlog::info("active on domain {} (clock rate {})", domain_, rate_);
         loop.run();
         (*component)->deactivate();
+        if (const auto wire = (*participant)->wire().summary(); !wire.empty())
+          spdlog::warn("bad wire input dropped: {}", wire);
         spdlog::info("stopped");
       }
     }

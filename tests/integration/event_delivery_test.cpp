@@ -28,16 +28,6 @@ msg::Event event(const std::string& id, double time) {
   return e;
 }
 
-// Waits until the run on `domain` reaches mission time `t`.
-bool reach(int domain, double t) {
-  return wait_until(
-      [&] {
-        const auto any = processes_with({{"--domain", std::to_string(domain)}, {"--drone", "drone1"}});
-        return !any.empty() && mission_time_of(any.front()) >= t;
-      },
-      std::chrono::seconds(60));
-}
-
 TEST(EventDelivery, EachEventTriggersOnceAtItsFirstTimeAndOneThatCameEarlyWaitsForItsAction) {
   // Arrange: tests/missions/link_outage.yaml (GO's shots, then LATER's) with nobody raising events but
   // the test's own sender.
@@ -57,12 +47,13 @@ TEST(EventDelivery, EachEventTriggersOnceAtItsFirstTimeAndOneThatCameEarlyWaitsF
 
   // Act: at t=10 s LATER (for t=36) and then GO (for t=16); at t=20 s GO again, for t=20; at t=38 s
   // LATER again, for t=38.
-  const bool at10 = reach(domain, 10.0) && wait_until([&] { return sender.matched() >= 2; }, std::chrono::seconds(5));
+  const bool at10 =
+      reach_mission_time(domain, 10.0) && wait_until([&] { return sender.matched() >= 2; }, std::chrono::seconds(5));
   sender.write(event("LATER", 36.0));
   sender.write(event("GO", 16.0));
-  const bool at20 = reach(domain, 20.0);
+  const bool at20 = reach_mission_time(domain, 20.0);
   sender.write(event("GO", 20.0));
-  const bool at38 = reach(domain, 38.0);
+  const bool at38 = reach_mission_time(domain, 38.0);
   sender.write(event("LATER", 38.0));
   runner.join();
 

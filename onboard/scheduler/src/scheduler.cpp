@@ -352,7 +352,8 @@ void Scheduler::start(std::size_t i, double now, SchedulerOutputs& out) {
   }
   const auto ev = events_.find(a.shot.start_event);
   if (ev != events_.end()) {
-    start_shot(i, ev->second.time + a.shot.start_delay, now, out);
+    // The event came first: a late start is the drone's, reaching its start after the event's time.
+    start_shot(i, ev->second.time + a.shot.start_delay, now, out, "ready late");
     return;
   }
   p.state = ActionState::WaitingEvent;
@@ -360,13 +361,14 @@ void Scheduler::start(std::size_t i, double now, SchedulerOutputs& out) {
   order(ExecutorOrderKind::PrepareShot, i, now, out);
 }
 
-void Scheduler::start_shot(std::size_t i, double scheduled, double now, SchedulerOutputs& out) {
+void Scheduler::start_shot(std::size_t i, double scheduled, double now, SchedulerOutputs& out,
+                           const char* late_because) {
   auto& p = progress_[i];
   const bool by_event = !actions_[i].shot.start_event.empty();
   p.scheduled_start = by_event ? scheduled : -1.0;
   p.lateness = by_event ? std::max(0.0, now - scheduled) : 0.0;
   if (p.lateness > kLateTolerance)
-    p.reason = "event arrived late: started " + std::to_string(p.lateness) + " s after event time + delay";
+    p.reason = std::string(late_because) + ": started " + std::to_string(p.lateness) + " s after event time + delay";
   p.state = ActionState::Running;
   out.actions.push_back(p);
   order(ExecutorOrderKind::StartShot, i, std::max(scheduled, now), out);

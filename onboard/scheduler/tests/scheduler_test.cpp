@@ -82,18 +82,39 @@ TEST(Scheduler, ShotWaitsAtItsStartPoseAndStartsAtEventTimePlusDelay) {
   EXPECT_DOUBLE_EQ(s.progress()[1].lateness, 0.0);
 }
 
-TEST(Scheduler, LateEventStartsAtOnceAndReportsTheLateness) {
+TEST(Scheduler, AShotReadyAfterItsEventStartsAtOnceAndSaysTheDroneWasLate) {
+  // Arrange
   Scheduler s("d1", SchedulerSettings{});
   SchedulerOutputs out;
   s.on_vehicle_state(healthy(), 0.0);
   s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), shot(1, "s", "GO", 0.0)}), 0.0, out);
   const ExecutorOrder takeoff = out.orders.back();
   out = {};
-  s.on_event(event("GO", 3.0), 3.0, out);  // while still taking off
+  // Act: GO comes at once, while the drone still takes off, which ends at 7.5 s.
+  s.on_event(event("GO", 3.0), 3.0, out);
   s.on_executor_report(done(takeoff, 0.0, 7.5), 7.5, out);
+  // Assert: started at 7.5 s, 4.5 s late, the drone's lateness (the event was on time).
   ASSERT_EQ(out.orders.back().kind, ExecutorOrderKind::StartShot);
   EXPECT_DOUBLE_EQ(out.orders.back().start_time, 7.5);
   EXPECT_DOUBLE_EQ(s.progress()[1].lateness, 4.5);
+  EXPECT_EQ(s.progress()[1].reason, "ready late: started 4.500000 s after event time + delay");
+}
+
+TEST(Scheduler, AnEventThatComesAfterItsTimeStartsTheWaitingShotAtOnceAndSaysTheEventWasLate) {
+  // Arrange: the shot waits at its start from 6 s.
+  Scheduler s("d1", SchedulerSettings{});
+  SchedulerOutputs out;
+  s.on_vehicle_state(healthy(), 0.0);
+  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), shot(1, "s", "GO", 1.0)}), 0.0, out);
+  s.on_executor_report(done(out.orders.back(), 0.0, 6.0), 6.0, out);
+  out = {};
+  // Act: GO happened at 20 s and arrives at 24 s.
+  s.on_event(event("GO", 20.0), 24.0, out);
+  // Assert: started at once, 3 s after 20 s + the 1 s delay.
+  ASSERT_EQ(out.orders.back().kind, ExecutorOrderKind::StartShot);
+  EXPECT_DOUBLE_EQ(out.orders.back().start_time, 24.0);
+  EXPECT_DOUBLE_EQ(s.progress()[1].lateness, 3.0);
+  EXPECT_EQ(s.progress()[1].reason, "event arrived late: started 3.000000 s after event time + delay");
 }
 
 TEST(Scheduler, DuplicateEventTriggersOnce) {

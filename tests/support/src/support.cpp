@@ -204,4 +204,13 @@ double mission_time_of(const ProcessInfo& component) {
   return (std::chrono::duration<double>(now).count() - epoch_s) * rate;
 }
 
+bool reach_mission_time(int domain, double t, std::chrono::seconds timeout) {
+  return wait_until(
+      [&] {
+        const auto any = processes_with({{"--domain", std::to_string(domain)}, {"--drone", "drone1"}});
+        return !any.empty() && mission_time_of(any.front()) >= t;
+      },
+      timeout);
+}
+
 }  // namespace cf::test

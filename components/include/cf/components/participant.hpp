@@ -16,10 +16,13 @@
 
 #include "cf/common/result.hpp"
 #include "cf/components/topic_table.hpp"
+#include "cf/components/wire_guard.hpp"
 
 namespace cf {
 
-// Binds an IDL type to its generated PubSubType.
+// Binds an IDL type to its generated PubSubType and the most bytes one of its samples may take on the
+// wire (a larger one is dropped and counted: fastcdr sizes a sequence by the length it reads, so the
+// bound also bounds what a forged length can allocate).
 template <typename Msg>
 struct MsgTraits;
 
@@ -53,8 +56,10 @@ class Participant {
 
   template <typename Msg>
   Result<eprosima::fastdds::dds::Topic*> topic(const TopicSpec<Msg>& spec) {
-    using PubSub = typename MsgTraits<Msg>::PubSub;
-    return topic_for(std::string(spec.name), eprosima::fastdds::dds::TypeSupport(new PubSub()));
+    using Traits = MsgTraits<Msg>;
+    return topic_for(std::string(spec.name),
+                     eprosima::fastdds::dds::TypeSupport(
+                         new GuardedPubSubType<typename Traits::PubSub>(*guard_, Traits::max_bytes)));
   }
 
   eprosima::fastdds::dds::DomainParticipant* dds() { return participant_; }
@@ -68,6 +73,8 @@ class Participant {
   eprosima::fastdds::dds::Publisher* publisher(const std::vector<std::string>& partitions = {});
   eprosima::fastdds::dds::Subscriber* subscriber(const std::vector<std::string>& partitions = {});
   [[nodiscard]] int domain() const { return domain_; }
+  // The bad wire input this participant dropped: undecodable and oversized samples, foreign endpoints.
+  [[nodiscard]] const WireGuard& wire() const { return *guard_; }
   // DDS Security is on: an endpoint can also be refused by the permissions.
   [[nodiscard]] bool secure() const { return secure_; }
 
@@ -82,14 +89,18 @@ class Participant {
   std::mutex mutex_;
   int domain_ = 0;
   bool secure_ = false;
+  std::unique_ptr<WireGuard> guard_;
   std::unique_ptr<DiscoveryRelay> relay_;  // records remote writers' partitions, then calls Options::listener
 };
 
-#define CF_BIND_MSG(T)                            \
-  template <>                                     \
-  struct MsgTraits<cinefleet::msg::T> {           \
-    using PubSub = cinefleet::msg::T##PubSubType; \
+#define CF_BIND_MSG_SIZED(T, MAX_BYTES)                 \
+  template <>                                           \
+  struct MsgTraits<cinefleet::msg::T> {                 \
+    using PubSub = cinefleet::msg::T##PubSubType;       \
+    static constexpr std::size_t max_bytes = MAX_BYTES; \
   };
+// Statuses, commands and telemetry: a few hundred bytes; 64 KiB leaves room for long texts and lists.
+#define CF_BIND_MSG(T) CF_BIND_MSG_SIZED(T, 64 * 1024)
 
 }  // namespace cf
 
@@ -104,7 +115,7 @@ class Participant {
 #include "cinefleet/msg/visionPubSubTypes.h"
 
 namespace cf {
-CF_BIND_MSG(Plan)
+CF_BIND_MSG_SIZED(Plan, 256 * 1024)  // ~1 kB an action: 200 actions with long rails
 CF_BIND_MSG(Event)
 CF_BIND_MSG(EventRequest)
 CF_BIND_MSG(DroneState)
@@ -123,6 +134,6 @@ CF_BIND_MSG(ExecutorCommand)
 CF_BIND_MSG(ExecutorStatus)
 CF_BIND_MSG(GimbalCommand)
 CF_BIND_MSG(GimbalState)
-CF_BIND_MSG(CameraImage)
+CF_BIND_MSG_SIZED(CameraImage, 8 * 1024 * 1024)  // a JPEG frame
 CF_BIND_MSG(ImageDetections)
 }  // namespace cf

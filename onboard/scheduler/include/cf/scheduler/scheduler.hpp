@@ -93,7 +93,9 @@ class Scheduler {
   void declare_emergency(AlarmKind kind, const std::string& decision, double now, SchedulerOutputs& out);
   void alarm(AlarmKind kind, const std::string& message, double now, SchedulerOutputs& out);
   void start(std::size_t i, double now, SchedulerOutputs& out);
-  void start_shot(std::size_t i, double scheduled, double now, SchedulerOutputs& out);
+  // `late_because`: what a start after `scheduled` is reported as (the event came late, or the drone).
+  void start_shot(std::size_t i, double scheduled, double now, SchedulerOutputs& out,
+                  const char* late_because = "event arrived late");
   void finish(SchedulerOutputs& out);
   void order(ExecutorOrderKind kind, std::size_t i, double start_time, SchedulerOutputs& out);
   void set_state(SchedulerState s, std::string reason, SchedulerOutputs& out);

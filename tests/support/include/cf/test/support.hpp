@@ -52,6 +52,8 @@ std::string argument_after(const std::vector<std::string>& argv, const std::stri
 
 // The mission time now of the run a component belongs to (from its --epoch-ns and --rate).
 double mission_time_of(const ProcessInfo& component);
+// Waits until the run on `domain` (its drone1's components) reaches mission time `t`.
+bool reach_mission_time(int domain, double t, std::chrono::seconds timeout = std::chrono::seconds(60));
 
 // Polls `condition` until it holds or `timeout` passes.
 bool wait_until(const std::function<bool()>& condition, std::chrono::milliseconds timeout);
