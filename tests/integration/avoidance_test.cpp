@@ -62,7 +62,9 @@ TEST_P(AvoidanceScenario, KeepsTheMinimumSeparationOnALossyLateLink) {
   for (const auto& c : conflicts) {
     EXPECT_TRUE(c["avoided"].get<bool>());
     EXPECT_LE(c["start"].get<double>(), c["end"].get<double>());
-    if (c.contains("min_distance_m")) EXPECT_GE(c["min_distance_m"].get<double>(), 3.0);
+    if (c.contains("min_distance_m")) {
+      EXPECT_GE(c["min_distance_m"].get<double>(), 3.0);
+    }
     involved.insert(c["drones"][0].get<std::string>());
     involved.insert(c["drones"][1].get<std::string>());
   }
@@ -86,7 +88,7 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, AvoidanceScenario,
                                            Scenario{"FourCornersSwap", "four_corners.yaml", "8", 4},
                                            Scenario{"EightConverging", "eight_converging.yaml", "4", 8},
                                            Scenario{"CrossingRails", "crossing_rails.yaml", "8", 2}),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         [](const auto& param_info) { return std::string(param_info.param.name); });
 
 }  // namespace
 }  // namespace cf::test
