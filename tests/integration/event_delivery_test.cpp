@@ -6,9 +6,9 @@
 
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <thread>
 
 #include "cf/components/endpoints.hpp"
+#include "cf/test/background_mission.hpp"
 #include "cf/test/report_json.hpp"
 #include "cf/test/support.hpp"
 
@@ -31,15 +31,9 @@ msg::Event event(const std::string& id, double time) {
 TEST(EventDelivery, EachEventTriggersOnceAtItsFirstTimeAndOneThatCameEarlyWaitsForItsAction) {
   // Arrange: tests/missions/link_outage.yaml (GO's shots, then LATER's) with nobody raising events but
   // the test's own sender.
-  TempDir dir;
-  const int domain = unique_domain_id();
-  ProcessResult result;
-  std::thread runner([&] {
-    result = run_process(
-        {bin("cinefleet"), "run", source("tests/missions/link_outage.yaml"), "--manual-events", "--speed",
-         std::to_string(kSpeed), "--domain", std::to_string(domain), "--out", dir.file("out"), "--timeout", "150"},
-        std::chrono::seconds(90));
-  });
+  BackgroundMission run(source("tests/missions/link_outage.yaml"),
+                        {"--manual-events", "--speed", std::to_string(kSpeed)}, std::chrono::seconds(90));
+  const int domain = run.domain();
   auto participant = Participant::create({domain, "second-sender", "", "cinefleet_participant"});
   ASSERT_TRUE(participant.ok()) << participant.error().message;
   Writer<msg::Event> sender(**participant, topics::event);
@@ -55,22 +49,15 @@ TEST(EventDelivery, EachEventTriggersOnceAtItsFirstTimeAndOneThatCameEarlyWaitsF
   sender.write(event("GO", 20.0));
   const bool at38 = reach_mission_time(domain, 38.0);
   sender.write(event("LATER", 38.0));
-  runner.join();
+  const ProcessResult& result = run.finish();
 
   // Assert: GO's shots at 16 s, LATER's at 36 s; every shot done; each scheduler said it ignored the copies.
   ASSERT_TRUE(at10 && at20 && at38) << result.output;
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  const json report = json::parse(read_file(dir.file("out/report.json")));
-  for (const auto& [id, when] : std::vector<std::pair<std::string, double>>{
-           {"hover-1", 16.0}, {"track-2", 16.0}, {"later-1", 36.0}, {"later-2", 36.0}}) {
-    const json* s = report_shot(report, id);
-    ASSERT_NE(s, nullptr) << id;
-    EXPECT_EQ((*s)["status"], "done") << s->dump();
-    EXPECT_NEAR((*s)["scheduled_start"].get<double>(), when, 1e-6) << s->dump();
-    EXPECT_NEAR((*s)["start"].get<double>(), when, 0.1) << s->dump();
-  }
+  const json report = json::parse(run.out("report.json"));
+  expect_shots_started_at(report, {{"hover-1", 16.0}, {"track-2", 16.0}, {"later-1", 36.0}, {"later-2", 36.0}}, 0.1);
   for (const std::string drone : {"drone1", "drone2"}) {
-    const std::string log = read_file(dir.file("out/logs/scheduler-" + drone + ".log"));
+    const std::string log = run.out("logs/scheduler-" + drone + ".log");
     EXPECT_NE(log.find("event GO again (t=20.000"), std::string::npos) << log;
     EXPECT_NE(log.find("event LATER again (t=38.000"), std::string::npos) << log;
   }

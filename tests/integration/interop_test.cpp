@@ -7,8 +7,8 @@
 #include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <thread>
 
+#include "cf/test/background_mission.hpp"
 #include "cf/test/report_json.hpp"
 #include "cf/test/support.hpp"
 
@@ -19,28 +19,21 @@ using nlohmann::json;
 
 TEST(Interop, ACycloneDdsProgramReadsADronesStateAndRaisesTheEventsTheShotsStartOn) {
   // Arrange: tests/missions/link_outage.yaml at 4x (drone1's home (12, -12); GO's shots, then LATER's).
-  TempDir dir;
-  const int domain = unique_domain_id();
-  ProcessResult run;
-  std::thread runner([&] {
-    run = run_process({bin("cinefleet"), "run", source("tests/missions/link_outage.yaml"), "--manual-events", "--speed",
-                       "4", "--domain", std::to_string(domain), "--out", dir.file("out"), "--timeout", "150"},
-                      std::chrono::seconds(120));
-  });
+  BackgroundMission run(source("tests/missions/link_outage.yaml"), {"--manual-events", "--speed", "4"});
 
   // Act: at drone1's t=10 s the peer raises GO for t=16 and LATER for t=36, then reads on until drone1
   // has landed.
-  const auto peer = run_process({bin("cinefleet-cyclone-peer"), "--domain", std::to_string(domain), "--drone", "drone1",
-                                 "--mission-id", "link-outage", "--send-at", "10", "--event", "GO=16", "--event",
-                                 "LATER=36", "--readers", "2", "--timeout", "100"},
+  const auto peer = run_process({bin("cinefleet-cyclone-peer"), "--domain", std::to_string(run.domain()), "--drone",
+                                 "drone1", "--mission-id", "link-outage", "--send-at", "10", "--event", "GO=16",
+                                 "--event", "LATER=36", "--readers", "2", "--timeout", "100"},
                                 std::chrono::seconds(110));
-  runner.join();
+  const ProcessResult& ran = run.finish();
 
   // Assert: Fast DDS -> Cyclone: every field of drone1's state decoded (its name, home, the origin's
   // latitude, take-off to landing in order); Cyclone -> Fast DDS: both schedulers took the events, and
   // the shots started at their times.
-  ASSERT_EQ(peer.exit_code, 0) << peer.output << "\n" << run.output;
-  const json seen = json::parse(peer.output.substr(peer.output.find('{')));
+  ASSERT_EQ(peer.exit_code, 0) << peer.output << "\n" << ran.output;
+  const json seen = json::parse(last_json_line(peer.output));
   std::cout << "cyclone read " << seen["states"] << " states of drone1, " << seen["event_readers"]
             << " event readers matched its writer\n";
   EXPECT_GT(seen["states"].get<int>(), 200) << seen.dump();
@@ -58,19 +51,12 @@ TEST(Interop, ACycloneDdsProgramReadsADronesStateAndRaisesTheEventsTheShotsStart
             json::parse(R"(["taking-off", "flying", "landing", "landed-disarmed"])"))
       << seen.dump();
   EXPECT_GE(seen["event_readers"].get<int>(), 2) << seen.dump();
-  ASSERT_EQ(run.exit_code, 0) << run.output;
-  const json report = json::parse(read_file(dir.file("out/report.json")));
+  ASSERT_EQ(ran.exit_code, 0) << ran.output;
+  const json report = json::parse(run.out("report.json"));
   EXPECT_EQ(report["final_state"], "completed") << report["message"];
-  for (const auto& [id, when] : std::vector<std::pair<std::string, double>>{
-           {"hover-1", 16.0}, {"track-2", 16.0}, {"later-1", 36.0}, {"later-2", 36.0}}) {
-    const json* s = report_shot(report, id);
-    ASSERT_NE(s, nullptr) << id;
-    EXPECT_EQ((*s)["status"], "done") << s->dump();
-    EXPECT_NEAR((*s)["scheduled_start"].get<double>(), when, 1e-6) << s->dump();
-    EXPECT_NEAR((*s)["start"].get<double>(), when, 0.1) << s->dump();
-  }
+  expect_shots_started_at(report, {{"hover-1", 16.0}, {"track-2", 16.0}, {"later-1", 36.0}, {"later-2", 36.0}}, 0.1);
   for (const std::string drone : {"drone1", "drone2"}) {
-    const std::string log = read_file(dir.file("out/logs/scheduler-" + drone + ".log"));
+    const std::string log = run.out("logs/scheduler-" + drone + ".log");
     EXPECT_NE(log.find("event GO at t=16.000"), std::string::npos) << log;
     EXPECT_NE(log.find("event LATER at t=36.000"), std::string::npos) << log;
   }

@@ -9,9 +9,8 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <regex>
-#include <sstream>
-#include <thread>
 
+#include "cf/test/background_mission.hpp"
 #include "cf/test/report_json.hpp"
 #include "cf/test/support.hpp"
 
@@ -39,46 +38,29 @@ std::string wire_summary(const std::string& log) {
   return at == std::string::npos ? std::string() : log.substr(at, log.find('\n', at) - at);
 }
 
-// The last line of `output` that is a JSON object (a tool's result among its log lines).
-std::string json_line(const std::string& output) {
-  std::string last;
-  std::istringstream lines(output);
-  for (std::string line; std::getline(lines, line);) {
-    if (!line.empty() && line.front() == '{') last = line;
-  }
-  return last;
-}
-
 TEST(WireFuzz, BadSamplesOnEveryTopicAreDroppedAndCountedAndTheMissionFliesAsWithout) {
   // Arrange: tests/missions/link_outage.yaml at 4x, the ground raising GO (t=16) and LATER (t=34).
-  TempDir dir;
-  const int domain = unique_domain_id();
-  ProcessResult run;
-  std::thread runner([&] {
-    run = run_process({bin("cinefleet"), "run", source("tests/missions/link_outage.yaml"), "--speed", "4", "--domain",
-                       std::to_string(domain), "--out", dir.file("out"), "--timeout", "150"},
-                      std::chrono::seconds(120));
-  });
+  BackgroundMission run(source("tests/missions/link_outage.yaml"), {"--speed", "4"});
 
   // Act: from t=6 s (the plans are flown, GO is to come), the fuzzer, seeded.
-  const bool reached = reach_mission_time(domain, 6.0);
-  const auto fuzz = run_process({bin("cinefleet-wire-fuzzer"), "--domain", std::to_string(domain), "--seed", "7"},
+  const bool reached = reach_mission_time(run.domain(), 6.0);
+  const auto fuzz = run_process({bin("cinefleet-wire-fuzzer"), "--domain", std::to_string(run.domain()), "--seed", "7"},
                                 std::chrono::seconds(60));
-  runner.join();
+  const ProcessResult& ran = run.finish();
 
   // Assert: the fuzzer's writers reached the readers of every topic this run reads (nobody here reads
   // the camera's topics: no vision in this mission).
-  ASSERT_TRUE(reached) << run.output;
+  ASSERT_TRUE(reached) << ran.output;
   ASSERT_EQ(fuzz.exit_code, 0) << fuzz.output;
-  const json sent = json::parse(json_line(fuzz.output));
+  const json sent = json::parse(last_json_line(fuzz.output));
   std::cout << "fuzzer sent " << sent["sent"] << " samples on " << sent["topics"].size() << " topics\n";
   EXPECT_GE(sent["sent"].get<int>(), 28 * 61) << sent.dump();
   for (const auto& topic : sent["unmatched"]) {
     EXPECT_TRUE(topic == "cinefleet/camera_state" || topic == "onboard/camera_image") << sent.dump();
   }
   // The mission flew as without it: completed, every shot done, started at its event's time.
-  ASSERT_EQ(run.exit_code, 0) << run.output;
-  const json report = json::parse(read_file(dir.file("out/report.json")));
+  ASSERT_EQ(ran.exit_code, 0) << ran.output;
+  const json report = json::parse(run.out("report.json"));
   EXPECT_EQ(report["final_state"], "completed") << report["message"];
   for (const auto& [id, when] : std::vector<std::pair<std::string, double>>{
            {"hover-1", 16.0}, {"track-2", 16.0}, {"later-1", 34.0}, {"later-2", 34.0}}) {
@@ -92,7 +74,7 @@ TEST(WireFuzz, BadSamplesOnEveryTopicAreDroppedAndCountedAndTheMissionFliesAsWit
   }
   // Every component stopped normally and counted what it dropped; its log stayed printable.
   for (const auto& name : kComponentLogs) {
-    const std::string log = read_file(dir.file("out/logs/" + name + ".log"));
+    const std::string log = run.out("logs/" + name + ".log");
     EXPECT_NE(log.find("] stopped"), std::string::npos) << name << ":\n" << log;
     const std::string summary = wire_summary(log);
     EXPECT_NE(summary.find("foreign endpoints on cinefleet/not_in_the_table (cinefleet::msg::Plan): 1"),
@@ -113,7 +95,7 @@ TEST(WireFuzz, BadSamplesOnEveryTopicAreDroppedAndCountedAndTheMissionFliesAsWit
                                                         {"mission-controller", "SchedulerStatus"},
                                                         {"ual-drone1", "VehicleCommand"},
                                                         {"simulator", "VelocitySetpoint"}}) {
-    const std::string summary = wire_summary(read_file(dir.file("out/logs/" + name + ".log")));
+    const std::string summary = wire_summary(run.out("logs/" + name + ".log"));
     bool found = false;
     for (std::sregex_iterator it(summary.begin(), summary.end(), counted), end; it != end; ++it) {
       found = found || (*it)[1] == type;
@@ -121,7 +103,7 @@ TEST(WireFuzz, BadSamplesOnEveryTopicAreDroppedAndCountedAndTheMissionFliesAsWit
     EXPECT_TRUE(found) << name << " counted no bad " << type << ": " << summary;
   }
   // What decoded but was not valid went to the readers' validators, and was dropped there.
-  const std::string controller = read_file(dir.file("out/logs/mission-controller.log"));
+  const std::string controller = run.out("logs/mission-controller.log");
   EXPECT_NE(controller.find("dropped sample #1 on cinefleet/scheduler_status"), std::string::npos) << controller;
 }
 

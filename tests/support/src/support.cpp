@@ -213,4 +213,13 @@ bool reach_mission_time(int domain, double t, std::chrono::seconds timeout) {
       timeout);
 }
 
+std::string last_json_line(const std::string& output) {
+  std::string last;
+  std::istringstream lines(output);
+  for (std::string line; std::getline(lines, line);) {
+    if (!line.empty() && line.front() == '{') last = line;
+  }
+  return last;
+}
+
 }  // namespace cf::test

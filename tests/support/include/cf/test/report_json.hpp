@@ -1,7 +1,11 @@
 #pragma once
 // Lookups in a run's report.json, shared by the integration tests.
+#include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace cf::test {
 
@@ -20,6 +24,19 @@ inline const nlohmann::json* report_contingency(const nlohmann::json& report, co
     if (c["drone"] == drone && c["kind"] == kind) return &c;
   }
   return nullptr;
+}
+
+// Each shot of `starts` (id, the time its event gave it) is in the report, done, scheduled at that time
+// and started within `tolerance` of it.
+inline void expect_shots_started_at(const nlohmann::json& report,
+                                    const std::vector<std::pair<std::string, double>>& starts, double tolerance) {
+  for (const auto& [id, when] : starts) {
+    const nlohmann::json* s = report_shot(report, id);
+    ASSERT_NE(s, nullptr) << id;
+    EXPECT_EQ((*s)["status"], "done") << s->dump();
+    EXPECT_NEAR((*s)["scheduled_start"].get<double>(), when, 1e-6) << s->dump();
+    EXPECT_NEAR((*s)["start"].get<double>(), when, tolerance) << s->dump();
+  }
 }
 
 }  // namespace cf::test

@@ -61,6 +61,8 @@ bool wait_until(const std::function<bool()>& condition, std::chrono::millisecond
 std::string bin(const std::string& name);    // path of build/bin/NAME
 std::string source(const std::string& rel);  // path in the source tree
 std::string read_file(const std::string& path);
+// The last line of `output` that is a JSON object: a test tool's result among its log lines.
+std::string last_json_line(const std::string& output);
 
 // One row of the simulator's truth_drones.csv or truth_targets.csv: time, id and horizontal position.
 struct TruthRow {
