@@ -91,9 +91,6 @@ Status use_security(const Participant::Options& options, dds::DomainParticipantQ
   return {};
 }
 
-// A participant that authenticates has a GUID prefix derived from its certificate; a host-based one
-// (01.0f...) means the plugins were not loaded, which Fast DDS does not report (a misspelled plugin name
-// gives a participant without security).
 // Topic name -> type name of every topic in the table.
 std::map<std::string, std::string> table_types() {
   std::map<std::string, std::string> types;
@@ -105,6 +102,9 @@ std::map<std::string, std::string> table_types() {
   return types;
 }
 
+// A participant that authenticates has a GUID prefix derived from its certificate; a host-based one
+// (01.0f...) means the plugins were not loaded, which Fast DDS does not report (a misspelled plugin name
+// gives a participant without security).
 bool authenticated_prefix(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) {
   return !(prefix.value[0] == 0x01 && prefix.value[1] == 0x0f);
 }
