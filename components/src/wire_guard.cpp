@@ -25,17 +25,10 @@ void WireGuard::remote_endpoint(const std::string& topic, const std::string& typ
   }
 }
 
-std::uint64_t WireGuard::undecodable() const {
+std::uint64_t WireGuard::total(std::atomic<std::uint64_t> WireCounts::*counter) const {
   std::lock_guard lock(mutex_);
   std::uint64_t n = 0;
-  for (const auto& [type, c] : by_type_) n += c->undecodable.load();
-  return n;
-}
-
-std::uint64_t WireGuard::oversized() const {
-  std::lock_guard lock(mutex_);
-  std::uint64_t n = 0;
-  for (const auto& [type, c] : by_type_) n += c->oversized.load();
+  for (const auto& [type, c] : by_type_) n += ((*c).*counter).load();
   return n;
 }
 

@@ -100,27 +100,39 @@ TEST(MissionController, ScheduledRunRaisesManualEventsAtTheirExpectedTime) {
   EXPECT_EQ(out.events[0].source, EventSource::Scheduled);
 }
 
+// What a controller running demo.yaml with these leads sends of START_RACE (expected at 25 s): whether
+// nothing by the tick at `before`, and what the tick at `at` sends.
+struct TickedEvents {
+  bool none_before = false;
+  std::vector<MissionEvent> at;
+};
+TickedEvents scheduled_events(const Fixture& f, const ControllerSettings& s, double before, double at) {
+  MissionController mc(f.mission, f.plan, s);
+  ControllerOutputs out;
+  mc.start(0.0, out);
+  mc.tick(before, out);
+  TickedEvents r;
+  r.none_before = out.events.empty();
+  mc.tick(at, out);
+  r.at = out.events;
+  return r;
+}
+
 TEST(MissionController, WithALeadEventsTheGroundTimesAreSentThatLongBeforeTheirTime) {
   // Arrange: a 0.4 s lead (an LTE link); START_RACE is expected at 25 s.
   Fixture f;
   ControllerSettings s = scheduled_run();
   s.event_lead = 0.4;
-  MissionController mc(f.mission, f.plan, s);
-  ControllerOutputs out;
-  mc.start(0.0, out);
-  // Act: ticks at 24.5 s and 24.6 s; then the director asks for it again, and a second mission's
-  // director asks for it at 30 s.
-  mc.tick(24.5, out);
-  const bool none_before = out.events.empty();
-  mc.tick(24.6, out);
+  // Act: ticks at 24.5 s and 24.6 s; then a second mission's director asks for it at 30 s.
+  const TickedEvents scheduled = scheduled_events(f, s, 24.5, 24.6);
   MissionController manual(f.mission, f.plan, s);
   ControllerOutputs manual_out;
   manual.start(0.0, manual_out);
   manual.request_event({"START_RACE", 30.0, EventSource::Manual}, "cli", 30.0, manual_out);
   // Assert: sent 0.4 s ahead, with the time it takes effect.
-  EXPECT_TRUE(none_before);
-  ASSERT_EQ(out.events.size(), 1u);
-  EXPECT_NEAR(out.events[0].time, 25.0, 1e-9);
+  EXPECT_TRUE(scheduled.none_before);
+  ASSERT_EQ(scheduled.at.size(), 1u);
+  EXPECT_NEAR(scheduled.at[0].time, 25.0, 1e-9);
   ASSERT_EQ(manual_out.events.size(), 1u);
   EXPECT_NEAR(manual_out.events[0].time, 30.4, 1e-9);
 }
@@ -132,17 +144,12 @@ TEST(MissionController, AnEventTheMissionTimesIsSentTheScheduledLeadAheadWithIts
   ControllerSettings s = scheduled_run();
   s.event_lead = 0.4;
   s.scheduled_event_lead = 2.0;
-  MissionController mc(f.mission, f.plan, s);
-  ControllerOutputs out;
-  mc.start(0.0, out);
   // Act: ticks at 22.9 s and 23.05 s.
-  mc.tick(22.9, out);
-  const bool none_before = out.events.empty();
-  mc.tick(23.05, out);
+  const TickedEvents sent = scheduled_events(f, s, 22.9, 23.05);
   // Assert: sent 1.95 s ahead, carrying 25 s (not the tick's time plus a lead).
-  EXPECT_TRUE(none_before);
-  ASSERT_EQ(out.events.size(), 1u);
-  EXPECT_NEAR(out.events[0].time, 25.0, 1e-9);
+  EXPECT_TRUE(sent.none_before);
+  ASSERT_EQ(sent.at.size(), 1u);
+  EXPECT_NEAR(sent.at[0].time, 25.0, 1e-9);
 }
 
 TEST(MissionController, CompletesOnlyWhenEveryDroneLandedWithEveryShotDone) {

@@ -35,13 +35,16 @@ class WireGuard {
   // its topic is not in the table or has another type there.
   void remote_endpoint(const std::string& topic, const std::string& type, const char* kind);
 
-  [[nodiscard]] std::uint64_t undecodable() const;
-  [[nodiscard]] std::uint64_t oversized() const;
+  [[nodiscard]] std::uint64_t undecodable() const { return total(&WireCounts::undecodable); }
+  [[nodiscard]] std::uint64_t oversized() const { return total(&WireCounts::oversized); }
   [[nodiscard]] std::uint64_t foreign_endpoints() const { return foreign_.load(); }
   // One line for the log at shutdown, empty when nothing was dropped.
   [[nodiscard]] std::string summary() const;
 
  private:
+  // One counter summed over the types.
+  [[nodiscard]] std::uint64_t total(std::atomic<std::uint64_t> WireCounts::*counter) const;
+
   const std::map<std::string, std::string> known_;
   mutable std::mutex mutex_;
   std::map<std::string, std::unique_ptr<WireCounts>> by_type_;
