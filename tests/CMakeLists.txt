@@ -7,8 +7,14 @@ target_compile_options(integration_tests PRIVATE ${CF_WARNINGS})
 target_link_libraries(integration_tests PRIVATE GTest::gtest_main cf_test_support cf_components nlohmann_json::nlohmann_json)
 add_dependencies(integration_tests cinefleet)
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30
-                     TEST_FILTER "-*EightConverging*:Missions/PaperMission.*:VisionAgainstGps.*:MultiHost.*:Security.*"
+                     TEST_FILTER "-*EightConverging*:Missions/PaperMission.*:VisionAgainstGps.*:MultiHost.*:Security.*:EveryShotType.*"
                      PROPERTIES LABELS integration TIMEOUT 240)
+# Every shot type is held to the controllers' bar (0.3 m, 1 deg RMS) at 4x real time, where each wall
+# millisecond a control tick waits for the CPU is four of mission time: beside another mission on CI's 2
+# cores, the orbit and flyby were once 43 and 51 deg off at worst (under 2.1 alone, and beside a mission
+# here). Alone; a miss lists the components whose timer ticks came late.
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "EveryShotType.*"
+                     PROPERTIES LABELS integration TIMEOUT 240 RUN_SERIAL TRUE)
 # The paper's missions (regatta renders and searches camera images) and the vision test never run beside
 # each other: two camera pipelines on 2 cores once kept regatta's boats in the central third only 79 %
 # of the time (100 % alone).

@@ -1,6 +1,7 @@
 #include "cf/components/event_loop.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace cf {
 
@@ -56,8 +57,18 @@ void EventLoop::run() {
         auto node = timers_.extract(timers_.begin());
         Timer timer = std::move(node.mapped());
         if (timer.period > 0) {
-          // Keep the phase; when late by more than a period, skip ahead instead of firing a burst.
-          const double next = std::max(due + timer.period, clock_.now());
+          const double now = clock_.now();
+          ++lateness_.periodic_ticks;
+          if (now - due > timer.period) ++lateness_.late_ticks;
+          if (now - due > lateness_.worst) {
+            lateness_.worst = now - due;
+            lateness_.worst_at = now;
+          }
+          // Keep the phase; when late by more than a period, skip the missed slots instead of firing a
+          // burst (or a second tick at once).
+          const double missed = std::floor((now - due) / timer.period);
+          double next = due + timer.period * (std::max(missed, 0.0) + 1.0);
+          if (next <= now) next += timer.period;
           timers_.emplace(next, Timer{timer.id, timer.period, timer.fn});
         }
         lock.unlock();
@@ -70,6 +81,11 @@ void EventLoop::run() {
       cv_.wait(lock);
     }
   }
+}
+
+EventLoop::Lateness EventLoop::lateness() const {
+  std::lock_guard lock(mutex_);
+  return lateness_;
 }
 
 void EventLoop::stop() {

@@ -13,6 +13,26 @@ std::string_view kit_defaults();
 }
 
 namespace cf {
+namespace {
+
+// In wall time too: at K times real time a scheduling delay of d wall seconds is K*d of mission time.
+// Information, not a warning: a few ticks of a 4x run miss a 5 ms slot on any machine, and the worst is
+// usually at start-up, while every participant discovers every other.
+void log_lateness(const EventLoop::Lateness& l, double rate) {
+  if (l.periodic_ticks == 0) return;
+  const double worst_wall_ms = 1000.0 * l.worst / rate;
+  if (l.late_ticks == 0) {
+    spdlog::info("timers: {} periodic ticks, none more than a period late (worst {:.0f} ms wall)", l.periodic_ticks,
+                 worst_wall_ms);
+  } else {
+    spdlog::info(
+        "timers: {} of {} periodic ticks more than a period late (worst {:.3f} s of mission time, {:.0f} ms wall, at "
+        "mission time {:.1f})",
+        l.late_ticks, l.periodic_ticks, l.worst, worst_wall_ms, l.worst_at);
+  }
+}
+
+}  // namespace
 
 ComponentMain::ComponentMain(std::string name, const std::string& description, std::string_view defaults_yaml)
     : name_(std::move(name)), defaults_(defaults_yaml), app_(description, "cinefleet-" + name_) {
@@ -101,12 +121,14 @@ int ComponentMain::run(int argc, char** argv, const Factory& make) {
         (*component)->deactivate();
         if (const auto wire = (*participant)->wire().summary(); !wire.empty())
           spdlog::warn("bad wire input dropped: {}", wire);
+        log_lateness(loop.lateness(), rate_);
         spdlog::info("stopped");
       }
     }
   }
   if (rc != 0) loop.stop();
-  pthread_kill(signal_thread.native_handle(), SIGTERM);
+  // Not a kill: SIGTERM is blocked in every thread, so it only ends the signal thread's sigwait.
+  pthread_kill(signal_thread.native_handle(), SIGTERM);  // NOLINT(bugprone-bad-signal-to-kill-thread)
   signal_thread.join();
   return rc;
 }

@@ -42,6 +42,32 @@ TEST(EventLoop, PeriodicTimerKeepsItsRateAndCanBeCancelled) {
   EXPECT_LE(ticks, 11);
 }
 
+TEST(EventLoop, CountsThePeriodicTicksThatFireMoreThanAPeriodLate) {
+  // Arrange: a 50 ms timer whose third tick blocks the loop for 300 ms.
+  const ScaledClock clock(wall_now_ns(), 1.0);
+  EventLoop loop(clock);
+  int ticks = 0;
+  std::vector<double> fired_at;
+  loop.every(0.05, [&] {
+    fired_at.push_back(clock.now());
+    if (++ticks == 3) std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  });
+  loop.at(0.6, [&] { loop.stop(); });
+  // Act
+  loop.run();
+  // Assert: the fourth tick, due 50 ms after the third began, fired 250 ms late; the loop then skipped
+  // the missed slots (no burst of catch-up ticks, no second tick at once: next at 0.5 s, in phase), so
+  // no other tick missed its slot on an idle machine.
+  const auto l = loop.lateness();
+  EXPECT_EQ(l.periodic_ticks, static_cast<std::uint64_t>(ticks));
+  EXPECT_GE(l.late_ticks, 1u);
+  EXPECT_LE(l.late_ticks, 2u);
+  EXPECT_NEAR(l.worst, 0.25, 0.05);
+  EXPECT_NEAR(l.worst_at, 0.45, 0.05);
+  EXPECT_LE(ticks, 7);  // 0.05 0.10 0.15 (blocks) 0.45 0.50 0.55 [0.60]: 12 at 50 ms, the block cost five
+  for (std::size_t i = 1; i < fired_at.size(); ++i) EXPECT_GT(fired_at[i] - fired_at[i - 1], 0.025) << i;
+}
+
 TEST(EventLoop, PostedTasksRunOnTheLoopThread) {
   const ScaledClock clock(wall_now_ns(), 1.0);
   EventLoop loop(clock);

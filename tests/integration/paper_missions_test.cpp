@@ -99,17 +99,19 @@ TEST_F(EveryShotType, EveryShotIsDoneOnItsIdealReferenceFromItsStart) {
   // And the go-to before each shot turns the camera to the shot's first framing, also after the
   // elevator's straight-down view (the gimbal's lock point): no shot begins looking elsewhere (a camera
   // left locked near the nadir used to start the orbit 68 deg off).
+  // A miss names the components whose control ticks came late, if any did (a starved machine).
   ASSERT_EQ(exit_code_, 0) << output_;
   ASSERT_EQ(report_["shots"].size(), 10u);
+  const std::string late = log_lines_with(dir_->file("logs"), "more than a period late");
   int rail_shots = 0;
   for (const auto& s : report_["shots"]) {
     const std::string id = s["id"];
     EXPECT_EQ(s["status"], "done") << id;
     if (id == "real-st") continue;
     ++rail_shots;
-    EXPECT_LT(s["position_error_rms_settled_m"].get<double>(), 0.3) << id;
-    EXPECT_LT(s["pointing_error_rms_settled_deg"].get<double>(), 1.0) << id;
-    EXPECT_LT(s["pointing_error_max_deg"].get<double>(), 5.0) << id;
+    EXPECT_LT(s["position_error_rms_settled_m"].get<double>(), 0.3) << id << "\n" << late;
+    EXPECT_LT(s["pointing_error_rms_settled_deg"].get<double>(), 1.0) << id << "\n" << late;
+    EXPECT_LT(s["pointing_error_max_deg"].get<double>(), 5.0) << id << "\n" << late;
   }
   EXPECT_EQ(rail_shots, 9);
   // A real ST 40 m away, its GPS device at sigma 1.5 m, 10 Hz, 100 ms late: pointing (against the

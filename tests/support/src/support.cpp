@@ -51,6 +51,7 @@ namespace {
   ::dup2(fd, 2);
   ::close(fd);
   std::vector<char*> args;
+  args.reserve(argv.size() + 1);
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   ::execv(args[0], args.data());
@@ -220,6 +221,21 @@ std::string last_json_line(const std::string& output) {
     if (!line.empty() && line.front() == '{') last = line;
   }
   return last;
+}
+
+std::string log_lines_with(const std::string& logs_dir, const std::string& needle) {
+  std::vector<std::filesystem::path> logs;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(logs_dir, ec)) logs.push_back(e.path());
+  std::sort(logs.begin(), logs.end());
+  std::string found;
+  for (const auto& path : logs) {
+    std::istringstream lines(read_file(path.string()));
+    for (std::string line; std::getline(lines, line);) {
+      if (line.find(needle) != std::string::npos) found += path.filename().string() + ": " + line + "\n";
+    }
+  }
+  return found;
 }
 
 }  // namespace cf::test

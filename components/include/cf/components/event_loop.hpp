@@ -16,6 +16,15 @@ class EventLoop {
  public:
   using Task = std::function<void()>;
   using TimerId = std::uint64_t;
+  // How the periodic timers kept up. A tick that fires more than its period after it was due missed a
+  // slot: its process did not get the CPU (or a task on the loop ran too long), and a control loop
+  // measured then measures the machine, not the controller.
+  struct Lateness {
+    std::uint64_t periodic_ticks = 0;
+    std::uint64_t late_ticks = 0;  // fired more than one period after they were due
+    double worst = 0.0;            // mission seconds, the latest any periodic tick fired ...
+    double worst_at = 0.0;         // ... at this mission time
+  };
 
   explicit EventLoop(const Clock& clock) : clock_(clock) {}
 
@@ -31,6 +40,7 @@ class EventLoop {
   void stop();  // thread-safe
   [[nodiscard]] const Clock& clock() const { return clock_; }
   [[nodiscard]] double now() const { return clock_.now(); }
+  [[nodiscard]] Lateness lateness() const;  // thread-safe
 
  private:
   struct Timer {
@@ -39,12 +49,13 @@ class EventLoop {
     Task fn;
   };
   const Clock& clock_;
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::condition_variable cv_;
   std::vector<Task> tasks_;
   std::multimap<double, Timer> timers_;
   TimerId next_id_ = 1;
   bool stopped_ = false;
+  Lateness lateness_;
 };
 
 }  // namespace cf

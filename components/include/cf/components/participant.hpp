@@ -100,7 +100,7 @@ class Participant {
     static constexpr std::size_t max_bytes = MAX_BYTES; \
   };
 // Statuses, commands and telemetry: a few hundred bytes; 64 KiB leaves room for long texts and lists.
-#define CF_BIND_MSG(T) CF_BIND_MSG_SIZED(T, 64 * 1024)
+#define CF_BIND_MSG(T) CF_BIND_MSG_SIZED(T, std::size_t{64} * 1024)
 
 }  // namespace cf
 
@@ -115,7 +115,7 @@ class Participant {
 #include "cinefleet/msg/visionPubSubTypes.h"
 
 namespace cf {
-CF_BIND_MSG_SIZED(Plan, 256 * 1024)  // ~1 kB an action: 200 actions with long rails
+CF_BIND_MSG_SIZED(Plan, std::size_t{256} * 1024)  // ~1 kB an action: 200 actions with long rails
 CF_BIND_MSG(Event)
 CF_BIND_MSG(EventRequest)
 CF_BIND_MSG(DroneState)
@@ -134,6 +134,6 @@ CF_BIND_MSG(ExecutorCommand)
 CF_BIND_MSG(ExecutorStatus)
 CF_BIND_MSG(GimbalCommand)
 CF_BIND_MSG(GimbalState)
-CF_BIND_MSG_SIZED(CameraImage, 8 * 1024 * 1024)  // a JPEG frame
+CF_BIND_MSG_SIZED(CameraImage, std::size_t{8} * 1024 * 1024)  // a JPEG frame
 CF_BIND_MSG(ImageDetections)
 }  // namespace cf

@@ -63,6 +63,9 @@ std::string source(const std::string& rel);  // path in the source tree
 std::string read_file(const std::string& path);
 // The last line of `output` that is a JSON object: a test tool's result among its log lines.
 std::string last_json_line(const std::string& output);
+// Every line holding `needle` in the component logs of a run's `logs` directory, each after its file's
+// name: why a run went wrong, for a failure message.
+std::string log_lines_with(const std::string& logs_dir, const std::string& needle);
 
 // One row of the simulator's truth_drones.csv or truth_targets.csv: time, id and horizontal position.
 struct TruthRow {
