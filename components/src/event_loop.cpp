@@ -66,9 +66,8 @@ void EventLoop::run() {
           }
           // Keep the phase; when late by more than a period, skip the missed slots instead of firing a
           // burst (or a second tick at once).
-          const double missed = std::floor((now - due) / timer.period);
-          double next = due + timer.period * (std::max(missed, 0.0) + 1.0);
-          if (next <= now) next += timer.period;
+          double next = due + timer.period * (std::floor((now - due) / timer.period) + 1.0);
+          if (next <= now) next += timer.period;  // floor's rounding at an exact multiple
           timers_.emplace(next, Timer{timer.id, timer.period, timer.fn});
         }
         lock.unlock();

@@ -109,9 +109,10 @@ TEST_F(EveryShotType, EveryShotIsDoneOnItsIdealReferenceFromItsStart) {
     EXPECT_EQ(s["status"], "done") << id;
     if (id == "real-st") continue;
     ++rail_shots;
-    EXPECT_LT(s["position_error_rms_settled_m"].get<double>(), 0.3) << id << "\n" << late;
-    EXPECT_LT(s["pointing_error_rms_settled_deg"].get<double>(), 1.0) << id << "\n" << late;
-    EXPECT_LT(s["pointing_error_max_deg"].get<double>(), 5.0) << id << "\n" << late;
+    const std::string why = id + "\n" + late;
+    EXPECT_LT(s["position_error_rms_settled_m"].get<double>(), 0.3) << why;
+    EXPECT_LT(s["pointing_error_rms_settled_deg"].get<double>(), 1.0) << why;
+    EXPECT_LT(s["pointing_error_max_deg"].get<double>(), 5.0) << why;
   }
   EXPECT_EQ(rail_shots, 9);
   // A real ST 40 m away, its GPS device at sigma 1.5 m, 10 Hz, 100 ms late: pointing (against the
