@@ -63,6 +63,11 @@ add_dependencies(integration_tests cinefleet-cyclone-peer)
 add_executable(cinefleet-security-bench bench/security_latency_bench.cpp)
 target_compile_options(cinefleet-security-bench PRIVATE ${CF_WARNINGS})
 target_link_libraries(cinefleet-security-bench PRIVATE cf_components CLI11::CLI11)
+# The director's abort: request to emergency on an idle and a loaded machine (docs/benchmarks.md), by hand.
+add_executable(cinefleet-alarm-bench bench/alarm_latency_bench.cpp)
+target_compile_options(cinefleet-alarm-bench PRIVATE ${CF_WARNINGS})
+target_link_libraries(cinefleet-alarm-bench PRIVATE cf_test_support CLI11::CLI11)
+add_dependencies(cinefleet-alarm-bench cinefleet)
 
 # Benchmarks: built with the tests, run by hand (docs/benchmarks.md), never timed in ctest.
 find_package(benchmark QUIET)

@@ -75,6 +75,29 @@
       </qos>
     </data_reader>
 
+    <!-- The director's orders (cinefleet alarm): every one must arrive, also at a reader that matches
+         only after it was written. A fresh `cinefleet alarm` writes once, at once; transient local, its
+         writer hands the order to each reader the moment that reader matches (a volatile reader that
+         had not yet matched the writer on its own side lost it: fastdds-notes). The history lives as
+         long as the writer, so nothing is replayed once the command has ended. -->
+    <data_writer profile_name="order">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+        <resourceLimitsQos><max_samples>2048</max_samples><max_instances>128</max_instances><max_samples_per_instance>16</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>200000000</nanosec></heartbeatPeriod></times>
+    </data_writer>
+    <data_reader profile_name="order">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+        <resourceLimitsQos><max_samples>2048</max_samples><max_instances>128</max_instances><max_samples_per_instance>16</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+    </data_reader>
+
     <!-- Periodic telemetry that crosses the link: only the newest sample matters. -->
     <data_writer profile_name="telemetry">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>

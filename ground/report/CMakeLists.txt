@@ -5,3 +5,7 @@ target_link_libraries(cf_report PUBLIC cf_common nlohmann_json::nlohmann_json PR
 
 cf_add_test(report_tests tests/report_test.cpp)
 target_link_libraries(report_tests PRIVATE cf_report)
+
+add_executable(cinefleet-report src/main.cpp)
+target_compile_options(cinefleet-report PRIVATE ${CF_WARNINGS})
+target_link_libraries(cinefleet-report PRIVATE cf_report CLI11::CLI11)

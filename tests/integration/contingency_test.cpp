@@ -23,16 +23,12 @@ constexpr double kSpeed = 8.0;
 // "tower" runs from GO (t=55 s, 20 s after drone1 is planned to be over the tower: slack for a loaded
 // machine, where the processes come up late on the mission clock) to t=80 s; faults strike at t=65 s.
 constexpr double kFaultAt = 65.0;
-
-// The fault test mission with drone1's fault replaced (empty: none).
-std::string mission_with_fault(const std::string& fault) {
-  std::string text = read_file(source("tests/missions/contingency_battery.yaml"));
-  const std::string battery = "sim: {faults: [{at: 65, battery: 0.10}]}";
-  const auto at = text.find(battery);
-  if (at == std::string::npos) return {};
-  text.replace(at, battery.size(), fault.empty() ? "sim: {}" : "sim: {faults: [" + fault + "]}");
-  return text;
-}
+constexpr double kGo = 55.0, kTowerDuration = 25.0;
+// The director's abort, request to the drone's emergency, in wall seconds: the benchmark's p99 is under
+// a second on a loaded machine (docs/benchmarks.md). Here a second mission may share the 2 cores, at 8x,
+// which starves a new process for up to 2 s at times (the alarm's --trace shows it before the command's
+// first line); the bound leaves that, and "tower" still has 3 wall s to run at the request.
+constexpr double kAlarmBound = 2.0;
 
 ProcessResult run(const std::string& mission, const TempDir& dir, int domain,
                   const std::vector<std::string>& extra = {}) {
@@ -136,7 +132,7 @@ TEST(Contingency, BatteryDropMidShotLandsAtTheNearestSiteRoundTheZoneAndTheOther
 TEST(Contingency, GpsLossLandsWhereTheDroneIsAndTheOtherDroneTakesItsShot) {
   TempDir dir;
   const std::string mission = dir.file("gps_loss.yaml");
-  write_file(mission, mission_with_fault("{at: 65, gps_loss: 1000}"));
+  write_file(mission, contingency_mission_with_fault("{at: 65, gps_loss: 1000}"));
   const auto r = run(mission, dir, unique_domain_id());
   ASSERT_NE(r.exit_code, -1) << r.output;
   const json report = json::parse(read_file(dir.file("out/report.json")));
@@ -161,7 +157,7 @@ struct BackgroundRun {
   std::thread runner;
   explicit BackgroundRun(std::vector<std::string> extra = {}) {
     const std::string mission = dir.file("no_fault.yaml");
-    write_file(mission, mission_with_fault(""));
+    write_file(mission, contingency_mission_with_fault(""));
     runner = std::thread([this, mission, extra] { result = run(mission, dir, domain, extra); });
   }
   ~BackgroundRun() {
@@ -220,29 +216,51 @@ TEST(Contingency, ADroneStackKilledMidShotIsNoticedWithinTwoSecondsAndItsShotRep
   EXPECT_NE(report["message"].get<std::string>().find("drone1 lost"), std::string::npos) << report["message"];
 }
 
-TEST(Contingency, TheDirectorsAlarmLandsTheDroneItNamesAndItsShotIsReplanned) {
+TEST(Contingency, TheDirectorsAlarmReachesTheDroneMidShotWithinASecondLandsItAndItsShotIsReplanned) {
   // Arrange
   BackgroundRun r;
-  // Act: at mission time 60 s, in the middle of "tower", the director lands drone1.
+  // Act: one second of mission time into "tower" (GO at 55 s; 25 s of shot, 3 wall s at 8x, are left),
+  // the director lands drone1.
   ProcessResult alarm;
-  const bool reached = at_mission_time(r.domain, kFaultAt - 5.0, [&](const std::vector<ProcessInfo>&, double) {
+  double requested_at = -1.0;
+  const bool reached = at_mission_time(r.domain, kGo + 1.0, [&](const std::vector<ProcessInfo>&, double t) {
+    requested_at = t;
     alarm = run_process({bin("cinefleet"), "alarm", "drone1", "--message", "director's abort", "--timeout", "10",
                          "--domain", std::to_string(r.domain)},
                         std::chrono::seconds(20));
   });
   const json report = r.finish();
-  // Assert: the CLI had drone1's confirmation; drone1 landed on the bank (closest reachable); drone2 filmed
-  // "finish".
+  // Assert: the command saw drone1 in emergency within the bound, in wall time from its request ...
   ASSERT_TRUE(reached) << r.result.output;
   EXPECT_EQ(alarm.exit_code, 0) << alarm.output;
   EXPECT_NE(alarm.output.find("alarm sent: drone1 in emergency, landing"), std::string::npos) << alarm.output;
-  const json* sent = report_contingency(report, "drone1", "ground-alarm");
-  ASSERT_NE(sent, nullptr) << report["contingencies"].dump(1);
+  const double latency = alarm_latency(alarm.output, "drone1");
+  EXPECT_GT(latency, 0.0) << alarm.output;
+  EXPECT_LT(latency, kAlarmBound) << alarm.output;
+  // ... drone1 took it (its own clock) within the bound of the request, while "tower" was still running,
+  // and reported the shot interrupted by it ...
   const json* taken = report_contingency(report, "drone1", "operator");
   ASSERT_NE(taken, nullptr) << report["contingencies"].dump(1);
   EXPECT_EQ((*taken)["message"].get<std::string>().rfind("alarm from the ground: director's abort: flying", 0), 0u)
       << (*taken)["message"];
-  expect_the_fleet_recovered(report, (*taken)["time"].get<double>());
+  const double taken_at = (*taken)["time"];
+  EXPECT_LT((taken_at - requested_at) / kSpeed, kAlarmBound) << "requested at t=" << requested_at;
+  const json* tower = find(report["shots"], "id", "tower");
+  ASSERT_NE(tower, nullptr);
+  ASSERT_TRUE((*tower)["start"].is_number()) << tower->dump(1);
+  const double tower_start = (*tower)["start"], tower_planned_end = tower_start + kTowerDuration;
+  std::cout << "requested at t=" << requested_at << " s; the command saw drone1 in emergency " << latency
+            << " s (wall) later; drone1 took it at t=" << taken_at << " s, " << (tower_planned_end - taken_at) / kSpeed
+            << " s (wall) before tower would have ended (t=" << tower_planned_end << ")\n";
+  EXPECT_GE(taken_at, tower_start);
+  EXPECT_LT(taken_at, tower_planned_end);
+  EXPECT_EQ((*tower)["reason"].get<std::string>().rfind("interrupted: alarm from the ground: director's abort", 0), 0u)
+      << tower->dump(1);
+  // ... the controller logged the order, drone1 landed on the bank (closest reachable), drone2 filmed
+  // "finish".
+  ASSERT_NE(report_contingency(report, "drone1", "ground-alarm"), nullptr) << report["contingencies"].dump(1) << "\n"
+                                                                           << alarm.output;
+  expect_the_fleet_recovered(report, taken_at);
   const auto& end = (*find(report["drones"], "id", "drone1"))["end_position"];
   EXPECT_LT(std::hypot(end[0].get<double>() - 60.0, end[1].get<double>() + 55.0), 2.0) << end.dump();
 }

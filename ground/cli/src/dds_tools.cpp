@@ -10,6 +10,7 @@
 #include <set>
 #include <thread>
 
+#include "cli_participant.hpp"
 #include "cf/components/convert.hpp"
 #include "cf/components/endpoints.hpp"
 #include "dds_json.hpp"
@@ -20,35 +21,6 @@ namespace {
 
 namespace dds = eprosima::fastdds::dds;
 namespace rtps = eprosima::fastrtps::rtps;
-
-Result<std::unique_ptr<Participant>> make_participant(const DdsOptions& o, const std::string& name,
-                                                      dds::DomainParticipantListener* listener = nullptr) {
-  Participant::Options po;
-  po.domain = o.domain;
-  po.name = name;
-  po.profiles_file = o.profiles_file;
-  po.initial_peers = o.initial_peers;
-  po.discovery_servers = o.discovery_servers;
-  po.security_dir = o.security_dir;
-  po.security_identity = o.security_identity;
-  po.listener = listener;
-  return Participant::create(po);
-}
-
-const char* mission_state_name(int s) {
-  static const char* names[] = {"loading", "planned", "running", "completed", "failed"};
-  return s >= 0 && s < 5 ? names[s] : "?";
-}
-
-const char* scheduler_state_name(int s) {
-  static const char* names[] = {"idle", "running", "completed", "rejected", "emergency"};
-  return s >= 0 && s < 5 ? names[s] : "?";
-}
-
-const char* flight_state_name(int s) {
-  static const char* names[] = {"landed-disarmed", "landed-armed", "taking-off", "flying-auto", "landing", "emergency"};
-  return s >= 0 && s < 6 ? names[s] : "?";
-}
 
 class Discovery final : public dds::DomainParticipantListener {
  public:
@@ -163,6 +135,7 @@ int event_command(const DdsOptions& o, const std::string& event_id, double timeo
     std::cerr << "cinefleet event: " << p.error().message << "\n";
     return 1;
   }
+  const auto prompt = prompt_discovery(o, "cinefleet-event");
   const ScaledClock clock(wall_now_ns(), 1.0);
   EventLoop loop(clock);
   std::optional<msg::Event> raised;
@@ -173,9 +146,12 @@ int event_command(const DdsOptions& o, const std::string& event_id, double timeo
     }
   });
   Writer<msg::EventRequest> requests(**p, topics::event_request);
-  bool sent = false;
+  // A request is volatile (the event detector's must not be replayed to a controller that restarts), and
+  // a reader that matched this writer only on the writer's side yet loses it: again every half second
+  // until the event comes (the controller raises an event once; a copy is only logged).
+  double sent_at = -1.0;
   loop.every(0.05, [&] {
-    if (!sent && requests.matched() > 0) {
+    if ((sent_at < 0.0 || clock.now() - sent_at >= 0.5) && requests.matched() > 0) {
       msg::EventRequest r;
       r.event_id(event_id);
       r.requester("cinefleet-cli");
@@ -183,7 +159,7 @@ int event_command(const DdsOptions& o, const std::string& event_id, double timeo
       r.time(clock.now());
       r.stamp(clock.now());
       requests.write(r);
-      sent = true;
+      sent_at = clock.now();
     }
   });
   loop.at(timeout, [&] { loop.stop(); });
@@ -195,69 +171,6 @@ int event_command(const DdsOptions& o, const std::string& event_id, double timeo
   }
   std::cout << "event " << event_id << " raised at mission time " << std::fixed << std::setprecision(3)
             << raised->time() << " s\n";
-  return 0;
-}
-
-int alarm_command(const DdsOptions& o, const std::string& drone, const std::string& message, double timeout) {
-  auto p = make_participant(o, "cinefleet-alarm");
-  if (!p) {
-    std::cerr << "cinefleet alarm: " << p.error().message << "\n";
-    return 1;
-  }
-  const ScaledClock clock(wall_now_ns(), 1.0);
-  EventLoop loop(clock);
-  std::map<std::string, msg::SchedulerState> schedulers;  // every drone heard of, and its state
-  Reader<msg::SchedulerStatus> status_in(**p, topics::scheduler_status.on_any_vehicle(), loop,
-                                         [&](const msg::SchedulerStatus& s) { schedulers[s.drone_id()] = s.state(); });
-  bool controller = false;  // a mission controller is up: it reads the alarm too (for the log)
-  Reader<msg::MissionStatus> mission_in(**p, topics::mission_status, loop,
-                                        [&](const msg::MissionStatus&) { controller = true; });
-  Writer<msg::Alarm> alarms(**p, topics::ground_alarm);
-  bool sent = false;
-  double sent_at = 0.0;
-  auto concerned = [&](const std::string& id) { return drone.empty() || id == drone; };
-  auto all_confirmed = [&] {
-    std::size_t n = 0;
-    for (const auto& [id, state] : schedulers) {
-      if (!concerned(id)) continue;
-      if (state != msg::SCHEDULER_EMERGENCY) return false;
-      ++n;
-    }
-    return n > 0;
-  };
-  loop.every(0.05, [&] {
-    // The alarm topic keeps no history: send once every scheduler heard of, and the mission controller if
-    // there is one, can read it.
-    // The schedulers' statuses may come before the controller's: a controller not seen yet gets until 2 s
-    // (its status is durable and comes at 1 Hz), or the alarm would go out before its reader matched.
-    const auto matched = static_cast<std::size_t>(std::max(0, alarms.matched()));
-    const std::size_t readers = schedulers.size() + (controller ? 1 : 0);
-    const bool controller_known = controller || clock.now() > 2.0;
-    // Unconfirmed after a second: again (a reader matched on one side only may miss a volatile sample;
-    // a scheduler already in emergency ignores the copy).
-    const bool due = !sent || clock.now() - sent_at > 1.0;
-    if (due && !all_confirmed() && !schedulers.empty() && matched >= readers && controller_known && clock.now() > 0.5) {
-      alarms.write(convert::to_msg(AlarmReport{kGroundSource, AlarmKind::Operator, drone, message, clock.now()}));
-      sent = true;
-      sent_at = clock.now();
-    }
-    if (sent && all_confirmed()) loop.stop();
-  });
-  loop.at(timeout, [&] { loop.stop(); });
-  loop.run();
-  const std::string who = drone.empty() ? "every drone" : drone;
-  if (!drone.empty() && schedulers.count(drone) == 0) {
-    std::cerr << "cinefleet alarm: no drone " << drone << " on domain " << o.domain << "\n";
-    return 1;
-  }
-  if (!sent || !all_confirmed()) {
-    std::cerr << "cinefleet alarm: " << who << " did not confirm the emergency within " << timeout << " s ("
-              << (sent ? "sent" : "not sent") << "; " << schedulers.size() << " schedulers heard of, "
-              << alarms.matched() << " alarm readers matched, mission controller " << (controller ? "seen" : "not seen")
-              << ")\n";
-    return 1;
-  }
-  std::cout << "alarm sent: " << who << " in emergency, landing\n";
   return 0;
 }
 

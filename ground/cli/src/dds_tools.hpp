@@ -27,8 +27,9 @@ int topics_command(const DdsOptions& o, double seconds);
 int echo_command(const DdsOptions& o, const std::string& topic, const std::string& drone, int count, double seconds);
 int event_command(const DdsOptions& o, const std::string& event_id, double timeout);
 // Sends the ground's alarm to `drone` (empty: all) and waits until its scheduler (every one) reports the
-// emergency.
-int alarm_command(const DdsOptions& o, const std::string& drone, const std::string& message, double timeout);
+// emergency; `trace`: a timeline of discovery and statuses on stderr.
+int alarm_command(const DdsOptions& o, const std::string& drone, const std::string& message, double timeout,
+                  bool trace);
 int status_command(const DdsOptions& o, double seconds);
 
 // Follows a run's mission status (used by `run`).

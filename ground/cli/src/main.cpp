@@ -8,7 +8,6 @@
 
 #include "cf/common/mission_loader.hpp"
 #include "cf/components/security_documents.hpp"
-#include "cf/report/report.hpp"
 #include "dds_tools.hpp"
 #include "import_command.hpp"
 #include "run_command.hpp"
@@ -110,6 +109,8 @@ int main(int argc, char** argv) {
   alarm->add_option("drone", alarm_drone, "drone id (empty: every drone)");
   alarm->add_option("--message", alarm_message, "why, for the drones' log and the report");
   alarm->add_option("--timeout", alarm_timeout, "seconds to wait for the drones to confirm")->default_val(5.0);
+  bool alarm_trace = false;
+  alarm->add_flag("--trace", alarm_trace, "print when each participant, alarm reader and status was seen");
   add_dds(alarm);
   auto* status = app.add_subcommand("status", "show the mission and every drone");
   double status_seconds = 1.5;
@@ -199,23 +200,16 @@ int main(int argc, char** argv) {
     return cf::cli::run_command(ro);
   }
   if (event->parsed()) return cf::cli::event_command(dds, event_id, event_timeout);
-  if (alarm->parsed()) return cf::cli::alarm_command(dds, alarm_drone, alarm_message, alarm_timeout);
+  if (alarm->parsed()) return cf::cli::alarm_command(dds, alarm_drone, alarm_message, alarm_timeout, alarm_trace);
   if (status->parsed()) return cf::cli::status_command(dds, status_seconds);
   if (topics->parsed()) return cf::cli::topics_command(dds, topics_seconds);
   if (echo->parsed()) return cf::cli::echo_command(dds, echo_topic, echo_drone, echo_count, echo_seconds);
   if (report->parsed()) {
-    const auto load = cf::load_mission_file(report_mission);
-    if (!load.mission) {
-      for (const auto& d : load.diagnostics) std::cerr << d.str() << "\n";
-      return 1;
-    }
-    auto r = cf::report::write_report(*load.mission, report_dir, cf::report::RunInfo{});
-    if (!r) {
-      std::cerr << "cinefleet report: " << r.error().message << "\n";
-      return 1;
-    }
-    std::cout << report_dir << "/report.json\n" << report_dir << "/report.png\n";
-    return 0;
+    const std::string exe = bin_dir(argv[0]) + "/cinefleet-report";
+    std::vector<char*> c_args{const_cast<char*>(exe.c_str()), report_mission.data(), report_dir.data(), nullptr};
+    ::execv(c_args[0], c_args.data());
+    std::cerr << "cinefleet report: cannot start " << exe << "\n";
+    return 1;
   }
   return 0;
 }

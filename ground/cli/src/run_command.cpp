@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/file.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -19,7 +20,6 @@
 #include "cf/common/clock.hpp"
 #include "cf/common/mission_loader.hpp"
 #include "cf/common/mission_xml_import.hpp"
-#include "cf/report/report.hpp"
 #include "dds_tools.hpp"
 #include "host_layout.hpp"
 #include "process_group.hpp"
@@ -47,6 +47,45 @@ std::string tail(const std::string& file, std::size_t lines) {
   std::string out;
   for (std::size_t i = all.size() > lines ? all.size() - lines : 0; i < all.size(); ++i) out += "    " + all[i] + "\n";
   return out;
+}
+
+struct RunFigures {
+  double wall_seconds = 0.0;
+  double mission_seconds = 0.0;
+  std::string final_state;
+  int domain = -1;
+};
+
+// Runs cinefleet-report on the run's folder (its list of files goes unprinted: the run says where the
+// report is); its exit code, 127 when it cannot be started.
+int write_report(const RunOptions& o, const std::string& mission_file, const std::string& out, const RunFigures& f) {
+  std::vector<std::string> argv{o.bin_dir + "/cinefleet-report",
+                                mission_file,
+                                out,
+                                "--speed",
+                                std::to_string(o.speed),
+                                "--wall-seconds",
+                                std::to_string(f.wall_seconds),
+                                "--mission-seconds",
+                                std::to_string(f.mission_seconds),
+                                "--final-state",
+                                f.final_state,
+                                "--domain",
+                                std::to_string(f.domain)};
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (null >= 0) ::dup2(null, 1);
+    std::vector<char*> args;
+    args.reserve(argv.size() + 1);
+    for (auto& a : argv) args.push_back(a.data());
+    args.push_back(nullptr);
+    ::execv(args[0], args.data());
+    std::_Exit(127);
+  }
+  int status = 0;
+  if (pid < 0 || ::waitpid(pid, &status, 0) != pid) return 127;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 }  // namespace
@@ -228,10 +267,9 @@ int run_command(const RunOptions& o) {
   }
 
   // 4. The report, from the mission, the mission log and the simulators' ground truth.
-  report::RunInfo info{o.speed, wall, mission_time, final_state, domain};
-  auto rep = report::write_report(mission, out, info);
-  if (!rep) {
-    std::cerr << "cinefleet run: report failed: " << rep.error().message << "\n";
+  if (const int code = write_report(o, mission_abs, out, RunFigures{wall, mission_time, final_state, domain});
+      code != 0) {
+    std::cerr << "cinefleet run: report failed (cinefleet-report ended with code " << code << ")\n";
     return 1;
   }
   std::cout << "cinefleet run: mission " << final_state << (final_message.empty() ? "" : " (" + final_message + ")")

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 namespace cf::test {
@@ -169,17 +170,32 @@ std::vector<TruthRow> truth_rows(const std::string& csv_text) {
   return out;
 }
 
+namespace {
+// A /proc file's text, empty if the process has gone meanwhile (libstdc++'s streams throw on the read
+// error a vanished process's file gives).
+std::string proc_file(const std::filesystem::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) return {};
+  std::string text;
+  std::array<char, 4096> buf{};
+  ssize_t n;
+  while ((n = ::read(fd, buf.data(), buf.size())) > 0) text.append(buf.data(), static_cast<std::size_t>(n));
+  ::close(fd);
+  return text;
+}
+}  // namespace
+
 std::vector<ProcessInfo> processes_with(const std::map<std::string, std::string>& flags) {
   std::vector<ProcessInfo> out;
-  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc", ec)) {
     const std::string name = entry.path().filename().string();
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::ifstream in(entry.path() / "cmdline");
     ProcessInfo p;
     p.pid = std::stoi(name);
-    for (std::string arg; std::getline(in, arg, '\0');) p.argv.push_back(arg);
-    std::ifstream stat(entry.path() / "stat");
-    const std::string line((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+    std::istringstream cmdline(proc_file(entry.path() / "cmdline"));
+    for (std::string arg; std::getline(cmdline, arg, '\0');) p.argv.push_back(arg);
+    const std::string line = proc_file(entry.path() / "stat");
     const auto after_name = line.rfind(')');  // the name may hold spaces and parentheses
     if (after_name != std::string::npos) {
       std::istringstream fields(line.substr(after_name + 1));
@@ -212,6 +228,29 @@ bool reach_mission_time(int domain, double t, std::chrono::seconds timeout) {
         return !any.empty() && mission_time_of(any.front()) >= t;
       },
       timeout);
+}
+
+std::string contingency_mission_with_fault(const std::string& fault) {
+  std::string text = read_file(source("tests/missions/contingency_battery.yaml"));
+  const std::string battery = "sim: {faults: [{at: 65, battery: 0.10}]}";
+  const auto at = text.find(battery);
+  if (at == std::string::npos) return {};
+  text.replace(at, battery.size(), fault.empty() ? "sim: {}" : "sim: {faults: [" + fault + "]}");
+  return text;
+}
+
+double alarm_latency(const std::string& alarm_output, const std::string& drone) {
+  const std::string prefix = drone + " in emergency ";
+  std::istringstream lines(alarm_output);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind(prefix, 0) != 0 || line.find(" s after the request") == std::string::npos) continue;
+    try {
+      return std::stod(line.substr(prefix.size()));
+    } catch (const std::exception&) {
+      return -1.0;
+    }
+  }
+  return -1.0;
 }
 
 std::string last_json_line(const std::string& output) {

@@ -33,5 +33,9 @@ class ScaledClock final : public Clock {
 };
 
 std::int64_t wall_now_ns();
+// Wall time (ns since the Unix epoch) at which this process was started (exec'd), from the kernel's
+// record (10 ms ticks): a command's latency counted from the request, its own loading included. The
+// current time if the kernel does not say.
+std::int64_t process_start_wall_ns();
 
 }  // namespace cf

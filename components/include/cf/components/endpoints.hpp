@@ -15,8 +15,10 @@
 #include <functional>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "cf/common/log.hpp"
 #include "cf/components/event_loop.hpp"
@@ -81,12 +83,28 @@ class Writer final : public eprosima::fastdds::dds::DataWriterListener {
     return ok;
   }
   [[nodiscard]] int matched() const { return matched_.load(); }
+  // Every reader matched now has acknowledged every sample written (reliable profiles), waiting up to
+  // `seconds` for it.
+  [[nodiscard]] bool acknowledged(double seconds = 0.0) const {
+    if (writer_ == nullptr) return false;
+    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(seconds)) == ReturnCode_t::RETCODE_OK;
+  }
   [[nodiscard]] std::uint64_t written() const { return written_; }
   [[nodiscard]] const std::string& topic_name() const { return name_; }
+
+  // The readers matched now (a GUID's prefix names the reader's participant).
+  [[nodiscard]] std::vector<eprosima::fastrtps::rtps::GUID_t> matched_readers() const {
+    const std::lock_guard<std::mutex> lock(readers_mutex_);
+    return {readers_.begin(), readers_.end()};
+  }
 
   void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
                               const eprosima::fastdds::dds::PublicationMatchedStatus& info) override {
     matched_ = info.current_count;
+    const auto reader = eprosima::fastrtps::rtps::iHandle2GUID(info.last_subscription_handle);
+    const std::lock_guard<std::mutex> lock(readers_mutex_);
+    if (info.current_count_change > 0) readers_.insert(reader);
+    if (info.current_count_change < 0) readers_.erase(reader);
   }
 
  private:
@@ -96,6 +114,8 @@ class Writer final : public eprosima::fastdds::dds::DataWriterListener {
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   std::atomic<int> matched_{0};
+  mutable std::mutex readers_mutex_;
+  std::set<eprosima::fastrtps::rtps::GUID_t> readers_;
   std::uint64_t written_ = 0;
   std::uint64_t failed_ = 0;
 };

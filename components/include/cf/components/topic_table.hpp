@@ -73,6 +73,7 @@ struct TopicBinding {
 namespace qos {
 inline constexpr std::string_view kMissionState = "mission_state";
 inline constexpr std::string_view kCommand = "command";
+inline constexpr std::string_view kOrder = "order";  // the director's: kept for readers that match late
 inline constexpr std::string_view kTelemetry = "telemetry";
 inline constexpr std::string_view kOnboardStream = "onboard_stream";
 inline constexpr std::string_view kImageStream = "image_stream";
@@ -98,7 +99,7 @@ inline constexpr TopicSpec<msg::MissionStatus> mission_status{"cinefleet/mission
                                                               "state of the mission"};
 inline constexpr TopicSpec<msg::Alarm> alarm{"cinefleet/alarm", qos::kCommand, "a drone's contingencies",
                                              TopicScope::Vehicle};
-inline constexpr TopicSpec<msg::Alarm> ground_alarm{"cinefleet/ground_alarm", qos::kCommand,
+inline constexpr TopicSpec<msg::Alarm> ground_alarm{"cinefleet/ground_alarm", qos::kOrder,
                                                     "the director's orders to land (source ground)"};
 inline constexpr TopicSpec<msg::TargetMeasurement> target_measurement{"cinefleet/target_measurement", qos::kTelemetry,
                                                                       "GPS fixes from target devices"};

@@ -61,6 +61,12 @@ bool wait_until(const std::function<bool()>& condition, std::chrono::millisecond
 std::string bin(const std::string& name);    // path of build/bin/NAME
 std::string source(const std::string& rel);  // path in the source tree
 std::string read_file(const std::string& path);
+// tests/missions/contingency_battery.yaml (drone1's shot "tower" from GO at t=55 to 80) with drone1's
+// battery fault replaced by `fault` (a YAML item, "{at: 65, gps_loss: 1000}"; empty: no fault).
+std::string contingency_mission_with_fault(const std::string& fault);
+// The seconds from the request to `drone`'s emergency that `cinefleet alarm` printed ("drone1 in emergency
+// 0.21 s after the request"), or a negative number when it printed none.
+double alarm_latency(const std::string& alarm_output, const std::string& drone);
 // The last line of `output` that is a JSON object: a test tool's result among its log lines.
 std::string last_json_line(const std::string& output);
 // Every line holding `needle` in the component logs of a run's `logs` directory, each after its file's
