@@ -90,23 +90,27 @@ int alarm_command(const DdsOptions& o, const std::string& drone, const std::stri
   discovery.say("participant created, alarm written");
   const auto prompt = prompt_discovery(o, "cinefleet-alarm");
   discovery.say("second participant created (it prompts every participant to announce itself again)");
-  // Once the drones confirmed, the command stays until the mission controller (if there is one) has
-  // acknowledged the order too, for the mission's log, but no longer than `linger` seconds: the history
-  // goes with this process.
+  // Once the drones confirmed (each printed as it does), the command stays until the mission controller
+  // has acknowledged the order too, for the mission's log, but no longer than `linger` seconds: the
+  // history goes with this process. The controller's status may come after the drones' (or never: no
+  // ground station on this domain), so the linger is waited for it as well.
   bool controller = false;
   double confirmed_at = -1.0;
   constexpr double linger = 2.0;
   bool controller_has_it = false;
+  std::size_t printed = 0;
   int matched = 0;
   const auto check = [&] {
     if (alarms.matched() != matched) {
       matched = alarms.matched();
       discovery.say(std::to_string(matched) + " alarm readers matched");
     }
+    for (; printed < confirmation.confirmed().size(); ++printed)
+      std::cout << AlarmConfirmation::describe(confirmation.confirmed()[printed]) << std::endl;
     if (!confirmation.done(clock.now())) return;
     if (confirmed_at < 0.0) confirmed_at = clock.now();
     controller_has_it = controller && discovery.controller_among(alarms.matched_readers()) && alarms.acknowledged();
-    if (!controller || controller_has_it || clock.now() - confirmed_at > linger) loop.stop();
+    if (controller_has_it || clock.now() - confirmed_at > linger) loop.stop();
   };
   Reader<msg::SchedulerStatus> status_in(
       **p, topics::scheduler_status.on_any_vehicle(), loop, [&](const msg::SchedulerStatus& s) {
@@ -126,7 +130,7 @@ int alarm_command(const DdsOptions& o, const std::string& drone, const std::stri
   loop.every(0.05, check);  // the fleet known after a settling time without a controller; the linger
   loop.at(timeout, [&] { loop.stop(); });
   loop.run();
-  for (const auto& c : confirmation.confirmed()) std::cout << AlarmConfirmation::describe(c) << "\n";
+  check();  // the confirmations that came with the last status
   const std::string who = drone.empty() ? "every drone" : drone;
   if (!drone.empty() && !confirmation.heard(drone)) {
     std::cerr << "cinefleet alarm: no scheduler of " << drone << " heard on domain " << o.domain << " within "
@@ -144,9 +148,12 @@ int alarm_command(const DdsOptions& o, const std::string& drone, const std::stri
               << timeout << " s (" << alarms.matched() << " alarm readers matched)\n";
     return 1;
   }
-  if (controller && !controller_has_it) {
-    std::cerr << "cinefleet alarm: the mission controller did not acknowledge the alarm within " << linger
-              << " s of the confirmation (its log may lack the order; the drones' own reports have it)\n";
+  if (!controller_has_it) {
+    std::cerr << "cinefleet alarm: "
+              << (controller ? "the mission controller did not acknowledge"
+                             : "no mission controller heard, so none has")
+              << " the alarm within " << linger
+              << " s of the confirmation (the mission's log may lack the order; the drones' own reports have it)\n";
   }
   std::cout << "alarm sent: " << who << " in emergency, landing\n";
   return 0;
