@@ -111,6 +111,19 @@ void Scheduler::on_plan(const DronePlan& plan, double now, SchedulerOutputs& out
   const std::size_t keep = running ? static_cast<std::size_t>(current_) + 1 : 0;
   actions_.resize(keep);
   progress_.resize(keep);
+  // The ground planned from the action it last heard of. If the drone has gone on to its landing since,
+  // the new actions start on the ground: the first go-to needs a take-off before it (straight up to the
+  // height of its first waypoint), or it would be refused on the ground. The flown plan shows it.
+  const bool lands_first = running && actions_.back().kind == ActionKind::Land;
+  if (lands_first && !plan.actions.empty() && plan.actions.front().kind == ActionKind::GoTo && vehicle_) {
+    PlannedAction up;
+    up.id = "take-off-again";
+    up.kind = ActionKind::TakeOff;
+    up.navigation.waypoints = {
+        Vec3(vehicle_->position.x(), vehicle_->position.y(), plan.actions.front().navigation.waypoints.front().z())};
+    up.navigation.speed = safety_.cruise_speed;
+    out.actions.push_back(append(std::move(up)));
+  }
   for (const auto& a : plan.actions) out.actions.push_back(append(a));
   if (actions_.empty()) {
     set_state(SchedulerState::Completed, "empty plan: nothing to fly", out);

@@ -168,5 +168,36 @@ TEST(Report, TheFlownPlanNumbersANewPlanAfterTheRunningAction) {
   EXPECT_TRUE(out.flown_changed);
 }
 
+TEST(Report, APlanThatFollowsAGoToTheDroneHasFinishedTakesOffAfterTheLandingItIsFlying) {
+  // Arrange: the first plan's go-to is done and the drone is landing (action 2) ...
+  Scheduler s("d1", SchedulerSettings{});
+  SchedulerOutputs out;
+  s.on_vehicle_state(healthy(), 0.0);
+  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), nav(1, ActionKind::GoTo, {20, 0, 10}),
+                       nav(2, ActionKind::Land, Vec3::Zero())}),
+            0.0, out);
+  s.on_vehicle_state(hovering_at({0, 0, 10}), 3.0);
+  s.on_executor_report(done(out.orders.back(), 0, 3), 3.0, out);
+  s.on_vehicle_state(hovering_at({20, 0, 10}), 9.0);
+  s.on_executor_report(done(out.orders.back(), 3, 9), 9.0, out);
+  ASSERT_EQ(s.flown_plan().actions.size(), 3u);
+  // Act: ... when revision 2 comes, planned from the go-to: fly to (40, 10, 12).
+  DronePlan next = plan_with({nav(0, ActionKind::GoTo, {40, 10, 12}), nav(1, ActionKind::Land, Vec3::Zero())});
+  next.revision = 2;
+  next.stamp = 8.5;
+  out = {};
+  s.on_plan(next, 9.5, out);
+  // Assert: it lands, takes off again straight up to 12 m where it landed, then flies the new go-to.
+  const DronePlan flown = s.flown_plan();
+  ASSERT_EQ(flown.actions.size(), 6u);
+  EXPECT_EQ(flown.actions[2].kind, ActionKind::Land);
+  EXPECT_EQ(flown.actions[3].id, "take-off-again");
+  EXPECT_EQ(flown.actions[3].kind, ActionKind::TakeOff);
+  ASSERT_EQ(flown.actions[3].navigation.waypoints.size(), 1u);
+  EXPECT_EQ(flown.actions[3].navigation.waypoints[0], Vec3(20, 0, 12));
+  EXPECT_EQ(flown.actions[4].kind, ActionKind::GoTo);
+  EXPECT_EQ(flown.actions[4].index, 4u);
+}
+
 }  // namespace
 }  // namespace cf::scheduler
