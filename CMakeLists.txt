@@ -51,19 +51,30 @@ function(cf_add_test NAME)
   gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
 endfunction()
 
-# A component: its logic library cf_NAME_logic (no DDS), its executable cinefleet-EXE (adapter + main, with
-# config/default.yaml built in as NAME_defaults()), and its unit tests NAME_tests.
-# cf_add_component(NAME EXE exe LOGIC srcs... ADAPTER srcs... TESTS srcs... [LOGIC_LIBS libs...])
+# A component: its logic library cf_NAME_logic (no DDS), its adapter cf_NAME_component (the DDS side and its
+# ComponentSpec, with config/default.yaml built in as NAME_defaults()), its executable cinefleet-EXE (MAIN:
+# the spec's run_component) and its unit tests NAME_tests. cinefleet-host links every adapter.
+# cf_add_component(NAME EXE exe LOGIC srcs... [ADAPTER srcs...] MAIN src TESTS srcs... [LOGIC_LIBS libs...])
+# Without ADAPTER (the discovery server, never hosted: its participant is the server) MAIN is the whole
+# executable.
 function(cf_add_component name)
-  cmake_parse_arguments(C "" "EXE" "LOGIC;ADAPTER;TESTS;LOGIC_LIBS" ${ARGN})
+  cmake_parse_arguments(C "" "EXE;MAIN" "LOGIC;ADAPTER;TESTS;LOGIC_LIBS" ${ARGN})
   add_library(cf_${name}_logic STATIC ${C_LOGIC})
   target_include_directories(cf_${name}_logic PUBLIC include)
   target_compile_options(cf_${name}_logic PRIVATE ${CF_WARNINGS})
   target_link_libraries(cf_${name}_logic PUBLIC cf_common ${C_LOGIC_LIBS})
-  add_executable(cinefleet-${C_EXE} ${C_ADAPTER})
+  add_executable(cinefleet-${C_EXE} ${C_MAIN})
   target_compile_options(cinefleet-${C_EXE} PRIVATE ${CF_WARNINGS})
-  target_link_libraries(cinefleet-${C_EXE} PRIVATE cf_${name}_logic cf_components)
-  cf_embed_text(cinefleet-${C_EXE} ${name}_defaults ${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml)
+  if(C_ADAPTER)
+    add_library(cf_${name}_component STATIC ${C_ADAPTER})
+    target_compile_options(cf_${name}_component PRIVATE ${CF_WARNINGS})
+    target_link_libraries(cf_${name}_component PUBLIC cf_${name}_logic cf_components)
+    cf_embed_text(cf_${name}_component ${name}_defaults ${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml)
+    target_link_libraries(cinefleet-${C_EXE} PRIVATE cf_${name}_component)
+  else()
+    target_link_libraries(cinefleet-${C_EXE} PRIVATE cf_${name}_logic cf_components)
+    cf_embed_text(cinefleet-${C_EXE} ${name}_defaults ${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml)
+  endif()
   cf_add_test(${name}_tests ${C_TESTS})
   target_link_libraries(${name}_tests PRIVATE cf_${name}_logic)
 endfunction()
@@ -74,4 +85,5 @@ add_subdirectory(components)
 add_subdirectory(tests/support)
 add_subdirectory(onboard)
 add_subdirectory(ground)
+add_subdirectory(components/host)
 add_subdirectory(tests)

@@ -2,7 +2,7 @@
 add_executable(integration_tests integration/avoidance_test.cpp integration/run_mission_test.cpp integration/cli_test.cpp integration/paper_missions_test.cpp
   integration/vision_test.cpp integration/contingency_test.cpp integration/multi_host_test.cpp
   integration/event_delivery_test.cpp integration/ground_restart_test.cpp integration/security_test.cpp
-  integration/interop_test.cpp integration/wire_fuzz_test.cpp)
+  integration/interop_test.cpp integration/wire_fuzz_test.cpp integration/component_host_test.cpp)
 target_compile_options(integration_tests PRIVATE ${CF_WARNINGS})
 target_link_libraries(integration_tests PRIVATE GTest::gtest_main cf_test_support cf_components nlohmann_json::nlohmann_json)
 add_dependencies(integration_tests cinefleet)
@@ -63,6 +63,10 @@ add_dependencies(integration_tests cinefleet-cyclone-peer)
 add_executable(cinefleet-security-bench bench/security_latency_bench.cpp)
 target_compile_options(cinefleet-security-bench PRIVATE ${CF_WARNINGS})
 target_link_libraries(cinefleet-security-bench PRIVATE cf_components CLI11::CLI11)
+# Fast DDS 2.9.1's abort when participants stop together, per discovery variant (ADR 0010), by hand.
+add_executable(cinefleet-shutdown-bench bench/shutdown_race_bench.cpp)
+target_compile_options(cinefleet-shutdown-bench PRIVATE ${CF_WARNINGS})
+target_link_libraries(cinefleet-shutdown-bench PRIVATE cf_components CLI11::CLI11)
 # The director's abort: request to emergency on an idle and a loaded machine (docs/benchmarks.md), by hand.
 add_executable(cinefleet-alarm-bench bench/alarm_latency_bench.cpp)
 target_compile_options(cinefleet-alarm-bench PRIVATE ${CF_WARNINGS})

@@ -41,6 +41,7 @@ void EventLoop::cancel(TimerId id) {
 }
 
 void EventLoop::run() {
+  const ScopedLogRoute route(log_route_);
   std::unique_lock lock(mutex_);
   while (!stopped_) {
     if (!tasks_.empty()) {

@@ -7,32 +7,13 @@
 #include <thread>
 
 #include "cf/common/log.hpp"
+#include "component_startup.hpp"
 
 namespace cf::embedded {
 std::string_view kit_defaults();
 }
 
 namespace cf {
-namespace {
-
-// In wall time too: at K times real time a scheduling delay of d wall seconds is K*d of mission time.
-// Information, not a warning: a few ticks of a 4x run miss a 5 ms slot on any machine, and the worst is
-// usually at start-up, while every participant discovers every other.
-void log_lateness(const EventLoop::Lateness& l, double rate) {
-  if (l.periodic_ticks == 0) return;
-  const double worst_wall_ms = 1000.0 * l.worst / rate;
-  if (l.late_ticks == 0) {
-    spdlog::info("timers: {} periodic ticks, none more than a period late (worst {:.0f} ms wall)", l.periodic_ticks,
-                 worst_wall_ms);
-  } else {
-    spdlog::info(
-        "timers: {} of {} periodic ticks more than a period late (worst {:.3f} s of mission time, {:.0f} ms wall, at "
-        "mission time {:.1f})",
-        l.late_ticks, l.periodic_ticks, l.worst, worst_wall_ms, l.worst_at);
-  }
-}
-
-}  // namespace
 
 ComponentMain::ComponentMain(std::string name, const std::string& description, std::string_view defaults_yaml)
     : name_(std::move(name)), defaults_(defaults_yaml), app_(description, "cinefleet-" + name_) {
@@ -70,20 +51,12 @@ int ComponentMain::run(int argc, char** argv, const Factory& make) {
   if (offline_ && offline_fn_) return offline_fn_(*config);
   ConfigReader kit(*config);
   const auto level = kit.get<std::string>("log.level");
-  Participant::Options dds_options;
-  dds_options.domain = domain_;
-  dds_options.name = name_;
-  dds_options.profiles_file = kit.get<std::string>("dds.profiles_file");
-  dds_options.participant_profile = kit.get<std::string>("dds.participant_profile");
-  dds_options.initial_peers = kit.get<std::vector<std::string>>("dds.initial_peers");
-  dds_options.discovery_servers = kit.get<std::vector<std::string>>("dds.discovery_servers");
-  dds_options.security_dir = kit.get<std::string>("dds.security.dir");
-  dds_options.security_identity = kit.get<std::string>("dds.security.identity");
-  if (participant_options_) participant_options_(*config, dds_options);
-  if (auto st = kit.status(); !st) {
-    std::cerr << "cinefleet-" << name_ << ": " << st.error().message << "\n";
+  auto dds_options = participant_options(*config, name_, domain_);
+  if (auto st = kit.status(); !st || !dds_options) {
+    std::cerr << "cinefleet-" << name_ << ": " << (!st ? st.error().message : dds_options.error().message) << "\n";
     return 2;
   }
+  if (participant_options_) participant_options_(*config, *dds_options);
   init_logging(name_, level);
 
   // Block the stop signals in every thread (DDS threads inherit the mask); one thread waits for them.
@@ -103,7 +76,7 @@ int ComponentMain::run(int argc, char** argv, const Factory& make) {
 
   int rc = 0;
   {
-    auto participant = Participant::create(dds_options);
+    auto participant = Participant::create(*dds_options);
     if (!participant) {
       spdlog::error("{}", participant.error().message);
       rc = 1;

@@ -1,4 +1,4 @@
 cf_add_component(discovery_server EXE discovery-server
   LOGIC src/participant_roster.cpp
-  ADAPTER src/main.cpp
+  MAIN src/main.cpp
   TESTS tests/participant_roster_test.cpp)

@@ -1,4 +1,5 @@
 cf_add_component(ual EXE ual
   LOGIC src/vehicle.cpp src/radio_impairment.cpp
-  ADAPTER src/main.cpp src/ual_component.cpp
+  ADAPTER src/ual_component.cpp src/component_spec.cpp
+  MAIN src/main.cpp
   TESTS tests/vehicle_test.cpp tests/radio_impairment_test.cpp)

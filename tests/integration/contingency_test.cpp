@@ -30,11 +30,18 @@ constexpr double kGo = 55.0, kTowerDuration = 25.0;
 // first line); the bound leaves that, and "tower" still has 3 wall s to run at the request.
 constexpr double kAlarmBound = 2.0;
 
-ProcessResult run(const std::string& mission, const TempDir& dir, int domain,
+// The fault tests that kill or restart a process run every component in its own (the processes
+// layout); the others, and the killed drone of the per-drone layout, compose a drone's stack in one.
+constexpr const char* kProcesses = "processes";
+constexpr const char* kPerDrone = "per-drone";
+
+ProcessResult run(const std::string& mission, const TempDir& dir, int domain, const std::string& layout,
                   const std::vector<std::string>& extra = {}) {
   std::vector<std::string> argv{bin("cinefleet"),
                                 "run",
                                 mission,
+                                "--layout",
+                                layout,
                                 "--speed",
                                 std::to_string(kSpeed),
                                 "--domain",
@@ -85,13 +92,14 @@ double from_the_zone(double x, double y) {
   return std::hypot(dx, dy);
 }
 
-// Waits for the run on `domain` to reach mission time `t`, then calls `act` with drone1's processes and
-// the mission time. False if it never got there.
-bool at_mission_time(int domain, double t, const std::function<void(const std::vector<ProcessInfo>&, double)>& act) {
+// Waits for the run on `domain` to reach mission time `t`, then calls `act` with drone1's processes (its
+// stack's: 5 in the processes layout, 1 in per-drone) and the mission time. False if it never got there.
+bool at_mission_time(int domain, double t, const std::function<void(const std::vector<ProcessInfo>&, double)>& act,
+                     std::size_t stack_processes = 5) {
   return wait_until(
       [&] {
         const auto stack = processes_with({{"--domain", std::to_string(domain)}, {"--drone", "drone1"}});
-        if (stack.size() < 4) return false;
+        if (stack.size() < stack_processes) return false;
         const double mission_time = mission_time_of(stack[0]);
         if (mission_time < t) return false;
         act(stack, mission_time);
@@ -104,7 +112,7 @@ TEST(Contingency, BatteryDropMidShotLandsAtTheNearestSiteRoundTheZoneAndTheOther
   // Arrange: at t=65 s drone1's charge drops to 10 %, under the 15 % threshold.
   TempDir dir;
   // Act
-  const auto r = run(source("tests/missions/contingency_battery.yaml"), dir, unique_domain_id());
+  const auto r = run(source("tests/missions/contingency_battery.yaml"), dir, unique_domain_id(), kPerDrone);
   // Assert
   ASSERT_NE(r.exit_code, -1) << r.output;
   const json report = json::parse(read_file(dir.file("out/report.json")));
@@ -133,7 +141,7 @@ TEST(Contingency, GpsLossLandsWhereTheDroneIsAndTheOtherDroneTakesItsShot) {
   TempDir dir;
   const std::string mission = dir.file("gps_loss.yaml");
   write_file(mission, contingency_mission_with_fault("{at: 65, gps_loss: 1000}"));
-  const auto r = run(mission, dir, unique_domain_id());
+  const auto r = run(mission, dir, unique_domain_id(), kPerDrone);
   ASSERT_NE(r.exit_code, -1) << r.output;
   const json report = json::parse(read_file(dir.file("out/report.json")));
   const json* alarm = report_contingency(report, "drone1", "gps-loss");
@@ -155,10 +163,10 @@ struct BackgroundRun {
   int domain = unique_domain_id();
   ProcessResult result;
   std::thread runner;
-  explicit BackgroundRun(std::vector<std::string> extra = {}) {
+  explicit BackgroundRun(const std::string& layout, std::vector<std::string> extra = {}) {
     const std::string mission = dir.file("no_fault.yaml");
     write_file(mission, contingency_mission_with_fault(""));
-    runner = std::thread([this, mission, extra] { result = run(mission, dir, domain, extra); });
+    runner = std::thread([this, mission, layout, extra] { result = run(mission, dir, domain, layout, extra); });
   }
   ~BackgroundRun() {
     if (runner.joinable()) runner.join();
@@ -192,18 +200,29 @@ bool restart_at_fault(BackgroundRun& r, const std::string& exe) {
   return true;
 }
 
-TEST(Contingency, ADroneStackKilledMidShotIsNoticedWithinTwoSecondsAndItsShotReplanned) {
+// drone1's stack dies mid-shot: its five processes (processes layout), or the one process that hosts it
+// (per-drone: a crash of any of its components ends it), as when a companion computer dies.
+class DroneStackKilled : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(DroneStackKilled, MidShotIsNoticedWithinTwoSecondsAndItsShotReplanned) {
   // Arrange
-  BackgroundRun r;
+  const std::string layout = GetParam();
+  BackgroundRun r(layout);
   // Act: SIGKILL every process of drone1's stack at mission time 63 s, in the middle of "tower".
   double killed_at = -1.0;
-  const bool found = at_mission_time(r.domain, kFaultAt - 2.0, [&](const std::vector<ProcessInfo>& stack, double t) {
-    for (const auto& p : stack) kill(p.pid, SIGKILL);
-    killed_at = t;
-  });
+  std::size_t killed = 0;
+  const bool found = at_mission_time(
+      r.domain, kFaultAt - 2.0,
+      [&](const std::vector<ProcessInfo>& stack, double t) {
+        for (const auto& p : stack) kill(p.pid, SIGKILL);
+        killed = stack.size();
+        killed_at = t;
+      },
+      layout == kProcesses ? 5 : 1);
   const json report = r.finish();
   // Assert
   ASSERT_TRUE(found) << r.result.output;
+  EXPECT_EQ(killed, layout == kProcesses ? 5u : 1u);
   const json* lost = report_contingency(report, "drone1", "lost");
   ASSERT_NE(lost, nullptr) << report["contingencies"].dump(1);
   const double noticed_after = ((*lost)["time"].get<double>() - killed_at) / kSpeed;
@@ -216,9 +235,16 @@ TEST(Contingency, ADroneStackKilledMidShotIsNoticedWithinTwoSecondsAndItsShotRep
   EXPECT_NE(report["message"].get<std::string>().find("drone1 lost"), std::string::npos) << report["message"];
 }
 
+INSTANTIATE_TEST_SUITE_P(Contingency, DroneStackKilled, ::testing::Values(kProcesses, kPerDrone),
+                         [](const auto& param_info) {
+                           std::string name = param_info.param;
+                           name.erase(std::remove(name.begin(), name.end(), '-'), name.end());
+                           return name;
+                         });
+
 TEST(Contingency, TheDirectorsAlarmReachesTheDroneMidShotWithinASecondLandsItAndItsShotIsReplanned) {
   // Arrange
-  BackgroundRun r;
+  BackgroundRun r(kPerDrone);
   // Act: one second of mission time into "tower" (GO at 55 s; 25 s of shot, 3 wall s at 8x, are left),
   // the director lands drone1.
   ProcessResult alarm;
@@ -267,7 +293,7 @@ TEST(Contingency, TheDirectorsAlarmReachesTheDroneMidShotWithinASecondLandsItAnd
 
 TEST(Contingency, AKilledStackThatIsStartedAgainRejoinsAndLands) {
   // Arrange: drone1's stack is SIGKILLed at t=63 s as above ...
-  BackgroundRun r;
+  BackgroundRun r(kProcesses);
   std::vector<ProcessInfo> stack;
   const bool killed = at_mission_time(r.domain, kFaultAt - 2.0, [&](const std::vector<ProcessInfo>& s, double) {
     stack = s;
@@ -302,7 +328,7 @@ TEST(Contingency, ASchedulerRestartedMidShotIsGivenWhatIsLeftAndTheShotIsReporte
   // Arrange: drone1's scheduler alone is SIGKILLed at t=63 s, in the middle of "tower" ... (a drone is
   // given up after 4 wall s of silence here, not 1.5: the new process is heard before, even on a loaded
   // machine, and the ground sees a restart, not a loss and a return)
-  BackgroundRun r({"--set", "mission_controller.drone_timeout=4"});
+  BackgroundRun r(kProcesses, {"--set", "mission_controller.drone_timeout=4"});
   // Act: ... and started again, the same command, half a second (wall) later.
   const bool killed = restart_at_fault(r, "cinefleet-scheduler");
   const json report = r.finish();
@@ -342,7 +368,7 @@ class OneProcessRestarted : public ::testing::TestWithParam<std::string> {};
 TEST_P(OneProcessRestarted, TakesItsStateAgainAndTheShotGoesOn) {
   // Arrange: drone1's GetParam() alone is SIGKILLed at t=63 s, in the middle of "tower" ...
   const std::string exe = "cinefleet-" + GetParam();
-  BackgroundRun r;
+  BackgroundRun r(kProcesses);
   // Act: ... and started again, the same command, half a second (wall) later.
   const bool killed = restart_at_fault(r, exe);
   const json report = r.finish();

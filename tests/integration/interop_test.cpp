@@ -18,8 +18,10 @@ namespace {
 using nlohmann::json;
 
 TEST(Interop, ACycloneDdsProgramReadsADronesStateAndRaisesTheEventsTheShotsStartOn) {
-  // Arrange: tests/missions/link_outage.yaml at 4x (drone1's home (12, -12); GO's shots, then LATER's).
-  BackgroundMission run(source("tests/missions/link_outage.yaml"), {"--manual-events", "--speed", "4"});
+  // Arrange: tests/missions/link_outage.yaml at 4x (drone1's home (12, -12); GO's shots, then LATER's),
+  // each drone's stack composed in one process: on the wire it is the same set of topics.
+  BackgroundMission run(source("tests/missions/link_outage.yaml"),
+                        {"--manual-events", "--speed", "4", "--layout", "per-drone"});
 
   // Act: at drone1's t=10 s the peer raises GO for t=16 and LATER for t=36, then reads on until drone1
   // has landed.

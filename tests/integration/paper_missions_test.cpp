@@ -25,9 +25,10 @@ class PaperMission : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PaperMission, CompletesWithEveryShotDone) {
   TempDir dir;
-  const auto r = run_process({bin("cinefleet"), "run", source("missions/" + GetParam() + ".yaml"), "--speed", "4",
-                              "--domain", std::to_string(unique_domain_id()), "--out", dir.path(), "--timeout", "300"},
-                             std::chrono::seconds(180));
+  const auto r = run_process(
+      {bin("cinefleet"), "run", source("missions/" + GetParam() + ".yaml"), "--layout", "per-drone", "--speed", "4",
+       "--domain", std::to_string(unique_domain_id()), "--out", dir.path(), "--timeout", "300"},
+      std::chrono::seconds(180));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto report = nlohmann::json::parse(read_file(dir.file("report.json")));
   EXPECT_TRUE(report["completed"].get<bool>());
@@ -78,10 +79,10 @@ class EveryShotType : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new TempDir();
-    const auto r =
-        run_process({bin("cinefleet"), "run", source("tests/missions/every_shot_type.yaml"), "--speed", "4", "--domain",
-                     std::to_string(unique_domain_id()), "--out", dir_->path(), "--timeout", "300"},
-                    std::chrono::seconds(180));
+    const auto r = run_process(
+        {bin("cinefleet"), "run", source("tests/missions/every_shot_type.yaml"), "--layout", "per-drone", "--speed",
+         "4", "--domain", std::to_string(unique_domain_id()), "--out", dir_->path(), "--timeout", "300"},
+        std::chrono::seconds(180));
     exit_code_ = r.exit_code;
     output_ = r.output;
     if (r.exit_code == 0) report_ = nlohmann::json::parse(read_file(dir_->file("report.json")));
@@ -141,7 +142,7 @@ TEST_P(OriginalMission, RunsFromItsXmlToCompletion) {
     if (e.path().filename().string().rfind(GetParam() + "_", 0) == 0) xml = e.path().string();
   }
   ASSERT_FALSE(xml.empty()) << GetParam();
-  const auto r = run_process({bin("cinefleet"), "run", xml, "--speed", "8", "--domain",
+  const auto r = run_process({bin("cinefleet"), "run", xml, "--layout", "per-drone", "--speed", "8", "--domain",
                               std::to_string(unique_domain_id()), "--out", dir.path(), "--timeout", "400"},
                              std::chrono::seconds(150));
   ASSERT_EQ(r.exit_code, 0) << r.output;

@@ -118,9 +118,10 @@ namespace {
 // is inside the zone (nor within 2 m of it), and the shot is done on time.
 TEST(RunMission, TheDroneFliesAroundTheNoFlyZone) {
   TempDir dir;
-  const auto r = run_process({bin("cinefleet"), "run", source("tests/missions/no_fly_detour.yaml"), "--speed", "8",
-                              "--domain", std::to_string(unique_domain_id()), "--out", dir.path()},
-                             std::chrono::seconds(120));
+  const auto r =
+      run_process({bin("cinefleet"), "run", source("tests/missions/no_fly_detour.yaml"), "--layout", "per-drone",
+                   "--speed", "8", "--domain", std::to_string(unique_domain_id()), "--out", dir.path()},
+                  std::chrono::seconds(120));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   int samples = 0, beside = 0;
   double closest = 1e9;

@@ -18,9 +18,9 @@ class VisionAgainstGps : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new TempDir();
-    const auto r = run_process({bin("cinefleet"), "run", source("tests/missions/vision_vs_gps.yaml"), "--speed", "2",
-                                "--domain", std::to_string(unique_domain_id()), "--out", dir_->path(), "--timeout",
-                                "200", "--set", "drone2:shot_executor.vision.enabled=false"},
+    const auto r = run_process({bin("cinefleet"), "run", source("tests/missions/vision_vs_gps.yaml"), "--layout",
+                                "per-drone", "--speed", "2", "--domain", std::to_string(unique_domain_id()), "--out",
+                                dir_->path(), "--timeout", "200", "--set", "drone2:shot_executor.vision.enabled=false"},
                                std::chrono::seconds(180));
     exit_code_ = r.exit_code;
     output_ = r.output;

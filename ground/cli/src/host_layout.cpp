@@ -1,6 +1,7 @@
 #include "host_layout.hpp"
 
 #include <algorithm>
+#include <iterator>
 
 namespace cf::cli {
 namespace {
@@ -79,6 +80,59 @@ Result<std::vector<ComponentLaunch>> host_components(const Mission& mission, con
   }
   simulator("simulator-" + d->id, d->id, false);
   add_drone_stack(mission, *d, paths, out);
+  return out;
+}
+
+Result<Layout> parse_layout(const std::string& name) {
+  if (name == "processes") return Layout::Processes;
+  if (name == "per-drone") return Layout::PerDrone;
+  if (name == "single") return Layout::Single;
+  return make_error("layout '" + name + "': expected processes, per-drone or single");
+}
+
+const char* to_string(Layout layout) {
+  switch (layout) {
+    case Layout::Processes:
+      return "processes";
+    case Layout::PerDrone:
+      return "per-drone";
+    case Layout::Single:
+      return "single";
+  }
+  return "?";
+}
+
+bool ProcessLaunch::ends_the_run_when_it_dies() const {
+  return std::any_of(components.begin(), components.end(),
+                     [](const ComponentLaunch& c) { return cli::ends_the_run_when_it_dies(c); });
+}
+
+std::vector<ProcessLaunch> group_into_processes(const std::vector<ComponentLaunch>& components, Layout layout,
+                                                const std::vector<std::string>& apart) {
+  // The process each component goes into: its own name when alone.
+  const auto process_of = [&](const ComponentLaunch& c) -> std::string {
+    const bool alone = layout == Layout::Processes || c.exe == "discovery-server" ||
+                       std::find(apart.begin(), apart.end(), c.exe) != apart.end();
+    if (alone) return c.name;
+    if (layout == Layout::Single) return "cinefleet";
+    if (!c.drone.empty()) return c.drone;
+    if (!c.serves.empty()) return c.serves;
+    return c.exe == "simulator" ? std::string("simulator") : std::string(kGroundHost);
+  };
+  std::vector<ProcessLaunch> out;
+  for (const auto& c : components) {
+    const std::string name = process_of(c);
+    auto it = std::find_if(out.begin(), out.end(), [&](const ProcessLaunch& p) { return p.name == name; });
+    if (it == out.end()) {
+      out.push_back({name, {}});
+      it = std::prev(out.end());
+    }
+    it->components.push_back(c);
+  }
+  // A process of one component is that component's: its own executable, its log where it would be alone.
+  for (auto& p : out) {
+    if (p.components.size() == 1) p.name = p.components.front().name;
+  }
   return out;
 }
 

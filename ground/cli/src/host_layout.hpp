@@ -37,10 +37,30 @@ Result<std::vector<ComponentLaunch>> host_components(const Mission& mission, con
                                                      const LaunchPaths& paths);
 
 // A drone's stack may fail like a real one (the ground notices and re-plans): the run goes on without
-// it. The ground's processes and the simulators (the world itself) may not.
+// it, and so it does without the simulator of that drone's hardware. The ground's processes and the
+// simulator of the world may not.
 inline bool ends_the_run_when_it_dies(const ComponentLaunch& c) {
-  return c.drone.empty();
+  return c.drone.empty() && c.serves.empty();
 }
+
+// How a host's components go into processes (ADR 0010): each its own (today's, and what the fault tests
+// kill one by one), one process per drone stack (with the simulator of that drone's hardware) plus the
+// ground's and the world simulator's, or everything in one.
+enum class Layout { Processes, PerDrone, Single };
+Result<Layout> parse_layout(const std::string& name);
+const char* to_string(Layout layout);
+
+struct ProcessLaunch {
+  std::string name;                         // its log is logs/NAME.log
+  std::vector<ComponentLaunch> components;  // one: its own executable; several: cinefleet-host
+  [[nodiscard]] bool ends_the_run_when_it_dies() const;
+};
+
+// The processes of `layout`, in start order. `apart`: components (by executable name, e.g.
+// shot-executor) that keep a process of their own whatever the layout; so does the discovery server,
+// whose participant is the server.
+std::vector<ProcessLaunch> group_into_processes(const std::vector<ComponentLaunch>& components, Layout layout,
+                                                const std::vector<std::string>& apart);
 
 // Whose certificate the process uses under DDS Security: its drone's, or the ground's.
 inline std::string security_identity(const ComponentLaunch& c) {

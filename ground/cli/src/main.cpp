@@ -36,12 +36,12 @@ int main(int argc, char** argv) {
   std::vector<std::string> files;
   validate->add_option("files", files, "mission files")->required();
 
-  auto* run = app.add_subcommand("run", "run a mission in simulation, every component its own process");
+  auto* run = app.add_subcommand("run", "run a mission in simulation, its components in processes of a layout");
   cf::cli::RunOptions ro;
   run->add_option("mission", ro.mission, "mission file")->required();
   run->add_option("--speed", ro.speed, "mission clock rate (K times real time)")
       ->default_val(1.0)
-      ->check(CLI::Range(0.1, 20.0));
+      ->check(CLI::Range(0.1, 200.0));
   run->add_option("--out", ro.out_dir, "output folder (default out/<mission>-<time>)");
   run->add_option("--domain", ro.domain, "DDS domain id (default: a free one)")->check(CLI::Range(0, 232));
   run->add_option("--timeout", ro.timeout, "give up after this many mission seconds")->default_val(900.0);
@@ -57,6 +57,10 @@ int main(int argc, char** argv) {
                   "DDS Security on, with this PKI folder (deploy/security/make-pki.sh DIR ground DRONE...)")
       ->check(CLI::ExistingDirectory);
   run->add_option("--epoch-ns", ro.epoch_ns, "mission time 0, wall ns since 1970 (required with --host)");
+  run->add_option("--layout", ro.layout,
+                  "processes (each component its own; the default), per-drone (a process per drone stack, the "
+                  "ground's, the simulator's) or single (one process); default: the host file's launch.layout");
+  run->add_option("--apart", ro.apart, "a component that keeps a process of its own in any layout (repeatable)");
   run->add_option("--set", ro.settings,
                   "[DRONE:]KEY=VALUE: a component setting, on every drone or on DRONE only "
                   "(e.g. drone2:shot_executor.vision.enabled=false)");

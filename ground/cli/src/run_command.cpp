@@ -5,6 +5,7 @@
 #include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <atomic>
@@ -88,6 +89,88 @@ int write_report(const RunOptions& o, const std::string& mission_file, const std
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
+// What every process of a run is started with.
+struct SpawnContext {
+  std::string bin_dir;
+  std::string out;
+  std::vector<std::string> clock;  // --domain, --epoch-ns, --rate
+  std::vector<std::string> sets;   // for every component (the QoS file)
+  const RunSettings* settings = nullptr;
+  std::string security;  // the PKI folder, or empty
+};
+
+// A component's own arguments: its launch's, the run's settings for it, its DDS Security identity.
+std::vector<std::string> component_arguments(const ComponentLaunch& c, const SpawnContext& s) {
+  std::vector<std::string> argv = s.sets;
+  argv.insert(argv.end(), c.args.begin(), c.args.end());
+  const auto set = s.settings->arguments(c.exe, c.drone);
+  argv.insert(argv.end(), set.begin(), set.end());
+  if (!s.security.empty()) {
+    argv.insert(argv.end(),
+                {"--set", "dds.security.dir=" + s.security, "--set", "dds.security.identity=" + security_identity(c)});
+  }
+  return argv;
+}
+
+// A component alone runs its own executable; several run in cinefleet-host, each logging where it would
+// alone (logs/NAME.log), the host itself in logs/PROCESS.log.
+std::vector<std::string> process_arguments(const ProcessLaunch& p, const SpawnContext& s) {
+  if (p.components.size() == 1) {
+    const auto& c = p.components.front();
+    std::vector<std::string> argv{s.bin_dir + "/cinefleet-" + c.exe};
+    argv.insert(argv.end(), s.clock.begin(), s.clock.end());
+    const auto own = component_arguments(c, s);
+    argv.insert(argv.end(), own.begin(), own.end());
+    return argv;
+  }
+  std::vector<std::string> argv{s.bin_dir + "/cinefleet-host"};
+  argv.insert(argv.end(), s.clock.begin(), s.clock.end());
+  argv.insert(argv.end(), {"--name", p.name});
+  for (const auto& c : p.components) {
+    argv.insert(argv.end(), {"--component", c.exe, "--as", c.name, "--log-file", s.out + "/logs/" + c.name + ".log"});
+    const auto own = component_arguments(c, s);
+    argv.insert(argv.end(), own.begin(), own.end());
+  }
+  return argv;
+}
+
+// The layout asked for (--layout, else the host file's launch.layout, else processes) and the
+// components kept apart (--apart and launch.apart).
+Status choose_layout(const RunOptions& o, const RunSettings& settings, Layout& layout,
+                     std::vector<std::string>& apart) {
+  std::string name = o.layout;
+  if (name.empty()) {
+    const auto it = settings.launch.find("layout");
+    name = it == settings.launch.end() ? "processes" : YAML::Load(it->second).as<std::string>();
+  }
+  auto parsed = parse_layout(name);
+  if (!parsed) return parsed.error();
+  layout = *parsed;
+  apart = o.apart;
+  if (const auto it = settings.launch.find("apart"); it != settings.launch.end()) {
+    try {
+      for (const auto& a : YAML::Load(it->second).as<std::vector<std::string>>()) apart.push_back(a);
+    } catch (const YAML::Exception&) {
+      return make_error("launch.apart: expected a list of components, e.g. [shot-executor]");
+    }
+  }
+  return {};
+}
+
+// One participant has one identity: under DDS Security a process may host only one host's components.
+Status check_identities(const std::vector<ProcessLaunch>& processes) {
+  for (const auto& p : processes) {
+    for (const auto& c : p.components) {
+      if (security_identity(c) != security_identity(p.components.front())) {
+        return make_error("with --secure, process " + p.name + " would host " +
+                          security_identity(p.components.front()) + "'s and " + security_identity(c) +
+                          "'s components (one identity per participant): use " + "--layout per-drone or processes");
+      }
+    }
+  }
+  return {};
+}
+
 }  // namespace
 
 int reserve_domain(int first, int last) {
@@ -162,35 +245,42 @@ int run_command(const RunOptions& o) {
   const bool controls = std::any_of(launches->begin(), launches->end(),
                                     [](const ComponentLaunch& c) { return c.exe == "mission-controller"; });
 
-  // 2. Every component its own process, sharing the mission clock (by default the epoch is a little
-  //    ahead, so all are up by mission time 0).
+  Layout layout = Layout::Processes;
+  std::vector<std::string> apart;
+  if (auto st = choose_layout(o, *settings, layout, apart); !st) {
+    std::cerr << "cinefleet run: " << st.error().message << "; nothing was started\n";
+    return 1;
+  }
+  const auto processes = group_into_processes(*launches, layout, apart);
+  if (auto st = o.security_dir.empty() ? Status{} : check_identities(processes); !st) {
+    std::cerr << "cinefleet run: " << st.error().message << "; nothing was started\n";
+    return 1;
+  }
+
+  // 2. The processes of the layout, sharing the mission clock (by default the epoch is a little ahead, so
+  //    all are up by mission time 0).
   // With DDS Security every participant loads and checks its PKI and authenticates with every other
   // (DH-2048 per pair) before its endpoints match: give them longer.
   const std::int64_t lead = o.security_dir.empty() ? 1'500'000'000 : 5'000'000'000;
   const std::int64_t epoch = o.epoch_ns != 0 ? o.epoch_ns : wall_now_ns() + lead;
-  std::vector<std::string> common{"--domain", std::to_string(domain), "--epoch-ns", std::to_string(epoch),
-                                  "--rate",   std::to_string(o.speed)};
-  if (!o.profiles_file.empty()) common.insert(common.end(), {"--set", "dds.profiles_file=" + o.profiles_file});
+  SpawnContext spawn;
+  spawn.bin_dir = o.bin_dir;
+  spawn.out = out;
+  spawn.clock = {"--domain", std::to_string(domain), "--epoch-ns", std::to_string(epoch),
+                 "--rate",   std::to_string(o.speed)};
+  if (!o.profiles_file.empty()) spawn.sets = {"--set", "dds.profiles_file=" + o.profiles_file};
+  spawn.settings = &*settings;
+  spawn.security = o.security_dir.empty() ? std::string() : std::filesystem::absolute(o.security_dir).string();
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
-  const std::string security =
-      o.security_dir.empty() ? std::string() : std::filesystem::absolute(o.security_dir).string();
   ProcessGroup group;
   bool started = true;
-  for (const auto& c : *launches) {
-    std::vector<std::string> argv{o.bin_dir + "/cinefleet-" + c.exe};
-    argv.insert(argv.end(), common.begin(), common.end());
-    argv.insert(argv.end(), c.args.begin(), c.args.end());
-    const auto set = settings->arguments(c.exe, c.drone);
-    argv.insert(argv.end(), set.begin(), set.end());
-    if (!security.empty()) {
-      argv.insert(argv.end(),
-                  {"--set", "dds.security.dir=" + security, "--set", "dds.security.identity=" + security_identity(c)});
-    }
-    started = started && group.spawn(c.name, argv, out + "/logs/" + c.name + ".log");
+  for (const auto& p : processes) {
+    started = started && group.spawn(p.name, process_arguments(p, spawn), out + "/logs/" + p.name + ".log");
   }
   std::cout << "cinefleet run: mission " << mission.id << (one_host ? "" : ", host " + o.host) << " on DDS domain "
-            << domain << ", speed " << o.speed << "x, " << group.children().size() << " processes, output in " << out
+            << domain << ", speed " << o.speed << "x, " << launches->size() << " components in "
+            << group.children().size() << " processes (layout " << to_string(layout) << "), output in " << out
             << std::endl;
   if (!started) {
     std::cerr << "cinefleet run: cannot start the components from " << o.bin_dir << "\n";
@@ -202,7 +292,7 @@ int run_command(const RunOptions& o) {
   DdsOptions watch_dds{domain, {}, {}};
   if (!o.host_file.empty()) (void)apply_host_file(o.host_file, watch_dds);  // read once already, above
   if (!o.profiles_file.empty()) watch_dds.profiles_file = o.profiles_file;
-  watch_dds.security_dir = security;
+  watch_dds.security_dir = spawn.security;
   if (o.host != kAllHosts) watch_dds.security_identity = o.host;
   auto watch = MissionWatch::create(watch_dds, error);
   if (!watch) {
@@ -222,9 +312,9 @@ int run_command(const RunOptions& o) {
     }
     bool died = false;
     for (const auto& c : group.poll()) {
-      const auto launch =
-          std::find_if(launches->begin(), launches->end(), [&](const ComponentLaunch& l) { return l.name == c.name; });
-      const bool onboard = launch != launches->end() && !ends_the_run_when_it_dies(*launch);
+      const auto process =
+          std::find_if(processes.begin(), processes.end(), [&](const ProcessLaunch& p) { return p.name == c.name; });
+      const bool onboard = process != processes.end() && !process->ends_the_run_when_it_dies();
       std::cerr << "cinefleet run: " << c.name << " exited with code " << c.exit_code
                 << (onboard ? " (on board: the mission goes on without it)" : "") << "; its log ends:\n"
                 << tail(c.log, 8);
@@ -254,16 +344,21 @@ int run_command(const RunOptions& o) {
   watch.reset();
   const auto killed = group.stop_all(std::chrono::milliseconds(5000));
   for (const auto& k : killed) std::cerr << "cinefleet run: " << k << " did not stop on SIGTERM and was killed\n";
+  // A process that died by a signal (an abort, a crash, a kill) fails the run, whatever the mission did.
+  bool signalled = false;
   for (const auto& c : group.children()) {
     if (c.exit_code != 0 && final_state != "component-exited") {
-      std::cerr << "cinefleet run: " << c.name << " ended with code " << c.exit_code << "\n";
+      std::cerr << "cinefleet run: " << c.name << " ended with code " << c.exit_code
+                << (c.exit_code > 128 ? " (signal " + std::to_string(c.exit_code - 128) + ")" : "") << "\n";
     }
+    signalled = signalled || c.exit_code > 128;
   }
+  const bool clean = killed.empty() && !signalled;
 
   if (!controls) {
     std::cout << "cinefleet run: host " << o.host << ": mission " << final_state << " after "
               << static_cast<int>(mission_time) << " s of mission time" << std::endl;
-    return final_state == "completed" && killed.empty() ? 0 : 1;
+    return final_state == "completed" && clean ? 0 : 1;
   }
 
   // 4. The report, from the mission, the mission log and the simulators' ground truth.
@@ -276,7 +371,8 @@ int run_command(const RunOptions& o) {
             << " in " << static_cast<int>(mission_time) << " s of mission time, " << std::fixed << std::setprecision(1)
             << wall << " s wall\n"
             << "report: " << out << "/report.json and " << out << "/report.png" << std::endl;
-  return final_state == "completed" && killed.empty() ? 0 : 1;
+  if (!clean) std::cout << "cinefleet run: the run fails: a process did not stop cleanly (above)" << std::endl;
+  return final_state == "completed" && clean ? 0 : 1;
 }
 
 }  // namespace cf::cli

@@ -19,9 +19,11 @@ struct RunOptions {
   std::string host_file;              // deploy/hosts/*.yaml: settings of this host (before --set)
   std::int64_t epoch_ns = 0;          // mission time 0 (wall ns); 0: 1.5 s from now (one host only)
   std::string security_dir;           // --secure: the PKI folder (deploy/security/make-pki.sh)
+  std::string layout;                 // processes | per-drone | single; empty: the host file's, or processes
+  std::vector<std::string> apart;     // components kept in a process of their own (e.g. shot-executor)
 };
 
-// Runs a mission in simulation, each component its own process: the whole system on one machine, or
+// Runs a mission in simulation, its components in the processes of a layout: the whole system on one machine, or
 // one host's share of it (the same mission, domain and epoch on every host). The host that runs the
 // mission controller writes the report.
 int run_command(const RunOptions& o);

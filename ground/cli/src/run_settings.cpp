@@ -75,6 +75,13 @@ Result<RunSettings> route_settings(const Mission& mission, const std::vector<std
     const std::string key = setting.substr(0, setting.find('='));
     const std::string section = key.substr(0, key.find('.'));
     if (section == key || key.empty()) return fail("expected a dotted key, e.g. shot_executor.vision.enabled");
+    if (section == "launch") {
+      if (!drone.empty()) return fail("launch settings are the host's, not a drone's: drop '" + drone + ":'");
+      const std::string name = key.substr(key.find('.') + 1);
+      if (name != "layout" && name != "apart") return fail("launch has layout and apart, not '" + name + "'");
+      out.launch[name] = setting.substr(setting.find('=') + 1);
+      continue;
+    }
     if (section == "dds" || section == "log") {
       (drone.empty() ? out.by_component["*"] : out.by_drone_component[drone + "/*"]).push_back(setting);
       continue;

@@ -1,6 +1,7 @@
 #pragma once
 // `cinefleet run --set [DRONE:]KEY=VALUE`: a setting for the components that read KEY's section (its
-// first dotted part), on every drone or only on DRONE. `dds.*` and `log.*` go to every component.
+// first dotted part), on every drone or only on DRONE. `dds.*` and `log.*` go to every component;
+// `launch.*` is the run's own (how the components go into processes).
 #include <map>
 #include <string>
 #include <vector>
@@ -13,6 +14,9 @@ namespace cf::cli {
 struct RunSettings {
   std::map<std::string, std::vector<std::string>> by_component;        // "shot-executor" -> {"k=v", ...}
   std::map<std::string, std::vector<std::string>> by_drone_component;  // "drone2/shot-executor" -> ...
+  // `launch.*`, for cinefleet run itself: launch.layout (processes | per-drone | single) and launch.apart
+  // (components that keep a process of their own), as YAML text.
+  std::map<std::string, std::string> launch;
 
   // The --set arguments for one process (`drone` empty for the ground and the simulator).
   [[nodiscard]] std::vector<std::string> arguments(const std::string& component, const std::string& drone) const;

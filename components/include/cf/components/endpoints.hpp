@@ -180,6 +180,7 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener {
   [[nodiscard]] int matched() const { return matched_.load(); }
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    const ScopedLogRoute route(loop_.log_route());  // a drop is logged as its component's
     Msg sample;
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {

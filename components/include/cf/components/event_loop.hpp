@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cf/common/clock.hpp"
+#include "cf/common/log.hpp"
 
 namespace cf {
 
@@ -41,6 +42,10 @@ class EventLoop {
   [[nodiscard]] const Clock& clock() const { return clock_; }
   [[nodiscard]] double now() const { return clock_.now(); }
   [[nodiscard]] Lateness lateness() const;  // thread-safe
+  // The log route of the component this loop runs (a process hosting several: ADR 0010): run() logs
+  // through it, and so does a DDS thread that logs for one of its readers. Set before run().
+  void set_log_route(const LogRoute* route) { log_route_ = route; }
+  [[nodiscard]] const LogRoute* log_route() const { return log_route_; }
 
  private:
   struct Timer {
@@ -56,6 +61,7 @@ class EventLoop {
   TimerId next_id_ = 1;
   bool stopped_ = false;
   Lateness lateness_;
+  const LogRoute* log_route_ = nullptr;
 };
 
 }  // namespace cf

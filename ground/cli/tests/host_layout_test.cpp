@@ -1,0 +1,103 @@
+#include "host_layout.hpp"
+
+#include <gtest/gtest.h>
+
+#include "cf/common/mission_loader.hpp"
+#include "cf/test/support.hpp"
+#include "run_settings.hpp"
+
+namespace cf::cli {
+namespace {
+
+Mission parkour() {
+  auto load = load_mission_file(test::source("missions/parkour.yaml"));
+  EXPECT_TRUE(load.mission.has_value());
+  return *load.mission;
+}
+
+std::vector<std::string> names_in(const ProcessLaunch& p) {
+  std::vector<std::string> out;
+  for (const auto& c : p.components) out.push_back(c.name);
+  return out;
+}
+
+const LaunchPaths kPaths{"/m.yaml", "/out", false, false, false};
+
+TEST(ProcessLayout, ProcessesLayoutGivesEveryComponentItsOwnProcess) {
+  // Arrange: parkour, 2 drones: simulator, controller, and 5 on board each.
+  const auto components = host_components(parkour(), kAllHosts, kPaths);
+  ASSERT_TRUE(components);
+  // Act
+  const auto processes = group_into_processes(*components, Layout::Processes, {});
+  // Assert
+  ASSERT_EQ(processes.size(), components->size());
+  EXPECT_EQ(processes.size(), 12u);
+  for (const auto& p : processes) {
+    ASSERT_EQ(p.components.size(), 1u);
+    EXPECT_EQ(p.name, p.components[0].name);
+  }
+}
+
+TEST(ProcessLayout, PerDroneGivesEachStackTheGroundAndTheSimulatorAProcessAndKeepsApartWhatIsAskedFor) {
+  const auto components = host_components(parkour(), kAllHosts, kPaths);
+  ASSERT_TRUE(components);
+  const auto processes = group_into_processes(*components, Layout::PerDrone, {"shot-executor"});
+  ASSERT_EQ(processes.size(), 6u);
+  EXPECT_EQ(processes[0].name, "simulator");
+  EXPECT_EQ(processes[1].name, "mission-controller");  // the ground's one component: its own process
+  EXPECT_EQ(names_in(processes[1]), std::vector<std::string>{"mission-controller"});
+  EXPECT_EQ(processes[2].name, "drone1");
+  EXPECT_EQ(names_in(processes[2]), (std::vector<std::string>{"ual-drone1", "target-tracker-drone1", "scheduler-drone1",
+                                                              "collision-avoidance-drone1"}));
+  EXPECT_EQ(processes[3].name, "shot-executor-drone1");
+  EXPECT_EQ(processes[4].name, "drone2");
+  EXPECT_EQ(processes[5].name, "shot-executor-drone2");
+  EXPECT_TRUE(processes[0].ends_the_run_when_it_dies());
+  EXPECT_TRUE(processes[1].ends_the_run_when_it_dies());
+  EXPECT_FALSE(processes[2].ends_the_run_when_it_dies());  // a drone may be lost: the mission goes on
+}
+
+TEST(ProcessLayout, SingleHostsEverythingButTheDiscoveryServer) {
+  const auto components = host_components(parkour(), kAllHosts, {"/m.yaml", "/out", false, true, false});
+  ASSERT_TRUE(components);
+  const auto processes = group_into_processes(*components, Layout::Single, {});
+  ASSERT_EQ(processes.size(), 2u);
+  EXPECT_EQ(processes[0].name, "discovery-server");
+  EXPECT_EQ(processes[1].name, "cinefleet");
+  EXPECT_EQ(processes[1].components.size(), components->size() - 1);
+}
+
+TEST(ProcessLayout, OnADroneHostTheSimulatorOfItsHardwareJoinsItsStack) {
+  const auto components = host_components(parkour(), "drone2", kPaths);
+  ASSERT_TRUE(components);
+  const auto processes = group_into_processes(*components, Layout::PerDrone, {});
+  ASSERT_EQ(processes.size(), 1u);
+  EXPECT_EQ(processes[0].name, "drone2");
+  EXPECT_EQ(processes[0].components.front().name, "simulator-drone2");
+  EXPECT_FALSE(processes[0].ends_the_run_when_it_dies());
+}
+
+TEST(ProcessLayout, LayoutNamesAreCheckedWithTheChoicesInTheError) {
+  EXPECT_TRUE(parse_layout("per-drone"));
+  const auto bad = parse_layout("per_drone");
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(bad.error().message, "layout 'per_drone': expected processes, per-drone or single");
+}
+
+TEST(RunSettings, LaunchSettingsAreTheRunsOwnAndOnlyLayoutAndApart) {
+  const Mission m = parkour();
+  const auto ok = route_settings(m, {"launch.layout=per-drone", "launch.apart=[shot-executor]"});
+  ASSERT_TRUE(ok);
+  EXPECT_EQ(ok->launch.at("layout"), "per-drone");
+  EXPECT_EQ(ok->launch.at("apart"), "[shot-executor]");
+  EXPECT_TRUE(ok->by_component.empty());
+  const auto drone = route_settings(m, {"drone1:launch.layout=single"});
+  ASSERT_FALSE(drone);
+  EXPECT_NE(drone.error().message.find("launch settings are the host's"), std::string::npos);
+  const auto unknown = route_settings(m, {"launch.speed=4"});
+  ASSERT_FALSE(unknown);
+  EXPECT_NE(unknown.error().message.find("launch has layout and apart, not 'speed'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace cf::cli

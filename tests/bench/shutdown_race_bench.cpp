@@ -1,0 +1,180 @@
+// How often Fast DDS 2.9.1 aborts when participants stop together (ADR 0010): P processes, each one
+// participant writing a drone's fleet state at 10 Hz and reading everyone's, are stopped with SIGTERM at
+// the same moment; each deletes its endpoints and its participant and exits 0, unless Fast DDS aborts
+// (SIGABRT: the assertion in PDP::check_remote_participant_liveliness, PDP.cpp:1140). Variants, side by
+// side in one run, round after round:
+//   simple-4s     SIMPLE discovery, the loopback profile's lease (4 s): what every run had
+//   simple-3600s  SIMPLE discovery, a lease of an hour
+//   server        a discovery server (the bench), the P participants its clients
+// Usage (docs/benchmarks.md):  cinefleet-shutdown-bench [--participants 40] [--rounds 10] [--settle 6]
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <regex>
+#include <thread>
+#include <vector>
+
+#include "cf/components/endpoints.hpp"
+
+namespace cf::embedded {
+std::string_view loopback_qos_xml();
+}
+
+namespace {
+
+namespace msg = cf::msg;
+
+constexpr const char* kServerAddress = "127.0.0.1:";
+
+struct Variant {
+  std::string name;
+  int lease_s = 4;
+  bool server = false;
+};
+
+// The loopback profile with its participants' lease set to `lease_s`, in a file of its own.
+std::string profiles_with_lease(int lease_s) {
+  const std::string xml(cf::embedded::loopback_qos_xml());
+  const std::string path =
+      "/tmp/cinefleet-shutdown-bench-" + std::to_string(::getpid()) + "-lease" + std::to_string(lease_s) + ".xml";
+  std::ofstream(path) << std::regex_replace(xml, std::regex("<leaseDuration><sec>[0-9]+</sec>"),
+                                            "<leaseDuration><sec>" + std::to_string(lease_s) + "</sec>");
+  return path;
+}
+
+cf::Participant::Options options(int domain, const std::string& profiles, const std::string& name, int server_port) {
+  cf::Participant::Options o;
+  o.domain = domain;
+  o.name = name;
+  o.profiles_file = profiles;
+  if (server_port > 0) o.discovery_servers = {kServerAddress + std::to_string(server_port)};
+  return o;
+}
+
+// One participant: writes drone K's state at 10 Hz, reads every drone's, until SIGTERM; then deletes its
+// endpoints and its participant and returns 0.
+int member(int domain, const std::string& profiles, int k, int server_port) {
+  sigset_t stop;
+  sigemptyset(&stop);
+  sigaddset(&stop, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop, nullptr);
+  auto p = cf::Participant::create(options(domain, profiles, "member" + std::to_string(k), server_port));
+  if (!p) {
+    std::cerr << p.error().message << "\n";
+    return 3;
+  }
+  const std::string drone = "drone" + std::to_string(k);
+  const cf::ScaledClock clock(cf::wall_now_ns(), 1.0);
+  {
+    cf::EventLoop loop(clock);
+    cf::Writer<msg::DroneState> out(**p, cf::topics::fleet_state.on(drone));
+    std::atomic<int> heard{0};
+    cf::Reader<msg::DroneState> in(**p, cf::topics::fleet_state.on_any_vehicle(), loop,
+                                   [&](const msg::DroneState&) { ++heard; });
+    loop.every(0.1, [&] {
+      msg::DroneState s;
+      s.drone_id(drone);
+      s.stamp(clock.now());
+      out.write(s);
+    });
+    std::thread t([&] { loop.run(); });
+    int sig = 0;
+    sigwait(&stop, &sig);
+    loop.stop();
+    t.join();
+  }
+  p->reset();
+  return 0;
+}
+
+struct Tally {
+  int runs = 0, aborted = 0, other = 0;
+};
+
+// One round of a variant: the P members started, left `settle` seconds to discover one another, stopped
+// together. Counts the members that died by a signal.
+void round_of(const Variant& v, int participants, double settle, int domain, const std::string& self, Tally& t) {
+  const std::string profiles = profiles_with_lease(v.lease_s);
+  const int port = v.server ? 17800 + domain : 0;
+  std::unique_ptr<cf::Participant> server;
+  if (v.server) {
+    auto o = options(domain, profiles, "server", port);
+    o.discovery_server_id = 0;
+    auto s = cf::Participant::create(o);
+    if (!s) {
+      std::cerr << "server: " << s.error().message << "\n";
+      return;
+    }
+    server = std::move(*s);
+  }
+  std::vector<pid_t> pids;
+  for (int k = 0; k < participants; ++k) {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+      const std::string d = std::to_string(domain), kk = std::to_string(k), pp = std::to_string(port);
+      ::execl(self.c_str(), self.c_str(), "--member", kk.c_str(), "--domain", d.c_str(), "--profiles", profiles.c_str(),
+              "--port", pp.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    pids.push_back(pid);
+  }
+  std::this_thread::sleep_for(std::chrono::duration<double>(settle));
+  for (const pid_t pid : pids) ::kill(pid, SIGTERM);
+  for (const pid_t pid : pids) {
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    ++t.runs;
+    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGABRT) {
+      ++t.aborted;
+    } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      ++t.other;
+    }
+  }
+  server.reset();
+  std::remove(profiles.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app("Fast DDS 2.9.1's abort when participants stop together, per discovery variant (ADR 0010)");
+  int participants = 40, rounds = 10, member_k = -1, domain = 180, port = 0;
+  double settle = 6.0;
+  std::string profiles;
+  app.add_option("--participants", participants, "participants (processes) per round")->default_val(40);
+  app.add_option("--rounds", rounds, "rounds of each variant")->default_val(10);
+  app.add_option("--settle", settle, "seconds between start and stop")->default_val(6.0);
+  app.add_option("--domain", domain, "first DDS domain id (each round its own)")->default_val(180);
+  app.add_option("--member", member_k, "internal: run one member")->group("");
+  app.add_option("--profiles", profiles, "internal")->group("");
+  app.add_option("--port", port, "internal")->group("");
+  CLI11_PARSE(app, argc, argv);
+  if (member_k >= 0) return member(domain, profiles, member_k, port);
+
+  const std::vector<Variant> variants{{"simple-4s", 4, false}, {"simple-3600s", 3600, false}, {"server", 4, true}};
+  std::map<std::string, Tally> tally;
+  for (int r = 0; r < rounds; ++r) {
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      const int d = domain + static_cast<int>((static_cast<std::size_t>(r) * variants.size() + v) % 40);
+      round_of(variants[v], participants, settle, d, "/proc/self/exe", tally[variants[v].name]);
+      const auto& t = tally[variants[v].name];
+      std::cerr << "round " << r + 1 << " " << variants[v].name << ": " << t.aborted << " aborted, " << t.other
+                << " other, of " << t.runs << " exits so far\n";
+    }
+  }
+  std::printf("%-14s %8s %8s %8s\n", "variant", "exits", "aborted", "other");
+  for (const auto& v : variants) {
+    const auto& t = tally[v.name];
+    std::printf("%-14s %8d %8d %8d\n", v.name.c_str(), t.runs, t.aborted, t.other);
+  }
+  return 0;
+}
