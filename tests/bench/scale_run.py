@@ -9,7 +9,8 @@ component's timer lateness, the time from the start to each drone's first plan. 
 
 CPU and memory per drone stack: each process's shared among the drones it runs components of (with
 --layout single that is every drone, and the ground and the simulator come with them; otherwise the
-processes of one drone's stack, without the simulator).
+processes of one drone's stack, with the simulator of its hardware where the layout puts it there), and
+everything the run used over its drones.
 """
 import argparse
 import datetime
@@ -190,6 +191,10 @@ def main():
         "cpu_cores": round(sum(p["cpu_s"] for p in processes) / wall, 3) if wall > 0 else None,
         "cpu_per_drone_s": round(sum(per_drone_cpu.values()) / max(len(drones), 1), 2),
         "rss_per_drone_kb": int(sum(per_drone_rss.values()) / max(len(drones), 1)),
+        # Everything the run used (ground, simulators, every stack) over its drones: the layouts compared
+        # on what they cost in all, wherever a layout puts the simulator.
+        "cpu_all_per_drone_s": round(sum(p["cpu_s"] for p in processes) / max(len(drones), 1), 2),
+        "rss_all_per_drone_kb": int(sum(p["rss_kb"] for p in processes) / max(len(drones), 1)),
         "first_plan_s": {"median": sorted(plans.values())[len(plans) // 2] if plans else None,
                          "last": max(plans.values()) if plans else None, "drones": len(plans)},
         "nonzero_exits": codes,

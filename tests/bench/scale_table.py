@@ -11,9 +11,9 @@ def fmt(v, spec="{:.2f}"):
 def main():
     runs = [json.loads(line) for line in open(sys.argv[1]) if line.startswith("{")]
     print("| run | exit | mission | shots done | worst settled pos / pointing | late ticks (worst component) "
-          "| processes | CPU (cores) | CPU per drone stack | RSS per drone stack | first plan: median / last "
-          "| load max |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "| processes | CPU (cores) | CPU per drone stack | RSS per drone stack | all CPU / RSS per drone "
+          "| first plan: median / last | load max |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in runs:
         wall = r["wall_s"] or 1
         late = r["worst_late_fraction"] * 100
@@ -22,10 +22,11 @@ def main():
               f"| {fmt(r['worst_position_settled_m'])} m / {fmt(r['worst_pointing_settled_deg'])}° "
               f"| {late:.2f} % ({r['worst_late_component']}) | {r['processes']} | {fmt(r['cpu_cores'])} "
               f"| {r['cpu_per_drone_s'] / wall * 100:.1f} % of a core | {r['rss_per_drone_kb'] / 1024:.0f} MiB "
+              f"| {r['cpu_all_per_drone_s'] / wall * 100:.1f} % / {r['rss_all_per_drone_kb'] / 1024:.0f} MiB "
               f"| {fmt(r['first_plan_s']['median'], '{:.1f}')} / {fmt(r['first_plan_s']['last'], '{:.1f}')} s "
               f"| {r['load_max']} |")
         if r["nonzero_exits"]:
-            print(f"|  | exits: {', '.join(n + ' ' + c for n, c in r['nonzero_exits'])} |||||||||||")
+            print(f"|  | exits: {', '.join(n + ' ' + c for n, c in r['nonzero_exits'])} ||||||||||||")
 
     # Fidelity of the previews against their 1x runs: each shot's settled errors, the ratio of the worst.
     by = {r["label"]: r for r in runs}

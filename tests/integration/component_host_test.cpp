@@ -105,7 +105,7 @@ TEST_P(ComposedLayout, FliesTheMissionAsSeparateProcessesDoAndEachComponentLogsO
 }
 
 INSTANTIATE_TEST_SUITE_P(Layouts, ComposedLayout,
-                         ::testing::Values(std::make_pair(std::string("per-drone"), 4),
+                         ::testing::Values(std::make_pair(std::string("per-drone"), 3),
                                            std::make_pair(std::string("single"), 1)),
                          [](const auto& param_info) {
                            std::string name = param_info.param.first;

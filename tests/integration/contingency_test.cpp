@@ -94,8 +94,13 @@ double from_the_zone(double x, double y) {
 
 // Waits for the run on `domain` to reach mission time `t`, then calls `act` with drone1's processes (its
 // stack's: 5 in the processes layout, 1 in per-drone) and the mission time. False if it never got there.
-bool at_mission_time(int domain, double t, const std::function<void(const std::vector<ProcessInfo>&, double)>& act,
-                     std::size_t stack_processes = 5) {
+// drone1's processes in `layout`: its five components apart, or the one process that hosts its stack.
+std::size_t processes_of_drone1(const std::string& layout) {
+  return layout == kProcesses ? 5 : 1;
+}
+
+bool at_mission_time(int domain, std::size_t stack_processes, double t,
+                     const std::function<void(const std::vector<ProcessInfo>&, double)>& act) {
   return wait_until(
       [&] {
         const auto stack = processes_with({{"--domain", std::to_string(domain)}, {"--drone", "drone1"}});
@@ -163,7 +168,9 @@ struct BackgroundRun {
   int domain = unique_domain_id();
   ProcessResult result;
   std::thread runner;
-  explicit BackgroundRun(const std::string& layout, std::vector<std::string> extra = {}) {
+  std::size_t drone1_processes;
+  explicit BackgroundRun(const std::string& layout, std::vector<std::string> extra = {})
+      : drone1_processes(processes_of_drone1(layout)) {
     const std::string mission = dir.file("no_fault.yaml");
     write_file(mission, contingency_mission_with_fault(""));
     runner = std::thread([this, mission, layout, extra] { result = run(mission, dir, domain, layout, extra); });
@@ -186,13 +193,14 @@ struct BackgroundRun {
 // second (wall) later (its log: restarted.log), and stops it once the run is over. False if not found.
 bool restart_at_fault(BackgroundRun& r, const std::string& exe) {
   std::vector<std::string> argv;
-  const bool killed = at_mission_time(r.domain, kFaultAt - 2.0, [&](const std::vector<ProcessInfo>& stack, double) {
-    for (const auto& p : stack) {
-      if (p.argv.empty() || p.argv[0].find(exe) == std::string::npos) continue;
-      argv = p.argv;
-      kill(p.pid, SIGKILL);
-    }
-  });
+  const bool killed =
+      at_mission_time(r.domain, r.drone1_processes, kFaultAt - 2.0, [&](const std::vector<ProcessInfo>& stack, double) {
+        for (const auto& p : stack) {
+          if (p.argv.empty() || p.argv[0].find(exe) == std::string::npos) continue;
+          argv = p.argv;
+          kill(p.pid, SIGKILL);
+        }
+      });
   if (!killed || argv.empty()) return false;
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   const int restarted = start_process(argv, r.dir.file("restarted.log"));
@@ -207,22 +215,22 @@ class DroneStackKilled : public ::testing::TestWithParam<std::string> {};
 TEST_P(DroneStackKilled, MidShotIsNoticedWithinTwoSecondsAndItsShotReplanned) {
   // Arrange
   const std::string layout = GetParam();
-  BackgroundRun r(layout);
+  // The drone's simulator is its autopilot: apart from the stack, it lives on when the stack dies.
+  BackgroundRun r(layout,
+                  layout == kProcesses ? std::vector<std::string>{} : std::vector<std::string>{"--apart", "simulator"});
   // Act: SIGKILL every process of drone1's stack at mission time 63 s, in the middle of "tower".
   double killed_at = -1.0;
   std::size_t killed = 0;
-  const bool found = at_mission_time(
-      r.domain, kFaultAt - 2.0,
-      [&](const std::vector<ProcessInfo>& stack, double t) {
-        for (const auto& p : stack) kill(p.pid, SIGKILL);
-        killed = stack.size();
-        killed_at = t;
-      },
-      layout == kProcesses ? 5 : 1);
+  const bool found = at_mission_time(r.domain, r.drone1_processes, kFaultAt - 2.0,
+                                     [&](const std::vector<ProcessInfo>& stack, double t) {
+                                       for (const auto& p : stack) kill(p.pid, SIGKILL);
+                                       killed = stack.size();
+                                       killed_at = t;
+                                     });
   const json report = r.finish();
   // Assert
   ASSERT_TRUE(found) << r.result.output;
-  EXPECT_EQ(killed, layout == kProcesses ? 5u : 1u);
+  EXPECT_EQ(killed, r.drone1_processes);
   const json* lost = report_contingency(report, "drone1", "lost");
   ASSERT_NE(lost, nullptr) << report["contingencies"].dump(1);
   const double noticed_after = ((*lost)["time"].get<double>() - killed_at) / kSpeed;
@@ -249,12 +257,13 @@ TEST(Contingency, TheDirectorsAlarmReachesTheDroneMidShotWithinASecondLandsItAnd
   // the director lands drone1.
   ProcessResult alarm;
   double requested_at = -1.0;
-  const bool reached = at_mission_time(r.domain, kGo + 1.0, [&](const std::vector<ProcessInfo>&, double t) {
-    requested_at = t;
-    alarm = run_process({bin("cinefleet"), "alarm", "drone1", "--message", "director's abort", "--timeout", "10",
-                         "--domain", std::to_string(r.domain)},
-                        std::chrono::seconds(20));
-  });
+  const bool reached =
+      at_mission_time(r.domain, r.drone1_processes, kGo + 1.0, [&](const std::vector<ProcessInfo>&, double t) {
+        requested_at = t;
+        alarm = run_process({bin("cinefleet"), "alarm", "drone1", "--message", "director's abort", "--timeout", "10",
+                             "--domain", std::to_string(r.domain)},
+                            std::chrono::seconds(20));
+      });
   const json report = r.finish();
   // Assert: the command saw drone1 in emergency within the bound, in wall time from its request ...
   ASSERT_TRUE(reached) << r.result.output;
@@ -295,10 +304,11 @@ TEST(Contingency, AKilledStackThatIsStartedAgainRejoinsAndLands) {
   // Arrange: drone1's stack is SIGKILLed at t=63 s as above ...
   BackgroundRun r(kProcesses);
   std::vector<ProcessInfo> stack;
-  const bool killed = at_mission_time(r.domain, kFaultAt - 2.0, [&](const std::vector<ProcessInfo>& s, double) {
-    stack = s;
-    for (const auto& p : stack) kill(p.pid, SIGKILL);
-  });
+  const bool killed =
+      at_mission_time(r.domain, r.drone1_processes, kFaultAt - 2.0, [&](const std::vector<ProcessInfo>& s, double) {
+        stack = s;
+        for (const auto& p : stack) kill(p.pid, SIGKILL);
+      });
   // Act: ... and started again, the same commands, 3 s (wall) later: after the ground gave it up.
   std::vector<int> restarted;
   if (killed) {

@@ -99,10 +99,10 @@ struct SecureRun {
   std::thread runner;
   explicit SecureRun(const std::string& pki) {
     runner = std::thread([this, pki] {
-      result = run_process(
-          {bin("cinefleet"), "run", source("tests/missions/link_outage.yaml"), "--speed", std::to_string(kSpeed),
-           "--domain", std::to_string(domain), "--out", dir.file("out"), "--secure", pki, "--timeout", "150"},
-          std::chrono::seconds(120));
+      result = run_process({bin("cinefleet"), "run", source("tests/missions/link_outage.yaml"), "--layout", "per-drone",
+                            "--speed", std::to_string(kSpeed), "--domain", std::to_string(domain), "--out",
+                            dir.file("out"), "--secure", pki, "--timeout", "150"},
+                           std::chrono::seconds(120));
     });
   }
   ~SecureRun() {
@@ -225,7 +225,8 @@ TEST_F(Security, OnTheWireNoPayloadOfTheMissionIsInClear) {
   ASSERT_EQ(report["final_state"], "completed");
   const std::string bytes = read_file(capture);
   std::cout << "capture: " << bytes.size() << " bytes; tshark: " << read_file(dir.file("tshark.log")) << "\n";
-  EXPECT_NE(bytes.find("mission-controller"), std::string::npos) << "the capture saw nothing in clear";
+  // The ground's process hosts the mission controller (per-drone layout): its participant is "ground".
+  EXPECT_NE(bytes.find("ground"), std::string::npos) << "the capture saw nothing in clear";
   for (const std::string secret : {"link-outage", "hover-1", "track-2", "later-1", "all actions done"}) {
     EXPECT_EQ(bytes.find(secret), std::string::npos) << "'" << secret << "' in clear on the wire";
   }

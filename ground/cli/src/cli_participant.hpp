@@ -10,7 +10,8 @@
 namespace cf::cli {
 
 Result<std::unique_ptr<Participant>> make_participant(
-    const DdsOptions& o, const std::string& name, eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
+    const DdsOptions& o, const std::string& name,
+    eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
 
 // A second participant, for a command that must discover everyone at once (the director's alarm and
 // events), created once the command's own is up and kept until the command ends. Fast DDS 2.9.1 sends a

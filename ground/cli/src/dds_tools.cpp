@@ -10,9 +10,9 @@
 #include <set>
 #include <thread>
 
-#include "cli_participant.hpp"
 #include "cf/components/convert.hpp"
 #include "cf/components/endpoints.hpp"
+#include "cli_participant.hpp"
 #include "dds_json.hpp"
 #include "run_settings.hpp"
 

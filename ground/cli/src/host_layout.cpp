@@ -116,8 +116,8 @@ std::vector<ProcessLaunch> group_into_processes(const std::vector<ComponentLaunc
     if (alone) return c.name;
     if (layout == Layout::Single) return "cinefleet";
     if (!c.drone.empty()) return c.drone;
-    if (!c.serves.empty()) return c.serves;
-    return c.exe == "simulator" ? std::string("simulator") : std::string(kGroundHost);
+    if (!c.serves.empty()) return c.serves;  // a drone's simulator: its hardware, on board
+    return kGroundHost;                      // the ground's components, and the simulator of the world
   };
   std::vector<ProcessLaunch> out;
   for (const auto& c : components) {

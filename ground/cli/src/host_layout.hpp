@@ -28,7 +28,8 @@ struct LaunchPaths {
   bool manual_events = false;
   bool discovery_server = false;  // this host serves DDS discovery (its host file has a discovery_server section)
   // One host: a simulator per drone (and one for the targets' devices), as on several hosts; with DDS
-  // Security each writes only its own drone's topics.
+  // Security each writes only its own drone's topics, in the composed layouts each joins its drone's
+  // process.
   bool simulator_per_drone = false;
 };
 
@@ -44,8 +45,8 @@ inline bool ends_the_run_when_it_dies(const ComponentLaunch& c) {
 }
 
 // How a host's components go into processes (ADR 0010): each its own (today's, and what the fault tests
-// kill one by one), one process per drone stack (with the simulator of that drone's hardware) plus the
-// ground's and the world simulator's, or everything in one.
+// kill one by one), one process per drone stack (with the simulator of that drone's hardware) and one for
+// the ground's (with the simulator of the targets' devices), or everything in one.
 enum class Layout { Processes, PerDrone, Single };
 Result<Layout> parse_layout(const std::string& name);
 const char* to_string(Layout layout);

@@ -214,6 +214,12 @@ int run_command(const RunOptions& o) {
     std::cerr << "cinefleet run: " << settings.error().message << "; nothing was started\n";
     return 1;
   }
+  Layout layout = Layout::Processes;
+  std::vector<std::string> apart;
+  if (auto st = choose_layout(o, *settings, layout, apart); !st) {
+    std::cerr << "cinefleet run: " << st.error().message << "; nothing was started\n";
+    return 1;
+  }
   const int domain = o.domain >= 0 ? o.domain : reserve_domain(1, 99);
   if (domain < 0) {
     std::cerr << "cinefleet run: no free DDS domain id\n";
@@ -236,8 +242,12 @@ int run_command(const RunOptions& o) {
     for (const auto& n : imported.notes) std::cout << "cinefleet run: import note: " << n << "\n";
   }
   const bool serves_discovery = settings->by_component.count("discovery-server") != 0;
+  // A simulator per drone where each must write only its own drone's topics (DDS Security), and in the
+  // composed layouts, where each drone's simulator joins its stack's process (its 50 Hz samples never
+  // leave it, and the simulators of a single process run on threads of their own).
+  const bool simulator_per_drone = !o.security_dir.empty() || layout != Layout::Processes;
   const auto launches =
-      host_components(mission, o.host, {mission_abs, out, o.manual_events, serves_discovery, !o.security_dir.empty()});
+      host_components(mission, o.host, {mission_abs, out, o.manual_events, serves_discovery, simulator_per_drone});
   if (!launches) {
     std::cerr << "cinefleet run: " << launches.error().message << "; nothing was started\n";
     return 1;
@@ -245,12 +255,6 @@ int run_command(const RunOptions& o) {
   const bool controls = std::any_of(launches->begin(), launches->end(),
                                     [](const ComponentLaunch& c) { return c.exe == "mission-controller"; });
 
-  Layout layout = Layout::Processes;
-  std::vector<std::string> apart;
-  if (auto st = choose_layout(o, *settings, layout, apart); !st) {
-    std::cerr << "cinefleet run: " << st.error().message << "; nothing was started\n";
-    return 1;
-  }
   const auto processes = group_into_processes(*launches, layout, apart);
   if (auto st = o.security_dir.empty() ? Status{} : check_identities(processes); !st) {
     std::cerr << "cinefleet run: " << st.error().message << "; nothing was started\n";

@@ -38,23 +38,38 @@ TEST(ProcessLayout, ProcessesLayoutGivesEveryComponentItsOwnProcess) {
   }
 }
 
-TEST(ProcessLayout, PerDroneGivesEachStackTheGroundAndTheSimulatorAProcessAndKeepsApartWhatIsAskedFor) {
+TEST(ProcessLayout, PerDroneGivesEachStackAndTheGroundAProcessAndKeepsApartWhatIsAskedFor) {
+  // Arrange: parkour with a simulator per drone, as cinefleet run composes it.
+  const auto components = host_components(parkour(), kAllHosts, {"/m.yaml", "/out", false, false, true});
+  ASSERT_TRUE(components);
+  // Act
+  const auto processes = group_into_processes(*components, Layout::PerDrone, {"shot-executor"});
+  // Assert: the ground with the targets' devices; each drone with its hardware; the executors apart.
+  ASSERT_EQ(processes.size(), 5u);
+  EXPECT_EQ(processes[0].name, "ground");
+  EXPECT_EQ(names_in(processes[0]), (std::vector<std::string>{"simulator-ground", "mission-controller"}));
+  EXPECT_EQ(processes[1].name, "drone1");
+  EXPECT_EQ(names_in(processes[1]), (std::vector<std::string>{"simulator-drone1", "ual-drone1", "target-tracker-drone1",
+                                                              "scheduler-drone1", "collision-avoidance-drone1"}));
+  EXPECT_EQ(processes[2].name, "drone2");
+  EXPECT_EQ(processes[3].name, "shot-executor-drone1");
+  EXPECT_EQ(processes[4].name, "shot-executor-drone2");
+  EXPECT_TRUE(processes[0].ends_the_run_when_it_dies());
+  EXPECT_FALSE(processes[1].ends_the_run_when_it_dies());  // a drone may be lost: the mission goes on
+  EXPECT_FALSE(processes[3].ends_the_run_when_it_dies());
+}
+
+TEST(ProcessLayout, AProcessOfOneComponentIsThatComponents) {
+  // Arrange: one whole-fleet simulator (no simulator per drone)
   const auto components = host_components(parkour(), kAllHosts, kPaths);
   ASSERT_TRUE(components);
-  const auto processes = group_into_processes(*components, Layout::PerDrone, {"shot-executor"});
-  ASSERT_EQ(processes.size(), 6u);
+  // Act
+  const auto processes = group_into_processes(*components, Layout::PerDrone, {"simulator"});
+  // Assert: kept apart, the simulator runs alone, under its own name (its log: logs/simulator.log).
+  ASSERT_EQ(processes.size(), 4u);
   EXPECT_EQ(processes[0].name, "simulator");
-  EXPECT_EQ(processes[1].name, "mission-controller");  // the ground's one component: its own process
-  EXPECT_EQ(names_in(processes[1]), std::vector<std::string>{"mission-controller"});
+  EXPECT_EQ(processes[1].name, "mission-controller");
   EXPECT_EQ(processes[2].name, "drone1");
-  EXPECT_EQ(names_in(processes[2]), (std::vector<std::string>{"ual-drone1", "target-tracker-drone1", "scheduler-drone1",
-                                                              "collision-avoidance-drone1"}));
-  EXPECT_EQ(processes[3].name, "shot-executor-drone1");
-  EXPECT_EQ(processes[4].name, "drone2");
-  EXPECT_EQ(processes[5].name, "shot-executor-drone2");
-  EXPECT_TRUE(processes[0].ends_the_run_when_it_dies());
-  EXPECT_TRUE(processes[1].ends_the_run_when_it_dies());
-  EXPECT_FALSE(processes[2].ends_the_run_when_it_dies());  // a drone may be lost: the mission goes on
 }
 
 TEST(ProcessLayout, SingleHostsEverythingButTheDiscoveryServer) {
