@@ -20,16 +20,16 @@ gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "EverySh
 # of the time (100 % alone).
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "Missions/PaperMission.*:VisionAgainstGps.*"
                      PROPERTIES LABELS integration TIMEOUT 240 RESOURCE_LOCK camera_pipelines)
-# Eight drones are 42 processes that take both cores: alone, so neither they nor the test beside them
-# run on a starved machine (a 2-drone scenario beside them once started its shots 3.7 s apart).
+# Eight drones were 42 processes that took both cores and ran alone; in the per-drone layout they are 9
+# (ADR 0010) and run beside the others.
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "*EightConverging*"
-                     PROPERTIES LABELS integration TIMEOUT 240 RUN_SERIAL TRUE)
+                     PROPERTIES LABELS integration TIMEOUT 240)
 
-# DDS Security runs: 16 processes that each authenticate with every other (DH-2048 per pair) and then
-# encrypt everything, and rogues beside them, took both cores: beside them other runs started late (load
-# average 20; five fault tests and three missions failed on timing). Alone.
+# DDS Security runs: every participant authenticates with every other (DH-2048 per pair). As 16
+# processes they took both cores and ran alone; in the per-drone layout they are 3 participants (and the
+# rogues) and run beside the others.
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "Security.*"
-                     PROPERTIES LABELS integration TIMEOUT 240 RUN_SERIAL TRUE)
+                     PROPERTIES LABELS integration TIMEOUT 240)
 
 # Several hosts in network namespaces: real-time runs (the emulated link's delays are real time) of 14
 # processes, skipped where namespaces cannot be made. They hold the camera lock too: beside one, regatta's

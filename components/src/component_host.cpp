@@ -25,6 +25,7 @@ struct HostedComponent {
   const ComponentSpec* spec = nullptr;
   std::string instance;  // its name in the logs
   std::string log_file;
+  std::string thread;  // the loop thread it shares with the others naming it; empty: one of its own
   std::map<std::string, std::string> values;  // its own options
   std::vector<std::string> config_files, sets;
   std::optional<Config> config;
@@ -32,7 +33,6 @@ struct HostedComponent {
   std::unique_ptr<EventLoop> loop;
   std::unique_ptr<ComponentContext> context;
   std::unique_ptr<Component> component;
-  std::thread thread;
 };
 
 // argv split at each --component: the host's own arguments (argv[0] first), then one list per component
@@ -68,6 +68,9 @@ Status parse_component(const std::vector<std::string>& args, const std::vector<C
   std::string as;
   app.add_option("--as", as, "its name in the logs (default: NAME-DRONE, or NAME)");
   app.add_option("--log-file", out.log_file, "its log file (default: stderr)");
+  app.add_option("--thread", out.thread,
+                 "run its event loop on the thread of this name, with the other components naming it "
+                 "(default: a thread of its own)");
   app.add_option("--config", out.config_files, "configuration file(s) overlaid on its defaults, in order");
   app.add_option("--set", out.sets, "override one of its configuration keys: key=value (repeatable)");
   for (const auto& o : it->options) {
@@ -127,11 +130,33 @@ Result<Participant::Options> configure_all(std::vector<std::unique_ptr<HostedCom
   return *shared;
 }
 
+// The loop threads of a process: one per --thread name, and one per component without one.
+struct LoopThreads {
+  std::map<std::string, std::unique_ptr<LoopThread>> named;
+  std::vector<std::thread> running;
+  std::unique_ptr<EventLoop> loop_for(const HostedComponent& h, const Clock& clock) {
+    if (h.thread.empty()) return std::make_unique<EventLoop>(clock);
+    auto& shared = named[h.thread];
+    if (!shared) shared = std::make_unique<LoopThread>();
+    return std::make_unique<EventLoop>(clock, *shared);
+  }
+  void start(const std::vector<std::unique_ptr<HostedComponent>>& hosted) {
+    for (const auto& h : hosted) {
+      if (h->thread.empty()) running.emplace_back([loop = h->loop.get()] { loop->run(); });
+    }
+    for (auto& [name, shared] : named) running.emplace_back([t = shared.get()] { t->run(); });
+  }
+  void join() {
+    for (auto& t : running) t.join();
+  }
+};
+
 // Makes, configures and activates each component in order, each logging through its own route.
-Status start_all(std::vector<std::unique_ptr<HostedComponent>>& hosted, Participant& participant, const Clock& clock) {
+Status start_all(std::vector<std::unique_ptr<HostedComponent>>& hosted, Participant& participant, const Clock& clock,
+                 LoopThreads& threads) {
   for (auto& h : hosted) {
     const ScopedLogRoute route(h->route.get());
-    h->loop = std::make_unique<EventLoop>(clock);
+    h->loop = threads.loop_for(*h, clock);
     h->loop->set_log_route(h->route.get());
     h->context = std::make_unique<ComponentContext>(ComponentContext{*h->config, participant, *h->loop, clock});
     auto made = h->spec->make(*h->context, ComponentArgs(h->values));
@@ -173,6 +198,7 @@ int run_host(const std::vector<ComponentSpec>& registry, int argc, char** argv) 
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
+  LoopThreads threads;  // before the components: their loops go first
   std::vector<std::unique_ptr<HostedComponent>> hosted;
   for (std::size_t k = 1; k < parts.size(); ++k) {
     hosted.push_back(std::make_unique<HostedComponent>());
@@ -211,16 +237,16 @@ int run_host(const std::vector<ComponentSpec>& registry, int argc, char** argv) 
       spdlog::error("{}", participant.error().message);
       return 1;
     }
-    if (auto st = start_all(hosted, **participant, clock); !st) {
+    if (auto st = start_all(hosted, **participant, clock, threads); !st) {
       spdlog::error("{}", st.error().message);
       rc = 1;
     } else {
-      for (auto& h : hosted) h->thread = std::thread([loop = h->loop.get()] { loop->run(); });
-      spdlog::info("hosting {} components on domain {}", hosted.size(), domain);
+      threads.start(hosted);
+      spdlog::info("hosting {} components on {} threads on domain {}", hosted.size(), threads.running.size(), domain);
       int sig = 0;
       sigwait(&signals, &sig);
       for (auto& h : hosted) h->loop->stop();
-      for (auto& h : hosted) h->thread.join();
+      threads.join();
       for (auto it = hosted.rbegin(); it != hosted.rend(); ++it) {
         const ScopedLogRoute route((*it)->route.get());
         (*it)->component->deactivate();

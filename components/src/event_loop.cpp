@@ -2,36 +2,86 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace cf {
 
+void LoopThread::run() {
+  std::unique_lock lock(mutex_);
+  const auto running = [this] {
+    return std::any_of(loops_.begin(), loops_.end(), [](const EventLoop* l) { return !l->stopped_; });
+  };
+  while (running()) {
+    bool ran = false;
+    // By index: a task may make a loop on this thread (a component starting another is not done, but
+    // the vector must not be iterated across its growth).
+    for (std::size_t i = 0; i < loops_.size(); ++i) ran = loops_[i]->run_ready(lock) || ran;
+    if (ran) continue;
+    std::optional<Clock::WallTime> wake;
+    for (const EventLoop* l : loops_) {
+      if (l->stopped_ || l->timers_.empty()) continue;
+      const Clock::WallTime due = l->clock_.wall_at(l->timers_.begin()->first);
+      if (!wake || due < *wake) wake = due;
+    }
+    if (wake) {
+      cv_.wait_until(lock, *wake);
+    } else {
+      cv_.wait(lock);
+    }
+  }
+}
+
+std::size_t LoopThread::loops() const {
+  std::lock_guard lock(mutex_);
+  return loops_.size();
+}
+
+EventLoop::EventLoop(const Clock& clock)
+    : clock_(clock), own_thread_(std::make_unique<LoopThread>()), thread_(*own_thread_) {
+  thread_.loops_.push_back(this);
+}
+
+EventLoop::EventLoop(const Clock& clock, LoopThread& thread) : clock_(clock), thread_(thread) {
+  std::lock_guard lock(thread_.mutex_);
+  thread_.loops_.push_back(this);
+}
+
+EventLoop::~EventLoop() {
+  std::lock_guard lock(thread_.mutex_);
+  auto& loops = thread_.loops_;
+  loops.erase(std::remove(loops.begin(), loops.end(), this), loops.end());
+}
+
 void EventLoop::post(Task task) {
   {
-    std::lock_guard lock(mutex_);
+    std::lock_guard lock(thread_.mutex_);
     if (stopped_) return;
     tasks_.push_back(std::move(task));
   }
-  cv_.notify_one();
+  thread_.cv_.notify_one();
 }
 
 EventLoop::TimerId EventLoop::every(double period, Task fn) {
-  std::lock_guard lock(mutex_);
+  std::lock_guard lock(thread_.mutex_);
   const TimerId id = next_id_++;
-  timers_.emplace(clock_.now() + period, Timer{id, period, std::move(fn)});
-  cv_.notify_one();
+  // On the grid of its period in mission time: timers of one rate fire together (and those of rates
+  // that divide each other at common instants), so a thread running several loops wakes once for them.
+  const double first = period * (std::floor(clock_.now() / period) + 1.0);
+  timers_.emplace(first, Timer{id, period, std::move(fn)});
+  thread_.cv_.notify_one();
   return id;
 }
 
 EventLoop::TimerId EventLoop::at(double mission_time, Task fn) {
-  std::lock_guard lock(mutex_);
+  std::lock_guard lock(thread_.mutex_);
   const TimerId id = next_id_++;
   timers_.emplace(mission_time, Timer{id, 0.0, std::move(fn)});
-  cv_.notify_one();
+  thread_.cv_.notify_one();
   return id;
 }
 
 void EventLoop::cancel(TimerId id) {
-  std::lock_guard lock(mutex_);
+  std::lock_guard lock(thread_.mutex_);
   for (auto it = timers_.begin(); it != timers_.end(); ++it) {
     if (it->second.id == id) {
       timers_.erase(it);
@@ -41,59 +91,61 @@ void EventLoop::cancel(TimerId id) {
 }
 
 void EventLoop::run() {
-  const ScopedLogRoute route(log_route_);
-  std::unique_lock lock(mutex_);
-  while (!stopped_) {
-    if (!tasks_.empty()) {
-      std::vector<Task> batch;
-      batch.swap(tasks_);
-      lock.unlock();
+  thread_.run();
+}
+
+bool EventLoop::run_ready(std::unique_lock<std::mutex>& lock) {
+  if (stopped_) return false;
+  if (!tasks_.empty()) {
+    std::vector<Task> batch;
+    batch.swap(tasks_);
+    lock.unlock();
+    {
+      const ScopedLogRoute route(log_route_);
       for (auto& t : batch) t();
-      lock.lock();
-      continue;
     }
-    if (!timers_.empty()) {
-      const double due = timers_.begin()->first;
-      if (clock_.now() >= due) {
-        auto node = timers_.extract(timers_.begin());
-        Timer timer = std::move(node.mapped());
-        if (timer.period > 0) {
-          const double now = clock_.now();
-          ++lateness_.periodic_ticks;
-          if (now - due > timer.period) ++lateness_.late_ticks;
-          if (now - due > lateness_.worst) {
-            lateness_.worst = now - due;
-            lateness_.worst_at = now;
-          }
-          // Keep the phase; when late by more than a period, skip the missed slots instead of firing a
-          // burst (or a second tick at once).
-          double next = due + timer.period * (std::floor((now - due) / timer.period) + 1.0);
-          if (next <= now) next += timer.period;  // floor's rounding at an exact multiple
-          timers_.emplace(next, Timer{timer.id, timer.period, timer.fn});
-        }
-        lock.unlock();
-        timer.fn();
-        lock.lock();
-        continue;
-      }
-      cv_.wait_until(lock, clock_.wall_at(due));
-    } else {
-      cv_.wait(lock);
-    }
+    lock.lock();
+    return true;
   }
+  if (timers_.empty()) return false;
+  const double due = timers_.begin()->first;
+  const double now = clock_.now();
+  if (now < due) return false;
+  auto node = timers_.extract(timers_.begin());
+  Timer timer = std::move(node.mapped());
+  if (timer.period > 0) {
+    ++lateness_.periodic_ticks;
+    if (now - due > timer.period) ++lateness_.late_ticks;
+    if (now - due > lateness_.worst) {
+      lateness_.worst = now - due;
+      lateness_.worst_at = now;
+    }
+    // Keep the phase; when late by more than a period, skip the missed slots instead of firing a burst
+    // (or a second tick at once).
+    double next = due + timer.period * (std::floor((now - due) / timer.period) + 1.0);
+    if (next <= now) next += timer.period;  // floor's rounding at an exact multiple
+    timers_.emplace(next, Timer{timer.id, timer.period, timer.fn});
+  }
+  lock.unlock();
+  {
+    const ScopedLogRoute route(log_route_);
+    timer.fn();
+  }
+  lock.lock();
+  return true;
 }
 
 EventLoop::Lateness EventLoop::lateness() const {
-  std::lock_guard lock(mutex_);
+  std::lock_guard lock(thread_.mutex_);
   return lateness_;
 }
 
 void EventLoop::stop() {
   {
-    std::lock_guard lock(mutex_);
+    std::lock_guard lock(thread_.mutex_);
     stopped_ = true;
   }
-  cv_.notify_all();
+  thread_.cv_.notify_all();
 }
 
 }  // namespace cf

@@ -83,5 +83,79 @@ TEST(EventLoop, PostedTasksRunOnTheLoopThread) {
   EXPECT_EQ(ran_on, std::this_thread::get_id());
 }
 
+TEST(LoopThread, RunsTheTimersOfEveryLoopOnItInMissionTimeOrderOnOneThread) {
+  // Arrange: two loops on one thread (a 10x clock), their timers interleaved.
+  const ScaledClock clock(wall_now_ns(), 10.0);
+  LoopThread thread;
+  EventLoop a(clock, thread);
+  EventLoop b(clock, thread);
+  std::vector<std::pair<char, double>> fired;
+  std::vector<std::thread::id> on;
+  const auto note = [&](char who) {
+    fired.emplace_back(who, clock.now());
+    on.push_back(std::this_thread::get_id());
+  };
+  a.at(0.2, [&] { note('a'); });
+  b.at(0.1, [&] { note('b'); });
+  b.at(0.4, [&] { note('b'); });
+  a.at(0.3, [&] { note('a'); });
+  a.at(0.5, [&] { a.stop(); });
+  b.at(0.6, [&] { b.stop(); });
+  // Act
+  thread.run();  // returns once both stopped
+  // Assert: b a a b at 0.1 0.2 0.3 0.4 mission s, all on the calling thread.
+  ASSERT_EQ(fired.size(), 4u);
+  EXPECT_EQ(std::string({fired[0].first, fired[1].first, fired[2].first, fired[3].first}), "baab");
+  for (std::size_t i = 0; i < fired.size(); ++i) EXPECT_NEAR(fired[i].second, 0.1 * static_cast<double>(i + 1), 0.03);
+  for (const auto& id : on) EXPECT_EQ(id, std::this_thread::get_id());
+  EXPECT_EQ(thread.loops(), 2u);
+}
+
+TEST(LoopThread, ATaskOneLoopPostsToAnotherOnItsThreadRunsWithoutAWakeAndEachKeepsItsOwnLateness) {
+  // Arrange: a 20 ms timer on `a` that posts to `b` (a sample one hosted component writes to another);
+  // `b` also has a 50 ms timer whose first tick blocks the thread for 120 ms.
+  const ScaledClock clock(wall_now_ns(), 1.0);
+  LoopThread thread;
+  EventLoop a(clock, thread);
+  EventLoop b(clock, thread);
+  int posted = 0, received = 0, b_ticks = 0;
+  a.every(0.02, [&] {
+    ++posted;
+    b.post([&] { ++received; });
+  });
+  b.every(0.05, [&] {
+    if (++b_ticks == 1) std::this_thread::sleep_for(std::chrono::milliseconds(120));
+  });
+  a.at(0.41, [&] { a.stop(); });
+  b.at(0.42, [&] { b.stop(); });
+  // Act
+  thread.run();
+  // Assert: every post ran; the block made a's next tick late (by ~0.1 s: 5 slots) and b's (by ~0.07 s:
+  // one slot), each counted on its own loop.
+  EXPECT_EQ(received, posted);
+  EXPECT_GE(posted, 14);  // 20 slots in 0.41 s, about 5 lost to the block
+  const auto la = a.lateness(), lb = b.lateness();
+  EXPECT_EQ(la.periodic_ticks, static_cast<std::uint64_t>(posted));
+  EXPECT_EQ(lb.periodic_ticks, static_cast<std::uint64_t>(b_ticks));
+  EXPECT_GE(la.late_ticks, 1u);
+  EXPECT_NEAR(la.worst, 0.1, 0.04);
+  EXPECT_NEAR(lb.worst, 0.07, 0.04);
+}
+
+TEST(LoopThread, AStoppedLoopRunsNothingMoreWhileTheOthersOnItsThreadGoOn) {
+  const ScaledClock clock(wall_now_ns(), 10.0);
+  LoopThread thread;
+  EventLoop a(clock, thread);
+  EventLoop b(clock, thread);
+  int a_ticks = 0, b_ticks = 0;
+  a.every(0.1, [&] { ++a_ticks; });
+  b.every(0.1, [&] { ++b_ticks; });
+  b.at(0.35, [&] { a.stop(); });
+  b.at(1.05, [&] { b.stop(); });
+  thread.run();
+  EXPECT_EQ(a_ticks, 3);  // 0.1 0.2 0.3
+  EXPECT_EQ(b_ticks, 10);
+}
+
 }  // namespace
 }  // namespace cf

@@ -2,8 +2,8 @@
 # Issue 16's figures, side by side in one run (docs/benchmarks.md, "Twenty drones on one machine"):
 #   20 drones at 1x in the per-drone, single and processes layouts (processes with a discovery server)
 #   4 drones at 1x in every layout: CPU and memory per drone stack
-#   previews in the single layout: parkour at 40x, the 12-drone mission at 8x, against their 1x runs in
-#   the processes layout
+#   previews in the single layout: parkour at 40x (and 10x, 20x, 80x), the 12-drone mission at 8x,
+#   against their 1x runs in the processes layout; regatta (camera images and the detector) at 4x to 32x
 # Each run is measured from outside by scale_run.py (CPU and memory from /proc, timers from the logs,
 # shots from the report). Usage, after ./deploy/build.sh:
 #   tests/bench/scale.sh [--only LABEL]...      (BUILD=build by default; results in $RESULTS)
@@ -31,7 +31,7 @@ DOMAIN=150
 run() {
   local label=$1 mission=$2
   shift 2
-  wanted "$label" || return 0
+  wanted "${label%%#*}" || return 0
   DOMAIN=$((DOMAIN + 1))
   echo "== $label: cinefleet run $mission $*" >&2
   python3 tests/bench/scale_run.py --label "$label" --out "$RESULTS/$label" -- \
@@ -50,15 +50,30 @@ EOF
 S=tests/missions/scale
 run scale20-per-drone "$S/scale_20.yaml" --speed 1 --layout per-drone --timeout 400
 run scale20-single "$S/scale_20.yaml" --speed 1 --layout single --timeout 400
-run scale20-processes-ds "$S/scale_20.yaml" --speed 1 --layout processes --timeout 400 \
+run scale20-processes-ds "$S/scale_20.yaml" --speed 1 --layout processes --timeout 250 \
   --host-file "$RESULTS/discovery-server.yaml"
 for layout in processes per-drone single; do
   run "scale4-$layout" "$S/scale_4.yaml" --speed 1 --layout "$layout"
 done
-run parkour-processes-1x missions/parkour.yaml --speed 1 --layout processes
-run parkour-single-40x missions/parkour.yaml --speed 40 --layout single
-run scale12-processes-1x "$S/scale_12.yaml" --speed 1 --layout processes
-run scale12-single-8x "$S/scale_12.yaml" --speed 8 --layout single
+# Previews against their 1x runs. A run's settled errors are centimetres and vary from run to run (two
+# 1x runs of one mission differ by up to 1.5x in their worst shot), so the baselines and the 40x preview
+# are flown REPEAT times and compared on medians.
+REPEAT=${REPEAT:-3}
+for i in $(seq 1 "$REPEAT"); do
+  run "parkour-processes-1x#$i" missions/parkour.yaml --speed 1 --layout processes
+  run "parkour-single-40x#$i" missions/parkour.yaml --speed 40 --layout single
+done
+for speed in 10 20 80; do
+  run "parkour-single-${speed}x" missions/parkour.yaml --speed "$speed" --layout single
+done
+for i in $(seq 1 2); do
+  run "scale12-processes-1x#$i" "$S/scale_12.yaml" --speed 1 --layout processes
+  run "scale12-single-8x#$i" "$S/scale_12.yaml" --speed 8 --layout single
+done
+# The camera pipeline (rendered images and the detector) at preview speeds: regatta films with vision.
+for speed in 4 8 16 32; do
+  run "regatta-single-${speed}x" missions/regatta.yaml --speed "$speed" --layout single
+done
 
 python3 tests/bench/scale_table.py "$RESULTS/results.jsonl"
 echo "results: $RESULTS" >&2

@@ -136,7 +136,8 @@ def main():
                 continue
             cpu, rss, argv = s
             old = seen.get(pid)
-            seen[pid] = (cpu, max(rss, old[1] if old else 0), argv)
+            # A process that is exiting has an empty command line (its memory is gone): keep the last.
+            seen[pid] = (cpu, max(rss, old[1] if old else 0), argv or (old[2] if old else []))
         load.append(os.getloadavg()[0])
         time.sleep(0.5)
     output = run.stdout.read()
@@ -184,6 +185,8 @@ def main():
         "worst_pointing_settled_deg": max((s.get("pointing_error_rms_settled_deg", -1) for s in shots), default=None),
         "shot_errors": {s["id"]: [s.get("position_error_rms_settled_m"), s.get("pointing_error_rms_settled_deg")]
                         for s in shots},
+        "worst_central_third": min((s["st_in_central_third"] for s in shots
+                                    if isinstance(s.get("st_in_central_third"), (int, float))), default=None),
         "worst_late_fraction": worst_late,
         "worst_late_component": max(late, key=lambda k: late[k][0] / max(late[k][1], 1)) if late else None,
         "components_with_lateness": len(late),

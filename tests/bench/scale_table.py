@@ -28,24 +28,43 @@ def main():
         if r["nonzero_exits"]:
             print(f"|  | exits: {', '.join(n + ' ' + c for n, c in r['nonzero_exits'])} ||||||||||||")
 
-    # Fidelity of the previews against their 1x runs: each shot's settled errors, the ratio of the worst.
-    by = {r["label"]: r for r in runs}
-    for preview, base in (("parkour-single-40x", "parkour-processes-1x"), ("scale12-single-8x", "scale12-processes-1x")):
-        if preview not in by or base not in by:
-            continue
-        p, b = by[preview], by[base]
-        worst_pos = worst_pnt = 0.0
-        for shot, (pos, pnt) in p["shot_errors"].items():
-            bp, bt = b["shot_errors"].get(shot, [None, None])
-            if None in (pos, pnt, bp, bt) or bp <= 0 or bt <= 0:
-                continue
-            worst_pos, worst_pnt = max(worst_pos, pos / bp), max(worst_pnt, pnt / bt)
-        print(f"\n{preview} against {base}: worst per-shot settled error ratio {worst_pos:.2f} (position), "
-              f"{worst_pnt:.2f} (pointing); worst settled {fmt(p['worst_position_settled_m'])} m / "
-              f"{fmt(p['worst_pointing_settled_deg'])}° against {fmt(b['worst_position_settled_m'])} m / "
-              f"{fmt(b['worst_pointing_settled_deg'])}°; {p['shots_done']}/{p['shots']} shots done, "
-              f"{p['wall_s']} s wall against {b['wall_s']} s")
+    # Previews against their 1x runs, on the medians of the repeated runs (a label's runs: LABEL#1, #2...).
+    groups = {}
+    for r in runs:
+        groups.setdefault(r["label"].split("#")[0], []).append(r)
 
+    def median(values):
+        values = sorted(v for v in values if v is not None and v >= 0)
+        return values[len(values) // 2] if values else None
+
+    def summary(label):
+        rs = groups[label]
+        return {"pos": median([r["worst_position_settled_m"] for r in rs]),
+                "pnt": median([r["worst_pointing_settled_deg"] for r in rs]),
+                "wall": median([r["wall_s"] for r in rs]), "n": len(rs),
+                "done": sum(r["shots_done"] for r in rs), "shots": sum(r["shots"] for r in rs),
+                "late": max(r["worst_late_fraction"] for r in rs) * 100,
+                "third": median([r.get("worst_central_third") for r in rs])}
+
+    print("\n| preview | runs | shots done | wall (median) | worst settled pos / pointing (median) "
+          "| against the 1x processes run | ratio pos / pointing | worst late ticks | ST in central third (worst shot) |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for label in groups:
+        base = label.split("-")[0] + "-processes-1x"
+        if "-single-" not in label or base not in groups:
+            continue
+        p, b = summary(label), summary(base)
+        ratio = lambda x, y: "-" if None in (x, y) or y <= 0 else f"{x / y:.2f}"
+        print(f"| {label} | {p['n']} | {p['done']}/{p['shots']} | {fmt(p['wall'], '{:.1f}')} s "
+              f"| {fmt(p['pos'], '{:.3f}')} m / {fmt(p['pnt'])}° "
+              f"| {fmt(b['pos'], '{:.3f}')} m / {fmt(b['pnt'])}° ({b['n']} runs, {fmt(b['wall'], '{:.0f}')} s) "
+              f"| {ratio(p['pos'], b['pos'])} / {ratio(p['pnt'], b['pnt'])} | {p['late']:.2f} % "
+              f"| {fmt(p['third'])} |")
+    for label in groups:
+        if label.startswith("regatta-"):
+            p = summary(label)
+            print(f"| {label} | {p['n']} | {p['done']}/{p['shots']} | {fmt(p['wall'], '{:.1f}')} s "
+                  f"| {fmt(p['pos'], '{:.3f}')} m / {fmt(p['pnt'])}° | - | - | {p['late']:.2f} % | {fmt(p['third'])} |")
 
 if __name__ == "__main__":
     main()

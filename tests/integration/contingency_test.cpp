@@ -135,9 +135,13 @@ TEST(Contingency, BatteryDropMidShotLandsAtTheNearestSiteRoundTheZoneAndTheOther
   const auto& end = (*drone1)["end_position"];
   EXPECT_LT(std::hypot(end[0].get<double>() - 60.0, end[1].get<double>() + 55.0), 2.0) << end.dump();
   double closest = 1e9;
-  for (const auto& row : truth_rows(read_file(dir.file("out/truth_drones.csv")))) {
-    if (row.id == "drone1") closest = std::min(closest, from_the_zone(row.x, row.y));
+  std::size_t rows = 0;
+  for (const auto& row : drone_truth_rows(dir.file("out"))) {
+    if (row.id != "drone1") continue;
+    closest = std::min(closest, from_the_zone(row.x, row.y));
+    ++rows;
   }
+  EXPECT_GT(rows, 1000u);  // its whole flight, not a missing file
   std::cout << "drone1's closest approach to the zone: " << closest << " m\n";
   EXPECT_GE(closest, 2.0);
 }

@@ -125,7 +125,7 @@ TEST(RunMission, TheDroneFliesAroundTheNoFlyZone) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   int samples = 0, beside = 0;
   double closest = 1e9;
-  for (const auto& row : truth_rows(read_file(dir.file("truth_drones.csv")))) {
+  for (const auto& row : drone_truth_rows(dir.path())) {
     const double px = row.x, py = row.y;
     const double dx = std::max({-15.0 - px, 0.0, px - 15.0}), dy = std::max({-20.0 - py, 0.0, py - 20.0});
     closest = std::min(closest, std::hypot(dx, dy));

@@ -19,8 +19,9 @@ bool uses_vision(const Mission& m) {
 void add_drone_stack(const Mission& mission, const DroneSpec& d, const LaunchPaths& paths,
                      std::vector<ComponentLaunch>& out) {
   for (const std::string exe : {"ual", "target-tracker", "shot-executor", "scheduler", "collision-avoidance"}) {
-    out.push_back({exe + "-" + d.id, exe, {"--drone", d.id}, d.id});
+    out.push_back({exe + "-" + d.id, exe, {"--drone", d.id}, d.id, "", d.id});
   }
+  // The detector searches every camera image: on a thread of its own, beside the control chain.
   if (uses_vision(mission)) {
     out.push_back({"visual-detector-" + d.id,
                    "visual-detector",
@@ -51,7 +52,10 @@ Result<std::vector<ComponentLaunch>> host_components(const Mission& mission, con
     args.insert(args.end(), {"--set", "simulator.vehicles=" + vehicles, "--set",
                              std::string("simulator.target_devices=") + (target_devices ? "true" : "false")});
     const bool one_drone = vehicles != "all" && vehicles != "none";
-    out.push_back({name, "simulator", args, "", one_drone ? vehicles : ""});
+    // A drone's simulator is its hardware, on the stack's thread; when it renders camera images (vision),
+    // on a thread of its own, so a render never delays a control tick.
+    const std::string thread = one_drone && !uses_vision(mission) ? vehicles : "";
+    out.push_back({name, "simulator", args, "", one_drone ? vehicles : "", thread});
   };
   if (host == kAllHosts && paths.simulator_per_drone) {
     simulator("simulator-ground", "none", true);

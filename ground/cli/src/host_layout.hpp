@@ -20,6 +20,9 @@ struct ComponentLaunch {
   std::vector<std::string> args;  // its own arguments (the common ones are added by the launcher)
   std::string drone;              // the drone it is on board (empty: ground)
   std::string serves{};           // a simulator standing for this drone's hardware (its DDS Security identity)
+  // Hosted with others, the loop thread it shares with the components naming the same one (empty: its
+  // own). A drone's control chain shares one: its samples to each other then wake no thread (ADR 0010).
+  std::string thread{};
 };
 
 struct LaunchPaths {

@@ -128,6 +128,7 @@ std::vector<std::string> process_arguments(const ProcessLaunch& p, const SpawnCo
   argv.insert(argv.end(), {"--name", p.name});
   for (const auto& c : p.components) {
     argv.insert(argv.end(), {"--component", c.exe, "--as", c.name, "--log-file", s.out + "/logs/" + c.name + ".log"});
+    if (!c.thread.empty()) argv.insert(argv.end(), {"--thread", c.thread});
     const auto own = component_arguments(c, s);
     argv.insert(argv.end(), own.begin(), own.end());
   }

@@ -133,16 +133,24 @@ ShotMetrics shot_metrics(const ShotSpec& shot, const std::vector<DroneSample>& d
 
 Closest closest_pair(const std::vector<DroneSample>& a, double ground_a, const std::vector<DroneSample>& b,
                      double ground_b, double from, double to) {
+  // Two drones' rows come from one simulator (the same instants) or from one each (a simulator per
+  // drone: instants of their own). b is read at each of a's instants, between its two rows around it.
+  constexpr double kMaxGap = 0.1;  // s between b's rows: more is a gap in its record, not a position
   Closest c;
   std::size_t k = 0;
   for (const auto& sa : a) {
     if (sa.t < from - 1e-6) continue;
     if (sa.t > to + 1e-6) break;
-    while (k < b.size() && b[k].t < sa.t - 1e-6) ++k;
-    if (k >= b.size()) break;
-    if (std::abs(b[k].t - sa.t) > 1e-6) continue;
-    if (sa.p.z() < ground_a + 0.5 || b[k].p.z() < ground_b + 0.5) continue;  // on the ground
-    const double d = (sa.p - b[k].p).norm();
+    while (k + 1 < b.size() && b[k + 1].t <= sa.t + 1e-9) ++k;
+    if (k >= b.size() || b[k].t > sa.t + 1e-6) continue;
+    Vec3 pb = b[k].p;
+    if (std::abs(b[k].t - sa.t) > 1e-6) {
+      if (k + 1 >= b.size() || b[k + 1].t - b[k].t > kMaxGap) continue;
+      const double w = (sa.t - b[k].t) / (b[k + 1].t - b[k].t);
+      pb = b[k].p + w * (b[k + 1].p - b[k].p);
+    }
+    if (sa.p.z() < ground_a + 0.5 || pb.z() < ground_b + 0.5) continue;  // on the ground
+    const double d = (sa.p - pb).norm();
     if (d < c.distance) c = {d, sa.t};
   }
   return c;

@@ -117,5 +117,42 @@ TEST(ConflictReport, AddsTheTrueClosestDistanceAndTheShotTimeFlownUnderAvoidance
   EXPECT_EQ(conflicts[0]["shots"], nlohmann::json({"s1", "s2"}));
 }
 
+TEST(ClosestPair, ReadsTheOtherDroneBetweenItsRowsWhenEachHasASimulatorOfItsOwn) {
+  // Arrange: a hovers at (0, 0, 10), a row every 20 ms from t=0; b flies x = 5 - 10 t at y = 1, its rows
+  // 10 ms out of phase (t = 0.01, 0.03, ...), as from two simulators. By hand: closest 1 m at t=0.5.
+  std::vector<DroneSample> a, b;
+  for (int k = 0; k <= 50; ++k) {
+    DroneSample s;
+    s.t = 0.02 * k;
+    s.p = Vec3(0, 0, 10);
+    a.push_back(s);
+    s.t = 0.01 + 0.02 * k;
+    s.p = Vec3(5 - 10 * s.t, 1, 10);
+    b.push_back(s);
+  }
+  // Act
+  const Closest c = closest_pair(a, 0.0, b, 0.0, 0.0, 1.0);
+  const Closest never_together = closest_pair(a, 0.0, b, 0.0, 1.5, 2.0);
+  // Assert
+  EXPECT_NEAR(c.distance, 1.0, 1e-9);
+  EXPECT_NEAR(c.time, 0.5, 1e-9);
+  EXPECT_EQ(never_together.time, -1.0);
+}
+
+TEST(ClosestPair, AGapInTheOtherDronesRecordIsNotReadAsAPosition) {
+  // Arrange: b's rows at t=0 (x=0) and t=1 (x=0, far side of a gap); a passes right between them at t=0.5.
+  std::vector<DroneSample> a(1), b(2);
+  a[0].t = 0.5;
+  a[0].p = Vec3(0, 0, 10);
+  b[0].t = 0.0;
+  b[0].p = Vec3(0, 50, 10);
+  b[1].t = 1.0;
+  b[1].p = Vec3(0, -50, 10);
+  // Act: interpolated across the gap, b would be at a's position.
+  const Closest c = closest_pair(a, 0.0, b, 0.0, 0.0, 1.0);
+  // Assert
+  EXPECT_EQ(c.time, -1.0);
+}
+
 }  // namespace
 }  // namespace cf::report

@@ -170,6 +170,19 @@ std::vector<TruthRow> truth_rows(const std::string& csv_text) {
   return out;
 }
 
+std::vector<TruthRow> drone_truth_rows(const std::string& out_dir) {
+  std::vector<TruthRow> out;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(out_dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("truth_drones", 0) != 0 || entry.path().extension() != ".csv") continue;
+    auto rows = truth_rows(read_file(entry.path().string()));
+    out.insert(out.end(), rows.begin(), rows.end());
+  }
+  std::stable_sort(out.begin(), out.end(), [](const TruthRow& a, const TruthRow& b) { return a.t < b.t; });
+  return out;
+}
+
 namespace {
 // A /proc file's text, empty if the process has gone meanwhile (libstdc++'s streams throw on the read
 // error a vanished process's file gives).

@@ -1,10 +1,16 @@
 #pragma once
-// The single thread on which a process's component logic runs: DDS callbacks post samples here, timers
-// fire here on the mission clock. Component logic therefore needs no locks.
+// The single thread on which a component's logic runs: DDS callbacks post samples here, timers fire here
+// on the mission clock. Component logic therefore needs no locks.
+//
+// Several components hosted in one process may run their loops on one LoopThread (ADR 0010): each loop
+// keeps its own tasks, timers, lateness and log route; the thread runs whichever has work. A sample one
+// of them writes to another is then delivered without waking a thread: on a 2-core machine hosting 20
+// drone stacks the thread switches, not the work, were most of a stack's CPU.
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <vector>
 
@@ -12,6 +18,24 @@
 #include "cf/common/log.hpp"
 
 namespace cf {
+
+class EventLoop;
+
+// The thread one or more event loops run on: run() returns once every loop on it has stopped.
+class LoopThread {
+ public:
+  LoopThread() = default;
+  LoopThread(const LoopThread&) = delete;
+  LoopThread& operator=(const LoopThread&) = delete;
+  void run();
+  [[nodiscard]] std::size_t loops() const;  // thread-safe
+
+ private:
+  friend class EventLoop;
+  mutable std::mutex mutex_;
+  std::condition_variable cv_;
+  std::vector<EventLoop*> loops_;
+};
 
 class EventLoop {
  public:
@@ -27,35 +51,46 @@ class EventLoop {
     double worst_at = 0.0;         // ... at this mission time
   };
 
-  explicit EventLoop(const Clock& clock) : clock_(clock) {}
+  // A loop with a thread of its own: run() runs it.
+  explicit EventLoop(const Clock& clock);
+  // A loop on `thread`, beside others: thread.run() (or run() of any of them) runs them all. The thread
+  // must outlive the loop.
+  EventLoop(const Clock& clock, LoopThread& thread);
+  EventLoop(const EventLoop&) = delete;
+  EventLoop& operator=(const EventLoop&) = delete;
+  ~EventLoop();
 
   // Thread-safe. Ignored once the loop has stopped.
   void post(Task task);
-  // Calls fn every `period` mission seconds, first at now + period (or at `first_at` when given).
+  // Calls fn every `period` mission seconds, at the multiples of `period` (first the next one).
   TimerId every(double period, Task fn);
   // Calls fn once when the mission clock reaches `mission_time` (at once if it has passed).
   TimerId at(double mission_time, Task fn);
   void cancel(TimerId id);
 
-  void run();   // returns after stop()
+  void run();   // runs this loop's thread; returns once it (and every loop sharing its thread) stopped
   void stop();  // thread-safe
   [[nodiscard]] const Clock& clock() const { return clock_; }
   [[nodiscard]] double now() const { return clock_.now(); }
   [[nodiscard]] Lateness lateness() const;  // thread-safe
-  // The log route of the component this loop runs (a process hosting several: ADR 0010): run() logs
-  // through it, and so does a DDS thread that logs for one of its readers. Set before run().
+  // The log route of the component this loop runs (a process hosting several: ADR 0010): its tasks and
+  // timers log through it, and so does a DDS thread that logs for one of its readers. Set before run().
   void set_log_route(const LogRoute* route) { log_route_ = route; }
   [[nodiscard]] const LogRoute* log_route() const { return log_route_; }
 
  private:
+  friend class LoopThread;
   struct Timer {
     TimerId id;
     double period;  // 0 = one shot
     Task fn;
   };
+  // Under the thread's mutex (released while a task or timer runs): this loop's posted tasks, then one
+  // due timer. False when it had nothing to do.
+  bool run_ready(std::unique_lock<std::mutex>& lock);
   const Clock& clock_;
-  mutable std::mutex mutex_;
-  std::condition_variable cv_;
+  std::unique_ptr<LoopThread> own_thread_;
+  LoopThread& thread_;
   std::vector<Task> tasks_;
   std::multimap<double, Timer> timers_;
   TimerId next_id_ = 1;

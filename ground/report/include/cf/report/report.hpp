@@ -65,7 +65,8 @@ struct Closest {
   double distance = std::numeric_limits<double>::infinity();
   double time = -1.0;
 };
-// Smallest distance between two drones at the same instant within [from, to], both airborne.
+// Smallest distance between two drones at the same instant within [from, to], both airborne: b's
+// position at each of a's instants (interpolated between its rows when they are not at a's instants).
 Closest closest_pair(const std::vector<DroneSample>& a, double ground_a, const std::vector<DroneSample>& b,
                      double ground_b, double from, double to);
 // Smallest distance between two airborne drones at the same instant, and when.

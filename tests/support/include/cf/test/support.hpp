@@ -80,6 +80,9 @@ struct TruthRow {
   double x = 0.0, y = 0.0;
 };
 std::vector<TruthRow> truth_rows(const std::string& csv_text);
+// The drones' ground truth in a run's output folder: truth_drones.csv (one simulator for the fleet) or
+// every truth_drones-ID.csv (a simulator per drone: the composed layouts, several hosts), by time.
+std::vector<TruthRow> drone_truth_rows(const std::string& out_dir);
 void write_file(const std::string& path, const std::string& text);
 
 }  // namespace cf::test
