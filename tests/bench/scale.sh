@@ -55,6 +55,7 @@ run scale20-processes-ds "$S/scale_20.yaml" --speed 1 --layout processes --timeo
 for layout in processes per-drone single; do
   run "scale4-$layout" "$S/scale_4.yaml" --speed 1 --layout "$layout"
 done
+run scale12-per-drone-1x "$S/scale_12.yaml" --speed 1 --layout per-drone
 # Previews against their 1x runs. A run's settled errors are centimetres and vary from run to run (two
 # 1x runs of one mission differ by up to 1.5x in their worst shot), so the baselines and the 40x preview
 # are flown REPEAT times and compared on medians.

@@ -132,6 +132,9 @@ std::vector<ProcessLaunch> group_into_processes(const std::vector<ComponentLaunc
       it = std::prev(out.end());
     }
     it->components.push_back(c);
+    // A preview runs the mission many times faster than real time: the simulator's physics (100 Hz of
+    // mission time) keeps a thread of its own there, so its ticks never wait behind the stack's.
+    if (layout == Layout::Single && c.exe == "simulator") it->components.back().thread.clear();
   }
   // A process of one component is that component's: its own executable, its log where it would be alone.
   for (auto& p : out) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "cf/common/mission_loader.hpp"
 #include "cf/test/support.hpp"
 #include "run_settings.hpp"
@@ -80,6 +82,36 @@ TEST(ProcessLayout, SingleHostsEverythingButTheDiscoveryServer) {
   EXPECT_EQ(processes[0].name, "discovery-server");
   EXPECT_EQ(processes[1].name, "cinefleet");
   EXPECT_EQ(processes[1].components.size(), components->size() - 1);
+}
+
+// The thread each of `p`'s components runs on, by component name ("" = one of its own).
+std::map<std::string, std::string> threads_of(const ProcessLaunch& p) {
+  std::map<std::string, std::string> out;
+  for (const auto& c : p.components) out[c.name] = c.thread;
+  return out;
+}
+
+TEST(ProcessLayout, ADronesControlChainSharesAThreadAndAPreviewsSimulatorKeepsItsOwn) {
+  // Arrange: parkour (GPS targets: no camera images), a simulator per drone as the composed layouts run.
+  const auto components = host_components(parkour(), kAllHosts, {"/m.yaml", "/out", false, false, true});
+  ASSERT_TRUE(components);
+  // Act
+  const auto per_drone = group_into_processes(*components, Layout::PerDrone, {});
+  const auto single = group_into_processes(*components, Layout::Single, {});
+  // Assert: on a drone's process its hardware and its stack share the drone's thread; the ground's
+  // components have their own; in a preview (single) the simulators keep theirs, the stacks share.
+  ASSERT_EQ(per_drone.size(), 3u);
+  const auto drone1 = threads_of(per_drone[1]);
+  for (const auto& name : {"simulator-drone1", "ual-drone1", "target-tracker-drone1", "shot-executor-drone1",
+                           "scheduler-drone1", "collision-avoidance-drone1"}) {
+    EXPECT_EQ(drone1.at(name), "drone1") << name;
+  }
+  EXPECT_EQ(threads_of(per_drone[0]).at("mission-controller"), "");
+  ASSERT_EQ(single.size(), 1u);
+  const auto all = threads_of(single[0]);
+  EXPECT_EQ(all.at("simulator-drone1"), "");
+  EXPECT_EQ(all.at("simulator-drone2"), "");
+  EXPECT_EQ(all.at("shot-executor-drone2"), "drone2");
 }
 
 TEST(ProcessLayout, OnADroneHostTheSimulatorOfItsHardwareJoinsItsStack) {
