@@ -32,7 +32,8 @@ TEST(EventDelivery, EachEventTriggersOnceAtItsFirstTimeAndOneThatCameEarlyWaitsF
   // Arrange: tests/missions/link_outage.yaml (GO's shots, then LATER's) with nobody raising events but
   // the test's own sender.
   BackgroundMission run(source("tests/missions/link_outage.yaml"),
-                        {"--manual-events", "--speed", std::to_string(kSpeed)}, std::chrono::seconds(90));
+                        {"--manual-events", "--speed", std::to_string(kSpeed), "--layout", "per-drone"},
+                        std::chrono::seconds(90));
   const int domain = run.domain();
   auto participant = Participant::create({domain, "second-sender", "", "cinefleet_participant"});
   ASSERT_TRUE(participant.ok()) << participant.error().message;
