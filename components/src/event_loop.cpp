@@ -13,8 +13,7 @@ void LoopThread::run() {
   };
   while (running()) {
     bool ran = false;
-    // By index: a task may make a loop on this thread (a component starting another is not done, but
-    // the vector must not be iterated across its growth).
+    // By index: run_ready releases the lock while a task runs, and another thread may add a loop then.
     for (std::size_t i = 0; i < loops_.size(); ++i) ran = loops_[i]->run_ready(lock) || ran;
     if (ran) continue;
     std::optional<Clock::WallTime> wake;

@@ -19,9 +19,8 @@ bool uses_vision(const Mission& m) {
 void add_drone_stack(const Mission& mission, const DroneSpec& d, const LaunchPaths& paths,
                      std::vector<ComponentLaunch>& out) {
   for (const std::string exe : {"ual", "target-tracker", "shot-executor", "scheduler", "collision-avoidance"}) {
-    out.push_back({exe + "-" + d.id, exe, {"--drone", d.id}, d.id, "", d.id});
+    out.push_back({exe + "-" + d.id, exe, {"--drone", d.id}, d.id});
   }
-  // The detector searches every camera image: on a thread of its own, beside the control chain.
   if (uses_vision(mission)) {
     out.push_back({"visual-detector-" + d.id,
                    "visual-detector",
@@ -52,10 +51,7 @@ Result<std::vector<ComponentLaunch>> host_components(const Mission& mission, con
     args.insert(args.end(), {"--set", "simulator.vehicles=" + vehicles, "--set",
                              std::string("simulator.target_devices=") + (target_devices ? "true" : "false")});
     const bool one_drone = vehicles != "all" && vehicles != "none";
-    // A drone's simulator is its hardware, on the stack's thread; when it renders camera images (vision),
-    // on a thread of its own, so a render never delays a control tick.
-    const std::string thread = one_drone && !uses_vision(mission) ? vehicles : "";
-    out.push_back({name, "simulator", args, "", one_drone ? vehicles : "", thread});
+    out.push_back({name, "simulator", args, "", one_drone ? vehicles : ""});
   };
   if (host == kAllHosts && paths.simulator_per_drone) {
     simulator("simulator-ground", "none", true);
@@ -123,6 +119,17 @@ std::vector<ProcessLaunch> group_into_processes(const std::vector<ComponentLaunc
     if (!c.serves.empty()) return c.serves;  // a drone's simulator: its hardware, on board
     return kGroundHost;                      // the ground's components, and the simulator of the world
   };
+  // The loop thread each shares (ADR 0010): a drone's control chain and the simulator of its hardware
+  // share the drone's. Apart, on threads of their own: the detector (it searches every camera image), a
+  // simulator that renders camera images (a render must not delay a control tick), a preview's
+  // simulators (at 40x their 100 Hz physics is a tick every 250 us of wall time) and the ground's.
+  const bool renders = std::any_of(components.begin(), components.end(),
+                                   [](const ComponentLaunch& c) { return c.exe == "visual-detector"; });
+  const auto thread_of = [&](const ComponentLaunch& c) -> std::string {
+    if (c.exe == "visual-detector") return {};
+    if (c.exe == "simulator") return renders || layout == Layout::Single ? std::string() : c.serves;
+    return c.drone;
+  };
   std::vector<ProcessLaunch> out;
   for (const auto& c : components) {
     const std::string name = process_of(c);
@@ -132,9 +139,7 @@ std::vector<ProcessLaunch> group_into_processes(const std::vector<ComponentLaunc
       it = std::prev(out.end());
     }
     it->components.push_back(c);
-    // A preview runs the mission many times faster than real time: the simulator's physics (100 Hz of
-    // mission time) keeps a thread of its own there, so its ticks never wait behind the stack's.
-    if (layout == Layout::Single && c.exe == "simulator") it->components.back().thread.clear();
+    it->components.back().thread = layout == Layout::Processes ? std::string() : thread_of(c);
   }
   // A process of one component is that component's: its own executable, its log where it would be alone.
   for (auto& p : out) {

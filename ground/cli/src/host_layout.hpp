@@ -21,7 +21,7 @@ struct ComponentLaunch {
   std::string drone;              // the drone it is on board (empty: ground)
   std::string serves{};           // a simulator standing for this drone's hardware (its DDS Security identity)
   // Hosted with others, the loop thread it shares with the components naming the same one (empty: its
-  // own). A drone's control chain shares one: its samples to each other then wake no thread (ADR 0010).
+  // own), set by group_into_processes: a drone's control chain shares one (ADR 0010).
   std::string thread{};
 };
 
