@@ -3,4 +3,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./deploy/build.sh
-ctest --test-dir build -j2 --output-on-failure --timeout 300
+# Two tests per core: most multi-process tests wait on mission time; the ones that need more CPU
+# say so (PROCESSORS in tests/CMakeLists.txt).
+ctest --test-dir build -j "$((2 * $(nproc)))" --output-on-failure --timeout 300

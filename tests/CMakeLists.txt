@@ -6,8 +6,13 @@ add_executable(integration_tests integration/avoidance_test.cpp integration/run_
 target_compile_options(integration_tests PRIVATE ${CF_WARNINGS})
 target_link_libraries(integration_tests PRIVATE GTest::gtest_main cf_test_support cf_components nlohmann_json::nlohmann_json)
 add_dependencies(integration_tests cinefleet)
+# ctest runs 2 tests per core (deploy/test.sh: -j 2*nproc): a slot is half a core. A mission test waits on
+# mission time far more than it computes (CPU over wall, each test alone on the 2-core VM: contingencies
+# 0.11-0.56 cores, the several-host runs 0.10, the avoidance pairs 0.34-0.64, parkour and rowing 0.26), so
+# each takes one slot; a test that needs more declares it (PROCESSORS, in slots), from the same
+# measurement (docs/testing.md has the table).
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30
-                     TEST_FILTER "-*EightConverging*:Missions/PaperMission.*:VisionAgainstGps.*:MultiHost.*:Security.*:EveryShotType.*"
+                     TEST_FILTER "-*EightConverging*:*FourCornersSwap:Missions/PaperMission.*/regatta:VisionAgainstGps.*:Xml/OriginalMission.*/mission05:EveryShotType.*:MultiHost.*"
                      PROPERTIES LABELS integration TIMEOUT 240)
 # Every shot type is held to the controllers' bar (0.3 m, 1 deg RMS) at 4x real time, where each wall
 # millisecond a control tick waits for the CPU is four of mission time: beside another mission on CI's 2
@@ -15,27 +20,19 @@ gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30
 # here). Alone; a miss lists the components whose timer ticks came late.
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "EveryShotType.*"
                      PROPERTIES LABELS integration TIMEOUT 240 RUN_SERIAL TRUE)
-# The paper's missions (regatta renders and searches camera images) and the vision test never run beside
-# each other: two camera pipelines on 2 cores once kept regatta's boats in the central third only 79 %
-# of the time (100 % alone).
-gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "Missions/PaperMission.*:VisionAgainstGps.*"
-                     PROPERTIES LABELS integration TIMEOUT 240 RESOURCE_LOCK camera_pipelines)
-# Eight drones were 42 processes that took both cores and ran alone; in the per-drone layout they are 9
-# (ADR 0010) and run beside the others.
-gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "*EightConverging*"
-                     PROPERTIES LABELS integration TIMEOUT 240)
-
-# DDS Security runs: every participant authenticates with every other (DH-2048 per pair). As 16
-# processes they took both cores and ran alone; in the per-drone layout they are 3 participants (and the
-# rogues) and run beside the others.
-gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "Security.*"
-                     PROPERTIES LABELS integration TIMEOUT 240)
-
-# Several hosts in network namespaces: real-time runs (the emulated link's delays are real time) of 14
-# processes, skipped where namespaces cannot be made. They hold the camera lock too: beside one, regatta's
-# boats were in the central third 90 % of the time (bar 95 %, 100 % alone).
+# Regatta and the original mission 05 film with vision: camera images rendered and searched (1.50 and 1.72
+# cores alone). Each takes the machine (4 slots). Beside another camera pipeline regatta's boats
+# were once in the central third 79 % of the time, beside a several-host run 90 % (bar 95 %, 100 % alone).
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "Missions/PaperMission.*/regatta:Xml/OriginalMission.*/mission05"
+                     PROPERTIES LABELS integration TIMEOUT 240 PROCESSORS 4)
+# The vision test (one camera pipeline, 0.70 cores) and the eight- and four-drone avoidance runs (0.86-0.89
+# and 0.62-0.64 cores) take a core each.
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "VisionAgainstGps.*:*EightConverging*:*FourCornersSwap"
+                     PROPERTIES LABELS integration TIMEOUT 240 PROCESSORS 2)
+# Several hosts in network namespaces: real-time runs (the emulated link's delays are real time), 0.10
+# cores; skipped where namespaces cannot be made.
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "MultiHost.*"
-                     PROPERTIES LABELS integration TIMEOUT 400 RESOURCE_LOCK camera_pipelines)
+                     PROPERTIES LABELS integration TIMEOUT 400)
 
 # A participant that tries to read and inject, for the DDS Security tests.
 add_executable(cinefleet-rogue tools/rogue/rogue_participant.cpp)

@@ -262,7 +262,7 @@ int run_host(const std::vector<ComponentSpec>& registry, int argc, char** argv) 
     }
   }
   spdlog::info("stopped");
-  return rc;
+  exit_without_leaving(rc);
 }
 
 }  // namespace cf

@@ -15,6 +15,7 @@ Result<Participant::Options> participant_options(const Config& config, const std
   o.discovery_servers = kit.get<std::vector<std::string>>("dds.discovery_servers");
   o.security_dir = kit.get<std::string>("dds.security.dir");
   o.security_identity = kit.get<std::string>("dds.security.identity");
+  o.leave_with_process = true;  // the process ends in exit_without_leaving (ADR 0010)
   if (auto st = kit.status(); !st) return st.error();
   return o;
 }

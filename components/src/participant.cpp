@@ -7,9 +7,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
+#include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <filesystem>
+#include <iostream>
 #include <sstream>
 
 #include "cf/common/log.hpp"
@@ -116,15 +119,21 @@ bool authenticated_prefix(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) 
 class Participant::DiscoveryRelay final : public dds::DomainParticipantListener {
  public:
   DiscoveryRelay(dds::DomainParticipantListener* next, WireGuard& guard) : next_(next), guard_(guard) {}
+  // Forwards nothing more to the options' listener, which may go before the DDS participant does; waits
+  // for a callback being forwarded.
+  void detach() {
+    std::lock_guard lock(forward_mutex_);
+    next_ = nullptr;
+  }
   void on_participant_discovery(dds::DomainParticipant* p,
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
-    if (next_ != nullptr) next_->on_participant_discovery(p, std::move(info));
+    forward([&](dds::DomainParticipantListener& next) { next.on_participant_discovery(p, std::move(info)); });
   }
   void on_subscriber_discovery(dds::DomainParticipant* p,
                                eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
     if (info.status == eprosima::fastrtps::rtps::ReaderDiscoveryInfo::DISCOVERED_READER)
       guard_.remote_endpoint(info.info.topicName().to_string(), info.info.typeName().to_string(), "reader");
-    if (next_ != nullptr) next_->on_subscriber_discovery(p, std::move(info));
+    forward([&](dds::DomainParticipantListener& next) { next.on_subscriber_discovery(p, std::move(info)); });
   }
   void on_publisher_discovery(dds::DomainParticipant* p,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
@@ -138,7 +147,7 @@ class Participant::DiscoveryRelay final : public dds::DomainParticipantListener 
       std::lock_guard lock(mutex_);
       writers_[info.info.guid()] = std::move(names);
     }
-    if (next_ != nullptr) next_->on_publisher_discovery(p, std::move(info));
+    forward([&](dds::DomainParticipantListener& next) { next.on_publisher_discovery(p, std::move(info)); });
   }
 #if HAVE_SECURITY
   void onParticipantAuthentication(dds::DomainParticipant* p,
@@ -151,7 +160,7 @@ class Participant::DiscoveryRelay final : public dds::DomainParticipantListener 
     } else if (const auto n = ++refused_; n <= 5 || n % 100 == 0) {
       spdlog::warn("security: participant {} refused (no valid certificate or permissions; #{})", guid.str(), n);
     }
-    if (next_ != nullptr) next_->onParticipantAuthentication(p, std::move(info));
+    forward([&](dds::DomainParticipantListener& next) { next.onParticipantAuthentication(p, std::move(info)); });
   }
 #endif
   [[nodiscard]] std::shared_ptr<const std::vector<std::string>> partitions(
@@ -162,6 +171,12 @@ class Participant::DiscoveryRelay final : public dds::DomainParticipantListener 
   }
 
  private:
+  template <typename Fn>
+  void forward(Fn&& fn) {
+    std::lock_guard lock(forward_mutex_);
+    if (next_ != nullptr) std::forward<Fn>(fn)(*next_);
+  }
+  std::mutex forward_mutex_;
   dds::DomainParticipantListener* next_;
   WireGuard& guard_;
   std::atomic<std::uint64_t> refused_{0};
@@ -218,6 +233,7 @@ Result<std::unique_ptr<Participant>> Participant::create(const Options& options)
   std::unique_ptr<Participant> p(new Participant());
   p->domain_ = options.domain;
   p->secure_ = secure;
+  p->leave_with_process_ = options.leave_with_process;
   p->guard_ = std::make_unique<WireGuard>(table_types());
   p->relay_ = std::make_unique<DiscoveryRelay>(options.listener, *p->guard_);
   p->participant_ = factory->create_participant(static_cast<dds::DomainId_t>(options.domain), qos, p->relay_.get(),
@@ -274,8 +290,25 @@ dds::Subscriber* Participant::subscriber(const std::vector<std::string>& partiti
 
 Participant::~Participant() {
   if (participant_ == nullptr) return;
+  if (leave_with_process_) {
+    // The DDS participant stays until the process ends (exit_without_leaving) and may still call its
+    // listener, which records into the guard: both stay too.
+    relay_->detach();
+    participant_->delete_contained_entities();
+    static_cast<void>(relay_.release());
+    static_cast<void>(guard_.release());
+    return;
+  }
   participant_->delete_contained_entities();
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+void exit_without_leaving(int code) {
+  spdlog::shutdown();  // flushes every log file
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
+  std::_Exit(code);
 }
 
 Result<dds::Topic*> Participant::topic_for(const std::string& name, dds::TypeSupport type) {

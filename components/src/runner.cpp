@@ -103,7 +103,7 @@ int ComponentMain::run(int argc, char** argv, const Factory& make) {
   // Not a kill: SIGTERM is blocked in every thread, so it only ends the signal thread's sigwait.
   pthread_kill(signal_thread.native_handle(), SIGTERM);  // NOLINT(bugprone-bad-signal-to-kill-thread)
   signal_thread.join();
-  return rc;
+  exit_without_leaving(rc);
 }
 
 }  // namespace cf

@@ -25,9 +25,13 @@ TEST(EventLoop, OneShotTimersFireInMissionTimeOrder) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // Assert: order kept, each on time (mission seconds), 1.5 mission s took ~0.15 wall s.
   EXPECT_EQ(order, (std::vector<int>{1, 2, 3}));
-  EXPECT_NEAR(fired_at[0], 0.5, 0.05);
-  EXPECT_NEAR(fired_at[2], 1.5, 0.05);
-  EXPECT_NEAR(wall, 0.15, 0.05);
+  // Never early; late by at most 10 ms of wall (the suite runs two tests per core).
+  EXPECT_GE(fired_at[0], 0.5 - 1e-3);
+  EXPECT_LT(fired_at[0], 0.6);
+  EXPECT_GE(fired_at[2], 1.5 - 1e-3);
+  EXPECT_LT(fired_at[2], 1.6);
+  EXPECT_GE(wall, 0.15 - 1e-3);
+  EXPECT_LT(wall, 0.2);
 }
 
 TEST(EventLoop, PeriodicTimerKeepsItsRateAndCanBeCancelled) {
@@ -84,8 +88,9 @@ TEST(EventLoop, PostedTasksRunOnTheLoopThread) {
 }
 
 TEST(LoopThread, RunsTheTimersOfEveryLoopOnItInMissionTimeOrderOnOneThread) {
-  // Arrange: two loops on one thread (a 10x clock), their timers interleaved.
-  const ScaledClock clock(wall_now_ns(), 10.0);
+  // Arrange: two loops on one thread, their timers interleaved. Real time: the suite runs two tests per
+  // core, and a wake-up a few ms late is common there (on a 10x clock 3 ms of wall were 0.03 s).
+  const ScaledClock clock(wall_now_ns(), 1.0);
   LoopThread thread;
   EventLoop a(clock, thread);
   EventLoop b(clock, thread);
@@ -106,7 +111,11 @@ TEST(LoopThread, RunsTheTimersOfEveryLoopOnItInMissionTimeOrderOnOneThread) {
   // Assert: b a a b at 0.1 0.2 0.3 0.4 mission s, all on the calling thread.
   ASSERT_EQ(fired.size(), 4u);
   EXPECT_EQ(std::string({fired[0].first, fired[1].first, fired[2].first, fired[3].first}), "baab");
-  for (std::size_t i = 0; i < fired.size(); ++i) EXPECT_NEAR(fired[i].second, 0.1 * static_cast<double>(i + 1), 0.03);
+  for (std::size_t i = 0; i < fired.size(); ++i) {
+    const double due = 0.1 * static_cast<double>(i + 1);
+    EXPECT_GE(fired[i].second, due - 1e-3);  // never early
+    EXPECT_LT(fired[i].second, due + 0.03);
+  }
   for (const auto& id : on) EXPECT_EQ(id, std::this_thread::get_id());
   EXPECT_EQ(thread.loops(), 2u);
 }

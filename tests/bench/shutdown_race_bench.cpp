@@ -6,6 +6,9 @@
 //   simple-4s     SIMPLE discovery, the loopback profile's lease (4 s): what every run had
 //   simple-3600s  SIMPLE discovery, a lease of an hour
 //   server        a discovery server (the bench), the P participants its clients
+//   silent-4s     SIMPLE discovery, 4 s lease, each member leaving with its process as every cinefleet
+//                 process does: endpoints deleted, the participant kept until exit_without_leaving, so
+//                 no one hears a departure and each is dropped at its lease's end
 // Usage (docs/benchmarks.md):  cinefleet-shutdown-bench [--participants 40] [--rounds 10] [--settle 6]
 #include <signal.h>
 #include <sys/prctl.h>
@@ -38,6 +41,7 @@ struct Variant {
   std::string name;
   int lease_s = 4;
   bool server = false;
+  bool silent = false;
 };
 
 // The loopback profile with its participants' lease set to `lease_s`, in a file of its own.
@@ -50,8 +54,10 @@ std::string profiles_with_lease(int lease_s) {
   return path;
 }
 
-cf::Participant::Options options(int domain, const std::string& profiles, const std::string& name, int server_port) {
+cf::Participant::Options options(int domain, const std::string& profiles, const std::string& name, int server_port,
+                                 bool silent = false) {
   cf::Participant::Options o;
+  o.leave_with_process = silent;
   o.domain = domain;
   o.name = name;
   o.profiles_file = profiles;
@@ -60,13 +66,13 @@ cf::Participant::Options options(int domain, const std::string& profiles, const 
 }
 
 // One participant: writes drone K's state at 10 Hz, reads every drone's, until SIGTERM; then deletes its
-// endpoints and its participant and returns 0.
-int member(int domain, const std::string& profiles, int k, int server_port) {
+// endpoints and its participant (or, silent, only its endpoints) and exits 0.
+int member(int domain, const std::string& profiles, int k, int server_port, bool silent) {
   sigset_t stop;
   sigemptyset(&stop);
   sigaddset(&stop, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &stop, nullptr);
-  auto p = cf::Participant::create(options(domain, profiles, "member" + std::to_string(k), server_port));
+  auto p = cf::Participant::create(options(domain, profiles, "member" + std::to_string(k), server_port, silent));
   if (!p) {
     std::cerr << p.error().message << "\n";
     return 3;
@@ -92,6 +98,7 @@ int member(int domain, const std::string& profiles, int k, int server_port) {
     t.join();
   }
   p->reset();
+  if (silent) cf::exit_without_leaving(0);
   return 0;
 }
 
@@ -121,8 +128,11 @@ void round_of(const Variant& v, int participants, double settle, int domain, con
     if (pid == 0) {
       ::prctl(PR_SET_PDEATHSIG, SIGKILL);
       const std::string d = std::to_string(domain), kk = std::to_string(k), pp = std::to_string(port);
-      ::execl(self.c_str(), self.c_str(), "--member", kk.c_str(), "--domain", d.c_str(), "--profiles", profiles.c_str(),
-              "--port", pp.c_str(), static_cast<char*>(nullptr));
+      std::vector<const char*> args{self.c_str(), "--member",       kk.c_str(), "--domain", d.c_str(),
+                                    "--profiles", profiles.c_str(), "--port",   pp.c_str()};
+      if (v.silent) args.push_back("--silent");
+      args.push_back(nullptr);
+      ::execv(self.c_str(), const_cast<char* const*>(args.data()));
       ::_exit(127);
     }
     pids.push_back(pid);
@@ -157,10 +167,13 @@ int main(int argc, char** argv) {
   app.add_option("--member", member_k, "internal: run one member")->group("");
   app.add_option("--profiles", profiles, "internal")->group("");
   app.add_option("--port", port, "internal")->group("");
+  bool silent = false;
+  app.add_flag("--silent", silent, "internal")->group("");
   CLI11_PARSE(app, argc, argv);
-  if (member_k >= 0) return member(domain, profiles, member_k, port);
+  if (member_k >= 0) return member(domain, profiles, member_k, port, silent);
 
-  const std::vector<Variant> variants{{"simple-4s", 4, false}, {"simple-3600s", 3600, false}, {"server", 4, true}};
+  const std::vector<Variant> variants{
+      {"simple-4s", 4, false}, {"simple-3600s", 3600, false}, {"server", 4, true}, {"silent-4s", 4, false, true}};
   std::map<std::string, Tally> tally;
   for (int r = 0; r < rounds; ++r) {
     for (std::size_t v = 0; v < variants.size(); ++v) {

@@ -65,7 +65,8 @@ TEST_P(PaperMission, CompletesWithEveryShotDone) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Missions, PaperMission, ::testing::Values("parkour", "rowing", "regatta"));
+INSTANTIATE_TEST_SUITE_P(Missions, PaperMission, ::testing::Values("parkour", "rowing", "regatta"),
+                         [](const auto& param_info) { return std::string(param_info.param); });
 
 }  // namespace
 }  // namespace cf::test
@@ -158,7 +159,8 @@ TEST_P(OriginalMission, RunsFromItsXmlToCompletion) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Xml, OriginalMission, ::testing::Values("01", "05", "06", "09", "12"));
+INSTANTIATE_TEST_SUITE_P(Xml, OriginalMission, ::testing::Values("01", "05", "06", "09", "12"),
+                         [](const auto& param_info) { return "mission" + std::string(param_info.param); });
 
 }  // namespace
 }  // namespace cf::test

@@ -15,6 +15,7 @@ Result<std::unique_ptr<Participant>> make_participant(const DdsOptions& o, const
   po.security_dir = o.security_dir;
   po.security_identity = o.security_identity;
   po.listener = listener;
+  po.leave_with_process = true;  // main() ends a DDS command in exit_without_leaving (ADR 0010)
   return Participant::create(po);
 }
 

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "cf/common/mission_loader.hpp"
+#include "cf/components/participant.hpp"
 #include "cf/components/security_documents.hpp"
 #include "dds_tools.hpp"
 #include "import_command.hpp"
@@ -199,15 +200,18 @@ int main(int argc, char** argv) {
     return 1;
   }
   if (import->parsed()) return cf::cli::import_command(import_file, import_out, import_home, import_options);
+  // A command on DDS ends its process without its participant announcing its departure (ADR 0010).
   if (run->parsed()) {
     ro.bin_dir = bin_dir(argv[0]);
-    return cf::cli::run_command(ro);
+    cf::exit_without_leaving(cf::cli::run_command(ro));
   }
-  if (event->parsed()) return cf::cli::event_command(dds, event_id, event_timeout);
-  if (alarm->parsed()) return cf::cli::alarm_command(dds, alarm_drone, alarm_message, alarm_timeout, alarm_trace);
-  if (status->parsed()) return cf::cli::status_command(dds, status_seconds);
-  if (topics->parsed()) return cf::cli::topics_command(dds, topics_seconds);
-  if (echo->parsed()) return cf::cli::echo_command(dds, echo_topic, echo_drone, echo_count, echo_seconds);
+  if (event->parsed()) cf::exit_without_leaving(cf::cli::event_command(dds, event_id, event_timeout));
+  if (alarm->parsed())
+    cf::exit_without_leaving(cf::cli::alarm_command(dds, alarm_drone, alarm_message, alarm_timeout, alarm_trace));
+  if (status->parsed()) cf::exit_without_leaving(cf::cli::status_command(dds, status_seconds));
+  if (topics->parsed()) cf::exit_without_leaving(cf::cli::topics_command(dds, topics_seconds));
+  if (echo->parsed())
+    cf::exit_without_leaving(cf::cli::echo_command(dds, echo_topic, echo_drone, echo_count, echo_seconds));
   if (report->parsed()) {
     const std::string exe = bin_dir(argv[0]) + "/cinefleet-report";
     std::vector<char*> c_args{const_cast<char*>(exe.c_str()), report_mission.data(), report_dir.data(), nullptr};

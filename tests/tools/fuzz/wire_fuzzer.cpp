@@ -157,8 +157,13 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   cf::init_logging("wire-fuzzer", "warn");  // stderr: stdout is the JSON result
 
+  // It leaves with its process, as the components do: the mission's processes never hear a departure
+  // (ADR 0010).
+  o.leave_with_process = true;
   auto participant = cf::Participant::create(o);
-  auto other = cf::Participant::create({o.domain, "wire-fuzzer-types", "", "cinefleet_participant"});
+  cf::Participant::Options types_o{o.domain, "wire-fuzzer-types", "", "cinefleet_participant"};
+  types_o.leave_with_process = true;
+  auto other = cf::Participant::create(types_o);
   if (!participant || !other) {
     std::cerr << "cinefleet-wire-fuzzer: " << (participant ? other.error() : participant.error()).message << "\n";
     return 1;
@@ -229,5 +234,7 @@ int main(int argc, char** argv) {
   out["foreign_writers"] = {{"unknown_topic", unknown != nullptr}, {"wrong_type", wrong_type != nullptr}};
   std::this_thread::sleep_for(std::chrono::seconds(1));  // discovery of the foreign writers reaches everyone
   std::cout << out.dump() << std::endl;
-  return 0;
+  participant->reset();
+  other->reset();
+  cf::exit_without_leaving(0);
 }

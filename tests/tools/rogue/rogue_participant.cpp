@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (claim.empty()) claim = as;
   o.name = name;
+  o.leave_with_process = true;  // as the components: no one hears it leave (ADR 0010)
   json out;
   auto participant = cf::Participant::create(o);
   if (!participant) {
@@ -94,5 +95,5 @@ int main(int argc, char** argv) {
   out["writers"] = {
       {"event", describe(event_out)}, {"ground_alarm", describe(alarm_out)}, {"fleet_state", describe(state_out)}};
   std::cout << out.dump() << std::endl;
-  return 0;
+  cf::exit_without_leaving(0);
 }

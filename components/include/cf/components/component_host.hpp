@@ -18,7 +18,8 @@
 
 namespace cf {
 
-// The main() of cinefleet-host: `registry` is every component it can host.
+// The main() of cinefleet-host: `registry` is every component it can host. Returns only when it ends
+// before its participant exists (bad options); otherwise ends the process in exit_without_leaving.
 int run_host(const std::vector<ComponentSpec>& registry, int argc, char** argv);
 
 }  // namespace cf

@@ -62,6 +62,8 @@ ComponentSpec on_board_component(std::string name, std::string description, std:
 }
 
 // The main() of a component's own executable: its options, the kit's (--domain, --config, --set, ...).
+// Returns only when it ends before its participant exists; otherwise ends the process in
+// exit_without_leaving (ADR 0010).
 int run_component(const ComponentSpec& spec, int argc, char** argv);
 
 }  // namespace cf

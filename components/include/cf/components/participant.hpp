@@ -48,6 +48,12 @@ class Participant {
     std::string security_identity{};
     // Discovery callbacks (the CLI's `topics`); not owned, must outlive the participant.
     eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr;
+    // The participant leaves the domain with its process, never before: destroying this object deletes
+    // the endpoints (each unmatched on the others at once) and keeps the DDS participant until the process
+    // ends in exit_without_leaving(), so no one hears it announce its departure. Fast DDS 2.9.1 can abort
+    // a process that hears a participant's departure (ADR 0010); a participant that goes silent is
+    // dropped when its lease ends, on the path without that race.
+    bool leave_with_process = false;
   };
   static Result<std::unique_ptr<Participant>> create(const Options& options);
   ~Participant();
@@ -89,9 +95,14 @@ class Participant {
   std::mutex mutex_;
   int domain_ = 0;
   bool secure_ = false;
+  bool leave_with_process_ = false;
   std::unique_ptr<WireGuard> guard_;
   std::unique_ptr<DiscoveryRelay> relay_;  // records remote writers' partitions, then calls Options::listener
 };
+
+// Ends the process with `code` after flushing its logs and standard streams, without deleting the DDS
+// participants made with Options::leave_with_process (nor running static destructors, which would).
+[[noreturn]] void exit_without_leaving(int code);
 
 #define CF_BIND_MSG_SIZED(T, MAX_BYTES)                 \
   template <>                                           \

@@ -27,6 +27,8 @@ class ComponentMain {
   void set_participant_options(std::function<void(const Config&, Participant::Options&)> fn) {
     participant_options_ = std::move(fn);
   }
+  // Returns only when it ends before the participant exists (bad options, --help, --print-config, the
+  // offline mode); otherwise ends the process in exit_without_leaving (ADR 0010).
   int run(int argc, char** argv, const Factory& make);
 
  private:
