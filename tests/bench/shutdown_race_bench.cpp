@@ -1,8 +1,10 @@
 // How often Fast DDS 2.9.1 aborts when participants stop together (ADR 0010): P processes, each one
-// participant writing a drone's fleet state at 10 Hz and reading everyone's, are stopped with SIGTERM at
-// the same moment; each deletes its endpoints and its participant and exits 0, unless Fast DDS aborts
-// (SIGABRT: the assertion in PDP::check_remote_participant_liveliness, PDP.cpp:1140). Variants, side by
-// side in one run, round after round:
+// participant writing a drone's fleet state at 10 Hz and reading everyone's; half are stopped with
+// SIGTERM at the same moment, the other half a lease later. Each deletes its endpoints and its participant
+// and exits 0, unless Fast DDS aborts (SIGABRT: the assertion in PDP::check_remote_participant_liveliness,
+// PDP.cpp:1140). The second half count the departures they heard (each a removal that races a lease
+// timer) and the remotes they dropped at their lease's end. Variants, side by side in one run, round after
+// round:
 //   simple-4s     SIMPLE discovery, the loopback profile's lease (4 s): what every run had
 //   simple-3600s  SIMPLE discovery, a lease of an hour
 //   server        a discovery server (the bench), the P participants its clients
@@ -54,6 +56,19 @@ std::string profiles_with_lease(int lease_s) {
   return path;
 }
 
+// Counts the departures a participant hears (a remote's dispose: the removal that races a lease timer) and
+// the remotes it drops at their lease's end (the removal on the timer's own thread).
+class DepartureCount final : public eprosima::fastdds::dds::DomainParticipantListener {
+ public:
+  void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using Info = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    if (info.status == Info::REMOVED_PARTICIPANT) ++heard;
+    if (info.status == Info::DROPPED_PARTICIPANT) ++dropped;
+  }
+  std::atomic<int> heard{0}, dropped{0};
+};
+
 cf::Participant::Options options(int domain, const std::string& profiles, const std::string& name, int server_port,
                                  bool silent = false) {
   cf::Participant::Options o;
@@ -66,13 +81,17 @@ cf::Participant::Options options(int domain, const std::string& profiles, const 
 }
 
 // One participant: writes drone K's state at 10 Hz, reads every drone's, until SIGTERM; then deletes its
-// endpoints and its participant (or, silent, only its endpoints) and exits 0.
-int member(int domain, const std::string& profiles, int k, int server_port, bool silent) {
+// endpoints and its participant (or, silent, only its endpoints) and exits 0. Writes the departures it
+// heard and the remotes it dropped to `tally`.
+int member(int domain, const std::string& profiles, int k, int server_port, bool silent, const std::string& tally) {
+  DepartureCount departures;
   sigset_t stop;
   sigemptyset(&stop);
   sigaddset(&stop, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &stop, nullptr);
-  auto p = cf::Participant::create(options(domain, profiles, "member" + std::to_string(k), server_port, silent));
+  auto o = options(domain, profiles, "member" + std::to_string(k), server_port, silent);
+  o.listener = &departures;
+  auto p = cf::Participant::create(o);
   if (!p) {
     std::cerr << p.error().message << "\n";
     return 3;
@@ -98,16 +117,22 @@ int member(int domain, const std::string& profiles, int k, int server_port, bool
     t.join();
   }
   p->reset();
+  std::ofstream(tally) << departures.heard << " " << departures.dropped << "\n";
   if (silent) cf::exit_without_leaving(0);
   return 0;
 }
 
+std::string tally_file(int domain, int k) {
+  return "/tmp/cinefleet-shutdown-bench-" + std::to_string(domain) + "-" + std::to_string(k) + ".tally";
+}
+
 struct Tally {
-  int runs = 0, aborted = 0, other = 0;
+  int runs = 0, aborted = 0, other = 0, heard = 0, dropped = 0;
 };
 
-// One round of a variant: the P members started, left `settle` seconds to discover one another, stopped
-// together. Counts the members that died by a signal.
+// One round of a variant: the P members started, left `settle` seconds to discover one another; half
+// stopped together, the others a lease later. Counts the members that died by a signal and what the
+// second half heard of the first.
 void round_of(const Variant& v, int participants, double settle, int domain, const std::string& self, Tally& t) {
   const std::string profiles = profiles_with_lease(v.lease_s);
   const int port = v.server ? 17800 + domain : 0;
@@ -128,8 +153,9 @@ void round_of(const Variant& v, int participants, double settle, int domain, con
     if (pid == 0) {
       ::prctl(PR_SET_PDEATHSIG, SIGKILL);
       const std::string d = std::to_string(domain), kk = std::to_string(k), pp = std::to_string(port);
-      std::vector<const char*> args{self.c_str(), "--member",       kk.c_str(), "--domain", d.c_str(),
-                                    "--profiles", profiles.c_str(), "--port",   pp.c_str()};
+      const std::string tally = tally_file(domain, k);
+      std::vector<const char*> args{self.c_str(), "--member", kk.c_str(), "--domain", d.c_str(), "--profiles",
+                                    profiles.c_str(), "--port", pp.c_str(), "--tally", tally.c_str()};
       if (v.silent) args.push_back("--silent");
       args.push_back(nullptr);
       ::execv(self.c_str(), const_cast<char* const*>(args.data()));
@@ -138,11 +164,21 @@ void round_of(const Variant& v, int participants, double settle, int domain, con
     pids.push_back(pid);
   }
   std::this_thread::sleep_for(std::chrono::duration<double>(settle));
-  for (const pid_t pid : pids) ::kill(pid, SIGTERM);
-  for (const pid_t pid : pids) {
+  // Half stop together, as at the end of a run; the other half hear them go (or drop them at their
+  // lease's end) and stop a lease later.
+  const auto half = pids.begin() + static_cast<std::ptrdiff_t>(pids.size() / 2);
+  for (auto it = pids.begin(); it != half; ++it) ::kill(*it, SIGTERM);
+  std::this_thread::sleep_for(std::chrono::seconds(v.lease_s < 60 ? v.lease_s + 2 : 2));
+  for (auto it = half; it != pids.end(); ++it) ::kill(*it, SIGTERM);
+  for (std::size_t i = 0; i < pids.size(); ++i) {
     int status = 0;
-    ::waitpid(pid, &status, 0);
+    ::waitpid(pids[i], &status, 0);
     ++t.runs;
+    const int k = static_cast<int>(i);
+    std::ifstream in(tally_file(domain, k));
+    int heard = 0, dropped = 0;
+    if (in >> heard >> dropped) t.heard += heard, t.dropped += dropped;
+    std::remove(tally_file(domain, k).c_str());
     if (WIFSIGNALED(status) && WTERMSIG(status) == SIGABRT) {
       ++t.aborted;
     } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
@@ -169,8 +205,10 @@ int main(int argc, char** argv) {
   app.add_option("--port", port, "internal")->group("");
   bool silent = false;
   app.add_flag("--silent", silent, "internal")->group("");
+  std::string tally_path;
+  app.add_option("--tally", tally_path, "internal")->group("");
   CLI11_PARSE(app, argc, argv);
-  if (member_k >= 0) return member(domain, profiles, member_k, port, silent);
+  if (member_k >= 0) return member(domain, profiles, member_k, port, silent, tally_path);
 
   const std::vector<Variant> variants{
       {"simple-4s", 4, false}, {"simple-3600s", 3600, false}, {"server", 4, true}, {"silent-4s", 4, false, true}};
@@ -184,10 +222,12 @@ int main(int argc, char** argv) {
                 << " other, of " << t.runs << " exits so far\n";
     }
   }
-  std::printf("%-14s %8s %8s %8s\n", "variant", "exits", "aborted", "other");
+  // heard: departures (disposes) the members heard, each a removal racing a lease timer; dropped: remotes
+  // removed at their lease's end, on the timer's own thread.
+  std::printf("%-14s %8s %8s %8s %8s %8s\n", "variant", "exits", "aborted", "other", "heard", "dropped");
   for (const auto& v : variants) {
     const auto& t = tally[v.name];
-    std::printf("%-14s %8d %8d %8d\n", v.name.c_str(), t.runs, t.aborted, t.other);
+    std::printf("%-14s %8d %8d %8d %8d %8d\n", v.name.c_str(), t.runs, t.aborted, t.other, t.heard, t.dropped);
   }
   return 0;
 }
