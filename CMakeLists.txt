@@ -48,7 +48,7 @@ function(cf_add_test NAME)
   add_executable(${NAME} ${ARGN})
   target_compile_options(${NAME} PRIVATE ${CF_WARNINGS})
   target_link_libraries(${NAME} PRIVATE GTest::gtest_main GTest::gmock cf_test_support)
-  gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
+  gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES PROPERTIES LABELS unit)
 endfunction()
 
 # A component: its logic library cf_NAME_logic (no DDS), its adapter cf_NAME_component (the DDS side and its

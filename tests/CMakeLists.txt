@@ -11,28 +11,32 @@ add_dependencies(integration_tests cinefleet)
 # 0.11-0.56 cores, the several-host runs 0.10, the avoidance pairs 0.34-0.64, parkour and rowing 0.26), so
 # each takes one slot; a test that needs more declares it (PROCESSORS, in slots), from the same
 # measurement (docs/testing.md has the table).
-gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30
-                     TEST_FILTER "-*EightConverging*:*FourCornersSwap:Missions/PaperMission.*/regatta:VisionAgainstGps.*:Xml/OriginalMission.*/mission05:EveryShotType.*:MultiHost.*"
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES
+                     TEST_FILTER "-*EightConverging*:*FourCornersSwap:Missions/PaperMission.*/regatta:VisionAgainstGps.*:Xml/OriginalMission.*/mission05:EveryShotType.*:MultiHost.*:Security.*"
                      PROPERTIES LABELS integration TIMEOUT 240)
 # Every shot type is held to the controllers' bar (0.3 m, 1 deg RMS) at 4x real time, where each wall
 # millisecond a control tick waits for the CPU is four of mission time: beside another mission on CI's 2
 # cores, the orbit and flyby were once 43 and 51 deg off at worst (under 2.1 alone, and beside a mission
 # here). Alone; a miss lists the components whose timer ticks came late.
-gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "EveryShotType.*"
-                     PROPERTIES LABELS integration TIMEOUT 240 RUN_SERIAL TRUE)
+# COST orders ctest's start (a clone has no timings of earlier runs): the tests that take the machine
+# first, while it is empty anyway (last, each would wait for every slot to drain and leave three idle),
+# then the longest (the several-host runs, 74 and 120 s), then those of two slots.
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "EveryShotType.*"
+                     PROPERTIES LABELS integration TIMEOUT 240 RUN_SERIAL TRUE COST 10000)
 # Regatta and the original mission 05 film with vision: camera images rendered and searched (1.50 and 1.72
 # cores alone). Each takes the machine (4 slots). Beside another camera pipeline regatta's boats
 # were once in the central third 79 % of the time, beside a several-host run 90 % (bar 95 %, 100 % alone).
-gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "Missions/PaperMission.*/regatta:Xml/OriginalMission.*/mission05"
-                     PROPERTIES LABELS integration TIMEOUT 240 PROCESSORS 4)
-# The vision test (one camera pipeline, 0.70 cores) and the eight- and four-drone avoidance runs (0.86-0.89
-# and 0.62-0.64 cores) take a core each.
-gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "VisionAgainstGps.*:*EightConverging*:*FourCornersSwap"
-                     PROPERTIES LABELS integration TIMEOUT 240 PROCESSORS 2)
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "Missions/PaperMission.*/regatta:Xml/OriginalMission.*/mission05"
+                     PROPERTIES LABELS integration TIMEOUT 240 PROCESSORS 4 COST 10000)
+# The vision test (one camera pipeline, 0.70 cores), the eight- and four-drone avoidance runs (0.86-0.89
+# and 0.62-0.64 cores) and the DDS Security runs (0.34-0.35 on average, but every participant's
+# DH-2048 handshake with every other comes in one burst at start-up) take a core each.
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "VisionAgainstGps.*:*EightConverging*:*FourCornersSwap:Security.*"
+                     PROPERTIES LABELS integration TIMEOUT 240 PROCESSORS 2 COST 500)
 # Several hosts in network namespaces: real-time runs (the emulated link's delays are real time), 0.10
 # cores; skipped where namespaces cannot be made.
-gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 TEST_FILTER "MultiHost.*"
-                     PROPERTIES LABELS integration TIMEOUT 400)
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "MultiHost.*"
+                     PROPERTIES LABELS integration TIMEOUT 400 COST 1000)
 
 # A participant that tries to read and inject, for the DDS Security tests.
 add_executable(cinefleet-rogue tools/rogue/rogue_participant.cpp)

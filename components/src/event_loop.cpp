@@ -11,22 +11,30 @@ void LoopThread::run() {
   const auto running = [this] {
     return std::any_of(loops_.begin(), loops_.end(), [](const EventLoop* l) { return !l->stopped_; });
   };
+  bool awake = false;
   while (running()) {
     bool ran = false;
     // By index: run_ready releases the lock while a task runs, and another thread may add a loop then.
-    for (std::size_t i = 0; i < loops_.size(); ++i) ran = loops_[i]->run_ready(lock) || ran;
+    for (std::size_t i = 0; i < loops_.size(); ++i) ran = loops_[i]->run_ready(lock, awake) || ran;
+    awake = ran;
     if (ran) continue;
     std::optional<Clock::WallTime> wake;
     for (const EventLoop* l : loops_) {
-      if (l->stopped_ || l->timers_.empty()) continue;
-      const Clock::WallTime due = l->clock_.wall_at(l->timers_.begin()->first);
-      if (!wake || due < *wake) wake = due;
+      if (l->stopped_) continue;
+      for (const auto due : {l->timers_.empty() ? std::optional<double>() : l->timers_.begin()->first, l->tasks_due_}) {
+        if (!due) continue;
+        const Clock::WallTime at = l->clock_.wall_at(*due);
+        if (!wake || at < *wake) wake = at;
+      }
     }
+    waiting_ = true;
+    waking_at_ = wake;
     if (wake) {
       cv_.wait_until(lock, *wake);
     } else {
       cv_.wait(lock);
     }
+    waiting_ = false;
   }
 }
 
@@ -56,8 +64,24 @@ void EventLoop::post(Task task) {
     std::lock_guard lock(thread_.mutex_);
     if (stopped_) return;
     tasks_.push_back(std::move(task));
+    ++urgent_;
   }
   thread_.cv_.notify_one();
+}
+
+void EventLoop::post_within(double within, Task task) {
+  bool wake = false;
+  {
+    std::lock_guard lock(thread_.mutex_);
+    if (stopped_) return;
+    tasks_.push_back(std::move(task));
+    const double due = clock_.now() + within;
+    if (!tasks_due_ || due < *tasks_due_) tasks_due_ = due;
+    // Only when the thread sleeps past it, to wait less (a thread that is not waiting looks at the
+    // deadline before it waits).
+    wake = thread_.waiting_ && (!thread_.waking_at_ || clock_.wall_at(*tasks_due_) < *thread_.waking_at_);
+  }
+  if (wake) thread_.cv_.notify_one();
 }
 
 EventLoop::TimerId EventLoop::every(double period, Task fn) {
@@ -93,11 +117,16 @@ void EventLoop::run() {
   thread_.run();
 }
 
-bool EventLoop::run_ready(std::unique_lock<std::mutex>& lock) {
+bool EventLoop::run_ready(std::unique_lock<std::mutex>& lock, bool awake) {
   if (stopped_) return false;
-  if (!tasks_.empty()) {
+  const double now = clock_.now();
+  const bool timer_due = !timers_.empty() && now >= timers_.begin()->first;
+  // Tasks posted within a deadline run when the thread is up anyway, before a timer that reads them.
+  if (urgent_ > 0 || (!tasks_.empty() && (awake || timer_due || now >= *tasks_due_))) {
     std::vector<Task> batch;
     batch.swap(tasks_);
+    urgent_ = 0;
+    tasks_due_.reset();
     lock.unlock();
     {
       const ScopedLogRoute route(log_route_);
@@ -106,10 +135,8 @@ bool EventLoop::run_ready(std::unique_lock<std::mutex>& lock) {
     lock.lock();
     return true;
   }
-  if (timers_.empty()) return false;
+  if (!timer_due) return false;
   const double due = timers_.begin()->first;
-  const double now = clock_.now();
-  if (now < due) return false;
   auto node = timers_.extract(timers_.begin());
   Timer timer = std::move(node.mapped());
   if (timer.period > 0) {

@@ -166,5 +166,34 @@ TEST(LoopThread, AStoppedLoopRunsNothingMoreWhileTheOthersOnItsThreadGoOn) {
   EXPECT_EQ(b_ticks, 10);
 }
 
+TEST(EventLoop, APostWithinADeadlineWaitsForTheNextWakeOrItsDeadlineNotLonger) {
+  // Arrange: real time; a loop whose only timer is at 0.10 s, and a task posted at 0 to run within 0.30 s
+  // (so it runs at the timer's wake, before the timer), then one posted at 0.15 s within 0.10 s with no
+  // timer left before 0.40 s (it runs at its deadline, 0.25 s).
+  const ScaledClock clock(wall_now_ns(), 1.0);
+  EventLoop loop(clock);
+  std::vector<std::pair<std::string, double>> ran;
+  const auto note = [&](const std::string& what) { ran.emplace_back(what, clock.now()); };
+  loop.post_within(0.30, [&] { note("first"); });
+  loop.at(0.10, [&] { note("timer"); });
+  loop.at(0.40, [&] { loop.stop(); });
+  // Act: the second post comes from another thread (a DDS thread's sample) while the loop sleeps.
+  std::thread dds([&] {
+    std::this_thread::sleep_until(clock.wall_at(0.15));
+    loop.post_within(0.10, [&] { note("second"); });
+  });
+  loop.run();
+  dds.join();
+  // Assert: first ran at once (the thread had not waited yet) or at the timer, never after it; second at
+  // its deadline, not at once.
+  ASSERT_EQ(ran.size(), 3u);
+  EXPECT_EQ(ran[0].first, "first");
+  EXPECT_LT(ran[0].second, 0.10 + 0.02);
+  EXPECT_EQ(ran[1].first, "timer");
+  EXPECT_EQ(ran[2].first, "second");
+  EXPECT_GE(ran[2].second, 0.25 - 1e-3);
+  EXPECT_LT(ran[2].second, 0.25 + 0.03);
+}
+
 }  // namespace
 }  // namespace cf

@@ -154,8 +154,8 @@ void round_of(const Variant& v, int participants, double settle, int domain, con
       ::prctl(PR_SET_PDEATHSIG, SIGKILL);
       const std::string d = std::to_string(domain), kk = std::to_string(k), pp = std::to_string(port);
       const std::string tally = tally_file(domain, k);
-      std::vector<const char*> args{self.c_str(), "--member", kk.c_str(), "--domain", d.c_str(), "--profiles",
-                                    profiles.c_str(), "--port", pp.c_str(), "--tally", tally.c_str()};
+      std::vector<const char*> args{self.c_str(),     "--member", kk.c_str(), "--domain", d.c_str(),    "--profiles",
+                                    profiles.c_str(), "--port",   pp.c_str(), "--tally",  tally.c_str()};
       if (v.silent) args.push_back("--silent");
       args.push_back(nullptr);
       ::execv(self.c_str(), const_cast<char* const*>(args.data()));

@@ -40,27 +40,28 @@ TEST(EventDelivery, EachEventTriggersOnceAtItsFirstTimeAndOneThatCameEarlyWaitsF
   Writer<msg::Event> sender(**participant, topics::event);
   ASSERT_TRUE(sender.status().ok());
 
-  // Act: at t=10 s LATER (for t=36) and then GO (for t=16); at t=20 s GO again, for t=20; at t=38 s
-  // LATER again, for t=38.
+  // Act: at t=10 s LATER (for t=42) and then GO (for t=22: the drones are at their starts from about
+  // t=10 s, and the 12 s left are 3 wall s of slack for a loaded machine); at t=26 s GO again, for t=26;
+  // at t=44 s LATER again, for t=44.
   const bool at10 =
       reach_mission_time(domain, 10.0) && wait_until([&] { return sender.matched() >= 2; }, std::chrono::seconds(5));
-  sender.write(event("LATER", 36.0));
-  sender.write(event("GO", 16.0));
-  const bool at20 = reach_mission_time(domain, 20.0);
-  sender.write(event("GO", 20.0));
-  const bool at38 = reach_mission_time(domain, 38.0);
-  sender.write(event("LATER", 38.0));
+  sender.write(event("LATER", 42.0));
+  sender.write(event("GO", 22.0));
+  const bool at26 = reach_mission_time(domain, 26.0);
+  sender.write(event("GO", 26.0));
+  const bool at44 = reach_mission_time(domain, 44.0);
+  sender.write(event("LATER", 44.0));
   const ProcessResult& result = run.finish();
 
-  // Assert: GO's shots at 16 s, LATER's at 36 s; every shot done; each scheduler said it ignored the copies.
-  ASSERT_TRUE(at10 && at20 && at38) << result.output;
+  // Assert: GO's shots at 22 s, LATER's at 42 s; every shot done; each scheduler said it ignored the copies.
+  ASSERT_TRUE(at10 && at26 && at44) << result.output;
   ASSERT_EQ(result.exit_code, 0) << result.output;
   const json report = json::parse(run.out("report.json"));
-  expect_shots_started_at(report, {{"hover-1", 16.0}, {"track-2", 16.0}, {"later-1", 36.0}, {"later-2", 36.0}}, 0.1);
+  expect_shots_started_at(report, {{"hover-1", 22.0}, {"track-2", 22.0}, {"later-1", 42.0}, {"later-2", 42.0}}, 0.1);
   for (const std::string drone : {"drone1", "drone2"}) {
     const std::string log = run.out("logs/scheduler-" + drone + ".log");
-    EXPECT_NE(log.find("event GO again (t=20.000"), std::string::npos) << log;
-    EXPECT_NE(log.find("event LATER again (t=38.000"), std::string::npos) << log;
+    EXPECT_NE(log.find("event GO again (t=26.000"), std::string::npos) << log;
+    EXPECT_NE(log.find("event LATER again (t=44.000"), std::string::npos) << log;
   }
   std::cout << "GO's shots started at " << (*report_shot(report, "hover-1"))["start"] << " and "
             << (*report_shot(report, "track-2"))["start"] << " s, LATER's at "

@@ -20,15 +20,18 @@ double truth_reaches(const std::string& csv, const std::string& target, double p
   return -1.0;
 }
 
-// The paper's three missions (section V.B) fly to completion with every shot done.
+// The paper's three missions (section V.B) fly to completion with every shot done. Parkour and rowing
+// fly as a preview does (one process, 8x); regatta films with vision, whose camera images are rendered
+// and searched at the mission's rate (per-drone, 4x: 1.5 cores).
 class PaperMission : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PaperMission, CompletesWithEveryShotDone) {
   TempDir dir;
-  const auto r = run_process(
-      {bin("cinefleet"), "run", source("missions/" + GetParam() + ".yaml"), "--layout", "per-drone", "--speed", "4",
-       "--domain", std::to_string(unique_domain_id()), "--out", dir.path(), "--timeout", "300"},
-      std::chrono::seconds(180));
+  const bool vision = GetParam() == "regatta";
+  const auto r = run_process({bin("cinefleet"), "run", source("missions/" + GetParam() + ".yaml"), "--layout",
+                              vision ? "per-drone" : "single", "--speed", vision ? "4" : "8", "--domain",
+                              std::to_string(unique_domain_id()), "--out", dir.path(), "--timeout", "300"},
+                             std::chrono::seconds(180));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto report = nlohmann::json::parse(read_file(dir.file("report.json")));
   EXPECT_TRUE(report["completed"].get<bool>());
@@ -143,9 +146,11 @@ TEST_P(OriginalMission, RunsFromItsXmlToCompletion) {
     if (e.path().filename().string().rfind(GetParam() + "_", 0) == 0) xml = e.path().string();
   }
   ASSERT_FALSE(xml.empty()) << GetParam();
-  const auto r = run_process({bin("cinefleet"), "run", xml, "--layout", "per-drone", "--speed", "8", "--domain",
-                              std::to_string(unique_domain_id()), "--out", dir.path(), "--timeout", "400"},
-                             std::chrono::seconds(150));
+  // 05 tracks its target visually (camera images rendered and searched: 1.7 cores at 8x); the others at 12x.
+  const auto r =
+      run_process({bin("cinefleet"), "run", xml, "--layout", "per-drone", "--speed", GetParam() == "05" ? "8" : "12",
+                   "--domain", std::to_string(unique_domain_id()), "--out", dir.path(), "--timeout", "400"},
+                  std::chrono::seconds(150));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(std::filesystem::exists(dir.file("mission.yaml")));
   const auto report = nlohmann::json::parse(read_file(dir.file("report.json")));

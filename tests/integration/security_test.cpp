@@ -206,15 +206,18 @@ TEST_F(Security, AComponentRefusesToStartWithoutItsFilesOrWithPermissionsItSigne
 TEST_F(Security, OnTheWireNoPayloadOfTheMissionIsInClear) {
   ASSERT_TRUE(ready_) << "the PKIs could not be made";
   if (getuid() != 0 || !fs::exists("/usr/bin/tshark")) GTEST_SKIP() << "needs root and tshark to capture on lo";
-  // Arrange: tshark on loopback (the components talk UDP only there), on the run's domain's ports.
+  // Arrange: tshark on loopback (the components talk UDP only there), on datagrams to the run's domain's
+  // ports: every RTPS datagram of the run goes to one of them, and a datagram another test's participant
+  // sends from an ephemeral port that happens to lie in the range is not this run's (it once put another
+  // mission's 'hover-1' into the capture).
   TempDir dir;
   const std::string capture = dir.file("link.pcapng");
   SecureRun run(pki());
   const int base = 7400 + 250 * run.domain;  // the domain's RTPS ports
-  const int tshark =
-      start_process({"/usr/bin/tshark", "-i", "lo", "-B", "64", "-f",
-                     "udp portrange " + std::to_string(base) + "-" + std::to_string(base + 249), "-w", capture, "-q"},
-                    dir.file("tshark.log"));
+  const int tshark = start_process(
+      {"/usr/bin/tshark", "-i", "lo", "-B", "64", "-f",
+       "udp dst portrange " + std::to_string(base) + "-" + std::to_string(base + 249), "-w", capture, "-q"},
+      dir.file("tshark.log"));
   // Act: the whole mission.
   const json report = run.finish();
   kill(tshark, SIGINT);

@@ -36,8 +36,11 @@ Status CollisionAvoidanceComponent::configure() {
             m.drone_id(), NeighbourState{convert::from_msg(m.position()), convert::from_msg(m.velocity()), m.stamp(),
                                          convert::from_msg(m.flight_state())});
       },
+      // The others' states are read at the avoidance step: each sample waits for the step (or any earlier
+      // wake of its thread) instead of waking the thread, 10 Hz per drone of the fleet (ADR 0010).
       ReaderOptions<msg::DroneState>{[](const auto& m) { return convert::check(m); },
-                                     [this](const msg::DroneState& m) { return m.drone_id() != drone_id_; }, false});
+                                     [this](const msg::DroneState& m) { return m.drone_id() != drone_id_; }, false,
+                                     period_});
   vehicle_state_in_ = std::make_unique<Reader<msg::DroneState>>(
       p, topics::vehicle_state.on(drone_id_), loop, [this](const msg::DroneState& m) { own_ = convert::from_msg(m); },
       ReaderOptions<msg::DroneState>{[](const auto& m) { return convert::check(m); },

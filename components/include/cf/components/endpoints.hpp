@@ -128,6 +128,9 @@ struct ReaderOptions {
   // thread, before it can take the place of one of ours.
   std::function<bool(const Msg&)> wanted;
   bool newest_only = false;
+  // > 0: a sample is handled within this many mission seconds, when the loop's thread wakes anyway
+  // (EventLoop::post_within), for a component that only reads it at its own ticks. 0: at once.
+  double within = 0.0;
 };
 
 template <typename Msg>
@@ -147,6 +150,7 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener {
         validator_(std::move(options.validator)),
         wanted_(std::move(options.wanted)),
         newest_only_(options.newest_only),
+        within_(options.within),
         drones_topic_(binding.spec.scope == TopicScope::Vehicle),
         name_(binding.spec.name) {
     error_ = binding.misuse();
@@ -197,7 +201,7 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener {
       if (newest_only_) {
         keep_newest(std::move(sample));
       } else {
-        loop_.post([this, s = std::move(sample)] { handler_(s); });
+        deliver([this, s = std::move(sample)] { handler_(s); });
       }
       sample = Msg();
     }
@@ -208,13 +212,20 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener {
   }
 
  private:
+  void deliver(EventLoop::Task task) {
+    if (within_ > 0.0) {
+      loop_.post_within(within_, std::move(task));
+    } else {
+      loop_.post(std::move(task));
+    }
+  }
   void keep_newest(Msg sample) {
     const std::lock_guard<std::mutex> lock(pending_mutex_);
     if (pending_) ++skipped_;
     pending_ = std::move(sample);
     if (posted_) return;
     posted_ = true;
-    loop_.post([this] {
+    deliver([this] {
       std::optional<Msg> s;
       {
         const std::lock_guard<std::mutex> l(pending_mutex_);
@@ -246,6 +257,7 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener {
   Validator validator_;
   std::function<bool(const Msg&)> wanted_;
   bool newest_only_;
+  double within_;
   bool drones_topic_;  // vehicle scope: each drone writes its own samples only
   std::string name_;
   std::string error_;

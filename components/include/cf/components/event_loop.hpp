@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "cf/common/clock.hpp"
@@ -35,6 +36,8 @@ class LoopThread {
   mutable std::mutex mutex_;
   std::condition_variable cv_;
   std::vector<EventLoop*> loops_;
+  bool waiting_ = false;
+  std::optional<Clock::WallTime> waking_at_;  // while it waits: when it wakes (none: when notified)
 };
 
 class EventLoop {
@@ -62,6 +65,10 @@ class EventLoop {
 
   // Thread-safe. Ignored once the loop has stopped.
   void post(Task task);
+  // Thread-safe: runs the task within `within` mission seconds, when its thread wakes anyway (a timer of
+  // any loop on it) or at that deadline, without waking the thread for it. For samples a component only
+  // reads at its own ticks: each would otherwise be a thread switch (ADR 0010).
+  void post_within(double within, Task task);
   // Calls fn every `period` mission seconds, at the multiples of `period` (first the next one).
   TimerId every(double period, Task fn);
   // Calls fn once when the mission clock reaches `mission_time` (at once if it has passed).
@@ -86,12 +93,15 @@ class EventLoop {
     Task fn;
   };
   // Under the thread's mutex (released while a task or timer runs): this loop's posted tasks, then one
-  // due timer. False when it had nothing to do.
-  bool run_ready(std::unique_lock<std::mutex>& lock);
+  // due timer. False when it had nothing to do. `awake`: the thread ran something since it last waited,
+  // so tasks posted within a deadline run now too.
+  bool run_ready(std::unique_lock<std::mutex>& lock, bool awake);
   const Clock& clock_;
   std::unique_ptr<LoopThread> own_thread_;
   LoopThread& thread_;
   std::vector<Task> tasks_;
+  std::size_t urgent_ = 0;           // of tasks_, those posted to run at once
+  std::optional<double> tasks_due_;  // mission time the earliest post_within task must run by
   std::multimap<double, Timer> timers_;
   TimerId next_id_ = 1;
   bool stopped_ = false;
