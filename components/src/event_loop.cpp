@@ -20,12 +20,10 @@ void LoopThread::run() {
     if (ran) continue;
     std::optional<Clock::WallTime> wake;
     for (const EventLoop* l : loops_) {
-      if (l->stopped_) continue;
-      for (const auto due : {l->timers_.empty() ? std::optional<double>() : l->timers_.begin()->first, l->tasks_due_}) {
-        if (!due) continue;
-        const Clock::WallTime at = l->clock_.wall_at(*due);
-        if (!wake || at < *wake) wake = at;
-      }
+      const auto due = l->next_due();
+      if (!due) continue;
+      const Clock::WallTime at = l->clock_.wall_at(*due);
+      if (!wake || at < *wake) wake = at;
     }
     waiting_ = true;
     waking_at_ = wake;
@@ -115,6 +113,13 @@ void EventLoop::cancel(TimerId id) {
 
 void EventLoop::run() {
   thread_.run();
+}
+
+std::optional<double> EventLoop::next_due() const {
+  if (stopped_) return std::nullopt;
+  std::optional<double> due = tasks_due_;
+  if (!timers_.empty() && (!due || timers_.begin()->first < *due)) due = timers_.begin()->first;
+  return due;
 }
 
 bool EventLoop::run_ready(std::unique_lock<std::mutex>& lock, bool awake) {

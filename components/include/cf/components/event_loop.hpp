@@ -96,6 +96,9 @@ class EventLoop {
   // due timer. False when it had nothing to do. `awake`: the thread ran something since it last waited,
   // so tasks posted within a deadline run now too.
   bool run_ready(std::unique_lock<std::mutex>& lock, bool awake);
+  // Under the thread's mutex: the mission time its thread must wake by for it (its next timer or the
+  // deadline of a post_within task), none when stopped or idle.
+  [[nodiscard]] std::optional<double> next_due() const;
   const Clock& clock_;
   std::unique_ptr<LoopThread> own_thread_;
   LoopThread& thread_;
