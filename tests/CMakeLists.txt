@@ -14,20 +14,27 @@ add_dependencies(integration_tests cinefleet)
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES
                      TEST_FILTER "-*EightConverging*:*FourCornersSwap:Missions/PaperMission.*/regatta:VisionAgainstGps.*:Xml/OriginalMission.*/mission05:EveryShotType.*:MultiHost.*:Security.*"
                      PROPERTIES LABELS integration TIMEOUT 240)
+# COST orders ctest's start (a clone has no timings of earlier runs): regatta, which takes the machine,
+# first, while it is empty anyway (last, it would wait for every slot to drain and leave three idle); then
+# the other missions that film (every shot type, mission 05) and the longest (the several-host runs, 74
+# and 120 s); then those of two slots.
+# Regatta films with vision: camera images rendered and searched (1.50 cores alone). It takes the machine
+# (4 slots): beside another camera pipeline its boats were once in the central third 79 % of the time,
+# beside a several-host run 90 % (bar 95 %, 100 % alone).
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "Missions/PaperMission.*/regatta"
+                     PROPERTIES LABELS integration TIMEOUT 240 PROCESSORS 4 COST 20000)
 # Every shot type is held to the controllers' bar (0.3 m, 1 deg RMS) at 4x real time, where each wall
-# millisecond a control tick waits for the CPU is four of mission time: beside another mission on CI's 2
-# cores, the orbit and flyby were once 43 and 51 deg off at worst (under 2.1 alone, and beside a mission
-# here). Alone; a miss lists the components whose timer ticks came late.
-# COST orders ctest's start (a clone has no timings of earlier runs): the tests that take the machine
-# first, while it is empty anyway (last, each would wait for every slot to drain and leave three idle),
-# then the longest (the several-host runs, 74 and 120 s), then those of two slots.
+# millisecond a control tick waits for the CPU is four of mission time. In the single layout it needs
+# 0.12 cores alone (worst shot 0.13 m / 0.15 deg) and kept the bar even beside regatta and mission 05 (3.2
+# cores of demand on 2) at 8x (worst 0.25 m / 0.29 deg): a slot. (In the per-drone layout, beside another
+# mission on CI's 2 cores, the orbit and flyby were once 43 and 51 deg off at worst.) A miss lists the
+# components whose timer ticks came late.
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "EveryShotType.*"
-                     PROPERTIES LABELS integration TIMEOUT 240 RUN_SERIAL TRUE COST 10000)
-# Regatta and the original mission 05 film with vision: camera images rendered and searched (1.50 and 1.72
-# cores alone). Each takes the machine (4 slots). Beside another camera pipeline regatta's boats
-# were once in the central third 79 % of the time, beside a several-host run 90 % (bar 95 %, 100 % alone).
-gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "Missions/PaperMission.*/regatta:Xml/OriginalMission.*/mission05"
-                     PROPERTIES LABELS integration TIMEOUT 240 PROCESSORS 4 COST 10000)
+                     PROPERTIES LABELS integration TIMEOUT 240 COST 10000)
+# Mission 05 tracks its target visually (1.72 cores alone at 8x) but is held to completion only (every shot
+# done, every drone landed), which it kept beside regatta and every shot type: a core.
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "Xml/OriginalMission.*/mission05"
+                     PROPERTIES LABELS integration TIMEOUT 240 PROCESSORS 2 COST 10000)
 # The vision test (one camera pipeline, 0.70 cores), the eight- and four-drone avoidance runs (0.86-0.89
 # and 0.62-0.64 cores) and the DDS Security runs (0.34-0.35 on average, but every participant's
 # DH-2048 handshake with every other comes in one burst at start-up) take a core each.

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """The table of tests/bench/scale.sh's runs (one JSON object per line), for docs/benchmarks.md."""
 import json
+import re
 import sys
 
 
@@ -65,6 +66,30 @@ def main():
             p = summary(label)
             print(f"| {label} | {p['n']} | {p['done']}/{p['shots']} | {fmt(p['wall'], '{:.1f}')} s "
                   f"| {fmt(p['pos'], '{:.3f}')} m / {fmt(p['pnt'])}° | - | - | {p['late']:.2f} % | {fmt(p['third'])} |")
+
+    # Issue 16's bar: a composed layout's CPU per drone stack against the processes layout's, runs of the
+    # same mission in this one run of the script (a fleet size's processes runs, on their median).
+    print("\n| drones | layout | CPU per drone stack (median) | against processes | all CPU per drone | against processes |")
+    print("|---|---|---|---|---|---|")
+    fleets = {}
+    for r in runs:
+        fleet, _, layout = r["label"].split("#")[0].partition("-")
+        if not fleet.startswith("scale") or not r["wall_s"]:
+            continue
+        layout = layout.removesuffix("-1x")
+        if re.search(r"-\d+x$", layout):
+            continue  # a preview, not 1x
+        stack, everything = r["cpu_per_drone_s"] / r["wall_s"] * 100, r["cpu_all_per_drone_s"] / r["wall_s"] * 100
+        if r["final"] == "completed":  # a fleet that never flew costs less and says nothing
+            fleets.setdefault(fleet, {}).setdefault(layout, []).append((stack, everything))
+    for fleet, layouts in fleets.items():
+        base = layouts.get("processes") or layouts.get("processes-ds")
+        for layout, values in layouts.items():
+            stack, everything = median([v[0] for v in values]), median([v[1] for v in values])
+            against = lambda x, i: "-" if not base else f"{x / median([v[i] for v in base]):.2f}"
+            print(f"| {fleet.removeprefix('scale')} | {layout} ({len(values)} runs) | {stack:.1f} % "
+                  f"| {against(stack, 0)} | {everything:.1f} % | {against(everything, 1)} |")
+
 
 if __name__ == "__main__":
     main()

@@ -17,8 +17,8 @@ using nlohmann::json;
 struct Scenario {
   const char* name;
   const char* mission;
-  // Eight drones are 42 processes and take both cores at 4x as at 2x (most of it DDS: every on-board
-  // stream reaches every drone's processes), so the slower clock would only take longer.
+  // Mission clock rate: eight drones (nine processes, every drone's telemetry crossing to every other
+  // drone's process) take 0.9 cores at 4x, so they fly at 4x; the smaller scenes at 8x.
   const char* speed;
   std::size_t drones;
 };

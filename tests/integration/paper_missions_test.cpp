@@ -77,15 +77,16 @@ INSTANTIATE_TEST_SUITE_P(Missions, PaperMission, ::testing::Values("parkour", "r
 namespace cf::test {
 namespace {
 
-// Issue 3: every shot type flown by the real processes, noise-free, measured on ground truth, and a
-// real ST filmed through noisy GPS. One mission run, one test (ctest runs each test in its own process).
+// Issue 3: every shot type flown by the real components (one process: the shots, not the processes, are
+// under test), noise-free, measured on ground truth, and a real ST filmed through noisy GPS. One mission
+// run, one test (ctest runs each test in its own process).
 class EveryShotType : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new TempDir();
     const auto r = run_process(
-        {bin("cinefleet"), "run", source("tests/missions/every_shot_type.yaml"), "--layout", "per-drone", "--speed",
-         "4", "--domain", std::to_string(unique_domain_id()), "--out", dir_->path(), "--timeout", "300"},
+        {bin("cinefleet"), "run", source("tests/missions/every_shot_type.yaml"), "--layout", "single", "--speed", "4",
+         "--domain", std::to_string(unique_domain_id()), "--out", dir_->path(), "--timeout", "300"},
         std::chrono::seconds(180));
     exit_code_ = r.exit_code;
     output_ = r.output;

@@ -68,6 +68,7 @@ Status SimulatorComponent::configure() {
   const auto vehicles = r.get<std::string>("simulator.vehicles");
   target_devices_ = r.get<bool>("simulator.target_devices");
   if (auto st = r.status(); !st) return st;
+  s.target_devices = target_devices_;
   auto only = served_vehicles(vehicles, mission_);
   if (!only) return only.error();
   s.only_vehicles = *only;
@@ -97,6 +98,7 @@ Status SimulatorComponent::make_endpoints() {
     autopilot_setpoint_in_ = std::make_unique<Reader<msg::VelocitySetpoint>>(
         p, topics::autopilot_setpoint.on(served), loop,
         [this](const msg::VelocitySetpoint& c) {
+          advance_physics();
           if (auto* d = world_->drone(c.drone_id()))
             d->autopilot.velocity(convert::from_msg(c.velocity()), c.yaw_rate(), ctx_.clock.now());
         },
@@ -104,6 +106,7 @@ Status SimulatorComponent::make_endpoints() {
     gimbal_command_in_ = std::make_unique<Reader<msg::GimbalCommand>>(
         p, topics::gimbal_command.on(served), loop,
         [this](const msg::GimbalCommand& c) {
+          advance_physics();
           if (auto* d = world_->drone(c.drone_id())) d->command_gimbal(convert::from_msg(c.rate()), ctx_.clock.now());
         },
         [](const auto& c) { return convert::check(c); });
@@ -113,7 +116,11 @@ Status SimulatorComponent::make_endpoints() {
             camera_command_in_->status()};
   }
   event_in_ = std::make_unique<Reader<msg::Event>>(
-      p, topics::event, loop, [this](const msg::Event& e) { world_->on_event(e.event_id(), e.time()); },
+      p, topics::event, loop,
+      [this](const msg::Event& e) {
+        advance_physics();
+        world_->on_event(e.event_id(), e.time());
+      },
       [](const auto& e) { return convert::check(e); });
   made.push_back(event_in_->status());
   if (target_devices_) {
@@ -137,9 +144,17 @@ Status SimulatorComponent::make_endpoints() {
 
 Status SimulatorComponent::activate() {
   last_step_ = ctx_.clock.now();
-  ctx_.loop.every(physics_dt_, [this] { physics_step(); });
+  // The physics steps in fixed steps up to whenever the world is read or changed (a publication, a
+  // truth row, an image, a command), in the order they happened, so its results do not depend on when
+  // the thread wakes. Only the targets' GPS devices need a wake at every step (a fix is due a delay
+  // after it was taken); a simulator of vehicles alone wakes at its publication rates (a drone's
+  // process 60 times a second instead of 100, with its components' 50 and 20 Hz).
+  if (target_devices_) ctx_.loop.every(physics_dt_, [this] { deliver_fixes(); });
   ctx_.loop.every(state_period_, [this] { publish_state(); });
-  ctx_.loop.every(truth_period_, [this] { truth_->record(ctx_.clock.now(), *world_); });
+  ctx_.loop.every(truth_period_, [this] {
+    advance_physics();
+    truth_->record(ctx_.clock.now(), *world_);
+  });
   ctx_.loop.every(1.0, [this] { truth_->flush(); });
   ctx_.loop.every(image_period_, [this] { publish_images(); });
   return {};
@@ -149,8 +164,8 @@ void SimulatorComponent::deactivate() {
   truth_->flush();
 }
 
-void SimulatorComponent::physics_step() {
-  // Fixed steps of mission time; after a stall (a loaded machine) catch up by stepping several times.
+void SimulatorComponent::advance_physics() {
+  // After a stall (a loaded machine) catch up by stepping several times, at most 50.
   const double now = ctx_.clock.now();
   int steps = 0;
   while (last_step_ + physics_dt_ <= now && steps < 50) {
@@ -159,8 +174,11 @@ void SimulatorComponent::physics_step() {
     ++steps;
   }
   if (steps == 50) last_step_ = now;
-  const auto fixes = world_->deliver_fixes(now);
-  if (!target_measurement_out_) return;  // another simulator is the targets' GPS devices
+}
+
+void SimulatorComponent::deliver_fixes() {
+  advance_physics();
+  const auto fixes = world_->deliver_fixes(ctx_.clock.now());
   for (const auto& f : fixes) {
     msg::TargetMeasurement m;
     m.target_id(f.target_id);
@@ -174,6 +192,7 @@ void SimulatorComponent::physics_step() {
 }
 
 void SimulatorComponent::publish_state() {
+  advance_physics();
   const double now = ctx_.clock.now();
   for (auto& d : world_->drones()) {
     auto& out = vehicle_out_.at(d->id);
@@ -190,6 +209,7 @@ void SimulatorComponent::publish_state() {
 }
 
 void SimulatorComponent::publish_images() {
+  advance_physics();
   const double now = ctx_.clock.now();
   std::vector<TargetAppearance> targets;
   for (std::size_t i = 0; i < world_->targets().size(); ++i) {
@@ -225,6 +245,7 @@ void SimulatorComponent::publish_images() {
 void SimulatorComponent::on_autopilot_command(const msg::VehicleCommand& c) {
   SimDrone* d = world_->drone(c.drone_id());
   if (d == nullptr) return;
+  advance_physics();
   const double now = ctx_.clock.now();
   auto& ap = d->autopilot;
   switch (c.kind()) {

@@ -31,7 +31,8 @@ class SimulatorComponent final : public Component {
   void deactivate() override;
 
  private:
-  void physics_step();
+  void advance_physics();
+  void deliver_fixes();
   void publish_state();
   void publish_images();
   void on_autopilot_command(const msg::VehicleCommand& c);

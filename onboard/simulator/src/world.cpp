@@ -77,13 +77,14 @@ SimWorld::SimWorld(const Mission& mission, const SimSettings& settings) {
   for (const auto& t : mission.targets) {
     if (!t.has_sim) continue;
     targets_.emplace_back(t);
-    devices_.emplace_back(settings.gps_rate, settings.gps_delay, t.gps_noise, seed++);
+    if (settings.target_devices) devices_.emplace_back(settings.gps_rate, settings.gps_delay, t.gps_noise, seed);
+    ++seed;
   }
 }
 
 void SimWorld::step(double now, double dt) {
   for (auto& d : drones_) d->step(now, dt);
-  for (std::size_t i = 0; i < targets_.size(); ++i) devices_[i].sample(now, targets_[i].position(now));
+  for (std::size_t i = 0; i < devices_.size(); ++i) devices_[i].sample(now, targets_[i].position(now));
 }
 
 void SimWorld::on_event(const std::string& event_id, double time) {
@@ -94,7 +95,7 @@ void SimWorld::on_event(const std::string& event_id, double time) {
 
 std::vector<TargetFix> SimWorld::deliver_fixes(double now) {
   std::vector<TargetFix> out;
-  for (std::size_t i = 0; i < targets_.size(); ++i) {
+  for (std::size_t i = 0; i < devices_.size(); ++i) {
     for (const auto& f : devices_[i].deliver(now)) out.push_back({targets_[i].spec().id, f});
   }
   return out;

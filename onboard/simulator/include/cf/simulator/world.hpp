@@ -27,6 +27,9 @@ struct SimSettings {
   // several-host run simulates its own vehicle only; each drone keeps the noise seed it has in a
   // whole-fleet run.
   std::optional<std::vector<std::string>> only_vehicles;
+  // Whether it is the targets' GPS devices: a drone host's simulator moves the targets (its camera
+  // films them) but another simulator takes their fixes.
+  bool target_devices = true;
 };
 
 struct CameraSim {
