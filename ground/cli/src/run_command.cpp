@@ -264,9 +264,14 @@ int run_command(const RunOptions& o) {
 
   // 2. The processes of the layout, sharing the mission clock (by default the epoch is a little ahead, so
   //    all are up by mission time 0).
-  // With DDS Security every participant loads and checks its PKI and authenticates with every other
-  // (DH-2048 per pair) before its endpoints match: give them longer.
-  const std::int64_t lead = o.security_dir.empty() ? 1'500'000'000 : 5'000'000'000;
+  // Each process loads its libraries, reads the mission and joins the domain first, so the lead grows with
+  // the processes each core starts: on the 2-core VM the last of 21 (20 drones, per-drone layout) was up
+  // 2.1 s after the start, and the ground, up after mission time 0, took itself for restarted. With DDS
+  // Security every participant loads and checks its PKI and authenticates with every other (DH-2048 per
+  // pair) before its endpoints match: give them longer.
+  const std::int64_t cores = std::max(1U, std::thread::hardware_concurrency());
+  const std::int64_t least = o.security_dir.empty() ? 1'500'000'000 : 5'000'000'000;
+  const std::int64_t lead = std::max(least, 250'000'000 * static_cast<std::int64_t>(processes.size()) / cores);
   const std::int64_t epoch = o.epoch_ns != 0 ? o.epoch_ns : wall_now_ns() + lead;
   SpawnContext spawn;
   spawn.bin_dir = o.bin_dir;
