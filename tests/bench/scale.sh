@@ -1,6 +1,6 @@
 #!/bin/bash
 # Issue 16's figures, side by side in one run (docs/benchmarks.md, "Twenty drones on one machine"):
-#   20 drones at 1x in the per-drone, single and processes layouts (processes with a discovery server)
+#   20 drones at 1x in the per-drone, single and processes layouts (processes with a discovery server and without)
 #   4 drones at 1x in every layout: CPU and memory per drone stack
 #   previews in the single layout: parkour at 40x (and 10x, 20x, 80x), the 12-drone mission at 8x,
 #   against their 1x runs in the processes layout; regatta (camera images and the detector) at 4x to 32x
@@ -52,6 +52,8 @@ run scale20-per-drone "$S/scale_20.yaml" --speed 1 --layout per-drone --timeout 
 run scale20-single "$S/scale_20.yaml" --speed 1 --layout single --timeout 400
 run scale20-processes-ds "$S/scale_20.yaml" --speed 1 --layout processes --timeout 250 \
   --host-file "$RESULTS/discovery-server.yaml"
+# And with simple discovery, as the issue found it (102 participants announcing to one another).
+run scale20-processes "$S/scale_20.yaml" --speed 1 --layout processes --timeout 250
 for layout in processes per-drone single; do
   run "scale4-$layout" "$S/scale_4.yaml" --speed 1 --layout "$layout"
 done
