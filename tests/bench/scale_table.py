@@ -80,7 +80,7 @@ def main():
         if re.search(r"-\d+x$", layout):
             continue  # a preview, not 1x
         stack, everything = r["cpu_per_drone_s"] / r["wall_s"] * 100, r["cpu_all_per_drone_s"] / r["wall_s"] * 100
-        if r["final"] == "completed":  # a fleet that never flew costs less and says nothing
+        if r["final"] == "completed":  # a fleet that never flew is no baseline
             fleets.setdefault(fleet, {}).setdefault(layout, []).append((stack, everything))
     for fleet, layouts in fleets.items():
         base = layouts.get("processes") or layouts.get("processes-ds")

@@ -144,11 +144,11 @@ Status SimulatorComponent::make_endpoints() {
 
 Status SimulatorComponent::activate() {
   last_step_ = ctx_.clock.now();
-  // The physics steps in fixed steps up to whenever the world is read or changed (a publication, a
-  // truth row, an image, a command), in the order they happened, so its results do not depend on when
-  // the thread wakes. Only the targets' GPS devices need a wake at every step (a fix is due a delay
-  // after it was taken); a simulator of vehicles alone wakes at its publication rates (a drone's
-  // process 60 times a second instead of 100, with its components' 50 and 20 Hz).
+  // The physics advances in fixed steps up to each moment the world is read or changed (a publication,
+  // a truth row, an image, a command), in the order they come, so its results are those of a timer at
+  // every step. Only the targets' GPS devices need a wake at every step (a fix is due a delay after it
+  // was taken); a simulator of vehicles alone wakes at its publication rates (a drone's process 60
+  // times a second instead of 100, with its components' 50 and 20 Hz).
   if (target_devices_) ctx_.loop.every(physics_dt_, [this] { deliver_fixes(); });
   ctx_.loop.every(state_period_, [this] { publish_state(); });
   ctx_.loop.every(truth_period_, [this] {
