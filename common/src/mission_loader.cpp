@@ -13,6 +13,15 @@
 namespace cf {
 namespace {
 
+// The physical ranges of positions: what a drone over the Earth can be given.
+constexpr NumberRange kLatitude{-90.0, 90.0, "degrees"};
+constexpr NumberRange kLongitude{-180.0, 180.0, "degrees"};
+// Metres above mean sea level: from the Dead Sea's shore to above any multirotor's ceiling.
+constexpr NumberRange kAltitude{-500.0, 10000.0, "m"};
+// The local frame is a flat east-north-up plane about the origin, good for tens of kilometres.
+constexpr NumberRange kLocalHorizontal{-100000.0, 100000.0, "m"};
+constexpr NumberRange kLocalUp{-1000.0, 10000.0, "m"};
+
 template <typename E, typename F>
 std::optional<E> read_enum(MapReader& r, const std::string& key, const std::optional<E>& fallback, F parse,
                            const char* choices) {
@@ -41,6 +50,7 @@ class Loader {
       top.error("cinefleet", "unsupported format version (this is version 1)");
     read_mission_header(top, m);
     if (!read_origin(top, m)) {
+      top.skip_rest();
       top.finish();
       return std::nullopt;  // without an origin no position can be resolved
     }
@@ -72,14 +82,12 @@ class Loader {
       return false;
     }
     MapReader r(ctx_, n, "origin");
-    auto lat = r.number("lat");
-    auto lon = r.number("lon");
-    auto alt = r.number_or("alt", 0.0);
+    auto lat = r.number("lat", kLatitude);
+    auto lon = r.number("lon", kLongitude);
+    auto alt = r.number_or("alt", 0.0, kAltitude);
     if (!lat || !lon || !alt) return false;
-    if (std::abs(*lat) > 90.0) r.error("lat", "latitude must be within [-90, 90]");
-    if (std::abs(*lon) > 180.0) r.error("lon", "longitude must be within [-180, 180]");
     m.origin = {*lat, *lon, *alt};
-    return std::abs(*lat) <= 90.0 && std::abs(*lon) <= 180.0;
+    return true;
   }
 
   std::optional<Vec3> read_position(const YAML::Node& n, const std::string& path) {
@@ -93,15 +101,15 @@ class Loader {
       return std::nullopt;
     }
     if (geo) {
-      auto lat = r.number("lat");
-      auto lon = r.number("lon");
-      auto alt = r.number_or("alt", frame_->origin().alt);
+      auto lat = r.number("lat", kLatitude);
+      auto lon = r.number("lon", kLongitude);
+      auto alt = r.number_or("alt", frame_->origin().alt, kAltitude);
       if (!lat || !lon || !alt) return std::nullopt;
       return frame_->to_enu({*lat, *lon, *alt});
     }
-    auto x = r.number("x");
-    auto y = r.number("y");
-    auto z = r.number_or("z", 0.0);
+    auto x = r.number("x", kLocalHorizontal);
+    auto y = r.number("y", kLocalHorizontal);
+    auto z = r.number_or("z", 0.0, kLocalUp);
     if (!x || !y || !z) return std::nullopt;
     return Vec3(*x, *y, *z);
   }

@@ -1,6 +1,7 @@
 #include "cf/common/yaml_reader.hpp"
 
 #include <cmath>
+#include <sstream>
 
 namespace cf {
 
@@ -46,7 +47,18 @@ void MapReader::error_here(const std::string& message) {
   ctx_.error_line(line(), path_.empty() ? "(top level)" : path_, message);
 }
 
-std::optional<double> MapReader::to_number(const std::string& key, const YAML::Node& n) {
+namespace {
+
+std::string bound(double v) {
+  if (std::isinf(v)) return v < 0 ? "-inf" : "inf";
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+std::optional<double> MapReader::to_number(const std::string& key, const YAML::Node& n, const NumberRange& range) {
   if (!n.IsScalar()) {
     error(key, "expected a number");
     return std::nullopt;
@@ -62,23 +74,28 @@ std::optional<double> MapReader::to_number(const std::string& key, const YAML::N
     error(key, "must be a finite number, got '" + n.Scalar() + "'");
     return std::nullopt;
   }
+  if (v < range.min || v > range.max) {
+    const std::string unit = *range.unit != '\0' ? std::string(" ") + range.unit : "";
+    error(key, "must be within [" + bound(range.min) + ", " + bound(range.max) + "]" + unit + ", got " + n.Scalar());
+    return std::nullopt;
+  }
   return v;
 }
 
-std::optional<double> MapReader::number(const std::string& key) {
+std::optional<double> MapReader::number(const std::string& key, const NumberRange& range) {
   const YAML::Node n = node(key);
   if (!valid_) return std::nullopt;
   if (!n.IsDefined() || n.IsNull()) {
     error_here("'" + key + "' is required");
     return std::nullopt;
   }
-  return to_number(key, n);
+  return to_number(key, n, range);
 }
 
-std::optional<double> MapReader::number_or(const std::string& key, double fallback) {
+std::optional<double> MapReader::number_or(const std::string& key, double fallback, const NumberRange& range) {
   const YAML::Node n = node(key);
   if (!valid_ || !n.IsDefined() || n.IsNull()) return fallback;
-  return to_number(key, n);
+  return to_number(key, n, range);
 }
 
 std::optional<std::string> MapReader::string(const std::string& key) {
@@ -114,6 +131,11 @@ std::optional<bool> MapReader::boolean_or(const std::string& key, bool fallback)
     error(key, "expected true or false");
     return std::nullopt;
   }
+}
+
+void MapReader::skip_rest() {
+  if (!valid_) return;
+  for (const auto& kv : node_) seen_.insert(kv.first.Scalar());
 }
 
 void MapReader::finish() {

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <functional>
+#include <limits>
 #include <optional>
 #include <set>
 #include <string>
@@ -27,6 +28,14 @@ class YamlContext {
   Diagnostics& diags_;
 };
 
+// The physical range of a numeric field, checked where it is read: a value outside it is an error naming
+// the field's line and the range in the field's unit ("must be within [-90, 90] degrees").
+struct NumberRange {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  const char* unit = "";
+};
+
 class MapReader {
  public:
   // Reports an error (and reads nothing) when `node` is not a map.
@@ -46,18 +55,21 @@ class MapReader {
   // The raw child node (marks the key as known); null node when absent.
   YAML::Node node(const std::string& key);
   // Absent -> error "required". Wrong type -> error. Returns nullopt on any error.
-  std::optional<double> number(const std::string& key);
-  std::optional<double> number_or(const std::string& key, double fallback);
+  std::optional<double> number(const std::string& key, const NumberRange& range = {});
+  std::optional<double> number_or(const std::string& key, double fallback, const NumberRange& range = {});
   std::optional<std::string> string(const std::string& key);
   std::optional<std::string> string_or(const std::string& key, const std::string& fallback);
   std::optional<bool> boolean_or(const std::string& key, bool fallback);
   // Reports an error naming `key` at its value's line.
   void error(const std::string& key, const std::string& message);
   void error_here(const std::string& message);
+  // Marks every key as read, for a map whose other keys cannot be checked (without an origin no position
+  // resolves): they are not reported as unknown.
+  void skip_rest();
   void finish();
 
  private:
-  std::optional<double> to_number(const std::string& key, const YAML::Node& n);
+  std::optional<double> to_number(const std::string& key, const YAML::Node& n, const NumberRange& range);
   YamlContext& ctx_;
   YAML::Node node_;
   std::string path_;
