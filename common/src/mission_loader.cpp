@@ -13,7 +13,9 @@
 namespace cf {
 namespace {
 
-// The physical ranges of positions: what a drone over the Earth can be given.
+// The physical range of every numeric field (docs/mission-format.md, "Ranges"): what can be given to a
+// multirotor over the Earth filming runners, bikes, boats and cars. Whether a value is wise (a speed the
+// drone reaches, a shot that fits) is the rules' and the planner's to say.
 constexpr NumberRange kLatitude{-90.0, 90.0, "degrees"};
 constexpr NumberRange kLongitude{-180.0, 180.0, "degrees"};
 // Metres above mean sea level: from the Dead Sea's shore to above any multirotor's ceiling.
@@ -21,6 +23,19 @@ constexpr NumberRange kAltitude{-500.0, 10000.0, "m"};
 // The local frame is a flat east-north-up plane about the origin, good for tens of kilometres.
 constexpr NumberRange kLocalHorizontal{-100000.0, 100000.0, "m"};
 constexpr NumberRange kLocalUp{-1000.0, 10000.0, "m"};
+constexpr NumberRange kTime{0.0, 86400.0, "s"};  // mission times and durations: within a day
+constexpr NumberRange kCharge{0.0, 1.0, ""};     // battery, full = 1
+constexpr NumberRange kDroneSpeed{0.0, 50.0, "m/s"};
+constexpr NumberRange kTargetSpeed{0.0, 100.0, "m/s"};
+constexpr NumberRange kGpsNoise{0.0, 100.0, "m"};  // 1-sigma
+constexpr NumberRange kRadius{0.0, 10000.0, "m"};
+constexpr NumberRange kHeading{-360.0, 360.0, "degrees"};
+// Shot parameters (Table II), in the RT frame.
+constexpr NumberRange kOffset{-1000.0, 1000.0, "m"};
+constexpr NumberRange kPan{-360.0, 360.0, "degrees"};
+constexpr NumberRange kTilt{-90.0, 90.0, "degrees"};
+constexpr NumberRange kOrbitRadius{0.0, 1000.0, "m"};
+constexpr NumberRange kAngularSpeed{-360.0, 360.0, "deg/s"};
 
 template <typename E, typename F>
 std::optional<E> read_enum(MapReader& r, const std::string& key, const std::optional<E>& fallback, F parse,
@@ -200,8 +215,8 @@ class Loader {
         zone.id = z.string("id").value_or("");
         zone.polygon = positions_key(z, "polygon", true).value_or(std::vector<Vec3>{});
         if (z.has("polygon") && zone.polygon.size() < 3) z.error("polygon", "a polygon needs at least 3 points");
-        zone.floor = z.number_or("floor", 0.0).value_or(0.0);
-        zone.ceiling = z.number_or("ceiling", 1e9).value_or(1e9);
+        zone.floor = z.number_or("floor", 0.0, kLocalUp).value_or(0.0);
+        zone.ceiling = z.number_or("ceiling", 1e9, kLocalUp).value_or(1e9);
         if (zone.ceiling <= zone.floor) z.error("ceiling", "must be above floor");
         m.map.no_fly_zones.push_back(zone);
       }
@@ -227,16 +242,16 @@ class Loader {
     d.lines["id"] = r.line_of("id");
     d.home = position_key(r, "home", true).value_or(Vec3::Zero());
     d.lines["home"] = r.line_of("home");
-    d.endurance = r.number_or("endurance", 1200.0).value_or(1200.0);
+    d.endurance = r.number_or("endurance", 1200.0, kTime).value_or(1200.0);
     d.lines["endurance"] = r.line_of("endurance");
-    d.battery = r.number_or("battery", 1.0).value_or(1.0);
+    d.battery = r.number_or("battery", 1.0, kCharge).value_or(1.0);
     d.lines["battery"] = r.line_of("battery");
-    d.max_speed = r.number_or("max_speed", 5.0).value_or(5.0);
+    d.max_speed = r.number_or("max_speed", 5.0, kDroneSpeed).value_or(5.0);
     d.lines["max_speed"] = r.line_of("max_speed");
     const YAML::Node sim = r.node("sim");
     if (sim.IsDefined() && !sim.IsNull()) {
       MapReader s(ctx_, sim, r.child_path("sim"));
-      d.gps_noise = s.number_or("gps_noise", 0.02).value_or(0.02);
+      d.gps_noise = s.number_or("gps_noise", 0.02, kGpsNoise).value_or(0.02);
       d.lines["sim.gps_noise"] = s.line_of("gps_noise");
       read_faults(s, d);
     }
@@ -261,11 +276,10 @@ class Loader {
   void read_faults(MapReader& s, DroneSpec& d) {
     for_each_map(s, "faults", "{at, battery} or {at, gps_loss}", [&](MapReader& f) {
       SimFault fault;
-      fault.at = f.number("at").value_or(0.0);
-      if (fault.at < 0.0) f.error("at", "must be >= 0 (mission time, seconds)");
+      fault.at = f.number("at", kTime).value_or(0.0);
       const bool battery = f.has("battery");
-      const auto charge = f.number_or("battery", 0.0);
-      const auto outage = f.number_or("gps_loss", 0.0);
+      const auto charge = f.number_or("battery", 0.0, kCharge);
+      const auto outage = f.number_or("gps_loss", 0.0, kTime);
       if (battery == f.has("gps_loss")) {
         f.error_here(
             "a fault is either {at, battery} (the charge it drops to) or {at, gps_loss} (seconds without a fix)");
@@ -274,7 +288,6 @@ class Loader {
       if (battery) {
         fault.kind = SimFault::Kind::BatteryDrop;
         fault.battery = charge.value_or(0.0);
-        if (fault.battery < 0.0 || fault.battery > 1.0) f.error("battery", "must be in 0..1");
       } else {
         fault.kind = SimFault::Kind::GpsLoss;
         fault.duration = outage.value_or(0.0);
@@ -317,9 +330,9 @@ class Loader {
       }
       t.route = positions_key(s, "route", t.track_file.empty()).value_or(std::vector<Vec3>{});
       t.lines["sim.route"] = s.line_of("route");
-      t.speed = s.number_or("speed", 0.0).value_or(0.0);
+      t.speed = s.number_or("speed", 0.0, kTargetSpeed).value_or(0.0);
       t.lines["sim.speed"] = s.line_of("speed");
-      t.gps_noise = s.number_or("gps_noise", 1.0).value_or(1.0);
+      t.gps_noise = s.number_or("gps_noise", 1.0, kGpsNoise).value_or(1.0);
       t.lines["sim.gps_noise"] = s.line_of("gps_noise");
       read_hidden(s, t);
       const YAML::Node start = s.node("start");
@@ -335,8 +348,8 @@ class Loader {
   void read_hidden(MapReader& s, TargetSpec& t) {
     for_each_map(s, "hidden", "{after, for}", [&](MapReader& h) {
       HiddenInterval w;
-      w.after = h.number("after").value_or(0.0);
-      w.duration = h.number("for").value_or(0.0);
+      w.after = h.number("after", kTime).value_or(0.0);
+      w.duration = h.number("for", kTime).value_or(0.0);
       if (w.after < 0.0) h.error("after", "must be >= 0 (seconds since the target starts moving)");
       if (w.duration <= 0.0) h.error("for", "must be > 0 seconds");
       t.hidden.push_back(w);
@@ -348,7 +361,7 @@ class Loader {
     e.line = r.line();
     e.id = r.string("id").value_or("");
     e.lines["id"] = r.line_of("id");
-    e.expected_at = r.number_or("expected_at", 0.0).value_or(0.0);
+    e.expected_at = r.number_or("expected_at", 0.0, kTime).value_or(0.0);
     e.lines["expected_at"] = r.line_of("expected_at");
     const auto trigger = r.string_or("trigger", "manual").value_or("manual");
     if (trigger != "manual" && trigger != "auto") r.error("trigger", "'" + trigger + "' is not one of: manual, auto");
@@ -360,7 +373,7 @@ class Loader {
       e.when_target = w.string("target").value_or("");
       e.lines["when.target"] = w.line_of("target");
       e.when_point = position_key(w, "reaches", true).value_or(Vec3::Zero());
-      e.when_radius = w.number_or("radius", 5.0).value_or(5.0);
+      e.when_radius = w.number_or("radius", 5.0, kRadius).value_or(5.0);
       e.lines["when.radius"] = w.line_of("radius");
     } else if (e.automatic) {
       r.error_here("'when' is required for trigger auto");
@@ -381,7 +394,7 @@ class Loader {
         read_enum<Framing>(r, "framing", Framing::Medium, framing_from_string,
                            "extreme-long, very-long, long, medium, medium-close-up, close-up, over-the-shoulder")
             .value_or(Framing::Medium);
-    s.duration = r.number("duration").value_or(0.0);
+    s.duration = r.number("duration", kTime).value_or(0.0);
     s.lines["duration"] = r.line_of("duration");
     s.drone = r.string_or("drone", "").value_or("");
     s.lines["drone"] = r.line_of("drone");
@@ -414,7 +427,7 @@ class Loader {
     if (has_event) {
       s.start_event = st.string("event").value_or("");
       s.lines["start.event"] = st.line_of("event");
-      s.start_delay = st.number_or("delay", 0.0).value_or(0.0);
+      s.start_delay = st.number_or("delay", 0.0, kTime).value_or(0.0);
       s.lines["start.delay"] = st.line_of("delay");
     } else {
       s.after = st.string("after").value_or("");
@@ -440,12 +453,12 @@ class Loader {
     s.lines["rt.path"] = rt.line_of("path");
     s.rt_path = positions_key(rt, "path", false).value_or(std::vector<Vec3>{});
     s.rt_path_given = rt.has("path");
-    s.rt_speed = rt.number_or("speed", 0.0).value_or(0.0);
+    s.rt_speed = rt.number_or("speed", 0.0, kDroneSpeed).value_or(0.0);
     s.lines["rt.speed"] = rt.line_of("speed");
     s.rt_speed_given = rt.has("speed");
     s.rt_target = rt.string_or("target", "").value_or("");
     s.lines["rt.target"] = rt.line_of("target");
-    s.rt_heading_deg = rt.number_or("heading", 0.0).value_or(0.0);
+    s.rt_heading_deg = rt.number_or("heading", 0.0, kHeading).value_or(0.0);
   }
 
   void read_st(MapReader& r, ShotSpec& s) {
@@ -473,21 +486,21 @@ class Loader {
 struct ParamKey {
   const char* name;
   double ShotParams::*field;
+  NumberRange range;
 };
-
-constexpr ParamKey kParamKeys[] = {{"pan_s", &ShotParams::pan_s},
-                                   {"tilt_s", &ShotParams::tilt_s},
-                                   {"pan_e", &ShotParams::pan_e},
-                                   {"tilt_e", &ShotParams::tilt_e},
-                                   {"z_0", &ShotParams::z_0},
-                                   {"z_s", &ShotParams::z_s},
-                                   {"z_e", &ShotParams::z_e},
-                                   {"x_s", &ShotParams::x_s},
-                                   {"x_e", &ShotParams::x_e},
-                                   {"y_0", &ShotParams::y_0},
-                                   {"r_0", &ShotParams::r_0},
-                                   {"azimuth_s", &ShotParams::azimuth_s},
-                                   {"angular_speed", &ShotParams::angular_speed}};
+constexpr ParamKey kParamKeys[] = {{"pan_s", &ShotParams::pan_s, kPan},
+                                   {"tilt_s", &ShotParams::tilt_s, kTilt},
+                                   {"pan_e", &ShotParams::pan_e, kPan},
+                                   {"tilt_e", &ShotParams::tilt_e, kTilt},
+                                   {"z_0", &ShotParams::z_0, kOffset},
+                                   {"z_s", &ShotParams::z_s, kOffset},
+                                   {"z_e", &ShotParams::z_e, kOffset},
+                                   {"x_s", &ShotParams::x_s, kOffset},
+                                   {"x_e", &ShotParams::x_e, kOffset},
+                                   {"y_0", &ShotParams::y_0, kOffset},
+                                   {"r_0", &ShotParams::r_0, kOrbitRadius},
+                                   {"azimuth_s", &ShotParams::azimuth_s, kPan},
+                                   {"angular_speed", &ShotParams::angular_speed, kAngularSpeed}};
 
 // Required keys per shot type (mission-format.md); static needs pan/tilt only with st none.
 std::vector<std::string> required_params(ShotType t, StType st) {
@@ -539,7 +552,7 @@ void Loader::read_params(MapReader& r, ShotSpec& s) {
       p.error(pk.name, std::string("not a parameter of ") + to_string(s.type) + " shots");
       continue;
     }
-    if (auto v = p.number(pk.name)) s.params.*(pk.field) = *v;
+    if (auto v = p.number(pk.name, pk.range)) s.params.*(pk.field) = *v;
     s.lines[std::string("params.") + pk.name] = p.line_of(pk.name);
   }
 }

@@ -54,9 +54,7 @@ class RuleChecker {
       const auto& d = m_.drones[i];
       const auto p = "drones[" + std::to_string(i) + "].";
       if (d.endurance <= 0) add(line(d, "endurance"), p + "endurance", "must be > 0");
-      if (d.battery < 0 || d.battery > 1) add(line(d, "battery"), p + "battery", "must be within [0, 1]");
       if (d.max_speed <= 0) add(line(d, "max_speed"), p + "max_speed", "must be > 0");
-      if (d.gps_noise < 0) add(line(d, "sim.gps_noise"), p + "sim.gps_noise", "must be >= 0");
     }
   }
 
@@ -72,7 +70,6 @@ class RuleChecker {
       if (t.route.empty()) add(line(t, "sim.route"), p + "route", "needs at least one point (or a track)");
       if (t.route.size() >= 2 && t.speed <= 0)
         add(line(t, "sim.speed"), p + "speed", "must be > 0 for a route of two or more points");
-      if (t.gps_noise < 0) add(line(t, "sim.gps_noise"), p + "gps_noise", "must be >= 0");
       if (!t.start_event.empty() && !m_.event(t.start_event)) {
         add(line(t, "sim.start.event"), p + "start.event", "unknown event '" + t.start_event + "'");
       }
@@ -83,7 +80,6 @@ class RuleChecker {
     for (std::size_t i = 0; i < m_.events.size(); ++i) {
       const auto& e = m_.events[i];
       const auto p = "events[" + std::to_string(i) + "].";
-      if (e.expected_at < 0) add(line(e, "expected_at"), p + "expected_at", "must be >= 0");
       if (!e.automatic) continue;
       if (!e.when_target.empty() && !m_.target(e.when_target)) {
         add(line(e, "when.target"), p + "when.target", "unknown target '" + e.when_target + "'");
@@ -100,7 +96,6 @@ class RuleChecker {
     if (!s.start_event.empty() && !m_.event(s.start_event)) {
       add(line(s, "start.event"), p + "start.event", "unknown event '" + s.start_event + "'");
     }
-    if (s.start_delay < 0) add(line(s, "start.delay"), p + "start.delay", "must be >= 0");
     if (!s.after.empty() && !m_.shot(s.after))
       add(line(s, "start.after"), p + "start.after", "unknown shot '" + s.after + "'");
     if (!s.after.empty() && s.after == s.id)
@@ -165,10 +160,6 @@ class RuleChecker {
   void params(const ShotSpec& s, const std::string& p) {
     const auto& q = s.params;
     auto at = [&](const char* k) { return line(s, std::string("params.") + k); };
-    for (const char* k : {"tilt_s", "tilt_e"}) {
-      const double v = std::string(k) == "tilt_s" ? q.tilt_s : q.tilt_e;
-      if (v < -90 || v > 90) add(at(k), p + "params." + k, "tilt must be within [-90, 90] degrees");
-    }
     if (s.type == ShotType::Orbit && q.r_0 <= 0) add(at("r_0"), p + "params.r_0", "radius must be > 0");
     if (s.type == ShotType::Chase && (q.x_s > 0 || q.x_e > 0)) {
       add(at(q.x_s > 0 ? "x_s" : "x_e"), p + (q.x_s > 0 ? "params.x_s" : "params.x_e"),
