@@ -1,7 +1,11 @@
 add_library(cf_common STATIC
-  src/config.cpp src/geodesy.cpp src/clock.cpp src/geometry.cpp
-  src/mission.cpp src/plan.cpp src/mission_loader.cpp src/mission_rules.cpp src/yaml_reader.cpp src/rail.cpp src/shot_geometry.cpp src/trailer_reference.cpp src/target_motion.cpp src/camera_model.cpp src/kml_map.cpp src/mission_xml_import.cpp
-  src/log.cpp)
+  src/config.cpp src/geodesy.cpp src/clock.cpp src/geometry.cpp src/log.cpp
+  # the mission format: its model, loader and rules, the XML and KML imports, the plan
+  src/mission/mission.cpp src/mission/plan.cpp src/mission/mission_loader.cpp src/mission/mission_rules.cpp
+  src/mission/yaml_reader.cpp src/mission/kml_map.cpp src/mission/mission_xml_import.cpp
+  # shot geometry: rails, the trailer, target motion, the camera
+  src/shots/rail.cpp src/shots/shot_geometry.cpp src/shots/trailer_reference.cpp src/shots/target_motion.cpp
+  src/shots/camera_model.cpp)
 target_include_directories(cf_common PUBLIC include)
 target_compile_options(cf_common PRIVATE ${CF_WARNINGS})
 target_link_libraries(cf_common PUBLIC Eigen3::Eigen yaml-cpp spdlog::spdlog ${GeographicLib_LIBRARIES} PRIVATE tinyxml2::tinyxml2 nlohmann_json::nlohmann_json)
@@ -9,17 +13,18 @@ target_include_directories(cf_common SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS}
 set_target_properties(cf_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Path planning is its own library: only the planners need FCL.
-add_library(cf_path_planning STATIC src/path_planner.cpp)
+add_library(cf_path_planning STATIC src/planning/path_planner.cpp)
 target_include_directories(cf_path_planning PUBLIC include)
 target_compile_options(cf_path_planning PRIVATE ${CF_WARNINGS})
 target_link_libraries(cf_path_planning PUBLIC cf_common PRIVATE fcl)
 set_target_properties(cf_path_planning PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 cf_add_test(common_tests tests/geometry_test.cpp tests/geodesy_test.cpp tests/config_test.cpp tests/rail_test.cpp
-  tests/shot_geometry_test.cpp tests/trailer_test.cpp tests/target_motion_test.cpp tests/camera_model_test.cpp tests/kml_map_test.cpp tests/mission_xml_import_test.cpp tests/mission_loader_test.cpp tests/clock_test.cpp
+  tests/shot_geometry_test.cpp tests/trailer_test.cpp tests/target_motion_test.cpp tests/camera_model_test.cpp tests/kml_map_test.cpp tests/mission_xml_import_test.cpp tests/mission_loader_test.cpp tests/mission_format_doc_test.cpp tests/clock_test.cpp
   tests/log_test.cpp)
 target_link_libraries(common_tests PRIVATE cf_common)
-target_compile_definitions(common_tests PRIVATE CF_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/tests/fixtures")
+target_compile_definitions(common_tests PRIVATE CF_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/tests/fixtures"
+                                                 CF_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 
 cf_add_test(path_planner_tests tests/path_planner_test.cpp)
 target_link_libraries(path_planner_tests PRIVATE cf_path_planning)

@@ -1,11 +1,11 @@
-#include "cf/common/kml_map.hpp"
+#include "cf/common/mission/kml_map.hpp"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
 
-#include "cf/common/mission_loader.hpp"
+#include "cf/common/mission/mission_loader.hpp"
 
 namespace cf {
 namespace {

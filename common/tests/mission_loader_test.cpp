@@ -1,4 +1,4 @@
-#include "cf/common/mission_loader.hpp"
+#include "cf/common/mission/mission_loader.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "cf/common/mission_xml_import.hpp"
+#include "cf/common/mission/mission_xml_import.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "cf/common/mission_loader.hpp"
+#include "cf/common/mission/mission_loader.hpp"
 
 namespace cf {
 namespace {

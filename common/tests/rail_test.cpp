@@ -1,4 +1,4 @@
-#include "cf/common/rail.hpp"
+#include "cf/common/shots/rail.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "cf/common/target_motion.hpp"
+#include "cf/common/shots/target_motion.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "cf/common/mission_loader.hpp"
+#include "cf/common/mission/mission_loader.hpp"
 
 namespace cf {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "cf/common/trailer_reference.hpp"
+#include "cf/common/shots/trailer_reference.hpp"
 
 namespace cf {
 namespace {

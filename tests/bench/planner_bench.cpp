@@ -6,7 +6,7 @@
 
 #include <random>
 
-#include "cf/common/mission_loader.hpp"
+#include "cf/common/mission/mission_loader.hpp"
 #include "cf/planner/planner.hpp"
 #include "random_missions.hpp"
 

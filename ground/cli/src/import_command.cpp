@@ -4,7 +4,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "cf/common/mission_loader.hpp"
+#include "cf/common/mission/mission_loader.hpp"
 
 namespace cf::cli {
 

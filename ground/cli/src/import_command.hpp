@@ -1,7 +1,7 @@
 #pragma once
 #include <string>
 
-#include "cf/common/mission_xml_import.hpp"
+#include "cf/common/mission/mission_xml_import.hpp"
 
 namespace cf::cli {
 

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <iostream>
 
-#include "cf/common/mission_loader.hpp"
+#include "cf/common/mission/mission_loader.hpp"
 #include "cf/components/participant.hpp"
 #include "cf/components/security_documents.hpp"
 #include "dds_tools.hpp"

@@ -19,8 +19,8 @@
 #include <thread>
 
 #include "cf/common/clock.hpp"
-#include "cf/common/mission_loader.hpp"
-#include "cf/common/mission_xml_import.hpp"
+#include "cf/common/mission/mission_loader.hpp"
+#include "cf/common/mission/mission_xml_import.hpp"
 #include "dds_tools.hpp"
 #include "host_layout.hpp"
 #include "process_group.hpp"

@@ -4,7 +4,7 @@
 
 #include <map>
 
-#include "cf/common/mission_loader.hpp"
+#include "cf/common/mission/mission_loader.hpp"
 #include "cf/test/support.hpp"
 #include "run_settings.hpp"
 

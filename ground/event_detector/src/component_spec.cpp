@@ -1,7 +1,7 @@
 // The event detector as the kit starts it: alone (cinefleet-event-detector) or hosted with others.
 #include "cf/components/component_spec.hpp"
 
-#include "cf/common/mission_loader.hpp"
+#include "cf/common/mission/mission_loader.hpp"
 #include "event_detector_component.hpp"
 
 namespace cf::embedded {

@@ -3,7 +3,7 @@
 
 #include <iostream>
 
-#include "cf/common/mission_loader.hpp"
+#include "cf/common/mission/mission_loader.hpp"
 #include "cf/mission_controller/planner_config.hpp"
 #include "mission_controller_component.hpp"
 

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "cf/common/mission_loader.hpp"
+#include "cf/common/mission/mission_loader.hpp"
 #include "cf/test/support.hpp"
 
 namespace cf::mission_controller {

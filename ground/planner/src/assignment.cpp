@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cf/common/path_planner.hpp"
+#include "cf/common/planning/path_planner.hpp"
 #include "cf/planner/planner.hpp"
 
 namespace cf::planner {

@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <limits>
 
-#include "cf/common/path_planner.hpp"
-#include "cf/common/shot_geometry.hpp"
-#include "cf/common/target_motion.hpp"
+#include "cf/common/planning/path_planner.hpp"
+#include "cf/common/shots/shot_geometry.hpp"
+#include "cf/common/shots/target_motion.hpp"
 #include "cf/planner/assignment.hpp"
 
 namespace cf::planner {

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "cf/common/mission_loader.hpp"
-#include "cf/common/plan.hpp"
+#include "cf/common/mission/mission_loader.hpp"
+#include "cf/common/mission/plan.hpp"
 
 namespace cf::planner::fixtures {
 

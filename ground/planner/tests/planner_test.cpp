@@ -7,7 +7,7 @@
 #include <iterator>
 #include <random>
 
-#include "cf/common/mission_loader.hpp"
+#include "cf/common/mission/mission_loader.hpp"
 #include "cf/test/support.hpp"
 #include "mission_text.hpp"
 #include "random_missions.hpp"

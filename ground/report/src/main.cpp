@@ -4,7 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "cf/common/mission_loader.hpp"
+#include "cf/common/mission/mission_loader.hpp"
 #include "cf/report/report.hpp"
 
 int main(int argc, char** argv) {

@@ -1,8 +1,8 @@
 #include <algorithm>
 
-#include "cf/common/camera_model.hpp"
-#include "cf/common/shot_geometry.hpp"
-#include "cf/common/trailer_reference.hpp"
+#include "cf/common/shots/camera_model.hpp"
+#include "cf/common/shots/shot_geometry.hpp"
+#include "cf/common/shots/trailer_reference.hpp"
 #include "cf/report/report.hpp"
 
 namespace cf::report {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "cf/common/path_planner.hpp"
+#include "cf/common/planning/path_planner.hpp"
 
 namespace cf::scheduler {
 

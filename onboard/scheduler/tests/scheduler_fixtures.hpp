@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "cf/common/plan.hpp"
+#include "cf/common/mission/plan.hpp"
 
 namespace cf::scheduler::fixtures {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "cf/common/camera_model.hpp"
+#include "cf/common/shots/camera_model.hpp"
 
 namespace cf::executor {
 namespace {

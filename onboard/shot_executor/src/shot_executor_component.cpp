@@ -3,7 +3,7 @@
 #include <array>
 #include <string_view>
 
-#include "cf/common/camera_model.hpp"
+#include "cf/common/shots/camera_model.hpp"
 #include "cf/components/convert.hpp"
 
 namespace cf::executor {

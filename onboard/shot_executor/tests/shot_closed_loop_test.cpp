@@ -2,7 +2,7 @@
 
 #include <functional>
 
-#include "cf/common/camera_model.hpp"
+#include "cf/common/shots/camera_model.hpp"
 #include "cf/shot_executor/shot_executor.hpp"
 
 namespace cf::executor {

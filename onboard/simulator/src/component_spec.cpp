@@ -1,7 +1,7 @@
 // The simulator as the kit starts it: alone (cinefleet-simulator) or hosted with others.
 #include "cf/components/component_spec.hpp"
 
-#include "cf/common/mission_loader.hpp"
+#include "cf/common/mission/mission_loader.hpp"
 #include "simulator_component.hpp"
 
 namespace cf::embedded {

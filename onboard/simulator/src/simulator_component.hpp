@@ -6,7 +6,7 @@
 #include <string>
 
 #include "cf/common/geodesy.hpp"
-#include "cf/common/mission.hpp"
+#include "cf/common/mission/mission.hpp"
 #include "cf/components/component.hpp"
 #include "cf/components/endpoints.hpp"
 #include "cf/simulator/truth_recorder.hpp"

@@ -6,7 +6,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "cf/common/plan.hpp"
+#include "cf/common/mission/plan.hpp"
 #include "cf/components/endpoints.hpp"
 
 namespace {

@@ -2,7 +2,7 @@
 // IDL <-> model conversions, in one place for every component. Positions travel as geodetic points in
 // plans (Table I: global positions) and as ENU in state messages.
 #include "cf/common/geodesy.hpp"
-#include "cf/common/plan.hpp"
+#include "cf/common/mission/plan.hpp"
 #include "cf/components/topic_table.hpp"
 
 namespace cf::convert {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "cf/common/mission.hpp"
-#include "cf/common/plan.hpp"
+#include "cf/common/mission/mission.hpp"
+#include "cf/common/mission/plan.hpp"
 #include "cf/planner/planner.hpp"
 
 namespace cf::mission_controller {

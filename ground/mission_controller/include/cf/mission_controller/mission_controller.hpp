@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "cf/common/mission.hpp"
-#include "cf/common/plan.hpp"
+#include "cf/common/mission/mission.hpp"
+#include "cf/common/mission/plan.hpp"
 #include "cf/mission_controller/flown_plans.hpp"
 #include "cf/planner/planner.hpp"
 

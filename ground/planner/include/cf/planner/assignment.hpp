@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "cf/common/mission.hpp"
+#include "cf/common/mission/mission.hpp"
 
 namespace cf::planner {
 

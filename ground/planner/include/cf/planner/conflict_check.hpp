@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "cf/common/mission.hpp"
-#include "cf/common/plan.hpp"
-#include "cf/common/rail.hpp"
+#include "cf/common/mission/mission.hpp"
+#include "cf/common/mission/plan.hpp"
+#include "cf/common/shots/rail.hpp"
 
 namespace cf::planner {
 

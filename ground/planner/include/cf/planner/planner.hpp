@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "cf/common/mission.hpp"
-#include "cf/common/plan.hpp"
+#include "cf/common/mission/mission.hpp"
+#include "cf/common/mission/plan.hpp"
 #include "cf/common/result.hpp"
 #include "cf/planner/assignment.hpp"
 #include "cf/planner/conflict_check.hpp"

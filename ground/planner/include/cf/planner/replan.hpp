@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "cf/common/mission.hpp"
+#include "cf/common/mission/mission.hpp"
 #include "cf/common/result.hpp"
 #include "cf/planner/planner.hpp"
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "cf/collision_avoidance/orca.hpp"
-#include "cf/common/plan.hpp"
+#include "cf/common/mission/plan.hpp"
 
 namespace cf::avoidance {
 

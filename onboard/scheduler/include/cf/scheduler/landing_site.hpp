@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "cf/common/plan.hpp"
+#include "cf/common/mission/plan.hpp"
 #include "cf/common/result.hpp"
 
 namespace cf::scheduler {

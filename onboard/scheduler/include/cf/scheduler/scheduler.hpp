@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "cf/common/plan.hpp"
+#include "cf/common/mission/plan.hpp"
 #include "cf/common/result.hpp"
 #include "cf/scheduler/contingency_monitor.hpp"
 

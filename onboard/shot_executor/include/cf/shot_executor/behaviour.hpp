@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "cf/common/plan.hpp"
+#include "cf/common/mission/plan.hpp"
 #include "cf/shot_executor/controllers.hpp"
 
 namespace cf::executor {

@@ -1,7 +1,7 @@
 #pragma once
 #include <memory>
 
-#include "cf/common/trailer_reference.hpp"
+#include "cf/common/shots/trailer_reference.hpp"
 #include "cf/shot_executor/behaviour.hpp"
 #include "cf/shot_executor/rt_smoother.hpp"
 

@@ -1,6 +1,6 @@
 #pragma once
 // Drone and gimbal control of the shot executor (paper section IV.B).
-#include "cf/common/shot_geometry.hpp"
+#include "cf/common/shots/shot_geometry.hpp"
 
 namespace cf::executor {
 

@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "cf/common/camera_model.hpp"
+#include "cf/common/shots/camera_model.hpp"
 
 namespace cf::sim {
 

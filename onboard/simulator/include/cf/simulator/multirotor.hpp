@@ -5,7 +5,7 @@
 #include <random>
 
 #include "cf/common/geometry.hpp"
-#include "cf/common/plan.hpp"
+#include "cf/common/mission/plan.hpp"
 
 namespace cf::sim {
 

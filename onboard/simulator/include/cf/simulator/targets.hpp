@@ -4,8 +4,8 @@
 #include <deque>
 #include <random>
 
-#include "cf/common/mission.hpp"
-#include "cf/common/target_motion.hpp"
+#include "cf/common/mission/mission.hpp"
+#include "cf/common/shots/target_motion.hpp"
 
 namespace cf::sim {
 

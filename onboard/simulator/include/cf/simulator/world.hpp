@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "cf/common/mission.hpp"
+#include "cf/common/mission/mission.hpp"
 #include "cf/simulator/gimbal.hpp"
 #include "cf/simulator/multirotor.hpp"
 #include "cf/simulator/targets.hpp"

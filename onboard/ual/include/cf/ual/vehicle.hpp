@@ -4,7 +4,7 @@
 // implements the protected hooks. A velocity-setpoint watchdog holds the vehicle when setpoints stop.
 #include <string>
 
-#include "cf/common/plan.hpp"
+#include "cf/common/mission/plan.hpp"
 #include "cf/common/result.hpp"
 
 namespace cf::ual {

@@ -1,4 +1,4 @@
-#include "cf/common/yaml_reader.hpp"
+#include "cf/common/mission/yaml_reader.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -1,4 +1,4 @@
-#include "cf/common/path_planner.hpp"
+#include "cf/common/planning/path_planner.hpp"
 
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/convex.h>

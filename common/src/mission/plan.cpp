@@ -1,4 +1,4 @@
-#include "cf/common/plan.hpp"
+#include "cf/common/mission/plan.hpp"
 
 namespace cf {
 

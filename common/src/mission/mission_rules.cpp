@@ -3,7 +3,7 @@
 #include <map>
 #include <set>
 
-#include "cf/common/mission_loader.hpp"
+#include "cf/common/mission/mission_loader.hpp"
 
 namespace cf {
 namespace {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "cf/common/geodesy.hpp"
-#include "cf/common/mission.hpp"
+#include "cf/common/mission/mission.hpp"
 
 namespace cf {
 

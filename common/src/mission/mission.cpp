@@ -1,4 +1,4 @@
-#include "cf/common/mission.hpp"
+#include "cf/common/mission/mission.hpp"
 
 #include <algorithm>
 #include <array>

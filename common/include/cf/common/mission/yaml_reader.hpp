@@ -9,7 +9,7 @@
 #include <set>
 #include <string>
 
-#include "cf/common/diagnostics.hpp"
+#include "cf/common/mission/diagnostics.hpp"
 
 namespace cf {
 

@@ -1,4 +1,4 @@
-#include "cf/common/camera_model.hpp"
+#include "cf/common/shots/camera_model.hpp"
 
 #include <algorithm>
 #include <cmath>

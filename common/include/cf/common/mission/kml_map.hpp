@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "cf/common/diagnostics.hpp"
 #include "cf/common/geodesy.hpp"
-#include "cf/common/mission.hpp"
+#include "cf/common/mission/diagnostics.hpp"
+#include "cf/common/mission/mission.hpp"
 
 namespace cf {
 

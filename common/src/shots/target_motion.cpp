@@ -1,4 +1,4 @@
-#include "cf/common/target_motion.hpp"
+#include "cf/common/shots/target_motion.hpp"
 
 #include <algorithm>
 #include <fstream>

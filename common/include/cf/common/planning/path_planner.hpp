@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "cf/common/geometry.hpp"
-#include "cf/common/mission.hpp"
+#include "cf/common/mission/mission.hpp"
 #include "cf/common/result.hpp"
 
 namespace cf {

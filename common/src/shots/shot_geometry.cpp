@@ -1,4 +1,4 @@
-#include "cf/common/shot_geometry.hpp"
+#include "cf/common/shots/shot_geometry.hpp"
 
 #include <algorithm>
 

@@ -3,7 +3,7 @@
 // the reference target (RT) on a bar of fixed length. The bar gives the RT frame's X axis: it turns
 // smoothly when the RT turns (over about one bar length), freezes when the RT stops, and is unmoved by
 // RT motion along itself, so noisy or waypoint-defined RT paths give a smooth frame without flips.
-#include "cf/common/shot_geometry.hpp"
+#include "cf/common/shots/shot_geometry.hpp"
 
 namespace cf {
 

@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "cf/common/diagnostics.hpp"
 #include "cf/common/geodesy.hpp"
-#include "cf/common/mission.hpp"
-#include "cf/common/rail.hpp"
+#include "cf/common/mission/diagnostics.hpp"
+#include "cf/common/mission/mission.hpp"
+#include "cf/common/shots/rail.hpp"
 
 namespace cf {
 

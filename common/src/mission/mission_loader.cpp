@@ -1,14 +1,14 @@
-#include "cf/common/mission_loader.hpp"
+#include "cf/common/mission/mission_loader.hpp"
 
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
 
-#include "cf/common/kml_map.hpp"
-#include "cf/common/mission_xml_import.hpp"
-#include "cf/common/target_motion.hpp"
-#include "cf/common/yaml_reader.hpp"
+#include "cf/common/mission/kml_map.hpp"
+#include "cf/common/mission/mission_xml_import.hpp"
+#include "cf/common/mission/yaml_reader.hpp"
+#include "cf/common/shots/target_motion.hpp"
 
 namespace cf {
 namespace {

@@ -5,8 +5,8 @@
 // from ground truth), so all three mean the same shot.
 #include <optional>
 
-#include "cf/common/mission.hpp"
-#include "cf/common/rail.hpp"
+#include "cf/common/mission/mission.hpp"
+#include "cf/common/shots/rail.hpp"
 
 namespace cf {
 

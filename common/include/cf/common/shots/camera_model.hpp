@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "cf/common/geometry.hpp"
-#include "cf/common/mission.hpp"
+#include "cf/common/mission/mission.hpp"
 
 namespace cf {
 

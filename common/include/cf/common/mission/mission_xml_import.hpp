@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "cf/common/diagnostics.hpp"
 #include "cf/common/geometry.hpp"
+#include "cf/common/mission/diagnostics.hpp"
 
 namespace cf {
 

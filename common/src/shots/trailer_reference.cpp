@@ -1,4 +1,4 @@
-#include "cf/common/trailer_reference.hpp"
+#include "cf/common/shots/trailer_reference.hpp"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "cf/common/kml_map.hpp"
+#include "cf/common/mission/kml_map.hpp"
 
 #include <tinyxml2.h>
 

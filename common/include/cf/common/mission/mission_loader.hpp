@@ -4,9 +4,9 @@
 #include <optional>
 #include <string>
 
-#include "cf/common/diagnostics.hpp"
-#include "cf/common/mission.hpp"
-#include "cf/common/mission_xml_import.hpp"
+#include "cf/common/mission/diagnostics.hpp"
+#include "cf/common/mission/mission.hpp"
+#include "cf/common/mission/mission_xml_import.hpp"
 #include "cf/common/result.hpp"
 
 namespace cf {

@@ -1,4 +1,4 @@
-#include "cf/common/mission_xml_import.hpp"
+#include "cf/common/mission/mission_xml_import.hpp"
 
 #include <tinyxml2.h>
 
@@ -14,7 +14,7 @@
 #include <sstream>
 
 #include "cf/common/geodesy.hpp"
-#include "cf/common/kml_map.hpp"
+#include "cf/common/mission/kml_map.hpp"
 
 namespace cf {
 namespace {
