@@ -315,7 +315,13 @@ BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, 
             "shot " + shot_.id + " lost its shooting target '" + shot_.st_target + "': " + target_problem_};
   }
   ShotReference ref = geometry_.reference(frame, start_frame_, clock.tau, st_point);
-  // Vision points the camera where the target is seen; the GPS estimate only finds it in the image.
+  // The camera looks at the ST from where the drone is, not from its reference: a drone pushed off it
+  // (giving way, lagging, in a gust) keeps its target in frame. Vision points the camera where the
+  // target is seen; the GPS estimate only finds it in the image.
+  if (shot_.st_type != StType::None && st_point) {
+    const Vec3 los = *st_point - in.vehicle.position;
+    if (los.norm() > 1e-6) ref.camera_direction = los.normalized();
+  }
   if (seen) ref.camera_direction = *seen;
   if (recording_ && s_.vision_enabled && shot_.st_type == StType::Real && shot_.st_source != TargetSource::Gps) {
     pointing_log_.step(seen.has_value(), now, shot_.id, shot_.st_target, vision_problem_, out);

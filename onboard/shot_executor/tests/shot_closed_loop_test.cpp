@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <optional>
 
 #include "cf/common/shots/camera_model.hpp"
 #include "cf/shot_executor/shot_executor.hpp"
@@ -36,7 +37,10 @@ struct ShotRun {
 };
 
 // Flies the shot from rest at start_position; with a run-up the drone sets off run_up s before tau = 0.
-ShotRun fly(const ShotSpec& shot, const Vec3& start_position, double run_up = 0.0) {
+// While `taken_over` gives a velocity (at shot time tau) the drone flies it whatever the executor
+// commands, as when the avoidance gives way.
+ShotRun fly(const ShotSpec& shot, const Vec3& start_position, double run_up = 0.0,
+            const std::function<std::optional<Vec3>(double)>& taken_over = nullptr) {
   ExecutorSettings settings;
   ShotExecutor exec(settings);
   LoopVehicle veh;
@@ -60,6 +64,8 @@ ShotRun fly(const ShotSpec& shot, const Vec3& start_position, double run_up = 0.
     if (std::abs(t - 0.5) < dt / 2) exec.on_order({2, ExecutorOrderKind::StartShot, action, start}, in, t, out);
     out = ExecutorOutputs{};
     exec.step(in, t, out);
+    const auto avoiding = taken_over ? taken_over(t - start) : std::nullopt;
+    if (avoiding) out.velocity = VelocityCommand{*avoiding, 0.0};
     veh.step(out, dt);
     const double tau = t + dt - start;
     const RtFrame f = rt.frame_at(tau);
@@ -104,6 +110,21 @@ TEST(ShotClosedLoop, ARunUpPutsTheDroneOnAMovingReferenceFromTheShotsFirstInstan
 TEST(ShotClosedLoop, LateralShotTracksTheIdealReferenceAndPointsAtTheRt) {
   const ShotRun r = fly(rail_lateral(20), Vec3(0, -15, 4));
   EXPECT_LT(r.position_rms, 0.3);
+  EXPECT_LT(r.pointing_rms_deg, 1.0);
+}
+
+TEST(ShotClosedLoop, GivingWayTheCameraKeepsPointingAtTheTargetFromWhereTheDroneIs) {
+  // Arrange: the lateral (15 m from the rail, 4 m up) taken over for 3 s of the shot, flown 2 m/s
+  // towards the rail: about 6 m off its reference, which seen from the reference would put the camera
+  // about 20 degrees off the RT.
+  const auto give_way = [](double tau) -> std::optional<Vec3> {
+    if (tau > 4.0 && tau < 7.0) return Vec3(3, 2, 0);  // keeping up with the rail's 3 m/s
+    return std::nullopt;
+  };
+  // Act
+  const ShotRun r = fly(rail_lateral(20), Vec3(0, -15, 4), 0.0, give_way);
+  // Assert: off its reference, the drone still points at the RT, from where it is.
+  EXPECT_GT(r.position_rms, 1.0);
   EXPECT_LT(r.pointing_rms_deg, 1.0);
 }
 
