@@ -350,7 +350,6 @@ class Loader {
       HiddenInterval w;
       w.after = h.number("after", kTime).value_or(0.0);
       w.duration = h.number("for", kTime).value_or(0.0);
-      if (w.after < 0.0) h.error("after", "must be >= 0 (seconds since the target starts moving)");
       if (w.duration <= 0.0) h.error("for", "must be > 0 seconds");
       t.hidden.push_back(w);
     });
