@@ -20,7 +20,7 @@ target_link_libraries(cf_path_planning PUBLIC cf_common PRIVATE fcl)
 set_target_properties(cf_path_planning PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 cf_add_test(common_tests tests/geometry_test.cpp tests/geodesy_test.cpp tests/config_test.cpp tests/rail_test.cpp
-  tests/shot_geometry_test.cpp tests/trailer_test.cpp tests/target_motion_test.cpp tests/camera_model_test.cpp tests/kml_map_test.cpp tests/mission_xml_import_test.cpp tests/mission_loader_test.cpp tests/mission_format_doc_test.cpp tests/clock_test.cpp
+  tests/shot_geometry_test.cpp tests/trailer_test.cpp tests/curved_rt_test.cpp tests/target_motion_test.cpp tests/camera_model_test.cpp tests/kml_map_test.cpp tests/mission_xml_import_test.cpp tests/mission_loader_test.cpp tests/mission_format_doc_test.cpp tests/clock_test.cpp
   tests/log_test.cpp)
 target_link_libraries(common_tests PRIVATE cf_common)
 target_compile_definitions(common_tests PRIVATE CF_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/tests/fixtures"

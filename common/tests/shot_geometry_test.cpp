@@ -177,76 +177,33 @@ TEST(ShotTypes, EstablishEndsAtXeZeInFrontOfTheRt) {
   EXPECT_NEAR(start.position.z(), 25.0, 1e-9);
 }
 
-TEST(ShotTypes, FlyThroughHonoursEveryWaypointOfABentRail) {
+TEST(ShotTypes, FlyThroughFollowsEveryLegOfABentRailRoundingItsCorners) {
+  // Arrange: 100 m of rail with two right-angle corners; a bar of 5 m rounds them at 7.5 m.
   ShotSpec s;
   s.type = ShotType::FlyThrough;
   s.st_type = StType::None;
   s.duration = 40;
-  s.rt_path = {{0, 0, 0}, {30, 0, 0}, {30, 40, 0}, {0, 40, 0}};  // 100 m of rail
+  s.rt_path = {{0, 0, 0}, {30, 0, 0}, {30, 40, 0}, {0, 40, 0}};
   s.rt_speed = 2.5;
   s.params.z_0 = 7;
   const ShotGeometry g(s);
   const VirtualTrajectory rt(s);
-  // At 2.5 m/s the drone is over waypoint k when the rail's arc length reaches it: 0, 30, 70, 100 m.
-  const std::vector<std::pair<double, Vec3>> expect{
-      {0, {0, 0, 7}}, {12, {30, 0, 7}}, {28, {30, 40, 7}}, {40, {0, 40, 7}}};
-  for (const auto& [tau, p] : expect) {
-    const ShotReference r = g.reference(rt.frame_at(tau), rt.frame_at(0), tau, std::nullopt);
-    EXPECT_NEAR((r.position - p).norm(), 0.0, 1e-9) << "tau " << tau;
+  ASSERT_DOUBLE_EQ(rail_corner_radius(s), 7.5);
+  const auto at = [&](double tau) { return g.reference(rt.frame_at(tau), rt.frame_at(0), tau, std::nullopt).position; };
+  // Act
+  double nearest_first = 1e9, nearest_second = 1e9;
+  for (double tau = 0; tau <= 40; tau += 0.01) {
+    nearest_first = std::min(nearest_first, (at(tau) - Vec3(30, 0, 7)).norm());
+    nearest_second = std::min(nearest_second, (at(tau) - Vec3(30, 40, 7)).norm());
   }
-}
-
-}  // namespace
-}  // namespace cf
-
-namespace cf {
-namespace {
-
-TEST(RunUpClock, RunsFromStandstillToFullSpeedOverTheRunUp) {
-  // T = 3 s: x = (tau + 3) / 3; rate = 3x^2 - 2x^3; shot tau = -3 (1/2 - x^3 + x^4 / 2).
-  const ShotClock before = run_up_clock(-5.0, 3.0);
-  EXPECT_DOUBLE_EQ(before.tau, -1.5);
-  EXPECT_DOUBLE_EQ(before.rate, 0.0);
-  const ShotClock mid = run_up_clock(-1.5, 3.0);  // x = 1/2
-  EXPECT_DOUBLE_EQ(mid.rate, 0.5);
-  EXPECT_DOUBLE_EQ(mid.tau, -3.0 * (0.5 - 0.125 + 0.03125));
-  const ShotClock at_start = run_up_clock(0.0, 3.0);
-  EXPECT_DOUBLE_EQ(at_start.tau, 0.0);
-  EXPECT_DOUBLE_EQ(at_start.rate, 1.0);
-  // Its rate is the derivative of its time.
-  const double h = 1e-5;
-  EXPECT_NEAR((run_up_clock(-1.0 + h, 3.0).tau - run_up_clock(-1.0 - h, 3.0).tau) / (2 * h),
-              run_up_clock(-1.0, 3.0).rate, 1e-8);
-}
-
-TEST(RunUpClock, WithoutARunUpTheClockWaitsAtZero) {
-  EXPECT_DOUBLE_EQ(run_up_clock(-2.0, 0.0).tau, 0.0);
-  EXPECT_DOUBLE_EQ(run_up_clock(-2.0, 0.0).rate, 0.0);
-  EXPECT_DOUBLE_EQ(run_up_clock(4.0, 0.0).tau, 4.0);
-}
-
-TEST(VirtualTrajectory, BeforeItsStartTheRtComesAlongTheRailsFirstDirection) {
-  ShotSpec s;
-  s.rt_path = {{0, 0, 0}, {0, 50, 0}, {50, 50, 0}};  // north first
-  s.rt_speed = 2.0;
-  const RtFrame f = VirtualTrajectory(s).frame_at(-1.5);
-  EXPECT_NEAR((f.origin - Vec3(0, -3, 0)).norm(), 0.0, 1e-12);
-  EXPECT_NEAR((f.velocity - Vec3(0, 2, 0)).norm(), 0.0, 1e-12);
-  EXPECT_NEAR(f.heading, kPi / 2, 1e-12);
-}
-
-TEST(ShotTypes, FilmingStraightDownTheDroneKeepsTheRtHeading) {
-  // Elevator over its RT, the target 1 cm beside the nadir: its bearing is noise, the yaw stays put.
-  ShotSpec s = moving(ShotType::Elevator, 10);
-  s.rt_path = {{5, 5, 0}};
-  s.rt_heading_deg = 90;
-  s.params.z_s = 4, s.params.z_e = 16;
-  const ShotGeometry g(s);
-  const RtFrame f = VirtualTrajectory(s).frame_at(0);
-  const ShotReference west = g.reference(f, f, 0, Vec3(4.99, 5, 0));
-  const ShotReference east = g.reference(f, f, 0, Vec3(5.01, 5, 0));
-  EXPECT_NEAR(rad2deg(west.yaw), 90.0, 1.5);
-  EXPECT_NEAR(rad2deg(east.yaw), 90.0, 1.5);
+  // Assert: it starts and ends on the waypoints and passes each corner between where circles of radius R
+  // and 2R would (the corner's curvature peaks at 1 / R and averages half of it).
+  EXPECT_NEAR((at(0) - Vec3(0, 0, 7)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((at(40) - Vec3(0, 40, 7)).norm(), 0.0, 1e-9);
+  for (const double d : {nearest_first, nearest_second}) {
+    EXPECT_GT(d, 7.5 * (std::sqrt(2.0) - 1.0));
+    EXPECT_LT(d, 15.0 * (std::sqrt(2.0) - 1.0));
+  }
 }
 
 }  // namespace

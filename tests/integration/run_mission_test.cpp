@@ -100,8 +100,7 @@ TEST(RunMission, MissionThePlannerCannotCoverMovesNoDrone) {
                               "--domain", std::to_string(unique_domain_id())},
                              std::chrono::seconds(60));
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.output.find("3 shot sequences start together on GO but there are only 2 drones"), std::string::npos)
-      << r.output;
+  EXPECT_NE(r.output.find("3 shot sequences on GO fly at once at t~"), std::string::npos) << r.output;
   // Ground truth shows both drones never left the ground.
   const std::string truth = read_file(dir.file("run/truth_drones.csv"));
   EXPECT_EQ(truth.find("taking-off"), std::string::npos);

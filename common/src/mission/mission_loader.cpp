@@ -332,6 +332,7 @@ class Loader {
       t.lines["sim.route"] = s.line_of("route");
       t.speed = s.number_or("speed", 0.0, kTargetSpeed).value_or(0.0);
       t.lines["sim.speed"] = s.line_of("speed");
+      if (s.has("turn_radius")) t.turn_radius = s.number("turn_radius", kRadius);
       t.gps_noise = s.number_or("gps_noise", 1.0, kGpsNoise).value_or(1.0);
       t.lines["sim.gps_noise"] = s.line_of("gps_noise");
       read_hidden(s, t);

@@ -6,7 +6,18 @@
 
 namespace cf {
 
-TargetMotion::TargetMotion(const TargetSpec& spec) : track_(spec.track), route_(spec.route), speed_(spec.speed) {}
+namespace {
+
+double turn_radius(const TargetSpec& spec) {
+  constexpr double kLateralAcceleration = 2.0;  // m/s^2: a rider leaning into a bend
+  constexpr double kTightest = 2.0;
+  return spec.turn_radius.value_or(std::max(kTightest, spec.speed * spec.speed / kLateralAcceleration));
+}
+
+}  // namespace
+
+TargetMotion::TargetMotion(const TargetSpec& spec)
+    : track_(spec.track), route_(Rail::rounded(spec.route, turn_radius(spec))), speed_(spec.speed) {}
 
 Vec3 TargetMotion::position(double since) const {
   if (track_.empty()) return route_.point_at(speed_ * std::max(0.0, since));

@@ -1,16 +1,9 @@
 #include "cf/common/shots/trailer_reference.hpp"
 
 #include <algorithm>
+#include <utility>
 
 namespace cf {
-
-double trailer_length(const ShotSpec& shot) {
-  constexpr double kShortest = 5.0;
-  constexpr double kPerOffset = 0.5;
-  const auto& p = shot.params;
-  const double offset = std::max({std::abs(p.y_0), std::abs(p.x_s), std::abs(p.x_e), std::abs(p.r_0)});
-  return std::max(kShortest, kPerOffset * offset);
-}
 
 void TrailerReference::reset(const RtFrame& rt) {
   heading_ = rt.heading;
@@ -36,6 +29,38 @@ RtFrame TrailerReference::update(const Vec3& rt_position, const Vec3& rt_velocit
   f.heading = heading_;
   f.heading_rate = (bar.x() * v.y() - bar.y() * v.x()) / length_;
   return f;
+}
+
+RtFrame TrailerReference::update(const RtFrame& rt, double dt) {
+  RtFrame f = rt;
+  const RtFrame towed = update(rt.origin, rt.velocity, dt);
+  f.heading = towed.heading;
+  f.heading_rate = towed.heading_rate;
+  return f;
+}
+
+TowedTrajectory::TowedTrajectory(VirtualTrajectory rt, double bar_length, double from, std::optional<double> heading)
+    : rt_(std::move(rt)), trailer_(bar_length), from_(from), heading_(heading) {
+  restart();
+}
+
+void TowedTrajectory::restart() {
+  tau_ = from_;
+  frame_ = rt_.frame_at(from_);
+  if (heading_) frame_.heading = *heading_;
+  trailer_.reset(frame_);
+}
+
+RtFrame TowedTrajectory::at(double tau) {
+  constexpr double kStep = 0.05;
+  if (tau < tau_) restart();
+  while (tau_ < tau - 1e-12) {
+    const double dt = std::min(kStep, tau - tau_);
+    tau_ += dt;
+    const RtFrame raw = rt_.frame_at(tau_);
+    frame_ = trailer_.update(raw, dt);
+  }
+  return frame_;
 }
 
 }  // namespace cf

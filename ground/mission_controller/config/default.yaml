@@ -20,6 +20,7 @@ planner:
   battery_reserve: 0.2        # fraction of endurance never planned
   reposition_threshold: 2.0   # m between chained shots beyond which a go-to is inserted
   arrival_margin: 3.0         # s early at a start pose
+  late_start_limit: 15.0      # s a drone may reach a shot's start after its expected start and still fly it
   run_up: 3.0                 # s of flying start for a rail shot already moving at its start
   zone_margin: 3.0            # m a go-to keeps from no-fly zones and inside the geofence
   allow_partial: false        # true: fly the shots that can be covered, report the others (else refuse)

@@ -75,14 +75,16 @@ struct AssignmentProblem::Impl {
     if (!std::isfinite(l.length)) return "no path around the no-fly zones to its start";
     const double travel = l.time(speed(d));
     const double arrive = leave + travel;
-    if (arrive > q.start + s.start_tolerance + 1e-9) {
-      return "reaches its start at t~" + std::to_string(static_cast<int>(std::ceil(arrive))) + " s, after t~" +
-             std::to_string(static_cast<int>(q.start)) + " s";
+    if (arrive > q.start + s.start_tolerance + s.late_start_limit + 1e-9) {
+      return "reaches its start at t~" + std::to_string(static_cast<int>(std::ceil(arrive))) + " s, " +
+             std::to_string(static_cast<int>(std::ceil(arrive - q.start))) + " s after it is due (t~" +
+             std::to_string(static_cast<int>(q.start)) + " s), later than planner.late_start_limit (" +
+             std::to_string(static_cast<int>(s.late_start_limit)) + " s)";
     }
     DroneSlot next = slot;
     const double climb = airborne || starts[d].airborne ? 0.0 : takeoff_time();
     next.flight_time += climb + travel + std::max(0.0, q.start - arrive) + (q.end - q.start);
-    next.free_at = q.end;
+    next.free_at = q.end + std::max(0.0, arrive - q.start);  // a late start ends late
     next.last = static_cast<int>(i);
     if (with_return(next, d) > budget(d)) {
       return "needs " + std::to_string(static_cast<int>(with_return(next, d))) + " s of flight, battery allows " +

@@ -1,12 +1,14 @@
 #include "cf/planner/planner.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 
 #include "cf/common/planning/path_planner.hpp"
 #include "cf/common/shots/shot_geometry.hpp"
 #include "cf/common/shots/target_motion.hpp"
+#include "cf/common/shots/trailer_reference.hpp"
 #include "cf/planner/assignment.hpp"
 
 namespace cf::planner {
@@ -24,31 +26,74 @@ std::optional<double> expected_moving_for(const TargetSpec* t, const Mission& mi
   return std::max(0.0, time - moving_since);
 }
 
-ShotSpec planned_rt(const ShotSpec& shot, const Mission& mission, double start) {
-  ShotSpec s = shot;
-  if (shot.rt_mode == RtMode::VirtualTraj) return s;
+struct PlannedRt {
+  VirtualTrajectory rt;
+  std::optional<double> heading;  // where the bar starts, if not along the RT's path
+};
+
+PlannedRt planned_rt(const ShotSpec& shot, const Mission& mission, double start) {
+  if (shot.rt_mode == RtMode::VirtualTraj) return {VirtualTrajectory(shot), std::nullopt};
+  const std::optional<double> heading =
+      shot.rt_mode == RtMode::ActualTarget ? std::optional<double>(deg2rad(shot.rt_heading_deg)) : std::nullopt;
   const TargetSpec* t = shot.rt_target.empty() ? nullptr : mission.target(shot.rt_target);
   const auto since = expected_moving_for(t, mission, start);
-  if (!since) {
-    if (shot.rt_mode == RtMode::ActualTarget) s.rt_path = {Vec3::Zero()};
-    s.rt_speed = 0.0;
-    return s;
-  }
+  const Rail rail = shot.rt_mode == RtMode::ActualTarget ? Rail({Vec3::Zero()}) : shot_rail(shot);
+  if (!since) return {VirtualTrajectory(rail, 0.0), heading};
   const TargetMotion motion(*t);
-  s.rt_speed = motion.mean_speed();
   if (shot.rt_mode == RtMode::ActualTarget) {
-    s.rt_path = motion.path_from(*since);
-  } else {
-    const Rail rail(shot.rt_path);
-    s.rt_path = rail.from(rail.project(motion.position(*since)));
+    if (!motion.follows_track()) return {VirtualTrajectory(motion.route(), t->speed, t->speed * *since), heading};
+    return {VirtualTrajectory(Rail(motion.path_from(*since)), motion.mean_speed()), heading};
   }
-  return s;
+  return {VirtualTrajectory(rail, motion.mean_speed(), rail.project(motion.position(*since))), heading};
 }
 
 std::string describe(const Sequence& q) {
   std::string ids;
   for (const auto* s : q.shots) ids += (ids.empty() ? "" : " -> ") + s->id;
   return "sequence [" + ids + "] (starts on " + q.event + " at t~" + std::to_string(static_cast<int>(q.start)) + " s)";
+}
+
+// The moment most sequences of one event are flying (their shots' expected spans overlap): sequences
+// on one event move with it together, so their overlap is certain; sequences on different events may
+// still be moved apart by them.
+struct Crowd {
+  std::string event;
+  double time = 0.0;
+  std::vector<const Sequence*> sequences;
+};
+
+Crowd busiest_moment(const std::vector<Sequence>& seqs) {
+  Crowd best;
+  for (const auto& q : seqs) {
+    Crowd c{q.event, q.start, {}};
+    for (const auto& other : seqs) {
+      if (other.event == q.event && other.start <= q.start && q.start < other.end) c.sequences.push_back(&other);
+    }
+    if (c.sequences.size() > best.sequences.size()) best = c;
+  }
+  return best;
+}
+
+std::string whole_seconds(double t) {
+  return std::to_string(static_cast<int>(std::lround(t)));
+}
+
+// A drone reaching the start of a shot late, or with less than the margin to spare: when it is there,
+// when the shot is due (its event's expected time and delay), and the earliest its event can come for
+// the shot to start on time. Events are estimates: the drones wait for them.
+std::string late_arrival(const std::string& drone, const ShotSpec& shot, const Mission& mission, double arrive,
+                         double due, double margin) {
+  const EventSpec* e = mission.event(shot.start_event);
+  const double expected = e ? e->expected_at : 0.0;
+  char gap[32];
+  std::snprintf(gap, sizeof gap, "%.1f", std::abs(arrive - due));
+  const std::string when =
+      std::string(arrive > due ? "" : "only ") + gap + " s " + (arrive > due ? "after" : "before") + " it is due";
+  return drone + " reaches the start of " + shot.id + " at t~" + whole_seconds(arrive) + " s, " + when + " (t~" +
+         whole_seconds(due) + " s: " + shot.start_event + " expected at t~" + whole_seconds(expected) + " s + " +
+         whole_seconds(due - expected) + " s); for " + shot.id + " to start on time with " + whole_seconds(margin) +
+         " s to spare, " + shot.start_event + " should come at t~" +
+         whole_seconds(std::ceil(expected + arrive + margin - due)) + " s or later";
 }
 
 }  // namespace
@@ -76,17 +121,19 @@ double shot_run_up(const ShotSpec& shot, bool chained, const PlannerSettings& se
 }
 
 Pose shot_pose(const ShotSpec& shot, const Mission& mission, double start, double tau) {
-  const ShotSpec s = planned_rt(shot, mission, start);
-  const VirtualTrajectory rt(s);
-  const ShotGeometry g(s);
-  const RtFrame f = rt.frame_at(tau);
+  const PlannedRt planned = planned_rt(shot, mission, start);
+  // As the executor flies it: the RT towing the shot's trailer from the shot's start (or its run-up).
+  TowedTrajectory towed(planned.rt, trailer_length(shot), std::min(0.0, tau), planned.heading);
+  RtFrame start_frame = planned.rt.frame_at(0.0);
+  if (planned.heading) start_frame.heading = *planned.heading;
+  const RtFrame f = towed.at(tau);
   // What the camera films: the RT (ST virtual), or where the real ST is expected then.
   Vec3 st = f.origin;
   if (shot.st_type == StType::Real) {
     const TargetSpec* t = mission.target(shot.st_target);
     if (const auto since = expected_moving_for(t, mission, start + tau)) st = TargetMotion(*t).position(*since);
   }
-  const ShotReference ref = g.reference(f, rt.frame_at(0), tau, st);
+  const ShotReference ref = ShotGeometry(shot).reference(f, start_frame, tau, st);
   const Vec3 look = shot.st_type == StType::None ? Vec3(ref.position + 20.0 * ref.camera_direction) : st;
   return {ref.position, ref.yaw, look};
 }
@@ -157,14 +204,13 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
   const PlanningInput input = planning_input(mission, settings);
   const auto& seqs = input.sequences;
   if (!settings.allow_partial) {
-    // Concurrent sequences beyond the fleet size can never all be covered: say so plainly.
-    std::map<std::string, int> per_event;
-    for (const auto& q : seqs) ++per_event[q.event];
-    for (const auto& [event, n] : per_event) {
-      if (n > static_cast<int>(mission.drones.size())) {
-        return make_error("cannot cover the mission: " + std::to_string(n) + " shot sequences start together on " +
-                          event + " but there are only " + std::to_string(mission.drones.size()) + " drones");
-      }
+    // More sequences flying at once than drones can never all be covered: say so plainly.
+    if (const auto crowd = busiest_moment(seqs); crowd.sequences.size() > mission.drones.size()) {
+      std::string which;
+      for (const auto* q : crowd.sequences) which += "\n  " + describe(*q);
+      return make_error("cannot cover the mission: " + std::to_string(crowd.sequences.size()) + " shot sequences on " +
+                        crowd.event + " fly at once at t~" + std::to_string(static_cast<int>(crowd.time)) +
+                        " s but there are only " + std::to_string(mission.drones.size()) + " drones:" + which);
     }
   }
   const AssignmentProblem problem(mission, settings, seqs, input.start_pose, input.end_pose, starts);
@@ -257,9 +303,7 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
           t += leg;
         }
         if (k == 0 && t + settings.arrival_margin > q.start - run_up) {
-          out.warnings.push_back(d.id + " reaches the start of " + shot.id + " at t~" +
-                                 std::to_string(static_cast<int>(t)) + " s, after its event's expected time (" +
-                                 std::to_string(static_cast<int>(q.start)) + " s)");
+          out.warnings.push_back(late_arrival(d.id, shot, mission, t, q.start - run_up, settings.arrival_margin));
         }
         t = k == 0 ? std::max(t + run_up, q.start) : t + run_up;
         PlannedAction* a = add(ActionKind::Shoot, shot.id, {}, std::nullopt, t, t + shot.duration);

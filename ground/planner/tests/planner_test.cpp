@@ -49,8 +49,22 @@ TEST(Planner, RefusesMoreConcurrentSequencesThanDrones) {
                    lateral("a", "{event: GO}", 0) + lateral("b", "{event: GO}", 40) + lateral("c", "{event: GO}", 80)));
   const auto plan = plan_mission(m, PlannerSettings{});
   ASSERT_FALSE(plan.ok());
-  EXPECT_NE(plan.error().message.find("3 shot sequences start together on GO but there are only 2 drones"),
-            std::string::npos);
+  EXPECT_NE(plan.error().message.find("3 shot sequences on GO fly at once at t~30 s but there are only 2 drones"),
+            std::string::npos)
+      << plan.error().message;
+}
+
+TEST(Planner, SequencesOnOneEventThatFollowEachOtherInTimeNeedOnlyTheDronesFlyingAtOnce) {
+  // Arrange: three 10 s shots on GO, the third 12 s after the others end (its delay 22 s): two fly at once.
+  const Mission m = load(mission_text(
+      kTwoDrones, "  - {id: GO, expected_at: 30}\n",
+      lateral("a", "{event: GO}", 0) + lateral("b", "{event: GO}", 40) + lateral("c", "{event: GO, delay: 22}", 80)));
+  // Act
+  const auto plan = plan_mission(m, PlannerSettings{});
+  // Assert: all three are flown, the third by a drone that has finished one of the first two.
+  ASSERT_TRUE(plan.ok()) << plan.error().message;
+  EXPECT_TRUE(plan->uncovered.empty());
+  EXPECT_EQ(plan->shot_drone.size(), 3u);
 }
 
 TEST(Planner, WithAllowPartialItFliesWhatItCanAndSaysWhyNotTheRest) {
@@ -131,15 +145,41 @@ TEST(Planner, AnEventShotGetsARunUpOnlyWithinItsDelay) {
   EXPECT_NEAR((p.actions[1].navigation.waypoints.back() - Vec3(-3, -10, 5)).norm(), 0.0, 1e-9);
 }
 
-TEST(Planner, RefusesAShotNoDroneCanReachBeforeItsEvent) {
-  // Take-off 5 s, then 10.2 m to the start pose at 4 m/s: at its start at t~8 s, after the event at 2 s.
+TEST(Planner, AShotReachedAfterItIsDueIsPlannedWithTheEarliestTimeItsEventMayCome) {
+  // Arrange: take-off 5 s, then 10.2 m to the start pose at 4 m/s (and 0.25 s to speed up): at its start
+  // at t~7.8 s, 5.8 s after the event's expected time (2 s); on time with the 3 s margin if GO comes at
+  // t~10.8 s or later.
   const Mission m = load(mission_text("  - {id: d1, home: {x: 0, y: -20}}\n", "  - {id: GO, expected_at: 2}\n",
                                       lateral("a", "{event: GO}", 0)));
+  // Act
   const auto plan = plan_mission(m, PlannerSettings{});
+  // Assert
+  ASSERT_TRUE(plan.ok()) << plan.error().message;
+  ASSERT_EQ(plan->warnings.size(), 1u);
+  EXPECT_EQ(plan->warnings[0],
+            "d1 reaches the start of a at t~8 s, 5.8 s after it is due (t~2 s: GO expected at t~2 s + 0 s); for a to "
+            "start on time with 3 s to spare, GO should come at t~11 s or later");
+  // The shot is planned from when d1 is there: the end of its go-to.
+  const auto& actions = plan->plans.front().actions;
+  EXPECT_DOUBLE_EQ(actions[2].planned_start, actions[1].planned_end);
+  EXPECT_NEAR(actions[2].planned_start, 7.8, 0.3);
+}
+
+TEST(Planner, RefusesAShotNoDroneReachesWithinTheLateStartLimit) {
+  // Arrange: the same, with late starts limited to 3 s.
+  const Mission m = load(mission_text("  - {id: d1, home: {x: 0, y: -20}}\n", "  - {id: GO, expected_at: 2}\n",
+                                      lateral("a", "{event: GO}", 0)));
+  PlannerSettings settings;
+  settings.late_start_limit = 3.0;
+  // Act
+  const auto plan = plan_mission(m, settings);
+  // Assert
   ASSERT_FALSE(plan.ok());
   EXPECT_NE(plan.error().message.find("0 of 1 shots can be flown; not covered:\n  sequence [a]"), std::string::npos)
       << plan.error().message;
-  EXPECT_NE(plan.error().message.find("d1, at a: reaches its start at t~8 s, after t~2 s"), std::string::npos)
+  EXPECT_NE(plan.error().message.find("d1, at a: reaches its start at t~8 s, 6 s after it is due (t~2 s), later than "
+                                      "planner.late_start_limit (3 s)"),
+            std::string::npos)
       << plan.error().message;
 }
 

@@ -14,7 +14,7 @@ namespace {
 class IdealRt {
  public:
   IdealRt(const ShotSpec& shot, const Truth& truth)
-      : shot_(shot), truth_(truth), rt_(shot), rail_(shot.rt_path), trailer_(trailer_length(shot)) {}
+      : shot_(shot), truth_(truth), rt_(shot), trailer_(trailer_length(shot)) {}
   RtFrame at(double t, double tau) {
     RtFrame raw = true_rt(t, tau);
     if (!last_t_) {
@@ -24,7 +24,7 @@ class IdealRt {
     }
     const double dt = t - *last_t_;
     last_t_ = t;
-    return trailer_.update(raw.origin, raw.velocity, dt);
+    return trailer_.update(raw, dt);
   }
 
  private:
@@ -33,14 +33,9 @@ class IdealRt {
       case RtMode::VirtualTraj:
         return rt_.frame_at(tau);
       case RtMode::VirtualPath: {
-        RtFrame f;
         const auto target = truth_.target_at(shot_.rt_target, t);
-        const double s = target ? rail_.project(target->p) : 0.0;
-        f.origin = rail_.point_at(s);
-        f.heading = rail_.heading_at(s);
-        const bool on_rail = s > 0.0 && s < rail_.length();
-        if (target && on_rail) f.velocity = rail_.tangent_at(s) * std::max(0.0, target->v.dot(rail_.tangent_at(s)));
-        return f;
+        if (!target) return projected_on_rail(rt_.rail(), rt_.rail().point_at(0.0), Vec3::Zero());
+        return projected_on_rail(rt_.rail(), target->p, target->v);
       }
       case RtMode::ActualTarget: {
         RtFrame f;
@@ -57,8 +52,7 @@ class IdealRt {
 
   const ShotSpec& shot_;
   const Truth& truth_;
-  VirtualTrajectory rt_;
-  Rail rail_;
+  VirtualTrajectory rt_;  // its rail is a virtual-path RT's too
   TrailerReference trailer_;
   std::optional<double> last_t_;
 };

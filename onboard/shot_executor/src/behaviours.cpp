@@ -131,7 +131,6 @@ ShootingBehaviour::ShootingBehaviour(const PlannedAction& action, std::optional<
       s_(s),
       geometry_(action.shot),
       rt_(action.shot),
-      rail_(action.shot.rt_path, deg2rad(action.shot.rt_heading_deg)),
       trailer_(trailer_length(action.shot)),
       smoother_(s.rt_smoothing_bandwidth),
       drone_(s.tracking),
@@ -155,35 +154,27 @@ std::optional<TargetTrack> ShootingBehaviour::target(const std::string& id, doub
   return t;
 }
 
-std::optional<RtFrame> ShootingBehaviour::raw_rt(double tau, double now, const Inputs& in) {
-  switch (shot_.rt_mode) {
-    case RtMode::VirtualTraj:
-      return rt_.frame_at(tau);
-    case RtMode::VirtualPath: {
-      const auto t = target(shot_.rt_target, now, in);
-      if (!t) return std::nullopt;
-      const double s = rail_.project(t->position);
-      RtFrame f;
-      f.origin = rail_.point_at(s);
-      f.heading = rail_.heading_at(s);
-      const Vec3 tangent = rail_.tangent_at(s);
-      const bool on_rail = s > 0.0 && s < rail_.length();
-      f.velocity = on_rail ? Vec3(tangent * std::max(0.0, t->velocity.dot(tangent))) : Vec3::Zero();
-      return f;
-    }
-    case RtMode::ActualTarget: {
-      const auto t = target(shot_.rt_target, now, in);
-      if (!t) return std::nullopt;
-      RtFrame f;
-      f.origin = t->position;
-      f.velocity = t->velocity;
-      // The bar gives the heading; before the shot (tau <= 0) it stays as planned: the velocity of a
-      // target waiting at its start is noise.
-      f.heading = trailer_.heading();
-      return f;
-    }
+std::optional<RtFrame> ShootingBehaviour::raw_rt(double tau, double now, double dt, bool holding, const Inputs& in) {
+  if (shot_.rt_mode == RtMode::VirtualTraj) return rt_.frame_at(tau);
+  const auto t = target(shot_.rt_target, now, in);
+  if (!t) return std::nullopt;
+  // A target's estimate is smoothed first (each fix moves it by a step), then put on the rail or taken as
+  // it is. While holding, the smoother only follows it.
+  if (holding) {
+    smoother_.reset(t->position, t->velocity);
+  } else {
+    smoother_.update(t->position, t->velocity, dt);
   }
-  return std::nullopt;
+  if (shot_.rt_mode == RtMode::VirtualPath) {
+    return projected_on_rail(rt_.rail(), smoother_.position(), smoother_.velocity());
+  }
+  RtFrame f;
+  f.origin = smoother_.position();
+  f.velocity = smoother_.velocity();
+  // The bar gives the heading; before the shot (tau <= 0) it stays as planned: the velocity of a
+  // target waiting at its start is noise.
+  f.heading = trailer_.heading();
+  return f;
 }
 
 std::optional<Vec3> ShootingBehaviour::visual_line_of_sight(const std::optional<Vec3>& gps_point, double now,
@@ -259,17 +250,13 @@ void ShootingBehaviour::activate(const Inputs& in, double now, ExecutorOutputs&)
   if (shot_.rt_mode == RtMode::ActualTarget) start_frame_.heading = deg2rad(shot_.rt_heading_deg);
   trailer_.reset(start_frame_);  // raw_rt takes an actual target's heading from the bar
   if (shot_.rt_mode != RtMode::VirtualTraj) {
-    if (const auto f = raw_rt(0.0, now, in)) {
-      start_frame_.origin = f->origin;
-      start_frame_.velocity = f->velocity;
-      if (shot_.rt_mode == RtMode::VirtualPath) start_frame_.heading = f->heading;
-    }
+    // A chained shot's first step may be past tau 0: the smoother starts on the estimate now.
+    if (const auto f = raw_rt(0.0, now, 0.0, true, in)) hold_at(*f);
     trailer_.reset(start_frame_);
   } else {
     // On a rail the trailer starts where the drone waits: at the run-up pose, if there is a run-up.
     trailer_.reset(rt_.frame_at(run_up_clock(-run_up_ - 1.0, run_up_).tau));
   }
-  smoother_.reset(start_frame_.origin, start_frame_.velocity);  // a chained shot's first step may be past tau 0
   drone_.reset(in.vehicle.velocity);
   gimbal_.reset();
 }
@@ -287,26 +274,21 @@ BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, 
   }
   const ShotClock clock = run_up_clock(tau, run_up_);
   const bool exact = shot_.rt_mode == RtMode::VirtualTraj;  // a rail known in advance
-  const auto raw = raw_rt(clock.tau, now, in);
+  const bool holding = tau <= -run_up_ || (run_up_ <= 0.0 && tau <= 0.0);
+  const auto raw = raw_rt(clock.tau, now, dt, holding, in);
   if (!raw)
     return {Progress::Failed, "shot " + shot_.id + " lost its target '" + shot_.rt_target + "': " + target_problem_};
   RtFrame frame;
-  if (tau <= -run_up_ || (run_up_ <= 0.0 && tau <= 0.0)) {
+  if (holding) {
     // Holding: on a rail, its run-up (or start) pose; with a target, the frame follows the RT's current
     // start (a real target may still move).
-    if (!exact) {
-      start_frame_.origin = raw->origin;
-      start_frame_.velocity = raw->velocity;
-    }
+    if (!exact) hold_at(*raw);
     frame = exact ? *raw : start_frame_;
     trailer_.reset(frame);
-    smoother_.reset(start_frame_.origin, start_frame_.velocity);
   } else {
-    // An RT from a target estimate is smoothed first. A rail's frame is kept in shot-clock time (its
-    // trailer advances by dt * clock.rate); its rates become mission-time rates below.
-    const Vec3 origin = exact ? raw->origin : smoother_.update(raw->origin, raw->velocity, dt);
-    const Vec3 velocity = exact ? raw->velocity : smoother_.velocity();
-    frame = trailer_.update(origin, velocity, exact ? dt * clock.rate : dt);
+    // A rail's frame is kept in shot-clock time (its trailer advances by dt * clock.rate); its rates
+    // become mission-time rates below.
+    frame = trailer_.update(*raw, exact ? dt * clock.rate : dt);
   }
   const auto st_point = shooting_target(frame, now, in);
   const auto seen = visual_line_of_sight(st_point, now, in);
@@ -347,6 +329,14 @@ BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, 
   if (rate) out.gimbal_rate = *rate;
   if (scheduled && now >= *start_time_ + shot_.duration) return {Progress::Done, ""};
   return {};
+}
+
+void ShootingBehaviour::hold_at(const RtFrame& rt) {
+  start_frame_.origin = rt.origin;
+  start_frame_.velocity = rt.velocity;
+  start_frame_.s = rt.s;
+  start_frame_.s_rate = rt.s_rate;
+  if (shot_.rt_mode == RtMode::VirtualPath) start_frame_.heading = rt.heading;
 }
 
 void ShootingBehaviour::stop(const Inputs&, double, ExecutorOutputs& out) {

@@ -10,12 +10,34 @@ TEST(TargetModel, WaitsForItsEventThenMovesAtItsSpeedAlongTheRoute) {
   spec.route = {{0, 0, 0}, {30, 0, 0}, {30, 40, 0}};
   spec.speed = 3.0;
   spec.start_event = "GO";
+  spec.turn_radius = 0.0;  // on the point
   TargetModel t(spec);
   EXPECT_TRUE(t.position(50).isApprox(Vec3(0, 0, 0)));
   t.start(20.0);
   EXPECT_TRUE(t.position(30).isApprox(Vec3(30, 0, 0)));   // 30 m after 10 s
   EXPECT_TRUE(t.position(35).isApprox(Vec3(30, 15, 0)));  // round the corner
   EXPECT_TRUE(t.velocity(35).isApprox(Vec3(0, 3, 0)));
+}
+
+TEST(TargetModel, TurnsAtACornerOnItsTurnRadiusWithoutAJumpInItsVelocity) {
+  // Arrange: 3 m/s, so a rider's turn radius of 3^2 / 2 = 4.5 m.
+  TargetSpec spec;
+  spec.route = {{0, 0, 0}, {30, 0, 0}, {30, 40, 0}};
+  spec.speed = 3.0;
+  TargetModel t(spec);
+  t.start(0.0);
+  // Act
+  double nearest = 1e9, largest_step = 0.0;
+  for (double time = 0.02; time < 20.0; time += 0.01) {  // it sets off at full speed: from then on
+    nearest = std::min(nearest, (t.position(time) - Vec3(30, 0, 0)).norm());
+    largest_step = std::max(largest_step, (t.velocity(time) - t.velocity(time - 0.01)).norm());
+  }
+  // Assert: inside the corner by 0.41 to 0.83 radii (where a circle of the radius and one of twice it
+  // pass), and its velocity turning at most at its peak lateral acceleration, v^2 / R = 2 m/s^2.
+  EXPECT_GT(nearest, 0.41 * 4.5);
+  EXPECT_LT(nearest, 0.83 * 4.5);
+  EXPECT_LT(largest_step, 2.0 * 0.01 * 1.05);
+  EXPECT_TRUE(t.velocity(15.0).isApprox(Vec3(0, 3, 0), 1e-9));
 }
 
 TEST(TargetModel, IsHiddenOnlyWithinItsIntervalsCountedFromItsStart) {

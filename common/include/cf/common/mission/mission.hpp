@@ -88,6 +88,9 @@ struct TargetSpec {
   bool has_sim = false;
   std::vector<Vec3> route;
   double speed = 0.0;
+  // sim.turn_radius: how tight the target turns at the route's corners (m; 0: on the point). Unset, a
+  // rider's: speed^2 / 2 m/s^2, at least 2 m.
+  std::optional<double> turn_radius;
   std::string track_file;  // sim.track: a recorded track instead of route + speed
   std::vector<TrackPoint> track;
   std::string start_event;  // empty: moves from mission start

@@ -1,5 +1,6 @@
 #pragma once
-// How a simulated target moves once it starts: along its `route` at its `speed`, or along a recorded
+// How a simulated target moves once it starts: along its `route` at its `speed` (turning at each corner
+// on a curve no tighter than its turn radius, as a rider or a boat does), or along a recorded
 // `track` (a real GPS log: times relative to its first row, linear between rows, still after the last).
 // The simulator moves its targets with it; the planner predicts where they will be with it.
 #include <string>
@@ -21,6 +22,9 @@ class TargetMotion {
   // Where it goes from `since` on (first point: position(since)), and its mean speed along it.
   [[nodiscard]] std::vector<Vec3> path_from(double since) const;
   [[nodiscard]] double mean_speed() const;
+  // The route as it is travelled (corners rounded), for a target without a recorded track.
+  [[nodiscard]] const Rail& route() const { return route_; }
+  [[nodiscard]] bool follows_track() const { return !track_.empty(); }
 
  private:
   std::vector<TrackPoint> track_;

@@ -3,14 +3,11 @@
 // the reference target (RT) on a bar of fixed length. The bar gives the RT frame's X axis: it turns
 // smoothly when the RT turns (over about one bar length), freezes when the RT stops, and is unmoved by
 // RT motion along itself, so noisy or waypoint-defined RT paths give a smooth frame without flips.
+#include <optional>
+
 #include "cf/common/shots/shot_geometry.hpp"
 
 namespace cf {
-
-// The bar of a shot's trailer, part of the shot's geometry (the executor flies it, the report measures
-// against it): at least 5 m, and at least half the shot's largest offset from its RT, so that RT noise
-// turning the bar (about sigma / length rad) moves the drone at the end of its lever by at most ~2 sigma.
-double trailer_length(const ShotSpec& shot);
 
 class TrailerReference {
  public:
@@ -20,6 +17,8 @@ class TrailerReference {
   void reset(const RtFrame& rt);
   // Tows the trailer by the RT's motion over dt; returns the RT frame with the bar's heading and rate.
   RtFrame update(const Vec3& rt_position, const Vec3& rt_velocity, double dt);
+  // The same for an RT frame: the frame back with the bar's heading and rate (its place on a rail kept).
+  RtFrame update(const RtFrame& rt, double dt);
 
   [[nodiscard]] double heading() const { return heading_; }
   [[nodiscard]] const Vec2& trailer() const { return q_; }
@@ -28,6 +27,24 @@ class TrailerReference {
   double length_;
   Vec2 q_ = Vec2::Zero();
   double heading_ = 0.0;
+};
+
+// The RT frames of a shot known in advance (a rail, or a target's expected route) as the executor flies
+// them: the RT towing the shot's trailer from tau `from` on (the bar placed along `heading`, or along
+// the RT's own), in steps of at most 0.05 s. Calls go forward in tau; an earlier one starts again.
+class TowedTrajectory {
+ public:
+  TowedTrajectory(VirtualTrajectory rt, double bar_length, double from, std::optional<double> heading = {});
+  RtFrame at(double tau);
+
+ private:
+  void restart();
+  VirtualTrajectory rt_;
+  TrailerReference trailer_;
+  double from_;
+  std::optional<double> heading_;
+  double tau_ = 0.0;
+  RtFrame frame_;
 };
 
 }  // namespace cf

@@ -14,6 +14,7 @@ inline planner::PlannerSettings planner_settings(ConfigReader& r) {
   s.battery_reserve = r.get<double>("planner.battery_reserve");
   s.reposition_threshold = r.get<double>("planner.reposition_threshold");
   s.arrival_margin = r.get<double>("planner.arrival_margin");
+  s.late_start_limit = r.get<double>("planner.late_start_limit");
   s.run_up = r.get<double>("planner.run_up");
   s.zone_margin = r.get<double>("planner.zone_margin");
   s.allow_partial = r.get<bool>("planner.allow_partial");

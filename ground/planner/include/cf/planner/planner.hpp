@@ -23,6 +23,11 @@ struct PlannerSettings {
   double battery_reserve = 0.2;       // fraction of the endurance never planned
   double reposition_threshold = 2.0;  // m between chained shots beyond which a go-to is inserted
   double arrival_margin = 3.0;        // s: arrive at least this early at a start pose
+  // s a drone may reach a shot's start after the shot's expected start (its event's expected time and
+  // delay) and still be given it: events are estimates and the drones wait for them, so a late arrival
+  // is a warning with the earliest time the event can come for its shots to start on time; beyond this
+  // the shot is not planned on that drone.
+  double late_start_limit = 15.0;
   // s of flying start for a virtual-traj shot whose reference moves at its start: the drone waits at the
   // run-up pose and sets off this long before the shot (a shot started by an event: at most its delay).
   double run_up = 3.0;

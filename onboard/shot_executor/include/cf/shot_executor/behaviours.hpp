@@ -111,7 +111,9 @@ class ShootingBehaviour final : public Behaviour {
 
  private:
   // The RT now: the rail at the planned speed, the target's projection on the rail, or the target.
-  [[nodiscard]] std::optional<RtFrame> raw_rt(double tau, double now, const Inputs& in);
+  [[nodiscard]] std::optional<RtFrame> raw_rt(double tau, double now, double dt, bool holding, const Inputs& in);
+  // While holding, the start frame follows an RT from a target (a real target may still move).
+  void hold_at(const RtFrame& rt);
   [[nodiscard]] std::optional<TargetTrack> target(const std::string& id, double now, const Inputs& in);
   [[nodiscard]] std::optional<Vec3> shooting_target(const RtFrame& frame, double now, const Inputs& in);
   // A real ST sensed by the camera: the line of sight to its blob in the latest image, if fresh.
@@ -123,8 +125,7 @@ class ShootingBehaviour final : public Behaviour {
   double run_up_;
   ExecutorSettings s_;
   ShotGeometry geometry_;
-  VirtualTrajectory rt_;
-  Rail rail_;
+  VirtualTrajectory rt_;                          // a virtual-traj RT; its rail is a virtual-path RT's too
   std::map<std::string, TargetTrack> last_good_;  // per target: the last estimate that was not stale
   std::string target_problem_;                    // why the last target() call found nothing
   std::string vision_problem_;                    // why the last image did not point the camera

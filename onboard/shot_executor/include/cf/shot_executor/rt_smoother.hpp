@@ -21,6 +21,7 @@ class RtSmoother {
     x_ += v_ * dt;
     return x_;
   }
+  [[nodiscard]] const Vec3& position() const { return x_; }
   [[nodiscard]] const Vec3& velocity() const { return v_; }
 
  private:
