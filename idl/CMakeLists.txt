@@ -9,7 +9,7 @@ foreach(f ${IDL_FILES})
   add_custom_command(OUTPUT ${outs}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${GEN_DIR}
     COMMAND ${FASTDDSGEN} -replace -d ${GEN_DIR} -I ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${f}.idl > /dev/null
-    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${f}.idl ${CMAKE_CURRENT_SOURCE_DIR}/geometry.idl ${CMAKE_CURRENT_SOURCE_DIR}/plan.idl ${CMAKE_CURRENT_SOURCE_DIR}/event.idl
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${f}.idl ${CMAKE_CURRENT_SOURCE_DIR}/geometry.idl ${CMAKE_CURRENT_SOURCE_DIR}/plan.idl ${CMAKE_CURRENT_SOURCE_DIR}/event.idl ${CMAKE_CURRENT_SOURCE_DIR}/drone_state.idl
     COMMENT "fastddsgen ${f}.idl")
   list(APPEND GEN_SRCS ${GEN_DIR}/${f}.cxx ${GEN_DIR}/${f}PubSubTypes.cxx)
 endforeach()

@@ -50,6 +50,7 @@ CF_SAME_ORDER_ENUM(ActionKind, ActionKind, Shoot, ACTION_SHOOT)
 CF_SAME_ORDER_ENUM(ActionState, ActionState, Cancelled, ACTION_CANCELLED)
 CF_SAME_ORDER_ENUM(SchedulerState, SchedulerState, Emergency, SCHEDULER_EMERGENCY)
 CF_SAME_ORDER_ENUM(FlightState, FlightState, Emergency, FLIGHT_EMERGENCY)
+CF_SAME_ORDER_ENUM(AvoidanceRole, AvoidanceRole, Shooting, ROLE_SHOOTING)
 CF_SAME_ORDER_ENUM(EventSource, EventSource, Scheduled, EVENT_SCHEDULED)
 CF_SAME_ORDER_ENUM(TargetSource, TargetSource, GpsVisual, TARGET_GPS_VISUAL)
 CF_SAME_ORDER_ENUM(AlarmKind, AlarmKind, Other, ALARM_OTHER)
@@ -382,6 +383,7 @@ msg::DroneState to_msg(const VehicleState& s, const LocalFrame& frame) {
   m.gps(gps);
   m.flight_state(to_msg(s.flight_state));
   m.setpoint_fresh(s.setpoint_fresh);
+  m.role(to_msg(s.role));
   return m;
 }
 
@@ -399,6 +401,7 @@ VehicleState from_msg(const msg::DroneState& m) {
   s.hdop = m.gps().hdop();
   s.flight_state = from_msg(m.flight_state());
   s.setpoint_fresh = m.setpoint_fresh();
+  s.role = from_msg(m.role());
   return s;
 }
 
@@ -451,6 +454,7 @@ std::string check(const msg::DroneState& s) {
     return "non-finite state from " + s.drone_id();
   }
   if (static_cast<int>(s.flight_state()) > static_cast<int>(msg::FLIGHT_EMERGENCY)) return "unknown flight state";
+  if (static_cast<int>(s.role()) > static_cast<int>(msg::ROLE_SHOOTING)) return "unknown avoidance role";
   return {};
 }
 
@@ -462,6 +466,7 @@ std::string check(const msg::Event& e) {
 
 std::string check(const msg::VelocitySetpoint& s) {
   if (!finite(s.velocity()) || !std::isfinite(s.yaw_rate())) return "non-finite velocity setpoint";
+  if (static_cast<int>(s.role()) > static_cast<int>(msg::ROLE_SHOOTING)) return "unknown avoidance role";
   return {};
 }
 

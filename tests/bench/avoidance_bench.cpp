@@ -31,7 +31,7 @@ void crowd(benchmark::State& state, double radius, double speed) {
   double now = 0.05;
   bool active = false;
   for (auto _ : state) {
-    const AvoidanceDecision d = avoider.step(own, Vec3(2, 0, 0), now);
+    const AvoidanceDecision d = avoider.step(own, Vec3(2, 0, 0), AvoidanceRole::Transit, now);
     active = d.active;
     benchmark::DoNotOptimize(d);
   }

@@ -37,12 +37,12 @@ shots:
   - {id: rise, type: elevator, framing: long, start: {after: overview}, duration: 12,
      rt: {mode: virtual-traj, path: [{x: 150, y: 30}]},
      st: {type: virtual}, params: {z_s: 5, z_e: 20}}
-  - {id: circle, type: orbit, framing: medium, start: {event: START_RACE, delay: 50}, duration: 20,
+  - {id: circle, type: orbit, framing: medium, start: {event: START_RACE, delay: 55}, duration: 20,
      rt: {mode: actual-target, target: cyclist, heading: 45},
-     st: {type: real, target: cyclist}, params: {r_0: 15, azimuth_s: -90, angular_speed: 9, z_0: 12}}
+     st: {type: real, target: cyclist}, params: {r_0: 15, azimuth_s: 90, angular_speed: 9, z_0: 12}}
   - {id: wide, type: establish, framing: extreme-long, start: {event: START_RACE, delay: 40}, duration: 20,
      rt: {mode: virtual-path, target: cyclist, path: [{x: 120, y: 0}, {x: 180, y: 60}, {x: 300, y: 60}]},
-     st: {type: real, target: cyclist}, params: {x_s: 40, x_e: 15, z_s: 25, z_e: 8}}
+     st: {type: real, target: cyclist}, params: {x_s: 50, x_e: 30, z_s: 25, z_e: 10}}
   # The rails over the road's bends, flown at the rider's speed: the drone's own path turns.
   - {id: over-road, type: fly-through, framing: long, start: {event: START_RACE, delay: 5}, duration: 20,
      rt: {mode: virtual-traj, path: [{x: 60, y: 0}, {x: 120, y: 0}, {x: 180, y: 60}], speed: 4.0},

@@ -86,4 +86,18 @@ const char* to_string(FlightState s) {
   return "?";
 }
 
+const char* to_string(AvoidanceRole r) {
+  switch (r) {
+    case AvoidanceRole::Idle:
+      return "idle";
+    case AvoidanceRole::Transit:
+      return "transit";
+    case AvoidanceRole::Waiting:
+      return "waiting";
+    case AvoidanceRole::Shooting:
+      return "shooting";
+  }
+  return "?";
+}
+
 }  // namespace cf

@@ -18,22 +18,27 @@ void ConflictLog::on_warning(const std::string& drone, const std::string& other,
       r.min_distance = std::min(r.min_distance, distance);
       r.enforced = r.enforced && enforced;
       ++r.warnings;
+      auto [span, first] = r.avoiding.try_emplace(drone, stamp, stamp);
+      if (!first) span->second = {std::min(span->second.first, stamp), std::max(span->second.second, stamp)};
       return;
     }
   }
   open_[key] = records_.size();
-  records_.push_back({key.first, key.second, stamp, stamp, distance, enforced, 1});
+  records_.push_back({key.first, key.second, stamp, stamp, distance, enforced, 1, {{drone, {stamp, stamp}}}});
 }
 
 nlohmann::json ConflictLog::to_json() const {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& r : records_) {
+    nlohmann::json avoiding = nlohmann::json::object();
+    for (const auto& [drone, span] : r.avoiding) avoiding[drone] = {span.first, span.second};
     out.push_back({{"drones", {r.first, r.second}},
                    {"start", r.start},
                    {"end", r.end},
                    {"min_distance_reported_m", r.min_distance},
                    {"avoided", r.enforced},
-                   {"warnings", r.warnings}});
+                   {"warnings", r.warnings},
+                   {"avoiding", avoiding}});
   }
   return out;
 }

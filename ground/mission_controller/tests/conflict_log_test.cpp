@@ -27,6 +27,22 @@ TEST(ConflictLog, BothDronesWarningsMakeOneRecordPerEpisode) {
   EXPECT_EQ(first.warnings, 82u);
   EXPECT_FALSE(log.records()[1].enforced);
   EXPECT_EQ(log.to_json()[1]["drones"][1], "bravo");
+  // Each drone's own span of warnings: both avoided the other.
+  EXPECT_EQ(first.avoiding.at("alpha"), std::make_pair(10.0, first.avoiding.at("alpha").second));
+  EXPECT_NEAR(first.avoiding.at("alpha").second, 12.0, 1e-9);
+  EXPECT_NEAR(first.avoiding.at("bravo").first, 10.01, 1e-9);
+  EXPECT_EQ(log.to_json()[0]["avoiding"]["bravo"].size(), 2u);
+}
+
+TEST(ConflictLog, ADroneThatHadTheWayHasNoSpanOfItsOwn) {
+  // Arrange
+  ConflictLog log(1.0);
+  // Act: only the drone in transit warns (it gives way to the shooting one).
+  for (double t = 30.0; t <= 31.0 + 1e-9; t += 0.05) log.on_warning("transit", "shooter", true, true, 8.0, t);
+  // Assert
+  ASSERT_EQ(log.records().size(), 1u);
+  EXPECT_EQ(log.records()[0].avoiding.count("shooter"), 0u);
+  EXPECT_NEAR(log.records()[0].avoiding.at("transit").second, 31.0, 1e-9);
 }
 
 TEST(ConflictLog, DifferentPairsAreSeparateRecords) {

@@ -27,12 +27,24 @@ json conflict_report(const Mission& mission, const json& log, const Truth& truth
     }
     json lost = json::object();
     json shots = json::array();
+    // A drone loses shot time only while it avoided (its own warnings); one that had the way flew on.
+    // A log without the per-drone spans counts the whole conflict against both.
+    const json avoiding = c.value("avoiding", json());
     for (const std::string& drone : {a, b}) {
       double seconds = 0.0;
+      double from = start, to = end;
+      if (avoiding.is_object()) {
+        if (!avoiding.contains(drone)) {
+          lost[drone] = 0.0;
+          continue;
+        }
+        from = avoiding[drone][0];
+        to = avoiding[drone][1];
+      }
       for (const auto& act : log.value("actions", json::array())) {
         if (act["kind"] != "shoot" || act["drone"] != drone || act["start"].get<double>() < 0) continue;
-        const double shot_end = act["end"].get<double>() >= 0 ? act["end"].get<double>() : end;
-        const double overlap = std::min(end, shot_end) - std::max(start, act["start"].get<double>());
+        const double shot_end = act["end"].get<double>() >= 0 ? act["end"].get<double>() : to;
+        const double overlap = std::min(to, shot_end) - std::max(from, act["start"].get<double>());
         if (overlap <= 0) continue;
         seconds += overlap;
         shots.push_back(act["id"]);

@@ -73,7 +73,11 @@ ShotMetrics shot_metrics(const ShotSpec& shot, const std::vector<DroneSample>& d
   std::size_t settled = 0, jerks = 0, framed = 0, central = 0;
   const CameraIntrinsics lens = intrinsics_for_zoom(framing_zoom(shot.framing));
   const DroneSample* prev = nullptr;
-  std::vector<std::pair<double, std::size_t>> by_second;  // sum of squares, samples
+  struct SecondSums {
+    double pointing_sq = 0.0, position_sq = 0.0;
+    std::size_t n = 0;
+  };
+  std::vector<SecondSums> by_second;
   for (const auto& s : drone) {
     if (s.t < start || s.t > end) continue;
     const double tau = s.t - start;
@@ -90,9 +94,10 @@ ShotMetrics shot_metrics(const ShotSpec& shot, const std::vector<DroneSample>& d
     pos_sq += e * e;
     point_sq += pointing * pointing;
     const auto second = static_cast<std::size_t>(tau);
-    if (by_second.size() <= second) by_second.resize(second + 1, {0.0, 0});
-    by_second[second].first += pointing * pointing;
-    ++by_second[second].second;
+    if (by_second.size() <= second) by_second.resize(second + 1);
+    by_second[second].pointing_sq += pointing * pointing;
+    by_second[second].position_sq += e * e;
+    ++by_second[second].n;
     m.position_error_max = std::max(m.position_error_max, e);
     m.pointing_error_max_deg = std::max(m.pointing_error_max_deg, pointing);
     if (tau >= settle) {
@@ -120,7 +125,10 @@ ShotMetrics shot_metrics(const ShotSpec& shot, const std::vector<DroneSample>& d
   m.pointing_error_rms_settled_deg = rms(point_settled_sq, settled);
   m.jerk_rms = rms(jerk_sq, jerks);
   m.gimbal_rate_rms_deg = rms(rate_sq, m.samples);
-  for (const auto& [sum_sq, n] : by_second) m.pointing_error_by_second_deg.push_back(rms(sum_sq, n));
+  for (const auto& b : by_second) {
+    m.pointing_error_by_second_deg.push_back(rms(b.pointing_sq, b.n));
+    m.position_error_by_second_m.push_back(rms(b.position_sq, b.n));
+  }
   if (framed > 0) m.st_in_central_third = static_cast<double>(central) / static_cast<double>(framed);
   return m;
 }

@@ -76,6 +76,7 @@ Result<json> build_report(const Mission& mission, const json& log, const Truth& 
         s["gimbal_rate_rms_deg_s"] = m.gimbal_rate_rms_deg;
         s["st_in_central_third"] = m.st_in_central_third;
         s["pointing_error_by_second_deg"] = m.pointing_error_by_second_deg;
+        s["position_error_by_second_m"] = m.position_error_by_second_m;
       }
     }
     r["shots"].push_back(s);

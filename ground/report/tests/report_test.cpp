@@ -117,6 +117,25 @@ TEST(ConflictReport, AddsTheTrueClosestDistanceAndTheShotTimeFlownUnderAvoidance
   EXPECT_EQ(conflicts[0]["shots"], nlohmann::json({"s1", "s2"}));
 }
 
+TEST(ConflictReport, OnlyTheDroneThatAvoidedLosesShotTime) {
+  // Arrange: the same conflict, but only b warned (from 8 to 9.5 s): a was shooting and had the way.
+  const Mission m = drones_a_and_b();
+  Truth truth;
+  const nlohmann::json log = {
+      {"conflicts",
+       {{{"drones", {"a", "b"}}, {"start", 8.0}, {"end", 11.0}, {"avoided", true}, {"avoiding", {{"b", {8.0, 9.5}}}}}}},
+      {"actions",
+       {{{"drone", "a"}, {"kind", "shoot"}, {"id", "s1"}, {"start", 5.0}, {"end", 20.0}},
+        {{"drone", "b"}, {"kind", "shoot"}, {"id", "s2"}, {"start", 9.0}, {"end", 30.0}}}}};
+  // Act
+  const auto conflicts = conflict_report(m, log, truth, 1.0);
+  // Assert: a lost nothing; b lost the half second of its own shot it spent avoiding.
+  ASSERT_EQ(conflicts.size(), 1u);
+  EXPECT_DOUBLE_EQ(conflicts[0]["shot_time_lost_s"]["a"].get<double>(), 0.0);
+  EXPECT_NEAR(conflicts[0]["shot_time_lost_s"]["b"].get<double>(), 0.5, 1e-9);
+  EXPECT_EQ(conflicts[0]["shots"], nlohmann::json({"s2"}));
+}
+
 TEST(ClosestPair, ReadsTheOtherDroneBetweenItsRowsWhenEachHasASimulatorOfItsOwn) {
   // Arrange: a hovers at (0, 0, 10), a row every 20 ms from t=0; b flies x = 5 - 10 t at y = 1, its rows
   // 10 ms out of phase (t = 0.01, 0.03, ...), as from two simulators. By hand: closest 1 m at t=0.5.

@@ -10,6 +10,7 @@ collision_avoidance:
   max_speed: 6.0              # m/s of an avoidance velocity
   activation_delta: 0.1       # m/s: ORCA bending the wanted velocity more than this is a conflict
   hold_time: 1.0              # s a warning stays active after its last conflict
+  right_of_way_age: 0.5       # s: a shooting drone leaves the avoidance to the other only while its state is this fresh
   time_horizon: 6.0           # s ahead that conflicts are avoided
   time_step: 0.2              # s in which an overlap (closer than the radius) is to be resolved
   tie_break_speed: 0.5        # m/s: head-on ties are broken to the right (both pass on their right)

@@ -19,6 +19,7 @@ Status CollisionAvoidanceComponent::configure() {
   s.max_speed = r.get<double>("collision_avoidance.max_speed");
   s.activation_delta = r.get<double>("collision_avoidance.activation_delta");
   s.hold_time = r.get<double>("collision_avoidance.hold_time");
+  s.right_of_way_age = r.get<double>("collision_avoidance.right_of_way_age");
   s.orca.time_horizon = r.get<double>("collision_avoidance.time_horizon");
   s.orca.time_step = r.get<double>("collision_avoidance.time_step");
   s.orca.tie_break_speed = r.get<double>("collision_avoidance.tie_break_speed");
@@ -34,7 +35,7 @@ Status CollisionAvoidanceComponent::configure() {
       [this](const msg::DroneState& m) {
         avoider_->on_neighbour(
             m.drone_id(), NeighbourState{convert::from_msg(m.position()), convert::from_msg(m.velocity()), m.stamp(),
-                                         convert::from_msg(m.flight_state())});
+                                         convert::from_msg(m.flight_state()), convert::from_msg(m.role())});
       },
       // The others' states are read at the avoidance step: each sample waits for the step (or any earlier
       // wake of its thread) instead of waking the thread, 10 Hz per drone of the fleet (ADR 0010).
@@ -49,6 +50,7 @@ Status CollisionAvoidanceComponent::configure() {
       p, topics::preferred_velocity.on(drone_id_), loop,
       [this](const msg::VelocitySetpoint& m) {
         wanted_ = convert::from_msg(m.velocity());
+        wanted_role_ = convert::from_msg(m.role());
         wanted_stamp_ = m.stamp();
       },
       ReaderOptions<msg::VelocitySetpoint>{[](const auto& m) { return convert::check(m); },
@@ -76,8 +78,9 @@ void CollisionAvoidanceComponent::step() {
   if (!own_) return;
   const double now = ctx_.clock.now();
   // The executor says what it wants; when it is silent, the drone is taken to want to stay where it is.
-  const Vec3 wanted = now - wanted_stamp_ <= wanted_timeout_ ? wanted_ : Vec3::Zero();
-  const AvoidanceDecision d = avoider_->step(*own_, wanted, now);
+  const bool fresh = now - wanted_stamp_ <= wanted_timeout_;
+  const Vec3 wanted = fresh ? wanted_ : Vec3::Zero();
+  const AvoidanceDecision d = avoider_->step(*own_, wanted, fresh ? wanted_role_ : AvoidanceRole::Idle, now);
   ++steps_;
   if (on_ground(own_->flight_state)) {
     if (was_active_) publish(AvoidanceDecision{}, now);

@@ -30,6 +30,7 @@ class CollisionAvoidanceComponent final : public Component {
   bool enforced_ = true;
   std::optional<VehicleState> own_;
   Vec3 wanted_ = Vec3::Zero();
+  AvoidanceRole wanted_role_ = AvoidanceRole::Idle;
   double wanted_stamp_ = -1e9;
   bool was_active_ = false;
   std::uint64_t steps_ = 0, conflict_steps_ = 0;

@@ -13,6 +13,17 @@ ClosestApproach closest_approach(const Vec3& relative_position, const Vec3& rela
   return {t, (relative_position + t * relative_velocity).norm()};
 }
 
+double avoidance_share(AvoidanceRole own, const NeighbourState& other, double age, double distance,
+                       const AvoidanceSettings& s) {
+  if (other.flight_state != FlightState::FlyingAuto) return 1.0;
+  const bool own_shooting = own == AvoidanceRole::Shooting;
+  const bool other_shooting = other.role == AvoidanceRole::Shooting;
+  if (own_shooting == other_shooting) return 0.5;
+  if (other_shooting) return 1.0;
+  const bool given = age <= s.right_of_way_age && distance >= s.min_separation;
+  return given ? 0.0 : 0.5;
+}
+
 void CollisionAvoider::on_neighbour(const std::string& id, const NeighbourState& state) {
   auto [it, inserted] = neighbours_.try_emplace(id, state);
   if (inserted) return;
@@ -23,7 +34,7 @@ void CollisionAvoider::on_neighbour(const std::string& id, const NeighbourState&
   it->second = state;
 }
 
-AvoidanceDecision CollisionAvoider::step(const VehicleState& own, const Vec3& wanted, double now) {
+AvoidanceDecision CollisionAvoider::step(const VehicleState& own, const Vec3& wanted, AvoidanceRole role, double now) {
   AvoidanceDecision d;
   planes_.clear();
   plane_owners_.clear();
@@ -44,8 +55,8 @@ AvoidanceDecision CollisionAvoider::step(const VehicleState& own, const Vec3& wa
     ++d.neighbours;
     // The older the state, the further the neighbour may be from where its velocity takes it.
     const double radius = s_.min_separation + s_.buffer + s_.age_inflation * age;
-    // A drone taking off, landing or in trouble does not avoid: this one does all of it.
-    const double share = n.flight_state == FlightState::FlyingAuto ? 0.5 : 1.0;
+    const double share = avoidance_share(role, n, age, relative.norm(), s_);
+    if (share <= 0.0) continue;  // it gives way: no conflict of this drone's
     planes_.push_back(orca_plane({relative, n.velocity, radius, share}, own.velocity, s_.orca));
     const ClosestApproach ca = closest_approach(relative, n.velocity - wanted, s_.orca.time_horizon);
     plane_owners_.push_back({id, relative.norm(), ca});

@@ -275,6 +275,7 @@ BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, 
   const ShotClock clock = run_up_clock(tau, run_up_);
   const bool exact = shot_.rt_mode == RtMode::VirtualTraj;  // a rail known in advance
   const bool holding = tau <= -run_up_ || (run_up_ <= 0.0 && tau <= 0.0);
+  role_ = holding ? AvoidanceRole::Waiting : AvoidanceRole::Shooting;
   const auto raw = raw_rt(clock.tau, now, dt, holding, in);
   if (!raw)
     return {Progress::Failed, "shot " + shot_.id + " lost its target '" + shot_.rt_target + "': " + target_problem_};

@@ -61,6 +61,7 @@ void ShotExecutor::step(const Inputs& in, double now, ExecutorOutputs& out) {
 
 void ShotExecutor::avoid(const Inputs& in, ExecutorOutputs& out) {
   const bool running = current_ && !finished_;
+  out.role = running ? current_->role() : AvoidanceRole::Idle;
   if (!out.preferred_velocity) out.preferred_velocity = out.velocity ? out.velocity->velocity : Vec3::Zero();
   const bool may_avoid = in.vehicle.flight_state == FlightState::FlyingAuto && (!running || current_->avoidable());
   if (in.avoidance != nullptr && may_avoid) {

@@ -255,6 +255,7 @@ void ShotExecutorComponent::publish(const ExecutorOutputs& out) {
     sp.seq(seq_);
     sp.velocity(convert::to_msg(*out.preferred_velocity));
     sp.stamp(now);
+    sp.role(convert::to_msg(out.role));
     preferred_velocity_out_->write(sp);
   }
   if (out.velocity) {
@@ -264,6 +265,7 @@ void ShotExecutorComponent::publish(const ExecutorOutputs& out) {
     sp.velocity(convert::to_msg(out.velocity->velocity));
     sp.yaw_rate(out.velocity->yaw_rate);
     sp.stamp(now);
+    sp.role(convert::to_msg(out.role));
     velocity_setpoint_out_->write(sp);
   }
   if (out.gimbal_rate) {

@@ -102,5 +102,36 @@ TEST(ExecutorAvoidance, TakeOffAndLandingAreNotTakenOver) {
   EXPECT_FALSE(exec.avoiding());
 }
 
+TEST(ExecutorAvoidance, TheDroneSaysWhatItIsDoingInTransitWaitingAtItsStartThenShooting) {
+  // Arrange: a go-to, then a lateral on a rail held at its start, then started at t = 1 s.
+  Bench b;
+  ShotExecutor exec(ExecutorSettings{});
+  PlannedAction shot;
+  shot.kind = ActionKind::Shoot;
+  shot.index = 1;
+  shot.shot.type = ShotType::Lateral;
+  shot.shot.st_type = StType::Virtual;
+  shot.shot.duration = 10;
+  shot.shot.rt_path = {{0, 10, 0}, {40, 10, 0}};
+  shot.shot.rt_speed = 2.0;
+  shot.shot.params.y_0 = -10;
+  shot.shot.params.z_0 = 10;
+  ExecutorOutputs out, transit, waiting, shooting, idle;
+  exec.on_order({1, ExecutorOrderKind::Navigate, go_to({{40, 0, 10}}), 0}, b.inputs(false), 0.0, out);
+  // Act
+  exec.step(b.inputs(false), 0.02, transit);
+  exec.on_order({2, ExecutorOrderKind::PrepareShot, shot, 0}, b.inputs(false), 0.04, out);
+  exec.step(b.inputs(false), 0.06, waiting);
+  exec.on_order({3, ExecutorOrderKind::StartShot, shot, 1.0}, b.inputs(false), 0.08, out);
+  exec.step(b.inputs(false), 1.5, shooting);
+  exec.on_order({4, ExecutorOrderKind::Stop, PlannedAction{}, 0}, b.inputs(false), 1.6, out);
+  exec.step(b.inputs(false), 1.62, idle);
+  // Assert
+  EXPECT_EQ(transit.role, AvoidanceRole::Transit);
+  EXPECT_EQ(waiting.role, AvoidanceRole::Waiting);
+  EXPECT_EQ(shooting.role, AvoidanceRole::Shooting);
+  EXPECT_EQ(idle.role, AvoidanceRole::Idle);
+}
+
 }  // namespace
 }  // namespace cf::executor

@@ -41,7 +41,9 @@ Status UalComponent::configure() {
       p, topics::velocity_setpoint.on(drone_id_), loop,
       [this, mine](const msg::VelocitySetpoint& c) {
         if (!mine(c.drone_id())) return;
-        if (auto st = vehicle_->set_velocity(convert::from_msg(c.velocity()), c.yaw_rate(), ctx_.clock.now()); !st) {
+        if (auto st = vehicle_->set_velocity(convert::from_msg(c.velocity()), c.yaw_rate(), ctx_.clock.now(),
+                                             convert::from_msg(c.role()));
+            !st) {
           spdlog::debug("{}", st.error().message);
         }
       },
@@ -102,7 +104,9 @@ void UalComponent::on_autopilot_state(const msg::DroneState& s) {
   vehicle_->on_backend_state(convert::from_msg(s), now);
   msg::DroneState out = s;
   out.flight_state(convert::to_msg(vehicle_->flight_state()));
-  out.setpoint_fresh(vehicle_->state(now).setpoint_fresh);
+  const VehicleState layer = vehicle_->state(now);
+  out.setpoint_fresh(layer.setpoint_fresh);
+  out.role(convert::to_msg(layer.role));
   vehicle_state_out_->write(out);
   if (now - last_fleet_ >= fleet_period_ - 1e-6) {
     last_fleet_ = now;

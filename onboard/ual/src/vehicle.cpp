@@ -19,6 +19,7 @@ Status Vehicle::take_off(double altitude, double now) {
   backend_arm();
   backend_take_off(altitude);
   velocity_mode_ = false;
+  going_to_ = false;
   return {};
 }
 
@@ -27,6 +28,7 @@ Status Vehicle::land(double now) {
   if (auto st = require(airborne(), "land"); !st) return st;
   backend_land();
   velocity_mode_ = false;
+  going_to_ = false;
   return {};
 }
 
@@ -37,15 +39,18 @@ Status Vehicle::go_to(const Vec3& target, double yaw, double speed, double now) 
     return make_error("go-to with non-finite values");
   backend_go_to(target, yaw, speed);
   velocity_mode_ = false;
+  going_to_ = true;
   return {};
 }
 
-Status Vehicle::set_velocity(const Vec3& velocity, double yaw_rate, double now) {
+Status Vehicle::set_velocity(const Vec3& velocity, double yaw_rate, double now, AvoidanceRole role) {
   if (auto st = require(flight_state_ == FlightState::FlyingAuto, "velocity setpoint"); !st) return st;
   if (!all_finite(velocity) || !std::isfinite(yaw_rate)) return make_error("velocity setpoint with non-finite values");
   backend_velocity(velocity, yaw_rate);
   velocity_mode_ = true;
   last_setpoint_ = now;
+  setpoint_role_ = role;
+  going_to_ = false;
   return {};
 }
 
@@ -54,6 +59,7 @@ Status Vehicle::hold(double now) {
   if (auto st = require(flight_state_ == FlightState::FlyingAuto, "hold"); !st) return st;
   backend_hold();
   velocity_mode_ = false;
+  going_to_ = false;
   return {};
 }
 
@@ -67,6 +73,7 @@ void Vehicle::on_backend_state(const VehicleState& state, double now) {
 void Vehicle::tick(double now) {
   if (velocity_mode_ && now - last_setpoint_ > settings_.watchdog_timeout) {
     velocity_mode_ = false;
+    going_to_ = false;
     ++watchdog_holds_;
     spdlog::warn("no velocity setpoint for {:.2f} s: holding position", now - last_setpoint_);
     if (flight_state_ == FlightState::FlyingAuto) backend_hold();
@@ -81,6 +88,14 @@ VehicleState Vehicle::state(double now) const {
   VehicleState s = last_;
   s.flight_state = flight_state_;
   s.setpoint_fresh = velocity_mode_ && now - last_setpoint_ <= settings_.watchdog_timeout;
+  // What it is doing: its setpoints say; without them it flies the autopilot's go-to, or hovers.
+  if (s.flight_state != FlightState::FlyingAuto) {
+    s.role = AvoidanceRole::Idle;
+  } else if (s.setpoint_fresh) {
+    s.role = setpoint_role_;
+  } else {
+    s.role = going_to_ && !velocity_mode_ ? AvoidanceRole::Transit : AvoidanceRole::Idle;
+  }
   return s;
 }
 

@@ -83,5 +83,29 @@ TEST(Vehicle, SilentAutopilotMeansEmergency) {
   EXPECT_EQ(v.flight_state(), FlightState::Emergency);
 }
 
+TEST(Vehicle, TellsTheFleetWhatItsDroneIsDoing) {
+  // Arrange
+  RecordingLink link;
+  SimBackendVehicle v(VehicleSettings{}, link);
+  v.on_backend_state(state_in(FlightState::LandedDisarmed), 0.0);
+  EXPECT_EQ(v.state(0.0).role, AvoidanceRole::Idle);
+  v.on_backend_state(state_in(FlightState::FlyingAuto), 0.1);
+  // Act and assert: the setpoints' role while they come; the go-to's transit; idle when hovering.
+  ASSERT_TRUE(v.set_velocity(Vec3(1, 0, 0), 0, 1.0, AvoidanceRole::Shooting).ok());
+  EXPECT_EQ(v.state(1.1).role, AvoidanceRole::Shooting);
+  v.on_backend_state(state_in(FlightState::FlyingAuto), 1.5);
+  v.tick(1.6);  // the setpoints stopped: the watchdog holds
+  EXPECT_EQ(v.state(1.6).role, AvoidanceRole::Idle);
+  v.on_backend_state(state_in(FlightState::FlyingAuto), 2.0);
+  ASSERT_TRUE(v.go_to(Vec3(10, 0, 5), 0, 2, 2.0).ok());
+  EXPECT_EQ(v.state(2.0).role, AvoidanceRole::Transit);
+  ASSERT_TRUE(v.set_velocity(Vec3(0, 0, 0), 0, 3.0, AvoidanceRole::Waiting).ok());
+  EXPECT_EQ(v.state(3.0).role, AvoidanceRole::Waiting);
+  ASSERT_TRUE(v.hold(3.2).ok());
+  EXPECT_EQ(v.state(3.2).role, AvoidanceRole::Idle);
+  v.on_backend_state(state_in(FlightState::Landing), 4.0);
+  EXPECT_EQ(v.state(4.0).role, AvoidanceRole::Idle);
+}
+
 }  // namespace
 }  // namespace cf::ual

@@ -42,6 +42,8 @@ msg::SchedulerState to_msg(SchedulerState s);
 SchedulerState from_msg(msg::SchedulerState s);
 msg::FlightState to_msg(FlightState s);
 FlightState from_msg(msg::FlightState s);
+msg::AvoidanceRole to_msg(AvoidanceRole r);
+AvoidanceRole from_msg(msg::AvoidanceRole r);
 msg::EventSource to_msg(EventSource s);
 EventSource from_msg(msg::EventSource s);
 msg::TargetSource to_msg(TargetSource s);

@@ -16,6 +16,9 @@ enum class ActionState { Pending, Running, WaitingEvent, Done, Failed, Cancelled
 enum class SchedulerState { Idle, Running, Completed, Rejected, Emergency };
 enum class FlightState { LandedDisarmed, LandedArmed, TakingOff, FlyingAuto, Landing, Emergency };
 enum class GpsFix { NoFix, Fix2D, Fix3D, Rtk };
+// What a drone is doing, as collision avoidance weighs it: a drone that is shooting has the way.
+enum class AvoidanceRole { Idle, Transit, Waiting, Shooting };
+const char* to_string(AvoidanceRole r);
 enum class EventSource { Manual, Auto, Scheduled };
 
 struct NavigationAction {
@@ -72,6 +75,7 @@ struct VehicleState {
   double hdop = 0.0;
   FlightState flight_state = FlightState::LandedDisarmed;
   bool setpoint_fresh = false;
+  AvoidanceRole role = AvoidanceRole::Idle;
 };
 
 struct MissionEvent {

@@ -18,6 +18,9 @@ struct ConflictRecord {
   double min_distance = 0.0;  // the closest the warnings saw (telemetry; the report adds ground truth)
   bool enforced = true;       // false: avoidance was disabled, only monitored
   std::size_t warnings = 0;
+  // Per drone that warned of the other (it avoided it): its first and last warning. A drone that had the
+  // way (shooting, the other not) has none: it flew on.
+  std::map<std::string, std::pair<double, double>> avoiding;
 };
 
 class ConflictLog {

@@ -54,7 +54,8 @@ struct ShotMetrics {
   double st_in_central_third = -1.0;
   // RMS pointing error of each second of the shot (entry k: [k, k+1) s after its start): when it was good.
   std::vector<double> pointing_error_by_second_deg;
-  std::vector<Vec3> ideal_path;  // for the picture
+  std::vector<double> position_error_by_second_m;  // the same for the position error
+  std::vector<Vec3> ideal_path;                    // for the picture
 };
 
 // Fidelity of one shot flown by `drone` over [start, end]; errors after `settle` seconds count as settled.

@@ -20,6 +20,9 @@ struct AvoidanceSettings {
   double max_speed = 6.0;          // m/s of an avoidance velocity
   double activation_delta = 0.1;   // m/s: ORCA changing the wanted velocity by more than this is a conflict
   double hold_time = 1.0;          // s a warning stays active after its last conflict (no chattering)
+  // s: a shooting drone leaves the avoidance to a drone that is not shooting only while that drone's
+  // state is at most this old (it is known to be there, avoiding); else it takes its half again.
+  double right_of_way_age = 0.5;
   OrcaSettings orca;
 };
 
@@ -29,7 +32,17 @@ struct NeighbourState {
   Vec3 velocity = Vec3::Zero();
   double stamp = 0.0;  // mission time of the measurement
   FlightState flight_state = FlightState::FlyingAuto;
+  AvoidanceRole role = AvoidanceRole::Transit;
 };
+
+// How much of the avoidance between this drone and a neighbour this drone takes (ORCA's responsibility),
+// by what each is doing (the paper's priority levels): a drone that is waiting, in transit or idle gives
+// way to one that is shooting (0 for the shooter: the other does all of it); two of one rank share it;
+// a neighbour taking off, landing or in trouble does not avoid (1: this one does all). The shooter takes
+// its half again when the other's state is older than right_of_way_age or the two are already closer
+// than the minimum separation: the way is given, never assumed.
+double avoidance_share(AvoidanceRole own, const NeighbourState& other, double age, double distance,
+                       const AvoidanceSettings& s);
 
 struct ClosestApproach {
   double time = 0.0;      // s from now, within [0, horizon]
@@ -56,7 +69,8 @@ class CollisionAvoider {
   // A neighbour's telemetry; an older sample than the one held is ignored (reordered by the link).
   void on_neighbour(const std::string& id, const NeighbourState& state);
   // One avoidance step for this drone flying `own` and wanting `wanted`.
-  AvoidanceDecision step(const VehicleState& own, const Vec3& wanted, double now);
+  // `role`: what this drone is doing (its executor says so with the wanted velocity).
+  AvoidanceDecision step(const VehicleState& own, const Vec3& wanted, AvoidanceRole role, double now);
 
   [[nodiscard]] std::size_t known() const { return neighbours_.size(); }
   [[nodiscard]] std::uint64_t reordered() const { return reordered_; }

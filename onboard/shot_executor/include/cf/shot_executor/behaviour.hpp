@@ -39,6 +39,8 @@ struct ExecutorOutputs {
   std::vector<std::string> notes;  // for the operator's log: what changed in how the shot is flown
   // What the action would fly if no other drone were in the way: collision avoidance starts from it.
   std::optional<Vec3> preferred_velocity;
+  // What the drone is doing, for the fleet's avoidance (a shooting drone has the way).
+  AvoidanceRole role = AvoidanceRole::Idle;
 };
 
 // An enforced, fresh conflict warning from this drone's collision avoidance: its velocity comes first.
@@ -99,6 +101,8 @@ class Behaviour {
   // Whether collision avoidance may take over (not during take-off and landing: they are vertical, over
   // a base station planned apart from the others).
   [[nodiscard]] virtual bool avoidable() const { return true; }
+  // What the drone flying this does, as the others' avoidance weighs it.
+  [[nodiscard]] virtual AvoidanceRole role() const { return AvoidanceRole::Transit; }
   // Avoidance has let go: take the vehicle back (a go-to sends its waypoint again).
   virtual void resume(const Inputs& /*in*/, ExecutorOutputs& /*out*/) {}
 };

@@ -108,6 +108,8 @@ class ShootingBehaviour final : public Behaviour {
   [[nodiscard]] double started_at() const override { return started_; }
   // Sets (or moves) the start time while holding the start pose.
   void schedule(double start_time) { start_time_ = start_time; }
+  // Waiting at its start (or run-up) pose, then shooting from the run-up on.
+  [[nodiscard]] AvoidanceRole role() const override { return role_; }
 
  private:
   // The RT now: the rail at the planned speed, the target's projection on the rail, or the target.
@@ -139,6 +141,7 @@ class ShootingBehaviour final : public Behaviour {
   double last_yaw_ref_ = 0.0;
   bool has_last_yaw_ = false;
   bool recording_ = false;
+  AvoidanceRole role_ = AvoidanceRole::Waiting;
 };
 
 std::unique_ptr<Behaviour> make_behaviour(const ExecutorOrder& order, const ExecutorSettings& s);

@@ -25,7 +25,8 @@ class Vehicle {
   Status take_off(double altitude, double now);
   Status land(double now);
   Status go_to(const Vec3& target, double yaw, double speed, double now);
-  Status set_velocity(const Vec3& velocity, double yaw_rate, double now);
+  // role: what the action flying the setpoint is doing, told to the fleet with the state.
+  Status set_velocity(const Vec3& velocity, double yaw_rate, double now, AvoidanceRole role = AvoidanceRole::Transit);
   Status hold(double now);
 
   // Feeds the backend's state; the flight state follows it.
@@ -58,6 +59,8 @@ class Vehicle {
   bool has_state_ = false;
   double last_state_time_ = 0.0;
   bool velocity_mode_ = false;
+  bool going_to_ = false;  // flying the autopilot's go-to
+  AvoidanceRole setpoint_role_ = AvoidanceRole::Transit;
   double last_setpoint_ = -1e9;
   int watchdog_holds_ = 0;
 };
