@@ -2,7 +2,8 @@
 add_executable(integration_tests integration/avoidance_test.cpp integration/run_mission_test.cpp integration/cli_test.cpp integration/paper_missions_test.cpp
   integration/vision_test.cpp integration/contingency_test.cpp integration/multi_host_test.cpp
   integration/event_delivery_test.cpp integration/ground_restart_test.cpp integration/security_test.cpp
-  integration/interop_test.cpp integration/wire_fuzz_test.cpp integration/component_host_test.cpp)
+  integration/interop_test.cpp integration/wire_fuzz_test.cpp integration/component_host_test.cpp
+  integration/bends_scene_test.cpp)
 target_compile_options(integration_tests PRIVATE ${CF_WARNINGS})
 target_link_libraries(integration_tests PRIVATE GTest::gtest_main cf_test_support cf_components nlohmann_json::nlohmann_json)
 add_dependencies(integration_tests cinefleet)
@@ -12,7 +13,7 @@ add_dependencies(integration_tests cinefleet)
 # each takes one slot; a test that needs more declares it (PROCESSORS, in slots), from the same
 # measurement (docs/testing.md has the table).
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES
-                     TEST_FILTER "-*EightConverging*:*FourCornersSwap:Missions/PaperMission.*/regatta:VisionAgainstGps.*:Xml/OriginalMission.*/mission05:EveryShotType.*:MultiHost.*:Security.*"
+                     TEST_FILTER "-*EightConverging*:*FourCornersSwap:Missions/PaperMission.*/regatta:VisionAgainstGps.*:Xml/OriginalMission.*/mission05:EveryShotType.*:BendsScene.*:MultiHost.*:Security.*"
                      PROPERTIES LABELS integration TIMEOUT 240)
 # COST orders ctest's start (a clone has no timings of earlier runs): regatta, which takes the machine,
 # first, while it is empty anyway (last, it would wait for every slot to drain and leave three idle); then
@@ -29,7 +30,7 @@ gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TES
 # cores of demand on 2) at 8x (worst 0.25 m / 0.29 deg): a slot. (In the per-drone layout, beside another
 # mission on CI's 2 cores, the orbit and flyby were once 43 and 51 deg off at worst.) A miss lists the
 # components whose timer ticks came late.
-gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "EveryShotType.*"
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "EveryShotType.*:BendsScene.*"
                      PROPERTIES LABELS integration TIMEOUT 240 COST 10000)
 # Mission 05 tracks its target visually (1.72 cores alone at 8x) but is held to completion only (every shot
 # done, every drone landed), which it kept beside regatta and every shot type: a core.

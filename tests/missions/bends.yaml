@@ -13,7 +13,7 @@ targets:
   - id: cyclist
     source: gps
     # East 120 m, a 45-degree bend left, 85 m north-east, a 45-degree bend right, east again.
-    sim: {route: [{x: 0, y: 0}, {x: 120, y: 0}, {x: 180, y: 60}, {x: 300, y: 60}], speed: 4.0,
+    sim: {route: [{x: 0, y: 0}, {x: 120, y: 0}, {x: 180, y: 60}, {x: 300, y: 60}], speed: 4.0, acceleration: 1.5,
           start: {event: START_RACE}, gps_noise: 1.0}
 events:
   - {id: START_RACE, expected_at: 30}
@@ -26,10 +26,10 @@ shots:
      rt: {mode: virtual-path, target: cyclist, path: [{x: 0, y: 0}, {x: 120, y: 0}, {x: 180, y: 60}, {x: 300, y: 60}]},
      st: {type: real, target: cyclist}, params: {x_s: -12, x_e: 12, y_0: 10, z_0: 4}}
   - {id: follow, type: chase, framing: long, start: {event: START_RACE, delay: 15}, duration: 25,
-     rt: {mode: actual-target, target: cyclist, heading: 0},
+     rt: {mode: actual-target, target: cyclist},
      st: {type: real, target: cyclist}, params: {x_s: -15, x_e: -10, z_0: 5}}
   - {id: ahead, type: lead, framing: long, start: {after: follow}, duration: 20,
-     rt: {mode: actual-target, target: cyclist, heading: 0},
+     rt: {mode: actual-target, target: cyclist},
      st: {type: real, target: cyclist}, params: {x_s: 12, x_e: 15, z_0: 5}}
   - {id: overview, type: static, framing: very-long, start: {event: START_RACE}, duration: 15,
      rt: {mode: virtual-traj, path: [{x: 90, y: 20}], heading: 180},
@@ -38,7 +38,7 @@ shots:
      rt: {mode: virtual-traj, path: [{x: 150, y: 30}]},
      st: {type: virtual}, params: {z_s: 5, z_e: 20}}
   - {id: circle, type: orbit, framing: medium, start: {event: START_RACE, delay: 55}, duration: 20,
-     rt: {mode: actual-target, target: cyclist, heading: 45},
+     rt: {mode: actual-target, target: cyclist},
      st: {type: real, target: cyclist}, params: {r_0: 15, azimuth_s: 90, angular_speed: 9, z_0: 12}}
   - {id: wide, type: establish, framing: extreme-long, start: {event: START_RACE, delay: 40}, duration: 20,
      rt: {mode: virtual-path, target: cyclist, path: [{x: 120, y: 0}, {x: 180, y: 60}, {x: 300, y: 60}]},
@@ -47,6 +47,6 @@ shots:
   - {id: over-road, type: fly-through, framing: long, start: {event: START_RACE, delay: 5}, duration: 20,
      rt: {mode: virtual-traj, path: [{x: 60, y: 0}, {x: 120, y: 0}, {x: 180, y: 60}], speed: 4.0},
      st: {type: none}, params: {z_0: 10, pan_s: 0, tilt_s: 20, pan_e: 0, tilt_e: 30}}
-  - {id: rail-side, type: lateral, framing: long, start: {event: START_RACE, delay: 60}, duration: 25,
+  - {id: rail-side, type: lateral, framing: long, start: {event: START_RACE, delay: 75}, duration: 25,
      rt: {mode: virtual-traj, path: [{x: 150, y: 30}, {x: 180, y: 60}, {x: 300, y: 60}], speed: 4.0},
      st: {type: virtual}, params: {y_0: 12, z_0: 4}}

@@ -28,6 +28,7 @@ constexpr NumberRange kCharge{0.0, 1.0, ""};     // battery, full = 1
 constexpr NumberRange kDroneSpeed{0.0, 50.0, "m/s"};
 constexpr NumberRange kTargetSpeed{0.0, 100.0, "m/s"};
 constexpr NumberRange kGpsNoise{0.0, 100.0, "m"};  // 1-sigma
+constexpr NumberRange kAcceleration{0.0, 50.0, "m/s^2"};
 constexpr NumberRange kRadius{0.0, 10000.0, "m"};
 constexpr NumberRange kHeading{-360.0, 360.0, "degrees"};
 // Shot parameters (Table II), in the RT frame.
@@ -333,6 +334,7 @@ class Loader {
       t.speed = s.number_or("speed", 0.0, kTargetSpeed).value_or(0.0);
       t.lines["sim.speed"] = s.line_of("speed");
       if (s.has("turn_radius")) t.turn_radius = s.number("turn_radius", kRadius);
+      t.acceleration = s.number_or("acceleration", 0.0, kAcceleration).value_or(0.0);
       t.gps_noise = s.number_or("gps_noise", 1.0, kGpsNoise).value_or(1.0);
       t.lines["sim.gps_noise"] = s.line_of("gps_noise");
       read_hidden(s, t);
@@ -459,6 +461,7 @@ class Loader {
     s.rt_target = rt.string_or("target", "").value_or("");
     s.lines["rt.target"] = rt.line_of("target");
     s.rt_heading_deg = rt.number_or("heading", 0.0, kHeading).value_or(0.0);
+    s.rt_heading_given = rt.has("heading");
   }
 
   void read_st(MapReader& r, ShotSpec& s) {

@@ -17,10 +17,26 @@ double turn_radius(const TargetSpec& spec) {
 }  // namespace
 
 TargetMotion::TargetMotion(const TargetSpec& spec)
-    : track_(spec.track), route_(Rail::rounded(spec.route, turn_radius(spec))), speed_(spec.speed) {}
+    : track_(spec.track),
+      route_(Rail::rounded(spec.route, turn_radius(spec))),
+      speed_(spec.speed),
+      acceleration_(spec.acceleration) {}
+
+double TargetMotion::travelled(double since) const {
+  if (since <= 0.0) return 0.0;
+  if (acceleration_ <= 0.0) return speed_ * since;
+  const double ramp = speed_ / acceleration_;  // s to reach its speed
+  if (since < ramp) return 0.5 * acceleration_ * since * since;
+  return 0.5 * speed_ * ramp + speed_ * (since - ramp);
+}
+
+double TargetMotion::speed_at(double since) const {
+  if (since <= 0.0) return 0.0;
+  return acceleration_ > 0.0 ? std::min(speed_, acceleration_ * since) : speed_;
+}
 
 Vec3 TargetMotion::position(double since) const {
-  if (track_.empty()) return route_.point_at(speed_ * std::max(0.0, since));
+  if (track_.empty()) return route_.point_at(travelled(since));
   if (since <= track_.front().t) return track_.front().position;
   if (since >= track_.back().t) return track_.back().position;
   const auto next =
@@ -32,9 +48,9 @@ Vec3 TargetMotion::position(double since) const {
 
 Vec3 TargetMotion::velocity(double since) const {
   if (track_.empty()) {
-    const double s = speed_ * since;
+    const double s = travelled(since);
     if (since <= 0.0 || route_.points().size() < 2 || s >= route_.length()) return Vec3::Zero();
-    return speed_ * route_.tangent_at(s);
+    return speed_at(since) * route_.tangent_at(s);
   }
   if (since <= track_.front().t || since >= track_.back().t) return Vec3::Zero();
   const auto next =
@@ -44,7 +60,7 @@ Vec3 TargetMotion::velocity(double since) const {
 }
 
 std::vector<Vec3> TargetMotion::path_from(double since) const {
-  if (track_.empty()) return route_.from(speed_ * std::max(0.0, since));
+  if (track_.empty()) return route_.from(travelled(since));
   std::vector<Vec3> out{position(since)};
   for (const auto& p : track_) {
     if (p.t > since) out.push_back(p.position);

@@ -31,17 +31,35 @@ struct PlannedRt {
   std::optional<double> heading;  // where the bar starts, if not along the RT's path
 };
 
+// The heading an actual-target RT starts with: the shot's, or the way its target is expected to move then.
+double starting_heading(const ShotSpec& shot, const Mission& mission, double start) {
+  if (shot.rt_heading_given) return deg2rad(shot.rt_heading_deg);
+  const TargetSpec* t = shot.rt_target.empty() ? nullptr : mission.target(shot.rt_target);
+  const auto since = expected_moving_for(t, mission, start);
+  if (!since) return deg2rad(shot.rt_heading_deg);
+  const TargetMotion motion(*t);
+  // Standing still at the start (it sets off with its event): the way it will go.
+  const Vec3 way = motion.velocity(*since).head<2>().norm() > 0.0
+                       ? motion.velocity(*since)
+                       : Vec3(motion.position(*since + 1.0) - motion.position(*since));
+  return way.head<2>().norm() > 1e-6 ? std::atan2(way.y(), way.x()) : deg2rad(shot.rt_heading_deg);
+}
+
 PlannedRt planned_rt(const ShotSpec& shot, const Mission& mission, double start) {
   if (shot.rt_mode == RtMode::VirtualTraj) return {VirtualTrajectory(shot), std::nullopt};
-  const std::optional<double> heading =
-      shot.rt_mode == RtMode::ActualTarget ? std::optional<double>(deg2rad(shot.rt_heading_deg)) : std::nullopt;
+  const std::optional<double> heading = shot.rt_mode == RtMode::ActualTarget
+                                            ? std::optional<double>(starting_heading(shot, mission, start))
+                                            : std::nullopt;
   const TargetSpec* t = shot.rt_target.empty() ? nullptr : mission.target(shot.rt_target);
   const auto since = expected_moving_for(t, mission, start);
   const Rail rail = shot.rt_mode == RtMode::ActualTarget ? Rail({Vec3::Zero()}) : shot_rail(shot);
   if (!since) return {VirtualTrajectory(rail, 0.0), heading};
   const TargetMotion motion(*t);
   if (shot.rt_mode == RtMode::ActualTarget) {
-    if (!motion.follows_track()) return {VirtualTrajectory(motion.route(), t->speed, t->speed * *since), heading};
+    if (!motion.follows_track()) {
+      // At its cruising speed from where it is expected (its setting off is not modelled: a few metres).
+      return {VirtualTrajectory(motion.route(), t->speed, motion.arc_length(*since)), heading};
+    }
     return {VirtualTrajectory(Rail(motion.path_from(*since)), motion.mean_speed()), heading};
   }
   return {VirtualTrajectory(rail, motion.mean_speed(), rail.project(motion.position(*since))), heading};
@@ -110,12 +128,13 @@ double max_reference_speed(const ShotSpec& shot, const Mission& mission, double 
   return fastest;
 }
 
-double shot_run_up(const ShotSpec& shot, bool chained, const PlannerSettings& settings) {
-  if (shot.rt_mode != RtMode::VirtualTraj) return 0.0;
+double shot_run_up(const ShotSpec& shot, const Mission& mission, double start, bool chained,
+                   const PlannerSettings& settings) {
   const double run_up = chained ? settings.run_up : std::min(settings.run_up, shot.start_delay);
   if (run_up <= 0.0) return 0.0;
-  const VirtualTrajectory rt(shot);
-  const RtFrame f = rt.frame_at(0.0);
+  const PlannedRt planned = planned_rt(shot, mission, start);
+  RtFrame f = planned.rt.frame_at(0.0);
+  if (planned.heading) f.heading = *planned.heading;
   constexpr double kStandingStill = 0.2;  // m/s
   return ShotGeometry(shot).reference(f, f, 0.0, f.origin).velocity.norm() > kStandingStill ? run_up : 0.0;
 }
@@ -155,7 +174,7 @@ std::vector<Sequence> build_sequences(const Mission& mission, const PlannerSetti
     const ShotSpec* prev = nullptr;
     while (cur) {
       if (prev) {
-        const double run_up = shot_run_up(*cur, true, settings);
+        const double run_up = shot_run_up(*cur, mission, t, true, settings);
         const Vec3 from = shot_pose(*prev, mission, q.shot_starts.back(), prev->duration).position;
         const double gap = (shot_pose(*cur, mission, t, -run_up / 2).position - from).norm();
         if (gap > settings.reposition_threshold) t += gap / (5.0 * settings.cruise_fraction);
@@ -180,7 +199,7 @@ PlanningInput planning_input(const Mission& mission, const PlannerSettings& sett
   PlanningInput in;
   in.sequences = build_sequences(mission, settings);
   for (const auto& q : in.sequences) {
-    const double run_up = shot_run_up(*q.shots.front(), false, settings);
+    const double run_up = shot_run_up(*q.shots.front(), mission, q.shot_starts.front(), false, settings);
     in.start_pose.push_back(shot_pose(*q.shots.front(), mission, q.shot_starts.front(), -run_up / 2));
     in.end_pose.push_back(shot_pose(*q.shots.back(), mission, q.shot_starts.back(), q.shots.back()->duration));
   }
@@ -289,7 +308,7 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
         const double expected = std::max(t, q.shot_starts[k]);
         // A chained shot starts when the drone is ready, so it always has time for its run-up; one started
         // by an event only within its delay.
-        const double run_up = shot_run_up(shot, k > 0, settings);
+        const double run_up = shot_run_up(shot, mission, expected, k > 0, settings);
         const Pose start = shot_pose(shot, mission, expected, -run_up / 2);
         if (k == 0 || (start.position - at).norm() > settings.reposition_threshold) {
           const auto path = airspace.plan(at, start.position);
@@ -309,6 +328,7 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
         PlannedAction* a = add(ActionKind::Shoot, shot.id, {}, std::nullopt, t, t + shot.duration);
         a->shot = shot;
         a->run_up = run_up;
+        if (shot.rt_mode == RtMode::ActualTarget) a->shot.rt_heading_deg = rad2deg(starting_heading(shot, mission, t));
         if (const TargetSpec* st = mission.target(shot.st_target)) a->shot.st_source = st->source;
         if (k > 0) a->shot.start_event.clear();  // chained: starts when the previous one ends
         a->shot.after.clear();

@@ -42,6 +42,13 @@ class IdealRt {
         f.heading = deg2rad(shot_.rt_heading_deg);  // as planned, until the bar turns
         const auto target = truth_.target_at(shot_.rt_target, t);
         if (!target) return f;
+        // Without a heading of its own the shot starts along the way its target truly goes then (as the
+        // planner expects it to: its velocity, or where it is a second later if it stands still).
+        if (!shot_.rt_heading_given) {
+          const auto later = truth_.target_at(shot_.rt_target, t + 1.0);
+          const Vec3 way = target->v.head<2>().norm() > 0.5 ? target->v : later ? Vec3(later->p - target->p) : Vec3();
+          if (way.head<2>().norm() > 1e-3) f.heading = std::atan2(way.y(), way.x());
+        }
         f.origin = target->p;
         f.velocity = target->v;
         return f;
@@ -99,6 +106,14 @@ ShotMetrics shot_metrics(const ShotSpec& shot, const std::vector<DroneSample>& d
     by_second[second].position_sq += e * e;
     ++by_second[second].n;
     m.position_error_max = std::max(m.position_error_max, e);
+    const Vec2 flown = s.v.head<2>();
+    const Vec2 wanted_way = ideal.velocity.head<2>();
+    m.max_speed = std::max(m.max_speed, flown.norm());
+    constexpr double kMoving = 1.0;  // m/s
+    if (flown.norm() > kMoving && wanted_way.norm() > kMoving) {
+      const double off = std::acos(std::clamp(flown.normalized().dot(wanted_way.normalized()), -1.0, 1.0));
+      m.travel_direction_error_max_deg = std::max(m.travel_direction_error_max_deg, rad2deg(off));
+    }
     m.pointing_error_max_deg = std::max(m.pointing_error_max_deg, pointing);
     if (tau >= settle) {
       pos_settled_sq += e * e;

@@ -77,6 +77,8 @@ Result<json> build_report(const Mission& mission, const json& log, const Truth& 
         s["st_in_central_third"] = m.st_in_central_third;
         s["pointing_error_by_second_deg"] = m.pointing_error_by_second_deg;
         s["position_error_by_second_m"] = m.position_error_by_second_m;
+        s["max_speed_m_s"] = m.max_speed;
+        s["travel_direction_error_max_deg"] = m.travel_direction_error_max_deg;
       }
     }
     r["shots"].push_back(s);

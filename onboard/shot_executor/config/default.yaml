@@ -11,6 +11,7 @@ shot_executor:
   camera_iso: 100
   camera_white_balance: auto  # auto, daylight, cloudy, tungsten or fluorescent
   target_hold_time: 3.0       # s a shot keeps the last good estimate of a lost target, then stops
+  target_lookahead: 4.0       # s: a shot on a target waits where the target will be this far on (and its run-up's half)
   vision:                     # a real ST whose source is visual or gps+visual
     enabled: true             # false: GPS points the camera even when the target is seen (to compare)
     timeout: 1.0              # s without a fresh image (detector behind or stopped): back to GPS

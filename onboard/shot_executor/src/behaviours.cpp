@@ -127,7 +127,7 @@ ShootingBehaviour::ShootingBehaviour(const PlannedAction& action, std::optional<
     : shot_(action.shot),
       action_id_(action.id),
       start_time_(start_time),
-      run_up_(action.shot.rt_mode == RtMode::VirtualTraj ? action.run_up : 0.0),
+      run_up_(action.run_up),
       s_(s),
       geometry_(action.shot),
       rt_(action.shot),
@@ -276,9 +276,15 @@ BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, 
   const bool exact = shot_.rt_mode == RtMode::VirtualTraj;  // a rail known in advance
   const bool holding = tau <= -run_up_ || (run_up_ <= 0.0 && tau <= 0.0);
   role_ = holding ? AvoidanceRole::Waiting : AvoidanceRole::Shooting;
-  const auto raw = raw_rt(clock.tau, now, dt, holding, in);
+  auto raw = raw_rt(clock.tau, now, dt, holding, in);
   if (!raw)
     return {Progress::Failed, "shot " + shot_.id + " lost its target '" + shot_.rt_target + "': " + target_problem_};
+  // Before a scheduled start, an RT from a target is taken where it will be on the shot's clock: the
+  // drone waits where the shot will begin (or its run-up), not where the target is now, and a run-up
+  // reaches the start under way with it. A prediction far ahead multiplies the estimate's velocity
+  // error: until the last seconds the wait is where the target will be s_.target_lookahead on.
+  const bool ahead = !exact && scheduled && tau < 0.0;
+  if (ahead) *raw = ahead_of_time(*raw, std::min(clock.tau - tau, run_up_ / 2 + s_.target_lookahead));
   RtFrame frame;
   if (holding) {
     // Holding: on a rail, its run-up (or start) pose; with a target, the frame follows the RT's current
@@ -289,7 +295,7 @@ BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, 
   } else {
     // A rail's frame is kept in shot-clock time (its trailer advances by dt * clock.rate); its rates
     // become mission-time rates below.
-    frame = trailer_.update(*raw, exact ? dt * clock.rate : dt);
+    frame = trailer_.update(*raw, exact || ahead ? dt * clock.rate : dt);
   }
   const auto st_point = shooting_target(frame, now, in);
   const auto seen = visual_line_of_sight(st_point, now, in);
@@ -310,7 +316,7 @@ BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, 
     pointing_log_.step(seen.has_value(), now, shot_.id, shot_.st_target, vision_problem_, out);
   }
   // On a rail every motion of the reference runs on the shot clock (still while holding).
-  if (exact) ref.velocity *= clock.rate;
+  if (exact || ahead) ref.velocity *= clock.rate;
   const double yaw_rate_ff = has_last_yaw_ && dt > 0 ? wrap_angle(ref.yaw - last_yaw_ref_) / dt : 0.0;
   last_yaw_ref_ = ref.yaw;
   has_last_yaw_ = true;
@@ -330,6 +336,20 @@ BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, 
   if (rate) out.gimbal_rate = *rate;
   if (scheduled && now >= *start_time_ + shot_.duration) return {Progress::Done, ""};
   return {};
+}
+
+RtFrame ShootingBehaviour::ahead_of_time(const RtFrame& rt, double seconds) const {
+  RtFrame f = rt;
+  if (shot_.rt_mode == RtMode::VirtualPath) {
+    const Rail& rail = rt_.rail();
+    f.s = std::clamp(rt.s + rt.s_rate * seconds, 0.0, rail.length());
+    f.origin = rail.point_at(f.s);
+    f.heading = rail.heading_at(f.s);
+    f.velocity = rt.s_rate * rail.tangent_at(f.s);
+    return f;
+  }
+  f.origin = rt.origin + rt.velocity * seconds;
+  return f;
 }
 
 void ShootingBehaviour::hold_at(const RtFrame& rt) {

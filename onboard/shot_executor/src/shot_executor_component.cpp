@@ -74,6 +74,7 @@ Status ShotExecutorComponent::configure() {
   if (!white_balance) return make_error(white_balance.error().message);
   s.white_balance = *white_balance;
   s.target_hold_time = r.get<double>("shot_executor.target_hold_time");
+  s.target_lookahead = r.get<double>("shot_executor.target_lookahead");
   s.vision_timeout = r.get<double>("shot_executor.vision.timeout");
   s.vision_gate = deg2rad(r.get<double>("shot_executor.vision.gate_deg"));
   s.vision_min_confidence = r.get<double>("shot_executor.vision.min_confidence");

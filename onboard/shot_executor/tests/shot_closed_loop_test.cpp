@@ -405,6 +405,48 @@ TEST(ShotWithTarget, ChainedShotWhoseFirstStepIsPastItsStartKeepsToTheTarget) {
   EXPECT_GT(r.states.back().position.x(), 505.0);  // moved with the boat
 }
 
+// A lateral 12 m beside a boat already under way east at 3 m/s (y = 20), scheduled to start at t = 5 s:
+// the worst distance from the ideal reference (the boat's true position and offset) from tau = 0 on.
+double worst_from_start_on_a_moving_boat(double run_up) {
+  ShotExecutor exec(ExecutorSettings{});
+  LoopVehicle veh;
+  constexpr double kStart = 5.0, kSpeed = 3.0;
+  auto boat = [&](double t) { return Vec3(kSpeed * t, 20, 0); };
+  // At rest where the plan sends it: the run-up pose (shot tau -run_up / 2), or the start pose.
+  veh.state.position = boat(kStart - run_up / 2) + Vec3(0, -12, 3);
+  veh.state.flight_state = FlightState::FlyingAuto;
+  TargetTracks tracks;
+  Inputs in{veh.state, veh.camera, tracks, false, true};
+  PlannedAction action;
+  action.kind = ActionKind::Shoot;
+  action.shot = boat_lateral(6);
+  action.run_up = run_up;
+  ExecutorOutputs out;
+  tracks["boat"] = {boat(0), Vec3(kSpeed, 0, 0), 0.0, false};
+  exec.on_order({1, ExecutorOrderKind::StartShot, action, kStart}, in, 0.0, out);
+  double worst = 0.0;
+  for (double t = 0; t < kStart + 6.0; t += 0.02) {
+    tracks["boat"] = {boat(t), Vec3(kSpeed, 0, 0), t, false};
+    out = ExecutorOutputs{};
+    exec.step(in, t, out);
+    veh.step(out, 0.02);
+    if (t + 0.02 >= kStart) worst = std::max(worst, (veh.state.position - boat(t + 0.02) - Vec3(0, -12, 3)).norm());
+  }
+  return worst;
+}
+
+TEST(ShotWithTarget, ARunUpOnATargetUnderWayReachesTheStartWithIt) {
+  // Arrange, act: from rest at the start pose the drone waits where the shot begins (where the boat will
+  // be then, not where it is), and lags by v^2 / 2a + v * 0.3 s ~ 2 m once it sets off; with a 3 s
+  // run-up it is under way with the boat at tau = 0.
+  const double from_rest = worst_from_start_on_a_moving_boat(0.0);
+  const double flying = worst_from_start_on_a_moving_boat(3.0);
+  // Assert
+  EXPECT_GT(from_rest, 1.0);
+  EXPECT_LT(from_rest, 3.0);
+  EXPECT_LT(flying, 0.3);
+}
+
 TEST(ShotWithTarget, LostTargetIsHeldThenTheShotStopsWithAReason) {
   const ShotSpec s = boat_lateral(30);
   const TargetRun r = fly_with_target(s, Vec3(0, 8, 3), 2.0, 20.0, /*lose_target_at=*/6.0);

@@ -40,6 +40,9 @@ struct ShotSpec {
   bool rt_speed_given = false;
   std::string rt_target;
   double rt_heading_deg = 0.0;
+  // rt.heading given: an actual-target RT without one starts along the way its target moves at the
+  // shot's start (expected by the planner, from ground truth in the report), or east if it stands still.
+  bool rt_heading_given = false;
   StType st_type = StType::None;
   std::string st_target;
   TargetSource st_source = TargetSource::Gps;  // the ST's sensing (from its target; set by the planner)
@@ -91,6 +94,8 @@ struct TargetSpec {
   // sim.turn_radius: how tight the target turns at the route's corners (m; 0: on the point). Unset, a
   // rider's: speed^2 / 2 m/s^2, at least 2 m.
   std::optional<double> turn_radius;
+  // sim.acceleration: m/s^2 it sets off with from standstill up to its speed (0: at its speed at once).
+  double acceleration = 0.0;
   std::string track_file;  // sim.track: a recorded track instead of route + speed
   std::vector<TrackPoint> track;
   std::string start_event;  // empty: moves from mission start

@@ -25,11 +25,17 @@ class TargetMotion {
   // The route as it is travelled (corners rounded), for a target without a recorded track.
   [[nodiscard]] const Rail& route() const { return route_; }
   [[nodiscard]] bool follows_track() const { return !track_.empty(); }
+  // How far along its route it is `since` seconds after it set off.
+  [[nodiscard]] double arc_length(double since) const { return travelled(since); }
 
  private:
+  // Arc length along the route and speed, `since` seconds after it set off.
+  [[nodiscard]] double travelled(double since) const;
+  [[nodiscard]] double speed_at(double since) const;
   std::vector<TrackPoint> track_;
   Rail route_;
   double speed_;
+  double acceleration_;
 };
 
 // Reads a track CSV: rows "time,lat,lon,alt" (seconds, degrees, degrees, metres; a first row that is not

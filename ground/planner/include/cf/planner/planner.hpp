@@ -63,9 +63,11 @@ struct Pose {
 // target's route and speed predict.
 Pose shot_pose(const ShotSpec& shot, const Mission& mission, double start, double tau);
 
-// The run-up a shot gets (seconds, 0 for none): only a rail known in advance can be flown before the
-// shot starts, and only if its reference is moving then.
-double shot_run_up(const ShotSpec& shot, bool chained, const PlannerSettings& settings);
+// The run-up a shot expected to start at `start` gets (seconds, 0 for none): if its reference is moving
+// then (a rail at its speed, or a target already under way), the drone sets off before the start and is
+// under way at it. A chained shot always has the time; one started by an event only within its delay.
+double shot_run_up(const ShotSpec& shot, const Mission& mission, double start, bool chained,
+                   const PlannerSettings& settings);
 
 // The fastest horizontal speed the shot's reference asks for (sampled every 0.5 s).
 double max_reference_speed(const ShotSpec& shot, const Mission& mission, double start);

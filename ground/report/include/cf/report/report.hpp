@@ -55,7 +55,11 @@ struct ShotMetrics {
   // RMS pointing error of each second of the shot (entry k: [k, k+1) s after its start): when it was good.
   std::vector<double> pointing_error_by_second_deg;
   std::vector<double> position_error_by_second_m;  // the same for the position error
-  std::vector<Vec3> ideal_path;                    // for the picture
+  double max_speed = 0.0;                          // m/s, the drone's, horizontal
+  // The largest angle between the drone's direction of travel and its ideal reference's, while both move
+  // (> 1 m/s): a loop the reference does not make, or a drone going back, shows as 90 degrees or more.
+  double travel_direction_error_max_deg = 0.0;
+  std::vector<Vec3> ideal_path;  // for the picture
 };
 
 // Fidelity of one shot flown by `drone` over [start, end]; errors after `settle` seconds count as settled.

@@ -26,6 +26,9 @@ struct ExecutorSettings {
   double vision_min_confidence = 0.5;
   bool vision_enabled = true;     // false: GPS points the camera even when the target is seen (to compare)
   double target_hold_time = 3.0;  // s a shot keeps the last good estimate of a lost target
+  // s: before a scheduled shot on a target, its start pose is predicted at most this far ahead (beyond the
+  // run-up's half): the wait follows the target until then.
+  double target_lookahead = 4.0;
 };
 
 // Take-off to the action's waypoint altitude, via the vehicle layer.
@@ -116,6 +119,8 @@ class ShootingBehaviour final : public Behaviour {
   [[nodiscard]] std::optional<RtFrame> raw_rt(double tau, double now, double dt, bool holding, const Inputs& in);
   // While holding, the start frame follows an RT from a target (a real target may still move).
   void hold_at(const RtFrame& rt);
+  // An RT from a target `seconds` on at its present velocity (along its rail, for a virtual path).
+  [[nodiscard]] RtFrame ahead_of_time(const RtFrame& rt, double seconds) const;
   [[nodiscard]] std::optional<TargetTrack> target(const std::string& id, double now, const Inputs& in);
   [[nodiscard]] std::optional<Vec3> shooting_target(const RtFrame& frame, double now, const Inputs& in);
   // A real ST sensed by the camera: the line of sight to its blob in the latest image, if fresh.
