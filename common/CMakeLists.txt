@@ -24,7 +24,7 @@ cf_add_test(common_tests tests/geometry_test.cpp tests/geodesy_test.cpp tests/co
   tests/log_test.cpp)
 target_link_libraries(common_tests PRIVATE cf_common)
 target_compile_definitions(common_tests PRIVATE CF_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/tests/fixtures"
-                                                 CF_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
+                                                 CF_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs" CF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 cf_add_test(path_planner_tests tests/path_planner_test.cpp)
 target_link_libraries(path_planner_tests PRIVATE cf_path_planning)

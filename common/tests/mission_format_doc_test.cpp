@@ -7,9 +7,12 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "cf/common/mission/mission_loader.hpp"
 
 namespace {
 
@@ -92,6 +95,35 @@ TEST(MissionFormatDoc, EveryRangeTheLoaderEnforcesIsTheOneTheReferenceGives) {
     ++checked;
   }
   EXPECT_GE(checked, 30) << "fixtures with a range expectation";
+}
+
+TEST(MissionFormatDoc, EveryKeyTheLoaderReadsIsInTheReference) {
+  // Arrange: every key path the loader looks for, over every mission in the project (a key is asked for
+  // whenever its map is there, given or not).
+  std::set<std::string> asked;
+  int missions = 0;
+  for (const char* folder : {"/missions", "/tests/missions"}) {
+    for (const auto& e : std::filesystem::recursive_directory_iterator(std::string(CF_SOURCE_DIR) + folder)) {
+      if (e.path().extension() != ".yaml") continue;
+      const auto load = cf::load_mission_file(e.path().string());
+      asked.insert(load.keys_asked.begin(), load.keys_asked.end());
+      ++missions;
+    }
+  }
+  const std::string doc = read(CF_DOCS_DIR "/mission-format.md");
+  // Act: each key's own name, as the reference writes a key (in its skeleton "name:", in text `name`).
+  std::vector<std::string> missing;
+  for (const auto& path : asked) {
+    const std::string leaf = path.substr(path.rfind('.') == std::string::npos ? 0 : path.rfind('.') + 1);
+    if (doc.find(leaf + ":") == std::string::npos && doc.find("`" + leaf + "`") == std::string::npos)
+      missing.push_back(path);
+  }
+  // Assert
+  EXPECT_GE(missions, 15);
+  EXPECT_GE(asked.size(), 80u) << "keys the loader asked for";
+  std::string list;
+  for (const auto& m : missing) list += " " + m;
+  EXPECT_TRUE(missing.empty()) << "keys the loader reads that docs/mission-format.md does not name:" << list;
 }
 
 }  // namespace

@@ -19,15 +19,12 @@ class BendsScene : public ::testing::Test {
         run_process({bin("cinefleet"), "plan", source("tests/missions/bends.yaml")}, std::chrono::seconds(60));
     plan_exit_ = plan.exit_code;
     plan_output_ = plan.output;
+    // The scene's drones fly at up to 10 m/s (the mission's max_speed); so may their shots.
     const auto r =
-        run_process({bin("cinefleet"), "run", source("tests/missions/bends.yaml"), "--layout", "single", "--speed", "4",
-                     "--domain", std::to_string(unique_domain_id()), "--out", dir_->path(), "--timeout", "300",
-                     // The scene's drones fly at up to 10 m/s (the mission's max_speed); so may their shots.
-                     "--set", "shot_executor.tracking.max_speed=10"},
-                    std::chrono::seconds(180));
+        fly_in_one_process_at_4x("tests/missions/bends.yaml", *dir_, {"--set", "shot_executor.tracking.max_speed=10"});
     exit_code_ = r.exit_code;
     output_ = r.output;
-    if (r.exit_code == 0) report_ = nlohmann::json::parse(read_file(dir_->file("report.json")));
+    if (r.exit_code == 0) report_ = nlohmann::json::parse(r.report_json);
   }
   static void TearDownTestSuite() { delete dir_; }
   static inline TempDir* dir_ = nullptr;

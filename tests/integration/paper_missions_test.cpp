@@ -84,13 +84,10 @@ class EveryShotType : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new TempDir();
-    const auto r = run_process(
-        {bin("cinefleet"), "run", source("tests/missions/every_shot_type.yaml"), "--layout", "single", "--speed", "4",
-         "--domain", std::to_string(unique_domain_id()), "--out", dir_->path(), "--timeout", "300"},
-        std::chrono::seconds(180));
+    const auto r = fly_in_one_process_at_4x("tests/missions/every_shot_type.yaml", *dir_);
     exit_code_ = r.exit_code;
     output_ = r.output;
-    if (r.exit_code == 0) report_ = nlohmann::json::parse(read_file(dir_->file("report.json")));
+    if (r.exit_code == 0) report_ = nlohmann::json::parse(r.report_json);
   }
   static void TearDownTestSuite() { delete dir_; }
   static inline TempDir* dir_ = nullptr;

@@ -56,6 +56,7 @@ std::optional<E> read_enum(MapReader& r, const std::string& key, const std::opti
 class Loader {
  public:
   Loader(std::string file, Diagnostics& diags) : ctx_(std::move(file), diags) {}
+  [[nodiscard]] const std::set<std::string>& keys_asked() const { return ctx_.keys_asked(); }
 
   std::optional<Mission> load(const YAML::Node& root) {
     MapReader top(ctx_, root, "");
@@ -566,6 +567,7 @@ MissionLoad finish_load(Loader& loader, const YAML::Node& root, Diagnostics& dia
   if (m && diags.empty()) check_mission_rules(*m, diags);
   out.diagnostics = diags;
   if (m && diags.empty()) out.mission = std::move(m);
+  out.keys_asked = loader.keys_asked();
   return out;
 }
 

@@ -33,8 +33,22 @@ int MapReader::line_of(const std::string& key) const {
   return n.IsDefined() ? YamlContext::line_of(n) : line();
 }
 
+void YamlContext::asked(const std::string& path) {
+  std::string key;
+  key.reserve(path.size());
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (path[i] == '[') {
+      while (i < path.size() && path[i] != ']') ++i;
+      continue;
+    }
+    key += path[i];
+  }
+  asked_.insert(key);
+}
+
 YAML::Node MapReader::node(const std::string& key) {
   seen_.insert(key);
+  ctx_.asked(child_path(key));
   if (!valid_) return YAML::Node();
   return node_[key];
 }

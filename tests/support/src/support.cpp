@@ -290,4 +290,26 @@ std::string log_lines_with(const std::string& logs_dir, const std::string& needl
   return found;
 }
 
+FlownMission fly_in_one_process_at_4x(const std::string& mission, const TempDir& out,
+                                      const std::vector<std::string>& extra_args) {
+  std::vector<std::string> argv{bin("cinefleet"),
+                                "run",
+                                source(mission),
+                                "--layout",
+                                "single",
+                                "--speed",
+                                "4",
+                                "--domain",
+                                std::to_string(unique_domain_id()),
+                                "--out",
+                                out.path(),
+                                "--timeout",
+                                "300"};
+  argv.insert(argv.end(), extra_args.begin(), extra_args.end());
+  const auto r = run_process(argv, std::chrono::seconds(180));
+  FlownMission f{r.exit_code, r.output, ""};
+  if (r.exit_code == 0) f.report_json = read_file(out.file("report.json"));
+  return f;
+}
+
 }  // namespace cf::test

@@ -2,6 +2,7 @@
 // Loads and validates a mission file (YAML, format version 1). Either a mission comes back, or the
 // diagnostics say every problem with file, line, key path and what was expected.
 #include <optional>
+#include <set>
 #include <string>
 
 #include "cf/common/mission/diagnostics.hpp"
@@ -14,6 +15,7 @@ namespace cf {
 struct MissionLoad {
   std::optional<Mission> mission;  // set only when diagnostics is empty
   Diagnostics diagnostics;
+  std::set<std::string> keys_asked;  // every key path the loader looked for (YamlContext::keys_asked)
 };
 
 // A `.xml` file is a MultiDrone dashboard mission: imported (default options) and loaded.

@@ -22,10 +22,15 @@ class YamlContext {
   // For errors found in a file the YAML refers to (a track CSV): they name that file.
   [[nodiscard]] Diagnostics& diagnostics() { return diags_; }
   static int line_of(const YAML::Node& n) { return n.Mark().line + 1; }
+  // Every key path a reader asked for, given or not, without list indices ("drones.sim.faults.at"):
+  // the format's vocabulary as the loader knows it.
+  void asked(const std::string& path);
+  [[nodiscard]] const std::set<std::string>& keys_asked() const { return asked_; }
 
  private:
   std::string file_;
   Diagnostics& diags_;
+  std::set<std::string> asked_;
 };
 
 // The physical range of a numeric field, checked where it is read: a value outside it is an error naming

@@ -61,6 +61,16 @@ bool wait_until(const std::function<bool()>& condition, std::chrono::millisecond
 std::string bin(const std::string& name);    // path of build/bin/NAME
 std::string source(const std::string& rel);  // path in the source tree
 std::string read_file(const std::string& path);
+
+// A mission in the source tree flown by `cinefleet run` in one process at 4x (how the shots' tests fly):
+// its exit code, its output and, when it exited 0, its report.json's text.
+struct FlownMission {
+  int exit_code = -1;
+  std::string output;
+  std::string report_json;
+};
+FlownMission fly_in_one_process_at_4x(const std::string& mission, const TempDir& out,
+                                      const std::vector<std::string>& extra_args = {});
 // tests/missions/contingency_battery.yaml (drone1's shot "tower" from GO at t=55 to 80) with drone1's
 // battery fault replaced by `fault` (a YAML item, "{at: 65, gps_loss: 1000}"; empty: no fault).
 std::string contingency_mission_with_fault(const std::string& fault);
