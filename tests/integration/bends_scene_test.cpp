@@ -37,10 +37,10 @@ class BendsScene : public ::testing::Test {
 // (virtual-traj) and pointing RMS < 1 deg at a virtual ST (or none), the rails' drones turning with
 // their rails (direction of travel within 45 deg of the reference's: no loop); following the cyclist
 // (virtual-path, actual-target) the cyclist in the central third >= 90 % of each shot. Still open (issue
-// 17): following the cyclist the issue asks position RMS < 0.5 m and pointing < 3 deg; measured 0.4-2.4 m
-// and 1.0-3.0 deg (the tracker's lag as the cyclist sets off and round the bends, and chained shots that
-// start before their drone is there), held here at 5 m and 4 deg so that a regression shows. No drone
-// beyond its 10 m/s.
+// 17): following the cyclist the issue asks position RMS < 0.5 m and pointing < 3 deg; measured 0.4-2.8 m
+// and 1.0-3.0 deg (the estimate's velocity lag as the cyclist sets off and round the bends, the bar's
+// lever on a chase or lead 15 m off, and chained shots that start before their drone is there), held here
+// at 5 m and 4 deg so that a regression shows. No drone beyond its 10 m/s.
 void expect_every_shot_on_its_reference(const nlohmann::json& shots) {
   for (const auto& s : shots) {
     const std::string id = s["id"];

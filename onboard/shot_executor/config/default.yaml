@@ -1,7 +1,8 @@
 # cinefleet-shot-executor: drone and gimbal control for the actions the scheduler orders.
 shot_executor:
   control_rate: 50            # Hz of drone and gimbal control (mission time)
-  rt_smoothing_bandwidth: 0.8      # rad/s: smoother of an RT that follows a real target
+  rt_smoothing_bandwidth: 2.5      # rad/s: smoother of an RT that follows a real target (its lag round a bend
+                                   # is about 2 dv / bandwidth, dv the estimate's velocity lag)
   arrival_radius: 0.6         # m, go-to waypoint reached
   arrival_speed: 0.6          # m/s, and nearly stopped
   corner_radius: 2.0          # m: a go-to corner (round a no-fly zone) is flown through this close ...

@@ -10,7 +10,7 @@ namespace cf::executor {
 struct ExecutorSettings {
   TrackingGains tracking;
   GimbalGains gimbal;
-  double rt_smoothing_bandwidth = 0.8;  // rad/s, smoother of a target-following RT's position
+  double rt_smoothing_bandwidth = 2.5;  // rad/s, smoother of a target-following RT's position
   double arrival_radius = 0.6;          // go-to waypoint reached
   // An intermediate go-to waypoint (a corner round a no-fly zone) is passed this close, without stopping,
   // when the path turns there by less than corner_max_turn_deg; a sharper turn stops there first.
