@@ -23,6 +23,10 @@ list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(fcl REQUIRED)
+# OMPL: only its own library is linked. Debian's omplConfig.cmake also lists Boost's serialization and
+# filesystem .so files, which libompl-dev does not install (libompl.so finds their runtimes itself).
+find_package(ompl REQUIRED)
+find_library(CF_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIR} NO_DEFAULT_PATH REQUIRED)
 find_path(OPENCV_INCLUDE_DIR opencv2/imgproc.hpp PATH_SUFFIXES opencv4 REQUIRED)
 foreach(m core imgproc imgcodecs)
   find_library(OPENCV_${m}_LIB opencv_${m} REQUIRED)

@@ -13,10 +13,11 @@ target_include_directories(cf_common SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS}
 set_target_properties(cf_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Path planning is its own library: only the planners need FCL.
-add_library(cf_path_planning STATIC src/planning/path_planner.cpp)
+add_library(cf_path_planning STATIC src/planning/path_planner.cpp src/planning/transit_3d.cpp)
 target_include_directories(cf_path_planning PUBLIC include)
+target_include_directories(cf_path_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_compile_options(cf_path_planning PRIVATE ${CF_WARNINGS})
-target_link_libraries(cf_path_planning PUBLIC cf_common PRIVATE fcl)
+target_link_libraries(cf_path_planning PUBLIC cf_common PRIVATE fcl ${CF_OMPL_LIBRARY})
 set_target_properties(cf_path_planning PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 cf_add_test(common_tests tests/geometry_test.cpp tests/geodesy_test.cpp tests/config_test.cpp tests/rail_test.cpp
@@ -26,5 +27,5 @@ target_link_libraries(common_tests PRIVATE cf_common)
 target_compile_definitions(common_tests PRIVATE CF_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/tests/fixtures"
                                                  CF_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs" CF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-cf_add_test(path_planner_tests tests/path_planner_test.cpp)
+cf_add_test(path_planner_tests tests/path_planner_test.cpp tests/transit_3d_test.cpp)
 target_link_libraries(path_planner_tests PRIVATE cf_path_planning)

@@ -10,6 +10,7 @@ packages=(
   libtinyxml2-dev                     # KML maps and the original MultiDrone mission XML
   libeigen3-dev                       # geometry
   libfcl-dev                          # collision checks of planned paths against no-fly zones
+  libompl-dev                         # 3-D transit round obstacles with a floor and a ceiling (bridges)
   libopencv-imgproc-dev libopencv-imgcodecs-dev   # report picture (and the camera image later)
   libgtest-dev libgmock-dev libbenchmark-dev
   openssl                             # the DDS Security PKI (deploy/security/make-pki.sh)
