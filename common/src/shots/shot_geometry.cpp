@@ -47,10 +47,6 @@ Vec3 rail_point(const Rail& rail, double s) {
   return rail.point_at(s);
 }
 
-double rail_curvature(const Rail& rail, double s) {
-  return s < 0.0 || s > rail.length() ? 0.0 : rail.curvature_at(s);
-}
-
 }  // namespace
 
 ShotGeometry::ShotGeometry(const ShotSpec& shot) : shot_(shot) {
@@ -104,7 +100,7 @@ Vec3 ShotGeometry::position(const RtFrame& frame, const RtFrame& start, double t
   const Vec3 o = offset(tau);
   if (rail_) {
     const double at = frame.s + o.x();
-    const Vec3 t = rail_->tangent_at(std::clamp(at, 0.0, rail_->length()));
+    const Vec3 t = rail_->tangent_at(at);
     const Vec3 left = Vec3(-t.y(), t.x(), 0.0).normalized();
     return rail_point(*rail_, at) + o.y() * left + Vec3(0, 0, o.z());
   }
@@ -136,10 +132,11 @@ Vec3 ShotGeometry::velocity(const RtFrame& frame, double tau) const {
     // d/dt of rail(s + x) + y left(s + x): the point along the rail moves at s' + x', and beside it
     // a point y to the left moves (1 - y kappa) times as fast.
     const double at = frame.s + o.x();
-    const Vec3 t = rail_->tangent_at(std::clamp(at, 0.0, rail_->length()));
+    // (A rail's curvature is zero at its ends, as it is on the straight run beyond them.)
+    const Vec3 t = rail_->tangent_at(at);
     const Vec3 level = Vec3(t.x(), t.y(), 0.0).normalized();
     const double along = frame.s_rate + rate.x();
-    return along * (t - o.y() * rail_curvature(*rail_, at) * level) + Vec3(0, 0, rate.z());
+    return along * (t - o.y() * rail_->curvature_at(at) * level) + Vec3(0, 0, rate.z());
   }
   return frame.velocity + frame.heading_rate * rotate_derivative(frame.heading, o) + yaw_rotation(frame.heading) * rate;
 }
@@ -155,7 +152,7 @@ double ShotGeometry::drone_yaw(const RtFrame& frame, double tau, const Vec3& cam
   }
   if (shot_.type == ShotType::FlyThrough || shot_.type == ShotType::Chase) {
     // Along its own way: on a rail, the rail's heading where the drone is on it.
-    if (rail_) return rail_->heading_at(std::clamp(frame.s + offset(tau).x(), 0.0, rail_->length()));
+    if (rail_) return rail_->heading_at(frame.s + offset(tau).x());
     return frame.heading;
   }
   // Filming straight down, the bearing of the line of sight is noise: within the nadir cone the heading

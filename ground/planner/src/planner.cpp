@@ -31,31 +31,38 @@ struct PlannedRt {
   std::optional<double> heading;  // where the bar starts, if not along the RT's path
 };
 
-// The heading an actual-target RT starts with: the shot's, or the way its target is expected to move then.
+// The heading an actual-target RT starts with: the shot's, or the way its target is expected to move
+// `since` seconds after it set off (standing still then, as it sets off with its event: the way it will go).
+double starting_heading(const ShotSpec& shot, const TargetMotion* motion, std::optional<double> since) {
+  if (shot.rt_heading_given || motion == nullptr || !since) return deg2rad(shot.rt_heading_deg);
+  const Vec3 way = motion->velocity(*since).head<2>().norm() > 0.0
+                       ? motion->velocity(*since)
+                       : Vec3(motion->position(*since + 1.0) - motion->position(*since));
+  return way.head<2>().norm() > 1e-6 ? std::atan2(way.y(), way.x()) : deg2rad(shot.rt_heading_deg);
+}
+
 double starting_heading(const ShotSpec& shot, const Mission& mission, double start) {
-  if (shot.rt_heading_given) return deg2rad(shot.rt_heading_deg);
   const TargetSpec* t = shot.rt_target.empty() ? nullptr : mission.target(shot.rt_target);
   const auto since = expected_moving_for(t, mission, start);
-  if (!since) return deg2rad(shot.rt_heading_deg);
+  if (!since) return starting_heading(shot, nullptr, since);
   const TargetMotion motion(*t);
-  // Standing still at the start (it sets off with its event): the way it will go.
-  const Vec3 way = motion.velocity(*since).head<2>().norm() > 0.0
-                       ? motion.velocity(*since)
-                       : Vec3(motion.position(*since + 1.0) - motion.position(*since));
-  return way.head<2>().norm() > 1e-6 ? std::atan2(way.y(), way.x()) : deg2rad(shot.rt_heading_deg);
+  return starting_heading(shot, &motion, since);
 }
 
 PlannedRt planned_rt(const ShotSpec& shot, const Mission& mission, double start) {
   if (shot.rt_mode == RtMode::VirtualTraj) return {VirtualTrajectory(shot), std::nullopt};
-  const std::optional<double> heading = shot.rt_mode == RtMode::ActualTarget
-                                            ? std::optional<double>(starting_heading(shot, mission, start))
-                                            : std::nullopt;
+  const bool actual = shot.rt_mode == RtMode::ActualTarget;
   const TargetSpec* t = shot.rt_target.empty() ? nullptr : mission.target(shot.rt_target);
   const auto since = expected_moving_for(t, mission, start);
-  const Rail rail = shot.rt_mode == RtMode::ActualTarget ? Rail({Vec3::Zero()}) : shot_rail(shot);
-  if (!since) return {VirtualTrajectory(rail, 0.0), heading};
+  const Rail rail = actual ? Rail({Vec3::Zero()}) : shot_rail(shot);
+  if (!since) {
+    return {VirtualTrajectory(rail, 0.0),
+            actual ? std::optional(starting_heading(shot, nullptr, since)) : std::nullopt};
+  }
   const TargetMotion motion(*t);
-  if (shot.rt_mode == RtMode::ActualTarget) {
+  const std::optional<double> heading =
+      actual ? std::optional<double>(starting_heading(shot, &motion, since)) : std::nullopt;
+  if (actual) {
     if (!motion.follows_track()) {
       // At its cruising speed from where it is expected (its setting off is not modelled: a few metres).
       return {VirtualTrajectory(motion.route(), t->speed, motion.arc_length(*since)), heading};

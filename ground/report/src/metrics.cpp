@@ -18,6 +18,7 @@ class IdealRt {
   RtFrame at(double t, double tau) {
     RtFrame raw = true_rt(t, tau);
     if (!last_t_) {
+      if (shot_.rt_mode == RtMode::ActualTarget && !shot_.rt_heading_given) raw.heading = start_heading(t, raw.heading);
       trailer_.reset(raw);
       last_t_ = t;
       return raw;
@@ -42,19 +43,22 @@ class IdealRt {
         f.heading = deg2rad(shot_.rt_heading_deg);  // as planned, until the bar turns
         const auto target = truth_.target_at(shot_.rt_target, t);
         if (!target) return f;
-        // Without a heading of its own the shot starts along the way its target truly goes then (as the
-        // planner expects it to: its velocity, or where it is a second later if it stands still).
-        if (!shot_.rt_heading_given) {
-          const auto later = truth_.target_at(shot_.rt_target, t + 1.0);
-          const Vec3 way = target->v.head<2>().norm() > 0.5 ? target->v : later ? Vec3(later->p - target->p) : Vec3();
-          if (way.head<2>().norm() > 1e-3) f.heading = std::atan2(way.y(), way.x());
-        }
         f.origin = target->p;
         f.velocity = target->v;
         return f;
       }
     }
     return {};
+  }
+
+  // An actual-target shot without a heading of its own starts along the way its target truly goes then
+  // (as the planner expects it to: its velocity, or where it is a second later if it stands still).
+  [[nodiscard]] double start_heading(double t, double fallback) const {
+    const auto now = truth_.target_at(shot_.rt_target, t);
+    const auto later = truth_.target_at(shot_.rt_target, t + 1.0);
+    if (!now) return fallback;
+    const Vec3 way = now->v.head<2>().norm() > 0.5 ? now->v : later ? Vec3(later->p - now->p) : Vec3();
+    return way.head<2>().norm() > 1e-3 ? std::atan2(way.y(), way.x()) : fallback;
   }
 
   const ShotSpec& shot_;
