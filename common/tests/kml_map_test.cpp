@@ -68,6 +68,57 @@ TEST(KmlMap, ABadCoordinateIsReportedAtItsLine) {
   EXPECT_EQ(diags[0].str(), "m.kml:5: map.kml: coordinates: '10.2;54.1' is not lon,lat[,alt]");
 }
 
+// A no-fly polygon 0.001 deg square at the origin, with its placemark's altitude mode and extended data.
+std::string zone_kml(const std::string& mode, const std::string& floor, const std::string& alt) {
+  return "<kml>\n<Document>\n<Placemark><name>2 bridge</name>\n" + floor + "<Polygon>" + mode +
+         "<outerBoundaryIs><LinearRing>\n<coordinates>10.13,54.17," + alt + " 10.131,54.17," + alt + " 10.131,54.171," +
+         alt + " 10.13,54.171," + alt +
+         "</coordinates>\n</LinearRing></outerBoundaryIs></Polygon>\n</Placemark></Document></kml>";
+}
+const std::string kFloor6 = "<ExtendedData><Data name=\"floor\"><value>6</value></Data></ExtendedData>\n";
+
+TEST(KmlMap, AZoneWithAltitudesHasTheirHighestAsCeilingAndItsDataFloorAsFloor) {
+  // Arrange: a bridge's deck from 6 to 12 m above the ground; the origin 30 m above the sea
+  Diagnostics diags;
+  const LocalFrame frame({54.17, 10.13, 30});
+  const auto relative =
+      parse_kml(zone_kml("<altitudeMode>relativeToGround</altitudeMode>", kFloor6, "12"), "r.kml", "map.kml", diags);
+  const auto absolute =
+      parse_kml(zone_kml("<altitudeMode>absolute</altitudeMode>", kFloor6, "42"), "a.kml", "map.kml", diags);
+  const auto clamped = parse_kml(zone_kml("", "", "12"), "c.kml", "map.kml", diags);
+  ASSERT_TRUE(relative && absolute && clamped) << (diags.empty() ? "" : diags[0].str());
+  // Act
+  MapSpec map;
+  add_kml_to_map(*relative, frame, map);
+  add_kml_to_map(*absolute, frame, map);
+  add_kml_to_map(*clamped, frame, map);
+  // Assert: relative heights stand on the origin's ground; absolute ones are above the sea (42 - 30 = 12,
+  // the floor 6 above the sea is 24 below the origin); clamped to the ground, ground to sky
+  ASSERT_EQ(map.no_fly_zones.size(), 3u);
+  EXPECT_DOUBLE_EQ(map.no_fly_zones[0].floor, 6.0);
+  EXPECT_NEAR(map.no_fly_zones[0].ceiling, 12.0, 1e-9);
+  EXPECT_NEAR(map.no_fly_zones[1].ceiling, 12.0, 1e-9);
+  EXPECT_NEAR(map.no_fly_zones[1].floor, -24.0, 1e-9);
+  EXPECT_DOUBLE_EQ(map.no_fly_zones[2].floor, 0.0);
+  EXPECT_GT(map.no_fly_zones[2].ceiling, 1e8);
+}
+
+TEST(KmlMap, AFloorOnAGroundClampedZoneOrAboveItsCeilingIsRefusedAtItsLine) {
+  Diagnostics diags;
+  EXPECT_FALSE(parse_kml(zone_kml("", kFloor6, "12"), "c.kml", "map.kml", diags));
+  EXPECT_FALSE(
+      parse_kml(zone_kml("<altitudeMode>relativeToGround</altitudeMode>", kFloor6, "5"), "l.kml", "map.kml", diags));
+  EXPECT_FALSE(parse_kml(zone_kml("<altitudeMode>onTheSea</altitudeMode>", "", "5"), "m.kml", "map.kml", diags));
+  ASSERT_EQ(diags.size(), 3u);
+  EXPECT_EQ(diags[0].str(),
+            "c.kml:3: map.kml: Data floor: needs altitudeMode relativeToGround or absolute (the polygon's altitudes "
+            "are its ceiling)");
+  EXPECT_EQ(diags[1].str(), "l.kml:6: map.kml: Data floor: 6 m is not below the polygon's highest altitude 5 m");
+  EXPECT_EQ(diags[2].str(),
+            "m.kml:4: map.kml: altitudeMode: 'onTheSea' is not clampToGround, relativeToGround or "
+            "absolute");
+}
+
 TEST(KmlMap, NotKmlOrNotXmlIsRefused) {
   Diagnostics diags;
   EXPECT_FALSE(parse_kml("<gpx></gpx>", "a.kml", "map.kml", diags).has_value());

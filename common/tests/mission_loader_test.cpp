@@ -37,6 +37,42 @@ drones:
 // "# expect: LINE: PATH: MESSAGE-SUBSTRING".
 class InvalidMission : public ::testing::TestWithParam<std::string> {};
 
+TEST(MissionLoader, ABoxAndACylinderAreZonesWithTheirOutlines) {
+  // Arrange: a crane's jib 30 x 4 m at 60 degrees from east, 20 to 26 m up; a tree 3 m round, 15 m high
+  const std::string text = R"(cinefleet: 1
+mission: {id: shapes}
+origin: {lat: 54.0, lon: 10.0, alt: 0}
+map:
+  no_fly_zones:
+    - {id: jib, box: {center: {x: 10, y: 20}, length: 30, width: 4, heading: 60}, floor: 20, ceiling: 26}
+    - {id: tree, cylinder: {center: {x: -5, y: 0}, radius: 3}, ceiling: 15}
+drones:
+  - {id: d1, home: {x: 0, y: -40}}
+)";
+  // Act
+  const auto load = load_mission_text(text, "shapes.yaml");
+  // Assert
+  ASSERT_TRUE(load.mission) << (load.diagnostics.empty() ? "" : load.diagnostics.front().str());
+  const auto& jib = load.mission->map.no_fly_zones[0];
+  ASSERT_EQ(jib.polygon.size(), 4u);
+  // The first corner: centre + 15 m along (cos 60, sin 60) + 2 m across (-sin 60, cos 60).
+  EXPECT_NEAR(jib.polygon[0].x(), 10 + 15 * 0.5 - 2 * 0.866025, 1e-4);
+  EXPECT_NEAR(jib.polygon[0].y(), 20 + 15 * 0.866025 + 2 * 0.5, 1e-4);
+  EXPECT_NEAR((jib.polygon[0] - jib.polygon[1]).norm(), 30.0, 1e-9);
+  EXPECT_NEAR((jib.polygon[1] - jib.polygon[2]).norm(), 4.0, 1e-9);
+  EXPECT_DOUBLE_EQ(jib.floor, 20.0);
+  EXPECT_DOUBLE_EQ(jib.ceiling, 26.0);
+  const auto& tree = load.mission->map.no_fly_zones[1];
+  ASSERT_EQ(tree.polygon.size(), 16u);
+  for (std::size_t k = 0; k < tree.polygon.size(); ++k) {
+    // Each side's middle touches the circle: the corners stand at r / cos(pi / 16) = 3.0588 m.
+    const Vec3 middle = 0.5 * (tree.polygon[k] + tree.polygon[(k + 1) % 16]);
+    EXPECT_NEAR((middle - Vec3(-5, 0, 0)).norm(), 3.0, 1e-9);
+    EXPECT_NEAR((tree.polygon[k] - Vec3(-5, 0, 0)).norm(), 3.0588, 1e-4);
+  }
+  EXPECT_DOUBLE_EQ(tree.floor, 0.0);
+}
+
 TEST_P(InvalidMission, IsRejectedAtTheRightLineAndKey) {
   const std::string path = GetParam();
   std::ifstream in(path);

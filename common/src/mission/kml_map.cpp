@@ -2,7 +2,9 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 #include <variant>
@@ -75,6 +77,32 @@ KmlResult<std::optional<KmlPlacemark>> placemark(const XMLElement* p) {
   } else {
     return std::optional<KmlPlacemark>{};
   }
+  if (const XMLElement* mode = find(p, "altitudeMode"); mode != nullptr && mode->GetText() != nullptr) {
+    const std::string m = mode->GetText();
+    if (m == "relativeToGround") {
+      out.altitude_mode = KmlAltitudeMode::RelativeToGround;
+    } else if (m == "absolute") {
+      out.altitude_mode = KmlAltitudeMode::Absolute;
+    } else if (m != "clampToGround") {
+      return KmlProblem{mode->GetLineNum(),
+                        "altitudeMode: '" + m + "' is not clampToGround, relativeToGround or absolute"};
+    }
+  }
+  if (const XMLElement* data = find(p, "ExtendedData")) {
+    for (const XMLElement* d = data->FirstChildElement("Data"); d != nullptr; d = d->NextSiblingElement("Data")) {
+      const char* name = d->Attribute("name");
+      const XMLElement* value = d->FirstChildElement("value");
+      if (name == nullptr || std::string(name) != "floor") continue;
+      const char* text = value != nullptr ? value->GetText() : nullptr;
+      char* end = nullptr;
+      const double floor = text != nullptr ? std::strtod(text, &end) : 0.0;
+      if (text == nullptr || end == text || *end != '\0' || !std::isfinite(floor)) {
+        return KmlProblem{d->GetLineNum(),
+                          "Data floor: '" + std::string(text != nullptr ? text : "") + "' is not a number of metres"};
+      }
+      out.floor = floor;
+    }
+  }
   const XMLElement* coords = find(geometry, "coordinates");
   if (coords == nullptr) return KmlProblem{geometry->GetLineNum(), "coordinates missing"};
   auto points = coordinates(coords);
@@ -86,6 +114,20 @@ KmlResult<std::optional<KmlPlacemark>> placemark(const XMLElement* p) {
     if (out.points.size() > 1 && f.lat == b.lat && f.lon == b.lon) out.points.pop_back();  // the closing repeat
     if (out.points.size() < 3) {
       return KmlProblem{coords->GetLineNum(), "a polygon needs at least three points"};
+    }
+  }
+  if (out.floor) {
+    if (out.altitude_mode == KmlAltitudeMode::ClampToGround) {
+      return KmlProblem{out.line,
+                        "Data floor: needs altitudeMode relativeToGround or absolute (the polygon's "
+                        "altitudes are its ceiling)"};
+    }
+    double top = -1e9;
+    for (const auto& g : out.points) top = std::max(top, g.alt);
+    if (top <= *out.floor) {
+      std::ostringstream m;
+      m << "Data floor: " << *out.floor << " m is not below the polygon's highest altitude " << top << " m";
+      return KmlProblem{coords->GetLineNum(), m.str()};
     }
   }
   return std::optional<KmlPlacemark>(std::move(out));
@@ -154,11 +196,21 @@ int add_kml_to_map(const KmlMap& kml, const LocalFrame& frame, MapSpec& map) {
         ++taken;
         break;
       case KmlCode::NoFlyZone:
-      case KmlCode::PrivateArea:
+      case KmlCode::PrivateArea: {
         if (p.geometry != KmlGeometry::Polygon) break;
-        map.no_fly_zones.push_back({id(p, p.code == KmlCode::NoFlyZone ? "kml-no-fly" : "kml-private"), local(p)});
+        NoFlyZone zone{id(p, p.code == KmlCode::NoFlyZone ? "kml-no-fly" : "kml-private"), local(p)};
+        if (p.altitude_mode != KmlAltitudeMode::ClampToGround) {
+          // Heights above the origin: relative ones stand on the (flat) ground at the origin.
+          const double base = p.altitude_mode == KmlAltitudeMode::Absolute ? -frame.origin().alt : 0.0;
+          double top = -1e9;
+          for (const auto& g : p.points) top = std::max(top, g.alt + base);
+          zone.ceiling = top;
+          if (p.floor) zone.floor = *p.floor + base;
+        }
+        map.no_fly_zones.push_back(zone);
         ++taken;
         break;
+      }
       case KmlCode::Geofence:
         if (p.geometry != KmlGeometry::Polygon) break;
         map.geofence = local(p);

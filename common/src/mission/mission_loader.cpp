@@ -1,5 +1,6 @@
 #include "cf/common/mission/mission_loader.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -30,6 +31,7 @@ constexpr NumberRange kTargetSpeed{0.0, 100.0, "m/s"};
 constexpr NumberRange kGpsNoise{0.0, 100.0, "m"};  // 1-sigma
 constexpr NumberRange kAcceleration{0.0, 50.0, "m/s^2"};
 constexpr NumberRange kRadius{0.0, 10000.0, "m"};
+constexpr NumberRange kSize{0.1, 10000.0, "m"};  // a no-fly box's sides, a cylinder's radius
 constexpr NumberRange kHeading{-360.0, 360.0, "degrees"};
 // Shot parameters (Table II), in the RT frame.
 constexpr NumberRange kOffset{-1000.0, 1000.0, "m"};
@@ -140,6 +142,49 @@ class Loader {
     return read_position(n, r.child_path(key));
   }
 
+  // A zone's outline on the ground: its polygon, or the polygon of a box or the regular 16-gon round a
+  // cylinder (its sides touch the circle, so the zone holds all of the cylinder).
+  std::vector<Vec3> zone_outline(MapReader& z) {
+    const int given =
+        static_cast<int>(z.has("polygon")) + static_cast<int>(z.has("box")) + static_cast<int>(z.has("cylinder"));
+    if (given != 1) {
+      z.error_here(given == 0 ? "one of 'polygon', 'box' or 'cylinder' is required"
+                              : "give only one of 'polygon', 'box' or 'cylinder'");
+      for (const char* key : {"polygon", "box", "cylinder"}) z.node(key);
+      return {};
+    }
+    if (z.has("polygon")) {
+      auto polygon = positions_key(z, "polygon", true).value_or(std::vector<Vec3>{});
+      if (polygon.size() < 3) z.error("polygon", "a polygon needs at least 3 points");
+      return polygon;
+    }
+    const bool box = z.has("box");
+    MapReader shape(ctx_, z.node(box ? "box" : "cylinder"), z.child_path(box ? "box" : "cylinder"));
+    if (!shape.valid()) return {};
+    const auto center = position_key(shape, "center", true);
+    std::vector<Vec3> out;
+    if (box) {
+      const auto length = shape.number("length", kSize);  // along its heading
+      const auto width = shape.number("width", kSize);
+      const double heading = deg2rad(shape.number_or("heading", 0.0, kHeading).value_or(0.0));
+      if (!center || !length || !width) return {};
+      const Vec3 along(std::cos(heading), std::sin(heading), 0.0), across(-along.y(), along.x(), 0.0);
+      for (const auto& [u, v] : {std::pair{1.0, 1.0}, {-1.0, 1.0}, {-1.0, -1.0}, {1.0, -1.0}}) {
+        out.push_back(*center + 0.5 * (u * *length * along + v * *width * across));
+      }
+      return out;
+    }
+    const auto radius = shape.number("radius", kSize);
+    if (!center || !radius) return {};
+    constexpr int kSides = 16;
+    const double corner = *radius / std::cos(kPi / kSides);
+    for (int k = 0; k < kSides; ++k) {
+      const double a = 2.0 * kPi * k / kSides;
+      out.push_back(*center + corner * Vec3(std::cos(a), std::sin(a), 0.0));
+    }
+    return out;
+  }
+
   std::optional<std::vector<Vec3>> positions_key(MapReader& r, const std::string& key, bool required) {
     const YAML::Node n = r.node(key);
     if (!n.IsDefined() || n.IsNull()) {
@@ -215,8 +260,7 @@ class Loader {
         if (!z.valid()) continue;
         NoFlyZone zone;
         zone.id = z.string("id").value_or("");
-        zone.polygon = positions_key(z, "polygon", true).value_or(std::vector<Vec3>{});
-        if (z.has("polygon") && zone.polygon.size() < 3) z.error("polygon", "a polygon needs at least 3 points");
+        zone.polygon = zone_outline(z);
         zone.floor = z.number_or("floor", 0.0, kLocalUp).value_or(0.0);
         zone.ceiling = z.number_or("ceiling", 1e9, kLocalUp).value_or(1e9);
         if (zone.ceiling <= zone.floor) z.error("ceiling", "must be above floor");

@@ -26,12 +26,21 @@ enum class KmlCode {
 
 enum class KmlGeometry { Point, LineString, Polygon };
 
+// KML's <altitudeMode>: clampToGround (the default) ignores the coordinates' altitudes;
+// relativeToGround reads them above the ground (here the origin's height, the map being flat);
+// absolute above mean sea level.
+enum class KmlAltitudeMode { ClampToGround, RelativeToGround, Absolute };
+
 struct KmlPlacemark {
   KmlCode code = KmlCode::None;
   std::string name;  // as written
   KmlGeometry geometry = KmlGeometry::Point;
   std::vector<GeoPoint> points;  // a polygon's outer ring, without the closing repeat
-  int line = 0;                  // in the KML text
+  KmlAltitudeMode altitude_mode = KmlAltitudeMode::ClampToGround;
+  // <ExtendedData><Data name="floor"><value>: where a zone with a ceiling starts (a bridge's deck, a
+  // crane's jib), in the placemark's altitude mode; absent: from the ground.
+  std::optional<double> floor;
+  int line = 0;  // in the KML text
 };
 
 struct KmlMap {
@@ -46,8 +55,10 @@ std::optional<KmlMap> parse_kml(const std::string& text, const std::string& sour
                                 Diagnostics& diags);
 
 // The placemarks that belong in a mission's map, in its local frame: take-off/landing and emergency
-// landing sites become landing sites, no-fly zones and private areas no-fly zones (ground to sky), the
-// geofence the geofence. Returns how many placemarks were taken.
+// landing sites become landing sites, no-fly zones and private areas no-fly zones, the geofence the
+// geofence. A zone whose polygon is clamped to the ground stands from the ground to the sky; one with
+// altitudes has its highest point as ceiling and its floor (or the ground) as floor. Returns how many placemarks were
+// taken.
 int add_kml_to_map(const KmlMap& kml, const LocalFrame& frame, MapSpec& map);
 
 }  // namespace cf
