@@ -13,7 +13,7 @@ target_include_directories(cf_common SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS}
 set_target_properties(cf_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Path planning is its own library: only the planners need FCL.
-add_library(cf_path_planning STATIC src/planning/path_planner.cpp src/planning/transit_3d.cpp)
+add_library(cf_path_planning STATIC src/planning/path_planner.cpp src/planning/transit_3d.cpp src/planning/transit.cpp)
 target_include_directories(cf_path_planning PUBLIC include)
 target_include_directories(cf_path_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_compile_options(cf_path_planning PRIVATE ${CF_WARNINGS})

@@ -88,4 +88,11 @@ bool inside_polygon(const std::vector<Vec3>& polygon, const Vec2& p) {
   return inside;
 }
 
+ClosestApproach closest_approach(const Vec3& relative_position, const Vec3& relative_velocity, double horizon) {
+  const double speed_sq = relative_velocity.squaredNorm();
+  const double t =
+      speed_sq > 1e-12 ? std::clamp(-relative_position.dot(relative_velocity) / speed_sq, 0.0, horizon) : 0.0;
+  return {t, (relative_position + t * relative_velocity).norm()};
+}
+
 }  // namespace cf

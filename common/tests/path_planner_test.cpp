@@ -81,6 +81,24 @@ TEST(PathPlanner, FliesOverAZoneWhoseCeilingIsBelow) {
   EXPECT_FALSE(air.segment_is_free({-30, 0, 7}, {30, 0, 7}));  // 2 m above it: inside the margin
 }
 
+TEST(PathPlanner, GoesAroundAZoneThatLiesBetweenTheEndsHeights) {
+  // Arrange: a deck from 15 to 18 m between ends at 10 and 30 m: neither end's height meets it, but the
+  // straight climb from one to the other goes through it.
+  MapSpec map;
+  map.no_fly_zones.push_back(square("deck", 0, 0, 10, 15, 18));
+  const AirspaceMap air(map, PathPlannerSettings{3.0});
+  ASSERT_FALSE(air.segment_is_free({-30, 0, 10}, {30, 0, 30}));
+  // Act
+  const auto p = air.plan({-30, 0, 10}, {30, 0, 30});
+  // Assert: round the deck, every segment of the path as flown (heights linear along it) clear
+  ASSERT_TRUE(p.ok()) << p.error().message;
+  EXPECT_GE(p->size(), 3u);
+  for (std::size_t i = 1; i < p->size(); ++i) {
+    EXPECT_GE(distance_to_polygon((*p)[i - 1].head<2>(), (*p)[i].head<2>(), map.no_fly_zones[0].polygon), 3.0);
+    EXPECT_TRUE(air.segment_is_free((*p)[i - 1], (*p)[i]));
+  }
+}
+
 TEST(PathPlanner, AnEndInAZoneOrWalledInIsAnErrorWithTheReason) {
   MapSpec map;
   map.no_fly_zones.push_back(square("z", 0, 0, 10));

@@ -1,4 +1,4 @@
-add_library(cf_planner STATIC src/planner.cpp src/assignment.cpp src/replan.cpp src/conflict_check.cpp)
+add_library(cf_planner STATIC src/planner.cpp src/assignment.cpp src/replan.cpp src/conflict_check.cpp src/conflict_resolution.cpp)
 target_include_directories(cf_planner PUBLIC include)
 target_compile_options(cf_planner PRIVATE ${CF_WARNINGS})
 target_link_libraries(cf_planner PUBLIC cf_common PRIVATE cf_path_planning)

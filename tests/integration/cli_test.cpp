@@ -40,12 +40,16 @@ TEST(CliPlan, ShowsThePlanAndItsConflictsBeforeFlight) {
                              std::chrono::seconds(30));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("mission avoid-head-on: 2 of 2 shots planned"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("2 planned conflict(s)"), std::string::npos) << r.output;
+  // Their ways home cross too, but the planner flies one of them higher.
+  EXPECT_NE(r.output.find("1 planned conflict(s)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("conflict resolved in the plan: west flies go-to-home at 21 m"), std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("planned conflict: west (eastbound) and east (westbound) come within"), std::string::npos)
       << r.output;
-  // A smaller separation than the drones' closest (0.8 m) finds nothing; a mistyped key stops it.
+  // A smaller separation than the drones' closest (0.8 m), their courses not counted (they meet head on),
+  // finds nothing; a mistyped key stops it.
   const auto none = run_process({bin("cinefleet"), "plan", source("tests/missions/avoidance/head_on.yaml"), "--set",
-                                 "planner.conflict_separation=0.5"},
+                                 "planner.conflict_separation=0.5", "--set", "planner.conflict_horizon=0"},
                                 std::chrono::seconds(30));
   EXPECT_NE(none.output.find("0 planned conflict(s)"), std::string::npos) << none.output;
   const auto typo = run_process({bin("cinefleet"), "plan", source("tests/missions/avoidance/head_on.yaml"), "--set",

@@ -205,12 +205,23 @@ Result<std::vector<Vec3>> AirspaceMap::plan(const Vec3& from, const Vec3& to) co
   // the lower of the two ends' heights and at the higher (a zone between them in height blocks).
   std::vector<Vec2> nodes{from.head<2>(), to.head<2>()};
   for (const auto& c : impl_->corners) nodes.push_back(c);
+  // A zone that lies between the ends' heights blocks too: one whose floor or ceiling is between them is
+  // checked there (one that spans both heights is met at either).
   const double z_lo = std::min(from.z(), to.z()), z_hi = std::max(from.z(), to.z());
+  std::vector<double> heights{z_lo};
+  if (z_hi > z_lo) heights.push_back(z_hi);
+  for (const auto& z : impl_->zones) {
+    for (const double h : {z.floor, z.ceiling}) {
+      if (h > z_lo && h < z_hi) heights.push_back(h);
+    }
+  }
   auto free = [&](std::size_t i, std::size_t j) {
     const Vec2& a = nodes[i];
     const Vec2& b = nodes[j];
-    return impl_->fence_ok(a, b) && impl_->zones_ok({a.x(), a.y(), z_lo}, {b.x(), b.y(), z_lo}) &&
-           (z_hi == z_lo || impl_->zones_ok({a.x(), a.y(), z_hi}, {b.x(), b.y(), z_hi}));
+    if (!impl_->fence_ok(a, b)) return false;
+    return std::all_of(heights.begin(), heights.end(), [&](double h) {
+      return impl_->zones_ok({a.x(), a.y(), h}, {b.x(), b.y(), h});
+    });
   };
   const std::size_t n = nodes.size();
   std::vector<double> dist(n, std::numeric_limits<double>::infinity());

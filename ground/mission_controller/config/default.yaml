@@ -23,6 +23,12 @@ planner:
   late_start_limit: 15.0      # s a drone may reach a shot's start after its expected start and still fly it
   run_up: 3.0                 # s of flying start for a rail shot already moving at its start
   zone_margin: 3.0            # m a go-to keeps from no-fly zones and inside the geofence
+  transit_floor: 2.0          # m above the origin a go-to may go down to, to pass under a zone (a bridge)
+  transit_ceiling: 120.0      # m above the origin a go-to may climb to, to pass over one (a low building)
+  transit_search_time: 0.05   # s OMPL's RRT* searches a go-to where a zone has a floor or ceiling in that band
   allow_partial: false        # true: fly the shots that can be covered, report the others (else refuse)
   conflict_separation: 5.0    # m: planned paths or shot references closer than this are reported as conflicts
+  conflict_horizon: 6.0       # s: so are closing courses that come closer than conflict_course_separation
+  conflict_course_separation: 10.0  # within it (avoidance acts on courses; flight strays from the plan by metres)
+  resolve_conflicts: true     # fly a go-to that crosses another drone's way in a layer above it, where time allows
   search_nodes: 1000000       # branch-and-bound nodes; beyond, the best assignment found (100 x 10: < 1 s)

@@ -49,6 +49,7 @@ MissionController::MissionController(Mission mission, planner::MissionPlan plan,
     for (const auto& a : flown_.send(p, -1)) actions_[{p.drone_id, a.index}] = pending(p.drone_id, a);
   }
   for (const auto& u : plan_.uncovered) uncovered_[u.shot_id] = u.reason;
+  planned_conflicts_ = plan_.conflicts;
 }
 
 void MissionController::record(double now, const std::string& drone, const std::string& kind,
@@ -415,6 +416,7 @@ void MissionController::replan(const std::string& why, double now, ControllerOut
     if (it != plan->shot_drone.end()) moved += (moved.empty() ? "" : ", ") + shot + " -> " + it->second;
   }
   for (const auto& u : plan->uncovered) uncovered_[u.shot_id] = u.reason;
+  planned_conflicts_.insert(planned_conflicts_.end(), plan->conflicts.begin(), plan->conflicts.end());
   std::string text = why + ": " + (moved.empty() ? "no shot could be placed" : moved);
   if (!plan->uncovered.empty()) text += "; " + std::to_string(plan->uncovered.size()) + " not covered";
   record(now, "", "re-planned", text + " (revision " + std::to_string(revision_) + ")", out);
@@ -516,6 +518,17 @@ nlohmann::json MissionController::log() const {
   j["started_at"] = started_at_;
   j["ended_at"] = ended_at_;
   j["warnings"] = plan_.warnings;
+  // The conflicts the plan left to avoidance, for the report to tell flown ones that were foreseen.
+  j["planned_conflicts"] = json::array();
+  for (const auto& c : planned_conflicts_) {
+    j["planned_conflicts"].push_back({{"drones", {c.first, c.second}},
+                                      {"actions", {c.first_action, c.second_action}},
+                                      {"start", c.start},
+                                      {"end", c.end},
+                                      {"at", c.at},
+                                      {"min_distance", c.min_distance},
+                                      {"where", {c.where.x(), c.where.y(), c.where.z()}}});
+  }
   j["uncovered"] = json::array();
   for (const auto& [shot, reason] : uncovered_) j["uncovered"].push_back({{"shot", shot}, {"reason", reason}});
   j["contingencies"] = json::array();

@@ -3,24 +3,36 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cf/common/planning/path_planner.hpp"
+#include "cf/common/planning/transit.hpp"
 #include "cf/planner/planner.hpp"
 
 namespace cf::planner {
 namespace {
 
-// A go-to path around the no-fly zones: its length (infinite: there is none) and its turns, where the
-// drone slows (kCornerTime each). Precomputed once for every leg, since the search tries each many times.
+// A go-to path around the no-fly zones (no segments: there is none): each segment's length and height,
+// so that the search, which asks for a leg's time at each drone's speed many times, computes no norms.
 struct Leg {
-  double length = std::numeric_limits<double>::infinity();
-  int turns = 0;
-  [[nodiscard]] double time(double speed) const { return leg_time(length, static_cast<std::size_t>(turns), speed); }
+  std::vector<std::pair<double, double>> segments;  // (length, |height change|)
+  [[nodiscard]] bool exists() const { return !segments.empty(); }
+  [[nodiscard]] double time(double speed, double climb_rate) const {
+    if (segments.empty()) return std::numeric_limits<double>::infinity();
+    double t = kCornerTime * static_cast<double>(segments.size() - 1);  // as leg_time
+    for (const auto& [length, height] : segments) t += std::max(length / speed, height / climb_rate);
+    return t;
+  }
 };
 
-Leg leg(const AirspaceMap& air, const Vec3& a, const Vec3& b) {
-  const auto path = air.plan(a, b);
-  if (!path) return {};
-  return {path_length(*path), static_cast<int>(path->size()) - 2};
+// Between 2-D and 3-D paths, a leg that any drone may fly is chosen at the slowest drone's speed.
+Leg leg(const TransitPlanner& transit, const Vec3& a, const Vec3& b, const TransitSpeeds& speeds) {
+  const auto path = transit.plan(a, b, speeds);
+  Leg out;
+  if (!path) return out;
+  for (std::size_t i = 1; i < path->size(); ++i) {
+    const Vec3 d = (*path)[i] - (*path)[i - 1];
+    out.segments.emplace_back(d.norm(), std::abs(d.z()));
+  }
+  if (out.segments.empty()) out.segments.emplace_back(0.0, 0.0);
+  return out;
 }
 
 struct DroneSlot {
@@ -57,7 +69,7 @@ struct AssignmentProblem::Impl {
   double first_leave(std::size_t d) const { return starts[d].time + (starts[d].airborne ? 0.0 : takeoff_time()); }
   double with_return(const DroneSlot& slot, std::size_t d) const {
     if (slot.last < 0) return 0.0;
-    return slot.flight_time + end_to_home[static_cast<std::size_t>(slot.last)][d].time(speed(d)) +
+    return slot.flight_time + end_to_home[static_cast<std::size_t>(slot.last)][d].time(speed(d), s.climb_rate) +
            s.takeoff_altitude / s.landing_speed;
   }
 
@@ -72,8 +84,8 @@ struct AssignmentProblem::Impl {
     const bool airborne = slot.last >= 0;
     const double leave = airborne ? slot.free_at : first_leave(d);
     const Leg& l = airborne ? end_to_start[static_cast<std::size_t>(slot.last)][i] : home_to_start[d][i];
-    if (!std::isfinite(l.length)) return "no path around the no-fly zones to its start";
-    const double travel = l.time(speed(d));
+    if (!l.exists()) return "no path around the no-fly zones to its start";
+    const double travel = l.time(speed(d), s.climb_rate);
     const double arrive = leave + travel;
     if (arrive > q.start + s.start_tolerance + s.late_start_limit + 1e-9) {
       return "reaches its start at t~" + std::to_string(static_cast<int>(std::ceil(arrive))) + " s, " +
@@ -155,7 +167,10 @@ AssignmentProblem::AssignmentProblem(const Mission& mission, const PlannerSettin
                                      const std::vector<Pose>& end_pose, const std::vector<DroneStart>& starts)
     : impl_(std::make_unique<Impl>(
           Impl{mission, settings, sequences, starts.empty() ? default_starts(mission) : starts, {}, {}, {}, {}})) {
-  const AirspaceMap airspace(mission.map, PathPlannerSettings{settings.zone_margin});
+  const TransitPlanner transit(mission.map, PathPlannerSettings{settings.zone_margin}, settings.transit);
+  double slowest = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < mission.drones.size(); ++k) slowest = std::min(slowest, impl_->speed(k));
+  const TransitSpeeds any_drone{slowest, settings.climb_rate};
   const std::size_t n = sequences.size(), m = mission.drones.size();
   impl_->home_to_start.assign(m, std::vector<Leg>(n));
   impl_->end_to_home.assign(n, std::vector<Leg>(m));
@@ -164,13 +179,13 @@ AssignmentProblem::AssignmentProblem(const Mission& mission, const PlannerSettin
     const Vec3 above_home = mission.drones[k].home + Vec3(0, 0, settings.takeoff_altitude);
     const Vec3 first = impl_->starts[k].airborne ? impl_->starts[k].position : above_home;
     for (std::size_t i = 0; i < n; ++i) {
-      impl_->home_to_start[k][i] = leg(airspace, first, start_pose[i].position);
-      impl_->end_to_home[i][k] = leg(airspace, end_pose[i].position, above_home);
+      impl_->home_to_start[k][i] = leg(transit, first, start_pose[i].position, {impl_->speed(k), settings.climb_rate});
+      impl_->end_to_home[i][k] = leg(transit, end_pose[i].position, above_home, {impl_->speed(k), settings.climb_rate});
     }
   }
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = 0; j < n; ++j) {
-      if (i != j) impl_->end_to_start[i][j] = leg(airspace, end_pose[i].position, start_pose[j].position);
+      if (i != j) impl_->end_to_start[i][j] = leg(transit, end_pose[i].position, start_pose[j].position, any_drone);
     }
   }
   impl_->shots_from.assign(n + 1, 0);

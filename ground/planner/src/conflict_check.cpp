@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 
 #include "cf/planner/planner.hpp"
 
@@ -69,7 +70,8 @@ std::string PlannedTrajectory::action_at(double t) const {
 }
 
 std::vector<PlannedConflict> planned_conflicts(const Mission& mission, const std::vector<DronePlan>& plans,
-                                               double separation, double step) {
+                                               const ConflictRule& rule) {
+  const double separation = rule.separation, step = rule.step;
   std::vector<PlannedTrajectory> tracks;
   std::vector<std::string> ids;
   double end = 0.0;
@@ -80,13 +82,21 @@ std::vector<PlannedConflict> planned_conflicts(const Mission& mission, const std
     ids.push_back(d.id);
     end = std::max(end, tracks.back().end());
   }
-  // Each track sampled once on a common grid; the pairs compare samples.
+  // Each track sampled once on a common grid; the pairs compare samples, and the next sample gives
+  // each drone's velocity.
   const auto samples = static_cast<std::size_t>(end / step) + 2;
   std::vector<std::vector<std::optional<Vec3>>> at(tracks.size());
   for (std::size_t i = 0; i < tracks.size(); ++i) {
-    at[i].reserve(samples);
-    for (std::size_t k = 0; k < samples; ++k) at[i].push_back(tracks[i].position(static_cast<double>(k) * step));
+    at[i].reserve(samples + 1);
+    for (std::size_t k = 0; k <= samples; ++k) at[i].push_back(tracks[i].position(static_cast<double>(k) * step));
   }
+  // How close the courses of two closing drones come (infinite: not closing, or no courses).
+  const auto course = [&](std::size_t i, std::size_t j, std::size_t k) {
+    const auto &a = at[i][k], &b = at[j][k], &a1 = at[i][k + 1], &b1 = at[j][k + 1];
+    if (rule.horizon <= 0.0 || !a || !b || !a1 || !b1) return std::numeric_limits<double>::infinity();
+    const ClosestApproach ca = closest_approach(*b - *a, ((*b1 - *b) - (*a1 - *a)) / step, rule.horizon);
+    return ca.time > 0.0 ? ca.distance : std::numeric_limits<double>::infinity();
+  };
   std::vector<PlannedConflict> out;
   for (std::size_t i = 0; i < tracks.size(); ++i) {
     for (std::size_t j = i + 1; j < tracks.size(); ++j) {
@@ -95,10 +105,16 @@ std::vector<PlannedConflict> planned_conflicts(const Mission& mission, const std
         const double t = static_cast<double>(k) * step;
         const auto& a = at[i][k];
         const auto& b = at[j][k];
-        const double d = a && b ? (*a - *b).norm() : separation;
-        if (d < separation) {
-          if (!open) open = PlannedConflict{ids[i], ids[j], "", "", t, t, separation, t, Vec3::Zero()};
+        const double d = a && b ? (*a - *b).norm() : std::numeric_limits<double>::infinity();
+        const double ahead = d < separation ? d : course(i, j, k);
+        if (d < separation || ahead < rule.course_separation) {
+          if (!open) {
+            open = PlannedConflict{ids[i], ids[j],       "",   "", t, t, std::numeric_limits<double>::infinity(),
+                                   t,      Vec3::Zero(), ahead};
+          }
           open->end = t;
+          open->closest_course = std::min(open->closest_course, ahead);
+          open->meet = open->meet || d < separation;
           if (d <= open->min_distance) {
             open->min_distance = d;
             open->at = t;
@@ -119,13 +135,22 @@ std::vector<PlannedConflict> planned_conflicts(const Mission& mission, const std
 }
 
 std::string describe(const PlannedConflict& c) {
-  char buf[320];
-  std::snprintf(buf, sizeof buf,
-                "planned conflict: %s (%s) and %s (%s) come within %.1f m of each other at t~%.1f s near (%.0f, %.0f, "
-                "%.0f), closer than the separation from t~%.1f to %.1f s; collision avoidance will give way in "
-                "flight",
-                c.first.c_str(), c.first_action.c_str(), c.second.c_str(), c.second_action.c_str(), c.min_distance,
-                c.at, c.where.x(), c.where.y(), c.where.z(), c.start, c.end);
+  char buf[400];
+  if (c.meet) {
+    std::snprintf(buf, sizeof buf,
+                  "planned conflict: %s (%s) and %s (%s) come within %.1f m of each other at t~%.1f s near (%.0f, "
+                  "%.0f, %.0f), closer than the separation from t~%.1f to %.1f s; collision avoidance will give way "
+                  "in flight",
+                  c.first.c_str(), c.first_action.c_str(), c.second.c_str(), c.second_action.c_str(), c.min_distance,
+                  c.at, c.where.x(), c.where.y(), c.where.z(), c.start, c.end);
+  } else {
+    std::snprintf(buf, sizeof buf,
+                  "planned conflict: %s (%s) and %s (%s) head for each other from t~%.1f to %.1f s (their courses "
+                  "come within %.1f m; the plan keeps them %.1f m apart, at t~%.1f s near (%.0f, %.0f, %.0f)); "
+                  "collision avoidance will act on the courses in flight",
+                  c.first.c_str(), c.first_action.c_str(), c.second.c_str(), c.second_action.c_str(), c.start, c.end,
+                  c.closest_course, c.min_distance, c.at, c.where.x(), c.where.y(), c.where.z());
+  }
   return buf;
 }
 

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "cf/common/planning/path_planner.hpp"
+#include "cf/common/planning/transit.hpp"
 #include "cf/common/shots/shot_geometry.hpp"
 #include "cf/common/shots/target_motion.hpp"
 #include "cf/common/shots/trailer_reference.hpp"
@@ -213,8 +214,13 @@ PlanningInput planning_input(const Mission& mission, const PlannerSettings& sett
   return in;
 }
 
-double leg_time(double length, std::size_t corners, double speed) {
-  return length / speed + kCornerTime * static_cast<double>(corners);
+double leg_time(const std::vector<Vec3>& path, double speed, double climb_rate) {
+  double t = kCornerTime * static_cast<double>(path.size() > 2 ? path.size() - 2 : 0);
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Vec3 d = path[i] - path[i - 1];
+    t += std::max(d.norm() / speed, std::abs(d.z()) / climb_rate);
+  }
+  return t;
 }
 
 std::vector<DroneStart> default_starts(const Mission& mission) {
@@ -259,7 +265,7 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
   }
 
   const LocalFrame frame(mission.origin);
-  const AirspaceMap airspace(mission.map, PathPlannerSettings{settings.zone_margin});
+  const TransitPlanner transit(mission.map, PathPlannerSettings{settings.zone_margin}, settings.transit);
   std::string leg_error;
   for (std::size_t di = 0; di < mission.drones.size(); ++di) {
     const DroneSpec& d = mission.drones[di];
@@ -318,12 +324,12 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
         const double run_up = shot_run_up(shot, mission, expected, k > 0, settings);
         const Pose start = shot_pose(shot, mission, expected, -run_up / 2);
         if (k == 0 || (start.position - at).norm() > settings.reposition_threshold) {
-          const auto path = airspace.plan(at, start.position);
+          const auto path = transit.plan(at, start.position, {v, settings.climb_rate});
           if (!path) {
             leg_error = d.id + " cannot reach the start of " + shot.id + ": " + path.error().message;
             break;
           }
-          const double leg = leg_time(path_length(*path), path->size() - 2, v);
+          const double leg = leg_time(*path, v, settings.climb_rate);
           add(ActionKind::GoTo, "go-to-" + shot.id, std::vector<Vec3>(path->begin() + 1, path->end()), start.yaw, t,
               t + leg, start.look_at);
           t += leg;
@@ -352,10 +358,10 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
     }
     if (!leg_error.empty()) return make_error("cannot cover the mission: " + leg_error);
     const Vec3 home_high(d.home.x(), d.home.y(), std::max(at.z(), above_home.z()));
-    const auto home_path = airspace.plan(at, home_high);
+    const auto home_path = transit.plan(at, home_high, {v, settings.climb_rate});
     if (!home_path)
       return make_error("cannot cover the mission: " + d.id + " cannot fly home: " + home_path.error().message);
-    const double leg = leg_time(path_length(*home_path), home_path->size() - 2, v);
+    const double leg = leg_time(*home_path, v, settings.climb_rate);
     add(ActionKind::GoTo, "go-to-home", std::vector<Vec3>(home_path->begin() + 1, home_path->end()), std::nullopt, t,
         t + leg);
     t += leg;
@@ -365,7 +371,14 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
     out.plans.push_back(plan);
   }
   if (settings.conflict_separation > 0.0)
-    out.conflicts = planned_conflicts(mission, out.plans, settings.conflict_separation);
+    out.conflicts = planned_conflicts(mission, out.plans, conflict_rule(settings));
+  if (settings.resolve_conflicts && !out.conflicts.empty()) {
+    out.resolved = resolve_conflicts(mission, out.plans, out.conflicts, settings, transit);
+    for (const auto& p : out.plans) {
+      if (!p.actions.empty()) out.expected_end = std::max(out.expected_end, p.actions.back().planned_end);
+    }
+  }
+  for (const auto& r : out.resolved) out.warnings.push_back(describe(r));
   for (const auto& c : out.conflicts) out.warnings.push_back(describe(c));
   return out;
 }

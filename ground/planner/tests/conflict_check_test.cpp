@@ -3,9 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
+#include <random>
+#include <regex>
 
 #include "cf/planner/planner.hpp"
 #include "mission_text.hpp"
+#include "random_missions.hpp"
 
 namespace cf::planner {
 namespace {
@@ -27,11 +31,20 @@ std::string head_on(double y_offset) {
                                     "}], speed: 4}}\n");
 }
 
+// Conflicts as planned: no courses, none resolved.
+PlannerSettings distance_only() {
+  PlannerSettings s;
+  s.conflict_separation = 5.0;
+  s.conflict_horizon = 0.0;
+  s.resolve_conflicts = false;
+  return s;
+}
+
 TEST(PlannedConflicts, TwoReferencesMeetingHeadOnAreOneConflictWhereAndWhenTheyMeet) {
   // Arrange
   const Mission m = fixtures::load(head_on(0.0));
   // Act
-  const auto plan = plan_mission(m, PlannerSettings{});
+  const auto plan = plan_mission(m, distance_only());
   // Assert
   ASSERT_TRUE(plan) << plan.error().message;
   ASSERT_EQ(plan->conflicts.size(), 2u);
@@ -57,9 +70,67 @@ TEST(PlannedConflicts, TwoReferencesMeetingHeadOnAreOneConflictWhereAndWhenTheyM
 }
 
 TEST(PlannedConflicts, ParallelReferencesFurtherApartThanTheSeparationAreNone) {
-  const auto plan = plan_mission(fixtures::load(head_on(6.0)), PlannerSettings{});
+  const auto plan = plan_mission(fixtures::load(head_on(6.0)), distance_only());
   ASSERT_TRUE(plan);
   EXPECT_TRUE(plan->conflicts.empty());
+}
+
+TEST(PlannedConflicts, CoursesThatMeetWithinTheHorizonAreAConflictFromWhenAvoidanceWouldAct) {
+  // Arrange: the head-on references of the first test, closing at 8 m/s from 60 m apart at t = 40: their
+  // courses come within 5 m inside 6 s once they are closer than 6 x 8 + 5 = 53 m, from t = 40.875 on
+  // (the grid's 41.0). And the same pair 6 m apart (wider than the separation on the courses too): none.
+  const Mission m = fixtures::load(head_on(0.0));
+  PlannerSettings s;
+  s.conflict_separation = 5.0;
+  s.conflict_horizon = 6.0;
+  s.conflict_course_separation = 5.0;
+  s.resolve_conflicts = false;
+  // Act
+  const auto plan = plan_mission(m, s);
+  const auto wide = plan_mission(fixtures::load(head_on(6.0)), s);
+  // Assert
+  ASSERT_TRUE(plan && wide);
+  ASSERT_GE(plan->conflicts.size(), 1u);
+  const PlannedConflict& c = plan->conflicts[0];
+  EXPECT_EQ(c.first_action, "eastbound");
+  EXPECT_NEAR(c.start, 40.875, 0.2);
+  EXPECT_NEAR(c.end, 48.125, 0.25);
+  EXPECT_NEAR(c.at, 47.5, 0.2);
+  EXPECT_NEAR(c.closest_course, 0.0, 1e-6);
+  EXPECT_TRUE(wide->conflicts.empty());
+}
+
+TEST(ConflictResolution, TheWayHomeAlongTheSameLineIsFlownInALayerAboveTheOther) {
+  // Arrange: after the head-on shots, west flies home from x = 30 and east from x = -30 along y = 0 at
+  // 10 m, 4 m/s: they would meet at t~62.5. The shots' own conflict cannot be moved (both are shooting).
+  const Mission m = fixtures::load(head_on(0.0));
+  PlannerSettings s;
+  s.conflict_separation = 5.0;
+  // Act
+  const auto plan = plan_mission(m, s);
+  // Assert: west's way home goes up 11 m at x = 30 (the course separation 10 + 1), across at 21 m and
+  // down over its home: 5.5 s up at 2 m/s, 64 m at 4 m/s, 5.5 s down and two corners of 1 s: 29 s.
+  ASSERT_TRUE(plan) << plan.error().message;
+  ASSERT_EQ(plan->resolved.size(), 1u);
+  EXPECT_EQ(plan->resolved[0].drone, "west");
+  EXPECT_EQ(plan->resolved[0].action, "go-to-home");
+  EXPECT_DOUBLE_EQ(plan->resolved[0].layer, 21.0);
+  ASSERT_EQ(plan->conflicts.size(), 1u);
+  EXPECT_EQ(plan->conflicts[0].first_action, "eastbound");
+  const auto& west = plan->plans[0].actions;
+  const auto home = std::find_if(west.begin(), west.end(), [](const PlannedAction& a) { return a.id == "go-to-home"; });
+  ASSERT_NE(home, west.end());
+  ASSERT_EQ(home->navigation.waypoints.size(), 3u);
+  EXPECT_TRUE(home->navigation.waypoints[0].isApprox(Vec3(30, 0, 21)));
+  EXPECT_TRUE(home->navigation.waypoints[1].isApprox(Vec3(-34, 0, 21)));
+  EXPECT_TRUE(home->navigation.waypoints[2].isApprox(Vec3(-34, 0, 10)));
+  EXPECT_NEAR(home->planned_end - home->planned_start, 29.0, 1e-9);
+  EXPECT_NEAR(west.back().planned_start, home->planned_end, 1e-9);  // the landing comes later
+  EXPECT_NE(std::find_if(plan->warnings.begin(), plan->warnings.end(),
+                         [](const std::string& w) {
+                           return w.rfind("conflict resolved in the plan: west flies go-to-home at 21 m", 0) == 0;
+                         }),
+            plan->warnings.end());
 }
 
 TEST(PlannedTrajectory, HoversBetweenActionsAndIsOnTheGroundBeforeAndAfter) {
@@ -81,6 +152,93 @@ TEST(PlannedTrajectory, HoversBetweenActionsAndIsOnTheGroundBeforeAndAfter) {
   // Half-way through the shot: x = -30 + 4 * 7.5 = 0.
   EXPECT_NEAR(track.position(47.5)->x(), 0.0, 1e-6);
   EXPECT_FALSE(track.position(track.end() + 1.0));
+}
+
+// Brute force: every pair of planned tracks sampled every 10 ms; the intervals closer than `separation`.
+struct Interval {
+  double start, end, min_distance;
+};
+std::map<std::pair<std::string, std::string>, std::vector<Interval>> sampled_conflicts(
+    const Mission& m, const std::vector<DronePlan>& plans, double separation) {
+  constexpr double kStep = 0.01;
+  std::vector<std::pair<std::string, std::vector<std::optional<Vec3>>>> tracks;
+  for (const auto& d : m.drones) {
+    for (const auto& p : plans) {
+      if (p.drone_id != d.id || p.actions.empty()) continue;
+      const PlannedTrajectory track(p, m, d.home);
+      std::vector<std::optional<Vec3>> samples;
+      for (double t = 0.0; t <= track.end() + kStep; t += kStep) samples.push_back(track.position(t));
+      tracks.emplace_back(d.id, std::move(samples));
+    }
+  }
+  std::map<std::pair<std::string, std::string>, std::vector<Interval>> out;
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    for (std::size_t j = i + 1; j < tracks.size(); ++j) {
+      auto& list = out[{tracks[i].first, tracks[j].first}];
+      const auto& a = tracks[i].second;
+      const auto& b = tracks[j].second;
+      bool open = false;
+      for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
+        const double t = static_cast<double>(k) * kStep;
+        const double d = a[k] && b[k] ? (*a[k] - *b[k]).norm() : separation;
+        if (d < separation) {
+          if (!open) list.push_back({t, t, d});
+          open = true;
+          list.back().end = t;
+          list.back().min_distance = std::min(list.back().min_distance, d);
+        } else {
+          open = false;
+        }
+      }
+    }
+  }
+  return out;
+}
+
+// The planner's conflicts (a 0.2 s grid) against brute-force sampling of the same plans on random
+// crowded missions (4 drones, 10 shots within 25 m): each conflict the brute force finds that lasts a
+// grid step is predicted, each predicted one is there, over the same span within a step and as close.
+TEST(PlannedConflicts, AreWhatBruteForceSamplingOfThePlansFinds) {
+  std::mt19937 rng(2017);
+  int predicted = 0, sampled = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    // Arrange
+    // Full batteries, so that most shots are flown and the drones meet.
+    const Mission m = fixtures::load(
+        std::regex_replace(random_mission_text(rng, 4, 10, 2, 25.0), std::regex("battery: [0-9.]+"), "battery: 1.0"));
+    PlannerSettings settings = distance_only();
+    settings.allow_partial = true;
+    const auto plan = plan_mission(m, settings);
+    ASSERT_TRUE(plan.ok()) << plan.error().message;
+    // Act
+    const auto truth = sampled_conflicts(m, plan->plans, settings.conflict_separation);
+    // Assert
+    for (const auto& [pair, intervals] : truth) {
+      for (const auto& b : intervals) {
+        if (b.end - b.start < 0.2) continue;  // may fall between two grid samples
+        ++sampled;
+        const auto found = std::find_if(plan->conflicts.begin(), plan->conflicts.end(), [&](const PlannedConflict& c) {
+          return c.first == pair.first && c.second == pair.second && c.start <= b.end && c.end >= b.start;
+        });
+        ASSERT_NE(found, plan->conflicts.end())
+            << pair.first << "/" << pair.second << " from " << b.start << " to " << b.end << " s, trial " << trial;
+        EXPECT_NEAR(found->start, b.start, 0.2 + 1e-6);
+        EXPECT_NEAR(found->end, b.end, 0.2 + 1e-6);
+        // Two drones close at most 2 x 5 m/s; a grid sample is at most 0.1 s from the closest instant.
+        EXPECT_GE(found->min_distance, b.min_distance - 1e-6);
+        EXPECT_LE(found->min_distance, b.min_distance + 10.0 * 0.1 + 1e-6);
+      }
+    }
+    for (const auto& c : plan->conflicts) {
+      ++predicted;
+      const auto& intervals = truth.at({c.first, c.second});
+      EXPECT_TRUE(std::any_of(intervals.begin(), intervals.end(), [&](const Interval& b) {
+        return b.start <= c.end + 1e-6 && b.end >= c.start - 1e-6;
+      })) << describe(c);
+    }
+  }
+  EXPECT_GE(sampled, 5) << "the random missions should be crowded enough to have conflicts";
+  EXPECT_GE(predicted, 5);
 }
 
 }  // namespace

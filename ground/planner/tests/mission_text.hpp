@@ -32,6 +32,16 @@ inline std::string lateral(const std::string& id, const std::string& start, doub
 
 inline const std::string kTwoDrones = "  - {id: d1, home: {x: 0, y: -20}}\n  - {id: d2, home: {x: 5, y: -20}}\n";
 
+// The warnings that are not about conflicts between drones (those have tests of their own): late
+// arrivals, speeds a drone cannot fly.
+inline std::vector<std::string> non_conflict_warnings(const std::vector<std::string>& warnings) {
+  std::vector<std::string> out;
+  for (const auto& w : warnings) {
+    if (w.rfind("planned conflict: ", 0) != 0 && w.rfind("conflict resolved in the plan: ", 0) != 0) out.push_back(w);
+  }
+  return out;
+}
+
 inline std::vector<ActionKind> kinds(const DronePlan& p) {
   std::vector<ActionKind> out;
   for (const auto& a : p.actions) out.push_back(a.kind);

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "cf/common/mission/mission_loader.hpp"
+#include "cf/common/planning/path_planner.hpp"
 #include "cf/test/support.hpp"
 #include "mission_text.hpp"
 #include "random_missions.hpp"
@@ -31,7 +32,7 @@ TEST(Planner, ConcurrentShotsGoToDifferentDronesWithTakeOffGoToAndLand) {
     EXPECT_NEAR((go - Vec3(x0, -10, 5)).norm(), 0.0, 1e-9);
     EXPECT_EQ(p.actions[2].shot.start_event, "GO");
   }
-  EXPECT_TRUE(plan->warnings.empty());
+  EXPECT_EQ(non_conflict_warnings(plan->warnings), std::vector<std::string>{});
 }
 
 TEST(Planner, PinsAreRespected) {
@@ -190,7 +191,7 @@ TEST(Planner, DemoMissionPlans) {
   ASSERT_TRUE(plan.ok()) << plan.error().message;
   EXPECT_NE(plan->shot_drone.at("overview"), plan->shot_drone.at("side-run"));
   EXPECT_EQ(plan->shot_drone.at("finish-side"), plan->shot_drone.at("overview"));
-  EXPECT_TRUE(plan->warnings.empty()) << (plan->warnings.empty() ? "" : plan->warnings.front());
+  EXPECT_EQ(fixtures::non_conflict_warnings(plan->warnings), std::vector<std::string>{});
 }
 
 }  // namespace
@@ -320,6 +321,48 @@ TEST(PlannerWithZones, GoToLegsGoAroundTheNoFlyZone) {
   EXPECT_NEAR((safety.landing_sites[0] - load.mission->drones[0].home).norm(), 0.0, 1e-9);
   EXPECT_EQ(safety.no_fly_zones.size(), 1u);
   EXPECT_EQ(safety.geofence.size(), 4u);
+}
+
+// Issue 17: a bridge's deck from 20 to 24 m spans the whole fenced field; the shot waits at 30 m beyond
+// it. In 2-D (heights linear from end to end) the deck walls the start off; in 3-D the drone passes under
+// the deck (3 m below its floor) or over it (3 m above its ceiling).
+TEST(PlannerWithZones, AGoToPassesUnderOrOverABridgeTheTwoDimensionalPlannerCannotGoRound) {
+  // Arrange
+  const Mission m = fixtures::load(
+      "cinefleet: 1\nmission: {id: bridge}\norigin: {lat: 54.17, lon: 10.13, alt: 0}\n"
+      "map:\n  geofence: [{x: -60, y: -60}, {x: 60, y: -60}, {x: 60, y: 60}, {x: -60, y: 60}]\n"
+      "  no_fly_zones:\n    - {id: deck, box: {center: {x: 0, y: 0}, length: 200, width: 10}, floor: 20, ceiling: 24}\n"
+      "drones:\n  - {id: d1, home: {x: 0, y: -40}, max_speed: 5}\nevents:\n  - {id: GO, expected_at: 120}\n"
+      "shots:\n  - {id: view, type: static, start: {event: GO}, duration: 5, st: {type: none},\n"
+      "     rt: {mode: virtual-traj, path: [{x: 0, y: 40}], heading: 90},\n"
+      "     params: {z_0: 30, pan_s: 0, tilt_s: 10, pan_e: 0, tilt_e: 10}}\n");
+  PathPlannerSettings margin{3.0};
+  const AirspaceMap air(m.map, margin);
+  ASSERT_FALSE(air.plan({0, -40, 10}, {0, 40, 30}).ok());
+  // Act
+  const auto plan = plan_mission(m, PlannerSettings{});
+  // Assert
+  ASSERT_TRUE(plan.ok()) << plan.error().message;
+  const auto& actions = plan->plans.at(0).actions;
+  ASSERT_GE(actions.size(), 2u);
+  ASSERT_EQ(actions[1].id, "go-to-view");
+  Vec3 at = actions[0].navigation.waypoints.back();
+  bool passed = false;
+  for (const auto& w : actions[1].navigation.waypoints) {
+    EXPECT_TRUE(air.segment_is_free(at, w)) << at.transpose() << " -> " << w.transpose();
+    for (double f = 0; f <= 1.0; f += 0.01) {
+      const Vec3 p = at + f * (w - at);
+      // 3 m from the deck (|y| <= 5, 20 <= z <= 24, across the whole field) in the y-z plane.
+      const double dy = std::max(std::abs(p.y()) - 5.0, 0.0), dz = std::max({20.0 - p.z(), 0.0, p.z() - 24.0});
+      EXPECT_GE(std::hypot(dy, dz), 3.0 - 1e-3) << "through the deck at " << p.transpose();
+      passed = passed || std::abs(p.y()) <= 5.0;
+    }
+    at = w;
+  }
+  EXPECT_TRUE(passed);
+  EXPECT_NEAR((at - Vec3(0, 40, 30)).norm(), 0.0, 1e-6);
+  // The leg's time counts the 20 m climb at 2 m/s (10 s) where it is steeper than the 4 m/s flight.
+  EXPECT_GE(actions[1].planned_end - actions[1].planned_start, 10.0);
 }
 
 }  // namespace

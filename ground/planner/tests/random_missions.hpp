@@ -7,8 +7,9 @@
 
 namespace cf::planner {
 
-inline std::string random_mission_text(std::mt19937& rng, int drones, int shots, int events) {
-  std::uniform_real_distribution<double> pos(-150, 150), u(0, 1);
+// `spread`: homes and shots within +-spread metres of the origin (small: drones in each other's way).
+inline std::string random_mission_text(std::mt19937& rng, int drones, int shots, int events, double spread = 150.0) {
+  std::uniform_real_distribution<double> pos(-spread, spread), u(0, 1);
   auto num = [](double v) { return std::to_string(v); };
   std::string text = "cinefleet: 1\nmission: {id: random}\norigin: {lat: 54.17, lon: 10.13, alt: 0}\ndrones:\n";
   for (int i = 0; i < drones; ++i) {

@@ -6,6 +6,28 @@ namespace cf::report {
 
 using nlohmann::json;
 
+namespace {
+
+// A flown conflict was foreseen when the plan had the same pair closer than the separation at about the
+// same time: avoidance acts up to its time horizon before the closest instant (collision_avoidance.
+// time_horizon, 6 s), and a flight's timing drifts from its plan by a few seconds (a drone arrives early
+// and waits, an event comes late).
+constexpr double kAvoidanceHorizon = 6.0;
+constexpr double kTimingSlack = 5.0;
+
+const json* foreseen_by(const std::string& a, const std::string& b, double start, double end, const json& planned) {
+  for (const auto& p : planned) {
+    const std::string pa = p["drones"][0], pb = p["drones"][1];
+    if (!((pa == a && pb == b) || (pa == b && pb == a))) continue;
+    const double from = p["start"].get<double>() - kAvoidanceHorizon - kTimingSlack;
+    const double to = p["end"].get<double>() + kTimingSlack;
+    if (from <= end && to >= start) return &p;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
 json conflict_report(const Mission& mission, const json& log, const Truth& truth, double after) {
   const auto home_z = [&](const std::string& id) {
     const auto d =
@@ -13,10 +35,14 @@ json conflict_report(const Mission& mission, const json& log, const Truth& truth
     return d == mission.drones.end() ? 0.0 : d->home.z();
   };
   json out = json::array();
+  const json planned_conflicts = log.value("planned_conflicts", json::array());
   for (const auto& c : log.value("conflicts", json::array())) {
     const std::string a = c["drones"][0], b = c["drones"][1];
     const double start = c["start"], end = c["end"];
     json r = c;
+    const json* planned = foreseen_by(a, b, start, end, planned_conflicts);
+    r["predicted"] = planned != nullptr;
+    if (planned != nullptr) r["planned_at"] = (*planned)["at"];
     const auto ta = truth.drones.find(a), tb = truth.drones.find(b);
     if (ta != truth.drones.end() && tb != truth.drones.end()) {
       const Closest closest = closest_pair(ta->second, home_z(a), tb->second, home_z(b), start, end + after);

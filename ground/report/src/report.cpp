@@ -1,5 +1,6 @@
 #include "cf/report/report.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -106,6 +107,8 @@ Result<json> build_report(const Mission& mission, const json& log, const Truth& 
   }
   r["contingencies"] = log.value("contingencies", json::array());
   r["conflicts"] = conflict_report(mission, log, truth, 1.0);
+  r["conflicts_not_predicted"] = std::count_if(r["conflicts"].begin(), r["conflicts"].end(),
+                                               [](const json& c) { return !c.value("predicted", false); });
   const auto [sep, when] = min_separation(truth, mission);
   r["min_separation_m"] = std::isfinite(sep) ? json(sep) : json(nullptr);
   r["min_separation_time_s"] = when;

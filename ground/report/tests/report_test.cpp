@@ -136,6 +136,34 @@ TEST(ConflictReport, OnlyTheDroneThatAvoidedLosesShotTime) {
   EXPECT_EQ(conflicts[0]["shots"], nlohmann::json({"s2"}));
 }
 
+TEST(ConflictReport, AFlownConflictIsPredictedWhenThePlanHadThePairCloseWithinTheHorizonAndSlack) {
+  // Arrange: three flown conflicts of a and b; the plan foresaw a and b closer than the separation from
+  // 20 to 22 s. Avoidance may act 6 s ahead of the closest and the flight drift 5 s from the plan, so the
+  // plan foresees what is flown between 9 and 27 s: a conflict flown from 10 to 12 s, one from 27 to 30 s
+  // (starting on the bound); not one from 40 to 41 s, nor one of a and c at the planned time.
+  Mission m = drones_a_and_b();
+  m.drones.emplace_back();
+  m.drones.back().id = "c";
+  const auto flown = [](const char* other, double start, double end) {
+    return nlohmann::json{{"drones", {"a", other}}, {"start", start}, {"end", end}, {"avoided", true}};
+  };
+  const nlohmann::json log = {
+      {"conflicts",
+       nlohmann::json::array({flown("b", 10, 12), flown("b", 27, 30), flown("b", 40, 41), flown("c", 20, 21)})},
+      {"planned_conflicts",
+       nlohmann::json::array({nlohmann::json{{"drones", {"b", "a"}}, {"start", 20.0}, {"end", 22.0}, {"at", 21.0}}})}};
+  // Act
+  const auto conflicts = conflict_report(m, log, Truth{}, 1.0);
+  // Assert
+  ASSERT_EQ(conflicts.size(), 4u);
+  EXPECT_TRUE(conflicts[0]["predicted"].get<bool>());
+  EXPECT_DOUBLE_EQ(conflicts[0]["planned_at"].get<double>(), 21.0);
+  EXPECT_TRUE(conflicts[1]["predicted"].get<bool>());
+  EXPECT_FALSE(conflicts[2]["predicted"].get<bool>());
+  EXPECT_FALSE(conflicts[2].contains("planned_at"));
+  EXPECT_FALSE(conflicts[3]["predicted"].get<bool>());
+}
+
 TEST(ClosestPair, ReadsTheOtherDroneBetweenItsRowsWhenEachHasASimulatorOfItsOwn) {
   // Arrange: a hovers at (0, 0, 10), a row every 20 ms from t=0; b flies x = 5 - 10 t at y = 1, its rows
   // 10 ms out of phase (t = 0.01, 0.03, ...), as from two simulators. By hand: closest 1 m at t=0.5.

@@ -8,7 +8,6 @@ collision_avoidance:
   neighbour_timeout: 1.0      # s: a drone silent this long is forgotten
   range: 80.0                 # m: drones further away are not considered
   max_speed: 6.0              # m/s of an avoidance velocity
-  activation_delta: 0.1       # m/s: ORCA bending the wanted velocity more than this is a conflict
   hold_time: 1.0              # s a warning stays active after its last conflict
   right_of_way_age: 0.5       # s: a shooting drone leaves the avoidance to the other only while its state is this fresh
   time_horizon: 6.0           # s ahead that conflicts are avoided

@@ -17,7 +17,6 @@ Status CollisionAvoidanceComponent::configure() {
   s.neighbour_timeout = r.get<double>("collision_avoidance.neighbour_timeout");
   s.range = r.get<double>("collision_avoidance.range");
   s.max_speed = r.get<double>("collision_avoidance.max_speed");
-  s.activation_delta = r.get<double>("collision_avoidance.activation_delta");
   s.hold_time = r.get<double>("collision_avoidance.hold_time");
   s.right_of_way_age = r.get<double>("collision_avoidance.right_of_way_age");
   s.orca.time_horizon = r.get<double>("collision_avoidance.time_horizon");

@@ -6,13 +6,6 @@
 
 namespace cf::avoidance {
 
-ClosestApproach closest_approach(const Vec3& relative_position, const Vec3& relative_velocity, double horizon) {
-  const double speed_sq = relative_velocity.squaredNorm();
-  const double t =
-      speed_sq > 1e-12 ? std::clamp(-relative_position.dot(relative_velocity) / speed_sq, 0.0, horizon) : 0.0;
-  return {t, (relative_position + t * relative_velocity).norm()};
-}
-
 double avoidance_share(AvoidanceRole own, const NeighbourState& other, double age, double distance,
                        const AvoidanceSettings& s) {
   if (other.flight_state != FlightState::FlyingAuto) return 1.0;
@@ -68,31 +61,26 @@ AvoidanceDecision CollisionAvoider::step(const VehicleState& own, const Vec3& wa
       d.distance = relative.norm();
     }
   }
-  d.velocity = solve_velocity(planes_, wanted, s_.max_speed);
   const double wanted_speed = wanted.norm();
   const Vec3 capped = wanted_speed > s_.max_speed ? Vec3(wanted * (s_.max_speed / wanted_speed)) : wanted;
-  const bool changed = (d.velocity - capped).norm() > s_.activation_delta;
-  if (changed && d.other.empty()) {
-    // No straight-line conflict, but ORCA still bends the velocity: name the plane it cuts deepest.
-    double deepest = -std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < planes_.size(); ++i) {
-      const double depth = planes_[i].normal.dot(planes_[i].point - wanted);
-      if (depth > deepest) {
-        deepest = depth;
-        d.other = plane_owners_[i].id;
-        d.distance = plane_owners_[i].distance;
-        d.time_to_closest = plane_owners_[i].approach.time;
-        d.closest_distance = plane_owners_[i].approach.distance;
-      }
-    }
-  }
+  // ORCA's half-planes are built about the current velocities, so they also cut wanted velocities that
+  // pass every neighbour wide (a drone setting off, turning onto its next leg): only a straight-line
+  // conflict of the wanted velocity within the horizon engages avoidance, and then against every
+  // neighbour's plane. Flying on as it wants, a drone keeps the radius from every neighbour that flies
+  // straight on, for the horizon.
+  d.velocity = d.other.empty() ? capped : solve_velocity(planes_, wanted, s_.max_speed);
   const bool conflict = !d.other.empty();
   if (conflict) {
     last_conflict_ = now;
     last_other_ = d.other;
   }
   d.active = now - last_conflict_ <= s_.hold_time && !last_other_.empty();
-  if (d.active && d.other.empty()) d.other = last_other_;  // held: still the last conflict's drone
+  if (d.active && d.other.empty()) {  // held: still the last conflict's drone, at its distance now
+    d.other = last_other_;
+    for (const auto& o : plane_owners_) {
+      if (o.id == d.other) d.distance = o.distance;
+    }
+  }
   if (!d.active) last_other_.clear();
   return d;
 }

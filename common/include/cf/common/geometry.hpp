@@ -57,4 +57,11 @@ double angle_between(const Vec3& a, const Vec3& b);
 // Point in polygon on the horizontal plane (x, y of the vertices).
 bool inside_polygon(const std::vector<Vec3>& polygon, const Vec2& p);
 
+struct ClosestApproach {
+  double time = 0.0;      // s from now, within [0, horizon]
+  double distance = 0.0;  // m
+};
+// Where two points moving at constant velocity come closest, within [0, horizon].
+ClosestApproach closest_approach(const Vec3& relative_position, const Vec3& relative_velocity, double horizon);
+
 }  // namespace cf

@@ -123,6 +123,7 @@ class MissionController {
   void check_end(double now, ControllerOutputs& out);
   Mission mission_;
   planner::MissionPlan plan_;
+  std::vector<planner::PlannedConflict> planned_conflicts_;  // the plan's and each re-plan's
   ControllerSettings settings_;
   MissionState state_ = MissionState::Planned;
   std::string message_ = "plans ready, not sent yet";

@@ -17,8 +17,14 @@ inline planner::PlannerSettings planner_settings(ConfigReader& r) {
   s.late_start_limit = r.get<double>("planner.late_start_limit");
   s.run_up = r.get<double>("planner.run_up");
   s.zone_margin = r.get<double>("planner.zone_margin");
+  s.transit.min_altitude = r.get<double>("planner.transit_floor");
+  s.transit.max_altitude = r.get<double>("planner.transit_ceiling");
+  s.transit.time_limit = r.get<double>("planner.transit_search_time");
   s.allow_partial = r.get<bool>("planner.allow_partial");
   s.conflict_separation = r.get<double>("planner.conflict_separation");
+  s.conflict_horizon = r.get<double>("planner.conflict_horizon");
+  s.conflict_course_separation = r.get<double>("planner.conflict_course_separation");
+  s.resolve_conflicts = r.get<bool>("planner.resolve_conflicts");
   s.exhaustive_limit = static_cast<std::size_t>(r.get<int>("planner.search_nodes"));
   return s;
 }

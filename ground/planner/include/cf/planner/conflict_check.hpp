@@ -1,8 +1,11 @@
 #pragma once
 // Inter-drone conflicts in a plan, before flight: every drone flies its plan as planned (take-off,
 // go-to legs over their planned times, shots along their predicted references, hovering in between) and
-// every pair closer than the separation at the same instant is one conflict per interval. In flight,
-// collision avoidance resolves them at the cost of shot time; a director may rather move a shot.
+// every pair closer than the separation at the same instant, or closing on courses (straight on at their
+// planned velocities) that come closer than the course separation within the horizon, is one conflict
+// per interval. The second
+// is what engages avoidance in flight (collision_avoidance.time_horizon): it acts on straight courses,
+// so a plan that keeps two drones apart by turning away still makes one of them give way.
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,13 +41,22 @@ struct PlannedConflict {
   std::string first, second;                // drones, in mission order
   std::string first_action, second_action;  // what each flies then (at the closest)
   double start = 0.0, end = 0.0;            // mission time of the interval
-  double min_distance = 0.0;
-  double at = 0.0;  // when the closest comes
+  double min_distance = 0.0;                // as planned
+  double at = 0.0;                          // when the closest comes
   Vec3 where = Vec3::Zero();
+  double closest_course = 0.0;  // the closest their straight courses come within the horizon
+  bool meet = false;            // the plan itself brings them closer than the separation
+};
+
+struct ConflictRule {
+  double separation = 5.0;         // m, as planned
+  double horizon = 0.0;            // s the courses are looked ahead; 0: only the planned distance counts
+  double course_separation = 5.0;  // m the courses of two closing drones must keep
+  double step = 0.2;               // s of the grid
 };
 
 std::vector<PlannedConflict> planned_conflicts(const Mission& mission, const std::vector<DronePlan>& plans,
-                                               double separation, double step = 0.2);
+                                               const ConflictRule& rule);
 
 std::string describe(const PlannedConflict& c);
 

@@ -9,9 +9,11 @@
 
 #include "cf/common/mission/mission.hpp"
 #include "cf/common/mission/plan.hpp"
+#include "cf/common/planning/transit_3d.hpp"
 #include "cf/common/result.hpp"
 #include "cf/planner/assignment.hpp"
 #include "cf/planner/conflict_check.hpp"
+#include "cf/planner/conflict_resolution.hpp"
 
 namespace cf::planner {
 
@@ -32,8 +34,11 @@ struct PlannerSettings {
   // run-up pose and sets off this long before the shot (a shot started by an event: at most its delay).
   double run_up = 3.0;
   std::size_t exhaustive_limit =
-      1'000'000;               // search nodes; beyond, the best plan found so far (100 shots x 10 drones: < 1 s)
-  double zone_margin = 3.0;    // m a navigation leg keeps from no-fly zones and the geofence
+      1'000'000;             // search nodes; beyond, the best plan found so far (100 shots x 10 drones: < 1 s)
+  double zone_margin = 3.0;  // m a navigation leg keeps from no-fly zones and the geofence
+  // Where a go-to may pass under or over a zone (a map with bridges or low buildings): the altitude band
+  // and OMPL's search time per leg.
+  Transit3dSettings transit{2.0, 120.0, 0.05, false, 50.0};
   bool allow_partial = false;  // plan what can be covered (the rest reported) instead of refusing the mission
   // s an arrival may come after a shot's start and still count (late): 0 when planning a mission;
   // re-planning in flight works from estimates of when running actions end, so it allows a little.
@@ -41,7 +46,18 @@ struct PlannerSettings {
   // m: planned paths and shot references closer than this at the same instant are reported as
   // conflicts (the avoidance radius in flight: min separation 3 m + buffer 2 m); 0: no check
   double conflict_separation = 5.0;
+  // s and m: two drones closing on courses (straight on at their planned velocities) that come closer
+  // than course_separation within the horizon are a conflict too: avoidance acts on courses
+  // (collision_avoidance.time_horizon), and a flight strays from its plan by metres (a target's real
+  // motion, a go-to's acceleration), hence twice the radius. Horizon 0: planned distance only.
+  double conflict_horizon = 6.0;
+  double conflict_course_separation = 10.0;
+  bool resolve_conflicts = true;  // fly a crossing go-to in a layer above the other drone where time allows
 };
+
+inline ConflictRule conflict_rule(const PlannerSettings& s) {
+  return {s.conflict_separation, s.conflict_horizon, s.conflict_course_separation};
+}
 
 std::vector<DroneStart> default_starts(const Mission& mission);
 
@@ -49,8 +65,9 @@ std::vector<DroneStart> default_starts(const Mission& mission);
 // (0.5 s a corner measured round no_fly_detour's zone at 4 m/s), and stops at sharp ones; an estimate on
 // the safe side.
 inline constexpr double kCornerTime = 1.0;
-// Time to fly a go-to path (from its first point) at `speed`.
-double leg_time(double length, std::size_t corners, double speed);
+// Time to fly a go-to path (from its first point) at `speed` along it, each segment's climb or descent
+// within `climb_rate` (a steep segment takes its height's time), and kCornerTime at each corner.
+double leg_time(const std::vector<Vec3>& path, double speed, double climb_rate);
 
 struct Pose {
   Vec3 position = Vec3::Zero();
@@ -96,6 +113,7 @@ struct MissionPlan {
   bool optimal = true;                     // the search was exhaustive (below exhaustive_limit nodes)
   double expected_end = 0.0;               // mission time when the last drone should have landed
   std::vector<PlannedConflict> conflicts;  // inter-drone conflicts of the plan as planned (also in warnings)
+  std::vector<ResolvedConflict> resolved;  // the conflicts the planner moved a go-to's layer for
 };
 
 std::vector<Sequence> build_sequences(const Mission& mission, const PlannerSettings& settings);

@@ -78,8 +78,8 @@ Closest closest_pair(const std::vector<DroneSample>& a, double ground_a, const s
 std::pair<double, double> min_separation(const Truth& truth, const Mission& mission);
 
 // The log's conflicts with what ground truth adds: the pair's real closest distance over the conflict
-// (and `after` seconds beyond its last warning) and, per drone, the seconds of its shots flown under
-// avoidance (the shot time lost).
+// (and `after` seconds beyond its last warning), per drone the seconds of its shots flown under
+// avoidance (the shot time lost), and whether the plan had foreseen it (`predicted`, `planned_at`).
 nlohmann::json conflict_report(const Mission& mission, const nlohmann::json& log, const Truth& truth, double after);
 
 Result<nlohmann::json> build_report(const Mission& mission, const nlohmann::json& log, const Truth& truth,

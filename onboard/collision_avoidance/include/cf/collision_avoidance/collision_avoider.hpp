@@ -18,7 +18,6 @@ struct AvoidanceSettings {
   double neighbour_timeout = 1.0;  // s: older states are dropped (that drone is silent)
   double range = 80.0;             // m: drones further than this are not considered
   double max_speed = 6.0;          // m/s of an avoidance velocity
-  double activation_delta = 0.1;   // m/s: ORCA changing the wanted velocity by more than this is a conflict
   double hold_time = 1.0;          // s a warning stays active after its last conflict (no chattering)
   // s: a shooting drone leaves the avoidance to a drone that is not shooting only while that drone's
   // state is at most this old (it is known to be there, avoiding); else it takes its half again.
@@ -43,14 +42,6 @@ struct NeighbourState {
 // than the minimum separation: the way is given, never assumed.
 double avoidance_share(AvoidanceRole own, const NeighbourState& other, double age, double distance,
                        const AvoidanceSettings& s);
-
-struct ClosestApproach {
-  double time = 0.0;      // s from now, within [0, horizon]
-  double distance = 0.0;  // m
-};
-
-// Where two points moving at constant velocity come closest, within [0, horizon].
-ClosestApproach closest_approach(const Vec3& relative_position, const Vec3& relative_velocity, double horizon);
 
 struct AvoidanceDecision {
   bool active = false;
