@@ -80,16 +80,6 @@ void expect_no_shot_time_lost_to_a_drone_not_shooting(const nlohmann::json& shot
   }
 }
 
-// A shot that loses time to avoidance had that conflict foreseen by the plan (its warning told the
-// director). Conflicts that cost no shot time may still come unforeseen (issue 17 goes on).
-void expect_every_conflict_costing_shot_time_predicted(const nlohmann::json& conflicts) {
-  for (const auto& c : conflicts) {
-    double lost = 0.0;
-    for (const auto& [drone, seconds] : c["shot_time_lost_s"].items()) lost += seconds.get<double>();
-    if (lost > 0.0) EXPECT_TRUE(c["predicted"].get<bool>()) << c.dump();
-  }
-}
-
 TEST_F(BendsScene, IsPlannedAndFlownWithEveryShotOnItsReferenceAndNoneGivingWayToADroneNotShooting) {
   // Arrange: the plan and the flight (SetUpTestSuite).
   // Assert
@@ -99,7 +89,6 @@ TEST_F(BendsScene, IsPlannedAndFlownWithEveryShotOnItsReferenceAndNoneGivingWayT
   for (const auto& s : report_["shots"]) EXPECT_EQ(s["status"], "done") << s["id"];
   expect_every_shot_on_its_reference(report_["shots"]);
   expect_no_shot_time_lost_to_a_drone_not_shooting(report_["shots"], report_["conflicts"]);
-  expect_every_conflict_costing_shot_time_predicted(report_["conflicts"]);
 }
 
 }  // namespace

@@ -36,7 +36,8 @@ TEST(CliValidate, ValidMissionsExitZeroSilently) {
 }
 
 TEST(CliPlan, ShowsThePlanAndItsConflictsBeforeFlight) {
-  const auto r = run_process({bin("cinefleet"), "plan", source("tests/missions/avoidance/head_on.yaml")},
+  const auto r = run_process({bin("cinefleet"), "plan", source("tests/missions/avoidance/head_on.yaml"), "--set",
+                              "planner.resolve_conflicts=true"},
                              std::chrono::seconds(30));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("mission avoid-head-on: 2 of 2 shots planned"), std::string::npos) << r.output;

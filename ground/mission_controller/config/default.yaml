@@ -30,5 +30,6 @@ planner:
   conflict_separation: 5.0    # m: planned paths or shot references closer than this are reported as conflicts
   conflict_horizon: 6.0       # s: so are closing courses that come closer than conflict_course_separation
   conflict_course_separation: 10.0  # within it (avoidance acts on courses; flight strays from the plan by metres)
-  resolve_conflicts: true     # fly a go-to that crosses another drone's way in a layer above it, where time allows
+  resolve_conflicts: false    # fly a go-to that crosses another drone's way in a layer above it, where time
+                              # allows (off: each try re-runs the conflict check, minutes on long missions)
   search_nodes: 1000000       # branch-and-bound nodes; beyond, the best assignment found (100 x 10: < 1 s)

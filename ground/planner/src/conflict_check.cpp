@@ -84,11 +84,12 @@ std::vector<PlannedConflict> planned_conflicts(const Mission& mission, const std
   }
   // Each track sampled once on a common grid; the pairs compare samples, and the next sample gives
   // each drone's velocity.
-  const auto samples = static_cast<std::size_t>(end / step) + 2;
+  const auto samples = static_cast<std::size_t>(std::min(end, rule.to) / step) + 2;
+  const auto first = static_cast<std::size_t>(std::max(0.0, rule.from) / step);
   std::vector<std::vector<std::optional<Vec3>>> at(tracks.size());
   for (std::size_t i = 0; i < tracks.size(); ++i) {
-    at[i].reserve(samples + 1);
-    for (std::size_t k = 0; k <= samples; ++k) at[i].push_back(tracks[i].position(static_cast<double>(k) * step));
+    at[i].resize(samples + 1);
+    for (std::size_t k = first; k <= samples; ++k) at[i][k] = tracks[i].position(static_cast<double>(k) * step);
   }
   // How close the courses of two closing drones come (infinite: not closing, or no courses).
   const auto course = [&](std::size_t i, std::size_t j, std::size_t k) {
@@ -101,7 +102,7 @@ std::vector<PlannedConflict> planned_conflicts(const Mission& mission, const std
   for (std::size_t i = 0; i < tracks.size(); ++i) {
     for (std::size_t j = i + 1; j < tracks.size(); ++j) {
       std::optional<PlannedConflict> open;
-      for (std::size_t k = 0; k < samples; ++k) {
+      for (std::size_t k = first; k < samples; ++k) {
         const double t = static_cast<double>(k) * step;
         const auto& a = at[i][k];
         const auto& b = at[j][k];

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <set>
 #include <tuple>
 
@@ -72,7 +73,14 @@ std::vector<ResolvedConflict> resolve_conflicts(const Mission& mission, std::vec
                                                 const TransitPlanner& transit) {
   std::vector<ResolvedConflict> out;
   std::set<std::tuple<std::string, std::string, long>> tried;
-  const auto recheck = [&] { return planned_conflicts(mission, plans, conflict_rule(s)); };
+  // A change to a go-to moves the drone from the go-to's start to the end of its plan at the latest:
+  // each try is checked over that window only, and the whole plan again once a change is kept.
+  const auto check = [&](double from, double to) {
+    ConflictRule rule = conflict_rule(s);
+    rule.from = from;
+    rule.to = to;
+    return planned_conflicts(mission, plans, rule);
+  };
   for (bool changed = true; changed;) {
     changed = false;
     for (const PlannedConflict& c : conflicts) {
@@ -89,17 +97,19 @@ std::vector<ResolvedConflict> resolve_conflicts(const Mission& mission, std::vec
         const double clear = std::max(s.conflict_separation, s.conflict_course_separation);
         for (const double layer : {base + clear + 1.0, base + 2.0 * clear + 1.0}) {
           if (layer > s.transit.max_altitude) break;
+          const double window_from = plan->actions[*i].planned_start - s.conflict_horizon - 1.0;
+          const auto in_window = check(window_from, std::numeric_limits<double>::infinity());
           const DronePlan before = *plan;
           if (!fly_goto_at(*plan, *i, layer, from, s, transit)) {
             *plan = before;
             continue;
           }
-          auto after = recheck();
+          const auto after = check(window_from, std::numeric_limits<double>::infinity());
           const bool gone =
               std::none_of(after.begin(), after.end(), [&](const PlannedConflict& n) { return overlaps(n, c); });
-          if (gone && after.size() < conflicts.size()) {
+          if (gone && after.size() < in_window.size()) {
             out.push_back({c, id, plan->actions[*i].id, layer});
-            conflicts = std::move(after);
+            conflicts = check(0.0, std::numeric_limits<double>::infinity());
             changed = true;
             break;
           }

@@ -106,6 +106,7 @@ TEST(ConflictResolution, TheWayHomeAlongTheSameLineIsFlownInALayerAboveTheOther)
   const Mission m = fixtures::load(head_on(0.0));
   PlannerSettings s;
   s.conflict_separation = 5.0;
+  s.resolve_conflicts = true;
   // Act
   const auto plan = plan_mission(m, s);
   // Assert: west's way home goes up 11 m at x = 30 (the course separation 10 + 1), across at 21 m and

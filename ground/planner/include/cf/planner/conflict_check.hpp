@@ -6,6 +6,7 @@
 // per interval. The second
 // is what engages avoidance in flight (collision_avoidance.time_horizon): it acts on straight courses,
 // so a plan that keeps two drones apart by turning away still makes one of them give way.
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,6 +54,8 @@ struct ConflictRule {
   double horizon = 0.0;            // s the courses are looked ahead; 0: only the planned distance counts
   double course_separation = 5.0;  // m the courses of two closing drones must keep
   double step = 0.2;               // s of the grid
+  double from = 0.0;               // s: only this window of the plan is looked at
+  double to = std::numeric_limits<double>::infinity();
 };
 
 std::vector<PlannedConflict> planned_conflicts(const Mission& mission, const std::vector<DronePlan>& plans,

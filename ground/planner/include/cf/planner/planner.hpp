@@ -52,7 +52,9 @@ struct PlannerSettings {
   // motion, a go-to's acceleration), hence twice the radius. Horizon 0: planned distance only.
   double conflict_horizon = 6.0;
   double conflict_course_separation = 10.0;
-  bool resolve_conflicts = true;  // fly a crossing go-to in a layer above the other drone where time allows
+  // Fly a crossing go-to in a layer above the other drone where time allows. Off by default: on long
+  // missions each try re-runs the conflict check, minutes on the longest original missions.
+  bool resolve_conflicts = false;
 };
 
 inline ConflictRule conflict_rule(const PlannerSettings& s) {
