@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 #include <variant>
 
@@ -44,6 +45,12 @@ KmlResult<std::vector<GeoPoint>> coordinates(const XMLElement* e) {
   }
   if (out.empty()) return KmlProblem{e->GetLineNum(), "coordinates: empty"};
   return out;
+}
+
+double highest_altitude(const std::vector<GeoPoint>& points) {
+  double top = -std::numeric_limits<double>::infinity();
+  for (const auto& g : points) top = std::max(top, g.alt);
+  return top;
 }
 
 const XMLElement* find(const XMLElement* e, const char* name) {
@@ -122,8 +129,7 @@ KmlResult<std::optional<KmlPlacemark>> placemark(const XMLElement* p) {
                         "Data floor: needs altitudeMode relativeToGround or absolute (the polygon's "
                         "altitudes are its ceiling)"};
     }
-    double top = -1e9;
-    for (const auto& g : out.points) top = std::max(top, g.alt);
+    const double top = highest_altitude(out.points);
     if (top <= *out.floor) {
       std::ostringstream m;
       m << "Data floor: " << *out.floor << " m is not below the polygon's highest altitude " << top << " m";
@@ -202,9 +208,7 @@ int add_kml_to_map(const KmlMap& kml, const LocalFrame& frame, MapSpec& map) {
         if (p.altitude_mode != KmlAltitudeMode::ClampToGround) {
           // Heights above the origin: relative ones stand on the (flat) ground at the origin.
           const double base = p.altitude_mode == KmlAltitudeMode::Absolute ? -frame.origin().alt : 0.0;
-          double top = -1e9;
-          for (const auto& g : p.points) top = std::max(top, g.alt + base);
-          zone.ceiling = top;
+          zone.ceiling = highest_altitude(p.points) + base;
           if (p.floor) zone.floor = *p.floor + base;
         }
         map.no_fly_zones.push_back(zone);

@@ -9,7 +9,7 @@ double transit_time(const std::vector<Vec3>& path, const TransitSpeeds& speeds) 
   double t = 0.0;
   for (std::size_t i = 1; i < path.size(); ++i) {
     const Vec3 d = path[i] - path[i - 1];
-    t += std::max(d.head<2>().norm() / speeds.horizontal, std::abs(d.z()) / speeds.climb);
+    t += std::max(d.norm() / speeds.horizontal, std::abs(d.z()) / speeds.climb);
   }
   return t;
 }

@@ -11,17 +11,6 @@
 namespace cf::planner {
 namespace {
 
-// Where the drone is when action i begins: where the action before it left the drone.
-Vec3 start_of(const DronePlan& plan, std::size_t i, const Mission& mission, const Vec3& home) {
-  for (std::size_t k = i; k-- > 0;) {
-    const PlannedAction& a = plan.actions[k];
-    if (a.kind == ActionKind::Shoot) return shot_pose(a.shot, mission, a.planned_start, a.shot.duration).position;
-    if (a.kind == ActionKind::Land) return home;
-    if (!a.navigation.waypoints.empty()) return a.navigation.waypoints.back();
-  }
-  return home;
-}
-
 // The go-to a drone is flying (not waiting at its end) at t, or none.
 std::optional<std::size_t> moving_goto(const DronePlan& plan, double t) {
   for (std::size_t i = 0; i < plan.actions.size(); ++i) {
@@ -91,14 +80,15 @@ std::vector<ResolvedConflict> resolve_conflicts(const Mission& mission, std::vec
             std::find_if(mission.drones.begin(), mission.drones.end(), [&](const DroneSpec& d) { return d.id == id; });
         const auto i = moving_goto(*plan, c.at);
         if (!i) continue;
-        const Vec3 from = start_of(*plan, *i, mission, drone->home);
+        // Where the go-to sets off: where the plan has the drone at its start.
+        const Vec3 from = *PlannedTrajectory(*plan, mission, drone->home).position(plan->actions[*i].planned_start);
         // Above both ends and the conflict by what the pair must keep (1 m more), then by twice that.
         const double base = std::max({from.z(), plan->actions[*i].navigation.waypoints.back().z(), c.where.z()});
         const double clear = std::max(s.conflict_separation, s.conflict_course_separation);
+        const double window_from = plan->actions[*i].planned_start - s.conflict_horizon - 1.0;
+        const auto in_window = check(window_from, std::numeric_limits<double>::infinity());
         for (const double layer : {base + clear + 1.0, base + 2.0 * clear + 1.0}) {
           if (layer > s.transit.max_altitude) break;
-          const double window_from = plan->actions[*i].planned_start - s.conflict_horizon - 1.0;
-          const auto in_window = check(window_from, std::numeric_limits<double>::infinity());
           const DronePlan before = *plan;
           if (!fly_goto_at(*plan, *i, layer, from, s, transit)) {
             *plan = before;

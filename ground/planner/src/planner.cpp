@@ -215,12 +215,8 @@ PlanningInput planning_input(const Mission& mission, const PlannerSettings& sett
 }
 
 double leg_time(const std::vector<Vec3>& path, double speed, double climb_rate) {
-  double t = kCornerTime * static_cast<double>(path.size() > 2 ? path.size() - 2 : 0);
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    const Vec3 d = path[i] - path[i - 1];
-    t += std::max(d.norm() / speed, std::abs(d.z()) / climb_rate);
-  }
-  return t;
+  const double corners = static_cast<double>(path.size() > 2 ? path.size() - 2 : 0);
+  return kCornerTime * corners + transit_time(path, {speed, climb_rate});
 }
 
 std::vector<DroneStart> default_starts(const Mission& mission) {

@@ -18,8 +18,8 @@ struct TransitSpeeds {
   double climb = 2.0;       // m/s, up or down
 };
 
-// Seconds to fly a path with the horizontal and vertical parts of each segment flown together, each
-// within its speed.
+// Seconds to fly a path at its speed along each segment, a steep segment taking its height's time at
+// the climb rate (turns not counted).
 double transit_time(const std::vector<Vec3>& path, const TransitSpeeds& speeds);
 
 class TransitPlanner {
@@ -27,15 +27,13 @@ class TransitPlanner {
   TransitPlanner(const MapSpec& map, const PathPlannerSettings& path, const Transit3dSettings& band);
 
   [[nodiscard]] Result<std::vector<Vec3>> plan(const Vec3& from, const Vec3& to, const TransitSpeeds& speeds) const;
-  // True when some zone's floor or ceiling lies within the band: 3-D paths are searched too.
-  [[nodiscard]] bool three_d() const { return three_d_; }
   [[nodiscard]] const AirspaceMap& airspace() const { return airspace_; }
 
  private:
   MapSpec map_;
   AirspaceMap airspace_;
   Transit3dSettings band_;
-  bool three_d_ = false;
+  bool three_d_ = false;  // some zone's floor or ceiling lies within the band: 3-D paths are searched too
 };
 
 }  // namespace cf

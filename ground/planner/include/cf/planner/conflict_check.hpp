@@ -3,9 +3,9 @@
 // go-to legs over their planned times, shots along their predicted references, hovering in between) and
 // every pair closer than the separation at the same instant, or closing on courses (straight on at their
 // planned velocities) that come closer than the course separation within the horizon, is one conflict
-// per interval. The second
-// is what engages avoidance in flight (collision_avoidance.time_horizon): it acts on straight courses,
-// so a plan that keeps two drones apart by turning away still makes one of them give way.
+// per interval. The second is what engages avoidance in flight (collision_avoidance.time_horizon): it
+// acts on straight courses, so a plan that keeps two drones apart by turning away still makes one of
+// them give way.
 #include <limits>
 #include <optional>
 #include <string>

@@ -38,7 +38,7 @@ struct PlannerSettings {
   double zone_margin = 3.0;  // m a navigation leg keeps from no-fly zones and the geofence
   // Where a go-to may pass under or over a zone (a map with bridges or low buildings): the altitude band
   // and OMPL's search time per leg.
-  Transit3dSettings transit{2.0, 120.0, 0.05, false, 50.0};
+  Transit3dSettings transit{.min_altitude = 2.0, .max_altitude = 120.0, .time_limit = 0.05};
   bool allow_partial = false;  // plan what can be covered (the rest reported) instead of refusing the mission
   // s an arrival may come after a shot's start and still count (late): 0 when planning a mission;
   // re-planning in flight works from estimates of when running actions end, so it allows a little.
