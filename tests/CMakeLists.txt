@@ -114,3 +114,7 @@ add_test(NAME LinkEmulator.BetweenTwoNetworkNamespaces
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/link_emulator/netns_test.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(LinkEmulator.BetweenTwoNetworkNamespaces PROPERTIES SKIP_RETURN_CODE 77 LABELS integration
                      TIMEOUT 120)
+# Formation offsets on a GPS-tracked target: tracker and trailer variants side by side (docs/benchmarks.md).
+add_executable(tracker_bench bench/tracker_bench.cpp)
+target_compile_options(tracker_bench PRIVATE ${CF_WARNINGS})
+target_link_libraries(tracker_bench PRIVATE cf_shot_executor_logic cf_target_tracker_logic)

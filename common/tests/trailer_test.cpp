@@ -51,31 +51,28 @@ TEST(TrailerReference, HeadingFreezesWhenTheRtStops) {
   EXPECT_NEAR(f.heading, before, 1e-12);
 }
 
-TEST(TrailerReference, NoisyRtGivesAFarSteadierHeadingThanTheRawVelocity) {
-  // Arrange: RT east at 3 m/s, position noise 1.5 m at 50 Hz; velocity from finite differences.
+TEST(TrailerReference, PositionNoiseDoesNotTurnTheBarAndVelocityNoiseTurnsItLittle) {
+  // Arrange: RT east at 3 m/s, position noise 1.5 m at 50 Hz; velocity clean, then with the noise of a
+  // receiver's Doppler velocity (0.1 m/s per axis).
   std::mt19937 rng(3);
-  std::normal_distribution<double> n(0, 1.5);
-  TrailerReference t(8.0);
-  t.reset({Vec3(0, 0, 0), Vec3(3, 0, 0), 0.0});
-  Vec3 prev(0, 0, 0);
-  double trailer_sq = 0, raw_sq = 0;
+  std::normal_distribution<double> n(0, 1.0);
+  TrailerReference clean(8.0), doppler(8.0);
+  clean.reset({Vec3(0, 0, 0), Vec3(3, 0, 0), 0.0});
+  doppler.reset({Vec3(0, 0, 0), Vec3(3, 0, 0), 0.0});
+  double clean_max = 0, doppler_sq = 0;
   int count = 0;
+  // Act
   for (int i = 1; i <= 2000; ++i) {
-    const Vec3 p(3 * i * kDt + n(rng), n(rng), 0);
-    const Vec3 v = (p - prev) / kDt;
-    prev = p;
-    const RtFrame f = t.update(p, Vec3(3, 0, 0), kDt);
-    if (i > 200) {
-      trailer_sq += f.heading * f.heading;
-      raw_sq += std::pow(std::atan2(v.y(), v.x()), 2);
-      ++count;
-    }
+    const Vec3 p(3 * i * kDt + 1.5 * n(rng), 1.5 * n(rng), 0);
+    clean_max = std::max(clean_max, std::abs(clean.update(p, Vec3(3, 0, 0), kDt).heading));
+    const double h = doppler.update(p, Vec3(3 + 0.1 * n(rng), 0.1 * n(rng), 0), kDt).heading;
+    doppler_sq += h * h;
+    ++count;
   }
-  const double trailer_rms = std::sqrt(trailer_sq / count);
-  const double raw_rms = std::sqrt(raw_sq / count);
-  // Heading noise of the order of sigma / L = 1.5 / 8 rad (10.7 deg), not accumulating.
-  EXPECT_LT(trailer_rms, deg2rad(15));
-  EXPECT_GT(raw_rms, 5 * trailer_rms);
+  // Assert: the position's noise leaves the bar still; the velocity's, white at 50 Hz, is averaged over
+  // the bar's time constant L / v = 2.7 s: 0.1 / 3 rad * sqrt(0.02 / (2 * 2.7)) = 0.12 deg.
+  EXPECT_LT(clean_max, 1e-12);
+  EXPECT_LT(std::sqrt(doppler_sq / count), deg2rad(0.3));
 }
 
 }  // namespace

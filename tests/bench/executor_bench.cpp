@@ -1,8 +1,9 @@
 // Benchmarks of the shot executor (run: docs/benchmarks.md).
 //  - BM_ExecutorStep/<shot>: cost of one control step (drone + gimbal control, trailer, geometry).
-//  - smoothing: drone jerk with a noisy target (sigma 1.5 m, 10 Hz), following (a) the raw target offset
-//    (last fix + offset turned by the heading of the fixes' own motion), (b) the trailer on raw fixes,
-//    (c) the trailer on the target tracker's estimates, as the system flies. Printed side by side.
+//  - smoothing: drone jerk with a noisy target (fixes at 10 Hz, sigma 1.5 m, with a Doppler velocity of
+//    sigma 0.1 m/s), following (a) the raw target offset (last fix + offset turned by the heading of the
+//    fixes' own motion), (b) the trailer on raw fixes, (c) the trailer on the target tracker's estimates,
+//    (d) those through the RT smoother, as the system flies. Printed side by side.
 #include <benchmark/benchmark.h>
 
 #include <iostream>
@@ -85,7 +86,7 @@ struct Jerk {
 };
 
 Jerk fly_lateral(int variant, unsigned seed) {
-  constexpr double dt = 0.02, speed = 3.0, y0 = -20.0, sigma = 1.5;
+  constexpr double dt = 0.02, speed = 3.0, y0 = -20.0, sigma = 1.5, kDoppler = 0.1;
   std::mt19937 rng(seed);
   std::normal_distribution<double> n(0, sigma);
   tracker::TargetFilter filter(tracker::FilterSettings{});
@@ -103,7 +104,10 @@ Jerk fly_lateral(int variant, unsigned seed) {
     if (std::fmod(t + 1e-9, 0.1) < dt) {  // a GPS fix at 10 Hz
       prev_fix = fix;
       fix = truth + Vec3(n(rng), n(rng), 0);
-      filter.add({++seq, t, fix, sigma});
+      tracker::Fix f{++seq, t, fix, sigma};
+      f.velocity = Vec3(speed + kDoppler * n(rng) / sigma, kDoppler * n(rng) / sigma, 0);  // as a receiver gives it
+      f.velocity_sigma = kDoppler;
+      filter.add(f);
     }
     RtFrame frame;
     if (variant == 0) {  // raw: the fix, heading from the last two fixes

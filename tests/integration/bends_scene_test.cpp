@@ -33,26 +33,20 @@ class BendsScene : public ::testing::Test {
   static inline nlohmann::json report_;
 };
 
-// The issue's bars, after the 2 s settling time, where they hold today: position RMS < 0.3 m on a rail
-// (virtual-traj) and pointing RMS < 1 deg at a virtual ST (or none), the rails' drones turning with
-// their rails (direction of travel within 45 deg of the reference's: no loop); following the cyclist
-// (virtual-path, actual-target) the cyclist in the central third >= 90 % of each shot. Still open (issue
-// 17): following the cyclist the issue asks position RMS < 0.5 m and pointing < 3 deg; measured 0.4-2.8 m
-// and 1.0-3.0 deg (the estimate's velocity lag as the cyclist sets off and round the bends, the bar's
-// lever on a chase or lead 15 m off, and chained shots that start before their drone is there), held here
-// at 5 m and 4 deg so that a regression shows. No drone beyond its 10 m/s.
+// The issue's bars, after the 2 s settling time: position RMS < 0.3 m on a rail (virtual-traj) and
+// < 0.5 m following the cyclist (virtual-path, actual-target); pointing RMS < 1 deg at a virtual ST (or
+// none) and < 3 deg at the cyclist; the cyclist in the central third >= 90 % of each shot that films it;
+// every drone's direction of travel within 45 deg of its reference's (no loop); none beyond its 10 m/s.
+// Measured: 0.01-0.12 m on the rails, 0.14-0.27 m following the cyclist, pointing 0.2-0.7 deg.
 void expect_every_shot_on_its_reference(const nlohmann::json& shots) {
   for (const auto& s : shots) {
     const std::string id = s["id"];
     const std::string why = id + ": " + s.dump().substr(0, 600);
     const bool on_rail = id == "overview" || id == "rise" || id == "over-road" || id == "rail-side";
-    EXPECT_LT(s["position_error_rms_settled_m"].get<double>(), on_rail ? 0.3 : 5.0) << why;
-    EXPECT_LT(s["pointing_error_rms_settled_deg"].get<double>(), on_rail ? 1.0 : 4.0) << why;
-    if (on_rail) {
-      EXPECT_LT(s["travel_direction_error_max_deg"].get<double>(), 45.0) << why;
-    } else {
-      EXPECT_GE(s["st_in_central_third"].get<double>(), 0.9) << why;
-    }
+    EXPECT_LT(s["position_error_rms_settled_m"].get<double>(), on_rail ? 0.3 : 0.5) << why;
+    EXPECT_LT(s["pointing_error_rms_settled_deg"].get<double>(), on_rail ? 1.0 : 3.0) << why;
+    EXPECT_LT(s["travel_direction_error_max_deg"].get<double>(), 45.0) << why;
+    if (!on_rail) EXPECT_GE(s["st_in_central_third"].get<double>(), 0.9) << why;
     EXPECT_LE(s["max_speed_m_s"].get<double>(), 10.0 + 0.2) << why;
   }
 }
@@ -89,6 +83,8 @@ TEST_F(BendsScene, IsPlannedAndFlownWithEveryShotOnItsReferenceAndNoneGivingWayT
   for (const auto& s : report_["shots"]) EXPECT_EQ(s["status"], "done") << s["id"];
   expect_every_shot_on_its_reference(report_["shots"]);
   expect_no_shot_time_lost_to_a_drone_not_shooting(report_["shots"], report_["conflicts"]);
+  // Every conflict flown was one the plan foresaw (its go-to times now count setting off and stopping).
+  EXPECT_EQ(report_["conflicts_not_predicted"], 0) << report_["conflicts"].dump();
 }
 
 }  // namespace

@@ -47,12 +47,17 @@ TEST(CliPlan, ShowsThePlanAndItsConflictsBeforeFlight) {
       << r.output;
   EXPECT_NE(r.output.find("planned conflict: west (eastbound) and east (westbound) come within"), std::string::npos)
       << r.output;
-  // A smaller separation than the drones' closest (0.8 m), their courses not counted (they meet head on),
-  // finds nothing; a mistyped key stops it.
-  const auto none = run_process({bin("cinefleet"), "plan", source("tests/missions/avoidance/head_on.yaml"), "--set",
-                                 "planner.conflict_separation=0.5", "--set", "planner.conflict_horizon=0"},
-                                std::chrono::seconds(30));
-  EXPECT_NE(none.output.find("0 planned conflict(s)"), std::string::npos) << none.output;
+  // A separation of 0.5 m with the courses not counted leaves the two places where the plans truly meet
+  // (head on, at one height, through one point: 0 m between grid samples): the shots and the ways home;
+  // a mistyped key stops it.
+  const auto close = run_process({bin("cinefleet"), "plan", source("tests/missions/avoidance/head_on.yaml"), "--set",
+                                  "planner.conflict_separation=0.5", "--set", "planner.conflict_horizon=0"},
+                                 std::chrono::seconds(30));
+  EXPECT_NE(close.output.find("2 planned conflict(s)"), std::string::npos) << close.output;
+  EXPECT_NE(close.output.find("west (eastbound) and east (westbound) come within 0.0 m"), std::string::npos)
+      << close.output;
+  EXPECT_NE(close.output.find("west (go-to-home) and east (go-to-home) come within 0.0 m"), std::string::npos)
+      << close.output;
   const auto typo = run_process({bin("cinefleet"), "plan", source("tests/missions/avoidance/head_on.yaml"), "--set",
                                  "planner.conflict_seperation=3"},
                                 std::chrono::seconds(30));

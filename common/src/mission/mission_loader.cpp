@@ -28,7 +28,8 @@ constexpr NumberRange kTime{0.0, 86400.0, "s"};  // mission times and durations:
 constexpr NumberRange kCharge{0.0, 1.0, ""};     // battery, full = 1
 constexpr NumberRange kDroneSpeed{0.0, 50.0, "m/s"};
 constexpr NumberRange kTargetSpeed{0.0, 100.0, "m/s"};
-constexpr NumberRange kGpsNoise{0.0, 100.0, "m"};  // 1-sigma
+constexpr NumberRange kGpsNoise{0.0, 100.0, "m"};           // 1-sigma
+constexpr NumberRange kGpsVelocityNoise{0.0, 10.0, "m/s"};  // 1-sigma
 constexpr NumberRange kAcceleration{0.0, 50.0, "m/s^2"};
 constexpr NumberRange kRadius{0.0, 10000.0, "m"};
 constexpr NumberRange kSize{0.1, 10000.0, "m"};  // a no-fly box's sides, a cylinder's radius
@@ -382,6 +383,7 @@ class Loader {
       t.acceleration = s.number_or("acceleration", 0.0, kAcceleration).value_or(0.0);
       t.gps_noise = s.number_or("gps_noise", 1.0, kGpsNoise).value_or(1.0);
       t.lines["sim.gps_noise"] = s.line_of("gps_noise");
+      t.gps_velocity_noise = s.number_or("gps_velocity_noise", 0.1, kGpsVelocityNoise).value_or(0.1);
       read_hidden(s, t);
       const YAML::Node start = s.node("start");
       if (start.IsDefined() && !start.IsNull()) {

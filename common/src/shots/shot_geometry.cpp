@@ -21,10 +21,15 @@ bool offset_shot(ShotType t) {
 
 double trailer_length(const ShotSpec& shot) {
   constexpr double kShortest = 5.0;
-  constexpr double kPerOffset = 0.5;
+  // Following a target, the bar alone turns the frame: as it turns at a bend, the drone at the end of
+  // an offset of length r is swung with r / bar times the bar's angular acceleration. A bar as long as
+  // the offset keeps that within a drone's few m/s^2 at a rider's bend (a lead 15 m ahead on a 7.5 m bar
+  // asked for ~6 m/s^2 and overshot by 3 m; tests/bench/tracker_bench). On a rail, offsets follow the
+  // rail's own curve and the bar only smooths the frame.
+  const double per_offset = shot.rt_mode == RtMode::ActualTarget ? 1.0 : 0.5;
   const auto& p = shot.params;
   const double offset = std::max({std::abs(p.y_0), std::abs(p.x_s), std::abs(p.x_e), std::abs(p.r_0)});
-  return std::max(kShortest, kPerOffset * offset);
+  return std::max(kShortest, per_offset * offset);
 }
 
 double rail_corner_radius(const ShotSpec& shot) {

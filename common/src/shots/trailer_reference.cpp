@@ -11,23 +11,20 @@ void TrailerReference::reset(const RtFrame& rt) {
 }
 
 RtFrame TrailerReference::update(const Vec3& rt_position, const Vec3& rt_velocity, double dt) {
-  const Vec2 p = rt_position.head<2>();
+  // The bar turns at the rate its tractor's velocity across it gives (the trailer's kinematics with the
+  // bar's length kept), taken at the step's midpoint. The RT's position does not turn it: a GPS estimate's
+  // noise, a fix's step or a jump along a rail would otherwise swing the bar, and the lever of an offset
+  // (a lead 15 m ahead on a 7.5 m bar) doubles that swing at the drone.
   const Vec2 v = rt_velocity.head<2>();
-  Vec2 b = p - q_;
-  b = b.norm() > 1e-9 ? Vec2(b.normalized()) : Vec2(std::cos(heading_), std::sin(heading_));
-  // The trailer moves only along the bar, by the RT velocity's component along it (this keeps the bar's
-  // length in continuous time). It is not snapped to the RT position: noise in the position would then
-  // drag the trailer about and its heading would wander.
-  q_ += v.dot(b) * b * dt;
-  Vec2 bar = p - q_;
-  if (bar.norm() < 1e-9) bar = b;
-  bar.normalize();
-  heading_ = std::atan2(bar.y(), bar.x());
+  auto rate = [&](double heading) { return (std::cos(heading) * v.y() - std::sin(heading) * v.x()) / length_; };
+  heading_ = wrap_angle(heading_ + dt * rate(heading_ + 0.5 * dt * rate(heading_)));
+  const Vec2 bar(std::cos(heading_), std::sin(heading_));
+  q_ = rt_position.head<2>() - length_ * bar;
   RtFrame f;
   f.origin = rt_position;
   f.velocity = rt_velocity;
   f.heading = heading_;
-  f.heading_rate = (bar.x() * v.y() - bar.y() * v.x()) / length_;
+  f.heading_rate = rate(heading_);
   return f;
 }
 

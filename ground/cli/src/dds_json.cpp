@@ -158,8 +158,14 @@ json to_json(const msg::Alarm& m) {
           {"stamp", m.stamp()}};
 }
 json to_json(const msg::TargetMeasurement& m) {
-  return {{"target_id", m.target_id()},   {"seq", m.seq()},    {"stamp", m.stamp()}, {"geo", geo(m.geo())},
-          {"position", v3(m.position())}, {"sigma", m.sigma()}};
+  return {{"target_id", m.target_id()},
+          {"seq", m.seq()},
+          {"stamp", m.stamp()},
+          {"geo", geo(m.geo())},
+          {"position", v3(m.position())},
+          {"sigma", m.sigma()},
+          {"velocity", m.has_velocity() ? v3(m.velocity()) : json()},
+          {"velocity_sigma", m.velocity_sigma()}};
 }
 json to_json(const msg::TargetEstimate& m) {
   json cov = json::array();

@@ -15,6 +15,8 @@ mission_controller:
 planner:
   takeoff_altitude: 10.0      # m above home
   climb_rate: 2.0             # m/s (time estimates)
+  acceleration: 3.5           # m/s^2 a drone sets off and stops at on a go-to or take-off (time estimates:
+                              # the simulator's drones lose 2.2-2.6 s a go-to at 8 m/s, 0.5 s a take-off)
   landing_speed: 1.0          # m/s (time estimates)
   cruise_fraction: 0.8        # of each drone's max_speed on go-to legs
   battery_reserve: 0.2        # fraction of endurance never planned

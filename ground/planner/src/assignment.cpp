@@ -12,13 +12,11 @@ namespace {
 // A go-to path around the no-fly zones (no segments: there is none): each segment's length and height,
 // so that the search, which asks for a leg's time at each drone's speed many times, computes no norms.
 struct Leg {
-  std::vector<std::pair<double, double>> segments;  // (length, |height change|)
+  LegSegments segments;
   [[nodiscard]] bool exists() const { return !segments.empty(); }
-  [[nodiscard]] double time(double speed, double climb_rate) const {
+  [[nodiscard]] double time(double speed, const PlannerSettings& s) const {
     if (segments.empty()) return std::numeric_limits<double>::infinity();
-    double t = kCornerTime * static_cast<double>(segments.size() - 1);  // as leg_time
-    for (const auto& [length, height] : segments) t += std::max(length / speed, height / climb_rate);
-    return t;
+    return leg_time(segments, speed, s.climb_rate, s.acceleration);
   }
 };
 
@@ -60,7 +58,7 @@ struct AssignmentProblem::Impl {
   std::vector<int> shots_from;                  // shots in sequences i.. (for the bound)
 
   double speed(std::size_t d) const { return mission.drones[d].max_speed * s.cruise_fraction; }
-  double takeoff_time() const { return s.takeoff_altitude / s.climb_rate; }
+  double takeoff_time() const { return planner::takeoff_time(s); }
   // The reserve is a share of a full battery, kept whatever the charge at the start.
   double budget(std::size_t d) const {
     return mission.drones[d].endurance * std::max(0.0, starts[d].battery - s.battery_reserve);
@@ -69,7 +67,7 @@ struct AssignmentProblem::Impl {
   double first_leave(std::size_t d) const { return starts[d].time + (starts[d].airborne ? 0.0 : takeoff_time()); }
   double with_return(const DroneSlot& slot, std::size_t d) const {
     if (slot.last < 0) return 0.0;
-    return slot.flight_time + end_to_home[static_cast<std::size_t>(slot.last)][d].time(speed(d), s.climb_rate) +
+    return slot.flight_time + end_to_home[static_cast<std::size_t>(slot.last)][d].time(speed(d), s) +
            s.takeoff_altitude / s.landing_speed;
   }
 
@@ -85,7 +83,7 @@ struct AssignmentProblem::Impl {
     const double leave = airborne ? slot.free_at : first_leave(d);
     const Leg& l = airborne ? end_to_start[static_cast<std::size_t>(slot.last)][i] : home_to_start[d][i];
     if (!l.exists()) return "no path around the no-fly zones to its start";
-    const double travel = l.time(speed(d), s.climb_rate);
+    const double travel = l.time(speed(d), s);
     const double arrive = leave + travel;
     if (arrive > q.start + s.start_tolerance + s.late_start_limit + 1e-9) {
       return "reaches its start at t~" + std::to_string(static_cast<int>(std::ceil(arrive))) + " s, " +

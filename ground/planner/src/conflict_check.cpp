@@ -106,7 +106,12 @@ std::vector<PlannedConflict> planned_conflicts(const Mission& mission, const std
         const double t = static_cast<double>(k) * step;
         const auto& a = at[i][k];
         const auto& b = at[j][k];
-        const double d = a && b ? (*a - *b).norm() : std::numeric_limits<double>::infinity();
+        // The closest between this sample and the next, each drone moving straight between them: two
+        // drones closing at 16 m/s are 3.2 m further on at each 0.2 s sample and could meet unseen.
+        const auto &a1 = at[i][k + 1], &b1 = at[j][k + 1];
+        const double d = !a || !b     ? std::numeric_limits<double>::infinity()
+                         : !a1 || !b1 ? (*a - *b).norm()
+                                      : closest_approach(*b - *a, ((*b1 - *b) - (*a1 - *a)) / step, step).distance;
         const double ahead = d < separation ? d : course(i, j, k);
         if (d < separation || ahead < rule.course_separation) {
           if (!open) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 #include "cf/common/planning/path_planner.hpp"
 #include "cf/common/planning/transit.hpp"
@@ -14,6 +15,12 @@
 
 namespace cf::planner {
 namespace {
+
+// The search for a shot's start (a pose that moves with its target, the leg there): at most this many
+// rounds, done once the pose moves less than this. Each round shrinks the error by the target's speed
+// over the drone's (a rider at 4 m/s, a drone at 8: by half).
+constexpr int kStartIterations = 8;
+constexpr double kStartTolerance = 0.1;  // m
 
 // The RT of a shot as planned, for a shot expected to start at mission time `start`: the rail for
 // virtual-traj; for the modes that follow a target, where the target's route and speed say it will be
@@ -214,9 +221,36 @@ PlanningInput planning_input(const Mission& mission, const PlannerSettings& sett
   return in;
 }
 
-double leg_time(const std::vector<Vec3>& path, double speed, double climb_rate) {
-  const double corners = static_cast<double>(path.size() > 2 ? path.size() - 2 : 0);
-  return kCornerTime * corners + transit_time(path, {speed, climb_rate});
+double start_stop_time(double length, double speed, double acceleration) {
+  if (length <= 0.0 || speed <= 0.0 || acceleration <= 0.0) return 0.0;
+  const double ramp = speed * speed / acceleration;  // the distance of speeding up plus slowing down
+  if (length >= ramp) return speed / acceleration;
+  return 2.0 * std::sqrt(length / acceleration) - length / speed;
+}
+
+double leg_time(const LegSegments& segments, double speed, double climb_rate, double acceleration) {
+  const double corners = static_cast<double>(segments.size() > 1 ? segments.size() - 1 : 0);
+  double t = kCornerTime * corners;
+  double length = 0.0;
+  for (const auto& [horizontal, height] : segments) {
+    t += std::max(horizontal / speed, height / climb_rate);
+    length += horizontal;
+  }
+  return t + start_stop_time(length, speed, acceleration);
+}
+
+double leg_time(const std::vector<Vec3>& path, double speed, double climb_rate, double acceleration) {
+  LegSegments segments;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Vec3 d = path[i] - path[i - 1];
+    segments.emplace_back(d.norm(), std::abs(d.z()));
+  }
+  return leg_time(segments, speed, climb_rate, acceleration);
+}
+
+double takeoff_time(const PlannerSettings& settings) {
+  return settings.takeoff_altitude / settings.climb_rate +
+         start_stop_time(settings.takeoff_altitude, settings.climb_rate, settings.acceleration);
 }
 
 std::vector<DroneStart> default_starts(const Mission& mission) {
@@ -306,7 +340,7 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
     double t = from.time;
     Vec3 at = from.position;
     if (!from.airborne) {  // an airborne drone's new actions follow the one it is flying
-      t += settings.takeoff_altitude / settings.climb_rate;
+      t += takeoff_time(settings);
       add(ActionKind::TakeOff, "take-off", {above_home}, std::nullopt, from.time, t);
       at = above_home;
     }
@@ -314,18 +348,36 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
       const Sequence& q = seqs[qi];
       for (std::size_t k = 0; k < q.shots.size(); ++k) {
         const ShotSpec& shot = *q.shots[k];
-        const double expected = std::max(t, q.shot_starts[k]);
         // A chained shot starts when the drone is ready, so it always has time for its run-up; one started
-        // by an event only within its delay.
-        const double run_up = shot_run_up(shot, mission, expected, k > 0, settings);
-        const Pose start = shot_pose(shot, mission, expected, -run_up / 2);
-        if (k == 0 || (start.position - at).norm() > settings.reposition_threshold) {
-          const auto path = transit.plan(at, start.position, {v, settings.climb_rate});
-          if (!path) {
-            leg_error = d.id + " cannot reach the start of " + shot.id + ": " + path.error().message;
-            break;
+        // by an event only within its delay. Where the shot begins depends on when the drone gets there
+        // (a target goes on meanwhile), so its start is found as a fixed point: the pose at a start time,
+        // the leg to it, the start that leg gives, again until the start holds.
+        double starts_at = std::max(t, q.shot_starts[k]);
+        double run_up = 0.0;
+        Pose start;
+        std::optional<std::vector<Vec3>> path;
+        double leg = 0.0;
+        for (int iteration = 0; iteration < kStartIterations; ++iteration) {
+          run_up = shot_run_up(shot, mission, starts_at, k > 0, settings);
+          const Pose pose = shot_pose(shot, mission, starts_at, -run_up / 2);
+          const bool moved = iteration > 0 && (pose.position - start.position).norm() > kStartTolerance;
+          start = pose;
+          if (iteration > 0 && !moved) break;
+          path.reset();
+          leg = 0.0;
+          if (k == 0 || (start.position - at).norm() > settings.reposition_threshold) {
+            auto planned = transit.plan(at, start.position, {v, settings.climb_rate});
+            if (!planned) {
+              leg_error = d.id + " cannot reach the start of " + shot.id + ": " + planned.error().message;
+              break;
+            }
+            leg = leg_time(*planned, v, settings.climb_rate, settings.acceleration);
+            path = std::move(*planned);
           }
-          const double leg = leg_time(*path, v, settings.climb_rate);
+          starts_at = k == 0 ? std::max(t + leg + run_up, q.start) : t + leg + run_up;
+        }
+        if (!leg_error.empty()) break;
+        if (path) {
           add(ActionKind::GoTo, "go-to-" + shot.id, std::vector<Vec3>(path->begin() + 1, path->end()), start.yaw, t,
               t + leg, start.look_at);
           t += leg;
@@ -357,7 +409,7 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
     const auto home_path = transit.plan(at, home_high, {v, settings.climb_rate});
     if (!home_path)
       return make_error("cannot cover the mission: " + d.id + " cannot fly home: " + home_path.error().message);
-    const double leg = leg_time(*home_path, v, settings.climb_rate);
+    const double leg = leg_time(*home_path, v, settings.climb_rate, settings.acceleration);
     add(ActionKind::GoTo, "go-to-home", std::vector<Vec3>(home_path->begin() + 1, home_path->end()), std::nullopt, t,
         t + leg);
     t += leg;

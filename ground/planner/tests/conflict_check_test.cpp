@@ -110,7 +110,8 @@ TEST(ConflictResolution, TheWayHomeAlongTheSameLineIsFlownInALayerAboveTheOther)
   // Act
   const auto plan = plan_mission(m, s);
   // Assert: west's way home goes up 11 m at x = 30 (the course separation 10 + 1), across at 21 m and
-  // down over its home: 5.5 s up at 2 m/s, 64 m at 4 m/s, 5.5 s down and two corners of 1 s: 29 s.
+  // down over its home: 5.5 s up at 2 m/s, 64 m at 4 m/s, 5.5 s down, two corners of 1 s and 4 / 3.5 s to
+  // set off and stop at 3.5 m/s^2: 30.14 s.
   ASSERT_TRUE(plan) << plan.error().message;
   ASSERT_EQ(plan->resolved.size(), 1u);
   EXPECT_EQ(plan->resolved[0].drone, "west");
@@ -125,7 +126,7 @@ TEST(ConflictResolution, TheWayHomeAlongTheSameLineIsFlownInALayerAboveTheOther)
   EXPECT_TRUE(home->navigation.waypoints[0].isApprox(Vec3(30, 0, 21)));
   EXPECT_TRUE(home->navigation.waypoints[1].isApprox(Vec3(-34, 0, 21)));
   EXPECT_TRUE(home->navigation.waypoints[2].isApprox(Vec3(-34, 0, 10)));
-  EXPECT_NEAR(home->planned_end - home->planned_start, 29.0, 1e-9);
+  EXPECT_NEAR(home->planned_end - home->planned_start, 29.0 + 4.0 / 3.5, 1e-9);
   EXPECT_NEAR(west.back().planned_start, home->planned_end, 1e-9);  // the landing comes later
   EXPECT_NE(std::find_if(plan->warnings.begin(), plan->warnings.end(),
                          [](const std::string& w) {
@@ -142,9 +143,10 @@ TEST(PlannedTrajectory, HoversBetweenActionsAndIsOnTheGroundBeforeAndAfter) {
   ASSERT_EQ(west.drone_id, "west");
   const PlannedTrajectory track(west, m, m.drones[0].home);
   EXPECT_FALSE(track.position(-1.0));
-  // Climbing at 2 m/s from t = 0: 5 m up at t = 2.5.
+  // Climbing 10 m from t = 0 in 5 s at 2 m/s and 0.57 s setting off and stopping: at t = 2.5 the plan
+  // has it 10 * 2.5 / 5.57 = 4.49 m up.
   ASSERT_TRUE(track.position(2.5));
-  EXPECT_NEAR(track.position(2.5)->z(), 5.0, 1e-6);
+  EXPECT_NEAR(track.position(2.5)->z(), 10.0 * 2.5 / (5.0 + 2.0 / 3.5), 1e-6);
   // Waiting at the shot's start for GO (t = 40): at x = -30, 10 m up.
   ASSERT_TRUE(track.position(30.0));
   EXPECT_NEAR(track.position(30.0)->x(), -30.0, 1e-6);
@@ -198,7 +200,8 @@ std::map<std::pair<std::string, std::string>, std::vector<Interval>> sampled_con
 
 // The planner's conflicts (a 0.2 s grid) against brute-force sampling of the same plans on random
 // crowded missions (4 drones, 10 shots within 25 m): each conflict the brute force finds that lasts a
-// grid step is predicted, each predicted one is there, over the same span within a step and as close.
+// grid step is predicted, each predicted one is there, over the same span within a step and as close
+// (between samples too).
 TEST(PlannedConflicts, AreWhatBruteForceSamplingOfThePlansFinds) {
   std::mt19937 rng(2017);
   int predicted = 0, sampled = 0;
@@ -225,9 +228,9 @@ TEST(PlannedConflicts, AreWhatBruteForceSamplingOfThePlansFinds) {
             << pair.first << "/" << pair.second << " from " << b.start << " to " << b.end << " s, trial " << trial;
         EXPECT_NEAR(found->start, b.start, 0.2 + 1e-6);
         EXPECT_NEAR(found->end, b.end, 0.2 + 1e-6);
-        // Two drones close at most 2 x 5 m/s; a grid sample is at most 0.1 s from the closest instant.
-        EXPECT_GE(found->min_distance, b.min_distance - 1e-6);
-        EXPECT_LE(found->min_distance, b.min_distance + 10.0 * 0.1 + 1e-6);
+        // The planner takes each drone straight from one grid sample to the next, so its closest is the
+        // brute force's but where a drone turns within a step (at most 5 m/s x 0.2 s = 1 m of its path).
+        EXPECT_NEAR(found->min_distance, b.min_distance, 0.25);
       }
     }
     for (const auto& c : plan->conflicts) {

@@ -146,10 +146,20 @@ TEST(Planner, AnEventShotGetsARunUpOnlyWithinItsDelay) {
   EXPECT_NEAR((p.actions[1].navigation.waypoints.back() - Vec3(-3, -10, 5)).norm(), 0.0, 1e-9);
 }
 
+TEST(LegTime, CountsSettingOffAndStoppingAndAShortLegThatNeverReachesItsSpeed) {
+  // 40 m at 8 m/s with 3.5 m/s^2: 18.3 m of speeding up and slowing down, the rest at speed: 5 s + 8 / 3.5.
+  EXPECT_NEAR(start_stop_time(40.0, 8.0, 3.5), 8.0 / 3.5, 1e-12);
+  EXPECT_NEAR(leg_time(std::vector<Vec3>{{0, 0, 10}, {40, 0, 10}}, 8.0, 2.0, 3.5), 5.0 + 8.0 / 3.5, 1e-12);
+  // 5 m: half speeding up, half slowing down, 2 sqrt(5 / 3.5) = 2.39 s, which is 1.76 s more than 5 / 8.
+  EXPECT_NEAR(start_stop_time(5.0, 8.0, 3.5), 2.0 * std::sqrt(5.0 / 3.5) - 5.0 / 8.0, 1e-12);
+  EXPECT_EQ(start_stop_time(0.0, 8.0, 3.5), 0.0);
+}
+
 TEST(Planner, AShotReachedAfterItIsDueIsPlannedWithTheEarliestTimeItsEventMayCome) {
-  // Arrange: take-off 5 s, then 10.2 m to the start pose at 4 m/s (and 0.25 s to speed up): at its start
-  // at t~7.8 s, 5.8 s after the event's expected time (2 s); on time with the 3 s margin if GO comes at
-  // t~10.8 s or later.
+  // Arrange: take-off 10 m at 2 m/s, 5 s, and 2 / 3.5 = 0.57 s to set off and stop at 3.5 m/s^2; then
+  // 10.2 m to the start pose at 4 m/s, 2.55 s, and 4 / 3.5 = 1.14 s: at its start at t~9.3 s (and 0.25 s
+  // to speed up), 7.5 s after the event's expected time (2 s); on time with the 3 s margin if GO comes at
+  // t~12.5 s or later.
   const Mission m = load(mission_text("  - {id: d1, home: {x: 0, y: -20}}\n", "  - {id: GO, expected_at: 2}\n",
                                       lateral("a", "{event: GO}", 0)));
   // Act
@@ -158,12 +168,12 @@ TEST(Planner, AShotReachedAfterItIsDueIsPlannedWithTheEarliestTimeItsEventMayCom
   ASSERT_TRUE(plan.ok()) << plan.error().message;
   ASSERT_EQ(plan->warnings.size(), 1u);
   EXPECT_EQ(plan->warnings[0],
-            "d1 reaches the start of a at t~8 s, 5.8 s after it is due (t~2 s: GO expected at t~2 s + 0 s); for a to "
-            "start on time with 3 s to spare, GO should come at t~11 s or later");
+            "d1 reaches the start of a at t~10 s, 7.5 s after it is due (t~2 s: GO expected at t~2 s + 0 s); for a to "
+            "start on time with 3 s to spare, GO should come at t~13 s or later");
   // The shot is planned from when d1 is there: the end of its go-to.
   const auto& actions = plan->plans.front().actions;
   EXPECT_DOUBLE_EQ(actions[2].planned_start, actions[1].planned_end);
-  EXPECT_NEAR(actions[2].planned_start, 7.8, 0.3);
+  EXPECT_NEAR(actions[2].planned_start, 9.5, 0.3);
 }
 
 TEST(Planner, RefusesAShotNoDroneReachesWithinTheLateStartLimit) {
@@ -178,7 +188,7 @@ TEST(Planner, RefusesAShotNoDroneReachesWithinTheLateStartLimit) {
   ASSERT_FALSE(plan.ok());
   EXPECT_NE(plan.error().message.find("0 of 1 shots can be flown; not covered:\n  sequence [a]"), std::string::npos)
       << plan.error().message;
-  EXPECT_NE(plan.error().message.find("d1, at a: reaches its start at t~8 s, 6 s after it is due (t~2 s), later than "
+  EXPECT_NE(plan.error().message.find("d1, at a: reaches its start at t~10 s, 8 s after it is due (t~2 s), later than "
                                       "planner.late_start_limit (3 s)"),
             std::string::npos)
       << plan.error().message;

@@ -187,6 +187,9 @@ void SimulatorComponent::deliver_fixes() {
     m.position(convert::to_msg(f.fix.position));
     m.geo(convert::to_msg(frame_.to_geo(f.fix.position)));
     m.sigma(f.fix.sigma);
+    m.has_velocity(true);
+    m.velocity(convert::to_msg(f.fix.velocity));
+    m.velocity_sigma(f.fix.velocity_sigma);
     target_measurement_out_->write(m);
   }
 }

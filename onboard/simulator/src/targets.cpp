@@ -27,16 +27,18 @@ bool TargetModel::hidden(double t) const {
   return false;
 }
 
-GpsDevice::GpsDevice(double rate, double delay, double sigma, unsigned seed)
-    : period_(1.0 / rate), delay_(delay), sigma_(sigma), rng_(seed) {}
+GpsDevice::GpsDevice(double rate, double delay, double sigma, double velocity_sigma, unsigned seed)
+    : period_(1.0 / rate), delay_(delay), sigma_(sigma), velocity_sigma_(velocity_sigma), rng_(seed) {}
 
-void GpsDevice::sample(double now, const Vec3& truth) {
+void GpsDevice::sample(double now, const Vec3& truth, const Vec3& velocity) {
   if (now < next_) return;
   next_ = std::max(next_ + period_, now);
   GpsFix fix;
   fix.taken_at = now;
   fix.sigma = sigma_;
   fix.position = truth + sigma_ * Vec3(noise_(rng_), noise_(rng_), 0.5 * noise_(rng_));
+  fix.velocity_sigma = velocity_sigma_;
+  fix.velocity = velocity + velocity_sigma_ * Vec3(noise_(rng_), noise_(rng_), noise_(rng_));
   queue_.push_back(fix);
 }
 

@@ -77,14 +77,16 @@ SimWorld::SimWorld(const Mission& mission, const SimSettings& settings) {
   for (const auto& t : mission.targets) {
     if (!t.has_sim) continue;
     targets_.emplace_back(t);
-    if (settings.target_devices) devices_.emplace_back(settings.gps_rate, settings.gps_delay, t.gps_noise, seed);
+    if (settings.target_devices)
+      devices_.emplace_back(settings.gps_rate, settings.gps_delay, t.gps_noise, t.gps_velocity_noise, seed);
     ++seed;
   }
 }
 
 void SimWorld::step(double now, double dt) {
   for (auto& d : drones_) d->step(now, dt);
-  for (std::size_t i = 0; i < devices_.size(); ++i) devices_[i].sample(now, targets_[i].position(now));
+  for (std::size_t i = 0; i < devices_.size(); ++i)
+    devices_[i].sample(now, targets_[i].position(now), targets_[i].velocity(now));
 }
 
 void SimWorld::on_event(const std::string& event_id, double time) {

@@ -58,10 +58,10 @@ TEST(TargetModel, IsHiddenOnlyWithinItsIntervalsCountedFromItsStart) {
 }
 
 TEST(GpsDevice, FixesArriveAfterTheDelayAtTheRateWithTheirNoise) {
-  GpsDevice dev(10.0, 0.1, 2.0, 7);
+  GpsDevice dev(10.0, 0.1, 2.0, 0.1, 7);
   std::vector<GpsFix> got;
   for (double t = 0; t < 100.0; t += 0.01) {
-    dev.sample(t, Vec3(1, 2, 3));
+    dev.sample(t, Vec3(1, 2, 3), Vec3(4, 0, 0));
     for (const auto& f : dev.deliver(t)) {
       EXPECT_GE(t - f.taken_at, 0.1 - 1e-9);
       EXPECT_LT(t - f.taken_at, 0.1 + 0.011);
@@ -69,9 +69,14 @@ TEST(GpsDevice, FixesArriveAfterTheDelayAtTheRateWithTheirNoise) {
     }
   }
   EXPECT_NEAR(static_cast<double>(got.size()), 1000.0, 2.0);
-  double var = 0;
-  for (const auto& f : got) var += std::pow(f.position.x() - 1.0, 2);
+  double var = 0, speed_var = 0;
+  for (const auto& f : got) {
+    var += std::pow(f.position.x() - 1.0, 2);
+    speed_var += std::pow(f.velocity.x() - 4.0, 2);
+    EXPECT_EQ(f.velocity_sigma, 0.1);
+  }
   EXPECT_NEAR(std::sqrt(var / static_cast<double>(got.size())), 2.0, 0.15);
+  EXPECT_NEAR(std::sqrt(speed_var / static_cast<double>(got.size())), 0.1, 0.01);
 }
 
 }  // namespace

@@ -24,27 +24,42 @@ bool TargetFilter::update(State& st, const Fix& fix) const {
   const double sigma = std::max(fix.sigma, s_.min_sigma);
   if (!st.initialised) {
     st.x.head<3>() = fix.position;
-    st.x.tail<3>().setZero();
+    st.x.tail<3>() = fix.velocity.value_or(Vec3::Zero());
+    const double speed_sigma =
+        fix.velocity ? std::max(fix.velocity_sigma, s_.min_velocity_sigma) : s_.initial_speed_sigma;
     st.p = Mat6::Zero();
     st.p.block<3, 3>(0, 0) = sigma * sigma * Mat3::Identity();
-    st.p.block<3, 3>(3, 3) = s_.initial_speed_sigma * s_.initial_speed_sigma * Mat3::Identity();
+    st.p.block<3, 3>(3, 3) = speed_sigma * speed_sigma * Mat3::Identity();
     st.t = fix.stamp;
     st.initialised = true;
     st.last_fix = fix.stamp;
     return true;
   }
   predict(st, fix.stamp, s_.acceleration_noise);
-  const Vec3 innovation = fix.position - st.x.head<3>();
-  const Mat3 s = st.p.block<3, 3>(0, 0) + sigma * sigma * Mat3::Identity();
-  const double d2 = innovation.dot(s.ldlt().solve(innovation));
-  if (d2 > s_.gate_chi2) {
-    ++st.consecutive_rejections;
-    return false;
+  // Position and, where given, velocity: each 3-vector's innovation must pass the gate.
+  const bool with_velocity = fix.velocity.has_value();
+  const Eigen::Index rows = with_velocity ? 6 : 3;
+  Eigen::VectorXd innovation(rows);
+  Eigen::MatrixXd r = Eigen::MatrixXd::Zero(rows, rows);
+  innovation.head<3>() = fix.position - st.x.head<3>();
+  r.topLeftCorner<3, 3>() = sigma * sigma * Mat3::Identity();
+  if (with_velocity) {
+    const double vs = std::max(fix.velocity_sigma, s_.min_velocity_sigma);
+    innovation.tail<3>() = *fix.velocity - st.x.tail<3>();
+    r.bottomRightCorner<3, 3>() = vs * vs * Mat3::Identity();
   }
-  const Eigen::Matrix<double, 6, 3> k = st.p.block<6, 3>(0, 0) * s.inverse();
+  const Eigen::MatrixXd s = st.p.topLeftCorner(rows, rows) + r;
+  for (Eigen::Index block = 0; block < rows; block += 3) {
+    const Vec3 nu = innovation.segment<3>(block);
+    if (nu.dot(s.block<3, 3>(block, block).ldlt().solve(nu)) > s_.gate_chi2) {
+      ++st.consecutive_rejections;
+      return false;
+    }
+  }
+  const Eigen::MatrixXd k = st.p.leftCols(rows) * s.inverse();
   st.x += k * innovation;
-  Eigen::Matrix<double, 6, 6> ikh = Mat6::Identity();
-  ikh.block<6, 3>(0, 0) -= k;
+  Mat6 ikh = Mat6::Identity();
+  ikh.leftCols(rows) -= k;
   st.p = ikh * st.p;
   st.p = 0.5 * (st.p + st.p.transpose());
   st.last_fix = fix.stamp;

@@ -12,6 +12,11 @@ std::string check(const msg::TargetMeasurement& m) {
       !std::isfinite(m.sigma()) || m.sigma() < 0) {
     return "non-finite fix for " + m.target_id();
   }
+  const auto& v = m.velocity();
+  if (m.has_velocity() && (!std::isfinite(v.x()) || !std::isfinite(v.y()) || !std::isfinite(v.z()) ||
+                           !std::isfinite(m.velocity_sigma()) || m.velocity_sigma() < 0)) {
+    return "non-finite velocity in a fix for " + m.target_id();
+  }
   return {};
 }
 
@@ -31,7 +36,9 @@ Status TargetTrackerComponent::configure() {
       ctx_.participant, topics::target_measurement, ctx_.loop,
       [this](const msg::TargetMeasurement& m) {
         auto it = filters_.try_emplace(m.target_id(), settings_).first;
-        const auto outcome = it->second.add({m.seq(), m.stamp(), convert::from_msg(m.position()), m.sigma()});
+        Fix fix{m.seq(), m.stamp(), convert::from_msg(m.position()), m.sigma()};
+        if (m.has_velocity()) fix.velocity = convert::from_msg(m.velocity()), fix.velocity_sigma = m.velocity_sigma();
+        const auto outcome = it->second.add(fix);
         if (outcome == FixOutcome::Duplicate) ++duplicates_;
         if (outcome == FixOutcome::TooOld) ++too_old_;
       },

@@ -82,6 +82,41 @@ TEST(TargetFilter, RejectsAnOutlierAndPredictsToTheTimeAsked) {
   EXPECT_TRUE(f.estimate_at(13.0)->stale);
 }
 
+TEST(TargetFilter, TheReceiversVelocityGivesTheCourseSeveralTimesBetterThanPositionsAlone) {
+  // Arrange: the same track, its fixes once without and once with a Doppler velocity of sigma 0.1 m/s.
+  const Track track(60);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n(0.0, 0.1);
+  std::vector<Fix> with_velocity = track.fixes;
+  for (auto& f : with_velocity) {
+    f.velocity = Track::velocity(f.stamp) + Vec3(n(rng), n(rng), n(rng));
+    f.velocity_sigma = 0.1;
+  }
+  TargetFilter positions(FilterSettings{}), doppler(FilterSettings{});
+  // Act
+  const Errors a = measure(positions, track.fixes, 3.0);
+  const Errors b = measure(doppler, with_velocity, 3.0);
+  // Assert: the velocity within its measurement's accuracy (0.1 m/s per axis: 0.17 in 3-D), and the
+  // position better too, since the filter now knows how the target moved between fixes.
+  EXPECT_LT(b.velocity_rms, 0.17) << "positions alone " << a.velocity_rms;
+  EXPECT_GT(a.velocity_rms, 3.0 * b.velocity_rms);
+  EXPECT_LT(b.filtered_rms, 0.7 * a.filtered_rms);
+}
+
+TEST(TargetFilter, AFixWithAnImpossibleVelocityIsRejected) {
+  TargetFilter f(FilterSettings{});
+  std::uint64_t seq = 0;
+  for (double t = 0; t < 10; t += 0.1) {
+    Fix fix{++seq, t, Vec3(2.0 * t, 0, 0), 0.5};
+    fix.velocity = Vec3(2, 0, 0);
+    f.add(fix);
+  }
+  Fix bad{++seq, 10.0, Vec3(20, 0, 0), 0.5};  // where it should be, moving at 30 m/s north
+  bad.velocity = Vec3(2, 30, 0);
+  EXPECT_EQ(f.add(bad), FixOutcome::Outlier);
+  EXPECT_NEAR(f.estimate_at(10.0)->velocity.y(), 0.0, 0.05);
+}
+
 TEST(TargetFilter, RestartsWhenTheTargetReallyJumped) {
   TargetFilter f(FilterSettings{});
   std::uint64_t seq = 0;

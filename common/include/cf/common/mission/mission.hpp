@@ -100,6 +100,7 @@ struct TargetSpec {
   std::vector<TrackPoint> track;
   std::string start_event;  // empty: moves from mission start
   double gps_noise = 1.0;
+  double gps_velocity_noise = 0.1;     // m/s, 1-sigma: the receiver's Doppler velocity
   std::vector<HiddenInterval> hidden;  // sim.hidden: the cameras do not see it then (GPS goes on)
   int line = 0;
   std::map<std::string, int> lines;  // line of each key that later rules refer to

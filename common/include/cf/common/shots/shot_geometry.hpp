@@ -62,9 +62,9 @@ class ShotGeometry {
 };
 
 // The bar of a shot's trailer (TrailerReference), part of the shot's geometry (the executor flies it,
-// the report measures against it, the planner predicts with it): at least 5 m, and at least half the
-// shot's largest offset from its RT, so that RT noise turning the bar (about sigma / length rad) moves
-// the drone at the end of its lever by at most ~2 sigma.
+// the report measures against it, the planner predicts with it): at least 5 m, and at least the shot's
+// largest offset from its RT when the RT is a target (half of it on a rail), so that the bar's turn at a
+// bend swings the drone at the end of its lever no harder than it can fly.
 double trailer_length(const ShotSpec& shot);
 
 // How round a shot's rail turns at its corners (Rail::rounded): twice its sideways offset, so a drone

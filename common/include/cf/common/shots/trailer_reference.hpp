@@ -2,7 +2,8 @@
 // The trailer of Pereira et al. (2017), as the paper's Shot Executor uses it: a virtual trailer towed by
 // the reference target (RT) on a bar of fixed length. The bar gives the RT frame's X axis: it turns
 // smoothly when the RT turns (over about one bar length), freezes when the RT stops, and is unmoved by
-// RT motion along itself, so noisy or waypoint-defined RT paths give a smooth frame without flips.
+// RT motion along itself, so noisy or waypoint-defined RT paths give a smooth frame without flips. Only
+// the RT's velocity turns it (the bar's kinematics): noise in the RT's position leaves it still.
 #include <optional>
 
 #include "cf/common/shots/shot_geometry.hpp"

@@ -9,6 +9,7 @@ inline planner::PlannerSettings planner_settings(ConfigReader& r) {
   planner::PlannerSettings s;
   s.takeoff_altitude = r.get<double>("planner.takeoff_altitude");
   s.climb_rate = r.get<double>("planner.climb_rate");
+  s.acceleration = r.get<double>("planner.acceleration");
   s.landing_speed = r.get<double>("planner.landing_speed");
   s.cruise_fraction = r.get<double>("planner.cruise_fraction");
   s.battery_reserve = r.get<double>("planner.battery_reserve");

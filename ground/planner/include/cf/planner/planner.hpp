@@ -20,6 +20,7 @@ namespace cf::planner {
 struct PlannerSettings {
   double takeoff_altitude = 10.0;     // m above home
   double climb_rate = 2.0;            // m/s, for time estimates
+  double acceleration = 3.5;          // m/s^2 a drone speeds up and slows down at (go-to and take-off times)
   double landing_speed = 1.0;         // m/s
   double cruise_fraction = 0.8;       // of the drone's max_speed, for go-to legs
   double battery_reserve = 0.2;       // fraction of the endurance never planned
@@ -67,9 +68,18 @@ std::vector<DroneStart> default_starts(const Mission& mission);
 // (0.5 s a corner measured round no_fly_detour's zone at 4 m/s), and stops at sharp ones; an estimate on
 // the safe side.
 inline constexpr double kCornerTime = 1.0;
+// Time a move of `length` at `speed` loses to setting off from a hover and stopping in one at
+// `acceleration`: speed / acceleration, less on a move too short to reach its speed.
+double start_stop_time(double length, double speed, double acceleration);
+// A go-to path as (length, |height change|) per segment.
+using LegSegments = std::vector<std::pair<double, double>>;
 // Time to fly a go-to path (from its first point) at `speed` along it, each segment's climb or descent
-// within `climb_rate` (a steep segment takes its height's time), and kCornerTime at each corner.
-double leg_time(const std::vector<Vec3>& path, double speed, double climb_rate);
+// within `climb_rate` (a steep segment takes its height's time), kCornerTime at each corner, and its
+// start and stop at `acceleration`.
+double leg_time(const LegSegments& segments, double speed, double climb_rate, double acceleration);
+double leg_time(const std::vector<Vec3>& path, double speed, double climb_rate, double acceleration);
+// Time to climb from the ground to the take-off altitude.
+double takeoff_time(const PlannerSettings& settings);
 
 struct Pose {
   Vec3 position = Vec3::Zero();

@@ -30,17 +30,21 @@ struct GpsFix {
   double taken_at = 0.0;
   Vec3 position = Vec3::Zero();
   double sigma = 0.0;
+  Vec3 velocity = Vec3::Zero();  // Doppler, as a receiver measures it
+  double velocity_sigma = 0.0;
 };
 
+// A GPS receiver on a target: position with white noise (vertical half the horizontal), and velocity from
+// Doppler with a noise of its own, far smaller (as u-blox receivers give it).
 class GpsDevice {
  public:
-  GpsDevice(double rate, double delay, double sigma, unsigned seed);
-  void sample(double now, const Vec3& truth);
+  GpsDevice(double rate, double delay, double sigma, double velocity_sigma, unsigned seed);
+  void sample(double now, const Vec3& truth, const Vec3& velocity);
   // Fixes whose delivery time has come, oldest first.
   std::vector<GpsFix> deliver(double now);
 
  private:
-  double period_, delay_, sigma_;
+  double period_, delay_, sigma_, velocity_sigma_;
   double next_ = 0.0;
   std::mt19937 rng_;
   std::normal_distribution<double> noise_{0.0, 1.0};

@@ -1,5 +1,8 @@
 #pragma once
-// Tracking of one actual target from its GPS fixes: a constant-velocity Kalman filter in local ENU.
+// Tracking of one actual target from its GPS fixes: a constant-velocity Kalman filter in local ENU. A fix
+// may carry the receiver's Doppler velocity too (u-blox and the like measure it to about 0.1 m/s, ten
+// times better than position differences do): it is fused with its own accuracy, and it is what gives a
+// formation offset its heading.
 // Fixes are processed in the order they were taken, not received: a late (out-of-order) fix is inserted
 // into a short history and the filter is replayed from a checkpoint; a repeated fix is ignored; a fix
 // whose innovation fails a chi-square gate is rejected (several in a row mean the target really moved:
@@ -20,9 +23,10 @@ struct FilterSettings {
   double initial_speed_sigma = 5.0;  // m/s
   double gate_chi2 = 16.27;          // 3 dof, 99.9 %
   int restart_after_rejections = 5;
-  double history = 2.0;      // s of fixes kept for out-of-order replay
-  double stale_after = 2.0;  // s without an accepted fix
-  double min_sigma = 0.05;   // m, floor on a fix's stated accuracy
+  double history = 2.0;              // s of fixes kept for out-of-order replay
+  double stale_after = 2.0;          // s without an accepted fix
+  double min_sigma = 0.05;           // m, floor on a fix's stated accuracy
+  double min_velocity_sigma = 0.02;  // m/s, the same for its velocity
 };
 
 struct Fix {
@@ -30,6 +34,8 @@ struct Fix {
   double stamp = 0.0;  // when the fix was taken
   Vec3 position = Vec3::Zero();
   double sigma = 1.0;
+  std::optional<Vec3> velocity = std::nullopt;  // Doppler velocity, ENU m/s, when the receiver gives one
+  double velocity_sigma = 0.1;                  // its 1-sigma accuracy, m/s per axis
 };
 
 struct Estimate {
