@@ -232,9 +232,9 @@ double leg_time(const LegSegments& segments, double speed, double climb_rate, do
   const double corners = static_cast<double>(segments.size() > 1 ? segments.size() - 1 : 0);
   double t = kCornerTime * corners;
   double length = 0.0;
-  for (const auto& [horizontal, height] : segments) {
-    t += std::max(horizontal / speed, height / climb_rate);
-    length += horizontal;
+  for (const auto& [segment_length, height] : segments) {
+    t += std::max(segment_length / speed, height / climb_rate);
+    length += segment_length;
   }
   return t + start_stop_time(length, speed, acceleration);
 }
