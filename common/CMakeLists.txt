@@ -21,12 +21,22 @@ target_link_libraries(cf_path_planning PUBLIC cf_common PRIVATE fcl ${CF_OMPL_LI
 set_target_properties(cf_path_planning PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # MAVLink 2 framing (issue 18): no DDS, no mission; the vehicle layer's and the simulator's MAVLink ends.
-add_library(cf_mavlink STATIC src/mavlink/crc.cpp src/mavlink/message_table.cpp src/mavlink/frame.cpp)
+add_library(cf_mavlink STATIC src/mavlink/crc.cpp src/mavlink/message_table.cpp src/mavlink/frame.cpp
+            src/mavlink/signing.cpp)
 target_include_directories(cf_mavlink PUBLIC include)
+target_link_libraries(cf_mavlink PRIVATE OpenSSL::Crypto)
 target_compile_options(cf_mavlink PRIVATE ${CF_WARNINGS})
 set_target_properties(cf_mavlink PROPERTIES POSITION_INDEPENDENT_CODE ON)
 cf_add_test(mavlink_tests tests/mavlink_frame_test.cpp)
 target_link_libraries(mavlink_tests PRIVATE cf_mavlink)
+# The parser's random-input test, the codec's sources compiled into it under ASan and UBSan.
+cf_add_test(mavlink_fuzz_tests tests/mavlink_fuzz_test.cpp src/mavlink/crc.cpp src/mavlink/message_table.cpp
+            src/mavlink/frame.cpp src/mavlink/signing.cpp)
+target_include_directories(mavlink_fuzz_tests PRIVATE include)
+target_compile_options(mavlink_fuzz_tests PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=all
+                                                  -fno-omit-frame-pointer)
+target_link_options(mavlink_fuzz_tests PRIVATE -fsanitize=address,undefined)
+target_link_libraries(mavlink_fuzz_tests PRIVATE OpenSSL::Crypto)
 
 cf_add_test(common_tests tests/geometry_test.cpp tests/geodesy_test.cpp tests/config_test.cpp tests/rail_test.cpp
   tests/shot_geometry_test.cpp tests/trailer_test.cpp tests/curved_rt_test.cpp tests/target_motion_test.cpp tests/camera_model_test.cpp tests/kml_map_test.cpp tests/mission_xml_import_test.cpp tests/mission_loader_test.cpp tests/mission_format_doc_test.cpp tests/clock_test.cpp

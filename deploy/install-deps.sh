@@ -14,6 +14,7 @@ packages=(
   libopencv-imgproc-dev libopencv-imgcodecs-dev   # report picture (and the camera image later)
   libgtest-dev libgmock-dev libbenchmark-dev
   openssl                             # the DDS Security PKI (deploy/security/make-pki.sh)
+  libssl-dev                          # SHA-256 for MAVLink 2 message signing
   tshark                              # tests: no payload in clear on the wire with DDS Security
   cyclonedds-dev cyclonedds-tools     # tests: another vendor's DDS (idlc) reads and writes our topics
 )

@@ -9,6 +9,7 @@
 #include "cf/common/mavlink/crc.hpp"
 #include "cf/common/mavlink/frame.hpp"
 #include "cf/common/mavlink/message_table.hpp"
+#include "cf/common/mavlink/signing.hpp"
 
 namespace cf::mavlink {
 namespace {
@@ -177,6 +178,57 @@ TEST(MavlinkParser, SurvivesRandomBytes) {
     }
   }
   EXPECT_GT(parser.counters().dropped_bytes, 0u);
+}
+
+SigningKey test_key() {
+  SigningKey key{};
+  for (std::size_t i = 0; i < key.size(); ++i) key[i] = static_cast<std::uint8_t>(i);
+  return key;
+}
+
+Frame heartbeat(std::uint8_t sequence) {
+  Frame f;
+  f.sequence = sequence, f.system_id = 1, f.component_id = 1, f.payload = heartbeat_payload();
+  return f;
+}
+
+TEST(MavlinkSigning, SignsAHeartbeatAsTheSpecSays) {
+  // The heartbeat with the signed flag (so a new CRC, 0x7484), link 1, timestamp 0x0102030405, key
+  // 00 01 .. 1f: SHA-256(key + the 28 bytes before the signature), first 6 bytes, by Python's hashlib.
+  auto frame = *encode(heartbeat(0));
+  ASSERT_TRUE(sign(frame, test_key(), 1, 0x0102030405));
+  EXPECT_EQ(frame, bytes({0xfd, 0x09, 0x01, 0x00, 0x00, 0x01, 0x01, 0x00, 0x00, 0x00, 0x00, 0x00,
+                          0x00, 0x00, 0x02, 0x0c, 0x81, 0x04, 0x03, 0x84, 0x74, 0x01, 0x05, 0x04,
+                          0x03, 0x02, 0x01, 0x00, 0xf4, 0xb6, 0x09, 0xc5, 0xe4, 0x89}));
+}
+
+TEST(MavlinkSigning, AcceptedWithTheKeyRefusedWithoutItWithAnotherOrReplayed) {
+  // Arrange
+  auto signed_frame = *encode(heartbeat(0));
+  ASSERT_TRUE(sign(signed_frame, test_key(), 1, 1000));
+  SigningKey other = test_key();
+  other[0] ^= 0xFF;
+  auto other_key = *encode(heartbeat(1));
+  ASSERT_TRUE(sign(other_key, other, 1, 2000));
+  const auto unsigned_frame = *encode(heartbeat(2));
+  // Act
+  FrameParser with_key(test_key());
+  const auto accepted = with_key.push(signed_frame);
+  with_key.push(other_key);
+  with_key.push(unsigned_frame);
+  with_key.push(signed_frame);  // the same timestamp again: a replay
+  FrameParser without_key;
+  const auto read_anyway = without_key.push(signed_frame);
+  // Assert
+  ASSERT_EQ(accepted.size(), 1u);
+  ASSERT_TRUE(accepted[0].signature);
+  EXPECT_EQ(accepted[0].signature->timestamp, 1000u);
+  EXPECT_EQ(with_key.counters().frames, 1u);
+  EXPECT_EQ(with_key.counters().bad_signature, 1u);
+  EXPECT_EQ(with_key.counters().unsigned_refused, 1u);
+  EXPECT_EQ(with_key.counters().replayed, 1u);
+  EXPECT_EQ(with_key.counters().dropped_bytes, 0u);  // refused frames are skipped whole, not rescanned
+  EXPECT_EQ(read_anyway.size(), 1u);
 }
 
 }  // namespace

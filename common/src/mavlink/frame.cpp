@@ -102,7 +102,29 @@ FrameParser::Step FrameParser::try_frame(std::span<const std::uint8_t> b, Frame&
     out.signature = s;
   }
   consumed = total;
+  if (key_ && !authentic(b, out, header + length + kCrcLength)) return Step::Refuse;
   return Step::Frame;
+}
+
+bool FrameParser::authentic(std::span<const std::uint8_t> b, const Frame& f, std::size_t at) {
+  if (!f.signature) {
+    ++counters_.unsigned_refused;
+    return false;
+  }
+  if (signature_of(b.subspan(0, at + 7), *key_) != f.signature->value) {
+    ++counters_.bad_signature;
+    return false;
+  }
+  const std::array<std::uint8_t, 3> sender{f.system_id, f.component_id, f.signature->link_id};
+  const auto [it, first] = last_timestamp_.try_emplace(sender, f.signature->timestamp);
+  if (!first) {
+    if (f.signature->timestamp <= it->second) {
+      ++counters_.replayed;
+      return false;
+    }
+    it->second = f.signature->timestamp;
+  }
+  return true;
 }
 
 void FrameParser::count_sequence(const Frame& f) {
@@ -128,6 +150,10 @@ std::vector<Frame> FrameParser::push(std::span<const std::uint8_t> bytes) {
     if (step == Step::Drop) {
       ++counters_.dropped_bytes;
       ++start;
+      continue;
+    }
+    if (step == Step::Refuse) {
+      start += consumed;
       continue;
     }
     ++counters_.frames;

@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "cf/common/mavlink/signing.hpp"
 #include "cf/common/result.hpp"
 
 namespace cf::mavlink {
@@ -45,30 +46,40 @@ struct Frame {
 Result<std::vector<std::uint8_t>> encode(const Frame& frame);
 
 struct ParserCounters {
-  std::uint64_t frames = 0;           // good frames returned
-  std::uint64_t v1_frames = 0;        // of which MAVLink 1
-  std::uint64_t dropped_bytes = 0;    // bytes that started no good frame
-  std::uint64_t bad_crc = 0;          // a known message whose CRC failed (corruption or another layout)
-  std::uint64_t unknown_message = 0;  // a frame header naming an id not in the table
-  std::uint64_t bad_length = 0;       // a payload longer than its message's max, or unknown v2 flags
-  std::uint64_t lost = 0;             // frames missed, from the gaps in each sender's sequence
+  std::uint64_t frames = 0;            // good frames returned
+  std::uint64_t v1_frames = 0;         // of which MAVLink 1
+  std::uint64_t dropped_bytes = 0;     // bytes that started no good frame
+  std::uint64_t bad_crc = 0;           // a known message whose CRC failed (corruption or another layout)
+  std::uint64_t unknown_message = 0;   // a frame header naming an id not in the table
+  std::uint64_t bad_length = 0;        // a payload longer than its message's max, or unknown v2 flags
+  std::uint64_t lost = 0;              // frames missed, from the gaps in each sender's sequence
+  std::uint64_t unsigned_refused = 0;  // with a signing key: a frame without a signature
+  std::uint64_t bad_signature = 0;     // with a signing key: signed with another key, or altered
+  std::uint64_t replayed = 0;          // with a signing key: a timestamp not after the sender's last
 };
 
 class FrameParser {
  public:
+  // With a key, only frames signed with it are returned (unsigned ones, other keys' and replays are
+  // counted and dropped); without one, a signed frame is read like any other.
+  explicit FrameParser(std::optional<SigningKey> key = std::nullopt) : key_(key) {}
   // The good frames completed by these bytes, in order; an incomplete one waits for more bytes.
   std::vector<Frame> push(std::span<const std::uint8_t> bytes);
   [[nodiscard]] const ParserCounters& counters() const { return counters_; }
 
  private:
   // One attempt at the front of `b`: a frame (of `consumed` bytes), nothing yet (wait), or a byte to drop.
-  enum class Step { Frame, NeedMore, Drop };
+  enum class Step { Frame, NeedMore, Drop, Refuse };  // Refuse: a whole frame (`consumed`) not accepted
   Step try_frame(std::span<const std::uint8_t> b, Frame& out, std::size_t& consumed);
+  // With a key: whether the frame `b` (of `total` bytes, its signature block at `at`) is signed with it.
+  bool authentic(std::span<const std::uint8_t> b, const Frame& f, std::size_t at);
   void count_sequence(const Frame& f);
 
+  std::optional<SigningKey> key_;
   std::vector<std::uint8_t> buffer_;
   ParserCounters counters_;
   std::map<std::pair<std::uint8_t, std::uint8_t>, std::uint8_t> last_sequence_;  // per (system, component)
+  std::map<std::array<std::uint8_t, 3>, std::uint64_t> last_timestamp_;          // per (system, component, link)
 };
 
 }  // namespace cf::mavlink
