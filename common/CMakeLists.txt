@@ -22,12 +22,12 @@ set_target_properties(cf_path_planning PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # MAVLink 2 framing (issue 18): no DDS, no mission; the vehicle layer's and the simulator's MAVLink ends.
 add_library(cf_mavlink STATIC src/mavlink/crc.cpp src/mavlink/message_table.cpp src/mavlink/frame.cpp
-            src/mavlink/signing.cpp src/mavlink/ned.cpp)
+            src/mavlink/signing.cpp src/mavlink/ned.cpp src/mavlink/payload.cpp)
 target_include_directories(cf_mavlink PUBLIC include)
 target_link_libraries(cf_mavlink PUBLIC Eigen3::Eigen PRIVATE cf_common OpenSSL::Crypto)
 target_compile_options(cf_mavlink PRIVATE ${CF_WARNINGS})
 set_target_properties(cf_mavlink PROPERTIES POSITION_INDEPENDENT_CODE ON)
-cf_add_test(mavlink_tests tests/mavlink_frame_test.cpp tests/mavlink_ned_test.cpp)
+cf_add_test(mavlink_tests tests/mavlink_frame_test.cpp tests/mavlink_ned_test.cpp tests/mavlink_payload_test.cpp)
 target_link_libraries(mavlink_tests PRIVATE cf_mavlink)
 # The parser's random-input test, the codec's sources compiled into it under ASan and UBSan.
 cf_add_test(mavlink_fuzz_tests tests/mavlink_fuzz_test.cpp src/mavlink/crc.cpp src/mavlink/message_table.cpp
