@@ -17,6 +17,7 @@ packages=(
   libssl-dev                          # SHA-256 for MAVLink 2 message signing
   tshark                              # tests: no payload in clear on the wire with DDS Security
   cyclonedds-dev cyclonedds-tools     # tests: another vendor's DDS (idlc) reads and writes our topics
+  nodejs npm                          # tests: independent peers from npm (node-mavlink), installed at test time
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -118,3 +118,10 @@ set_tests_properties(LinkEmulator.BetweenTwoNetworkNamespaces PROPERTIES SKIP_RE
 add_executable(tracker_bench bench/tracker_bench.cpp)
 target_compile_options(tracker_bench PRIVATE ${CF_WARNINGS})
 target_link_libraries(tracker_bench PRIVATE cf_shot_executor_logic cf_target_tracker_logic)
+# Issue 18: cinefleet's MAVLink codec against npm's node-mavlink (installed at test time into the build
+# folder; skipped where npm cannot be reached).
+add_executable(mavlink_peer_tests peers/mavlink/mavlink_peer_test.cpp)
+target_compile_options(mavlink_peer_tests PRIVATE ${CF_WARNINGS})
+target_compile_definitions(mavlink_peer_tests PRIVATE CF_NPM_PEERS_DIR="${CMAKE_BINARY_DIR}/npm-peers")
+target_link_libraries(mavlink_peer_tests PRIVATE GTest::gtest_main cf_mavlink cf_test_support nlohmann_json::nlohmann_json)
+gtest_discover_tests(mavlink_peer_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES PROPERTIES LABELS integration TIMEOUT 300)
