@@ -5,11 +5,41 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <type_traits>
 
 namespace cf::mavlink {
 namespace {
 
 static_assert(std::endian::native == std::endian::little, "fields are copied as MAVLink lays them out");
+
+// Calls f with a value of the C++ type a field has (a char is a byte).
+template <typename F>
+auto with_type(FieldType t, F&& f) {
+  switch (t) {
+    case FieldType::I8:
+      return f(std::int8_t{});
+    case FieldType::U16:
+      return f(std::uint16_t{});
+    case FieldType::I16:
+      return f(std::int16_t{});
+    case FieldType::U32:
+      return f(std::uint32_t{});
+    case FieldType::I32:
+      return f(std::int32_t{});
+    case FieldType::U64:
+      return f(std::uint64_t{});
+    case FieldType::I64:
+      return f(std::int64_t{});
+    case FieldType::F32:
+      return f(float{});
+    case FieldType::F64:
+      return f(double{});
+    case FieldType::U8:
+    case FieldType::Char:
+      break;
+  }
+  return f(std::uint8_t{});
+}
 
 Result<FieldSlot> slot(const MessageInfo& m, std::string_view field, std::size_t index) {
   const auto s = find_field(m, field);
@@ -58,32 +88,15 @@ Status PayloadWriter::set(std::string_view field, double value, std::size_t inde
   const auto s = slot(message_, field, index);
   if (!s) return s.error();
   const std::string what = std::string(message_.name) + "." + std::string(field);
-  switch (s->type) {
-    case FieldType::U8:
-    case FieldType::Char:
-      return put_integer<std::uint8_t>(bytes_, s->offset, value, what);
-    case FieldType::I8:
-      return put_integer<std::int8_t>(bytes_, s->offset, value, what);
-    case FieldType::U16:
-      return put_integer<std::uint16_t>(bytes_, s->offset, value, what);
-    case FieldType::I16:
-      return put_integer<std::int16_t>(bytes_, s->offset, value, what);
-    case FieldType::U32:
-      return put_integer<std::uint32_t>(bytes_, s->offset, value, what);
-    case FieldType::I32:
-      return put_integer<std::int32_t>(bytes_, s->offset, value, what);
-    case FieldType::U64:
-      return put_integer<std::uint64_t>(bytes_, s->offset, value, what);
-    case FieldType::I64:
-      return put_integer<std::int64_t>(bytes_, s->offset, value, what);
-    case FieldType::F32:
-      put(bytes_, s->offset, static_cast<float>(value));  // NaN is meaningful (MAVLink's "not set")
+  return with_type(s->type, [&](auto zero) -> Status {
+    using V = decltype(zero);
+    if constexpr (std::is_floating_point_v<V>) {
+      put(bytes_, s->offset, static_cast<V>(value));  // NaN is meaningful (MAVLink's "not set")
       return {};
-    case FieldType::F64:
-      put(bytes_, s->offset, value);
-      return {};
-  }
-  return make_error(what + ": unknown type");
+    } else {
+      return put_integer<V>(bytes_, s->offset, value, what);
+    }
+  });
 }
 
 Status PayloadWriter::set_text(std::string_view field, std::string_view text) {
@@ -106,30 +119,9 @@ PayloadReader::PayloadReader(const MessageInfo& message, std::span<const std::ui
 Result<double> PayloadReader::get(std::string_view field, std::size_t index) const {
   const auto s = slot(message_, field, index);
   if (!s) return s.error();
-  switch (s->type) {
-    case FieldType::U8:
-    case FieldType::Char:
-      return static_cast<double>(take<std::uint8_t>(payload_, s->offset));
-    case FieldType::I8:
-      return static_cast<double>(take<std::int8_t>(payload_, s->offset));
-    case FieldType::U16:
-      return static_cast<double>(take<std::uint16_t>(payload_, s->offset));
-    case FieldType::I16:
-      return static_cast<double>(take<std::int16_t>(payload_, s->offset));
-    case FieldType::U32:
-      return static_cast<double>(take<std::uint32_t>(payload_, s->offset));
-    case FieldType::I32:
-      return static_cast<double>(take<std::int32_t>(payload_, s->offset));
-    case FieldType::U64:
-      return static_cast<double>(take<std::uint64_t>(payload_, s->offset));
-    case FieldType::I64:
-      return static_cast<double>(take<std::int64_t>(payload_, s->offset));
-    case FieldType::F32:
-      return static_cast<double>(take<float>(payload_, s->offset));
-    case FieldType::F64:
-      return take<double>(payload_, s->offset);
-  }
-  return make_error("unknown type");
+  return with_type(s->type, [&](auto zero) -> Result<double> {
+    return static_cast<double>(take<decltype(zero)>(payload_, s->offset));
+  });
 }
 
 Result<std::string> PayloadReader::text(std::string_view field) const {
