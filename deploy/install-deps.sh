@@ -17,12 +17,16 @@ packages=(
   libssl-dev                          # SHA-256 for MAVLink 2 message signing
   tshark                              # tests: no payload in clear on the wire with DDS Security
   cyclonedds-dev cyclonedds-tools     # tests: another vendor's DDS (idlc) reads and writes our topics
-  nodejs npm                          # tests: independent peers from npm (node-mavlink), installed at test time
 )
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# Tests: independent peers from npm (node-mavlink), installed at test time. Any node and npm will do: a
+# NodeSource nodejs brings its own npm, with which Debian's npm package cannot be installed.
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  missing+=(nodejs npm)
+fi
 if [ ${#missing[@]} -eq 0 ]; then
   exit 0
 fi

@@ -48,7 +48,7 @@ class MavlinkPeer : public ::testing::Test {
     fs::copy_file(test::source("tests/peers/mavlink/peer.mjs"), script_, fs::copy_options::overwrite_existing);
   }
   test::ProcessResult node(const std::vector<std::string>& args) {
-    std::vector<std::string> argv{"/usr/bin/node", script_};
+    std::vector<std::string> argv{"/usr/bin/env", "node", script_};
     argv.insert(argv.end(), args.begin(), args.end());
     return test::run_process(argv, std::chrono::seconds(60));
   }
