@@ -38,9 +38,9 @@ class MavlinkPeer : public ::testing::Test {
     const fs::path npm_dir = CF_NPM_PEERS_DIR;
     if (!fs::exists(npm_dir / "node_modules" / "node-mavlink" / "package.json")) {
       fs::create_directories(npm_dir);
-      const auto r = test::run_process(
-          {"/usr/bin/npm", "install", "--prefix", npm_dir.string(), "--no-audit", "--no-fund", "node-mavlink@2.3.0"},
-          std::chrono::seconds(240));
+      const auto r = test::run_process({"/usr/bin/env", "npm", "install", "--prefix", npm_dir.string(), "--no-audit",
+                                        "--no-fund", "node-mavlink@2.3.0"},
+                                       std::chrono::seconds(240));
       if (r.exit_code != 0) GTEST_SKIP() << "npm could not install node-mavlink (no network to npm?): " << r.output;
     }
     // The script next to its node_modules, so that node resolves the package from there.
