@@ -203,53 +203,34 @@ constexpr std::array<MessageInfo, 20> kMessages{{
 
 }  // namespace
 
+namespace {
+
+struct TypeInfo {
+  std::size_t size;
+  std::string_view c_name;
+};
+// In FieldType's order.
+constexpr std::array<TypeInfo, 11> kTypes{{{1, "uint8_t"},
+                                           {1, "int8_t"},
+                                           {1, "char"},
+                                           {2, "uint16_t"},
+                                           {2, "int16_t"},
+                                           {4, "uint32_t"},
+                                           {4, "int32_t"},
+                                           {4, "float"},
+                                           {8, "uint64_t"},
+                                           {8, "int64_t"},
+                                           {8, "double"}}};
+static_assert(static_cast<std::size_t>(FieldType::F64) + 1 == kTypes.size());
+
+}  // namespace
+
 std::size_t size_of(FieldType t) {
-  switch (t) {
-    case T::U8:
-    case T::I8:
-    case T::Char:
-      return 1;
-    case T::U16:
-    case T::I16:
-      return 2;
-    case T::U32:
-    case T::I32:
-    case T::F32:
-      return 4;
-    case T::U64:
-    case T::I64:
-    case T::F64:
-      return 8;
-  }
-  return 0;
+  return kTypes[static_cast<std::size_t>(t)].size;
 }
 
 std::string_view c_name(FieldType t) {
-  switch (t) {
-    case T::U8:
-      return "uint8_t";
-    case T::I8:
-      return "int8_t";
-    case T::Char:
-      return "char";
-    case T::U16:
-      return "uint16_t";
-    case T::I16:
-      return "int16_t";
-    case T::U32:
-      return "uint32_t";
-    case T::I32:
-      return "int32_t";
-    case T::F32:
-      return "float";
-    case T::U64:
-      return "uint64_t";
-    case T::I64:
-      return "int64_t";
-    case T::F64:
-      return "double";
-  }
-  return "";
+  return kTypes[static_cast<std::size_t>(t)].c_name;
 }
 
 std::span<const MessageInfo> messages() {
