@@ -12,6 +12,7 @@
 #include "cf/common/mavlink/frame.hpp"
 #include "cf/common/mavlink/message_table.hpp"
 #include "cf/common/mavlink/payload.hpp"
+#include "cf/test/npm_peer.hpp"
 #include "cf/test/support.hpp"
 
 namespace cf::mavlink {
@@ -36,13 +37,10 @@ class MavlinkPeer : public ::testing::Test {
  protected:
   void SetUp() override {
     const fs::path npm_dir = CF_NPM_PEERS_DIR;
-    if (!fs::exists(npm_dir / "node_modules" / "node-mavlink" / "package.json")) {
-      fs::create_directories(npm_dir);
-      const auto r = test::run_process({"/usr/bin/env", "npm", "install", "--prefix", npm_dir.string(), "--no-audit",
-                                        "--no-fund", "node-mavlink@2.3.0"},
-                                       std::chrono::seconds(240));
-      if (r.exit_code != 0) GTEST_SKIP() << "npm could not install node-mavlink (no network to npm?): " << r.output;
-    }
+    // mavlink-mappings pinned too: node-mavlink takes its message definitions from there.
+    const auto why =
+        test::install_npm_packages(npm_dir.string(), {"node-mavlink@2.3.0", "mavlink-mappings@1.0.21-20250824-1"});
+    if (!why.empty()) GTEST_SKIP() << why;
     // The script next to its node_modules, so that node resolves the package from there.
     script_ = (npm_dir / "peer.mjs").string();
     fs::copy_file(test::source("tests/peers/mavlink/peer.mjs"), script_, fs::copy_options::overwrite_existing);

@@ -6,7 +6,10 @@
 //                                      below; prints the values set as one JSON object per line
 import { readFileSync, writeFileSync } from 'fs'
 import { Readable } from 'stream'
-import { MavLinkPacketSplitter, MavLinkPacketParser, MavLinkProtocolV2, minimal, common } from 'node-mavlink'
+// node-mavlink is CommonJS: its default export holds every name (named imports depend on node's guess).
+import mavlink from 'node-mavlink'
+
+const { MavLinkPacketSplitter, MavLinkPacketParser, MavLinkProtocolV2, minimal, common } = mavlink
 
 const REGISTRY = { ...minimal.REGISTRY, ...common.REGISTRY }
 const json = (o) => JSON.stringify(o, (k, v) => (typeof v === 'bigint' ? Number(v) : v))
