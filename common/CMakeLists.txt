@@ -22,7 +22,8 @@ set_target_properties(cf_path_planning PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # MAVLink 2 framing (issue 18): no DDS, no mission; the vehicle layer's and the simulator's MAVLink ends.
 add_library(cf_mavlink STATIC src/mavlink/crc.cpp src/mavlink/message_table.cpp src/mavlink/frame.cpp
-            src/mavlink/signing.cpp src/mavlink/ned.cpp src/mavlink/payload.cpp)
+            src/mavlink/signing.cpp src/mavlink/ned.cpp src/mavlink/payload.cpp src/mavlink/message.cpp
+            src/mavlink/link.cpp src/mavlink/autopilot_modes.cpp)
 target_include_directories(cf_mavlink PUBLIC include)
 target_link_libraries(cf_mavlink PUBLIC Eigen3::Eigen PRIVATE cf_common OpenSSL::Crypto)
 target_compile_options(cf_mavlink PRIVATE ${CF_WARNINGS})

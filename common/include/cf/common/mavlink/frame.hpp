@@ -6,6 +6,7 @@
 // sequence numbers are followed and the frames missed between two received ones counted.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <span>
@@ -40,6 +41,9 @@ struct Frame {
   std::vector<std::uint8_t> payload;
   std::optional<Signature> signature;  // decoded: present when the frame was signed
 };
+
+// Where a MAVLink end's frames go: the link (encoded, sequenced, signed), or a test's list.
+using FrameSink = std::function<void(const Frame&)>;
 
 // The bytes of a v2 frame: header, payload with trailing zero bytes cut (one byte always kept), CRC.
 // Unsigned (signing.hpp signs). Refused: a message not in the table, a payload longer than its max.

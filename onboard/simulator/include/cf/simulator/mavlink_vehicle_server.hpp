@@ -1,0 +1,87 @@
+#pragma once
+// A simulated drone served as a MAVLink autopilot (issue 18, simulator.mavlink): what a companion
+// computer sees of a PX4 or an ArduPilot Copter on its telemetry port, with the behaviours cinefleet must
+// cope with:
+//  - PX4: OFFBOARD refused unless setpoints are streaming (one within the last 0.5 s); in OFFBOARD, no
+//    setpoint for COM_OF_LOSS_T -> the failsafe holds (AUTO.LOITER) and says so; NAV_TAKEOFF to an
+//    altitude above mean sea level; AUTO.TAKEOFF -> AUTO.LOITER once there.
+//  - ArduPilot: NAV_TAKEOFF only armed and in GUIDED, to an altitude above home; a velocity target older
+//    than GUID_TIMEOUT stops the drone (it holds, still in GUIDED); position targets are held.
+//  - both: arming refused without a GPS fix; telemetry at the rates asked with SET_MESSAGE_INTERVAL
+//    (1 Hz before); a local NED origin of its own (where it booted), not the mission's; frames for
+//    another system ignored.
+// Pure logic over the SimDrone: frames in, frames out through the sink, on the mission clock.
+#include <map>
+#include <optional>
+
+#include "cf/common/geodesy.hpp"
+#include "cf/common/mavlink/autopilot_modes.hpp"
+#include "cf/common/mavlink/message.hpp"
+#include "cf/common/mavlink/protocol.hpp"
+#include "cf/simulator/world.hpp"
+
+namespace cf::sim {
+
+struct MavlinkServerSettings {
+  mavlink::Autopilot dialect = mavlink::Autopilot::Px4;
+  std::uint8_t system_id = 1;
+  std::uint8_t component_id = mavlink::kCompIdAutopilot1;
+  double offboard_loss_timeout = 1.0;  // PX4 COM_OF_LOSS_T, s
+  double guided_timeout = 3.0;         // ArduPilot GUID_TIMEOUT, s
+  double position_gain = 1.2;          // 1/s, its position controller on a position target
+};
+
+class MavlinkVehicleServer {
+ public:
+  MavlinkVehicleServer(SimDrone& drone, const LocalFrame& frame, const MavlinkServerSettings& settings,
+                       mavlink::FrameSink sink);
+  void on_frame(const mavlink::Frame& frame, double now);
+  // Streams what is due and applies the failsafes; call at the physics' rate or the state rate.
+  void update(double now);
+
+  [[nodiscard]] mavlink::FlightMode mode() const { return mode_; }
+  [[nodiscard]] std::uint64_t ignored() const { return ignored_; }
+  [[nodiscard]] std::uint64_t setpoints() const { return setpoints_; }
+
+ private:
+  struct Target {
+    bool has_position = false;
+    Vec3 position = Vec3::Zero();  // mission ENU
+    Vec3 velocity = Vec3::Zero();
+    bool has_yaw = false;
+    double yaw = 0.0;
+    double yaw_rate = 0.0;
+    double at = -1e9;
+  };
+  void send(const mavlink::Frame& frame);
+  void send_message(std::string_view name, std::initializer_list<mavlink::FieldValue> fields);
+  void on_command(const mavlink::Message& m, double now);
+  mavlink::CommandResult command_result(const mavlink::Message& m, double now);
+  mavlink::CommandResult arm(bool on, double now);
+  mavlink::CommandResult take_off(double param7, double now);
+  mavlink::CommandResult set_mode(std::uint32_t custom, double now);
+  void on_setpoint(const mavlink::Message& m, double now);
+  void fly_target(double now);
+  void failsafes(double now);
+  void stream(double now);
+  void send_telemetry(std::uint32_t message, const VehicleState& sensed, double now);
+  void status_text(std::uint8_t severity, const std::string& text);
+  void enter(mavlink::FlightMode mode, double now);
+
+  SimDrone& drone_;
+  const LocalFrame& frame_;
+  MavlinkServerSettings s_;
+  mavlink::FrameSink sink_;
+  Vec3 local_origin_;  // ENU of where it booted: its LOCAL_POSITION_NED's origin
+  Vec3 home_;
+  mavlink::FlightMode mode_ = mavlink::FlightMode::Hold;
+  Target target_;
+  double boot_ = 0.0;
+  std::map<std::uint32_t, double> period_;  // s by message id
+  std::map<std::uint32_t, double> last_sent_;
+  bool heartbeat_due_ = false;
+  std::uint64_t ignored_ = 0;
+  std::uint64_t setpoints_ = 0;
+};
+
+}  // namespace cf::sim

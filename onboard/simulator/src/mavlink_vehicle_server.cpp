@@ -1,0 +1,389 @@
+#include "cf/simulator/mavlink_vehicle_server.hpp"
+
+#include <array>
+#include <cmath>
+
+#include "cf/common/log.hpp"
+#include "cf/common/mavlink/ned.hpp"
+#include "cf/common/mavlink/payload.hpp"
+
+namespace cf::sim {
+
+namespace mav = cf::mavlink;
+using mav::CommandResult;
+using mav::FlightMode;
+
+namespace {
+
+constexpr std::uint32_t kHeartbeat = 0;
+constexpr std::uint32_t kCommandLong = 76;
+constexpr std::uint32_t kSetPositionTarget = 84;
+// Its telemetry, each at 1 Hz until the companion asks for another rate.
+constexpr std::array<std::uint32_t, 9> kTelemetry{0, 33, 32, 31, 24, 245, 147, 1, 242};
+// PX4 enters OFFBOARD only with a setpoint this recent (its offboard signal is "lost" beyond COM_OF_LOSS_T,
+// but the switch itself wants a live stream).
+constexpr double kOffboardSignal = 0.5;
+
+mav::LandedState landed_state(FlightState s) {
+  switch (s) {
+    case FlightState::LandedDisarmed:
+    case FlightState::LandedArmed:
+      return mav::LandedState::OnGround;
+    case FlightState::TakingOff:
+      return mav::LandedState::Takeoff;
+    case FlightState::Landing:
+      return mav::LandedState::Landing;
+    default:
+      return mav::LandedState::InAir;
+  }
+}
+
+int gps_fix_type(cf::GpsFix f) {
+  switch (f) {
+    case cf::GpsFix::NoFix:
+      return 1;
+    case cf::GpsFix::Fix2D:
+      return 2;
+    case cf::GpsFix::Fix3D:
+      return 3;
+    case cf::GpsFix::Rtk:
+      return 6;
+  }
+  return 0;
+}
+
+double heading_cdeg(double yaw_enu) {
+  double deg = rad2deg(mav::yaw_enu_to_ned(yaw_enu));
+  if (deg < 0) deg += 360.0;
+  return std::fmod(std::round(deg * 100.0), 36000.0);
+}
+
+}  // namespace
+
+MavlinkVehicleServer::MavlinkVehicleServer(SimDrone& drone, const LocalFrame& frame,
+                                           const MavlinkServerSettings& settings, mav::FrameSink sink)
+    : drone_(drone),
+      frame_(frame),
+      s_(settings),
+      sink_(std::move(sink)),
+      local_origin_(drone.model.position()),
+      home_(drone.model.position()) {
+  for (const auto id : kTelemetry) period_[id] = 1.0;
+}
+
+void MavlinkVehicleServer::send(const mav::Frame& frame) {
+  mav::Frame f = frame;
+  f.system_id = s_.system_id;
+  f.component_id = s_.component_id;
+  sink_(f);
+}
+
+void MavlinkVehicleServer::send_message(std::string_view name, std::initializer_list<mav::FieldValue> fields) {
+  auto f = mav::make_frame(name, fields);
+  if (!f) {
+    spdlog::error("simulated autopilot: {}", f.error().message);
+    return;
+  }
+  send(*f);
+}
+
+void MavlinkVehicleServer::status_text(std::uint8_t severity, const std::string& text) {
+  auto f = mav::make_frame("STATUSTEXT", {{"severity", static_cast<double>(severity)}});
+  if (!f) return;
+  mav::PayloadWriter w(*mav::find_message("STATUSTEXT"));
+  if (!w.set("severity", severity) || !w.set_text("text", text.substr(0, 50))) return;
+  f->payload = w.bytes();
+  send(*f);
+}
+
+void MavlinkVehicleServer::on_frame(const mav::Frame& frame, double now) {
+  const mav::Message m(frame);
+  if (m.id() != kCommandLong && m.id() != kSetPositionTarget) return;  // its heartbeat, and what it does not act on
+  const auto to = static_cast<std::uint8_t>(m.get("target_system"));
+  if (to != s_.system_id && to != 0) {
+    ++ignored_;
+    return;
+  }
+  if (m.id() == kCommandLong) {
+    on_command(m, now);
+  } else {
+    on_setpoint(m, now);
+  }
+}
+
+void MavlinkVehicleServer::on_command(const mav::Message& m, double now) {
+  const CommandResult result = command_result(m, now);
+  send_message("COMMAND_ACK", {{"command", m.get("command")},
+                               {"result", static_cast<double>(result)},
+                               {"target_system", static_cast<double>(m.system_id())},
+                               {"target_component", static_cast<double>(m.component_id())}});
+}
+
+CommandResult MavlinkVehicleServer::command_result(const mav::Message& m, double now) {
+  switch (static_cast<std::uint16_t>(m.get("command"))) {
+    case mav::kCmdComponentArmDisarm:
+      return arm(m.get("param1") > 0.5, now);
+    case mav::kCmdNavTakeoff:
+      return take_off(m.get("param7"), now);
+    case mav::kCmdDoSetMode:
+      return set_mode(
+          mav::custom_mode_of(s_.dialect, {static_cast<float>(m.get("param2")), static_cast<float>(m.get("param3"))}),
+          now);
+    case mav::kCmdNavLand:
+      return set_mode(mav::custom_mode(s_.dialect, FlightMode::Land).value_or(0), now);
+    case mav::kCmdSetMessageInterval: {
+      const auto id = static_cast<std::uint32_t>(m.get("param1"));
+      const double us = m.get("param2");
+      if (period_.count(id) == 0) return CommandResult::Unsupported;
+      period_[id] = us < 0 ? -1.0 : (us == 0 ? 1.0 : us * 1e-6);
+      return CommandResult::Accepted;
+    }
+    default:
+      return CommandResult::Unsupported;
+  }
+}
+
+CommandResult MavlinkVehicleServer::arm(bool on, double now) {
+  auto& ap = drone_.autopilot;
+  if (!on) {
+    if (!drone_.model.on_ground()) return CommandResult::Denied;
+    ap.disarm();
+    return CommandResult::Accepted;
+  }
+  if (ap.armed()) return CommandResult::Accepted;
+  if (drone_.gps_lost(now)) {
+    status_text(mav::kSeverityError, s_.dialect == mav::Autopilot::Px4 ? "Arming denied: no GPS fix (Preflight Fail)"
+                                                                       : "PreArm: GPS 1: Bad fix");
+    return CommandResult::Denied;
+  }
+  ap.arm(now);
+  home_ = drone_.model.position();
+  return CommandResult::Accepted;
+}
+
+CommandResult MavlinkVehicleServer::take_off(double param7, double now) {
+  auto& ap = drone_.autopilot;
+  if (!ap.armed() || !drone_.model.on_ground()) return CommandResult::Denied;
+  double z = 0.0;
+  if (s_.dialect == mav::Autopilot::Px4) {
+    GeoPoint g = frame_.to_geo(drone_.model.position());
+    g.alt = param7;  // above mean sea level
+    z = frame_.to_enu(g).z();
+  } else {
+    if (mode_ != FlightMode::Offboard) {
+      status_text(mav::kSeverityWarning, "Takeoff: not in GUIDED");
+      return CommandResult::Failed;
+    }
+    z = home_.z() + param7;  // above home
+  }
+  ap.take_off(z, now);
+  if (s_.dialect == mav::Autopilot::Px4) enter(FlightMode::Takeoff, now);
+  return CommandResult::Accepted;
+}
+
+CommandResult MavlinkVehicleServer::set_mode(std::uint32_t custom, double now) {
+  const FlightMode mode = mav::flight_mode(s_.dialect, custom);
+  auto& ap = drone_.autopilot;
+  switch (mode) {
+    case FlightMode::Offboard:
+      if (s_.dialect == mav::Autopilot::Px4 && now - target_.at > kOffboardSignal) {
+        status_text(mav::kSeverityWarning, "Switching to Offboard is currently not available: no setpoints");
+        return CommandResult::TemporarilyRejected;
+      }
+      if (s_.dialect == mav::Autopilot::ArduPilot && mode_ != FlightMode::Offboard) {
+        target_ = Target{};  // GUIDED holds where it is until told otherwise
+        target_.has_position = true;
+        target_.position = drone_.model.position();
+        target_.has_yaw = true;
+        target_.yaw = drone_.model.yaw();
+        target_.at = now;
+      }
+      enter(mode, now);
+      return CommandResult::Accepted;
+    case FlightMode::Hold:
+      ap.hold();
+      enter(mode, now);
+      return CommandResult::Accepted;
+    case FlightMode::Land:
+      if (!ap.armed()) return CommandResult::Denied;
+      ap.land();
+      enter(mode, now);
+      return CommandResult::Accepted;
+    default:
+      return CommandResult::Unsupported;
+  }
+}
+
+void MavlinkVehicleServer::on_setpoint(const mav::Message& m, double now) {
+  if (static_cast<int>(m.get("coordinate_frame")) != mav::kFrameLocalNed) {
+    ++ignored_;
+    return;
+  }
+  const auto mask = static_cast<std::uint16_t>(m.get("type_mask"));
+  Target t;
+  t.has_position = (mask & mav::kIgnorePosition) == 0;
+  t.position = local_origin_ + mav::ned_to_enu(Vec3(m.get("x"), m.get("y"), m.get("z")));
+  if ((mask & mav::kIgnoreVelocity) == 0) t.velocity = mav::ned_to_enu(Vec3(m.get("vx"), m.get("vy"), m.get("vz")));
+  t.has_yaw = (mask & mav::kIgnoreYaw) == 0;
+  t.yaw = mav::yaw_ned_to_enu(m.get("yaw"));
+  t.yaw_rate = (mask & mav::kIgnoreYawRate) == 0 ? -m.get("yaw_rate") : 0.0;
+  t.at = now;
+  target_ = t;
+  ++setpoints_;
+}
+
+void MavlinkVehicleServer::fly_target(double now) {
+  Vec3 v = target_.velocity;
+  if (target_.has_position) v += s_.position_gain * (target_.position - drone_.model.position());
+  const double yaw_rate = target_.has_yaw ? 2.0 * wrap_angle(target_.yaw - drone_.model.yaw()) : target_.yaw_rate;
+  drone_.autopilot.velocity(v, yaw_rate, now);
+}
+
+void MavlinkVehicleServer::failsafes(double now) {
+  auto& ap = drone_.autopilot;
+  if (mode_ == FlightMode::Takeoff && ap.flight_state() == FlightState::FlyingAuto) enter(FlightMode::Hold, now);
+  if (mode_ != FlightMode::Offboard || !ap.armed() || drone_.model.on_ground()) return;
+  const double age = now - target_.at;
+  if (s_.dialect == mav::Autopilot::Px4 && age > s_.offboard_loss_timeout) {
+    status_text(mav::kSeverityWarning, "Failsafe activated: no offboard signal, holding (COM_OF_LOSS_T)");
+    ap.hold();
+    enter(FlightMode::Hold, now);
+    return;
+  }
+  if (s_.dialect == mav::Autopilot::ArduPilot && !target_.has_position && age > s_.guided_timeout) {
+    // GUIDED stops a drone whose velocity target went stale, and holds it there.
+    target_ = Target{};
+    target_.has_position = true;
+    target_.position = drone_.model.position();
+    target_.has_yaw = true;
+    target_.yaw = drone_.model.yaw();
+    target_.at = now;
+  }
+  if (ap.flight_state() == FlightState::FlyingAuto) fly_target(now);
+}
+
+void MavlinkVehicleServer::enter(FlightMode mode, double now) {
+  (void)now;
+  if (mode == mode_) return;
+  mode_ = mode;
+  heartbeat_due_ = true;  // the mode change goes out at once
+}
+
+void MavlinkVehicleServer::update(double now) {
+  failsafes(now);
+  stream(now);
+}
+
+void MavlinkVehicleServer::stream(double now) {
+  // One sensor sample for everything sent now: the global and local positions of one moment.
+  std::optional<VehicleState> sensed;
+  for (const auto id : kTelemetry) {
+    const double period = period_[id];
+    const bool due = (id == kHeartbeat && heartbeat_due_) ||
+                     (period > 0 && (last_sent_.count(id) == 0 || now - last_sent_[id] >= period - 1e-6));
+    if (!due) continue;
+    last_sent_[id] = now;
+    if (id == kHeartbeat) heartbeat_due_ = false;
+    if (!sensed) sensed = drone_.sensed(now);
+    send_telemetry(id, *sensed, now);
+  }
+}
+
+void MavlinkVehicleServer::send_telemetry(std::uint32_t id, const VehicleState& st, double now) {
+  const double boot_ms = std::floor((now - boot_) * 1000.0);
+  auto& ap = drone_.autopilot;
+  const GeoPoint g = frame_.to_geo(st.position);
+  const Vec3 v = mav::enu_to_ned(st.velocity);
+  switch (id) {
+    case kHeartbeat: {
+      const auto custom = mav::custom_mode(
+          s_.dialect,
+          mode_ == FlightMode::Takeoff && s_.dialect == mav::Autopilot::ArduPilot ? FlightMode::Offboard : mode_);
+      send_message("HEARTBEAT",
+                   {{"type", mav::kTypeQuadrotor},
+                    {"autopilot", static_cast<double>(mav::heartbeat_autopilot(s_.dialect))},
+                    {"base_mode", static_cast<double>(mav::kModeFlagCustomModeEnabled |
+                                                      (ap.armed() ? mav::kModeFlagSafetyArmed : 0))},
+                    {"custom_mode", static_cast<double>(custom.value_or(0))},
+                    {"system_status", static_cast<double>(ap.armed() ? mav::kStateActive : mav::kStateStandby)},
+                    {"mavlink_version", 3}});
+      return;
+    }
+    case 33:
+      send_message("GLOBAL_POSITION_INT", {{"time_boot_ms", boot_ms},
+                                           {"lat", std::round(g.lat * 1e7)},
+                                           {"lon", std::round(g.lon * 1e7)},
+                                           {"alt", std::round(g.alt * 1e3)},
+                                           {"relative_alt", std::round((st.position.z() - home_.z()) * 1e3)},
+                                           {"vx", std::round(v.x() * 100)},
+                                           {"vy", std::round(v.y() * 100)},
+                                           {"vz", std::round(v.z() * 100)},
+                                           {"hdg", heading_cdeg(st.yaw)}});
+      return;
+    case 32: {
+      const Vec3 p = mav::enu_to_ned(st.position - local_origin_);
+      send_message("LOCAL_POSITION_NED", {{"time_boot_ms", boot_ms},
+                                          {"x", p.x()},
+                                          {"y", p.y()},
+                                          {"z", p.z()},
+                                          {"vx", v.x()},
+                                          {"vy", v.y()},
+                                          {"vz", v.z()}});
+      return;
+    }
+    case 31: {
+      const Quat q = mav::attitude_enu_to_ned(st.attitude);
+      send_message("ATTITUDE_QUATERNION", {{"time_boot_ms", boot_ms},
+                                           {"q1", q.w()},
+                                           {"q2", q.x()},
+                                           {"q3", q.y()},
+                                           {"q4", q.z()},
+                                           {"yawspeed", -drone_.model.yaw_rate()}});
+      return;
+    }
+    case 24:
+      send_message("GPS_RAW_INT", {{"time_usec", boot_ms * 1000.0},
+                                   {"fix_type", static_cast<double>(gps_fix_type(st.gps_fix))},
+                                   {"lat", std::round(g.lat * 1e7)},
+                                   {"lon", std::round(g.lon * 1e7)},
+                                   {"alt", std::round(g.alt * 1e3)},
+                                   {"eph", std::round(st.hdop * 100)},
+                                   {"epv", 65535},
+                                   {"vel", 65535},
+                                   {"cog", 65535},
+                                   {"satellites_visible", static_cast<double>(st.satellites)}});
+      return;
+    case 245:
+      send_message("EXTENDED_SYS_STATE", {{"landed_state", static_cast<double>(landed_state(ap.flight_state()))}});
+      return;
+    case 147:
+      send_message("BATTERY_STATUS", {{"temperature", 32767},
+                                      {"voltages", 16800},
+                                      {"current_battery", -1},
+                                      {"current_consumed", -1},
+                                      {"energy_consumed", -1},
+                                      {"battery_remaining", std::round(st.battery * 100)}});
+      return;
+    case 1:
+      send_message(
+          "SYS_STATUS",
+          {{"voltage_battery", 16800}, {"current_battery", -1}, {"battery_remaining", std::round(st.battery * 100)}});
+      return;
+    case 242: {
+      const GeoPoint h = frame_.to_geo(home_);
+      const Vec3 p = mav::enu_to_ned(home_ - local_origin_);
+      send_message("HOME_POSITION", {{"latitude", std::round(h.lat * 1e7)},
+                                     {"longitude", std::round(h.lon * 1e7)},
+                                     {"altitude", std::round(h.alt * 1e3)},
+                                     {"x", p.x()},
+                                     {"y", p.y()},
+                                     {"z", p.z()},
+                                     {"q", 1.0, 0}});
+      return;
+    }
+    default:
+      return;
+  }
+}
+
+}  // namespace cf::sim

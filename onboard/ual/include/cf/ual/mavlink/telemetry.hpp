@@ -1,0 +1,63 @@
+#pragma once
+// What the autopilot's telemetry says, gathered from its messages into the vehicle layer's terms: the
+// position in the mission's frame (GLOBAL_POSITION_INT through the mission origin, with GeographicLib),
+// velocity and attitude in ENU, battery, GPS health, armed, mode and landed state, home. It also
+// measures where the autopilot's own local origin lies in the mission's frame (LOCAL_POSITION_NED
+// against the global position of the same moment), because local setpoints are in that frame and
+// the autopilot chose its origin itself (where its EKF started), never the mission's.
+#include <optional>
+#include <string>
+
+#include "cf/common/geodesy.hpp"
+#include "cf/common/mavlink/autopilot_modes.hpp"
+#include "cf/common/mavlink/message.hpp"
+#include "cf/common/mavlink/protocol.hpp"
+#include "cf/common/mission/plan.hpp"
+
+namespace cf::ual {
+
+struct AutopilotStatus {
+  bool heard = false;  // a HEARTBEAT came
+  std::optional<mavlink::Autopilot> autopilot;
+  std::uint32_t custom_mode = 0;
+  bool armed = false;
+  std::uint8_t system_status = 0;
+  double last_heartbeat = -1e9;
+  mavlink::LandedState landed = mavlink::LandedState::Undefined;
+};
+
+class Telemetry {
+ public:
+  void set_origin(const GeoPoint& origin) { frame_.emplace(origin); }
+  [[nodiscard]] bool has_origin() const { return frame_.has_value(); }
+  // Reads one message of the autopilot's; true when it brought a new position (a state to publish).
+  bool on_message(const mavlink::Message& m, double now);
+
+  [[nodiscard]] const AutopilotStatus& status() const { return status_; }
+  // The autopilot's position, attitude and health; the flight state is the vehicle layer's to decide.
+  [[nodiscard]] const VehicleState& state() const { return state_; }
+  [[nodiscard]] bool has_position() const { return has_position_; }
+  // The mission-frame (ENU) position of the autopilot's local origin, once both positions came.
+  [[nodiscard]] std::optional<Vec3> local_origin() const { return local_origin_; }
+  [[nodiscard]] std::optional<Vec3> home() const { return home_; }
+  // Position (ENU, mission frame) <-> the autopilot's local NED.
+  [[nodiscard]] std::optional<Vec3> to_local_ned(const Vec3& enu) const;
+  [[nodiscard]] std::optional<GeoPoint> to_geo(const Vec3& enu) const;
+  // The last STATUSTEXT, for a refusal's log line.
+  [[nodiscard]] const std::string& last_text() const { return last_text_; }
+
+ private:
+  void on_local_position(const mavlink::Message& m);
+  std::optional<LocalFrame> frame_;
+  AutopilotStatus status_;
+  VehicleState state_;
+  bool has_position_ = false;
+  std::optional<Vec3> local_ned_;  // the latest LOCAL_POSITION_NED
+  Vec3 local_velocity_ned_ = Vec3::Zero();
+  double local_time_ms_ = 0.0;
+  std::optional<Vec3> local_origin_;
+  std::optional<Vec3> home_;
+  std::string last_text_;
+};
+
+}  // namespace cf::ual

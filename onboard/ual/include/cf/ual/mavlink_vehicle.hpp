@@ -1,0 +1,121 @@
+#pragma once
+// The vehicle layer's MAVLink backend (issue 18): a PX4 or ArduPilot autopilot flown through MAVLink 2.
+// Pure logic: frames in (on_frame), frames out (the sink), the mission clock passed in; the component
+// owns the link.
+//
+// How each call is flown:
+//  - take-off: PX4 arm, then NAV_TAKEOFF to the altitude above mean sea level; ArduPilot GUIDED, arm,
+//    then NAV_TAKEOFF to the altitude above home. Each step waits for the previous one's acceptance; a
+//    refusal ends the sequence and is logged with the autopilot's result and its last STATUSTEXT.
+//  - velocity, go-to and hold: setpoints streamed at `setpoint_rate` in the autopilot's local NED
+//    (SET_POSITION_TARGET_LOCAL_NED): velocities; a go-to as a point that moves to the target at the
+//    speed asked, with its velocity as feed-forward (the autopilot's own go-to would fly at its own
+//    speed); a hold as the point where it began. PX4 is switched to OFFBOARD once it has streamed
+//    `offboard_prestream` (PX4 refuses the switch otherwise), ArduPilot flies them in GUIDED.
+//  - land: the autopilot's land mode.
+// The autopilot leaving the mode cinefleet put it in while flying (a failsafe, a pilot's switch), or
+// its heartbeat stopping, puts the layer in emergency.
+#include <deque>
+#include <optional>
+#include <string>
+
+#include "cf/common/mavlink/autopilot_modes.hpp"
+#include "cf/ual/mavlink/command_sender.hpp"
+#include "cf/ual/mavlink/telemetry.hpp"
+#include "cf/ual/vehicle.hpp"
+
+namespace cf::ual {
+
+struct MavlinkSettings {
+  std::uint8_t system_id = 191;  // ours: a companion computer
+  std::uint8_t component_id = mavlink::kCompIdOnboardComputer;
+  std::uint8_t autopilot_system_id = 1;
+  std::uint8_t autopilot_component_id = mavlink::kCompIdAutopilot1;
+  std::optional<mavlink::Autopilot> autopilot;  // nothing: from its HEARTBEAT
+  double heartbeat_timeout = 1.5;
+  double setpoint_rate = 30.0;
+  double offboard_prestream = 0.3;
+  double telemetry_rate = 50.0;
+  double takeoff_tolerance = 0.3;  // m below the take-off altitude that counts as there
+  CommandSettings commands;
+};
+
+struct MavlinkCounters {
+  std::uint64_t from_others = 0;  // frames of another system or component, ignored
+  std::uint64_t setpoints = 0;
+  std::uint64_t refusals = 0;
+  std::uint64_t mode_losses = 0;  // the autopilot left cinefleet's mode on its own
+};
+
+class MavlinkVehicle final : public Vehicle {
+ public:
+  MavlinkVehicle(const VehicleSettings& vehicle, const MavlinkSettings& settings, FrameSink sink);
+
+  void set_origin(const GeoPoint& origin) { telemetry_.set_origin(origin); }
+  // A frame from the link. Returns the state to publish when it brought a new position.
+  std::optional<VehicleState> on_frame(const mavlink::Frame& frame, double now);
+  // Heartbeat, setpoint stream, command retries, link watchdog: call at `setpoint_rate`.
+  void update(double now);
+
+  [[nodiscard]] const Telemetry& telemetry() const { return telemetry_; }
+  [[nodiscard]] const MavlinkCounters& counters() const { return counters_; }
+  [[nodiscard]] std::optional<mavlink::Autopilot> autopilot() const;
+  // Why the last command sequence ended early ("autopilot refused ARM: MAV_RESULT_DENIED (2) ...").
+  [[nodiscard]] const std::string& last_refusal() const { return last_refusal_; }
+
+ protected:
+  void backend_arm() override;
+  void backend_take_off(double altitude) override;
+  void backend_land() override;
+  void backend_go_to(const Vec3& target, double yaw, double speed) override;
+  void backend_velocity(const Vec3& velocity, double yaw_rate) override;
+  void backend_hold() override;
+
+ private:
+  struct Step {
+    std::uint16_t command;
+    std::array<float, 7> params;
+    std::string what;
+  };
+  enum class Stream { None, Velocity, Point };
+  void send(const mavlink::Frame& frame);
+  void on_connected(double now);
+  void run_steps(double now);
+  void refused(const std::string& what, std::optional<mavlink::CommandResult> result);
+  void request_mode(mavlink::FlightMode mode, double now);
+  void stream_setpoint(double now);
+  void watch_mode(double now);
+  FlightState derive_flight_state();  // from the telemetry, clearing what it shows is over
+  [[nodiscard]] Step mode_step(mavlink::FlightMode mode) const;
+  void start_stream(Stream s);
+
+  MavlinkSettings s_;
+  FrameSink sink_;
+  CommandSender commands_;
+  Telemetry telemetry_;
+  MavlinkCounters counters_;
+  double now_ = 0.0;
+  double last_heartbeat_sent_ = -1e9;
+  double last_update_ = -1e9;
+  bool connected_ = false;
+  bool link_lost_ = false;
+  std::deque<Step> steps_;
+  bool step_waiting_ = false;
+  std::string last_refusal_;
+  // The take-off's altitude (mission frame z) until it is reached.
+  std::optional<double> takeoff_altitude_;
+  bool landing_ = false;
+  // What is streamed: a velocity, or a point (which moves to `goal_` at `speed_` for a go-to).
+  Stream stream_ = Stream::None;
+  double stream_since_ = 0.0;
+  Vec3 velocity_ = Vec3::Zero();
+  double yaw_rate_ = 0.0;
+  Vec3 point_ = Vec3::Zero(), goal_ = Vec3::Zero();
+  double yaw_ = 0.0, speed_ = 0.0;
+  // The mode cinefleet put the autopilot in and expects it to stay in (nothing: none asked yet).
+  std::optional<mavlink::FlightMode> expected_mode_;
+  bool mode_requested_ = false;
+  bool mode_lost_ = false;
+};
+
+}  // namespace cf::ual

@@ -1,0 +1,120 @@
+#include "cf/ual/mavlink/telemetry.hpp"
+
+#include "cf/common/log.hpp"
+#include "cf/common/mavlink/ned.hpp"
+
+namespace cf::ual {
+
+namespace mav = cf::mavlink;
+
+namespace {
+
+GpsFix fix_of(int fix_type) {
+  if (fix_type >= 5) return GpsFix::Rtk;  // RTK float (5) and fixed (6)
+  if (fix_type >= 3) return GpsFix::Fix3D;
+  if (fix_type == 2) return GpsFix::Fix2D;
+  return GpsFix::NoFix;
+}
+
+// How far the local origin estimate follows each new pair of positions: both come from the same
+// estimator, so the offset only drifts (an EKF reset moves it at once, which the 0.2 catches in a second).
+constexpr double kOriginFollow = 0.2;
+
+}  // namespace
+
+bool Telemetry::on_message(const mav::Message& m, double now) {
+  switch (m.id()) {
+    case 0: {  // HEARTBEAT
+      status_.heard = true;
+      status_.autopilot = mav::autopilot_of(static_cast<std::uint8_t>(m.get("autopilot")));
+      status_.custom_mode = static_cast<std::uint32_t>(m.get("custom_mode"));
+      status_.armed = (static_cast<int>(m.get("base_mode")) & mav::kModeFlagSafetyArmed) != 0;
+      status_.system_status = static_cast<std::uint8_t>(m.get("system_status"));
+      status_.last_heartbeat = now;
+      return false;
+    }
+    case 1: {  // SYS_STATUS: the battery when no BATTERY_STATUS says it
+      const double remaining = m.get("battery_remaining");
+      if (remaining >= 0) state_.battery = remaining / 100.0;
+      return false;
+    }
+    case 147: {  // BATTERY_STATUS
+      const double remaining = m.get("battery_remaining");
+      if (remaining >= 0) state_.battery = remaining / 100.0;
+      return false;
+    }
+    case 24: {  // GPS_RAW_INT
+      state_.gps_fix = fix_of(static_cast<int>(m.get("fix_type")));
+      state_.satellites = static_cast<int>(m.get("satellites_visible"));
+      const double eph = m.get("eph");
+      state_.hdop = eph >= 65535 ? 99.0 : eph / 100.0;
+      return false;
+    }
+    case 245:  // EXTENDED_SYS_STATE
+      status_.landed = static_cast<mav::LandedState>(static_cast<int>(m.get("landed_state")));
+      return false;
+    case 31: {  // ATTITUDE_QUATERNION
+      const Quat q_ned(m.get("q1"), m.get("q2"), m.get("q3"), m.get("q4"));
+      if (q_ned.norm() < 0.5) return false;
+      state_.attitude = mav::attitude_ned_to_enu(q_ned.normalized());
+      const Vec3 forward = state_.attitude * Vec3::UnitX();
+      state_.yaw = std::atan2(forward.y(), forward.x());
+      return false;
+    }
+    case 32:
+      on_local_position(m);
+      return false;
+    case 242: {  // HOME_POSITION
+      if (!frame_) return false;
+      home_ = frame_->to_enu({m.get("latitude") * 1e-7, m.get("longitude") * 1e-7, m.get("altitude") * 1e-3});
+      return false;
+    }
+    case 253: {  // STATUSTEXT
+      last_text_ = m.text("text");
+      const int severity = static_cast<int>(m.get("severity"));
+      if (severity <= mav::kSeverityError) {
+        spdlog::error("autopilot: {}", last_text_);
+      } else if (severity == mav::kSeverityWarning) {
+        spdlog::warn("autopilot: {}", last_text_);
+      } else {
+        spdlog::info("autopilot: {}", last_text_);
+      }
+      return false;
+    }
+    case 33: {  // GLOBAL_POSITION_INT
+      if (!frame_) return false;
+      state_.position = frame_->to_enu({m.get("lat") * 1e-7, m.get("lon") * 1e-7, m.get("alt") * 1e-3});
+      state_.velocity = mav::ned_to_enu(Vec3(m.get("vx"), m.get("vy"), m.get("vz")) * 0.01);
+      state_.stamp = now;
+      has_position_ = true;
+      if (local_ned_) {
+        // The local sample moved on to this one's moment (both stamp the autopilot's boot clock).
+        const double dt = (m.get("time_boot_ms") - local_time_ms_) * 1e-3;
+        const Vec3 local_now = *local_ned_ + local_velocity_ned_ * (std::abs(dt) < 0.5 ? dt : 0.0);
+        const Vec3 measured = state_.position - mav::ned_to_enu(local_now);
+        local_origin_ = local_origin_ ? Vec3(*local_origin_ + kOriginFollow * (measured - *local_origin_)) : measured;
+      }
+      return true;
+    }
+    default:
+      return false;
+  }
+}
+
+void Telemetry::on_local_position(const mav::Message& m) {
+  local_ned_ = Vec3(m.get("x"), m.get("y"), m.get("z"));
+  local_velocity_ned_ = Vec3(m.get("vx"), m.get("vy"), m.get("vz"));
+  local_time_ms_ = m.get("time_boot_ms");
+}
+
+std::optional<Vec3> Telemetry::to_local_ned(const Vec3& enu) const {
+  if (!local_origin_) return std::nullopt;
+  return mav::enu_to_ned(enu - *local_origin_);
+}
+
+std::optional<GeoPoint> Telemetry::to_geo(const Vec3& enu) const {
+  if (!frame_) return std::nullopt;
+  return frame_->to_geo(enu);
+}
+
+}  // namespace cf::ual

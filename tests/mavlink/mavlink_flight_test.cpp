@@ -1,0 +1,254 @@
+// Issue 18: the vehicle layer's MAVLink backend flying the simulator's MAVLink autopilot, each end
+// through the real codec (encoded, sequenced, parsed), in one process on a stepped clock: take-off,
+// velocity setpoints, a go-to and landing for PX4 and ArduPilot, and the faults a real autopilot shows
+// (OFFBOARD refused without a stream, arming refused without GPS, the offboard-loss failsafe, the link
+// lost, a second system on the link).
+#include <gtest/gtest.h>
+
+#include <deque>
+#include <memory>
+
+#include "cf/common/mavlink/frame.hpp"
+#include "cf/common/mavlink/message.hpp"
+#include "cf/common/mavlink/protocol.hpp"
+#include "cf/simulator/mavlink_vehicle_server.hpp"
+#include "cf/ual/mavlink_vehicle.hpp"
+
+namespace cf {
+namespace {
+
+namespace mav = cf::mavlink;
+using mav::Autopilot;
+
+// One direction of the link: frames encoded with the sender's sequence, bytes parsed at the far end.
+struct Wire {
+  std::uint8_t sequence = 0;
+  std::deque<std::vector<std::uint8_t>> bytes;
+  mav::FrameParser parser;
+  bool cut = false;  // the radio is out: what is sent is lost
+  void put(const mav::Frame& f) {
+    mav::Frame out = f;
+    out.sequence = sequence++;
+    auto b = mav::encode(out);
+    ASSERT_TRUE(b) << b.error().message;
+    if (!cut) bytes.push_back(*b);
+  }
+  std::vector<mav::Frame> take() {
+    std::vector<mav::Frame> out;
+    while (!bytes.empty()) {
+      auto got = parser.push(bytes.front());
+      out.insert(out.end(), got.begin(), got.end());
+      bytes.pop_front();
+    }
+    return out;
+  }
+};
+
+class MavlinkFlight : public ::testing::TestWithParam<Autopilot> {
+ protected:
+  MavlinkFlight() { start(spec()); }
+  // The drone, its MAVLink autopilot and the vehicle layer, anew.
+  void start(const DroneSpec& d) {
+    drone_ = std::make_unique<sim::SimDrone>(d, sim::SimSettings{}, 1);
+    server_ = std::make_unique<sim::MavlinkVehicleServer>(*drone_, frame_, server_settings(),
+                                                          [this](const mav::Frame& f) { to_ual_.put(f); });
+    vehicle_ = std::make_unique<ual::MavlinkVehicle>(ual::VehicleSettings{}, ual::MavlinkSettings{},
+                                                     [this](const mav::Frame& f) { to_sim_.put(f); });
+    vehicle_->set_origin(frame_.origin());
+  }
+  static DroneSpec spec() {
+    DroneSpec d;
+    d.id = "d1";
+    d.home = Vec3(12.0, -4.0, 0.0);  // not the mission origin, and the autopilot's local origin is here
+    return d;
+  }
+  [[nodiscard]] sim::MavlinkServerSettings server_settings() const {
+    sim::MavlinkServerSettings s;
+    s.dialect = GetParam();
+    return s;
+  }
+  // Steps the world `seconds`: physics at 100 Hz, the autopilot's telemetry at 50, the vehicle layer's
+  // stream at 30 and its watchdogs at 20; `each` runs before every step (the shot executor's part).
+  void fly(double seconds, const std::function<void()>& each = {}) {
+    const int steps = static_cast<int>(std::round(seconds / 0.01));
+    for (int k = 0; k < steps; ++k) {
+      ++tick_;
+      now_ = tick_ * 0.01;
+      if (each) each();
+      drone_->step(now_, 0.01);
+      if (tick_ % 2 == 0) server_->update(now_);
+      for (const auto& f : to_sim_.take()) server_->on_frame(f, now_);
+      for (const auto& f : to_ual_.take()) {
+        if (const auto st = vehicle_->on_frame(f, now_)) last_state_ = *st;
+      }
+      if (tick_ % 3 == 0) vehicle_->update(now_);
+      if (tick_ % 5 == 0) vehicle_->tick(now_);
+    }
+  }
+  bool fly_until(double timeout, const std::function<bool()>& done, const std::function<void()>& each = {}) {
+    for (double t = 0; t < timeout; t += 0.1) {
+      fly(0.1, each);
+      if (done()) return true;
+    }
+    return false;
+  }
+  void take_off_to(double altitude) {
+    ASSERT_TRUE(fly_until(3.0, [&] { return vehicle_->has_state(); })) << "no state from the autopilot";
+    ASSERT_TRUE(vehicle_->take_off(altitude, now_));
+    ASSERT_TRUE(fly_until(15.0, [&] { return vehicle_->flight_state() == FlightState::FlyingAuto; }))
+        << "still " << to_string(vehicle_->flight_state()) << "; " << vehicle_->last_refusal();
+  }
+  std::function<void()> velocity(const Vec3& v) {
+    return [this, v] { (void)vehicle_->set_velocity(v, 0.0, now_, AvoidanceRole::Shooting); };
+  }
+
+  LocalFrame frame_{GeoPoint{37.41, -6.0, 30.0}};
+  Wire to_sim_, to_ual_;
+  std::unique_ptr<sim::SimDrone> drone_;
+  std::unique_ptr<sim::MavlinkVehicleServer> server_;
+  std::unique_ptr<ual::MavlinkVehicle> vehicle_;
+  VehicleState last_state_;
+  int tick_ = 0;
+  double now_ = 0.0;
+};
+
+TEST_P(MavlinkFlight, TakesOffFliesVelocityAndAGoToAndLands) {
+  // Arrange
+  take_off_to(6.0);
+  const Vec3 climbed = drone_->model.position();
+  // Act: 3 s east at 2 m/s, then a go-to 10 m north at 3 m/s, then land.
+  fly(3.0, velocity(Vec3(2.0, 0.0, 0.0)));
+  const Vec3 after_velocity = drone_->model.position();
+  const Vec3 speed = drone_->model.velocity();
+  const Vec3 goal = after_velocity + Vec3(0.0, 10.0, 0.0);
+  ASSERT_TRUE(vehicle_->go_to(goal, 0.0, 3.0, now_));
+  fly(7.0);
+  const Vec3 after_go_to = drone_->model.position();
+  ASSERT_TRUE(vehicle_->land(now_));
+  const bool landed = fly_until(20.0, [&] { return vehicle_->flight_state() == FlightState::LandedDisarmed; });
+  // Assert
+  EXPECT_NEAR(climbed.z(), 6.0, 0.35);
+  EXPECT_NEAR(climbed.x(), 12.0, 0.2);  // straight up from home
+  EXPECT_NEAR(speed.x(), 2.0, 0.1);
+  EXPECT_NEAR(speed.y(), 0.0, 0.1);
+  EXPECT_GT(after_velocity.x() - climbed.x(), 4.5);
+  EXPECT_EQ(server_->mode(),
+            vehicle_->flight_state() == FlightState::LandedDisarmed ? mav::FlightMode::Land : server_->mode());
+  EXPECT_LT((after_go_to - goal).norm(), 0.5) << after_go_to.transpose() << " vs " << goal.transpose();
+  EXPECT_TRUE(landed) << to_string(vehicle_->flight_state());
+  EXPECT_LT(drone_->model.position().z(), 0.05);
+  // What the layer reported is the autopilot's position in the mission frame (GPS noise 2 cm).
+  EXPECT_LT((last_state_.position - drone_->model.position()).norm(), 0.15);
+  EXPECT_EQ(vehicle_->counters().refusals, 0u) << vehicle_->last_refusal();
+  EXPECT_EQ(to_ual_.parser.counters().bad_crc + to_sim_.parser.counters().bad_crc, 0u);
+}
+
+TEST_P(MavlinkFlight, ArmingIsRefusedWithoutAGpsFixAndTheRefusalSaysWhy) {
+  // Arrange: the GPS lost from t=0.5 s on.
+  DroneSpec d = spec();
+  d.faults.push_back({SimFault::Kind::GpsLoss, 0.5, 0.0, 1000.0});
+  start(d);
+  ASSERT_TRUE(fly_until(3.0, [&] { return vehicle_->has_state(); }));
+  fly(0.5);
+  // Act
+  ASSERT_TRUE(vehicle_->take_off(5.0, now_));
+  fly(3.0);
+  // Assert
+  EXPECT_EQ(vehicle_->flight_state(), FlightState::LandedDisarmed);
+  EXPECT_FALSE(drone_->autopilot.armed());
+  EXPECT_NE(vehicle_->last_refusal().find("ARM: MAV_RESULT_DENIED (2)"), std::string::npos) << vehicle_->last_refusal();
+  EXPECT_NE(vehicle_->last_refusal().find("GPS"), std::string::npos) << vehicle_->last_refusal();
+}
+
+TEST_P(MavlinkFlight, TheLinkLostIsAnEmergencyAndItsReturnIsSeen) {
+  // Arrange
+  take_off_to(5.0);
+  // Act: 2 s without anything from the autopilot.
+  to_ual_.cut = true;
+  double emergency_after = -1.0;
+  const double cut_at = now_;
+  fly_until(2.0, [&] {
+    if (emergency_after < 0 && vehicle_->flight_state() == FlightState::Emergency) emergency_after = now_ - cut_at;
+    return false;
+  });
+  to_ual_.cut = false;
+  const bool back = fly_until(2.0, [&] { return vehicle_->flight_state() == FlightState::FlyingAuto; });
+  // Assert: noticed within the layer's state timeout (1 s) and the heartbeat's (1.5 s).
+  EXPECT_GT(emergency_after, 0.9);
+  EXPECT_LT(emergency_after, 1.2);
+  EXPECT_TRUE(back);
+  EXPECT_GT(to_ual_.parser.counters().lost, 50u);  // the frames the cut lost, from the sequence numbers
+}
+
+TEST_P(MavlinkFlight, FramesOfASecondSystemAreIgnoredAndCounted) {
+  // Arrange
+  take_off_to(5.0);
+  fly(1.0, velocity(Vec3(1.0, 0.0, 0.0)));
+  // Act: another autopilot (system 2) on the same link says it is disarmed in another mode.
+  auto hb = mav::make_frame("HEARTBEAT", {{"type", 2}, {"autopilot", 12}, {"custom_mode", 0}, {"base_mode", 1}});
+  ASSERT_TRUE(hb);
+  hb->system_id = 2;
+  hb->component_id = 1;
+  for (int i = 0; i < 5; ++i) to_ual_.put(*hb);
+  fly(1.0, velocity(Vec3(1.0, 0.0, 0.0)));
+  // Assert
+  EXPECT_EQ(vehicle_->counters().from_others, 5u);
+  EXPECT_EQ(vehicle_->flight_state(), FlightState::FlyingAuto);
+  EXPECT_NEAR(drone_->model.velocity().x(), 1.0, 0.1);
+}
+
+INSTANTIATE_TEST_SUITE_P(Dialects, MavlinkFlight, ::testing::Values(Autopilot::Px4, Autopilot::ArduPilot),
+                         [](const auto& p) { return std::string(mav::to_string(p.param)); });
+
+// PX4 only: what its OFFBOARD mode asks of a companion computer.
+using Px4Flight = MavlinkFlight;
+
+TEST_P(Px4Flight, OffboardIsRefusedWithoutASetpointStream) {
+  // Arrange
+  take_off_to(5.0);
+  std::vector<mav::Frame> acks;
+  // Act: a companion that asks for OFFBOARD before streaming anything.
+  auto ask = mav::make_frame(
+      "COMMAND_LONG",
+      {{"target_system", 1}, {"target_component", 1}, {"command", mav::kCmdDoSetMode}, {"param1", 1}, {"param2", 6}});
+  ASSERT_TRUE(ask);
+  ask->system_id = 191;
+  ask->component_id = 191;
+  server_->on_frame(*ask, now_);
+  for (const auto& f : to_ual_.take()) {
+    if (f.message_id == 77) acks.push_back(f);
+  }
+  // The layer itself streams first and switches after 0.3 s of setpoints.
+  fly(1.0, velocity(Vec3(1.0, 0.0, 0.0)));
+  // Assert
+  ASSERT_EQ(acks.size(), 1u);
+  EXPECT_EQ(mav::Message(acks[0]).get("result"), static_cast<double>(mav::CommandResult::TemporarilyRejected));
+  EXPECT_EQ(server_->mode(), mav::FlightMode::Offboard);
+  EXPECT_EQ(vehicle_->counters().refusals, 0u) << vehicle_->last_refusal();
+}
+
+TEST_P(Px4Flight, TheOffboardLossFailsafeIsNoticedWithinHalfASecond) {
+  // Arrange: flying offboard.
+  take_off_to(5.0);
+  fly(1.0, velocity(Vec3(1.0, 0.0, 0.0)));
+  ASSERT_EQ(server_->mode(), mav::FlightMode::Offboard);
+  // Act: the setpoints stop reaching the autopilot (its COM_OF_LOSS_T is 1 s).
+  to_sim_.cut = true;
+  double failsafe_at = -1.0, noticed_at = -1.0;
+  fly_until(3.0, [&] {
+    if (failsafe_at < 0 && server_->mode() == mav::FlightMode::Hold) failsafe_at = now_;
+    if (noticed_at < 0 && vehicle_->flight_state() == FlightState::Emergency) noticed_at = now_;
+    return noticed_at > 0;
+  });
+  // Assert
+  ASSERT_GT(failsafe_at, 0.0);
+  ASSERT_GT(noticed_at, 0.0);
+  EXPECT_LT(noticed_at - failsafe_at, 0.5);
+  EXPECT_EQ(vehicle_->counters().mode_losses, 1u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Px4, Px4Flight, ::testing::Values(Autopilot::Px4),
+                         [](const auto& p) { return std::string(mav::to_string(p.param)); });
+
+}  // namespace
+}  // namespace cf
