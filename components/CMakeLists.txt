@@ -1,8 +1,9 @@
 add_library(cf_components STATIC src/event_loop.cpp src/participant.cpp src/runner.cpp src/component_spec.cpp
-  src/component_host.cpp src/component_startup.cpp src/convert.cpp src/security_documents.cpp src/wire_guard.cpp)
+  src/component_host.cpp src/component_startup.cpp src/convert.cpp src/security_documents.cpp src/wire_guard.cpp
+  src/mavlink_port.cpp)
 target_include_directories(cf_components PUBLIC include)
 target_compile_options(cf_components PRIVATE ${CF_WARNINGS})
-target_link_libraries(cf_components PUBLIC cf_common cf_idl CLI11::CLI11)
+target_link_libraries(cf_components PUBLIC cf_common cf_idl cf_mavlink CLI11::CLI11)
 cf_embed_text(cf_components loopback_qos_xml ${PROJECT_SOURCE_DIR}/deploy/qos/loopback.xml)
 cf_embed_text(cf_components kit_defaults ${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml)
 

@@ -59,7 +59,7 @@ class MavlinkFlight : public ::testing::TestWithParam<Autopilot> {
   static DroneSpec spec() {
     DroneSpec d;
     d.id = "d1";
-    d.home = Vec3(12.0, -4.0, 0.0);  // not the mission origin, and the autopilot's local origin is here
+    d.home = Vec3(12.0, -4.0, 3.0);  // not the mission origin (3 m up a slope); its local origin is here
     return d;
   }
   [[nodiscard]] sim::MavlinkServerSettings server_settings() const {
@@ -127,7 +127,7 @@ TEST_P(MavlinkFlight, TakesOffFliesVelocityAndAGoToAndLands) {
   ASSERT_TRUE(vehicle_->land(now_));
   const bool landed = fly_until(20.0, [&] { return vehicle_->flight_state() == FlightState::LandedDisarmed; });
   // Assert
-  EXPECT_NEAR(climbed.z(), 6.0, 0.35);
+  EXPECT_NEAR(climbed.z(), 3.0 + 6.0, 0.35);
   EXPECT_NEAR(climbed.x(), 12.0, 0.2);  // straight up from home
   EXPECT_NEAR(speed.x(), 2.0, 0.1);
   EXPECT_NEAR(speed.y(), 0.0, 0.1);
@@ -136,7 +136,7 @@ TEST_P(MavlinkFlight, TakesOffFliesVelocityAndAGoToAndLands) {
             vehicle_->flight_state() == FlightState::LandedDisarmed ? mav::FlightMode::Land : server_->mode());
   EXPECT_LT((after_go_to - goal).norm(), 0.5) << after_go_to.transpose() << " vs " << goal.transpose();
   EXPECT_TRUE(landed) << to_string(vehicle_->flight_state());
-  EXPECT_LT(drone_->model.position().z(), 0.05);
+  EXPECT_LT(drone_->model.position().z(), 3.05);
   // What the layer reported is the autopilot's position in the mission frame (GPS noise 2 cm).
   EXPECT_LT((last_state_.position - drone_->model.position()).norm(), 0.15);
   EXPECT_EQ(vehicle_->counters().refusals, 0u) << vehicle_->last_refusal();

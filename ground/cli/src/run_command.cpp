@@ -210,7 +210,7 @@ int run_command(const RunOptions& o) {
     sets = *from_file;
   }
   sets.insert(sets.end(), o.settings.begin(), o.settings.end());
-  const auto settings = route_settings(mission, sets);
+  auto settings = route_settings(mission, sets);
   if (!settings) {
     std::cerr << "cinefleet run: " << settings.error().message << "; nothing was started\n";
     return 1;
@@ -224,6 +224,10 @@ int run_command(const RunOptions& o) {
   const int domain = o.domain >= 0 ? o.domain : reserve_domain(1, 99);
   if (domain < 0) {
     std::cerr << "cinefleet run: no free DDS domain id\n";
+    return 1;
+  }
+  if (auto st = serve_autopilots_over_mavlink(mission, domain, *settings); !st) {
+    std::cerr << "cinefleet run: " << st.error().message << "; nothing was started\n";
     return 1;
   }
   const std::string out = o.out_dir.empty() ? "out/" + mission.id + "-" + timestamp() : o.out_dir;

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <utility>
 
 namespace cf::cli {
@@ -98,6 +100,44 @@ Result<RunSettings> route_settings(const Mission& mission, const std::vector<std
         .push_back(setting);
   }
   return out;
+}
+
+namespace {
+
+// The value the last of `sets` gives `key`, or nothing.
+std::optional<std::string> last_value(const std::vector<std::string>& sets, const std::string& key) {
+  std::optional<std::string> out;
+  for (const auto& s : sets) {
+    if (s.rfind(key + "=", 0) == 0) out = s.substr(key.size() + 1);
+  }
+  return out;
+}
+
+}  // namespace
+
+Status serve_autopilots_over_mavlink(const Mission& mission, int domain, RunSettings& settings) {
+  const auto& ual = settings.by_component["ual"];
+  if (last_value(ual, "ual.backend").value_or("simulator") != "mavlink") return {};
+  constexpr int kPortsPerDomain = 50;
+  if (mission.drones.size() > kPortsPerDomain) {
+    return make_error("ual.backend=mavlink: a simulated run serves at most " + std::to_string(kPortsPerDomain) +
+                      " autopilots, the mission has " + std::to_string(mission.drones.size()) + " drones");
+  }
+  auto& simulator = settings.by_component["simulator"];
+  const int base = 20000 + kPortsPerDomain * domain;
+  std::vector<std::string> served;
+  if (!last_value(simulator, "simulator.mavlink.enabled")) served.push_back("simulator.mavlink.enabled=true");
+  const auto given_base = last_value(simulator, "simulator.mavlink.base_port");
+  if (!given_base) served.push_back("simulator.mavlink.base_port=" + std::to_string(base));
+  simulator.insert(simulator.begin(), served.begin(), served.end());
+  const int first = given_base ? std::atoi(given_base->c_str()) : base;
+  if (last_value(ual, "ual.mavlink.url")) return {};
+  for (std::size_t i = 0; i < mission.drones.size(); ++i) {
+    auto& own = settings.by_drone_component[mission.drones[i].id + "/ual"];
+    if (last_value(own, "ual.mavlink.url")) continue;
+    own.insert(own.begin(), "ual.mavlink.url=udpout://127.0.0.1:" + std::to_string(first + static_cast<int>(i)));
+  }
+  return {};
 }
 
 namespace {

@@ -24,6 +24,12 @@ struct RunSettings {
 
 Result<RunSettings> route_settings(const Mission& mission, const std::vector<std::string>& sets);
 
+// With ual.backend=mavlink in a simulated run, the simulator serves each drone's autopilot over MAVLink:
+// drone i of the mission on UDP port 20000 + 50 * domain + i of loopback (runs on other domains do not
+// meet), each drone's vehicle layer sending there. Settings given explicitly (simulator.mavlink.*,
+// ual.mavlink.url) are kept. Nothing for the simulator backend.
+Status serve_autopilots_over_mavlink(const Mission& mission, int domain, RunSettings& settings);
+
 // A host file (deploy/hosts/*.yaml: what differs per host, in the components' own sections) as KEY=VALUE
 // settings, in file order, to be routed like --set. A relative dds.profiles_file is taken from the host
 // file's folder. Errors name the file.

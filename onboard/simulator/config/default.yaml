@@ -36,3 +36,10 @@ simulator:
   camera:
     image_rate: 10          # rendered camera images per second and drone (only while a reader is matched)
     jpeg_quality: 85
+  mavlink:                  # each simulated drone's autopilot served over MAVLink 2 (ual.backend mavlink)
+    enabled: false
+    dialect: px4            # px4 or ardupilot: whose behaviour it has (docs/autopilots.md)
+    bind: 127.0.0.1         # the address its UDP ports listen on
+    base_port: 14560        # drone i of the mission (from 0) on base_port + i
+    offboard_loss_timeout: 1.0  # s, PX4's COM_OF_LOSS_T: OFFBOARD without setpoints -> failsafe hold
+    guided_timeout: 3.0     # s, ArduPilot's GUID_TIMEOUT: a stale velocity target -> stop

@@ -176,7 +176,7 @@ CommandResult MavlinkVehicleServer::take_off(double param7, double now) {
     }
     z = home_.z() + param7;  // above home
   }
-  ap.take_off(z, now);
+  ap.take_off(z - drone_.model.ground_height(), now);
   if (s_.dialect == mav::Autopilot::Px4) enter(FlightMode::Takeoff, now);
   return CommandResult::Accepted;
 }
@@ -280,7 +280,7 @@ void MavlinkVehicleServer::stream(double now) {
   for (const auto id : kTelemetry) {
     const double period = period_[id];
     const bool due = (id == kHeartbeat && heartbeat_due_) ||
-                     (period > 0 && (last_sent_.count(id) == 0 || now - last_sent_[id] >= period - 1e-6));
+                     (period > 0 && (last_sent_.count(id) == 0 || now - last_sent_[id] >= 0.9 * period));
     if (!due) continue;
     last_sent_[id] = now;
     if (id == kHeartbeat) heartbeat_due_ = false;

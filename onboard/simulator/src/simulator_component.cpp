@@ -82,7 +82,44 @@ Status SimulatorComponent::configure() {
   }
   truth_ = std::make_unique<TruthRecorder>(truth_dir_, drones_file, target_devices_);
 
+  if (auto st = make_mavlink_vehicles(); !st) return st;
   return make_endpoints();
+}
+
+Status SimulatorComponent::make_mavlink_vehicles() {
+  ConfigReader r(ctx_.config);
+  const bool enabled = r.get<bool>("simulator.mavlink.enabled");
+  const auto dialect = r.get<std::string>("simulator.mavlink.dialect");
+  const auto bind = r.get<std::string>("simulator.mavlink.bind");
+  const int base_port = r.get<int>("simulator.mavlink.base_port");
+  MavlinkServerSettings s;
+  s.offboard_loss_timeout = r.get<double>("simulator.mavlink.offboard_loss_timeout");
+  s.guided_timeout = r.get<double>("simulator.mavlink.guided_timeout");
+  if (auto st = r.status(); !st) return st;
+  if (!enabled) return {};
+  if (dialect == "px4") {
+    s.dialect = mavlink::Autopilot::Px4;
+  } else if (dialect == "ardupilot") {
+    s.dialect = mavlink::Autopilot::ArduPilot;
+  } else {
+    return make_error("simulator.mavlink.dialect: '" + dialect + "' (expected px4 or ardupilot)");
+  }
+  for (auto& d : world_->drones()) {
+    // Drone i of the mission (from 0) on base_port + i, whichever host simulates it.
+    const auto it = std::find_if(mission_.drones.begin(), mission_.drones.end(),
+                                 [&](const DroneSpec& spec) { return spec.id == d->id; });
+    const int port = base_port + static_cast<int>(it - mission_.drones.begin());
+    const std::string url = "udp://" + bind + ":" + std::to_string(port);
+    auto link = mavlink::open_link(url);
+    if (!link) return make_error("simulator.mavlink: " + link.error().message);
+    auto& v = mavlink_[d->id];
+    v.link = std::move(*link);
+    v.server = std::make_unique<MavlinkVehicleServer>(*d, frame_, s, [&v](const mavlink::Frame& f) {
+      if (v.port) v.port->send(f);
+    });
+    spdlog::info("{}'s autopilot ({}) on MAVLink {}", d->id, dialect, url);
+  }
+  return {};
 }
 
 Status SimulatorComponent::make_endpoints() {
@@ -91,7 +128,7 @@ Status SimulatorComponent::make_endpoints() {
   std::vector<std::string> served;
   for (const auto& d : world_->drones()) served.push_back(d->id);
   std::vector<Status> made;
-  if (!served.empty()) {
+  if (!served.empty() && mavlink_.empty()) {
     autopilot_command_in_ = std::make_unique<Reader<msg::VehicleCommand>>(
         p, topics::autopilot_command.on(served), loop, [this](const auto& c) { on_autopilot_command(c); },
         [](const auto& c) { return convert::check(c); });
@@ -103,6 +140,9 @@ Status SimulatorComponent::make_endpoints() {
             d->autopilot.velocity(convert::from_msg(c.velocity()), c.yaw_rate(), ctx_.clock.now());
         },
         [](const auto& c) { return convert::check(c); });
+    made = {autopilot_command_in_->status(), autopilot_setpoint_in_->status()};
+  }
+  if (!served.empty()) {
     gimbal_command_in_ = std::make_unique<Reader<msg::GimbalCommand>>(
         p, topics::gimbal_command.on(served), loop,
         [this](const msg::GimbalCommand& c) {
@@ -112,8 +152,7 @@ Status SimulatorComponent::make_endpoints() {
         [](const auto& c) { return convert::check(c); });
     camera_command_in_ = std::make_unique<Reader<msg::CameraCommand>>(p, topics::camera_command.on(served), loop,
                                                                       [this](const auto& c) { on_camera_command(c); });
-    made = {autopilot_command_in_->status(), autopilot_setpoint_in_->status(), gimbal_command_in_->status(),
-            camera_command_in_->status()};
+    made.insert(made.end(), {gimbal_command_in_->status(), camera_command_in_->status()});
   }
   event_in_ = std::make_unique<Reader<msg::Event>>(
       p, topics::event, loop,
@@ -129,12 +168,15 @@ Status SimulatorComponent::make_endpoints() {
   }
   for (const auto& id : served) {
     auto& out = vehicle_out_[id];
-    out.autopilot_state_out = std::make_unique<Writer<msg::DroneState>>(p, topics::autopilot_state.on(id));
+    if (mavlink_.count(id) == 0) {
+      out.autopilot_state_out = std::make_unique<Writer<msg::DroneState>>(p, topics::autopilot_state.on(id));
+      made.push_back(out.autopilot_state_out->status());
+    }
     out.gimbal_state_out = std::make_unique<Writer<msg::GimbalState>>(p, topics::gimbal_state.on(id));
     out.camera_image_out = std::make_unique<Writer<msg::CameraImage>>(p, topics::camera_image.on(id));
     out.camera_state_out = std::make_unique<Writer<msg::CameraState>>(p, topics::camera_state.on(id));
-    made.insert(made.end(), {out.autopilot_state_out->status(), out.gimbal_state_out->status(),
-                             out.camera_image_out->status(), out.camera_state_out->status()});
+    made.insert(made.end(),
+                {out.gimbal_state_out->status(), out.camera_image_out->status(), out.camera_state_out->status()});
   }
   for (const Status& st : made) {
     if (!st) return st;
@@ -157,10 +199,18 @@ Status SimulatorComponent::activate() {
   });
   ctx_.loop.every(1.0, [this] { truth_->flush(); });
   ctx_.loop.every(image_period_, [this] { publish_images(); });
+  for (auto& [id, v] : mavlink_) {
+    v.port = std::make_unique<MavlinkPort>(ctx_.loop, std::move(v.link), std::nullopt,
+                                           [this, server = v.server.get()](const mavlink::Frame& f) {
+                                             advance_physics();
+                                             server->on_frame(f, ctx_.clock.now());
+                                           });
+  }
   return {};
 }
 
 void SimulatorComponent::deactivate() {
+  for (auto& [id, v] : mavlink_) v.port.reset();
   truth_->flush();
 }
 
@@ -199,7 +249,11 @@ void SimulatorComponent::publish_state() {
   const double now = ctx_.clock.now();
   for (auto& d : world_->drones()) {
     auto& out = vehicle_out_.at(d->id);
-    out.autopilot_state_out->write(convert::to_msg(d->sensed(now), frame_));
+    if (const auto it = mavlink_.find(d->id); it != mavlink_.end()) {
+      it->second.server->update(now);
+    } else {
+      out.autopilot_state_out->write(convert::to_msg(d->sensed(now), frame_));
+    }
     msg::GimbalState g;
     g.drone_id(d->id);
     g.stamp(now);

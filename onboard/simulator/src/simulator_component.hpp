@@ -9,6 +9,8 @@
 #include "cf/common/mission/mission.hpp"
 #include "cf/components/component.hpp"
 #include "cf/components/endpoints.hpp"
+#include "cf/components/mavlink_port.hpp"
+#include "cf/simulator/mavlink_vehicle_server.hpp"
 #include "cf/simulator/truth_recorder.hpp"
 #include "cf/simulator/world.hpp"
 
@@ -17,10 +19,17 @@ namespace cf::sim {
 // What one simulated vehicle says on board its drone (each in that drone's partition, so a drone's
 // processes hear only their own vehicle).
 struct VehicleOutputs {
-  std::unique_ptr<Writer<msg::DroneState>> autopilot_state_out;
+  std::unique_ptr<Writer<msg::DroneState>> autopilot_state_out;  // none where MAVLink serves the autopilot
   std::unique_ptr<Writer<msg::GimbalState>> gimbal_state_out;
   std::unique_ptr<Writer<msg::CameraImage>> camera_image_out;  // rendered only while someone reads
   std::unique_ptr<Writer<msg::CameraState>> camera_state_out;
+};
+
+// A simulated drone's autopilot served over MAVLink (simulator.mavlink): its server and its UDP port.
+struct MavlinkVehicle {
+  std::unique_ptr<MavlinkVehicleServer> server;
+  std::unique_ptr<mavlink::Link> link;  // until activate() gives it to the port
+  std::unique_ptr<MavlinkPort> port;
 };
 
 class SimulatorComponent final : public Component {
@@ -38,6 +47,7 @@ class SimulatorComponent final : public Component {
   void on_autopilot_command(const msg::VehicleCommand& c);
   void on_camera_command(const msg::CameraCommand& c);
   Status make_endpoints();
+  Status make_mavlink_vehicles();
 
   ComponentContext& ctx_;
   Mission mission_;
@@ -53,6 +63,7 @@ class SimulatorComponent final : public Component {
   double last_step_ = 0.0;
   std::uint64_t fix_seq_ = 0;
   bool target_devices_ = true;
+  std::map<std::string, MavlinkVehicle> mavlink_;  // by drone id, when simulator.mavlink.enabled
 
   // Reads (the on-board ones from every served vehicle's partition)
   std::unique_ptr<Reader<msg::VehicleCommand>> autopilot_command_in_;

@@ -1,6 +1,6 @@
 # cinefleet-ual: the vehicle abstraction layer of one drone.
 ual:
-  backend: simulator          # the only backend so far; real autopilots implement the same hooks
+  backend: simulator          # simulator (its autopilot over DDS) or mavlink (PX4 / ArduPilot, docs/autopilots.md)
   watchdog_timeout: 0.5       # s without a velocity setpoint -> hold
   state_timeout: 1.0          # s without autopilot state -> emergency
   min_takeoff_altitude: 1.0
@@ -10,3 +10,17 @@ ual:
     loss: 0.0                 # share of samples lost
     delay: 0.0                # s (mission time) each sample arrives late ...
     jitter: 0.0               # ... +- this (uniform)
+  mavlink:                    # ual.backend mavlink: the autopilot's link and ids
+    url: "udp://:14540"       # udp://[HOST]:PORT (listen), udpout://HOST:PORT, serial://DEVICE:BAUD
+    system_id: 191            # ours: the companion computer
+    component_id: 191         # MAV_COMP_ID_ONBOARD_COMPUTER
+    autopilot_system_id: 1
+    autopilot_component_id: 1
+    autopilot: auto           # auto (from its HEARTBEAT), px4 or ardupilot
+    heartbeat_timeout: 1.5    # s without the autopilot's heartbeat -> emergency
+    setpoint_rate: 30         # Hz of the offboard setpoint stream (20 to 200)
+    offboard_prestream: 0.3   # s of setpoints before PX4 is asked for OFFBOARD
+    telemetry_rate: 50        # Hz of position and attitude asked with SET_MESSAGE_INTERVAL
+    command_timeout: 0.5      # s per try of a command
+    command_retries: 3        # tries after the first
+    signing_key: ""           # 64 hex digits: sign what is sent, accept only frames signed with it (host file)

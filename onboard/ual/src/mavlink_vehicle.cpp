@@ -171,16 +171,18 @@ void MavlinkVehicle::backend_take_off(double altitude) {
   landing_ = false;
   mode_lost_ = false;
   expected_mode_.reset();
+  // The layer's altitude is a height above where the drone stands (as the simulator's autopilot takes it).
   const Vec3 here = telemetry_.state().position;
+  const double z = here.z() + altitude;
   float param7 = 0.0F;
   if (*ap == mav::Autopilot::Px4) {
     // PX4 climbs to an altitude above mean sea level.
-    param7 = static_cast<float>(telemetry_.to_geo(Vec3(here.x(), here.y(), altitude))->alt);
+    param7 = static_cast<float>(telemetry_.to_geo(Vec3(here.x(), here.y(), z))->alt);
   } else {
     // ArduPilot to an altitude above its home (where it armed).
-    param7 = static_cast<float>(altitude - telemetry_.home().value_or(here).z());
+    param7 = static_cast<float>(z - telemetry_.home().value_or(here).z());
   }
-  takeoff_altitude_ = altitude;
+  takeoff_altitude_ = z;
   steps_.push_back({mav::kCmdNavTakeoff, {0, 0, 0, kNaN, kNaN, kNaN, param7}, "NAV_TAKEOFF"});
   run_steps(now_);
 }
@@ -333,7 +335,8 @@ FlightState MavlinkVehicle::derive_flight_state() {
   const auto ap = autopilot();
   const bool land_mode = ap && mav::flight_mode(*ap, st.custom_mode) == FlightMode::Land;
   if (landing_ || land_mode || st.landed == mav::LandedState::Landing) return FlightState::Landing;
-  if (st.landed == mav::LandedState::Takeoff) return FlightState::TakingOff;
+  // A take-off is over at its altitude, whatever the autopilot's landed state still says (PX4 says
+  // TAKEOFF until its own, tighter, arrival; EXTENDED_SYS_STATE comes 5 times a second).
   return FlightState::FlyingAuto;
 }
 

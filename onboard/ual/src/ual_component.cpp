@@ -24,9 +24,13 @@ Status UalComponent::configure() {
     spdlog::warn("simulated radio: fleet telemetry loses {:.0f} %, arrives {:.0f} +- {:.0f} ms late", radio.loss * 100,
                  radio.delay * 1000, radio.jitter * 1000);
   }
-  if (backend != "simulator")
-    return make_error("ual.backend: unknown backend '" + backend + "' (available: simulator)");
-  vehicle_ = std::make_unique<SimBackendVehicle>(settings, *this);
+  if (backend == "simulator") {
+    if (auto st = configure_simulator_backend(settings); !st) return st;
+  } else if (backend == "mavlink") {
+    if (auto st = configure_mavlink_backend(settings); !st) return st;
+  } else {
+    return make_error("ual.backend: unknown backend '" + backend + "' (available: simulator, mavlink)");
+  }
 
   auto& p = ctx_.participant;
   auto& loop = ctx_.loop;
@@ -48,31 +52,93 @@ Status UalComponent::configure() {
         }
       },
       [](const auto& c) { return convert::check(c); });
-  autopilot_state_in_ = std::make_unique<Reader<msg::DroneState>>(
-      p, topics::autopilot_state.on(drone_id_), loop,
-      [this, mine](const msg::DroneState& s) {
-        if (mine(s.drone_id())) on_autopilot_state(s);
-      },
-      [](const auto& s) { return convert::check(s); });
-  autopilot_command_out_ = std::make_unique<Writer<msg::VehicleCommand>>(p, topics::autopilot_command.on(drone_id_));
-  autopilot_setpoint_out_ =
-      std::make_unique<Writer<msg::VelocitySetpoint>>(p, topics::autopilot_setpoint.on(drone_id_));
   vehicle_state_out_ = std::make_unique<Writer<msg::DroneState>>(p, topics::vehicle_state.on(drone_id_));
   fleet_state_out_ = std::make_unique<Writer<msg::DroneState>>(p, topics::fleet_state.on(drone_id_));
-  for (const Status& st :
-       {vehicle_command_in_->status(), velocity_setpoint_in_->status(), autopilot_state_in_->status(),
-        autopilot_command_out_->status(), autopilot_setpoint_out_->status(), vehicle_state_out_->status(),
-        fleet_state_out_->status()}) {
+  for (const Status& st : {vehicle_command_in_->status(), velocity_setpoint_in_->status(), vehicle_state_out_->status(),
+                           fleet_state_out_->status()}) {
     if (!st) return st;
   }
   return {};
 }
 
+Status UalComponent::configure_simulator_backend(const VehicleSettings& settings) {
+  vehicle_ = std::make_unique<SimBackendVehicle>(settings, *this);
+  auto& p = ctx_.participant;
+  autopilot_state_in_ = std::make_unique<Reader<msg::DroneState>>(
+      p, topics::autopilot_state.on(drone_id_), ctx_.loop,
+      [this](const msg::DroneState& s) {
+        if (s.drone_id() == drone_id_) on_autopilot_state(s);
+      },
+      [](const auto& s) { return convert::check(s); });
+  autopilot_command_out_ = std::make_unique<Writer<msg::VehicleCommand>>(p, topics::autopilot_command.on(drone_id_));
+  autopilot_setpoint_out_ =
+      std::make_unique<Writer<msg::VelocitySetpoint>>(p, topics::autopilot_setpoint.on(drone_id_));
+  for (const Status& st :
+       {autopilot_state_in_->status(), autopilot_command_out_->status(), autopilot_setpoint_out_->status()}) {
+    if (!st) return st;
+  }
+  return {};
+}
+
+Status UalComponent::configure_mavlink_backend(const VehicleSettings& settings) {
+  ConfigReader r(ctx_.config);
+  MavlinkSettings m;
+  const auto url = r.get<std::string>("ual.mavlink.url");
+  m.system_id = static_cast<std::uint8_t>(r.get<int>("ual.mavlink.system_id"));
+  m.component_id = static_cast<std::uint8_t>(r.get<int>("ual.mavlink.component_id"));
+  m.autopilot_system_id = static_cast<std::uint8_t>(r.get<int>("ual.mavlink.autopilot_system_id"));
+  m.autopilot_component_id = static_cast<std::uint8_t>(r.get<int>("ual.mavlink.autopilot_component_id"));
+  const auto autopilot = r.get<std::string>("ual.mavlink.autopilot");
+  m.heartbeat_timeout = r.get<double>("ual.mavlink.heartbeat_timeout");
+  m.setpoint_rate = r.get<double>("ual.mavlink.setpoint_rate");
+  m.offboard_prestream = r.get<double>("ual.mavlink.offboard_prestream");
+  m.telemetry_rate = r.get<double>("ual.mavlink.telemetry_rate");
+  m.commands.timeout = r.get<double>("ual.mavlink.command_timeout");
+  m.commands.retries = r.get<int>("ual.mavlink.command_retries");
+  const auto key = r.get<std::string>("ual.mavlink.signing_key");
+  if (auto st = r.status(); !st) return st;
+  if (autopilot == "px4") {
+    m.autopilot = mavlink::Autopilot::Px4;
+  } else if (autopilot == "ardupilot") {
+    m.autopilot = mavlink::Autopilot::ArduPilot;
+  } else if (autopilot != "auto") {
+    return make_error("ual.mavlink.autopilot: '" + autopilot + "' (expected auto, px4 or ardupilot)");
+  }
+  if (m.setpoint_rate < 20.0 || m.setpoint_rate > 200.0)
+    return make_error("ual.mavlink.setpoint_rate: " + std::to_string(m.setpoint_rate) +
+                      " Hz (from 20: PX4 and ArduPilot fly on setpoints at 20 Hz or more, to 200)");
+  auto parsed_key = parse_signing_key(key, "ual.mavlink.signing_key");
+  if (!parsed_key) return parsed_key.error();
+  signing_key_ = *parsed_key;
+  auto link = mavlink::open_link(url);
+  if (!link) return make_error("ual.mavlink.url: " + link.error().message);
+  mavlink_link_ = std::move(*link);
+  mavlink_period_ = 1.0 / m.setpoint_rate;
+  auto vehicle = std::make_unique<MavlinkVehicle>(settings, m, [this](const mavlink::Frame& f) {
+    if (mavlink_port_) mavlink_port_->send(f);
+  });
+  mavlink_ = vehicle.get();
+  vehicle_ = std::move(vehicle);
+  plan_in_ = std::make_unique<Reader<msg::Plan>>(
+      ctx_.participant, topics::plan, ctx_.loop,
+      [this](const msg::Plan& plan) {
+        if (plan.drone_id() == drone_id_) on_plan(plan);
+      },
+      [](const auto& plan) { return convert::check(plan); });
+  spdlog::info("MAVLink backend on {} (autopilot {}, system {} component {}{})", url, autopilot, m.autopilot_system_id,
+               m.autopilot_component_id, signing_key_ ? ", signed" : "");
+  return plan_in_->status();
+}
 Status UalComponent::activate() {
   ConfigReader r(ctx_.config);
   const double tick = 1.0 / r.get<double>("ual.tick_rate");
   if (auto st = r.status(); !st) return st;
   ctx_.loop.every(tick, [this] { vehicle_->tick(ctx_.clock.now()); });
+  if (mavlink_ != nullptr) {
+    mavlink_port_ = std::make_unique<MavlinkPort>(ctx_.loop, std::move(mavlink_link_), signing_key_,
+                                                  [this](const mavlink::Frame& f) { on_mavlink_frame(f); });
+    ctx_.loop.every(mavlink_period_, [this] { mavlink_->update(ctx_.clock.now()); });
+  }
   return {};
 }
 
@@ -100,9 +166,29 @@ void UalComponent::on_vehicle_command(const msg::VehicleCommand& c) {
 }
 
 void UalComponent::on_autopilot_state(const msg::DroneState& s) {
+  vehicle_->on_backend_state(convert::from_msg(s), ctx_.clock.now());
+  publish_state(s);
+}
+
+void UalComponent::on_plan(const msg::Plan& plan) {
+  if (frame_) return;  // the origin is the mission's: one for every revision
+  const GeoPoint origin = convert::from_msg(plan.origin());
+  frame_.emplace(origin);
+  mavlink_->set_origin(origin);
+  spdlog::info("mission origin {:.7f}, {:.7f}, {:.2f} m from plan revision {}", origin.lat, origin.lon, origin.alt,
+               plan.revision());
+}
+
+void UalComponent::on_mavlink_frame(const mavlink::Frame& f) {
+  auto st = mavlink_->on_frame(f, ctx_.clock.now());
+  if (!st || !frame_) return;
+  st->drone_id = drone_id_;
+  publish_state(convert::to_msg(*st, *frame_));
+}
+
+void UalComponent::publish_state(msg::DroneState s) {
   const double now = ctx_.clock.now();
-  vehicle_->on_backend_state(convert::from_msg(s), now);
-  msg::DroneState out = s;
+  msg::DroneState out = std::move(s);
   out.flight_state(convert::to_msg(vehicle_->flight_state()));
   const VehicleState layer = vehicle_->state(now);
   out.setpoint_fresh(layer.setpoint_fresh);
@@ -125,6 +211,16 @@ void UalComponent::send_fleet_state(const msg::DroneState& s) {
 }
 
 void UalComponent::deactivate() {
+  if (mavlink_port_) {
+    const auto c = mavlink_port_->counters();
+    const auto& v = mavlink_->counters();
+    spdlog::info(
+        "MAVLink {}: {} frames in ({} lost, {} bad CRC, {} unknown, {} unsigned refused, {} from other "
+        "systems), {} out ({} setpoints), {} refusals, {} modes lost",
+        mavlink_port_->describe(), c.frames, c.lost, c.bad_crc, c.unknown_message, c.unsigned_refused, v.from_others,
+        mavlink_port_->sent(), v.setpoints, v.refusals, v.mode_losses);
+    mavlink_port_.reset();
+  }
   if (radio_ && radio_->active()) {
     spdlog::info("simulated radio: {} fleet states sent, {} lost", radio_->passed(), radio_->lost());
   }

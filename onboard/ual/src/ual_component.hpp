@@ -2,10 +2,18 @@
 // The vehicle layer component of one drone: takes the shot executor's commands and setpoints, guards them
 // with the flight state machine, and drives the backend; publishes the vehicle state on board (every
 // autopilot sample) and to the fleet (decimated telemetry for the ground and the neighbours).
+//
+// Backends (ual.backend): `simulator`, the simulator's autopilot over DDS (autopilot_command, _setpoint,
+// _state), or `mavlink`, a PX4 or ArduPilot autopilot over MAVLink 2 (ual.mavlink.url); the latter
+// learns the mission origin from its drone's plan (positions go through it).
 #include <memory>
+#include <optional>
 
+#include "cf/common/geodesy.hpp"
 #include "cf/components/component.hpp"
 #include "cf/components/endpoints.hpp"
+#include "cf/components/mavlink_port.hpp"
+#include "cf/ual/mavlink_vehicle.hpp"
 #include "cf/ual/radio_impairment.hpp"
 #include "cf/ual/vehicle.hpp"
 
@@ -19,10 +27,15 @@ class UalComponent final : public Component, public AutopilotLink {
   void deactivate() override;
 
  private:
+  Status configure_simulator_backend(const VehicleSettings& settings);
+  Status configure_mavlink_backend(const VehicleSettings& settings);
   void send_command(const AutopilotCommand& command) override;
   void send_velocity(const Vec3& velocity, double yaw_rate) override;
   void on_vehicle_command(const msg::VehicleCommand& c);
   void on_autopilot_state(const msg::DroneState& s);
+  void on_mavlink_frame(const mavlink::Frame& f);
+  void on_plan(const msg::Plan& p);
+  void publish_state(msg::DroneState s);
   void send_fleet_state(const msg::DroneState& s);
 
   ComponentContext& ctx_;
@@ -32,14 +45,22 @@ class UalComponent final : public Component, public AutopilotLink {
   double fleet_period_ = 0.1;
   double last_fleet_ = -1e9;
   std::uint64_t seq_ = 0;
+  // The MAVLink backend: the vehicle (owned by vehicle_), its link, and the mission frame from the plan.
+  MavlinkVehicle* mavlink_ = nullptr;
+  std::unique_ptr<mavlink::Link> mavlink_link_;  // until activate() gives it to the port
+  std::optional<mavlink::SigningKey> signing_key_;
+  std::unique_ptr<MavlinkPort> mavlink_port_;
+  double mavlink_period_ = 1.0 / 30.0;
+  std::optional<LocalFrame> frame_;
 
   // Reads
   std::unique_ptr<Reader<msg::VehicleCommand>> vehicle_command_in_;
   std::unique_ptr<Reader<msg::VelocitySetpoint>> velocity_setpoint_in_;
-  std::unique_ptr<Reader<msg::DroneState>> autopilot_state_in_;
+  std::unique_ptr<Reader<msg::DroneState>> autopilot_state_in_;  // simulator backend
+  std::unique_ptr<Reader<msg::Plan>> plan_in_;                   // mavlink backend: the mission origin
   // Writes
-  std::unique_ptr<Writer<msg::VehicleCommand>> autopilot_command_out_;
-  std::unique_ptr<Writer<msg::VelocitySetpoint>> autopilot_setpoint_out_;
+  std::unique_ptr<Writer<msg::VehicleCommand>> autopilot_command_out_;     // simulator backend
+  std::unique_ptr<Writer<msg::VelocitySetpoint>> autopilot_setpoint_out_;  // simulator backend
   std::unique_ptr<Writer<msg::DroneState>> vehicle_state_out_;
   std::unique_ptr<Writer<msg::DroneState>> fleet_state_out_;
 };
