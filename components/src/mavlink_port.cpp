@@ -86,7 +86,7 @@ void MavlinkPort::read() {
 
 void MavlinkPort::send(const mavlink::Frame& frame) {
   mavlink::Frame f = frame;
-  f.sequence = sequence_++;
+  f.sequence = sequence_[{f.system_id, f.component_id}]++;
   auto bytes = mavlink::encode(f);
   if (!bytes) {
     spdlog::error("MAVLink {}: {}", link_->describe(), bytes.error().message);

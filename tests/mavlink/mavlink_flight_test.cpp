@@ -12,6 +12,7 @@
 #include "cf/common/mavlink/message.hpp"
 #include "cf/common/mavlink/protocol.hpp"
 #include "cf/simulator/mavlink_vehicle_server.hpp"
+#include "cf/ual/mavlink_payload.hpp"
 #include "cf/ual/mavlink_vehicle.hpp"
 
 namespace cf {
@@ -55,6 +56,8 @@ class MavlinkFlight : public ::testing::TestWithParam<Autopilot> {
     vehicle_ = std::make_unique<ual::MavlinkVehicle>(ual::VehicleSettings{}, ual::MavlinkSettings{},
                                                      [this](const mav::Frame& f) { to_sim_.put(f); });
     vehicle_->set_origin(frame_.origin());
+    payload_ =
+        std::make_unique<ual::MavlinkPayload>(ual::PayloadSettings{}, [this](const mav::Frame& f) { to_sim_.put(f); });
   }
   static DroneSpec spec() {
     DroneSpec d;
@@ -79,9 +82,13 @@ class MavlinkFlight : public ::testing::TestWithParam<Autopilot> {
       if (tick_ % 2 == 0) server_->update(now_);
       for (const auto& f : to_sim_.take()) server_->on_frame(f, now_);
       for (const auto& f : to_ual_.take()) {
+        if (const auto g = payload_->on_frame(f, vehicle_->telemetry().state().attitude, now_)) last_gimbal_ = *g;
         if (const auto st = vehicle_->on_frame(f, now_)) last_state_ = *st;
       }
-      if (tick_ % 3 == 0) vehicle_->update(now_);
+      if (tick_ % 3 == 0) {
+        vehicle_->update(now_);
+        payload_->tick(now_);
+      }
       if (tick_ % 5 == 0) vehicle_->tick(now_);
     }
   }
@@ -107,7 +114,9 @@ class MavlinkFlight : public ::testing::TestWithParam<Autopilot> {
   std::unique_ptr<sim::SimDrone> drone_;
   std::unique_ptr<sim::MavlinkVehicleServer> server_;
   std::unique_ptr<ual::MavlinkVehicle> vehicle_;
+  std::unique_ptr<ual::MavlinkPayload> payload_;
   VehicleState last_state_;
+  std::optional<ual::GimbalReading> last_gimbal_;
   int tick_ = 0;
   double now_ = 0.0;
 };
@@ -195,6 +204,33 @@ TEST_P(MavlinkFlight, FramesOfASecondSystemAreIgnoredAndCounted) {
   EXPECT_EQ(vehicle_->counters().from_others, 5u);
   EXPECT_EQ(vehicle_->flight_state(), FlightState::FlyingAuto);
   EXPECT_NEAR(drone_->model.velocity().x(), 1.0, 0.1);
+}
+
+TEST_P(MavlinkFlight, TheGimbalTurnsAtTheRatesAskedAndTheCameraRecordsAndZooms) {
+  // Arrange
+  take_off_to(5.0);
+  const Vec3 axis_before = drone_->gimbal.camera().col(0);
+  // Act: 2 s panning left at 0.3 rad/s (ENU z) while hovering; recording at zoom 4.5.
+  std::vector<ual::CameraReading> camera_changes;
+  payload_->on_camera_change([&](const ual::CameraReading& c) { camera_changes.push_back(c); });
+  payload_->command_camera({true, 4.5, false}, now_);
+  fly(2.0, [&] {
+    if (tick_ % 2 == 0) payload_->command_gimbal(Vec3(0.0, 0.0, 0.3), now_);
+  });
+  const Vec3 axis_after = drone_->gimbal.camera().col(0);
+  // Assert: it turned 0.6 rad (less its 40 ms rate lag and the configure round trip), about the vertical.
+  const double turned = std::atan2(axis_before.cross(axis_after).z(), axis_before.dot(axis_after));
+  EXPECT_NEAR(turned, 0.6, 0.05);
+  EXPECT_TRUE(payload_->gimbal_controlled());
+  ASSERT_TRUE(last_gimbal_);
+  EXPECT_LT(Eigen::AngleAxisd(last_gimbal_->camera.conjugate() * Quat(drone_->gimbal.camera())).angle(), deg2rad(1.0));
+  EXPECT_NEAR(last_gimbal_->rate.z(), 0.3, 0.02);
+  EXPECT_TRUE(drone_->camera.recording);
+  EXPECT_NEAR(drone_->camera.zoom, 4.5, 1e-4);  // 50 % of a 1-8 range
+  EXPECT_FALSE(drone_->camera.autofocus);
+  ASSERT_EQ(camera_changes.size(), 3u);  // video, zoom, focus: each accepted by the camera
+  EXPECT_TRUE(payload_->camera().recording);
+  EXPECT_NEAR(payload_->camera().zoom, 4.5, 1e-9);
 }
 
 INSTANTIATE_TEST_SUITE_P(Dialects, MavlinkFlight, ::testing::Values(Autopilot::Px4, Autopilot::ArduPilot),

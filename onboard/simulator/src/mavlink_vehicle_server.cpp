@@ -18,8 +18,10 @@ namespace {
 constexpr std::uint32_t kHeartbeat = 0;
 constexpr std::uint32_t kCommandLong = 76;
 constexpr std::uint32_t kSetPositionTarget = 84;
+constexpr std::uint32_t kGimbalManagerSetAttitude = 282;
+constexpr std::uint32_t kGimbalDeviceAttitudeStatus = 285;
 // Its telemetry, each at 1 Hz until the companion asks for another rate.
-constexpr std::array<std::uint32_t, 9> kTelemetry{0, 33, 32, 31, 24, 245, 147, 1, 242};
+constexpr std::array<std::uint32_t, 10> kTelemetry{0, 33, 32, 31, 24, 245, 147, 1, 242, 285};
 // PX4 enters OFFBOARD only with a setpoint this recent (its offboard signal is "lost" beyond COM_OF_LOSS_T,
 // but the switch itself wants a live stream).
 constexpr double kOffboardSignal = 0.5;
@@ -71,10 +73,10 @@ MavlinkVehicleServer::MavlinkVehicleServer(SimDrone& drone, const LocalFrame& fr
   for (const auto id : kTelemetry) period_[id] = 1.0;
 }
 
-void MavlinkVehicleServer::send(const mav::Frame& frame) {
+void MavlinkVehicleServer::send(const mav::Frame& frame, std::uint8_t component) {
   mav::Frame f = frame;
   f.system_id = s_.system_id;
-  f.component_id = s_.component_id;
+  f.component_id = component == 0 ? s_.component_id : component;
   sink_(f);
 }
 
@@ -98,7 +100,8 @@ void MavlinkVehicleServer::status_text(std::uint8_t severity, const std::string&
 
 void MavlinkVehicleServer::on_frame(const mav::Frame& frame, double now) {
   const mav::Message m(frame);
-  if (m.id() != kCommandLong && m.id() != kSetPositionTarget) return;  // its heartbeat, and what it does not act on
+  if (m.id() != kCommandLong && m.id() != kSetPositionTarget && m.id() != kGimbalManagerSetAttitude)
+    return;  // its heartbeat, and what it does not act on
   const auto to = static_cast<std::uint8_t>(m.get("target_system"));
   if (to != s_.system_id && to != 0) {
     ++ignored_;
@@ -106,17 +109,56 @@ void MavlinkVehicleServer::on_frame(const mav::Frame& frame, double now) {
   }
   if (m.id() == kCommandLong) {
     on_command(m, now);
-  } else {
+  } else if (m.id() == kSetPositionTarget) {
     on_setpoint(m, now);
+  } else {
+    on_gimbal(m, now);
   }
 }
 
+void MavlinkVehicleServer::on_gimbal(const mav::Message& m, double now) {
+  // The gimbal manager takes angular velocities from its primary controller only.
+  if (!gimbal_primary_ || *gimbal_primary_ != std::make_pair(m.system_id(), m.component_id())) {
+    ++ignored_;
+    return;
+  }
+  const Vec3 w(m.get("angular_velocity_x"), m.get("angular_velocity_y"), m.get("angular_velocity_z"));
+  if (!all_finite(w)) return;
+  drone_.command_gimbal(mav::ned_to_enu(w), now);
+}
+
 void MavlinkVehicleServer::on_command(const mav::Message& m, double now) {
-  const CommandResult result = command_result(m, now);
-  send_message("COMMAND_ACK", {{"command", m.get("command")},
-                               {"result", static_cast<double>(result)},
-                               {"target_system", static_cast<double>(m.system_id())},
-                               {"target_component", static_cast<double>(m.component_id())}});
+  const auto to = static_cast<std::uint8_t>(m.get("target_component"));
+  const bool camera = to == mav::kCompIdCamera;
+  const CommandResult result = camera ? camera_result(m, now) : command_result(m, now);
+  auto ack = mav::make_frame("COMMAND_ACK", {{"command", m.get("command")},
+                                             {"result", static_cast<double>(result)},
+                                             {"target_system", static_cast<double>(m.system_id())},
+                                             {"target_component", static_cast<double>(m.component_id())}});
+  if (ack) send(*ack, camera ? mav::kCompIdCamera : 0);
+}
+
+CommandResult MavlinkVehicleServer::camera_result(const mav::Message& m, double now) {
+  auto& cam = drone_.camera;
+  switch (static_cast<std::uint16_t>(m.get("command"))) {
+    case mav::kCmdVideoStartCapture:
+      if (!cam.recording) cam.recording_since = now;
+      cam.recording = true;
+      return CommandResult::Accepted;
+    case mav::kCmdVideoStopCapture:
+      cam.recording = false;
+      cam.recording_since = -1.0;
+      return CommandResult::Accepted;
+    case mav::kCmdSetCameraZoom:
+      if (static_cast<int>(m.get("param1")) != mav::kZoomTypeRange) return CommandResult::Unsupported;
+      cam.zoom = 1.0 + std::clamp(m.get("param2"), 0.0, 100.0) / 100.0 * (s_.camera_max_zoom - 1.0);
+      return CommandResult::Accepted;
+    case mav::kCmdSetCameraFocus:
+      cam.autofocus = static_cast<int>(m.get("param1")) == mav::kFocusTypeAuto;
+      return CommandResult::Accepted;
+    default:
+      return CommandResult::Unsupported;
+  }
 }
 
 CommandResult MavlinkVehicleServer::command_result(const mav::Message& m, double now) {
@@ -129,6 +171,15 @@ CommandResult MavlinkVehicleServer::command_result(const mav::Message& m, double
       return set_mode(
           mav::custom_mode_of(s_.dialect, {static_cast<float>(m.get("param2")), static_cast<float>(m.get("param3"))}),
           now);
+    case mav::kCmdDoGimbalManagerConfigure:
+      // param1/2: the primary controller's system and component (-1: unchanged, -2: release).
+      if (m.get("param1") >= 0) {
+        gimbal_primary_ =
+            std::make_pair(static_cast<std::uint8_t>(m.get("param1")), static_cast<std::uint8_t>(m.get("param2")));
+      } else if (m.get("param1") < -1.5) {
+        gimbal_primary_.reset();
+      }
+      return CommandResult::Accepted;
     case mav::kCmdNavLand:
       return set_mode(mav::custom_mode(s_.dialect, FlightMode::Land).value_or(0), now);
     case mav::kCmdSetMessageInterval: {
@@ -270,6 +321,10 @@ void MavlinkVehicleServer::enter(FlightMode mode, double now) {
 }
 
 void MavlinkVehicleServer::update(double now) {
+  if (!booted_) {  // its boot clock (time_boot_ms) starts with its first step
+    booted_ = true;
+    boot_ = now;
+  }
   failsafes(now);
   stream(now);
 }
@@ -369,6 +424,22 @@ void MavlinkVehicleServer::send_telemetry(std::uint32_t id, const VehicleState& 
           "SYS_STATUS",
           {{"voltage_battery", 16800}, {"current_battery", -1}, {"battery_remaining", std::round(st.battery * 100)}});
       return;
+    case kGimbalDeviceAttitudeStatus: {
+      // From the gimbal device (its own component), the camera's attitude in the earth frame.
+      const Quat q = mav::attitude_enu_to_ned(Quat(drone_.gimbal.camera()));
+      const Vec3 w = mav::enu_to_ned(drone_.gimbal.rate());
+      auto f = mav::make_frame("GIMBAL_DEVICE_ATTITUDE_STATUS", {{"time_boot_ms", boot_ms},
+                                                                 {"q", q.w(), 0},
+                                                                 {"q", q.x(), 1},
+                                                                 {"q", q.y(), 2},
+                                                                 {"q", q.z(), 3},
+                                                                 {"angular_velocity_x", w.x()},
+                                                                 {"angular_velocity_y", w.y()},
+                                                                 {"angular_velocity_z", w.z()},
+                                                                 {"flags", mav::kGimbalYawInEarthFrame}});
+      if (f) send(*f, mav::kCompIdGimbal);
+      return;
+    }
     case 242: {
       const GeoPoint h = frame_.to_geo(home_);
       const Vec3 p = mav::enu_to_ned(home_ - local_origin_);

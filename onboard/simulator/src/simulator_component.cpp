@@ -95,6 +95,7 @@ Status SimulatorComponent::make_mavlink_vehicles() {
   MavlinkServerSettings s;
   s.offboard_loss_timeout = r.get<double>("simulator.mavlink.offboard_loss_timeout");
   s.guided_timeout = r.get<double>("simulator.mavlink.guided_timeout");
+  s.camera_max_zoom = r.get<double>("simulator.mavlink.camera_max_zoom");
   if (auto st = r.status(); !st) return st;
   if (!enabled) return {};
   if (dialect == "px4") {
@@ -142,7 +143,7 @@ Status SimulatorComponent::make_endpoints() {
         [](const auto& c) { return convert::check(c); });
     made = {autopilot_command_in_->status(), autopilot_setpoint_in_->status()};
   }
-  if (!served.empty()) {
+  if (!served.empty() && mavlink_.empty()) {
     gimbal_command_in_ = std::make_unique<Reader<msg::GimbalCommand>>(
         p, topics::gimbal_command.on(served), loop,
         [this](const msg::GimbalCommand& c) {
@@ -168,15 +169,17 @@ Status SimulatorComponent::make_endpoints() {
   }
   for (const auto& id : served) {
     auto& out = vehicle_out_[id];
+    // Where MAVLink serves the drone's autopilot, gimbal and camera, their states are the vehicle layer's
+    // to publish; the video stays here (a camera's video is a stream of its own, not MAVLink).
     if (mavlink_.count(id) == 0) {
       out.autopilot_state_out = std::make_unique<Writer<msg::DroneState>>(p, topics::autopilot_state.on(id));
-      made.push_back(out.autopilot_state_out->status());
+      out.gimbal_state_out = std::make_unique<Writer<msg::GimbalState>>(p, topics::gimbal_state.on(id));
+      out.camera_state_out = std::make_unique<Writer<msg::CameraState>>(p, topics::camera_state.on(id));
+      made.insert(made.end(),
+                  {out.autopilot_state_out->status(), out.gimbal_state_out->status(), out.camera_state_out->status()});
     }
-    out.gimbal_state_out = std::make_unique<Writer<msg::GimbalState>>(p, topics::gimbal_state.on(id));
     out.camera_image_out = std::make_unique<Writer<msg::CameraImage>>(p, topics::camera_image.on(id));
-    out.camera_state_out = std::make_unique<Writer<msg::CameraState>>(p, topics::camera_state.on(id));
-    made.insert(made.end(),
-                {out.gimbal_state_out->status(), out.camera_image_out->status(), out.camera_state_out->status()});
+    made.push_back(out.camera_image_out->status());
   }
   for (const Status& st : made) {
     if (!st) return st;
@@ -251,9 +254,9 @@ void SimulatorComponent::publish_state() {
     auto& out = vehicle_out_.at(d->id);
     if (const auto it = mavlink_.find(d->id); it != mavlink_.end()) {
       it->second.server->update(now);
-    } else {
-      out.autopilot_state_out->write(convert::to_msg(d->sensed(now), frame_));
+      continue;
     }
+    out.autopilot_state_out->write(convert::to_msg(d->sensed(now), frame_));
     msg::GimbalState g;
     g.drone_id(d->id);
     g.stamp(now);

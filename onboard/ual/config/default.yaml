@@ -24,3 +24,11 @@ ual:
     command_timeout: 0.5      # s per try of a command
     command_retries: 3        # tries after the first
     signing_key: ""           # 64 hex digits: sign what is sent, accept only frames signed with it (host file)
+    gimbal_component_id: 154  # the gimbal device (its GIMBAL_DEVICE_ATTITUDE_STATUS); the manager is the autopilot
+    camera_component_id: 100  # MAV_COMP_ID_CAMERA
+    camera_max_zoom: 8        # the lens's longest focal length over its widest (zoom is sent as a share of it)
+    gimbal:                   # its stops, relative to the body (the status has no "at the stop" flag)
+      pan_limit_deg: 175
+      tilt_min_deg: -30       # tilt positive down
+      tilt_max_deg: 100
+      roll_limit_deg: 40

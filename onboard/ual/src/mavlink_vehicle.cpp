@@ -25,15 +25,15 @@ CommandSettings aimed_at_the_autopilot(const MavlinkSettings& s) {
   return c;
 }
 
-// What the vehicle layer asks the autopilot to stream, and how often (Hz): the position and attitude at
-// the telemetry rate, the rest slower; HEARTBEAT faster than its usual 1 Hz, so that a mode the
-// autopilot left on its own is noticed within 0.2 s.
+// What the vehicle layer asks the autopilot to stream, and how often (Hz): position, attitude and the
+// gimbal's attitude at the telemetry rate, the rest slower; HEARTBEAT faster than its usual 1 Hz, so that
+// a mode the autopilot left on its own is noticed within 0.2 s.
 struct Interval {
   std::uint32_t message;
   double rate;  // 0: the telemetry rate
 };
-constexpr std::array<Interval, 9> kIntervals{
-    {{0, 5}, {33, 0}, {32, 0}, {31, 0}, {24, 5}, {245, 5}, {147, 1}, {1, 1}, {242, 1}}};
+constexpr std::array<Interval, 10> kIntervals{
+    {{0, 5}, {33, 0}, {32, 0}, {31, 0}, {24, 5}, {245, 5}, {147, 1}, {1, 1}, {242, 1}, {285, 0}}};
 
 }  // namespace
 
@@ -56,16 +56,17 @@ void MavlinkVehicle::send(const mav::Frame& frame) {
 
 std::optional<VehicleState> MavlinkVehicle::on_frame(const mav::Frame& frame, double now) {
   now_ = now;
-  if (frame.system_id != s_.autopilot_system_id || frame.component_id != s_.autopilot_component_id) {
+  if (frame.system_id != s_.autopilot_system_id) {
     ++counters_.from_others;
     return std::nullopt;
   }
   const mav::Message m(frame);
-  if (m.id() == kCommandAck) {
+  if (m.id() == kCommandAck) {  // the autopilot's, or its camera's (each sender knows its own commands)
     const auto to = static_cast<std::uint8_t>(m.get("target_system"));
     if (to == 0 || to == s_.system_id) commands_.on_ack(m, now);
     return std::nullopt;
   }
+  if (frame.component_id != s_.autopilot_component_id) return std::nullopt;  // its gimbal's, its camera's
   const bool position = telemetry_.on_message(m, now);
   if (m.id() == kHeartbeat) {
     if (!connected_) on_connected(now);

@@ -96,7 +96,16 @@ Status UalComponent::configure_mavlink_backend(const VehicleSettings& settings) 
   m.commands.timeout = r.get<double>("ual.mavlink.command_timeout");
   m.commands.retries = r.get<int>("ual.mavlink.command_retries");
   const auto key = r.get<std::string>("ual.mavlink.signing_key");
+  PayloadSettings ps;
+  ps.gimbal_component_id = static_cast<std::uint8_t>(r.get<int>("ual.mavlink.gimbal_component_id"));
+  ps.camera_component_id = static_cast<std::uint8_t>(r.get<int>("ual.mavlink.camera_component_id"));
+  ps.max_zoom = r.get<double>("ual.mavlink.camera_max_zoom");
+  ps.stops.pan_limit = deg2rad(r.get<double>("ual.mavlink.gimbal.pan_limit_deg"));
+  ps.stops.tilt_min = deg2rad(r.get<double>("ual.mavlink.gimbal.tilt_min_deg"));
+  ps.stops.tilt_max = deg2rad(r.get<double>("ual.mavlink.gimbal.tilt_max_deg"));
+  ps.stops.roll_limit = deg2rad(r.get<double>("ual.mavlink.gimbal.roll_limit_deg"));
   if (auto st = r.status(); !st) return st;
+  if (ps.max_zoom < 1.0) return make_error("ual.mavlink.camera_max_zoom: below 1 (1 is a lens without zoom)");
   if (autopilot == "px4") {
     m.autopilot = mavlink::Autopilot::Px4;
   } else if (autopilot == "ardupilot") {
@@ -119,6 +128,36 @@ Status UalComponent::configure_mavlink_backend(const VehicleSettings& settings) 
   });
   mavlink_ = vehicle.get();
   vehicle_ = std::move(vehicle);
+  ps.system_id = m.system_id;
+  ps.component_id = m.component_id;
+  ps.autopilot_system_id = m.autopilot_system_id;
+  ps.autopilot_component_id = m.autopilot_component_id;
+  ps.commands = m.commands;
+  payload_ = std::make_unique<MavlinkPayload>(ps, [this](const mavlink::Frame& f) {
+    if (mavlink_port_) mavlink_port_->send(f);
+  });
+  payload_->on_camera_change([this](const CameraReading& c) { on_camera_change(c); });
+  auto& p = ctx_.participant;
+  gimbal_command_in_ = std::make_unique<Reader<msg::GimbalCommand>>(
+      p, topics::gimbal_command.on(drone_id_), ctx_.loop,
+      [this](const msg::GimbalCommand& c) {
+        if (c.drone_id() == drone_id_) payload_->command_gimbal(convert::from_msg(c.rate()), ctx_.clock.now());
+      },
+      [](const auto& c) { return convert::check(c); });
+  camera_command_in_ = std::make_unique<Reader<msg::CameraCommand>>(
+      p, topics::camera_command.on(drone_id_), ctx_.loop, [this](const msg::CameraCommand& c) {
+        if (c.drone_id() != drone_id_) return;
+        camera_shot_id_ = c.shot_id();
+        camera_iso_ = c.iso();
+        camera_white_balance_ = c.white_balance();
+        payload_->command_camera({c.recording(), c.zoom(), c.autofocus()}, ctx_.clock.now());
+      });
+  gimbal_state_out_ = std::make_unique<Writer<msg::GimbalState>>(p, topics::gimbal_state.on(drone_id_));
+  camera_state_out_ = std::make_unique<Writer<msg::CameraState>>(p, topics::camera_state.on(drone_id_));
+  for (const Status& st : {gimbal_command_in_->status(), camera_command_in_->status(), gimbal_state_out_->status(),
+                           camera_state_out_->status()}) {
+    if (!st) return st;
+  }
   plan_in_ = std::make_unique<Reader<msg::Plan>>(
       ctx_.participant, topics::plan, ctx_.loop,
       [this](const msg::Plan& plan) {
@@ -137,7 +176,10 @@ Status UalComponent::activate() {
   if (mavlink_ != nullptr) {
     mavlink_port_ = std::make_unique<MavlinkPort>(ctx_.loop, std::move(mavlink_link_), signing_key_,
                                                   [this](const mavlink::Frame& f) { on_mavlink_frame(f); });
-    ctx_.loop.every(mavlink_period_, [this] { mavlink_->update(ctx_.clock.now()); });
+    ctx_.loop.every(mavlink_period_, [this] {
+      mavlink_->update(ctx_.clock.now());
+      payload_->tick(ctx_.clock.now());
+    });
   }
   return {};
 }
@@ -180,10 +222,36 @@ void UalComponent::on_plan(const msg::Plan& plan) {
 }
 
 void UalComponent::on_mavlink_frame(const mavlink::Frame& f) {
-  auto st = mavlink_->on_frame(f, ctx_.clock.now());
+  const double now = ctx_.clock.now();
+  if (const auto g = payload_->on_frame(f, mavlink_->telemetry().state().attitude, now)) {
+    msg::GimbalState out;
+    out.drone_id(drone_id_);
+    out.stamp(g->stamp);
+    out.attitude(convert::to_msg(g->camera));
+    out.joints(convert::to_msg(g->joints));
+    out.rate(convert::to_msg(g->rate));
+    out.at_limit(g->at_limit);
+    gimbal_state_out_->write(out);
+    return;
+  }
+  auto st = mavlink_->on_frame(f, now);
   if (!st || !frame_) return;
   st->drone_id = drone_id_;
   publish_state(convert::to_msg(*st, *frame_));
+}
+
+void UalComponent::on_camera_change(const CameraReading& c) {
+  msg::CameraState s;
+  s.drone_id(drone_id_);
+  s.recording(c.recording);
+  s.zoom(c.zoom);
+  s.autofocus(c.autofocus);
+  s.iso(camera_iso_);  // not the camera's word: MAVLink has no command for it (docs/autopilots.md)
+  s.white_balance(camera_white_balance_);
+  s.shot_id(camera_shot_id_);
+  s.recording_since(c.recording_since);
+  s.stamp(ctx_.clock.now());
+  camera_state_out_->write(s);
 }
 
 void UalComponent::publish_state(msg::DroneState s) {

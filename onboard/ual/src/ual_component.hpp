@@ -5,7 +5,9 @@
 //
 // Backends (ual.backend): `simulator`, the simulator's autopilot over DDS (autopilot_command, _setpoint,
 // _state), or `mavlink`, a PX4 or ArduPilot autopilot over MAVLink 2 (ual.mavlink.url); the latter
-// learns the mission origin from its drone's plan (positions go through it).
+// learns the mission origin from its drone's plan (positions go through it) and is also the drone's
+// gimbal and camera on board (gimbal and camera commands in, their states out), which the simulator is
+// with its own backend.
 #include <memory>
 #include <optional>
 
@@ -13,6 +15,7 @@
 #include "cf/components/component.hpp"
 #include "cf/components/endpoints.hpp"
 #include "cf/components/mavlink_port.hpp"
+#include "cf/ual/mavlink_payload.hpp"
 #include "cf/ual/mavlink_vehicle.hpp"
 #include "cf/ual/radio_impairment.hpp"
 #include "cf/ual/vehicle.hpp"
@@ -35,6 +38,7 @@ class UalComponent final : public Component, public AutopilotLink {
   void on_autopilot_state(const msg::DroneState& s);
   void on_mavlink_frame(const mavlink::Frame& f);
   void on_plan(const msg::Plan& p);
+  void on_camera_change(const CameraReading& c);
   void publish_state(msg::DroneState s);
   void send_fleet_state(const msg::DroneState& s);
 
@@ -49,6 +53,10 @@ class UalComponent final : public Component, public AutopilotLink {
   MavlinkVehicle* mavlink_ = nullptr;
   std::unique_ptr<mavlink::Link> mavlink_link_;  // until activate() gives it to the port
   std::optional<mavlink::SigningKey> signing_key_;
+  std::unique_ptr<MavlinkPayload> payload_;  // its gimbal and camera
+  std::string camera_shot_id_;
+  std::uint32_t camera_iso_ = 0;
+  msg::WhiteBalance camera_white_balance_ = msg::WB_AUTO;
   std::unique_ptr<MavlinkPort> mavlink_port_;
   double mavlink_period_ = 1.0 / 30.0;
   std::optional<LocalFrame> frame_;
@@ -56,13 +64,17 @@ class UalComponent final : public Component, public AutopilotLink {
   // Reads
   std::unique_ptr<Reader<msg::VehicleCommand>> vehicle_command_in_;
   std::unique_ptr<Reader<msg::VelocitySetpoint>> velocity_setpoint_in_;
-  std::unique_ptr<Reader<msg::DroneState>> autopilot_state_in_;  // simulator backend
-  std::unique_ptr<Reader<msg::Plan>> plan_in_;                   // mavlink backend: the mission origin
+  std::unique_ptr<Reader<msg::DroneState>> autopilot_state_in_;    // simulator backend
+  std::unique_ptr<Reader<msg::Plan>> plan_in_;                     // mavlink backend: the mission origin
+  std::unique_ptr<Reader<msg::GimbalCommand>> gimbal_command_in_;  // mavlink backend
+  std::unique_ptr<Reader<msg::CameraCommand>> camera_command_in_;  // mavlink backend
   // Writes
   std::unique_ptr<Writer<msg::VehicleCommand>> autopilot_command_out_;     // simulator backend
   std::unique_ptr<Writer<msg::VelocitySetpoint>> autopilot_setpoint_out_;  // simulator backend
   std::unique_ptr<Writer<msg::DroneState>> vehicle_state_out_;
   std::unique_ptr<Writer<msg::DroneState>> fleet_state_out_;
+  std::unique_ptr<Writer<msg::GimbalState>> gimbal_state_out_;  // mavlink backend
+  std::unique_ptr<Writer<msg::CameraState>> camera_state_out_;  // mavlink backend
 };
 
 }  // namespace cf::ual

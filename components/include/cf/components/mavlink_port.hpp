@@ -1,9 +1,11 @@
 #pragma once
 // A MAVLink link as a component uses it: frames from the link arrive as tasks on the component's event
 // loop (a reader thread waits on the link and posts what it parsed), frames to it are given their
-// sequence number, encoded and, with a signing key, signed. What the parser dropped is counted.
+// sequence number (one sequence per sending component, as MAVLink counts them), encoded and, with a signing key,
+// signed. What the parser dropped is counted.
 #include <atomic>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <thread>
@@ -42,7 +44,7 @@ class MavlinkPort {
   mavlink::FrameParser parser_;  // the reader thread's
   mutable std::mutex counters_mutex_;
   mavlink::ParserCounters counters_;
-  std::uint8_t sequence_ = 0;
+  std::map<std::pair<std::uint8_t, std::uint8_t>, std::uint8_t> sequence_;  // next, by system and component
   std::uint64_t sent_ = 0;
   std::uint64_t last_timestamp_ = 0;
   std::atomic<bool> stop_{false};

@@ -8,7 +8,13 @@ namespace cf::ual {
 using mavlink::CommandResult;
 
 void CommandSender::send(std::uint16_t command, const std::array<float, 7>& params, double now, CommandDone done) {
+  send_to(s_.target_component, command, params, now, std::move(done));
+}
+
+void CommandSender::send_to(std::uint8_t component, std::uint16_t command, const std::array<float, 7>& params,
+                            double now, CommandDone done) {
   Pending p;
+  p.component = component;
   p.params = params;
   p.done = std::move(done);
   auto& queue = pending_[command];
@@ -24,7 +30,7 @@ std::size_t CommandSender::waiting() const {
 
 void CommandSender::transmit(std::uint16_t command, Pending& p, double now) {
   auto frame = mavlink::make_frame("COMMAND_LONG", {{"target_system", static_cast<double>(s_.target_system)},
-                                                    {"target_component", static_cast<double>(s_.target_component)},
+                                                    {"target_component", static_cast<double>(p.component)},
                                                     {"command", static_cast<double>(command)},
                                                     {"confirmation", static_cast<double>(std::min(p.tries, 255))},
                                                     {"param1", p.params[0]},

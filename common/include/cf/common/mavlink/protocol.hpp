@@ -56,6 +56,13 @@ inline constexpr std::uint8_t kStateCritical = 5;
 inline constexpr std::uint8_t kStateEmergency = 6;
 inline constexpr std::uint8_t kCompIdAutopilot1 = 1;
 inline constexpr std::uint8_t kCompIdOnboardComputer = 191;
+inline constexpr std::uint8_t kCompIdCamera = 100;
+inline constexpr std::uint8_t kCompIdGimbal = 154;
+
+// CAMERA_ZOOM_TYPE, SET_FOCUS_TYPE
+inline constexpr std::uint8_t kZoomTypeRange = 2;
+inline constexpr std::uint8_t kFocusTypeRange = 2;
+inline constexpr std::uint8_t kFocusTypeAuto = 4;
 
 // MAV_FRAME, POSITION_TARGET_TYPEMASK (bits set: ignored)
 inline constexpr std::uint8_t kFrameLocalNed = 1;
@@ -69,7 +76,7 @@ inline constexpr std::uint16_t kIgnoreYawRate = 0x800;
 inline constexpr std::uint8_t kMissionTypeFence = 1;
 inline constexpr std::uint8_t kMissionAccepted = 0;
 
-// GIMBAL_MANAGER_FLAGS
+// GIMBAL_MANAGER_FLAGS and GIMBAL_DEVICE_FLAGS (the same value in both)
 inline constexpr std::uint32_t kGimbalYawInEarthFrame = 64;
 
 // MAV_SEVERITY (STATUSTEXT): 0 emergency ... 3 error, 4 warning, 6 info, 7 debug

@@ -7,7 +7,9 @@
 //    altitude above mean sea level; AUTO.TAKEOFF -> AUTO.LOITER once there.
 //  - ArduPilot: NAV_TAKEOFF only armed and in GUIDED, to an altitude above home; a velocity target older
 //    than GUID_TIMEOUT stops the drone (it holds, still in GUIDED); position targets are held.
-//  - both: arming refused without a GPS fix; telemetry at the rates asked with SET_MESSAGE_INTERVAL
+//  - both: a gimbal manager taking angular velocities from its primary controller only (set with
+//    DO_GIMBAL_MANAGER_CONFIGURE), a gimbal device reporting its attitude, a camera component (video,
+//    zoom, focus); arming refused without a GPS fix; telemetry at the rates asked with SET_MESSAGE_INTERVAL
 //    (1 Hz before); a local NED origin of its own (where it booted), not the mission's; frames for
 //    another system ignored.
 // Pure logic over the SimDrone: frames in, frames out through the sink, on the mission clock.
@@ -29,6 +31,7 @@ struct MavlinkServerSettings {
   double offboard_loss_timeout = 1.0;  // PX4 COM_OF_LOSS_T, s
   double guided_timeout = 3.0;         // ArduPilot GUID_TIMEOUT, s
   double position_gain = 1.2;          // 1/s, its position controller on a position target
+  double camera_max_zoom = 8.0;        // the simulated lens: zoom range 1 to this
 };
 
 class MavlinkVehicleServer {
@@ -53,10 +56,12 @@ class MavlinkVehicleServer {
     double yaw_rate = 0.0;
     double at = -1e9;
   };
-  void send(const mavlink::Frame& frame);
+  void send(const mavlink::Frame& frame, std::uint8_t component = 0);  // 0: the autopilot's
   void send_message(std::string_view name, std::initializer_list<mavlink::FieldValue> fields);
   void on_command(const mavlink::Message& m, double now);
   mavlink::CommandResult command_result(const mavlink::Message& m, double now);
+  mavlink::CommandResult camera_result(const mavlink::Message& m, double now);
+  void on_gimbal(const mavlink::Message& m, double now);
   mavlink::CommandResult arm(bool on, double now);
   mavlink::CommandResult take_off(double param7, double now);
   mavlink::CommandResult set_mode(std::uint32_t custom, double now);
@@ -77,9 +82,11 @@ class MavlinkVehicleServer {
   mavlink::FlightMode mode_ = mavlink::FlightMode::Hold;
   Target target_;
   double boot_ = 0.0;
+  bool booted_ = false;
   std::map<std::uint32_t, double> period_;  // s by message id
   std::map<std::uint32_t, double> last_sent_;
   bool heartbeat_due_ = false;
+  std::optional<std::pair<std::uint8_t, std::uint8_t>> gimbal_primary_;  // system, component
   std::uint64_t ignored_ = 0;
   std::uint64_t setpoints_ = 0;
 };

@@ -41,7 +41,7 @@ struct MavlinkSettings {
 };
 
 struct MavlinkCounters {
-  std::uint64_t from_others = 0;  // frames of another system or component, ignored
+  std::uint64_t from_others = 0;  // frames of another system, ignored
   std::uint64_t setpoints = 0;
   std::uint64_t refusals = 0;
   std::uint64_t mode_losses = 0;  // the autopilot left cinefleet's mode on its own

@@ -32,6 +32,9 @@ class CommandSender {
  public:
   CommandSender(const CommandSettings& settings, FrameSink sink) : s_(settings), sink_(std::move(sink)) {}
   void send(std::uint16_t command, const std::array<float, 7>& params, double now, CommandDone done = {});
+  // To another component of the vehicle (its camera), not the autopilot.
+  void send_to(std::uint8_t component, std::uint16_t command, const std::array<float, 7>& params, double now,
+               CommandDone done = {});
   // A COMMAND_ACK from the autopilot (the caller has checked who sent it).
   void on_ack(const mavlink::Message& ack, double now);
   void tick(double now);
@@ -40,6 +43,7 @@ class CommandSender {
 
  private:
   struct Pending {
+    std::uint8_t component = 0;
     std::array<float, 7> params{};
     int tries = 0;
     double sent_at = 0.0;

@@ -1,0 +1,138 @@
+// The MAVLink backend's parts, with numbers worked by hand: commands and their answers, telemetry into
+// the mission frame, the gimbal's joints.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cf/common/mavlink/message.hpp"
+#include "cf/ual/mavlink/command_sender.hpp"
+#include "cf/ual/mavlink/telemetry.hpp"
+#include "cf/ual/mavlink_payload.hpp"
+
+namespace cf::ual {
+namespace {
+
+namespace mav = cf::mavlink;
+using mav::CommandResult;
+
+mav::Frame ack(std::uint16_t command, CommandResult result) {
+  auto f = mav::make_frame(
+      "COMMAND_ACK",
+      {{"command", static_cast<double>(command)}, {"result", static_cast<double>(result)}, {"target_system", 191}});
+  return *f;
+}
+
+TEST(CommandSender, RetriesWithTheConfirmationCountedUpThenGivesUp) {
+  // Arrange: 0.5 s a try, 3 retries.
+  std::vector<mav::Frame> sent;
+  CommandSender s(CommandSettings{}, [&](const mav::Frame& f) { sent.push_back(f); });
+  std::optional<std::optional<CommandResult>> outcome;
+  // Act
+  s.send(mav::kCmdComponentArmDisarm, {1, 0, 0, 0, 0, 0, 0}, 0.0, [&](auto r) { outcome = r; });
+  for (int k = 1; k <= 22; ++k) s.tick(0.1 * k);
+  // Assert: tries at 0, 0.5, 1.0, 1.5 (confirmation 0..3), given up 0.5 s after the last, no answer.
+  ASSERT_EQ(sent.size(), 4u);
+  for (std::size_t i = 0; i < sent.size(); ++i) {
+    EXPECT_EQ(mav::Message(sent[i]).get("confirmation"), static_cast<double>(i));
+    EXPECT_EQ(mav::Message(sent[i]).get("command"), 400.0);
+    EXPECT_EQ(mav::Message(sent[i]).get("param1"), 1.0);
+  }
+  ASSERT_TRUE(outcome.has_value());
+  EXPECT_FALSE(outcome->has_value());
+  EXPECT_EQ(s.timeouts(), 1);
+  EXPECT_EQ(s.waiting(), 0u);
+}
+
+TEST(CommandSender, InProgressWaitsAndTheSameCommandQueuesBehindTheOneInFlight) {
+  // Arrange
+  std::vector<mav::Frame> sent;
+  CommandSender s(CommandSettings{}, [&](const mav::Frame& f) { sent.push_back(f); });
+  std::vector<std::optional<CommandResult>> results;
+  s.send(mav::kCmdSetMessageInterval, {33, 20000, 0, 0, 0, 0, 0}, 0.0, [&](auto r) { results.push_back(r); });
+  s.send(mav::kCmdSetMessageInterval, {31, 20000, 0, 0, 0, 0, 0}, 0.0, [&](auto r) { results.push_back(r); });
+  // Act: the first is in progress at 0.4 s (its timeout starts again), accepted at 0.8 s; the second denied.
+  s.on_ack(mav::Message(ack(mav::kCmdSetMessageInterval, CommandResult::InProgress)), 0.4);
+  s.tick(0.7);
+  const std::size_t sent_before_answer = sent.size();
+  s.on_ack(mav::Message(ack(mav::kCmdSetMessageInterval, CommandResult::Accepted)), 0.8);
+  s.on_ack(mav::Message(ack(mav::kCmdSetMessageInterval, CommandResult::Denied)), 0.9);
+  // Assert: one frame until the first was answered (0.7 s is within its renewed timeout), then the second.
+  EXPECT_EQ(sent_before_answer, 1u);
+  ASSERT_EQ(sent.size(), 2u);
+  EXPECT_EQ(mav::Message(sent[1]).get("param1"), 31.0);
+  ASSERT_EQ(results.size(), 2u);
+  EXPECT_EQ(results[0], CommandResult::Accepted);
+  EXPECT_EQ(results[1], CommandResult::Denied);
+}
+
+TEST(Telemetry, PutsTheAutopilotsPositionInTheMissionFrameAndFindsItsLocalOrigin) {
+  // Arrange: mission origin at 37.0 N, -6.0 E, 50 m; a point 1e-4 degrees north (11.09 m at 37 N: the
+  // meridian's radius of curvature there is 6,355.5 km, 6,355,500 * 1e-4 * pi / 180 = 11.092 m) and 10 m up.
+  Telemetry t;
+  t.set_origin({37.0, -6.0, 50.0});
+  auto local = mav::make_frame("LOCAL_POSITION_NED", {{"time_boot_ms", 1000}, {"x", 1.0}, {"y", 2.0}, {"z", -10.0}});
+  auto global = mav::make_frame("GLOBAL_POSITION_INT", {{"time_boot_ms", 1000},
+                                                        {"lat", 370001000},
+                                                        {"lon", -60000000},
+                                                        {"alt", 60000},
+                                                        {"vx", 100},
+                                                        {"vy", -50},
+                                                        {"vz", 20}});
+  // Act
+  t.on_message(mav::Message(*local), 1.0);
+  const bool position = t.on_message(mav::Message(*global), 1.0);
+  // Assert
+  ASSERT_TRUE(position);
+  const Vec3 p = t.state().position;
+  EXPECT_NEAR(p.x(), 0.0, 1e-3);
+  EXPECT_NEAR(p.y(), 11.092, 0.01);
+  EXPECT_NEAR(p.z(), 10.0, 0.01);
+  // NED (1, -0.5, 0.2) m/s is ENU (-0.5, 1, -0.2).
+  EXPECT_NEAR(t.state().velocity.x(), -0.5, 1e-9);
+  EXPECT_NEAR(t.state().velocity.y(), 1.0, 1e-9);
+  EXPECT_NEAR(t.state().velocity.z(), -0.2, 1e-9);
+  // Its local origin: the position less the local NED (1, 2, -10), i.e. ENU (2, 1, 10).
+  ASSERT_TRUE(t.local_origin());
+  EXPECT_NEAR(t.local_origin()->x(), -2.0, 1e-3);
+  EXPECT_NEAR(t.local_origin()->y(), 11.092 - 1.0, 0.01);
+  EXPECT_NEAR(t.local_origin()->z(), 0.0, 0.01);
+  // A mission point 5 m east of the origin, in its local NED: north 0 - 10.092, east 5 + 2, down 0.
+  const Vec3 ned = *t.to_local_ned(Vec3(5.0, 0.0, 0.0));
+  EXPECT_NEAR(ned.x(), -10.092, 0.01);
+  EXPECT_NEAR(ned.y(), 7.0, 1e-3);
+  EXPECT_NEAR(ned.z(), 0.0, 0.01);
+}
+
+TEST(Telemetry, ReadsArmedModeGpsAndBattery) {
+  // Arrange
+  Telemetry t;
+  auto hb = mav::make_frame("HEARTBEAT", {{"autopilot", 12}, {"base_mode", 129}, {"custom_mode", 393216}});
+  auto gps = mav::make_frame("GPS_RAW_INT", {{"fix_type", 6}, {"satellites_visible", 17}, {"eph", 80}});
+  auto battery = mav::make_frame("BATTERY_STATUS", {{"battery_remaining", 64}});
+  // Act
+  for (const auto* f : {&*hb, &*gps, &*battery}) t.on_message(mav::Message(*f), 2.0);
+  // Assert: armed (128), PX4 OFFBOARD (main mode 6 << 16 = 393216), RTK fixed, 0.8 HDOP, 64 %.
+  EXPECT_TRUE(t.status().armed);
+  EXPECT_EQ(t.status().autopilot, mav::Autopilot::Px4);
+  EXPECT_EQ(mav::flight_mode(mav::Autopilot::Px4, t.status().custom_mode), mav::FlightMode::Offboard);
+  EXPECT_EQ(t.state().gps_fix, GpsFix::Rtk);
+  EXPECT_EQ(t.state().satellites, 17);
+  EXPECT_DOUBLE_EQ(t.state().hdop, 0.8);
+  EXPECT_DOUBLE_EQ(t.state().battery, 0.64);
+}
+
+TEST(GimbalJoints, AreTheAnglesOfTheCameraFromTheBody) {
+  // Arrange: body yawed 90 degrees; the camera panned 30 degrees from it and tilted 20 degrees down.
+  const Quat body(Eigen::AngleAxisd(deg2rad(90.0), Vec3::UnitZ()));
+  const Quat camera = body * Quat(Eigen::AngleAxisd(deg2rad(30.0), Vec3::UnitZ())) *
+                      Quat(Eigen::AngleAxisd(deg2rad(20.0), Vec3::UnitY()));
+  // Act
+  const Vec3 j = gimbal_joints(body, camera);
+  // Assert
+  EXPECT_NEAR(rad2deg(j.x()), 0.0, 1e-9);
+  EXPECT_NEAR(rad2deg(j.y()), 20.0, 1e-9);
+  EXPECT_NEAR(rad2deg(j.z()), 30.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace cf::ual
