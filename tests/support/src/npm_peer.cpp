@@ -44,10 +44,24 @@ std::string install_npm_packages(const std::string& dir, const std::vector<std::
   const std::string marker = dir + "/.installed";
   const std::string wanted = joined(packages);
   if (fs::exists(marker) && read_file(marker) == wanted) return {};
-  std::vector<std::string> argv{"/usr/bin/env", "npm", "install", "--prefix", dir, "--no-audit", "--no-fund"};
+  // A failure is kept a few minutes, so that the other tests of this run skip at once with its reason
+  // rather than each wait for npm's timeouts again.
+  const std::string failed = dir + "/.install-failed";
+  if (fs::exists(failed) && fs::file_time_type::clock::now() - fs::last_write_time(failed) < std::chrono::minutes(10)) {
+    return read_file(failed);
+  }
+  std::vector<std::string> argv{
+      "/usr/bin/env",         "npm", "install", "--prefix", dir, "--no-audit", "--no-fund", "--fetch-retries=1",
+      "--fetch-timeout=30000"};
   argv.insert(argv.end(), packages.begin(), packages.end());
   const auto r = run_process(argv, std::chrono::seconds(240));
-  if (r.exit_code != 0) return "npm install " + wanted + " failed (no network to npm?): " + r.output;
+  if (r.exit_code != 0) {
+    const std::string why =
+        "npm install " + wanted + " failed (no network to npm, or a TLS proxy npm does not trust?): " + r.output;
+    write_file(failed, why);
+    return why;
+  }
+  fs::remove(failed);
   write_file(marker, wanted);
   return {};
 }
