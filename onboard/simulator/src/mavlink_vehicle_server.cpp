@@ -21,7 +21,8 @@ constexpr std::uint32_t kSetPositionTarget = 84;
 constexpr std::uint32_t kGimbalManagerSetAttitude = 282;
 constexpr std::uint32_t kGimbalDeviceAttitudeStatus = 285;
 // Its telemetry, each at 1 Hz until the companion asks for another rate.
-constexpr std::array<std::uint32_t, 10> kTelemetry{0, 33, 32, 31, 24, 245, 147, 1, 242, 285};
+// The local position before the global one of the same sample (a companion pairs them by time_boot_ms).
+constexpr std::array<std::uint32_t, 10> kTelemetry{0, 32, 33, 31, 24, 245, 147, 1, 242, 285};
 // PX4 enters OFFBOARD only with a setpoint this recent (its offboard signal is "lost" beyond COM_OF_LOSS_T,
 // but the switch itself wants a live stream).
 constexpr double kOffboardSignal = 0.5;
@@ -281,6 +282,8 @@ void MavlinkVehicleServer::on_setpoint(const mav::Message& m, double now) {
   t.at = now;
   target_ = t;
   ++setpoints_;
+  // Its controller takes a setpoint as it comes, and again at each step while it is the latest.
+  if (mode_ == FlightMode::Offboard && drone_.autopilot.flight_state() == FlightState::FlyingAuto) fly_target(now);
 }
 
 void MavlinkVehicleServer::fly_target(double now) {

@@ -55,7 +55,7 @@ void MavlinkVehicle::send(const mav::Frame& frame) {
 }
 
 std::optional<VehicleState> MavlinkVehicle::on_frame(const mav::Frame& frame, double now) {
-  now_ = now;
+  latest_ = now;
   if (frame.system_id != s_.autopilot_system_id) {
     ++counters_.from_others;
     return std::nullopt;
@@ -111,7 +111,7 @@ void MavlinkVehicle::run_steps(double now) {
     step_waiting_ = false;
     if (r && *r == CommandResult::Accepted) {
       if (!steps_.empty()) steps_.pop_front();
-      run_steps(now_);
+      run_steps(latest_);
       return;
     }
     steps_.clear();
@@ -162,7 +162,7 @@ void MavlinkVehicle::backend_arm() {
   // where the throttle is the pilot's).
   if (*ap == mav::Autopilot::ArduPilot) steps_.push_back(mode_step(FlightMode::Offboard));
   steps_.push_back({mav::kCmdComponentArmDisarm, {1, 0, 0, 0, 0, 0, 0}, "ARM"});
-  run_steps(now_);
+  run_steps(now());
 }
 
 void MavlinkVehicle::backend_take_off(double altitude) {
@@ -185,7 +185,7 @@ void MavlinkVehicle::backend_take_off(double altitude) {
   }
   takeoff_altitude_ = z;
   steps_.push_back({mav::kCmdNavTakeoff, {0, 0, 0, kNaN, kNaN, kNaN, param7}, "NAV_TAKEOFF"});
-  run_steps(now_);
+  run_steps(now());
 }
 
 void MavlinkVehicle::backend_land() {
@@ -195,11 +195,11 @@ void MavlinkVehicle::backend_land() {
   landing_ = true;
   mode_lost_ = false;
   expected_mode_.reset();
-  request_mode(FlightMode::Land, now_);
+  request_mode(FlightMode::Land, now());
 }
 
 void MavlinkVehicle::start_stream(Stream s) {
-  if (stream_ == Stream::None) stream_since_ = now_;
+  if (stream_ == Stream::None) stream_since_ = now();
   stream_ = s;
 }
 
@@ -207,6 +207,9 @@ void MavlinkVehicle::backend_velocity(const Vec3& velocity, double yaw_rate) {
   velocity_ = velocity;
   yaw_rate_ = yaw_rate;
   start_stream(Stream::Velocity);
+  // Each of the executor's setpoints goes out as it comes (waiting for the stream's next tick would add
+  // up to a period of delay to the control loop); the stream only fills the gaps.
+  stream_setpoint(now());
 }
 
 void MavlinkVehicle::backend_go_to(const Vec3& target, double yaw, double speed) {
@@ -228,7 +231,7 @@ void MavlinkVehicle::backend_hold() {
 void MavlinkVehicle::update(double now) {
   const double dt = std::clamp(now - last_update_, 0.0, 0.2);
   last_update_ = now;
-  now_ = now;
+  latest_ = now;
   if (now - last_heartbeat_sent_ >= 1.0) {
     last_heartbeat_sent_ = now;
     if (auto f = mav::make_frame("HEARTBEAT", {{"type", mav::kTypeOnboardController},
@@ -260,7 +263,7 @@ void MavlinkVehicle::update(double now) {
     if (to_goal.norm() > 1e-6 && lead < std::max(2.0, speed_))
       point_ += to_goal.normalized() * std::min(to_goal.norm(), speed_ * dt);
   }
-  stream_setpoint(now);
+  if (now - last_setpoint_sent_ >= 0.9 / s_.setpoint_rate) stream_setpoint(now);
   const auto ap = autopilot();
   if (!ap) return;
   const auto mode = mav::flight_mode(*ap, telemetry_.status().custom_mode);
@@ -299,6 +302,7 @@ void MavlinkVehicle::stream_setpoint(double now) {
                             {"yaw_rate", -yaw_rate_}});
   if (!f) return;
   send(*f);
+  last_setpoint_sent_ = now;
   ++counters_.setpoints;
 }
 

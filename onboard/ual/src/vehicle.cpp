@@ -10,7 +10,7 @@ Status Vehicle::require(bool ok, const std::string& call) const {
 }
 
 Status Vehicle::take_off(double altitude, double now) {
-  (void)now;
+  now_ = now;
   const bool landed = on_ground(flight_state_);
   if (auto st = require(landed && has_state_, "take-off"); !st) return st;
   if (altitude < settings_.min_takeoff_altitude || !std::isfinite(altitude)) {
@@ -24,7 +24,7 @@ Status Vehicle::take_off(double altitude, double now) {
 }
 
 Status Vehicle::land(double now) {
-  (void)now;
+  now_ = now;
   if (auto st = require(airborne(), "land"); !st) return st;
   backend_land();
   velocity_mode_ = false;
@@ -33,7 +33,7 @@ Status Vehicle::land(double now) {
 }
 
 Status Vehicle::go_to(const Vec3& target, double yaw, double speed, double now) {
-  (void)now;
+  now_ = now;
   if (auto st = require(flight_state_ == FlightState::FlyingAuto, "go-to"); !st) return st;
   if (!all_finite(target) || !std::isfinite(yaw) || !std::isfinite(speed))
     return make_error("go-to with non-finite values");
@@ -44,6 +44,7 @@ Status Vehicle::go_to(const Vec3& target, double yaw, double speed, double now) 
 }
 
 Status Vehicle::set_velocity(const Vec3& velocity, double yaw_rate, double now, AvoidanceRole role) {
+  now_ = now;
   if (auto st = require(flight_state_ == FlightState::FlyingAuto, "velocity setpoint"); !st) return st;
   if (!all_finite(velocity) || !std::isfinite(yaw_rate)) return make_error("velocity setpoint with non-finite values");
   backend_velocity(velocity, yaw_rate);
@@ -55,7 +56,7 @@ Status Vehicle::set_velocity(const Vec3& velocity, double yaw_rate, double now, 
 }
 
 Status Vehicle::hold(double now) {
-  (void)now;
+  now_ = now;
   if (auto st = require(flight_state_ == FlightState::FlyingAuto, "hold"); !st) return st;
   backend_hold();
   velocity_mode_ = false;
@@ -71,6 +72,7 @@ void Vehicle::on_backend_state(const VehicleState& state, double now) {
 }
 
 void Vehicle::tick(double now) {
+  now_ = now;
   if (velocity_mode_ && now - last_setpoint_ > settings_.watchdog_timeout) {
     velocity_mode_ = false;
     going_to_ = false;

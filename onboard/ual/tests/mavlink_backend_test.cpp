@@ -70,7 +70,13 @@ TEST(Telemetry, PutsTheAutopilotsPositionInTheMissionFrameAndFindsItsLocalOrigin
   // meridian's radius of curvature there is 6,355.5 km, 6,355,500 * 1e-4 * pi / 180 = 11.092 m) and 10 m up.
   Telemetry t;
   t.set_origin({37.0, -6.0, 50.0});
-  auto local = mav::make_frame("LOCAL_POSITION_NED", {{"time_boot_ms", 1000}, {"x", 1.0}, {"y", 2.0}, {"z", -10.0}});
+  auto local = mav::make_frame("LOCAL_POSITION_NED", {{"time_boot_ms", 1000},
+                                                     {"x", 1.0},
+                                                     {"y", 2.0},
+                                                     {"z", -10.0},
+                                                     {"vx", 1.0},
+                                                     {"vy", -0.5},
+                                                     {"vz", 0.2}});
   auto global = mav::make_frame("GLOBAL_POSITION_INT", {{"time_boot_ms", 1000},
                                                         {"lat", 370001000},
                                                         {"lon", -60000000},
@@ -88,9 +94,9 @@ TEST(Telemetry, PutsTheAutopilotsPositionInTheMissionFrameAndFindsItsLocalOrigin
   EXPECT_NEAR(p.y(), 11.092, 0.01);
   EXPECT_NEAR(p.z(), 10.0, 0.01);
   // NED (1, -0.5, 0.2) m/s is ENU (-0.5, 1, -0.2).
-  EXPECT_NEAR(t.state().velocity.x(), -0.5, 1e-9);
-  EXPECT_NEAR(t.state().velocity.y(), 1.0, 1e-9);
-  EXPECT_NEAR(t.state().velocity.z(), -0.2, 1e-9);
+  EXPECT_NEAR(t.state().velocity.x(), -0.5, 1e-6);  // LOCAL_POSITION_NED is in floats
+  EXPECT_NEAR(t.state().velocity.y(), 1.0, 1e-6);
+  EXPECT_NEAR(t.state().velocity.z(), -0.2, 1e-6);
   // Its local origin: the position less the local NED (1, 2, -10), i.e. ENU (2, 1, 10).
   ASSERT_TRUE(t.local_origin());
   EXPECT_NEAR(t.local_origin()->x(), -2.0, 1e-3);

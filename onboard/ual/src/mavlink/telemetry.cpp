@@ -19,6 +19,8 @@ GpsFix fix_of(int fix_type) {
 // How far the local origin estimate follows each new pair of positions: both come from the same
 // estimator, so the offset only drifts (an EKF reset moves it at once, which the 0.2 catches in a second).
 constexpr double kOriginFollow = 0.2;
+// A local position older than this (s, on the autopilot's clock) is not used.
+constexpr double kLocalFresh = 0.5;
 
 }  // namespace
 
@@ -83,16 +85,22 @@ bool Telemetry::on_message(const mav::Message& m, double now) {
     }
     case 33: {  // GLOBAL_POSITION_INT
       if (!frame_) return false;
-      state_.position = frame_->to_enu({m.get("lat") * 1e-7, m.get("lon") * 1e-7, m.get("alt") * 1e-3});
+      const Vec3 global = frame_->to_enu({m.get("lat") * 1e-7, m.get("lon") * 1e-7, m.get("alt") * 1e-3});
+      state_.position = global;
       state_.velocity = mav::ned_to_enu(Vec3(m.get("vx"), m.get("vy"), m.get("vz")) * 0.01);
       state_.stamp = now;
       has_position_ = true;
       if (local_ned_) {
         // The local sample moved on to this one's moment (both stamp the autopilot's boot clock).
         const double dt = (m.get("time_boot_ms") - local_time_ms_) * 1e-3;
-        const Vec3 local_now = *local_ned_ + local_velocity_ned_ * (std::abs(dt) < 0.5 ? dt : 0.0);
-        const Vec3 measured = state_.position - mav::ned_to_enu(local_now);
+        if (std::abs(dt) > kLocalFresh) return true;  // no local position of late: the global alone
+        const Vec3 local_now = *local_ned_ + local_velocity_ned_ * dt;
+        const Vec3 measured = global - mav::ned_to_enu(local_now);
         local_origin_ = local_origin_ ? Vec3(*local_origin_ + kOriginFollow * (measured - *local_origin_)) : measured;
+        // The position from the local one, through the origin: GLOBAL_POSITION_INT's 1e-7 degree steps are
+        // a centimetre, its velocity's a centimetre a second; LOCAL_POSITION_NED is in floats.
+        state_.position = *local_origin_ + mav::ned_to_enu(local_now);
+        state_.velocity = mav::ned_to_enu(local_velocity_ned_);
       }
       return true;
     }

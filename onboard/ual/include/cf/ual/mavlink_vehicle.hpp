@@ -94,7 +94,7 @@ class MavlinkVehicle final : public Vehicle {
   CommandSender commands_;
   Telemetry telemetry_;
   MavlinkCounters counters_;
-  double now_ = 0.0;
+  double latest_ = 0.0;  // the latest mission time a frame or an update came at
   double last_heartbeat_sent_ = -1e9;
   double last_update_ = -1e9;
   bool connected_ = false;
@@ -108,6 +108,7 @@ class MavlinkVehicle final : public Vehicle {
   // What is streamed: a velocity, or a point (which moves to `goal_` at `speed_` for a go-to).
   Stream stream_ = Stream::None;
   double stream_since_ = 0.0;
+  double last_setpoint_sent_ = -1e9;
   Vec3 velocity_ = Vec3::Zero();
   double yaw_rate_ = 0.0;
   Vec3 point_ = Vec3::Zero(), goal_ = Vec3::Zero();

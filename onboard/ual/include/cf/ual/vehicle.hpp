@@ -41,6 +41,8 @@ class Vehicle {
   [[nodiscard]] int watchdog_holds() const { return watchdog_holds_; }
 
  protected:
+  // The hooks run within a public call: this is its time (mission seconds).
+  [[nodiscard]] double now() const { return now_; }
   virtual void backend_arm() = 0;
   virtual void backend_take_off(double altitude) = 0;
   virtual void backend_land() = 0;
@@ -63,6 +65,7 @@ class Vehicle {
   AvoidanceRole setpoint_role_ = AvoidanceRole::Transit;
   double last_setpoint_ = -1e9;
   int watchdog_holds_ = 0;
+  double now_ = 0.0;
 };
 
 // What a simulator backend sends to the simulated autopilot; a real backend would speak MAVLink instead.

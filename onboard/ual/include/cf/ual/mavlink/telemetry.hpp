@@ -1,10 +1,11 @@
 #pragma once
 // What the autopilot's telemetry says, gathered from its messages into the vehicle layer's terms: the
-// position in the mission's frame (GLOBAL_POSITION_INT through the mission origin, with GeographicLib),
-// velocity and attitude in ENU, battery, GPS health, armed, mode and landed state, home. It also
-// measures where the autopilot's own local origin lies in the mission's frame (LOCAL_POSITION_NED
-// against the global position of the same moment), because local setpoints are in that frame and
-// the autopilot chose its origin itself (where its EKF started), never the mission's.
+// position in the mission's frame, velocity and attitude in ENU, battery, GPS health, armed, mode and
+// landed state, home. It measures where the autopilot's own local origin lies in the mission's frame
+// (LOCAL_POSITION_NED against GLOBAL_POSITION_INT of the same moment, the latter through the mission
+// origin with GeographicLib): local setpoints are in that frame, and the autopilot chose its origin
+// itself (where its EKF started), never the mission's. The position is then the local one through that
+// origin (floats, where the global one has centimetre steps), or the global one while there is none.
 #include <optional>
 #include <string>
 
