@@ -123,7 +123,8 @@ target_link_libraries(tracker_bench PRIVATE cf_shot_executor_logic cf_target_tra
 add_executable(mavlink_peer_tests peers/mavlink/mavlink_peer_test.cpp)
 target_compile_options(mavlink_peer_tests PRIVATE ${CF_WARNINGS})
 target_compile_definitions(mavlink_peer_tests PRIVATE CF_NPM_PEERS_DIR="${CMAKE_BINARY_DIR}/npm-peers")
-target_link_libraries(mavlink_peer_tests PRIVATE GTest::gtest_main cf_mavlink cf_test_support nlohmann_json::nlohmann_json)
+target_link_libraries(mavlink_peer_tests PRIVATE GTest::gtest_main cf_mavlink cf_ual_logic cf_test_support
+                      nlohmann_json::nlohmann_json)
 gtest_discover_tests(mavlink_peer_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES PROPERTIES LABELS integration TIMEOUT 300)
 # Issue 18: the vehicle layer's MAVLink backend against the simulator's MAVLink autopilot, one process.
 cf_add_test(mavlink_flight_tests mavlink/mavlink_flight_test.cpp)

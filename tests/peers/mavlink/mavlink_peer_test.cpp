@@ -4,16 +4,21 @@
 // be had; never passing without the peer.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cf/common/mavlink/frame.hpp"
+#include "cf/common/mavlink/link.hpp"
+#include "cf/common/mavlink/message.hpp"
 #include "cf/common/mavlink/message_table.hpp"
 #include "cf/common/mavlink/payload.hpp"
+#include "cf/common/mavlink/protocol.hpp"
 #include "cf/test/npm_peer.hpp"
 #include "cf/test/support.hpp"
+#include "cf/ual/mavlink_vehicle.hpp"
 
 namespace cf::mavlink {
 namespace {
@@ -41,9 +46,12 @@ class MavlinkPeer : public ::testing::Test {
     const auto why =
         test::install_npm_packages(npm_dir.string(), {"node-mavlink@2.3.0", "mavlink-mappings@1.0.21-20250824-1"});
     if (!why.empty()) GTEST_SKIP() << why;
-    // The script next to its node_modules, so that node resolves the package from there.
+    // The scripts next to their node_modules, so that node resolves the package from there.
     script_ = (npm_dir / "peer.mjs").string();
+    vehicle_script_ = (npm_dir / "peer_vehicle.mjs").string();
     fs::copy_file(test::source("tests/peers/mavlink/peer.mjs"), script_, fs::copy_options::overwrite_existing);
+    fs::copy_file(test::source("tests/peers/mavlink/peer_vehicle.mjs"), vehicle_script_,
+                  fs::copy_options::overwrite_existing);
   }
   test::ProcessResult node(const std::vector<std::string>& args) {
     std::vector<std::string> argv{"/usr/bin/env", "node", script_};
@@ -60,6 +68,7 @@ class MavlinkPeer : public ::testing::Test {
   }
   test::TempDir dir_;
   std::string script_;
+  std::string vehicle_script_;
 };
 
 void expect_field(const std::string& where, const json& want, const json& got) {
@@ -154,6 +163,118 @@ TEST_F(MavlinkPeer, FramesItWritesAreReadHereWithEveryField) {
       }
     }
   }
+}
+
+// cinefleet's vehicle layer, with its MAVLink backend on a real UDP link, flies node-mavlink's scripted
+// PX4-like vehicle (peer_vehicle.mjs) on the wall clock: what a drone's companion computer does.
+class FlightAgainstThePeer {
+ public:
+  FlightAgainstThePeer(const std::string& url, const GeoPoint& mission_origin)
+      : link_(open_link(url).value()),
+        vehicle_(ual::VehicleSettings{}, ual::MavlinkSettings{}, [this](const Frame& f) { send(f); }) {
+    vehicle_.set_origin(mission_origin);
+  }
+  void send(const Frame& f) {
+    Frame out = f;
+    out.sequence = sequence_++;
+    if (auto b = encode(out)) (void)link_->send(*b);
+  }
+  // Runs the layer for `seconds` (or until `done`), `each` before every update (the executor's part).
+  bool run(double seconds, const std::function<bool()>& done = {}, const std::function<void()>& each = {}) {
+    const double until = now() + seconds;
+    std::array<std::uint8_t, 2048> buffer{};
+    while (now() < until) {
+      const auto n = link_->receive(buffer, std::chrono::milliseconds(5));
+      if (n && *n > 0) {
+        for (const auto& f : parser_.push(std::span<const std::uint8_t>(buffer.data(), *n))) {
+          if (f.message_id == 77) acks_.push_back(f);
+          if (const auto st = vehicle_.on_frame(f, now())) last_ = *st;
+        }
+      }
+      if (now() - last_update_ >= 1.0 / 30.0) {
+        last_update_ = now();
+        if (each) each();
+        vehicle_.update(now());
+        vehicle_.tick(now());
+      }
+      if (done && done()) return true;
+    }
+    return false;
+  }
+  [[nodiscard]] double now() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  ual::MavlinkVehicle& vehicle() { return vehicle_; }
+  [[nodiscard]] const VehicleState& state() const { return last_; }
+  [[nodiscard]] const std::vector<Frame>& acks() const { return acks_; }
+  [[nodiscard]] const FrameParser& parser() const { return parser_; }
+
+ private:
+  std::unique_ptr<Link> link_;
+  FrameParser parser_;
+  ual::MavlinkVehicle vehicle_;
+  std::uint8_t sequence_ = 0;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  double last_update_ = -1.0;
+  VehicleState last_;
+  std::vector<Frame> acks_;
+};
+
+TEST_F(MavlinkPeer, FliesTakeOffOffboardAndLandingAgainstItsScriptedVehicleWhichRefusesOffboardUnstreamed) {
+  // Arrange: the peer vehicle starts 30 m north-east of the mission origin, on a port of this test's own.
+  const GeoPoint origin{37.4100, -5.9900, 20.0};
+  const GeoPoint start{37.41027, -5.98966, 20.0};
+  const int port = 21000 + test::unique_domain_id();
+  const std::string log = dir_.file("vehicle.log");
+  const int pid = test::start_process({"/usr/bin/env", "node", vehicle_script_, std::to_string(port),
+                                       std::to_string(start.lat), std::to_string(start.lon), std::to_string(start.alt)},
+                                      log);
+  ASSERT_TRUE(test::wait_until([&] { return test::read_file(log).find("listening") != std::string::npos; },
+                               std::chrono::seconds(20)))
+      << test::read_file(log);
+  FlightAgainstThePeer flight("udpout://127.0.0.1:" + std::to_string(port), origin);
+  auto& v = flight.vehicle();
+  const bool connected = flight.run(5.0, [&] { return v.has_state(); });
+  const Vec3 on_ground = flight.state().position;
+  // Act 1: a companion that asks for OFFBOARD without streaming first.
+  auto ask = make_frame(
+      "COMMAND_LONG",
+      {{"target_system", 1}, {"target_component", 1}, {"command", kCmdDoSetMode}, {"param1", 1}, {"param2", 6}});
+  ask->system_id = 191, ask->component_id = 191;
+  flight.send(*ask);
+  flight.run(0.5);
+  // Act 2: take off 4 m, 3 s east at 1 m/s, land.
+  ASSERT_TRUE(v.take_off(4.0, flight.now()));
+  const bool flying = flight.run(10.0, [&] { return v.flight_state() == FlightState::FlyingAuto; });
+  const Vec3 climbed = flight.state().position;
+  flight.run(3.0, {}, [&] { (void)v.set_velocity(Vec3(1.0, 0.0, 0.0), 0.0, flight.now(), AvoidanceRole::Shooting); });
+  const Vec3 moved = flight.state().position;
+  const auto mode_while_streaming = v.telemetry().status().custom_mode;
+  ASSERT_TRUE(v.land(flight.now()));
+  const bool landed = flight.run(10.0, [&] { return v.flight_state() == FlightState::LandedDisarmed; });
+  test::stop_process(pid);
+  const std::string peer_log = test::read_file(log);
+  // Assert: the unstreamed request refused by the peer; the layer's own switch accepted after its stream.
+  ASSERT_TRUE(connected) << peer_log;
+  const auto& acks = flight.acks();
+  const auto first_mode_answer = std::find_if(acks.begin(), acks.end(), [](const Frame& f) {
+    return Message(f).get("command") == static_cast<double>(kCmdDoSetMode);
+  });
+  ASSERT_NE(first_mode_answer, acks.end());
+  EXPECT_EQ(Message(*first_mode_answer).get("result"), static_cast<double>(CommandResult::TemporarilyRejected));
+  EXPECT_NE(peer_log.find("offboard_refused"), std::string::npos);
+  EXPECT_TRUE(flying) << to_string(v.flight_state()) << " " << v.last_refusal();
+  EXPECT_TRUE(landed) << to_string(v.flight_state());
+  EXPECT_EQ(mode_while_streaming, 6u << 16U) << "PX4 OFFBOARD";
+  EXPECT_EQ(v.counters().refusals, 0u) << v.last_refusal();
+  // The positions are the peer's, in the mission frame: 30 m north-east of its origin, 4 m up, 3 m east.
+  EXPECT_NEAR(on_ground.x(), 30.2, 0.5);
+  EXPECT_NEAR(on_ground.y(), 30.0, 0.5);
+  EXPECT_NEAR(climbed.z() - on_ground.z(), 4.0, 0.35);
+  EXPECT_NEAR(moved.x() - climbed.x(), 3.0, 0.6);
+  EXPECT_NEAR(moved.y() - climbed.y(), 0.0, 0.2);
+  EXPECT_EQ(flight.parser().counters().bad_crc, 0u);
+  EXPECT_NE(peer_log.find("\"crc_errors\":0"), std::string::npos) << peer_log;
 }
 
 }  // namespace
