@@ -3,7 +3,7 @@ add_executable(integration_tests integration/avoidance_test.cpp integration/run_
   integration/vision_test.cpp integration/contingency_test.cpp integration/multi_host_test.cpp
   integration/event_delivery_test.cpp integration/ground_restart_test.cpp integration/security_test.cpp
   integration/interop_test.cpp integration/wire_fuzz_test.cpp integration/component_host_test.cpp
-  integration/bends_scene_test.cpp)
+  integration/bends_scene_test.cpp integration/mavlink_backend_test.cpp)
 target_compile_options(integration_tests PRIVATE ${CF_WARNINGS})
 target_link_libraries(integration_tests PRIVATE GTest::gtest_main cf_test_support cf_components nlohmann_json::nlohmann_json)
 add_dependencies(integration_tests cinefleet)
@@ -13,7 +13,7 @@ add_dependencies(integration_tests cinefleet)
 # each takes one slot; a test that needs more declares it (PROCESSORS, in slots), from the same
 # measurement (docs/testing.md has the table).
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES
-                     TEST_FILTER "-*EightConverging*:*FourCornersSwap:Missions/PaperMission.*/regatta:VisionAgainstGps.*:Xml/OriginalMission.*/mission05:EveryShotType.*:BendsScene.*:MultiHost.*:Security.*"
+                     TEST_FILTER "-*EightConverging*:*FourCornersSwap:Missions/PaperMission.*/regatta:VisionAgainstGps.*:Xml/OriginalMission.*/mission05:EveryShotType.*:BendsScene.*:MultiHost.*:Security.*:MavlinkBackend.*"
                      PROPERTIES LABELS integration TIMEOUT 240)
 # COST orders ctest's start (a clone has no timings of earlier runs): regatta, which takes the machine,
 # first, while it is empty anyway (last, it would wait for every slot to drain and leave three idle); then
@@ -41,6 +41,10 @@ gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TES
 # DH-2048 handshake with every other comes in one burst at start-up) take a core each.
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "VisionAgainstGps.*:*EightConverging*:*FourCornersSwap:Security.*"
                      PROPERTIES LABELS integration TIMEOUT 240 PROCESSORS 2 COST 500)
+# A mission with the simulator backend, then through MAVLink, at 2x (120 s): its footage is compared, and
+# a wall millisecond a tick waits for the CPU is two of mission time on either run; a core, started early.
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "MavlinkBackend.*"
+                     PROPERTIES LABELS integration TIMEOUT 400 PROCESSORS 2 COST 5000)
 # Several hosts in network namespaces: real-time runs (the emulated link's delays are real time), 0.10
 # cores; skipped where namespaces cannot be made.
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "MultiHost.*"
@@ -129,3 +133,7 @@ gtest_discover_tests(mavlink_peer_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES PR
 # Issue 18: the vehicle layer's MAVLink backend against the simulator's MAVLink autopilot, one process.
 cf_add_test(mavlink_flight_tests mavlink/mavlink_flight_test.cpp)
 target_link_libraries(mavlink_flight_tests PRIVATE cf_ual_logic cf_simulator_logic)
+# Issue 18: the MAVLink setpoint stream's rate and latency over UDP loopback (docs/benchmarks.md).
+add_executable(mavlink_stream_bench bench/mavlink_stream_bench.cpp)
+target_compile_options(mavlink_stream_bench PRIVATE ${CF_WARNINGS})
+target_link_libraries(mavlink_stream_bench PRIVATE cf_ual_logic)
