@@ -68,6 +68,7 @@ class MavlinkFlight : public ::testing::TestWithParam<Autopilot> {
   [[nodiscard]] sim::MavlinkServerSettings server_settings() const {
     sim::MavlinkServerSettings s;
     s.dialect = GetParam();
+    s.reject_fence = reject_fence_;
     return s;
   }
   // Steps the world `seconds`: physics at 100 Hz, the autopilot's telemetry at 50, the vehicle layer's
@@ -118,6 +119,7 @@ class MavlinkFlight : public ::testing::TestWithParam<Autopilot> {
   VehicleState last_state_;
   std::optional<ual::GimbalReading> last_gimbal_;
   int tick_ = 0;
+  bool reject_fence_ = false;
   double now_ = 0.0;
 };
 
@@ -231,6 +233,53 @@ TEST_P(MavlinkFlight, TheGimbalTurnsAtTheRatesAskedAndTheCameraRecordsAndZooms) 
   ASSERT_EQ(camera_changes.size(), 3u);  // video, zoom, focus: each accepted by the camera
   EXPECT_TRUE(payload_->camera().recording);
   EXPECT_NEAR(payload_->camera().zoom, 4.5, 1e-9);
+}
+
+// A geofence square round the mission origin and a no-fly triangle in it, as WGS-84 polygons.
+std::vector<ual::FencePolygon> a_fence(const LocalFrame& frame) {
+  const auto at = [&](double x, double y) { return frame.to_geo(Vec3(x, y, 0.0)); };
+  return {{true, {at(-100, -100), at(100, -100), at(100, 100), at(-100, 100)}},
+          {false, {at(40, 40), at(60, 40), at(50, 60)}}};
+}
+
+TEST_P(MavlinkFlight, TheFenceIsUploadedBeforeTheTakeOff) {
+  // Arrange
+  ASSERT_TRUE(fly_until(3.0, [&] { return vehicle_->has_state(); }));
+  const auto fence = a_fence(frame_);
+  // Act: the fence and the take-off together (the plan and the first action come within a tick).
+  vehicle_->set_fence(fence);
+  ASSERT_TRUE(vehicle_->take_off(5.0, now_));
+  const bool flying = fly_until(15.0, [&] { return vehicle_->flight_state() == FlightState::FlyingAuto; });
+  // Assert: the autopilot holds the two polygons, vertex for vertex (1e-7 degree steps: 1 cm).
+  EXPECT_TRUE(flying) << vehicle_->last_refusal();
+  EXPECT_EQ(vehicle_->fence_state(), ual::MavlinkVehicle::FenceState::Accepted);
+  const auto& held = server_->fence();
+  ASSERT_EQ(held.size(), 2u);
+  for (std::size_t p = 0; p < 2; ++p) {
+    EXPECT_EQ(held[p].inclusion, fence[p].inclusion);
+    ASSERT_EQ(held[p].vertices.size(), fence[p].vertices.size());
+    for (std::size_t k = 0; k < fence[p].vertices.size(); ++k) {
+      EXPECT_NEAR(held[p].vertices[k].lat, fence[p].vertices[k].lat, 1e-7);
+      EXPECT_NEAR(held[p].vertices[k].lon, fence[p].vertices[k].lon, 1e-7);
+    }
+  }
+}
+
+TEST_P(MavlinkFlight, AFenceTheAutopilotRefusesKeepsTheDroneOnTheGroundAndSaysWhy) {
+  // Arrange: an autopilot that refuses any fence.
+  reject_fence_ = true;
+  start(spec());
+  ASSERT_TRUE(fly_until(3.0, [&] { return vehicle_->has_state(); }));
+  vehicle_->set_fence(a_fence(frame_));
+  // Act
+  ASSERT_TRUE(vehicle_->take_off(5.0, now_));
+  fly(3.0);
+  // Assert
+  EXPECT_EQ(vehicle_->fence_state(), ual::MavlinkVehicle::FenceState::Rejected);
+  EXPECT_FALSE(drone_->autopilot.armed());
+  EXPECT_EQ(vehicle_->flight_state(), FlightState::LandedDisarmed);
+  EXPECT_NE(vehicle_->last_refusal().find("fence: MAV_MISSION_DENIED (14)"), std::string::npos)
+      << vehicle_->last_refusal();
 }
 
 INSTANTIATE_TEST_SUITE_P(Dialects, MavlinkFlight, ::testing::Values(Autopilot::Px4, Autopilot::ArduPilot),

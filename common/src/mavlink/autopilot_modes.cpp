@@ -115,4 +115,13 @@ std::string to_string(CommandResult r) {
   return std::string("MAV_RESULT_") + (i < kNames.size() ? kNames[i] : "?") + " (" + std::to_string(i) + ")";
 }
 
+std::string mission_result_name(std::uint8_t result) {
+  static const std::array<const char*, 16> kNames{
+      "ACCEPTED",      "ERROR",          "UNSUPPORTED_FRAME", "UNSUPPORTED",    "NO_SPACE",       "INVALID",
+      "INVALID_PARAM1", "INVALID_PARAM2", "INVALID_PARAM3",    "INVALID_PARAM4", "INVALID_PARAM5_X", "INVALID_PARAM6_Y",
+      "INVALID_PARAM7", "INVALID_SEQUENCE", "DENIED",          "OPERATION_CANCELLED"};
+  return std::string("MAV_MISSION_") + (result < kNames.size() ? kNames[result] : "?") + " (" +
+         std::to_string(result) + ")";
+}
+
 }  // namespace cf::mavlink

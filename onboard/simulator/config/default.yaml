@@ -44,3 +44,4 @@ simulator:
     offboard_loss_timeout: 1.0  # s, PX4's COM_OF_LOSS_T: OFFBOARD without setpoints -> failsafe hold
     guided_timeout: 3.0     # s, ArduPilot's GUID_TIMEOUT: a stale velocity target -> stop
     camera_max_zoom: 8      # its lens: the zoom a 100 % MAV_CMD_SET_CAMERA_ZOOM range gives
+    reject_fence: false     # a fault: the autopilots refuse any fence (MAV_MISSION_DENIED)

@@ -19,6 +19,8 @@ constexpr std::uint32_t kHeartbeat = 0;
 constexpr std::uint32_t kCommandLong = 76;
 constexpr std::uint32_t kSetPositionTarget = 84;
 constexpr std::uint32_t kGimbalManagerSetAttitude = 282;
+constexpr std::uint32_t kMissionCount = 44;
+constexpr std::uint32_t kMissionItemInt = 73;
 constexpr std::uint32_t kGimbalDeviceAttitudeStatus = 285;
 // Its telemetry, each at 1 Hz until the companion asks for another rate.
 // The local position before the global one of the same sample (a companion pairs them by time_boot_ms).
@@ -101,7 +103,8 @@ void MavlinkVehicleServer::status_text(std::uint8_t severity, const std::string&
 
 void MavlinkVehicleServer::on_frame(const mav::Frame& frame, double now) {
   const mav::Message m(frame);
-  if (m.id() != kCommandLong && m.id() != kSetPositionTarget && m.id() != kGimbalManagerSetAttitude)
+  if (m.id() != kCommandLong && m.id() != kSetPositionTarget && m.id() != kGimbalManagerSetAttitude &&
+      m.id() != kMissionCount && m.id() != kMissionItemInt)
     return;  // its heartbeat, and what it does not act on
   const auto to = static_cast<std::uint8_t>(m.get("target_system"));
   if (to != s_.system_id && to != 0) {
@@ -112,9 +115,83 @@ void MavlinkVehicleServer::on_frame(const mav::Frame& frame, double now) {
     on_command(m, now);
   } else if (m.id() == kSetPositionTarget) {
     on_setpoint(m, now);
+  } else if (m.id() == kMissionCount) {
+    on_fence_count(m);
+  } else if (m.id() == kMissionItemInt) {
+    on_fence_item(m);
   } else {
     on_gimbal(m, now);
   }
+}
+
+void MavlinkVehicleServer::answer_fence(std::uint8_t result, const mav::Message& from) {
+  fence_count_.reset();
+  send_message("MISSION_ACK", {{"target_system", static_cast<double>(from.system_id())},
+                               {"target_component", static_cast<double>(from.component_id())},
+                               {"type", static_cast<double>(result)},
+                               {"mission_type", mav::kMissionTypeFence}});
+}
+
+void MavlinkVehicleServer::request_fence_item(std::uint16_t seq, const mav::Message& from) {
+  send_message("MISSION_REQUEST_INT", {{"target_system", static_cast<double>(from.system_id())},
+                                       {"target_component", static_cast<double>(from.component_id())},
+                                       {"seq", static_cast<double>(seq)},
+                                       {"mission_type", mav::kMissionTypeFence}});
+}
+
+void MavlinkVehicleServer::on_fence_count(const mav::Message& m) {
+  if (static_cast<int>(m.get("mission_type")) != mav::kMissionTypeFence) {
+    answer_fence(mav::kMissionError, m);  // it takes fences only, not missions
+    return;
+  }
+  if (s_.reject_fence) {
+    status_text(mav::kSeverityError, "Geofence upload denied");
+    answer_fence(mav::kMissionDenied, m);
+    return;
+  }
+  fence_items_.clear();
+  fence_count_ = static_cast<std::uint16_t>(m.get("count"));
+  if (*fence_count_ == 0) {
+    fence_.clear();
+    answer_fence(mav::kMissionAccepted, m);
+    return;
+  }
+  request_fence_item(0, m);
+}
+
+void MavlinkVehicleServer::on_fence_item(const mav::Message& m) {
+  if (!fence_count_ || static_cast<int>(m.get("mission_type")) != mav::kMissionTypeFence) return;
+  const auto seq = static_cast<std::size_t>(m.get("seq"));
+  if (seq != fence_items_.size()) {
+    request_fence_item(static_cast<std::uint16_t>(fence_items_.size()), m);  // a repeat, or one ahead
+    return;
+  }
+  const auto command = static_cast<std::uint16_t>(m.get("command"));
+  if (command != mav::kCmdNavFencePolygonVertexInclusion && command != mav::kCmdNavFencePolygonVertexExclusion) {
+    answer_fence(mav::kMissionUnsupported, m);
+    return;
+  }
+  fence_items_.push_back({command == mav::kCmdNavFencePolygonVertexInclusion, static_cast<int>(m.get("param1")),
+                          GeoPoint{m.get("x") * 1e-7, m.get("y") * 1e-7, 0.0}});
+  if (fence_items_.size() < *fence_count_) {
+    request_fence_item(static_cast<std::uint16_t>(fence_items_.size()), m);
+    return;
+  }
+  // Whole: vertices in runs of their polygon's count, of one kind, three or more.
+  std::vector<FencePolygon> polygons;
+  for (std::size_t i = 0; i < fence_items_.size();) {
+    const int n = fence_items_[i].vertex_count;
+    if (n < 3 || i + static_cast<std::size_t>(n) > fence_items_.size()) {
+      answer_fence(mav::kMissionInvalid, m);
+      return;
+    }
+    FencePolygon p{fence_items_[i].inclusion, {}};
+    for (int k = 0; k < n; ++k) p.vertices.push_back(fence_items_[i + static_cast<std::size_t>(k)].vertex);
+    polygons.push_back(std::move(p));
+    i += static_cast<std::size_t>(n);
+  }
+  fence_ = std::move(polygons);
+  answer_fence(mav::kMissionAccepted, m);
 }
 
 void MavlinkVehicleServer::on_gimbal(const mav::Message& m, double now) {

@@ -96,6 +96,7 @@ Status SimulatorComponent::make_mavlink_vehicles() {
   s.offboard_loss_timeout = r.get<double>("simulator.mavlink.offboard_loss_timeout");
   s.guided_timeout = r.get<double>("simulator.mavlink.guided_timeout");
   s.camera_max_zoom = r.get<double>("simulator.mavlink.camera_max_zoom");
+  s.reject_fence = r.get<bool>("simulator.mavlink.reject_fence");
   if (auto st = r.status(); !st) return st;
   if (!enabled) return {};
   if (dialect == "px4") {

@@ -23,6 +23,8 @@ ual:
     telemetry_rate: 50        # Hz of position and attitude asked with SET_MESSAGE_INTERVAL
     command_timeout: 0.5      # s per try of a command
     command_retries: 3        # tries after the first
+    require_fence: true       # no take-off until the autopilot accepted the mission's geofence and zones
+    fence_full_height: 120    # m: zones from the ground to at least this go into the autopilot's fence
     signing_key: ""           # 64 hex digits: sign what is sent, accept only frames signed with it (host file)
     gimbal_component_id: 154  # the gimbal device (its GIMBAL_DEVICE_ATTITUDE_STATUS); the manager is the autopilot
     camera_component_id: 100  # MAV_COMP_ID_CAMERA

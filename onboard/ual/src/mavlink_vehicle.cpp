@@ -1,5 +1,6 @@
 #include "cf/ual/mavlink_vehicle.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -41,7 +42,31 @@ MavlinkVehicle::MavlinkVehicle(const VehicleSettings& vehicle, const MavlinkSett
     : Vehicle(vehicle),
       s_(settings),
       sink_(std::move(sink)),
-      commands_(aimed_at_the_autopilot(settings), [this](const mav::Frame& f) { send(f); }) {}
+      commands_(aimed_at_the_autopilot(settings), [this](const mav::Frame& f) { send(f); }),
+      fence_upload_({settings.autopilot_system_id, settings.autopilot_component_id, 1.0, 3},
+                    [this](const mav::Frame& f) { send(f); }) {}
+
+void MavlinkVehicle::set_fence(const std::vector<FencePolygon>& polygons) {
+  fence_ = polygons;
+  fence_state_ = FenceState::Pending;
+}
+
+void MavlinkVehicle::upload_fence(double now) {
+  fence_state_ = FenceState::Uploading;
+  std::size_t vertices = 0;
+  for (const auto& p : fence_) vertices += p.vertices.size();
+  spdlog::info("uploading the fence to the autopilot: {} polygons, {} vertices", fence_.size(), vertices);
+  fence_upload_.start(fence_, now, [this](bool accepted, const std::string& why) {
+    fence_state_ = accepted ? FenceState::Accepted : FenceState::Rejected;
+    fence_why_ = why;
+    if (accepted) {
+      spdlog::info("the autopilot accepted the fence");
+    } else {
+      spdlog::error("the autopilot refused the fence: {}", why);
+    }
+    run_steps(latest_);
+  });
+}
 
 std::optional<mav::Autopilot> MavlinkVehicle::autopilot() const {
   return s_.autopilot ? s_.autopilot : telemetry_.status().autopilot;
@@ -67,6 +92,10 @@ std::optional<VehicleState> MavlinkVehicle::on_frame(const mav::Frame& frame, do
     return std::nullopt;
   }
   if (frame.component_id != s_.autopilot_component_id) return std::nullopt;  // its gimbal's, its camera's
+  if (m.id() == 51 || m.id() == 47) {  // MISSION_REQUEST_INT, MISSION_ACK: the fence's upload
+    fence_upload_.on_message(m, now);
+    return std::nullopt;
+  }
   const bool position = telemetry_.on_message(m, now);
   if (m.id() == kHeartbeat) {
     if (!connected_) on_connected(now);
@@ -105,6 +134,18 @@ void MavlinkVehicle::on_connected(double now) {
 
 void MavlinkVehicle::run_steps(double now) {
   if (step_waiting_ || steps_.empty()) return;
+  // A take-off (it starts by arming) waits for the fence, and does not fly without one.
+  const bool arming = std::any_of(steps_.begin(), steps_.end(),
+                                  [](const Step& st) { return st.command == mav::kCmdComponentArmDisarm; });
+  if (arming && s_.require_fence) {
+    if (fence_state_ == FenceState::Pending || fence_state_ == FenceState::Uploading) return;
+    if (fence_state_ == FenceState::Rejected) {
+      steps_.clear();
+      takeoff_altitude_.reset();
+      refuse("take-off refused: the autopilot refused the mission's fence: " + fence_why_);
+      return;
+    }
+  }
   step_waiting_ = true;
   const Step& step = steps_.front();
   commands_.send(step.command, step.params, now, [this, what = step.what](std::optional<CommandResult> r) {
@@ -118,6 +159,12 @@ void MavlinkVehicle::run_steps(double now) {
     takeoff_altitude_.reset();
     refused(what, r);
   });
+}
+
+void MavlinkVehicle::refuse(const std::string& why) {
+  ++counters_.refusals;
+  last_refusal_ = why;
+  spdlog::error("{}", why);
 }
 
 void MavlinkVehicle::refused(const std::string& what, std::optional<CommandResult> result) {
@@ -158,6 +205,11 @@ void MavlinkVehicle::backend_arm() {
     return;
   }
   steps_.clear();
+  if (s_.require_fence && fence_state_ == FenceState::Rejected) {
+    take_off_blocked_ = true;
+    refuse("take-off refused: the autopilot refused the mission's fence: " + fence_why_);
+    return;
+  }
   // ArduPilot takes off in GUIDED only, and is put there before it arms (so it does not arm in a mode
   // where the throttle is the pilot's).
   if (*ap == mav::Autopilot::ArduPilot) steps_.push_back(mode_step(FlightMode::Offboard));
@@ -168,6 +220,10 @@ void MavlinkVehicle::backend_arm() {
 void MavlinkVehicle::backend_take_off(double altitude) {
   const auto ap = autopilot();
   if (!ap) return;  // backend_arm said why
+  if (take_off_blocked_) {
+    take_off_blocked_ = false;
+    return;
+  }
   stream_ = Stream::None;
   landing_ = false;
   mode_lost_ = false;
@@ -253,6 +309,8 @@ void MavlinkVehicle::update(double now) {
         now);
   }
   commands_.tick(now);
+  fence_upload_.tick(now);
+  if (fence_state_ == FenceState::Pending && connected_ && on_ground(flight_state())) upload_fence(now);
   run_steps(now);
   if (stream_ == Stream::None) return;
   if (stream_ == Stream::Point) {

@@ -95,6 +95,8 @@ Status UalComponent::configure_mavlink_backend(const VehicleSettings& settings) 
   m.telemetry_rate = r.get<double>("ual.mavlink.telemetry_rate");
   m.commands.timeout = r.get<double>("ual.mavlink.command_timeout");
   m.commands.retries = r.get<int>("ual.mavlink.command_retries");
+  m.require_fence = r.get<bool>("ual.mavlink.require_fence");
+  fence_full_height_ = r.get<double>("ual.mavlink.fence_full_height");
   const auto key = r.get<std::string>("ual.mavlink.signing_key");
   PayloadSettings ps;
   ps.gimbal_component_id = static_cast<std::uint8_t>(r.get<int>("ual.mavlink.gimbal_component_id"));
@@ -213,12 +215,24 @@ void UalComponent::on_autopilot_state(const msg::DroneState& s) {
 }
 
 void UalComponent::on_plan(const msg::Plan& plan) {
-  if (frame_) return;  // the origin is the mission's: one for every revision
+  if (frame_) return;  // the origin and the safety map are the mission's: the same in every revision
   const GeoPoint origin = convert::from_msg(plan.origin());
   frame_.emplace(origin);
   mavlink_->set_origin(origin);
   spdlog::info("mission origin {:.7f}, {:.7f}, {:.2f} m from plan revision {}", origin.lat, origin.lon, origin.alt,
                plan.revision());
+  std::vector<GeoPoint> geofence;
+  for (const auto& p : plan.safety().geofence()) geofence.push_back(convert::from_msg(p));
+  std::vector<ZoneOutline> zones;
+  for (const auto& z : plan.safety().no_fly_zones()) {
+    ZoneOutline outline{{}, z.floor(), z.ceiling()};
+    for (const auto& p : z.polygon()) outline.polygon.push_back(convert::from_msg(p));
+    zones.push_back(std::move(outline));
+  }
+  const double ground = mavlink_->telemetry().has_position() ? mavlink_->telemetry().state().position.z() : 0.0;
+  std::vector<std::string> skipped;
+  mavlink_->set_fence(autopilot_fence(geofence, zones, ground, fence_full_height_, skipped));
+  for (const auto& s : skipped) spdlog::warn("not in the autopilot's fence: {}", s);
 }
 
 void UalComponent::on_mavlink_frame(const mavlink::Frame& f) {

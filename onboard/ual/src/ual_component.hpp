@@ -59,6 +59,7 @@ class UalComponent final : public Component, public AutopilotLink {
   msg::WhiteBalance camera_white_balance_ = msg::WB_AUTO;
   std::unique_ptr<MavlinkPort> mavlink_port_;
   double mavlink_period_ = 1.0 / 30.0;
+  double fence_full_height_ = 120.0;
   std::optional<LocalFrame> frame_;
 
   // Reads

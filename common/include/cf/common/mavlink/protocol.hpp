@@ -72,9 +72,15 @@ inline constexpr std::uint16_t kIgnoreAcceleration = 0x1C0;
 inline constexpr std::uint16_t kIgnoreYaw = 0x400;
 inline constexpr std::uint16_t kIgnoreYawRate = 0x800;
 
-// MAV_MISSION_TYPE, MAV_MISSION_RESULT
+// MAV_MISSION_TYPE, MAV_MISSION_RESULT, MAV_FRAME for fence vertices
 inline constexpr std::uint8_t kMissionTypeFence = 1;
 inline constexpr std::uint8_t kMissionAccepted = 0;
+inline constexpr std::uint8_t kMissionError = 1;
+inline constexpr std::uint8_t kMissionUnsupported = 3;
+inline constexpr std::uint8_t kMissionInvalid = 5;
+inline constexpr std::uint8_t kMissionDenied = 14;
+inline constexpr std::uint8_t kFrameGlobal = 0;
+std::string mission_result_name(std::uint8_t result);  // "MAV_MISSION_DENIED (14)"
 
 // GIMBAL_MANAGER_FLAGS and GIMBAL_DEVICE_FLAGS (the same value in both)
 inline constexpr std::uint32_t kGimbalYawInEarthFrame = 64;

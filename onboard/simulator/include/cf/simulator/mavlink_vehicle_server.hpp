@@ -9,11 +9,13 @@
 //    than GUID_TIMEOUT stops the drone (it holds, still in GUIDED); position targets are held.
 //  - both: a gimbal manager taking angular velocities from its primary controller only (set with
 //    DO_GIMBAL_MANAGER_CONFIGURE), a gimbal device reporting its attitude, a camera component (video,
-//    zoom, focus); arming refused without a GPS fix; telemetry at the rates asked with SET_MESSAGE_INTERVAL
+//    zoom, focus); a fence taken with the mission protocol (MISSION_COUNT, MISSION_REQUEST_INT,
+//    MISSION_ITEM_INT, MISSION_ACK); arming refused without a GPS fix; telemetry at the rates asked with SET_MESSAGE_INTERVAL
 //    (1 Hz before); a local NED origin of its own (where it booted), not the mission's; frames for
 //    another system ignored.
 // Pure logic over the SimDrone: frames in, frames out through the sink, on the mission clock.
 #include <map>
+#include <vector>
 #include <optional>
 
 #include "cf/common/geodesy.hpp"
@@ -32,6 +34,7 @@ struct MavlinkServerSettings {
   double guided_timeout = 3.0;         // ArduPilot GUID_TIMEOUT, s
   double position_gain = 1.2;          // 1/s, its position controller on a position target
   double camera_max_zoom = 8.0;        // the simulated lens: zoom range 1 to this
+  bool reject_fence = false;           // a fault: it refuses any fence (MAV_MISSION_DENIED)
 };
 
 class MavlinkVehicleServer {
@@ -43,6 +46,12 @@ class MavlinkVehicleServer {
   void update(double now);
 
   [[nodiscard]] mavlink::FlightMode mode() const { return mode_; }
+  // The fence it accepted: polygons (inclusion or not) of WGS-84 vertices.
+  struct FencePolygon {
+    bool inclusion = true;
+    std::vector<GeoPoint> vertices;
+  };
+  [[nodiscard]] const std::vector<FencePolygon>& fence() const { return fence_; }
   [[nodiscard]] std::uint64_t ignored() const { return ignored_; }
   [[nodiscard]] std::uint64_t setpoints() const { return setpoints_; }
 
@@ -62,6 +71,10 @@ class MavlinkVehicleServer {
   mavlink::CommandResult command_result(const mavlink::Message& m, double now);
   mavlink::CommandResult camera_result(const mavlink::Message& m, double now);
   void on_gimbal(const mavlink::Message& m, double now);
+  void on_fence_count(const mavlink::Message& m);
+  void on_fence_item(const mavlink::Message& m);
+  void request_fence_item(std::uint16_t seq, const mavlink::Message& from);
+  void answer_fence(std::uint8_t result, const mavlink::Message& from);
   mavlink::CommandResult arm(bool on, double now);
   mavlink::CommandResult take_off(double param7, double now);
   mavlink::CommandResult set_mode(std::uint32_t custom, double now);
@@ -87,6 +100,14 @@ class MavlinkVehicleServer {
   std::map<std::uint32_t, double> last_sent_;
   bool heartbeat_due_ = false;
   std::optional<std::pair<std::uint8_t, std::uint8_t>> gimbal_primary_;  // system, component
+  std::vector<FencePolygon> fence_;
+  struct FenceItem {
+    bool inclusion;
+    int vertex_count;
+    GeoPoint vertex;
+  };
+  std::optional<std::uint16_t> fence_count_;  // an upload in progress: the items it was told of
+  std::vector<FenceItem> fence_items_;
   std::uint64_t ignored_ = 0;
   std::uint64_t setpoints_ = 0;
 };

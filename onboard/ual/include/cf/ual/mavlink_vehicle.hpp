@@ -13,6 +13,8 @@
 //    speed); a hold as the point where it began. PX4 is switched to OFFBOARD once it has streamed
 //    `offboard_prestream` (PX4 refuses the switch otherwise), ArduPilot flies them in GUIDED.
 //  - land: the autopilot's land mode.
+//  - the fence (set_fence): uploaded with the mission protocol while on the ground; a take-off waits for
+//    the autopilot's answer and, when it refused the fence, is refused (`require_fence`).
 // The autopilot leaving the mode cinefleet put it in while flying (a failsafe, a pilot's switch), or
 // its heartbeat stopping, puts the layer in emergency.
 #include <deque>
@@ -21,6 +23,7 @@
 
 #include "cf/common/mavlink/autopilot_modes.hpp"
 #include "cf/ual/mavlink/command_sender.hpp"
+#include "cf/ual/mavlink/fence_upload.hpp"
 #include "cf/ual/mavlink/telemetry.hpp"
 #include "cf/ual/vehicle.hpp"
 
@@ -37,6 +40,7 @@ struct MavlinkSettings {
   double offboard_prestream = 0.3;
   double telemetry_rate = 50.0;
   double takeoff_tolerance = 0.3;  // m below the take-off altitude that counts as there
+  bool require_fence = true;       // no take-off until the autopilot has accepted the mission's fence
   CommandSettings commands;
 };
 
@@ -52,6 +56,11 @@ class MavlinkVehicle final : public Vehicle {
   MavlinkVehicle(const VehicleSettings& vehicle, const MavlinkSettings& settings, FrameSink sink);
 
   void set_origin(const GeoPoint& origin) { telemetry_.set_origin(origin); }
+  // The fence the autopilot is to enforce (an empty one clears its own): uploaded while on the ground,
+  // before the next take-off.
+  void set_fence(const std::vector<FencePolygon>& polygons);
+  enum class FenceState { None, Pending, Uploading, Accepted, Rejected };
+  [[nodiscard]] FenceState fence_state() const { return fence_state_; }
   // A frame from the link. Returns the state to publish when it brought a new position.
   std::optional<VehicleState> on_frame(const mavlink::Frame& frame, double now);
   // Heartbeat, setpoint stream, command retries, link watchdog: call at `setpoint_rate`.
@@ -82,6 +91,8 @@ class MavlinkVehicle final : public Vehicle {
   void on_connected(double now);
   void run_steps(double now);
   void refused(const std::string& what, std::optional<mavlink::CommandResult> result);
+  void refuse(const std::string& why);
+  void upload_fence(double now);
   void request_mode(mavlink::FlightMode mode, double now);
   void stream_setpoint(double now);
   void watch_mode(double now);
@@ -102,6 +113,11 @@ class MavlinkVehicle final : public Vehicle {
   std::deque<Step> steps_;
   bool step_waiting_ = false;
   std::string last_refusal_;
+  FenceUpload fence_upload_;
+  std::vector<FencePolygon> fence_;
+  FenceState fence_state_ = FenceState::None;
+  std::string fence_why_;
+  bool take_off_blocked_ = false;  // backend_arm refused this take-off: backend_take_off sends nothing
   // The take-off's altitude (mission frame z) until it is reached.
   std::optional<double> takeoff_altitude_;
   bool landing_ = false;
