@@ -55,8 +55,8 @@ class AutopilotEnd {
             arrivals_.push_back(t);
             arrived_[static_cast<long>(std::lround(m.get("vx") * 1e4))] = t;
           } else if (f.message_id == 76) {
-            send(mav::make_frame("COMMAND_ACK",
-                                 {{"command", m.get("command")}, {"result", 0}, {"target_system", 191}}));
+            send(
+                mav::make_frame("COMMAND_ACK", {{"command", m.get("command")}, {"result", 0}, {"target_system", 191}}));
           }
         }
       }
@@ -125,7 +125,8 @@ int main() {
     while (now() < until) {
       const auto n = link->receive(buffer, std::chrono::milliseconds(1));
       if (n && *n > 0) {
-        for (const auto& f : parser.push(std::span<const std::uint8_t>(buffer.data(), *n))) (void)vehicle.on_frame(f, now());
+        for (const auto& f : parser.push(std::span<const std::uint8_t>(buffer.data(), *n)))
+          (void)vehicle.on_frame(f, now());
       }
       if (now() >= next_update) {
         next_update += 1.0 / 30.0;
@@ -162,14 +163,19 @@ int main() {
         latency.push_back((it->second - t) * 1e6);
       }
     }
-    return Phase{static_cast<double>(arrivals.size()) / seconds, percentile(gaps, 0.5), percentile(gaps, 0.99),
-                 percentile(latency, 0.5), percentile(latency, 0.99), lost};
+    return Phase{static_cast<double>(arrivals.size()) / seconds,
+                 percentile(gaps, 0.5),
+                 percentile(gaps, 0.99),
+                 percentile(latency, 0.5),
+                 percentile(latency, 0.99),
+                 lost};
   };
   const Phase shooting = measure(10.0, true);
   const Phase silent = measure(10.0, false);
   stop = true;
   autopilot_thread.join();
-  std::printf("| stream | setpoints/s at the autopilot | gap p50 ms | gap p99 ms | latency p50 us | latency p99 us | lost |\n");
+  std::printf(
+      "| stream | setpoints/s at the autopilot | gap p50 ms | gap p99 ms | latency p50 us | latency p99 us | lost |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   std::printf("| executor at 50 Hz, each forwarded | %.1f | %.1f | %.1f | %.0f | %.0f | %zu |\n", shooting.rate_hz,
               shooting.gap_p50_ms, shooting.gap_p99_ms, shooting.latency_p50_us, shooting.latency_p99_us,

@@ -36,10 +36,19 @@ Footage footage_of(const json& report) {
 }
 
 ProcessResult fly_parkour_at_2x(const TempDir& out, const std::vector<std::string>& extra) {
-  std::vector<std::string> argv{bin("cinefleet"), "run",   source("missions/parkour.yaml"),
-                                "--layout",       "single", "--speed",
-                                "2",              "--domain", std::to_string(unique_domain_id()),
-                                "--out",          out.path(), "--timeout", "300"};
+  std::vector<std::string> argv{bin("cinefleet"),
+                                "run",
+                                source("missions/parkour.yaml"),
+                                "--layout",
+                                "single",
+                                "--speed",
+                                "2",
+                                "--domain",
+                                std::to_string(unique_domain_id()),
+                                "--out",
+                                out.path(),
+                                "--timeout",
+                                "300"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   return run_process(argv, std::chrono::seconds(170));
 }
@@ -52,8 +61,8 @@ TEST_P(MavlinkBackend, FliesParkourAsTheSimulatorBackendDoes) {
   const auto sim = fly_parkour_at_2x(sim_dir, {});
   ASSERT_EQ(sim.exit_code, 0) << sim.output;
   // Act
-  const auto mavlink =
-      fly_parkour_at_2x(mavlink_dir, {"--set", "ual.backend=mavlink", "--set", "simulator.mavlink.dialect=" + GetParam()});
+  const auto mavlink = fly_parkour_at_2x(
+      mavlink_dir, {"--set", "ual.backend=mavlink", "--set", "simulator.mavlink.dialect=" + GetParam()});
   // Assert
   ASSERT_EQ(mavlink.exit_code, 0) << mavlink.output;
   const auto base = json::parse(read_file(sim_dir.file("report.json")));
@@ -72,8 +81,10 @@ TEST_P(MavlinkBackend, FliesParkourAsTheSimulatorBackendDoes) {
   // Every frame on every drone's link arrived, none refused, no mode lost.
   for (const std::string drone : {"drone1", "drone2"}) {
     const std::string log = read_file(mavlink_dir.file("logs/ual-" + drone + ".log"));
-    EXPECT_NE(log.find("frames in (0 lost, 0 bad CRC, 0 unknown"), std::string::npos) << log_lines_with(mavlink_dir.path() + "/logs", "MAVLink");
-    EXPECT_NE(log.find(" 0 refusals, 0 modes lost"), std::string::npos) << log_lines_with(mavlink_dir.path() + "/logs", "MAVLink");
+    EXPECT_NE(log.find("frames in (0 lost, 0 bad CRC, 0 unknown"), std::string::npos)
+        << log_lines_with(mavlink_dir.path() + "/logs", "MAVLink");
+    EXPECT_NE(log.find(" 0 refusals, 0 modes lost"), std::string::npos)
+        << log_lines_with(mavlink_dir.path() + "/logs", "MAVLink");
   }
 }
 

@@ -265,6 +265,29 @@ TEST_P(MavlinkFlight, TheFenceIsUploadedBeforeTheTakeOff) {
   }
 }
 
+TEST_P(MavlinkFlight, TheAutopilotHoldsADroneSentOutOfItsFenceAndTheLayerSeesItTakeOver) {
+  // Arrange: up inside the fence (its east side at x = 100 m), the drone at x = 12.
+  ASSERT_TRUE(fly_until(3.0, [&] { return vehicle_->has_state(); }));
+  vehicle_->set_fence(a_fence(frame_));
+  take_off_to(5.0);
+  // Act: a companion gone wrong sends it east at 8 m/s for 20 s.
+  double breached_at = -1.0;
+  fly_until(
+      20.0,
+      [&] {
+        if (breached_at < 0 && drone_->model.position().x() > 100.0) breached_at = now_;
+        return false;
+      },
+      velocity(Vec3(8.0, 0.0, 0.0)));
+  // Assert: stopped a few metres past the line (its braking from 8 m/s), held there; the layer in
+  // emergency (the autopilot left OFFBOARD on its own).
+  ASSERT_GT(breached_at, 0.0);
+  EXPECT_LT(drone_->model.position().x(), 115.0);
+  EXPECT_LT(drone_->model.velocity().norm(), 0.3);
+  EXPECT_EQ(server_->mode(), mav::FlightMode::Hold);
+  EXPECT_EQ(vehicle_->flight_state(), FlightState::Emergency);
+}
+
 TEST_P(MavlinkFlight, AFenceTheAutopilotRefusesKeepsTheDroneOnTheGroundAndSaysWhy) {
   // Arrange: an autopilot that refuses any fence.
   reject_fence_ = true;

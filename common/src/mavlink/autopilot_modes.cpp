@@ -116,12 +116,24 @@ std::string to_string(CommandResult r) {
 }
 
 std::string mission_result_name(std::uint8_t result) {
-  static const std::array<const char*, 16> kNames{
-      "ACCEPTED",      "ERROR",          "UNSUPPORTED_FRAME", "UNSUPPORTED",    "NO_SPACE",       "INVALID",
-      "INVALID_PARAM1", "INVALID_PARAM2", "INVALID_PARAM3",    "INVALID_PARAM4", "INVALID_PARAM5_X", "INVALID_PARAM6_Y",
-      "INVALID_PARAM7", "INVALID_SEQUENCE", "DENIED",          "OPERATION_CANCELLED"};
-  return std::string("MAV_MISSION_") + (result < kNames.size() ? kNames[result] : "?") + " (" +
-         std::to_string(result) + ")";
+  static const std::array<const char*, 16> kNames{"ACCEPTED",
+                                                  "ERROR",
+                                                  "UNSUPPORTED_FRAME",
+                                                  "UNSUPPORTED",
+                                                  "NO_SPACE",
+                                                  "INVALID",
+                                                  "INVALID_PARAM1",
+                                                  "INVALID_PARAM2",
+                                                  "INVALID_PARAM3",
+                                                  "INVALID_PARAM4",
+                                                  "INVALID_PARAM5_X",
+                                                  "INVALID_PARAM6_Y",
+                                                  "INVALID_PARAM7",
+                                                  "INVALID_SEQUENCE",
+                                                  "DENIED",
+                                                  "OPERATION_CANCELLED"};
+  return std::string("MAV_MISSION_") + (result < kNames.size() ? kNames[result] : "?") + " (" + std::to_string(result) +
+         ")";
 }
 
 }  // namespace cf::mavlink

@@ -45,3 +45,4 @@ simulator:
     guided_timeout: 3.0     # s, ArduPilot's GUID_TIMEOUT: a stale velocity target -> stop
     camera_max_zoom: 8      # its lens: the zoom a 100 % MAV_CMD_SET_CAMERA_ZOOM range gives
     reject_fence: false     # a fault: the autopilots refuse any fence (MAV_MISSION_DENIED)
+    signing_key: ""         # 64 hex digits: its links signed, unsigned frames refused (as ual.mavlink.signing_key)

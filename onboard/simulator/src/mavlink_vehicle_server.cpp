@@ -370,9 +370,42 @@ void MavlinkVehicleServer::fly_target(double now) {
   drone_.autopilot.velocity(v, yaw_rate, now);
 }
 
+namespace {
+
+// Whether p lies inside the polygon (lat/lon as plane coordinates: fences are a few hundred metres).
+bool inside(const GeoPoint& p, const std::vector<GeoPoint>& polygon) {
+  bool in = false;
+  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+    const auto& a = polygon[i];
+    const auto& b = polygon[j];
+    if ((a.lat > p.lat) != (b.lat > p.lat) && p.lon < (b.lon - a.lon) * (p.lat - a.lat) / (b.lat - a.lat) + a.lon)
+      in = !in;
+  }
+  return in;
+}
+
+}  // namespace
+
+bool MavlinkVehicleServer::breaches_fence() const {
+  const GeoPoint here = frame_.to_geo(drone_.model.position());
+  for (const auto& p : fence_) {
+    if (inside(here, p.vertices) != p.inclusion) return true;
+  }
+  return false;
+}
+
 void MavlinkVehicleServer::failsafes(double now) {
   auto& ap = drone_.autopilot;
   if (mode_ == FlightMode::Takeoff && ap.flight_state() == FlightState::FlyingAuto) enter(FlightMode::Hold, now);
+  // Its own fence, whatever the companion says (the last line of defence): out of it, it holds.
+  const bool breach = ap.armed() && !drone_.model.on_ground() && !fence_.empty() && breaches_fence();
+  if (breach && !breached_) {
+    status_text(mav::kSeverityError, "Geofence breached: holding");
+    ap.hold();
+    enter(FlightMode::Hold, now);
+  }
+  breached_ = breach;
+  if (breach) return;
   if (mode_ != FlightMode::Offboard || !ap.armed() || drone_.model.on_ground()) return;
   const double age = now - target_.at;
   if (s_.dialect == mav::Autopilot::Px4 && age > s_.offboard_loss_timeout) {

@@ -97,8 +97,12 @@ Status SimulatorComponent::make_mavlink_vehicles() {
   s.guided_timeout = r.get<double>("simulator.mavlink.guided_timeout");
   s.camera_max_zoom = r.get<double>("simulator.mavlink.camera_max_zoom");
   s.reject_fence = r.get<bool>("simulator.mavlink.reject_fence");
+  const auto key = r.get<std::string>("simulator.mavlink.signing_key");
   if (auto st = r.status(); !st) return st;
   if (!enabled) return {};
+  auto parsed_key = parse_signing_key(key, "simulator.mavlink.signing_key");
+  if (!parsed_key) return parsed_key.error();
+  mavlink_key_ = *parsed_key;
   if (dialect == "px4") {
     s.dialect = mavlink::Autopilot::Px4;
   } else if (dialect == "ardupilot") {
@@ -204,7 +208,7 @@ Status SimulatorComponent::activate() {
   ctx_.loop.every(1.0, [this] { truth_->flush(); });
   ctx_.loop.every(image_period_, [this] { publish_images(); });
   for (auto& [id, v] : mavlink_) {
-    v.port = std::make_unique<MavlinkPort>(ctx_.loop, std::move(v.link), std::nullopt,
+    v.port = std::make_unique<MavlinkPort>(ctx_.loop, std::move(v.link), mavlink_key_,
                                            [this, server = v.server.get()](const mavlink::Frame& f) {
                                              advance_physics();
                                              server->on_frame(f, ctx_.clock.now());
@@ -214,7 +218,15 @@ Status SimulatorComponent::activate() {
 }
 
 void SimulatorComponent::deactivate() {
-  for (auto& [id, v] : mavlink_) v.port.reset();
+  for (auto& [id, v] : mavlink_) {
+    const auto c = v.port->counters();
+    spdlog::info(
+        "{}'s autopilot on MAVLink {}: {} frames in ({} lost, {} bad CRC, {} unsigned refused, {} badly "
+        "signed, {} replayed, {} for another system), {} out",
+        id, v.port->describe(), c.frames, c.lost, c.bad_crc, c.unsigned_refused, c.bad_signature, c.replayed,
+        v.server->ignored(), v.port->sent());
+    v.port.reset();
+  }
   truth_->flush();
 }
 

@@ -64,6 +64,7 @@ class SimulatorComponent final : public Component {
   std::uint64_t fix_seq_ = 0;
   bool target_devices_ = true;
   std::map<std::string, MavlinkVehicle> mavlink_;  // by drone id, when simulator.mavlink.enabled
+  std::optional<mavlink::SigningKey> mavlink_key_;
 
   // Reads (the on-board ones from every served vehicle's partition)
   std::unique_ptr<Reader<msg::VehicleCommand>> autopilot_command_in_;

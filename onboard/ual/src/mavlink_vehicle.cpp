@@ -326,6 +326,8 @@ void MavlinkVehicle::update(double now) {
   if (!ap) return;
   const auto mode = mav::flight_mode(*ap, telemetry_.status().custom_mode);
   // PX4 takes OFFBOARD only once it has had setpoints a while; ArduPilot flies them in GUIDED.
+  // In the mode it streams for (ArduPilot was put in GUIDED to take off), it expects to stay there.
+  if (mode == FlightMode::Offboard && !mode_lost_) expected_mode_ = FlightMode::Offboard;
   const bool streamed = *ap == mav::Autopilot::ArduPilot || now - stream_since_ >= s_.offboard_prestream;
   if (mode != FlightMode::Offboard && !mode_requested_ && !mode_lost_ && streamed)
     request_mode(FlightMode::Offboard, now);

@@ -23,9 +23,10 @@ std::vector<FencePolygon> autopilot_fence(const std::vector<GeoPoint>& geofence,
     const auto& z = zones[i];
     if (z.polygon.size() < 3) continue;
     if (z.floor > ground + 0.5 || z.ceiling < full_height) {
-      skipped.push_back(fmt::format("no-fly zone {} ({:.0f} to {:.0f} m above the origin: a fence polygon has no "
-                                    "altitudes, and the planner may fly over or under it)",
-                                    i + 1, z.floor, z.ceiling));
+      skipped.push_back(
+          fmt::format("no-fly zone {} ({:.0f} to {:.0f} m above the origin: a fence polygon has no "
+                      "altitudes, and the planner may fly over or under it)",
+                      i + 1, z.floor, z.ceiling));
       continue;
     }
     out.push_back({false, z.polygon});

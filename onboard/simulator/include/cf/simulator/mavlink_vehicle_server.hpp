@@ -10,13 +10,14 @@
 //  - both: a gimbal manager taking angular velocities from its primary controller only (set with
 //    DO_GIMBAL_MANAGER_CONFIGURE), a gimbal device reporting its attitude, a camera component (video,
 //    zoom, focus); a fence taken with the mission protocol (MISSION_COUNT, MISSION_REQUEST_INT,
-//    MISSION_ITEM_INT, MISSION_ACK); arming refused without a GPS fix; telemetry at the rates asked with SET_MESSAGE_INTERVAL
+//    MISSION_ITEM_INT, MISSION_ACK) and enforced (out of it, it holds, whatever it is told); arming
+//    refused without a GPS fix; telemetry at the rates asked with SET_MESSAGE_INTERVAL
 //    (1 Hz before); a local NED origin of its own (where it booted), not the mission's; frames for
 //    another system ignored.
 // Pure logic over the SimDrone: frames in, frames out through the sink, on the mission clock.
 #include <map>
-#include <vector>
 #include <optional>
+#include <vector>
 
 #include "cf/common/geodesy.hpp"
 #include "cf/common/mavlink/autopilot_modes.hpp"
@@ -81,6 +82,7 @@ class MavlinkVehicleServer {
   void on_setpoint(const mavlink::Message& m, double now);
   void fly_target(double now);
   void failsafes(double now);
+  [[nodiscard]] bool breaches_fence() const;
   void stream(double now);
   void send_telemetry(std::uint32_t message, const VehicleState& sensed, double now);
   void status_text(std::uint8_t severity, const std::string& text);
@@ -101,6 +103,7 @@ class MavlinkVehicleServer {
   bool heartbeat_due_ = false;
   std::optional<std::pair<std::uint8_t, std::uint8_t>> gimbal_primary_;  // system, component
   std::vector<FencePolygon> fence_;
+  bool breached_ = false;
   struct FenceItem {
     bool inclusion;
     int vertex_count;
