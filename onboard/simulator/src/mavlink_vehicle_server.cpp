@@ -23,8 +23,9 @@ constexpr std::uint32_t kMissionCount = 44;
 constexpr std::uint32_t kMissionItemInt = 73;
 constexpr std::uint32_t kGimbalDeviceAttitudeStatus = 285;
 // Its telemetry, each at 1 Hz until the companion asks for another rate.
-// The local position before the global one of the same sample (a companion pairs them by time_boot_ms).
-constexpr std::array<std::uint32_t, 10> kTelemetry{0, 32, 33, 31, 24, 245, 147, 1, 242, 285};
+// The local position and the attitude before the global position of the same sample: a companion pairs
+// them by time_boot_ms, and cinefleet's publishes its state on the global one.
+constexpr std::array<std::uint32_t, 10> kTelemetry{0, 32, 31, 33, 24, 245, 147, 1, 242, 285};
 // PX4 enters OFFBOARD only with a setpoint this recent (its offboard signal is "lost" beyond COM_OF_LOSS_T,
 // but the switch itself wants a live stream).
 constexpr double kOffboardSignal = 0.5;
@@ -304,6 +305,14 @@ CommandResult MavlinkVehicleServer::take_off(double param7, double now) {
       return CommandResult::Failed;
     }
     z = home_.z() + param7;  // above home
+    // GUIDED holds where the take-off ends until it is told otherwise.
+    const Vec3 here = drone_.model.position();
+    target_ = Target{};
+    target_.has_position = true;
+    target_.position = Vec3(here.x(), here.y(), z);
+    target_.has_yaw = true;
+    target_.yaw = drone_.model.yaw();
+    target_.at = now;
   }
   ap.take_off(z - drone_.model.ground_height(), now);
   if (s_.dialect == mav::Autopilot::Px4) enter(FlightMode::Takeoff, now);

@@ -1,6 +1,7 @@
 #include "ual_component.hpp"
 
 #include "cf/components/convert.hpp"
+#include "mavlink_settings.hpp"
 
 namespace cf::ual {
 
@@ -81,46 +82,13 @@ Status UalComponent::configure_simulator_backend(const VehicleSettings& settings
 }
 
 Status UalComponent::configure_mavlink_backend(const VehicleSettings& settings) {
-  ConfigReader r(ctx_.config);
-  MavlinkSettings m;
-  const auto url = r.get<std::string>("ual.mavlink.url");
-  m.system_id = static_cast<std::uint8_t>(r.get<int>("ual.mavlink.system_id"));
-  m.component_id = static_cast<std::uint8_t>(r.get<int>("ual.mavlink.component_id"));
-  m.autopilot_system_id = static_cast<std::uint8_t>(r.get<int>("ual.mavlink.autopilot_system_id"));
-  m.autopilot_component_id = static_cast<std::uint8_t>(r.get<int>("ual.mavlink.autopilot_component_id"));
-  const auto autopilot = r.get<std::string>("ual.mavlink.autopilot");
-  m.heartbeat_timeout = r.get<double>("ual.mavlink.heartbeat_timeout");
-  m.setpoint_rate = r.get<double>("ual.mavlink.setpoint_rate");
-  m.offboard_prestream = r.get<double>("ual.mavlink.offboard_prestream");
-  m.telemetry_rate = r.get<double>("ual.mavlink.telemetry_rate");
-  m.commands.timeout = r.get<double>("ual.mavlink.command_timeout");
-  m.commands.retries = r.get<int>("ual.mavlink.command_retries");
-  m.require_fence = r.get<bool>("ual.mavlink.require_fence");
-  fence_full_height_ = r.get<double>("ual.mavlink.fence_full_height");
-  const auto key = r.get<std::string>("ual.mavlink.signing_key");
-  PayloadSettings ps;
-  ps.gimbal_component_id = static_cast<std::uint8_t>(r.get<int>("ual.mavlink.gimbal_component_id"));
-  ps.camera_component_id = static_cast<std::uint8_t>(r.get<int>("ual.mavlink.camera_component_id"));
-  ps.max_zoom = r.get<double>("ual.mavlink.camera_max_zoom");
-  ps.stops.pan_limit = deg2rad(r.get<double>("ual.mavlink.gimbal.pan_limit_deg"));
-  ps.stops.tilt_min = deg2rad(r.get<double>("ual.mavlink.gimbal.tilt_min_deg"));
-  ps.stops.tilt_max = deg2rad(r.get<double>("ual.mavlink.gimbal.tilt_max_deg"));
-  ps.stops.roll_limit = deg2rad(r.get<double>("ual.mavlink.gimbal.roll_limit_deg"));
-  if (auto st = r.status(); !st) return st;
-  if (ps.max_zoom < 1.0) return make_error("ual.mavlink.camera_max_zoom: below 1 (1 is a lens without zoom)");
-  if (autopilot == "px4") {
-    m.autopilot = mavlink::Autopilot::Px4;
-  } else if (autopilot == "ardupilot") {
-    m.autopilot = mavlink::Autopilot::ArduPilot;
-  } else if (autopilot != "auto") {
-    return make_error("ual.mavlink.autopilot: '" + autopilot + "' (expected auto, px4 or ardupilot)");
-  }
-  if (m.setpoint_rate < 20.0 || m.setpoint_rate > 200.0)
-    return make_error("ual.mavlink.setpoint_rate: " + std::to_string(m.setpoint_rate) +
-                      " Hz (from 20: PX4 and ArduPilot fly on setpoints at 20 Hz or more, to 200)");
-  auto parsed_key = parse_signing_key(key, "ual.mavlink.signing_key");
-  if (!parsed_key) return parsed_key.error();
-  signing_key_ = *parsed_key;
+  auto read = read_mavlink_settings(ctx_.config);
+  if (!read) return read.error();
+  const MavlinkBackendSettings& b = *read;
+  signing_key_ = b.signing_key;
+  fence_full_height_ = b.fence_full_height;
+  const auto& url = b.url;
+  const auto& m = b.vehicle;
   auto link = mavlink::open_link(url);
   if (!link) return make_error("ual.mavlink.url: " + link.error().message);
   mavlink_link_ = std::move(*link);
@@ -130,12 +98,7 @@ Status UalComponent::configure_mavlink_backend(const VehicleSettings& settings) 
   });
   mavlink_ = vehicle.get();
   vehicle_ = std::move(vehicle);
-  ps.system_id = m.system_id;
-  ps.component_id = m.component_id;
-  ps.autopilot_system_id = m.autopilot_system_id;
-  ps.autopilot_component_id = m.autopilot_component_id;
-  ps.commands = m.commands;
-  payload_ = std::make_unique<MavlinkPayload>(ps, [this](const mavlink::Frame& f) {
+  payload_ = std::make_unique<MavlinkPayload>(b.payload, [this](const mavlink::Frame& f) {
     if (mavlink_port_) mavlink_port_->send(f);
   });
   payload_->on_camera_change([this](const CameraReading& c) { on_camera_change(c); });
@@ -166,8 +129,9 @@ Status UalComponent::configure_mavlink_backend(const VehicleSettings& settings) 
         if (plan.drone_id() == drone_id_) on_plan(plan);
       },
       [](const auto& plan) { return convert::check(plan); });
-  spdlog::info("MAVLink backend on {} (autopilot {}, system {} component {}{})", url, autopilot, m.autopilot_system_id,
-               m.autopilot_component_id, signing_key_ ? ", signed" : "");
+  spdlog::info("MAVLink backend on {} (autopilot {}, system {} component {}{})", url,
+               m.autopilot ? mavlink::to_string(*m.autopilot) : "auto", m.autopilot_system_id, m.autopilot_component_id,
+               signing_key_ ? ", signed" : "");
   return plan_in_->status();
 }
 Status UalComponent::activate() {
