@@ -46,7 +46,9 @@ void expect_every_shot_on_its_reference(const nlohmann::json& shots) {
     EXPECT_LT(s["position_error_rms_settled_m"].get<double>(), on_rail ? 0.3 : 0.5) << why;
     EXPECT_LT(s["pointing_error_rms_settled_deg"].get<double>(), on_rail ? 1.0 : 3.0) << why;
     EXPECT_LT(s["travel_direction_error_max_deg"].get<double>(), 45.0) << why;
-    if (!on_rail) EXPECT_GE(s["st_in_central_third"].get<double>(), 0.9) << why;
+    if (!on_rail) {
+      EXPECT_GE(s["st_in_central_third"].get<double>(), 0.9) << why;
+    }
     EXPECT_LE(s["max_speed_m_s"].get<double>(), 10.0 + 0.2) << why;
   }
 }

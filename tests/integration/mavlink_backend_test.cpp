@@ -35,38 +35,21 @@ Footage footage_of(const json& report) {
   return f;
 }
 
-ProcessResult fly_parkour_at_2x(const TempDir& out, const std::vector<std::string>& extra) {
-  std::vector<std::string> argv{bin("cinefleet"),
-                                "run",
-                                source("missions/parkour.yaml"),
-                                "--layout",
-                                "single",
-                                "--speed",
-                                "2",
-                                "--domain",
-                                std::to_string(unique_domain_id()),
-                                "--out",
-                                out.path(),
-                                "--timeout",
-                                "300"};
-  argv.insert(argv.end(), extra.begin(), extra.end());
-  return run_process(argv, std::chrono::seconds(170));
-}
-
 class MavlinkBackend : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(MavlinkBackend, FliesParkourAsTheSimulatorBackendDoes) {
   // Arrange
   TempDir sim_dir, mavlink_dir;
-  const auto sim = fly_parkour_at_2x(sim_dir, {});
+  const auto sim = fly_in_one_process("missions/parkour.yaml", sim_dir, 2.0);
   ASSERT_EQ(sim.exit_code, 0) << sim.output;
   // Act
-  const auto mavlink = fly_parkour_at_2x(
-      mavlink_dir, {"--set", "ual.backend=mavlink", "--set", "simulator.mavlink.dialect=" + GetParam()});
+  const auto mavlink =
+      fly_in_one_process("missions/parkour.yaml", mavlink_dir, 2.0,
+                         {"--set", "ual.backend=mavlink", "--set", "simulator.mavlink.dialect=" + GetParam()});
   // Assert
   ASSERT_EQ(mavlink.exit_code, 0) << mavlink.output;
-  const auto base = json::parse(read_file(sim_dir.file("report.json")));
-  const auto flown = json::parse(read_file(mavlink_dir.file("report.json")));
+  const auto base = json::parse(sim.report_json);
+  const auto flown = json::parse(mavlink.report_json);
   ASSERT_EQ(flown["shots"].size(), base["shots"].size());
   for (std::size_t i = 0; i < base["shots"].size(); ++i) {
     EXPECT_EQ(flown["shots"][i]["id"], base["shots"][i]["id"]);

@@ -18,13 +18,6 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr std::uint32_t kGimbalDeviceAttitudeStatus = 285;
 constexpr std::uint32_t kCommandAck = 77;
 
-CommandSettings aimed_at_the_gimbal_manager(const PayloadSettings& s) {
-  CommandSettings c = s.commands;
-  c.target_system = s.autopilot_system_id;
-  c.target_component = s.autopilot_component_id;
-  return c;
-}
-
 bool at_a_stop(const Vec3& joints, const GimbalStops& s) {
   return std::abs(joints.x()) >= s.roll_limit - s.margin || joints.y() <= s.tilt_min + s.margin ||
          joints.y() >= s.tilt_max - s.margin || std::abs(joints.z()) >= s.pan_limit - s.margin;
@@ -43,7 +36,8 @@ Vec3 gimbal_joints(const Quat& body, const Quat& camera) {
 MavlinkPayload::MavlinkPayload(const PayloadSettings& settings, mav::FrameSink sink)
     : s_(settings),
       sink_(std::move(sink)),
-      commands_(aimed_at_the_gimbal_manager(settings), [this](const mav::Frame& f) { send(f); }) {}
+      commands_(aimed_at(settings.commands, settings.autopilot_system_id, settings.autopilot_component_id),
+                [this](const mav::Frame& f) { send(f); }) {}
 
 void MavlinkPayload::send(const mav::Frame& f) {
   mav::Frame out = f;

@@ -19,13 +19,6 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr std::uint32_t kHeartbeat = 0;
 constexpr std::uint32_t kCommandAck = 77;
 
-CommandSettings aimed_at_the_autopilot(const MavlinkSettings& s) {
-  CommandSettings c = s.commands;
-  c.target_system = s.autopilot_system_id;
-  c.target_component = s.autopilot_component_id;
-  return c;
-}
-
 // What the vehicle layer asks the autopilot to stream, and how often (Hz): position, attitude and the
 // gimbal's attitude at the telemetry rate, the rest slower; HEARTBEAT faster than its usual 1 Hz, so that
 // a mode the autopilot left on its own is noticed within 0.2 s.
@@ -42,7 +35,8 @@ MavlinkVehicle::MavlinkVehicle(const VehicleSettings& vehicle, const MavlinkSett
     : Vehicle(vehicle),
       s_(settings),
       sink_(std::move(sink)),
-      commands_(aimed_at_the_autopilot(settings), [this](const mav::Frame& f) { send(f); }),
+      commands_(aimed_at(settings.commands, settings.autopilot_system_id, settings.autopilot_component_id),
+                [this](const mav::Frame& f) { send(f); }),
       fence_upload_({settings.autopilot_system_id, settings.autopilot_component_id, 1.0, 3},
                     [this](const mav::Frame& f) { send(f); }) {}
 

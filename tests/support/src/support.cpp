@@ -292,13 +292,20 @@ std::string log_lines_with(const std::string& logs_dir, const std::string& needl
 
 FlownMission fly_in_one_process_at_4x(const std::string& mission, const TempDir& out,
                                       const std::vector<std::string>& extra_args) {
+  return fly_in_one_process(mission, out, 4.0, extra_args);
+}
+
+FlownMission fly_in_one_process(const std::string& mission, const TempDir& out, double speed,
+                                const std::vector<std::string>& extra_args) {
+  std::ostringstream rate;
+  rate << speed;
   std::vector<std::string> argv{bin("cinefleet"),
                                 "run",
                                 source(mission),
                                 "--layout",
                                 "single",
                                 "--speed",
-                                "4",
+                                rate.str(),
                                 "--domain",
                                 std::to_string(unique_domain_id()),
                                 "--out",
@@ -306,7 +313,8 @@ FlownMission fly_in_one_process_at_4x(const std::string& mission, const TempDir&
                                 "--timeout",
                                 "300"};
   argv.insert(argv.end(), extra_args.begin(), extra_args.end());
-  const auto r = run_process(argv, std::chrono::seconds(180));
+  // Each run gets three times its mission's minutes at 4x (a minute at 4x is 15 s of wall time).
+  const auto r = run_process(argv, std::chrono::seconds(static_cast<int>(180.0 * 4.0 / std::min(speed, 4.0))));
   FlownMission f{r.exit_code, r.output, ""};
   if (r.exit_code == 0) f.report_json = read_file(out.file("report.json"));
   return f;

@@ -71,6 +71,9 @@ struct FlownMission {
 };
 FlownMission fly_in_one_process_at_4x(const std::string& mission, const TempDir& out,
                                       const std::vector<std::string>& extra_args = {});
+// The same at another clock rate.
+FlownMission fly_in_one_process(const std::string& mission, const TempDir& out, double speed,
+                                const std::vector<std::string>& extra_args = {});
 // tests/missions/contingency_battery.yaml (drone1's shot "tower" from GO at t=55 to 80) with drone1's
 // battery fault replaced by `fault` (a YAML item, "{at: 65, gps_loss: 1000}"; empty: no fault).
 std::string contingency_mission_with_fault(const std::string& fault);

@@ -24,6 +24,13 @@ struct CommandSettings {
   std::uint8_t target_component = 1;
 };
 
+// `c` with its commands addressed to that system and component.
+inline CommandSettings aimed_at(CommandSettings c, std::uint8_t system, std::uint8_t component) {
+  c.target_system = system;
+  c.target_component = component;
+  return c;
+}
+
 // What came of a command: the result, or nothing when no answer came.
 using CommandDone = std::function<void(std::optional<mavlink::CommandResult>)>;
 using mavlink::FrameSink;
