@@ -70,13 +70,9 @@ TEST(Telemetry, PutsTheAutopilotsPositionInTheMissionFrameAndFindsItsLocalOrigin
   // meridian's radius of curvature there is 6,355.5 km, 6,355,500 * 1e-4 * pi / 180 = 11.092 m) and 10 m up.
   Telemetry t;
   t.set_origin({37.0, -6.0, 50.0});
-  auto local = mav::make_frame("LOCAL_POSITION_NED", {{"time_boot_ms", 1000},
-                                                     {"x", 1.0},
-                                                     {"y", 2.0},
-                                                     {"z", -10.0},
-                                                     {"vx", 1.0},
-                                                     {"vy", -0.5},
-                                                     {"vz", 0.2}});
+  auto local = mav::make_frame(
+      "LOCAL_POSITION_NED",
+      {{"time_boot_ms", 1000}, {"x", 1.0}, {"y", 2.0}, {"z", -10.0}, {"vx", 1.0}, {"vy", -0.5}, {"vz", 0.2}});
   auto global = mav::make_frame("GLOBAL_POSITION_INT", {{"time_boot_ms", 1000},
                                                         {"lat", 370001000},
                                                         {"lon", -60000000},
@@ -107,6 +103,29 @@ TEST(Telemetry, PutsTheAutopilotsPositionInTheMissionFrameAndFindsItsLocalOrigin
   EXPECT_NEAR(ned.x(), -10.092, 0.01);
   EXPECT_NEAR(ned.y(), 7.0, 1e-3);
   EXPECT_NEAR(ned.z(), 0.0, 0.01);
+}
+
+TEST(Telemetry, StampsAPositionWithWhenTheAutopilotTookIt) {
+  // Arrange: samples taken at boot times 1.00, 1.02, 1.04 s arrive 30, 40 and 30 ms later, at mission
+  // times 10.03, 10.06, 10.07: the least gap, 9.03 s, is the clocks' offset.
+  Telemetry t;
+  t.set_origin({37.0, -6.0, 50.0});
+  auto at = [&](double boot_ms, double now) {
+    auto f =
+        mav::make_frame("GLOBAL_POSITION_INT", {{"time_boot_ms", boot_ms}, {"lat", 370000000}, {"lon", -60000000}});
+    t.on_message(mav::Message(*f), now);
+    return t.state().stamp;
+  };
+  // Act
+  const double first = at(1000, 10.03);
+  const double second = at(1020, 10.06);
+  const double third = at(1040, 10.07);
+  const double after_restart = at(500, 12.0);  // its boot clock began again
+  // Assert
+  EXPECT_NEAR(first, 10.03, 1e-9);
+  EXPECT_NEAR(second, 10.05, 1e-4);  // 1.02 + 9.03 (+ at most 0.03 ms of drift allowed)
+  EXPECT_NEAR(third, 10.07, 1e-4);
+  EXPECT_NEAR(after_restart, 12.0, 1e-9);
 }
 
 TEST(Telemetry, ReadsArmedModeGpsAndBattery) {

@@ -19,6 +19,11 @@ GpsFix fix_of(int fix_type) {
 // How far the local origin estimate follows each new pair of positions: both come from the same
 // estimator, so the offset only drifts (an EKF reset moves it at once, which the 0.2 catches in a second).
 constexpr double kOriginFollow = 0.2;
+// The boot clock's offset to the mission clock may grow by this share of the time between samples (the
+// autopilot's crystal against the companion's: 1e-3 is 20 times a common oscillator's error); a gap this
+// much larger (s) is an autopilot that restarted.
+constexpr double kDrift = 1e-3;
+constexpr double kRestartGap = 1.0;
 // A local position older than this (s, on the autopilot's clock) is not used.
 constexpr double kLocalFresh = 0.5;
 
@@ -88,7 +93,7 @@ bool Telemetry::on_message(const mav::Message& m, double now) {
       const Vec3 global = frame_->to_enu({m.get("lat") * 1e-7, m.get("lon") * 1e-7, m.get("alt") * 1e-3});
       state_.position = global;
       state_.velocity = mav::ned_to_enu(Vec3(m.get("vx"), m.get("vy"), m.get("vz")) * 0.01);
-      state_.stamp = now;
+      state_.stamp = sample_time(m.get("time_boot_ms") * 1e-3, now);
       has_position_ = true;
       if (local_ned_) {
         // The local sample moved on to this one's moment (both stamp the autopilot's boot clock).
@@ -113,6 +118,20 @@ void Telemetry::on_local_position(const mav::Message& m) {
   local_ned_ = Vec3(m.get("x"), m.get("y"), m.get("z"));
   local_velocity_ned_ = Vec3(m.get("vx"), m.get("vy"), m.get("vz"));
   local_time_ms_ = m.get("time_boot_ms");
+}
+
+double Telemetry::sample_time(double boot, double now) {
+  // The autopilot's boot clock against the mission clock: the smallest gap seen is the one with the
+  // least link latency in it. It may only creep up (the clocks' drift, 1 ms a second at most) or jump
+  // when the autopilot restarted (its boot clock began again).
+  const double gap = now - boot;
+  if (!boot_offset_ || gap < *boot_offset_ || gap - *boot_offset_ > kRestartGap) {
+    boot_offset_ = gap;
+  } else {
+    boot_offset_ = *boot_offset_ + std::min(gap - *boot_offset_, kDrift * (now - last_sample_));
+  }
+  last_sample_ = now;
+  return std::min(now, boot + *boot_offset_);
 }
 
 std::optional<Vec3> Telemetry::to_local_ned(const Vec3& enu) const {

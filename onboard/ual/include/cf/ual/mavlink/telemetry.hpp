@@ -5,7 +5,9 @@
 // (LOCAL_POSITION_NED against GLOBAL_POSITION_INT of the same moment, the latter through the mission
 // origin with GeographicLib): local setpoints are in that frame, and the autopilot chose its origin
 // itself (where its EKF started), never the mission's. The position is then the local one through that
-// origin (floats, where the global one has centimetre steps), or the global one while there is none.
+// origin (floats, where the global one has centimetre steps), or the global one while there is none;
+// its stamp is when the autopilot took it (its boot clock mapped to the mission clock), not when it
+// arrived.
 #include <optional>
 #include <string>
 
@@ -49,6 +51,8 @@ class Telemetry {
 
  private:
   void on_local_position(const mavlink::Message& m);
+  // The mission time a sample was taken at, from its time_boot_ms (s) and when it arrived.
+  double sample_time(double boot, double now);
   std::optional<LocalFrame> frame_;
   AutopilotStatus status_;
   VehicleState state_;
@@ -59,6 +63,8 @@ class Telemetry {
   std::optional<Vec3> local_origin_;
   std::optional<Vec3> home_;
   std::string last_text_;
+  std::optional<double> boot_offset_;  // mission time minus the autopilot's boot time, s
+  double last_sample_ = 0.0;
 };
 
 }  // namespace cf::ual
