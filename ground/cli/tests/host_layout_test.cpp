@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 
 #include "cf/common/mission/mission_loader.hpp"
@@ -144,6 +145,30 @@ TEST(RunSettings, LaunchSettingsAreTheRunsOwnAndOnlyLayoutAndApart) {
   const auto unknown = route_settings(m, {"launch.speed=4"});
   ASSERT_FALSE(unknown);
   EXPECT_NE(unknown.error().message.find("launch has layout and apart, not 'speed'"), std::string::npos);
+}
+
+TEST(RunSettings, TheMavlinkBackendGetsEachDronesAutopilotOnAPortOfTheDomain) {
+  // Arrange
+  const Mission m = parkour();
+  auto plain = route_settings(m, {});
+  auto mavlink = route_settings(m, {"ual.backend=mavlink", "drone2:ual.mavlink.url=udpout://10.0.0.2:14550"});
+  ASSERT_TRUE(plain);
+  ASSERT_TRUE(mavlink);
+  // Act
+  ASSERT_TRUE(serve_autopilots_over_mavlink(m, 7, *plain));
+  ASSERT_TRUE(serve_autopilots_over_mavlink(m, 7, *mavlink));
+  // Assert: the simulator backend untouched; with MAVLink, drone i on 20000 + 50 * 7 + i, drone2's own
+  // URL kept (the last --set of a key wins: it comes after).
+  EXPECT_TRUE(plain->arguments("simulator", "").empty());
+  const auto sim = mavlink->arguments("simulator", "");
+  EXPECT_NE(std::find(sim.begin(), sim.end(), "simulator.mavlink.enabled=true"), sim.end());
+  EXPECT_NE(std::find(sim.begin(), sim.end(), "simulator.mavlink.base_port=20350"), sim.end());
+  const auto d1 = mavlink->arguments("ual", "drone1");
+  EXPECT_NE(std::find(d1.begin(), d1.end(), "ual.mavlink.url=udpout://127.0.0.1:20350"), d1.end());
+  const auto d2 = mavlink->arguments("ual", "drone2");
+  ASSERT_FALSE(d2.empty());
+  EXPECT_EQ(d2.back(), "ual.mavlink.url=udpout://10.0.0.2:14550");
+  EXPECT_EQ(std::count(d2.begin(), d2.end(), "ual.mavlink.url=udpout://127.0.0.1:20351"), 0);
 }
 
 }  // namespace
