@@ -42,9 +42,11 @@ gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TES
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "VisionAgainstGps.*:*EightConverging*:*FourCornersSwap:Security.*"
                      PROPERTIES LABELS integration TIMEOUT 240 PROCESSORS 2 COST 500)
 # A mission with the simulator backend, then through MAVLink, at 2x (120 s): its footage is compared, and
-# a wall millisecond a tick waits for the CPU is two of mission time on either run; a core, started early.
+# a wall millisecond a tick waits for the CPU is two of mission time on either run; a core. Started after
+# the first burst (at COST 5000 it ran beside the start-up of the timing tests, and the Cyclone interop
+# test's shot once started 0.2 s late against its 0.1 s).
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "MavlinkBackend.*"
-                     PROPERTIES LABELS integration TIMEOUT 400 PROCESSORS 2 COST 5000)
+                     PROPERTIES LABELS integration TIMEOUT 400 PROCESSORS 2 COST 50)
 # Several hosts in network namespaces: real-time runs (the emulated link's delays are real time), 0.10
 # cores; skipped where namespaces cannot be made.
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "MultiHost.*"
