@@ -307,12 +307,7 @@ CommandResult MavlinkVehicleServer::take_off(double param7, double now) {
     z = home_.z() + param7;  // above home
     // GUIDED holds where the take-off ends until it is told otherwise.
     const Vec3 here = drone_.model.position();
-    target_ = Target{};
-    target_.has_position = true;
-    target_.position = Vec3(here.x(), here.y(), z);
-    target_.has_yaw = true;
-    target_.yaw = drone_.model.yaw();
-    target_.at = now;
+    hold_target_at(Vec3(here.x(), here.y(), z), now);
   }
   ap.take_off(z - drone_.model.ground_height(), now);
   if (s_.dialect == mav::Autopilot::Px4) enter(FlightMode::Takeoff, now);
@@ -329,12 +324,7 @@ CommandResult MavlinkVehicleServer::set_mode(std::uint32_t custom, double now) {
         return CommandResult::TemporarilyRejected;
       }
       if (s_.dialect == mav::Autopilot::ArduPilot && mode_ != FlightMode::Offboard) {
-        target_ = Target{};  // GUIDED holds where it is until told otherwise
-        target_.has_position = true;
-        target_.position = drone_.model.position();
-        target_.has_yaw = true;
-        target_.yaw = drone_.model.yaw();
-        target_.at = now;
+        hold_target_at(drone_.model.position(), now);  // GUIDED holds where it is until told otherwise
       }
       enter(mode, now);
       return CommandResult::Accepted;
@@ -370,6 +360,15 @@ void MavlinkVehicleServer::on_setpoint(const mav::Message& m, double now) {
   ++setpoints_;
   // Its controller takes a setpoint as it comes, and again at each step while it is the latest.
   if (mode_ == FlightMode::Offboard && drone_.autopilot.flight_state() == FlightState::FlyingAuto) fly_target(now);
+}
+
+void MavlinkVehicleServer::hold_target_at(const Vec3& position, double now) {
+  target_ = Target{};
+  target_.has_position = true;
+  target_.position = position;
+  target_.has_yaw = true;
+  target_.yaw = drone_.model.yaw();
+  target_.at = now;
 }
 
 void MavlinkVehicleServer::fly_target(double now) {
@@ -425,12 +424,7 @@ void MavlinkVehicleServer::failsafes(double now) {
   }
   if (s_.dialect == mav::Autopilot::ArduPilot && !target_.has_position && age > s_.guided_timeout) {
     // GUIDED stops a drone whose velocity target went stale, and holds it there.
-    target_ = Target{};
-    target_.has_position = true;
-    target_.position = drone_.model.position();
-    target_.has_yaw = true;
-    target_.yaw = drone_.model.yaw();
-    target_.at = now;
+    hold_target_at(drone_.model.position(), now);
   }
   if (ap.flight_state() == FlightState::FlyingAuto) fly_target(now);
 }

@@ -81,6 +81,8 @@ class MavlinkVehicleServer {
   mavlink::CommandResult set_mode(std::uint32_t custom, double now);
   void on_setpoint(const mavlink::Message& m, double now);
   void fly_target(double now);
+  // A position target at `position`, the present heading kept: how ArduPilot's GUIDED holds.
+  void hold_target_at(const Vec3& position, double now);
   void failsafes(double now);
   [[nodiscard]] bool breaches_fence() const;
   void stream(double now);
