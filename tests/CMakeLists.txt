@@ -3,7 +3,7 @@ add_executable(integration_tests integration/avoidance_test.cpp integration/run_
   integration/vision_test.cpp integration/contingency_test.cpp integration/multi_host_test.cpp
   integration/event_delivery_test.cpp integration/ground_restart_test.cpp integration/security_test.cpp
   integration/interop_test.cpp integration/wire_fuzz_test.cpp integration/component_host_test.cpp
-  integration/bends_scene_test.cpp integration/mavlink_backend_test.cpp)
+  integration/bends_scene_test.cpp integration/mavlink_backend_test.cpp integration/mavlink_faults_test.cpp)
 target_compile_options(integration_tests PRIVATE ${CF_WARNINGS})
 target_link_libraries(integration_tests PRIVATE GTest::gtest_main cf_test_support cf_components nlohmann_json::nlohmann_json)
 add_dependencies(integration_tests cinefleet)
@@ -138,4 +138,4 @@ target_link_libraries(mavlink_flight_tests PRIVATE cf_ual_logic cf_simulator_log
 # Issue 18: the MAVLink setpoint stream's rate and latency over UDP loopback (docs/benchmarks.md).
 add_executable(mavlink_stream_bench bench/mavlink_stream_bench.cpp)
 target_compile_options(mavlink_stream_bench PRIVATE ${CF_WARNINGS})
-target_link_libraries(mavlink_stream_bench PRIVATE cf_ual_logic)
+target_link_libraries(mavlink_stream_bench PRIVATE cf_ual_logic cf_components cf_test_support)

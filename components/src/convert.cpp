@@ -53,7 +53,7 @@ CF_SAME_ORDER_ENUM(FlightState, FlightState, Emergency, FLIGHT_EMERGENCY)
 CF_SAME_ORDER_ENUM(AvoidanceRole, AvoidanceRole, Shooting, ROLE_SHOOTING)
 CF_SAME_ORDER_ENUM(EventSource, EventSource, Scheduled, EVENT_SCHEDULED)
 CF_SAME_ORDER_ENUM(TargetSource, TargetSource, GpsVisual, TARGET_GPS_VISUAL)
-CF_SAME_ORDER_ENUM(AlarmKind, AlarmKind, Other, ALARM_OTHER)
+CF_SAME_ORDER_ENUM(AlarmKind, AlarmKind, Autopilot, ALARM_AUTOPILOT)
 #undef CF_SAME_ORDER_ENUM
 
 static_assert(static_cast<int>(ShotType::Orbit) == static_cast<int>(msg::SHOT_ORBIT));
@@ -289,7 +289,7 @@ AlarmReport from_msg(const msg::Alarm& m) {
 
 std::string check(const msg::Alarm& a) {
   if (a.source().empty()) return "alarm without a source";
-  if (static_cast<int>(a.kind()) > static_cast<int>(msg::ALARM_OTHER)) return "unknown alarm kind";
+  if (static_cast<int>(a.kind()) > static_cast<int>(msg::ALARM_AUTOPILOT)) return "unknown alarm kind";
   if (!std::isfinite(a.stamp())) return "non-finite alarm stamp";
   return {};
 }
@@ -473,6 +473,12 @@ std::string check(const msg::VelocitySetpoint& s) {
 std::string check(const msg::VehicleCommand& c) {
   if (!finite(c.target()) || !std::isfinite(c.yaw()) || !std::isfinite(c.speed())) return "non-finite vehicle command";
   if (static_cast<int>(c.kind()) > static_cast<int>(msg::VEHICLE_HOLD)) return "unknown vehicle command";
+  return {};
+}
+
+std::string check(const msg::VehicleRefusal& r) {
+  if (static_cast<int>(r.kind()) > static_cast<int>(msg::VEHICLE_HOLD)) return "unknown vehicle command";
+  if (!std::isfinite(r.stamp())) return "non-finite stamp";
   return {};
 }
 

@@ -3,7 +3,10 @@
 //  - the executor's setpoints at 50 Hz (each forwarded as it comes), and the stream with the executor
 //    silent (the 30 Hz stream alone, a hold);
 //  - at the autopilot's end: the setpoints' rate and gaps, and each one's latency from the layer's
-//    call to its frame parsed there (the send, the kernel's loopback, the parse; not the autopilot).
+//    call to its frame parsed there (the send, the kernel's loopback, the parse; not the autopilot);
+//  - the whole way on a drone: setpoints written on the DDS topic onboard/velocity_setpoint (as the
+//    shot executor does) to a cinefleet-ual process with the MAVLink backend, each one's latency from
+//    the write to its SET_POSITION_TARGET_LOCAL_NED parsed at the autopilot's end.
 // Prints medians and 99th percentiles (docs/benchmarks.md).
 #include <algorithm>
 #include <atomic>
@@ -17,6 +20,8 @@
 #include "cf/common/mavlink/frame.hpp"
 #include "cf/common/mavlink/link.hpp"
 #include "cf/common/mavlink/message.hpp"
+#include "cf/components/endpoints.hpp"
+#include "cf/test/support.hpp"
 #include "cf/ual/mavlink_vehicle.hpp"
 
 namespace {
@@ -98,6 +103,86 @@ struct Phase {
   std::size_t lost;
 };
 
+Phase phase_of(const std::vector<double>& arrivals, const std::map<long, double>& arrived,
+               const std::map<long, double>& sent, double seconds) {
+  std::vector<double> gaps, latency;
+  for (std::size_t i = 1; i < arrivals.size(); ++i) gaps.push_back((arrivals[i] - arrivals[i - 1]) * 1e3);
+  std::size_t lost = 0;
+  for (const auto& [id, t] : sent) {
+    const auto it = arrived.find(id);
+    if (it == arrived.end()) {
+      ++lost;
+    } else {
+      latency.push_back((it->second - t) * 1e6);
+    }
+  }
+  return Phase{static_cast<double>(arrivals.size()) / seconds,
+               percentile(gaps, 0.5),
+               percentile(gaps, 0.99),
+               percentile(latency, 0.5),
+               percentile(latency, 0.99),
+               lost};
+}
+
+// The whole way: a cinefleet-ual process (MAVLink backend, its url pointed at the autopilot's end) takes
+// the setpoints this process writes on DDS at 50 Hz, after 3 s to connect and take the stream.
+Phase through_dds(AutopilotEnd& autopilot, int port, Clock::time_point start, double seconds) {
+  const int domain = cf::test::unique_domain_id();
+  const int ual = cf::test::start_process(
+      {cf::test::bin("cinefleet-ual"), "--drone", "drone1", "--domain", std::to_string(domain), "--set",
+       "ual.backend=mavlink", "--set", "ual.mavlink.url=udpout://127.0.0.1:" + std::to_string(port), "--set",
+       "ual.mavlink.require_fence=false"},
+      "/tmp/cinefleet-mavlink-stream-bench-ual.log");
+  cf::Participant::Options o;
+  o.domain = domain;
+  o.name = "mavlink-stream-bench";
+  auto participant = cf::Participant::create(o);
+  if (!participant || ual < 0) {
+    std::fprintf(stderr, "no participant or no cinefleet-ual\n");
+    std::exit(1);
+  }
+  cf::Writer<cf::msg::Plan> plan(**participant, cf::topics::plan);
+  cf::Writer<cf::msg::VelocitySetpoint> setpoints(**participant, cf::topics::velocity_setpoint.on("drone1"));
+  cf::msg::Plan p;  // only what the MAVLink backend takes from it: the mission origin
+  p.drone_id("drone1");
+  p.revision(1);
+  p.origin().lat(37.4);
+  p.origin().lon(-6.0);
+  p.origin().alt(20.0);
+  plan.write(p);
+  const auto now = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  std::map<long, double> sent;
+  long id = 1;
+  auto publish = [&](double until, bool count) {
+    auto next = Clock::now();
+    while (now() < until) {
+      std::this_thread::sleep_until(next);
+      next += std::chrono::milliseconds(20);
+      const double vx = static_cast<double>(id) * 1e-4;
+      cf::msg::VelocitySetpoint sp;
+      sp.drone_id("drone1");
+      sp.seq(static_cast<std::uint64_t>(id));
+      sp.velocity().y(vx);
+      sp.role(cf::msg::ROLE_SHOOTING);
+      if (count) sent[id] = now();
+      setpoints.write(sp);
+      ++id;
+    }
+  };
+  publish(now() + 3.0, false);
+  autopilot.clear();
+  const double from = now();
+  publish(from + seconds, true);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  cf::test::stop_process(ual);
+  const auto arrivals = autopilot.arrivals();
+  std::vector<double> during;
+  for (const double t : arrivals) {
+    if (t <= from + seconds) during.push_back(t);
+  }
+  return phase_of(during, autopilot.arrived(), sent, seconds);
+}
+
 }  // namespace
 
 int main() {
@@ -150,30 +235,18 @@ int main() {
     run(seconds, executor, sent);
     std::map<long, double> none;
     run(0.1, false, none);  // the last ones on their way
-    const auto arrivals = autopilot.arrivals();
-    const auto arrived = autopilot.arrived();
-    std::vector<double> gaps, latency;
-    for (std::size_t i = 1; i < arrivals.size(); ++i) gaps.push_back((arrivals[i] - arrivals[i - 1]) * 1e3);
-    std::size_t lost = 0;
-    for (const auto& [id, t] : sent) {
-      const auto it = arrived.find(id);
-      if (it == arrived.end()) {
-        ++lost;
-      } else {
-        latency.push_back((it->second - t) * 1e6);
-      }
-    }
-    return Phase{static_cast<double>(arrivals.size()) / seconds,
-                 percentile(gaps, 0.5),
-                 percentile(gaps, 0.99),
-                 percentile(latency, 0.5),
-                 percentile(latency, 0.99),
-                 lost};
+    return phase_of(autopilot.arrivals(), autopilot.arrived(), sent, seconds);
   };
   const Phase shooting = measure(10.0, true);
   const Phase silent = measure(10.0, false);
   stop = true;
   autopilot_thread.join();
+  AutopilotEnd companion_autopilot(port + 1);
+  stop = false;
+  std::thread companion_thread([&] { companion_autopilot.run(stop, start); });
+  const Phase dds = through_dds(companion_autopilot, port + 1, start, 10.0);
+  stop = true;
+  companion_thread.join();
   std::printf(
       "| stream | setpoints/s at the autopilot | gap p50 ms | gap p99 ms | latency p50 us | latency p99 us | lost |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
@@ -182,5 +255,7 @@ int main() {
               shooting.lost);
   std::printf("| executor silent (the 30 Hz stream) | %.1f | %.1f | %.1f | | | |\n", silent.rate_hz, silent.gap_p50_ms,
               silent.gap_p99_ms);
+  std::printf("| from the DDS topic, through a cinefleet-ual process | %.1f | %.1f | %.1f | %.0f | %.0f | %zu |\n",
+              dds.rate_hz, dds.gap_p50_ms, dds.gap_p99_ms, dds.latency_p50_us, dds.latency_p99_us, dds.lost);
   return 0;
 }

@@ -191,6 +191,83 @@ TEST_P(MavlinkFlight, TheLinkLostIsAnEmergencyAndItsReturnIsSeen) {
   EXPECT_GT(to_ual_.parser.counters().lost, 50u);  // the frames the cut lost, from the sequence numbers
 }
 
+TEST_P(MavlinkFlight, ArmingRefusedByThePreArmChecksIsNoticedWithTheAutopilotsWords) {
+  // Arrange: its pre-arm checks fail for the first 100 s (an injected fault).
+  DroneSpec d = spec();
+  d.faults.push_back({SimFault::Kind::ArmingRefused, 0.0, 0.0, 100.0});
+  start(d);
+  ASSERT_TRUE(fly_until(3.0, [&] { return vehicle_->has_state(); }));
+  (void)vehicle_->take_notices();
+  // Act
+  ASSERT_TRUE(vehicle_->take_off(5.0, now_));
+  fly(1.0);
+  // Assert: still landed, and the layer tells the drone why (the shot executor's take-off gets it).
+  EXPECT_EQ(vehicle_->flight_state(), FlightState::LandedDisarmed);
+  EXPECT_FALSE(drone_->autopilot.armed());
+  const auto notices = vehicle_->take_notices();
+  ASSERT_EQ(notices.size(), 1u);
+  EXPECT_EQ(notices[0].kind, ual::VehicleNotice::Kind::Refusal);
+  EXPECT_NE(notices[0].message.find("ARM: MAV_RESULT_DENIED (2)"), std::string::npos) << notices[0].message;
+  const char* words = GetParam() == Autopilot::Px4 ? "Preflight Fail" : "PreArm";
+  EXPECT_NE(notices[0].message.find(words), std::string::npos) << notices[0].message;
+}
+
+TEST_P(MavlinkFlight, AnInjectedLinkCutPassesNothingEitherWay) {
+  // Arrange: the link between the companion and the autopilot cut for the first 2 s.
+  DroneSpec d = spec();
+  d.faults.push_back({SimFault::Kind::AutopilotLinkLoss, 0.0, 0.0, 2.0});
+  start(d);
+  // Act
+  fly(1.9);
+  const bool state_during = vehicle_->has_state();
+  const bool back = fly_until(1.0, [&] { return vehicle_->has_state(); });
+  // Assert: nothing came during the cut (the layer's heartbeats and interval requests did not reach it
+  // either), then the telemetry.
+  EXPECT_FALSE(state_during);
+  EXPECT_TRUE(back);
+  EXPECT_GE(now_, 2.0);
+  EXPECT_GT(server_->cut(), 1u);
+}
+
+TEST_P(MavlinkFlight, AfterALinkLossTheAutopilotsFailsafeIsSeenAndTheLayerMayFlyAgain) {
+  // Arrange: flying 2 m/s east on setpoints (PX4 in OFFBOARD, ArduPilot in GUIDED).
+  take_off_to(5.0);
+  fly(2.0, velocity(Vec3(2.0, 0.0, 0.0)));
+  (void)vehicle_->take_notices();
+  // Act: the link cut both ways for 2 s (the shot executor's setpoints go on: the layer refuses them).
+  to_ual_.cut = to_sim_.cut = true;
+  fly(2.0, velocity(Vec3(2.0, 0.0, 0.0)));
+  const auto during = vehicle_->take_notices();
+  const auto mode_at_the_end_of_the_cut = server_->mode();
+  const Vec3 speed_at_the_end_of_the_cut = drone_->model.velocity();
+  to_ual_.cut = to_sim_.cut = false;
+  const bool back = fly_until(2.0, [&] { return vehicle_->flight_state() == FlightState::FlyingAuto; });
+  const auto after = vehicle_->take_notices();
+  fly(1.5, velocity(Vec3(0.0, 1.0, 0.0)));
+  // Assert: lost (emergency) with the reason; PX4's offboard-loss failsafe held it (COM_OF_LOSS_T 1 s),
+  // ArduPilot flies on until its guided timeout (3 s); back, the layer says what the autopilot is in,
+  // does not take its failsafe for a pilot's switch, and flies a new setpoint (PX4 put in OFFBOARD again).
+  ASSERT_EQ(during.size(), 1u);
+  EXPECT_EQ(during[0].kind, ual::VehicleNotice::Kind::AutopilotLost);
+  EXPECT_NE(during[0].message.find("no autopilot state for 1.0"), std::string::npos) << during[0].message;
+  if (GetParam() == Autopilot::Px4) {
+    EXPECT_EQ(mode_at_the_end_of_the_cut, mav::FlightMode::Hold);
+    EXPECT_LT(speed_at_the_end_of_the_cut.norm(), 0.8);  // braking from 2 m/s since t = 1 s
+  } else {
+    EXPECT_EQ(mode_at_the_end_of_the_cut, mav::FlightMode::Offboard);  // GUIDED
+    EXPECT_NEAR(speed_at_the_end_of_the_cut.x(), 2.0, 0.2);
+  }
+  EXPECT_TRUE(back);
+  ASSERT_EQ(after.size(), 1u);
+  EXPECT_EQ(after[0].kind, ual::VehicleNotice::Kind::AutopilotBack);
+  const char* mode = GetParam() == Autopilot::Px4 ? "AUTO.LOITER" : "GUIDED";
+  EXPECT_NE(after[0].message.find(mode), std::string::npos) << after[0].message;
+  EXPECT_EQ(vehicle_->counters().mode_losses, 0u);
+  EXPECT_EQ(server_->mode(), mav::FlightMode::Offboard);
+  EXPECT_NEAR(drone_->model.velocity().y(), 1.0, 0.2);
+  EXPECT_NEAR(drone_->model.velocity().x(), 0.0, 0.2);
+}
+
 TEST_P(MavlinkFlight, FramesOfASecondSystemAreIgnoredAndCounted) {
   // Arrange
   take_off_to(5.0);

@@ -321,24 +321,34 @@ class Loader {
   }
 
   void read_faults(MapReader& s, DroneSpec& d) {
-    for_each_map(s, "faults", "{at, battery} or {at, gps_loss}", [&](MapReader& f) {
+    // The faults that last a while, by key: seconds without a fix, refusing to arm, without the autopilot.
+    static const std::vector<std::pair<std::string, SimFault::Kind>> kSpans{
+        {"gps_loss", SimFault::Kind::GpsLoss},
+        {"arming_refused", SimFault::Kind::ArmingRefused},
+        {"autopilot_link_loss", SimFault::Kind::AutopilotLinkLoss}};
+    const std::string expected = "{at, battery}, {at, gps_loss}, {at, arming_refused} or {at, autopilot_link_loss}";
+    for_each_map(s, "faults", expected, [&](MapReader& f) {
       SimFault fault;
       fault.at = f.number("at", kTime).value_or(0.0);
-      const bool battery = f.has("battery");
-      const auto charge = f.number_or("battery", 0.0, kCharge);
-      const auto outage = f.number_or("gps_loss", 0.0, kTime);
-      if (battery == f.has("gps_loss")) {
-        f.error_here(
-            "a fault is either {at, battery} (the charge it drops to) or {at, gps_loss} (seconds without a fix)");
+      std::vector<std::string> given;
+      if (f.has("battery")) given.emplace_back("battery");
+      for (const auto& [key, kind] : kSpans) {
+        if (f.has(key)) given.push_back(key);
+      }
+      if (given.size() != 1) {
+        f.error_here("a fault is one of " + expected +
+                     " (battery: the charge it drops to; the others: seconds the fault lasts)");
         return;
       }
-      if (battery) {
+      if (given[0] == "battery") {
         fault.kind = SimFault::Kind::BatteryDrop;
-        fault.battery = charge.value_or(0.0);
+        fault.battery = f.number_or("battery", 0.0, kCharge).value_or(0.0);
       } else {
-        fault.kind = SimFault::Kind::GpsLoss;
-        fault.duration = outage.value_or(0.0);
-        if (fault.duration <= 0.0) f.error("gps_loss", "must be > 0 seconds");
+        for (const auto& [key, kind] : kSpans) {
+          if (key == given[0]) fault.kind = kind;
+        }
+        fault.duration = f.number_or(given[0], 0.0, kTime).value_or(0.0);
+        if (fault.duration <= 0.0) f.error(given[0], "must be > 0 seconds");
       }
       d.faults.push_back(fault);
     });

@@ -48,6 +48,8 @@ const char* to_string(AlarmKind k) {
       return "operator";
     case AlarmKind::Other:
       return "other";
+    case AlarmKind::Autopilot:
+      return "autopilot";
   }
   return "?";
 }

@@ -208,6 +208,13 @@ json to_json(const msg::VehicleCommand& m) {
           {"target", v3(m.target())}, {"yaw", m.yaw()}, {"speed", m.speed()},
           {"stamp", m.stamp()}};
 }
+json to_json(const msg::VehicleRefusal& m) {
+  return {{"drone_id", m.drone_id()},
+          {"command_seq", m.command_seq()},
+          {"kind", static_cast<int>(m.kind())},
+          {"reason", m.reason()},
+          {"stamp", m.stamp()}};
+}
 json to_json(const msg::VelocitySetpoint& m) {
   return {{"drone_id", m.drone_id()},
           {"seq", m.seq()},

@@ -7,10 +7,11 @@ namespace {
 std::string fixed(double v, int decimals) {
   return fmt::format("{:.{}f}", v, decimals);
 }
+}  // namespace
+
 bool has_3d_fix(const VehicleState& s) {
   return s.gps_fix == GpsFix::Fix3D || s.gps_fix == GpsFix::Rtk;
 }
-}  // namespace
 
 Result<LinkLossPolicy> parse_link_loss_policy(const std::string& text) {
   if (text == "continue") return LinkLossPolicy::Continue;

@@ -146,6 +146,10 @@ std::string Scheduler::health_problem(double now) const {
 }
 
 void Scheduler::on_vehicle_state(const VehicleState& state, double now) {
+  if (state.flight_state != FlightState::Emergency) {
+    const FlightState f = state.flight_state;
+    flew_ = f == FlightState::TakingOff || f == FlightState::FlyingAuto || f == FlightState::Landing;
+  }
   vehicle_ = state;
   vehicle_time_ = now;
   monitor_.on_vehicle_state(state, now);
@@ -186,6 +190,26 @@ void Scheduler::watch(double now, SchedulerOutputs& out) {
       break;
   }
   if (auto trigger = monitor_.check(now, airborne())) emergency(trigger->kind, trigger->message, now, out);
+  watch_vehicle(now, out);
+}
+
+void Scheduler::watch_vehicle(double now, SchedulerOutputs& out) {
+  if (!vehicle_) return;
+  const bool lost = vehicle_->flight_state == FlightState::Emergency;
+  if (lost && flew_ && state_ == SchedulerState::Running) {
+    emergency(AlarmKind::Autopilot, "the vehicle layer lost the autopilot in flight", now, out);
+    return;
+  }
+  if (!awaiting_vehicle_ || lost) return;
+  const AlarmKind kind = *awaiting_vehicle_;
+  awaiting_vehicle_.reset();
+  if (!airborne()) {
+    alarm(kind, "the vehicle layer has the autopilot back, on the ground: staying there", now, out);
+    return;
+  }
+  EmergencyRoute route = emergency_route(safety_, vehicle_->position, vehicle_->battery, has_3d_fix(*vehicle_));
+  alarm(kind, "the vehicle layer has the autopilot back: " + route.decision, now, out);
+  fly_emergency_landing(std::move(route.waypoints), now, out);
 }
 
 void Scheduler::on_link_lost(double now, SchedulerOutputs& out) {
@@ -297,6 +321,16 @@ void Scheduler::emergency(AlarmKind kind, const std::string& why, double now, Sc
     return;
   }
   abandon_plan(why, now, out);
+  if (!airborne() && vehicle_ && vehicle_->flight_state == FlightState::Emergency && flew_) {
+    // The shot must not fly on the moment the layer has the vehicle back.
+    if (current_ >= 0) order(ExecutorOrderKind::Stop, static_cast<std::size_t>(current_), now, out);
+    current_ = -1;
+    awaiting_vehicle_ = kind;
+    declare_emergency(kind,
+                      why + ": the autopilot's own failsafe has it; the emergency landing once the layer has it back",
+                      now, out);
+    return;
+  }
   if (!airborne()) {
     current_ = -1;
     declare_emergency(kind, why + ": on the ground, staying there", now, out);
@@ -432,6 +466,11 @@ void Scheduler::on_executor_report(const ExecutorReport& report, double now, Sch
         emergency(AlarmKind::NonFinite, p.reason, now, out);
         break;
       }
+      // The vehicle layer lost the autopilot and the action could not go on: that, not the next action.
+      if (vehicle_ && vehicle_->flight_state == FlightState::Emergency && flew_) {
+        emergency(AlarmKind::Autopilot, "the vehicle layer lost the autopilot in flight", now, out);
+        break;
+      }
       const bool shot = actions_[i].kind == ActionKind::Shoot;
       if (shot && i + 1 < actions_.size()) {
         start(i + 1, now, out);  // a failed shot does not strand the drone: carry on with the plan
@@ -441,9 +480,15 @@ void Scheduler::on_executor_report(const ExecutorReport& report, double now, Sch
         set_state(SchedulerState::Emergency, "landing failed: " + p.reason, out);
         break;
       }
-      // A failed navigation: the way is not what the plan thought, so cancel the rest and land in place.
+      // A failed navigation: the way is not what the plan thought, so cancel the rest and land in place
+      // (a take-off that never left the ground: stay there).
       const std::string why = p.id + " failed (" + p.reason + ")";
       abandon_plan(why, now, out);
+      if (!airborne() && vehicle_ && on_ground(vehicle_->flight_state)) {
+        current_ = -1;
+        declare_emergency(AlarmKind::Other, why + ": on the ground, staying there", now, out);
+        break;
+      }
       declare_emergency(AlarmKind::Other, why + ": landing in place", now, out);
       fly_emergency_landing({}, now, out);
       break;

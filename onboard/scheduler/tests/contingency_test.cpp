@@ -229,6 +229,84 @@ TEST(Contingency, APlanThatArrivesDuringTheEmergencyIsNotFlown) {
   EXPECT_EQ(f.s.revision(), 1u);
 }
 
+TEST(Contingency, AutopilotLostInFlightIsLeftToItsFailsafeAndLandedOnceTheLayerHasItBack) {
+  // Arrange: mid-shot, the vehicle layer loses the autopilot (its link): its state says emergency.
+  InShot f;
+  VehicleState lost = flying_at({0, 0, 15});
+  lost.flight_state = FlightState::Emergency;
+  f.s.on_ground_contact(9.9);
+  f.s.on_vehicle_state(lost, 10.0);
+  // Act
+  f.s.tick(10.0, f.out);
+  // Assert: the shot is stopped and the plan given up; nothing is flown while the autopilot is on its own.
+  EXPECT_EQ(f.s.state(), SchedulerState::Emergency);
+  EXPECT_EQ(f.s.progress()[1].state, ActionState::Failed);
+  EXPECT_EQ(f.s.progress()[1].reason, "interrupted: the vehicle layer lost the autopilot in flight");
+  ASSERT_EQ(f.out.alarms.size(), 1u);
+  EXPECT_EQ(f.out.alarms[0].kind, AlarmKind::Autopilot);
+  EXPECT_EQ(f.out.alarms[0].message,
+            "the vehicle layer lost the autopilot in flight: the autopilot's own failsafe has it; the emergency "
+            "landing once the layer has it back");
+  ASSERT_EQ(f.out.orders.size(), 1u);
+  EXPECT_EQ(f.out.orders[0].kind, ExecutorOrderKind::Stop);
+  EXPECT_EQ(f.out.orders[0].action.id, "a");
+  f.out = {};
+  f.s.on_vehicle_state(lost, 11.0);
+  f.s.tick(11.0, f.out);
+  EXPECT_TRUE(f.out.orders.empty());
+  EXPECT_TRUE(f.out.alarms.empty());
+  // Act: back, hovering 2 m on where its failsafe stopped it.
+  f.s.on_vehicle_state(flying_at({2, 0, 15}), 12.0);
+  f.s.tick(12.0, f.out);
+  // Assert: the emergency landing as for any contingency in flight: home, 62 m west (the field is behind
+  // the wall), at its height.
+  ASSERT_EQ(f.out.alarms.size(), 1u);
+  EXPECT_EQ(f.out.alarms[0].kind, AlarmKind::Autopilot);
+  EXPECT_EQ(f.out.alarms[0].message.rfind("the vehicle layer has the autopilot back: flying 62 m to its home", 0), 0u)
+      << f.out.alarms[0].message;
+  ASSERT_EQ(f.out.orders.size(), 1u);
+  EXPECT_EQ(f.out.orders[0].action.id, "emergency-go-to");
+  ASSERT_EQ(f.out.orders[0].action.navigation.waypoints.size(), 1u);
+  EXPECT_NEAR((f.out.orders[0].action.navigation.waypoints[0] - Vec3(-60, 0, 15)).norm(), 0.0, 1e-9);
+}
+
+TEST(Contingency, AutopilotLostOnTheGroundRaisesNothing) {
+  // Arrange: landed, before take-off, the layer loses the autopilot.
+  Scheduler s("d1", SchedulerSettings{});
+  SchedulerOutputs out;
+  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 15})}), 0.0, out);
+  VehicleState lost = healthy();
+  lost.flight_state = FlightState::Emergency;
+  out = {};
+  // Act
+  s.on_vehicle_state(lost, 1.0);
+  s.tick(1.0, out);
+  // Assert: it never flew: nothing for its failsafe to do, it waits for a healthy vehicle.
+  EXPECT_TRUE(out.alarms.empty());
+  EXPECT_NE(s.state(), SchedulerState::Emergency);
+}
+
+TEST(Contingency, ATakeOffThatFailsOnTheGroundGivesUpThePlanAndStaysThere) {
+  // Arrange: the take-off ordered; the autopilot refuses to arm (the executor gives up, with why).
+  Scheduler s("d1", SchedulerSettings{});
+  SchedulerOutputs out;
+  s.on_vehicle_state(healthy(), 0.0);
+  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 15}), shot(1, "a", "GO", 0)}), 0.0, out);
+  ASSERT_FALSE(out.orders.empty());
+  const ExecutorOrder take_off = out.orders.back();
+  out = {};
+  // Act
+  s.on_executor_report(report(take_off, ActionState::Failed, 0.0, 2.2, "take-off refused 3 times: ARM denied"), 2.2,
+                       out);
+  // Assert: an emergency that lands nothing: it is on the ground; the ground re-plans its shot.
+  EXPECT_EQ(s.state(), SchedulerState::Emergency);
+  ASSERT_EQ(out.alarms.size(), 1u);
+  EXPECT_EQ(out.alarms[0].message,
+            "take-off-0 failed (take-off refused 3 times: ARM denied): on the ground, staying there");
+  EXPECT_TRUE(out.orders.empty());
+  EXPECT_EQ(s.progress()[1].state, ActionState::Cancelled);
+}
+
 TEST(Contingency, OnTheGroundNothingIsRaised) {
   // Arrange: a plan, a landed drone with a low battery and no GPS, and no word from the ground for long.
   Scheduler s("d1", SchedulerSettings{});

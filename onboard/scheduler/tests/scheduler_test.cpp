@@ -161,6 +161,7 @@ TEST(Scheduler, FailedNavigationLandsInPlace) {
                        nav(2, ActionKind::Land, Vec3::Zero())}),
             0.0, out);
   s.on_executor_report(done(out.orders.back(), 0, 5), 5.0, out);
+  s.on_vehicle_state(healthy(FlightState::FlyingAuto), 5.0);
   const ExecutorOrder go = out.orders.back();
   out = {};
   s.on_executor_report(report(go, ActionState::Failed, 5, 40, "go-to did not arrive in time"), 40.0, out);

@@ -9,6 +9,7 @@ shot_executor:
   corner_max_turn_deg: 100    # ... if the path turns there by less than this; a sharper turn stops there
   takeoff_tolerance: 0.5      # m
   navigation_timeout_margin: 30.0
+  takeoff_refusals: 3         # a take-off the vehicle (or its autopilot) refuses this often fails, with its reason
   camera_iso: 100
   camera_white_balance: auto  # auto, daylight, cloudy, tungsten or fluorescent
   target_hold_time: 3.0       # s a shot keeps the last good estimate of a lost target, then stops

@@ -37,6 +37,13 @@ BehaviourResult TakeOffBehaviour::run(const Inputs& in, double now, double, Exec
   if (fs == FlightState::FlyingAuto && std::abs(in.vehicle.position.z() - target_z_) < s_.takeoff_tolerance)
     return {Progress::Done, ""};
   if (fs == FlightState::Emergency) return {Progress::Failed, "vehicle in emergency during take-off"};
+  // A refusal may pass (an autopilot still warming up); the same one again and again does not.
+  if (in.refusal != nullptr && in.refusal->stamp >= started_ && in.refusal->stamp > last_refusal_) {
+    last_refusal_ = in.refusal->stamp;
+    if (++refusals_ >= s_.takeoff_refusals) {
+      return {Progress::Failed, "take-off refused " + std::to_string(refusals_) + " times: " + in.refusal->reason};
+    }
+  }
   // The vehicle layer may have refused (still landed-disarmed): ask again once a second.
   if (fs == FlightState::LandedDisarmed && now - last_request_ > 1.0) {
     last_request_ = now;

@@ -68,6 +68,7 @@ Status ShotExecutorComponent::configure() {
   s.arrival_speed = r.get<double>("shot_executor.arrival_speed");
   s.takeoff_tolerance = r.get<double>("shot_executor.takeoff_tolerance");
   s.navigation_timeout_margin = r.get<double>("shot_executor.navigation_timeout_margin");
+  s.takeoff_refusals = r.get<int>("shot_executor.takeoff_refusals");
   s.iso = r.get<std::uint32_t>("shot_executor.camera_iso");
   const auto white_balance = parse_white_balance("shot_executor.camera_white_balance",
                                                  r.get<std::string>("shot_executor.camera_white_balance"));
@@ -94,6 +95,7 @@ Status ShotExecutorComponent::configure() {
   warning_timeout_ = r.get<double>("shot_executor.avoidance.warning_timeout");
   preferred_period_ = 1.0 / r.get<double>("shot_executor.avoidance.preferred_velocity_rate");
   if (auto st = r.status(); !st) return st;
+  if (s.takeoff_refusals < 1) return make_error("shot_executor.takeoff_refusals must be at least 1");
   executor_ = std::make_unique<ShotExecutor>(s);
 
   auto& p = ctx_.participant;
@@ -169,6 +171,14 @@ Status ShotExecutorComponent::configure() {
       ReaderOptions<msg::ConflictWarning>{[](const auto& w) { return convert::check(w); },
                                           [this](const msg::ConflictWarning& w) { return w.drone_id() == drone_id_; },
                                           false});
+  vehicle_refusal_in_ = std::make_unique<Reader<msg::VehicleRefusal>>(
+      p, topics::vehicle_refusal.on(drone_id_), loop,
+      [this](const msg::VehicleRefusal& r) {
+        if (r.drone_id() != drone_id_) return;
+        spdlog::warn("the vehicle refused command {}: {}", r.command_seq(), r.reason());
+        refusal_ = VehicleRefusal{r.reason(), r.stamp()};
+      },
+      [](const auto& r) { return convert::check(r); });
   preferred_velocity_out_ =
       std::make_unique<Writer<msg::VelocitySetpoint>>(p, topics::preferred_velocity.on(drone_id_));
   vehicle_command_out_ = std::make_unique<Writer<msg::VehicleCommand>>(p, topics::vehicle_command.on(drone_id_));
@@ -180,7 +190,8 @@ Status ShotExecutorComponent::configure() {
        {executor_command_in_->status(), vehicle_state_in_->status(), gimbal_state_in_->status(),
         vehicle_command_out_->status(), velocity_setpoint_out_->status(), gimbal_command_out_->status(),
         camera_command_out_->status(), executor_status_out_->status(), target_estimate_in_->status(),
-        image_detections_in_->status(), conflict_warning_in_->status(), preferred_velocity_out_->status()}) {
+        image_detections_in_->status(), conflict_warning_in_->status(), preferred_velocity_out_->status(),
+        vehicle_refusal_in_->status()}) {
     if (!st) return st;
   }
   return {};
@@ -200,7 +211,8 @@ Inputs ShotExecutorComponent::inputs() const {
                 gimbal_at_limit_,
                 has_gimbal_,
                 vision_ ? &*vision_ : nullptr,
-                avoiding ? &avoidance_ : nullptr};
+                avoiding ? &avoidance_ : nullptr,
+                refusal_ ? &*refusal_ : nullptr};
 }
 
 void ShotExecutorComponent::on_warning(const msg::ConflictWarning& w) {

@@ -41,6 +41,7 @@ class ShotExecutorComponent final : public Component {
   double warning_timeout_ = 0.3;
   double preferred_period_ = 0.05;  // the avoidance's rate is enough; every receiver pays for each sample
   double last_preferred_ = -1e9;
+  std::optional<VehicleRefusal> refusal_;  // the vehicle layer's latest
 
   // Reads
   std::unique_ptr<Reader<msg::ExecutorCommand>> executor_command_in_;
@@ -49,6 +50,7 @@ class ShotExecutorComponent final : public Component {
   std::unique_ptr<Reader<msg::TargetEstimate>> target_estimate_in_;
   std::unique_ptr<Reader<msg::ImageDetections>> image_detections_in_;
   std::unique_ptr<Reader<msg::ConflictWarning>> conflict_warning_in_;
+  std::unique_ptr<Reader<msg::VehicleRefusal>> vehicle_refusal_in_;
   // Writes
   std::unique_ptr<Writer<msg::VehicleCommand>> vehicle_command_out_;
   std::unique_ptr<Writer<msg::VelocitySetpoint>> velocity_setpoint_out_;

@@ -81,6 +81,10 @@ void MavlinkVehicleServer::send(const mav::Frame& frame, std::uint8_t component)
   mav::Frame f = frame;
   f.system_id = s_.system_id;
   f.component_id = component == 0 ? s_.component_id : component;
+  if (link_cut_) {  // an injected fault: nothing reaches the companion
+    ++cut_;
+    return;
+  }
   sink_(f);
 }
 
@@ -94,6 +98,7 @@ void MavlinkVehicleServer::send_message(std::string_view name, std::initializer_
 }
 
 void MavlinkVehicleServer::status_text(std::uint8_t severity, const std::string& text) {
+  spdlog::info("{}'s autopilot says: {}", drone_.id, text);  // its own log, whether the link passes it or not
   auto f = mav::make_frame("STATUSTEXT", {{"severity", static_cast<double>(severity)}});
   if (!f) return;
   mav::PayloadWriter w(*mav::find_message("STATUSTEXT"));
@@ -102,7 +107,18 @@ void MavlinkVehicleServer::status_text(std::uint8_t severity, const std::string&
   send(*f);
 }
 
+void MavlinkVehicleServer::watch_link(double now) {
+  const bool cut = drone_.autopilot_link_lost(now);
+  if (cut != link_cut_) spdlog::warn("{}'s autopilot link {} (an injected fault)", drone_.id, cut ? "cut" : "back");
+  link_cut_ = cut;
+}
+
 void MavlinkVehicleServer::on_frame(const mav::Frame& frame, double now) {
+  watch_link(now);
+  if (link_cut_) {
+    ++cut_;
+    return;
+  }
   const mav::Message m(frame);
   if (m.id() != kCommandLong && m.id() != kSetPositionTarget && m.id() != kGimbalManagerSetAttitude &&
       m.id() != kMissionCount && m.id() != kMissionItemInt)
@@ -281,6 +297,11 @@ CommandResult MavlinkVehicleServer::arm(bool on, double now) {
     return CommandResult::Accepted;
   }
   if (ap.armed()) return CommandResult::Accepted;
+  if (drone_.arming_refused(now)) {
+    status_text(mav::kSeverityCritical, s_.dialect == mav::Autopilot::Px4 ? "Preflight Fail: Accel Sensor 0 missing"
+                                                                          : "PreArm: 3D Accel calibration needed");
+    return CommandResult::Denied;
+  }
   if (drone_.gps_lost(now)) {
     status_text(mav::kSeverityError, s_.dialect == mav::Autopilot::Px4 ? "Arming denied: no GPS fix (Preflight Fail)"
                                                                        : "PreArm: GPS 1: Bad fix");
@@ -441,6 +462,7 @@ void MavlinkVehicleServer::update(double now) {
     booted_ = true;
     boot_ = now;
   }
+  watch_link(now);
   failsafes(now);
   stream(now);
 }

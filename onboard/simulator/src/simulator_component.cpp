@@ -142,7 +142,8 @@ Status SimulatorComponent::make_endpoints() {
         p, topics::autopilot_setpoint.on(served), loop,
         [this](const msg::VelocitySetpoint& c) {
           advance_physics();
-          if (auto* d = world_->drone(c.drone_id()))
+          auto* d = world_->drone(c.drone_id());
+          if (d != nullptr && !d->autopilot_link_lost(ctx_.clock.now()))
             d->autopilot.velocity(convert::from_msg(c.velocity()), c.yaw_rate(), ctx_.clock.now());
         },
         [](const auto& c) { return convert::check(c); });
@@ -222,9 +223,9 @@ void SimulatorComponent::deactivate() {
     const auto c = v.port->counters();
     spdlog::info(
         "{}'s autopilot on MAVLink {}: {} frames in ({} lost, {} bad CRC, {} unsigned refused, {} badly "
-        "signed, {} replayed, {} for another system), {} out",
+        "signed, {} replayed, {} for another system), {} out, {} held back by an injected link cut",
         id, v.port->describe(), c.frames, c.lost, c.bad_crc, c.unsigned_refused, c.bad_signature, c.replayed,
-        v.server->ignored(), v.port->sent());
+        v.server->ignored(), v.port->sent(), v.server->cut());
     v.port.reset();
   }
   truth_->flush();
@@ -269,7 +270,7 @@ void SimulatorComponent::publish_state() {
       it->second.server->update(now);
       continue;
     }
-    out.autopilot_state_out->write(convert::to_msg(d->sensed(now), frame_));
+    if (!d->autopilot_link_lost(now)) out.autopilot_state_out->write(convert::to_msg(d->sensed(now), frame_));
     msg::GimbalState g;
     g.drone_id(d->id);
     g.stamp(now);
@@ -320,9 +321,14 @@ void SimulatorComponent::on_autopilot_command(const msg::VehicleCommand& c) {
   if (d == nullptr) return;
   advance_physics();
   const double now = ctx_.clock.now();
+  if (d->autopilot_link_lost(now)) return;  // an injected fault: the command never reaches it
   auto& ap = d->autopilot;
   switch (c.kind()) {
     case msg::VEHICLE_ARM:
+      if (d->arming_refused(now)) {
+        spdlog::warn("{}'s autopilot does not arm: its pre-arm checks fail (an injected fault)", d->id);
+        break;
+      }
       ap.arm(now);
       break;
     case msg::VEHICLE_DISARM:

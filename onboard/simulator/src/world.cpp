@@ -36,10 +36,8 @@ void SimDrone::step(double now, double dt) {
   gimbal.step(dt, fresh ? gimbal_rate_cmd_ : Vec3::Zero(), model.attitude());
 }
 
-bool SimDrone::gps_lost(double now) const {
-  return std::any_of(faults_.begin(), faults_.end(), [now](const SimFault& f) {
-    return f.kind == SimFault::Kind::GpsLoss && now >= f.at && now < f.at + f.duration;
-  });
+bool SimDrone::fault_active(SimFault::Kind kind, double now) const {
+  return std::any_of(faults_.begin(), faults_.end(), [&](const SimFault& f) { return f.active(kind, now); });
 }
 
 VehicleState SimDrone::sensed(double now) {

@@ -1,5 +1,7 @@
 #include "cf/ual/mavlink_vehicle.hpp"
 
+#include <spdlog/fmt/fmt.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -93,7 +95,7 @@ std::optional<VehicleState> MavlinkVehicle::on_frame(const mav::Frame& frame, do
   const bool position = telemetry_.on_message(m, now);
   if (m.id() == kHeartbeat) {
     if (!connected_) on_connected(now);
-    if (link_lost_) spdlog::warn("the autopilot's heartbeat is back");
+    if (link_lost_) spdlog::warn("the autopilot's heartbeat is back: {}", backend_description());
     link_lost_ = false;
     watch_mode(now);
   }
@@ -159,6 +161,7 @@ void MavlinkVehicle::refuse(const std::string& why) {
   ++counters_.refusals;
   last_refusal_ = why;
   spdlog::error("{}", why);
+  notify(VehicleNotice::Kind::Refusal, why);
 }
 
 void MavlinkVehicle::refused(const std::string& what, std::optional<CommandResult> result) {
@@ -168,6 +171,24 @@ void MavlinkVehicle::refused(const std::string& what, std::optional<CommandResul
       (result ? mav::to_string(*result) : "no answer after " + std::to_string(s_.commands.retries + 1) + " tries");
   if (!telemetry_.last_text().empty()) last_refusal_ += " (it said \"" + telemetry_.last_text() + "\")";
   spdlog::error("{}", last_refusal_);
+  notify(VehicleNotice::Kind::Refusal, last_refusal_);
+}
+
+void MavlinkVehicle::backend_lost() {
+  // Its offboard-loss failsafe will take the mode: that is not a pilot's switch, and what the layer was
+  // streaming is not what it will fly when the link is back.
+  stream_ = Stream::None;
+  expected_mode_.reset();
+  steps_.clear();
+  takeoff_altitude_.reset();
+}
+
+std::string MavlinkVehicle::backend_description() const {
+  const auto ap = autopilot();
+  if (!ap) return {};
+  const auto& st = telemetry_.status();
+  return fmt::format("{} in {}, {}", mav::to_string(*ap), mav::mode_name(*ap, st.custom_mode),
+                     st.armed ? "armed" : "disarmed");
 }
 
 MavlinkVehicle::Step MavlinkVehicle::mode_step(FlightMode mode) const {
@@ -293,14 +314,10 @@ void MavlinkVehicle::update(double now) {
   }
   if (connected_ && !link_lost_ && now - telemetry_.status().last_heartbeat > s_.heartbeat_timeout) {
     link_lost_ = true;
-    spdlog::error("no heartbeat from the autopilot for {:.1f} s: emergency", now - telemetry_.status().last_heartbeat);
-    on_backend_state(
-        [&] {
-          VehicleState st = telemetry_.state();
-          st.flight_state = FlightState::Emergency;
-          return st;
-        }(),
-        now);
+    const std::string why = fmt::format("no heartbeat from the autopilot for {:.1f} s: emergency",
+                                        now - telemetry_.status().last_heartbeat);
+    spdlog::error("{}", why);
+    lose_backend(why);
   }
   commands_.tick(now);
   fence_upload_.tick(now);
@@ -369,8 +386,11 @@ void MavlinkVehicle::watch_mode(double now) {
   ++counters_.mode_losses;
   mode_lost_ = true;
   stream_ = Stream::None;
-  spdlog::error("the autopilot left {} for {} on its own (a failsafe or the pilot): emergency",
-                mav::to_string(*expected_mode_), mav::mode_name(*ap, telemetry_.status().custom_mode));
+  const std::string why =
+      fmt::format("the autopilot left {} for {} on its own (a failsafe or the pilot): emergency",
+                  mav::to_string(*expected_mode_), mav::mode_name(*ap, telemetry_.status().custom_mode));
+  spdlog::error("{}", why);
+  notify(VehicleNotice::Kind::AutopilotLost, why);
   expected_mode_.reset();
 }
 

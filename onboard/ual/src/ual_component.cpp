@@ -55,8 +55,10 @@ Status UalComponent::configure() {
       [](const auto& c) { return convert::check(c); });
   vehicle_state_out_ = std::make_unique<Writer<msg::DroneState>>(p, topics::vehicle_state.on(drone_id_));
   fleet_state_out_ = std::make_unique<Writer<msg::DroneState>>(p, topics::fleet_state.on(drone_id_));
+  vehicle_refusal_out_ = std::make_unique<Writer<msg::VehicleRefusal>>(p, topics::vehicle_refusal.on(drone_id_));
+  alarm_out_ = std::make_unique<Writer<msg::Alarm>>(p, topics::alarm.on(drone_id_));
   for (const Status& st : {vehicle_command_in_->status(), velocity_setpoint_in_->status(), vehicle_state_out_->status(),
-                           fleet_state_out_->status()}) {
+                           fleet_state_out_->status(), vehicle_refusal_out_->status(), alarm_out_->status()}) {
     if (!st) return st;
   }
   return {};
@@ -138,7 +140,12 @@ Status UalComponent::activate() {
   ConfigReader r(ctx_.config);
   const double tick = 1.0 / r.get<double>("ual.tick_rate");
   if (auto st = r.status(); !st) return st;
-  ctx_.loop.every(tick, [this] { vehicle_->tick(ctx_.clock.now()); });
+  ctx_.loop.every(tick, [this] {
+    vehicle_->tick(ctx_.clock.now());
+    if (last_published_ && last_published_->flight_state() != convert::to_msg(vehicle_->flight_state()))
+      publish_state(*last_published_);
+    publish_notices();
+  });
   if (mavlink_ != nullptr) {
     mavlink_port_ = std::make_unique<MavlinkPort>(ctx_.loop, std::move(mavlink_link_), signing_key_,
                                                   [this](const mavlink::Frame& f) { on_mavlink_frame(f); });
@@ -152,6 +159,7 @@ Status UalComponent::activate() {
 
 void UalComponent::on_vehicle_command(const msg::VehicleCommand& c) {
   const double now = ctx_.clock.now();
+  last_command_ = c;
   Status st;
   switch (c.kind()) {
     case msg::VEHICLE_TAKE_OFF:
@@ -170,7 +178,31 @@ void UalComponent::on_vehicle_command(const msg::VehicleCommand& c) {
       st = make_error("arm/disarm are not vehicle-layer calls; take-off arms and landing disarms");
       break;
   }
-  if (!st) spdlog::warn("command {} refused: {}", static_cast<int>(c.kind()), st.error().message);
+  if (!st) {
+    spdlog::warn("command {} refused: {}", static_cast<int>(c.kind()), st.error().message);
+    publish_refusal(st.error().message);
+  }
+  publish_notices();
+}
+
+void UalComponent::publish_refusal(const std::string& reason) {
+  msg::VehicleRefusal r;
+  r.drone_id(drone_id_);
+  r.command_seq(last_command_.seq());
+  r.kind(last_command_.kind());
+  r.reason(reason);
+  r.stamp(ctx_.clock.now());
+  vehicle_refusal_out_->write(r);
+}
+
+void UalComponent::publish_notices() {
+  for (auto& n : vehicle_->take_notices()) {
+    if (n.kind == VehicleNotice::Kind::Refusal) {
+      publish_refusal(n.message);
+      continue;
+    }
+    alarm_out_->write(convert::to_msg(AlarmReport{drone_id_, AlarmKind::Autopilot, "", n.message, ctx_.clock.now()}));
+  }
 }
 
 void UalComponent::on_autopilot_state(const msg::DroneState& s) {
@@ -240,6 +272,7 @@ void UalComponent::publish_state(msg::DroneState s) {
   out.setpoint_fresh(layer.setpoint_fresh);
   out.role(convert::to_msg(layer.role));
   vehicle_state_out_->write(out);
+  last_published_ = out;
   if (now - last_fleet_ >= fleet_period_ - 1e-6) {
     last_fleet_ = now;
     send_fleet_state(out);

@@ -8,6 +8,10 @@
 // learns the mission origin from its drone's plan (positions go through it) and is also the drone's
 // gimbal and camera on board (gimbal and camera commands in, their states out), which the simulator is
 // with its own backend.
+//
+// What it does not do, it says: a command refused (by its flight state machine at once, by the autopilot
+// when it answers) goes back to the shot executor on vehicle_refusal; the autopilot lost and back (its
+// link, its state, a mode a failsafe or a pilot took) goes to the ground as an alarm (kind autopilot).
 #include <memory>
 #include <optional>
 
@@ -40,6 +44,8 @@ class UalComponent final : public Component, public AutopilotLink {
   void on_plan(const msg::Plan& p);
   void on_camera_change(const CameraReading& c);
   void publish_state(msg::DroneState s);
+  void publish_notices();
+  void publish_refusal(const std::string& reason);
   void send_fleet_state(const msg::DroneState& s);
 
   ComponentContext& ctx_;
@@ -49,6 +55,10 @@ class UalComponent final : public Component, public AutopilotLink {
   double fleet_period_ = 0.1;
   double last_fleet_ = -1e9;
   std::uint64_t seq_ = 0;
+  msg::VehicleCommand last_command_;  // what an autopilot's later refusal answers
+  // The last state published: sent again when the layer's own flight state changes without the
+  // autopilot (its state or link lost), so the drone knows at once.
+  std::optional<msg::DroneState> last_published_;
   // The MAVLink backend: the vehicle (owned by vehicle_), its link, and the mission frame from the plan.
   MavlinkVehicle* mavlink_ = nullptr;
   std::unique_ptr<mavlink::Link> mavlink_link_;  // until activate() gives it to the port
@@ -74,6 +84,8 @@ class UalComponent final : public Component, public AutopilotLink {
   std::unique_ptr<Writer<msg::VelocitySetpoint>> autopilot_setpoint_out_;  // simulator backend
   std::unique_ptr<Writer<msg::DroneState>> vehicle_state_out_;
   std::unique_ptr<Writer<msg::DroneState>> fleet_state_out_;
+  std::unique_ptr<Writer<msg::VehicleRefusal>> vehicle_refusal_out_;
+  std::unique_ptr<Writer<msg::Alarm>> alarm_out_;
   std::unique_ptr<Writer<msg::GimbalState>> gimbal_state_out_;  // mavlink backend
   std::unique_ptr<Writer<msg::CameraState>> camera_state_out_;  // mavlink backend
 };

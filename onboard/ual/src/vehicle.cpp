@@ -1,5 +1,7 @@
 #include "cf/ual/vehicle.hpp"
 
+#include <spdlog/fmt/fmt.h>
+
 #include "cf/common/log.hpp"
 
 namespace cf::ual {
@@ -65,6 +67,15 @@ Status Vehicle::hold(double now) {
 }
 
 void Vehicle::on_backend_state(const VehicleState& state, double now) {
+  // Back when the backend says more than its own emergency (a MAVLink position may come before the
+  // heartbeat that says what the autopilot is in).
+  if (state_lost_ && state.flight_state != FlightState::Emergency) {
+    state_lost_ = false;
+    const std::string backend = backend_description();
+    notify(VehicleNotice::Kind::AutopilotBack,
+           fmt::format("the autopilot's state is back after {:.1f} s: {}{}", now - lost_since_,
+                       to_string(state.flight_state), backend.empty() ? "" : " (" + backend + ")"));
+  }
   last_ = state;
   has_state_ = true;
   last_state_time_ = now;
@@ -81,9 +92,21 @@ void Vehicle::tick(double now) {
     if (flight_state_ == FlightState::FlyingAuto) backend_hold();
   }
   if (has_state_ && now - last_state_time_ > settings_.state_timeout && flight_state_ != FlightState::Emergency) {
-    spdlog::error("no autopilot state for {:.2f} s: emergency", now - last_state_time_);
-    flight_state_ = FlightState::Emergency;
+    const std::string why = fmt::format("no autopilot state for {:.2f} s: emergency", now - last_state_time_);
+    spdlog::error("{}", why);
+    lose_backend(why);
   }
+}
+
+void Vehicle::lose_backend(const std::string& why) {
+  flight_state_ = FlightState::Emergency;
+  velocity_mode_ = false;
+  going_to_ = false;
+  if (state_lost_) return;
+  state_lost_ = true;
+  lost_since_ = last_state_time_;
+  backend_lost();
+  notify(VehicleNotice::Kind::AutopilotLost, why);
 }
 
 VehicleState Vehicle::state(double now) const {

@@ -61,7 +61,7 @@ TEST(Vehicle, NonFiniteSetpointNeverReachesTheAutopilot) {
 TEST(Vehicle, WatchdogHoldsHalfASecondAfterTheLastSetpoint) {
   RecordingLink link;
   SimBackendVehicle v(VehicleSettings{}, link);
-  v.on_backend_state(state_in(FlightState::FlyingAuto), 0.0);
+  v.on_backend_state(state_in(FlightState::FlyingAuto), 1.0);
   ASSERT_TRUE(v.set_velocity(Vec3(1, 0, 0), 0, 1.0).ok());
   v.tick(1.45);
   EXPECT_TRUE(link.commands.empty());
@@ -81,6 +81,33 @@ TEST(Vehicle, SilentAutopilotMeansEmergency) {
   EXPECT_EQ(v.flight_state(), FlightState::FlyingAuto);
   v.tick(1.2);
   EXPECT_EQ(v.flight_state(), FlightState::Emergency);
+}
+
+TEST(Vehicle, TellsWhenTheAutopilotIsLostAndWhenItIsBackOnce) {
+  // Arrange: flying on setpoints (the last at 0.9 s); its state stops at t=0.
+  RecordingLink link;
+  SimBackendVehicle v(VehicleSettings{}, link);
+  v.on_backend_state(state_in(FlightState::FlyingAuto), 0.0);
+  ASSERT_TRUE(v.set_velocity(Vec3(1, 0, 0), 0, 0.9).ok());
+  // Act
+  v.tick(1.2);
+  v.tick(1.5);
+  const auto lost = v.take_notices();
+  v.on_backend_state(state_in(FlightState::FlyingAuto), 3.0);
+  v.on_backend_state(state_in(FlightState::FlyingAuto), 3.02);
+  const auto back = v.take_notices();
+  // Assert: one notice each way; back, what it flew is forgotten (no hold from the watchdog, which
+  // would be its stream's), and a new setpoint flies.
+  ASSERT_EQ(lost.size(), 1u);
+  EXPECT_EQ(lost[0].kind, VehicleNotice::Kind::AutopilotLost);
+  EXPECT_EQ(lost[0].message, "no autopilot state for 1.20 s: emergency");
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].kind, VehicleNotice::Kind::AutopilotBack);
+  EXPECT_EQ(back[0].message, "the autopilot's state is back after 3.0 s: flying-auto");
+  EXPECT_EQ(v.flight_state(), FlightState::FlyingAuto);
+  v.tick(3.6);
+  EXPECT_EQ(v.watchdog_holds(), 0);
+  EXPECT_TRUE(v.set_velocity(Vec3(0, 1, 0), 0, 3.6).ok());
 }
 
 TEST(Vehicle, TellsTheFleetWhatItsDroneIsDoing) {

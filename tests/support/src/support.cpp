@@ -156,16 +156,17 @@ namespace cf::test {
 std::vector<TruthRow> truth_rows(const std::string& csv_text) {
   std::istringstream in(csv_text);
   std::string line;
-  std::getline(in, line);  // header: t,<drone|target>,x,y,...
+  std::getline(in, line);  // header: t,<drone|target>,x,y,z,...
   std::vector<TruthRow> out;
   while (std::getline(in, line)) {
     std::istringstream row(line);
-    std::string t, id, x, y;
+    std::string t, id, x, y, z;
     std::getline(row, t, ',');
     std::getline(row, id, ',');
     std::getline(row, x, ',');
     std::getline(row, y, ',');
-    out.push_back({std::stod(t), id, std::stod(x), std::stod(y)});
+    std::getline(row, z, ',');
+    out.push_back({std::stod(t), id, std::stod(x), std::stod(y), std::stod(z)});
   }
   return out;
 }

@@ -114,6 +114,9 @@ inline constexpr TopicSpec<msg::DroneState> vehicle_state{"onboard/vehicle_state
                                                           "vehicle state, 50 Hz", TopicScope::Vehicle};
 inline constexpr TopicSpec<msg::VehicleCommand> vehicle_command{"onboard/vehicle_command", qos::kCommand,
                                                                 "take-off, land, go-to, hold", TopicScope::Vehicle};
+inline constexpr TopicSpec<msg::VehicleRefusal> vehicle_refusal{
+    "onboard/vehicle_refusal", qos::kCommand, "the vehicle layer's or the autopilot's refusals, with the reason",
+    TopicScope::Vehicle};
 inline constexpr TopicSpec<msg::VelocitySetpoint> velocity_setpoint{"onboard/velocity_setpoint", qos::kOnboardStream,
                                                                     "velocity setpoints", TopicScope::Vehicle};
 inline constexpr TopicSpec<msg::VelocitySetpoint> preferred_velocity{
@@ -150,8 +153,8 @@ void for_each_topic(F&& f) {
   f(plan), f(flown_plan), f(event), f(event_request), f(fleet_state), f(action_status), f(scheduler_status);
   f(mission_status);
   f(alarm), f(ground_alarm), f(target_measurement), f(target_estimate), f(conflict_warning), f(camera_state);
-  f(vehicle_state), f(vehicle_command), f(velocity_setpoint), f(preferred_velocity), f(executor_command),
-      f(executor_status);
+  f(vehicle_state), f(vehicle_command), f(vehicle_refusal), f(velocity_setpoint), f(preferred_velocity),
+      f(executor_command), f(executor_status);
   f(gimbal_command), f(gimbal_state), f(camera_image), f(image_detections), f(camera_command);
   f(autopilot_command), f(autopilot_setpoint), f(autopilot_state);
 }

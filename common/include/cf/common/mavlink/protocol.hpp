@@ -86,6 +86,7 @@ std::string mission_result_name(std::uint8_t result);  // "MAV_MISSION_DENIED (1
 inline constexpr std::uint32_t kGimbalYawInEarthFrame = 64;
 
 // MAV_SEVERITY (STATUSTEXT): 0 emergency ... 3 error, 4 warning, 6 info, 7 debug
+inline constexpr std::uint8_t kSeverityCritical = 2;
 inline constexpr std::uint8_t kSeverityError = 3;
 inline constexpr std::uint8_t kSeverityWarning = 4;
 inline constexpr std::uint8_t kSeverityInfo = 6;

@@ -54,11 +54,14 @@ struct ShotSpec {
 
 // A failure the simulator injects into a drone (drones[].sim.faults), to rehearse the contingencies.
 struct SimFault {
-  enum class Kind { BatteryDrop, GpsLoss };
+  // ArmingRefused: its autopilot's pre-arm checks fail (it will not arm); AutopilotLinkLoss: the link
+  // between the companion computer and the autopilot is cut (a loose cable, a crashed serial driver).
+  enum class Kind { BatteryDrop, GpsLoss, ArmingRefused, AutopilotLinkLoss };
   Kind kind = Kind::BatteryDrop;
   double at = 0.0;        // mission time, s
   double battery = 0.0;   // BatteryDrop: the charge it drops to (a failing cell)
-  double duration = 0.0;  // GpsLoss: seconds without a fix
+  double duration = 0.0;  // the others: seconds it lasts
+  [[nodiscard]] bool active(Kind k, double now) const { return kind == k && now >= at && now < at + duration; }
 };
 
 struct DroneSpec {

@@ -131,7 +131,8 @@ struct ExecutorReport {
 
 // A contingency: raised on board (the drone's own, source = its id) or by the ground (source "ground",
 // target_drone empty: every drone).
-enum class AlarmKind { LowBattery, GpsLoss, LinkLoss, NonFinite, Operator, Other };
+// Autopilot: the vehicle layer lost the autopilot (its link; a pilot or a failsafe took the mode).
+enum class AlarmKind { LowBattery, GpsLoss, LinkLoss, NonFinite, Operator, Other, Autopilot };
 inline constexpr const char* kGroundSource = "ground";
 
 struct AlarmReport {

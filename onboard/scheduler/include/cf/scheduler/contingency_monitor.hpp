@@ -10,6 +10,9 @@
 
 namespace cf::scheduler {
 
+// A position to navigate by.
+bool has_3d_fix(const VehicleState& s);
+
 // On link loss: go on with the plan (events cannot arrive, but shots already started or chained still
 // fly), hover where it is, or land at once. Continue and hold land too once the link stays lost.
 enum class LinkLossPolicy { Continue, Hold, Land };

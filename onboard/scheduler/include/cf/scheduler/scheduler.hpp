@@ -82,6 +82,7 @@ class Scheduler {
   void watch(double now, SchedulerOutputs& out);
   void on_link_lost(double now, SchedulerOutputs& out);
   void on_link_back(double now, SchedulerOutputs& out);
+  void watch_vehicle(double now, SchedulerOutputs& out);
   void emergency(AlarmKind kind, const std::string& why, double now, SchedulerOutputs& out);
   // The running action ends as failed with `why` (unless it is left to finish), every later one is cancelled.
   void abandon_plan(const std::string& why, double now, SchedulerOutputs& out, bool interrupt_current = true);
@@ -121,6 +122,10 @@ class Scheduler {
   ContingencyMonitor monitor_;
   bool holding_ = false;  // link lost under the hold policy: hovering until it is back
   double link_lost_at_ = 0.0;
+  // The vehicle layer lost the autopilot in flight (its link, a failsafe's or a pilot's mode): the
+  // autopilot's own failsafe has the drone. The emergency landing waits until the layer has it back.
+  bool flew_ = false;  // airborne in the latest state that was not the layer's emergency
+  std::optional<AlarmKind> awaiting_vehicle_;
 };
 
 }  // namespace cf::scheduler

@@ -72,6 +72,12 @@ struct VisualFix {
   std::vector<VisualBlob> blobs;        // largest first
 };
 
+// The vehicle layer's latest refusal of a command (its own guard's or the autopilot's).
+struct VehicleRefusal {
+  std::string reason;
+  double stamp = -1e9;
+};
+
 struct Inputs {
   const VehicleState& vehicle;
   const Mat3& camera;           // camera attitude (to ENU)
@@ -80,6 +86,7 @@ struct Inputs {
   bool has_gimbal = false;
   const VisualFix* vision = nullptr;  // the latest image's detections, if a detector runs
   const AvoidanceCommand* avoidance = nullptr;
+  const VehicleRefusal* refusal = nullptr;  // the latest, if any
 };
 
 enum class Progress { Running, Done, Failed };

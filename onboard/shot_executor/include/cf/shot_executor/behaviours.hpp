@@ -19,6 +19,7 @@ struct ExecutorSettings {
   double arrival_speed = 0.6;
   double takeoff_tolerance = 0.5;
   double navigation_timeout_margin = 30.0;  // s beyond the expected travel time
+  int takeoff_refusals = 3;                 // a take-off refused this many times fails (with the last reason)
   std::uint32_t iso = 100;
   WhiteBalance white_balance = WhiteBalance::Auto;  // the day's light, set per host (auto: the camera's)
   double vision_timeout = 1.0;                      // s: a detection older than this no longer points the camera
@@ -47,6 +48,8 @@ class TakeOffBehaviour final : public Behaviour {
   double target_z_ = 0.0;
   double started_ = -1.0;
   double last_request_ = -1.0;
+  int refusals_ = 0;
+  double last_refusal_ = -1e9;  // stamp of the latest refusal counted
 };
 
 // Go-to through the action's waypoints in order, via the vehicle layer's go-to.

@@ -11,8 +11,8 @@
 //    DO_GIMBAL_MANAGER_CONFIGURE), a gimbal device reporting its attitude, a camera component (video,
 //    zoom, focus); a fence taken with the mission protocol (MISSION_COUNT, MISSION_REQUEST_INT,
 //    MISSION_ITEM_INT, MISSION_ACK) and enforced (out of it, it holds, whatever it is told); arming
-//    refused without a GPS fix; telemetry at the rates asked with SET_MESSAGE_INTERVAL
-//    (1 Hz before); a local NED origin of its own (where it booted), not the mission's; frames for
+//    refused without a GPS fix or while its pre-arm checks fail (a fault); telemetry at the rates asked with
+//    SET_MESSAGE_INTERVAL (1 Hz before); a local NED origin of its own (where it booted), not the mission's; frames for
 //    another system ignored.
 // Pure logic over the SimDrone: frames in, frames out through the sink, on the mission clock.
 #include <map>
@@ -55,6 +55,8 @@ class MavlinkVehicleServer {
   [[nodiscard]] const std::vector<FencePolygon>& fence() const { return fence_; }
   [[nodiscard]] std::uint64_t ignored() const { return ignored_; }
   [[nodiscard]] std::uint64_t setpoints() const { return setpoints_; }
+  // Frames not passed, either way, while an injected link cut lasts.
+  [[nodiscard]] std::uint64_t cut() const { return cut_; }
 
  private:
   struct Target {
@@ -84,6 +86,7 @@ class MavlinkVehicleServer {
   // A position target at `position`, the present heading kept: how ArduPilot's GUIDED holds.
   void hold_target_at(const Vec3& position, double now);
   void failsafes(double now);
+  void watch_link(double now);  // an injected link cut begins or ends
   [[nodiscard]] bool breaches_fence() const;
   void stream(double now);
   void send_telemetry(std::uint32_t message, const VehicleState& sensed, double now);
@@ -115,6 +118,8 @@ class MavlinkVehicleServer {
   std::vector<FenceItem> fence_items_;
   std::uint64_t ignored_ = 0;
   std::uint64_t setpoints_ = 0;
+  bool link_cut_ = false;
+  std::uint64_t cut_ = 0;
 };
 
 }  // namespace cf::sim

@@ -54,7 +54,13 @@ class SimDrone {
   // During an injected GPS loss: no fix, and the horizontal position frozen at the last fix (what an
   // estimator without GPS can still say), the height from the barometer.
   [[nodiscard]] VehicleState sensed(double now);
-  [[nodiscard]] bool gps_lost(double now) const;
+  [[nodiscard]] bool gps_lost(double now) const { return fault_active(SimFault::Kind::GpsLoss, now); }
+  // Its autopilot's pre-arm checks fail: it will not arm (an injected fault).
+  [[nodiscard]] bool arming_refused(double now) const { return fault_active(SimFault::Kind::ArmingRefused, now); }
+  // The link between its companion computer and its autopilot is cut: nothing passes either way.
+  [[nodiscard]] bool autopilot_link_lost(double now) const {
+    return fault_active(SimFault::Kind::AutopilotLinkLoss, now);
+  }
 
   std::string id;
   MultirotorModel model;
@@ -63,6 +69,7 @@ class SimDrone {
   CameraSim camera;
 
  private:
+  [[nodiscard]] bool fault_active(SimFault::Kind kind, double now) const;
   SimSettings settings_;
   double gps_noise_;
   std::vector<SimFault> faults_;

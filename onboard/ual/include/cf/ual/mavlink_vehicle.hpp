@@ -16,7 +16,11 @@
 //  - the fence (set_fence): uploaded with the mission protocol while on the ground; a take-off waits for
 //    the autopilot's answer and, when it refused the fence, is refused (`require_fence`).
 // The autopilot leaving the mode cinefleet put it in while flying (a failsafe, a pilot's switch), or
-// its heartbeat stopping, puts the layer in emergency.
+// its heartbeat stopping, puts the layer in emergency. A mode taken while the link was up is the pilot's
+// or a failsafe's for good: the layer stays in emergency. After the link was lost (the autopilot's
+// offboard-loss failsafe is expected then) the layer forgets what it flew, and once the heartbeat and
+// the state are back it reports the autopilot's state again, so the drone's emergency procedure can
+// fly (docs/autopilots.md).
 #include <deque>
 #include <optional>
 #include <string>
@@ -78,6 +82,8 @@ class MavlinkVehicle final : public Vehicle {
   void backend_land() override;
   void backend_go_to(const Vec3& target, double yaw, double speed) override;
   void backend_velocity(const Vec3& velocity, double yaw_rate) override;
+  void backend_lost() override;
+  [[nodiscard]] std::string backend_description() const override;
   void backend_hold() override;
 
  private:

@@ -3,6 +3,8 @@
 // are guarded by the flight state machine, and a backend (the simulator's autopilot, or a real one)
 // implements the protected hooks. A velocity-setpoint watchdog holds the vehicle when setpoints stop.
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "cf/common/mission/plan.hpp"
 #include "cf/common/result.hpp"
@@ -13,6 +15,14 @@ struct VehicleSettings {
   double watchdog_timeout = 0.5;  // s without a fresh velocity setpoint -> hold
   double state_timeout = 1.0;     // s without autopilot state -> emergency
   double min_takeoff_altitude = 1.0;
+};
+
+// What the layer has to tell the drone beyond its state: a command the autopilot refused (asynchronous:
+// its answer comes later), or the autopilot out of its hands and back (its link, a failsafe, a pilot).
+struct VehicleNotice {
+  enum class Kind { Refusal, AutopilotLost, AutopilotBack };
+  Kind kind = Kind::Refusal;
+  std::string message;
 };
 
 class Vehicle {
@@ -39,10 +49,19 @@ class Vehicle {
   [[nodiscard]] VehicleState state(double now) const;
   [[nodiscard]] bool has_state() const { return has_state_; }
   [[nodiscard]] int watchdog_holds() const { return watchdog_holds_; }
+  // The notices since the last call, oldest first.
+  [[nodiscard]] std::vector<VehicleNotice> take_notices() { return std::exchange(notices_, {}); }
 
  protected:
   // The hooks run within a public call: this is its time (mission seconds).
   [[nodiscard]] double now() const { return now_; }
+  void notify(VehicleNotice::Kind kind, std::string message) { notices_.push_back({kind, std::move(message)}); }
+  // The autopilot is out of the layer's hands (no state, no link): emergency until its state comes back.
+  void lose_backend(const std::string& why);
+  // Hooks: the backend forgets what it was flying when the autopilot is lost (the autopilot's own failsafe
+  // takes over, and what comes back is the autopilot's); how it describes the autopilot in a notice.
+  virtual void backend_lost() {}
+  [[nodiscard]] virtual std::string backend_description() const { return {}; }
   virtual void backend_arm() = 0;
   virtual void backend_take_off(double altitude) = 0;
   virtual void backend_land() = 0;
@@ -60,12 +79,15 @@ class Vehicle {
   FlightState flight_state_ = FlightState::LandedDisarmed;
   bool has_state_ = false;
   double last_state_time_ = 0.0;
+  bool state_lost_ = false;  // the state timed out; the next one brings it back
+  double lost_since_ = 0.0;  // the last state before
   bool velocity_mode_ = false;
   bool going_to_ = false;  // flying the autopilot's go-to
   AvoidanceRole setpoint_role_ = AvoidanceRole::Transit;
   double last_setpoint_ = -1e9;
   int watchdog_holds_ = 0;
   double now_ = 0.0;
+  std::vector<VehicleNotice> notices_;
 };
 
 // What a simulator backend sends to the simulated autopilot; a real backend would speak MAVLink instead.

@@ -90,7 +90,7 @@ std::string log_lines_with(const std::string& logs_dir, const std::string& needl
 struct TruthRow {
   double t = 0.0;
   std::string id;
-  double x = 0.0, y = 0.0;
+  double x = 0.0, y = 0.0, z = 0.0;
 };
 std::vector<TruthRow> truth_rows(const std::string& csv_text);
 // The drones' ground truth in a run's output folder: truth_drones.csv (one simulator for the fleet) or
