@@ -39,6 +39,15 @@ target_compile_options(mavlink_fuzz_tests PRIVATE -fsanitize=address,undefined -
 target_link_options(mavlink_fuzz_tests PRIVATE -fsanitize=address,undefined)
 target_link_libraries(mavlink_fuzz_tests PRIVATE OpenSSL::Crypto)
 
+# MCAP recordings (issue 19): no DDS; the recorder, replay, info and the report from a recording use it.
+add_library(cf_mcap STATIC src/mcap/mcap_records.cpp src/mcap/mcap_writer.cpp src/mcap/mcap_reader.cpp)
+target_include_directories(cf_mcap PUBLIC include)
+target_link_libraries(cf_mcap PRIVATE zstd::libzstd_shared ZLIB::ZLIB)
+target_compile_options(cf_mcap PRIVATE ${CF_WARNINGS})
+set_target_properties(cf_mcap PROPERTIES POSITION_INDEPENDENT_CODE ON)
+cf_add_test(mcap_tests tests/mcap_test.cpp)
+target_link_libraries(mcap_tests PRIVATE cf_mcap)
+
 cf_add_test(common_tests tests/geometry_test.cpp tests/geodesy_test.cpp tests/config_test.cpp tests/rail_test.cpp
   tests/shot_geometry_test.cpp tests/trailer_test.cpp tests/curved_rt_test.cpp tests/target_motion_test.cpp tests/camera_model_test.cpp tests/kml_map_test.cpp tests/mission_xml_import_test.cpp tests/mission_loader_test.cpp tests/mission_format_doc_test.cpp tests/clock_test.cpp
   tests/log_test.cpp)

@@ -15,6 +15,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   openssl                             # the DDS Security PKI (deploy/security/make-pki.sh)
   libssl-dev                          # SHA-256 for MAVLink 2 message signing
+  libzstd-dev zlib1g-dev              # MCAP recordings: chunk compression, CRC-32
   tshark                              # tests: no payload in clear on the wire with DDS Security
   cyclonedds-dev cyclonedds-tools     # tests: another vendor's DDS (idlc) reads and writes our topics
 )
