@@ -13,6 +13,21 @@ foreach(f ${IDL_FILES})
     COMMENT "fastddsgen ${f}.idl")
   list(APPEND GEN_SRCS ${GEN_DIR}/${f}.cxx ${GEN_DIR}/${f}PubSubTypes.cxx)
 endforeach()
+# The IDL itself, as one text of every file in the order above (includes dropped): the OMG IDL schema a
+# recording gives each topic (MCAP's "omgidl" encoding), so readers decode its CDR without our code.
+set(IDL_TEXT "")
+foreach(f ${IDL_FILES})
+  file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/${f}.idl lines)
+  foreach(line IN LISTS lines)
+    if(NOT line MATCHES "^#include")
+      string(APPEND IDL_TEXT "${line}\n")
+    endif()
+  endforeach()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${f}.idl)
+endforeach()
+file(CONFIGURE OUTPUT ${GEN_DIR}/idl_text.hpp
+     CONTENT "#pragma once\n// Generated from idl/*.idl by idl/CMakeLists.txt.\n#include <string_view>\nnamespace cinefleet::msg {\ninline constexpr std::string_view kIdlText = R\"cfidl(\n@IDL_TEXT@)cfidl\";\n}  // namespace cinefleet::msg\n"
+     @ONLY)
 add_library(cf_idl STATIC ${GEN_SRCS})
 target_include_directories(cf_idl SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/gen ${GEN_DIR})
 target_link_libraries(cf_idl PUBLIC fastrtps fastcdr)

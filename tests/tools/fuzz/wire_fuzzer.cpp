@@ -20,43 +20,14 @@
 #include <thread>
 
 #include "cf/components/participant.hpp"
+#include "cf/components/raw_endpoints.hpp"
 
 namespace {
 
 namespace fdds = eprosima::fastdds::dds;
 namespace rtps = eprosima::fastrtps::rtps;
 using nlohmann::json;
-using Bytes = std::vector<unsigned char>;
-
-// A type that writes whatever bytes it is given, under another type's name. Keyed like that type (DDS
-// does not match a keyed reader with an unkeyed writer); the key is a hash of the bytes.
-class RawType final : public fdds::TopicDataType {
- public:
-  RawType(const std::string& name, bool keyed, std::uint32_t max_bytes) {
-    setName(name.c_str());
-    m_typeSize = max_bytes + 4;
-    m_isGetKeyDefined = keyed;
-  }
-  bool serialize(void* data, rtps::SerializedPayload_t* payload) override {
-    const auto& b = *static_cast<Bytes*>(data);
-    if (payload->max_size < b.size()) payload->reserve(static_cast<std::uint32_t>(b.size()));
-    std::memcpy(payload->data, b.data(), b.size());
-    payload->length = static_cast<std::uint32_t>(b.size());
-    return true;
-  }
-  bool deserialize(rtps::SerializedPayload_t*, void*) override { return false; }
-  std::function<std::uint32_t()> getSerializedSizeProvider(void* data) override {
-    return [data] { return static_cast<std::uint32_t>(static_cast<Bytes*>(data)->size()); };
-  }
-  void* createData() override { return new Bytes(); }
-  void deleteData(void* data) override { delete static_cast<Bytes*>(data); }
-  bool getKey(void* data, rtps::InstanceHandle_t* handle, bool) override {
-    const auto& b = *static_cast<Bytes*>(data);
-    const std::uint64_t h = std::hash<std::string>{}(std::string(b.begin(), b.end()));
-    for (int i = 0; i < 16; ++i) handle->value[i] = static_cast<rtps::octet>(h >> (8 * (i % 8)));
-    return true;
-  }
-};
+using Bytes = cf::SerializedBytes;
 
 // The serialized bytes of a default sample of the type.
 template <typename PubSub, typename Msg>
@@ -131,7 +102,8 @@ fdds::DataWriter* raw_writer(cf::Participant& p, const std::string& topic, const
                              const std::string& profile) {
   auto* participant = p.dds();
   if (participant->find_type(type_name).empty()) {
-    fdds::TypeSupport(new RawType(type_name, keyed, static_cast<std::uint32_t>(max_bytes))).register_type(participant);
+    fdds::TypeSupport(new cf::RawType(type_name, keyed, static_cast<std::uint32_t>(max_bytes)))
+        .register_type(participant);
   }
   fdds::Topic* t = participant->create_topic(topic, type_name, fdds::TOPIC_QOS_DEFAULT);
   if (t == nullptr) return nullptr;

@@ -1,0 +1,34 @@
+#pragma once
+// What a recording holds (`cinefleet info`): its topics with their counts, rates and longest gaps, its
+// span, and whether it is whole (summary and index) or was cut short.
+#include <string>
+#include <vector>
+
+#include "cf/common/result.hpp"
+
+namespace cf::recorder {
+
+struct ChannelInfo {
+  std::string topic;
+  std::string schema;
+  std::uint64_t messages = 0;
+  double first = 0.0, last = 0.0;  // s since the epoch (log time)
+  double rate = 0.0;               // messages per second over its own span
+  double longest_gap = 0.0;        // s between two of its messages in a row
+  double gap_at = 0.0;             // s into the recording where that gap began
+};
+
+struct RecordingInfo {
+  std::string file;
+  std::uint64_t bytes = 0;
+  bool indexed = false;  // a summary the footer points at (a whole file)
+  std::string cut;       // why the data section ended early ("" when whole)
+  std::uint64_t messages = 0, chunks = 0;
+  double start = 0.0, end = 0.0;  // s since the epoch
+  std::vector<ChannelInfo> channels;
+};
+
+Result<RecordingInfo> read_info(const std::string& path);
+std::string format_info(const RecordingInfo& info);
+
+}  // namespace cf::recorder

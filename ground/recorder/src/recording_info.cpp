@@ -1,0 +1,62 @@
+#include "cf/recorder/recording_info.hpp"
+
+#include <spdlog/fmt/fmt.h>
+
+#include <map>
+
+#include "cf/common/mcap/mcap_reader.hpp"
+
+namespace cf::recorder {
+
+Result<RecordingInfo> read_info(const std::string& path) {
+  auto reader = mcap::Reader::open(path);
+  if (!reader) return reader.error();
+  RecordingInfo info;
+  info.file = path;
+  info.bytes = reader->size();
+  info.indexed = reader->summary().ok();
+  std::map<std::uint16_t, ChannelInfo> by_id;
+  bool any = false;
+  const auto scan = reader->scan([&](const mcap::Schema* s, const mcap::Channel& c, const mcap::MessageView& m) {
+    const double t = static_cast<double>(m.log_time) * 1e-9;
+    auto [it, fresh] = by_id.try_emplace(c.id);
+    ChannelInfo& ci = it->second;
+    if (fresh) {
+      ci.topic = c.topic;
+      ci.schema = s != nullptr ? s->name : "";
+      ci.first = t;
+    } else if (t - ci.last > ci.longest_gap) {
+      ci.longest_gap = t - ci.last;
+      ci.gap_at = ci.last;
+    }
+    ci.last = t;
+    ++ci.messages;
+    info.start = any ? std::min(info.start, t) : t;
+    info.end = any ? std::max(info.end, t) : t;
+    any = true;
+  });
+  info.cut = scan.stopped;
+  info.messages = scan.messages;
+  info.chunks = scan.chunks;
+  for (auto& [id, ci] : by_id) {
+    ci.gap_at -= info.start;
+    ci.rate = ci.last > ci.first ? static_cast<double>(ci.messages - 1) / (ci.last - ci.first) : 0.0;
+    info.channels.push_back(ci);
+  }
+  return info;
+}
+
+std::string format_info(const RecordingInfo& info) {
+  std::string out = fmt::format(
+      "{}: {} bytes, {} messages in {} chunks over {:.1f} s, {}\n", info.file, info.bytes, info.messages, info.chunks,
+      info.end - info.start,
+      info.indexed ? "indexed (summary and footer)" : "NOT indexed: " + info.cut + " (cinefleet record --recover)");
+  out += fmt::format("{:<48} {:<34} {:>9} {:>9} {:>12}\n", "topic", "schema", "messages", "rate Hz", "longest gap");
+  for (const auto& c : info.channels) {
+    out += fmt::format("{:<48} {:<34} {:>9} {:>9.1f} {:>7.2f} s at {:.1f} s\n", c.topic, c.schema, c.messages, c.rate,
+                       c.longest_gap, c.gap_at);
+  }
+  return out;
+}
+
+}  // namespace cf::recorder
