@@ -13,7 +13,7 @@ namespace cf {
 namespace dds = eprosima::fastdds::dds;
 namespace rtps = eprosima::fastrtps::rtps;
 
-RawType::RawType(const std::string& name, bool keyed, std::uint32_t max_bytes) {
+RawType::RawType(const std::string& name, bool keyed, std::uint32_t max_bytes, RawKey key) : key_(std::move(key)) {
   setName(name.c_str());
   m_typeSize = max_bytes + 4;
   m_isGetKeyDefined = keyed;
@@ -39,6 +39,7 @@ std::function<std::uint32_t()> RawType::getSerializedSizeProvider(void* data) {
 
 bool RawType::getKey(void* data, rtps::InstanceHandle_t* handle, bool /*force_md5*/) {
   const auto& b = *static_cast<SerializedBytes*>(data);
+  if (key_ && key_(b, handle)) return true;
   const std::uint64_t h = std::hash<std::string>{}(std::string(b.begin(), b.end()));
   for (int i = 0; i < 16; ++i) handle->value[i] = static_cast<rtps::octet>(h >> (8 * (i % 8)));
   return true;
@@ -50,8 +51,16 @@ std::vector<RawTopic> raw_topics() {
     using Msg = typename std::decay_t<decltype(spec)>::MsgType;
     using Traits = MsgTraits<Msg>;
     const typename Traits::PubSub type;
+    RawKey key = [](const SerializedBytes& b, rtps::InstanceHandle_t* handle) {
+      rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(b.size()));
+      std::memcpy(payload.data, b.data(), b.size());
+      payload.length = static_cast<std::uint32_t>(b.size());
+      typename Traits::PubSub pubsub;
+      Msg m;
+      return pubsub.deserialize(&payload, &m) && pubsub.getKey(&m, handle, false);
+    };
     out.push_back({std::string(spec.name), type.getName(), type.m_isGetKeyDefined, Traits::max_bytes,
-                   std::string(spec.qos_profile), spec.scope});
+                   std::string(spec.qos_profile), spec.scope, std::move(key)});
   });
   return out;
 }
@@ -60,7 +69,7 @@ namespace {
 dds::Topic* raw_topic(Participant& p, const RawTopic& t, std::string& error) {
   auto* participant = p.dds();
   if (participant->find_type(t.type_name).empty()) {
-    dds::TypeSupport type(new RawType(t.type_name, t.keyed, static_cast<std::uint32_t>(t.max_bytes)));
+    dds::TypeSupport type(new RawType(t.type_name, t.keyed, static_cast<std::uint32_t>(t.max_bytes), t.key));
     if (type.register_type(participant) != ReturnCode_t::RETCODE_OK) {
       error = "cannot register the raw type " + t.type_name;
       return nullptr;

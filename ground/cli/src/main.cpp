@@ -11,6 +11,7 @@
 #include "cf/components/security_documents.hpp"
 #include "dds_tools.hpp"
 #include "import_command.hpp"
+#include "record_command.hpp"
 #include "run_command.hpp"
 
 namespace {
@@ -135,6 +136,24 @@ int main(int argc, char** argv) {
   std::string echo_drone;
   echo->add_option("--drone", echo_drone, "an on-board topic: on board this drone only (default: every drone)");
   add_dds(echo);
+  auto* record = app.add_subcommand("record", "record every topic of the domain into an MCAP file (Foxglove opens it)");
+  cf::cli::RecordOptions record_options;
+  std::string recover_from;
+  record->add_option("-o,--output", record_options.output, "the MCAP file to write")->required();
+  record->add_option("--drone", record_options.drones, "record this drone's topics (repeatable; default: every drone)");
+  record->add_option("--seconds", record_options.seconds, "stop after this many seconds (0: at SIGINT or SIGTERM)")
+      ->default_val(0.0);
+  record->add_option("--flush", record_options.flush_period, "seconds between chunks written to disk")
+      ->default_val(1.0)
+      ->check(CLI::Range(0.05, 60.0));
+  record
+      ->add_option("--recover", recover_from,
+                   "instead of recording: write --output from what a killed recording left (its whole chunks)")
+      ->check(CLI::ExistingFile);
+  add_dds(record);
+  auto* info = app.add_subcommand("info", "what an MCAP recording holds: topics, counts, rates, gaps, duration");
+  std::string info_file;
+  info->add_option("file", info_file, "the recording")->required()->check(CLI::ExistingFile);
   auto* report = app.add_subcommand("report", "rebuild report.json and report.png of a run's output folder");
   std::string report_mission, report_dir;
   report->add_option("mission", report_mission, "mission file")->required();
@@ -210,6 +229,11 @@ int main(int argc, char** argv) {
     cf::exit_without_leaving(cf::cli::alarm_command(dds, alarm_drone, alarm_message, alarm_timeout, alarm_trace));
   if (status->parsed()) cf::exit_without_leaving(cf::cli::status_command(dds, status_seconds));
   if (topics->parsed()) cf::exit_without_leaving(cf::cli::topics_command(dds, topics_seconds));
+  if (info->parsed()) return cf::cli::info_command(info_file);
+  if (record->parsed()) {
+    if (!recover_from.empty()) return cf::cli::recover_command(recover_from, record_options.output);
+    cf::exit_without_leaving(cf::cli::record_command(dds, record_options));
+  }
   if (echo->parsed())
     cf::exit_without_leaving(cf::cli::echo_command(dds, echo_topic, echo_drone, echo_count, echo_seconds));
   if (report->parsed()) {

@@ -25,6 +25,7 @@ Result<RecordingInfo> read_info(const std::string& path) {
       ci.topic = c.topic;
       ci.schema = s != nullptr ? s->name : "";
       ci.first = t;
+      ci.gap_at = t;
     } else if (t - ci.last > ci.longest_gap) {
       ci.longest_gap = t - ci.last;
       ci.gap_at = ci.last;

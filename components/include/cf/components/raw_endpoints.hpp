@@ -20,18 +20,24 @@ namespace cf {
 
 using SerializedBytes = std::vector<std::uint8_t>;
 
-// Writes whatever bytes it is given and reads what came as it came. The key a writer gives an
-// instance is a hash of the bytes (keyed types: DDS does not match a keyed reader with an unkeyed
-// writer); a recorder does not need the writer's key.
+// The instance of a sample from its bytes, as its own type would key it (false: they do not decode).
+using RawKey = std::function<bool(const SerializedBytes&, eprosima::fastrtps::rtps::InstanceHandle_t*)>;
+
+// Writes whatever bytes it is given and reads what came as it came. Keyed types keep their keys (DDS
+// does not match a keyed reader with an unkeyed writer, and a reader's history holds a sample per
+// instance): by the type's own key where the bytes decode, else by a hash of the bytes.
 class RawType final : public eprosima::fastdds::dds::TopicDataType {
  public:
-  RawType(const std::string& name, bool keyed, std::uint32_t max_bytes);
+  RawType(const std::string& name, bool keyed, std::uint32_t max_bytes, RawKey key = {});
   bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override;
   bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override;
   std::function<std::uint32_t()> getSerializedSizeProvider(void* data) override;
   void* createData() override { return new SerializedBytes(); }
   void deleteData(void* data) override { delete static_cast<SerializedBytes*>(data); }
   bool getKey(void* data, eprosima::fastrtps::rtps::InstanceHandle_t* handle, bool force_md5) override;
+
+ private:
+  RawKey key_;
 };
 
 // What a topic's raw endpoints take from the table: its name, type name, key and size, its profile.
@@ -42,6 +48,7 @@ struct RawTopic {
   std::size_t max_bytes = 0;
   std::string qos_profile;
   TopicScope scope = TopicScope::Fleet;
+  RawKey key;
 };
 std::vector<RawTopic> raw_topics();  // every topic of the table
 

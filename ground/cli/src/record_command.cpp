@@ -1,0 +1,175 @@
+// `cinefleet record`: every topic of the table on the domain, as it arrives, into an MCAP recording
+// (ground/recorder's logic); `cinefleet record --recover` and `cinefleet info`.
+#include "record_command.hpp"
+
+#include <fastdds/rtps/common/SerializedPayload.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <iostream>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "cf/common/clock.hpp"
+#include "cf/common/geodesy.hpp"
+#include "cf/common/mcap/mcap_reader.hpp"
+#include "cf/components/convert.hpp"
+#include "cf/components/raw_endpoints.hpp"
+#include "cf/recorder/recording.hpp"
+#include "cf/recorder/recording_info.hpp"
+#include "cinefleet/msg/idl_text.hpp"
+#include "cli_participant.hpp"
+
+namespace cf::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};  // set by SIGINT / SIGTERM: the recording is closed whole
+
+void on_signal(int /*signal*/) {
+  g_stop = true;
+}
+
+// The sample's message, decoded with its generated type (false: not one).
+template <typename PubSub, typename Msg>
+bool decode(const SerializedBytes& bytes, Msg& out) {
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(bytes.size()));
+  std::memcpy(payload.data, bytes.data(), bytes.size());
+  payload.length = static_cast<std::uint32_t>(bytes.size());
+  PubSub type;
+  return type.deserialize(&payload, &out);
+}
+
+std::uint64_t now_ns() {
+  return static_cast<std::uint64_t>(wall_now_ns());
+}
+
+// The derived channels: drones from their fleet state, targets from the estimates (through the
+// mission's origin, which the plan gives).
+class Positions {
+ public:
+  std::optional<recorder::Position> from(const RawTopic& topic, const RawSample& s, std::uint64_t t) {
+    if (topic.name == topics::plan.name) {
+      msg::Plan plan;
+      if (!frame_ && decode<msg::PlanPubSubType>(s.bytes, plan)) frame_.emplace(convert::from_msg(plan.origin()));
+      return std::nullopt;
+    }
+    if (topic.name == topics::fleet_state.name) {
+      msg::DroneState d;
+      if (!decode<msg::DroneStatePubSubType>(s.bytes, d)) return std::nullopt;
+      return recorder::Position{d.drone_id(),  false,         d.geo().lat(),
+                                d.geo().lon(), d.geo().alt(), convert::from_msg(d.position()),
+                                d.yaw(),       0.0,           t};
+    }
+    if (topic.name == topics::target_estimate.name && frame_) {
+      msg::TargetEstimate e;
+      if (!decode<msg::TargetEstimatePubSubType>(s.bytes, e)) return std::nullopt;
+      const Vec3 p = convert::from_msg(e.position());
+      const GeoPoint g = frame_->to_geo(p);
+      const double sigma = std::sqrt(std::max(0.0, 0.5 * (e.covariance()[0][0] + e.covariance()[1][1])));
+      return recorder::Position{e.target_id() + "@" + e.estimator_drone(), true, g.lat, g.lon, g.alt, p, 0.0, sigma, t};
+    }
+    return std::nullopt;
+  }
+
+ private:
+  std::optional<LocalFrame> frame_;
+};
+
+}  // namespace
+
+int record_command(const DdsOptions& o, const RecordOptions& r) {
+  auto p = make_participant(o, "cinefleet-record");
+  if (!p) {
+    std::cerr << "cinefleet record: " << p.error().message << "\n";
+    return 1;
+  }
+  auto writer = mcap::Writer::create(r.output);
+  if (!writer) {
+    std::cerr << "cinefleet record: " << writer.error().message << "\n";
+    return 1;
+  }
+  recorder::Recording recording(std::move(*writer), std::string(msg::kIdlText));
+  std::mutex mutex;
+  Positions positions;
+  std::uint64_t failed = 0;
+  std::vector<std::unique_ptr<RawReader>> readers;
+  std::vector<std::string> vehicle_partitions;
+  for (const auto& d : r.drones) vehicle_partitions.push_back(vehicle_partition(d));
+  if (vehicle_partitions.empty()) vehicle_partitions = {std::string(kAnyVehiclePartition)};
+  for (const auto& topic : raw_topics()) {
+    const auto partitions = topic.scope == TopicScope::Vehicle ? vehicle_partitions : std::vector<std::string>{};
+    readers.push_back(std::make_unique<RawReader>(**p, topic, partitions, [&, topic](RawSample&& s) {
+      const std::uint64_t t = now_ns();
+      const std::lock_guard lock(mutex);
+      const recorder::RecordedSample sample{topic.name,
+                                            topic.type_name,
+                                            s.partition,
+                                            s.bytes,
+                                            t,
+                                            s.source_time > 0 ? static_cast<std::uint64_t>(s.source_time) : t,
+                                            static_cast<std::uint32_t>(s.writer_sequence)};
+      if (!recording.record(sample)) ++failed;
+      if (auto pos = positions.from(topic, s, t); pos && !recording.record_position(*pos)) ++failed;
+    }));
+    if (auto st = readers.back()->status(); !st) {
+      std::cerr << "cinefleet record: " << st.error().message << "\n";
+      return 1;
+    }
+  }
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::cerr << "cinefleet record: domain " << o.domain << ", " << readers.size() << " topics, into " << r.output
+            << (r.drones.empty() ? " (every drone's partition)" : "") << "\n";
+  const auto start = std::chrono::steady_clock::now();
+  auto next_flush = start;
+  while (!g_stop) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const auto now = std::chrono::steady_clock::now();
+    if (r.seconds > 0 && now - start >= std::chrono::duration<double>(r.seconds)) break;
+    if (now >= next_flush) {
+      next_flush = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(r.flush_period));
+      const std::lock_guard lock(mutex);
+      if (auto st = recording.flush(); !st) std::cerr << "cinefleet record: " << st.error().message << "\n";
+    }
+  }
+  readers.clear();  // no sample arrives while the file is closed
+  const std::lock_guard lock(mutex);
+  const auto st = recording.close();
+  std::uint64_t total = 0;
+  for (const auto& [topic, n] : recording.counts()) total += n;
+  std::cerr << "cinefleet record: " << total << " messages on " << recording.counts().size() << " channels, "
+            << recording.bytes_written() << " bytes"
+            << (failed > 0 ? ", " + std::to_string(failed) + " not written" : "") << "\n";
+  if (!st) {
+    std::cerr << "cinefleet record: " << st.error().message << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+int recover_command(const std::string& from, const std::string& to) {
+  const auto kept = mcap::recover(from, to);
+  if (!kept) {
+    std::cerr << "cinefleet record --recover: " << kept.error().message << "\n";
+    return 1;
+  }
+  std::cout << to << ": " << kept->messages << " messages in " << kept->chunks << " chunks recovered from " << from
+            << (kept->stopped.empty() ? "" : " (it stopped at: " + kept->stopped + ")") << "\n";
+  return 0;
+}
+
+int info_command(const std::string& file) {
+  const auto info = recorder::read_info(file);
+  if (!info) {
+    std::cerr << "cinefleet info: " << info.error().message << "\n";
+    return 1;
+  }
+  std::cout << recorder::format_info(*info);
+  return 0;
+}
+
+}  // namespace cf::cli

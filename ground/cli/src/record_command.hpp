@@ -1,0 +1,21 @@
+#pragma once
+// Recordings of a domain (issue 19): `cinefleet record`, its `--recover`, and `cinefleet info`.
+#include <string>
+#include <vector>
+
+#include "dds_tools.hpp"
+
+namespace cf::cli {
+
+struct RecordOptions {
+  std::string output;
+  std::vector<std::string> drones;  // their partitions (none: every drone's)
+  double seconds = 0.0;             // 0: until SIGINT or SIGTERM
+  double flush_period = 1.0;        // s: what is on disk is at most this old (a SIGKILL loses no more)
+};
+
+int record_command(const DdsOptions& o, const RecordOptions& r);
+int recover_command(const std::string& from, const std::string& to);
+int info_command(const std::string& file);
+
+}  // namespace cf::cli
