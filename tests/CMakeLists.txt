@@ -132,6 +132,14 @@ target_compile_definitions(mavlink_peer_tests PRIVATE CF_NPM_PEERS_DIR="${CMAKE_
 target_link_libraries(mavlink_peer_tests PRIVATE GTest::gtest_main cf_mavlink cf_ual_logic cf_test_support
                       nlohmann_json::nlohmann_json)
 gtest_discover_tests(mavlink_peer_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES PROPERTIES LABELS integration TIMEOUT 300)
+# Issue 19: cinefleet's recordings read by npm's @mcap/core and decoded by @foxglove/omgidl-serialization
+# (installed at test time into the build folder; skipped where npm cannot be reached).
+add_executable(mcap_peer_tests peers/mcap/mcap_peer_test.cpp)
+target_compile_options(mcap_peer_tests PRIVATE ${CF_WARNINGS})
+target_compile_definitions(mcap_peer_tests PRIVATE CF_NPM_PEERS_DIR="${CMAKE_BINARY_DIR}/npm-peers")
+target_link_libraries(mcap_peer_tests PRIVATE GTest::gtest_main cf_test_support nlohmann_json::nlohmann_json)
+add_dependencies(mcap_peer_tests cinefleet)
+gtest_discover_tests(mcap_peer_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES PROPERTIES LABELS integration TIMEOUT 300)
 # Issue 18: the vehicle layer's MAVLink backend against the simulator's MAVLink autopilot, one process.
 cf_add_test(mavlink_flight_tests mavlink/mavlink_flight_test.cpp)
 target_link_libraries(mavlink_flight_tests PRIVATE cf_ual_logic cf_simulator_logic)

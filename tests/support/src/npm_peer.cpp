@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "cf/test/support.hpp"
@@ -41,8 +42,9 @@ std::string install_npm_packages(const std::string& dir, const std::vector<std::
   namespace fs = std::filesystem;
   fs::create_directories(dir);
   const ExclusiveLock lock(dir + "/.install.lock");
-  const std::string marker = dir + "/.installed";
   const std::string wanted = joined(packages);
+  // A marker per set of packages: the peers of several tests share the folder (npm adds to it).
+  const std::string marker = dir + "/.installed-" + std::to_string(std::hash<std::string>{}(wanted));
   if (fs::exists(marker) && read_file(marker) == wanted) return {};
   // A failure is kept a few minutes, so that the other tests of this run skip at once with its reason
   // rather than each wait for npm's timeouts again.
