@@ -5,6 +5,8 @@
 // field equal. The packages are installed at test time into the build folder (never linked); skipped,
 // saying why, where npm cannot be reached.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -96,6 +98,52 @@ TEST_F(McapPeer, ReadsEveryRecordAndDecodesEveryMessageToTheValuesEchoedLive) {
     EXPECT_EQ(e["found"], e["echoed"]) << topic << ": " << e.dump();
     EXPECT_GE(e["fields"].get<int>(), e["found"].get<int>() * 2) << topic;
   }
+}
+
+TEST_F(McapPeer, ARecordingKilledMidRunIsRecoveredToAFileTheReadersAcceptWithEveryWholeChunk) {
+  // Arrange: recording a run, SIGKILLed at its mission time 40 s (no summary, no footer, a chunk half
+  // filled), chunks on disk every 0.5 s.
+  TempDir dir;
+  BackgroundMission mission(source("missions/demo.yaml"), {"--speed", "4"});
+  const std::string killed = dir.file("killed.mcap"), recovered = dir.file("recovered.mcap");
+  const int recorder = start_process(
+      {bin("cinefleet"), "record", "-o", killed, "--flush", "0.5", "--domain", std::to_string(mission.domain())},
+      dir.file("record.log"));
+  ASSERT_TRUE(reach_mission_time(mission.domain(), 40.0));
+  const auto killed_at = std::chrono::system_clock::now();
+  ::kill(recorder, SIGKILL);
+  ::waitpid(recorder, nullptr, 0);
+  // Act
+  const auto info = run_process({bin("cinefleet"), "info", killed}, std::chrono::seconds(60));
+  const auto recover =
+      run_process({bin("cinefleet"), "record", "--recover", killed, "-o", recovered}, std::chrono::seconds(60));
+  const auto read = run_process({"/usr/bin/env", "node", script_, recovered}, std::chrono::seconds(120));
+  (void)mission.finish();
+  // Assert: the killed file is not indexed; what it held up to its last whole chunk is in the recovered
+  // one, which the readers take whole, every message decoded.
+  ASSERT_EQ(info.exit_code, 0) << info.output;
+  std::cout << info.output.substr(0, info.output.find('\n')) << "\n" << recover.output;
+  EXPECT_NE(info.output.find("NOT indexed"), std::string::npos) << info.output;
+  ASSERT_EQ(recover.exit_code, 0) << recover.output;
+  ASSERT_EQ(read.exit_code, 0) << read.output;
+  const json r = json::parse(last_json_line(read.output));
+  EXPECT_TRUE(r["stream"]["done"].get<bool>()) << r["stream"];
+  EXPECT_TRUE(r["stream"]["summary_crc_ok"].get<bool>());
+  EXPECT_TRUE(r["stream"]["data_section_crc_ok"].get<bool>());
+  EXPECT_TRUE(r["decode_errors"].empty()) << r["decode_errors"];
+  const auto messages = r["indexed"]["messages"].get<std::uint64_t>();
+  EXPECT_GT(messages, 5000u);
+  EXPECT_NE(info.output.find(" " + std::to_string(messages) + " messages in "), std::string::npos)
+      << "the recovered file holds " << messages << " messages; the killed one: " << info.output;
+  EXPECT_NE(recover.output.find(std::to_string(messages) + " messages"), std::string::npos) << recover.output;
+  // Everything up to at most a chunk (0.5 s) before the kill.
+  const double lost = std::chrono::duration<double>(killed_at.time_since_epoch()).count() -
+                      r["indexed"]["last_log_time_ns"].get<double>() * 1e-9;
+  std::cout << "the last recovered message was received " << lost << " s before the kill\n";
+  EXPECT_GE(lost, 0.0);
+  EXPECT_LT(lost, 0.5 + 0.25);
+  const auto recovered_info = run_process({bin("cinefleet"), "info", recovered}, std::chrono::seconds(60));
+  EXPECT_NE(recovered_info.output.find("indexed (summary and footer)"), std::string::npos) << recovered_info.output;
 }
 
 }  // namespace

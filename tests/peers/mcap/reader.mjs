@@ -47,9 +47,10 @@ const readable = { size: async () => BigInt(bytes.length), read: async (off, len
 const reader = await McapIndexedReader.Initialize({ readable, decompressHandlers });
 const decoders = new Map();
 const byTopic = new Map();  // DDS topic -> decoded messages
-let indexed = 0;
+let indexed = 0, lastLogTime = 0n;
 for await (const m of reader.readMessages()) {
   indexed++;
+  if (m.logTime > lastLogTime) lastLogTime = m.logTime;
   const channel = reader.channelsById.get(m.channelId);
   const schema = reader.schemasById.get(channel.schemaId);
   const c = (out.channels[channel.topic] ??= { messages: 0, schema: schema.name, encoding: channel.messageEncoding });
@@ -69,7 +70,7 @@ for await (const m of reader.readMessages()) {
     out.decode_errors[channel.topic] = (out.decode_errors[channel.topic] ?? 0) + 1;
   }
 }
-out.indexed = { messages: indexed, chunks: reader.chunkIndexes.length,
+out.indexed = { messages: indexed, chunks: reader.chunkIndexes.length, last_log_time_ns: Number(lastLogTime),
                 statistics: reader.statistics ? Number(reader.statistics.messageCount) : null,
                 channels: reader.channelsById.size, schemas: reader.schemasById.size };
 
