@@ -41,12 +41,13 @@ gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TES
 # DH-2048 handshake with every other comes in one burst at start-up) take a core each.
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "VisionAgainstGps.*:*EightConverging*:*FourCornersSwap:Security.*"
                      PROPERTIES LABELS integration TIMEOUT 240 PROCESSORS 2 COST 500)
-# A mission with the simulator backend, then through MAVLink, at 2x (120 s): its footage is compared, and
-# a wall millisecond a tick waits for the CPU is two of mission time on either run; a core. Started after
-# the first burst (at COST 5000 it ran beside the start-up of the timing tests, and the Cyclone interop
-# test's shot once started 0.2 s late against its 0.1 s).
+# A mission with the simulator backend, then through MAVLink with each dialect, at 2x (180 s): its footage
+# is compared, and a wall millisecond a tick waits for the CPU is two of mission time on either run. It
+# runs alone: at COST 5000 it ran beside the start-up of the timing tests (the Cyclone interop test's
+# shot once started 0.2 s late against its 0.1 s); at COST 50, on a clone without timings, ctest started
+# it last, beside the heaviest runs, and the MAVLink runs' errors were 1.5x (position) and 3.4x (pointing).
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "MavlinkBackend.*"
-                     PROPERTIES LABELS integration TIMEOUT 400 PROCESSORS 2 COST 50)
+                     PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE)
 # Several hosts in network namespaces: real-time runs (the emulated link's delays are real time), 0.10
 # cores; skipped where namespaces cannot be made.
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "MultiHost.*"

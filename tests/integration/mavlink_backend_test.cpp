@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "cf/test/support.hpp"
@@ -35,18 +36,15 @@ Footage footage_of(const json& report) {
   return f;
 }
 
-class MavlinkBackend : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(MavlinkBackend, FliesParkourAsTheSimulatorBackendDoes) {
-  // Arrange
-  TempDir sim_dir, mavlink_dir;
-  const auto sim = fly_in_one_process("missions/parkour.yaml", sim_dir, 2.0);
-  ASSERT_EQ(sim.exit_code, 0) << sim.output;
+// One flight through MAVLink with `dialect`'s autopilots, checked against the simulator backend's.
+void expect_as_good_as(const FlownMission& sim, const std::string& dialect) {
   // Act
+  TempDir mavlink_dir;
   const auto mavlink =
       fly_in_one_process("missions/parkour.yaml", mavlink_dir, 2.0,
-                         {"--set", "ual.backend=mavlink", "--set", "simulator.mavlink.dialect=" + GetParam()});
+                         {"--set", "ual.backend=mavlink", "--set", "simulator.mavlink.dialect=" + dialect});
   // Assert
+  SCOPED_TRACE(dialect);
   ASSERT_EQ(mavlink.exit_code, 0) << mavlink.output;
   const auto base = json::parse(sim.report_json);
   const auto flown = json::parse(mavlink.report_json);
@@ -58,6 +56,9 @@ TEST_P(MavlinkBackend, FliesParkourAsTheSimulatorBackendDoes) {
   // Both backends' errors are a few centimetres and a tenth of a degree; 5 mm and 0.05 deg of slack are
   // the run-to-run scatter of the simulator backend itself at that level.
   const Footage a = footage_of(base), b = footage_of(flown);
+  std::cout << dialect << ": position " << b.position << " m against " << a.position << " (" << b.position / a.position
+            << "x), pointing " << b.pointing << " deg against " << a.pointing << ", START_RACE skew "
+            << flown["event_start_skew_ms"]["START_RACE"] << " ms\n";
   EXPECT_LE(b.position, 1.2 * a.position + 0.005) << "simulator " << a.position << " m, MAVLink " << b.position;
   EXPECT_LE(b.pointing, 1.2 * a.pointing + 0.05) << "simulator " << a.pointing << " deg, MAVLink " << b.pointing;
   EXPECT_LE(flown["event_start_skew_ms"]["START_RACE"].get<double>(), 20.0);
@@ -71,8 +72,18 @@ TEST_P(MavlinkBackend, FliesParkourAsTheSimulatorBackendDoes) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Dialects, MavlinkBackend, ::testing::Values("px4", "ardupilot"),
-                         [](const auto& p) { return p.param; });
+// Both dialects against one simulator-backend run, in turn: the comparison is of timing, so the test
+// runs alone (ctest RUN_SERIAL; beside the suite's heaviest runs on a fresh machine both dialects were
+// 1.5x in position and 3.4x in pointing).
+TEST(MavlinkBackend, FliesParkourAsTheSimulatorBackendDoesWithPx4AndArduPilot) {
+  // Arrange
+  TempDir sim_dir;
+  const auto sim = fly_in_one_process("missions/parkour.yaml", sim_dir, 2.0);
+  ASSERT_EQ(sim.exit_code, 0) << sim.output;
+  // Act, Assert
+  expect_as_good_as(sim, "px4");
+  expect_as_good_as(sim, "ardupilot");
+}
 
 }  // namespace
 }  // namespace cf::test
