@@ -31,6 +31,23 @@ std::optional<Record> record_at(std::span<const std::uint8_t> b, std::size_t at)
                 at + kRecordHead + static_cast<std::size_t>(*length)};
 }
 
+// A schema or channel seen in the data section: known by its id from then on, listed the first time.
+template <typename T>
+std::optional<std::string> define(Result<T> parsed, std::map<std::uint16_t, T>& known, std::vector<T>& listed) {
+  if (!parsed) return parsed.error().message;
+  if (known.count(parsed->id) == 0) listed.push_back(*parsed);
+  known[parsed->id] = std::move(*parsed);
+  return std::nullopt;
+}
+
+// A summary record appended to its list.
+template <typename T>
+Status append(Result<T> parsed, std::vector<T>& list) {
+  if (!parsed) return parsed.error();
+  list.push_back(std::move(*parsed));
+  return {};
+}
+
 // The records inside a chunk, decompressed and checked.
 Result<std::vector<std::uint8_t>> chunk_records(std::span<const std::uint8_t> content) {
   ByteReader r(content);
@@ -95,25 +112,17 @@ Result<Summary> Reader::summary() const {
   for (std::size_t at = static_cast<std::size_t>(*summary_start); at < end;) {
     const auto r = record_at(b, at);
     if (!r || r->end > end) return make_error(name_ + ": summary record at " + std::to_string(at) + " cut short");
+    Status st;
     switch (r->op) {
-      case Opcode::Schema: {
-        auto x = parse_schema(r->content);
-        if (!x) return x.error();
-        s.schemas.push_back(std::move(*x));
+      case Opcode::Schema:
+        st = append(parse_schema(r->content), s.schemas);
         break;
-      }
-      case Opcode::Channel: {
-        auto x = parse_channel(r->content);
-        if (!x) return x.error();
-        s.channels.push_back(std::move(*x));
+      case Opcode::Channel:
+        st = append(parse_channel(r->content), s.channels);
         break;
-      }
-      case Opcode::ChunkIndex: {
-        auto x = parse_chunk_index(r->content);
-        if (!x) return x.error();
-        s.chunk_indexes.push_back(std::move(*x));
+      case Opcode::ChunkIndex:
+        st = append(parse_chunk_index(r->content), s.chunk_indexes);
         break;
-      }
       case Opcode::Statistics: {
         auto x = parse_statistics(r->content);
         if (!x) return x.error();
@@ -123,6 +132,7 @@ Result<Summary> Reader::summary() const {
       default:
         break;  // records it may also hold (attachment and metadata indexes) are not cinefleet's
     }
+    if (!st) return st.error();
     at = r->end;
   }
   return s;
@@ -135,20 +145,10 @@ ScanResult Reader::scan(const OnMessage& on_message) const {
   std::map<std::uint16_t, Schema> schemas;
   auto take_definitions_and_message = [&](const Record& r) -> std::optional<std::string> {
     switch (r.op) {
-      case Opcode::Schema: {
-        auto x = parse_schema(r.content);
-        if (!x) return x.error().message;
-        if (schemas.count(x->id) == 0) out.schemas.push_back(*x);
-        schemas[x->id] = std::move(*x);
-        return std::nullopt;
-      }
-      case Opcode::Channel: {
-        auto x = parse_channel(r.content);
-        if (!x) return x.error().message;
-        if (channels.count(x->id) == 0) out.channels.push_back(*x);
-        channels[x->id] = std::move(*x);
-        return std::nullopt;
-      }
+      case Opcode::Schema:
+        return define(parse_schema(r.content), schemas, out.schemas);
+      case Opcode::Channel:
+        return define(parse_channel(r.content), channels, out.channels);
       case Opcode::Message: {
         auto m = parse_message(r.content);
         if (!m) return m.error().message;
