@@ -52,12 +52,9 @@ std::vector<RawTopic> raw_topics() {
     using Traits = MsgTraits<Msg>;
     const typename Traits::PubSub type;
     RawKey key = [](const SerializedBytes& b, rtps::InstanceHandle_t* handle) {
-      rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(b.size()));
-      std::memcpy(payload.data, b.data(), b.size());
-      payload.length = static_cast<std::uint32_t>(b.size());
-      typename Traits::PubSub pubsub;
       Msg m;
-      return pubsub.deserialize(&payload, &m) && pubsub.getKey(&m, handle, false);
+      typename Traits::PubSub pubsub;
+      return decode_raw(b, m) && pubsub.getKey(&m, handle, false);
     };
     out.push_back({std::string(spec.name), type.getName(), type.m_isGetKeyDefined, Traits::max_bytes,
                    std::string(spec.qos_profile), spec.scope, std::move(key)});

@@ -2,12 +2,9 @@
 // (ground/recorder's logic); `cinefleet record --recover` and `cinefleet info`.
 #include "record_command.hpp"
 
-#include <fastdds/rtps/common/SerializedPayload.h>
-
 #include <atomic>
 #include <chrono>
 #include <csignal>
-#include <cstring>
 #include <iostream>
 #include <mutex>
 #include <optional>
@@ -32,16 +29,6 @@ void on_signal(int /*signal*/) {
   g_stop = true;
 }
 
-// The sample's message, decoded with its generated type (false: not one).
-template <typename PubSub, typename Msg>
-bool decode(const SerializedBytes& bytes, Msg& out) {
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(bytes.size()));
-  std::memcpy(payload.data, bytes.data(), bytes.size());
-  payload.length = static_cast<std::uint32_t>(bytes.size());
-  PubSub type;
-  return type.deserialize(&payload, &out);
-}
-
 std::uint64_t now_ns() {
   return static_cast<std::uint64_t>(wall_now_ns());
 }
@@ -53,19 +40,19 @@ class Positions {
   std::optional<recorder::Position> from(const RawTopic& topic, const RawSample& s, std::uint64_t t) {
     if (topic.name == topics::plan.name) {
       msg::Plan plan;
-      if (!frame_ && decode<msg::PlanPubSubType>(s.bytes, plan)) frame_.emplace(convert::from_msg(plan.origin()));
+      if (!frame_ && decode_raw(s.bytes, plan)) frame_.emplace(convert::from_msg(plan.origin()));
       return std::nullopt;
     }
     if (topic.name == topics::fleet_state.name) {
       msg::DroneState d;
-      if (!decode<msg::DroneStatePubSubType>(s.bytes, d)) return std::nullopt;
+      if (!decode_raw(s.bytes, d)) return std::nullopt;
       return recorder::Position{d.drone_id(),  false,         d.geo().lat(),
                                 d.geo().lon(), d.geo().alt(), convert::from_msg(d.position()),
                                 d.yaw(),       0.0,           t};
     }
     if (topic.name == topics::target_estimate.name && frame_) {
       msg::TargetEstimate e;
-      if (!decode<msg::TargetEstimatePubSubType>(s.bytes, e)) return std::nullopt;
+      if (!decode_raw(s.bytes, e)) return std::nullopt;
       const Vec3 p = convert::from_msg(e.position());
       const GeoPoint g = frame_->to_geo(p);
       const double sigma = std::sqrt(std::max(0.0, 0.5 * (e.covariance()[0][0] + e.covariance()[1][1])));

@@ -5,6 +5,7 @@
 // also have raw ones, so a recorder or a replay has its own participant.
 #include <atomic>
 #include <cstdint>
+#include <cstring>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -19,6 +20,16 @@
 namespace cf {
 
 using SerializedBytes = std::vector<std::uint8_t>;
+
+// A sample's bytes decoded with its generated type (false: they are not one).
+template <typename Msg>
+bool decode_raw(const SerializedBytes& bytes, Msg& out) {
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(bytes.size()));
+  std::memcpy(payload.data, bytes.data(), bytes.size());
+  payload.length = static_cast<std::uint32_t>(bytes.size());
+  typename MsgTraits<Msg>::PubSub type;
+  return type.deserialize(&payload, &out);
+}
 
 // The instance of a sample from its bytes, as its own type would key it (false: they do not decode).
 using RawKey = std::function<bool(const SerializedBytes&, eprosima::fastrtps::rtps::InstanceHandle_t*)>;
