@@ -1,5 +1,5 @@
 add_library(cf_components STATIC src/event_loop.cpp src/participant.cpp src/runner.cpp src/component_spec.cpp
-  src/component_host.cpp src/component_startup.cpp src/convert.cpp src/security_documents.cpp src/wire_guard.cpp
+  src/component_host.cpp src/component_startup.cpp src/convert.cpp src/security_documents.cpp src/wire_guard.cpp src/written_counts.cpp
   src/mavlink_port.cpp src/raw_endpoints.cpp)
 target_include_directories(cf_components PUBLIC include)
 target_compile_options(cf_components PRIVATE ${CF_WARNINGS})

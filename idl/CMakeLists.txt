@@ -1,7 +1,7 @@
 # Generates the C++ types of every IDL file with fastddsgen at build time, without -typeobject, so that
 # other vendors' DDS implementations (Cyclone DDS) match our endpoints (see docs/adr/0002).
 find_program(FASTDDSGEN fastddsgen REQUIRED)
-set(IDL_FILES geometry plan event drone_state vehicle payload target status conflict vision)
+set(IDL_FILES geometry plan event drone_state vehicle payload target status conflict vision truth)
 set(GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/gen/cinefleet/msg)
 set(GEN_SRCS)
 foreach(f ${IDL_FILES})

@@ -3,7 +3,8 @@ add_executable(integration_tests integration/avoidance_test.cpp integration/run_
   integration/vision_test.cpp integration/contingency_test.cpp integration/multi_host_test.cpp
   integration/event_delivery_test.cpp integration/ground_restart_test.cpp integration/security_test.cpp
   integration/interop_test.cpp integration/wire_fuzz_test.cpp integration/component_host_test.cpp
-  integration/bends_scene_test.cpp integration/mavlink_backend_test.cpp integration/mavlink_faults_test.cpp)
+  integration/bends_scene_test.cpp integration/mavlink_backend_test.cpp integration/mavlink_faults_test.cpp
+  integration/recording_test.cpp)
 target_compile_options(integration_tests PRIVATE ${CF_WARNINGS})
 target_link_libraries(integration_tests PRIVATE GTest::gtest_main cf_test_support cf_components nlohmann_json::nlohmann_json)
 add_dependencies(integration_tests cinefleet)

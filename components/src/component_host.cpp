@@ -256,6 +256,8 @@ int run_host(const std::vector<ComponentSpec>& registry, int argc, char** argv) 
     }
     if (const auto wire = (*participant)->wire().summary(); !wire.empty())
       spdlog::warn("bad wire input dropped: {}", wire);
+    if (const auto written = (*participant)->written().summary(); !written.empty())
+      spdlog::info("samples written: {}", written);
     for (auto it = hosted.rbegin(); it != hosted.rend(); ++it) {
       const ScopedLogRoute route((*it)->route.get());
       (*it)->component.reset();  // its endpoints, before the participant goes

@@ -94,6 +94,8 @@ int ComponentMain::run(int argc, char** argv, const Factory& make) {
         (*component)->deactivate();
         if (const auto wire = (*participant)->wire().summary(); !wire.empty())
           spdlog::warn("bad wire input dropped: {}", wire);
+        if (const auto written = (*participant)->written().summary(); !written.empty())
+          spdlog::info("samples written: {}", written);
         log_lateness(loop.lateness(), rate_);
         spdlog::info("stopped");
       }

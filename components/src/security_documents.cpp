@@ -13,7 +13,7 @@ constexpr const char* kDomains = "<domains><id_range><min>0</min><max>232</max><
 std::vector<std::string> topic_names(TopicScope scope, int link) {
   std::vector<std::string> out;
   topics::for_each_topic([&](const auto& spec) {
-    const bool crosses = spec.name.rfind("cinefleet/", 0) == 0;
+    const bool crosses = crosses_link(spec.name);
     if (spec.scope == scope && (link < 0 || crosses == (link == 1))) out.emplace_back(spec.name);
   });
   return out;

@@ -8,7 +8,7 @@ cf_add_test(cli_tests tests/alarm_confirmation_test.cpp tests/host_layout_test.c
 target_link_libraries(cli_tests PRIVATE cf_cli_logic)
 
 add_executable(cinefleet src/main.cpp src/run_command.cpp src/process_group.cpp src/dds_tools.cpp src/alarm_command.cpp src/cli_participant.cpp src/dds_json.cpp src/import_command.cpp
-  src/record_command.cpp)
+  src/record_command.cpp src/replay_command.cpp)
 target_compile_options(cinefleet PRIVATE ${CF_WARNINGS})
 target_link_libraries(cinefleet PRIVATE cf_cli_logic cf_common cf_components cf_recorder_logic nlohmann_json::nlohmann_json)
 # `cinefleet run` starts these; build them with it.

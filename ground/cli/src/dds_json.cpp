@@ -150,6 +150,31 @@ json to_json(const msg::MissionStatus& m) {
           {"drones", drones},
           {"message", m.message()}};
 }
+json to_json(const msg::MissionLog& m) {
+  return {{"mission_id", m.mission_id()},
+          {"revision", m.revision()},
+          {"stamp", m.stamp()},
+          {"document", json::parse(m.document(), nullptr, false)}};
+}
+json to_json(const msg::DroneTruth& m) {
+  return {{"drone_id", m.drone_id()},
+          {"stamp", m.stamp()},
+          {"position", v3(m.position())},
+          {"velocity", v3(m.velocity())},
+          {"acceleration", v3(m.acceleration())},
+          {"yaw", m.yaw()},
+          {"battery", m.battery()},
+          {"flight_state", static_cast<int>(m.flight_state())},
+          {"camera", quat(m.camera())},
+          {"gimbal_rate", v3(m.gimbal_rate())},
+          {"recording", m.recording()}};
+}
+json to_json(const msg::TargetTruth& m) {
+  return {{"target_id", m.target_id()},
+          {"stamp", m.stamp()},
+          {"position", v3(m.position())},
+          {"velocity", v3(m.velocity())}};
+}
 json to_json(const msg::Alarm& m) {
   return {{"source", m.source()},
           {"kind", static_cast<int>(m.kind())},

@@ -29,5 +29,8 @@ nlohmann::json to_json(const msg::GimbalCommand& m);
 nlohmann::json to_json(const msg::GimbalState& m);
 nlohmann::json to_json(const msg::CameraImage& m);  // without the image: its size
 nlohmann::json to_json(const msg::ImageDetections& m);
+nlohmann::json to_json(const msg::MissionLog& m);  // the document as JSON, not as a string
+nlohmann::json to_json(const msg::DroneTruth& m);
+nlohmann::json to_json(const msg::TargetTruth& m);
 
 }  // namespace cf::cli

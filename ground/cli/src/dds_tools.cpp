@@ -10,8 +10,10 @@
 #include <set>
 #include <thread>
 
+#include "cf/common/mcap/mcap_reader.hpp"
 #include "cf/components/convert.hpp"
 #include "cf/components/endpoints.hpp"
+#include "cf/components/raw_endpoints.hpp"
 #include "cli_participant.hpp"
 #include "dds_json.hpp"
 #include "run_settings.hpp"
@@ -127,6 +129,42 @@ int echo_command(const DdsOptions& o, const std::string& topic, const std::strin
   if (seconds > 0) loop.at(seconds, [&] { loop.stop(); });
   loop.run();
   return printed > 0 || count == 0 ? 0 : 1;
+}
+
+int echo_recorded(const std::string& file, const std::string& topic, const std::string& drone, int count) {
+  auto reader = mcap::Reader::open(file);
+  if (!reader) {
+    std::cerr << "cinefleet echo: " << reader.error().message << "\n";
+    return 1;
+  }
+  int printed = 0, undecodable = 0;
+  bool known = false;
+  topics::for_each_topic([&](const auto& spec) {
+    if (spec.name != topic) return;
+    known = true;
+    using Msg = typename std::decay_t<decltype(spec)>::MsgType;
+    const std::string partition = drone.empty() ? std::string() : vehicle_partition(drone);
+    const auto scan = reader->scan([&](const mcap::Schema*, const mcap::Channel& c, const mcap::MessageView& m) {
+      const auto t = c.metadata.find("dds_topic");
+      if (t == c.metadata.end() || t->second != topic || (count > 0 && printed >= count)) return;
+      const auto p = c.metadata.find("dds_partition");
+      if (!partition.empty() && (p == c.metadata.end() || p->second != partition)) return;
+      Msg msg;
+      if (!decode_raw(SerializedBytes(m.data.begin(), m.data.end()), msg)) {
+        ++undecodable;
+        return;
+      }
+      std::cout << to_json(msg).dump() << "\n";
+      ++printed;
+    });
+    if (!scan.stopped.empty()) std::cerr << "cinefleet echo: " << file << " stops early: " << scan.stopped << "\n";
+  });
+  if (!known) {
+    std::cerr << "cinefleet echo: unknown topic '" << topic << "'\n";
+    return 2;
+  }
+  if (undecodable > 0) std::cerr << "cinefleet echo: " << undecodable << " recorded samples did not decode\n";
+  return printed > 0 ? 0 : 1;
 }
 
 int event_command(const DdsOptions& o, const std::string& event_id, double timeout) {

@@ -25,6 +25,8 @@ Status apply_host_file(const std::string& file, DdsOptions& o);
 int topics_command(const DdsOptions& o, double seconds);
 // An on-board topic is read on board `drone` (empty: on board every drone).
 int echo_command(const DdsOptions& o, const std::string& topic, const std::string& drone, int count, double seconds);
+// The same from a recording: the samples of `topic` (on board `drone` when given) as they were recorded.
+int echo_recorded(const std::string& file, const std::string& topic, const std::string& drone, int count);
 int event_command(const DdsOptions& o, const std::string& event_id, double timeout);
 // Sends the ground's alarm to `drone` (empty: all) and waits until its scheduler (every one) reports the
 // emergency; `trace`: a timeline of discovery and statuses on stderr.

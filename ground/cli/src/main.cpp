@@ -12,6 +12,7 @@
 #include "dds_tools.hpp"
 #include "import_command.hpp"
 #include "record_command.hpp"
+#include "replay_command.hpp"
 #include "run_command.hpp"
 
 namespace {
@@ -62,6 +63,8 @@ int main(int argc, char** argv) {
   run->add_option("--layout", ro.layout,
                   "processes (each component its own; the default), per-drone (a process per drone stack, the "
                   "ground's, the simulator's) or single (one process); default: the host file's launch.layout");
+  bool no_record = false;
+  run->add_flag("--no-record", no_record, "do not record the run (by default: OUT/run.mcap, see docs/recording.md)");
   run->add_option("--apart", ro.apart, "a component that keeps a process of its own in any layout (repeatable)");
   run->add_option("--set", ro.settings,
                   "[DRONE:]KEY=VALUE: a component setting, on every drone or on DRONE only "
@@ -135,6 +138,9 @@ int main(int argc, char** argv) {
   echo->add_option("--seconds", echo_seconds, "stop after this many seconds (0: never)")->default_val(0);
   std::string echo_drone;
   echo->add_option("--drone", echo_drone, "an on-board topic: on board this drone only (default: every drone)");
+  std::string echo_from;
+  echo->add_option("--from", echo_from, "the samples a recording (.mcap) holds, instead of the domain's")
+      ->check(CLI::ExistingFile);
   add_dds(echo);
   auto* record = app.add_subcommand("record", "record every topic of the domain into an MCAP file (Foxglove opens it)");
   cf::cli::RecordOptions record_options;
@@ -150,14 +156,36 @@ int main(int argc, char** argv) {
       ->add_option("--recover", recover_from,
                    "instead of recording: write --output from what a killed recording left (its whole chunks)")
       ->check(CLI::ExistingFile);
+  record->add_flag("--link-only", record_options.link_only,
+                   "only what crosses the radio link: the fleet's topics and the drones' cinefleet/* ones (a "
+                   "ground host's recording; implied by --secure with the ground's identity)");
+  record->add_flag("--images", record_options.images,
+                   "the drones' camera images too (onboard/camera_image: 10 JPEGs a second per drone, which a "
+                   "simulator renders only while they are read)");
   add_dds(record);
+  auto* replay = app.add_subcommand("replay", "publish a recording again on a domain, with its timing");
+  cf::cli::ReplayOptions replay_options;
+  replay->add_option("file", replay_options.file, "the recording (.mcap)")->required()->check(CLI::ExistingFile);
+  replay->add_option("--speed", replay_options.speed, "K times the recorded pace")
+      ->default_val(1.0)
+      ->check(CLI::Range(0.01, 1000.0));
+  replay->add_option("--topics", replay_options.topics,
+                     "only these: DDS topics or channel names, globs allowed (cinefleet/fleet_state, onboard/*, "
+                     "/drone1/*)");
+  replay->add_option("--lead", replay_options.lead, "seconds for the domain's readers to match before the first sample")
+      ->default_val(1.5);
+  replay->add_flag("--force", replay_options.force,
+                   "publish even on a domain where a live system writes the recorded topics");
+  add_dds(replay);
   auto* info = app.add_subcommand("info", "what an MCAP recording holds: topics, counts, rates, gaps, duration");
   std::string info_file;
   info->add_option("file", info_file, "the recording")->required()->check(CLI::ExistingFile);
-  auto* report = app.add_subcommand("report", "rebuild report.json and report.png of a run's output folder");
-  std::string report_mission, report_dir;
+  auto* report = app.add_subcommand(
+      "report", "rebuild report.json and report.png of a run, from its output folder or from a recording (.mcap)");
+  std::string report_mission, report_source, report_out;
   report->add_option("mission", report_mission, "mission file")->required();
-  report->add_option("dir", report_dir, "the run's output folder")->required();
+  report->add_option("source", report_source, "the run's output folder, or a recording of it (FILE.mcap)")->required();
+  report->add_option("--out", report_out, "where a recording's report goes (default: beside it, NAME-report/)");
 
   auto* security =
       app.add_subcommand("security", "the DDS Security documents of the topic table (make-pki.sh signs them)");
@@ -222,6 +250,7 @@ int main(int argc, char** argv) {
   // A command on DDS ends its process without its participant announcing its departure (ADR 0010).
   if (run->parsed()) {
     ro.bin_dir = bin_dir(argv[0]);
+    ro.record = !no_record;
     cf::exit_without_leaving(cf::cli::run_command(ro));
   }
   if (event->parsed()) cf::exit_without_leaving(cf::cli::event_command(dds, event_id, event_timeout));
@@ -230,15 +259,22 @@ int main(int argc, char** argv) {
   if (status->parsed()) cf::exit_without_leaving(cf::cli::status_command(dds, status_seconds));
   if (topics->parsed()) cf::exit_without_leaving(cf::cli::topics_command(dds, topics_seconds));
   if (info->parsed()) return cf::cli::info_command(info_file);
+  if (replay->parsed()) cf::exit_without_leaving(cf::cli::replay_command(dds, replay_options));
   if (record->parsed()) {
     if (!recover_from.empty()) return cf::cli::recover_command(recover_from, record_options.output);
     cf::exit_without_leaving(cf::cli::record_command(dds, record_options));
   }
+  if (echo->parsed() && !echo_from.empty())
+    return cf::cli::echo_recorded(echo_from, echo_topic, echo_drone, echo_count);
   if (echo->parsed())
     cf::exit_without_leaving(cf::cli::echo_command(dds, echo_topic, echo_drone, echo_count, echo_seconds));
   if (report->parsed()) {
     const std::string exe = bin_dir(argv[0]) + "/cinefleet-report";
-    std::vector<char*> c_args{const_cast<char*>(exe.c_str()), report_mission.data(), report_dir.data(), nullptr};
+    std::vector<std::string> args{exe, report_mission, report_source};
+    if (!report_out.empty()) args.insert(args.end(), {"--out", report_out});
+    std::vector<char*> c_args;
+    for (auto& a : args) c_args.push_back(a.data());
+    c_args.push_back(nullptr);
     ::execv(c_args[0], c_args.data());
     std::cerr << "cinefleet report: cannot start " << exe << "\n";
     return 1;

@@ -2,9 +2,12 @@
 // (ground/recorder's logic); `cinefleet record --recover` and `cinefleet info`.
 #include "record_command.hpp"
 
+#include <sys/resource.h>
+
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <iomanip>
 #include <iostream>
 #include <mutex>
 #include <optional>
@@ -27,6 +30,14 @@ std::atomic<bool> g_stop{false};  // set by SIGINT / SIGTERM: the recording is c
 
 void on_signal(int /*signal*/) {
   g_stop = true;
+}
+
+// User and system time of this process so far: what recording costs.
+double process_cpu_seconds() {
+  rusage u{};
+  ::getrusage(RUSAGE_SELF, &u);
+  const auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return s(u.ru_utime) + s(u.ru_stime);
 }
 
 std::uint64_t now_ns() {
@@ -86,7 +97,10 @@ int record_command(const DdsOptions& o, const RecordOptions& r) {
   std::vector<std::string> vehicle_partitions;
   for (const auto& d : r.drones) vehicle_partitions.push_back(vehicle_partition(d));
   if (vehicle_partitions.empty()) vehicle_partitions = {std::string(kAnyVehiclePartition)};
+  const bool link_only = r.link_only || (!o.security_dir.empty() && o.security_identity == "ground");
   for (const auto& topic : raw_topics()) {
+    if (link_only && topic.scope == TopicScope::Vehicle && !crosses_link(topic.name)) continue;
+    if (!r.images && topic.name == topics::camera_image.name) continue;
     const auto partitions = topic.scope == TopicScope::Vehicle ? vehicle_partitions : std::vector<std::string>{};
     readers.push_back(std::make_unique<RawReader>(**p, topic, partitions, [&, topic](RawSample&& s) {
       const std::uint64_t t = now_ns();
@@ -109,7 +123,8 @@ int record_command(const DdsOptions& o, const RecordOptions& r) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   std::cerr << "cinefleet record: domain " << o.domain << ", " << readers.size() << " topics, into " << r.output
-            << (r.drones.empty() ? " (every drone's partition)" : "") << "\n";
+            << (r.drones.empty() ? " (every drone's partition)" : "") << (link_only ? ", what crosses the link" : "")
+            << (r.images ? ", camera images included" : "") << "\n";
   const auto start = std::chrono::steady_clock::now();
   auto next_flush = start;
   while (!g_stop) {
@@ -128,8 +143,11 @@ int record_command(const DdsOptions& o, const RecordOptions& r) {
   const auto st = recording.close();
   std::uint64_t total = 0;
   for (const auto& [topic, n] : recording.counts()) total += n;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cerr << "cinefleet record: " << total << " messages on " << recording.counts().size() << " channels, "
-            << recording.bytes_written() << " bytes"
+            << recording.bytes_written() << " bytes in " << std::fixed << std::setprecision(1) << wall << " s, "
+            << std::setprecision(2) << process_cpu_seconds() << " s of CPU ("
+            << 100.0 * process_cpu_seconds() / std::max(wall, 1e-3) << " % of a core)"
             << (failed > 0 ? ", " + std::to_string(failed) + " not written" : "") << "\n";
   if (!st) {
     std::cerr << "cinefleet record: " << st.error().message << "\n";

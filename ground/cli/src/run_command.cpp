@@ -99,6 +99,25 @@ struct SpawnContext {
   std::string security;  // the PKI folder, or empty
 };
 
+// OUT/run.mcap, or run-2.mcap ... when a restarted ground host's run left one there already.
+std::string recording_file(const std::string& out) {
+  std::string file = out + "/run.mcap";
+  for (int n = 2; std::filesystem::exists(file); ++n) file = out + "/run-" + std::to_string(n) + ".mcap";
+  return file;
+}
+
+// `cinefleet record` on the run's domain, with the run's DDS settings; on a ground host of several, only
+// what crosses the link (the drones' on-board streams stay on board).
+std::vector<std::string> recorder_arguments(const RunOptions& o, const SpawnContext& spawn, int domain,
+                                            const std::string& file, bool one_host) {
+  std::vector<std::string> argv{o.bin_dir + "/cinefleet", "record", "-o", file, "--domain", std::to_string(domain)};
+  if (!o.host_file.empty()) argv.insert(argv.end(), {"--host-file", o.host_file});
+  if (!o.profiles_file.empty()) argv.insert(argv.end(), {"--qos", o.profiles_file});
+  if (!spawn.security.empty()) argv.insert(argv.end(), {"--secure", spawn.security, "--identity", "ground"});
+  if (!one_host) argv.emplace_back("--link-only");
+  return argv;
+}
+
 // A component's own arguments: its launch's, the run's settings for it, its DDS Security identity.
 std::vector<std::string> component_arguments(const ComponentLaunch& c, const SpawnContext& s) {
   std::vector<std::string> argv = s.sets;
@@ -287,6 +306,17 @@ int run_command(const RunOptions& o) {
   spawn.security = o.security_dir.empty() ? std::string() : std::filesystem::absolute(o.security_dir).string();
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
+  // The recorder first, so it has matched the components when their first samples go out; stopped
+  // after them, so it keeps their last (the mission log's final document, the last truth rows).
+  ProcessGroup recorder;
+  std::string recording;
+  if (o.record && controls) {
+    recording = recording_file(out);
+    if (!recorder.spawn("recorder", recorder_arguments(o, spawn, domain, recording, one_host),
+                        out + "/logs/recorder.log"))
+      std::cerr << "cinefleet run: cannot start the recorder (" << o.bin_dir
+                << "/cinefleet); the run goes on unrecorded\n";
+  }
   ProcessGroup group;
   bool started = true;
   for (const auto& p : processes) {
@@ -334,6 +364,11 @@ int run_command(const RunOptions& o) {
                 << tail(c.log, 8);
       died = died || !onboard;
     }
+    for (const auto& c : recorder.poll()) {
+      std::cerr << "cinefleet run: the recorder exited with code " << c.exit_code
+                << " (the run goes on unrecorded from here); its log ends:\n"
+                << tail(c.log, 4);
+    }
     if (died) {
       final_state = "component-exited";
       break;
@@ -368,6 +403,10 @@ int run_command(const RunOptions& o) {
     signalled = signalled || c.exit_code > 128;
   }
   const bool clean = killed.empty() && !signalled;
+  // A recorder stopped by SIGTERM closes its file whole (summary and index).
+  for (const auto& k : recorder.stop_all(std::chrono::milliseconds(5000)))
+    std::cerr << "cinefleet run: " << k << " did not stop on SIGTERM and was killed: `cinefleet record --recover` "
+              << recording << " reads what it wrote\n";
 
   if (!controls) {
     std::cout << "cinefleet run: host " << o.host << ": mission " << final_state << " after "
@@ -385,6 +424,9 @@ int run_command(const RunOptions& o) {
             << " in " << static_cast<int>(mission_time) << " s of mission time, " << std::fixed << std::setprecision(1)
             << wall << " s wall\n"
             << "report: " << out << "/report.json and " << out << "/report.png" << std::endl;
+  if (!recording.empty() && std::filesystem::exists(recording))
+    std::cout << "recording: " << recording << " (cinefleet info / replay / report MISSION " << recording << ")"
+              << std::endl;
   if (!clean) std::cout << "cinefleet run: the run fails: a process did not stop cleanly (above)" << std::endl;
   return final_state == "completed" && clean ? 0 : 1;
 }

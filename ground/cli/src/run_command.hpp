@@ -21,6 +21,7 @@ struct RunOptions {
   std::string security_dir;           // --secure: the PKI folder (deploy/security/make-pki.sh)
   std::string layout;                 // processes | per-drone | single; empty: the host file's, or processes
   std::vector<std::string> apart;     // components kept in a process of their own (e.g. shot-executor)
+  bool record = true;                 // the host that controls the mission records it: OUT/run.mcap
 };
 
 // Runs a mission in simulation, its components in the processes of a layout: the whole system on one machine, or

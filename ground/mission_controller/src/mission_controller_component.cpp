@@ -77,10 +77,11 @@ Status MissionControllerComponent::configure() {
   plan_out_ = std::make_unique<Writer<msg::Plan>>(p, topics::plan);
   event_out_ = std::make_unique<Writer<msg::Event>>(p, topics::event);
   mission_status_out_ = std::make_unique<Writer<msg::MissionStatus>>(p, topics::mission_status);
-  for (const Status& st :
-       {event_request_in_->status(), scheduler_status_in_->status(), flown_plan_in_->status(),
-        action_status_in_->status(), fleet_state_in_->status(), alarm_in_->status(), ground_alarm_in_->status(),
-        conflict_warning_in_->status(), plan_out_->status(), event_out_->status(), mission_status_out_->status()}) {
+  mission_log_out_ = std::make_unique<Writer<msg::MissionLog>>(p, topics::mission_log);
+  for (const Status& st : {event_request_in_->status(), scheduler_status_in_->status(), flown_plan_in_->status(),
+                           action_status_in_->status(), fleet_state_in_->status(), alarm_in_->status(),
+                           ground_alarm_in_->status(), conflict_warning_in_->status(), plan_out_->status(),
+                           event_out_->status(), mission_status_out_->status(), mission_log_out_->status()}) {
     if (!st) return st;
   }
   return {};
@@ -160,6 +161,27 @@ void MissionControllerComponent::publish_status() {
     s.drones().push_back(ds);
   }
   mission_status_out_->write(s);
+  publish_log();
+}
+
+// Published with the status, when it changed: a conflict's distances change it without a status change,
+// so the status period bounds how old the recorded document can be.
+void MissionControllerComponent::publish_log() {
+  std::string document = log_document().dump();
+  if (document == published_log_) return;
+  msg::MissionLog m;
+  m.mission_id(mission_.id);
+  m.revision(++log_revision_);
+  m.stamp(ctx_.clock.now());
+  m.document(document);
+  mission_log_out_->write(m);
+  published_log_ = std::move(document);
+}
+
+nlohmann::json MissionControllerComponent::log_document() const {
+  auto log = controller_->log();
+  log["conflicts"] = conflicts_.to_json();
+  return log;
 }
 
 void MissionControllerComponent::write_log() const {
@@ -167,9 +189,7 @@ void MissionControllerComponent::write_log() const {
   const std::string tmp = log_file_ + ".tmp";
   {
     std::ofstream out(tmp);
-    auto log = controller_->log();
-    log["conflicts"] = conflicts_.to_json();
-    out << log.dump(2) << "\n";
+    out << log_document().dump(2) << "\n";
   }
   std::filesystem::rename(tmp, log_file_);
 }

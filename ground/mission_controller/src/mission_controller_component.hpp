@@ -21,6 +21,8 @@ class MissionControllerComponent final : public Component {
  private:
   void publish(const ControllerOutputs& out);
   void publish_status();
+  void publish_log();
+  [[nodiscard]] nlohmann::json log_document() const;
   void write_log() const;
 
   ComponentContext& ctx_;
@@ -28,6 +30,8 @@ class MissionControllerComponent final : public Component {
   std::string log_file_;
   std::unique_ptr<MissionController> controller_;
   ConflictLog conflicts_;
+  std::string published_log_;  // the document last published, so an unchanged one is not sent again
+  std::uint32_t log_revision_ = 0;
 
   // Reads
   std::unique_ptr<Reader<msg::EventRequest>> event_request_in_;
@@ -42,6 +46,7 @@ class MissionControllerComponent final : public Component {
   std::unique_ptr<Writer<msg::Plan>> plan_out_;
   std::unique_ptr<Writer<msg::Event>> event_out_;
   std::unique_ptr<Writer<msg::MissionStatus>> mission_status_out_;
+  std::unique_ptr<Writer<msg::MissionLog>> mission_log_out_;  // the log's document, for recordings
 };
 
 }  // namespace cf::mission_controller

@@ -75,17 +75,19 @@ Recording::Recording(std::unique_ptr<mcap::Writer> writer, std::string idl_text)
     : writer_(std::move(writer)), idl_text_(std::move(idl_text)) {}
 
 Status Recording::record(const RecordedSample& s) {
-  const auto key = std::make_pair(s.topic, s.partition);
-  auto it = channels_.find(key);
-  if (it == channels_.end()) {
-    const auto schema = writer_->add_schema(s.type_name, "omgidl", idl_text_);
-    std::map<std::string, std::string> metadata{{"dds_topic", s.topic}, {"dds_type", s.type_name}};
-    if (!s.partition.empty()) metadata["dds_partition"] = s.partition;
-    it = channels_.emplace(key, writer_->add_channel(schema, channel_topic(s.topic, s.partition), "cdr", metadata))
-             .first;
+  auto by_topic = channels_.find(s.topic);
+  if (by_topic == channels_.end()) by_topic = channels_.emplace(std::string(s.topic), decltype(by_topic->second){}).first;
+  auto slot = by_topic->second.find(s.partition);
+  if (slot == by_topic->second.end()) {
+    const std::string topic(s.topic), partition(s.partition), name = channel_topic(topic, partition);
+    const auto schema = writer_->add_schema(std::string(s.type_name), "omgidl", idl_text_);
+    std::map<std::string, std::string> metadata{{"dds_topic", topic}, {"dds_type", std::string(s.type_name)}};
+    if (!partition.empty()) metadata["dds_partition"] = partition;
+    const ChannelSlot made{writer_->add_channel(schema, name, "cdr", metadata), &counts_[name]};
+    slot = by_topic->second.emplace(partition, made).first;
   }
-  ++counts_[channel_topic(s.topic, s.partition)];
-  return writer_->write({it->second, s.sequence, s.log_time, s.publish_time, s.cdr});
+  ++*slot->second.count;
+  return writer_->write({slot->second.id, s.sequence, s.log_time, s.publish_time, s.cdr});
 }
 
 Status Recording::write_json(const std::string& topic, const std::string& schema, const std::string& text,

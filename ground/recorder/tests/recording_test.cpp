@@ -29,7 +29,7 @@ std::unique_ptr<mcap::Writer> writer(const std::string& path) {
   return std::move(*w);
 }
 
-RecordedSample sample(const std::string& topic, const std::string& partition, std::uint64_t t,
+RecordedSample sample(std::string_view topic, std::string_view partition, std::uint64_t t,
                       const std::vector<std::uint8_t>& cdr) {
   return {topic, "cinefleet::msg::DroneState", partition, cdr, t, t - 1000, 0};
 }

@@ -1,18 +1,37 @@
-// cinefleet-report: a run's report.json and report.png from its output folder. Its own executable so
-// that the cinefleet command, which the director's alarm runs, does not load OpenCV's hundred and more
-// libraries (0.15 s of every command's start); `cinefleet run` and `cinefleet report` run this.
+// cinefleet-report: a run's report.json and report.png from its output folder, or from a recording of
+// it. Its own executable so that the cinefleet command, which the director's alarm runs, does not load
+// OpenCV's hundred and more libraries (0.15 s of every command's start); `cinefleet run` and
+// `cinefleet report` run this.
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 
 #include "cf/common/mission/mission_loader.hpp"
 #include "cf/report/report.hpp"
+#include "recording_input.hpp"
+
+namespace {
+
+// DIR for a recording's report: --out, else beside the recording (run.mcap -> run-report/).
+std::string report_dir_of(const std::string& mcap, const std::string& out) {
+  if (!out.empty()) return out;
+  const std::filesystem::path p(mcap);
+  return (p.parent_path() / (p.stem().string() + "-report")).string();
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("cinefleet-report: rebuild report.json and report.png of a run's output folder", "cinefleet-report");
-  std::string mission_file, dir;
+  CLI::App app(
+      "cinefleet-report: rebuild report.json and report.png of a run, from its output folder or from "
+      "a recording of it (FILE.mcap)",
+      "cinefleet-report");
+  std::string mission_file, source, out;
   cf::report::RunInfo info;
   app.add_option("mission", mission_file, "mission file (YAML, or the original's XML)")->required();
-  app.add_option("dir", dir, "the run's output folder (mission_log.json, truth_*.csv)")->required();
+  app.add_option("source", source, "the run's output folder (mission_log.json, truth_*.csv), or a recording (.mcap)")
+      ->required();
+  app.add_option("--out", out, "where a recording's report goes (default: beside it, NAME-report/)");
   app.add_option("--speed", info.speed, "the run's clock rate");
   app.add_option("--wall-seconds", info.wall_seconds, "how long the run took");
   app.add_option("--mission-seconds", info.mission_seconds, "the mission time it ended at");
@@ -24,7 +43,33 @@ int main(int argc, char** argv) {
     for (const auto& d : load.diagnostics) std::cerr << d.str() << "\n";
     return 1;
   }
-  auto r = cf::report::write_report(*load.mission, dir, info);
+  if (std::filesystem::path(source).extension() != ".mcap") {
+    auto r = cf::report::write_report(*load.mission, source, info);
+    if (!r) {
+      std::cerr << "cinefleet report: " << r.error().message << "\n";
+      return 1;
+    }
+    std::cout << source << "/report.json\n" << source << "/report.png\n";
+    return 0;
+  }
+  const auto run = cf::report::read_recorded_run(source);
+  if (!run) {
+    std::cerr << "cinefleet report: " << run.error().message << "\n";
+    return 1;
+  }
+  if (run->log.value("mission", "") != load.mission->id) {
+    std::cerr << "cinefleet report: " << source << " is a recording of mission '" << run->log.value("mission", "")
+              << "', not of " << mission_file << " ('" << load.mission->id << "')\n";
+    return 1;
+  }
+  const std::string dir = report_dir_of(source, out);
+  std::filesystem::create_directories(dir);
+  std::cerr << "cinefleet report: paths from " << run->paths_from
+            << (run->ground_truth ? "" : "; no ground truth in the recording: shot errors not measured")
+            << (run->undecodable > 0 ? "; " + std::to_string(run->undecodable) + " samples did not decode, skipped"
+                                     : "")
+            << "\n";
+  auto r = cf::report::write_report(*load.mission, run->log, run->truth, run->info, dir);
   if (!r) {
     std::cerr << "cinefleet report: " << r.error().message << "\n";
     return 1;

@@ -19,6 +19,8 @@ Result<json> build_report(const Mission& mission, const json& log, const Truth& 
   r["wall_duration_s"] = info.wall_seconds;
   r["mission_duration_s"] = info.mission_seconds;
   r["warnings"] = log.value("warnings", json::array());
+  r["ground_truth"] = info.ground_truth;
+  if (!info.paths_from.empty()) r["paths_from"] = info.paths_from;
   r["events"] = json::array();
   std::map<std::string, double> event_time;
   for (const auto& e : log.value("events", json::array())) {
@@ -63,7 +65,7 @@ Result<json> build_report(const Mission& mission, const json& log, const Truth& 
         start_offsets[shot.start_event].push_back(start - a["scheduled_start"].get<double>());
       }
       const auto track = truth.drones.find(a["drone"].get<std::string>());
-      if (start >= 0 && end > start && track != truth.drones.end()) {
+      if (info.ground_truth && start >= 0 && end > start && track != truth.drones.end()) {
         const ShotMetrics m = shot_metrics(shot, track->second, truth, start, end, kSettle);
         s["samples"] = m.samples;
         s["position_error_rms_m"] = m.position_error_rms;
@@ -139,13 +141,18 @@ Result<json> write_report(const Mission& mission, const std::string& dir, const 
       effective.final_state = prev.value("final_state", "");
     }
   }
-  auto report = build_report(mission, log, *truth, effective);
+  return write_report(mission, log, *truth, effective, dir);
+}
+
+Result<json> write_report(const Mission& mission, const json& log, const Truth& truth, const RunInfo& info,
+                          const std::string& dir) {
+  auto report = build_report(mission, log, truth, info);
   if (!report) return report.error();
   {
     std::ofstream out(dir + "/report.json");
-    out << report->dump(2) << "\n";
+    if (!(out << report->dump(2) << "\n")) return make_error(dir + "/report.json cannot be written");
   }
-  if (auto st = draw_report(mission, log, *report, *truth, dir + "/report.png"); !st) return st.error();
+  if (auto st = draw_report(mission, log, *report, truth, dir + "/report.png"); !st) return st.error();
   return report;
 }
 

@@ -171,7 +171,8 @@ Status SimulatorComponent::make_endpoints() {
   made.push_back(event_in_->status());
   if (target_devices_) {
     target_measurement_out_ = std::make_unique<Writer<msg::TargetMeasurement>>(p, topics::target_measurement);
-    made.push_back(target_measurement_out_->status());
+    target_truth_out_ = std::make_unique<Writer<msg::TargetTruth>>(p, topics::target_truth);
+    made.insert(made.end(), {target_measurement_out_->status(), target_truth_out_->status()});
   }
   for (const auto& id : served) {
     auto& out = vehicle_out_[id];
@@ -185,12 +186,45 @@ Status SimulatorComponent::make_endpoints() {
                   {out.autopilot_state_out->status(), out.gimbal_state_out->status(), out.camera_state_out->status()});
     }
     out.camera_image_out = std::make_unique<Writer<msg::CameraImage>>(p, topics::camera_image.on(id));
-    made.push_back(out.camera_image_out->status());
+    out.drone_truth_out = std::make_unique<Writer<msg::DroneTruth>>(p, topics::drone_truth.on(id));
+    made.insert(made.end(), {out.camera_image_out->status(), out.drone_truth_out->status()});
   }
   for (const Status& st : made) {
     if (!st) return st;
   }
   return {};
+}
+
+void SimulatorComponent::record_truth() {
+  advance_physics();
+  const TruthRows rows = truth_rows(ctx_.clock.now(), *world_, target_devices_);
+  truth_->record(rows);
+  for (const auto& d : rows.drones) {
+    const auto out = vehicle_out_.find(d.id);
+    if (out == vehicle_out_.end() || out->second.drone_truth_out->matched() == 0) continue;  // nobody records
+    msg::DroneTruth m;
+    m.drone_id(d.id);
+    m.stamp(rows.time);
+    m.position(convert::to_msg(d.position));
+    m.velocity(convert::to_msg(d.velocity));
+    m.acceleration(convert::to_msg(d.acceleration));
+    m.yaw(d.yaw);
+    m.battery(d.battery);
+    m.flight_state(convert::to_msg(d.flight_state));
+    m.camera(convert::to_msg(d.camera));
+    m.gimbal_rate(convert::to_msg(d.gimbal_rate));
+    m.recording(d.recording);
+    out->second.drone_truth_out->write(m);
+  }
+  for (const auto& t : rows.targets) {
+    if (target_truth_out_->matched() == 0) break;
+    msg::TargetTruth m;
+    m.target_id(t.id);
+    m.stamp(rows.time);
+    m.position(convert::to_msg(t.position));
+    m.velocity(convert::to_msg(t.velocity));
+    target_truth_out_->write(m);
+  }
 }
 
 Status SimulatorComponent::activate() {
@@ -202,10 +236,7 @@ Status SimulatorComponent::activate() {
   // times a second instead of 100, with its components' 50 and 20 Hz).
   if (target_devices_) ctx_.loop.every(physics_dt_, [this] { deliver_fixes(); });
   ctx_.loop.every(state_period_, [this] { publish_state(); });
-  ctx_.loop.every(truth_period_, [this] {
-    advance_physics();
-    truth_->record(ctx_.clock.now(), *world_);
-  });
+  ctx_.loop.every(truth_period_, [this] { record_truth(); });
   ctx_.loop.every(1.0, [this] { truth_->flush(); });
   ctx_.loop.every(image_period_, [this] { publish_images(); });
   for (auto& [id, v] : mavlink_) {

@@ -23,6 +23,7 @@ struct VehicleOutputs {
   std::unique_ptr<Writer<msg::GimbalState>> gimbal_state_out;
   std::unique_ptr<Writer<msg::CameraImage>> camera_image_out;  // rendered only while someone reads
   std::unique_ptr<Writer<msg::CameraState>> camera_state_out;
+  std::unique_ptr<Writer<msg::DroneTruth>> drone_truth_out;  // simulation only: what really happened
 };
 
 // A simulated drone's autopilot served over MAVLink (simulator.mavlink): its server and its UDP port.
@@ -44,6 +45,7 @@ class SimulatorComponent final : public Component {
   void deliver_fixes();
   void publish_state();
   void publish_images();
+  void record_truth();
   void on_autopilot_command(const msg::VehicleCommand& c);
   void on_camera_command(const msg::CameraCommand& c);
   Status make_endpoints();
@@ -75,6 +77,7 @@ class SimulatorComponent final : public Component {
   // Writes
   std::map<std::string, VehicleOutputs> vehicle_out_;                       // by drone id
   std::unique_ptr<Writer<msg::TargetMeasurement>> target_measurement_out_;  // when it is the target devices
+  std::unique_ptr<Writer<msg::TargetTruth>> target_truth_out_;              // the same
 };
 
 }  // namespace cf::sim

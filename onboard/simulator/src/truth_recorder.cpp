@@ -15,25 +15,40 @@ TruthRecorder::TruthRecorder(const std::string& dir, const std::string& drones_f
   targets_.precision(10);
 }
 
-void TruthRecorder::record(double now, SimWorld& world) {
+TruthRows truth_rows(double now, SimWorld& world, bool targets) {
+  TruthRows rows;
+  rows.time = now;
   for (auto& d : world.drones()) {
-    if (!drones_.is_open()) break;
     const auto& m = d->model;
-    const Quat cam(d->gimbal.camera());
-    const Vec3& w = d->gimbal.rate();
-    drones_ << now << ',' << d->id << ',' << m.position().x() << ',' << m.position().y() << ',' << m.position().z()
-            << ',' << m.velocity().x() << ',' << m.velocity().y() << ',' << m.velocity().z() << ','
-            << m.acceleration().x() << ',' << m.acceleration().y() << ',' << m.acceleration().z() << ',' << m.yaw()
-            << ',' << m.battery() << ',' << to_string(d->autopilot.flight_state()) << ',' << cam.w() << ',' << cam.x()
-            << ',' << cam.y() << ',' << cam.z() << ',' << w.x() << ',' << w.y() << ',' << w.z() << ','
-            << (d->camera.recording ? 1 : 0) << '\n';
+    rows.drones.push_back({d->id, m.position(), m.velocity(), m.acceleration(), m.yaw(), m.battery(),
+                           d->autopilot.flight_state(), Quat(d->gimbal.camera()), d->gimbal.rate(),
+                           d->camera.recording});
+  }
+  if (!targets) return rows;
+  for (const auto& t : world.targets()) rows.targets.push_back({t.spec().id, t.position(now), t.velocity(now)});
+  return rows;
+}
+
+void TruthRecorder::record(const TruthRows& rows) {
+  const double now = rows.time;
+  for (const auto& d : rows.drones) {
+    if (!drones_.is_open()) break;
+    const Vec3& p = d.position;
+    const Vec3& v = d.velocity;
+    const Vec3& a = d.acceleration;
+    const Quat& cam = d.camera;
+    const Vec3& w = d.gimbal_rate;
+    drones_ << now << ',' << d.id << ',' << p.x() << ',' << p.y() << ',' << p.z() << ',' << v.x() << ',' << v.y() << ','
+            << v.z() << ',' << a.x() << ',' << a.y() << ',' << a.z() << ',' << d.yaw << ',' << d.battery << ','
+            << to_string(d.flight_state) << ',' << cam.w() << ',' << cam.x() << ',' << cam.y() << ',' << cam.z() << ','
+            << w.x() << ',' << w.y() << ',' << w.z() << ',' << (d.recording ? 1 : 0) << '\n';
   }
   if (!targets_.is_open()) return;
-  for (const auto& t : world.targets()) {
-    const Vec3 p = t.position(now);
-    const Vec3 v = t.velocity(now);
-    targets_ << now << ',' << t.spec().id << ',' << p.x() << ',' << p.y() << ',' << p.z() << ',' << v.x() << ','
-             << v.y() << ',' << v.z() << '\n';
+  for (const auto& t : rows.targets) {
+    const Vec3& p = t.position;
+    const Vec3& v = t.velocity;
+    targets_ << now << ',' << t.id << ',' << p.x() << ',' << p.y() << ',' << p.z() << ',' << v.x() << ',' << v.y()
+             << ',' << v.z() << '\n';
   }
 }
 

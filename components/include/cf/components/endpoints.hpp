@@ -56,6 +56,7 @@ class Writer final : public eprosima::fastdds::dds::DataWriterListener {
       if (error_.empty()) error_ = topic.error().message;
       return;
     }
+    counter_ = &participant.written().counter(name_, binding.partitions);
     publisher_ = participant.publisher(binding.partitions);
     if (publisher_ != nullptr) {
       writer_ = publisher_->create_datawriter_with_profile(*topic, std::string(binding.spec.qos_profile), this);
@@ -77,6 +78,8 @@ class Writer final : public eprosima::fastdds::dds::DataWriterListener {
     const bool ok = writer_->write(&copy);
     if (ok) {
       ++written_;
+      ++counter_->written;
+      if (matched_ > 0) ++counter_->while_matched;
     } else if (++failed_ <= 5 || failed_ % 100 == 0) {
       spdlog::warn("write #{} on {} failed", failed_, name_);
     }
@@ -118,6 +121,7 @@ class Writer final : public eprosima::fastdds::dds::DataWriterListener {
   std::set<eprosima::fastrtps::rtps::GUID_t> readers_;
   std::uint64_t written_ = 0;
   std::uint64_t failed_ = 0;
+  WrittenCounts::Counter* counter_ = nullptr;
 };
 
 template <typename Msg>

@@ -17,6 +17,7 @@
 #include "cf/common/result.hpp"
 #include "cf/components/topic_table.hpp"
 #include "cf/components/wire_guard.hpp"
+#include "cf/components/written_counts.hpp"
 
 namespace cf {
 
@@ -81,6 +82,8 @@ class Participant {
   [[nodiscard]] int domain() const { return domain_; }
   // The bad wire input this participant dropped: undecodable and oversized samples, foreign endpoints.
   [[nodiscard]] const WireGuard& wire() const { return *guard_; }
+  // What this participant's writers wrote (logged at shutdown).
+  [[nodiscard]] WrittenCounts& written() { return written_; }
   // DDS Security is on: an endpoint can also be refused by the permissions.
   [[nodiscard]] bool secure() const { return secure_; }
 
@@ -97,6 +100,7 @@ class Participant {
   bool secure_ = false;
   bool leave_with_process_ = false;
   std::unique_ptr<WireGuard> guard_;
+  WrittenCounts written_;
   std::unique_ptr<DiscoveryRelay> relay_;  // records remote writers' partitions, then calls Options::listener
 };
 
@@ -122,6 +126,7 @@ class Participant {
 #include "cinefleet/msg/planPubSubTypes.h"
 #include "cinefleet/msg/statusPubSubTypes.h"
 #include "cinefleet/msg/targetPubSubTypes.h"
+#include "cinefleet/msg/truthPubSubTypes.h"
 #include "cinefleet/msg/vehiclePubSubTypes.h"
 #include "cinefleet/msg/visionPubSubTypes.h"
 
@@ -133,6 +138,7 @@ CF_BIND_MSG(DroneState)
 CF_BIND_MSG(ActionStatus)
 CF_BIND_MSG(SchedulerStatus)
 CF_BIND_MSG(MissionStatus)
+CF_BIND_MSG_SIZED(MissionLog, std::size_t{4} * 1024 * 1024)  // ~0.5 kB an action, 1 kB a contingency
 CF_BIND_MSG(Alarm)
 CF_BIND_MSG(TargetMeasurement)
 CF_BIND_MSG(TargetEstimate)
@@ -148,4 +154,6 @@ CF_BIND_MSG(GimbalCommand)
 CF_BIND_MSG(GimbalState)
 CF_BIND_MSG_SIZED(CameraImage, std::size_t{8} * 1024 * 1024)  // a JPEG frame
 CF_BIND_MSG(ImageDetections)
+CF_BIND_MSG(DroneTruth)
+CF_BIND_MSG(TargetTruth)
 }  // namespace cf

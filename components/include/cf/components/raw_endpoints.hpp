@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstdint>
 #include <cstring>
+#include <exception>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -28,7 +29,11 @@ bool decode_raw(const SerializedBytes& bytes, Msg& out) {
   std::memcpy(payload.data, bytes.data(), bytes.size());
   payload.length = static_cast<std::uint32_t>(bytes.size());
   typename MsgTraits<Msg>::PubSub type;
-  return type.deserialize(&payload, &out);
+  try {
+    return type.deserialize(&payload, &out);
+  } catch (const std::exception&) {  // fastcdr throws on some bad bytes (a bad encapsulation) instead of failing
+    return false;
+  }
 }
 
 // The instance of a sample from its bytes, as its own type would key it (false: they do not decode).

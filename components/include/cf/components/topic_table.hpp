@@ -12,6 +12,7 @@
 #include "cinefleet/msg/plan.h"
 #include "cinefleet/msg/status.h"
 #include "cinefleet/msg/target.h"
+#include "cinefleet/msg/truth.h"
 #include "cinefleet/msg/vehicle.h"
 #include "cinefleet/msg/vision.h"
 
@@ -31,6 +32,12 @@ inline std::string vehicle_partition(std::string_view drone) {
   return "cinefleet.vehicle." + std::string(drone);
 }
 inline constexpr std::string_view kAnyVehiclePartition = "cinefleet.vehicle.*";
+
+// The topics that cross the radio link between a drone and the ground are the cinefleet/* ones; onboard/*
+// and sim/* stay on the host that writes them.
+inline bool crosses_link(std::string_view topic) {
+  return topic.substr(0, 10) == "cinefleet/";
+}
 
 template <typename Msg>
 struct TopicBinding;
@@ -97,6 +104,8 @@ inline constexpr TopicSpec<msg::SchedulerStatus> scheduler_status{
     "cinefleet/scheduler_status", qos::kMissionState, "state of each drone's scheduler", TopicScope::Vehicle};
 inline constexpr TopicSpec<msg::MissionStatus> mission_status{"cinefleet/mission_status", qos::kMissionState,
                                                               "state of the mission"};
+inline constexpr TopicSpec<msg::MissionLog> mission_log{"cinefleet/mission_log", qos::kMissionState,
+                                                        "the mission controller's log (JSON), the report's input"};
 inline constexpr TopicSpec<msg::Alarm> alarm{"cinefleet/alarm", qos::kCommand, "a drone's contingencies",
                                              TopicScope::Vehicle};
 inline constexpr TopicSpec<msg::Alarm> ground_alarm{"cinefleet/ground_alarm", qos::kOrder,
@@ -146,17 +155,22 @@ inline constexpr TopicSpec<msg::VelocitySetpoint> autopilot_setpoint{
     "sim/autopilot_setpoint", qos::kOnboardStream, "autopilot velocity setpoints", TopicScope::Vehicle};
 inline constexpr TopicSpec<msg::DroneState> autopilot_state{"sim/autopilot_state", qos::kOnboardStream,
                                                             "autopilot state", TopicScope::Vehicle};
+// The simulator's ground truth (simulation only), for recordings to rebuild the report from.
+inline constexpr TopicSpec<msg::DroneTruth> drone_truth{"sim/drone_truth", qos::kOnboardStream,
+                                                        "simulated drone's true state", TopicScope::Vehicle};
+inline constexpr TopicSpec<msg::TargetTruth> target_truth{"sim/target_truth", qos::kTelemetry,
+                                                          "simulated target's true state"};
 
 // Calls f(spec) for every topic of the table (the CLI's `topics` and `echo` use this).
 template <typename F>
 void for_each_topic(F&& f) {
   f(plan), f(flown_plan), f(event), f(event_request), f(fleet_state), f(action_status), f(scheduler_status);
-  f(mission_status);
+  f(mission_status), f(mission_log);
   f(alarm), f(ground_alarm), f(target_measurement), f(target_estimate), f(conflict_warning), f(camera_state);
   f(vehicle_state), f(vehicle_command), f(vehicle_refusal), f(velocity_setpoint), f(preferred_velocity),
       f(executor_command), f(executor_status);
   f(gimbal_command), f(gimbal_state), f(camera_image), f(image_detections), f(camera_command);
-  f(autopilot_command), f(autopilot_setpoint), f(autopilot_state);
+  f(autopilot_command), f(autopilot_setpoint), f(autopilot_state), f(drone_truth), f(target_truth);
 }
 }  // namespace topics
 

@@ -13,10 +13,11 @@
 namespace cf::recorder {
 
 // One sample as it came off the wire.
+// The views only need to outlive the call that records it.
 struct RecordedSample {
-  std::string topic;      // the DDS topic, "onboard/vehicle_state"
-  std::string type_name;  // "cinefleet::msg::DroneState"
-  std::string partition;  // "" or "cinefleet.vehicle.drone1"
+  std::string_view topic;      // the DDS topic, "onboard/vehicle_state"
+  std::string_view type_name;  // "cinefleet::msg::DroneState"
+  std::string_view partition;  // "" or "cinefleet.vehicle.drone1"
   std::span<const std::uint8_t> cdr;
   std::uint64_t log_time = 0;      // ns since the epoch: when the recorder received it
   std::uint64_t publish_time = 0;  // ns: the writer's source timestamp
@@ -53,7 +54,12 @@ class Recording {
   Status write_json(const std::string& topic, const std::string& schema, const std::string& json, std::uint64_t t);
   std::unique_ptr<mcap::Writer> writer_;
   std::string idl_text_;
-  std::map<std::pair<std::string, std::string>, std::uint16_t> channels_;  // (topic, partition) -> id
+  struct ChannelSlot {
+    std::uint16_t id = 0;
+    std::uint64_t* count = nullptr;  // its entry of counts_
+  };
+  // topic -> partition -> channel: found without building a key per sample (thousands a second).
+  std::map<std::string, std::map<std::string, ChannelSlot, std::less<>>, std::less<>> channels_;
   std::map<std::string, std::uint16_t> json_channels_;
   std::map<std::string, std::uint64_t> counts_;
   std::map<std::string, Position> scene_;  // every entity's latest, drawn together

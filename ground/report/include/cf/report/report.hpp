@@ -19,6 +19,10 @@ struct RunInfo {
   double mission_seconds = 0.0;
   std::string final_state;
   int domain = -1;
+  // The drones' paths are the simulator's ground truth (the errors against the ideal reference are
+  // measured); false for a recording of a real flight, whose paths are the drones' own estimates.
+  bool ground_truth = true;
+  std::string paths_from;  // where the paths came from, when not the run's truth files
 };
 
 struct DroneSample {
@@ -88,5 +92,8 @@ Status draw_report(const Mission& mission, const nlohmann::json& log, const nloh
                    const std::string& png_file);
 // Reads DIR/mission_log.json and the truth CSVs, writes DIR/report.json and DIR/report.png.
 Result<nlohmann::json> write_report(const Mission& mission, const std::string& dir, const RunInfo& info);
+// The same from a log and paths read elsewhere (a recording), into DIR.
+Result<nlohmann::json> write_report(const Mission& mission, const nlohmann::json& log, const Truth& truth,
+                                    const RunInfo& info, const std::string& dir);
 
 }  // namespace cf::report
