@@ -104,6 +104,17 @@ TEST(Recording, AReplayAt4xIsEchoedAsRecordedAndTheReportFromTheRecordingIsTheLi
     EXPECT_GT(count(expected), 0U) << kEchoed[i].topic;
     EXPECT_EQ(seen, expected) << kEchoed[i].topic;
   }
+  // A second replay onto a domain a replay is writing to is refused: it would mix two flights.
+  const int busy_domain = unique_domain_id();
+  const int first = start_process({bin("cinefleet"), "replay", recording, "--topics", "cinefleet/mission_status",
+                                   "--lead", "0.2", "--domain", std::to_string(busy_domain)},
+                                  dir.file("first-replay.log"));
+  const auto second = run_process(
+      {bin("cinefleet"), "replay", recording, "--topics", "cinefleet/*", "--domain", std::to_string(busy_domain)},
+      std::chrono::seconds(60));
+  stop_process(first);
+  EXPECT_EQ(second.exit_code, 1) << second.output;
+  EXPECT_NE(second.output.find("has a live writer of cinefleet/mission_status"), std::string::npos) << second.output;
   // The report from the recording: the live one's shots, events, statuses; its errors within 1 %.
   ASSERT_EQ(rebuilt_run.exit_code, 0) << rebuilt_run.output;
   std::cout << rebuilt_run.output;

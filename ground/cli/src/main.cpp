@@ -162,6 +162,9 @@ int main(int argc, char** argv) {
   record->add_flag("--images", record_options.images,
                    "the drones' camera images too (onboard/camera_image: 10 JPEGs a second per drone, which a "
                    "simulator renders only while they are read)");
+  record->add_flag("--autopilot-link", record_options.autopilot_link,
+                   "the simulated autopilot's link too (sim/autopilot_*: what the vehicle layer's topics carry "
+                   "again; MAVLink, not DDS, on a real drone)");
   add_dds(record);
   auto* replay = app.add_subcommand("replay", "publish a recording again on a domain, with its timing");
   cf::cli::ReplayOptions replay_options;

@@ -101,6 +101,10 @@ int record_command(const DdsOptions& o, const RecordOptions& r) {
   for (const auto& topic : raw_topics()) {
     if (link_only && topic.scope == TopicScope::Vehicle && !crosses_link(topic.name)) continue;
     if (!r.images && topic.name == topics::camera_image.name) continue;
+    if (!r.autopilot_link &&
+        (topic.name == topics::autopilot_command.name || topic.name == topics::autopilot_setpoint.name ||
+         topic.name == topics::autopilot_state.name))
+      continue;
     const auto partitions = topic.scope == TopicScope::Vehicle ? vehicle_partitions : std::vector<std::string>{};
     readers.push_back(std::make_unique<RawReader>(**p, topic, partitions, [&, topic](RawSample&& s) {
       const std::uint64_t t = now_ns();
@@ -124,7 +128,8 @@ int record_command(const DdsOptions& o, const RecordOptions& r) {
   std::signal(SIGTERM, on_signal);
   std::cerr << "cinefleet record: domain " << o.domain << ", " << readers.size() << " topics, into " << r.output
             << (r.drones.empty() ? " (every drone's partition)" : "") << (link_only ? ", what crosses the link" : "")
-            << (r.images ? ", camera images included" : "") << "\n";
+            << (r.images ? ", camera images included" : "")
+            << (r.autopilot_link ? ", the simulated autopilot's link included" : "") << "\n";
   const auto start = std::chrono::steady_clock::now();
   auto next_flush = start;
   while (!g_stop) {

@@ -19,6 +19,10 @@ struct RecordOptions {
   // The drones' camera images too (onboard/camera_image): the footage, 10 JPEGs a second per drone, and a
   // simulator renders them only while someone reads them, so recording them costs the simulator too.
   bool images = false;
+  // The simulated autopilot's link too (sim/autopilot_command, _setpoint, _state): on a real drone that
+  // link is MAVLink, not DDS, and the vehicle layer's topics carry the same samples (onboard/vehicle_state
+  // is every autopilot state, onboard/velocity_setpoint what it passes on); a third of a drone's samples.
+  bool autopilot_link = false;
 };
 
 int record_command(const DdsOptions& o, const RecordOptions& r);

@@ -76,7 +76,8 @@ Recording::Recording(std::unique_ptr<mcap::Writer> writer, std::string idl_text)
 
 Status Recording::record(const RecordedSample& s) {
   auto by_topic = channels_.find(s.topic);
-  if (by_topic == channels_.end()) by_topic = channels_.emplace(std::string(s.topic), decltype(by_topic->second){}).first;
+  if (by_topic == channels_.end())
+    by_topic = channels_.emplace(std::string(s.topic), decltype(by_topic->second){}).first;
   auto slot = by_topic->second.find(s.partition);
   if (slot == by_topic->second.end()) {
     const std::string topic(s.topic), partition(s.partition), name = channel_topic(topic, partition);

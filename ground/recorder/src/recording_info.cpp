@@ -26,7 +26,14 @@ Result<RecordingInfo> read_info(const std::string& path) {
       ci.schema = s != nullptr ? s->name : "";
       ci.first = t;
       ci.gap_at = t;
-    } else if (t - ci.last > ci.longest_gap) {
+      ci.first_sequence = m.sequence;
+    } else if (m.sequence > ci.last_sequence + 1) {
+      ci.sequence_skipped += m.sequence - ci.last_sequence - 1;
+    } else if (m.sequence <= ci.last_sequence) {
+      ++ci.sequence_restarts;
+    }
+    ci.last_sequence = m.sequence;
+    if (!fresh && t - ci.last > ci.longest_gap) {
       ci.longest_gap = t - ci.last;
       ci.gap_at = ci.last;
     }
@@ -52,10 +59,13 @@ std::string format_info(const RecordingInfo& info) {
       "{}: {} bytes, {} messages in {} chunks over {:.1f} s, {}\n", info.file, info.bytes, info.messages, info.chunks,
       info.end - info.start,
       info.indexed ? "indexed (summary and footer)" : "NOT indexed: " + info.cut + " (cinefleet record --recover)");
-  out += fmt::format("{:<48} {:<34} {:>9} {:>9} {:>12}\n", "topic", "schema", "messages", "rate Hz", "longest gap");
+  out += fmt::format("{:<48} {:<34} {:>9} {:>9} {:>12} {:>20}  {}\n", "topic", "schema", "messages", "rate Hz",
+                     "longest gap", "", "writer's sequence: first, skipped");
   for (const auto& c : info.channels) {
-    out += fmt::format("{:<48} {:<34} {:>9} {:>9.1f} {:>7.2f} s at {:.1f} s\n", c.topic, c.schema, c.messages, c.rate,
-                       c.longest_gap, c.gap_at);
+    const std::string sequence =
+        c.sequence_restarts > 0 ? "several writers" : fmt::format("{}, {}", c.first_sequence, c.sequence_skipped);
+    out += fmt::format("{:<48} {:<34} {:>9} {:>9.1f} {:>7.2f} s at {:>7.1f} s  {}\n", c.topic, c.schema, c.messages,
+                       c.rate, c.longest_gap, c.gap_at, sequence);
   }
   return out;
 }

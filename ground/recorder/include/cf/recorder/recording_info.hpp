@@ -16,6 +16,13 @@ struct ChannelInfo {
   double rate = 0.0;               // messages per second over its own span
   double longest_gap = 0.0;        // s between two of its messages in a row
   double gap_at = 0.0;             // s into the recording where that gap began
+  // The writers' sequence numbers (DDS counts each writer's samples from 1): the first recorded says how
+  // many went out before the recorder matched the writer, a skip inside is a sample lost on the way. Only
+  // for a channel of one writer: a number that goes back is another writer's, and the channel is not
+  // accounted (`sequence_restarts` > 0).
+  std::uint64_t first_sequence = 0, last_sequence = 0;
+  std::uint64_t sequence_skipped = 0;
+  std::uint64_t sequence_restarts = 0;
 };
 
 struct RecordingInfo {
