@@ -16,8 +16,11 @@ packages=(
   openssl                             # the DDS Security PKI (deploy/security/make-pki.sh)
   libssl-dev                          # SHA-256 for MAVLink 2 message signing
   libzstd-dev zlib1g-dev              # MCAP recordings: chunk compression, CRC-32
+  libcpp-httplib-dev                  # the dashboard's HTTP server (header-only)
+  libjs-leaflet                       # the dashboard's map, served from the build (no internet at the field)
   tshark                              # tests: no payload in clear on the wire with DDS Security
   cyclonedds-dev cyclonedds-tools     # tests: another vendor's DDS (idlc) reads and writes our topics
+  chromium chromium-driver python3-selenium   # tests: the dashboard in a headless browser
 )
 missing=()
 for p in "${packages[@]}"; do

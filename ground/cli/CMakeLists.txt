@@ -13,4 +13,5 @@ target_compile_options(cinefleet PRIVATE ${CF_WARNINGS})
 target_link_libraries(cinefleet PRIVATE cf_cli_logic cf_common cf_components cf_recorder_logic nlohmann_json::nlohmann_json)
 # `cinefleet run` starts these; build them with it.
 add_dependencies(cinefleet cinefleet-report cinefleet-host cinefleet-simulator cinefleet-mission-controller cinefleet-ual cinefleet-shot-executor cinefleet-scheduler
-  cinefleet-target-tracker cinefleet-event-detector cinefleet-visual-detector cinefleet-collision-avoidance cinefleet-discovery-server)
+  cinefleet-target-tracker cinefleet-event-detector cinefleet-visual-detector cinefleet-collision-avoidance cinefleet-discovery-server
+  cinefleet-dashboard)

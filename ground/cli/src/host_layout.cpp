@@ -36,6 +36,12 @@ void add_ground(const Mission& mission, const LaunchPaths& paths, std::vector<Co
                   std::string("mission_controller.schedule_events=") + (paths.manual_events ? "false" : "true")},
                  ""});
   if (has_auto_event(mission)) out.push_back({"event-detector", "event-detector", {"--mission", paths.mission}, ""});
+  if (paths.dashboard_port >= 0) {
+    out.push_back({"dashboard",
+                   "dashboard",
+                   {"--mission", paths.mission, "--set", "dashboard.port=" + std::to_string(paths.dashboard_port)},
+                   ""});
+  }
 }
 
 }  // namespace
@@ -111,7 +117,8 @@ std::vector<ProcessLaunch> group_into_processes(const std::vector<ComponentLaunc
                                                 const std::vector<std::string>& apart) {
   // The process each component goes into: its own name when alone.
   const auto process_of = [&](const ComponentLaunch& c) -> std::string {
-    const bool alone = layout == Layout::Processes || c.exe == "discovery-server" ||
+    // The discovery server's participant is the server; the dashboard serves HTTP: neither is hosted.
+    const bool alone = layout == Layout::Processes || c.exe == "discovery-server" || c.exe == "dashboard" ||
                        std::find(apart.begin(), apart.end(), c.exe) != apart.end();
     if (alone) return c.name;
     if (layout == Layout::Single) return "cinefleet";

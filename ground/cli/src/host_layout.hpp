@@ -34,6 +34,7 @@ struct LaunchPaths {
   // Security each writes only its own drone's topics, in the composed layouts each joins its drone's
   // process.
   bool simulator_per_drone = false;
+  int dashboard_port = -1;  // >= 0: the ground runs the dashboard on this port (0: any free one)
 };
 
 // The processes of `host` (kAllHosts, kGroundHost or a drone id of the mission), in start order.
@@ -43,8 +44,9 @@ Result<std::vector<ComponentLaunch>> host_components(const Mission& mission, con
 // A drone's stack may fail like a real one (the ground notices and re-plans): the run goes on without
 // it, and so it does without the simulator of that drone's hardware. The ground's processes and the
 // simulator of the world may not.
+// The dashboard neither: the director loses a screen, not the mission.
 inline bool ends_the_run_when_it_dies(const ComponentLaunch& c) {
-  return c.drone.empty() && c.serves.empty();
+  return c.drone.empty() && c.serves.empty() && c.exe != "dashboard";
 }
 
 // How a host's components go into processes (ADR 0010): each its own (today's, and what the fault tests

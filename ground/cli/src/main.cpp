@@ -63,6 +63,9 @@ int main(int argc, char** argv) {
   run->add_option("--layout", ro.layout,
                   "processes (each component its own; the default), per-drone (a process per drone stack, the "
                   "ground's, the simulator's) or single (one process); default: the host file's launch.layout");
+  run->add_flag("--dashboard{8080}", ro.dashboard_port,
+                "serve the director's dashboard from the ground host: --dashboard (port 8080) or --dashboard=PORT "
+                "(0: a free one); its address is printed (docs/dashboard.md)");
   bool no_record = false;
   run->add_flag("--no-record", no_record, "do not record the run (by default: OUT/run.mcap, see docs/recording.md)");
   run->add_option("--apart", ro.apart, "a component that keeps a process of its own in any layout (repeatable)");

@@ -118,6 +118,21 @@ std::vector<std::string> recorder_arguments(const RunOptions& o, const SpawnCont
   return argv;
 }
 
+// The dashboard's address (with its token, when it has one) as it prints it once it listens, or empty:
+// no dashboard, or none within 10 s.
+std::string dashboard_address(const std::vector<ComponentLaunch>& launches, const std::string& out) {
+  const bool runs = std::any_of(launches.begin(), launches.end(), [](const auto& c) { return c.exe == "dashboard"; });
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (runs && std::chrono::steady_clock::now() < deadline) {
+    std::ifstream log(out + "/logs/dashboard.log");
+    for (std::string line; std::getline(log, line);) {
+      if (line.rfind("dashboard: http", 0) == 0) return line;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return runs ? "cinefleet run: the dashboard did not say where it listens (logs/dashboard.log)" : "";
+}
+
 // A component's own arguments: its launch's, the run's settings for it, its DDS Security identity.
 std::vector<std::string> component_arguments(const ComponentLaunch& c, const SpawnContext& s) {
   std::vector<std::string> argv = s.sets;
@@ -270,8 +285,8 @@ int run_command(const RunOptions& o) {
   // composed layouts, where each drone's simulator joins its stack's process (its 50 Hz samples never
   // leave it, and the simulators of a single process run on threads of their own).
   const bool simulator_per_drone = !o.security_dir.empty() || layout != Layout::Processes;
-  const auto launches =
-      host_components(mission, o.host, {mission_abs, out, o.manual_events, serves_discovery, simulator_per_drone});
+  const auto launches = host_components(
+      mission, o.host, {mission_abs, out, o.manual_events, serves_discovery, simulator_per_drone, o.dashboard_port});
   if (!launches) {
     std::cerr << "cinefleet run: " << launches.error().message << "; nothing was started\n";
     return 1;
@@ -330,6 +345,7 @@ int run_command(const RunOptions& o) {
     std::cerr << "cinefleet run: cannot start the components from " << o.bin_dir << "\n";
     return 1;
   }
+  if (const auto address = dashboard_address(*launches, out); !address.empty()) std::cout << address << std::endl;
 
   // 3. Follow the mission until it ends, a component dies, or the time runs out.
   std::string error;

@@ -22,6 +22,7 @@ struct RunOptions {
   std::string layout;                 // processes | per-drone | single; empty: the host file's, or processes
   std::vector<std::string> apart;     // components kept in a process of their own (e.g. shot-executor)
   bool record = true;                 // the host that controls the mission records it: OUT/run.mcap
+  int dashboard_port = -1;            // >= 0: the ground host serves the dashboard on it (0: a free port)
 };
 
 // Runs a mission in simulation, its components in the processes of a layout: the whole system on one machine, or

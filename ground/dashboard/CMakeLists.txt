@@ -1,0 +1,18 @@
+# The director's dashboard (issue 20): DDS in, HTTP out. The logic (what the page is sent, who may use it,
+# which commands go out) without DDS or HTTP; the adapter with Debian's cpp-httplib; the page from web/,
+# copied into the build's share/cinefleet/dashboard.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+cf_add_component(dashboard EXE dashboard
+  LOGIC src/fleet_view.cpp src/access.cpp src/commands.cpp
+  ADAPTER src/dashboard_component.cpp src/web_server.cpp src/component_spec.cpp
+  MAIN src/main.cpp
+  TESTS tests/dashboard_test.cpp
+  LOGIC_LIBS nlohmann_json::nlohmann_json)
+target_link_libraries(cf_dashboard_component PRIVATE PkgConfig::HTTPLIB)
+# Copied at configure time; CMake configures again when one of them changes.
+file(GLOB DASHBOARD_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/*)
+foreach(f ${DASHBOARD_FILES})
+  get_filename_component(name ${f} NAME)
+  configure_file(${f} ${CMAKE_BINARY_DIR}/share/cinefleet/dashboard/${name} COPYONLY)
+endforeach()

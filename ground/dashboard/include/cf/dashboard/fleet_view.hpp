@@ -1,0 +1,89 @@
+#pragma once
+// What the director's page shows, kept from the fleet's topics (the adapter converts their samples to
+// these types): each drone's latest state and what its scheduler runs, the targets' estimates, the plans
+// and the actions' progress, the events raised, alarms and conflicts as they came. As JSON for the page:
+// sections, each with the revision it last changed at, so a client gets everything once and then only
+// the sections that changed since the revision it has.
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cf/common/mission/mission.hpp"
+#include "cf/common/mission/plan.hpp"
+
+namespace cf::dashboard {
+
+struct TargetEstimateView {
+  std::string target;
+  std::string estimator;  // the drone whose tracker made it
+  Vec3 position = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+  double sigma = 0.0;  // m, horizontal 1-sigma
+  bool stale = false;
+  double stamp = 0.0;
+};
+
+struct ConflictView {
+  std::string drone, other;
+  bool active = false;
+  bool enforced = false;
+  double distance = 0.0;
+  double stamp = 0.0;
+};
+
+class FleetView {
+ public:
+  // The page's sections: "mission", "drones", "targets", "plans", "actions", "events", "alarms",
+  // "conflicts", "trails"; "map" (the mission's geometry) never changes.
+  explicit FleetView(const Mission& mission);
+
+  void on_drone_state(const VehicleState& s);
+  void on_scheduler(const SchedulerReport& r);
+  void on_action(const ActionReport& a);
+  void on_plan(const DronePlan& p);
+  void on_event(const MissionEvent& e);
+  void on_mission(const std::string& state, const std::string& message, double stamp);
+  void on_alarm(const AlarmReport& a);
+  void on_target(const TargetEstimateView& t);
+  void on_conflict(const ConflictView& c);
+
+  // The revision of the latest change (0: nothing yet).
+  [[nodiscard]] std::uint64_t revision() const { return revision_; }
+  // {"revision": R, "sections": {NAME: {...}}}: every section changed after `since` (0: all of them).
+  [[nodiscard]] nlohmann::json changes_since(std::uint64_t since) const;
+
+  [[nodiscard]] bool has_drone(const std::string& id) const;
+  // Whether the director may raise this event now, and why not: the mission declares it, it is not
+  // automatic, not raised yet, and the mission runs.
+  [[nodiscard]] std::string why_not_raisable(const std::string& event) const;
+  [[nodiscard]] std::vector<std::string> raisable_events() const;
+
+ private:
+  void touch(const char* section);
+  [[nodiscard]] nlohmann::json section(const std::string& name) const;
+
+  const Mission& mission_;
+  std::uint64_t revision_ = 0;
+  std::map<std::string, std::uint64_t> changed_at_;  // section -> revision
+  std::string mission_state_ = "loading";
+  std::string mission_message_;
+  double mission_stamp_ = 0.0;
+  std::map<std::string, VehicleState> drones_;
+  std::map<std::string, SchedulerReport> schedulers_;
+  std::map<std::string, std::map<std::uint32_t, ActionReport>> actions_;
+  std::map<std::string, DronePlan> plans_;
+  std::map<std::string, TargetEstimateView> targets_;  // by "TARGET@ESTIMATOR"
+  std::vector<MissionEvent> events_;
+  std::deque<AlarmReport> alarms_;  // the latest kAlarmsKept
+  std::map<std::pair<std::string, std::string>, ConflictView> conflicts_;
+  std::map<std::string, std::vector<Vec3>> trails_;  // each drone's flown path, a point a metre
+};
+
+// The mission's geometry for the map: geofence, no-fly zones with their heights, landing sites, homes,
+// the targets' routes, and the shots and events (who, when) for the timeline.
+nlohmann::json mission_map(const Mission& mission);
+
+}  // namespace cf::dashboard

@@ -1,0 +1,56 @@
+#pragma once
+// The dashboard component: the fleet's topics in (the view the page shows), the director's commands out
+// (events, alarms), and the page itself over HTTP (web_server.hpp). DDS samples arrive on the event
+// loop; the HTTP threads read the view under its lock and hand commands to the loop.
+#include <memory>
+#include <mutex>
+
+#include "cf/components/component.hpp"
+#include "cf/components/endpoints.hpp"
+#include "cf/dashboard/commands.hpp"
+#include "cf/dashboard/fleet_view.hpp"
+#include "web_server.hpp"
+
+namespace cf::dashboard {
+
+class DashboardComponent final : public Component {
+ public:
+  DashboardComponent(ComponentContext& ctx, Mission mission) : ctx_(ctx), mission_(std::move(mission)) {}
+  Status configure() override;
+  Status activate() override;
+  void deactivate() override;
+
+ private:
+  // Runs on an HTTP thread: the command checked against the view, then sent from the loop.
+  WebReply command(const std::string& path, const std::string& body, const std::string& who);
+  template <typename F>
+  void update(F&& f) {
+    const std::lock_guard lock(view_mutex_);
+    f(*view_);
+  }
+
+  ComponentContext& ctx_;
+  Mission mission_;
+  std::mutex view_mutex_;
+  std::unique_ptr<FleetView> view_;
+  EventGate events_gate_;
+  std::unique_ptr<WebServer> web_;
+  WebSettings web_settings_;
+
+  // Reads
+  std::unique_ptr<Reader<msg::MissionStatus>> mission_status_in_;
+  std::unique_ptr<Reader<msg::DroneState>> fleet_state_in_;
+  std::unique_ptr<Reader<msg::SchedulerStatus>> scheduler_status_in_;
+  std::unique_ptr<Reader<msg::ActionStatus>> action_status_in_;
+  std::unique_ptr<Reader<msg::Plan>> plan_in_;
+  std::unique_ptr<Reader<msg::Event>> event_in_;
+  std::unique_ptr<Reader<msg::Alarm>> alarm_in_;         // the drones' contingencies
+  std::unique_ptr<Reader<msg::Alarm>> ground_alarm_in_;  // the director's (any tool's)
+  std::unique_ptr<Reader<msg::TargetEstimate>> target_estimate_in_;
+  std::unique_ptr<Reader<msg::ConflictWarning>> conflict_warning_in_;
+  // Writes
+  std::unique_ptr<Writer<msg::EventRequest>> event_request_out_;
+  std::unique_ptr<Writer<msg::Alarm>> ground_alarm_out_;
+};
+
+}  // namespace cf::dashboard

@@ -1,0 +1,238 @@
+// The director's page: the view the dashboard pushes (GET /api/stream, Server-Sent Events: sections that
+// changed), drawn on a map in the mission's local ENU metres (no tiles, no internet), a table of drones, the
+// events and alarms with their buttons, and a timeline. Commands are JSON POSTs; every one asks first.
+"use strict";
+
+const state = { revision: 0, sections: {} };
+const palette = ["#4fc3f7", "#ffb74d", "#aed581", "#f06292", "#ba68c8", "#4db6ac", "#fff176", "#90a4ae"];
+const colour = (i) => palette[i % palette.length];
+
+// ENU metres on Leaflet's flat CRS: [north, east].
+const map = L.map("map", { crs: L.CRS.Simple, minZoom: -4, maxZoom: 5, zoomSnap: 0.25, attributionControl: false });
+const at = (p) => [p[1], p[0]];
+const layers = {
+  static: L.layerGroup().addTo(map), plans: L.layerGroup().addTo(map), trails: L.layerGroup().addTo(map),
+  targets: L.layerGroup().addTo(map), conflicts: L.layerGroup().addTo(map), drones: L.layerGroup().addTo(map),
+};
+const droneIndex = {};
+let fitted = false;
+
+function drawMap(m) {
+  layers.static.clearLayers();
+  const bounds = [];
+  if (m.geofence.length > 0) {
+    L.polygon(m.geofence.map(at), { color: "#888", weight: 1, dashArray: "6 4", fill: false }).addTo(layers.static);
+    m.geofence.forEach((p) => bounds.push(at(p)));
+  }
+  for (const z of m.no_fly_zones) {
+    const heights = z.ceiling < 1e8 ? ` ${z.floor}–${z.ceiling} m` : z.floor > 0 ? ` above ${z.floor} m` : "";
+    L.polygon(z.polygon.map(at), { color: "#e53935", weight: 1, fillOpacity: 0.2 })
+      .bindTooltip(`no-fly ${z.id}${heights}`).addTo(layers.static);
+    z.polygon.forEach((p) => bounds.push(at(p)));
+  }
+  for (const s of m.landing_sites) {
+    L.circleMarker(at(s.position), { radius: 6, color: "#66bb6a" }).bindTooltip(`landing ${s.id}`).addTo(layers.static);
+  }
+  m.drones.forEach((d, i) => {
+    droneIndex[d.id] = i;
+    L.circleMarker(at(d.home), { radius: 3, color: colour(i) }).bindTooltip(`${d.id} home`).addTo(layers.static);
+    bounds.push(at(d.home));
+  });
+  for (const t of m.targets) {
+    if (t.route.length > 1) L.polyline(t.route.map(at), { color: "#ff7043", weight: 1, opacity: 0.5 }).addTo(layers.static);
+    t.route.forEach((p) => bounds.push(at(p)));
+  }
+  for (const s of m.shots) {
+    if (s.rt_path.length > 1) {
+      L.polyline(s.rt_path.map(at), { color: "#fdd835", weight: 2, opacity: 0.6 }).bindTooltip(`rail of ${s.id}`)
+        .addTo(layers.static);
+    }
+  }
+  document.getElementById("mission-name").textContent = m.id;
+  if (!fitted && bounds.length > 0) {
+    map.fitBounds(L.latLngBounds(bounds).pad(0.15));
+    fitted = true;
+  }
+}
+
+function drawDrones(drones) {
+  layers.drones.clearLayers();
+  const tbody = document.querySelector("#drones tbody");
+  tbody.innerHTML = "";
+  for (const [id, d] of Object.entries(drones)) {
+    const c = colour(droneIndex[id] ?? 0);
+    const head = [d.position[0] + 6 * Math.cos(d.yaw), d.position[1] + 6 * Math.sin(d.yaw)];
+    L.polyline([at(d.position), at(head)], { color: c, weight: 3 }).addTo(layers.drones);
+    const action = d.action ? `${d.action.id} (${d.action.state})` : "";
+    L.circleMarker(at(d.position), { radius: 7, color: c, fillOpacity: 0.9 })
+      .bindTooltip(`<span class="drone-label">${id}</span> ${d.flight_state}, ${Math.round(100 * d.battery)} %, ` +
+                   `z ${d.position[2].toFixed(1)} m<br>${action}`, { permanent: false })
+      .addTo(layers.drones);
+    const row = document.createElement("tr");
+    row.id = `drone-${id}`;
+    row.dataset.x = d.position[0];
+    row.dataset.y = d.position[1];
+    row.dataset.stamp = d.stamp;
+    row.innerHTML = `<td style="color:${c}">${id}</td><td>${d.flight_state}</td>` +
+      `<td>${Math.round(100 * d.battery)} %</td><td>${action}</td><td></td>`;
+    const alarm = document.createElement("button");
+    alarm.className = "danger";
+    alarm.textContent = "alarm";
+    alarm.id = `alarm-${id}`;
+    alarm.onclick = () => command("/api/alarm", { drone: id }, `Land ${id} now (alarm)?`);
+    row.lastChild.appendChild(alarm);
+    tbody.appendChild(row);
+  }
+}
+
+function drawTrails(trails) {
+  layers.trails.clearLayers();
+  for (const [id, pts] of Object.entries(trails)) {
+    if (pts.length > 1) L.polyline(pts.map(at), { color: colour(droneIndex[id] ?? 0), weight: 1.5 }).addTo(layers.trails);
+  }
+}
+
+function drawPlans(plans) {
+  layers.plans.clearLayers();
+  for (const [id, p] of Object.entries(plans)) {
+    const pts = [];
+    for (const a of p.actions) a.waypoints.forEach((w) => pts.push(at(w)));
+    if (pts.length > 1) {
+      L.polyline(pts, { color: colour(droneIndex[id] ?? 0), weight: 1, dashArray: "2 6", opacity: 0.8 })
+        .bindTooltip(`${id}: planned (revision ${p.revision})`).addTo(layers.plans);
+    }
+  }
+}
+
+function drawTargets(targets) {
+  layers.targets.clearLayers();
+  for (const t of Object.values(targets)) {
+    L.circle(at(t.position), { radius: Math.max(1, 2 * t.sigma), color: t.stale ? "#777" : "#ff7043", weight: 1 })
+      .bindTooltip(`${t.target} (by ${t.estimator}'s tracker)`).addTo(layers.targets);
+  }
+}
+
+function drawConflicts(conflicts) {
+  layers.conflicts.clearLayers();
+  const drones = state.sections.drones || {};
+  for (const c of conflicts) {
+    const [a, b] = c.drones.map((id) => drones[id]);
+    if (c.active && a && b) {
+      L.polyline([at(a.position), at(b.position)], { color: "#ff1744", weight: 2, dashArray: "4 4" })
+        .bindTooltip(`conflict ${c.drones.join("–")}: ${c.distance.toFixed(1)} m`).addTo(layers.conflicts);
+    }
+  }
+}
+
+function drawEvents(events) {
+  const box = document.getElementById("events");
+  box.innerHTML = "";
+  const m = state.sections.map;
+  if (!m) return;
+  for (const e of m.events) {
+    const raised = events.raised.find((r) => r.id === e.id);
+    const b = document.createElement("button");
+    b.id = `event-${e.id}`;
+    b.textContent = raised ? `${e.id} ✓ t=${raised.time.toFixed(1)} s` : e.id + (e.automatic ? " (auto)" : "");
+    b.disabled = !events.raisable.includes(e.id);
+    b.onclick = () => command("/api/event", { event: e.id }, `Raise ${e.id} now?`);
+    box.appendChild(b);
+  }
+}
+
+function drawAlarms(alarms) {
+  const ul = document.getElementById("alarms");
+  ul.innerHTML = "";
+  for (const a of alarms.slice().reverse()) {
+    const li = document.createElement("li");
+    li.textContent = `t=${a.stamp.toFixed(1)} ${a.source}${a.target_drone ? " → " + a.target_drone : ""}: ${a.kind}, ${a.message}`;
+    ul.appendChild(li);
+  }
+}
+
+function drawMission(m) {
+  const s = document.getElementById("mission-state");
+  s.textContent = m.state;
+  s.className = `state ${m.state}`;
+  document.getElementById("mission-time").textContent = `t=${m.stamp.toFixed(1)} s`;
+  document.getElementById("mission-message").textContent = m.message;
+}
+
+// Per drone a lane: planned actions (outline), flown ones (filled, by state), events as lines, a now-line.
+function drawTimeline() {
+  const svg = document.getElementById("timeline");
+  const plans = state.sections.plans || {}, actions = state.sections.actions || {};
+  const events = (state.sections.events || { raised: [] }).raised;
+  const now = (state.sections.mission || { stamp: 0 }).stamp;
+  const ids = Object.keys(plans);
+  let end = now + 10;
+  for (const p of Object.values(plans)) for (const a of p.actions) end = Math.max(end, a.planned_end);
+  const width = svg.clientWidth || 800, left = 70, lane = ids.length > 0 ? Math.min(24, 110 / ids.length) : 24;
+  const x = (t) => left + (width - left - 10) * Math.max(0, t) / end;
+  const fills = { done: "#2e7d32", running: "#1976d2", "waiting-event": "#f9a825", failed: "#c62828", cancelled: "#555" };
+  let out = "";
+  ids.forEach((id, i) => {
+    const y = 4 + i * lane;
+    out += `<text x="4" y="${y + lane * 0.7}" fill="${colour(droneIndex[id] ?? 0)}" font-size="11">${id}</text>`;
+    for (const a of plans[id].actions) {
+      out += `<rect x="${x(a.planned_start)}" y="${y}" width="${Math.max(1, x(a.planned_end) - x(a.planned_start))}" ` +
+        `height="${lane - 4}" fill="none" stroke="#667"><title>${a.id} planned</title></rect>`;
+    }
+    for (const a of actions[id] || []) {
+      if (a.start < 0) continue;
+      const stop = a.end >= 0 ? a.end : now;
+      out += `<rect x="${x(a.start)}" y="${y + 3}" width="${Math.max(1, x(stop) - x(a.start))}" height="${lane - 10}" ` +
+        `fill="${fills[a.state] || "#888"}"><title>${a.id} ${a.state}</title></rect>`;
+    }
+  });
+  for (const e of events) {
+    out += `<line x1="${x(e.time)}" x2="${x(e.time)}" y1="0" y2="120" stroke="#fdd835" stroke-dasharray="3 3"/>` +
+      `<text x="${x(e.time) + 3}" y="116" fill="#fdd835" font-size="10">${e.id}</text>`;
+  }
+  out += `<line id="now-line" x1="${x(now)}" x2="${x(now)}" y1="0" y2="120" stroke="#fff"/>`;
+  svg.innerHTML = out;
+}
+
+const drawers = {
+  map: drawMap, drones: drawDrones, trails: drawTrails, plans: drawPlans, targets: drawTargets,
+  conflicts: drawConflicts, events: drawEvents, alarms: drawAlarms, mission: drawMission,
+};
+
+function apply(update) {
+  state.revision = update.revision;
+  const names = Object.keys(update.sections);
+  for (const name of names) state.sections[name] = update.sections[name];
+  // The map first: the drones' colours and the events' buttons come from it.
+  for (const name of ["map", ...names.filter((n) => n !== "map")]) {
+    if (name in update.sections && drawers[name]) drawers[name](state.sections[name]);
+  }
+  if (names.includes("events") || names.includes("map")) drawEvents(state.sections.events || { raised: [], raisable: [] });
+  if (names.includes("drones")) drawConflicts(state.sections.conflicts || []);
+  drawTimeline();
+}
+
+async function command(path, body, question) {
+  if (!window.confirm(question)) return;
+  const res = await fetch(path, { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) });
+  const reply = await res.json().catch(() => ({}));
+  if (!res.ok) window.alert(`${path}: ${res.status} ${reply.error || ""}`);
+}
+
+document.getElementById("alarm-all").onclick = () => command("/api/alarm", { drone: null }, "Land EVERY drone now (alarm)?");
+
+function connect() {
+  const stream = new EventSource("/api/stream");
+  const link = document.getElementById("link");
+  stream.onmessage = (m) => {
+    link.textContent = "live";
+    link.className = "link";
+    apply(JSON.parse(m.data));
+  };
+  stream.onerror = () => {
+    link.textContent = "reconnecting…";
+    link.className = "link lost";
+  };
+}
+
+window.cinefleet = { state };
+connect();
