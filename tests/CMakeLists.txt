@@ -149,3 +149,9 @@ target_link_libraries(mavlink_flight_tests PRIVATE cf_ual_logic cf_simulator_log
 add_executable(mavlink_stream_bench bench/mavlink_stream_bench.cpp)
 target_compile_options(mavlink_stream_bench PRIVATE ${CF_WARNINGS})
 target_link_libraries(mavlink_stream_bench PRIVATE cf_ual_logic cf_components cf_test_support)
+# Issue 20: the dashboard in Debian's headless Chromium (python3-selenium), against a live run.
+add_executable(dashboard_browser_tests peers/browser/dashboard_browser_test.cpp)
+target_compile_options(dashboard_browser_tests PRIVATE ${CF_WARNINGS})
+target_link_libraries(dashboard_browser_tests PRIVATE GTest::gtest_main cf_test_support nlohmann_json::nlohmann_json)
+add_dependencies(dashboard_browser_tests cinefleet)
+gtest_discover_tests(dashboard_browser_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES PROPERTIES LABELS integration TIMEOUT 300)

@@ -121,7 +121,10 @@ Status DashboardComponent::configure() {
   WebHandlers handlers;
   handlers.changes = [this](std::uint64_t since) {
     const std::lock_guard lock(view_mutex_);
-    return std::make_pair(view_->changes_since(since).dump(), view_->revision());
+    auto changes = view_->changes_since(since);
+    changes["now"] = ctx_.clock.now();  // the page's mission clock between pushes
+    changes["rate"] = ctx_.clock.rate();
+    return std::make_pair(changes.dump(), view_->revision());
   };
   handlers.command = [this](const std::string& path, const std::string& body, const std::string& who) {
     return command(path, body, who);

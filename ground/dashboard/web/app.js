@@ -163,7 +163,7 @@ function drawTimeline() {
   const svg = document.getElementById("timeline");
   const plans = state.sections.plans || {}, actions = state.sections.actions || {};
   const events = (state.sections.events || { raised: [] }).raised;
-  const now = (state.sections.mission || { stamp: 0 }).stamp;
+  const now = state.now || 0;
   const ids = Object.keys(plans);
   let end = now + 10;
   for (const p of Object.values(plans)) for (const a of p.actions) end = Math.max(end, a.planned_end);
@@ -200,6 +200,9 @@ const drawers = {
 
 function apply(update) {
   state.revision = update.revision;
+  state.now = update.now;
+  state.rate = update.rate;
+  state.receivedAt = performance.now();
   const names = Object.keys(update.sections);
   for (const name of names) state.sections[name] = update.sections[name];
   // The map first: the drones' colours and the events' buttons come from it.
@@ -234,5 +237,7 @@ function connect() {
   };
 }
 
-window.cinefleet = { state };
+// Mission time now, as the last push gave it and the clock's rate since (for tests and the now-line).
+const missionNow = () => state.now + ((performance.now() - state.receivedAt) / 1000) * state.rate;
+window.cinefleet = { state, missionNow };
 connect();
