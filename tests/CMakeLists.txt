@@ -4,9 +4,10 @@ add_executable(integration_tests integration/avoidance_test.cpp integration/run_
   integration/event_delivery_test.cpp integration/ground_restart_test.cpp integration/security_test.cpp
   integration/interop_test.cpp integration/wire_fuzz_test.cpp integration/component_host_test.cpp
   integration/bends_scene_test.cpp integration/mavlink_backend_test.cpp integration/mavlink_faults_test.cpp
-  integration/recording_test.cpp)
+  integration/recording_test.cpp integration/dashboard_http_test.cpp)
 target_compile_options(integration_tests PRIVATE ${CF_WARNINGS})
-target_link_libraries(integration_tests PRIVATE GTest::gtest_main cf_test_support cf_components nlohmann_json::nlohmann_json)
+target_link_libraries(integration_tests PRIVATE GTest::gtest_main cf_test_support cf_components nlohmann_json::nlohmann_json
+                      PkgConfig::HTTPLIB)
 add_dependencies(integration_tests cinefleet)
 # ctest runs 2 tests per core (deploy/test.sh: -j 2*nproc): a slot is half a core. A mission test waits on
 # mission time far more than it computes (CPU over wall, each test alone on the 2-core VM: contingencies

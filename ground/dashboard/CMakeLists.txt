@@ -2,7 +2,7 @@
 # which commands go out) without DDS or HTTP; the adapter with Debian's cpp-httplib; the page from web/,
 # copied into the build's share/cinefleet/dashboard.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 cf_add_component(dashboard EXE dashboard
   LOGIC src/fleet_view.cpp src/access.cpp src/commands.cpp
   ADAPTER src/dashboard_component.cpp src/web_server.cpp src/component_spec.cpp

@@ -214,10 +214,16 @@ function apply(update) {
   drawTimeline();
 }
 
+// The director's commands of this page, with the mission time each was confirmed at and its answer.
+const sent = [];
+
 async function command(path, body, question) {
   if (!window.confirm(question)) return;
+  const entry = { path, body, confirmed_at: missionNow(), status: null };
+  sent.push(entry);
   const res = await fetch(path, { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) });
   const reply = await res.json().catch(() => ({}));
+  entry.status = res.status;
   if (!res.ok) window.alert(`${path}: ${res.status} ${reply.error || ""}`);
 }
 
@@ -239,5 +245,5 @@ function connect() {
 
 // Mission time now, as the last push gave it and the clock's rate since (for tests and the now-line).
 const missionNow = () => state.now + ((performance.now() - state.receivedAt) / 1000) * state.rate;
-window.cinefleet = { state, missionNow };
+window.cinefleet = { state, missionNow, sent };
 connect();

@@ -92,12 +92,16 @@ TEST(DashboardBrowser, ThePageShowsTheDronesRaisesTheEventAndLandsTheDroneItsAla
   EXPECT_GE(after_confirm, -0.05);
   EXPECT_LE(after_confirm, 0.5);
   EXPECT_NE(r["start_race_button"].get<std::string>().find("disabled"), std::string::npos) << r["start_race_button"];
+  EXPECT_EQ(r["second_press"]["status"], 409) << r["second_press"];
+  EXPECT_NE(r["second_press"]["error"].get<std::string>().find("raised already"), std::string::npos);
+  const std::string log = read_file(mission.dir().file("out/logs/dashboard.log"));
+  EXPECT_EQ(log.find("raise START_RACE"), log.rfind("raise START_RACE")) << "START_RACE went out twice:\n" << log;
   // 3. The alarm lands drone2 (the page saw it land; the report has the director's alarm).
   EXPECT_EQ(r["alarm_drone_state"].get<std::string>().rfind("landed", 0), 0U) << r["alarm_drone_state"];
   EXPECT_NE(report_contingency(report, "drone2", "ground-alarm"), nullptr) << report["contingencies"].dump(1);
   EXPECT_NE(r["alarms_shown"].get<std::string>().find("drone2"), std::string::npos) << r["alarms_shown"];
   EXPECT_TRUE(report["drones"][1]["landed"].get<bool>()) << report["drones"][1];
-  EXPECT_NE(read_file(mission.dir().file("out/logs/dashboard.log")).find("raise START_RACE"), std::string::npos);
+  EXPECT_NE(log.find("raise START_RACE"), std::string::npos);
 }
 
 }  // namespace

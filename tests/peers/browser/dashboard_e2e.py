@@ -39,10 +39,18 @@ try:
     out["start_race_clicked_at"] = driver.execute_script(f"{button}.click(); return window.cinefleet.missionNow();")
     WebDriverWait(driver, 5).until(lambda d: d.switch_to.alert)
     driver.switch_to.alert.accept()
-    out["start_race_confirmed_at"] = driver.execute_script("return window.cinefleet.missionNow();")
+    out["start_race_confirmed_at"] = driver.execute_script(
+        "return window.cinefleet.sent.find(c => c.path === '/api/event').confirmed_at;")
     WebDriverWait(driver, 10).until(lambda d: "✓" in d.execute_script(f"return {button}.textContent"))
     out["start_race_button"] = driver.execute_script(f"return {button}.textContent + ({button}.disabled ? ' disabled' : '')")
     driver.save_screenshot(shots + "/dashboard-start-race.png")
+    severe = [e["message"] for e in driver.get_log("browser") if e["level"] == "SEVERE"]
+    # Pressed again (the button is disabled now: as a second tab or a double click would send it): refused.
+    out["second_press"] = driver.execute_async_script("""
+      const done = arguments[arguments.length - 1];
+      fetch('/api/event', {method: 'POST', headers: {'Content-Type': 'application/json'},
+                           body: JSON.stringify({event: 'START_RACE'})})
+        .then(r => r.json().then(j => done({status: r.status, error: j.error})));""")
     # The alarm of one drone: it lands, the other goes on.
     time.sleep(3)
     driver.execute_script(f"document.getElementById('alarm-{alarm_drone}').click();")
@@ -54,7 +62,10 @@ try:
     out["alarm_drone_state"] = driver.execute_script(landed)
     out["alarms_shown"] = driver.execute_script("return document.getElementById('alarms').innerText")
     driver.save_screenshot(shots + "/dashboard-alarm.png")
-    out["browser_log"] = [e["message"] for e in driver.get_log("browser") if e["level"] == "SEVERE"]
+    # Every error the page logged, but the deliberate second press's 409.
+    severe += [e["message"] for e in driver.get_log("browser")
+               if e["level"] == "SEVERE" and not ("/api/event" in e["message"] and "409" in e["message"])]
+    out["browser_log"] = severe
 except Exception as e:  # noqa: BLE001 - the test prints why the page failed
     out["errors"].append(f"{type(e).__name__}: {e}")
     driver.save_screenshot(shots + "/dashboard-failed.png")
