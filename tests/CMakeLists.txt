@@ -156,3 +156,7 @@ target_compile_options(dashboard_browser_tests PRIVATE ${CF_WARNINGS})
 target_link_libraries(dashboard_browser_tests PRIVATE GTest::gtest_main cf_test_support nlohmann_json::nlohmann_json)
 add_dependencies(dashboard_browser_tests cinefleet)
 gtest_discover_tests(dashboard_browser_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES PROPERTIES LABELS integration TIMEOUT 300)
+# The dashboard's load bench (tests/bench/dashboard_load.py): a fleet's telemetry without a fleet.
+add_executable(cinefleet-fleet-load bench/fleet_load.cpp)
+target_compile_options(cinefleet-fleet-load PRIVATE ${CF_WARNINGS})
+target_link_libraries(cinefleet-fleet-load PRIVATE cf_components CLI11::CLI11)

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "cf/common/clock.hpp"
 #include "cf/components/convert.hpp"
 
 namespace cf::dashboard {
@@ -124,6 +125,8 @@ Status DashboardComponent::configure() {
     auto changes = view_->changes_since(since);
     changes["now"] = ctx_.clock.now();  // the page's mission clock between pushes
     changes["rate"] = ctx_.clock.rate();
+    // Mission time 0 in Unix ms: a page on this machine measures how old each sample is when it arrives.
+    changes["epoch_ms"] = static_cast<double>(wall_now_ns()) * 1e-6 - 1000.0 * ctx_.clock.now() / ctx_.clock.rate();
     return std::make_pair(changes.dump(), view_->revision());
   };
   handlers.command = [this](const std::string& path, const std::string& body, const std::string& who) {

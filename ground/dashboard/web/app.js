@@ -198,11 +198,27 @@ const drawers = {
   conflicts: drawConflicts, events: drawEvents, alarms: drawAlarms, mission: drawMission,
 };
 
+// How old each drone's new state is when the page has it (ms, from its stamp on the mission clock): the
+// last 5000, for the load bench; shown in the header as the worst of the last second.
+const latencies = [];
+const lastStamp = {};
+function noteLatencies(drones) {
+  const now = Date.now();
+  for (const [id, d] of Object.entries(drones)) {
+    if (lastStamp[id] === d.stamp) continue;
+    lastStamp[id] = d.stamp;
+    latencies.push(now - (state.epochMs + (d.stamp * 1000) / state.rate));
+  }
+  if (latencies.length > 5000) latencies.splice(0, latencies.length - 5000);
+}
+
 function apply(update) {
   state.revision = update.revision;
   state.now = update.now;
   state.rate = update.rate;
   state.receivedAt = performance.now();
+  state.epochMs = update.epoch_ms;
+  if (update.sections.drones) noteLatencies(update.sections.drones);
   const names = Object.keys(update.sections);
   for (const name of names) state.sections[name] = update.sections[name];
   // The map first: the drones' colours and the events' buttons come from it.
@@ -245,5 +261,5 @@ function connect() {
 
 // Mission time now, as the last push gave it and the clock's rate since (for tests and the now-line).
 const missionNow = () => state.now + ((performance.now() - state.receivedAt) / 1000) * state.rate;
-window.cinefleet = { state, missionNow, sent };
+window.cinefleet = { state, missionNow, sent, latencies };
 connect();
