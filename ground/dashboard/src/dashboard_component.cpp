@@ -132,6 +132,7 @@ Status DashboardComponent::configure() {
   handlers.command = [this](const std::string& path, const std::string& body, const std::string& who) {
     return command(path, body, who);
   };
+  handlers.camera = [this](const std::string& drone) { return camera(drone); };
   web_ = std::make_unique<WebServer>(web_settings_, AccessPolicy{token}, std::move(handlers));
   if (auto st = web_->start(); !st) return st;
   const std::string address = "http://" + web_settings_.bind + ":" + std::to_string(web_->port()) + "/";
@@ -143,7 +144,68 @@ Status DashboardComponent::configure() {
 }
 
 Status DashboardComponent::activate() {
+  ctx_.loop.every(1.0 * ctx_.clock.rate(), [this] { forget_unwatched_cameras(); });
   return {};
+}
+
+std::optional<CameraFrame> DashboardComponent::camera(const std::string& drone) {
+  if (mission_.drone(drone) == nullptr) return std::nullopt;
+  bool first = false;
+  CameraFrame frame;
+  {
+    const std::lock_guard lock(camera_mutex_);
+    first = camera_asked_.count(drone) == 0;
+    camera_asked_[drone] = std::chrono::steady_clock::now();
+    if (const auto it = frames_.find(drone); it != frames_.end()) frame = it->second;
+  }
+  if (first) ctx_.loop.post([this, drone] { watch_camera(drone); });
+  if (frame.detections.empty()) frame.detections = "{}";
+  return frame;
+}
+
+void DashboardComponent::watch_camera(const std::string& drone) {
+  if (camera_image_in_.count(drone) != 0) return;
+  spdlog::info("a page watches {}'s camera", drone);
+  camera_image_in_[drone] = std::make_unique<Reader<msg::CameraImage>>(
+      ctx_.participant, topics::camera_image.on(drone), ctx_.loop, [this](const msg::CameraImage& m) {
+        const std::lock_guard lock(camera_mutex_);
+        auto& f = frames_[m.drone_id()];
+        f.jpeg.assign(m.data().begin(), m.data().end());
+        f.stamp = m.stamp();
+      });
+  image_detections_in_[drone] = std::make_unique<Reader<msg::ImageDetections>>(
+      ctx_.participant, topics::image_detections.on(drone), ctx_.loop, [this](const msg::ImageDetections& m) {
+        nlohmann::json blobs = nlohmann::json::array();
+        for (const auto& b : m.blobs()) blobs.push_back({{"u", b.u()}, {"v", b.v()}, {"area", b.area()}});
+        const nlohmann::json d{{"stamp", m.stamp()},
+                               {"width", m.intrinsics().width()},
+                               {"height", m.intrinsics().height()},
+                               {"blobs", blobs}};
+        const std::lock_guard lock(camera_mutex_);
+        frames_[m.drone_id()].detections = d.dump();
+      });
+}
+
+void DashboardComponent::forget_unwatched_cameras() {
+  std::vector<std::string> forgotten;
+  {
+    const std::lock_guard lock(camera_mutex_);
+    const auto now = std::chrono::steady_clock::now();
+    for (auto it = camera_asked_.begin(); it != camera_asked_.end();) {
+      if (now - it->second < std::chrono::seconds(5)) {
+        ++it;
+        continue;
+      }
+      forgotten.push_back(it->first);
+      frames_.erase(it->first);
+      it = camera_asked_.erase(it);
+    }
+  }
+  for (const auto& drone : forgotten) {
+    spdlog::info("no page watches {}'s camera any more", drone);
+    camera_image_in_.erase(drone);
+    image_detections_in_.erase(drone);
+  }
 }
 
 void DashboardComponent::deactivate() {

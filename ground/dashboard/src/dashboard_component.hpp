@@ -2,6 +2,8 @@
 // The dashboard component: the fleet's topics in (the view the page shows), the director's commands out
 // (events, alarms), and the page itself over HTTP (web_server.hpp). DDS samples arrive on the event
 // loop; the HTTP threads read the view under its lock and hand commands to the loop.
+#include <chrono>
+#include <map>
 #include <memory>
 #include <mutex>
 
@@ -23,6 +25,11 @@ class DashboardComponent final : public Component {
  private:
   // Runs on an HTTP thread: the command checked against the view, then sent from the loop.
   WebReply command(const std::string& path, const std::string& body, const std::string& who);
+  // Runs on an HTTP thread: the drone's latest frame; its camera is read from the first ask until no page
+  // has asked for a while (a simulator renders images only while someone reads them).
+  std::optional<CameraFrame> camera(const std::string& drone);
+  void watch_camera(const std::string& drone);
+  void forget_unwatched_cameras();
   template <typename F>
   void update(F&& f) {
     const std::lock_guard lock(view_mutex_);
@@ -35,6 +42,9 @@ class DashboardComponent final : public Component {
   std::unique_ptr<FleetView> view_;
   EventGate events_gate_;
   std::unique_ptr<WebServer> web_;
+  std::mutex camera_mutex_;
+  std::map<std::string, CameraFrame> frames_;
+  std::map<std::string, std::chrono::steady_clock::time_point> camera_asked_;  // by drone
   WebSettings web_settings_;
 
   // Reads
@@ -48,6 +58,9 @@ class DashboardComponent final : public Component {
   std::unique_ptr<Reader<msg::Alarm>> ground_alarm_in_;  // the director's (any tool's)
   std::unique_ptr<Reader<msg::TargetEstimate>> target_estimate_in_;
   std::unique_ptr<Reader<msg::ConflictWarning>> conflict_warning_in_;
+  // On board the drones a page watches (read across the link only where the QoS routes them)
+  std::map<std::string, std::unique_ptr<Reader<msg::CameraImage>>> camera_image_in_;
+  std::map<std::string, std::unique_ptr<Reader<msg::ImageDetections>>> image_detections_in_;
   // Writes
   std::unique_ptr<Writer<msg::EventRequest>> event_request_out_;
   std::unique_ptr<Writer<msg::Alarm>> ground_alarm_out_;

@@ -74,6 +74,19 @@ void WebServer::routes() {
       return !stopping_;
     });
   });
+  s.Get(R"(/api/camera/([\w.-]+)\.jpg)", [this](const httplib::Request& req, httplib::Response& res) {
+    const auto frame = handlers_.camera(req.matches[1]);
+    if (!frame) return reply_error(res, 404, "no drone " + std::string(req.matches[1]));
+    if (frame->jpeg.empty()) return reply_error(res, 404, "no image from " + std::string(req.matches[1]) + " yet");
+    res.set_header("Cache-Control", "no-store");
+    res.set_header("X-Stamp", std::to_string(frame->stamp));
+    res.set_content(frame->jpeg, "image/jpeg");
+  });
+  s.Get(R"(/api/camera/([\w.-]+)\.json)", [this](const httplib::Request& req, httplib::Response& res) {
+    const auto frame = handlers_.camera(req.matches[1]);
+    if (!frame) return reply_error(res, 404, "no drone " + std::string(req.matches[1]));
+    res.set_content(frame->detections, "application/json");
+  });
   s.Post(R"(/api/(\w+))", [this](const httplib::Request& req, httplib::Response& res) {
     const std::string who = req.remote_addr + ":" + std::to_string(req.remote_port);
     const WebReply r = handlers_.command(req.path, req.body, who);

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -33,10 +34,19 @@ struct WebReply {
   std::string body;  // JSON
 };
 
+// A drone's latest camera frame and what the visual detector found in it.
+struct CameraFrame {
+  std::string jpeg;
+  double stamp = 0.0;
+  std::string detections;  // JSON: {"stamp", "width", "height", "blobs": [{"u", "v", "area"}]}, "{}" when none
+};
+
 struct WebHandlers {
   // The view's changes after revision `since` (0: all), as JSON text, and the revision they bring.
   std::function<std::pair<std::string, std::uint64_t>(std::uint64_t since)> changes;
   std::function<WebReply(const std::string& path, const std::string& body, const std::string& who)> command;
+  // A drone's camera as a page asks for it: null when the drone is unknown; an empty frame before the first.
+  std::function<std::optional<CameraFrame>(const std::string& drone)> camera;
 };
 
 class WebServer {

@@ -80,6 +80,11 @@ function drawDrones(drones) {
     alarm.textContent = "alarm";
     alarm.id = `alarm-${id}`;
     alarm.onclick = () => command("/api/alarm", { drone: id }, `Land ${id} now (alarm)?`);
+    const cam = document.createElement("button");
+    cam.textContent = "camera";
+    cam.id = `camera-${id}`;
+    cam.onclick = () => watchCamera(id);
+    row.lastChild.appendChild(cam);
     row.lastChild.appendChild(alarm);
     tbody.appendChild(row);
   }
@@ -192,6 +197,48 @@ function drawTimeline() {
   out += `<line id="now-line" x1="${x(now)}" x2="${x(now)}" y1="0" y2="120" stroke="#fff"/>`;
   svg.innerHTML = out;
 }
+
+// One drone's camera, twice a second, with the visual detector's blobs over it (the dashboard reads the
+// camera only while a page asks: a simulator renders images only while they are read).
+let watched = null;
+function watchCamera(id) {
+  watched = id;
+  document.getElementById("camera-section").hidden = false;
+  document.getElementById("camera-drone").textContent = id;
+}
+document.getElementById("camera-close").onclick = () => {
+  watched = null;
+  document.getElementById("camera-section").hidden = true;
+};
+async function refreshCamera() {
+  if (!watched) return;
+  const id = watched, img = document.getElementById("camera-img"), note = document.getElementById("camera-note");
+  const res = await fetch(`/api/camera/${id}.jpg?t=${Date.now()}`);
+  if (!res.ok) {
+    note.textContent = (await res.json().catch(() => ({}))).error || `camera: ${res.status}`;
+    return;
+  }
+  const stamp = res.headers.get("X-Stamp");
+  const previous = img.src;
+  img.src = URL.createObjectURL(await res.blob());
+  await img.decode().catch(() => {});
+  if (previous.startsWith("blob:")) URL.revokeObjectURL(previous);
+  const det = await (await fetch(`/api/camera/${id}.json`)).json();
+  const canvas = document.getElementById("camera-boxes");
+  canvas.width = img.naturalWidth;
+  canvas.height = img.naturalHeight;
+  const g = canvas.getContext("2d");
+  g.clearRect(0, 0, canvas.width, canvas.height);
+  g.strokeStyle = "#00e676";
+  g.lineWidth = 2;
+  for (const b of det.blobs || []) {
+    const r = Math.max(4, Math.sqrt(b.area / Math.PI));
+    g.strokeRect(b.u - r, b.v - r, 2 * r, 2 * r);
+  }
+  note.textContent = `image t=${(+stamp).toFixed(1)} s, ${(det.blobs || []).length} detection(s)`;
+  img.dataset.stamp = stamp;
+}
+setInterval(refreshCamera, 500);
 
 const drawers = {
   map: drawMap, drones: drawDrones, trails: drawTrails, plans: drawPlans, targets: drawTargets,
