@@ -30,12 +30,18 @@ void PrintTo(const Scenario& s, std::ostream* os) {
 class AvoidanceScenario : public ::testing::TestWithParam<Scenario> {
  protected:
   static json fly(const Scenario& s, bool avoid, const TempDir& dir) {
-    const auto r = run_process(
-        {bin("cinefleet"), "run", source(std::string("tests/missions/avoidance/") + s.mission), "--layout", "per-drone",
-         "--speed", s.speed, "--domain", std::to_string(unique_domain_id()), "--out", dir.path(), "--timeout", "200",
-         "--set", "ual.sim_radio.loss=0.05", "--set", "ual.sim_radio.delay=0.1", "--set",
-         std::string("collision_avoidance.enabled=") + (avoid ? "true" : "false")},
-        std::chrono::seconds(150));
+    const auto r =
+        run_process({bin("cinefleet"), "run",
+                     "--no-record",    source(std::string("tests/missions/avoidance/") + s.mission),
+                     "--layout",       "per-drone",
+                     "--speed",        s.speed,
+                     "--domain",       std::to_string(unique_domain_id()),
+                     "--out",          dir.path(),
+                     "--timeout",      "200",
+                     "--set",          "ual.sim_radio.loss=0.05",
+                     "--set",          "ual.sim_radio.delay=0.1",
+                     "--set",          std::string("collision_avoidance.enabled=") + (avoid ? "true" : "false")},
+                    std::chrono::seconds(150));
     EXPECT_EQ(r.exit_code, 0) << r.output;
     json report = json::parse(read_file(dir.file("report.json")));
     std::cout << s.name << (avoid ? " with" : " without") << " avoidance: min separation " << report["min_separation_m"]

@@ -115,9 +115,9 @@ TEST(CliLive, EventEchoTopicsAndStatusOnARunningMission) {
     const std::string log = dir.file("run.out");
     freopen(log.c_str(), "w", stdout);
     freopen(log.c_str(), "a", stderr);
-    execl(bin("cinefleet").c_str(), "cinefleet", "run", source("tests/missions/two_drones_one_event.yaml").c_str(),
-          "--speed", "4", "--manual-events", "--domain", std::to_string(domain).c_str(), "--out",
-          dir.file("run").c_str(), "--timeout", "200", nullptr);
+    execl(bin("cinefleet").c_str(), "cinefleet", "run", "--no-record",
+          source("tests/missions/two_drones_one_event.yaml").c_str(), "--speed", "4", "--manual-events", "--domain",
+          std::to_string(domain).c_str(), "--out", dir.file("run").c_str(), "--timeout", "200", nullptr);
     _exit(127);
   }
   const std::string d = std::to_string(domain);

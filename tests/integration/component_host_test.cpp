@@ -70,8 +70,8 @@ TEST_P(ComposedLayout, FliesTheMissionAsSeparateProcessesDoAndEachComponentLogsO
   TempDir dir;
   // Act
   const auto r = run_process(
-      {bin("cinefleet"), "run", source("tests/missions/two_drones_one_event.yaml"), "--layout", layout, "--speed", "4",
-       "--domain", std::to_string(unique_domain_id()), "--out", dir.path(), "--timeout", "150"},
+      {bin("cinefleet"), "run", "--no-record", source("tests/missions/two_drones_one_event.yaml"), "--layout", layout,
+       "--speed", "4", "--domain", std::to_string(unique_domain_id()), "--out", dir.path(), "--timeout", "150"},
       std::chrono::seconds(120));
   // Assert: every process exited 0 (a signal would fail the run) ...
   ASSERT_EQ(r.exit_code, 0) << r.output;

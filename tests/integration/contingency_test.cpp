@@ -37,19 +37,9 @@ constexpr const char* kPerDrone = "per-drone";
 
 ProcessResult run(const std::string& mission, const TempDir& dir, int domain, const std::string& layout,
                   const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> argv{bin("cinefleet"),
-                                "run",
-                                mission,
-                                "--layout",
-                                layout,
-                                "--speed",
-                                std::to_string(kSpeed),
-                                "--domain",
-                                std::to_string(domain),
-                                "--out",
-                                dir.file("out"),
-                                "--timeout",
-                                "200"};
+  std::vector<std::string> argv{
+      bin("cinefleet"),       "run",      "--no-record",          mission, "--layout",      layout,      "--speed",
+      std::to_string(kSpeed), "--domain", std::to_string(domain), "--out", dir.file("out"), "--timeout", "200"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   return run_process(argv, std::chrono::seconds(120));
 }

@@ -23,21 +23,14 @@ constexpr double kSpeed = 4.0;
 
 std::vector<std::string> host_run(const std::string& host, const std::string& mission, int domain, std::int64_t epoch,
                                   const TempDir& dir) {
-  return {bin("cinefleet"),
-          "run",
-          mission,
-          "--host",
-          host,
-          "--domain",
-          std::to_string(domain),
-          "--epoch-ns",
-          std::to_string(epoch),
-          "--speed",
-          std::to_string(kSpeed),
-          "--out",
-          dir.file("out"),
-          "--timeout",
-          "200"};
+  return {bin("cinefleet"), "run",
+          "--no-record",    mission,
+          "--host",         host,
+          "--domain",       std::to_string(domain),
+          "--epoch-ns",     std::to_string(epoch),
+          "--speed",        std::to_string(kSpeed),
+          "--out",          dir.file("out"),
+          "--timeout",      "200"};
 }
 
 // Waits until the run's mission time reaches `t` (false if it never does).

@@ -36,23 +36,15 @@ struct FaultRun {
 FaultRun fly_with_fault(const TempDir& dir, const std::string& fault, const std::string& dialect) {
   const std::string mission = dir.file("mission.yaml");
   write_file(mission, contingency_mission_with_fault(fault));
-  const std::vector<std::string> argv{bin("cinefleet"),
-                                      "run",
-                                      mission,
-                                      "--layout",
-                                      "per-drone",
-                                      "--speed",
-                                      std::to_string(kSpeed),
-                                      "--domain",
-                                      std::to_string(unique_domain_id()),
-                                      "--out",
-                                      dir.file("out"),
-                                      "--timeout",
-                                      "250",
-                                      "--set",
-                                      "ual.backend=mavlink",
-                                      "--set",
-                                      "simulator.mavlink.dialect=" + dialect};
+  const std::vector<std::string> argv{bin("cinefleet"), "run",
+                                      "--no-record",    mission,
+                                      "--layout",       "per-drone",
+                                      "--speed",        std::to_string(kSpeed),
+                                      "--domain",       std::to_string(unique_domain_id()),
+                                      "--out",          dir.file("out"),
+                                      "--timeout",      "250",
+                                      "--set",          "ual.backend=mavlink",
+                                      "--set",          "simulator.mavlink.dialect=" + dialect};
   FaultRun r{run_process(argv, std::chrono::seconds(150)), json(), dir.file("out/logs")};
   if (r.process.exit_code != -1) r.report = json::parse(read_file(dir.file("out/report.json")), nullptr, false);
   return r;

@@ -43,21 +43,14 @@ std::vector<HostRun> run_on_every_host(const EmulatedNetwork& net, const std::st
   const auto epoch = std::chrono::duration_cast<std::chrono::nanoseconds>(epoch_time.time_since_epoch()).count();
   std::vector<HostRun> runs;
   for (const auto& h : kHosts) {
-    const std::vector<std::string> argv{bin("cinefleet"),
-                                        "run",
-                                        mission,
-                                        "--host",
-                                        h.name,
-                                        "--host-file",
-                                        source("deploy/hosts/" + h.name + ".yaml"),
-                                        "--domain",
-                                        std::to_string(domain),
-                                        "--epoch-ns",
-                                        std::to_string(epoch),
-                                        "--out",
-                                        dir.file("out"),
-                                        "--timeout",
-                                        "400"};
+    const std::vector<std::string> argv{bin("cinefleet"), "run",
+                                        "--no-record",    mission,
+                                        "--host",         h.name,
+                                        "--host-file",    source("deploy/hosts/" + h.name + ".yaml"),
+                                        "--domain",       std::to_string(domain),
+                                        "--epoch-ns",     std::to_string(epoch),
+                                        "--out",          dir.file("out"),
+                                        "--timeout",      "400"};
     runs.push_back({h.name, start_process(net.in(h.name, argv), dir.file(h.name + ".log"))});
   }
   for (const auto& [t, act] : script) {

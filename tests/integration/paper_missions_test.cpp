@@ -28,8 +28,8 @@ class PaperMission : public ::testing::TestWithParam<std::string> {};
 TEST_P(PaperMission, CompletesWithEveryShotDone) {
   TempDir dir;
   const bool vision = GetParam() == "regatta";
-  const auto r = run_process({bin("cinefleet"), "run", source("missions/" + GetParam() + ".yaml"), "--layout",
-                              vision ? "per-drone" : "single", "--speed", vision ? "4" : "8", "--domain",
+  const auto r = run_process({bin("cinefleet"), "run", "--no-record", source("missions/" + GetParam() + ".yaml"),
+                              "--layout", vision ? "per-drone" : "single", "--speed", vision ? "4" : "8", "--domain",
                               std::to_string(unique_domain_id()), "--out", dir.path(), "--timeout", "300"},
                              std::chrono::seconds(180));
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -145,10 +145,10 @@ TEST_P(OriginalMission, RunsFromItsXmlToCompletion) {
   }
   ASSERT_FALSE(xml.empty()) << GetParam();
   // 05 tracks its target visually (camera images rendered and searched: 1.7 cores at 8x); the others at 12x.
-  const auto r =
-      run_process({bin("cinefleet"), "run", xml, "--layout", "per-drone", "--speed", GetParam() == "05" ? "8" : "12",
-                   "--domain", std::to_string(unique_domain_id()), "--out", dir.path(), "--timeout", "400"},
-                  std::chrono::seconds(150));
+  const auto r = run_process(
+      {bin("cinefleet"), "run", "--no-record", xml, "--layout", "per-drone", "--speed", GetParam() == "05" ? "8" : "12",
+       "--domain", std::to_string(unique_domain_id()), "--out", dir.path(), "--timeout", "400"},
+      std::chrono::seconds(150));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(std::filesystem::exists(dir.file("mission.yaml")));
   const auto report = nlohmann::json::parse(read_file(dir.file("report.json")));

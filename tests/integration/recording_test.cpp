@@ -61,7 +61,8 @@ void expect_within_percent(const json& live, const json& rebuilt, const std::str
 
 TEST(Recording, AReplayAt4xIsEchoedAsRecordedAndTheReportFromTheRecordingIsTheLiveOne) {
   // Arrange: the run, recorded by `cinefleet run` itself.
-  BackgroundMission mission(source("missions/demo.yaml"), {"--speed", "4"});
+  BackgroundMission mission(source("missions/demo.yaml"), {"--speed", "4"}, std::chrono::seconds(120),
+                            BackgroundMission::Recorded::Yes);
   const auto& flown = mission.finish();
   ASSERT_EQ(flown.exit_code, 0) << flown.output;
   const std::string recording = mission.dir().file("out/run.mcap");

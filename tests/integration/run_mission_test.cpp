@@ -19,9 +19,10 @@ TEST(RunMission, TwoDronesStartTheirEventShotsTogetherFlyThemAccuratelyAndLand) 
   TempDir dir;
   const int domain = unique_domain_id();
   // Act
-  const auto r = run_process({bin("cinefleet"), "run", source("tests/missions/two_drones_one_event.yaml"), "--speed",
-                              "4", "--domain", std::to_string(domain), "--out", dir.path(), "--timeout", "150"},
-                             std::chrono::seconds(120));
+  const auto r =
+      run_process({bin("cinefleet"), "run", "--no-record", source("tests/missions/two_drones_one_event.yaml"),
+                   "--speed", "4", "--domain", std::to_string(domain), "--out", dir.path(), "--timeout", "150"},
+                  std::chrono::seconds(120));
   // Assert
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const json report = json::parse(read_file(dir.file("report.json")));
@@ -54,9 +55,10 @@ TEST(RunMission, TwoDronesStartTheirEventShotsTogetherFlyThemAccuratelyAndLand) 
 
 TEST(RunMission, InvalidMissionStartsNothing) {
   TempDir dir;
-  const auto r = run_process({bin("cinefleet"), "run", source("tests/fixtures/invalid/unknown_event.yaml"), "--out",
-                              dir.file("run"), "--domain", std::to_string(unique_domain_id())},
-                             std::chrono::seconds(30));
+  const auto r =
+      run_process({bin("cinefleet"), "run", "--no-record", source("tests/fixtures/invalid/unknown_event.yaml"), "--out",
+                   dir.file("run"), "--domain", std::to_string(unique_domain_id())},
+                  std::chrono::seconds(30));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("shots[0].start.event: unknown event 'GOO'"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("nothing was started"), std::string::npos);
@@ -74,9 +76,10 @@ TEST(RunMission, ASettingNoComponentReadsOrForAnUnknownDroneStartsNothing) {
   };
   for (const auto& [setting, message] : cases) {
     TempDir dir;
-    const auto r = run_process({bin("cinefleet"), "run", source("tests/missions/vision_vs_gps.yaml"), "--out",
-                                dir.file("run"), "--domain", std::to_string(unique_domain_id()), "--set", setting},
-                               std::chrono::seconds(30));
+    const auto r =
+        run_process({bin("cinefleet"), "run", "--no-record", source("tests/missions/vision_vs_gps.yaml"), "--out",
+                     dir.file("run"), "--domain", std::to_string(unique_domain_id()), "--set", setting},
+                    std::chrono::seconds(30));
     EXPECT_EQ(r.exit_code, 1) << setting;
     EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
     EXPECT_FALSE(std::filesystem::exists(dir.file("run"))) << setting;
@@ -96,8 +99,8 @@ TEST(RunMission, MissionThePlannerCannotCoverMovesNoDrone) {
     params: {y_0: 8, z_0: 3}
 )";
   write_file(dir.file("three.yaml"), text);
-  const auto r = run_process({bin("cinefleet"), "run", dir.file("three.yaml"), "--speed", "4", "--out", dir.file("run"),
-                              "--domain", std::to_string(unique_domain_id())},
+  const auto r = run_process({bin("cinefleet"), "run", "--no-record", dir.file("three.yaml"), "--speed", "4", "--out",
+                              dir.file("run"), "--domain", std::to_string(unique_domain_id())},
                              std::chrono::seconds(60));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("3 shot sequences on GO fly at once at t~"), std::string::npos) << r.output;
@@ -118,8 +121,8 @@ namespace {
 TEST(RunMission, TheDroneFliesAroundTheNoFlyZone) {
   TempDir dir;
   const auto r =
-      run_process({bin("cinefleet"), "run", source("tests/missions/no_fly_detour.yaml"), "--layout", "per-drone",
-                   "--speed", "8", "--domain", std::to_string(unique_domain_id()), "--out", dir.path()},
+      run_process({bin("cinefleet"), "run", "--no-record", source("tests/missions/no_fly_detour.yaml"), "--layout",
+                   "per-drone", "--speed", "8", "--domain", std::to_string(unique_domain_id()), "--out", dir.path()},
                   std::chrono::seconds(120));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   int samples = 0, beside = 0;

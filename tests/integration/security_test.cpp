@@ -99,9 +99,9 @@ struct SecureRun {
   std::thread runner;
   explicit SecureRun(const std::string& pki) {
     runner = std::thread([this, pki] {
-      result = run_process({bin("cinefleet"), "run", source("tests/missions/link_outage.yaml"), "--layout", "per-drone",
-                            "--speed", std::to_string(kSpeed), "--domain", std::to_string(domain), "--out",
-                            dir.file("out"), "--secure", pki, "--timeout", "150"},
+      result = run_process({bin("cinefleet"), "run", "--no-record", source("tests/missions/link_outage.yaml"),
+                            "--layout", "per-drone", "--speed", std::to_string(kSpeed), "--domain",
+                            std::to_string(domain), "--out", dir.file("out"), "--secure", pki, "--timeout", "150"},
                            std::chrono::seconds(120));
     });
   }

@@ -18,10 +18,11 @@ class VisionAgainstGps : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new TempDir();
-    const auto r = run_process({bin("cinefleet"), "run", source("tests/missions/vision_vs_gps.yaml"), "--layout",
-                                "per-drone", "--speed", "2", "--domain", std::to_string(unique_domain_id()), "--out",
-                                dir_->path(), "--timeout", "200", "--set", "drone2:shot_executor.vision.enabled=false"},
-                               std::chrono::seconds(180));
+    const auto r =
+        run_process({bin("cinefleet"), "run", "--no-record", source("tests/missions/vision_vs_gps.yaml"), "--layout",
+                     "per-drone", "--speed", "2", "--domain", std::to_string(unique_domain_id()), "--out", dir_->path(),
+                     "--timeout", "200", "--set", "drone2:shot_executor.vision.enabled=false"},
+                    std::chrono::seconds(180));
     exit_code_ = r.exit_code;
     output_ = r.output;
     if (r.exit_code == 0) report_ = nlohmann::json::parse(read_file(dir_->file("report.json")));

@@ -122,13 +122,20 @@ Status DashboardComponent::configure() {
   WebHandlers handlers;
   handlers.changes = [this](std::uint64_t since) {
     const std::lock_guard lock(view_mutex_);
+    // The pages are usually at the same revision: what one asked for, the next gets without a new dump.
+    if (const auto hit = pushed_.find(since); hit != pushed_.end() && hit->second.first == view_->revision())
+      return std::make_pair(hit->second.second, view_->revision());
     auto changes = view_->changes_since(since);
     changes["now"] = ctx_.clock.now();  // the page's mission clock between pushes
     changes["rate"] = ctx_.clock.rate();
     // Mission time 0 in Unix ms: a page on this machine measures how old each sample is when it arrives.
     changes["epoch_ms"] = static_cast<double>(wall_now_ns()) * 1e-6 - 1000.0 * ctx_.clock.now() / ctx_.clock.rate();
-    return std::make_pair(changes.dump(), view_->revision());
+    if (pushed_.size() > 64) pushed_.clear();
+    auto& slot = pushed_[since];
+    slot = {view_->revision(), changes.dump()};
+    return std::make_pair(slot.second, view_->revision());
   };
+
   handlers.command = [this](const std::string& path, const std::string& body, const std::string& who) {
     return command(path, body, who);
   };

@@ -215,12 +215,14 @@ json FleetView::section(const std::string& name) const {
 json FleetView::changes_since(std::uint64_t since) const {
   json sections = json::object();
   if (since == 0) sections["map"] = mission_map(mission_);
-  for (const char* name :
-       {"mission", "drones", "targets", "plans", "actions", "events", "alarms", "conflicts", "trails"}) {
+  for (const char* name : {"mission", "drones", "targets", "plans", "actions", "events", "alarms", "conflicts"}) {
     const auto at = changed_at_.find(name);
     const bool changed = at != changed_at_.end() && at->second > since;
     if (since == 0 || changed) sections[name] = section(name);
   }
+  // The flown paths whole only to a new client: it extends them from the drones' positions after (sent
+  // whole at every step, they were most of the dashboard's work: 20 drones' paths, 50 times a second).
+  if (since == 0) sections["trails"] = section("trails");
   return {{"revision", revision_}, {"sections", sections}};
 }
 

@@ -3,6 +3,7 @@
 #include <httplib.h>
 #include <spdlog/spdlog.h>
 
+#include <charconv>
 #include <chrono>
 #include <nlohmann/json.hpp>
 
@@ -56,7 +57,10 @@ void WebServer::routes() {
     return httplib::Server::HandlerResponse::Unhandled;
   });
   s.Get("/api/state", [this](const httplib::Request& req, httplib::Response& res) {
-    const std::uint64_t since = req.has_param("since") ? std::stoull(req.get_param_value("since")) : 0;
+    std::uint64_t since = 0;
+    const std::string text = req.get_param_value("since");
+    if (!text.empty() && std::from_chars(text.data(), text.data() + text.size(), since).ec != std::errc())
+      return reply_error(res, 400, "since: '" + text + "' is not a revision");
     res.set_content(handlers_.changes(since).first, "application/json");
   });
   s.Get("/api/stream", [this](const httplib::Request&, httplib::Response& res) {

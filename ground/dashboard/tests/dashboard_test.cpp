@@ -61,6 +61,7 @@ TEST(FleetView, ANewClientGetsEverySectionThenOnlyWhatChanged) {
   EXPECT_EQ(second["sections"].size(), 1U) << second["sections"].dump();
   EXPECT_DOUBLE_EQ(second["sections"]["drones"]["drone1"]["position"][0].get<double>(), 0.4);
   EXPECT_TRUE(view.changes_since(second["revision"])["sections"].empty());
+  EXPECT_FALSE(second["sections"].contains("trails"));  // a client extends its own after the first
 }
 
 TEST(FleetView, ADroneShowsTheActionItsSchedulerRuns) {

@@ -55,6 +55,18 @@ function drawMap(m) {
   }
 }
 
+// The flown paths come whole once; then each drone's position extends its own (a point a metre).
+function extendTrails(drones) {
+  const trails = (state.sections.trails = state.sections.trails || {});
+  for (const [id, d] of Object.entries(drones)) {
+    const t = (trails[id] = trails[id] || []);
+    const last = t[t.length - 1];
+    if (!last || Math.hypot(d.position[0] - last[0], d.position[1] - last[1], d.position[2] - last[2]) >= 1) {
+      t.push(d.position);
+    }
+  }
+}
+
 function drawDrones(drones) {
   layers.drones.clearLayers();
   const tbody = document.querySelector("#drones tbody");
@@ -273,6 +285,10 @@ function apply(update) {
     if (name in update.sections && drawers[name]) drawers[name](state.sections[name]);
   }
   if (names.includes("events") || names.includes("map")) drawEvents(state.sections.events || { raised: [], raisable: [] });
+  if (names.includes("drones") && !names.includes("trails")) {
+    extendTrails(state.sections.drones);
+    drawTrails(state.sections.trails);
+  }
   if (names.includes("drones")) drawConflicts(state.sections.conflicts || []);
   drawTimeline();
 }

@@ -2,8 +2,8 @@
 // (tests/peers/browser/dashboard_e2e.py) on the dashboard of a live missions/demo.yaml run with
 // --manual-events. The page draws both drones where their fleet state put them, within 1 s; START_RACE
 // pressed on the page starts the shots (the report's START_RACE within 0.5 s of the click); the alarm
-// button lands the drone it names. Screenshots are kept in the test's output folder (CF_KEEP_TEST_DIRS) and
-// their paths printed. Skipped, saying why, where Chromium or its driver is missing.
+// button lands the drone it names; a drone's camera is shown. Screenshots are kept in the test's output folder
+// (CF_KEEP_TEST_DIRS) and their paths printed. Skipped, saying why, where Chromium or its driver is missing.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -79,6 +79,10 @@ TEST(DashboardBrowser, ThePageShowsTheDronesRaisesTheEventAndLandsTheDroneItsAla
             << ", worst lag " << worst_lag << " s\n";
   EXPECT_GE(matched, r["samples"].size());  // at least half: echo is best effort too
   EXPECT_LT(worst_lag, 1.0);
+  // drone1's camera in the page: the simulator's 640x480 frames, a recent one.
+  EXPECT_EQ(r["camera"]["width"], 640) << r["camera"];
+  EXPECT_EQ(r["camera"]["height"], 480) << r["camera"];
+  EXPECT_LT(r["camera"]["now"].get<double>() - r["camera"]["stamp"].get<double>(), 2.0 * kSpeed) << r["camera"];
   // 2. START_RACE from the page: raised once, within 0.5 s of the click (mission time).
   ASSERT_EQ(flown.exit_code == 0 || flown.exit_code == 1, true) << flown.output;
   const json report = json::parse(mission.out("report.json"));

@@ -32,6 +32,13 @@ try:
     for _ in range(30):
         out["samples"].append(driver.execute_script(read_drones))
         time.sleep(0.1)
+    # drone1's camera, as the simulator renders it, in the page.
+    driver.execute_script("document.getElementById('camera-drone1').click();")
+    image = "const i = document.getElementById('camera-img'); return i.dataset.stamp ? " \
+            "{width: i.naturalWidth, height: i.naturalHeight, stamp: +i.dataset.stamp, " \
+            "now: window.cinefleet.missionNow()} : null;"
+    WebDriverWait(driver, 15).until(lambda d: d.execute_script(image))
+    out["camera"] = driver.execute_script(image)
     driver.save_screenshot(shots + "/dashboard-live.png")
     # START_RACE, once it can be raised: pressed, confirmed.
     button = "document.getElementById('event-START_RACE')"

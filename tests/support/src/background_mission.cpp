@@ -3,9 +3,10 @@
 namespace cf::test {
 
 BackgroundMission::BackgroundMission(const std::string& mission, const std::vector<std::string>& extra,
-                                     std::chrono::seconds timeout) {
+                                     std::chrono::seconds timeout, Recorded recorded) {
   std::vector<std::string> argv{bin("cinefleet"), "run",       mission, "--domain", std::to_string(domain_), "--out",
                                 dir_.file("out"), "--timeout", "150"};
+  if (recorded == Recorded::No) argv.emplace_back("--no-record");
   argv.insert(argv.end(), extra.begin(), extra.end());
   runner_ = std::thread([this, argv, timeout] { result_ = run_process(argv, timeout); });
 }

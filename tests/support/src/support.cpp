@@ -300,19 +300,13 @@ FlownMission fly_in_one_process(const std::string& mission, const TempDir& out, 
                                 const std::vector<std::string>& extra_args) {
   std::ostringstream rate;
   rate << speed;
-  std::vector<std::string> argv{bin("cinefleet"),
-                                "run",
-                                source(mission),
-                                "--layout",
-                                "single",
-                                "--speed",
-                                rate.str(),
-                                "--domain",
-                                std::to_string(unique_domain_id()),
-                                "--out",
-                                out.path(),
-                                "--timeout",
-                                "300"};
+  std::vector<std::string> argv{bin("cinefleet"), "run",
+                                "--no-record",    source(mission),
+                                "--layout",       "single",
+                                "--speed",        rate.str(),
+                                "--domain",       std::to_string(unique_domain_id()),
+                                "--out",          out.path(),
+                                "--timeout",      "300"};
   argv.insert(argv.end(), extra_args.begin(), extra_args.end());
   // Each run gets three times its mission's minutes at 4x (a minute at 4x is 15 s of wall time).
   const auto r = run_process(argv, std::chrono::seconds(static_cast<int>(180.0 * 4.0 / std::min(speed, 4.0))));

@@ -52,7 +52,8 @@ class FleetView {
 
   // The revision of the latest change (0: nothing yet).
   [[nodiscard]] std::uint64_t revision() const { return revision_; }
-  // {"revision": R, "sections": {NAME: {...}}}: every section changed after `since` (0: all of them).
+  // {"revision": R, "sections": {NAME: {...}}}: every section changed after `since` (0: all of them, with
+  // "map" and "trails", the flown paths, which a client then extends from the drones' positions).
   [[nodiscard]] nlohmann::json changes_since(std::uint64_t since) const;
 
   [[nodiscard]] bool has_drone(const std::string& id) const;

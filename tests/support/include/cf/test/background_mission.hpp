@@ -11,9 +11,12 @@ namespace cf::test {
 
 class BackgroundMission {
  public:
-  // `cinefleet run MISSION --domain D --out DIR/out --timeout 150 EXTRA...` on a fresh domain.
+  // `cinefleet run MISSION --domain D --out DIR/out --timeout 150 [--no-record] EXTRA...` on a fresh
+  // domain. Unrecorded unless asked: a test of something else should not carry the recorder's load.
+  enum class Recorded { No, Yes };
   explicit BackgroundMission(const std::string& mission, const std::vector<std::string>& extra = {},
-                             std::chrono::seconds timeout = std::chrono::seconds(120));
+                             std::chrono::seconds timeout = std::chrono::seconds(120),
+                             Recorded recorded = Recorded::No);
   ~BackgroundMission();
   BackgroundMission(const BackgroundMission&) = delete;
   BackgroundMission& operator=(const BackgroundMission&) = delete;
