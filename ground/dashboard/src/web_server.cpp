@@ -81,7 +81,10 @@ void WebServer::routes() {
   s.Get(R"(/api/camera/([\w.-]+)\.jpg)", [this](const httplib::Request& req, httplib::Response& res) {
     const auto frame = handlers_.camera(req.matches[1]);
     if (!frame) return reply_error(res, 404, "no drone " + std::string(req.matches[1]));
-    if (frame->jpeg.empty()) return reply_error(res, 404, "no image from " + std::string(req.matches[1]) + " yet");
+    if (frame->jpeg.empty()) {  // asked for the first time: its camera is being read now
+      res.status = 204;
+      return;
+    }
     res.set_header("Cache-Control", "no-store");
     res.set_header("X-Stamp", std::to_string(frame->stamp));
     res.set_content(frame->jpeg, "image/jpeg");

@@ -226,6 +226,10 @@ async function refreshCamera() {
   if (!watched) return;
   const id = watched, img = document.getElementById("camera-img"), note = document.getElementById("camera-note");
   const res = await fetch(`/api/camera/${id}.jpg?t=${Date.now()}`);
+  if (res.status === 204) {
+    note.textContent = `waiting for ${id}'s first image`;
+    return;
+  }
   if (!res.ok) {
     note.textContent = (await res.json().catch(() => ({}))).error || `camera: ${res.status}`;
     return;
