@@ -150,12 +150,14 @@ target_link_libraries(mavlink_flight_tests PRIVATE cf_ual_logic cf_simulator_log
 add_executable(mavlink_stream_bench bench/mavlink_stream_bench.cpp)
 target_compile_options(mavlink_stream_bench PRIVATE ${CF_WARNINGS})
 target_link_libraries(mavlink_stream_bench PRIVATE cf_ual_logic cf_components cf_test_support)
-# Issue 20: the dashboard in Debian's headless Chromium (python3-selenium), against a live run.
+# Issue 20: the dashboard in Debian's headless Chromium (python3-selenium), against a live run at 2x: the
+# browser renders the page ten times a second beside the run's processes, a core's worth (2 slots).
 add_executable(dashboard_browser_tests peers/browser/dashboard_browser_test.cpp)
 target_compile_options(dashboard_browser_tests PRIVATE ${CF_WARNINGS})
 target_link_libraries(dashboard_browser_tests PRIVATE GTest::gtest_main cf_test_support nlohmann_json::nlohmann_json)
 add_dependencies(dashboard_browser_tests cinefleet)
-gtest_discover_tests(dashboard_browser_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES PROPERTIES LABELS integration TIMEOUT 300)
+gtest_discover_tests(dashboard_browser_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES
+                     PROPERTIES LABELS integration TIMEOUT 300 PROCESSORS 2 COST 500)
 # The dashboard's load bench (tests/bench/dashboard_load.py): a fleet's telemetry without a fleet.
 add_executable(cinefleet-fleet-load bench/fleet_load.cpp)
 target_compile_options(cinefleet-fleet-load PRIVATE ${CF_WARNINGS})
