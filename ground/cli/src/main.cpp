@@ -63,9 +63,12 @@ int main(int argc, char** argv) {
   run->add_option("--layout", ro.layout,
                   "processes (each component its own; the default), per-drone (a process per drone stack, the "
                   "ground's, the simulator's) or single (one process); default: the host file's launch.layout");
-  run->add_flag("--dashboard{8080}", ro.dashboard_port,
-                "serve the director's dashboard from the ground host: --dashboard (port 8080) or --dashboard=PORT "
-                "(0: a free one); its address is printed (docs/dashboard.md)");
+  std::string dashboard_port;
+  auto* dashboard = run->add_option("--dashboard", dashboard_port,
+                                    "serve the director's dashboard from the ground host: --dashboard (port 8080) or "
+                                    "--dashboard=PORT (0: a free one); its address is printed (docs/dashboard.md)")
+                        ->expected(0, 1)
+                        ->check(CLI::Range(0, 65535));
   bool no_record = false;
   run->add_flag("--no-record", no_record, "do not record the run (by default: OUT/run.mcap, see docs/recording.md)");
   run->add_option("--apart", ro.apart, "a component that keeps a process of its own in any layout (repeatable)");
@@ -257,6 +260,7 @@ int main(int argc, char** argv) {
   if (run->parsed()) {
     ro.bin_dir = bin_dir(argv[0]);
     ro.record = !no_record;
+    if (dashboard->count() > 0) ro.dashboard_port = dashboard_port.empty() ? 8080 : std::stoi(dashboard_port);
     cf::exit_without_leaving(cf::cli::run_command(ro));
   }
   if (event->parsed()) cf::exit_without_leaving(cf::cli::event_command(dds, event_id, event_timeout));
