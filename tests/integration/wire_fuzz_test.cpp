@@ -49,14 +49,17 @@ TEST(WireFuzz, BadSamplesOnEveryTopicAreDroppedAndCountedAndTheMissionFliesAsWit
   const ProcessResult& ran = run.finish();
 
   // Assert: the fuzzer's writers reached the readers of every topic this run reads (nobody here reads
-  // the camera's topics: no vision in this mission).
+  // the camera's topics: no vision in this mission; nor, in a run unrecorded and without a dashboard,
+  // the mission log and the simulator's truth).
   ASSERT_TRUE(reached) << ran.output;
   ASSERT_EQ(fuzz.exit_code, 0) << fuzz.output;
   const json sent = json::parse(last_json_line(fuzz.output));
   std::cout << "fuzzer sent " << sent["sent"] << " samples on " << sent["topics"].size() << " topics\n";
   EXPECT_GE(sent["sent"].get<int>(), 28 * 61) << sent.dump();
   for (const auto& topic : sent["unmatched"]) {
-    EXPECT_TRUE(topic == "cinefleet/camera_state" || topic == "onboard/camera_image") << sent.dump();
+    EXPECT_TRUE(topic == "cinefleet/camera_state" || topic == "onboard/camera_image" ||
+                topic == "cinefleet/mission_log" || topic == "sim/drone_truth" || topic == "sim/target_truth")
+        << sent.dump();
   }
   // The mission flew as without it: completed, every shot done, started at its event's time.
   ASSERT_EQ(ran.exit_code, 0) << ran.output;
