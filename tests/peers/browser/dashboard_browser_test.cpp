@@ -55,6 +55,7 @@ TEST(DashboardBrowser, ThePageShowsTheDronesRaisesTheEventAndLandsTheDroneItsAla
   // Assert
   ASSERT_EQ(page.exit_code, 0) << page.output;
   const json r = json::parse(last_json_line(page.output));
+  if (r.contains("skipped")) GTEST_SKIP() << r["skipped"].get<std::string>();
   std::cout << "screenshots: " << shots.path() << "/dashboard-*.png\n";
   EXPECT_TRUE(r["errors"].empty()) << r["errors"];
   EXPECT_TRUE(r.value("browser_log", json::array()).empty()) << r["browser_log"];

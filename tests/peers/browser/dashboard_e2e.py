@@ -19,7 +19,11 @@ url, shots, alarm_drone = sys.argv[1], sys.argv[2], sys.argv[3]
 options = Options()
 for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--window-size=1400,900"):
     options.add_argument(a)
-driver = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=options)
+try:
+    driver = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=options)
+except Exception as e:  # noqa: BLE001 - a machine where the driver cannot run: the test says skipped, and why
+    print(json.dumps({"skipped": f"chromedriver cannot start here: {type(e).__name__}: {e}".strip()}))
+    sys.exit(0)
 out = {"samples": [], "errors": []}
 try:
     driver.get(url)
