@@ -487,6 +487,12 @@ std::string check(const msg::GimbalCommand& c) {
   return {};
 }
 
+std::string check(const msg::GimbalOverride& o) {
+  if (!std::isfinite(o.pan_rate()) || !std::isfinite(o.tilt_rate())) return "non-finite gimbal rate by hand";
+  if (!std::isfinite(o.zoom()) || o.zoom() < 1.0) return "zoom by hand below 1 (the widest) or not finite";
+  return {};
+}
+
 std::string check(const msg::GimbalState& s) {
   const auto& q = s.attitude();
   if (!std::isfinite(q.w()) || !std::isfinite(q.x()) || !std::isfinite(q.y()) || !std::isfinite(q.z()))

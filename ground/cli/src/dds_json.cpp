@@ -274,4 +274,19 @@ json to_json(const msg::GimbalState& m) {
           {"joints", v3(m.joints())}, {"rate", v3(m.rate())}, {"at_limit", m.at_limit()}};
 }
 
+json to_json(const msg::GimbalOverride& m) {
+  return {{"drone_id", m.drone_id()}, {"taken", m.taken()},
+          {"pan_rate", m.pan_rate()}, {"tilt_rate", m.tilt_rate()},
+          {"zoom", m.zoom()},         {"autofocus", m.autofocus()},
+          {"who", m.who()},           {"stamp", m.stamp()}};
+}
+
+json to_json(const msg::MissionEdit& m) {
+  return {{"mission_id", m.mission_id()},
+          {"kind", m.kind() == msg::EDIT_TAKE_OUT_DRONE ? "take-out-drone" : "take-out-shot"},
+          {"id", m.id()},
+          {"requester", m.requester()},
+          {"stamp", m.stamp()}};
+}
+
 }  // namespace cf::cli

@@ -27,6 +27,8 @@ nlohmann::json to_json(const msg::ExecutorCommand& m);
 nlohmann::json to_json(const msg::ExecutorStatus& m);
 nlohmann::json to_json(const msg::GimbalCommand& m);
 nlohmann::json to_json(const msg::GimbalState& m);
+nlohmann::json to_json(const msg::GimbalOverride& m);
+nlohmann::json to_json(const msg::MissionEdit& m);
 nlohmann::json to_json(const msg::CameraImage& m);  // without the image: its size
 nlohmann::json to_json(const msg::ImageDetections& m);
 nlohmann::json to_json(const msg::MissionLog& m);  // the document as JSON, not as a string

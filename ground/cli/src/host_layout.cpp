@@ -39,7 +39,8 @@ void add_ground(const Mission& mission, const LaunchPaths& paths, std::vector<Co
   if (paths.dashboard_port >= 0) {
     out.push_back({"dashboard",
                    "dashboard",
-                   {"--mission", paths.mission, "--set", "dashboard.port=" + std::to_string(paths.dashboard_port)},
+                   {"--mission", paths.mission, "--set", "dashboard.port=" + std::to_string(paths.dashboard_port),
+                    "--set", "dashboard.recordings_dir=" + paths.out},
                    ""});
   }
 }

@@ -29,6 +29,16 @@ std::string bin_dir(const char* argv0) {
   return (ec ? std::filesystem::absolute(argv0) : self).parent_path().string();
 }
 
+// Becomes the component executable args[0] (returns only when it cannot be started).
+int exec_component(std::vector<std::string> args, const std::string& command) {
+  std::vector<char*> c_args;
+  for (auto& a : args) c_args.push_back(a.data());
+  c_args.push_back(nullptr);
+  ::execv(c_args[0], c_args.data());
+  std::cerr << "cinefleet " << command << ": cannot start " << args[0] << "\n";
+  return 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -186,6 +196,22 @@ int main(int argc, char** argv) {
   replay->add_flag("--force", replay_options.force,
                    "publish even on a domain where a live system writes the recorded topics");
   add_dds(replay);
+  auto* studio = app.add_subcommand(
+      "dashboard",
+      "the director's dashboard on its own: design and preview missions, replay recordings, and watch "
+      "a mission running on the domain (docs/dashboard.md)");
+  std::string studio_mission, studio_recordings;
+  int studio_port = 8080;
+  std::vector<std::string> studio_sets;
+  studio->add_option("mission", studio_mission, "the mission it watches and whose recordings it plays")
+      ->required()
+      ->check(CLI::ExistingFile);
+  studio->add_option("--port", studio_port, "HTTP port (0: a free one, printed)")->check(CLI::Range(0, 65535));
+  studio->add_option("--recordings", studio_recordings, "the folder of the recordings it offers (a run's output)")
+      ->check(CLI::ExistingDirectory);
+  studio->add_option("--set", studio_sets, "dashboard.KEY=VALUE (repeatable)");
+  studio->add_option("--domain", domain, "DDS domain id (default: the last `cinefleet run`)")
+      ->check(CLI::Range(0, 232));
   auto* info = app.add_subcommand("info", "what an MCAP recording holds: topics, counts, rates, gaps, duration");
   std::string info_file;
   info->add_option("file", info_file, "the recording")->required()->check(CLI::ExistingFile);
@@ -248,12 +274,21 @@ int main(int argc, char** argv) {
     std::vector<std::string> args{bin_dir(argv[0]) + "/cinefleet-mission-controller", "--mission", plan_mission,
                                   "--plan-only"};
     for (const auto& s : plan_sets) args.insert(args.end(), {"--set", s});
-    std::vector<char*> c_args;
-    for (auto& a : args) c_args.push_back(a.data());
-    c_args.push_back(nullptr);
-    ::execv(c_args[0], c_args.data());
-    std::cerr << "cinefleet plan: cannot start " << args[0] << "\n";
-    return 1;
+    return exec_component(std::move(args), "plan");
+  }
+  if (studio->parsed()) {
+    std::vector<std::string> args{bin_dir(argv[0]) + "/cinefleet-dashboard",
+                                  "--mission",
+                                  studio_mission,
+                                  "--domain",
+                                  std::to_string(dds.domain),
+                                  "--set",
+                                  "dashboard.port=" + std::to_string(studio_port)};
+    if (!studio_recordings.empty())
+      args.insert(args.end(),
+                  {"--set", "dashboard.recordings_dir=" + std::filesystem::absolute(studio_recordings).string()});
+    for (const auto& s : studio_sets) args.insert(args.end(), {"--set", s});
+    return exec_component(std::move(args), "dashboard");
   }
   if (import->parsed()) return cf::cli::import_command(import_file, import_out, import_home, import_options);
   // A command on DDS ends its process without its participant announcing its departure (ADR 0010).

@@ -7,3 +7,11 @@ dashboard:
   leaflet_dir: /usr/share/javascript/leaflet   # Debian's libjs-leaflet
   push_rate: 10          # Hz: updates pushed to each page (wall time)
   connections: 24        # served at once; each open page holds one
+  recordings_dir: ""     # the recordings the page can play (cinefleet run: its output folder); "": none
+  studio_dir: ""         # where designed missions and their previews are kept; "": a new folder in /tmp
+  preview:               # a designed mission flown in simulation before any drone flies
+    speed: 8             # mission clock rate of the preview run
+    timeout: 900         # mission s
+  gimbal:                # a drone's gimbal and lens held by hand (docs/dashboard.md)
+    resend_rate: 5       # Hz (mission time): the hold written again (the drone lets go after 1 s of silence)
+    page_timeout: 2.0    # s (wall time) without the holding page's post: handed back for it

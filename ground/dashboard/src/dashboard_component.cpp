@@ -6,31 +6,19 @@
 
 #include "cf/common/clock.hpp"
 #include "cf/components/convert.hpp"
+#include "view_feed.hpp"
 
 namespace cf::dashboard {
 namespace {
 
-const char* mission_state_name(msg::MissionState s) {
-  switch (s) {
-    case msg::MISSION_LOADING:
-      return "loading";
-    case msg::MISSION_PLANNED:
-      return "planned";
-    case msg::MISSION_RUNNING:
-      return "running";
-    case msg::MISSION_COMPLETED:
-      return "completed";
-    case msg::MISSION_FAILED:
-      return "failed";
-  }
-  return "unknown";
+std::filesystem::path own_bin_dir() {
+  std::error_code ec;
+  return std::filesystem::read_symlink("/proc/self/exe", ec).parent_path();
 }
 
 // The page's folder beside the executable's (build/bin -> build/share/cinefleet/dashboard).
 std::string default_web_dir() {
-  std::error_code ec;
-  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return (self.parent_path().parent_path() / "share" / "cinefleet" / "dashboard").string();
+  return (own_bin_dir().parent_path() / "share" / "cinefleet" / "dashboard").string();
 }
 
 std::string reply_json(const std::string& key, const std::string& text) {
@@ -47,8 +35,18 @@ Status DashboardComponent::configure() {
   web_settings_.leaflet_dir = r.get<std::string>("dashboard.leaflet_dir");
   web_settings_.push_period = 1.0 / r.get<double>("dashboard.push_rate");
   web_settings_.threads = r.get<int>("dashboard.connections");
+  const double resend_rate = r.get<double>("dashboard.gimbal.resend_rate");
+  hold_page_timeout_ = r.get<double>("dashboard.gimbal.page_timeout");
   std::string token = r.get<std::string>("dashboard.token");
+  StudioSettings studio;
+  studio.bin_dir = own_bin_dir().string();
+  studio.work_dir = r.get<std::string>("dashboard.studio_dir");
+  studio.recordings_dir = r.get<std::string>("dashboard.recordings_dir");
+  studio.preview_speed = r.get<double>("dashboard.preview.speed");
+  studio.preview_timeout = r.get<double>("dashboard.preview.timeout");
   if (auto st = r.status(); !st) return st;
+  if (resend_rate < 2.0) return make_error("dashboard.gimbal.resend_rate: at least 2 Hz (the drone lets go after 1 s)");
+  resend_period_ = 1.0 / resend_rate;
   if (web_settings_.web_dir.empty()) web_settings_.web_dir = default_web_dir();
   if (!std::filesystem::exists(web_settings_.web_dir + "/index.html"))
     return make_error("dashboard.web_dir: no index.html in " + web_settings_.web_dir);
@@ -56,67 +54,45 @@ Status DashboardComponent::configure() {
   const bool loopback = is_loopback(web_settings_.bind) || web_settings_.bind == "localhost";
   if (token.empty() && !loopback) token = make_token();
   view_ = std::make_unique<FleetView>(mission_);
+  studio_ = std::make_unique<Studio>(studio, mission_);
 
   auto& p = ctx_.participant;
   auto& loop = ctx_.loop;
-  mission_status_in_ = std::make_unique<Reader<msg::MissionStatus>>(
-      p, topics::mission_status, loop, [this](const msg::MissionStatus& m) {
-        if (m.mission_id() != mission_.id) return;
-        update([&](FleetView& v) { v.on_mission(mission_state_name(m.state()), m.message(), m.stamp()); });
-      });
-  fleet_state_in_ = std::make_unique<Reader<msg::DroneState>>(
-      p, topics::fleet_state.on_any_vehicle(), loop,
-      [this](const msg::DroneState& m) { update([&](FleetView& v) { v.on_drone_state(convert::from_msg(m)); }); },
-      [](const msg::DroneState& m) { return convert::check(m); });
-  scheduler_status_in_ = std::make_unique<Reader<msg::SchedulerStatus>>(
-      p, topics::scheduler_status.on_any_vehicle(), loop,
-      [this](const msg::SchedulerStatus& m) { update([&](FleetView& v) { v.on_scheduler(convert::from_msg(m)); }); },
-      [](const msg::SchedulerStatus& m) { return convert::check(m); });
-  action_status_in_ = std::make_unique<Reader<msg::ActionStatus>>(
-      p, topics::action_status.on_any_vehicle(), loop,
-      [this](const msg::ActionStatus& m) { update([&](FleetView& v) { v.on_action(convert::from_msg(m)); }); });
-  plan_in_ = std::make_unique<Reader<msg::Plan>>(
-      p, topics::plan, loop,
-      [this](const msg::Plan& m) { update([&](FleetView& v) { v.on_plan(convert::from_msg(m)); }); },
-      [](const msg::Plan& m) { return convert::check(m); });
+  // Every sample into the view under its lock (the HTTP threads read it).
+  const auto into_view = [this](const auto& m) { update([&](FleetView& v) { feed(v, m); }); };
+  const auto checked = [](const auto& m) { return convert::check(m); };
+  mission_status_in_ = std::make_unique<Reader<msg::MissionStatus>>(p, topics::mission_status, loop,
+                                                                    [this, into_view](const msg::MissionStatus& m) {
+                                                                      if (m.mission_id() == mission_.id) into_view(m);
+                                                                    });
+  fleet_state_in_ =
+      std::make_unique<Reader<msg::DroneState>>(p, topics::fleet_state.on_any_vehicle(), loop, into_view, checked);
+  scheduler_status_in_ = std::make_unique<Reader<msg::SchedulerStatus>>(p, topics::scheduler_status.on_any_vehicle(),
+                                                                        loop, into_view, checked);
+  action_status_in_ =
+      std::make_unique<Reader<msg::ActionStatus>>(p, topics::action_status.on_any_vehicle(), loop, into_view);
+  plan_in_ = std::make_unique<Reader<msg::Plan>>(p, topics::plan, loop, into_view, checked);
   event_in_ = std::make_unique<Reader<msg::Event>>(
       p, topics::event, loop,
-      [this](const msg::Event& e) {
-        if (e.mission_id() != mission_.id) return;
-        update([&](FleetView& v) { v.on_event({e.event_id(), e.time(), convert::from_msg(e.source())}); });
+      [this, into_view](const msg::Event& e) {
+        if (e.mission_id() == mission_.id) into_view(e);
       },
-      [](const msg::Event& e) { return convert::check(e); });
-  const auto on_alarm = [this](const msg::Alarm& m) {
-    update([&](FleetView& v) { v.on_alarm(convert::from_msg(m)); });
-  };
-  const auto check_alarm = [](const msg::Alarm& m) { return convert::check(m); };
-  alarm_in_ = std::make_unique<Reader<msg::Alarm>>(p, topics::alarm.on_any_vehicle(), loop, on_alarm, check_alarm);
-  ground_alarm_in_ = std::make_unique<Reader<msg::Alarm>>(p, topics::ground_alarm, loop, on_alarm, check_alarm);
-  target_estimate_in_ = std::make_unique<Reader<msg::TargetEstimate>>(
-      p, topics::target_estimate.on_any_vehicle(), loop, [this](const msg::TargetEstimate& e) {
-        TargetEstimateView t;
-        t.target = e.target_id();
-        t.estimator = e.estimator_drone();
-        t.position = convert::from_msg(e.position());
-        t.velocity = convert::from_msg(e.velocity());
-        t.sigma = std::sqrt(std::max(0.0, 0.5 * (e.covariance()[0][0] + e.covariance()[1][1])));
-        t.stale = e.stale();
-        t.stamp = e.stamp();
-        update([&](FleetView& v) { v.on_target(t); });
-      });
-  conflict_warning_in_ = std::make_unique<Reader<msg::ConflictWarning>>(
-      p, topics::conflict_warning.on_any_vehicle(), loop,
-      [this](const msg::ConflictWarning& w) {
-        const ConflictView c{w.drone_id(), w.other_drone(), w.active(), w.enforced(), w.distance(), w.stamp()};
-        update([&](FleetView& v) { v.on_conflict(c); });
-      },
-      [](const msg::ConflictWarning& w) { return convert::check(w); });
+      checked);
+  alarm_in_ = std::make_unique<Reader<msg::Alarm>>(p, topics::alarm.on_any_vehicle(), loop, into_view, checked);
+  ground_alarm_in_ = std::make_unique<Reader<msg::Alarm>>(p, topics::ground_alarm, loop, into_view, checked);
+  target_estimate_in_ =
+      std::make_unique<Reader<msg::TargetEstimate>>(p, topics::target_estimate.on_any_vehicle(), loop, into_view);
+  conflict_warning_in_ = std::make_unique<Reader<msg::ConflictWarning>>(p, topics::conflict_warning.on_any_vehicle(),
+                                                                        loop, into_view, checked);
   event_request_out_ = std::make_unique<Writer<msg::EventRequest>>(p, topics::event_request);
   ground_alarm_out_ = std::make_unique<Writer<msg::Alarm>>(p, topics::ground_alarm);
+  gimbal_override_out_ = std::make_unique<Writer<msg::GimbalOverride>>(p, topics::gimbal_override);
+  mission_edit_out_ = std::make_unique<Writer<msg::MissionEdit>>(p, topics::mission_edit);
   for (const Status& st : {mission_status_in_->status(), fleet_state_in_->status(), scheduler_status_in_->status(),
                            action_status_in_->status(), plan_in_->status(), event_in_->status(), alarm_in_->status(),
                            ground_alarm_in_->status(), target_estimate_in_->status(), conflict_warning_in_->status(),
-                           event_request_out_->status(), ground_alarm_out_->status()}) {
+                           event_request_out_->status(), ground_alarm_out_->status(), gimbal_override_out_->status(),
+                           mission_edit_out_->status()}) {
     if (!st) return st;
   }
   WebHandlers handlers;
@@ -140,6 +116,9 @@ Status DashboardComponent::configure() {
     return command(path, body, who);
   };
   handlers.camera = [this](const std::string& drone) { return camera(drone); };
+  handlers.query = [this](const std::string& path, const std::map<std::string, std::string>& params) {
+    return studio_->get(path, params);
+  };
   web_ = std::make_unique<WebServer>(web_settings_, AccessPolicy{token}, std::move(handlers));
   if (auto st = web_->start(); !st) return st;
   const std::string address = "http://" + web_settings_.bind + ":" + std::to_string(web_->port()) + "/";
@@ -152,6 +131,7 @@ Status DashboardComponent::configure() {
 
 Status DashboardComponent::activate() {
   ctx_.loop.every(1.0 * ctx_.clock.rate(), [this] { forget_unwatched_cameras(); });
+  ctx_.loop.every(resend_period_, [this] { resend_holds(); });
   return {};
 }
 
@@ -167,6 +147,7 @@ std::optional<CameraFrame> DashboardComponent::camera(const std::string& drone) 
   }
   if (first) ctx_.loop.post([this, drone] { watch_camera(drone); });
   if (frame.detections.empty()) frame.detections = "{}";
+  if (frame.gimbal.empty()) frame.gimbal = "{}";
   return frame;
 }
 
@@ -191,6 +172,18 @@ void DashboardComponent::watch_camera(const std::string& drone) {
         const std::lock_guard lock(camera_mutex_);
         frames_[m.drone_id()].detections = d.dump();
       });
+  gimbal_state_in_[drone] = std::make_unique<Reader<msg::GimbalState>>(
+      ctx_.participant, topics::gimbal_state.on(drone), ctx_.loop,
+      [this](const msg::GimbalState& m) {
+        const Vec3 axis = convert::from_msg(m.attitude()) * Vec3::UnitX();
+        const nlohmann::json g{{"stamp", m.stamp()},
+                               {"heading_deg", rad2deg(std::atan2(axis.x(), axis.y()))},
+                               {"tilt_deg", rad2deg(std::asin(std::clamp(-axis.z(), -1.0, 1.0)))},
+                               {"at_limit", m.at_limit()}};
+        const std::lock_guard lock(camera_mutex_);
+        frames_[m.drone_id()].gimbal = g.dump();
+      },
+      [](const msg::GimbalState& m) { return convert::check(m); });
 }
 
 void DashboardComponent::forget_unwatched_cameras() {
@@ -212,21 +205,36 @@ void DashboardComponent::forget_unwatched_cameras() {
     spdlog::info("no page watches {}'s camera any more", drone);
     camera_image_in_.erase(drone);
     image_detections_in_.erase(drone);
+    gimbal_state_in_.erase(drone);
   }
 }
 
 void DashboardComponent::deactivate() {
   if (web_) web_->stop();
+  studio_.reset();  // a preview still running is stopped
 }
 
 WebReply DashboardComponent::command(const std::string& path, const std::string& body, const std::string& who) {
+  if (path.rfind("/api/design/", 0) == 0) return studio_->post(path, body, who);
   ParsedCommand parsed;
   std::string refused;
+  const double now = ctx_.clock.now();
   {
     const std::lock_guard lock(view_mutex_);
-    parsed = parse_command(path, body, *view_);
-    if (parsed.command)
+    parsed = parse_command(path, body, *view_, who);
+    if (parsed.command) {
       if (const auto* e = std::get_if<RaiseEvent>(&*parsed.command)) refused = events_gate_.admit(e->event, *view_);
+      if (const auto* t = std::get_if<TakeOut>(&*parsed.command)) view_->on_taken_out(t->kind, t->id, who, now);
+      // The view holds the hand at once: a second page asking in the same instant is refused.
+      if (const auto* h = std::get_if<HoldGimbal>(&*parsed.command)) {
+        const HandView* held = view_->hand(h->drone);
+        if (!h->taken) {
+          view_->on_hand(h->drone, std::nullopt);
+        } else if (held == nullptr || held->zoom != h->zoom || held->autofocus != h->autofocus) {
+          view_->on_hand(h->drone, HandView{who, held ? held->since : now, h->zoom, h->autofocus});
+        }
+      }
+    }
   }
   if (!parsed.command) {
     spdlog::warn("command {} from {} refused ({}): {}", path, who, parsed.status, parsed.error);
@@ -236,7 +244,23 @@ WebReply DashboardComponent::command(const std::string& path, const std::string&
     spdlog::warn("command {} from {} refused (409): {}", path, who, refused);
     return {409, reply_json("error", refused)};
   }
-  const double now = ctx_.clock.now();
+  if (const auto* h = std::get_if<HoldGimbal>(&*parsed.command)) {
+    ctx_.loop.post([this, h = *h, who] { hold_gimbal(h, who); });
+    return {200, nlohmann::json{{"gimbal", h->drone}, {"taken", h->taken}}.dump()};
+  }
+  if (const auto* t = std::get_if<TakeOut>(&*parsed.command)) {
+    spdlog::info("command from {} at t={:.3f}: take {} {} out", who, now, t->kind, t->id);
+    ctx_.loop.post([this, t = *t, who] {
+      msg::MissionEdit m;
+      m.mission_id(mission_.id);
+      m.kind(t.kind == "drone" ? msg::EDIT_TAKE_OUT_DRONE : msg::EDIT_TAKE_OUT_SHOT);
+      m.id(t.id);
+      m.requester("dashboard " + who);
+      m.stamp(ctx_.clock.now());
+      mission_edit_out_->write(m);
+    });
+    return {200, nlohmann::json{{"taken_out", t->id}}.dump()};
+  }
   if (const auto* e = std::get_if<RaiseEvent>(&*parsed.command)) {
     spdlog::info("command from {} at t={:.3f}: raise {}", who, now, e->event);
     ctx_.loop.post([this, event = e->event, who, now] {
@@ -258,6 +282,64 @@ WebReply DashboardComponent::command(const std::string& path, const std::string&
         convert::to_msg(AlarmReport{kGroundSource, AlarmKind::Operator, a.drone, a.message, ctx_.clock.now()}));
   });
   return {200, reply_json("alarm", a.drone.empty() ? "every drone" : a.drone)};
+}
+
+}  // namespace cf::dashboard
+
+namespace cf::dashboard {
+
+void DashboardComponent::hold_gimbal(const HoldGimbal& h, const std::string& who) {
+  const double now = ctx_.clock.now();
+  const auto it = holds_.find(h.drone);
+  if (!h.taken) {
+    if (it == holds_.end()) return;
+    spdlog::info("command from {} at t={:.3f}: {}'s gimbal handed back", who, now, h.drone);
+    holds_.erase(it);
+    write_hold(h.drone, h, who);
+    return;
+  }
+  // The stick's every move is not a log line; taking it and the lens are.
+  if (it == holds_.end()) {
+    spdlog::info("command from {} at t={:.3f}: {}'s gimbal taken by hand (zoom {:.2f}, {})", who, now, h.drone, h.zoom,
+                 h.autofocus ? "autofocus" : "manual focus");
+  } else if (it->second.command.zoom != h.zoom || it->second.command.autofocus != h.autofocus) {
+    spdlog::info("command from {} at t={:.3f}: {}'s lens by hand: zoom {:.2f}, {}", who, now, h.drone, h.zoom,
+                 h.autofocus ? "autofocus" : "manual focus");
+  }
+  holds_[h.drone] = Hold{h, who, std::chrono::steady_clock::now()};
+  write_hold(h.drone, h, who);
+}
+
+void DashboardComponent::resend_holds() {
+  const auto wall = std::chrono::steady_clock::now();
+  for (auto it = holds_.begin(); it != holds_.end();) {
+    const auto& [drone, hold] = *it;
+    if (std::chrono::duration<double>(wall - hold.heard).count() <= hold_page_timeout_) {
+      write_hold(drone, hold.command, hold.who);
+      ++it;
+      continue;
+    }
+    spdlog::warn("{}'s gimbal handed back: no word from {} for {:.1f} s (its page closed or lost)", drone, hold.who,
+                 hold_page_timeout_);
+    HoldGimbal released = hold.command;
+    released.taken = false;
+    write_hold(drone, released, hold.who);
+    update([&](FleetView& v) { v.on_hand(drone, std::nullopt); });
+    it = holds_.erase(it);
+  }
+}
+
+void DashboardComponent::write_hold(const std::string& drone, const HoldGimbal& h, const std::string& who) {
+  msg::GimbalOverride o;
+  o.drone_id(drone);
+  o.taken(h.taken);
+  o.pan_rate(h.taken ? h.pan : 0.0);
+  o.tilt_rate(h.taken ? h.tilt : 0.0);
+  o.zoom(h.zoom);
+  o.autofocus(h.autofocus);
+  o.who("dashboard " + who);
+  o.stamp(ctx_.clock.now());
+  gimbal_override_out_->write(o);
 }
 
 }  // namespace cf::dashboard

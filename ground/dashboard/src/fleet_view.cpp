@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "cf/planner/plan_json.hpp"
+
 namespace cf::dashboard {
 namespace {
 
@@ -97,6 +99,46 @@ void FleetView::on_conflict(const ConflictView& c) {
   touch("conflicts");
 }
 
+void FleetView::on_hand(const std::string& drone, const std::optional<HandView>& hand) {
+  if (hand) {
+    hands_[drone] = *hand;
+  } else {
+    hands_.erase(drone);
+  }
+  touch("hands");
+}
+
+const HandView* FleetView::hand(const std::string& drone) const {
+  const auto it = hands_.find(drone);
+  return it == hands_.end() ? nullptr : &it->second;
+}
+
+std::string FleetView::why_not_taken_out(const std::string& kind, const std::string& id) const {
+  if (kind == "drone" && mission_.drone(id) == nullptr) return "the mission has no drone '" + id + "'";
+  if (kind == "shot" && mission_.shot(id) == nullptr) return "the mission has no shot '" + id + "'";
+  for (const auto& t : taken_out_) {
+    if (t["kind"] == kind && t["id"] == id) return id + " was taken out already";
+  }
+  if (mission_state_ != "running") return "the mission is " + mission_state_ + ", not running";
+  if (kind != "shot") return {};
+  for (const auto& [drone, actions] : actions_) {
+    for (const auto& [index, a] : actions) {
+      if (a.kind != ActionKind::Shoot || a.id != id) continue;
+      if (a.state == ActionState::Done) return id + " is done already";
+      if (a.state == ActionState::Failed) return id + " failed already";
+      if (a.state == ActionState::Running)
+        return id + " is running on " + drone + ": its drone flies it to its end (take the drone out, or raise its " +
+               "alarm, to stop it)";
+    }
+  }
+  return {};
+}
+
+void FleetView::on_taken_out(const std::string& kind, const std::string& id, const std::string& who, double stamp) {
+  taken_out_.push_back({{"kind", kind}, {"id", id}, {"who", who}, {"stamp", stamp}});
+  touch("taken_out");
+}
+
 bool FleetView::has_drone(const std::string& id) const {
   return mission_.drone(id) != nullptr;
 }
@@ -156,20 +198,7 @@ json FleetView::section(const std::string& name) const {
                 {"stamp", t.stamp}};
     }
   } else if (name == "plans") {
-    for (const auto& [id, p] : plans_) {
-      json acts = json::array();
-      for (const auto& a : p.actions) {
-        json aj = {{"index", a.index},
-                   {"id", a.id},
-                   {"kind", to_string(a.kind)},
-                   {"planned_start", a.planned_start},
-                   {"planned_end", a.planned_end},
-                   {"waypoints", points(a.navigation.waypoints)}};
-        if (a.kind == ActionKind::Shoot) aj["start_event"] = a.shot.start_event;
-        acts.push_back(aj);
-      }
-      j[id] = {{"revision", p.revision}, {"actions", acts}};
-    }
+    for (const auto& [id, p] : plans_) j[id] = planner::drone_plan_json(p);
   } else if (name == "actions") {
     for (const auto& [drone, by_index] : actions_) {
       json list = json::array();
@@ -206,6 +235,12 @@ json FleetView::section(const std::string& name) const {
                    {"distance", c.distance},
                    {"stamp", c.stamp}});
     }
+  } else if (name == "taken_out") {
+    j = json::array();
+    for (const auto& t : taken_out_) j.push_back(t);
+  } else if (name == "hands") {
+    for (const auto& [id, h] : hands_)
+      j[id] = {{"who", h.who}, {"since", h.since}, {"zoom", h.zoom}, {"autofocus", h.autofocus}};
   } else if (name == "trails") {
     for (const auto& [id, t] : trails_) j[id] = points(t);
   }
@@ -215,7 +250,8 @@ json FleetView::section(const std::string& name) const {
 json FleetView::changes_since(std::uint64_t since) const {
   json sections = json::object();
   if (since == 0) sections["map"] = mission_map(mission_);
-  for (const char* name : {"mission", "drones", "targets", "plans", "actions", "events", "alarms", "conflicts"}) {
+  for (const char* name :
+       {"mission", "drones", "targets", "plans", "actions", "events", "alarms", "conflicts", "hands", "taken_out"}) {
     const auto at = changed_at_.find(name);
     const bool changed = at != changed_at_.end() && at->second > since;
     if (since == 0 || changed) sections[name] = section(name);
@@ -248,8 +284,10 @@ json mission_map(const Mission& mission) {
                      {"drone", s.drone},
                      {"start_event", s.start_event},
                      {"after", s.after},
+                     {"start_delay", s.start_delay},
                      {"duration", s.duration},
-                     {"rt_path", points(s.rt_path)}});
+                     {"rt_path", points(s.rt_path)},
+                     {"rt_path_given", s.rt_path_given}});
   }
   return {{"id", mission.id},
           {"description", mission.description},

@@ -3,6 +3,8 @@
 #include <httplib.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <chrono>
 #include <nlohmann/json.hpp>
@@ -92,10 +94,22 @@ void WebServer::routes() {
   s.Get(R"(/api/camera/([\w.-]+)\.json)", [this](const httplib::Request& req, httplib::Response& res) {
     const auto frame = handlers_.camera(req.matches[1]);
     if (!frame) return reply_error(res, 404, "no drone " + std::string(req.matches[1]));
-    res.set_content(frame->detections, "application/json");
+    res.set_content(R"({"detections":)" + frame->detections + R"(,"gimbal":)" + frame->gimbal + "}",
+                    "application/json");
   });
-  s.Post(R"(/api/(\w+))", [this](const httplib::Request& req, httplib::Response& res) {
-    const std::string who = req.remote_addr + ":" + std::to_string(req.remote_port);
+  s.Get(R"(/api/(replays|replay|design/preview))", [this](const httplib::Request& req, httplib::Response& res) {
+    std::map<std::string, std::string> params;
+    for (const auto& [key, value] : req.params) params[key] = value;
+    const WebReply r = handlers_.query(req.path, params);
+    res.status = r.status;
+    res.set_content(r.body, "application/json");
+  });
+  s.Post(R"(/api/([\w/]+))", [this](const httplib::Request& req, httplib::Response& res) {
+    // A page names itself (a random id per page load): its posts come over several connections.
+    const std::string page = req.get_header_value("X-Cinefleet-Page");
+    const bool named = !page.empty() && page.size() <= 32 &&
+                       std::all_of(page.begin(), page.end(), [](char c) { return std::isalnum(c) != 0; });
+    const std::string who = req.remote_addr + (named ? " page " + page : ":" + std::to_string(req.remote_port));
     const WebReply r = handlers_.command(req.path, req.body, who);
     res.status = r.status;
     res.set_content(r.body, "application/json");

@@ -6,6 +6,7 @@
 // connection thread and a bounded wait: it never blocks the others.
 #include <atomic>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -39,6 +40,9 @@ struct CameraFrame {
   std::string jpeg;
   double stamp = 0.0;
   std::string detections;  // JSON: {"stamp", "width", "height", "blobs": [{"u", "v", "area"}]}, "{}" when none
+  // JSON: {"stamp", "heading_deg" (of the optical axis, clockwise from north), "tilt_deg" (below the
+  // horizon)}, "{}" before the gimbal's first state.
+  std::string gimbal;
 };
 
 struct WebHandlers {
@@ -47,6 +51,9 @@ struct WebHandlers {
   std::function<WebReply(const std::string& path, const std::string& body, const std::string& who)> command;
   // A drone's camera as a page asks for it: null when the drone is unknown; an empty frame before the first.
   std::function<std::optional<CameraFrame>(const std::string& drone)> camera;
+  // GET /api/replays, /api/replay?file=F, /api/design/preview (the replays and the designed mission's
+  // preview), with the request's parameters.
+  std::function<WebReply(const std::string& path, const std::map<std::string, std::string>& params)> query;
 };
 
 class WebServer {

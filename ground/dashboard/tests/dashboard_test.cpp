@@ -198,5 +198,94 @@ TEST(Commands, AnEventGoesOutOnceAndAnAlarmForAllDronesHasNoDrone) {
   EXPECT_EQ(std::get<RaiseAlarm>(*alarm.command).message, "the director's alarm (dashboard)");
 }
 
+TEST(Commands, TheGimbalIsHeldByOneDirectorAtATimeWithinTheSticksRange) {
+  // Arrange: drone1's gimbal held by page A.
+  const Mission mission = two_drones();
+  FleetView view(mission);
+  view.on_hand("drone1", HandView{"127.0.0.1 page A", 12.0, 2.0, false});
+  // Act
+  const auto by_a = parse_command("/api/gimbal", R"({"drone": "drone1", "taken": true, "pan": 0.5, "zoom": 3})", view,
+                                  "127.0.0.1 page A");
+  const auto by_b = parse_command("/api/gimbal", R"({"drone": "drone1", "taken": true})", view, "127.0.0.1 page B");
+  const auto too_fast = parse_command("/api/gimbal", R"({"drone": "drone2", "taken": true, "tilt": 2.0})", view, "B");
+  const auto zoom_out = parse_command("/api/gimbal", R"({"drone": "drone2", "taken": true, "zoom": 0.5})", view, "B");
+  const auto word = parse_command("/api/gimbal", R"({"drone": "drone2", "taken": "yes"})", view, "B");
+  const auto not_held = parse_command("/api/gimbal", R"({"drone": "drone2", "taken": false})", view, "B");
+  // Assert
+  ASSERT_TRUE(by_a.command);
+  const auto& hold = std::get<HoldGimbal>(*by_a.command);
+  EXPECT_TRUE(hold.taken);
+  EXPECT_DOUBLE_EQ(hold.pan, 0.5);
+  EXPECT_DOUBLE_EQ(hold.tilt, 0.0);
+  EXPECT_DOUBLE_EQ(hold.zoom, 3.0);
+  EXPECT_TRUE(hold.autofocus);
+  EXPECT_EQ(by_b.status, 409);
+  EXPECT_EQ(by_b.error, "drone1's gimbal is held by 127.0.0.1 page A since t=12.0 s");
+  EXPECT_EQ(too_fast.status, 400);
+  EXPECT_EQ(too_fast.error, "the field 'tilt' is 2.0, outside [-1.5, 1.5]");
+  EXPECT_EQ(zoom_out.error, "the field 'zoom' is 0.5, outside [1.0, 8.0]");
+  EXPECT_EQ(word.error, "the field 'taken' must be true or false, not string");
+  EXPECT_EQ(not_held.status, 409);
+  EXPECT_EQ(not_held.error, "drone2's gimbal is not held by hand");
+}
+
+TEST(Commands, ADroneOrAShotIsTakenOutOnceWhileTheMissionRunsAndARunningShotIsNot) {
+  // Arrange: drone1 runs shot "lat"; "later" is planned.
+  Mission mission = two_drones();
+  mission.shots.resize(2);
+  mission.shots[0].id = "lat";
+  mission.shots[1].id = "later";
+  FleetView view(mission);
+  const auto idle = parse_command("/api/take_out", R"({"drone": "drone2"})", view);
+  view.on_mission("running", "", 0.0);
+  ActionReport running;
+  running.drone = "drone1";
+  running.index = 2;
+  running.id = "lat";
+  running.kind = ActionKind::Shoot;
+  running.state = ActionState::Running;
+  view.on_action(running);
+  // Act
+  const auto drone = parse_command("/api/take_out", R"({"drone": "drone2"})", view);
+  view.on_taken_out("drone", "drone2", "127.0.0.1 page A", 40.0);
+  const auto twice = parse_command("/api/take_out", R"({"drone": "drone2"})", view);
+  const auto shot = parse_command("/api/take_out", R"({"shot": "later"})", view);
+  const auto flying = parse_command("/api/take_out", R"({"shot": "lat"})", view);
+  const auto both = parse_command("/api/take_out", R"({"shot": "later", "drone": "drone1"})", view);
+  const auto nothing = parse_command("/api/take_out", R"({"shot": "nope"})", view);
+  // Assert
+  EXPECT_EQ(idle.status, 409);
+  EXPECT_EQ(idle.error, "the mission is loading, not running");
+  ASSERT_TRUE(drone.command);
+  EXPECT_EQ(std::get<TakeOut>(*drone.command).kind, "drone");
+  EXPECT_EQ(twice.status, 409);
+  EXPECT_EQ(twice.error, "drone2 was taken out already");
+  ASSERT_TRUE(shot.command);
+  EXPECT_EQ(std::get<TakeOut>(*shot.command).id, "later");
+  EXPECT_EQ(flying.status, 409);
+  EXPECT_EQ(flying.error.rfind("lat is running on drone1", 0), 0U) << flying.error;
+  EXPECT_EQ(both.status, 400);
+  EXPECT_EQ(both.error, "name one 'drone' or one 'shot'");
+  EXPECT_EQ(nothing.status, 400);
+  EXPECT_EQ(nothing.error, "the mission has no shot 'nope'");
+  EXPECT_EQ(view.changes_since(0)["sections"]["taken_out"][0]["who"], "127.0.0.1 page A");
+}
+
+TEST(FleetView, TheHandsSectionShowsWhoHoldsWhichGimbalUntilHandedBack) {
+  // Arrange
+  const Mission mission = two_drones();
+  FleetView view(mission);
+  const auto before = view.revision();
+  // Act
+  view.on_hand("drone2", HandView{"10.0.0.7 page Q", 30.0, 1.0, true});
+  const auto held = view.changes_since(before);
+  view.on_hand("drone2", std::nullopt);
+  const auto back = view.changes_since(held["revision"].get<std::uint64_t>());
+  // Assert
+  EXPECT_EQ(held["sections"]["hands"]["drone2"]["who"], "10.0.0.7 page Q");
+  EXPECT_TRUE(back["sections"]["hands"].empty()) << back.dump();
+  EXPECT_EQ(view.hand("drone2"), nullptr);
+}
+
 }  // namespace
 }  // namespace cf::dashboard

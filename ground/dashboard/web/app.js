@@ -13,9 +13,13 @@ const at = (p) => [p[1], p[0]];
 const layers = {
   static: L.layerGroup().addTo(map), plans: L.layerGroup().addTo(map), trails: L.layerGroup().addTo(map),
   targets: L.layerGroup().addTo(map), conflicts: L.layerGroup().addTo(map), drones: L.layerGroup().addTo(map),
+  edit: L.layerGroup().addTo(map),  // a designed mission's rail points, to drag
 };
 const droneIndex = {};
 let fitted = false;
+// "live" (the fleet, pushed), "replay" (a recording or a preview, played) or "design" (a mission opened
+// here); studio.js sets the other two.
+let mode = "live";
 
 function drawMap(m) {
   layers.static.clearLayers();
@@ -85,18 +89,28 @@ function drawDrones(drones) {
     row.dataset.x = d.position[0];
     row.dataset.y = d.position[1];
     row.dataset.stamp = d.stamp;
+    if (state.sections.hands && state.sections.hands[id]) row.classList.add("by-hand");
     row.innerHTML = `<td style="color:${c}">${id}</td><td>${d.flight_state}</td>` +
       `<td>${Math.round(100 * d.battery)} %</td><td>${action}</td><td></td>`;
     const alarm = document.createElement("button");
-    alarm.className = "danger";
+    alarm.className = "danger live-only";
     alarm.textContent = "alarm";
     alarm.id = `alarm-${id}`;
     alarm.onclick = () => command("/api/alarm", { drone: id }, `Land ${id} now (alarm)?`);
     const cam = document.createElement("button");
     cam.textContent = "camera";
+    cam.className = "live-only";
     cam.id = `camera-${id}`;
     cam.onclick = () => watchCamera(id);
+    const out = document.createElement("button");
+    out.textContent = "take out";
+    out.className = "live-only";
+    out.id = `take-out-${id}`;
+    out.disabled = takenOut("drone", id);
+    out.onclick = () => command("/api/take_out", { drone: id },
+      `Take ${id} out? It flies the action it runs to its end, then home; its shots left are re-planned on the others.`);
     row.lastChild.appendChild(cam);
+    row.lastChild.appendChild(out);
     row.lastChild.appendChild(alarm);
     tbody.appendChild(row);
   }
@@ -106,6 +120,39 @@ function drawTrails(trails) {
   layers.trails.clearLayers();
   for (const [id, pts] of Object.entries(trails)) {
     if (pts.length > 1) L.polyline(pts.map(at), { color: colour(droneIndex[id] ?? 0), weight: 1.5 }).addTo(layers.trails);
+  }
+}
+
+const takenOut = (kind, id) => (state.sections.taken_out || []).some((t) => t.kind === kind && t.id === id);
+
+// Each shot of the mission: who flies it (the latest plans), how far it got, and a button to take it out
+// of what is left (not once it runs: its drone flies it to its end).
+function drawShots() {
+  const m = state.sections.map;
+  if (!m) return;
+  const plans = state.sections.plans || {}, actions = state.sections.actions || {};
+  const tbody = document.querySelector("#shots tbody");
+  tbody.innerHTML = "";
+  for (const shot of m.shots) {
+    let drone = "", st = "not planned";
+    for (const [id, p] of Object.entries(plans)) if (p.actions.some((a) => a.id === shot.id)) { drone = id; st = "planned"; }
+    for (const [id, list] of Object.entries(actions)) {
+      for (const a of list) if (a.id === shot.id && a.state !== "pending") { drone = id; st = a.state; }
+    }
+    if (takenOut("shot", shot.id)) st = "taken out";
+    const row = document.createElement("tr");
+    row.id = `shot-${shot.id}`;
+    row.innerHTML = `<td>${shot.id}</td><td style="color:${drone ? colour(droneIndex[drone] ?? 0) : "#888"}">${drone}</td>` +
+      `<td>${st}</td><td></td>`;
+    const b = document.createElement("button");
+    b.textContent = "take out";
+    b.className = "live-only";
+    b.id = `take-out-shot-${shot.id}`;
+    b.disabled = !["planned", "not planned", "waiting-event"].includes(st) ||
+      (state.sections.mission || {}).state !== "running";
+    b.onclick = () => command("/api/take_out", { shot: shot.id }, `Take shot ${shot.id} out? What is left is re-planned.`);
+    row.lastChild.appendChild(b);
+    tbody.appendChild(row);
   }
 }
 
@@ -151,7 +198,7 @@ function drawEvents(events) {
     const b = document.createElement("button");
     b.id = `event-${e.id}`;
     b.textContent = raised ? `${e.id} ✓ t=${raised.time.toFixed(1)} s` : e.id + (e.automatic ? " (auto)" : "");
-    b.disabled = !events.raisable.includes(e.id);
+    b.disabled = mode !== "live" || !events.raisable.includes(e.id);
     b.onclick = () => command("/api/event", { event: e.id }, `Raise ${e.id} now?`);
     box.appendChild(b);
   }
@@ -239,7 +286,9 @@ async function refreshCamera() {
   img.src = URL.createObjectURL(await res.blob());
   await img.decode().catch(() => {});
   if (previous.startsWith("blob:")) URL.revokeObjectURL(previous);
-  const det = await (await fetch(`/api/camera/${id}.json`)).json();
+  const about = await (await fetch(`/api/camera/${id}.json`)).json();
+  const det = about.detections || {};
+  showGimbal(id, about.gimbal || {});
   const canvas = document.getElementById("camera-boxes");
   canvas.width = img.naturalWidth;
   canvas.height = img.naturalHeight;
@@ -256,9 +305,119 @@ async function refreshCamera() {
 }
 setInterval(refreshCamera, 500);
 
+// The watched drone's gimbal and lens by hand: the stick (pad or arrow keys) gives pan and tilt rates,
+// posted at 4 Hz while held (the dashboard hands back for a page that stops posting); Esc hands back.
+const pageId = Math.random().toString(36).slice(2, 12);
+const hand = { drone: null, pan: 0, tilt: 0, zoom: 1, autofocus: true, keys: new Set(), pad: [0, 0] };
+const gimbalLog = [];  // {t, heading_deg, tilt_deg} of the watched drone, for tests
+const kHandRate = 0.6;  // rad/s at full stick
+function showGimbal(id, g) {
+  const held = state.sections.hands && state.sections.hands[id];
+  const line = document.getElementById("gimbal-state");
+  if (g.stamp === undefined) {
+    line.textContent = "";
+  } else {
+    gimbalLog.push({ t: g.stamp, drone: id, heading_deg: g.heading_deg, tilt_deg: g.tilt_deg });
+    if (gimbalLog.length > 2000) gimbalLog.splice(0, 1000);
+    line.textContent = `camera heading ${((g.heading_deg + 360) % 360).toFixed(0)}°, ` +
+      `tilt ${g.tilt_deg.toFixed(0)}° down${g.at_limit ? " (at its stop)" : ""}` +
+      (held ? ` · by hand: ${held.who}` : " · the shot points it");
+  }
+}
+function stickRates() {
+  const k = hand.keys;
+  const pan = hand.pad[0] !== 0 || hand.pad[1] !== 0 ? -hand.pad[0] : (k.has("ArrowLeft") ? 1 : 0) - (k.has("ArrowRight") ? 1 : 0);
+  const tilt = hand.pad[0] !== 0 || hand.pad[1] !== 0 ? hand.pad[1] : (k.has("ArrowDown") ? 1 : 0) - (k.has("ArrowUp") ? 1 : 0);
+  return [pan * kHandRate, tilt * kHandRate];
+}
+async function postHand(taken) {
+  if (!hand.drone) return null;
+  const [pan, tilt] = taken ? stickRates() : [0, 0];
+  const body = taken ? { drone: hand.drone, taken, pan, tilt, zoom: hand.zoom, autofocus: hand.autofocus }
+                     : { drone: hand.drone, taken };
+  const res = await post("/api/gimbal", body);
+  if (!res.ok) {
+    const reply = await res.json().catch(() => ({}));
+    if (taken) releaseLocally();
+    window.alert(`/api/gimbal: ${res.status} ${reply.error || ""}`);
+  }
+  return res;
+}
+function releaseLocally() {
+  hand.drone = null;
+  hand.keys.clear();
+  hand.pad = [0, 0];
+  document.getElementById("gimbal-held").hidden = true;
+  document.getElementById("gimbal-take").hidden = false;
+}
+document.getElementById("gimbal-take").onclick = async () => {
+  if (!watched) return;
+  if (!window.confirm(`Take ${watched}'s gimbal and lens by hand? Its shot stops pointing the camera until you hand it back.`)) return;
+  hand.drone = watched;
+  hand.zoom = +document.getElementById("gimbal-zoom").value;
+  hand.autofocus = document.getElementById("gimbal-autofocus").checked;
+  sent.push({ path: "/api/gimbal", body: { drone: watched, taken: true }, confirmed_at: missionNow() });
+  document.getElementById("gimbal-held").hidden = false;
+  document.getElementById("gimbal-take").hidden = true;
+  await postHand(true);
+};
+async function handBack() {
+  if (!hand.drone) return;
+  sent.push({ path: "/api/gimbal", body: { drone: hand.drone, taken: false }, confirmed_at: missionNow() });
+  await postHand(false);
+  releaseLocally();
+}
+document.getElementById("gimbal-release").onclick = handBack;
+setInterval(() => { if (hand.drone) postHand(true); }, 250);
+const zoomInput = document.getElementById("gimbal-zoom");
+function setZoom(z) {
+  hand.zoom = Math.min(8, Math.max(1, Math.round(z * 10) / 10));
+  zoomInput.value = hand.zoom;
+  document.getElementById("gimbal-zoom-value").textContent = `${hand.zoom.toFixed(1)}×`;
+  postHand(true);
+}
+zoomInput.oninput = () => setZoom(+zoomInput.value);
+document.getElementById("gimbal-autofocus").onchange = (e) => { hand.autofocus = e.target.checked; postHand(true); };
+const arrows = new Set(["ArrowLeft", "ArrowRight", "ArrowUp", "ArrowDown"]);
+document.addEventListener("keydown", (e) => {
+  if (!hand.drone || e.target.tagName === "INPUT" && e.target.type !== "range" && e.target.type !== "checkbox") return;
+  if (arrows.has(e.key)) {
+    e.preventDefault();
+    if (!hand.keys.has(e.key)) { hand.keys.add(e.key); postHand(true); }
+  } else if (e.key === "+" || e.key === "=") {
+    setZoom(hand.zoom + 0.5);
+  } else if (e.key === "-") {
+    setZoom(hand.zoom - 0.5);
+  } else if (e.key === "f" || e.key === "F") {
+    const box = document.getElementById("gimbal-autofocus");
+    box.checked = !box.checked;
+    box.onchange({ target: box });
+  } else if (e.key === "Escape") {
+    handBack();
+  }
+});
+document.addEventListener("keyup", (e) => {
+  if (hand.drone && hand.keys.delete(e.key)) postHand(true);
+});
+const pad = document.getElementById("gimbal-pad"), knob = document.getElementById("gimbal-knob");
+function padAt(e) {
+  const r = pad.getBoundingClientRect();
+  let x = (e.clientX - r.left) / (r.width / 2) - 1, y = (e.clientY - r.top) / (r.height / 2) - 1;
+  const n = Math.hypot(x, y);
+  if (n > 1) { x /= n; y /= n; }
+  hand.pad = [x, y];
+  knob.style.left = `${42 + x * 42}px`;
+  knob.style.top = `${42 + y * 42}px`;
+}
+pad.onpointerdown = (e) => { pad.setPointerCapture(e.pointerId); padAt(e); postHand(true); };
+pad.onpointermove = (e) => { if (pad.hasPointerCapture(e.pointerId)) padAt(e); };
+pad.onpointerup = () => { hand.pad = [0, 0]; knob.style.left = knob.style.top = "42px"; postHand(true); };
+
 const drawers = {
   map: drawMap, drones: drawDrones, trails: drawTrails, plans: drawPlans, targets: drawTargets,
   conflicts: drawConflicts, events: drawEvents, alarms: drawAlarms, mission: drawMission,
+  hands: () => drawDrones(state.sections.drones || {}),
+  taken_out: () => drawDrones(state.sections.drones || {}),
 };
 
 // How old each drone's new state is when the page has it (ms, from its stamp on the mission clock): the
@@ -275,7 +434,26 @@ function noteLatencies(drones) {
   if (latencies.length > 5000) latencies.splice(0, latencies.length - 5000);
 }
 
+// Everything drawn again from `sections` (a replay's moment, a designed mission) at mission time `now`.
+function show(sections, now) {
+  state.sections = sections;
+  state.now = now;
+  state.rate = 0;
+  state.receivedAt = performance.now();
+  if (sections.map) drawMap(sections.map);
+  for (const [name, draw] of Object.entries(drawers)) {
+    if (name === "map" || name === "hands" || name === "taken_out") continue;
+    const none = { alarms: [], conflicts: [], events: { raised: [], raisable: [] },
+                   mission: { state: mode, message: "", stamp: now } }[name] || {};
+    draw(sections[name] || none);
+  }
+  drawEvents(sections.events || { raised: [], raisable: [] });
+  drawShots();
+  drawTimeline();
+}
+
 function apply(update) {
+  if (mode !== "live") return;
   state.revision = update.revision;
   state.now = update.now;
   state.rate = update.rate;
@@ -294,17 +472,23 @@ function apply(update) {
     drawTrails(state.sections.trails);
   }
   if (names.includes("drones")) drawConflicts(state.sections.conflicts || []);
+  if (["map", "plans", "actions", "taken_out", "mission"].some((n) => names.includes(n))) drawShots();
   drawTimeline();
 }
 
 // The director's commands of this page, with the mission time each was confirmed at and its answer.
 const sent = [];
 
+function post(path, body) {
+  return fetch(path, { method: "POST", body: JSON.stringify(body),
+                       headers: { "Content-Type": "application/json", "X-Cinefleet-Page": pageId } });
+}
+
 async function command(path, body, question) {
   if (!window.confirm(question)) return;
   const entry = { path, body, confirmed_at: missionNow(), status: null };
   sent.push(entry);
-  const res = await fetch(path, { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) });
+  const res = await post(path, body);
   const reply = await res.json().catch(() => ({}));
   entry.status = res.status;
   if (!res.ok) window.alert(`${path}: ${res.status} ${reply.error || ""}`);
@@ -312,10 +496,15 @@ async function command(path, body, question) {
 
 document.getElementById("alarm-all").onclick = () => command("/api/alarm", { drone: null }, "Land EVERY drone now (alarm)?");
 
+let stream = null;
 function connect() {
-  const stream = new EventSource("/api/stream");
+  if (stream) stream.close();
+  state.revision = 0;
+  state.sections = {};
+  stream = new EventSource("/api/stream");
   const link = document.getElementById("link");
   stream.onmessage = (m) => {
+    if (mode !== "live") return;
     link.textContent = "live";
     link.className = "link";
     apply(JSON.parse(m.data));
@@ -328,5 +517,5 @@ function connect() {
 
 // Mission time now, as the last push gave it and the clock's rate since (for tests and the now-line).
 const missionNow = () => state.now + ((performance.now() - state.receivedAt) / 1000) * state.rate;
-window.cinefleet = { state, missionNow, sent, latencies };
+window.cinefleet = { state, missionNow, sent, latencies, gimbalLog, hand };
 connect();

@@ -5,6 +5,7 @@
 
 #include "cf/common/mission/mission_loader.hpp"
 #include "cf/mission_controller/planner_config.hpp"
+#include "cf/planner/plan_json.hpp"
 #include "mission_controller_component.hpp"
 
 namespace cf::embedded {
@@ -33,6 +34,15 @@ int print_plan(const Config& config, const ComponentArgs& args) {
     std::cerr << "cannot plan " << mission_file << ": " << plan.error().message << "\n";
     return 1;
   }
+  const std::string format = args.get("plan-format");
+  if (format == "json") {
+    std::cout << planner::mission_plan_json(*mission, *plan).dump() << "\n";
+    return 0;
+  }
+  if (!format.empty() && format != "text") {
+    std::cerr << "--plan-format: " << format << " is not text or json\n";
+    return 2;
+  }
   std::cout << planner::summary(*mission, *plan);
   return 0;
 }
@@ -43,7 +53,9 @@ ComponentSpec component_spec() {
   return {"mission-controller",
           "Loads and plans a mission, sends the plans, raises events, follows the drones",
           embedded::mission_controller_defaults(),
-          {{"mission", "mission file (YAML)", true}, {"log", "mission log (JSON) to keep up to date", false}},
+          {{"mission", "mission file (YAML)", true},
+           {"log", "mission log (JSON) to keep up to date", false},
+           {"plan-format", "with --plan-only: text (default) or json", false}},
           [](ComponentContext& ctx, const ComponentArgs& args) -> Result<std::unique_ptr<Component>> {
             auto mission = load_valid_mission(args.get("mission"));
             if (!mission) return mission.error();

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <set>
 
+#include "cf/planner/plan_json.hpp"
 #include "cf/planner/replan.hpp"
 
 namespace cf::mission_controller {
@@ -252,20 +253,25 @@ void MissionController::on_alarm(const AlarmReport& alarm, double now, Controlle
   record(std::isfinite(alarm.stamp) ? alarm.stamp : now, alarm.source, cf::to_string(alarm.kind), alarm.message, out);
 }
 
-bool MissionController::available(const DroneRecord& d) const {
+bool MissionController::healthy(const DroneRecord& d) const {
   return d.has_status && !d.lost && d.state && d.scheduler != SchedulerState::Emergency;
+}
+
+bool MissionController::available(const DroneRecord& d) const {
+  return healthy(d) && drones_out_.count(d.id) == 0;
 }
 
 std::vector<std::string> MissionController::shots_to_replan() const {
   std::vector<std::string> out;
   for (const auto& shot : mission_.shots) {
+    if (shots_out_.count(shot.id) != 0) continue;
     bool done = false, flying = false, failed = false;
     for_each_record([&](const ActionReport& a) {
       if (a.kind != ActionKind::Shoot || a.id != shot.id) return;
       done = done || a.state == ActionState::Done;
       failed = failed || a.state == ActionState::Failed;  // interrupted: its moment has passed
       const bool active = a.state == ActionState::Running || a.state == ActionState::WaitingEvent;
-      flying = flying || (active && available(drones_.at(a.drone)));
+      flying = flying || (active && healthy(drones_.at(a.drone)));  // a drone taken out finishes it
     });
     if (!done && !flying && !failed) out.push_back(shot.id);
   }
@@ -292,14 +298,19 @@ void MissionController::send(DronePlan plan, long running, double now, Controlle
   out.plans.push_back(std::move(plan));
 }
 
-void MissionController::send_home(const std::string& drone, double now, ControllerOutputs& out) {
+void MissionController::send_home(const std::string& drone, double now, ControllerOutputs& out, bool after_running) {
   const auto& d = drones_.at(drone);
+  const bool running = after_running && d.scheduler == SchedulerState::Running && d.current_action >= 0 && !d.landed();
+  const PlannedAction* current = running ? flown_.action(drone, d.current_action) : nullptr;
+  const auto rec = actions_.find({drone, static_cast<std::uint32_t>(std::max(0L, d.current_action))});
+  const double started = current != nullptr && rec != actions_.end() ? rec->second.start : -1.0;
   planner::ReplanRequest home;
   home.now = now;
-  if (d.state) home.drones[drone] = free_from(mission_, drone, nullptr, -1, {}, *d.state, now);
+  for (const auto& e : raised_) home.raised[e.id] = e.time;
+  if (d.state) home.drones[drone] = free_from(mission_, drone, current, started, home.raised, *d.state, now);
   auto plan = planner::replan_mission(mission_, home, settings_.planner, ++revision_);
   if (plan && !plan->plans.empty()) {
-    send(plan->plans.front(), -1, now, out);
+    send(plan->plans.front(), current != nullptr ? d.current_action : -1, now, out);
     return;
   }
   DronePlan nothing;  // on the ground: nothing to fly
@@ -389,6 +400,7 @@ void MissionController::replan(const std::string& why, double now, ControllerOut
   if (r.shots.empty()) {
     const auto waiting = needs_plan_;
     for (const auto& id : waiting) send_home(id, now, out);
+    send_home_stale({}, waiting, now, out);
     record(now, "", "re-planned", why + ": no shot is left to re-plan", out);
     return;
   }
@@ -409,6 +421,9 @@ void MissionController::replan(const std::string& why, double now, ControllerOut
   }
   const auto waiting = needs_plan_;  // given no shot, and not airborne (the planner plans their way home)
   for (const auto& id : waiting) send_home(id, now, out);
+  std::set<std::string> given;
+  for (const auto& p : plan->plans) given.insert(p.drone_id);
+  send_home_stale(given, waiting, now, out);
   std::string moved;
   for (const auto& shot : r.shots) {
     uncovered_.erase(shot);
@@ -420,6 +435,18 @@ void MissionController::replan(const std::string& why, double now, ControllerOut
   std::string text = why + ": " + (moved.empty() ? "no shot could be placed" : moved);
   if (!plan->uncovered.empty()) text += "; " + std::to_string(plan->uncovered.size()) + " not covered";
   record(now, "", "re-planned", text + " (revision " + std::to_string(revision_) + ")", out);
+}
+
+// A drone given nothing new must not fly the shots its old plan still holds: they were planned again.
+void MissionController::send_home_stale(const std::set<std::string>& given, const std::set<std::string>& sent_home,
+                                        double now, ControllerOutputs& out) {
+  for (const auto& [id, d] : drones_) {
+    if (!available(d) || given.count(id) != 0 || sent_home.count(id) != 0) continue;
+    const bool stale = std::any_of(actions_.begin(), actions_.end(), [&](const auto& kv) {
+      return kv.first.first == id && kv.second.kind == ActionKind::Shoot && kv.second.state == ActionState::Pending;
+    });
+    if (stale) send_home(id, now, out, true);
+  }
 }
 
 void MissionController::on_action_status(const ActionReport& record, double now, ControllerOutputs& out) {
@@ -478,12 +505,17 @@ void MissionController::check_end(double now, ControllerOutputs& out) {
     if (a.kind == ActionKind::Shoot && a.state == ActionState::Done) done.insert(a.id);
   });
   std::size_t shots = 0;
-  for (const auto& shot : mission_.shots) shots += uncovered_.count(shot.id) == 0 || done.count(shot.id) > 0 ? 1 : 0;
+  for (const auto& shot : mission_.shots) {
+    if (shots_out_.count(shot.id) != 0 && done.count(shot.id) == 0) continue;
+    shots += uncovered_.count(shot.id) == 0 || done.count(shot.id) > 0 ? 1 : 0;
+  }
   ended_at_ = now;
   std::string summary = std::to_string(done.size()) + "/" + std::to_string(shots) + " shots done";
-  if (shots < mission_.shots.size()) {
-    summary += " (" + std::to_string(mission_.shots.size() - shots) + " more not covered by the plan)";
+  const std::size_t out_of_it = shots_out_.size();
+  if (shots + out_of_it < mission_.shots.size()) {
+    summary += " (" + std::to_string(mission_.shots.size() - shots - out_of_it) + " more not covered by the plan)";
   }
+  if (out_of_it > 0) summary += ", " + std::to_string(out_of_it) + " taken out by the director";
   if (lost.empty()) {
     summary += ", all drones landed";
   } else {
@@ -519,15 +551,11 @@ nlohmann::json MissionController::log() const {
   j["ended_at"] = ended_at_;
   j["warnings"] = plan_.warnings;
   // The conflicts the plan left to avoidance, for the report to tell flown ones that were foreseen.
-  j["planned_conflicts"] = json::array();
-  for (const auto& c : planned_conflicts_) {
-    j["planned_conflicts"].push_back({{"drones", {c.first, c.second}},
-                                      {"actions", {c.first_action, c.second_action}},
-                                      {"start", c.start},
-                                      {"end", c.end},
-                                      {"at", c.at},
-                                      {"min_distance", c.min_distance},
-                                      {"where", {c.where.x(), c.where.y(), c.where.z()}}});
+  j["planned_conflicts"] = planner::conflicts_json(planned_conflicts_);
+  j["taken_out"] = json::array();
+  for (const auto& [kind, taken] : {std::pair{"drone", &drones_out_}, std::pair{"shot", &shots_out_}}) {
+    for (const auto& [id, t] : *taken)
+      j["taken_out"].push_back({{"kind", kind}, {"id", id}, {"who", t.who}, {"time", t.time}});
   }
   j["uncovered"] = json::array();
   for (const auto& [shot, reason] : uncovered_) j["uncovered"].push_back({{"shot", shot}, {"reason", reason}});

@@ -41,6 +41,21 @@ Status MissionControllerComponent::configure() {
                                      ctx_.clock.now(), out);
         });
       });
+  mission_edit_in_ =
+      std::make_unique<Reader<msg::MissionEdit>>(p, topics::mission_edit, loop, [this, run](const msg::MissionEdit& m) {
+        if (m.mission_id() != mission_.id) return;
+        run([&](ControllerOutputs& out) {
+          const bool drone = m.kind() == msg::EDIT_TAKE_OUT_DRONE;
+          const std::string refused = drone ? controller_->take_out_drone(m.id(), m.requester(), ctx_.clock.now(), out)
+                                            : controller_->take_out_shot(m.id(), m.requester(), ctx_.clock.now(), out);
+          if (refused.empty()) {
+            spdlog::info("{} took {} {} out", m.requester(), drone ? "drone" : "shot", m.id());
+          } else {
+            out.notices.push_back("not taken out (" + m.requester() + "): " + refused);
+          }
+          out.status_changed = true;
+        });
+      });
   scheduler_status_in_ = std::make_unique<Reader<msg::SchedulerStatus>>(
       p, topics::scheduler_status.on_any_vehicle(), loop,
       [this, run](const msg::SchedulerStatus& m) {
@@ -74,14 +89,22 @@ Status MissionControllerComponent::configure() {
         conflicts_.on_warning(w.drone_id(), w.other_drone(), w.active(), w.enforced(), w.distance(), w.stamp());
       },
       [](const msg::ConflictWarning& w) { return convert::check(w); });
+  gimbal_override_in_ = std::make_unique<Reader<msg::GimbalOverride>>(
+      p, topics::gimbal_override, loop,
+      [this](const msg::GimbalOverride& o) {
+        // In the log file and the published document with the next status (its period bounds the delay).
+        if (mission_.drone(o.drone_id()) != nullptr) hands_.on_sample(o.drone_id(), o.taken(), o.who(), o.stamp());
+      },
+      [](const msg::GimbalOverride& o) { return convert::check(o); });
   plan_out_ = std::make_unique<Writer<msg::Plan>>(p, topics::plan);
   event_out_ = std::make_unique<Writer<msg::Event>>(p, topics::event);
   mission_status_out_ = std::make_unique<Writer<msg::MissionStatus>>(p, topics::mission_status);
   mission_log_out_ = std::make_unique<Writer<msg::MissionLog>>(p, topics::mission_log);
-  for (const Status& st : {event_request_in_->status(), scheduler_status_in_->status(), flown_plan_in_->status(),
-                           action_status_in_->status(), fleet_state_in_->status(), alarm_in_->status(),
-                           ground_alarm_in_->status(), conflict_warning_in_->status(), plan_out_->status(),
-                           event_out_->status(), mission_status_out_->status(), mission_log_out_->status()}) {
+  for (const Status& st :
+       {event_request_in_->status(), mission_edit_in_->status(), scheduler_status_in_->status(),
+        flown_plan_in_->status(), action_status_in_->status(), fleet_state_in_->status(), alarm_in_->status(),
+        ground_alarm_in_->status(), conflict_warning_in_->status(), gimbal_override_in_->status(), plan_out_->status(),
+        event_out_->status(), mission_status_out_->status(), mission_log_out_->status()}) {
     if (!st) return st;
   }
   return {};
@@ -181,6 +204,7 @@ void MissionControllerComponent::publish_log() {
 nlohmann::json MissionControllerComponent::log_document() const {
   auto log = controller_->log();
   log["conflicts"] = conflicts_.to_json();
+  log["gimbal_by_hand"] = hands_.to_json();
   return log;
 }
 

@@ -6,6 +6,7 @@
 #include "cf/components/component.hpp"
 #include "cf/components/endpoints.hpp"
 #include "cf/mission_controller/conflict_log.hpp"
+#include "cf/mission_controller/hand_log.hpp"
 #include "cf/mission_controller/mission_controller.hpp"
 
 namespace cf::mission_controller {
@@ -30,11 +31,13 @@ class MissionControllerComponent final : public Component {
   std::string log_file_;
   std::unique_ptr<MissionController> controller_;
   ConflictLog conflicts_;
+  HandLog hands_;              // the director's holds of the gimbals
   std::string published_log_;  // the document last published, so an unchanged one is not sent again
   std::uint32_t log_revision_ = 0;
 
   // Reads
   std::unique_ptr<Reader<msg::EventRequest>> event_request_in_;
+  std::unique_ptr<Reader<msg::MissionEdit>> mission_edit_in_;  // the director's re-planning
   std::unique_ptr<Reader<msg::SchedulerStatus>> scheduler_status_in_;
   std::unique_ptr<Reader<msg::Plan>> flown_plan_in_;  // what each drone flies, for a restarted controller
   std::unique_ptr<Reader<msg::ActionStatus>> action_status_in_;
@@ -42,6 +45,7 @@ class MissionControllerComponent final : public Component {
   std::unique_ptr<Reader<msg::Alarm>> alarm_in_;                       // the drones' contingencies, for the log
   std::unique_ptr<Reader<msg::Alarm>> ground_alarm_in_;                // the director's, for the log
   std::unique_ptr<Reader<msg::ConflictWarning>> conflict_warning_in_;  // for the log
+  std::unique_ptr<Reader<msg::GimbalOverride>> gimbal_override_in_;    // the director's holds, for the log
   // Writes
   std::unique_ptr<Writer<msg::Plan>> plan_out_;
   std::unique_ptr<Writer<msg::Event>> event_out_;

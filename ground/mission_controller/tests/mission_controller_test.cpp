@@ -452,5 +452,90 @@ TEST(SchedulerRestart, AStackThatStartedAfterItsPlanWasSentGetsItAgain) {
             "its scheduler started at t=3.0 s, after its plan: revision 1 sent again");
 }
 
+// Both drones flying their GO shot (action 2) at t=31, each one's shot reported running.
+struct BothShooting {
+  Mission mission = two_drones_and_a_late_shot();
+  planner::MissionPlan plan = *planner::plan_mission(mission, planner::PlannerSettings{});
+  MissionController mc{mission, plan, ControllerSettings{}};
+  ControllerOutputs out;
+  BothShooting() {
+    mc.start(0.0, out);
+    for (const std::string id : {"d1", "d2"}) {
+      mc.on_drone_state(flying(id), 31.0);
+      mc.on_scheduler_status(status(id, SchedulerState::Running, 2), 31.0, out);
+      mc.on_action_status({id, 2, id == "d1" ? "a" : "b", ActionKind::Shoot, ActionState::Running, 30, -1, 30, 0, ""},
+                          31.0, out);
+    }
+    out = {};
+  }
+};
+
+TEST(TakeOut, ADroneTakenOutFinishesItsShotThenGoesHomeAndItsShotLeftGoesToTheOther) {
+  // Arrange
+  BothShooting f;
+  const std::string out_drone = f.plan.shot_drone.at("late");
+  const std::string other = out_drone == "d1" ? "d2" : "d1";
+  // Act
+  const std::string done = f.mc.take_out_drone(out_drone, "dashboard 10.0.0.7 page Q", 32.0, f.out);
+  const std::string again = f.mc.take_out_drone(out_drone, "dashboard 10.0.0.7 page Q", 33.0, f.out);
+  // Assert: "late" re-planned on the other; the one taken out gets its way home after its running shot.
+  EXPECT_EQ(done, "");
+  EXPECT_EQ(again, out_drone + " was taken out already");
+  ASSERT_GE(f.mc.contingencies().size(), 2u);
+  EXPECT_EQ(f.mc.contingencies()[0].kind, "taken-out");
+  EXPECT_EQ(f.mc.contingencies()[0].drone, out_drone);
+  EXPECT_NE(f.mc.contingencies()[0].message.find("by dashboard 10.0.0.7 page Q"), std::string::npos);
+  EXPECT_NE(f.mc.contingencies()[1].message.find("late -> " + other), std::string::npos)
+      << f.mc.contingencies()[1].message;
+  const DronePlan* home = nullptr;
+  const DronePlan* more = nullptr;
+  for (const auto& p : f.out.plans) (p.drone_id == out_drone ? home : more) = &p;
+  ASSERT_NE(home, nullptr);
+  ASSERT_NE(more, nullptr);
+  ASSERT_FALSE(home->actions.empty());
+  EXPECT_EQ(home->actions.front().id, "go-to-home");  // no take-off: it follows the shot it runs
+  EXPECT_TRUE(std::any_of(more->actions.begin(), more->actions.end(), [](const auto& a) { return a.id == "late"; }));
+  const auto log = f.mc.log();
+  int still_running = 0;  // ... which it keeps: its record is not replaced
+  for (const auto& a : log["actions"])
+    if (a["drone"] == out_drone && a["index"] == 2 && a["state"] == "running") ++still_running;
+  EXPECT_EQ(still_running, 1) << log["actions"].dump(1);
+  ASSERT_EQ(log["taken_out"].size(), 1u);
+  EXPECT_EQ(log["taken_out"][0]["kind"], "drone");
+  EXPECT_EQ(log["taken_out"][0]["id"], out_drone);
+}
+
+TEST(TakeOut, AShotTakenOutIsDroppedFromWhatIsLeftNotWhileItRunsAndIsNoFailure) {
+  // Arrange
+  BothShooting f;
+  const std::string had_late = f.plan.shot_drone.at("late");
+  // Act
+  const std::string running = f.mc.take_out_shot("a", "director", 32.0, f.out);
+  const std::string unknown = f.mc.take_out_shot("zzz", "director", 32.0, f.out);
+  const std::string done = f.mc.take_out_shot("late", "director", 32.0, f.out);
+  // Assert: "a" is flown to its end; "late" is in no plan now: its drone was given its way home.
+  EXPECT_EQ(running,
+            "a is running on d1: its drone flies it to its end (take the drone out, or raise its alarm, to "
+            "stop it)");
+  EXPECT_EQ(unknown, "the mission has no shot 'zzz'");
+  EXPECT_EQ(done, "");
+  for (const auto& p : f.out.plans) {
+    for (const auto& a : p.actions) EXPECT_NE(a.id, "late") << p.drone_id;
+  }
+  EXPECT_TRUE(
+      std::any_of(f.out.plans.begin(), f.out.plans.end(), [&](const DronePlan& p) { return p.drone_id == had_late; }));
+  // ... and once both GO shots are done and both drones landed, the mission is completed, not failed.
+  for (const std::string id : {"d1", "d2"}) {
+    f.mc.on_action_status({id, 2, id == "d1" ? "a" : "b", ActionKind::Shoot, ActionState::Done, 30, 40, 30, 0, ""},
+                          41.0, f.out);
+    f.mc.on_scheduler_status(status(id, SchedulerState::Completed, -1, 9), 60.0, f.out);
+    f.mc.on_drone_state(landed(id), 60.0);
+  }
+  f.mc.tick(60.0, f.out);
+  EXPECT_EQ(f.mc.state(), MissionState::Completed) << f.mc.message();
+  EXPECT_NE(f.mc.message().find("2/2 shots done"), std::string::npos) << f.mc.message();
+  EXPECT_NE(f.mc.message().find("1 taken out by the director"), std::string::npos) << f.mc.message();
+}
+
 }  // namespace
 }  // namespace cf::mission_controller

@@ -75,18 +75,18 @@ double rms(double sum_sq, std::size_t n) {
 }  // namespace
 
 ShotMetrics shot_metrics(const ShotSpec& shot, const std::vector<DroneSample>& drone, const Truth& truth, double start,
-                         double end, double settle) {
+                         double end, double settle, const std::vector<Span>& by_hand) {
   ShotMetrics m;
   const ShotGeometry geometry(shot);
   IdealRt rt(shot, truth);
   const RtFrame start_frame = rt.at(start, 0.0);
   double pos_sq = 0, pos_settled_sq = 0, point_sq = 0, point_settled_sq = 0, jerk_sq = 0, rate_sq = 0;
-  std::size_t settled = 0, jerks = 0, framed = 0, central = 0;
+  std::size_t settled = 0, jerks = 0, framed = 0, central = 0, pointed = 0, pointed_settled = 0;
   const CameraIntrinsics lens = intrinsics_for_zoom(framing_zoom(shot.framing));
   const DroneSample* prev = nullptr;
   struct SecondSums {
     double pointing_sq = 0.0, position_sq = 0.0;
-    std::size_t n = 0;
+    std::size_t n = 0, pointed = 0;
   };
   std::vector<SecondSums> by_second;
   for (const auto& s : drone) {
@@ -102,13 +102,22 @@ ShotMetrics shot_metrics(const ShotSpec& shot, const std::vector<DroneSample>& d
     const double e = (s.p - ideal.position).norm();
     const Vec3 wanted = st_point ? Vec3(*st_point - s.p) : ideal.camera_direction;
     const double pointing = rad2deg(angle_between(s.camera * Vec3::UnitX(), wanted));
+    const bool hand = std::any_of(by_hand.begin(), by_hand.end(),
+                                  [&](const Span& h) { return s.t >= h.start && s.t <= h.end + settle; });
     pos_sq += e * e;
-    point_sq += pointing * pointing;
     const auto second = static_cast<std::size_t>(tau);
     if (by_second.size() <= second) by_second.resize(second + 1);
-    by_second[second].pointing_sq += pointing * pointing;
     by_second[second].position_sq += e * e;
     ++by_second[second].n;
+    if (hand) {
+      ++m.by_hand_samples;
+    } else {
+      point_sq += pointing * pointing;
+      ++pointed;
+      by_second[second].pointing_sq += pointing * pointing;
+      ++by_second[second].pointed;
+      m.pointing_error_max_deg = std::max(m.pointing_error_max_deg, pointing);
+    }
     m.position_error_max = std::max(m.position_error_max, e);
     const Vec2 flown = s.v.head<2>();
     const Vec2 wanted_way = ideal.velocity.head<2>();
@@ -118,12 +127,14 @@ ShotMetrics shot_metrics(const ShotSpec& shot, const std::vector<DroneSample>& d
       const double off = std::acos(std::clamp(flown.normalized().dot(wanted_way.normalized()), -1.0, 1.0));
       m.travel_direction_error_max_deg = std::max(m.travel_direction_error_max_deg, rad2deg(off));
     }
-    m.pointing_error_max_deg = std::max(m.pointing_error_max_deg, pointing);
     if (tau >= settle) {
       pos_settled_sq += e * e;
-      point_settled_sq += pointing * pointing;
       ++settled;
-      if (st_point) {
+      if (!hand) {
+        point_settled_sq += pointing * pointing;
+        ++pointed_settled;
+      }
+      if (st_point && !hand) {
         ++framed;
         const auto pixel = project(lens, s.camera.toRotationMatrix(), s.p, *st_point);
         if (pixel && in_central_third(lens, *pixel)) ++central;
@@ -140,12 +151,12 @@ ShotMetrics shot_metrics(const ShotSpec& shot, const std::vector<DroneSample>& d
   }
   m.position_error_rms = rms(pos_sq, m.samples);
   m.position_error_rms_settled = rms(pos_settled_sq, settled);
-  m.pointing_error_rms_deg = rms(point_sq, m.samples);
-  m.pointing_error_rms_settled_deg = rms(point_settled_sq, settled);
+  m.pointing_error_rms_deg = rms(point_sq, pointed);
+  m.pointing_error_rms_settled_deg = rms(point_settled_sq, pointed_settled);
   m.jerk_rms = rms(jerk_sq, jerks);
   m.gimbal_rate_rms_deg = rms(rate_sq, m.samples);
   for (const auto& b : by_second) {
-    m.pointing_error_by_second_deg.push_back(rms(b.pointing_sq, b.n));
+    m.pointing_error_by_second_deg.push_back(rms(b.pointing_sq, b.pointed));
     m.position_error_by_second_m.push_back(rms(b.position_sq, b.n));
   }
   if (framed > 0) m.st_in_central_third = static_cast<double>(central) / static_cast<double>(framed);

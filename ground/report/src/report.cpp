@@ -27,6 +27,10 @@ Result<json> build_report(const Mission& mission, const json& log, const Truth& 
     r["events"].push_back({{"id", e["id"]}, {"time", e["time"]}, {"source", e["source"]}});
     event_time[e["id"]] = e["time"];
   }
+  // The director's holds of the gimbals (the dashboard), per drone.
+  r["gimbal_by_hand"] = log.value("gimbal_by_hand", json::array());
+  std::map<std::string, std::vector<Span>> by_hand;
+  for (const auto& h : r["gimbal_by_hand"]) by_hand[h["drone"]].push_back({h["start"], h["end"]});
   r["shots"] = json::array();
   const json actions = log.value("actions", json::array());
   std::map<std::string, std::vector<double>> start_offsets;  // event -> actual start - (event time + delay)
@@ -64,9 +68,17 @@ Result<json> build_report(const Mission& mission, const json& log, const Truth& 
       if (start >= 0 && a["scheduled_start"].get<double>() >= 0 && !shot.start_event.empty()) {
         start_offsets[shot.start_event].push_back(start - a["scheduled_start"].get<double>());
       }
-      const auto track = truth.drones.find(a["drone"].get<std::string>());
+      const std::string drone = a["drone"];
+      const auto& holds = by_hand[drone];
+      json held = json::array();
+      for (const auto& h : holds) {
+        if (start >= 0 && h.end >= start && (end < 0 || h.start <= end))
+          held.push_back({{"start", std::max(h.start, start)}, {"end", end < 0 ? h.end : std::min(h.end, end)}});
+      }
+      if (!held.empty()) s["gimbal_by_hand"] = held;
+      const auto track = truth.drones.find(drone);
       if (info.ground_truth && start >= 0 && end > start && track != truth.drones.end()) {
-        const ShotMetrics m = shot_metrics(shot, track->second, truth, start, end, kSettle);
+        const ShotMetrics m = shot_metrics(shot, track->second, truth, start, end, kSettle, holds);
         s["samples"] = m.samples;
         s["position_error_rms_m"] = m.position_error_rms;
         s["position_error_max_m"] = m.position_error_max;
@@ -74,6 +86,7 @@ Result<json> build_report(const Mission& mission, const json& log, const Truth& 
         s["pointing_error_rms_deg"] = m.pointing_error_rms_deg;
         s["pointing_error_max_deg"] = m.pointing_error_max_deg;
         s["pointing_error_rms_settled_deg"] = m.pointing_error_rms_settled_deg;
+        if (m.by_hand_samples > 0) s["pointing_by_hand_samples"] = m.by_hand_samples;
         s["settle_time_s"] = kSettle;
         s["jerk_rms_m_s3"] = m.jerk_rms;
         s["gimbal_rate_rms_deg_s"] = m.gimbal_rate_rms_deg;
@@ -83,6 +96,11 @@ Result<json> build_report(const Mission& mission, const json& log, const Truth& 
         s["max_speed_m_s"] = m.max_speed;
         s["travel_direction_error_max_deg"] = m.travel_direction_error_max_deg;
       }
+    }
+    for (const auto& t : log.value("taken_out", json::array())) {
+      if (t["kind"] != "shot" || t["id"] != shot.id || s["status"] == "done") continue;
+      s["status"] = "taken-out";  // by the director, before it started (a pending record is replaced)
+      s["reason"] = "taken out by " + t["who"].get<std::string>() + " at t=" + json(t["time"]).dump() + " s";
     }
     r["shots"].push_back(s);
   }
@@ -108,6 +126,7 @@ Result<json> build_report(const Mission& mission, const json& log, const Truth& 
     r["drones"].push_back(dj);
   }
   r["contingencies"] = log.value("contingencies", json::array());
+  r["taken_out"] = log.value("taken_out", json::array());
   r["conflicts"] = conflict_report(mission, log, truth, 1.0);
   r["conflicts_not_predicted"] = std::count_if(r["conflicts"].begin(), r["conflicts"].end(),
                                                [](const json& c) { return !c.value("predicted", false); });

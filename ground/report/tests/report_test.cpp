@@ -63,6 +63,24 @@ TEST(ShotMetrics, PointingErrorBySecondShowsWhenTheCameraWasOff) {
   EXPECT_NEAR(m.pointing_error_by_second_deg[5], 0.0, 1e-6);
 }
 
+TEST(ShotMetrics, TheDirectorsHoldAndTheSettleAfterItAreLeftOutOfThePointingOnly) {
+  // Arrange: the camera 30 deg off while held by hand over [24, 25] of a shot [20, 30]; 2 s of settling.
+  auto samples = flown(20, Vec3::Zero());
+  for (auto& s : samples) {
+    if (s.t >= 24.0 && s.t <= 25.0) s.camera = s.camera * Quat(Eigen::AngleAxisd(deg2rad(30.0), Vec3::UnitZ()));
+  }
+  // Act
+  const ShotMetrics held = shot_metrics(lateral(), samples, Truth{}, 20, 30, 2, {{24.0, 25.0}});
+  const ShotMetrics not_held = shot_metrics(lateral(), samples, Truth{}, 20, 30, 2);
+  // Assert: with the span, no pointing error at all; the samples of [24, 27] (31 at 10 Hz) counted apart.
+  EXPECT_NEAR(held.pointing_error_rms_deg, 0.0, 1e-6);
+  EXPECT_NEAR(held.pointing_error_max_deg, 0.0, 1e-6);
+  EXPECT_NEAR(static_cast<double>(held.by_hand_samples), 31.0, 1.0);
+  EXPECT_EQ(held.samples, not_held.samples);
+  EXPECT_NEAR(not_held.pointing_error_max_deg, 30.0, 1e-6);
+  EXPECT_NEAR(held.position_error_rms, not_held.position_error_rms, 1e-12);
+}
+
 Mission drones_a_and_b() {
   Mission m;
   m.drones.resize(2);

@@ -75,6 +75,7 @@ Status ShotExecutorComponent::configure() {
   if (!white_balance) return make_error(white_balance.error().message);
   s.white_balance = *white_balance;
   s.target_hold_time = r.get<double>("shot_executor.target_hold_time");
+  manual_ = ManualGimbal(r.get<double>("shot_executor.manual_gimbal_timeout"));
   s.target_lookahead = r.get<double>("shot_executor.target_lookahead");
   s.vision_timeout = r.get<double>("shot_executor.vision.timeout");
   s.vision_gate = deg2rad(r.get<double>("shot_executor.vision.gate_deg"));
@@ -179,6 +180,13 @@ Status ShotExecutorComponent::configure() {
         refusal_ = VehicleRefusal{r.reason(), r.stamp()};
       },
       [](const auto& r) { return convert::check(r); });
+  gimbal_override_in_ = std::make_unique<Reader<msg::GimbalOverride>>(
+      p, topics::gimbal_override, ctx_.loop,
+      [this](const msg::GimbalOverride& o) {
+        if (o.drone_id() != drone_id_) return;
+        manual_.on_hand({o.taken(), o.pan_rate(), o.tilt_rate(), o.zoom(), o.autofocus(), o.who()}, ctx_.clock.now());
+      },
+      [](const auto& o) { return convert::check(o); });
   preferred_velocity_out_ =
       std::make_unique<Writer<msg::VelocitySetpoint>>(p, topics::preferred_velocity.on(drone_id_));
   vehicle_command_out_ = std::make_unique<Writer<msg::VehicleCommand>>(p, topics::vehicle_command.on(drone_id_));
@@ -191,7 +199,7 @@ Status ShotExecutorComponent::configure() {
         vehicle_command_out_->status(), velocity_setpoint_out_->status(), gimbal_command_out_->status(),
         camera_command_out_->status(), executor_status_out_->status(), target_estimate_in_->status(),
         image_detections_in_->status(), conflict_warning_in_->status(), preferred_velocity_out_->status(),
-        vehicle_refusal_in_->status()}) {
+        vehicle_refusal_in_->status(), gimbal_override_in_->status()}) {
     if (!st) return st;
   }
   return {};
@@ -248,8 +256,9 @@ void ShotExecutorComponent::control_step() {
   publish(out);
 }
 
-void ShotExecutorComponent::publish(const ExecutorOutputs& out) {
+void ShotExecutorComponent::publish(ExecutorOutputs& out) {
   const double now = ctx_.clock.now();
+  manual_.apply(camera_, now, out);
   if (out.vehicle) {
     msg::VehicleCommand c;
     c.drone_id(drone_id_);

@@ -6,6 +6,7 @@
 
 #include "cf/components/component.hpp"
 #include "cf/components/endpoints.hpp"
+#include "cf/shot_executor/manual_gimbal.hpp"
 #include "cf/shot_executor/shot_executor.hpp"
 
 namespace cf::executor {
@@ -20,13 +21,14 @@ class ShotExecutorComponent final : public Component {
  private:
   void control_step();
   void take_pending_order();
-  void publish(const ExecutorOutputs& out);
+  void publish(ExecutorOutputs& out);
   [[nodiscard]] Inputs inputs() const;
   void on_warning(const msg::ConflictWarning& w);
 
   ComponentContext& ctx_;
   std::string drone_id_;
   std::unique_ptr<ShotExecutor> executor_;
+  ManualGimbal manual_{1.0};  // the director's hand, over the executor's gimbal and lens
   double control_period_ = 0.02;
   std::optional<VehicleState> vehicle_;
   std::optional<ExecutorOrder> pending_order_;  // received before the first vehicle state
@@ -51,6 +53,7 @@ class ShotExecutorComponent final : public Component {
   std::unique_ptr<Reader<msg::ImageDetections>> image_detections_in_;
   std::unique_ptr<Reader<msg::ConflictWarning>> conflict_warning_in_;
   std::unique_ptr<Reader<msg::VehicleRefusal>> vehicle_refusal_in_;
+  std::unique_ptr<Reader<msg::GimbalOverride>> gimbal_override_in_;  // the director's, from the ground
   // Writes
   std::unique_ptr<Writer<msg::VehicleCommand>> vehicle_command_out_;
   std::unique_ptr<Writer<msg::VelocitySetpoint>> velocity_setpoint_out_;

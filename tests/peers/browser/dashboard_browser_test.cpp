@@ -2,13 +2,20 @@
 // (tests/peers/browser/dashboard_e2e.py) on the dashboard of a live missions/demo.yaml run with
 // --manual-events. The page draws both drones where their fleet state put them, within 1 s; START_RACE
 // pressed on the page starts the shots (the report's START_RACE within 0.5 s of the click); the alarm
-// button lands the drone it names; a drone's camera is shown. Screenshots are kept in the test's output folder
-// (CF_KEEP_TEST_DIRS) and their paths printed. Skipped, saying why, where Chromium or its driver is missing.
+// button lands the drone it names; a drone's camera is shown; drone1's gimbal taken by hand turns the
+// simulated camera as the stick asks, the report marks the span, and the shot points it again after; a
+// shot taken out is re-planned away; in the Design mode a mission's errors show with their lines, an
+// edit lands in its text, and its preview (parkour, flown at preview speed) plays to the end. Screenshots are kept in
+// the test's output folder (CF_KEEP_TEST_DIRS) and their paths printed. Skipped, saying why, where Chromium or its
+// driver is missing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <thread>
 
 #include "cf/test/background_mission.hpp"
 #include "cf/test/report_json.hpp"
@@ -40,22 +47,41 @@ TEST(DashboardBrowser, ThePageShowsTheDronesRaisesTheEventAndLandsTheDroneItsAla
   // Arrange: the run, its dashboard on a port of this test's own; fleet states echoed meanwhile.
   const std::string port = std::to_string(18000 + unique_domain_id());
   BackgroundMission mission(source("missions/demo.yaml"), {"--speed", "2", "--manual-events", "--dashboard=" + port},
-                            std::chrono::seconds(200));
+                            std::chrono::seconds(200), BackgroundMission::Recorded::Yes);
   ASSERT_TRUE(reach_mission_time(mission.domain(), 2.0));
   const TempDir shots;
   const int echo = start_process({bin("cinefleet"), "echo", "cinefleet/fleet_state", "--seconds", "40", "--domain",
                                   std::to_string(mission.domain())},
                                  shots.file("fleet_state.jsonl"));
   // Act
-  const auto page = run_process({"/usr/bin/python3", source("tests/peers/browser/dashboard_e2e.py"),
+  const auto page = run_process({"/usr/bin/python3", source("tests/peers/browser/dashboard_e2e.py"), "live",
                                  "http://127.0.0.1:" + port + "/", shots.path(), "drone2"},
                                 std::chrono::seconds(180));
   stop_process(echo);
   const auto& flown = mission.finish();
-  // Assert
   ASSERT_EQ(page.exit_code, 0) << page.output;
   const json r = json::parse(last_json_line(page.output));
   if (r.contains("skipped")) GTEST_SKIP() << r["skipped"].get<std::string>();
+  // ... and once the run has ended, a dashboard of its own (`cinefleet dashboard`) on its folder: the
+  // run's recording replayed; a mission designed, edited and previewed.
+  const std::string studio_port = std::to_string(19000 + unique_domain_id());
+  const int studio = start_process({bin("cinefleet"), "dashboard", source("missions/demo.yaml"), "--port", studio_port,
+                                    "--domain", std::to_string(mission.domain()), "--recordings",
+                                    mission.dir().file("out"), "--set", "dashboard.studio_dir=" + shots.path()},
+                                   shots.file("studio-dashboard.log"));
+  for (int i = 0; i < 100 && read_file(shots.file("studio-dashboard.log")).find("dashboard: http") == std::string::npos;
+       ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const auto studio_page =
+      run_process({"/usr/bin/python3", source("tests/peers/browser/dashboard_e2e.py"), "studio",
+                   "http://127.0.0.1:" + studio_port + "/", shots.path(), source("missions/parkour.yaml")},
+                  std::chrono::seconds(300));
+  stop_process(studio);
+  // Assert
+  ASSERT_EQ(studio_page.exit_code, 0) << studio_page.output;
+  const json st = json::parse(last_json_line(studio_page.output));
+  EXPECT_TRUE(st["errors"].empty()) << st["errors"] << read_file(shots.file("studio-dashboard.log"));
+  EXPECT_TRUE(st.value("browser_log", json::array()).empty()) << st["browser_log"];
   std::cout << "screenshots: " << shots.path() << "/dashboard-*.png\n";
   EXPECT_TRUE(r["errors"].empty()) << r["errors"];
   EXPECT_TRUE(r.value("browser_log", json::array()).empty()) << r["browser_log"];
@@ -101,12 +127,106 @@ TEST(DashboardBrowser, ThePageShowsTheDronesRaisesTheEventAndLandsTheDroneItsAla
   EXPECT_NE(r["second_press"]["error"].get<std::string>().find("raised already"), std::string::npos);
   const std::string log = read_file(mission.dir().file("out/logs/dashboard.log"));
   EXPECT_EQ(log.find("raise START_RACE"), log.rfind("raise START_RACE")) << "START_RACE went out twice:\n" << log;
-  // 3. The alarm lands drone2 (the page saw it land; the report has the director's alarm).
+  // 3. drone1's gimbal by hand: still while held without a stick, then 0.6 rad/s to the left (heading,
+  // clockwise from north, falls) for as long as the key was down, the report's span from the take to the
+  // hand-back, and the shot pointing the camera again after it (its settled error small again).
+  const json& g = r["gimbal"];
+  const auto heading = [](const json& sample) { return sample["heading_deg"].get<double>(); };
+  const auto turned = [&](const json& a, const json& b) { return std::remainder(heading(b) - heading(a), 360.0); };
+  const double held_for = g["key_up_at"].get<double>() - g["key_down_at"].get<double>();  // mission s
+  const double wanted = -0.6 * held_for * 180.0 / M_PI;                                   // degrees
+  std::cout << "gimbal by hand: turned " << turned(g["held_still"], g["panned"]) << " deg (wanted " << wanted
+            << "), zoom " << g["zoom"] << "; " << g["shown"] << " | after: " << g["shown_after"] << "\n";
+  EXPECT_NEAR(turned(g["held_still"], g["panned"]), wanted, 0.3 * std::abs(wanted)) << g.dump();
+  EXPECT_DOUBLE_EQ(g["zoom"].get<double>(), 2.0);
+  EXPECT_NE(g["shown"].get<std::string>().find("by hand: 127.0.0.1 page"), std::string::npos) << g["shown"];
+  EXPECT_NE(g["held_row"].get<std::string>().find("by-hand"), std::string::npos) << g["held_row"];
+  EXPECT_NE(g["shown_after"].get<std::string>().find("the shot points it"), std::string::npos) << g["shown_after"];
+  ASSERT_EQ(report["gimbal_by_hand"].size(), 1U) << report["gimbal_by_hand"];
+  const json& span = report["gimbal_by_hand"][0];
+  EXPECT_EQ(span["drone"], "drone1");
+  EXPECT_TRUE(span["handed_back"].get<bool>()) << span;
+  EXPECT_NEAR(span["start"].get<double>(), g["taken_at"].get<double>(), 0.5) << span;
+  EXPECT_NEAR(span["end"].get<double>(), g["handed_back_at"].get<double>(), 0.5) << span;
+  const json* held_shot = nullptr;
+  for (const auto& shot : report["shots"])
+    if (shot["drone"] == "drone1" && shot.contains("gimbal_by_hand")) held_shot = &shot;
+  ASSERT_NE(held_shot, nullptr) << report["shots"].dump(1);
+  EXPECT_GT((*held_shot)["pointing_by_hand_samples"].get<int>(), 0) << held_shot->dump();
+  const auto& by_second = (*held_shot)["pointing_error_by_second_deg"];
+  const double resettled = span["end"].get<double>() + 2.0 - (*held_shot)["start"].get<double>();
+  double worst_after = 0.0;
+  for (std::size_t k = static_cast<std::size_t>(std::ceil(resettled)); k + 1 < by_second.size(); ++k)
+    worst_after = std::max(worst_after, by_second[k].get<double>());
+  std::cout << (*held_shot)["id"] << ": pointing error after the hand-back (and 2 s) at most " << worst_after
+            << " deg\n";
+  EXPECT_LT(worst_after, 3.0) << held_shot->dump();
+  const std::string executor = read_file(mission.dir().file("out/logs/shot-executor-drone1.log"));
+  EXPECT_NE(executor.find("gimbal and lens by hand (dashboard 127.0.0.1 page"), std::string::npos) << executor;
+  EXPECT_NE(executor.find("handed back by dashboard 127.0.0.1 page"), std::string::npos) << executor;
+  // 4. finish-side taken out from the page: the controller re-planned what is left without it, and the
+  // report says who took it out and that it is no failure of the mission's.
+  EXPECT_NE(r["take_out_row"].get<std::string>().find("taken out"), std::string::npos) << r["take_out_row"];
+  const json* finish = report_shot(report, "finish-side");
+  ASSERT_NE(finish, nullptr);
+  EXPECT_EQ((*finish)["status"], "taken-out") << finish->dump();
+  EXPECT_NE((*finish)["reason"].get<std::string>().find("taken out by dashboard 127.0.0.1 page"), std::string::npos)
+      << finish->dump();
+  bool replanned = false;
+  for (const auto& c : report["contingencies"])
+    replanned =
+        replanned || c["message"].get<std::string>().find("the director took finish-side out") != std::string::npos;
+  EXPECT_TRUE(replanned) << report["contingencies"].dump(1);
+  EXPECT_NE(log.find("take shot finish-side out"), std::string::npos) << log;
+  // 5. The alarm lands drone2 (the page saw it land; the report has the director's alarm).
   EXPECT_EQ(r["alarm_drone_state"].get<std::string>().rfind("landed", 0), 0U) << r["alarm_drone_state"];
   EXPECT_NE(report_contingency(report, "drone2", "ground-alarm"), nullptr) << report["contingencies"].dump(1);
   EXPECT_NE(r["alarms_shown"].get<std::string>().find("drone2"), std::string::npos) << r["alarms_shown"];
   EXPECT_TRUE(report["drones"][1]["landed"].get<bool>()) << report["drones"][1];
   EXPECT_NE(log.find("raise START_RACE"), std::string::npos);
+  // 6. The run replayed in the page to its end: its span, its end state, START_RACE at its time, and the
+  // drones where the report has them at the end.
+  const json& replay = st["replay"];
+  std::cout << "replay: " << replay.dump() << "\n";
+  EXPECT_NEAR(replay["t"].get<double>(), replay["end"].get<double>(), 1e-6);
+  EXPECT_GT(replay["end"].get<double>() - replay["start"].get<double>(), 60.0) << replay;
+  EXPECT_EQ(replay["state"], report["final_state"]) << replay;
+  ASSERT_EQ(replay["events"].size(), 1U) << replay;
+  EXPECT_DOUBLE_EQ(replay["events"][0]["time"].get<double>(), (*start)["time"].get<double>());
+  for (const auto& d : report["drones"]) {
+    const auto& at_end = replay["drones"][d["id"].get<std::string>()];
+    EXPECT_LT(std::hypot(at_end[0].get<double>() - d["end_position"][0].get<double>(),
+                         at_end[1].get<double>() - d["end_position"][1].get<double>()),
+              1.0)
+        << d << " replayed at " << at_end;
+  }
+  EXPECT_GT(replay["alarms"].get<int>(), 0) << replay;  // drone2's alarm
+  // 7. Design: the broken mission's error with its line; parkour's plan; the edits in its text (the
+  // rest of the file as it was); the preview flown and played to its end, the delay edited in it.
+  EXPECT_NE(st["broken"].get<std::string>().find("line 24: shots[0].duration: must be within"), std::string::npos)
+      << st["broken"];
+  EXPECT_EQ(st["design_shot_drone"].size(), 5U) << st["design_shot_drone"];
+  EXPECT_NE(st["design_plan"].get<std::string>().find("approach → drone"), std::string::npos) << st["design_plan"];
+  const std::string edited = st["edited_text"];
+  const std::string original = read_file(source("missions/parkour.yaml"));
+  EXPECT_TRUE(st["edited_ok"].get<bool>());
+  EXPECT_NE(edited.find("start: {event: START_RACE, delay: 2}\n    duration: 15"), std::string::npos) << edited;
+  EXPECT_EQ(edited.find("path: [{x: -40, y: -8}"), std::string::npos) << "the dragged rail point did not move";
+  EXPECT_NE(edited.find("# The paper's parkour mission"), std::string::npos);  // the comments stay
+  EXPECT_EQ(std::count(edited.begin(), edited.end(), '\n'), std::count(original.begin(), original.end(), '\n'));
+  const json& preview = st["preview"];
+  std::cout << "preview: " << preview.dump() << "\n";
+  EXPECT_EQ(preview["final_state"], "completed") << preview;
+  EXPECT_EQ(preview["state"], "completed") << preview;
+  EXPECT_NEAR(preview["t"].get<double>(), preview["end"].get<double>(), 1e-6);
+  for (const auto& [drone, flight] : preview["drones"].items())
+    EXPECT_EQ(flight.get<std::string>().rfind("landed", 0), 0U) << drone << " " << flight;
+  EXPECT_GT(preview["timeline"].get<int>(), 10) << preview;
+  for (const auto& flight : st["preview_middle"]) EXPECT_EQ(flight, "flying-auto") << st["preview_middle"];
+  const json preview_report = json::parse(read_file(preview["out"].get<std::string>() + "/report.json"));
+  const json* overview = report_shot(preview_report, "overview");
+  ASSERT_NE(overview, nullptr);
+  EXPECT_NEAR((*overview)["scheduled_start"].get<double>(), 22.0, 0.1) << overview->dump();  // START_RACE 20 + 2
 }
 
 }  // namespace

@@ -60,6 +60,7 @@ std::string check(const msg::VelocitySetpoint& s);
 std::string check(const msg::VehicleCommand& c);
 std::string check(const msg::VehicleRefusal& r);
 std::string check(const msg::GimbalCommand& c);
+std::string check(const msg::GimbalOverride& o);
 std::string check(const msg::GimbalState& s);
 std::string check(const msg::ExecutorCommand& c);
 std::string check(const msg::Alarm& a);

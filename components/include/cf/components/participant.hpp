@@ -152,6 +152,8 @@ CF_BIND_MSG(ExecutorCommand)
 CF_BIND_MSG(ExecutorStatus)
 CF_BIND_MSG(GimbalCommand)
 CF_BIND_MSG(GimbalState)
+CF_BIND_MSG(GimbalOverride)
+CF_BIND_MSG(MissionEdit)
 CF_BIND_MSG_SIZED(CameraImage, std::size_t{8} * 1024 * 1024)  // a JPEG frame
 CF_BIND_MSG(ImageDetections)
 CF_BIND_MSG(DroneTruth)

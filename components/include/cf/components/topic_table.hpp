@@ -92,6 +92,8 @@ inline constexpr TopicSpec<msg::Plan> plan{"cinefleet/plan", qos::kMissionState,
 inline constexpr TopicSpec<msg::Event> event{"cinefleet/event", qos::kMissionState, "mission events with their time"};
 inline constexpr TopicSpec<msg::EventRequest> event_request{"cinefleet/event_request", qos::kCommand,
                                                             "ask the ground to raise an event"};
+inline constexpr TopicSpec<msg::MissionEdit> mission_edit{"cinefleet/mission_edit", qos::kOrder,
+                                                          "the director's re-planning: a drone or a shot taken out"};
 inline constexpr TopicSpec<msg::DroneState> fleet_state{"cinefleet/fleet_state", qos::kTelemetry,
                                                         "drone telemetry, 10 Hz", TopicScope::Vehicle};
 inline constexpr TopicSpec<msg::ActionStatus> action_status{"cinefleet/action_status", qos::kMissionState,
@@ -116,6 +118,8 @@ inline constexpr TopicSpec<msg::TargetEstimate> target_estimate{"cinefleet/targe
                                                                 "filtered target estimates", TopicScope::Vehicle};
 inline constexpr TopicSpec<msg::ConflictWarning> conflict_warning{"cinefleet/conflict_warning", qos::kTelemetry,
                                                                   "collision-avoidance warnings", TopicScope::Vehicle};
+inline constexpr TopicSpec<msg::GimbalOverride> gimbal_override{
+    "cinefleet/gimbal_override", qos::kCommand, "the director's hand on a drone's gimbal and lens, while held"};
 inline constexpr TopicSpec<msg::CameraState> camera_state{"cinefleet/camera_state", qos::kMissionState,
                                                           "camera settings and recording", TopicScope::Vehicle};
 // On board one drone.
@@ -164,9 +168,11 @@ inline constexpr TopicSpec<msg::TargetTruth> target_truth{"sim/target_truth", qo
 // Calls f(spec) for every topic of the table (the CLI's `topics` and `echo` use this).
 template <typename F>
 void for_each_topic(F&& f) {
-  f(plan), f(flown_plan), f(event), f(event_request), f(fleet_state), f(action_status), f(scheduler_status);
+  f(plan), f(flown_plan), f(event), f(event_request), f(mission_edit), f(fleet_state), f(action_status),
+      f(scheduler_status);
   f(mission_status), f(mission_log);
-  f(alarm), f(ground_alarm), f(target_measurement), f(target_estimate), f(conflict_warning), f(camera_state);
+  f(alarm), f(ground_alarm), f(target_measurement), f(target_estimate), f(conflict_warning), f(gimbal_override),
+      f(camera_state);
   f(vehicle_state), f(vehicle_command), f(vehicle_refusal), f(velocity_setpoint), f(preferred_velocity),
       f(executor_command), f(executor_status);
   f(gimbal_command), f(gimbal_state), f(camera_image), f(image_detections), f(camera_command);

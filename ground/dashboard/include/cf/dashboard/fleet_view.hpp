@@ -8,6 +8,7 @@
 #include <deque>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,10 +35,18 @@ struct ConflictView {
   double stamp = 0.0;
 };
 
+// A drone's gimbal and lens held by a director (the dashboard's own holds: one hand at a time).
+struct HandView {
+  std::string who;
+  double since = 0.0;  // mission time it was taken
+  double zoom = 1.0;
+  bool autofocus = true;
+};
+
 class FleetView {
  public:
   // The page's sections: "mission", "drones", "targets", "plans", "actions", "events", "alarms",
-  // "conflicts", "trails"; "map" (the mission's geometry) never changes.
+  // "conflicts", "hands", "taken_out", "trails"; "map" (the mission's geometry) never changes.
   explicit FleetView(const Mission& mission);
 
   void on_drone_state(const VehicleState& s);
@@ -49,6 +58,14 @@ class FleetView {
   void on_alarm(const AlarmReport& a);
   void on_target(const TargetEstimateView& t);
   void on_conflict(const ConflictView& c);
+  // The director's hold of a drone's gimbal: taken (or changed), or handed back (nullopt).
+  void on_hand(const std::string& drone, const std::optional<HandView>& hand);
+  [[nodiscard]] const HandView* hand(const std::string& drone) const;
+  // The director's re-planning asked from here: kind "drone" or "shot". Why it cannot be now, or empty:
+  // the mission has it, it was not taken out yet, the mission runs, and a shot is not done, running or
+  // failed (a running shot is flown to its end).
+  [[nodiscard]] std::string why_not_taken_out(const std::string& kind, const std::string& id) const;
+  void on_taken_out(const std::string& kind, const std::string& id, const std::string& who, double stamp);
 
   // The revision of the latest change (0: nothing yet).
   [[nodiscard]] std::uint64_t revision() const { return revision_; }
@@ -80,6 +97,8 @@ class FleetView {
   std::vector<MissionEvent> events_;
   std::deque<AlarmReport> alarms_;  // the latest kAlarmsKept
   std::map<std::pair<std::string, std::string>, ConflictView> conflicts_;
+  std::map<std::string, HandView> hands_;
+  std::vector<nlohmann::json> taken_out_;            // {"kind", "id", "who", "stamp"}
   std::map<std::string, std::vector<Vec3>> trails_;  // each drone's flown path, a point a metre
 };
 

@@ -87,6 +87,12 @@ class MissionController {
   void on_alarm(const AlarmReport& alarm, double now, ControllerOutputs& out);
   void on_action_status(const ActionReport& record, double now, ControllerOutputs& out);
   void on_drone_state(const VehicleState& state, double now);
+  // The director's re-planning. A drone taken out flies the action it runs to its end, then home, and
+  // its shots left go to the others; a shot taken out is dropped from what is left (a running one is not:
+  // its drone flies it to its end; take the drone out, or raise its alarm, to stop it). Either way the
+  // controller re-plans what is left. Empty when done, else why not (and nothing changed).
+  std::string take_out_drone(const std::string& drone, const std::string& who, double now, ControllerOutputs& out);
+  std::string take_out_shot(const std::string& shot, const std::string& who, double now, ControllerOutputs& out);
   void tick(double now, ControllerOutputs& out);
 
   [[nodiscard]] MissionState state() const { return state_; }
@@ -106,13 +112,18 @@ class MissionController {
   void replan(const std::string& why, double now, ControllerOutputs& out);
   void send(DronePlan plan, long running, double now, ControllerOutputs& out);
   // The way home (or, on the ground, an empty plan): for a drone that must not fly its old plan.
-  void send_home(const std::string& drone, double now, ControllerOutputs& out);
+  // `after_running`: the drone flies the action it runs to its end first (a drone taken out).
+  void send_home(const std::string& drone, double now, ControllerOutputs& out, bool after_running = false);
+  void send_home_stale(const std::set<std::string>& given, const std::set<std::string>& sent_home, double now,
+                       ControllerOutputs& out);
   void on_scheduler_restart(DroneRecord& d, double now, ControllerOutputs& out);
   [[nodiscard]] bool every_drone_heard() const;
   // Takes the mission up from what was heard (or starts it, if no drone flies a plan yet).
   void recover(double now, ControllerOutputs& out);
   void record(double now, const std::string& drone, const std::string& kind, const std::string& message,
               ControllerOutputs& out);
+  // Healthy: flying what it was given. Available: healthy, and not taken out (it may be given shots).
+  [[nodiscard]] bool healthy(const DroneRecord& d) const;
   [[nodiscard]] bool available(const DroneRecord& d) const;
   template <typename Fn>
   void for_each_record(Fn&& fn) const {
@@ -140,6 +151,12 @@ class MissionController {
   bool recovering_ = false;
   double recover_by_ = 0.0;
   std::vector<ContingencyRecord> contingencies_;
+  struct TakenOut {
+    std::string who;
+    double time = 0.0;
+  };
+  std::map<std::string, TakenOut> drones_out_;  // by the director
+  std::map<std::string, TakenOut> shots_out_;
   std::optional<std::string> replan_due_;  // why the shots left must be planned again, at the next tick
   double started_at_ = -1.0;
   double ended_at_ = -1.0;

@@ -63,12 +63,21 @@ struct ShotMetrics {
   // The largest angle between the drone's direction of travel and its ideal reference's, while both move
   // (> 1 m/s): a loop the reference does not make, or a drone going back, shows as 90 degrees or more.
   double travel_direction_error_max_deg = 0.0;
-  std::vector<Vec3> ideal_path;  // for the picture
+  std::vector<Vec3> ideal_path;     // for the picture
+  std::size_t by_hand_samples = 0;  // samples whose pointing was the director's (not in the pointing figures)
+};
+
+// A span of mission time, [start, end].
+struct Span {
+  double start = 0.0;
+  double end = 0.0;
 };
 
 // Fidelity of one shot flown by `drone` over [start, end]; errors after `settle` seconds count as settled.
+// The camera's pointing is the director's inside `by_hand` (the gimbal held by hand) and for `settle`
+// seconds after each: those samples are left out of the pointing figures (counted in by_hand_samples).
 ShotMetrics shot_metrics(const ShotSpec& shot, const std::vector<DroneSample>& drone, const Truth& truth, double start,
-                         double end, double settle);
+                         double end, double settle, const std::vector<Span>& by_hand = {});
 
 struct Closest {
   double distance = std::numeric_limits<double>::infinity();
