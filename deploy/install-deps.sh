@@ -17,6 +17,7 @@ packages=(
   libssl-dev                          # SHA-256 for MAVLink 2 message signing
   libzstd-dev zlib1g-dev              # MCAP recordings: chunk compression, CRC-32
   libcpp-httplib-dev                  # the dashboard's HTTP server (header-only)
+  libsqlite3-dev                      # the dashboard's map tiles from an MBTiles file
   libjs-leaflet                       # the dashboard's map, served from the build (no internet at the field)
   tshark                              # tests: no payload in clear on the wire with DDS Security
   cyclonedds-dev cyclonedds-tools     # tests: another vendor's DDS (idlc) reads and writes our topics

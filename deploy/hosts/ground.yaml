@@ -19,3 +19,10 @@ mission_controller:
   # A controller restarted mid-mission listens this long at most before it takes the mission up: on LTE
   # the drones' statuses and plans need discovery through the server first.
   adopt_window: 6.0
+dashboard:
+  # The director's page for the crew's laptops on the ground's network: beyond loopback only with the
+  # token it prints once (docs/dashboard.md). Map tiles of the field, made before the shoot: a Z/X/Y
+  # folder or an .mbtiles file; "" draws the mission in local metres.
+  bind: 0.0.0.0
+  port: 8080
+  tiles: ""

@@ -14,6 +14,7 @@
 #include "record_command.hpp"
 #include "replay_command.hpp"
 #include "run_command.hpp"
+#include "run_settings.hpp"
 
 namespace {
 
@@ -212,6 +213,10 @@ int main(int argc, char** argv) {
   studio->add_option("--set", studio_sets, "dashboard.KEY=VALUE (repeatable)");
   studio->add_option("--domain", domain, "DDS domain id (default: the last `cinefleet run`)")
       ->check(CLI::Range(0, 232));
+  studio
+      ->add_option("--host-file", dds_host_file,
+                   "this host's file (deploy/hosts/ground.yaml): its dashboard and dds sections")
+      ->check(CLI::ExistingFile);
   auto* info = app.add_subcommand("info", "what an MCAP recording holds: topics, counts, rates, gaps, duration");
   std::string info_file;
   info->add_option("file", info_file, "the recording")->required()->check(CLI::ExistingFile);
@@ -277,17 +282,35 @@ int main(int argc, char** argv) {
     return exec_component(std::move(args), "plan");
   }
   if (studio->parsed()) {
-    std::vector<std::string> args{bin_dir(argv[0]) + "/cinefleet-dashboard",
-                                  "--mission",
-                                  studio_mission,
-                                  "--domain",
-                                  std::to_string(dds.domain),
-                                  "--set",
-                                  "dashboard.port=" + std::to_string(studio_port)};
+    // The host file's dashboard and dds sections (a ground host's), then this command's own, then --set:
+    // routed as cinefleet run routes them.
+    std::vector<std::string> sets;
+    if (!dds_host_file.empty()) {
+      auto from_file = cf::cli::host_file_settings(dds_host_file);
+      if (!from_file) {
+        std::cerr << "cinefleet dashboard: " << from_file.error().message << "\n";
+        return 2;
+      }
+      sets = std::move(*from_file);
+    }
+    if (studio->count("--port") > 0 || dds_host_file.empty())
+      sets.push_back("dashboard.port=" + std::to_string(studio_port));
     if (!studio_recordings.empty())
-      args.insert(args.end(),
-                  {"--set", "dashboard.recordings_dir=" + std::filesystem::absolute(studio_recordings).string()});
-    for (const auto& s : studio_sets) args.insert(args.end(), {"--set", s});
+      sets.push_back("dashboard.recordings_dir=" + std::filesystem::absolute(studio_recordings).string());
+    sets.insert(sets.end(), studio_sets.begin(), studio_sets.end());
+    const auto mission = cf::load_valid_mission(studio_mission);
+    if (!mission) {
+      std::cerr << "cinefleet dashboard: " << mission.error().message << "\n";
+      return 2;
+    }
+    const auto routed = cf::cli::route_settings(*mission, sets);
+    if (!routed) {
+      std::cerr << "cinefleet dashboard: " << routed.error().message << "\n";
+      return 2;
+    }
+    std::vector<std::string> args{bin_dir(argv[0]) + "/cinefleet-dashboard", "--mission", studio_mission, "--domain",
+                                  std::to_string(dds.domain)};
+    for (const auto& a : routed->arguments("dashboard", "")) args.push_back(a);
     return exec_component(std::move(args), "dashboard");
   }
   if (import->parsed()) return cf::cli::import_command(import_file, import_out, import_home, import_options);

@@ -18,8 +18,8 @@ struct ComponentSections {
   bool per_drone;
 };
 
-const std::array<ComponentSections, 10>& components() {
-  static const std::array<ComponentSections, 10> table{{
+const std::array<ComponentSections, 11>& components() {
+  static const std::array<ComponentSections, 11> table{{
       {"discovery-server", {"discovery_server"}, false},
       {"simulator", {"simulator"}, false},
       {"mission-controller", {"mission_controller", "planner"}, false},
@@ -30,6 +30,7 @@ const std::array<ComponentSections, 10>& components() {
       {"scheduler", {"scheduler"}, true},
       {"collision-avoidance", {"collision_avoidance"}, true},
       {"visual-detector", {"visual_detector"}, true},
+      {"dashboard", {"dashboard"}, false},
   }};
   return table;
 }

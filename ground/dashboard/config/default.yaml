@@ -8,6 +8,7 @@ dashboard:
   push_rate: 10          # Hz: updates pushed to each page (wall time)
   connections: 24        # served at once; each open page holds one
   recordings_dir: ""     # the recordings the page can play (cinefleet run: its output folder); "": none
+  tiles: ""              # map tiles from this machine: a Z/X/Y folder or an .mbtiles file; "": ENU metres only
   studio_dir: ""         # where designed missions and their previews are kept; "": a new folder in /tmp
   preview:               # a designed mission flown in simulation before any drone flies
     speed: 8             # mission clock rate of the preview run

@@ -44,9 +44,16 @@ Status DashboardComponent::configure() {
   studio.recordings_dir = r.get<std::string>("dashboard.recordings_dir");
   studio.preview_speed = r.get<double>("dashboard.preview.speed");
   studio.preview_timeout = r.get<double>("dashboard.preview.timeout");
+  const std::string tiles = r.get<std::string>("dashboard.tiles");
   if (auto st = r.status(); !st) return st;
   if (resend_rate < 2.0) return make_error("dashboard.gimbal.resend_rate: at least 2 Hz (the drone lets go after 1 s)");
   resend_period_ = 1.0 / resend_rate;
+  if (!tiles.empty()) {
+    auto source = TileSource::open(tiles);
+    if (!source) return source.error();
+    tiles_ = std::move(*source);
+    spdlog::info("map tiles from {} (zoom {} to {})", tiles, tiles_->min_zoom(), tiles_->max_zoom());
+  }
   if (web_settings_.web_dir.empty()) web_settings_.web_dir = default_web_dir();
   if (!std::filesystem::exists(web_settings_.web_dir + "/index.html"))
     return make_error("dashboard.web_dir: no index.html in " + web_settings_.web_dir);
@@ -98,24 +105,19 @@ Status DashboardComponent::configure() {
   WebHandlers handlers;
   handlers.changes = [this](std::uint64_t since) {
     const std::lock_guard lock(view_mutex_);
-    // The pages are usually at the same revision: what one asked for, the next gets without a new dump.
-    if (const auto hit = pushed_.find(since); hit != pushed_.end() && hit->second.first == view_->revision())
-      return std::make_pair(hit->second.second, view_->revision());
     auto changes = view_->changes_since(since);
     changes["now"] = ctx_.clock.now();  // the page's mission clock between pushes
     changes["rate"] = ctx_.clock.rate();
     // Mission time 0 in Unix ms: a page on this machine measures how old each sample is when it arrives.
     changes["epoch_ms"] = static_cast<double>(wall_now_ns()) * 1e-6 - 1000.0 * ctx_.clock.now() / ctx_.clock.rate();
-    if (pushed_.size() > 64) pushed_.clear();
-    auto& slot = pushed_[since];
-    slot = {view_->revision(), changes.dump()};
-    return std::make_pair(slot.second, view_->revision());
+    return std::make_pair(changes.dump(), view_->revision());
   };
 
   handlers.command = [this](const std::string& path, const std::string& body, const std::string& who) {
     return command(path, body, who);
   };
   handlers.camera = [this](const std::string& drone) { return camera(drone); };
+  handlers.tiles = tiles_.get();
   handlers.query = [this](const std::string& path, const std::map<std::string, std::string>& params) {
     return studio_->get(path, params);
   };

@@ -46,9 +46,9 @@ class DashboardComponent final : public Component {
   Mission mission_;
   std::mutex view_mutex_;
   std::unique_ptr<FleetView> view_;
-  std::map<std::uint64_t, std::pair<std::uint64_t, std::string>> pushed_;  // since -> (revision, text)
   EventGate events_gate_;
-  std::unique_ptr<Studio> studio_;  // design, preview and replays
+  std::unique_ptr<Studio> studio_;     // design, preview and replays
+  std::unique_ptr<TileSource> tiles_;  // when the host file names them
   std::unique_ptr<WebServer> web_;
   std::mutex camera_mutex_;
   std::map<std::string, CameraFrame> frames_;

@@ -97,6 +97,24 @@ void WebServer::routes() {
     res.set_content(R"({"detections":)" + frame->detections + R"(,"gimbal":)" + frame->gimbal + "}",
                     "application/json");
   });
+  s.Get("/api/tiles", [this](const httplib::Request&, httplib::Response& res) {
+    if (handlers_.tiles == nullptr) return res.set_content("null", "application/json");  // ENU metres only
+    res.set_content(nlohmann::json{{"url", "/tiles/{z}/{x}/{y}"},
+                                   {"min_zoom", handlers_.tiles->min_zoom()},
+                                   {"max_zoom", handlers_.tiles->max_zoom()},
+                                   {"attribution", handlers_.tiles->attribution()}}
+                        .dump(),
+                    "application/json");
+  });
+  s.Get(R"(/tiles/(\d+)/(\d+)/(\d+))", [this](const httplib::Request& req, httplib::Response& res) {
+    const auto tile =
+        handlers_.tiles == nullptr
+            ? std::nullopt
+            : handlers_.tiles->get(std::stoi(req.matches[1]), std::stoi(req.matches[2]), std::stoi(req.matches[3]));
+    if (!tile) return reply_error(res, 404, "no tile " + req.path);
+    res.set_header("Cache-Control", "max-age=3600");
+    res.set_content(tile->bytes, tile->content_type);
+  });
   s.Get(R"(/api/(replays|replay|design/preview))", [this](const httplib::Request& req, httplib::Response& res) {
     std::map<std::string, std::string> params;
     for (const auto& [key, value] : req.params) params[key] = value;

@@ -14,6 +14,7 @@
 
 #include "cf/common/result.hpp"
 #include "cf/dashboard/access.hpp"
+#include "cf/dashboard/tile_source.hpp"
 
 namespace httplib {
 class Server;
@@ -54,6 +55,8 @@ struct WebHandlers {
   // GET /api/replays, /api/replay?file=F, /api/design/preview (the replays and the designed mission's
   // preview), with the request's parameters.
   std::function<WebReply(const std::string& path, const std::map<std::string, std::string>& params)> query;
+  // Map tiles (GET /tiles/Z/X/Y) and what the page needs to draw them (GET /api/tiles), when configured.
+  const TileSource* tiles = nullptr;
 };
 
 class WebServer {

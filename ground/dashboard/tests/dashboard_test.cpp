@@ -4,6 +4,7 @@
 #include "cf/dashboard/access.hpp"
 #include "cf/dashboard/commands.hpp"
 #include "cf/dashboard/fleet_view.hpp"
+#include "view_samples.hpp"
 
 namespace cf::dashboard {
 namespace {
@@ -33,23 +34,14 @@ HttpRequestView request(const std::string& method, const std::string& from, cons
   return r;
 }
 
-VehicleState at(const std::string& id, double x, double t) {
-  VehicleState s;
-  s.drone_id = id;
-  s.position = Vec3(x, 0, 10);
-  s.stamp = t;
-  s.flight_state = FlightState::FlyingAuto;
-  return s;
-}
-
 TEST(FleetView, ANewClientGetsEverySectionThenOnlyWhatChanged) {
   const Mission mission = two_drones();
   FleetView view(mission);
   view.on_mission("running", "plans sent", 1.0);
-  view.on_drone_state(at("drone1", 0, 1.0));
+  view.on_drone_state(test::flying_at("drone1", 0, 1.0));
   const auto first = view.changes_since(0);
 
-  view.on_drone_state(at("drone1", 0.4, 1.1));  // 0.4 m: the trail keeps a point a metre
+  view.on_drone_state(test::flying_at("drone1", 0.4, 1.1));  // 0.4 m: the trail keeps a point a metre
   const auto second = view.changes_since(first["revision"]);
 
   ASSERT_TRUE(first["sections"].contains("map"));
@@ -67,14 +59,8 @@ TEST(FleetView, ANewClientGetsEverySectionThenOnlyWhatChanged) {
 TEST(FleetView, ADroneShowsTheActionItsSchedulerRuns) {
   const Mission mission = two_drones();
   FleetView view(mission);
-  view.on_drone_state(at("drone2", 5, 3.0));
-  ActionReport action;
-  action.drone = "drone2";
-  action.index = 1;
-  action.id = "side-run";
-  action.kind = ActionKind::Shoot;
-  action.state = ActionState::Running;
-  view.on_action(action);
+  view.on_drone_state(test::flying_at("drone2", 5, 3.0));
+  view.on_action(test::running_shot("drone2", 1, "side-run"));
   SchedulerReport scheduler;
   scheduler.drone = "drone2";
   scheduler.state = SchedulerState::Running;
@@ -238,13 +224,7 @@ TEST(Commands, ADroneOrAShotIsTakenOutOnceWhileTheMissionRunsAndARunningShotIsNo
   FleetView view(mission);
   const auto idle = parse_command("/api/take_out", R"({"drone": "drone2"})", view);
   view.on_mission("running", "", 0.0);
-  ActionReport running;
-  running.drone = "drone1";
-  running.index = 2;
-  running.id = "lat";
-  running.kind = ActionKind::Shoot;
-  running.state = ActionState::Running;
-  view.on_action(running);
+  view.on_action(test::running_shot("drone1", 2, "lat"));
   // Act
   const auto drone = parse_command("/api/take_out", R"({"drone": "drone2"})", view);
   view.on_taken_out("drone", "drone2", "127.0.0.1 page A", 40.0);

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "view_samples.hpp"
+
 namespace cf::dashboard {
 namespace {
 
@@ -15,15 +17,6 @@ Mission one_drone() {
   return m;
 }
 
-VehicleState at_x(double x, double t) {
-  VehicleState s;
-  s.drone_id = "drone1";
-  s.position = Vec3(x, 0, 10);
-  s.stamp = t;
-  s.flight_state = FlightState::FlyingAuto;
-  return s;
-}
-
 TEST(ReplayTimeline, DeltasEveryPeriodAndKeyframesEveryTenSecondsGiveTheViewAtAnyTime) {
   // Arrange: the drone at x = t, a sample every 0.1 s from t=0 to 25; deltas every 0.5 s, keyframes 10 s.
   const Mission m = one_drone();
@@ -32,7 +25,7 @@ TEST(ReplayTimeline, DeltasEveryPeriodAndKeyframesEveryTenSecondsGiveTheViewAtAn
   for (int i = 0; i <= 250; ++i) {
     const double t = 0.1 * i;
     timeline.at(t);
-    timeline.view().on_drone_state(at_x(t, t));
+    timeline.view().on_drone_state(test::flying_at("drone1", t, t));
   }
   const auto doc = timeline.document();
   // Assert: keyframes at 0, 10, 20; the one at 10 has the drone of the period before it, x = 9.9 or so.

@@ -1,5 +1,5 @@
 // The director's page: the view the dashboard pushes (GET /api/stream, Server-Sent Events: sections that
-// changed), drawn on a map in the mission's local ENU metres (no tiles, no internet), a table of drones, the
+// changed), drawn on a map in the mission's local ENU metres (tiles only from this machine), a table of drones, the
 // events and alarms with their buttons, and a timeline. Commands are JSON POSTs; every one asks first.
 "use strict";
 
@@ -7,14 +7,33 @@ const state = { revision: 0, sections: {} };
 const palette = ["#4fc3f7", "#ffb74d", "#aed581", "#f06292", "#ba68c8", "#4db6ac", "#fff176", "#90a4ae"];
 const colour = (i) => palette[i % palette.length];
 
-// ENU metres on Leaflet's flat CRS: [north, east].
-const map = L.map("map", { crs: L.CRS.Simple, minZoom: -4, maxZoom: 5, zoomSnap: 0.25, attributionControl: false });
-const at = (p) => [p[1], p[0]];
-const layers = {
-  static: L.layerGroup().addTo(map), plans: L.layerGroup().addTo(map), trails: L.layerGroup().addTo(map),
-  targets: L.layerGroup().addTo(map), conflicts: L.layerGroup().addTo(map), drones: L.layerGroup().addTo(map),
-  edit: L.layerGroup().addTo(map),  // a designed mission's rail points, to drag
-};
+// Without tiles: ENU metres on Leaflet's flat CRS, [north, east]. Over tiles (the host file names a
+// folder or an MBTiles file: GET /api/tiles): Web Mercator, ENU metres placed about the mission's origin
+// (a tangent plane: centimetres off over the kilometres of a shoot).
+let map = null, layers = null, tiles = null, origin = null;
+const kEarth = 6378137.0, kDeg = Math.PI / 180;
+function at(p) {
+  if (!origin) return [p[1], p[0]];
+  return [origin.lat + p[1] / kEarth / kDeg, origin.lon + p[0] / (kEarth * Math.cos(origin.lat * kDeg)) / kDeg];
+}
+function fromLatLng(ll) {
+  if (!origin) return [ll.lng, ll.lat];
+  return [(ll.lng - origin.lon) * kDeg * kEarth * Math.cos(origin.lat * kDeg), (ll.lat - origin.lat) * kDeg * kEarth];
+}
+function createMap() {
+  map = tiles
+    ? L.map("map", { minZoom: tiles.min_zoom, maxZoom: tiles.max_zoom + 2, zoomSnap: 0.25, attributionControl: !!tiles.attribution })
+    : L.map("map", { crs: L.CRS.Simple, minZoom: -4, maxZoom: 5, zoomSnap: 0.25, attributionControl: false });
+  if (tiles) {
+    L.tileLayer(tiles.url, { minZoom: tiles.min_zoom, maxNativeZoom: tiles.max_zoom, maxZoom: tiles.max_zoom + 2,
+                             attribution: tiles.attribution }).addTo(map);
+  }
+  layers = {
+    static: L.layerGroup().addTo(map), plans: L.layerGroup().addTo(map), trails: L.layerGroup().addTo(map),
+    targets: L.layerGroup().addTo(map), conflicts: L.layerGroup().addTo(map), drones: L.layerGroup().addTo(map),
+    edit: L.layerGroup().addTo(map),  // a designed mission's rail points, to drag
+  };
+}
 const droneIndex = {};
 let fitted = false;
 // "live" (the fleet, pushed), "replay" (a recording or a preview, played) or "design" (a mission opened
@@ -22,6 +41,7 @@ let fitted = false;
 let mode = "live";
 
 function drawMap(m) {
+  origin = tiles ? m.origin : null;
   layers.static.clearLayers();
   const bounds = [];
   if (m.geofence.length > 0) {
@@ -517,5 +537,13 @@ function connect() {
 
 // Mission time now, as the last push gave it and the clock's rate since (for tests and the now-line).
 const missionNow = () => state.now + ((performance.now() - state.receivedAt) / 1000) * state.rate;
-window.cinefleet = { state, missionNow, sent, latencies, gimbalLog, hand };
-connect();
+window.cinefleet = { state, missionNow, sent, latencies, gimbalLog, hand, tiles: () => tiles };
+fetch("/api/tiles")
+  .then((r) => (r.ok ? r.json() : null))
+  .catch(() => null)
+  .then((t) => {
+    tiles = t;
+    createMap();
+    if (mode === "live") connect();
+    window.cinefleet.ready = true;
+  });

@@ -13,7 +13,8 @@ function setMode(m) {
   for (const b of document.querySelectorAll("button.mode")) b.classList.toggle("on", b.id === `mode-${m}`);
   player.playing = false;
   fitted = false;
-  if (m === "live") connect();
+  if (layers && m !== "design") layers.edit.clearLayers();  // the rail points to drag are the design's
+  if (m === "live" && map) connect();
   else if (stream) stream.close();
   const link = document.getElementById("link");
   link.textContent = m === "live" ? "connecting…" : m;
@@ -185,8 +186,8 @@ function showDesign() {
     s.rt_path.forEach((p, j) => {
       const m = L.marker(at(p), { draggable: true, title: `${s.id} rail point ${j}` }).addTo(layers.edit);
       m.on("dragend", () => {
-        const ll = m.getLatLng();
-        design.edits.push({ shot: s.id, rail_point: j, x: Math.round(ll.lng * 10) / 10, y: Math.round(ll.lat * 10) / 10 });
+        const [x, y] = fromLatLng(m.getLatLng());
+        design.edits.push({ shot: s.id, rail_point: j, x: Math.round(x * 10) / 10, y: Math.round(y * 10) / 10 });
         applyEdits();
       });
     });

@@ -114,8 +114,18 @@ Result<json> build_report(const Mission& mission, const json& log, const Truth& 
     json dj = {{"id", d.id}, {"landed", false}, {"battery_end", nullptr}, {"distance_m", 0.0}};
     const auto it = truth.drones.find(d.id);
     if (it != truth.drones.end() && !it->second.empty()) {
+      // Along the path through points at least 0.2 m apart: a hovering drone's millimetres of jitter,
+      // 50 times a second, are no distance flown (and summed they made the figure depend on how many of
+      // the rows a recording kept: a best-effort stream).
+      constexpr double kStep = 0.2;
       double dist = 0;
-      for (std::size_t i = 1; i < it->second.size(); ++i) dist += (it->second[i].p - it->second[i - 1].p).norm();
+      Vec3 counted = it->second.front().p;
+      for (const auto& sample : it->second) {
+        const double moved = (sample.p - counted).norm();
+        if (moved < kStep) continue;
+        dist += moved;
+        counted = sample.p;
+      }
       const auto& last = it->second.back();
       dj["landed"] = last.flight_state == "landed-disarmed" || last.flight_state == "landed-armed";
       dj["battery_end"] = last.battery;

@@ -81,6 +81,26 @@ TEST(ShotMetrics, TheDirectorsHoldAndTheSettleAfterItAreLeftOutOfThePointingOnly
   EXPECT_NEAR(held.position_error_rms, not_held.position_error_rms, 1e-12);
 }
 
+TEST(Report, TheDistanceFlownIsThePathNotTheHoversJitter) {
+  // Arrange: drone "a" flies 10 m east in 10 s, then hovers 100 s with 1 mm of jitter, 50 rows a second.
+  Mission mission;
+  mission.id = "m";
+  mission.drones.resize(1);
+  mission.drones[0].id = "a";
+  Truth truth;
+  for (int i = 0; i <= 5500; ++i) {
+    DroneSample s;
+    s.t = 0.02 * i;
+    s.p = s.t < 10.0 ? Vec3(s.t, 0, 10) : Vec3(10.0 + (i % 2 == 0 ? 0.001 : -0.001), 0, 10);
+    truth.drones["a"].push_back(s);
+  }
+  // Act
+  const auto report = build_report(mission, nlohmann::json::object(), truth, RunInfo{});
+  // Assert: 10 m (every 0.2 m step of the flight), not 10 m + 5000 rows x 2 mm.
+  ASSERT_TRUE(report);
+  EXPECT_NEAR((*report)["drones"][0]["distance_m"].get<double>(), 10.0, 0.21);
+}
+
 Mission drones_a_and_b() {
   Mission m;
   m.drones.resize(2);

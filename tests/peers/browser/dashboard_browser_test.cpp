@@ -40,6 +40,31 @@ std::map<std::string, std::map<double, std::pair<double, double>>> fleet_states(
   return out;
 }
 
+// An XYZ tile folder covering `radius` m about (lat, lon) at zooms 15 to 19, each tile a copy of `image`;
+// how many tiles it holds.
+int write_tiles(const std::string& dir, double lat, double lon, double radius, const std::string& image) {
+  int n = 0;
+  const double dlat = radius / 111320.0, dlon = radius / (111320.0 * std::cos(lat * M_PI / 180.0));
+  for (int z = 15; z <= 19; ++z) {
+    const double tiles = std::pow(2.0, z);
+    const auto column = [&](double lo) { return static_cast<int>((lo + 180.0) / 360.0 * tiles); };
+    const auto row = [&](double la) {
+      const double r = la * M_PI / 180.0;
+      return static_cast<int>((1.0 - std::log(std::tan(r) + 1.0 / std::cos(r)) / M_PI) / 2.0 * tiles);
+    };
+    for (int x = column(lon - dlon); x <= column(lon + dlon); ++x) {
+      for (int y = row(lat + dlat); y <= row(lat - dlat); ++y) {
+        const std::string folder = dir + "/" + std::to_string(z) + "/" + std::to_string(x);
+        std::filesystem::create_directories(folder);
+        std::filesystem::copy_file(image, folder + "/" + std::to_string(y) + ".png",
+                                   std::filesystem::copy_options::overwrite_existing);
+        ++n;
+      }
+    }
+  }
+  return n;
+}
+
 TEST(DashboardBrowser, ThePageShowsTheDronesRaisesTheEventAndLandsTheDroneItsAlarmNames) {
   for (const char* needed : {"/usr/bin/chromium", "/usr/bin/chromedriver"})
     if (!std::filesystem::exists(needed))
@@ -64,11 +89,17 @@ TEST(DashboardBrowser, ThePageShowsTheDronesRaisesTheEventAndLandsTheDroneItsAla
   if (r.contains("skipped")) GTEST_SKIP() << r["skipped"].get<std::string>();
   // ... and once the run has ended, a dashboard of its own (`cinefleet dashboard`) on its folder: the
   // run's recording replayed; a mission designed, edited and previewed.
+  // Over map tiles from a folder (a Leaflet image stands for each one) around the missions' origins.
+  const std::string tiles = shots.file("tiles");
+  const std::string tile_image = "/usr/share/javascript/leaflet/images/layers.png";
+  const int tile_files = write_tiles(tiles, 54.1717, 10.1322, 400.0, tile_image) +  // demo's field
+                         write_tiles(tiles, 54.2026, 10.1205, 400.0, tile_image);   // parkour's, previewed
   const std::string studio_port = std::to_string(19000 + unique_domain_id());
-  const int studio = start_process({bin("cinefleet"), "dashboard", source("missions/demo.yaml"), "--port", studio_port,
-                                    "--domain", std::to_string(mission.domain()), "--recordings",
-                                    mission.dir().file("out"), "--set", "dashboard.studio_dir=" + shots.path()},
-                                   shots.file("studio-dashboard.log"));
+  const int studio =
+      start_process({bin("cinefleet"), "dashboard", source("missions/demo.yaml"), "--port", studio_port, "--domain",
+                     std::to_string(mission.domain()), "--recordings", mission.dir().file("out"), "--set",
+                     "dashboard.studio_dir=" + shots.path(), "--set", "dashboard.tiles=" + tiles},
+                    shots.file("studio-dashboard.log"));
   for (int i = 0; i < 100 && read_file(shots.file("studio-dashboard.log")).find("dashboard: http") == std::string::npos;
        ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -201,6 +232,8 @@ TEST(DashboardBrowser, ThePageShowsTheDronesRaisesTheEventAndLandsTheDroneItsAla
         << d << " replayed at " << at_end;
   }
   EXPECT_GT(replay["alarms"].get<int>(), 0) << replay;  // drone2's alarm
+  EXPECT_GT(replay["tiles_loaded"].get<int>(), 0) << replay << " of " << tile_files << " tiles in " << tiles;
+  EXPECT_EQ(replay["tiles_failed"].get<int>(), 0) << replay;
   // 7. Design: the broken mission's error with its line; parkour's plan; the edits in its text (the
   // rest of the file as it was); the preview flown and played to its end, the delay edited in it.
   EXPECT_NE(st["broken"].get<std::string>().find("line 24: shots[0].duration: must be within"), std::string::npos)

@@ -132,6 +132,7 @@ def live_phase(out):
 def studio_phase(out):
     preview_mission = argument
     # The finished run's recording, chosen in the Replay mode, played at 16x to its end; then scrubbed.
+    WebDriverWait(driver, 20).until(lambda d: d.execute_script("return window.cinefleet.ready === true;"))
     driver.execute_script("document.getElementById('mode-replay').click();")
     WebDriverWait(driver, 20).until(lambda d: d.execute_script(
         "return [...document.querySelectorAll('#replay-list li')].some(l => l.textContent.startsWith('run.mcap'));"))
@@ -144,7 +145,10 @@ def studio_phase(out):
       const p = {studio}.player, s = window.cinefleet.state.sections;
       return {{start: p.doc.start, end: p.doc.end, t: p.t, state: s.mission.state, events: s.events.raised,
                drones: Object.fromEntries(Object.entries(s.drones).map(([k, d]) => [k, d.position])),
-               alarms: (s.alarms || []).length}};""")
+               alarms: (s.alarms || []).length,
+               tiles_loaded: document.querySelectorAll('img.leaflet-tile-loaded').length,
+               tiles_failed: [...document.querySelectorAll('img.leaflet-tile')].filter(
+                 i => i.complete && i.naturalWidth === 0).length}};""")
     driver.save_screenshot(shots + "/dashboard-replay-end.png")
     # Design: a mission with a mistake on line 24 shows it, with its line.
     driver.execute_script("document.getElementById('mode-design').click();")
