@@ -10,11 +10,7 @@ namespace cf::dashboard {
 namespace {
 
 Mission two_drones() {
-  Mission m;
-  m.id = "demo";
-  m.drones.resize(2);
-  m.drones[0].id = "drone1";
-  m.drones[1].id = "drone2";
+  Mission m = test::demo_drones(2);
   m.drones[1].home = Vec3(10, 0, 0);
   EventSpec start;
   start.id = "START_RACE";

@@ -9,17 +9,9 @@
 namespace cf::dashboard {
 namespace {
 
-Mission one_drone() {
-  Mission m;
-  m.id = "demo";
-  m.drones.resize(1);
-  m.drones[0].id = "drone1";
-  return m;
-}
-
 TEST(ReplayTimeline, DeltasEveryPeriodAndKeyframesEveryTenSecondsGiveTheViewAtAnyTime) {
   // Arrange: the drone at x = t, a sample every 0.1 s from t=0 to 25; deltas every 0.5 s, keyframes 10 s.
-  const Mission m = one_drone();
+  const Mission m = test::demo_drones(1);
   ReplayTimeline timeline(m, 0.5, 10.0);
   // Act
   for (int i = 0; i <= 250; ++i) {
