@@ -72,6 +72,10 @@ Status DashboardComponent::configure() {
                                                                     [this, into_view](const msg::MissionStatus& m) {
                                                                       if (m.mission_id() == mission_.id) into_view(m);
                                                                     });
+  mission_log_in_ = std::make_unique<Reader<msg::MissionLog>>(p, topics::mission_log, loop,
+                                                              [this, into_view](const msg::MissionLog& m) {
+                                                                if (m.mission_id() == mission_.id) into_view(m);
+                                                              });
   fleet_state_in_ =
       std::make_unique<Reader<msg::DroneState>>(p, topics::fleet_state.on_any_vehicle(), loop, into_view, checked);
   scheduler_status_in_ = std::make_unique<Reader<msg::SchedulerStatus>>(p, topics::scheduler_status.on_any_vehicle(),
@@ -95,11 +99,11 @@ Status DashboardComponent::configure() {
   ground_alarm_out_ = std::make_unique<Writer<msg::Alarm>>(p, topics::ground_alarm);
   gimbal_override_out_ = std::make_unique<Writer<msg::GimbalOverride>>(p, topics::gimbal_override);
   mission_edit_out_ = std::make_unique<Writer<msg::MissionEdit>>(p, topics::mission_edit);
-  for (const Status& st : {mission_status_in_->status(), fleet_state_in_->status(), scheduler_status_in_->status(),
-                           action_status_in_->status(), plan_in_->status(), event_in_->status(), alarm_in_->status(),
-                           ground_alarm_in_->status(), target_estimate_in_->status(), conflict_warning_in_->status(),
-                           event_request_out_->status(), ground_alarm_out_->status(), gimbal_override_out_->status(),
-                           mission_edit_out_->status()}) {
+  for (const Status& st : {mission_status_in_->status(), mission_log_in_->status(), fleet_state_in_->status(),
+                           scheduler_status_in_->status(), action_status_in_->status(), plan_in_->status(),
+                           event_in_->status(), alarm_in_->status(), ground_alarm_in_->status(),
+                           target_estimate_in_->status(), conflict_warning_in_->status(), event_request_out_->status(),
+                           ground_alarm_out_->status(), gimbal_override_out_->status(), mission_edit_out_->status()}) {
     if (!st) return st;
   }
   WebHandlers handlers;

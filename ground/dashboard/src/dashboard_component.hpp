@@ -66,6 +66,7 @@ class DashboardComponent final : public Component {
 
   // Reads
   std::unique_ptr<Reader<msg::MissionStatus>> mission_status_in_;
+  std::unique_ptr<Reader<msg::MissionLog>> mission_log_in_;  // the controller's contingencies
   std::unique_ptr<Reader<msg::DroneState>> fleet_state_in_;
   std::unique_ptr<Reader<msg::SchedulerStatus>> scheduler_status_in_;
   std::unique_ptr<Reader<msg::ActionStatus>> action_status_in_;

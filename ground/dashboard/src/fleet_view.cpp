@@ -88,6 +88,23 @@ void FleetView::on_alarm(const AlarmReport& a) {
   touch("alarms");
 }
 
+void FleetView::on_contingencies(const json& records) {
+  if (!records.is_array()) return;
+  json kept = json::array();
+  const std::size_t from = records.size() > kAlarmsKept ? records.size() - kAlarmsKept : 0;
+  for (std::size_t i = from; i < records.size(); ++i) {
+    const auto& r = records[i];
+    if (!r.is_object()) continue;
+    kept.push_back({{"time", r.value("time", 0.0)},
+                    {"drone", r.value("drone", "")},
+                    {"kind", r.value("kind", "")},
+                    {"message", r.value("message", "")}});
+  }
+  if (kept == contingencies_) return;
+  contingencies_ = std::move(kept);
+  touch("contingencies");
+}
+
 void FleetView::on_target(const TargetEstimateView& t) {
   targets_[t.target + "@" + t.estimator] = t;
   touch("targets");
@@ -235,6 +252,8 @@ json FleetView::section(const std::string& name) const {
                    {"distance", c.distance},
                    {"stamp", c.stamp}});
     }
+  } else if (name == "contingencies") {
+    j = contingencies_;
   } else if (name == "taken_out") {
     j = json::array();
     for (const auto& t : taken_out_) j.push_back(t);
@@ -250,8 +269,8 @@ json FleetView::section(const std::string& name) const {
 json FleetView::changes_since(std::uint64_t since) const {
   json sections = json::object();
   if (since == 0) sections["map"] = mission_map(mission_);
-  for (const char* name :
-       {"mission", "drones", "targets", "plans", "actions", "events", "alarms", "conflicts", "hands", "taken_out"}) {
+  for (const char* name : {"mission", "drones", "targets", "plans", "actions", "events", "alarms", "conflicts",
+                           "contingencies", "hands", "taken_out"}) {
     const auto at = changed_at_.find(name);
     const bool changed = at != changed_at_.end() && at->second > since;
     if (since == 0 || changed) sections[name] = section(name);

@@ -26,7 +26,7 @@ bool shown(std::string_view topic) {
   for (const std::string_view t :
        {"cinefleet/mission_status", "cinefleet/fleet_state", "cinefleet/scheduler_status", "cinefleet/action_status",
         "cinefleet/plan", "cinefleet/event", "cinefleet/alarm", "cinefleet/ground_alarm", "cinefleet/target_estimate",
-        "cinefleet/conflict_warning", "cinefleet/gimbal_override", "cinefleet/mission_edit"}) {
+        "cinefleet/conflict_warning", "cinefleet/gimbal_override", "cinefleet/mission_edit", "cinefleet/mission_log"}) {
     if (topic.size() > t.size() && topic.ends_with(t) && topic[topic.size() - t.size() - 1] == '/') return true;
   }
   return false;
@@ -55,6 +55,8 @@ class Player {
     if (s.type == "cinefleet::msg::TargetEstimate") return take<msg::TargetEstimate>(s);
     if (s.type == "cinefleet::msg::ConflictWarning") return take<msg::ConflictWarning>(s);
     if (s.type == "cinefleet::msg::GimbalOverride") return take<msg::GimbalOverride>(s);
+    if (s.type == "cinefleet::msg::MissionLog")
+      return take<msg::MissionLog>(s, [&](const auto& m) { return m.mission_id() == mission_id_; });
     if (s.type == "cinefleet::msg::MissionEdit")
       return take<msg::MissionEdit>(s, [&](const auto& m) { return m.mission_id() == mission_id_; });
     return true;

@@ -67,6 +67,11 @@ void feed(FleetView& v, const msg::ConflictWarning& m) {
   v.on_conflict({m.drone_id(), m.other_drone(), m.active(), m.enforced(), m.distance(), m.stamp()});
 }
 
+void feed(FleetView& v, const msg::MissionLog& m) {
+  const auto doc = nlohmann::json::parse(m.document(), nullptr, false);
+  if (doc.is_object()) v.on_contingencies(doc.value("contingencies", nlohmann::json::array()));
+}
+
 void feed(FleetView& v, const msg::GimbalOverride& m) {
   const HandView* held = v.hand(m.drone_id());
   if (!m.taken()) {

@@ -17,6 +17,8 @@ void feed(FleetView& v, const msg::Event& m);
 void feed(FleetView& v, const msg::Alarm& m);
 void feed(FleetView& v, const msg::TargetEstimate& m);
 void feed(FleetView& v, const msg::ConflictWarning& m);
+// The mission controller's log: its contingencies (a document that is not JSON is ignored).
+void feed(FleetView& v, const msg::MissionLog& m);
 // A recorded hold of a gimbal (the live view keeps the dashboard's own holds instead).
 void feed(FleetView& v, const msg::GimbalOverride& m);
 // A recorded take-out (the live view keeps the dashboard's own).

@@ -247,6 +247,25 @@ TEST(Commands, ADroneOrAShotIsTakenOutOnceWhileTheMissionRunsAndARunningShotIsNo
   EXPECT_EQ(view.changes_since(0)["sections"]["taken_out"][0]["who"], "127.0.0.1 page A");
 }
 
+TEST(FleetView, TheControllersContingenciesComeFromItsLogAndChangeTheViewOnlyWhenTheyChange) {
+  // Arrange
+  const Mission mission = two_drones();
+  FleetView view(mission);
+  const nlohmann::json records = nlohmann::json::parse(
+      R"js([{"time": 31.7, "drone": "drone2", "kind": "lost", "message": "no scheduler status for 1.6 s"},
+            {"time": 31.8, "drone": "", "kind": "re-planned", "message": "late -> drone1 (revision 3)"}])js");
+  // Act
+  view.on_contingencies(records);
+  const auto after_first = view.revision();
+  view.on_contingencies(records);  // the same log published again
+  // Assert
+  EXPECT_EQ(view.revision(), after_first);
+  const auto section = view.changes_since(0)["sections"]["contingencies"];
+  ASSERT_EQ(section.size(), 2U);
+  EXPECT_EQ(section[1]["kind"], "re-planned");
+  EXPECT_DOUBLE_EQ(section[0]["time"].get<double>(), 31.7);
+}
+
 TEST(FleetView, TheHandsSectionShowsWhoHoldsWhichGimbalUntilHandedBack) {
   // Arrange
   const Mission mission = two_drones();

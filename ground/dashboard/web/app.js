@@ -224,12 +224,24 @@ function drawEvents(events) {
   }
 }
 
+const kControllerRecords = new Set(["lost", "rejoined", "re-planned", "taken-out", "restarted", "ground-restarted",
+                                    "link-down", "link-up"]);
+// The drones' and the director's alarms, and the mission controller's own records (a drone lost or back,
+// a re-plan, a take-out), newest first.
 function drawAlarms(alarms) {
   const ul = document.getElementById("alarms");
   ul.innerHTML = "";
-  for (const a of alarms.slice().reverse()) {
+  const lines = alarms.map((a) => ({ t: a.stamp, cls: "alarm",
+    text: `${a.source}${a.target_drone ? " → " + a.target_drone : ""}: ${a.kind}, ${a.message}` }));
+  for (const c of state.sections.contingencies || []) {
+    if (!kControllerRecords.has(c.kind)) continue;  // the alarms it logged are listed from the alarms
+    lines.push({ t: c.time, cls: "record", text: `mission controller${c.drone ? " (" + c.drone + ")" : ""}: ${c.kind}, ${c.message}` });
+  }
+  lines.sort((a, b) => b.t - a.t);
+  for (const l of lines) {
     const li = document.createElement("li");
-    li.textContent = `t=${a.stamp.toFixed(1)} ${a.source}${a.target_drone ? " → " + a.target_drone : ""}: ${a.kind}, ${a.message}`;
+    li.className = l.cls;
+    li.textContent = `t=${l.t.toFixed(1)} ${l.text}`;
     ul.appendChild(li);
   }
 }
@@ -438,6 +450,7 @@ const drawers = {
   conflicts: drawConflicts, events: drawEvents, alarms: drawAlarms, mission: drawMission,
   hands: () => drawDrones(state.sections.drones || {}),
   taken_out: () => drawDrones(state.sections.drones || {}),
+  contingencies: () => drawAlarms(state.sections.alarms || []),
 };
 
 // How old each drone's new state is when the page has it (ms, from its stamp on the mission clock): the
@@ -462,7 +475,7 @@ function show(sections, now) {
   state.receivedAt = performance.now();
   if (sections.map) drawMap(sections.map);
   for (const [name, draw] of Object.entries(drawers)) {
-    if (name === "map" || name === "hands" || name === "taken_out") continue;
+    if (name === "map" || name === "hands" || name === "taken_out" || name === "contingencies") continue;
     const none = { alarms: [], conflicts: [], events: { raised: [], raisable: [] },
                    mission: { state: mode, message: "", stamp: now } }[name] || {};
     draw(sections[name] || none);

@@ -213,6 +213,10 @@ TEST(DashboardBrowser, ThePageShowsTheDronesRaisesTheEventAndLandsTheDroneItsAla
   EXPECT_EQ(r["alarm_drone_state"].get<std::string>().rfind("landed", 0), 0U) << r["alarm_drone_state"];
   EXPECT_NE(report_contingency(report, "drone2", "ground-alarm"), nullptr) << report["contingencies"].dump(1);
   EXPECT_NE(r["alarms_shown"].get<std::string>().find("drone2"), std::string::npos) << r["alarms_shown"];
+  EXPECT_NE(
+      r["alarms_shown"].get<std::string>().find("mission controller: re-planned, the director took finish-side out"),
+      std::string::npos)
+      << r["alarms_shown"];
   EXPECT_TRUE(report["drones"][1]["landed"].get<bool>()) << report["drones"][1];
   EXPECT_NE(log.find("raise START_RACE"), std::string::npos);
   // 6. The run replayed in the page to its end: its span, its end state, START_RACE at its time, and the

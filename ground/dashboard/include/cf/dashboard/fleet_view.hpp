@@ -46,7 +46,7 @@ struct HandView {
 class FleetView {
  public:
   // The page's sections: "mission", "drones", "targets", "plans", "actions", "events", "alarms",
-  // "conflicts", "hands", "taken_out", "trails"; "map" (the mission's geometry) never changes.
+  // "conflicts", "contingencies", "hands", "taken_out", "trails"; "map" (the mission's geometry) never changes.
   explicit FleetView(const Mission& mission);
 
   void on_drone_state(const VehicleState& s);
@@ -56,6 +56,9 @@ class FleetView {
   void on_event(const MissionEvent& e);
   void on_mission(const std::string& state, const std::string& message, double stamp);
   void on_alarm(const AlarmReport& a);
+  // The mission controller's records (its log's "contingencies": a drone lost or back, a re-plan, a
+  // take-out), the whole list as the log has it: the latest kept.
+  void on_contingencies(const nlohmann::json& records);
   void on_target(const TargetEstimateView& t);
   void on_conflict(const ConflictView& c);
   // The director's hold of a drone's gimbal: taken (or changed), or handed back (nullopt).
@@ -95,7 +98,8 @@ class FleetView {
   std::map<std::string, DronePlan> plans_;
   std::map<std::string, TargetEstimateView> targets_;  // by "TARGET@ESTIMATOR"
   std::vector<MissionEvent> events_;
-  std::deque<AlarmReport> alarms_;  // the latest kAlarmsKept
+  std::deque<AlarmReport> alarms_;                          // the latest kAlarmsKept
+  nlohmann::json contingencies_ = nlohmann::json::array();  // the latest kAlarmsKept
   std::map<std::pair<std::string, std::string>, ConflictView> conflicts_;
   std::map<std::string, HandView> hands_;
   std::vector<nlohmann::json> taken_out_;            // {"kind", "id", "who", "stamp"}
