@@ -109,12 +109,26 @@ Status DashboardComponent::configure() {
   WebHandlers handlers;
   handlers.changes = [this](std::uint64_t since) {
     const std::lock_guard lock(view_mutex_);
-    auto changes = view_->changes_since(since);
-    changes["now"] = ctx_.clock.now();  // the page's mission clock between pushes
-    changes["rate"] = ctx_.clock.rate();
+    // The pages are mostly at the same revision: the sections one was sent, the next gets without a new
+    // dump (the load bench: 1.5 % of a core with it, 2.6 % without). The clock fields are fresh each time.
+    auto& cached = pushed_[since];
+    if (cached.first != view_->revision() || cached.second.empty()) {
+      if (pushed_.size() > 64) {
+        pushed_.clear();
+        return changes_text(since);
+      }
+      cached = {view_->revision(), view_->changes_since(since).dump()};
+    }
     // Mission time 0 in Unix ms: a page on this machine measures how old each sample is when it arrives.
-    changes["epoch_ms"] = static_cast<double>(wall_now_ns()) * 1e-6 - 1000.0 * ctx_.clock.now() / ctx_.clock.rate();
-    return std::make_pair(changes.dump(), view_->revision());
+    const double now = ctx_.clock.now();
+    const nlohmann::json clock{
+        {"now", now},  // the page's mission clock between pushes
+        {"rate", ctx_.clock.rate()},
+        {"epoch_ms", static_cast<double>(wall_now_ns()) * 1e-6 - 1000.0 * now / ctx_.clock.rate()}};
+    std::string text = clock.dump();
+    text.back() = ',';
+    text += cached.second.substr(1);
+    return std::make_pair(std::move(text), view_->revision());
   };
 
   handlers.command = [this](const std::string& path, const std::string& body, const std::string& who) {
@@ -133,6 +147,15 @@ Status DashboardComponent::configure() {
   spdlog::info("{}", loopback ? line : "dashboard: " + address + " (token printed on standard output)");
   std::cout << line << std::endl;
   return {};
+}
+
+std::pair<std::string, std::uint64_t> DashboardComponent::changes_text(std::uint64_t since) {
+  auto changes = view_->changes_since(since);
+  const double now = ctx_.clock.now();
+  changes["now"] = now;
+  changes["rate"] = ctx_.clock.rate();
+  changes["epoch_ms"] = static_cast<double>(wall_now_ns()) * 1e-6 - 1000.0 * now / ctx_.clock.rate();
+  return {changes.dump(), view_->revision()};
 }
 
 Status DashboardComponent::activate() {

@@ -31,6 +31,8 @@ class DashboardComponent final : public Component {
   std::optional<CameraFrame> camera(const std::string& drone);
   void watch_camera(const std::string& drone);
   void forget_unwatched_cameras();
+  // The view's changes after `since` with the clock's fields, as the page is pushed them (the lock held).
+  std::pair<std::string, std::uint64_t> changes_text(std::uint64_t since);
   // On the loop: a director's hold taken, moved or handed back; and, at the resend rate, every hold
   // written again (the drone lets go of a silent one) and the holds of pages gone quiet handed back.
   void hold_gimbal(const HoldGimbal& h, const std::string& who);
@@ -46,6 +48,7 @@ class DashboardComponent final : public Component {
   Mission mission_;
   std::mutex view_mutex_;
   std::unique_ptr<FleetView> view_;
+  std::map<std::uint64_t, std::pair<std::uint64_t, std::string>> pushed_;  // since -> (revision, sections' JSON)
   EventGate events_gate_;
   std::unique_ptr<Studio> studio_;     // design, preview and replays
   std::unique_ptr<TileSource> tiles_;  // when the host file names them
