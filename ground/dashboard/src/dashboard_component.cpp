@@ -111,14 +111,10 @@ Status DashboardComponent::configure() {
     const std::lock_guard lock(view_mutex_);
     // The pages are mostly at the same revision: the sections one was sent, the next gets without a new
     // dump (the load bench: 1.5 % of a core with it, 2.6 % without). The clock fields are fresh each time.
+    if (pushed_.size() > 64 && pushed_.count(since) == 0) pushed_.clear();  // pages far behind: start over
     auto& cached = pushed_[since];
-    if (cached.first != view_->revision() || cached.second.empty()) {
-      if (pushed_.size() > 64) {
-        pushed_.clear();
-        return changes_text(since);
-      }
+    if (cached.first != view_->revision() || cached.second.empty())
       cached = {view_->revision(), view_->changes_since(since).dump()};
-    }
     // Mission time 0 in Unix ms: a page on this machine measures how old each sample is when it arrives.
     const double now = ctx_.clock.now();
     const nlohmann::json clock{
@@ -147,15 +143,6 @@ Status DashboardComponent::configure() {
   spdlog::info("{}", loopback ? line : "dashboard: " + address + " (token printed on standard output)");
   std::cout << line << std::endl;
   return {};
-}
-
-std::pair<std::string, std::uint64_t> DashboardComponent::changes_text(std::uint64_t since) {
-  auto changes = view_->changes_since(since);
-  const double now = ctx_.clock.now();
-  changes["now"] = now;
-  changes["rate"] = ctx_.clock.rate();
-  changes["epoch_ms"] = static_cast<double>(wall_now_ns()) * 1e-6 - 1000.0 * now / ctx_.clock.rate();
-  return {changes.dump(), view_->revision()};
 }
 
 Status DashboardComponent::activate() {

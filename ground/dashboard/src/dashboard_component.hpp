@@ -31,8 +31,6 @@ class DashboardComponent final : public Component {
   std::optional<CameraFrame> camera(const std::string& drone);
   void watch_camera(const std::string& drone);
   void forget_unwatched_cameras();
-  // The view's changes after `since` with the clock's fields, as the page is pushed them (the lock held).
-  std::pair<std::string, std::uint64_t> changes_text(std::uint64_t since);
   // On the loop: a director's hold taken, moved or handed back; and, at the resend rate, every hold
   // written again (the drone lets go of a silent one) and the holds of pages gone quiet handed back.
   void hold_gimbal(const HoldGimbal& h, const std::string& who);

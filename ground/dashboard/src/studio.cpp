@@ -209,8 +209,7 @@ WebReply Studio::start_preview(const std::string& name, const std::string& text,
   if (!checked["ok"].get<bool>()) return reply(400, checked);
   Preview p;
   p.mission = *load_mission_text(text, name).mission;
-  static int previews = 0;
-  p.out = settings_.work_dir + "/preview-" + std::to_string(++previews);
+  p.out = settings_.work_dir + "/preview-" + std::to_string(++previews_);
   fs::create_directories(p.out);
   const std::string file = design_file(name);
   // On a free domain of its own (cinefleet run picks one), at preview speed, in one process, recorded.

@@ -56,6 +56,7 @@ class Studio {
     std::optional<nlohmann::json> replay;
   };
   std::optional<Preview> preview_;
+  int previews_ = 0;                                                       // numbers their folders
   std::map<std::string, std::pair<std::string, nlohmann::json>> replays_;  // file -> (its stamp, document)
 };
 
