@@ -2,7 +2,7 @@ add_library(cf_common STATIC
   src/config.cpp src/geodesy.cpp src/clock.cpp src/geometry.cpp src/log.cpp
   # the mission format: its model, loader and rules, the XML and KML imports, the plan
   src/mission/mission.cpp src/mission/plan.cpp src/mission/mission_loader.cpp src/mission/mission_rules.cpp
-  src/mission/yaml_reader.cpp src/mission/kml_map.cpp src/mission/mission_xml_import.cpp
+  src/mission/yaml_reader.cpp src/mission/kml_map.cpp src/mission/mission_xml_import.cpp src/mission/vehicle_timing.cpp
   # shot geometry: rails, the trailer, target motion, the camera
   src/shots/rail.cpp src/shots/shot_geometry.cpp src/shots/trailer_reference.cpp src/shots/target_motion.cpp
   src/shots/camera_model.cpp)

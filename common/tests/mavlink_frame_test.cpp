@@ -126,15 +126,23 @@ TEST(MavlinkParser, DropsACorruptedByteAndAWrongCrcExtraAndCountsThem) {
   EXPECT_EQ(parser.counters().frames, 0u);
 }
 
+std::vector<std::uint8_t> heartbeat_with_sequence(std::uint8_t sequence) {
+  auto frame = kHeartbeat;
+  frame[4] = sequence;
+  const std::uint16_t crc = crc_accumulate(50, crc16(std::span(frame).subspan(1, 18)));
+  frame[19] = static_cast<std::uint8_t>(crc & 0xFF), frame[20] = static_cast<std::uint8_t>(crc >> 8);
+  return frame;
+}
+
 TEST(MavlinkParser, FindsFramesAmongGarbageSplitAnywhereAndCountsWhatWasDropped) {
-  // Arrange: garbage, a heartbeat, an unknown message id, garbage with a false magic, a heartbeat.
+  // Arrange: garbage, a heartbeat (sequence 0), a frame of an unknown message (9999, sequence 1, a byte of
+  // payload), garbage with a false magic, a heartbeat (sequence 2).
   std::vector<std::uint8_t> stream = bytes({0x00, 0x55, 0xfd});
   stream.insert(stream.end(), kHeartbeat.begin(), kHeartbeat.end());
-  stream.insert(stream.end(), {0xfd, 0x01, 0x00, 0x00, 0x00, 0x01, 0x01, 0x0f, 0x27, 0x00, 0x00, 0x12, 0x34});
-  auto second = kHeartbeat;
-  second[4] = 1;  // sequence 1
-  const std::uint16_t crc = crc_accumulate(50, crc16(std::span(second).subspan(1, 18)));
-  second[19] = static_cast<std::uint8_t>(crc & 0xFF), second[20] = static_cast<std::uint8_t>(crc >> 8);
+  const auto unknown = bytes({0xfd, 0x01, 0x00, 0x00, 0x01, 0x01, 0x01, 0x0f, 0x27, 0x00, 0x00, 0x12, 0x34});
+  stream.insert(stream.end(), unknown.begin(), unknown.end());
+  stream.insert(stream.end(), {0xfd, 0x07});
+  const auto second = heartbeat_with_sequence(2);
   stream.insert(stream.end(), second.begin(), second.end());
   // Act: the stream fed one byte at a time.
   FrameParser parser;
@@ -142,13 +150,28 @@ TEST(MavlinkParser, FindsFramesAmongGarbageSplitAnywhereAndCountsWhatWasDropped)
   for (const std::uint8_t b : stream) {
     for (auto& f : parser.push(std::span(&b, 1))) frames.push_back(std::move(f));
   }
-  // Assert
+  // Assert: the unknown frame skipped whole, its sequence number counted (none lost).
   ASSERT_EQ(frames.size(), 2u);
   EXPECT_EQ(frames[0].sequence, 0);
-  EXPECT_EQ(frames[1].sequence, 1);
-  EXPECT_EQ(parser.counters().unknown_message, 1u);  // id 0x00270F = 9999
+  EXPECT_EQ(frames[1].sequence, 2);
+  EXPECT_EQ(parser.counters().unknown_message, 1u);
   EXPECT_EQ(parser.counters().lost, 0u);
-  EXPECT_EQ(parser.counters().dropped_bytes, stream.size() - 2 * kHeartbeat.size());
+  EXPECT_EQ(parser.counters().dropped_bytes, stream.size() - 2 * kHeartbeat.size() - unknown.size());
+}
+
+TEST(MavlinkParser, AFalseMagicNamingAnUnknownMessageDoesNotSwallowTheNextFrame) {
+  // Arrange: a false magic whose "header" names message 9999 with 5 bytes of payload: its claimed 17 bytes
+  // run into the heartbeat that follows at once.
+  std::vector<std::uint8_t> stream = bytes({0xfd, 0x05, 0x00, 0x00, 0x00, 0x01, 0x01, 0x0f, 0x27, 0x00});
+  stream.insert(stream.end(), kHeartbeat.begin(), kHeartbeat.end());
+  // Act
+  FrameParser parser;
+  const auto frames = parser.push(stream);
+  // Assert: no byte of the heartbeat is taken for the false frame's.
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_EQ(frames[0].message_id, 0u);
+  EXPECT_EQ(parser.counters().unknown_message, 0u);
+  EXPECT_EQ(parser.counters().dropped_bytes, 10u);
 }
 
 TEST(MavlinkParser, CountsTheFramesMissedInEachSendersSequence) {

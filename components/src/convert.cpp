@@ -294,6 +294,46 @@ std::string check(const msg::Alarm& a) {
   return {};
 }
 
+msg::VehicleProfile to_msg(const VehicleTiming& t, const std::string& drone_id, const std::string& autopilot,
+                           double stamp) {
+  msg::VehicleProfile p;
+  p.drone_id(drone_id);
+  p.autopilot(autopilot);
+  p.takeoff_delay(t.takeoff_delay);
+  p.climb_rate(t.climb_rate);
+  p.acceleration(t.acceleration);
+  p.landing_speed(t.landing_speed);
+  p.landing_speed_low(t.landing_speed_low);
+  p.landing_low_altitude(t.landing_low_altitude);
+  p.landing_delay(t.landing_delay);
+  p.source(t.source);
+  p.stamp(stamp);
+  return p;
+}
+
+VehicleTiming from_msg(const msg::VehicleProfile& p) {
+  VehicleTiming t;
+  t.takeoff_delay = p.takeoff_delay();
+  t.climb_rate = p.climb_rate();
+  t.acceleration = p.acceleration();
+  t.landing_speed = p.landing_speed();
+  t.landing_speed_low = p.landing_speed_low();
+  t.landing_low_altitude = p.landing_low_altitude();
+  t.landing_delay = p.landing_delay();
+  t.source = p.source();
+  return t;
+}
+
+std::string check(const msg::VehicleProfile& p) {
+  if (p.drone_id().empty()) return "vehicle profile without a drone";
+  for (const double v : {p.takeoff_delay(), p.climb_rate(), p.acceleration(), p.landing_speed(),
+                         p.landing_speed_low(), p.landing_low_altitude(), p.landing_delay(), p.stamp()}) {
+    if (!std::isfinite(v)) return "non-finite vehicle profile";
+  }
+  if (const std::string why = check(from_msg(p), "vehicle profile of " + p.drone_id()); !why.empty()) return why;
+  return {};
+}
+
 std::string check(const msg::ConflictWarning& w) {
   if (w.drone_id().empty()) return "conflict warning without a drone";
   const auto& v = w.avoidance_velocity();
@@ -466,6 +506,9 @@ std::string check(const msg::Event& e) {
 
 std::string check(const msg::VelocitySetpoint& s) {
   if (!finite(s.velocity()) || !std::isfinite(s.yaw_rate())) return "non-finite velocity setpoint";
+  const auto& r = s.reference();
+  if (s.has_reference() && (!finite(r.position()) || !finite(r.velocity()) || !finite(r.acceleration())))
+    return "non-finite trajectory reference";
   if (static_cast<int>(s.role()) > static_cast<int>(msg::ROLE_SHOOTING)) return "unknown avoidance role";
   return {};
 }
@@ -484,6 +527,11 @@ std::string check(const msg::VehicleRefusal& r) {
 
 std::string check(const msg::GimbalCommand& c) {
   if (!finite(c.rate())) return "non-finite gimbal rate";
+  const auto& q = c.attitude();
+  if (!std::isfinite(q.w()) || !std::isfinite(q.x()) || !std::isfinite(q.y()) || !std::isfinite(q.z()))
+    return "non-finite gimbal attitude";
+  const double norm = std::sqrt(q.w() * q.w() + q.x() * q.x() + q.y() * q.y() + q.z() * q.z());
+  if (std::abs(norm - 1.0) > 1e-3) return "gimbal attitude not a unit quaternion";
   return {};
 }
 

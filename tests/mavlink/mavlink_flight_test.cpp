@@ -83,8 +83,10 @@ class MavlinkFlight : public ::testing::TestWithParam<Autopilot> {
       if (tick_ % 2 == 0) server_->update(now_);
       for (const auto& f : to_sim_.take()) server_->on_frame(f, now_);
       for (const auto& f : to_ual_.take()) {
-        if (const auto g = payload_->on_frame(f, vehicle_->telemetry().state().attitude, now_)) last_gimbal_ = *g;
         if (const auto st = vehicle_->on_frame(f, now_)) last_state_ = *st;
+        // As the component does: the payload speaks to the autopilot the vehicle layer found.
+        if (vehicle_->autopilot_system()) payload_->set_autopilot(*vehicle_->autopilot_system(), vehicle_->autopilot());
+        if (const auto g = payload_->on_frame(f, vehicle_->telemetry().state().attitude, now_)) last_gimbal_ = *g;
       }
       if (tick_ % 3 == 0) {
         vehicle_->update(now_);
@@ -285,25 +287,28 @@ TEST_P(MavlinkFlight, FramesOfASecondSystemAreIgnoredAndCounted) {
   EXPECT_NEAR(drone_->model.velocity().x(), 1.0, 0.1);
 }
 
-TEST_P(MavlinkFlight, TheGimbalTurnsAtTheRatesAskedAndTheCameraRecordsAndZooms) {
-  // Arrange
+TEST_P(MavlinkFlight, TheGimbalPointsWhereAskedAtEveryHeadingAndTheCameraRecordsAndZooms) {
+  // Arrange: hovering, the drone turned to face south-west (its heading is not the camera's).
   take_off_to(5.0);
-  const Vec3 axis_before = drone_->gimbal.camera().col(0);
-  // Act: 2 s panning left at 0.3 rad/s (ENU z) while hovering; recording at zoom 4.5.
+  fly(3.0, [&] { (void)vehicle_->set_velocity(Vec3::Zero(), 0.8, now_, AvoidanceRole::Shooting); });
+  const double heading = drone_->model.yaw();
+  // Act: the camera to look north-east, 20 degrees down; recording at zoom 4.5.
   std::vector<ual::CameraReading> camera_changes;
   payload_->on_camera_change([&](const ual::CameraReading& c) { camera_changes.push_back(c); });
   payload_->command_camera({true, 4.5, false}, now_);
+  const Vec3 look = Vec3(std::cos(deg2rad(45.0)), std::sin(deg2rad(45.0)), -std::tan(deg2rad(20.0))).normalized();
+  const Quat wanted(level_look_rotation(look, 0.0));
   fly(2.0, [&] {
-    if (tick_ % 2 == 0) payload_->command_gimbal(Vec3(0.0, 0.0, 0.3), now_);
+    (void)vehicle_->set_velocity(Vec3::Zero(), 0.0, now_, AvoidanceRole::Shooting);
+    if (tick_ % 2 == 0) payload_->command_gimbal(wanted, drone_->model.attitude(), now_);
   });
-  const Vec3 axis_after = drone_->gimbal.camera().col(0);
-  // Assert: it turned 0.6 rad (less its 40 ms rate lag and the configure round trip), about the vertical.
-  const double turned = std::atan2(axis_before.cross(axis_after).z(), axis_before.dot(axis_after));
-  EXPECT_NEAR(turned, 0.6, 0.05);
+  // Assert: the camera (the simulator's truth) and its reported state both look where asked.
+  EXPECT_GT(std::abs(wrap_angle(heading - deg2rad(45.0))), deg2rad(60.0));
+  const Quat camera(drone_->gimbal.camera());
+  EXPECT_LT(rad2deg(angle_between(Vec3(camera * Vec3::UnitX()), look)), 0.5);
   EXPECT_TRUE(payload_->gimbal_controlled());
   ASSERT_TRUE(last_gimbal_);
-  EXPECT_LT(Eigen::AngleAxisd(last_gimbal_->camera.conjugate() * Quat(drone_->gimbal.camera())).angle(), deg2rad(1.0));
-  EXPECT_NEAR(last_gimbal_->rate.z(), 0.3, 0.02);
+  EXPECT_LT(rad2deg(Eigen::AngleAxisd(last_gimbal_->camera.conjugate() * camera).angle()), 0.5);
   EXPECT_TRUE(drone_->camera.recording);
   EXPECT_NEAR(drone_->camera.zoom, 4.5, 1e-4);  // 50 % of a 1-8 range
   EXPECT_FALSE(drone_->camera.autofocus);

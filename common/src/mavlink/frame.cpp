@@ -65,10 +65,7 @@ FrameParser::Step FrameParser::try_frame(std::span<const std::uint8_t> b, Frame&
   }
   const std::uint32_t id = v2 ? static_cast<std::uint32_t>(b[7] | (b[8] << 8) | (b[9] << 16)) : b[5];
   const MessageInfo* info = find_message(id);
-  if (info == nullptr) {
-    ++counters_.unknown_message;
-    return Step::Drop;
-  }
+  if (info == nullptr) return skip_unknown(b, v2, out, consumed);
   if (length > info->max_length || (!v2 && length < info->min_length)) {
     ++counters_.bad_length;
     return Step::Drop;
@@ -104,6 +101,27 @@ FrameParser::Step FrameParser::try_frame(std::span<const std::uint8_t> b, Frame&
   consumed = total;
   if (key_ && !authentic(b, out, header + length + kCrcLength)) return Step::Refuse;
   return Step::Frame;
+}
+
+FrameParser::Step FrameParser::skip_unknown(std::span<const std::uint8_t> b, bool v2, Frame& out,
+                                            std::size_t& consumed) {
+  // Its CRC cannot be checked without the message's CRC_EXTRA: it is taken for a frame when the next one
+  // starts right after it (its sender's sequence then stays counted), for garbage otherwise.
+  const std::size_t header = v2 ? kHeaderV2 : kHeaderV1;
+  const std::uint8_t incompat = v2 ? b[2] : 0;
+  const std::size_t signature = (incompat & kIncompatSigned) != 0 ? kSignatureLength : 0;
+  const std::size_t total = header + b[1] + kCrcLength + signature;
+  if (b.size() <= total) return Step::NeedMore;
+  if (b[total] != kMagicV2 && b[total] != kMagicV1) return Step::Drop;
+  ++counters_.unknown_message;
+  out = Frame{};
+  out.version = v2 ? 2 : 1;
+  out.sequence = v2 ? b[4] : b[2];
+  out.system_id = v2 ? b[5] : b[3];
+  out.component_id = v2 ? b[6] : b[4];
+  out.message_id = v2 ? static_cast<std::uint32_t>(b[7] | (b[8] << 8) | (b[9] << 16)) : b[5];
+  consumed = total;
+  return Step::Skip;
 }
 
 bool FrameParser::authentic(std::span<const std::uint8_t> b, const Frame& f, std::size_t at) {
@@ -153,6 +171,11 @@ std::vector<Frame> FrameParser::push(std::span<const std::uint8_t> bytes) {
       continue;
     }
     if (step == Step::Refuse) {
+      start += consumed;
+      continue;
+    }
+    if (step == Step::Skip) {
+      count_sequence(f);
       start += consumed;
       continue;
     }

@@ -69,6 +69,14 @@ constexpr Field kMissionRequestInt[] = {
     {"target_component", T::U8, 1, false},
     {"mission_type", T::U8, 1, true},
 };
+// MISSION_REQUEST asks for an item as MISSION_REQUEST_INT does; ArduPilot and PX4 (until it has had an INT
+// item) ask with it.
+constexpr Field kMissionRequest[] = {
+    {"seq", T::U16, 1, false},
+    {"target_system", T::U8, 1, false},
+    {"target_component", T::U8, 1, false},
+    {"mission_type", T::U8, 1, true},
+};
 constexpr Field kMissionItemInt[] = {
     {"param1", T::F32, 1, false},
     {"param2", T::F32, 1, false},
@@ -176,15 +184,55 @@ constexpr Field kGimbalManagerSetPitchyaw[] = {
     {"target_component", T::U8, 1, false}, {"gimbal_device_id", T::U8, 1, false},
 };
 
+// ardupilotmega.xml: the EKF's health, which ArduPilot reports instead of common.xml's ESTIMATOR_STATUS.
+constexpr Field kEkfStatusReport[] = {
+    {"velocity_variance", T::F32, 1, false},    {"pos_horiz_variance", T::F32, 1, false},
+    {"pos_vert_variance", T::F32, 1, false},    {"compass_variance", T::F32, 1, false},
+    {"terrain_alt_variance", T::F32, 1, false}, {"flags", T::U16, 1, false},
+    {"airspeed_variance", T::F32, 1, true},
+};
+constexpr Field kGimbalManagerInformation[] = {
+    {"time_boot_ms", T::U32, 1, false}, {"cap_flags", T::U32, 1, false},       {"roll_min", T::F32, 1, false},
+    {"roll_max", T::F32, 1, false},     {"pitch_min", T::F32, 1, false},       {"pitch_max", T::F32, 1, false},
+    {"yaw_min", T::F32, 1, false},      {"yaw_max", T::F32, 1, false},         {"gimbal_device_id", T::U8, 1, false},
+};
+constexpr Field kGimbalManagerStatus[] = {
+    {"time_boot_ms", T::U32, 1, false},         {"flags", T::U32, 1, false},
+    {"gimbal_device_id", T::U8, 1, false},      {"primary_control_sysid", T::U8, 1, false},
+    {"primary_control_compid", T::U8, 1, false}, {"secondary_control_sysid", T::U8, 1, false},
+    {"secondary_control_compid", T::U8, 1, false},
+};
+constexpr Field kEvent[] = {
+    {"id", T::U32, 1, false},       {"event_time_boot_ms", T::U32, 1, false},   {"sequence", T::U16, 1, false},
+    {"destination_component", T::U8, 1, false}, {"destination_system", T::U8, 1, false},
+    {"log_levels", T::U8, 1, false}, {"arguments", T::U8, 40, false},
+};
+constexpr Field kCurrentEventSequence[] = {
+    {"sequence", T::U16, 1, false},
+    {"flags", T::U8, 1, false},
+};
+constexpr Field kRequestEvent[] = {
+    {"first_sequence", T::U16, 1, false},
+    {"last_sequence", T::U16, 1, false},
+    {"target_system", T::U8, 1, false},
+    {"target_component", T::U8, 1, false},
+};
+constexpr Field kCurrentMode[] = {
+    {"custom_mode", T::U32, 1, false},
+    {"intended_custom_mode", T::U32, 1, false},
+    {"standard_mode", T::U8, 1, false},
+};
+
 // CRC_EXTRA is the CRC of the message's name and its base fields' types and names in wire order, folded
 // to a byte (mavlink_table_test recomputes each from the fields above).
-constexpr std::array<MessageInfo, 20> kMessages{{
+constexpr std::array<MessageInfo, 28> kMessages{{
     {0, "HEARTBEAT", 50, 9, 9, kHeartbeat},
     {1, "SYS_STATUS", 124, 31, 43, kSysStatus},
     {24, "GPS_RAW_INT", 24, 30, 52, kGpsRawInt},
     {31, "ATTITUDE_QUATERNION", 246, 32, 48, kAttitudeQuaternion},
     {32, "LOCAL_POSITION_NED", 185, 28, 28, kLocalPositionNed},
     {33, "GLOBAL_POSITION_INT", 104, 28, 28, kGlobalPositionInt},
+    {40, "MISSION_REQUEST", 230, 4, 5, kMissionRequest},
     {44, "MISSION_COUNT", 221, 4, 9, kMissionCount},
     {47, "MISSION_ACK", 153, 3, 8, kMissionAck},
     {51, "MISSION_REQUEST_INT", 196, 4, 5, kMissionRequestInt},
@@ -193,12 +241,19 @@ constexpr std::array<MessageInfo, 20> kMessages{{
     {77, "COMMAND_ACK", 143, 3, 10, kCommandAck},
     {84, "SET_POSITION_TARGET_LOCAL_NED", 143, 53, 53, kSetPositionTargetLocalNed},
     {147, "BATTERY_STATUS", 154, 36, 54, kBatteryStatus},
+    {193, "EKF_STATUS_REPORT", 71, 22, 26, kEkfStatusReport},
     {242, "HOME_POSITION", 104, 52, 60, kHomePosition},
     {245, "EXTENDED_SYS_STATE", 130, 2, 2, kExtendedSysState},
     {253, "STATUSTEXT", 83, 51, 54, kStatustext},
+    {280, "GIMBAL_MANAGER_INFORMATION", 70, 33, 33, kGimbalManagerInformation},
+    {281, "GIMBAL_MANAGER_STATUS", 48, 13, 13, kGimbalManagerStatus},
     {282, "GIMBAL_MANAGER_SET_ATTITUDE", 123, 35, 35, kGimbalManagerSetAttitude},
     {285, "GIMBAL_DEVICE_ATTITUDE_STATUS", 137, 40, 49, kGimbalDeviceAttitudeStatus},
     {287, "GIMBAL_MANAGER_SET_PITCHYAW", 1, 23, 23, kGimbalManagerSetPitchyaw},
+    {410, "EVENT", 160, 53, 53, kEvent},
+    {411, "CURRENT_EVENT_SEQUENCE", 106, 3, 3, kCurrentEventSequence},
+    {412, "REQUEST_EVENT", 33, 6, 6, kRequestEvent},
+    {436, "CURRENT_MODE", 193, 9, 9, kCurrentMode},
 }};
 
 }  // namespace

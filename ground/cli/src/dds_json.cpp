@@ -220,7 +220,7 @@ json to_json(const msg::CameraState& m) {
           {"zoom", m.zoom()},         {"autofocus", m.autofocus()},
           {"iso", m.iso()},           {"white_balance", static_cast<int>(m.white_balance())},
           {"shot_id", m.shot_id()},   {"recording_since", m.recording_since()},
-          {"stamp", m.stamp()}};
+          {"problem", m.problem()},   {"stamp", m.stamp()}};
 }
 json to_json(const msg::CameraCommand& m) {
   return {{"drone_id", m.drone_id()}, {"recording", m.recording()},
@@ -241,10 +241,29 @@ json to_json(const msg::VehicleRefusal& m) {
           {"stamp", m.stamp()}};
 }
 json to_json(const msg::VelocitySetpoint& m) {
+  json j = {{"drone_id", m.drone_id()},
+            {"seq", m.seq()},
+            {"velocity", v3(m.velocity())},
+            {"yaw_rate", m.yaw_rate()},
+            {"stamp", m.stamp()}};
+  if (m.has_reference()) {
+    j["reference"] = {{"position", v3(m.reference().position())},
+                      {"velocity", v3(m.reference().velocity())},
+                      {"acceleration", v3(m.reference().acceleration())}};
+  }
+  return j;
+}
+json to_json(const msg::VehicleProfile& m) {
   return {{"drone_id", m.drone_id()},
-          {"seq", m.seq()},
-          {"velocity", v3(m.velocity())},
-          {"yaw_rate", m.yaw_rate()},
+          {"autopilot", m.autopilot()},
+          {"takeoff_delay", m.takeoff_delay()},
+          {"climb_rate", m.climb_rate()},
+          {"acceleration", m.acceleration()},
+          {"landing_speed", m.landing_speed()},
+          {"landing_speed_low", m.landing_speed_low()},
+          {"landing_low_altitude", m.landing_low_altitude()},
+          {"landing_delay", m.landing_delay()},
+          {"source", m.source()},
           {"stamp", m.stamp()}};
 }
 json to_json(const msg::ExecutorCommand& m) {
@@ -267,7 +286,7 @@ json to_json(const msg::ExecutorStatus& m) {
           {"stamp", m.stamp()}};
 }
 json to_json(const msg::GimbalCommand& m) {
-  return {{"drone_id", m.drone_id()}, {"rate", v3(m.rate())}, {"stamp", m.stamp()}};
+  return {{"drone_id", m.drone_id()}, {"rate", v3(m.rate())}, {"attitude", quat(m.attitude())}, {"stamp", m.stamp()}};
 }
 json to_json(const msg::GimbalState& m) {
   return {{"drone_id", m.drone_id()}, {"stamp", m.stamp()},   {"attitude", quat(m.attitude())},

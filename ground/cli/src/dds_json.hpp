@@ -23,6 +23,7 @@ nlohmann::json to_json(const msg::CameraCommand& m);
 nlohmann::json to_json(const msg::VehicleCommand& m);
 nlohmann::json to_json(const msg::VehicleRefusal& m);
 nlohmann::json to_json(const msg::VelocitySetpoint& m);
+nlohmann::json to_json(const msg::VehicleProfile& m);
 nlohmann::json to_json(const msg::ExecutorCommand& m);
 nlohmann::json to_json(const msg::ExecutorStatus& m);
 nlohmann::json to_json(const msg::GimbalCommand& m);

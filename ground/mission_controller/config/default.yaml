@@ -3,8 +3,9 @@ mission_controller:
   schedule_events: false      # raise manual events at their expected_at (set by `cinefleet run`)
   event_lead: 0.0             # wall s from sending an event the ground times to its time: more than the
                               # link's delay and one repair (deploy/hosts/*.yaml: 0.4 on LTE), so drones start together
-  scheduled_event_lead: 0.0   # wall s ahead an event is sent at its expected_at (schedule_events), at least
-                              # event_lead: its time is known, so a longer lead costs nothing (2 on LTE)
+  scheduled_event_lead: 3.0   # wall s ahead an event is sent at its expected_at (schedule_events), at least
+                              # event_lead: its time is known, so a longer lead costs nothing, and a shot on
+                              # it may run up that long (planner.run_up) to be under way when it starts
   status_period: 1.0          # s between mission status publications
   tick_rate: 10               # Hz
   takeover_after: 2.0         # wall s after mission time 0: a controller started later is a restart and takes
@@ -12,8 +13,12 @@ mission_controller:
   adopt_window: 2.0           # wall s a controller started mid-mission listens to the drones before it takes
                               # the mission up (their statuses come at 2 Hz; on LTE, discovery takes longer)
   drone_timeout: 1.5          # wall-clock s without a drone's scheduler status (2 Hz): its stack is lost
+  vehicle_timing_wait: 10.0   # wall s after mission time 0 the plans may wait for every drone to say how long its
+                              # vehicle takes (cinefleet/vehicle_profile); a drone silent by then is planned
+                              # with the planner's figures below
 planner:
   takeoff_altitude: 10.0      # m above home
+  # The timing of a drone whose vehicle layer does not say its own (each one does: ual.timing.*).
   climb_rate: 2.0             # m/s (time estimates)
   acceleration: 3.5           # m/s^2 a drone sets off and stops at on a go-to or take-off (time estimates:
                               # the simulator's drones lose 2.2-2.6 s a go-to at 8 m/s, 0.5 s a take-off)

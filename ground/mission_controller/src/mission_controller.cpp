@@ -43,8 +43,17 @@ bool DroneRecord::landed() const {
 }
 
 MissionController::MissionController(Mission mission, planner::MissionPlan plan, const ControllerSettings& settings)
-    : mission_(std::move(mission)), plan_(std::move(plan)), settings_(settings) {
+    : mission_(std::move(mission)), settings_(settings) {
   for (const auto& d : mission_.drones) drones_[d.id].id = d.id;
+  use_plan(std::move(plan), settings_.planner);
+}
+
+void MissionController::use_plan(planner::MissionPlan plan, const planner::PlannerSettings& planner) {
+  plan_ = std::move(plan);
+  settings_.planner = planner;
+  actions_.clear();
+  flown_.clear();
+  uncovered_.clear();
   for (const auto& p : plan_.plans) {
     revision_ = std::max(revision_, p.revision);
     for (const auto& a : flown_.send(p, -1)) actions_[{p.drone_id, a.index}] = pending(p.drone_id, a);

@@ -16,9 +16,14 @@ Status MissionControllerComponent::configure() {
   s.scheduled_event_lead = ctx_.clock.rate() * r.get<double>("mission_controller.scheduled_event_lead");
   // Wall-clock seconds: a stack's silence does not speed up with a simulation run at K times real time.
   s.drone_timeout = ctx_.clock.rate() * r.get<double>("mission_controller.drone_timeout");
-  const auto planner = planner_settings(r);
-  s.planner = planner;
+  auto planner = planner_settings(r);
   if (auto st = r.status(); !st) return st;
+  // How long before each event its drones hear of it: a shot on it may run up that long.
+  for (const auto& e : mission_.events) {
+    planner.event_lead[e.id] = e.automatic ? 0.0 : s.schedule_events ? std::max(s.event_lead, s.scheduled_event_lead)
+                                                                     : s.event_lead;
+  }
+  s.planner = planner;
   auto plan = planner::plan_mission(mission_, planner);
   if (!plan) return plan.error();
   for (const auto& w : plan->warnings) spdlog::warn("planner: {}", w);
@@ -96,6 +101,16 @@ Status MissionControllerComponent::configure() {
         if (mission_.drone(o.drone_id()) != nullptr) hands_.on_sample(o.drone_id(), o.taken(), o.who(), o.stamp());
       },
       [](const msg::GimbalOverride& o) { return convert::check(o); });
+  vehicle_profile_in_ = std::make_unique<Reader<msg::VehicleProfile>>(
+      p, topics::vehicle_profile.on_any_vehicle(), loop,
+      [this](const msg::VehicleProfile& m) {
+        if (mission_.drone(m.drone_id()) == nullptr || started_) return;
+        auto t = convert::from_msg(m);
+        t.source = m.autopilot() + " (" + m.source() + ")";
+        vehicle_timing_[m.drone_id()] = t;
+        start_when_timed();
+      },
+      [](const msg::VehicleProfile& m) { return convert::check(m); });
   plan_out_ = std::make_unique<Writer<msg::Plan>>(p, topics::plan);
   event_out_ = std::make_unique<Writer<msg::Event>>(p, topics::event);
   mission_status_out_ = std::make_unique<Writer<msg::MissionStatus>>(p, topics::mission_status);
@@ -103,7 +118,8 @@ Status MissionControllerComponent::configure() {
   for (const Status& st :
        {event_request_in_->status(), mission_edit_in_->status(), scheduler_status_in_->status(),
         flown_plan_in_->status(), action_status_in_->status(), fleet_state_in_->status(), alarm_in_->status(),
-        ground_alarm_in_->status(), conflict_warning_in_->status(), gimbal_override_in_->status(), plan_out_->status(),
+        ground_alarm_in_->status(), conflict_warning_in_->status(), gimbal_override_in_->status(),
+        vehicle_profile_in_->status(), plan_out_->status(),
         event_out_->status(), mission_status_out_->status(), mission_log_out_->status()}) {
     if (!st) return st;
   }
@@ -116,30 +132,73 @@ Status MissionControllerComponent::activate() {
   const double tick = 1.0 / r.get<double>("mission_controller.tick_rate");
   const double adopt_window = ctx_.clock.rate() * r.get<double>("mission_controller.adopt_window");
   const double takeover_after = ctx_.clock.rate() * r.get<double>("mission_controller.takeover_after");
+  timing_deadline_ = ctx_.clock.rate() * r.get<double>("mission_controller.vehicle_timing_wait");
   if (auto st = r.status(); !st) return st;
   const double now = ctx_.clock.now();
   // Up late on a loaded machine is not a restart: the plans go out now (a scheduler that has them already
   // takes the same revision as a copy).
   if (now < takeover_after) {
-    // Plans go out at mission time 0, when every process of the run shares the clock.
-    ctx_.loop.at(0.0, [this] {
-      ControllerOutputs out;
-      controller_->start(ctx_.clock.now(), out);
-      publish(out);
-    });
+    // Plans go out at mission time 0, when every process of the run shares the clock, made with each
+    // drone's vehicle timing (or as soon after as every drone has said it).
+    ctx_.loop.at(0.0, [this] { start_when_timed(); });
   } else {
+    started_ = true;
     // Started mid-mission (the ground station restarted): the drones may be flying plans already.
     spdlog::warn("started at t={:.1f} s, after the mission began: listening to the drones (at most {:.1f} s) first",
                  now, adopt_window);
     controller_->begin_recovery(now, adopt_window);
   }
   ctx_.loop.every(tick, [this] {
+    if (!started_) {
+      start_when_timed();
+      return;
+    }
     ControllerOutputs out;
     controller_->tick(ctx_.clock.now(), out);
     publish(out);
   });
   ctx_.loop.every(status_period, [this] { publish_status(); });
   return {};
+}
+
+void MissionControllerComponent::start_when_timed() {
+  const double now = ctx_.clock.now();
+  if (started_ || now < 0.0) return;
+  std::vector<std::string> silent;
+  for (const auto& d : mission_.drones) {
+    if (vehicle_timing_.count(d.id) == 0) silent.push_back(d.id);
+  }
+  if (!silent.empty() && now < timing_deadline_) return;
+  started_ = true;
+  for (const auto& d : silent) {
+    spdlog::warn("{} did not say how long its vehicle takes (cinefleet/vehicle_profile): planned with the planner's "
+                 "figures",
+                 d);
+  }
+  plan_with_vehicle_timing();
+  ControllerOutputs out;
+  controller_->start(now, out);
+  publish(out);
+}
+
+void MissionControllerComponent::plan_with_vehicle_timing() {
+  planner::PlannerSettings s = controller_->planner_settings();
+  s.drone_timing = vehicle_timing_;
+  for (const auto& [drone, t] : vehicle_timing_) {
+    spdlog::info("{}: take-off {:.1f} s, landing {:.1f} s from {:.0f} m ({})", drone,
+                 takeoff_time(t, s.takeoff_altitude), landing_time(t, s.takeoff_altitude), s.takeoff_altitude,
+                 t.source);
+  }
+  if (vehicle_timing_.empty()) return;
+  auto plan = planner::plan_mission(mission_, s);
+  if (!plan) {
+    spdlog::error("planner: with the drones' own timing, {}: flying the plan made with the planner's figures",
+                  plan.error().message);
+    return;
+  }
+  for (const auto& w : plan->warnings) spdlog::warn("planner (the drones' timing): {}", w);
+  for (const auto& u : plan->uncovered) spdlog::warn("planner: shot {} not covered: {}", u.shot_id, u.reason);
+  controller_->use_plan(std::move(*plan), s);
 }
 
 void MissionControllerComponent::deactivate() {
@@ -204,6 +263,15 @@ void MissionControllerComponent::publish_log() {
 nlohmann::json MissionControllerComponent::log_document() const {
   auto log = controller_->log();
   log["conflicts"] = conflicts_.to_json();
+  log["vehicle_timing"] = nlohmann::json::object();
+  const auto& planner = controller_->planner_settings();
+  for (const auto& d : mission_.drones) {
+    const VehicleTiming& t = planner.timing_of(d.id);
+    log["vehicle_timing"][d.id] = {{"source", t.source},
+                                   {"takeoff_s", takeoff_time(t, planner.takeoff_altitude)},
+                                   {"landing_s", landing_time(t, planner.takeoff_altitude)},
+                                   {"acceleration", t.acceleration}};
+  }
   log["gimbal_by_hand"] = hands_.to_json();
   return log;
 }

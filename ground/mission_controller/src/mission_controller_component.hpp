@@ -21,6 +21,10 @@ class MissionControllerComponent final : public Component {
 
  private:
   void publish(const ControllerOutputs& out);
+  // At mission time 0, or once every drone's vehicle timing is in (or its wait is over): the plan made
+  // with each drone's own timing, sent.
+  void start_when_timed();
+  void plan_with_vehicle_timing();
   void publish_status();
   void publish_log();
   [[nodiscard]] nlohmann::json log_document() const;
@@ -34,6 +38,9 @@ class MissionControllerComponent final : public Component {
   HandLog hands_;              // the director's holds of the gimbals
   std::string published_log_;  // the document last published, so an unchanged one is not sent again
   std::uint32_t log_revision_ = 0;
+  std::map<std::string, VehicleTiming> vehicle_timing_;  // by drone, as each vehicle layer announced it
+  bool started_ = false;
+  double timing_deadline_ = 0.0;  // mission time the plans stop waiting for the drones' timing
 
   // Reads
   std::unique_ptr<Reader<msg::EventRequest>> event_request_in_;
@@ -46,6 +53,7 @@ class MissionControllerComponent final : public Component {
   std::unique_ptr<Reader<msg::Alarm>> ground_alarm_in_;                // the director's, for the log
   std::unique_ptr<Reader<msg::ConflictWarning>> conflict_warning_in_;  // for the log
   std::unique_ptr<Reader<msg::GimbalOverride>> gimbal_override_in_;    // the director's holds, for the log
+  std::unique_ptr<Reader<msg::VehicleProfile>> vehicle_profile_in_;    // each drone's vehicle timing
   // Writes
   std::unique_ptr<Writer<msg::Plan>> plan_out_;
   std::unique_ptr<Writer<msg::Event>> event_out_;

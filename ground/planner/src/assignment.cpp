@@ -14,9 +14,9 @@ namespace {
 struct Leg {
   LegSegments segments;
   [[nodiscard]] bool exists() const { return !segments.empty(); }
-  [[nodiscard]] double time(double speed, const PlannerSettings& s) const {
+  [[nodiscard]] double time(double speed, const VehicleTiming& timing) const {
     if (segments.empty()) return std::numeric_limits<double>::infinity();
-    return leg_time(segments, speed, s.climb_rate, s.acceleration);
+    return leg_time(segments, speed, timing);
   }
 };
 
@@ -58,17 +58,18 @@ struct AssignmentProblem::Impl {
   std::vector<int> shots_from;                  // shots in sequences i.. (for the bound)
 
   double speed(std::size_t d) const { return mission.drones[d].max_speed * s.cruise_fraction; }
-  double takeoff_time() const { return planner::takeoff_time(s); }
+  const VehicleTiming& timing(std::size_t d) const { return s.timing_of(mission.drones[d].id); }
+  double takeoff_time(std::size_t d) const { return cf::takeoff_time(timing(d), s.takeoff_altitude); }
   // The reserve is a share of a full battery, kept whatever the charge at the start.
   double budget(std::size_t d) const {
     return mission.drones[d].endurance * std::max(0.0, starts[d].battery - s.battery_reserve);
   }
   // When the drone can set off towards its first sequence.
-  double first_leave(std::size_t d) const { return starts[d].time + (starts[d].airborne ? 0.0 : takeoff_time()); }
+  double first_leave(std::size_t d) const { return starts[d].time + (starts[d].airborne ? 0.0 : takeoff_time(d)); }
   double with_return(const DroneSlot& slot, std::size_t d) const {
     if (slot.last < 0) return 0.0;
-    return slot.flight_time + end_to_home[static_cast<std::size_t>(slot.last)][d].time(speed(d), s) +
-           s.takeoff_altitude / s.landing_speed;
+    return slot.flight_time + end_to_home[static_cast<std::size_t>(slot.last)][d].time(speed(d), timing(d)) +
+           landing_time(timing(d), s.takeoff_altitude);
   }
 
   // Sequence i on drone d: empty on success (slot updated, `late` set), else why not.
@@ -83,7 +84,7 @@ struct AssignmentProblem::Impl {
     const double leave = airborne ? slot.free_at : first_leave(d);
     const Leg& l = airborne ? end_to_start[static_cast<std::size_t>(slot.last)][i] : home_to_start[d][i];
     if (!l.exists()) return "no path around the no-fly zones to its start";
-    const double travel = l.time(speed(d), s);
+    const double travel = l.time(speed(d), timing(d));
     const double arrive = leave + travel;
     if (arrive > q.start + s.start_tolerance + s.late_start_limit + 1e-9) {
       return "reaches its start at t~" + std::to_string(static_cast<int>(std::ceil(arrive))) + " s, " +
@@ -92,7 +93,7 @@ struct AssignmentProblem::Impl {
              std::to_string(static_cast<int>(s.late_start_limit)) + " s)";
     }
     DroneSlot next = slot;
-    const double climb = airborne || starts[d].airborne ? 0.0 : takeoff_time();
+    const double climb = airborne || starts[d].airborne ? 0.0 : takeoff_time(d);
     next.flight_time += climb + travel + std::max(0.0, q.start - arrive) + (q.end - q.start);
     next.free_at = q.end + std::max(0.0, arrive - q.start);  // a late start ends late
     next.last = static_cast<int>(i);
@@ -166,9 +167,12 @@ AssignmentProblem::AssignmentProblem(const Mission& mission, const PlannerSettin
     : impl_(std::make_unique<Impl>(
           Impl{mission, settings, sequences, starts.empty() ? default_starts(mission) : starts, {}, {}, {}, {}})) {
   const TransitPlanner transit(mission.map, PathPlannerSettings{settings.zone_margin}, settings.transit);
-  double slowest = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < mission.drones.size(); ++k) slowest = std::min(slowest, impl_->speed(k));
-  const TransitSpeeds any_drone{slowest, settings.climb_rate};
+  double slowest = std::numeric_limits<double>::infinity(), slowest_climb = slowest;
+  for (std::size_t k = 0; k < mission.drones.size(); ++k) {
+    slowest = std::min(slowest, impl_->speed(k));
+    slowest_climb = std::min(slowest_climb, impl_->timing(k).climb_rate);
+  }
+  const TransitSpeeds any_drone{slowest, slowest_climb};
   const std::size_t n = sequences.size(), m = mission.drones.size();
   impl_->home_to_start.assign(m, std::vector<Leg>(n));
   impl_->end_to_home.assign(n, std::vector<Leg>(m));
@@ -177,8 +181,9 @@ AssignmentProblem::AssignmentProblem(const Mission& mission, const PlannerSettin
     const Vec3 above_home = mission.drones[k].home + Vec3(0, 0, settings.takeoff_altitude);
     const Vec3 first = impl_->starts[k].airborne ? impl_->starts[k].position : above_home;
     for (std::size_t i = 0; i < n; ++i) {
-      impl_->home_to_start[k][i] = leg(transit, first, start_pose[i].position, {impl_->speed(k), settings.climb_rate});
-      impl_->end_to_home[i][k] = leg(transit, end_pose[i].position, above_home, {impl_->speed(k), settings.climb_rate});
+      const TransitSpeeds own{impl_->speed(k), impl_->timing(k).climb_rate};
+      impl_->home_to_start[k][i] = leg(transit, first, start_pose[i].position, own);
+      impl_->end_to_home[i][k] = leg(transit, end_pose[i].position, above_home, own);
     }
   }
   for (std::size_t i = 0; i < n; ++i) {

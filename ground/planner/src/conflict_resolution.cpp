@@ -40,7 +40,7 @@ bool fly_goto_at(DronePlan& plan, std::size_t i, double layer, const Vec3& from,
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
     if (!transit.airspace().segment_is_free(path[k], path[k + 1])) return false;
   }
-  const double end = go.planned_start + leg_time(path, go.navigation.speed, s.climb_rate, s.acceleration);
+  const double end = go.planned_start + leg_time(path, go.navigation.speed, s.timing_of(plan.drone_id));
   const double delay = end - go.planned_end;
   if (i + 1 < plan.actions.size()) {
     const PlannedAction& next = plan.actions[i + 1];

@@ -145,7 +145,8 @@ double max_reference_speed(const ShotSpec& shot, const Mission& mission, double 
 
 double shot_run_up(const ShotSpec& shot, const Mission& mission, double start, bool chained,
                    const PlannerSettings& settings) {
-  const double run_up = chained ? settings.run_up : std::min(settings.run_up, shot.start_delay);
+  const double run_up =
+      chained ? settings.run_up : std::min(settings.run_up, shot.start_delay + settings.lead_of(shot.start_event));
   if (run_up <= 0.0) return 0.0;
   const PlannedRt planned = planned_rt(shot, mission, start);
   RtFrame f = planned.rt.frame_at(0.0);
@@ -221,36 +222,24 @@ PlanningInput planning_input(const Mission& mission, const PlannerSettings& sett
   return in;
 }
 
-double start_stop_time(double length, double speed, double acceleration) {
-  if (length <= 0.0 || speed <= 0.0 || acceleration <= 0.0) return 0.0;
-  const double ramp = speed * speed / acceleration;  // the distance of speeding up plus slowing down
-  if (length >= ramp) return speed / acceleration;
-  return 2.0 * std::sqrt(length / acceleration) - length / speed;
-}
-
-double leg_time(const LegSegments& segments, double speed, double climb_rate, double acceleration) {
+double leg_time(const LegSegments& segments, double speed, const VehicleTiming& timing) {
   const double corners = static_cast<double>(segments.size() > 1 ? segments.size() - 1 : 0);
   double t = kCornerTime * corners;
   double length = 0.0;
   for (const auto& [segment_length, height] : segments) {
-    t += std::max(segment_length / speed, height / climb_rate);
+    t += std::max(segment_length / speed, height / timing.climb_rate);
     length += segment_length;
   }
-  return t + start_stop_time(length, speed, acceleration);
+  return t + start_stop_time(length, speed, timing.acceleration);
 }
 
-double leg_time(const std::vector<Vec3>& path, double speed, double climb_rate, double acceleration) {
+double leg_time(const std::vector<Vec3>& path, double speed, const VehicleTiming& timing) {
   LegSegments segments;
   for (std::size_t i = 1; i < path.size(); ++i) {
     const Vec3 d = path[i] - path[i - 1];
     segments.emplace_back(d.norm(), std::abs(d.z()));
   }
-  return leg_time(segments, speed, climb_rate, acceleration);
-}
-
-double takeoff_time(const PlannerSettings& settings) {
-  return settings.takeoff_altitude / settings.climb_rate +
-         start_stop_time(settings.takeoff_altitude, settings.climb_rate, settings.acceleration);
+  return leg_time(segments, speed, timing);
 }
 
 std::vector<DroneStart> default_starts(const Mission& mission) {
@@ -321,6 +310,7 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
       continue;
     }
     const double v = d.max_speed * settings.cruise_fraction;
+    const VehicleTiming& timing = settings.timing_of(d.id);
     auto add = [&](ActionKind kind, std::string id, std::vector<Vec3> wps, std::optional<double> yaw, double start,
                    double end, const std::optional<Vec3>& look_at = std::nullopt) {
       PlannedAction a;
@@ -340,7 +330,7 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
     double t = from.time;
     Vec3 at = from.position;
     if (!from.airborne) {  // an airborne drone's new actions follow the one it is flying
-      t += takeoff_time(settings);
+      t += takeoff_time(timing, settings.takeoff_altitude);
       add(ActionKind::TakeOff, "take-off", {above_home}, std::nullopt, from.time, t);
       at = above_home;
     }
@@ -366,12 +356,12 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
           path.reset();
           leg = 0.0;
           if (k == 0 || (start.position - at).norm() > settings.reposition_threshold) {
-            auto planned = transit.plan(at, start.position, {v, settings.climb_rate});
+            auto planned = transit.plan(at, start.position, {v, timing.climb_rate});
             if (!planned) {
               leg_error = d.id + " cannot reach the start of " + shot.id + ": " + planned.error().message;
               break;
             }
-            leg = leg_time(*planned, v, settings.climb_rate, settings.acceleration);
+            leg = leg_time(*planned, v, timing);
             path = std::move(*planned);
           }
           starts_at = k == 0 ? std::max(t + leg + run_up, q.start) : t + leg + run_up;
@@ -406,14 +396,14 @@ Result<MissionPlan> plan_mission(const Mission& mission, const PlannerSettings& 
     }
     if (!leg_error.empty()) return make_error("cannot cover the mission: " + leg_error);
     const Vec3 home_high(d.home.x(), d.home.y(), std::max(at.z(), above_home.z()));
-    const auto home_path = transit.plan(at, home_high, {v, settings.climb_rate});
+    const auto home_path = transit.plan(at, home_high, {v, timing.climb_rate});
     if (!home_path)
       return make_error("cannot cover the mission: " + d.id + " cannot fly home: " + home_path.error().message);
-    const double leg = leg_time(*home_path, v, settings.climb_rate, settings.acceleration);
+    const double leg = leg_time(*home_path, v, timing);
     add(ActionKind::GoTo, "go-to-home", std::vector<Vec3>(home_path->begin() + 1, home_path->end()), std::nullopt, t,
         t + leg);
     t += leg;
-    const double land = (home_high.z() - d.home.z()) / settings.landing_speed;
+    const double land = landing_time(timing, home_high.z() - d.home.z());
     add(ActionKind::Land, "land", {}, std::nullopt, t, t + land);
     out.expected_end = std::max(out.expected_end, t + land);
     out.plans.push_back(plan);

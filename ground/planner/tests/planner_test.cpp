@@ -149,10 +149,58 @@ TEST(Planner, AnEventShotGetsARunUpOnlyWithinItsDelay) {
 TEST(LegTime, CountsSettingOffAndStoppingAndAShortLegThatNeverReachesItsSpeed) {
   // 40 m at 8 m/s with 3.5 m/s^2: 18.3 m of speeding up and slowing down, the rest at speed: 5 s + 8 / 3.5.
   EXPECT_NEAR(start_stop_time(40.0, 8.0, 3.5), 8.0 / 3.5, 1e-12);
-  EXPECT_NEAR(leg_time(std::vector<Vec3>{{0, 0, 10}, {40, 0, 10}}, 8.0, 2.0, 3.5), 5.0 + 8.0 / 3.5, 1e-12);
+  VehicleTiming timing;
+  timing.climb_rate = 2.0, timing.acceleration = 3.5;
+  EXPECT_NEAR(leg_time(std::vector<Vec3>{{0, 0, 10}, {40, 0, 10}}, 8.0, timing), 5.0 + 8.0 / 3.5, 1e-12);
   // 5 m: half speeding up, half slowing down, 2 sqrt(5 / 3.5) = 2.39 s, which is 1.76 s more than 5 / 8.
   EXPECT_NEAR(start_stop_time(5.0, 8.0, 3.5), 2.0 * std::sqrt(5.0 / 3.5) - 5.0 / 8.0, 1e-12);
   EXPECT_EQ(start_stop_time(0.0, 8.0, 3.5), 0.0);
+}
+
+// ArduPilot's figures: 4.5 s before it climbs, 2.5 m/s up, 2.2 m/s^2; down at 1.5 m/s to 10 m, 0.5 m/s
+// below, 2.5 s from touching down to disarmed.
+VehicleTiming ardupilot_like() {
+  VehicleTiming t;
+  t.takeoff_delay = 4.5, t.climb_rate = 2.5, t.acceleration = 2.2;
+  t.landing_speed = 1.5, t.landing_speed_low = 0.5, t.landing_low_altitude = 10.0, t.landing_delay = 2.5;
+  return t;
+}
+
+TEST(VehicleTiming, TakeOffAndLandingTakeTheVehiclesOwnTime) {
+  const VehicleTiming t = ardupilot_like();
+  // 10 m up: 4.5 s, 10 / 2.5 s at its climb rate, and 2.5 / 2.2 s to set off and stop.
+  EXPECT_NEAR(takeoff_time(t, 10.0), 4.5 + 4.0 + 2.5 / 2.2, 1e-12);
+  // From 15 m: 5 m at 1.5 m/s, the last 10 m at 0.5 m/s, then 2.5 s.
+  EXPECT_NEAR(landing_time(t, 15.0), 5.0 / 1.5 + 20.0 + 2.5, 1e-12);
+  // From 4 m: all of it slowly.
+  EXPECT_NEAR(landing_time(t, 4.0), 8.0 + 2.5, 1e-12);
+  EXPECT_EQ(check(t, "t"), "");
+  VehicleTiming bad = t;
+  bad.climb_rate = 0.0;
+  EXPECT_EQ(check(bad, "ual.timing.px4"), "ual.timing.px4.climb_rate: 0.000000 (must be above 0)");
+}
+
+TEST(Planner, EachDroneIsPlannedWithItsOwnVehicleTiming) {
+  // Arrange: two drones, d2's vehicle announced ArduPilot's figures; d1 has the planner's.
+  const Mission m = load(mission_text(kTwoDrones, "  - {id: GO, expected_at: 60}\n",
+                                      lateral("a", "{event: GO}", 0, ", drone: d1") +
+                                          lateral("b", "{event: GO}", 40, ", drone: d2")));
+  PlannerSettings s;
+  s.drone_timing["d2"] = ardupilot_like();
+  // Act
+  const auto plan = plan_mission(m, s);
+  // Assert: each take-off and landing lasts its own vehicle's time.
+  ASSERT_TRUE(plan.ok()) << plan.error().message;
+  for (const auto& p : plan->plans) {
+    const VehicleTiming& t = s.timing_of(p.drone_id);
+    const auto& take_off = p.actions.front();
+    const auto& land = p.actions.back();
+    ASSERT_EQ(take_off.kind, ActionKind::TakeOff);
+    ASSERT_EQ(land.kind, ActionKind::Land);
+    EXPECT_NEAR(take_off.planned_end - take_off.planned_start, takeoff_time(t, s.takeoff_altitude), 1e-9) << p.drone_id;
+    EXPECT_NEAR(land.planned_end - land.planned_start, landing_time(t, s.takeoff_altitude), 1e-9) << p.drone_id;
+  }
+  EXPECT_GT(takeoff_time(s.timing_of("d2"), 10.0), takeoff_time(s.timing_of("d1"), 10.0) + 4.0);
 }
 
 TEST(Planner, AShotReachedAfterItIsDueIsPlannedWithTheEarliestTimeItsEventMayCome) {

@@ -12,11 +12,47 @@
 
 namespace {
 
+namespace fs = std::filesystem;
+using cf::report::PathSource;
+
 // DIR for a recording's report: --out, else beside the recording (run.mcap -> run-report/).
 std::string report_dir_of(const std::string& mcap, const std::string& out) {
   if (!out.empty()) return out;
-  const std::filesystem::path p(mcap);
+  const fs::path p(mcap);
   return (p.parent_path() / (p.stem().string() + "-report")).string();
+}
+
+// A run's folder: the simulator's truth of the drones where it has it; else (real vehicles) their
+// telemetry from the run's recording; else the mission's course alone, without figures.
+int report_of_folder(const cf::Mission& mission, const std::string& dir, const cf::report::RunInfo& info) {
+  std::optional<cf::report::Truth> paths;
+  if (!cf::report::has_truth(dir)) {
+    const std::string mcap = dir + "/run.mcap";
+    if (fs::exists(mcap)) {
+      auto run = cf::report::read_recorded_run(mcap, PathSource::Telemetry);
+      if (!run) {
+        std::cerr << "cinefleet report: " << run.error().message << "\n";
+        return 1;
+      }
+      std::cerr << "cinefleet report: no simulator truth of the drones in " << dir << ": measured from "
+                << run->paths_from << " (" << mcap << ")\n";
+      paths = std::move(run->truth);
+    } else {
+      std::cerr << "cinefleet report: no simulator truth of the drones and no recording in " << dir
+                << ": the shots are not measured\n";
+      paths.emplace();
+      paths->measured_from = {};
+    }
+  }
+  cf::report::RunInfo run_info = info;
+  run_info.ground_truth = !paths.has_value();
+  auto r = cf::report::write_report(mission, dir, run_info, paths ? &*paths : nullptr);
+  if (!r) {
+    std::cerr << "cinefleet report: " << r.error().message << "\n";
+    return 1;
+  }
+  std::cout << dir << "/report.json\n" << dir << "/report.png\n";
+  return 0;
 }
 
 }  // namespace
@@ -37,22 +73,21 @@ int main(int argc, char** argv) {
   app.add_option("--mission-seconds", info.mission_seconds, "the mission time it ended at");
   app.add_option("--final-state", info.final_state, "the mission's last state");
   app.add_option("--domain", info.domain, "the run's DDS domain");
+  std::string paths = "auto";
+  app.add_option("--paths", paths,
+                 "a recording's paths: auto (the simulator's truth where recorded), truth, or telemetry (the "
+                 "drones' own: what a real flight has)")
+      ->check(CLI::IsMember({"auto", "truth", "telemetry"}));
   CLI11_PARSE(app, argc, argv);
   const auto load = cf::load_mission_file(mission_file);
   if (!load.mission) {
     for (const auto& d : load.diagnostics) std::cerr << d.str() << "\n";
     return 1;
   }
-  if (std::filesystem::path(source).extension() != ".mcap") {
-    auto r = cf::report::write_report(*load.mission, source, info);
-    if (!r) {
-      std::cerr << "cinefleet report: " << r.error().message << "\n";
-      return 1;
-    }
-    std::cout << source << "/report.json\n" << source << "/report.png\n";
-    return 0;
-  }
-  const auto run = cf::report::read_recorded_run(source);
+  if (fs::path(source).extension() != ".mcap") return report_of_folder(*load.mission, source, info);
+  const PathSource from = paths == "truth" ? PathSource::Truth : paths == "telemetry" ? PathSource::Telemetry
+                                                                                      : PathSource::Auto;
+  const auto run = cf::report::read_recorded_run(source, from);
   if (!run) {
     std::cerr << "cinefleet report: " << run.error().message << "\n";
     return 1;
@@ -63,9 +98,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   const std::string dir = report_dir_of(source, out);
-  std::filesystem::create_directories(dir);
+  fs::create_directories(dir);
   std::cerr << "cinefleet report: paths from " << run->paths_from
-            << (run->ground_truth ? "" : "; no ground truth in the recording: shot errors not measured")
             << (run->undecodable > 0 ? "; " + std::to_string(run->undecodable) + " samples did not decode, skipped"
                                      : "")
             << "\n";

@@ -23,7 +23,8 @@ struct Streams {
   std::map<std::string, std::vector<DroneSample>> truth_drones, onboard_states, fleet_states;
   std::map<std::string, std::vector<TargetSample>> truth_targets;
   std::map<std::string, std::vector<std::pair<double, std::pair<Quat, Vec3>>>> gimbals;
-  std::map<std::string, std::vector<std::pair<double, bool>>> cameras;
+  std::map<std::string, std::vector<std::pair<double, std::pair<bool, std::string>>>> cameras;
+  std::map<std::string, std::vector<TargetSample>> target_fixes;
   // (wall ns, mission s) of the first and last mission status: the run's clock rate and durations.
   std::optional<std::pair<std::uint64_t, double>> first_status, last_status;
   std::uint64_t undecodable = 0;
@@ -91,7 +92,12 @@ void take(Streams& st, const std::string& type, const RecordedMessage& view) {
           {m.stamp(), {convert::from_msg(m.attitude()).normalized(), convert::from_msg(m.rate())}});
   } else if (type == "cinefleet::msg::CameraState") {
     msg::CameraState m;
-    if (decode(m)) st.cameras[m.drone_id()].push_back({m.stamp(), m.recording()});
+    if (decode(m)) st.cameras[m.drone_id()].push_back({m.stamp(), {m.recording(), m.problem()}});
+  } else if (type == "cinefleet::msg::TargetMeasurement") {
+    msg::TargetMeasurement m;
+    if (decode(m))
+      st.target_fixes[m.target_id()].push_back(
+          {m.stamp(), convert::from_msg(m.position()), m.has_velocity() ? convert::from_msg(m.velocity()) : Vec3()});
   } else if (type == "cinefleet::msg::MissionStatus") {
     msg::MissionStatus m;
     if (!decode(m)) return;
@@ -125,7 +131,10 @@ std::map<std::string, std::vector<DroneSample>> estimated_paths(Streams& st) {
         v[i].camera = g->first;
         v[i].gimbal_rate = g->second;
       }
-      if (const auto* c = latest_before(st.cameras[id], v[i].t)) v[i].recording = *c;
+      if (const auto* c = latest_before(st.cameras[id], v[i].t)) {
+        v[i].recording = c->first;
+        v[i].camera_problem = c->second;
+      }
     }
   }
   return states;
@@ -133,7 +142,7 @@ std::map<std::string, std::vector<DroneSample>> estimated_paths(Streams& st) {
 
 }  // namespace
 
-Result<RecordedRun> read_recorded_run(const std::string& mcap_file) {
+Result<RecordedRun> read_recorded_run(const std::string& mcap_file, PathSource source) {
   auto reader = mcap::Reader::open(mcap_file);
   if (!reader) return reader.error();
   Streams st;
@@ -151,18 +160,26 @@ Result<RecordedRun> read_recorded_run(const std::string& mcap_file) {
   run.log = nlohmann::json::parse(st.log_document, nullptr, false);
   if (run.log.is_discarded())
     return make_error(mcap_file + ": the mission log of revision " + std::to_string(st.log_revision) + " is not JSON");
-  run.ground_truth = !st.truth_drones.empty();
+  if (source == PathSource::Truth && st.truth_drones.empty())
+    return make_error(mcap_file + ": no ground truth in the recording (sim/drone_truth)");
+  run.ground_truth = source != PathSource::Telemetry && !st.truth_drones.empty();
   if (run.ground_truth) {
     by_time(st.truth_drones);
-    by_time(st.truth_targets);
     run.truth.drones = std::move(st.truth_drones);
-    run.truth.targets = std::move(st.truth_targets);
-    run.paths_from = "the simulator's ground truth (sim/drone_truth, sim/target_truth)";
+    run.truth.measured_from = truth_sources("sim/drone_truth, sim/target_truth");
   } else {
-    run.paths_from = st.onboard_states.empty() ? "the drones' fleet state (cinefleet/fleet_state)"
-                                               : "the drones' own state (onboard/vehicle_state)";
     run.truth.drones = estimated_paths(st);
+    run.truth.measured_from = telemetry_sources(!st.onboard_states.empty());
   }
+  if (!st.truth_targets.empty()) {
+    by_time(st.truth_targets);
+    run.truth.targets = std::move(st.truth_targets);
+  } else {
+    by_time(st.target_fixes);
+    run.truth.targets = std::move(st.target_fixes);
+    run.truth.measured_from.targets = "their GPS devices' fixes (cinefleet/target_measurement)";
+  }
+  run.paths_from = run.truth.measured_from.position;
   if (st.first_status && st.last_status && st.last_status->first > st.first_status->first) {
     const double wall = static_cast<double>(st.last_status->first - st.first_status->first) * 1e-9;
     run.info.speed = std::round(100.0 * (st.last_status->second - st.first_status->second) / wall) / 100.0;

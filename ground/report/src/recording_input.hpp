@@ -1,8 +1,10 @@
 #pragma once
 // A report's inputs from a recording (`cinefleet report MISSION FILE.mcap`): the mission controller's
 // last log document (cinefleet/mission_log), and the flown paths: the simulator's ground truth where
-// the recording has it (sim/drone_truth, sim/target_truth), else each drone's own state (on board at its
-// full rate, or the fleet state the ground hears) with its gimbal's attitude and camera's recording.
+// the recording has it (sim/drone_truth), else each drone's own telemetry (its state on board at its
+// full rate, or the fleet state the ground hears: the autopilot's position estimate) with its gimbal's
+// reported attitude and its camera's state. Targets from the simulator's truth (sim/target_truth) where
+// recorded, else from their GPS devices' fixes (cinefleet/target_measurement).
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -10,6 +12,8 @@
 #include "cf/report/report.hpp"
 
 namespace cf::report {
+
+enum class PathSource { Auto, Truth, Telemetry };  // Auto: the truth where recorded
 
 struct RecordedRun {
   nlohmann::json log;
@@ -20,6 +24,6 @@ struct RecordedRun {
   std::uint64_t undecodable = 0;  // samples whose bytes are not their type's (skipped)
 };
 
-Result<RecordedRun> read_recorded_run(const std::string& mcap_file);
+Result<RecordedRun> read_recorded_run(const std::string& mcap_file, PathSource source = PathSource::Auto);
 
 }  // namespace cf::report

@@ -8,6 +8,21 @@ namespace cf::report {
 
 using nlohmann::json;
 
+namespace {
+
+// Whether the camera recorded during [start, end], or what it said it could not do.
+std::string footage(const std::vector<DroneSample>& path, double start, double end) {
+  std::string problem;
+  for (const auto& s : path) {
+    if (s.t < start || s.t > end) continue;
+    if (s.recording) return "recorded";
+    if (!s.camera_problem.empty()) problem = s.camera_problem;
+  }
+  return problem.empty() ? "not recorded" : problem;
+}
+
+}  // namespace
+
 Result<json> build_report(const Mission& mission, const json& log, const Truth& truth, const RunInfo& info) {
   constexpr double kSettle = 2.0;
   json r;
@@ -21,6 +36,9 @@ Result<json> build_report(const Mission& mission, const json& log, const Truth& 
   r["warnings"] = log.value("warnings", json::array());
   r["ground_truth"] = info.ground_truth;
   if (!info.paths_from.empty()) r["paths_from"] = info.paths_from;
+  r["measured_from"] = {{"position", truth.measured_from.position},
+                        {"pointing", truth.measured_from.pointing},
+                        {"targets", truth.measured_from.targets}};
   r["events"] = json::array();
   std::map<std::string, double> event_time;
   for (const auto& e : log.value("events", json::array())) {
@@ -77,7 +95,8 @@ Result<json> build_report(const Mission& mission, const json& log, const Truth& 
       }
       if (!held.empty()) s["gimbal_by_hand"] = held;
       const auto track = truth.drones.find(drone);
-      if (info.ground_truth && start >= 0 && end > start && track != truth.drones.end()) {
+      if (start >= 0 && end > start && track != truth.drones.end()) {
+        s["footage"] = footage(track->second, start, end);
         const ShotMetrics m = shot_metrics(shot, track->second, truth, start, end, kSettle, holds);
         s["samples"] = m.samples;
         s["position_error_rms_m"] = m.position_error_rms;
@@ -146,18 +165,22 @@ Result<json> build_report(const Mission& mission, const json& log, const Truth& 
   return r;
 }
 
-Result<json> write_report(const Mission& mission, const std::string& dir, const RunInfo& info) {
+Result<json> read_log(const std::string& dir) {
   json log;
-  {
-    std::ifstream in(dir + "/mission_log.json");
-    if (!in) return make_error(dir + "/mission_log.json cannot be read (did the mission controller start?)");
-    try {
-      in >> log;
-    } catch (const json::exception& e) {
-      return make_error(dir + "/mission_log.json: " + e.what());
-    }
+  std::ifstream in(dir + "/mission_log.json");
+  if (!in) return make_error(dir + "/mission_log.json cannot be read (did the mission controller start?)");
+  try {
+    in >> log;
+  } catch (const json::exception& e) {
+    return make_error(dir + "/mission_log.json: " + e.what());
   }
-  auto truth = read_truth(dir);
+  return log;
+}
+
+Result<json> write_report(const Mission& mission, const std::string& dir, const RunInfo& info, const Truth* paths) {
+  auto log = read_log(dir);
+  if (!log) return log.error();
+  Result<Truth> truth = paths != nullptr ? Result<Truth>(*paths) : read_truth(dir);
   if (!truth) return truth.error();
   RunInfo effective = info;
   if (effective.final_state.empty()) {  // rebuilding an old run: keep what it recorded
@@ -170,7 +193,7 @@ Result<json> write_report(const Mission& mission, const std::string& dir, const 
       effective.final_state = prev.value("final_state", "");
     }
   }
-  return write_report(mission, log, *truth, effective, dir);
+  return write_report(mission, *log, *truth, effective, dir);
 }
 
 Result<json> write_report(const Mission& mission, const json& log, const Truth& truth, const RunInfo& info,

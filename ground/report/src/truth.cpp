@@ -27,6 +27,17 @@ double num(const std::vector<std::string>& c, std::size_t i) {
 
 }  // namespace
 
+MeasuredFrom truth_sources(const std::string& where) {
+  return {"the simulator's ground truth (" + where + ")", "the simulator's ground truth of the camera (" + where + ")",
+          "the simulator's targets (" + where + ")"};
+}
+
+MeasuredFrom telemetry_sources(bool onboard) {
+  return {onboard ? "the autopilots' position estimates (onboard/vehicle_state)"
+                  : "the autopilots' position estimates at the fleet's rate (cinefleet/fleet_state)",
+          "the gimbals' reported attitudes (onboard/gimbal_state)", "the simulator's targets (sim/target_truth)"};
+}
+
 std::optional<TargetSample> Truth::target_at(const std::string& id, double t) const {
   const auto it = targets.find(id);
   if (it == targets.end() || it->second.empty()) return std::nullopt;
@@ -74,9 +85,10 @@ Status read_drones(const std::string& file, Truth& truth) {
 
 }  // namespace
 
-Result<Truth> read_truth(const std::string& dir) {
-  Truth truth;
-  // truth_drones.csv from a whole-fleet simulator, or one truth_drones-ID.csv per drone host.
+namespace {
+
+// truth_drones.csv from a whole-fleet simulator, or one truth_drones-ID.csv per drone host.
+std::vector<std::string> truth_files(const std::string& dir) {
   std::vector<std::string> files;
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
@@ -84,6 +96,18 @@ Result<Truth> read_truth(const std::string& dir) {
     if (name.rfind("truth_drones", 0) == 0 && entry.path().extension() == ".csv")
       files.push_back(entry.path().string());
   }
+  return files;
+}
+
+}  // namespace
+
+bool has_truth(const std::string& dir) {
+  return !truth_files(dir).empty();
+}
+
+Result<Truth> read_truth(const std::string& dir) {
+  Truth truth;
+  std::vector<std::string> files = truth_files(dir);
   if (files.empty()) return make_error(dir + "/truth_drones.csv cannot be read");
   std::sort(files.begin(), files.end());
   for (const auto& f : files) {

@@ -10,6 +10,7 @@ shot_executor:
   takeoff_tolerance: 0.5      # m
   navigation_timeout_margin: 30.0
   takeoff_refusals: 3         # a take-off the vehicle (or its autopilot) refuses this often fails, with its reason
+  takeoff_arming_timeout: 150 # s a take-off may wait on the ground for the vehicle to arm (its autopilot getting ready)
   camera_iso: 100
   camera_white_balance: auto  # auto, daylight, cloudy, tungsten or fluorescent
   manual_gimbal_timeout: 1.0  # s without the director's word while the gimbal is held by hand: the shot takes it back

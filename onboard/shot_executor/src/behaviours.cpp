@@ -49,7 +49,12 @@ BehaviourResult TakeOffBehaviour::run(const Inputs& in, double now, double, Exec
     last_request_ = now;
     out.vehicle = VehicleRequest{VehicleRequest::Kind::TakeOff, Vec3(0, 0, target_z_ - in.vehicle.position.z()), 0, 0};
   }
-  if (now - started_ > s_.navigation_timeout_margin + target_z_) return {Progress::Failed, "take-off did not complete"};
+  if (fs != FlightState::LandedDisarmed && !armed_at_) armed_at_ = now;
+  if (!armed_at_ && now - started_ > s_.takeoff_arming_timeout) {
+    return {Progress::Failed, "the vehicle did not arm within " + fixed(s_.takeoff_arming_timeout) + " s"};
+  }
+  if (armed_at_ && now - *armed_at_ > s_.navigation_timeout_margin + target_z_)
+    return {Progress::Failed, "take-off did not complete"};
   return {};
 }
 
@@ -92,7 +97,10 @@ BehaviourResult GoToBehaviour::run(const Inputs& in, double now, double dt, Exec
     if (los.norm() > 1.0) {
       const Vec3 rate =
           gimbal_.update(in.camera, level_look_rotation(los, in.vehicle.yaw), dt, in.gimbal_at_limit, in.vehicle.yaw);
-      if (all_finite(rate)) out.gimbal_rate = rate;
+      if (all_finite(rate)) {
+        out.gimbal_rate = rate;
+        out.gimbal_attitude = Quat(gimbal_.target());
+      }
     }
   }
   if (in.vehicle.flight_state != FlightState::FlyingAuto)
@@ -337,10 +345,14 @@ BehaviourResult ShootingBehaviour::run(const Inputs& in, double now, double dt, 
   if (!all_finite(cmd.velocity) || !std::isfinite(cmd.yaw_rate) || (rate && !all_finite(*rate))) {
     out.vehicle = VehicleRequest{VehicleRequest::Kind::Hold};
     out.gimbal_rate = Vec3::Zero();
+    out.gimbal_attitude = Quat(in.camera);
     return {Progress::Failed, "non-finite command from shot " + shot_.id + ": stopped", true};
   }
   out.velocity = cmd;
-  if (rate) out.gimbal_rate = *rate;
+  if (rate) {
+    out.gimbal_rate = *rate;
+    out.gimbal_attitude = Quat(gimbal_.target());
+  }
   if (scheduled && now >= *start_time_ + shot_.duration) return {Progress::Done, ""};
   return {};
 }

@@ -4,6 +4,11 @@
 
 namespace cf::executor {
 
+namespace {
+// s: the time constant of the reference acceleration's filter.
+constexpr double kReferenceAccelerationFilter = 0.1;
+}  // namespace
+
 VelocityCommand DroneTrackingController::update(const Vec3& position, double yaw, const ShotReference& ref,
                                                 double yaw_rate_ff, double dt) {
   const Vec3 e = ref.position - position;
@@ -18,6 +23,15 @@ VelocityCommand DroneTrackingController::update(const Vec3& position, double yaw
   VelocityCommand cmd;
   cmd.velocity = v;
   cmd.yaw_rate = std::clamp(yaw_rate_ff + g_.kp_yaw * wrap_angle(ref.yaw - yaw), -g_.max_yaw_rate, g_.max_yaw_rate);
+  // The reference's acceleration: its velocity's change, through a first-order filter (a rail's corner,
+  // sampled, is a step), within what the drone can do.
+  if (last_ref_velocity_ && dt > 0) {
+    const Vec3 raw = (ref.velocity - *last_ref_velocity_) / dt;
+    ref_acceleration_ += (raw - ref_acceleration_) * std::min(1.0, dt / kReferenceAccelerationFilter);
+    if (ref_acceleration_.norm() > g_.max_acceleration) ref_acceleration_ *= g_.max_acceleration / ref_acceleration_.norm();
+  }
+  last_ref_velocity_ = ref.velocity;
+  cmd.reference = TrajectoryPoint{ref.position, ref.velocity, ref_acceleration_};
   return cmd;
 }
 
@@ -45,7 +59,8 @@ Vec3 GimbalAttitudeController::update(const Mat3& current, const Mat3& desired, 
   has_last_ = true;
   // Error rotation in the inertial frame as angle * axis (the log map). The skew-symmetric part alone,
   // sin(angle) * axis, vanishes near 180 deg: a camera facing away from its target would never turn.
-  const Eigen::AngleAxisd err(Mat3(current * setpoint(current, desired, body_yaw).transpose()));
+  target_ = setpoint(current, desired, body_yaw);
+  const Eigen::AngleAxisd err(Mat3(current * target_.transpose()));
   const Vec3 e = err.angle() * err.axis();
   Vec3 w = ff - g_.kp * e - g_.ki * integral_;
   const bool saturated = w.norm() > g_.max_rate;

@@ -69,6 +69,7 @@ Status ShotExecutorComponent::configure() {
   s.takeoff_tolerance = r.get<double>("shot_executor.takeoff_tolerance");
   s.navigation_timeout_margin = r.get<double>("shot_executor.navigation_timeout_margin");
   s.takeoff_refusals = r.get<int>("shot_executor.takeoff_refusals");
+  s.takeoff_arming_timeout = r.get<double>("shot_executor.takeoff_arming_timeout");
   s.iso = r.get<std::uint32_t>("shot_executor.camera_iso");
   const auto white_balance = parse_white_balance("shot_executor.camera_white_balance",
                                                  r.get<std::string>("shot_executor.camera_white_balance"));
@@ -288,12 +289,21 @@ void ShotExecutorComponent::publish(ExecutorOutputs& out) {
     sp.yaw_rate(out.velocity->yaw_rate);
     sp.stamp(now);
     sp.role(convert::to_msg(out.role));
+    if (const auto& ref = out.velocity->reference) {
+      msg::TrajectoryReference r;
+      r.position(convert::to_msg(ref->position));
+      r.velocity(convert::to_msg(ref->velocity));
+      r.acceleration(convert::to_msg(ref->acceleration));
+      sp.has_reference(true);
+      sp.reference(r);
+    }
     velocity_setpoint_out_->write(sp);
   }
   if (out.gimbal_rate) {
     msg::GimbalCommand g;
     g.drone_id(drone_id_);
     g.rate(convert::to_msg(*out.gimbal_rate));
+    g.attitude(convert::to_msg(out.gimbal_attitude.value_or(Quat(camera_)).normalized()));
     g.stamp(now);
     gimbal_command_out_->write(g);
   }

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "cf/common/log.hpp"
 #include "cf/common/mavlink/ned.hpp"
@@ -29,6 +30,8 @@ constexpr std::array<std::uint32_t, 10> kTelemetry{0, 32, 31, 33, 24, 245, 147, 
 // PX4 enters OFFBOARD only with a setpoint this recent (its offboard signal is "lost" beyond COM_OF_LOSS_T,
 // but the switch itself wants a live stream).
 constexpr double kOffboardSignal = 0.5;
+// s a simulated gimbal servo takes to close an angle error (its rate limit caps large turns).
+constexpr double kGimbalServoTime = 0.05;
 
 mav::LandedState landed_state(FlightState s) {
   switch (s) {
@@ -73,7 +76,8 @@ MavlinkVehicleServer::MavlinkVehicleServer(SimDrone& drone, const LocalFrame& fr
       s_(settings),
       sink_(std::move(sink)),
       local_origin_(drone.model.position()),
-      home_(drone.model.position()) {
+      home_(drone.model.position()),
+      gimbal_manager_(settings.dialect) {
   for (const auto id : kTelemetry) period_[id] = 1.0;
 }
 
@@ -212,14 +216,23 @@ void MavlinkVehicleServer::on_fence_item(const mav::Message& m) {
 }
 
 void MavlinkVehicleServer::on_gimbal(const mav::Message& m, double now) {
-  // The gimbal manager takes angular velocities from its primary controller only.
+  // The gimbal manager takes commands from its primary controller only.
   if (!gimbal_primary_ || *gimbal_primary_ != std::make_pair(m.system_id(), m.component_id())) {
     ++ignored_;
     return;
   }
+  const Quat q(m.get("q", 0), m.get("q", 1), m.get("q", 2), m.get("q", 3));
   const Vec3 w(m.get("angular_velocity_x"), m.get("angular_velocity_y"), m.get("angular_velocity_z"));
-  if (!all_finite(w)) return;
-  drone_.command_gimbal(mav::ned_to_enu(w), now);
+  gimbal_manager_.set_attitude(static_cast<std::uint32_t>(m.get("flags")), q, w, drone_.model.attitude(), now);
+  steer_gimbal(now);
+}
+
+void MavlinkVehicleServer::steer_gimbal(double now) {
+  const auto target = gimbal_manager_.target(drone_.model.attitude(), now);
+  if (!target) return;
+  // A servo-driven mount: it turns to the angle it is given at its rate limit.
+  const Eigen::AngleAxisd error(Mat3(*target * drone_.gimbal.camera().transpose()));
+  drone_.command_gimbal(error.angle() * error.axis() / kGimbalServoTime, now);
 }
 
 void MavlinkVehicleServer::on_command(const mav::Message& m, double now) {
@@ -464,6 +477,7 @@ void MavlinkVehicleServer::update(double now) {
   }
   watch_link(now);
   failsafes(now);
+  steer_gimbal(now);
   stream(now);
 }
 
@@ -563,19 +577,19 @@ void MavlinkVehicleServer::send_telemetry(std::uint32_t id, const VehicleState& 
           {{"voltage_battery", 16800}, {"current_battery", -1}, {"battery_remaining", std::round(st.battery * 100)}});
       return;
     case kGimbalDeviceAttitudeStatus: {
-      // From the gimbal device (its own component), the camera's attitude in the earth frame.
-      const Quat q = mav::attitude_enu_to_ned(Quat(drone_.gimbal.camera()));
-      const Vec3 w = mav::enu_to_ned(drone_.gimbal.rate());
-      auto f = mav::make_frame("GIMBAL_DEVICE_ATTITUDE_STATUS", {{"time_boot_ms", boot_ms},
-                                                                 {"q", q.w(), 0},
-                                                                 {"q", q.x(), 1},
-                                                                 {"q", q.y(), 2},
-                                                                 {"q", q.z(), 3},
-                                                                 {"angular_velocity_x", w.x()},
-                                                                 {"angular_velocity_y", w.y()},
-                                                                 {"angular_velocity_z", w.z()},
-                                                                 {"flags", mav::kGimbalYawInEarthFrame}});
-      if (f) send(*f, mav::kCompIdGimbal);
+      // From the autopilot's own component (its gimbal is on its outputs), in its manager's frames.
+      const auto r = gimbal_manager_.report(drone_.gimbal.camera(), drone_.model.attitude());
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      send_message("GIMBAL_DEVICE_ATTITUDE_STATUS", {{"time_boot_ms", boot_ms},
+                                                     {"q", r.q.w(), 0},
+                                                     {"q", r.q.x(), 1},
+                                                     {"q", r.q.y(), 2},
+                                                     {"q", r.q.z(), 3},
+                                                     {"angular_velocity_x", nan},
+                                                     {"angular_velocity_y", nan},
+                                                     {"angular_velocity_z", nan},
+                                                     {"flags", static_cast<double>(r.flags)},
+                                                     {"gimbal_device_id", 1}});
       return;
     }
     case 242: {

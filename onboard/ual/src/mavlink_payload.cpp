@@ -15,12 +15,37 @@ using mav::CommandResult;
 namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+constexpr std::uint32_t kGimbalManagerInformation = 280;
 constexpr std::uint32_t kGimbalDeviceAttitudeStatus = 285;
 constexpr std::uint32_t kCommandAck = 77;
+constexpr std::uint16_t kCmdRequestMessage = 512;
+// GIMBAL_MANAGER_FLAGS and GIMBAL_DEVICE_FLAGS (the same bits in both).
+constexpr std::uint32_t kRollLock = 4;
+constexpr std::uint32_t kPitchLock = 8;
+constexpr std::uint32_t kYawLock = 16;
+constexpr std::uint32_t kYawInVehicleFrame = 32;
+constexpr std::uint32_t kYawInEarthFrame = 64;
+
+// FLU <-> FRD: the same matrix both ways.
+const Mat3& flip() {
+  static const Mat3 m = Eigen::Vector3d(1, -1, -1).asDiagonal();
+  return m;
+}
+
+double heading_ned(const Quat& body) {
+  const Vec3 forward = body * Vec3::UnitX();
+  return mav::yaw_enu_to_ned(std::atan2(forward.y(), forward.x()));
+}
 
 bool at_a_stop(const Vec3& joints, const GimbalStops& s) {
   return std::abs(joints.x()) >= s.roll_limit - s.margin || joints.y() <= s.tilt_min + s.margin ||
          joints.y() >= s.tilt_max - s.margin || std::abs(joints.z()) >= s.pan_limit - s.margin;
+}
+
+// A limit pair the gimbal manager gave, when it is one (PX4 leaves the roll's unset).
+bool sane(double lo, double hi) {
+  return std::isfinite(lo) && std::isfinite(hi) && lo < hi && std::abs(lo) <= 2 * kPi && std::abs(hi) <= 2 * kPi &&
+         hi - lo > deg2rad(1.0);
 }
 
 }  // namespace
@@ -36,8 +61,14 @@ Vec3 gimbal_joints(const Quat& body, const Quat& camera) {
 MavlinkPayload::MavlinkPayload(const PayloadSettings& settings, mav::FrameSink sink)
     : s_(settings),
       sink_(std::move(sink)),
-      commands_(aimed_at(settings.commands, settings.autopilot_system_id, settings.autopilot_component_id),
+      commands_(aimed_at(settings.commands, settings.autopilot_system_id.value_or(1), settings.autopilot_component_id),
                 [this](const mav::Frame& f) { send(f); }) {}
+
+void MavlinkPayload::set_autopilot(std::uint8_t system, std::optional<mav::Autopilot> autopilot) {
+  s_.autopilot_system_id = system;
+  commands_.set_target_system(system);
+  autopilot_ = autopilot;
+}
 
 void MavlinkPayload::send(const mav::Frame& f) {
   mav::Frame out = f;
@@ -46,62 +77,144 @@ void MavlinkPayload::send(const mav::Frame& f) {
   sink_(out);
 }
 
+bool MavlinkPayload::body_frame_gimbal() const {
+  return autopilot_ == mav::Autopilot::Px4 && gimbal_reporter_.value_or(s_.autopilot_component_id) ==
+                                                  s_.autopilot_component_id;
+}
+
 std::optional<GimbalReading> MavlinkPayload::on_frame(const mav::Frame& frame, const Quat& body, double now) {
-  if (frame.system_id != s_.autopilot_system_id) return std::nullopt;
+  if (!s_.autopilot_system_id || frame.system_id != *s_.autopilot_system_id) return std::nullopt;
   const mav::Message m(frame);
   if (m.id() == kCommandAck) {
     const auto to = static_cast<std::uint8_t>(m.get("target_system"));
     if (to == 0 || to == s_.system_id) commands_.on_ack(m, now);
     return std::nullopt;
   }
-  if (m.id() != kGimbalDeviceAttitudeStatus || frame.component_id != s_.gimbal_component_id) return std::nullopt;
-  const Quat q_ned(m.get("q", 0), m.get("q", 1), m.get("q", 2), m.get("q", 3));
-  if (!(q_ned.norm() > 0.5)) return std::nullopt;  // NaN or zero: no attitude
+  if (m.id() == kGimbalManagerInformation && frame.component_id == s_.autopilot_component_id) {
+    on_gimbal_information(m);
+    return std::nullopt;
+  }
+  if (m.id() != kGimbalDeviceAttitudeStatus) return std::nullopt;
+  if (s_.gimbal_component_id && frame.component_id != *s_.gimbal_component_id) return std::nullopt;
+  if (!gimbal_reporter_) {
+    gimbal_reporter_ = frame.component_id;
+    spdlog::info("the gimbal's state comes from component {}{}", frame.component_id,
+                 body_frame_gimbal() ? " (PX4's own gimbal: angles relative to the body)" : "");
+  }
+  if (frame.component_id != *gimbal_reporter_) return std::nullopt;
+  return gimbal_reading(m, body, now);
+}
+
+std::optional<GimbalReading> MavlinkPayload::gimbal_reading(const mav::Message& m, const Quat& body, double now) {
+  Quat q(m.get("q", 0), m.get("q", 1), m.get("q", 2), m.get("q", 3));
+  if (!(q.norm() > 0.5)) return std::nullopt;  // NaN or zero: no attitude
+  q.normalize();
   GimbalReading g;
   g.stamp = now;
-  g.camera = mav::attitude_ned_to_enu(q_ned.normalized());
-  g.rate = mav::ned_to_enu(Vec3(m.get("angular_velocity_x"), m.get("angular_velocity_y"), m.get("angular_velocity_z")));
-  if (!all_finite(g.rate)) g.rate = Vec3::Zero();
+  Vec3 rate_ned(m.get("angular_velocity_x"), m.get("angular_velocity_y"), m.get("angular_velocity_z"));
+  if (body_frame_gimbal()) {
+    g.camera = Quat(body.toRotationMatrix() * flip() * q.toRotationMatrix() * flip()).normalized();
+  } else {
+    const auto flags = static_cast<std::uint32_t>(m.get("flags"));
+    const bool yaw_in_vehicle =
+        (flags & kYawInVehicleFrame) != 0 || ((flags & kYawInEarthFrame) == 0 && (flags & kYawLock) == 0);
+    if (yaw_in_vehicle) {
+      const Eigen::AngleAxisd heading(heading_ned(body), Vec3::UnitZ());
+      q = Quat(heading) * q;
+      rate_ned = heading * rate_ned;
+    }
+    g.camera = mav::attitude_ned_to_enu(q);
+  }
+  g.rate = mav::ned_to_enu(rate_ned);
+  if (!all_finite(g.rate)) {
+    // Not reported (a servo mount knows none): from the attitude's change since the last state.
+    g.rate = Vec3::Zero();
+    if (last_gimbal_ && now > last_gimbal_->stamp) {
+      const Eigen::AngleAxisd turn(g.camera * last_gimbal_->camera.conjugate());
+      g.rate = turn.angle() * turn.axis() / (now - last_gimbal_->stamp);
+    }
+  }
   g.joints = gimbal_joints(body, g.camera);
   g.at_limit = at_a_stop(g.joints, s_.stops);
+  last_gimbal_ = g;
   return g;
 }
 
-void MavlinkPayload::command_gimbal(const Vec3& rate_enu, double now) {
-  if (!gimbal_configure_sent_) {
-    gimbal_configure_sent_ = true;
-    // cinefleet primary in control; the secondary left as it is (-1); every gimbal device (0).
-    commands_.send(mav::kCmdDoGimbalManagerConfigure,
-                   {static_cast<float>(s_.system_id), static_cast<float>(s_.component_id), -1, -1, 0, 0, 0}, now,
-                   [this](std::optional<CommandResult> r) {
-                     gimbal_configured_ = r && *r == CommandResult::Accepted;
-                     if (!gimbal_configured_) {
-                       spdlog::error("the gimbal manager refused control to cinefleet: {}",
-                                     r ? mav::to_string(*r) : std::string("no answer"));
-                       gimbal_configure_sent_ = false;  // asked again with the next command
-                     }
-                   });
+void MavlinkPayload::on_gimbal_information(const mav::Message& m) {
+  GimbalStops& st = s_.stops;
+  // MAVLink's pitch is positive up, the layer's tilt positive down.
+  if (sane(m.get("pitch_min"), m.get("pitch_max"))) {
+    st.tilt_min = -m.get("pitch_max");
+    st.tilt_max = -m.get("pitch_min");
   }
-  const Vec3 w = mav::enu_to_ned(rate_enu);
+  if (sane(m.get("yaw_min"), m.get("yaw_max")))
+    st.pan_limit = std::min({std::abs(m.get("yaw_min")), std::abs(m.get("yaw_max")), kPi});
+  if (sane(m.get("roll_min"), m.get("roll_max")))
+    st.roll_limit = std::min(std::abs(m.get("roll_min")), std::abs(m.get("roll_max")));
+  spdlog::info("the gimbal manager's limits: tilt {:.0f} to {:.0f} deg (down), pan +-{:.0f}, roll +-{:.0f}",
+               rad2deg(st.tilt_min), rad2deg(st.tilt_max), rad2deg(st.pan_limit), rad2deg(st.roll_limit));
+}
+
+void MavlinkPayload::take_gimbal(double now) {
+  if (gimbal_configure_sent_) return;
+  gimbal_configure_sent_ = true;
+  // cinefleet primary in control; the secondary left as it is (-1); every gimbal device (0).
+  commands_.send(mav::kCmdDoGimbalManagerConfigure,
+                 {static_cast<float>(s_.system_id), static_cast<float>(s_.component_id), -1, -1, 0, 0, 0}, now,
+                 [this](std::optional<CommandResult> r) {
+                   gimbal_configured_ = r && *r == CommandResult::Accepted;
+                   if (!gimbal_configured_) {
+                     spdlog::error("the gimbal manager refused control to cinefleet: {}",
+                                   r ? mav::to_string(*r) : std::string("no answer"));
+                     gimbal_configure_sent_ = false;  // asked again with the next command
+                   }
+                 });
+  commands_.send(kCmdRequestMessage, {static_cast<float>(kGimbalManagerInformation), 0, 0, 0, 0, 0, 0}, now);
+}
+
+void MavlinkPayload::command_gimbal(const Quat& camera, const Quat& body, double now) {
+  if (!s_.autopilot_system_id) return;
+  take_gimbal(now);
+  Quat q;
+  std::uint32_t flags = 0;
+  if (body_frame_gimbal()) {
+    q = Quat(flip() * (body.conjugate() * camera).toRotationMatrix() * flip());
+  } else {
+    q = mav::attitude_enu_to_ned(camera);
+    flags = kRollLock | kPitchLock | kYawLock | kYawInEarthFrame;
+  }
+  q.normalize();
   auto f = mav::make_frame("GIMBAL_MANAGER_SET_ATTITUDE",
-                           {{"target_system", static_cast<double>(s_.autopilot_system_id)},
+                           {{"target_system", static_cast<double>(*s_.autopilot_system_id)},
                             {"target_component", static_cast<double>(s_.autopilot_component_id)},
-                            {"flags", static_cast<double>(mav::kGimbalYawInEarthFrame)},
-                            {"q", kNaN, 0},
-                            {"q", kNaN, 1},
-                            {"q", kNaN, 2},
-                            {"q", kNaN, 3},
-                            {"angular_velocity_x", w.x()},
-                            {"angular_velocity_y", w.y()},
-                            {"angular_velocity_z", w.z()}});
+                            {"flags", static_cast<double>(flags)},
+                            {"q", q.w(), 0},
+                            {"q", q.x(), 1},
+                            {"q", q.y(), 2},
+                            {"q", q.z(), 3},
+                            {"angular_velocity_x", kNaN},
+                            {"angular_velocity_y", kNaN},
+                            {"angular_velocity_z", kNaN}});
   if (f) send(*f);
+}
+
+void MavlinkPayload::camera_problem(const std::string& problem) {
+  spdlog::warn("{}", problem);
+  camera_.problem = problem;
+  if (on_camera_change_) on_camera_change_(camera_);
 }
 
 void MavlinkPayload::camera_command(std::uint16_t command, const std::array<float, 7>& params, double now,
                                     const std::function<void(CameraReading&)>& apply) {
   commands_.send_to(s_.camera_component_id, command, params, now, [this, command, apply](auto r) {
     if (!r || *r != CommandResult::Accepted) {
-      spdlog::error("the camera refused command {}: {}", command, r ? mav::to_string(*r) : std::string("no answer"));
+      const std::string answer = r ? mav::to_string(*r) : std::string("no answer");
+      // The footage is what matters: a start refused is the camera's problem; the lens's refusals are logged.
+      if (command == mav::kCmdVideoStartCapture) {
+        camera_problem("not recorded: the camera refused to start recording (VIDEO_START_CAPTURE: " + answer + ")");
+      } else {
+        spdlog::warn("the camera refused command {}: {}", command, answer);
+      }
       return;
     }
     apply(camera_);
@@ -110,13 +223,18 @@ void MavlinkPayload::camera_command(std::uint16_t command, const std::array<floa
 }
 
 void MavlinkPayload::command_camera(const CameraRequest& request, double now) {
+  if (!s_.autopilot_system_id) return;
   const CameraRequest before = asked_.value_or(CameraRequest{!request.recording, -1.0, !request.autofocus});
   asked_ = request;
-  if (request.recording != before.recording) {
+  // A camera that never started recording is not told to stop (its refusal of the start was said).
+  const bool stop_unstarted = !request.recording && !camera_.recording && asked_before_;
+  asked_before_ = true;
+  if (request.recording != before.recording && !stop_unstarted) {
     camera_command(request.recording ? mav::kCmdVideoStartCapture : mav::kCmdVideoStopCapture, {0, 0, 0, 0, 0, 0, 0},
                    now, [request, now](CameraReading& c) {
                      c.recording = request.recording;
                      c.recording_since = request.recording ? now : -1.0;
+                     if (request.recording) c.problem.clear();
                    });
   }
   if (std::abs(request.zoom - before.zoom) > 1e-6) {

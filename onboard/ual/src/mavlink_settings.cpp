@@ -1,6 +1,7 @@
 #include "mavlink_settings.hpp"
 
 #include "cf/components/mavlink_port.hpp"
+#include "timing_settings.hpp"
 
 namespace cf::ual {
 
@@ -22,7 +23,10 @@ Result<MavlinkBackendSettings> read_mavlink_settings(const Config& config) {
   PayloadSettings& ps = out.payload;
   out.url = r.get<std::string>("ual.mavlink.url");
   const auto autopilot = r.get<std::string>("ual.mavlink.autopilot");
+  m.link_timeout = r.get<double>("ual.mavlink.link_timeout");
   m.heartbeat_timeout = r.get<double>("ual.mavlink.heartbeat_timeout");
+  m.ready_timeout = r.get<double>("ual.mavlink.ready_timeout");
+  m.arming_grace = r.get<double>("ual.mavlink.arming_grace");
   m.setpoint_rate = r.get<double>("ual.mavlink.setpoint_rate");
   m.offboard_prestream = r.get<double>("ual.mavlink.offboard_prestream");
   m.telemetry_rate = r.get<double>("ual.mavlink.telemetry_rate");
@@ -38,19 +42,27 @@ Result<MavlinkBackendSettings> read_mavlink_settings(const Config& config) {
   ps.stops.roll_limit = deg2rad(r.get<double>("ual.mavlink.gimbal.roll_limit_deg"));
   const auto system = id_of(r, "ual.mavlink.system_id");
   const auto component = id_of(r, "ual.mavlink.component_id");
-  const auto autopilot_system = id_of(r, "ual.mavlink.autopilot_system_id");
+  const int autopilot_system = r.get<int>("ual.mavlink.autopilot_system_id");
   const auto autopilot_component = id_of(r, "ual.mavlink.autopilot_component_id");
-  const auto gimbal = id_of(r, "ual.mavlink.gimbal_component_id");
+  const int gimbal = r.get<int>("ual.mavlink.gimbal_component_id");
   const auto camera = id_of(r, "ual.mavlink.camera_component_id");
   if (auto st = r.status(); !st) return st.error();
-  for (const auto* id : {&system, &component, &autopilot_system, &autopilot_component, &gimbal, &camera}) {
+  for (const auto* id : {&system, &component, &autopilot_component, &camera}) {
     if (!*id) return id->error();
   }
+  if (autopilot_system < 0 || autopilot_system > 255)
+    return make_error("ual.mavlink.autopilot_system_id: " + std::to_string(autopilot_system) +
+                      " (0: the first autopilot heard, or its MAVLink id, 1 to 255)");
+  if (gimbal < 0 || gimbal > 255)
+    return make_error("ual.mavlink.gimbal_component_id: " + std::to_string(gimbal) +
+                      " (0: whichever component of the autopilot's reports the gimbal, or 1 to 255)");
   m.system_id = *system, m.component_id = *component;
-  m.autopilot_system_id = *autopilot_system, m.autopilot_component_id = *autopilot_component;
+  if (autopilot_system > 0) m.autopilot_system_id = static_cast<std::uint8_t>(autopilot_system);
+  m.autopilot_component_id = *autopilot_component;
   ps.system_id = m.system_id, ps.component_id = m.component_id;
   ps.autopilot_system_id = m.autopilot_system_id, ps.autopilot_component_id = m.autopilot_component_id;
-  ps.gimbal_component_id = *gimbal, ps.camera_component_id = *camera;
+  if (gimbal > 0) ps.gimbal_component_id = static_cast<std::uint8_t>(gimbal);
+  ps.camera_component_id = *camera;
   if (autopilot == "px4") {
     m.autopilot = mavlink::Autopilot::Px4;
   } else if (autopilot == "ardupilot") {
@@ -64,13 +76,23 @@ Result<MavlinkBackendSettings> read_mavlink_settings(const Config& config) {
   }
   if (m.telemetry_rate <= 0.0 || m.telemetry_rate > 200.0)
     return make_error("ual.mavlink.telemetry_rate: " + std::to_string(m.telemetry_rate) + " Hz (above 0, to 200)");
-  if (m.heartbeat_timeout < 0.5)
-    return make_error("ual.mavlink.heartbeat_timeout: below 0.5 s (the autopilot is asked for 5 heartbeats a second)");
+  if (m.link_timeout < 0.2)
+    return make_error("ual.mavlink.link_timeout: below 0.2 s (position comes at the telemetry rate)");
+  if (m.heartbeat_timeout < 1.5)
+    return make_error("ual.mavlink.heartbeat_timeout: below 1.5 s (PX4 sends a heartbeat once a second)");
+  if (m.ready_timeout < 0.0 || m.arming_grace < 0.0)
+    return make_error("ual.mavlink.ready_timeout and ual.mavlink.arming_grace must be 0 or more");
   if (m.commands.timeout <= 0.0 || m.commands.retries < 0)
     return make_error("ual.mavlink.command_timeout must be above 0 and ual.mavlink.command_retries 0 or more");
   if (ps.max_zoom < 1.0) return make_error("ual.mavlink.camera_max_zoom: below 1 (1 is a lens without zoom)");
-  m.commands.target_system = m.autopilot_system_id;
+  m.commands.target_system = m.autopilot_system_id.value_or(1);
   ps.commands = m.commands;
+  auto px4 = read_vehicle_timing(config, "px4");
+  if (!px4) return px4.error();
+  auto ardupilot = read_vehicle_timing(config, "ardupilot");
+  if (!ardupilot) return ardupilot.error();
+  m.px4_timing = *px4;
+  m.ardupilot_timing = *ardupilot;
   auto parsed_key = parse_signing_key(key, "ual.mavlink.signing_key");
   if (!parsed_key) return parsed_key.error();
   out.signing_key = *parsed_key;

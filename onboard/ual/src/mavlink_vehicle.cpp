@@ -8,6 +8,7 @@
 
 #include "cf/common/log.hpp"
 #include "cf/common/mavlink/ned.hpp"
+#include "cf/ual/mavlink/arming_readiness.hpp"
 
 namespace cf::ual {
 
@@ -20,16 +21,34 @@ namespace {
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr std::uint32_t kHeartbeat = 0;
 constexpr std::uint32_t kCommandAck = 77;
+constexpr std::uint32_t kCurrentMode = 436;
 
 // What the vehicle layer asks the autopilot to stream, and how often (Hz): position, attitude and the
-// gimbal's attitude at the telemetry rate, the rest slower; HEARTBEAT faster than its usual 1 Hz, so that
-// a mode the autopilot left on its own is noticed within 0.2 s.
+// gimbal's attitude at the telemetry rate, the rest slower; HEARTBEAT and CURRENT_MODE faster than their
+// usual 1 Hz, so that a mode the autopilot left on its own is noticed within 0.2 s (an autopilot takes
+// one of the two: ArduPilot the heartbeat, PX4 CURRENT_MODE); EKF_STATUS_REPORT (ArduPilot's) for its
+// readiness to arm.
 struct Interval {
   std::uint32_t message;
   double rate;  // 0: the telemetry rate
 };
-constexpr std::array<Interval, 10> kIntervals{
-    {{0, 5}, {33, 0}, {32, 0}, {31, 0}, {24, 5}, {245, 5}, {147, 1}, {1, 1}, {242, 1}, {285, 0}}};
+constexpr std::array<Interval, 12> kIntervals{{{0, 5},
+                                               {kCurrentMode, 5},
+                                               {33, 0},
+                                               {32, 0},
+                                               {31, 0},
+                                               {24, 5},
+                                               {245, 5},
+                                               {147, 1},
+                                               {1, 1},
+                                               {242, 1},
+                                               {285, 0},
+                                               {193, 2}}};
+
+// Refusals of an arming that a settling autopilot gives (its checks not passed yet).
+bool may_pass(std::optional<CommandResult> r) {
+  return r && (*r == CommandResult::Denied || *r == CommandResult::Failed || *r == CommandResult::TemporarilyRejected);
+}
 
 }  // namespace
 
@@ -37,10 +56,20 @@ MavlinkVehicle::MavlinkVehicle(const VehicleSettings& vehicle, const MavlinkSett
     : Vehicle(vehicle),
       s_(settings),
       sink_(std::move(sink)),
-      commands_(aimed_at(settings.commands, settings.autopilot_system_id, settings.autopilot_component_id),
+      commands_(aimed_at(settings.commands, settings.autopilot_system_id.value_or(1), settings.autopilot_component_id),
                 [this](const mav::Frame& f) { send(f); }),
-      fence_upload_({settings.autopilot_system_id, settings.autopilot_component_id, 1.0, 3},
+      fence_upload_({settings.autopilot_system_id.value_or(1), settings.autopilot_component_id, 1.0, 3},
                     [this](const mav::Frame& f) { send(f); }) {}
+
+void MavlinkVehicle::discover(const mav::Frame& frame) {
+  if (frame.message_id != kHeartbeat || frame.component_id != s_.autopilot_component_id) return;
+  const mav::Message m(frame);
+  if (static_cast<std::uint8_t>(m.get("autopilot")) == mav::kAutopilotInvalid) return;  // not an autopilot
+  s_.autopilot_system_id = frame.system_id;
+  commands_.set_target_system(frame.system_id);
+  fence_upload_.set_target_system(frame.system_id);
+  spdlog::info("the autopilot is system {} (the first heard)", frame.system_id);
+}
 
 void MavlinkVehicle::set_fence(const std::vector<FencePolygon>& polygons) {
   fence_ = polygons;
@@ -64,6 +93,12 @@ void MavlinkVehicle::upload_fence(double now) {
   });
 }
 
+std::optional<VehicleTiming> MavlinkVehicle::timing() const {
+  const auto ap = autopilot();
+  if (!ap) return std::nullopt;
+  return *ap == mav::Autopilot::Px4 ? s_.px4_timing : s_.ardupilot_timing;
+}
+
 std::optional<mav::Autopilot> MavlinkVehicle::autopilot() const {
   return s_.autopilot ? s_.autopilot : telemetry_.status().autopilot;
 }
@@ -77,10 +112,12 @@ void MavlinkVehicle::send(const mav::Frame& frame) {
 
 std::optional<VehicleState> MavlinkVehicle::on_frame(const mav::Frame& frame, double now) {
   latest_ = now;
+  if (!s_.autopilot_system_id) discover(frame);
   if (frame.system_id != s_.autopilot_system_id) {
     ++counters_.from_others;
     return std::nullopt;
   }
+  last_frame_ = now;
   const mav::Message m(frame);
   if (m.id() == kCommandAck) {  // the autopilot's, or its camera's (each sender knows its own commands)
     const auto to = static_cast<std::uint8_t>(m.get("target_system"));
@@ -88,7 +125,7 @@ std::optional<VehicleState> MavlinkVehicle::on_frame(const mav::Frame& frame, do
     return std::nullopt;
   }
   if (frame.component_id != s_.autopilot_component_id) return std::nullopt;  // its gimbal's, its camera's
-  if (m.id() == 51 || m.id() == 47) {  // MISSION_REQUEST_INT, MISSION_ACK: the fence's upload
+  if (m.id() == 40 || m.id() == 51 || m.id() == 47) {  // MISSION_REQUEST(_INT), MISSION_ACK: the fence's upload
     fence_upload_.on_message(m, now);
     return std::nullopt;
   }
@@ -97,8 +134,8 @@ std::optional<VehicleState> MavlinkVehicle::on_frame(const mav::Frame& frame, do
     if (!connected_) on_connected(now);
     if (link_lost_) spdlog::warn("the autopilot's heartbeat is back: {}", backend_description());
     link_lost_ = false;
-    watch_mode(now);
   }
+  if (m.id() == kHeartbeat || m.id() == kCurrentMode) watch_mode(now);
   if (!position) return std::nullopt;
   VehicleState st = telemetry_.state();
   st.flight_state = derive_flight_state();
@@ -109,7 +146,7 @@ std::optional<VehicleState> MavlinkVehicle::on_frame(const mav::Frame& frame, do
 void MavlinkVehicle::on_connected(double now) {
   connected_ = true;
   const auto ap = autopilot();
-  spdlog::info("autopilot system {} component {} is {}", s_.autopilot_system_id, s_.autopilot_component_id,
+  spdlog::info("autopilot system {} component {} is {}", *s_.autopilot_system_id, s_.autopilot_component_id,
                ap ? mav::to_string(*ap) : "an autopilot cinefleet does not fly (HEARTBEAT.autopilot)");
   if (s_.autopilot && telemetry_.status().autopilot && *s_.autopilot != *telemetry_.status().autopilot) {
     spdlog::warn("ual.mavlink.autopilot is {} but the autopilot says it is {}", mav::to_string(*s_.autopilot),
@@ -120,41 +157,88 @@ void MavlinkVehicle::on_connected(double now) {
     commands_.send(mav::kCmdSetMessageInterval,
                    {static_cast<float>(i.message), static_cast<float>(1e6 / rate), 0, 0, 0, 0, 0}, now,
                    [id = i.message](std::optional<CommandResult> r) {
+                     // Each autopilot streams some of these its own way (PX4 its heartbeat at 1 Hz and
+                     // CURRENT_MODE instead, ArduPilot no CURRENT_MODE): said, not an error.
                      if (!r || *r != CommandResult::Accepted) {
-                       spdlog::warn("the autopilot did not set the interval of message {}: {}", id,
+                       spdlog::info("the autopilot did not set the interval of message {}: {}", id,
                                     r ? mav::to_string(*r) : std::string("no answer"));
                      }
                    });
   }
 }
 
+bool MavlinkVehicle::taking_off() const {
+  return std::any_of(steps_.begin(), steps_.end(),
+                     [](const Step& st) { return st.command == mav::kCmdComponentArmDisarm; });
+}
+
+bool MavlinkVehicle::arming_may_go(double now) {
+  if (now < retry_at_) return false;
+  const auto blocker = arming_blocker(telemetry_);
+  if (!blocker) {
+    if (!ready_since_) ready_since_ = now;
+    if (!waiting_for_.empty()) spdlog::info("the autopilot is ready to arm");
+    waiting_for_.clear();
+    return true;
+  }
+  ready_since_.reset();
+  if (now - takeoff_asked_.value_or(now) > s_.ready_timeout) {
+    steps_.clear();
+    takeoff_altitude_.reset();
+    takeoff_asked_.reset();
+    not_ready_ = fmt::format("take-off refused: the autopilot was not ready to arm after {:.0f} s: {}",
+                             s_.ready_timeout, *blocker);
+    refuse(not_ready_);
+    return false;
+  }
+  if (*blocker != waiting_for_) spdlog::info("take-off waits for the autopilot: {}", *blocker);
+  waiting_for_ = *blocker;
+  return false;
+}
+
 void MavlinkVehicle::run_steps(double now) {
   if (step_waiting_ || steps_.empty()) return;
-  // A take-off (it starts by arming) waits for the fence, and does not fly without one.
-  const bool arming = std::any_of(steps_.begin(), steps_.end(),
-                                  [](const Step& st) { return st.command == mav::kCmdComponentArmDisarm; });
-  if (arming && s_.require_fence) {
-    if (fence_state_ == FenceState::Pending || fence_state_ == FenceState::Uploading) return;
-    if (fence_state_ == FenceState::Rejected) {
-      steps_.clear();
-      takeoff_altitude_.reset();
-      refuse("take-off refused: the autopilot refused the mission's fence: " + fence_why_);
-      return;
+  // A take-off (it starts by arming) waits for the fence and for the autopilot to be ready to arm.
+  if (taking_off()) {
+    if (s_.require_fence) {
+      if (fence_state_ == FenceState::Pending || fence_state_ == FenceState::Uploading) return;
+      if (fence_state_ == FenceState::Rejected) {
+        steps_.clear();
+        takeoff_altitude_.reset();
+        refuse("take-off refused: the autopilot refused the mission's fence: " + fence_why_);
+        return;
+      }
     }
+    if (!arming_may_go(now)) return;
   }
   step_waiting_ = true;
   const Step& step = steps_.front();
-  commands_.send(step.command, step.params, now, [this, what = step.what](std::optional<CommandResult> r) {
+  commands_.send(step.command, step.params, now, [this, step](std::optional<CommandResult> r) {
     step_waiting_ = false;
-    if (r && *r == CommandResult::Accepted) {
-      if (!steps_.empty()) steps_.pop_front();
-      run_steps(latest_);
-      return;
-    }
-    steps_.clear();
-    takeoff_altitude_.reset();
-    refused(what, r);
+    on_step_done(step, r);
   });
+}
+
+void MavlinkVehicle::on_step_done(const Step& step, std::optional<CommandResult> r) {
+  if (r && *r == CommandResult::Accepted) {
+    if (!steps_.empty()) steps_.pop_front();
+    if (steps_.empty()) takeoff_asked_.reset();
+    run_steps(latest_);
+    return;
+  }
+  // An autopilot that just looked ready may still refuse while its checks settle: again, a little later.
+  if (taking_off() && may_pass(r) && ready_since_ && latest_ - *ready_since_ < s_.arming_grace) {
+    ++counters_.arming_retries;
+    retry_at_ = latest_ + s_.arming_retry;
+    spdlog::warn("the autopilot refused {}: {}{}; trying again in {:.0f} s", step.what, mav::to_string(*r),
+                 telemetry_.last_text().empty() ? "" : " (it said \"" + telemetry_.last_text() + "\")",
+                 s_.arming_retry);
+    return;
+  }
+  steps_.clear();
+  takeoff_altitude_.reset();
+  takeoff_asked_.reset();
+  refused(step.what, r);
 }
 
 void MavlinkVehicle::refuse(const std::string& why) {
@@ -219,7 +303,18 @@ void MavlinkVehicle::backend_arm() {
     refused("ARM", std::nullopt);
     return;
   }
+  if (taking_off()) return;  // asked again while it waits for the autopilot: the same take-off
+  // It waited its time once: asked again while still not ready, it says so at once.
+  if (!not_ready_.empty() && arming_blocker(telemetry_)) {
+    take_off_blocked_ = true;
+    refuse(not_ready_);
+    return;
+  }
+  not_ready_.clear();
   steps_.clear();
+  takeoff_asked_ = now();
+  ready_since_.reset();
+  retry_at_ = -1e9;
   if (s_.require_fence && fence_state_ == FenceState::Rejected) {
     take_off_blocked_ = true;
     refuse("take-off refused: the autopilot refused the mission's fence: " + fence_why_);
@@ -239,6 +334,8 @@ void MavlinkVehicle::backend_take_off(double altitude) {
     take_off_blocked_ = false;
     return;
   }
+  if (std::any_of(steps_.begin(), steps_.end(), [](const Step& st) { return st.command == mav::kCmdNavTakeoff; }))
+    return;  // the take-off waiting for the autopilot already climbs there
   stream_ = Stream::None;
   landing_ = false;
   mode_lost_ = false;
@@ -274,9 +371,12 @@ void MavlinkVehicle::start_stream(Stream s) {
   stream_ = s;
 }
 
-void MavlinkVehicle::backend_velocity(const Vec3& velocity, double yaw_rate) {
+void MavlinkVehicle::backend_velocity(const Vec3& velocity, double yaw_rate,
+                                      const std::optional<TrajectoryTarget>& reference) {
   velocity_ = velocity;
   yaw_rate_ = yaw_rate;
+  reference_ = reference;
+  reference_at_ = now();
   start_stream(Stream::Velocity);
   // Each of the executor's setpoints goes out as it comes (waiting for the stream's next tick would add
   // up to a period of delay to the control loop); the stream only fills the gaps.
@@ -284,7 +384,12 @@ void MavlinkVehicle::backend_velocity(const Vec3& velocity, double yaw_rate) {
 }
 
 void MavlinkVehicle::backend_go_to(const Vec3& target, double yaw, double speed) {
-  if (stream_ != Stream::Point) point_ = telemetry_.state().position;
+  if (stream_ != Stream::Point) {
+    // The point sets off with the drone: where it is, at its speed towards the goal.
+    point_ = telemetry_.state().position;
+    const Vec3 to_goal = target - point_;
+    point_speed_ = to_goal.norm() > 1e-6 ? std::max(0.0, telemetry_.state().velocity.dot(to_goal.normalized())) : 0.0;
+  }
   goal_ = target;
   yaw_ = yaw;
   speed_ = std::max(speed, 0.1);
@@ -293,6 +398,7 @@ void MavlinkVehicle::backend_go_to(const Vec3& target, double yaw, double speed)
 
 void MavlinkVehicle::backend_hold() {
   point_ = telemetry_.state().position;
+  point_speed_ = 0.0;
   goal_ = point_;
   yaw_ = telemetry_.state().yaw;
   speed_ = 0.0;
@@ -312,26 +418,13 @@ void MavlinkVehicle::update(double now) {
       send(*f);
     }
   }
-  if (connected_ && !link_lost_ && now - telemetry_.status().last_heartbeat > s_.heartbeat_timeout) {
-    link_lost_ = true;
-    const std::string why = fmt::format("no heartbeat from the autopilot for {:.1f} s: emergency",
-                                        now - telemetry_.status().last_heartbeat);
-    spdlog::error("{}", why);
-    lose_backend(why);
-  }
+  watch_link(now);
   commands_.tick(now);
   fence_upload_.tick(now);
   if (fence_state_ == FenceState::Pending && connected_ && on_ground(flight_state())) upload_fence(now);
   run_steps(now);
   if (stream_ == Stream::None) return;
-  if (stream_ == Stream::Point) {
-    // The point moves toward the goal at the speed asked, never more than a second's flight ahead of the
-    // drone (a drone held back by wind or its limits is not asked to catch up at any speed).
-    const Vec3 to_goal = goal_ - point_;
-    const double lead = (point_ - telemetry_.state().position).norm();
-    if (to_goal.norm() > 1e-6 && lead < std::max(2.0, speed_))
-      point_ += to_goal.normalized() * std::min(to_goal.norm(), speed_ * dt);
-  }
+  if (stream_ == Stream::Point) move_point(dt);
   if (now - last_setpoint_sent_ >= 0.9 / s_.setpoint_rate) stream_setpoint(now);
   const auto ap = autopilot();
   if (!ap) return;
@@ -344,22 +437,62 @@ void MavlinkVehicle::update(double now) {
     request_mode(FlightMode::Offboard, now);
 }
 
+void MavlinkVehicle::move_point(double dt) {
+  // The point runs to the goal as the vehicle can follow: it speeds up and brakes at the vehicle's
+  // acceleration (a target that stops dead makes the autopilot overshoot), and never gets more than a
+  // second's flight ahead of the drone (one held back by wind or its limits is not asked to catch up).
+  const double a = timing().value_or(VehicleTiming{}).acceleration;
+  const Vec3 to_goal = goal_ - point_;
+  const double d = to_goal.norm();
+  const double lead = (point_ - telemetry_.state().position).norm();
+  double v = std::min({speed_, std::sqrt(2.0 * a * d), point_speed_ + a * dt});
+  if (lead >= std::max(2.0, speed_)) v = std::min(v, point_speed_);  // no faster while it is that far ahead
+  point_acceleration_ = dt > 0 && d > 1e-6 ? Vec3(to_goal.normalized() * ((v - point_speed_) / dt)) : Vec3::Zero();
+  point_speed_ = d > 1e-6 ? v : 0.0;
+  if (d > 1e-6) point_ += to_goal.normalized() * std::min(d, v * dt);
+}
+
+void MavlinkVehicle::watch_link(double now) {
+  if (!connected_ || link_lost_) return;
+  const double silent = now - last_frame_;
+  const double no_heartbeat = now - telemetry_.status().last_heartbeat;
+  if (silent <= s_.link_timeout && no_heartbeat <= s_.heartbeat_timeout) return;
+  link_lost_ = true;
+  const std::string why =
+      silent > s_.link_timeout
+          ? fmt::format("nothing from the autopilot for {:.1f} s: emergency", silent)
+          : fmt::format("no heartbeat from the autopilot for {:.1f} s (its other frames come): emergency", no_heartbeat);
+  spdlog::error("{}", why);
+  lose_backend(why);
+}
+
 void MavlinkVehicle::stream_setpoint(double now) {
-  const auto local = telemetry_.to_local_ned(stream_ == Stream::Point ? point_ : telemetry_.state().position);
-  if (!local) return;  // where the autopilot's local origin is is not known yet
+  Vec3 at = stream_ == Stream::Point ? point_ : telemetry_.state().position;
   Vec3 velocity = velocity_;
+  Vec3 acceleration = Vec3::Zero();
   std::uint16_t ignore = mav::kIgnoreAcceleration;
-  if (stream_ == Stream::Velocity) {
+  if (stream_ == Stream::Velocity && reference_) {
+    // The reference carried on to now: the stream's fill-ins between the executor's setpoints.
+    const double age = std::clamp(now - reference_at_, 0.0, 0.2);
+    at = reference_->position + reference_->velocity * age + 0.5 * reference_->acceleration * age * age;
+    velocity = reference_->velocity + reference_->acceleration * age;
+    acceleration = reference_->acceleration;
+    ignore = mav::kIgnoreYaw;
+  } else if (stream_ == Stream::Velocity) {
     ignore |= mav::kIgnorePosition | mav::kIgnoreYaw;
   } else {
-    ignore |= mav::kIgnoreYawRate;
+    ignore = mav::kIgnoreYawRate;
     const Vec3 to_goal = goal_ - point_;
-    velocity = to_goal.norm() > 1e-3 ? Vec3(to_goal.normalized() * speed_) : Vec3::Zero();
+    velocity = to_goal.norm() > 1e-3 ? Vec3(to_goal.normalized() * point_speed_) : Vec3::Zero();
+    acceleration = point_acceleration_;
   }
+  const auto local = telemetry_.to_local_ned(at);
+  if (!local) return;  // where the autopilot's local origin is is not known yet
   const Vec3 v = mav::enu_to_ned(velocity);
+  const Vec3 a = mav::enu_to_ned(acceleration);
   auto f = mav::make_frame("SET_POSITION_TARGET_LOCAL_NED",
                            {{"time_boot_ms", std::floor(now * 1000.0)},
-                            {"target_system", static_cast<double>(s_.autopilot_system_id)},
+                            {"target_system", static_cast<double>(s_.autopilot_system_id.value_or(1))},
                             {"target_component", static_cast<double>(s_.autopilot_component_id)},
                             {"coordinate_frame", mav::kFrameLocalNed},
                             {"type_mask", static_cast<double>(ignore)},
@@ -369,6 +502,9 @@ void MavlinkVehicle::stream_setpoint(double now) {
                             {"vx", v.x()},
                             {"vy", v.y()},
                             {"vz", v.z()},
+                            {"afx", a.x()},
+                            {"afy", a.y()},
+                            {"afz", a.z()},
                             {"yaw", mav::yaw_enu_to_ned(yaw_)},
                             {"yaw_rate", -yaw_rate_}});
   if (!f) return;

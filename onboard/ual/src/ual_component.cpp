@@ -2,6 +2,7 @@
 
 #include "cf/components/convert.hpp"
 #include "mavlink_settings.hpp"
+#include "timing_settings.hpp"
 
 namespace cf::ual {
 
@@ -46,8 +47,14 @@ Status UalComponent::configure() {
       p, topics::velocity_setpoint.on(drone_id_), loop,
       [this, mine](const msg::VelocitySetpoint& c) {
         if (!mine(c.drone_id())) return;
+        std::optional<TrajectoryTarget> reference;
+        if (c.has_reference()) {
+          reference = TrajectoryTarget{convert::from_msg(c.reference().position()),
+                                       convert::from_msg(c.reference().velocity()),
+                                       convert::from_msg(c.reference().acceleration())};
+        }
         if (auto st = vehicle_->set_velocity(convert::from_msg(c.velocity()), c.yaw_rate(), ctx_.clock.now(),
-                                             convert::from_msg(c.role()));
+                                             convert::from_msg(c.role()), reference);
             !st) {
           spdlog::debug("{}", st.error().message);
         }
@@ -57,14 +64,19 @@ Status UalComponent::configure() {
   fleet_state_out_ = std::make_unique<Writer<msg::DroneState>>(p, topics::fleet_state.on(drone_id_));
   vehicle_refusal_out_ = std::make_unique<Writer<msg::VehicleRefusal>>(p, topics::vehicle_refusal.on(drone_id_));
   alarm_out_ = std::make_unique<Writer<msg::Alarm>>(p, topics::alarm.on(drone_id_));
+  vehicle_profile_out_ = std::make_unique<Writer<msg::VehicleProfile>>(p, topics::vehicle_profile.on(drone_id_));
   for (const Status& st : {vehicle_command_in_->status(), velocity_setpoint_in_->status(), vehicle_state_out_->status(),
-                           fleet_state_out_->status(), vehicle_refusal_out_->status(), alarm_out_->status()}) {
+                           fleet_state_out_->status(), vehicle_refusal_out_->status(), alarm_out_->status(),
+                           vehicle_profile_out_->status()}) {
     if (!st) return st;
   }
   return {};
 }
 
 Status UalComponent::configure_simulator_backend(const VehicleSettings& settings) {
+  auto timing = read_vehicle_timing(ctx_.config, "simulator");
+  if (!timing) return timing.error();
+  simulator_timing_ = *timing;
   vehicle_ = std::make_unique<SimBackendVehicle>(settings, *this);
   auto& p = ctx_.participant;
   autopilot_state_in_ = std::make_unique<Reader<msg::DroneState>>(
@@ -108,7 +120,9 @@ Status UalComponent::configure_mavlink_backend(const VehicleSettings& settings) 
   gimbal_command_in_ = std::make_unique<Reader<msg::GimbalCommand>>(
       p, topics::gimbal_command.on(drone_id_), ctx_.loop,
       [this](const msg::GimbalCommand& c) {
-        if (c.drone_id() == drone_id_) payload_->command_gimbal(convert::from_msg(c.rate()), ctx_.clock.now());
+        if (c.drone_id() != drone_id_) return;
+        payload_->command_gimbal(convert::from_msg(c.attitude()).normalized(), mavlink_->telemetry().state().attitude,
+                                 ctx_.clock.now());
       },
       [](const auto& c) { return convert::check(c); });
   camera_command_in_ = std::make_unique<Reader<msg::CameraCommand>>(
@@ -132,14 +146,16 @@ Status UalComponent::configure_mavlink_backend(const VehicleSettings& settings) 
       },
       [](const auto& plan) { return convert::check(plan); });
   spdlog::info("MAVLink backend on {} (autopilot {}, system {} component {}{})", url,
-               m.autopilot ? mavlink::to_string(*m.autopilot) : "auto", m.autopilot_system_id, m.autopilot_component_id,
-               signing_key_ ? ", signed" : "");
+               m.autopilot ? mavlink::to_string(*m.autopilot) : "auto",
+               m.autopilot_system_id ? std::to_string(*m.autopilot_system_id) : "the first heard",
+               m.autopilot_component_id, signing_key_ ? ", signed" : "");
   return plan_in_->status();
 }
 Status UalComponent::activate() {
   ConfigReader r(ctx_.config);
   const double tick = 1.0 / r.get<double>("ual.tick_rate");
   if (auto st = r.status(); !st) return st;
+  if (simulator_timing_) publish_profile(*simulator_timing_, "simulator");
   ctx_.loop.every(tick, [this] {
     vehicle_->tick(ctx_.clock.now());
     if (last_published_ && last_published_->flight_state() != convert::to_msg(vehicle_->flight_state()))
@@ -195,6 +211,13 @@ void UalComponent::publish_refusal(const std::string& reason) {
   vehicle_refusal_out_->write(r);
 }
 
+void UalComponent::publish_profile(const VehicleTiming& timing, const std::string& autopilot) {
+  profile_sent_ = true;
+  spdlog::info("vehicle timing ({}): take-off {:.1f} s to 10 m, landing {:.1f} s from 10 m, {:.1f} m/s^2", timing.source,
+               takeoff_time(timing, 10.0), landing_time(timing, 10.0), timing.acceleration);
+  vehicle_profile_out_->write(convert::to_msg(timing, drone_id_, autopilot, ctx_.clock.now()));
+}
+
 void UalComponent::publish_notices() {
   for (auto& n : vehicle_->take_notices()) {
     if (n.kind == VehicleNotice::Kind::Refusal) {
@@ -233,6 +256,11 @@ void UalComponent::on_plan(const msg::Plan& plan) {
 
 void UalComponent::on_mavlink_frame(const mavlink::Frame& f) {
   const double now = ctx_.clock.now();
+  const bool known = mavlink_->autopilot_system().has_value();
+  auto st = mavlink_->on_frame(f, now);
+  if (!known && mavlink_->autopilot_system()) payload_->set_autopilot(*mavlink_->autopilot_system(), mavlink_->autopilot());
+  if (!profile_sent_ && mavlink_->timing())
+    publish_profile(*mavlink_->timing(), mavlink::to_string(*mavlink_->autopilot()));
   if (const auto g = payload_->on_frame(f, mavlink_->telemetry().state().attitude, now)) {
     msg::GimbalState out;
     out.drone_id(drone_id_);
@@ -244,7 +272,6 @@ void UalComponent::on_mavlink_frame(const mavlink::Frame& f) {
     gimbal_state_out_->write(out);
     return;
   }
-  auto st = mavlink_->on_frame(f, now);
   if (!st || !frame_) return;
   st->drone_id = drone_id_;
   publish_state(convert::to_msg(*st, *frame_));
@@ -260,6 +287,7 @@ void UalComponent::on_camera_change(const CameraReading& c) {
   s.white_balance(camera_white_balance_);
   s.shot_id(camera_shot_id_);
   s.recording_since(c.recording_since);
+  s.problem(c.problem);
   s.stamp(ctx_.clock.now());
   camera_state_out_->write(s);
 }

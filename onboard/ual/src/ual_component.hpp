@@ -46,6 +46,7 @@ class UalComponent final : public Component, public AutopilotLink {
   void publish_state(msg::DroneState s);
   void publish_notices();
   void publish_refusal(const std::string& reason);
+  void publish_profile(const VehicleTiming& timing, const std::string& autopilot);
   void send_fleet_state(const msg::DroneState& s);
 
   ComponentContext& ctx_;
@@ -88,6 +89,9 @@ class UalComponent final : public Component, public AutopilotLink {
   std::unique_ptr<Writer<msg::Alarm>> alarm_out_;
   std::unique_ptr<Writer<msg::GimbalState>> gimbal_state_out_;  // mavlink backend
   std::unique_ptr<Writer<msg::CameraState>> camera_state_out_;  // mavlink backend
+  std::unique_ptr<Writer<msg::VehicleProfile>> vehicle_profile_out_;
+  std::optional<VehicleTiming> simulator_timing_;  // simulator backend: announced at once
+  bool profile_sent_ = false;
 };
 
 }  // namespace cf::ual

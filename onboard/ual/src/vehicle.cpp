@@ -45,11 +45,15 @@ Status Vehicle::go_to(const Vec3& target, double yaw, double speed, double now) 
   return {};
 }
 
-Status Vehicle::set_velocity(const Vec3& velocity, double yaw_rate, double now, AvoidanceRole role) {
+Status Vehicle::set_velocity(const Vec3& velocity, double yaw_rate, double now, AvoidanceRole role,
+                             const std::optional<TrajectoryTarget>& reference) {
   now_ = now;
   if (auto st = require(flight_state_ == FlightState::FlyingAuto, "velocity setpoint"); !st) return st;
   if (!all_finite(velocity) || !std::isfinite(yaw_rate)) return make_error("velocity setpoint with non-finite values");
-  backend_velocity(velocity, yaw_rate);
+  if (reference && !(all_finite(reference->position) && all_finite(reference->velocity) &&
+                     all_finite(reference->acceleration)))
+    return make_error("velocity setpoint with a non-finite reference");
+  backend_velocity(velocity, yaw_rate, reference);
   velocity_mode_ = true;
   last_setpoint_ = now;
   setpoint_role_ = role;

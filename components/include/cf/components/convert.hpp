@@ -3,6 +3,7 @@
 // plans (Table I: global positions) and as ENU in state messages.
 #include "cf/common/geodesy.hpp"
 #include "cf/common/mission/plan.hpp"
+#include "cf/common/mission/vehicle_timing.hpp"
 #include "cf/components/topic_table.hpp"
 
 namespace cf::convert {
@@ -51,6 +52,10 @@ TargetSource from_msg(msg::TargetSource s);
 msg::AlarmKind to_msg(AlarmKind k);
 AlarmKind from_msg(msg::AlarmKind k);
 
+msg::VehicleProfile to_msg(const VehicleTiming& t, const std::string& drone_id, const std::string& autopilot,
+                           double stamp);
+VehicleTiming from_msg(const msg::VehicleProfile& p);
+
 // Validators for readers: empty string when the sample is well-formed, else the reason to drop it.
 std::string check(const msg::Plan& plan);
 std::string check(const msg::DroneState& s);
@@ -65,5 +70,6 @@ std::string check(const msg::GimbalState& s);
 std::string check(const msg::ExecutorCommand& c);
 std::string check(const msg::Alarm& a);
 std::string check(const msg::ConflictWarning& w);
+std::string check(const msg::VehicleProfile& p);
 
 }  // namespace cf::convert

@@ -122,6 +122,9 @@ inline constexpr TopicSpec<msg::GimbalOverride> gimbal_override{
     "cinefleet/gimbal_override", qos::kCommand, "the director's hand on a drone's gimbal and lens, while held"};
 inline constexpr TopicSpec<msg::CameraState> camera_state{"cinefleet/camera_state", qos::kMissionState,
                                                           "camera settings and recording", TopicScope::Vehicle};
+inline constexpr TopicSpec<msg::VehicleProfile> vehicle_profile{
+    "cinefleet/vehicle_profile", qos::kMissionState, "how long the vehicle takes off, lands, speeds up",
+    TopicScope::Vehicle};
 // On board one drone.
 inline constexpr TopicSpec<msg::DroneState> vehicle_state{"onboard/vehicle_state", qos::kOnboardStream,
                                                           "vehicle state, 50 Hz", TopicScope::Vehicle};
@@ -172,7 +175,7 @@ void for_each_topic(F&& f) {
       f(scheduler_status);
   f(mission_status), f(mission_log);
   f(alarm), f(ground_alarm), f(target_measurement), f(target_estimate), f(conflict_warning), f(gimbal_override),
-      f(camera_state);
+      f(camera_state), f(vehicle_profile);
   f(vehicle_state), f(vehicle_command), f(vehicle_refusal), f(velocity_setpoint), f(preferred_velocity),
       f(executor_command), f(executor_status);
   f(gimbal_command), f(gimbal_state), f(camera_image), f(image_detections), f(camera_command);

@@ -11,6 +11,7 @@ namespace cf::ual {
 namespace mav = cf::mavlink;
 
 namespace {
+constexpr std::uint32_t kMissionRequest = 40;
 constexpr std::uint32_t kMissionRequestInt = 51;
 constexpr std::uint32_t kMissionAck = 47;
 }  // namespace
@@ -75,7 +76,9 @@ void FenceUpload::send_item(std::size_t seq, double now) {
 
 void FenceUpload::on_message(const mav::Message& m, double now) {
   if (!busy() || static_cast<int>(m.get("mission_type")) != mav::kMissionTypeFence) return;
-  if (m.id() == kMissionRequestInt) {
+  // Either request is answered with the INT item: ArduPilot asks with MISSION_REQUEST and takes either
+  // item; PX4 asks with it until it has had an INT item, then with MISSION_REQUEST_INT.
+  if (m.id() == kMissionRequestInt || m.id() == kMissionRequest) {
     const auto seq = static_cast<std::size_t>(m.get("seq"));
     if (seq >= items_.size()) {
       finish(false, "the autopilot asked for item " + std::to_string(seq) + " of " + std::to_string(items_.size()));

@@ -26,6 +26,8 @@ constexpr double kDrift = 1e-3;
 constexpr double kRestartGap = 1.0;
 // A local position older than this (s, on the autopilot's clock) is not used.
 constexpr double kLocalFresh = 0.5;
+// MAV_SYS_STATUS_PREARM_CHECK: in SYS_STATUS's health, the pre-arm checks pass.
+constexpr std::uint32_t kSensorPrearmCheck = 0x10000000;
 
 }  // namespace
 
@@ -40,11 +42,20 @@ bool Telemetry::on_message(const mav::Message& m, double now) {
       status_.last_heartbeat = now;
       return false;
     }
-    case 1: {  // SYS_STATUS: the battery when no BATTERY_STATUS says it
+    case 1: {  // SYS_STATUS: the battery when no BATTERY_STATUS says it, and the pre-arm checks
       const double remaining = m.get("battery_remaining");
       if (remaining >= 0) state_.battery = remaining / 100.0;
+      const auto present = static_cast<std::uint32_t>(m.get("onboard_control_sensors_present"));
+      const auto health = static_cast<std::uint32_t>(m.get("onboard_control_sensors_health"));
+      if ((present & kSensorPrearmCheck) != 0) status_.prearm_ok = (health & kSensorPrearmCheck) != 0;
       return false;
     }
+    case 193:  // EKF_STATUS_REPORT
+      status_.ekf_flags = static_cast<std::uint16_t>(m.get("flags"));
+      return false;
+    case 436:  // CURRENT_MODE: a mode change before the next heartbeat
+      status_.custom_mode = static_cast<std::uint32_t>(m.get("custom_mode"));
+      return false;
     case 147: {  // BATTERY_STATUS
       const double remaining = m.get("battery_remaining");
       if (remaining >= 0) state_.battery = remaining / 100.0;
@@ -76,18 +87,9 @@ bool Telemetry::on_message(const mav::Message& m, double now) {
       home_ = frame_->to_enu({m.get("latitude") * 1e-7, m.get("longitude") * 1e-7, m.get("altitude") * 1e-3});
       return false;
     }
-    case 253: {  // STATUSTEXT
-      last_text_ = m.text("text");
-      const int severity = static_cast<int>(m.get("severity"));
-      if (severity <= mav::kSeverityError) {
-        spdlog::error("autopilot: {}", last_text_);
-      } else if (severity == mav::kSeverityWarning) {
-        spdlog::warn("autopilot: {}", last_text_);
-      } else {
-        spdlog::info("autopilot: {}", last_text_);
-      }
+    case 253:  // STATUSTEXT
+      set_text(m.text("text"), static_cast<int>(m.get("severity")));
       return false;
-    }
     case 33: {  // GLOBAL_POSITION_INT
       if (!frame_) return false;
       const Vec3 global = frame_->to_enu({m.get("lat") * 1e-7, m.get("lon") * 1e-7, m.get("alt") * 1e-3});
@@ -111,6 +113,21 @@ bool Telemetry::on_message(const mav::Message& m, double now) {
     }
     default:
       return false;
+  }
+}
+
+void Telemetry::set_text(const std::string& text, int severity) {
+  last_text_ = text;
+  // ArduPilot's "PreArm: ...", PX4's "Preflight Fail: ..." and "Arming denied: ...".
+  for (const char* prefix : {"PreArm", "Preflight", "Arming denied"}) {
+    if (text.rfind(prefix, 0) == 0) last_prearm_text_ = text;
+  }
+  if (severity <= mav::kSeverityError) {
+    spdlog::error("autopilot: {}", text);
+  } else if (severity == mav::kSeverityWarning) {
+    spdlog::warn("autopilot: {}", text);
+  } else {
+    spdlog::info("autopilot: {}", text);
   }
 }
 

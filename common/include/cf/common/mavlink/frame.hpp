@@ -1,9 +1,10 @@
 #pragma once
 // MAVLink frames (protocol v2, and v1 read): encoding with v2's payload truncation, and a stream parser
-// that never throws. Bytes that do not start a frame, frames of an unknown message, a payload longer
-// than its message allows and frames whose CRC fails are dropped and counted; the parser then looks for
-// the next magic byte one byte on, so a frame that follows garbage is still found. Each sender's
-// sequence numbers are followed and the frames missed between two received ones counted.
+// that never throws. Bytes that do not start a frame, a payload longer than its message allows and
+// frames whose CRC fails are dropped and counted; the parser then looks for the next magic byte one byte
+// on, so a frame that follows garbage is still found. A frame of a message not in the table is skipped
+// by its length (and counted) when another frame starts right after it. Each sender's sequence numbers,
+// skipped frames' included, are followed and the frames missed between two received ones counted.
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -54,7 +55,7 @@ struct ParserCounters {
   std::uint64_t v1_frames = 0;         // of which MAVLink 1
   std::uint64_t dropped_bytes = 0;     // bytes that started no good frame
   std::uint64_t bad_crc = 0;           // a known message whose CRC failed (corruption or another layout)
-  std::uint64_t unknown_message = 0;   // a frame header naming an id not in the table
+  std::uint64_t unknown_message = 0;   // a frame of a message not in the table, skipped whole
   std::uint64_t bad_length = 0;        // a payload longer than its message's max, or unknown v2 flags
   std::uint64_t lost = 0;              // frames missed, from the gaps in each sender's sequence
   std::uint64_t unsigned_refused = 0;  // with a signing key: a frame without a signature
@@ -73,8 +74,11 @@ class FrameParser {
 
  private:
   // One attempt at the front of `b`: a frame (of `consumed` bytes), nothing yet (wait), or a byte to drop.
-  enum class Step { Frame, NeedMore, Drop, Refuse };  // Refuse: a whole frame (`consumed`) not accepted
+  // Refuse: a whole frame (`consumed`) not accepted; Skip: a whole frame of a message not in the table,
+  // only its header read into `out`.
+  enum class Step { Frame, NeedMore, Drop, Refuse, Skip };
   Step try_frame(std::span<const std::uint8_t> b, Frame& out, std::size_t& consumed);
+  Step skip_unknown(std::span<const std::uint8_t> b, bool v2, Frame& out, std::size_t& consumed);
   // With a key: whether the frame `b` (of `total` bytes, its signature block at `at`) is signed with it.
   bool authentic(std::span<const std::uint8_t> b, const Frame& f, std::size_t at);
   void count_sequence(const Frame& f);

@@ -1,8 +1,8 @@
 #pragma once
-// The MAVLink messages cinefleet speaks (common.xml), in one table: id, name, CRC_EXTRA, the payload's
-// length without and with its extension fields, and its fields in wire order (the base fields by
-// type size, largest first, then the extensions as declared). A frame of any other id is dropped and
-// counted.
+// The MAVLink messages cinefleet speaks (common.xml, and ardupilotmega.xml's EKF_STATUS_REPORT), in one
+// table: id, name, CRC_EXTRA, the payload's length without and with its extension fields, and its fields
+// in wire order (the base fields by type size, largest first, then the extensions as declared). A frame
+// of any other id is skipped whole and counted.
 #include <cstdint>
 #include <optional>
 #include <span>

@@ -72,6 +72,10 @@ class MissionController {
  public:
   MissionController(Mission mission, planner::MissionPlan plan, const ControllerSettings& settings);
 
+  // Before start: the plan (and the planner's settings for re-plans) made again once the drones told how
+  // long their vehicles take (their timing).
+  void use_plan(planner::MissionPlan plan, const planner::PlannerSettings& planner);
+  [[nodiscard]] const planner::PlannerSettings& planner_settings() const { return settings_.planner; }
   void start(double now, ControllerOutputs& out);
   // A controller started mid-mission: listen first (on_flown_plan and the statuses), send nothing; tick
   // takes the mission up once every drone is accounted for (its status, and its plan if it has one) or

@@ -8,9 +8,11 @@ namespace cf::mission_controller {
 inline planner::PlannerSettings planner_settings(ConfigReader& r) {
   planner::PlannerSettings s;
   s.takeoff_altitude = r.get<double>("planner.takeoff_altitude");
-  s.climb_rate = r.get<double>("planner.climb_rate");
-  s.acceleration = r.get<double>("planner.acceleration");
-  s.landing_speed = r.get<double>("planner.landing_speed");
+  // The timing of a drone whose vehicle layer announces none (its own figures replace these).
+  s.timing.climb_rate = r.get<double>("planner.climb_rate");
+  s.timing.acceleration = r.get<double>("planner.acceleration");
+  s.timing.landing_speed = r.get<double>("planner.landing_speed");
+  s.timing.landing_speed_low = s.timing.landing_speed;
   s.cruise_fraction = r.get<double>("planner.cruise_fraction");
   s.battery_reserve = r.get<double>("planner.battery_reserve");
   s.reposition_threshold = r.get<double>("planner.reposition_threshold");

@@ -9,6 +9,7 @@
 
 #include "cf/common/mission/mission.hpp"
 #include "cf/common/mission/plan.hpp"
+#include "cf/common/mission/vehicle_timing.hpp"
 #include "cf/common/planning/transit_3d.hpp"
 #include "cf/common/result.hpp"
 #include "cf/planner/assignment.hpp"
@@ -18,10 +19,15 @@
 namespace cf::planner {
 
 struct PlannerSettings {
-  double takeoff_altitude = 10.0;     // m above home
-  double climb_rate = 2.0;            // m/s, for time estimates
-  double acceleration = 3.5;          // m/s^2 a drone speeds up and slows down at (go-to and take-off times)
-  double landing_speed = 1.0;         // m/s
+  double takeoff_altitude = 10.0;  // m above home
+  // How long each drone takes to take off, land and change speed: its vehicle layer's figures where it
+  // announced them (by drone id), these for the others.
+  VehicleTiming timing;
+  std::map<std::string, VehicleTiming> drone_timing;
+  [[nodiscard]] const VehicleTiming& timing_of(const std::string& drone) const {
+    const auto it = drone_timing.find(drone);
+    return it == drone_timing.end() ? timing : it->second;
+  }
   double cruise_fraction = 0.8;       // of the drone's max_speed, for go-to legs
   double battery_reserve = 0.2;       // fraction of the endurance never planned
   double reposition_threshold = 2.0;  // m between chained shots beyond which a go-to is inserted
@@ -32,8 +38,16 @@ struct PlannerSettings {
   // the shot is not planned on that drone.
   double late_start_limit = 15.0;
   // s of flying start for a virtual-traj shot whose reference moves at its start: the drone waits at the
-  // run-up pose and sets off this long before the shot (a shot started by an event: at most its delay).
+  // run-up pose and sets off this long before the shot (a shot started by an event: at most its delay
+  // and the event's lead, below).
   double run_up = 3.0;
+  // s ahead of its time the ground sends each event (by id): a drone knows that long before a shot on it
+  // starts (the ground raises a scheduled event ahead; a detector's event comes after the fact: none).
+  std::map<std::string, double> event_lead;
+  [[nodiscard]] double lead_of(const std::string& event) const {
+    const auto it = event_lead.find(event);
+    return it == event_lead.end() ? 0.0 : it->second;
+  }
   std::size_t exhaustive_limit =
       1'000'000;             // search nodes; beyond, the best plan found so far (100 shots x 10 drones: < 1 s)
   double zone_margin = 3.0;  // m a navigation leg keeps from no-fly zones and the geofence
@@ -68,18 +82,13 @@ std::vector<DroneStart> default_starts(const Mission& mission);
 // (0.5 s a corner measured round no_fly_detour's zone at 4 m/s), and stops at sharp ones; an estimate on
 // the safe side.
 inline constexpr double kCornerTime = 1.0;
-// Time a move of `length` at `speed` loses to setting off from a hover and stopping in one at
-// `acceleration`: speed / acceleration, less on a move too short to reach its speed.
-double start_stop_time(double length, double speed, double acceleration);
 // A go-to path as (length, |height change|) per segment.
 using LegSegments = std::vector<std::pair<double, double>>;
 // Time to fly a go-to path (from its first point) at `speed` along it, each segment's climb or descent
 // within `climb_rate` (a steep segment takes its height's time), kCornerTime at each corner, and its
 // start and stop at `acceleration`.
-double leg_time(const LegSegments& segments, double speed, double climb_rate, double acceleration);
-double leg_time(const std::vector<Vec3>& path, double speed, double climb_rate, double acceleration);
-// Time to climb from the ground to the take-off altitude.
-double takeoff_time(const PlannerSettings& settings);
+double leg_time(const LegSegments& segments, double speed, const VehicleTiming& timing);
+double leg_time(const std::vector<Vec3>& path, double speed, const VehicleTiming& timing);
 
 struct Pose {
   Vec3 position = Vec3::Zero();

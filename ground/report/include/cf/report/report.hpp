@@ -1,7 +1,9 @@
 #pragma once
 // The run report: report.json and report.png from the mission, the mission controller's log and the
-// simulator's ground truth. Shot fidelity is measured against the ideal reference computed here from
-// ground truth with the shared shot geometry, independently of the shot executor's code.
+// flown paths: the simulator's ground truth, or without it (real vehicles) the drones' own telemetry
+// (the autopilot's position estimate, the gimbal's reported attitude). Shot fidelity is measured against
+// the ideal reference computed here with the shared shot geometry, independently of the shot
+// executor's code; the report says which source each figure came from.
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -33,6 +35,7 @@ struct DroneSample {
   Quat camera = Quat::Identity();
   Vec3 gimbal_rate = Vec3::Zero();
   bool recording = false;
+  std::string camera_problem;  // what the camera said it could not do (a refused start: "not recorded: ...")
 };
 
 struct TargetSample {
@@ -40,9 +43,19 @@ struct TargetSample {
   Vec3 p = Vec3::Zero(), v = Vec3::Zero();
 };
 
+// Where the figures come from, in the report's words.
+struct MeasuredFrom {
+  std::string position;  // the drones' paths
+  std::string pointing;  // the cameras' attitudes
+  std::string targets;
+};
+MeasuredFrom truth_sources(const std::string& where);
+MeasuredFrom telemetry_sources(bool onboard);
+
 struct Truth {
   std::map<std::string, std::vector<DroneSample>> drones;
   std::map<std::string, std::vector<TargetSample>> targets;
+  MeasuredFrom measured_from = truth_sources("truth_drones.csv, truth_targets.csv");
   [[nodiscard]] std::optional<TargetSample> target_at(const std::string& id, double t) const;
 };
 
@@ -99,8 +112,13 @@ Result<nlohmann::json> build_report(const Mission& mission, const nlohmann::json
                                     const RunInfo& info);
 Status draw_report(const Mission& mission, const nlohmann::json& log, const nlohmann::json& report, const Truth& truth,
                    const std::string& png_file);
-// Reads DIR/mission_log.json and the truth CSVs, writes DIR/report.json and DIR/report.png.
-Result<nlohmann::json> write_report(const Mission& mission, const std::string& dir, const RunInfo& info);
+Result<nlohmann::json> read_log(const std::string& dir);  // DIR/mission_log.json
+// Whether DIR holds the simulator's truth of the drones (truth_drones*.csv).
+bool has_truth(const std::string& dir);
+// Reads DIR/mission_log.json and the truth CSVs (or takes `paths`, read elsewhere: a recording's
+// telemetry), writes DIR/report.json and DIR/report.png.
+Result<nlohmann::json> write_report(const Mission& mission, const std::string& dir, const RunInfo& info,
+                                    const Truth* paths = nullptr);
 // The same from a log and paths read elsewhere (a recording), into DIR.
 Result<nlohmann::json> write_report(const Mission& mission, const nlohmann::json& log, const Truth& truth,
                                     const RunInfo& info, const std::string& dir);

@@ -34,6 +34,8 @@ struct ExecutorOutputs {
   std::optional<VehicleRequest> vehicle;
   std::optional<VelocityCommand> velocity;
   std::optional<Vec3> gimbal_rate;
+  // The camera attitude those rates steer to (for a gimbal that takes angles); with gimbal_rate.
+  std::optional<Quat> gimbal_attitude;
   std::optional<CameraRequest> camera;
   std::optional<ExecutorReport> report;
   std::vector<std::string> notes;  // for the operator's log: what changed in how the shot is flown

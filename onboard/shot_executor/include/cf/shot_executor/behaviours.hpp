@@ -20,6 +20,9 @@ struct ExecutorSettings {
   double takeoff_tolerance = 0.5;
   double navigation_timeout_margin = 30.0;  // s beyond the expected travel time
   int takeoff_refusals = 3;                 // a take-off refused this many times fails (with the last reason)
+  // s a take-off may wait on the ground for the vehicle to arm (an autopilot just switched on gets its
+  // position estimate first); the climb's own time counts from when it left the ground.
+  double takeoff_arming_timeout = 150.0;
   std::uint32_t iso = 100;
   WhiteBalance white_balance = WhiteBalance::Auto;  // the day's light, set per host (auto: the camera's)
   double vision_timeout = 1.0;                      // s: a detection older than this no longer points the camera
@@ -48,6 +51,7 @@ class TakeOffBehaviour final : public Behaviour {
   double target_z_ = 0.0;
   double started_ = -1.0;
   double last_request_ = -1.0;
+  std::optional<double> armed_at_;  // when the vehicle left landed-disarmed
   int refusals_ = 0;
   double last_refusal_ = -1e9;  // stamp of the latest refusal counted
 };

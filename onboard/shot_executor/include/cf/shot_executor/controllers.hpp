@@ -1,5 +1,7 @@
 #pragma once
 // Drone and gimbal control of the shot executor (paper section IV.B).
+#include <optional>
+
 #include "cf/common/shots/shot_geometry.hpp"
 
 namespace cf::executor {
@@ -14,22 +16,37 @@ struct TrackingGains {
   double max_yaw_rate = 1.0;  // rad/s
 };
 
+// A shot's reference at one instant, for an autopilot that tracks position, velocity and acceleration.
+struct TrajectoryPoint {
+  Vec3 position = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+  Vec3 acceleration = Vec3::Zero();
+};
+
 struct VelocityCommand {
   Vec3 velocity = Vec3::Zero();
   double yaw_rate = 0.0;
+  std::optional<TrajectoryPoint> reference;  // what the velocity tracks, when it is a shot's reference
 };
 
 // Saturated proportional control with velocity feed-forward, in 3-D, plus yaw with yaw-rate feed-forward;
-// the command's rate of change is limited so setpoints are smooth.
+// the command's rate of change is limited so setpoints are smooth. The reference goes with the command
+// (its acceleration from its velocity's change, smoothed), for an autopilot that tracks it itself.
 class DroneTrackingController {
  public:
   explicit DroneTrackingController(const TrackingGains& gains) : g_(gains) {}
-  void reset(const Vec3& current_velocity) { last_ = current_velocity; }
+  void reset(const Vec3& current_velocity) {
+    last_ = current_velocity;
+    last_ref_velocity_.reset();
+    ref_acceleration_ = Vec3::Zero();
+  }
   VelocityCommand update(const Vec3& position, double yaw, const ShotReference& ref, double yaw_rate_ff, double dt);
 
  private:
   TrackingGains g_;
   Vec3 last_ = Vec3::Zero();
+  std::optional<Vec3> last_ref_velocity_;
+  Vec3 ref_acceleration_ = Vec3::Zero();
 };
 
 struct GimbalGains {
@@ -55,6 +72,9 @@ class GimbalAttitudeController {
   // through the front of the body).
   Vec3 update(const Mat3& current, const Mat3& desired, double dt, bool at_limit, double body_yaw);
   [[nodiscard]] const Vec3& integral() const { return integral_; }
+  // The attitude the last update's rates steer to (the desired one, or a large turn's step towards it):
+  // what a gimbal that takes angles is given.
+  [[nodiscard]] const Mat3& target() const { return target_; }
 
  private:
   Mat3 setpoint(const Mat3& current, const Mat3& desired, double body_yaw);
@@ -62,6 +82,7 @@ class GimbalAttitudeController {
   GimbalGains g_;
   Vec3 integral_ = Vec3::Zero();
   Mat3 last_desired_ = Mat3::Identity();
+  Mat3 target_ = Mat3::Identity();
   bool has_last_ = false;
   bool shaping_ = false;
 };

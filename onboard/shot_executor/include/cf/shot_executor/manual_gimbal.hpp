@@ -39,6 +39,9 @@ class ManualGimbal {
   double last_heard_ = -1e9;
   bool lens_changed_ = false;               // a sample moved the zoom or the focus since the last step
   std::optional<CameraRequest> shot_lens_;  // the shot's latest camera request
+  // Where the director's rates have turned the camera to, for a gimbal that takes angles.
+  std::optional<Mat3> hand_target_;
+  double last_apply_ = 0.0;
 };
 
 }  // namespace cf::executor

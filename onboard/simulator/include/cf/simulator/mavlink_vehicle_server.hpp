@@ -23,6 +23,7 @@
 #include "cf/common/mavlink/autopilot_modes.hpp"
 #include "cf/common/mavlink/message.hpp"
 #include "cf/common/mavlink/protocol.hpp"
+#include "cf/simulator/gimbal_manager.hpp"
 #include "cf/simulator/world.hpp"
 
 namespace cf::sim {
@@ -74,6 +75,7 @@ class MavlinkVehicleServer {
   mavlink::CommandResult command_result(const mavlink::Message& m, double now);
   mavlink::CommandResult camera_result(const mavlink::Message& m, double now);
   void on_gimbal(const mavlink::Message& m, double now);
+  void steer_gimbal(double now);
   void on_fence_count(const mavlink::Message& m);
   void on_fence_item(const mavlink::Message& m);
   void request_fence_item(std::uint16_t seq, const mavlink::Message& from);
@@ -107,6 +109,7 @@ class MavlinkVehicleServer {
   std::map<std::uint32_t, double> last_sent_;
   bool heartbeat_due_ = false;
   std::optional<std::pair<std::uint8_t, std::uint8_t>> gimbal_primary_;  // system, component
+  SimGimbalManager gimbal_manager_;
   std::vector<FencePolygon> fence_;
   bool breached_ = false;
   struct FenceItem {

@@ -4,28 +4,35 @@
 // owns the link.
 //
 // How each call is flown:
-//  - take-off: PX4 arm, then NAV_TAKEOFF to the altitude above mean sea level; ArduPilot GUIDED, arm,
-//    then NAV_TAKEOFF to the altitude above home. Each step waits for the previous one's acceptance; a
-//    refusal ends the sequence and is logged with the autopilot's result and its last STATUSTEXT.
+//  - take-off: waits until the autopilot is ready to arm (arming_readiness.hpp), up to `ready_timeout`;
+//    then PX4 arm, then NAV_TAKEOFF to the altitude above mean sea level; ArduPilot GUIDED, arm, then
+//    NAV_TAKEOFF to the altitude above home. Each step waits for the previous one's acceptance; an arming
+//    refused within `arming_grace` of the autopilot looking ready is tried again (its checks settle),
+//    any other refusal ends the sequence and is logged with the autopilot's result and its last notice.
 //  - velocity, go-to and hold: setpoints streamed at `setpoint_rate` in the autopilot's local NED
-//    (SET_POSITION_TARGET_LOCAL_NED): velocities; a go-to as a point that moves to the target at the
+//    (SET_POSITION_TARGET_LOCAL_NED): velocities, or where a shot's reference comes with them its
+//    position, velocity and acceleration together (the autopilot's position controller tracks it with
+//    its own feed-forward, tighter than a velocity loop closed over the link); a go-to as a point that moves to the target at the
 //    speed asked, with its velocity as feed-forward (the autopilot's own go-to would fly at its own
 //    speed); a hold as the point where it began. PX4 is switched to OFFBOARD once it has streamed
 //    `offboard_prestream` (PX4 refuses the switch otherwise), ArduPilot flies them in GUIDED.
 //  - land: the autopilot's land mode.
 //  - the fence (set_fence): uploaded with the mission protocol while on the ground; a take-off waits for
 //    the autopilot's answer and, when it refused the fence, is refused (`require_fence`).
-// The autopilot leaving the mode cinefleet put it in while flying (a failsafe, a pilot's switch), or
-// its heartbeat stopping, puts the layer in emergency. A mode taken while the link was up is the pilot's
-// or a failsafe's for good: the layer stays in emergency. After the link was lost (the autopilot's
-// offboard-loss failsafe is expected then) the layer forgets what it flew, and once the heartbeat and
-// the state are back it reports the autopilot's state again, so the drone's emergency procedure can
-// fly (docs/autopilots.md).
+// The autopilot is the first one heard (a HEARTBEAT from its component) unless its system id is set.
+// Its mode is read from its heartbeats and, where it streams it, CURRENT_MODE (PX4 sends heartbeats once
+// a second only). The autopilot leaving the mode cinefleet put it in while flying (a failsafe, a pilot's
+// switch), or its link falling silent (no frame for `link_timeout`, no heartbeat for `heartbeat_timeout`),
+// puts the layer in emergency. A mode taken while the link was up is the pilot's or a failsafe's for
+// good: the layer stays in emergency. After the link was lost (the autopilot's offboard-loss failsafe is
+// expected then) the layer forgets what it flew, and once the heartbeat and the state are back it
+// reports the autopilot's state again, so the drone's emergency procedure can fly (docs/autopilots.md).
 #include <deque>
 #include <optional>
 #include <string>
 
 #include "cf/common/mavlink/autopilot_modes.hpp"
+#include "cf/common/mission/vehicle_timing.hpp"
 #include "cf/ual/mavlink/command_sender.hpp"
 #include "cf/ual/mavlink/fence_upload.hpp"
 #include "cf/ual/mavlink/telemetry.hpp"
@@ -36,23 +43,31 @@ namespace cf::ual {
 struct MavlinkSettings {
   std::uint8_t system_id = 191;  // ours: a companion computer
   std::uint8_t component_id = mavlink::kCompIdOnboardComputer;
-  std::uint8_t autopilot_system_id = 1;
+  std::optional<std::uint8_t> autopilot_system_id;  // nothing: the first autopilot heard
   std::uint8_t autopilot_component_id = mavlink::kCompIdAutopilot1;
   std::optional<mavlink::Autopilot> autopilot;  // nothing: from its HEARTBEAT
-  double heartbeat_timeout = 1.5;
+  double link_timeout = 1.0;                    // s without any frame of the autopilot's
+  double heartbeat_timeout = 3.5;               // s without its heartbeat (PX4 sends one a second)
+  double ready_timeout = 90.0;                  // s a take-off waits for the autopilot to be ready to arm
+  double arming_grace = 10.0;                   // s after it looks ready in which a refused arming is retried
+  double arming_retry = 2.0;                    // s between those tries
   double setpoint_rate = 30.0;
   double offboard_prestream = 0.3;
   double telemetry_rate = 50.0;
   double takeoff_tolerance = 0.3;  // m below the take-off altitude that counts as there
   bool require_fence = true;       // no take-off until the autopilot has accepted the mission's fence
   CommandSettings commands;
+  // How each autopilot takes off, lands and speeds up (a go-to's acceleration is its).
+  VehicleTiming px4_timing;
+  VehicleTiming ardupilot_timing;
 };
 
 struct MavlinkCounters {
   std::uint64_t from_others = 0;  // frames of another system, ignored
   std::uint64_t setpoints = 0;
   std::uint64_t refusals = 0;
-  std::uint64_t mode_losses = 0;  // the autopilot left cinefleet's mode on its own
+  std::uint64_t arming_retries = 0;  // arming refused while the autopilot's checks settled, tried again
+  std::uint64_t mode_losses = 0;     // the autopilot left cinefleet's mode on its own
 };
 
 class MavlinkVehicle final : public Vehicle {
@@ -71,6 +86,10 @@ class MavlinkVehicle final : public Vehicle {
   void update(double now);
 
   [[nodiscard]] const Telemetry& telemetry() const { return telemetry_; }
+  // The autopilot's system id: set, or found from its heartbeat (nothing until then).
+  [[nodiscard]] std::optional<std::uint8_t> autopilot_system() const { return s_.autopilot_system_id; }
+  // The figures of the autopilot it flies, once it knows which.
+  [[nodiscard]] std::optional<VehicleTiming> timing() const;
   [[nodiscard]] const MavlinkCounters& counters() const { return counters_; }
   [[nodiscard]] std::optional<mavlink::Autopilot> autopilot() const;
   // Why the last command sequence ended early ("autopilot refused ARM: MAV_RESULT_DENIED (2) ...").
@@ -81,7 +100,8 @@ class MavlinkVehicle final : public Vehicle {
   void backend_take_off(double altitude) override;
   void backend_land() override;
   void backend_go_to(const Vec3& target, double yaw, double speed) override;
-  void backend_velocity(const Vec3& velocity, double yaw_rate) override;
+  void backend_velocity(const Vec3& velocity, double yaw_rate,
+                        const std::optional<TrajectoryTarget>& reference) override;
   void backend_lost() override;
   [[nodiscard]] std::string backend_description() const override;
   void backend_hold() override;
@@ -94,8 +114,16 @@ class MavlinkVehicle final : public Vehicle {
   };
   enum class Stream { None, Velocity, Point };
   void send(const mavlink::Frame& frame);
+  void discover(const mavlink::Frame& frame);
   void on_connected(double now);
+  void watch_link(double now);
+  void move_point(double dt);
   void run_steps(double now);
+  // Whether a take-off's arming may go now: the autopilot ready and no retry pending; refuses the take-off
+  // when it waited too long.
+  bool arming_may_go(double now);
+  void on_step_done(const Step& step, std::optional<mavlink::CommandResult> r);
+  [[nodiscard]] bool taking_off() const;
   void refused(const std::string& what, std::optional<mavlink::CommandResult> result);
   void refuse(const std::string& why);
   void upload_fence(double now);
@@ -112,6 +140,7 @@ class MavlinkVehicle final : public Vehicle {
   Telemetry telemetry_;
   MavlinkCounters counters_;
   double latest_ = 0.0;  // the latest mission time a frame or an update came at
+  double last_frame_ = -1e9;  // the autopilot's latest frame
   double last_heartbeat_sent_ = -1e9;
   double last_update_ = -1e9;
   bool connected_ = false;
@@ -124,6 +153,13 @@ class MavlinkVehicle final : public Vehicle {
   FenceState fence_state_ = FenceState::None;
   std::string fence_why_;
   bool take_off_blocked_ = false;  // backend_arm refused this take-off: backend_take_off sends nothing
+  // A take-off waiting for the autopilot: since when, since when it looked ready, what it waits for (as
+  // logged), and when a refused arming is tried again.
+  std::optional<double> takeoff_asked_;
+  std::optional<double> ready_since_;
+  std::string waiting_for_;
+  double retry_at_ = -1e9;
+  std::string not_ready_;  // the refusal of a take-off that waited `ready_timeout` in vain
   // The take-off's altitude (mission frame z) until it is reached.
   std::optional<double> takeoff_altitude_;
   bool landing_ = false;
@@ -133,7 +169,13 @@ class MavlinkVehicle final : public Vehicle {
   double last_setpoint_sent_ = -1e9;
   Vec3 velocity_ = Vec3::Zero();
   double yaw_rate_ = 0.0;
+  // The shot's reference with the velocity (flown as position, velocity and acceleration targets), and
+  // when it came (the stream fills the gaps with it carried on).
+  std::optional<TrajectoryTarget> reference_;
+  double reference_at_ = 0.0;
   Vec3 point_ = Vec3::Zero(), goal_ = Vec3::Zero();
+  double point_speed_ = 0.0;  // m/s the point runs at towards the goal
+  Vec3 point_acceleration_ = Vec3::Zero();
   double yaw_ = 0.0, speed_ = 0.0;
   // The mode cinefleet put the autopilot in and expects it to stay in (nothing: none asked yet).
   std::optional<mavlink::FlightMode> expected_mode_;

@@ -2,6 +2,7 @@
 // The vehicle abstraction layer (after the paper's UAL and Aerostack2's platform pattern): public calls
 // are guarded by the flight state machine, and a backend (the simulator's autopilot, or a real one)
 // implements the protected hooks. A velocity-setpoint watchdog holds the vehicle when setpoints stop.
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -10,6 +11,14 @@
 #include "cf/common/result.hpp"
 
 namespace cf::ual {
+
+// Where the setpoint's shot reference is (position, velocity, acceleration; ENU), for a backend whose
+// autopilot tracks it with its own controller.
+struct TrajectoryTarget {
+  Vec3 position = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+  Vec3 acceleration = Vec3::Zero();
+};
 
 struct VehicleSettings {
   double watchdog_timeout = 0.5;  // s without a fresh velocity setpoint -> hold
@@ -36,7 +45,8 @@ class Vehicle {
   Status land(double now);
   Status go_to(const Vec3& target, double yaw, double speed, double now);
   // role: what the action flying the setpoint is doing, told to the fleet with the state.
-  Status set_velocity(const Vec3& velocity, double yaw_rate, double now, AvoidanceRole role = AvoidanceRole::Transit);
+  Status set_velocity(const Vec3& velocity, double yaw_rate, double now, AvoidanceRole role = AvoidanceRole::Transit,
+                      const std::optional<TrajectoryTarget>& reference = std::nullopt);
   Status hold(double now);
 
   // Feeds the backend's state; the flight state follows it.
@@ -66,7 +76,8 @@ class Vehicle {
   virtual void backend_take_off(double altitude) = 0;
   virtual void backend_land() = 0;
   virtual void backend_go_to(const Vec3& target, double yaw, double speed) = 0;
-  virtual void backend_velocity(const Vec3& velocity, double yaw_rate) = 0;
+  virtual void backend_velocity(const Vec3& velocity, double yaw_rate,
+                                const std::optional<TrajectoryTarget>& reference) = 0;
   virtual void backend_hold() = 0;
 
  private:
@@ -119,7 +130,9 @@ class SimBackendVehicle final : public Vehicle {
   void backend_go_to(const Vec3& target, double yaw, double speed) override {
     link_.send_command({AutopilotCommand::Kind::GoTo, target, yaw, speed});
   }
-  void backend_velocity(const Vec3& velocity, double yaw_rate) override { link_.send_velocity(velocity, yaw_rate); }
+  void backend_velocity(const Vec3& velocity, double yaw_rate, const std::optional<TrajectoryTarget>&) override {
+    link_.send_velocity(velocity, yaw_rate);
+  }
   void backend_hold() override { link_.send_command({AutopilotCommand::Kind::Hold}); }
 
  private:

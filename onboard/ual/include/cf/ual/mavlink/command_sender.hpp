@@ -45,6 +45,8 @@ class CommandSender {
   // A COMMAND_ACK from the autopilot (the caller has checked who sent it).
   void on_ack(const mavlink::Message& ack, double now);
   void tick(double now);
+  // The autopilot's system, once it is known (found from its heartbeat).
+  void set_target_system(std::uint8_t system) { s_.target_system = system; }
   [[nodiscard]] std::size_t waiting() const;
   [[nodiscard]] int timeouts() const { return timeouts_; }
 

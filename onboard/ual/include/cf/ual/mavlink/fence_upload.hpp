@@ -1,7 +1,7 @@
 #pragma once
 // The mission's geofence and no-fly zones given to the autopilot as its own fence (MAVLink mission
-// protocol, mission type FENCE): MISSION_COUNT, then each MISSION_ITEM_INT the autopilot asks for with
-// MISSION_REQUEST_INT, until its MISSION_ACK. An inclusion polygon (the geofence) and exclusion polygons
+// protocol, mission type FENCE): MISSION_COUNT, then each MISSION_ITEM_INT the autopilot asks for (with
+// MISSION_REQUEST_INT or MISSION_REQUEST), until its MISSION_ACK. An inclusion polygon (the geofence) and exclusion polygons
 // (the zones), vertices in WGS-84 (FENCE_POLYGON_VERTEX_INCLUSION / _EXCLUSION, param1 the polygon's
 // vertex count). The autopilot then enforces them if the companion computer dies.
 //
@@ -49,6 +49,7 @@ class FenceUpload {
   // MISSION_REQUEST_INT, MISSION_REQUEST or MISSION_ACK of the fence type; other frames are ignored.
   void on_message(const mavlink::Message& m, double now);
   void tick(double now);
+  void set_target_system(std::uint8_t system) { s_.target_system = system; }
   [[nodiscard]] bool busy() const { return done_ != nullptr; }
   [[nodiscard]] std::size_t items() const { return items_.size(); }
 

@@ -22,11 +22,15 @@ namespace cf::ual {
 struct AutopilotStatus {
   bool heard = false;  // a HEARTBEAT came
   std::optional<mavlink::Autopilot> autopilot;
-  std::uint32_t custom_mode = 0;
+  std::uint32_t custom_mode = 0;  // from HEARTBEAT, or CURRENT_MODE where the autopilot streams it
   bool armed = false;
   std::uint8_t system_status = 0;
   double last_heartbeat = -1e9;
   mavlink::LandedState landed = mavlink::LandedState::Undefined;
+  // Its pre-arm checks as SYS_STATUS reports them (nothing where it does not say), and its EKF's flags
+  // (EKF_STATUS_REPORT, ArduPilot's).
+  std::optional<bool> prearm_ok;
+  std::optional<std::uint16_t> ekf_flags;
 };
 
 class Telemetry {
@@ -46,8 +50,11 @@ class Telemetry {
   // Position (ENU, mission frame) <-> the autopilot's local NED.
   [[nodiscard]] std::optional<Vec3> to_local_ned(const Vec3& enu) const;
   [[nodiscard]] std::optional<GeoPoint> to_geo(const Vec3& enu) const;
-  // The last STATUSTEXT, for a refusal's log line.
+  // The last STATUSTEXT, for a refusal's log line, and the last one about its pre-arm checks.
   [[nodiscard]] const std::string& last_text() const { return last_text_; }
+  [[nodiscard]] const std::string& last_prearm_text() const { return last_prearm_text_; }
+  // Where its notices go besides the log (STATUSTEXT, and PX4's events once decoded).
+  void set_text(const std::string& text, int severity);
 
  private:
   void on_local_position(const mavlink::Message& m);
@@ -63,6 +70,7 @@ class Telemetry {
   std::optional<Vec3> local_origin_;
   std::optional<Vec3> home_;
   std::string last_text_;
+  std::string last_prearm_text_;
   std::optional<double> boot_offset_;  // mission time minus the autopilot's boot time, s
   double last_sample_ = 0.0;
 };
