@@ -1,6 +1,6 @@
 cf_add_component(ual EXE ual
   LOGIC src/vehicle.cpp src/radio_impairment.cpp src/mavlink_vehicle.cpp src/mavlink/command_sender.cpp
-        src/mavlink/telemetry.cpp src/mavlink/fence_upload.cpp src/mavlink/arming_readiness.cpp src/mavlink_payload.cpp
+        src/mavlink/telemetry.cpp src/mavlink/fence_upload.cpp src/mavlink/arming_readiness.cpp src/mavlink/drag_compensation.cpp src/mavlink_payload.cpp
   LOGIC_LIBS cf_mavlink
   ADAPTER src/ual_component.cpp src/mavlink_settings.cpp src/timing_settings.cpp src/component_spec.cpp
   MAIN src/main.cpp

@@ -14,8 +14,8 @@ ual:
                 landing_low_altitude: 0.0, landing_delay: 1.0}
     ardupilot: {takeoff_delay: 4.5, climb_rate: 2.5, acceleration: 2.2, landing_speed: 1.5, landing_speed_low: 0.5,
                 landing_low_altitude: 10.0, landing_delay: 2.5}
-    px4: {takeoff_delay: 2.0, climb_rate: 1.5, acceleration: 3.0, landing_speed: 1.5, landing_speed_low: 0.7,
-          landing_low_altitude: 5.0, landing_delay: 2.0}
+    px4: {takeoff_delay: 5.9, climb_rate: 1.5, acceleration: 2.0, landing_speed: 1.1, landing_speed_low: 0.7,
+          landing_low_altitude: 5.0, landing_delay: 8.0}
   sim_radio:                  # a bad link for the fleet telemetry this drone sends (tests; 0 on real hardware)
     loss: 0.0                 # share of samples lost
     delay: 0.0                # s (mission time) each sample arrives late ...
@@ -38,6 +38,10 @@ ual:
     command_retries: 3        # tries after the first
     require_fence: true       # no take-off until the autopilot accepted the mission's geofence and zones
     fence_full_height: 120    # m: zones from the ground to at least this go into the autopilot's fence
+    drag_compensation:        # learn what the autopilot's velocity loop leaves out at speed, and send it as
+      enabled: true           # acceleration with the reference (PX4 trails its setpoint by metres without)
+      learning_rate: 0.3      # 1/(m s^2): per metre the vehicle trails its target, per second
+      max_gain: 2.0           # 1/s
     signing_key: ""           # 64 hex digits: sign what is sent, accept only frames signed with it (host file)
     gimbal_component_id: 0    # who reports the gimbal's attitude: 0 whichever of the autopilot's components does
                               # (the autopilot itself for a servo mount or PX4's own, 154 a MAVLink gimbal)

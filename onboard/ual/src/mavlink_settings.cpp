@@ -33,6 +33,9 @@ Result<MavlinkBackendSettings> read_mavlink_settings(const Config& config) {
   m.commands.timeout = r.get<double>("ual.mavlink.command_timeout");
   m.commands.retries = r.get<int>("ual.mavlink.command_retries");
   m.require_fence = r.get<bool>("ual.mavlink.require_fence");
+  m.drag.enabled = r.get<bool>("ual.mavlink.drag_compensation.enabled");
+  m.drag.learning_rate = r.get<double>("ual.mavlink.drag_compensation.learning_rate");
+  m.drag.max_gain = r.get<double>("ual.mavlink.drag_compensation.max_gain");
   out.fence_full_height = r.get<double>("ual.mavlink.fence_full_height");
   const auto key = r.get<std::string>("ual.mavlink.signing_key");
   ps.max_zoom = r.get<double>("ual.mavlink.camera_max_zoom");
@@ -85,6 +88,8 @@ Result<MavlinkBackendSettings> read_mavlink_settings(const Config& config) {
   if (m.commands.timeout <= 0.0 || m.commands.retries < 0)
     return make_error("ual.mavlink.command_timeout must be above 0 and ual.mavlink.command_retries 0 or more");
   if (ps.max_zoom < 1.0) return make_error("ual.mavlink.camera_max_zoom: below 1 (1 is a lens without zoom)");
+  if (m.drag.learning_rate < 0.0 || m.drag.max_gain < 0.0)
+    return make_error("ual.mavlink.drag_compensation: learning_rate and max_gain must be 0 or more");
   m.commands.target_system = m.autopilot_system_id.value_or(1);
   ps.commands = m.commands;
   auto px4 = read_vehicle_timing(config, "px4");

@@ -45,6 +45,9 @@ constexpr std::array<Interval, 12> kIntervals{{{0, 5},
                                                {285, 0},
                                                {193, 2}}};
 
+// s after a mode was accepted in which the autopilot may still report the one it left.
+constexpr double kModeReportWindow = 2.5;
+
 // Refusals of an arming that a settling autopilot gives (its checks not passed yet).
 bool may_pass(std::optional<CommandResult> r) {
   return r && (*r == CommandResult::Denied || *r == CommandResult::Failed || *r == CommandResult::TemporarilyRejected);
@@ -59,7 +62,8 @@ MavlinkVehicle::MavlinkVehicle(const VehicleSettings& vehicle, const MavlinkSett
       commands_(aimed_at(settings.commands, settings.autopilot_system_id.value_or(1), settings.autopilot_component_id),
                 [this](const mav::Frame& f) { send(f); }),
       fence_upload_({settings.autopilot_system_id.value_or(1), settings.autopilot_component_id, 1.0, 3},
-                    [this](const mav::Frame& f) { send(f); }) {}
+                    [this](const mav::Frame& f) { send(f); }),
+      drag_(settings.drag) {}
 
 void MavlinkVehicle::discover(const mav::Frame& frame) {
   if (frame.message_id != kHeartbeat || frame.component_id != s_.autopilot_component_id) return;
@@ -291,6 +295,8 @@ void MavlinkVehicle::request_mode(FlightMode mode, double now) {
     mode_requested_ = false;
     if (r && *r == CommandResult::Accepted) {
       expected_mode_ = mode;
+      mode_seen_ = false;
+      mode_accepted_at_ = latest_;
       return;
     }
     refused(what, r);
@@ -425,16 +431,30 @@ void MavlinkVehicle::update(double now) {
   run_steps(now);
   if (stream_ == Stream::None) return;
   if (stream_ == Stream::Point) move_point(dt);
+  if (const auto v = streamed_velocity())
+    drag_.learn(stream_ == Stream::Point ? point_ : reference_->position, *v, telemetry_.state().position, dt);
   if (now - last_setpoint_sent_ >= 0.9 / s_.setpoint_rate) stream_setpoint(now);
   const auto ap = autopilot();
   if (!ap) return;
   const auto mode = mav::flight_mode(*ap, telemetry_.status().custom_mode);
   // PX4 takes OFFBOARD only once it has had setpoints a while; ArduPilot flies them in GUIDED.
   // In the mode it streams for (ArduPilot was put in GUIDED to take off), it expects to stay there.
-  if (mode == FlightMode::Offboard && !mode_lost_) expected_mode_ = FlightMode::Offboard;
+  if (mode == FlightMode::Offboard && !mode_lost_) {
+    expected_mode_ = FlightMode::Offboard;
+    mode_seen_ = true;
+  }
   const bool streamed = *ap == mav::Autopilot::ArduPilot || now - stream_since_ >= s_.offboard_prestream;
   if (mode != FlightMode::Offboard && !mode_requested_ && !mode_lost_ && streamed)
     request_mode(FlightMode::Offboard, now);
+}
+
+std::optional<Vec3> MavlinkVehicle::streamed_velocity() const {
+  if (stream_ == Stream::Velocity && reference_) return reference_->velocity;
+  if (stream_ == Stream::Point) {
+    const Vec3 to_goal = goal_ - point_;
+    return to_goal.norm() > 1e-3 ? Vec3(to_goal.normalized() * point_speed_) : Vec3::Zero();
+  }
+  return std::nullopt;
 }
 
 void MavlinkVehicle::move_point(double dt) {
@@ -467,24 +487,24 @@ void MavlinkVehicle::watch_link(double now) {
 }
 
 void MavlinkVehicle::stream_setpoint(double now) {
-  Vec3 at = stream_ == Stream::Point ? point_ : telemetry_.state().position;
+  // A plain velocity (avoidance, a velocity setpoint without a reference), or a position, velocity and
+  // acceleration target: a shot's reference carried on to now (the stream fills in between the
+  // executor's setpoints), or the go-to's point; the latter with what the vehicle's loop leaves out.
+  Vec3 at = telemetry_.state().position;
   Vec3 velocity = velocity_;
   Vec3 acceleration = Vec3::Zero();
-  std::uint16_t ignore = mav::kIgnoreAcceleration;
+  std::uint16_t ignore = mav::kIgnoreAcceleration | mav::kIgnorePosition | mav::kIgnoreYaw;
   if (stream_ == Stream::Velocity && reference_) {
-    // The reference carried on to now: the stream's fill-ins between the executor's setpoints.
     const double age = std::clamp(now - reference_at_, 0.0, 0.2);
     at = reference_->position + reference_->velocity * age + 0.5 * reference_->acceleration * age * age;
     velocity = reference_->velocity + reference_->acceleration * age;
-    acceleration = reference_->acceleration;
+    acceleration = reference_->acceleration + drag_.feed_forward(velocity);
     ignore = mav::kIgnoreYaw;
-  } else if (stream_ == Stream::Velocity) {
-    ignore |= mav::kIgnorePosition | mav::kIgnoreYaw;
-  } else {
+  } else if (stream_ == Stream::Point) {
+    at = point_;
+    velocity = streamed_velocity().value_or(Vec3::Zero());
+    acceleration = point_acceleration_ + drag_.feed_forward(velocity);
     ignore = mav::kIgnoreYawRate;
-    const Vec3 to_goal = goal_ - point_;
-    velocity = to_goal.norm() > 1e-3 ? Vec3(to_goal.normalized() * point_speed_) : Vec3::Zero();
-    acceleration = point_acceleration_;
   }
   const auto local = telemetry_.to_local_ned(at);
   if (!local) return;  // where the autopilot's local origin is is not known yet
@@ -514,11 +534,17 @@ void MavlinkVehicle::stream_setpoint(double now) {
 }
 
 void MavlinkVehicle::watch_mode(double now) {
-  (void)now;
   const auto ap = autopilot();
   if (!ap || !expected_mode_ || mode_requested_) return;
+  // Landed, the autopilot goes back to a mode of its own (PX4 to the one chosen before its landing).
+  if (*expected_mode_ == FlightMode::Land && telemetry_.status().landed == mav::LandedState::OnGround) return;
   const auto mode = mav::flight_mode(*ap, telemetry_.status().custom_mode);
-  if (mode == *expected_mode_ || !telemetry_.status().armed) return;
+  if (mode == *expected_mode_) {
+    mode_seen_ = true;
+    return;
+  }
+  // A report sent before the switch took effect (PX4's come once a second or faster, after the answer).
+  if (!telemetry_.status().armed || (!mode_seen_ && now - mode_accepted_at_ < kModeReportWindow)) return;
   ++counters_.mode_losses;
   mode_lost_ = true;
   stream_ = Stream::None;
@@ -532,15 +558,24 @@ void MavlinkVehicle::watch_mode(double now) {
 
 FlightState MavlinkVehicle::derive_flight_state() {
   const auto& st = telemetry_.status();
-  if (link_lost_ || mode_lost_ || st.system_status == mav::kStateEmergency) return FlightState::Emergency;
+  if (link_lost_) return FlightState::Emergency;
   const double z = telemetry_.state().position.z();
+  // Disarmed on the ground is landed, whatever took it there (a failsafe's landing included).
   if (!st.armed) {
     landing_ = false;
     return FlightState::LandedDisarmed;
   }
+  if (mode_lost_ || st.system_status == mav::kStateEmergency) return FlightState::Emergency;
   if (takeoff_altitude_) {
-    if (z < *takeoff_altitude_ - s_.takeoff_tolerance) return FlightState::TakingOff;
+    // Over at its altitude, or when the autopilot ends its own take-off mode (PX4 holds a few decimetres
+    // short of it, where its estimator's altitude puts the target).
+    const auto ap = autopilot();
+    const FlightMode mode = ap ? mav::flight_mode(*ap, st.custom_mode) : FlightMode::Other;
+    if (mode == FlightMode::Takeoff) takeoff_mode_seen_ = true;
+    const bool autopilot_done = takeoff_mode_seen_ && mode == FlightMode::Hold;
+    if (z < *takeoff_altitude_ - s_.takeoff_tolerance && !autopilot_done) return FlightState::TakingOff;
     takeoff_altitude_.reset();
+    takeoff_mode_seen_ = false;
     return FlightState::FlyingAuto;
   }
   if (st.landed == mav::LandedState::OnGround) {

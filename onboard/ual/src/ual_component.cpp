@@ -323,9 +323,9 @@ void UalComponent::deactivate() {
     const auto& v = mavlink_->counters();
     spdlog::info(
         "MAVLink {}: {} frames in ({} lost, {} bad CRC, {} unknown, {} unsigned refused, {} from other "
-        "systems), {} out ({} setpoints), {} refusals, {} modes lost",
+        "systems), {} out ({} setpoints), {} refusals, {} modes lost; drag learnt {:.2f} /s",
         mavlink_port_->describe(), c.frames, c.lost, c.bad_crc, c.unknown_message, c.unsigned_refused, v.from_others,
-        mavlink_port_->sent(), v.setpoints, v.refusals, v.mode_losses);
+        mavlink_port_->sent(), v.setpoints, v.refusals, v.mode_losses, mavlink_->drag().gain());
     mavlink_port_.reset();
   }
   if (radio_ && radio_->active()) {

@@ -19,10 +19,11 @@ GpsFix fix_of(int fix_type) {
 // How far the local origin estimate follows each new pair of positions: both come from the same
 // estimator, so the offset only drifts (an EKF reset moves it at once, which the 0.2 catches in a second).
 constexpr double kOriginFollow = 0.2;
-// The boot clock's offset to the mission clock may grow by this share of the time between samples (the
-// autopilot's crystal against the companion's: 1e-3 is 20 times a common oscillator's error); a gap this
-// much larger (s) is an autopilot that restarted.
-constexpr double kDrift = 1e-3;
+// The boot clock's offset to the mission clock may grow by this share of the time between samples: an
+// autopilot's crystal is within 1e-4 of the companion's, but a simulated one's clock is its simulation's
+// (PX4's SIH runs in lockstep, 2 to 3 % slower than wall time on a loaded machine); a gap this much
+// larger (s) is an autopilot that restarted.
+constexpr double kDrift = 0.05;
 constexpr double kRestartGap = 1.0;
 // A local position older than this (s, on the autopilot's clock) is not used.
 constexpr double kLocalFresh = 0.5;
@@ -139,8 +140,8 @@ void Telemetry::on_local_position(const mav::Message& m) {
 
 double Telemetry::sample_time(double boot, double now) {
   // The autopilot's boot clock against the mission clock: the smallest gap seen is the one with the
-  // least link latency in it. It may only creep up (the clocks' drift, 1 ms a second at most) or jump
-  // when the autopilot restarted (its boot clock began again).
+  // least link latency in it. It may only creep up (the clocks' drift: a slower autopilot clock's gap
+  // grows) or jump when the autopilot restarted (its boot clock began again).
   const double gap = now - boot;
   if (!boot_offset_ || gap < *boot_offset_ || gap - *boot_offset_ > kRestartGap) {
     boot_offset_ = gap;

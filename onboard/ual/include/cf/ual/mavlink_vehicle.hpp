@@ -34,6 +34,7 @@
 #include "cf/common/mavlink/autopilot_modes.hpp"
 #include "cf/common/mission/vehicle_timing.hpp"
 #include "cf/ual/mavlink/command_sender.hpp"
+#include "cf/ual/mavlink/drag_compensation.hpp"
 #include "cf/ual/mavlink/fence_upload.hpp"
 #include "cf/ual/mavlink/telemetry.hpp"
 #include "cf/ual/vehicle.hpp"
@@ -60,6 +61,7 @@ struct MavlinkSettings {
   // How each autopilot takes off, lands and speeds up (a go-to's acceleration is its).
   VehicleTiming px4_timing;
   VehicleTiming ardupilot_timing;
+  DragCompensationSettings drag;
 };
 
 struct MavlinkCounters {
@@ -86,6 +88,7 @@ class MavlinkVehicle final : public Vehicle {
   void update(double now);
 
   [[nodiscard]] const Telemetry& telemetry() const { return telemetry_; }
+  [[nodiscard]] const DragCompensation& drag() const { return drag_; }
   // The autopilot's system id: set, or found from its heartbeat (nothing until then).
   [[nodiscard]] std::optional<std::uint8_t> autopilot_system() const { return s_.autopilot_system_id; }
   // The figures of the autopilot it flies, once it knows which.
@@ -118,6 +121,8 @@ class MavlinkVehicle final : public Vehicle {
   void on_connected(double now);
   void watch_link(double now);
   void move_point(double dt);
+  // The velocity the stream asks for now (a reference's, or the go-to point's), if it moves.
+  [[nodiscard]] std::optional<Vec3> streamed_velocity() const;
   void run_steps(double now);
   // Whether a take-off's arming may go now: the autopilot ready and no retry pending; refuses the take-off
   // when it waited too long.
@@ -162,6 +167,7 @@ class MavlinkVehicle final : public Vehicle {
   std::string not_ready_;  // the refusal of a take-off that waited `ready_timeout` in vain
   // The take-off's altitude (mission frame z) until it is reached.
   std::optional<double> takeoff_altitude_;
+  bool takeoff_mode_seen_ = false;  // the autopilot was in its own take-off mode (PX4's AUTO.TAKEOFF)
   bool landing_ = false;
   // What is streamed: a velocity, or a point (which moves to `goal_` at `speed_` for a go-to).
   Stream stream_ = Stream::None;
@@ -175,12 +181,15 @@ class MavlinkVehicle final : public Vehicle {
   double reference_at_ = 0.0;
   Vec3 point_ = Vec3::Zero(), goal_ = Vec3::Zero();
   double point_speed_ = 0.0;  // m/s the point runs at towards the goal
+  DragCompensation drag_;
   Vec3 point_acceleration_ = Vec3::Zero();
   double yaw_ = 0.0, speed_ = 0.0;
   // The mode cinefleet put the autopilot in and expects it to stay in (nothing: none asked yet).
   std::optional<mavlink::FlightMode> expected_mode_;
   bool mode_requested_ = false;
   bool mode_lost_ = false;
+  bool mode_seen_ = false;  // the autopilot has reported the expected mode since it accepted it
+  double mode_accepted_at_ = -1e9;
 };
 
 }  // namespace cf::ual
