@@ -5,4 +5,4 @@ cf_add_component(ual EXE ual
   ADAPTER src/ual_component.cpp src/mavlink_settings.cpp src/timing_settings.cpp src/component_spec.cpp
   MAIN src/main.cpp
   TESTS tests/vehicle_test.cpp tests/radio_impairment_test.cpp
-        tests/mavlink_backend_test.cpp)
+        tests/mavlink_backend_test.cpp tests/mavlink_readiness_test.cpp)

@@ -53,7 +53,7 @@ class MavlinkFlight : public ::testing::TestWithParam<Autopilot> {
     drone_ = std::make_unique<sim::SimDrone>(d, sim::SimSettings{}, 1);
     server_ = std::make_unique<sim::MavlinkVehicleServer>(*drone_, frame_, server_settings(),
                                                           [this](const mav::Frame& f) { to_ual_.put(f); });
-    vehicle_ = std::make_unique<ual::MavlinkVehicle>(ual::VehicleSettings{}, ual::MavlinkSettings{},
+    vehicle_ = std::make_unique<ual::MavlinkVehicle>(ual::VehicleSettings{}, vehicle_settings_,
                                                      [this](const mav::Frame& f) { to_sim_.put(f); });
     vehicle_->set_origin(frame_.origin());
     payload_ =
@@ -69,6 +69,9 @@ class MavlinkFlight : public ::testing::TestWithParam<Autopilot> {
     sim::MavlinkServerSettings s;
     s.dialect = GetParam();
     s.reject_fence = reject_fence_;
+    s.booted_before = booted_before_;
+    s.system_id = system_id_;
+    s.camera = camera_;
     return s;
   }
   // Steps the world `seconds`: physics at 100 Hz, the autopilot's telemetry at 50, the vehicle layer's
@@ -122,6 +125,10 @@ class MavlinkFlight : public ::testing::TestWithParam<Autopilot> {
   std::optional<ual::GimbalReading> last_gimbal_;
   int tick_ = 0;
   bool reject_fence_ = false;
+  double booted_before_ = 60.0;  // the autopilot's GPS fix and EKF start-up behind it
+  std::uint8_t system_id_ = 1;
+  bool camera_ = true;
+  ual::MavlinkSettings vehicle_settings_;
   double now_ = 0.0;
 };
 
@@ -156,21 +163,61 @@ TEST_P(MavlinkFlight, TakesOffFliesVelocityAndAGoToAndLands) {
   EXPECT_EQ(to_ual_.parser.counters().bad_crc + to_sim_.parser.counters().bad_crc, 0u);
 }
 
-TEST_P(MavlinkFlight, ArmingIsRefusedWithoutAGpsFixAndTheRefusalSaysWhy) {
-  // Arrange: the GPS lost from t=0.5 s on.
+TEST_P(MavlinkFlight, ATakeOffWaitsForAGpsFixAndIsRefusedWithWhyOnceItsWaitIsOver) {
+  // Arrange: the GPS lost from t=0.5 s on; the layer waits 3 s for the autopilot to be ready.
+  vehicle_settings_.ready_timeout = 3.0;
   DroneSpec d = spec();
   d.faults.push_back({SimFault::Kind::GpsLoss, 0.5, 0.0, 1000.0});
   start(d);
   ASSERT_TRUE(fly_until(3.0, [&] { return vehicle_->has_state(); }));
   fly(0.5);
+  (void)vehicle_->take_notices();
   // Act
   ASSERT_TRUE(vehicle_->take_off(5.0, now_));
-  fly(3.0);
-  // Assert
+  fly(2.0);
+  const auto waiting = vehicle_->take_notices();
+  fly(2.0);
+  const auto after = vehicle_->take_notices();
+  // Assert: no arming tried and nothing refused while it waits; then the refusal says what it waited for.
+  EXPECT_TRUE(waiting.empty());
   EXPECT_EQ(vehicle_->flight_state(), FlightState::LandedDisarmed);
   EXPECT_FALSE(drone_->autopilot.armed());
-  EXPECT_NE(vehicle_->last_refusal().find("ARM: MAV_RESULT_DENIED (2)"), std::string::npos) << vehicle_->last_refusal();
-  EXPECT_NE(vehicle_->last_refusal().find("GPS"), std::string::npos) << vehicle_->last_refusal();
+  ASSERT_EQ(after.size(), 1u);
+  EXPECT_EQ(after[0].kind, ual::VehicleNotice::Kind::Refusal);
+  EXPECT_NE(after[0].message.find("not ready to arm after 3 s: no 3-D GPS fix"), std::string::npos) << after[0].message;
+  EXPECT_NE(after[0].message.find("asked to arm all the same, it refused ARM: MAV_RESULT_DENIED (2)"), std::string::npos)
+      << after[0].message;
+  EXPECT_NE(after[0].message.find("GPS"), std::string::npos) << after[0].message;
+}
+
+TEST_P(MavlinkFlight, ATakeOffOrderedBeforeTheAutopilotsEkfHasAPositionWaitsAndFlies) {
+  // Arrange: the autopilot switched on with the mission (ArduPilot's EKF takes 40 s, PX4's 2 s).
+  booted_before_ = 0.0;
+  start(spec());
+  ASSERT_TRUE(fly_until(3.0, [&] { return vehicle_->has_state(); }));
+  // Act
+  ASSERT_TRUE(vehicle_->take_off(5.0, now_));
+  const double asked = now_;
+  const bool flying = fly_until(60.0, [&] { return vehicle_->flight_state() == FlightState::FlyingAuto; });
+  // Assert: armed once its EKF had a position, not refused before.
+  ASSERT_TRUE(flying) << vehicle_->last_refusal();
+  EXPECT_EQ(vehicle_->counters().refusals, 0u) << vehicle_->last_refusal();
+  const double position_at = GetParam() == Autopilot::ArduPilot ? 40.0 : 2.0;
+  EXPECT_GT(now_, position_at);
+  EXPECT_LT(asked, position_at);
+}
+
+TEST_P(MavlinkFlight, TheAutopilotIsFoundFromItsHeartbeat) {
+  // Arrange: an autopilot of system 3 (PX4's SITL instance 2), the layer told no id.
+  system_id_ = 3;
+  start(spec());
+  // Act
+  take_off_to(5.0);
+  fly(2.0, velocity(Vec3(1.0, 0.0, 0.0)));
+  // Assert
+  EXPECT_EQ(vehicle_->autopilot_system(), std::optional<std::uint8_t>(3));
+  EXPECT_NEAR(drone_->model.velocity().x(), 1.0, 0.1);
+  EXPECT_EQ(vehicle_->counters().from_others, 0u);
 }
 
 TEST_P(MavlinkFlight, TheLinkLostIsAnEmergencyAndItsReturnIsSeen) {
@@ -186,7 +233,7 @@ TEST_P(MavlinkFlight, TheLinkLostIsAnEmergencyAndItsReturnIsSeen) {
   });
   to_ual_.cut = false;
   const bool back = fly_until(2.0, [&] { return vehicle_->flight_state() == FlightState::FlyingAuto; });
-  // Assert: noticed within the layer's state timeout (1 s) and the heartbeat's (1.5 s).
+  // Assert: noticed within the layer's state timeout and its link timeout (1 s each).
   EXPECT_GT(emergency_after, 0.9);
   EXPECT_LT(emergency_after, 1.2);
   EXPECT_TRUE(back);
@@ -194,7 +241,10 @@ TEST_P(MavlinkFlight, TheLinkLostIsAnEmergencyAndItsReturnIsSeen) {
 }
 
 TEST_P(MavlinkFlight, ArmingRefusedByThePreArmChecksIsNoticedWithTheAutopilotsWords) {
-  // Arrange: its pre-arm checks fail for the first 100 s (an injected fault).
+  // Arrange: its pre-arm checks fail for the first 100 s (an injected fault). PX4 says nothing of them
+  // before it is asked to arm; ArduPilot reports them failing (SYS_STATUS) and says why every 30 s.
+  vehicle_settings_.ready_timeout = 2.0;
+  vehicle_settings_.arming_grace = 0.0;
   DroneSpec d = spec();
   d.faults.push_back({SimFault::Kind::ArmingRefused, 0.0, 0.0, 100.0});
   start(d);
@@ -202,16 +252,35 @@ TEST_P(MavlinkFlight, ArmingRefusedByThePreArmChecksIsNoticedWithTheAutopilotsWo
   (void)vehicle_->take_notices();
   // Act
   ASSERT_TRUE(vehicle_->take_off(5.0, now_));
-  fly(1.0);
-  // Assert: still landed, and the layer tells the drone why (the shot executor's take-off gets it).
+  fly(3.0);
+  // Assert: still landed, and the layer tells the drone why in the autopilot's words (the shot executor's
+  // take-off gets it): PX4's refusal of the arming, or ArduPilot's checks that never passed and its
+  // refusal when asked all the same.
   EXPECT_EQ(vehicle_->flight_state(), FlightState::LandedDisarmed);
   EXPECT_FALSE(drone_->autopilot.armed());
   const auto notices = vehicle_->take_notices();
   ASSERT_EQ(notices.size(), 1u);
   EXPECT_EQ(notices[0].kind, ual::VehicleNotice::Kind::Refusal);
-  EXPECT_NE(notices[0].message.find("ARM: MAV_RESULT_DENIED (2)"), std::string::npos) << notices[0].message;
-  const char* words = GetParam() == Autopilot::Px4 ? "Preflight Fail" : "PreArm";
+  const char* why = GetParam() == Autopilot::Px4 ? "ARM: MAV_RESULT_DENIED (2)" : "its pre-arm checks do not pass";
+  EXPECT_NE(notices[0].message.find(why), std::string::npos) << notices[0].message;
+  const char* words = GetParam() == Autopilot::Px4 ? "Preflight Fail" : "PreArm: 3D Accel calibration needed";
   EXPECT_NE(notices[0].message.find(words), std::string::npos) << notices[0].message;
+}
+
+TEST_P(MavlinkFlight, ACameraThatNeverAnswersIsAProblemTheCameraStateSays) {
+  // Arrange: no camera on the link (PX4 SITL has none).
+  camera_ = false;
+  start(spec());
+  take_off_to(5.0);
+  std::vector<ual::CameraReading> changes;
+  payload_->on_camera_change([&](const ual::CameraReading& c) { changes.push_back(c); });
+  // Act
+  payload_->command_camera({true, 2.0, true}, now_);
+  fly(3.0);
+  // Assert: not recording, and said why (after the command's four tries).
+  ASSERT_FALSE(changes.empty());
+  EXPECT_FALSE(changes.back().recording);
+  EXPECT_EQ(changes.back().problem, "not recorded: the camera refused to start recording (VIDEO_START_CAPTURE: no answer)");
 }
 
 TEST_P(MavlinkFlight, AnInjectedLinkCutPassesNothingEitherWay) {
@@ -251,7 +320,7 @@ TEST_P(MavlinkFlight, AfterALinkLossTheAutopilotsFailsafeIsSeenAndTheLayerMayFly
   // does not take its failsafe for a pilot's switch, and flies a new setpoint (PX4 put in OFFBOARD again).
   ASSERT_EQ(during.size(), 1u);
   EXPECT_EQ(during[0].kind, ual::VehicleNotice::Kind::AutopilotLost);
-  EXPECT_NE(during[0].message.find("no autopilot state for 1.0"), std::string::npos) << during[0].message;
+  EXPECT_NE(during[0].message.find(" for 1.0 s"), std::string::npos) << during[0].message;  // state or link
   if (GetParam() == Autopilot::Px4) {
     EXPECT_EQ(mode_at_the_end_of_the_cut, mav::FlightMode::Hold);
     EXPECT_LT(speed_at_the_end_of_the_cut.norm(), 0.8);  // braking from 2 m/s since t = 1 s

@@ -80,5 +80,40 @@ TEST(TakeOffBehaviour, ARefusalBeforeItStartedOrSeenTwiceCountsOnce) {
   EXPECT_EQ(last.progress, Progress::Running) << last.reason;
 }
 
+// Steps a take-off at 10 Hz until `until` s or its end; the vehicle arms at `arms_at` (never: negative) and
+// is at its altitude 5 s later.
+BehaviourResult fly_take_off(double arms_at, double until, double arming_timeout) {
+  LandedDrone d;
+  ExecutorSettings s;
+  s.takeoff_arming_timeout = arming_timeout;
+  TakeOffBehaviour take_off(take_off_to(10), s);
+  ExecutorOutputs out;
+  take_off.activate(d.inputs(), 0.0, out);
+  BehaviourResult last;
+  for (int k = 1; 0.1 * k <= until; ++k) {
+    const double t = 0.1 * k;
+    if (arms_at >= 0 && t >= arms_at) d.vehicle.flight_state = FlightState::TakingOff;
+    if (arms_at >= 0 && t >= arms_at + 5.0) {
+      d.vehicle.flight_state = FlightState::FlyingAuto;
+      d.vehicle.position.z() = 10.0;
+    }
+    ExecutorOutputs step;
+    last = take_off.run(d.inputs(), t, 0.1, step);
+    if (last.progress != Progress::Running) break;
+  }
+  return last;
+}
+
+TEST(TakeOffBehaviour, WaitsForAVehicleThatArmsLateAndTimesItsClimbFromThen) {
+  // A vehicle whose autopilot gets its position 80 s on (navigation_timeout_margin 30 s + 10 m would have
+  // given up at 40 s): the take-off waits, and is done when it is up.
+  const BehaviourResult late = fly_take_off(80.0, 200.0, 150.0);
+  EXPECT_EQ(late.progress, Progress::Done) << late.reason;
+  // One that never arms fails once the wait is over, saying so.
+  const BehaviourResult never = fly_take_off(-1.0, 200.0, 150.0);
+  EXPECT_EQ(never.progress, Progress::Failed);
+  EXPECT_EQ(never.reason, "the vehicle did not arm within 150.00 s");
+}
+
 }  // namespace
 }  // namespace cf::executor

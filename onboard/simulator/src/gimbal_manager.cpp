@@ -82,15 +82,13 @@ std::optional<Mat3> SimGimbalManager::target(const Quat& body, double now) {
 
 SimGimbalManager::Report SimGimbalManager::report(const Mat3& camera, const Quat& body) const {
   Report r;
-  if (dialect_ == mav::Autopilot::ArduPilot) {
-    Vec3 e = euler_of(mav::attitude_enu_to_ned(Quat(camera)).toRotationMatrix());
-    e.z() = wrap_angle(e.z() - heading_ned(body));
-    r.q = Quat(from_euler(e));
-    r.flags = kRollLock | kPitchLock | kYawInVehicleFrame | (yaw_locked_ ? kYawLock : 0);
-    return r;
-  }
+  // Both report the angles their outputs drive the joints to: relative to the body on every axis.
   r.q = Quat(flip() * body.toRotationMatrix().transpose() * camera * flip());
-  r.flags = static_cast<std::uint16_t>(flags_ & (kRollLock | kPitchLock | kYawLock));
+  if (dialect_ == mav::Autopilot::ArduPilot) {
+    r.flags = kRollLock | kPitchLock | kYawInVehicleFrame;  // what it says, whatever its servos do
+  } else {
+    r.flags = static_cast<std::uint16_t>(flags_ & (kRollLock | kPitchLock | kYawLock));
+  }
   return r;
 }
 

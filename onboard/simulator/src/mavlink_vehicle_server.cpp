@@ -26,7 +26,47 @@ constexpr std::uint32_t kGimbalDeviceAttitudeStatus = 285;
 // Its telemetry, each at 1 Hz until the companion asks for another rate.
 // The local position and the attitude before the global position of the same sample: a companion pairs
 // them by time_boot_ms, and cinefleet's publishes its state on the global one.
-constexpr std::array<std::uint32_t, 10> kTelemetry{0, 32, 31, 33, 24, 245, 147, 1, 242, 285};
+constexpr std::uint32_t kCurrentMode = 436;
+constexpr std::uint32_t kEkfStatusReport = 193;
+constexpr std::array<std::uint32_t, 12> kTelemetry{0, 32, 31, 33, 24, 245, 147, 1, 242, 285, kCurrentMode, kEkfStatusReport};
+// What each firmware streams at its own rate, whatever it is asked (its SET_MESSAGE_INTERVAL's answer),
+// and what it cannot stream at all: PX4 keeps its heartbeat at 1 Hz and has no EKF_STATUS_REPORT
+// (ArduPilot's); ArduPilot has no CURRENT_MODE.
+bool fixed_rate(mav::Autopilot a, std::uint32_t id) {
+  return a == mav::Autopilot::Px4 && (id == kHeartbeat || id == kEkfStatusReport);
+}
+bool not_streamed(mav::Autopilot a, std::uint32_t id) {
+  return (a == mav::Autopilot::Px4 && id == kEkfStatusReport) || (a == mav::Autopilot::ArduPilot && id == kCurrentMode);
+}
+
+// How long each firmware takes from switching on to a GPS fix and to its EKF's horizontal position from
+// the GPS, and how it takes off and lands (GUIDED/AUTO.TAKEOFF and LAND with their default parameters),
+// as measured on ArduPilot Copter 4.7-dev SITL and PX4 SITL with SIH.
+struct FirmwareTimes {
+  double gps_fix = 0.0;
+  double position = 0.0;
+};
+FirmwareTimes firmware_times(mav::Autopilot a) {
+  return a == mav::Autopilot::ArduPilot ? FirmwareTimes{10.0, 40.0} : FirmwareTimes{1.0, 2.0};
+}
+sim::AutopilotSettings firmware_profile(mav::Autopilot a, sim::AutopilotSettings s) {
+  if (a == mav::Autopilot::ArduPilot) {
+    // WPNAV_SPEED_UP 2.5 m/s after 3.4 s of spool-up; LAND 1.5 m/s down to LAND_ALT_LOW 10 m, 0.5 m/s below.
+    s.takeoff_delay = 3.4, s.takeoff_speed = 2.5;
+    s.landing_speed = 1.5, s.landing_speed_low = 0.5, s.landing_low_altitude = 10.0, s.auto_disarm_delay = 2.0;
+  } else {
+    // MPC_TKO_SPEED 1.5 m/s after its ramp (4.3 s from the order); MPC_LAND_SPEED 0.7 m/s below
+    // MPC_LAND_ALT2 5 m, faster above; its land detector and COM_DISARM_LAND take seconds more.
+    s.takeoff_delay = 4.3, s.takeoff_speed = 1.5;
+    s.landing_speed = 1.1, s.landing_speed_low = 0.7, s.landing_low_altitude = 5.0, s.auto_disarm_delay = 6.0;
+  }
+  return s;
+}
+// EKF_STATUS_FLAGS: attitude, velocities, positions (relative and absolute) and their predictions;
+// before the GPS is used, without the absolute horizontal ones.
+constexpr std::uint16_t kEkfFlagsReady = 0x33F;
+constexpr std::uint16_t kEkfFlagsNoGps = 0x0A7;
+constexpr std::uint32_t kSensorPrearmCheck = 0x10000000;
 // PX4 enters OFFBOARD only with a setpoint this recent (its offboard signal is "lost" beyond COM_OF_LOSS_T,
 // but the switch itself wants a live stream).
 constexpr double kOffboardSignal = 0.5;
@@ -78,7 +118,17 @@ MavlinkVehicleServer::MavlinkVehicleServer(SimDrone& drone, const LocalFrame& fr
       local_origin_(drone.model.position()),
       home_(drone.model.position()),
       gimbal_manager_(settings.dialect) {
-  for (const auto id : kTelemetry) period_[id] = 1.0;
+  for (const auto id : kTelemetry) period_[id] = not_streamed(s_.dialect, id) ? -1.0 : 1.0;
+  if (s_.dialect == mav::Autopilot::Px4) period_[kCurrentMode] = 2.0;
+  drone_.autopilot.set_settings(firmware_profile(s_.dialect, drone_.autopilot.settings()));
+}
+
+bool MavlinkVehicleServer::has_gps_fix(double now) const {
+  return now - boot_ >= firmware_times(s_.dialect).gps_fix && !drone_.gps_lost(now);
+}
+
+bool MavlinkVehicleServer::has_position(double now) const {
+  return now - boot_ >= firmware_times(s_.dialect).position;
 }
 
 void MavlinkVehicleServer::send(const mav::Frame& frame, std::uint8_t component) {
@@ -154,10 +204,13 @@ void MavlinkVehicleServer::answer_fence(std::uint8_t result, const mav::Message&
 }
 
 void MavlinkVehicleServer::request_fence_item(std::uint16_t seq, const mav::Message& from) {
-  send_message("MISSION_REQUEST_INT", {{"target_system", static_cast<double>(from.system_id())},
-                                       {"target_component", static_cast<double>(from.component_id())},
-                                       {"seq", static_cast<double>(seq)},
-                                       {"mission_type", mav::kMissionTypeFence}});
+  // ArduPilot asks with MISSION_REQUEST (and takes either item); PX4 too until it has had an INT item.
+  const bool int_request = s_.dialect == mav::Autopilot::Px4 && fence_int_items_;
+  send_message(int_request ? "MISSION_REQUEST_INT" : "MISSION_REQUEST",
+               {{"target_system", static_cast<double>(from.system_id())},
+                {"target_component", static_cast<double>(from.component_id())},
+                {"seq", static_cast<double>(seq)},
+                {"mission_type", mav::kMissionTypeFence}});
 }
 
 void MavlinkVehicleServer::on_fence_count(const mav::Message& m) {
@@ -171,6 +224,7 @@ void MavlinkVehicleServer::on_fence_count(const mav::Message& m) {
     return;
   }
   fence_items_.clear();
+  fence_int_items_ = false;
   fence_count_ = static_cast<std::uint16_t>(m.get("count"));
   if (*fence_count_ == 0) {
     fence_.clear();
@@ -182,6 +236,7 @@ void MavlinkVehicleServer::on_fence_count(const mav::Message& m) {
 
 void MavlinkVehicleServer::on_fence_item(const mav::Message& m) {
   if (!fence_count_ || static_cast<int>(m.get("mission_type")) != mav::kMissionTypeFence) return;
+  fence_int_items_ = true;
   const auto seq = static_cast<std::size_t>(m.get("seq"));
   if (seq != fence_items_.size()) {
     request_fence_item(static_cast<std::uint16_t>(fence_items_.size()), m);  // a repeat, or one ahead
@@ -238,6 +293,7 @@ void MavlinkVehicleServer::steer_gimbal(double now) {
 void MavlinkVehicleServer::on_command(const mav::Message& m, double now) {
   const auto to = static_cast<std::uint8_t>(m.get("target_component"));
   const bool camera = to == mav::kCompIdCamera;
+  if (camera && !s_.camera) return;  // nobody there to answer (PX4 SITL has no camera)
   const CommandResult result = camera ? camera_result(m, now) : command_result(m, now);
   auto ack = mav::make_frame("COMMAND_ACK", {{"command", m.get("command")},
                                              {"result", static_cast<double>(result)},
@@ -294,11 +350,35 @@ CommandResult MavlinkVehicleServer::command_result(const mav::Message& m, double
       const auto id = static_cast<std::uint32_t>(m.get("param1"));
       const double us = m.get("param2");
       if (period_.count(id) == 0) return CommandResult::Unsupported;
+      if (fixed_rate(s_.dialect, id)) return CommandResult::Failed;
+      if (not_streamed(s_.dialect, id)) {
+        status_text(mav::kSeverityInfo, "No ap_message for mavlink id (" + std::to_string(id) + ")");
+        return CommandResult::Denied;
+      }
       period_[id] = us < 0 ? -1.0 : (us == 0 ? 1.0 : us * 1e-6);
       return CommandResult::Accepted;
     }
     default:
       return CommandResult::Unsupported;
+  }
+}
+
+std::optional<std::string> MavlinkVehicleServer::prearm_failure(double now) const {
+  const bool px4 = s_.dialect == mav::Autopilot::Px4;
+  if (drone_.arming_refused(now)) return px4 ? "Preflight Fail: Accel Sensor 0 missing" : "PreArm: 3D Accel calibration needed";
+  if (!has_gps_fix(now)) return px4 ? "Arming denied: no GPS fix (Preflight Fail)" : "PreArm: GPS 1: Bad fix";
+  if (!has_position(now)) return px4 ? "Preflight Fail: No valid global position" : "PreArm: Need Position Estimate";
+  return std::nullopt;
+}
+
+void MavlinkVehicleServer::report_prearm(double now) {
+  // ArduPilot says what fails its pre-arm checks every 30 s while disarmed, asked or not.
+  constexpr double kPrearmReportPeriod = 30.0;
+  if (s_.dialect != mav::Autopilot::ArduPilot || drone_.autopilot.armed() || now - last_prearm_report_ < kPrearmReportPeriod)
+    return;
+  if (const auto why = prearm_failure(now)) {
+    last_prearm_report_ = now;
+    status_text(mav::kSeverityCritical, *why);
   }
 }
 
@@ -310,14 +390,8 @@ CommandResult MavlinkVehicleServer::arm(bool on, double now) {
     return CommandResult::Accepted;
   }
   if (ap.armed()) return CommandResult::Accepted;
-  if (drone_.arming_refused(now)) {
-    status_text(mav::kSeverityCritical, s_.dialect == mav::Autopilot::Px4 ? "Preflight Fail: Accel Sensor 0 missing"
-                                                                          : "PreArm: 3D Accel calibration needed");
-    return CommandResult::Denied;
-  }
-  if (drone_.gps_lost(now)) {
-    status_text(mav::kSeverityError, s_.dialect == mav::Autopilot::Px4 ? "Arming denied: no GPS fix (Preflight Fail)"
-                                                                       : "PreArm: GPS 1: Bad fix");
+  if (const auto why = prearm_failure(now)) {
+    status_text(mav::kSeverityCritical, *why);
     return CommandResult::Denied;
   }
   ap.arm(now);
@@ -467,17 +541,17 @@ void MavlinkVehicleServer::enter(FlightMode mode, double now) {
   (void)now;
   if (mode == mode_) return;
   mode_ = mode;
-  heartbeat_due_ = true;  // the mode change goes out at once
 }
 
 void MavlinkVehicleServer::update(double now) {
-  if (!booted_) {  // its boot clock (time_boot_ms) starts with its first step
+  if (!booted_) {  // switched on booted_before the mission's first step: its boot clock (time_boot_ms)
     booted_ = true;
-    boot_ = now;
+    boot_ = now - s_.booted_before;
   }
   watch_link(now);
   failsafes(now);
   steer_gimbal(now);
+  report_prearm(now);
   stream(now);
 }
 
@@ -486,11 +560,9 @@ void MavlinkVehicleServer::stream(double now) {
   std::optional<VehicleState> sensed;
   for (const auto id : kTelemetry) {
     const double period = period_[id];
-    const bool due = (id == kHeartbeat && heartbeat_due_) ||
-                     (period > 0 && (last_sent_.count(id) == 0 || now - last_sent_[id] >= 0.9 * period));
+    const bool due = period > 0 && (last_sent_.count(id) == 0 || now - last_sent_[id] >= 0.9 * period);
     if (!due) continue;
     last_sent_[id] = now;
-    if (id == kHeartbeat) heartbeat_due_ = false;
     if (!sensed) sensed = drone_.sensed(now);
     send_telemetry(id, *sensed, now);
   }
@@ -528,6 +600,7 @@ void MavlinkVehicleServer::send_telemetry(std::uint32_t id, const VehicleState& 
                                            {"hdg", heading_cdeg(st.yaw)}});
       return;
     case 32: {
+      if (!has_position(now)) return;  // no local frame before its EKF has a position
       const Vec3 p = mav::enu_to_ned(st.position - local_origin_);
       send_message("LOCAL_POSITION_NED", {{"time_boot_ms", boot_ms},
                                           {"x", p.x()},
@@ -550,7 +623,7 @@ void MavlinkVehicleServer::send_telemetry(std::uint32_t id, const VehicleState& 
     }
     case 24:
       send_message("GPS_RAW_INT", {{"time_usec", boot_ms * 1000.0},
-                                   {"fix_type", static_cast<double>(gps_fix_type(st.gps_fix))},
+                                   {"fix_type", static_cast<double>(has_gps_fix(now) ? gps_fix_type(st.gps_fix) : 1)},
                                    {"lat", std::round(g.lat * 1e7)},
                                    {"lon", std::round(g.lon * 1e7)},
                                    {"alt", std::round(g.alt * 1e3)},
@@ -571,11 +644,29 @@ void MavlinkVehicleServer::send_telemetry(std::uint32_t id, const VehicleState& 
                                       {"energy_consumed", -1},
                                       {"battery_remaining", std::round(st.battery * 100)}});
       return;
-    case 1:
-      send_message(
-          "SYS_STATUS",
-          {{"voltage_battery", 16800}, {"current_battery", -1}, {"battery_remaining", std::round(st.battery * 100)}});
+    case 1: {
+      // ArduPilot reports its pre-arm checks there (PX4 does not say them present).
+      const bool ardupilot = s_.dialect == mav::Autopilot::ArduPilot;
+      const bool prearm_ok = has_gps_fix(now) && has_position(now) && !drone_.arming_refused(now);
+      send_message("SYS_STATUS",
+                   {{"onboard_control_sensors_present", ardupilot ? static_cast<double>(kSensorPrearmCheck) : 0.0},
+                    {"onboard_control_sensors_health", prearm_ok ? static_cast<double>(kSensorPrearmCheck) : 0.0},
+                    {"voltage_battery", 16800},
+                    {"current_battery", -1},
+                    {"battery_remaining", std::round(st.battery * 100)}});
       return;
+    }
+    case kEkfStatusReport:
+      send_message("EKF_STATUS_REPORT", {{"flags", static_cast<double>(has_position(now) && has_gps_fix(now)
+                                                                             ? kEkfFlagsReady
+                                                                             : kEkfFlagsNoGps)}});
+      return;
+    case kCurrentMode: {
+      const auto custom = mav::custom_mode(s_.dialect, mode_).value_or(0);
+      send_message("CURRENT_MODE", {{"custom_mode", static_cast<double>(custom)},
+                                    {"intended_custom_mode", static_cast<double>(custom)}});
+      return;
+    }
     case kGimbalDeviceAttitudeStatus: {
       // From the autopilot's own component (its gimbal is on its outputs), in its manager's frames.
       const auto r = gimbal_manager_.report(drone_.gimbal.camera(), drone_.model.attitude());

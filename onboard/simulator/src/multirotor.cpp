@@ -69,6 +69,7 @@ void SimAutopilot::take_off(double altitude, double now) {
   target_yaw_ = model_.yaw();
   mode_ = AutopilotMode::TakeOff;
   taking_off_ = true;
+  takeoff_at_ = now;
 }
 
 void SimAutopilot::land() {
@@ -122,6 +123,7 @@ void SimAutopilot::step(double now, double dt) {
     case AutopilotMode::Idle:
       break;
     case AutopilotMode::TakeOff:
+      if (now - takeoff_at_ < s_.takeoff_delay) break;  // spooling up
       v = approach(target_, s_.takeoff_speed);
       if (std::abs(model_.position().z() - target_.z()) < s_.arrival_radius) {
         mode_ = AutopilotMode::Hold;
@@ -143,7 +145,8 @@ void SimAutopilot::step(double now, double dt) {
       break;
     case AutopilotMode::Land: {
       v = approach(Vec3(target_.x(), target_.y(), model_.position().z()), 1.0);
-      v.z() = -s_.landing_speed;
+      const double height = model_.position().z() - model_.ground_height();
+      v.z() = -(height > s_.landing_low_altitude ? s_.landing_speed : s_.landing_speed_low);
       if (model_.on_ground()) {
         if (landed_since_ < 0) landed_since_ = now;
         if (now - landed_since_ >= s_.auto_disarm_delay) {

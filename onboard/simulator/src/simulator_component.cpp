@@ -97,6 +97,7 @@ Status SimulatorComponent::make_mavlink_vehicles() {
   s.guided_timeout = r.get<double>("simulator.mavlink.guided_timeout");
   s.camera_max_zoom = r.get<double>("simulator.mavlink.camera_max_zoom");
   s.reject_fence = r.get<bool>("simulator.mavlink.reject_fence");
+  s.booted_before = r.get<double>("simulator.mavlink.booted_before");
   const auto key = r.get<std::string>("simulator.mavlink.signing_key");
   if (auto st = r.status(); !st) return st;
   if (!enabled) return {};
@@ -114,13 +115,17 @@ Status SimulatorComponent::make_mavlink_vehicles() {
     // Drone i of the mission (from 0) on base_port + i, whichever host simulates it.
     const auto it = std::find_if(mission_.drones.begin(), mission_.drones.end(),
                                  [&](const DroneSpec& spec) { return spec.id == d->id; });
-    const int port = base_port + static_cast<int>(it - mission_.drones.begin());
+    const int index = static_cast<int>(it - mission_.drones.begin());
+    const int port = base_port + index;
     const std::string url = "udp://" + bind + ":" + std::to_string(port);
     auto link = mavlink::open_link(url);
     if (!link) return make_error("simulator.mavlink: " + link.error().message);
     auto& v = mavlink_[d->id];
     v.link = std::move(*link);
-    v.server = std::make_unique<MavlinkVehicleServer>(*d, frame_, s, [&v](const mavlink::Frame& f) {
+    MavlinkServerSettings own = s;
+    // PX4's instance N is system N + 1 (ArduPilot's SITL are all system 1 unless told otherwise).
+    if (s.dialect == mavlink::Autopilot::Px4) own.system_id = static_cast<std::uint8_t>(index + 1);
+    v.server = std::make_unique<MavlinkVehicleServer>(*d, frame_, own, [&v](const mavlink::Frame& f) {
       if (v.port) v.port->send(f);
     });
     spdlog::info("{}'s autopilot ({}) on MAVLink {}", d->id, dialect, url);

@@ -77,9 +77,12 @@ void MavlinkPayload::send(const mav::Frame& f) {
   sink_(out);
 }
 
+bool MavlinkPayload::reported_by_autopilot() const {
+  return gimbal_reporter_.value_or(s_.autopilot_component_id) == s_.autopilot_component_id;
+}
+
 bool MavlinkPayload::body_frame_gimbal() const {
-  return autopilot_ == mav::Autopilot::Px4 && gimbal_reporter_.value_or(s_.autopilot_component_id) ==
-                                                  s_.autopilot_component_id;
+  return autopilot_ == mav::Autopilot::Px4 && reported_by_autopilot();
 }
 
 std::optional<GimbalReading> MavlinkPayload::on_frame(const mav::Frame& frame, const Quat& body, double now) {
@@ -96,10 +99,13 @@ std::optional<GimbalReading> MavlinkPayload::on_frame(const mav::Frame& frame, c
   }
   if (m.id() != kGimbalDeviceAttitudeStatus) return std::nullopt;
   if (s_.gimbal_component_id && frame.component_id != *s_.gimbal_component_id) return std::nullopt;
-  if (!gimbal_reporter_) {
+  // The gimbal device's own word before the autopilot's: ArduPilot repeats a device's state from its own
+  // component, and reports a servo mount's demanded angles there.
+  const bool device = frame.component_id != s_.autopilot_component_id;
+  if (!gimbal_reporter_ || (device && reported_by_autopilot())) {
     gimbal_reporter_ = frame.component_id;
     spdlog::info("the gimbal's state comes from component {}{}", frame.component_id,
-                 body_frame_gimbal() ? " (PX4's own gimbal: angles relative to the body)" : "");
+                 device ? " (a gimbal device)" : " (the autopilot's own: a gimbal on its outputs, relative to the body)");
   }
   if (frame.component_id != *gimbal_reporter_) return std::nullopt;
   return gimbal_reading(m, body, now);
@@ -112,7 +118,9 @@ std::optional<GimbalReading> MavlinkPayload::gimbal_reading(const mav::Message& 
   GimbalReading g;
   g.stamp = now;
   Vec3 rate_ned(m.get("angular_velocity_x"), m.get("angular_velocity_y"), m.get("angular_velocity_z"));
-  if (body_frame_gimbal()) {
+  if (reported_by_autopilot()) {
+    // A gimbal on the autopilot's outputs (a servo mount, PX4's own): the angles it drives the joints to,
+    // relative to the body on every axis, whatever its flags say of the frame it was asked in.
     g.camera = Quat(body.toRotationMatrix() * flip() * q.toRotationMatrix() * flip()).normalized();
   } else {
     const auto flags = static_cast<std::uint32_t>(m.get("flags"));

@@ -117,7 +117,8 @@ void MavlinkVehicle::send(const mav::Frame& frame) {
 std::optional<VehicleState> MavlinkVehicle::on_frame(const mav::Frame& frame, double now) {
   latest_ = now;
   if (!s_.autopilot_system_id) discover(frame);
-  if (frame.system_id != s_.autopilot_system_id) {
+  if (!s_.autopilot_system_id) return std::nullopt;  // before its first heartbeat: whose it is, is not known
+  if (frame.system_id != *s_.autopilot_system_id) {
     ++counters_.from_others;
     return std::nullopt;
   }
@@ -178,6 +179,7 @@ bool MavlinkVehicle::taking_off() const {
 
 bool MavlinkVehicle::arming_may_go(double now) {
   if (now < retry_at_) return false;
+  if (!last_try_.empty()) return true;  // the last try is under way
   const auto blocker = arming_blocker(telemetry_);
   if (!blocker) {
     if (!ready_since_) ready_since_ = now;
@@ -187,15 +189,16 @@ bool MavlinkVehicle::arming_may_go(double now) {
   }
   ready_since_.reset();
   if (now - takeoff_asked_.value_or(now) > s_.ready_timeout) {
-    steps_.clear();
-    takeoff_altitude_.reset();
-    takeoff_asked_.reset();
-    not_ready_ = fmt::format("take-off refused: the autopilot was not ready to arm after {:.0f} s: {}",
-                             s_.ready_timeout, *blocker);
-    refuse(not_ready_);
-    return false;
+    // Asked all the same, once: the autopilot says why in its own words (or arms: what it streams
+    // looked worse than it is).
+    last_try_ = fmt::format("not ready to arm after {:.0f} s: {}", s_.ready_timeout, *blocker);
+    spdlog::warn("the autopilot was {}: asking it to arm all the same", last_try_);
+    return true;
   }
-  if (*blocker != waiting_for_) spdlog::info("take-off waits for the autopilot: {}", *blocker);
+  if (*blocker != waiting_for_) {
+    const std::string& said = telemetry_.last_prearm_text();
+    spdlog::info("take-off waits for the autopilot: {}{}", *blocker, said.empty() ? "" : " (it said \"" + said + "\")");
+  }
   waiting_for_ = *blocker;
   return false;
 }
@@ -227,7 +230,19 @@ void MavlinkVehicle::on_step_done(const Step& step, std::optional<CommandResult>
   if (r && *r == CommandResult::Accepted) {
     if (!steps_.empty()) steps_.pop_front();
     if (steps_.empty()) takeoff_asked_.reset();
+    if (!taking_off()) last_try_.clear();
     run_steps(latest_);
+    return;
+  }
+  if (!last_try_.empty() && taking_off()) {
+    steps_.clear();
+    takeoff_altitude_.reset();
+    takeoff_asked_.reset();
+    const std::string said = telemetry_.last_text().empty() ? "" : " (it said \"" + telemetry_.last_text() + "\")";
+    not_ready_ = "take-off refused: the autopilot was " + last_try_ + "; asked to arm all the same, it refused " +
+                 step.what + ": " + (r ? mav::to_string(*r) : std::string("no answer")) + said;
+    last_try_.clear();
+    refuse(not_ready_);
     return;
   }
   // An autopilot that just looked ready may still refuse while its checks settle: again, a little later.

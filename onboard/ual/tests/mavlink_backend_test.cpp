@@ -123,9 +123,29 @@ TEST(Telemetry, StampsAPositionWithWhenTheAutopilotTookIt) {
   const double after_restart = at(500, 12.0);  // its boot clock began again
   // Assert
   EXPECT_NEAR(first, 10.03, 1e-9);
-  EXPECT_NEAR(second, 10.05, 1e-4);  // 1.02 + 9.03 (+ at most 0.03 ms of drift allowed)
-  EXPECT_NEAR(third, 10.07, 1e-4);
+  EXPECT_NEAR(second, 10.05 + 0.0015, 1e-6);  // 1.02 + 9.03, and 5 % of the 30 ms since the last: drift allowed
+  EXPECT_NEAR(third, 10.07, 1e-4);              // the 9.03 s gap again
   EXPECT_NEAR(after_restart, 12.0, 1e-9);
+}
+
+TEST(Telemetry, FollowsAnAutopilotClockThatRunsSlow) {
+  // Arrange: PX4's SIH in lockstep on a loaded machine: its boot clock 1.25 % slow; each sample 30 ms late.
+  Telemetry t;
+  t.set_origin({37.0, -6.0, 50.0});
+  double stamp = 0.0, now = 0.0;
+  // Act: 100 s of samples at 50 Hz.
+  for (int i = 0; i < 5000; ++i) {
+    now = 10.0 + 0.02 * i;
+    const double boot = 1.0 + 0.02 * i * 0.9875;
+    auto f = mav::make_frame("GLOBAL_POSITION_INT",
+                             {{"time_boot_ms", std::floor(boot * 1000.0)}, {"lat", 370000000}, {"lon", -60000000}});
+    t.on_message(mav::Message(*f), now + 0.03);
+    stamp = t.state().stamp;
+  }
+  // Assert: the last one stamped when it arrived less the least latency seen (here none: every sample is as
+  // late, and a constant latency cannot be told from the clocks' offset), not 1.25 s early as the slow
+  // clock would put it; 1 ms for the boot clock's milliseconds.
+  EXPECT_NEAR(stamp, now + 0.03, 0.002);
 }
 
 TEST(Telemetry, ReadsArmedModeGpsAndBattery) {

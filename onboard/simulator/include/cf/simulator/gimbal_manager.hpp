@@ -4,8 +4,8 @@
 // firmware does for a gimbal on its outputs:
 //  - ArduPilot's mount library (a servo mount): q as Euler angles, roll and pitch in the earth frame, yaw
 //    in the earth frame with YAW_LOCK and relative to the vehicle without; q NaN: the angular velocities
-//    as Euler rates, yaw in the earth frame with YAW_LOCK. Reported: roll and pitch to the horizon, yaw
-//    relative to the vehicle (YAW_IN_VEHICLE_FRAME), the roll and pitch locks set.
+//    as Euler rates, yaw in the earth frame with YAW_LOCK. Reported: the servos' demanded angles, relative
+//    to the body on every axis, under flags that say roll and pitch locked and yaw in the vehicle frame.
 //  - PX4's gimbal on its outputs (MNT_MODE_OUT 0, MNT_DO_STAB 0): q as Euler angles applied as joint
 //    positions relative to the body whatever the lock flags (they mark an axis absolute, which only a
 //    stabilised mount compensates), the angular velocities added to them; pitch within +-45 degrees

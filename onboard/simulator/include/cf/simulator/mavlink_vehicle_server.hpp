@@ -17,6 +17,7 @@
 // Pure logic over the SimDrone: frames in, frames out through the sink, on the mission clock.
 #include <map>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "cf/common/geodesy.hpp"
@@ -37,6 +38,10 @@ struct MavlinkServerSettings {
   double position_gain = 1.2;          // 1/s, its position controller on a position target
   double camera_max_zoom = 8.0;        // the simulated lens: zoom range 1 to this
   bool reject_fence = false;           // a fault: it refuses any fence (MAV_MISSION_DENIED)
+  bool camera = true;                  // a camera component on the link (none: its commands go unanswered)
+  // s it was switched on before the mission began: its GPS fix and EKF position (ArduPilot's take 40 s)
+  // are behind it when this is longer.
+  double booted_before = 60.0;
 };
 
 class MavlinkVehicleServer {
@@ -94,6 +99,11 @@ class MavlinkVehicleServer {
   void send_telemetry(std::uint32_t message, const VehicleState& sensed, double now);
   void status_text(std::uint8_t severity, const std::string& text);
   void enter(mavlink::FlightMode mode, double now);
+  [[nodiscard]] bool has_gps_fix(double now) const;
+  // What its pre-arm checks would say now, if they fail (in its own words).
+  [[nodiscard]] std::optional<std::string> prearm_failure(double now) const;
+  void report_prearm(double now);
+  [[nodiscard]] bool has_position(double now) const;  // its EKF's, from the GPS
 
   SimDrone& drone_;
   const LocalFrame& frame_;
@@ -107,7 +117,6 @@ class MavlinkVehicleServer {
   bool booted_ = false;
   std::map<std::uint32_t, double> period_;  // s by message id
   std::map<std::uint32_t, double> last_sent_;
-  bool heartbeat_due_ = false;
   std::optional<std::pair<std::uint8_t, std::uint8_t>> gimbal_primary_;  // system, component
   SimGimbalManager gimbal_manager_;
   std::vector<FencePolygon> fence_;
@@ -119,6 +128,8 @@ class MavlinkVehicleServer {
   };
   std::optional<std::uint16_t> fence_count_;  // an upload in progress: the items it was told of
   std::vector<FenceItem> fence_items_;
+  bool fence_int_items_ = false;
+  double last_prearm_report_ = -1e9;  // the upload has sent MISSION_ITEM_INT (PX4 then asks with the INT request)
   std::uint64_t ignored_ = 0;
   std::uint64_t setpoints_ = 0;
   bool link_cut_ = false;

@@ -53,8 +53,11 @@ class MultirotorModel {
 };
 
 struct AutopilotSettings {
+  double takeoff_delay = 0.0;  // s armed on the ground before a take-off climbs (an autopilot's spool-up)
   double takeoff_speed = 2.0;
   double landing_speed = 1.0;
+  double landing_speed_low = 1.0;     // below landing_low_altitude above the ground
+  double landing_low_altitude = 0.0;
   double position_gain = 1.2;
   double yaw_gain = 2.0;
   double auto_disarm_delay = 1.0;
@@ -78,6 +81,9 @@ class SimAutopilot {
   void hold();
   void velocity(const Vec3& v, double yaw_rate, double now);
   void step(double now, double dt);
+  // How it takes off and lands (an autopilot's own profile: the simulated PX4's and ArduPilot's).
+  void set_settings(const AutopilotSettings& settings) { s_ = settings; }
+  [[nodiscard]] const AutopilotSettings& settings() const { return s_; }
 
   [[nodiscard]] FlightState flight_state() const;
   [[nodiscard]] AutopilotMode mode() const { return mode_; }
@@ -97,6 +103,7 @@ class SimAutopilot {
   double last_setpoint_ = 0.0;
   double landed_since_ = -1.0;
   bool taking_off_ = false;
+  double takeoff_at_ = 0.0;  // when the take-off was ordered
 };
 
 }  // namespace cf::sim

@@ -6,10 +6,11 @@
 //    for that gimbal: the earth frame on every axis (ROLL/PITCH/YAW_LOCK, yaw in the earth frame) for
 //    ArduPilot's mount library and for a MAVLink gimbal device; relative to the body on every axis for
 //    PX4's own gimbal on its outputs (its AUX mode applies the angles as joint positions unless
-//    MNT_DO_STAB stabilises them). Its state is read from GIMBAL_DEVICE_ATTITUDE_STATUS of whichever
-//    component reports it (the autopilot for a servo mount or PX4's own, 154 for a gimbal device), with
-//    its flags: yaw relative to the vehicle or to north, roll and pitch to the horizon; PX4's own
-//    reports all three relative to the body. The joints are worked out against the body's attitude,
+//    MNT_DO_STAB stabilises them). Its state is read from GIMBAL_DEVICE_ATTITUDE_STATUS: a gimbal
+//    device's own (154), with its flags (yaw relative to the vehicle or to north, roll and pitch to the
+//    horizon), before the autopilot's; the autopilot's own report of a gimbal on its outputs (a servo
+//    mount, PX4's) is the joints' angles, relative to the body on every axis (ArduPilot's flags say roll
+//    and pitch are earth-frame, but a servo mount reports its demanded servo angles). The joints are worked out against the body's attitude,
 //    "at a stop" from the gimbal manager's limits (GIMBAL_MANAGER_INFORMATION) or the configured ones.
 //  - camera (camera protocol): video start/stop, zoom as a share of the lens's range, focus auto or at
 //    infinity, each a command to the camera component; its state is what it accepted. A camera that
@@ -89,7 +90,9 @@ class MavlinkPayload {
   void take_gimbal(double now);
   void on_gimbal_information(const mavlink::Message& m);
   [[nodiscard]] std::optional<GimbalReading> gimbal_reading(const mavlink::Message& m, const Quat& body, double now);
-  // Whether the gimbal is PX4's own (its outputs): angles relative to the body, both ways.
+  // Whether the gimbal's state is the autopilot's own report (a gimbal on its outputs: angles relative
+  // to the body), and whether it is also commanded so (PX4's own, unless MNT_DO_STAB stabilises it).
+  [[nodiscard]] bool reported_by_autopilot() const;
   [[nodiscard]] bool body_frame_gimbal() const;
   void camera_command(std::uint16_t command, const std::array<float, 7>& params, double now,
                       const std::function<void(CameraReading&)>& apply);

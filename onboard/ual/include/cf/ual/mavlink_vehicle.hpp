@@ -4,8 +4,8 @@
 // owns the link.
 //
 // How each call is flown:
-//  - take-off: waits until the autopilot is ready to arm (arming_readiness.hpp), up to `ready_timeout`;
-//    then PX4 arm, then NAV_TAKEOFF to the altitude above mean sea level; ArduPilot GUIDED, arm, then
+//  - take-off: waits until the autopilot is ready to arm (arming_readiness.hpp), up to `ready_timeout`
+//    (then it is asked once all the same, so that a refusal comes in its own words); then PX4 arm, then NAV_TAKEOFF to the altitude above mean sea level; ArduPilot GUIDED, arm, then
 //    NAV_TAKEOFF to the altitude above home. Each step waits for the previous one's acceptance; an arming
 //    refused within `arming_grace` of the autopilot looking ready is tried again (its checks settle),
 //    any other refusal ends the sequence and is logged with the autopilot's result and its last notice.
@@ -65,7 +65,7 @@ struct MavlinkSettings {
 };
 
 struct MavlinkCounters {
-  std::uint64_t from_others = 0;  // frames of another system, ignored
+  std::uint64_t from_others = 0;  // frames of another system than the autopilot's (once known), ignored
   std::uint64_t setpoints = 0;
   std::uint64_t refusals = 0;
   std::uint64_t arming_retries = 0;  // arming refused while the autopilot's checks settled, tried again
@@ -165,6 +165,7 @@ class MavlinkVehicle final : public Vehicle {
   std::string waiting_for_;
   double retry_at_ = -1e9;
   std::string not_ready_;  // the refusal of a take-off that waited `ready_timeout` in vain
+  std::string last_try_;   // what it still waited for when, its wait over, it was asked to arm once
   // The take-off's altitude (mission frame z) until it is reached.
   std::optional<double> takeoff_altitude_;
   bool takeoff_mode_seen_ = false;  // the autopilot was in its own take-off mode (PX4's AUTO.TAKEOFF)
