@@ -55,6 +55,16 @@ gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TES
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "MultiHost.*"
                      PROPERTIES LABELS integration TIMEOUT 400 COST 1000)
 
+# The real autopilot firmware (ArduPilot and PX4 SITL from CF_FIRMWARE_DIR): whole missions at real time,
+# a SITL vehicle per drone; skipped, saying why, where the firmware is not there. Each holds its
+# vehicles' SITL instances (lock files) and waits on real time far more than it computes.
+add_executable(firmware_tests firmware/firmware_mission_test.cpp firmware/firmware_run.cpp)
+target_compile_options(firmware_tests PRIVATE ${CF_WARNINGS})
+target_link_libraries(firmware_tests PRIVATE GTest::gtest_main cf_test_firmware cf_common nlohmann_json::nlohmann_json)
+add_dependencies(firmware_tests cinefleet)
+gtest_discover_tests(firmware_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES
+                     PROPERTIES LABELS "firmware" TIMEOUT 400 COST 15000)
+
 # A participant that tries to read and inject, for the DDS Security tests.
 add_executable(cinefleet-rogue tools/rogue/rogue_participant.cpp)
 target_compile_options(cinefleet-rogue PRIVATE ${CF_WARNINGS})

@@ -4,4 +4,5 @@ cf_add_component(simulator EXE simulator
   ADAPTER src/simulator_component.cpp src/component_spec.cpp
   MAIN src/main.cpp
   TESTS tests/multirotor_test.cpp tests/gimbal_test.cpp tests/targets_test.cpp tests/world_test.cpp tests/camera_renderer_test.cpp
+        tests/gimbal_manager_test.cpp
   LOGIC_LIBS cf_opencv cf_mavlink)

@@ -185,7 +185,8 @@ TEST_P(MavlinkFlight, ATakeOffWaitsForAGpsFixAndIsRefusedWithWhyOnceItsWaitIsOve
   ASSERT_EQ(after.size(), 1u);
   EXPECT_EQ(after[0].kind, ual::VehicleNotice::Kind::Refusal);
   EXPECT_NE(after[0].message.find("not ready to arm after 3 s: no 3-D GPS fix"), std::string::npos) << after[0].message;
-  EXPECT_NE(after[0].message.find("asked to arm all the same, it refused ARM: MAV_RESULT_DENIED (2)"), std::string::npos)
+  EXPECT_NE(after[0].message.find("asked to arm all the same, it refused ARM: MAV_RESULT_DENIED (2)"),
+            std::string::npos)
       << after[0].message;
   EXPECT_NE(after[0].message.find("GPS"), std::string::npos) << after[0].message;
 }
@@ -280,7 +281,8 @@ TEST_P(MavlinkFlight, ACameraThatNeverAnswersIsAProblemTheCameraStateSays) {
   // Assert: not recording, and said why (after the command's four tries).
   ASSERT_FALSE(changes.empty());
   EXPECT_FALSE(changes.back().recording);
-  EXPECT_EQ(changes.back().problem, "not recorded: the camera refused to start recording (VIDEO_START_CAPTURE: no answer)");
+  EXPECT_EQ(changes.back().problem,
+            "not recorded: the camera refused to start recording (VIDEO_START_CAPTURE: no answer)");
 }
 
 TEST_P(MavlinkFlight, AnInjectedLinkCutPassesNothingEitherWay) {
@@ -384,6 +386,36 @@ TEST_P(MavlinkFlight, TheGimbalPointsWhereAskedAtEveryHeadingAndTheCameraRecords
   ASSERT_EQ(camera_changes.size(), 3u);  // video, zoom, focus: each accepted by the camera
   EXPECT_TRUE(payload_->camera().recording);
   EXPECT_NEAR(payload_->camera().zoom, 4.5, 1e-9);
+}
+
+TEST_P(MavlinkFlight, TheGimbalPointsWhereAskedWhileTheDroneLeansIntoATurn) {
+  // Arrange: circling at 5 m/s, 0.5 rad/s (2.5 m/s2 towards the centre: a lean of 14 degrees); the camera
+  // to look 40 degrees down to the east, across the lean (where ArduPilot's servo mount, asked for the
+  // angles themselves, is degrees off).
+  take_off_to(8.0);
+  const Vec3 look = Vec3(1.0, 0.0, -std::tan(deg2rad(40.0))).normalized();
+  const Quat wanted(level_look_rotation(look, 0.0));
+  const double start = now_;
+  const auto circle = [&] {
+    const double a = 0.5 * (now_ - start);
+    (void)vehicle_->set_velocity(Vec3(-5.0 * std::sin(a), 5.0 * std::cos(a), 0.0), 0.0, now_, AvoidanceRole::Shooting);
+    if (tick_ % 2 == 0) payload_->command_gimbal(wanted, drone_->model.attitude(), now_);
+  };
+  fly(4.0, circle);
+  // Act: a second more of the turn, the camera measured all through it.
+  double worst = 0.0;
+  fly(1.0, [&] {
+    circle();
+    const Quat camera(drone_->gimbal.camera());
+    worst = std::max(worst, rad2deg(angle_between(Vec3(camera * Vec3::UnitX()), look)));
+  });
+  // Assert: the body leans, and the camera (the simulator's truth) and its reported state look where asked.
+  const Vec3 up = drone_->model.attitude() * Vec3::UnitZ();
+  EXPECT_GT(rad2deg(std::acos(up.z())), 10.0);
+  EXPECT_LT(worst, 0.3);
+  ASSERT_TRUE(last_gimbal_);
+  const Quat camera(drone_->gimbal.camera());
+  EXPECT_LT(rad2deg(Eigen::AngleAxisd(last_gimbal_->camera.conjugate() * camera).angle()), 0.3);
 }
 
 // A geofence square round the mission origin and a no-fly triangle in it, as WGS-84 polygons.

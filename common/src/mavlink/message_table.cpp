@@ -69,6 +69,21 @@ constexpr Field kMissionRequestInt[] = {
     {"target_component", T::U8, 1, false},
     {"mission_type", T::U8, 1, true},
 };
+// A parameter read (how the autopilot's mount drives its gimbal) and set (a test's autopilot clock).
+constexpr Field kParamRequestRead[] = {
+    {"param_index", T::I16, 1, false},
+    {"target_system", T::U8, 1, false},
+    {"target_component", T::U8, 1, false},
+    {"param_id", T::Char, 16, false},
+};
+constexpr Field kParamValue[] = {
+    {"param_value", T::F32, 1, false}, {"param_count", T::U16, 1, false}, {"param_index", T::U16, 1, false},
+    {"param_id", T::Char, 16, false},  {"param_type", T::U8, 1, false},
+};
+constexpr Field kParamSet[] = {
+    {"param_value", T::F32, 1, false}, {"target_system", T::U8, 1, false}, {"target_component", T::U8, 1, false},
+    {"param_id", T::Char, 16, false},  {"param_type", T::U8, 1, false},
+};
 // MISSION_REQUEST asks for an item as MISSION_REQUEST_INT does; ArduPilot and PX4 (until it has had an INT
 // item) ask with it.
 constexpr Field kMissionRequest[] = {
@@ -192,20 +207,27 @@ constexpr Field kEkfStatusReport[] = {
     {"airspeed_variance", T::F32, 1, true},
 };
 constexpr Field kGimbalManagerInformation[] = {
-    {"time_boot_ms", T::U32, 1, false}, {"cap_flags", T::U32, 1, false},       {"roll_min", T::F32, 1, false},
-    {"roll_max", T::F32, 1, false},     {"pitch_min", T::F32, 1, false},       {"pitch_max", T::F32, 1, false},
-    {"yaw_min", T::F32, 1, false},      {"yaw_max", T::F32, 1, false},         {"gimbal_device_id", T::U8, 1, false},
+    {"time_boot_ms", T::U32, 1, false}, {"cap_flags", T::U32, 1, false}, {"roll_min", T::F32, 1, false},
+    {"roll_max", T::F32, 1, false},     {"pitch_min", T::F32, 1, false}, {"pitch_max", T::F32, 1, false},
+    {"yaw_min", T::F32, 1, false},      {"yaw_max", T::F32, 1, false},   {"gimbal_device_id", T::U8, 1, false},
 };
 constexpr Field kGimbalManagerStatus[] = {
-    {"time_boot_ms", T::U32, 1, false},         {"flags", T::U32, 1, false},
-    {"gimbal_device_id", T::U8, 1, false},      {"primary_control_sysid", T::U8, 1, false},
-    {"primary_control_compid", T::U8, 1, false}, {"secondary_control_sysid", T::U8, 1, false},
+    {"time_boot_ms", T::U32, 1, false},
+    {"flags", T::U32, 1, false},
+    {"gimbal_device_id", T::U8, 1, false},
+    {"primary_control_sysid", T::U8, 1, false},
+    {"primary_control_compid", T::U8, 1, false},
+    {"secondary_control_sysid", T::U8, 1, false},
     {"secondary_control_compid", T::U8, 1, false},
 };
 constexpr Field kEvent[] = {
-    {"id", T::U32, 1, false},       {"event_time_boot_ms", T::U32, 1, false},   {"sequence", T::U16, 1, false},
-    {"destination_component", T::U8, 1, false}, {"destination_system", T::U8, 1, false},
-    {"log_levels", T::U8, 1, false}, {"arguments", T::U8, 40, false},
+    {"id", T::U32, 1, false},
+    {"event_time_boot_ms", T::U32, 1, false},
+    {"sequence", T::U16, 1, false},
+    {"destination_component", T::U8, 1, false},
+    {"destination_system", T::U8, 1, false},
+    {"log_levels", T::U8, 1, false},
+    {"arguments", T::U8, 40, false},
 };
 constexpr Field kCurrentEventSequence[] = {
     {"sequence", T::U16, 1, false},
@@ -225,9 +247,12 @@ constexpr Field kCurrentMode[] = {
 
 // CRC_EXTRA is the CRC of the message's name and its base fields' types and names in wire order, folded
 // to a byte (mavlink_table_test recomputes each from the fields above).
-constexpr std::array<MessageInfo, 28> kMessages{{
+constexpr std::array<MessageInfo, 31> kMessages{{
     {0, "HEARTBEAT", 50, 9, 9, kHeartbeat},
     {1, "SYS_STATUS", 124, 31, 43, kSysStatus},
+    {20, "PARAM_REQUEST_READ", 214, 20, 20, kParamRequestRead},
+    {22, "PARAM_VALUE", 220, 25, 25, kParamValue},
+    {23, "PARAM_SET", 168, 23, 23, kParamSet},
     {24, "GPS_RAW_INT", 24, 30, 52, kGpsRawInt},
     {31, "ATTITUDE_QUATERNION", 246, 32, 48, kAttitudeQuaternion},
     {32, "LOCAL_POSITION_NED", 185, 28, 28, kLocalPositionNed},

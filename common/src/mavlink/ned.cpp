@@ -1,5 +1,8 @@
 #include "cf/common/mavlink/ned.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace cf::mavlink {
 namespace {
 
@@ -37,6 +40,24 @@ Quat attitude_ned_to_enu(const Quat& frd_to_ned) {
 Quat attitude_enu_to_ned(const Quat& flu_to_enu) {
   // frd -> flu -> enu -> ned
   return Quat(swap_enu_ned() * flu_to_enu.toRotationMatrix() * flip_flu_frd()).normalized();
+}
+
+Mat3 relative_to_body(const Quat& body, const Mat3& camera) {
+  return flip_flu_frd() * body.toRotationMatrix().transpose() * camera * flip_flu_frd();
+}
+
+Mat3 camera_of(const Quat& body, const Mat3& relative_frd) {
+  return body.toRotationMatrix() * flip_flu_frd() * relative_frd * flip_flu_frd();
+}
+
+Vec3 euler_zyx(const Mat3& r) {
+  return {std::atan2(r(2, 1), r(2, 2)), std::asin(std::clamp(-r(2, 0), -1.0, 1.0)), std::atan2(r(1, 0), r(0, 0))};
+}
+
+Mat3 from_euler_zyx(const Vec3& e) {
+  return (Eigen::AngleAxisd(e.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(e.y(), Vec3::UnitY()) *
+          Eigen::AngleAxisd(e.x(), Vec3::UnitX()))
+      .toRotationMatrix();
 }
 
 }  // namespace cf::mavlink

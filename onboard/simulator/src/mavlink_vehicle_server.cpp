@@ -23,12 +23,14 @@ constexpr std::uint32_t kGimbalManagerSetAttitude = 282;
 constexpr std::uint32_t kMissionCount = 44;
 constexpr std::uint32_t kMissionItemInt = 73;
 constexpr std::uint32_t kGimbalDeviceAttitudeStatus = 285;
+constexpr std::uint32_t kParamRequestRead = 20;
 // Its telemetry, each at 1 Hz until the companion asks for another rate.
 // The local position and the attitude before the global position of the same sample: a companion pairs
 // them by time_boot_ms, and cinefleet's publishes its state on the global one.
 constexpr std::uint32_t kCurrentMode = 436;
 constexpr std::uint32_t kEkfStatusReport = 193;
-constexpr std::array<std::uint32_t, 12> kTelemetry{0, 32, 31, 33, 24, 245, 147, 1, 242, 285, kCurrentMode, kEkfStatusReport};
+constexpr std::array<std::uint32_t, 12> kTelemetry{0,   32, 31,  33,  24,           245,
+                                                   147, 1,  242, 285, kCurrentMode, kEkfStatusReport};
 // What each firmware streams at its own rate, whatever it is asked (its SET_MESSAGE_INTERVAL's answer),
 // and what it cannot stream at all: PX4 keeps its heartbeat at 1 Hz and has no EKF_STATUS_REPORT
 // (ArduPilot's); ArduPilot has no CURRENT_MODE.
@@ -175,7 +177,7 @@ void MavlinkVehicleServer::on_frame(const mav::Frame& frame, double now) {
   }
   const mav::Message m(frame);
   if (m.id() != kCommandLong && m.id() != kSetPositionTarget && m.id() != kGimbalManagerSetAttitude &&
-      m.id() != kMissionCount && m.id() != kMissionItemInt)
+      m.id() != kMissionCount && m.id() != kMissionItemInt && m.id() != kParamRequestRead)
     return;  // its heartbeat, and what it does not act on
   const auto to = static_cast<std::uint8_t>(m.get("target_system"));
   if (to != s_.system_id && to != 0) {
@@ -190,9 +192,25 @@ void MavlinkVehicleServer::on_frame(const mav::Frame& frame, double now) {
     on_fence_count(m);
   } else if (m.id() == kMissionItemInt) {
     on_fence_item(m);
+  } else if (m.id() == kParamRequestRead) {
+    on_param_read(m);
   } else {
     on_gimbal(m, now);
   }
+}
+
+void MavlinkVehicleServer::on_param_read(const mav::Message& m) {
+  // The one parameter a companion asks of it: ArduPilot's mount type (1, a servo mount). PX4 has none
+  // such; an unknown name goes unanswered.
+  if (s_.dialect != mav::Autopilot::ArduPilot || m.text("param_id") != "MNT1_TYPE") return;
+  auto f = mav::make_frame("PARAM_VALUE", {});
+  if (!f) return;
+  mav::PayloadWriter w(*mav::find_message("PARAM_VALUE"));
+  if (!w.set("param_value", 1) || !w.set("param_count", 1) || !w.set("param_type", mav::kParamTypeInt8) ||
+      !w.set_text("param_id", "MNT1_TYPE"))
+    return;
+  f->payload = w.bytes();
+  send(*f);
 }
 
 void MavlinkVehicleServer::answer_fence(std::uint8_t result, const mav::Message& from) {
@@ -365,7 +383,8 @@ CommandResult MavlinkVehicleServer::command_result(const mav::Message& m, double
 
 std::optional<std::string> MavlinkVehicleServer::prearm_failure(double now) const {
   const bool px4 = s_.dialect == mav::Autopilot::Px4;
-  if (drone_.arming_refused(now)) return px4 ? "Preflight Fail: Accel Sensor 0 missing" : "PreArm: 3D Accel calibration needed";
+  if (drone_.arming_refused(now))
+    return px4 ? "Preflight Fail: Accel Sensor 0 missing" : "PreArm: 3D Accel calibration needed";
   if (!has_gps_fix(now)) return px4 ? "Arming denied: no GPS fix (Preflight Fail)" : "PreArm: GPS 1: Bad fix";
   if (!has_position(now)) return px4 ? "Preflight Fail: No valid global position" : "PreArm: Need Position Estimate";
   return std::nullopt;
@@ -374,7 +393,8 @@ std::optional<std::string> MavlinkVehicleServer::prearm_failure(double now) cons
 void MavlinkVehicleServer::report_prearm(double now) {
   // ArduPilot says what fails its pre-arm checks every 30 s while disarmed, asked or not.
   constexpr double kPrearmReportPeriod = 30.0;
-  if (s_.dialect != mav::Autopilot::ArduPilot || drone_.autopilot.armed() || now - last_prearm_report_ < kPrearmReportPeriod)
+  if (s_.dialect != mav::Autopilot::ArduPilot || drone_.autopilot.armed() ||
+      now - last_prearm_report_ < kPrearmReportPeriod)
     return;
   if (const auto why = prearm_failure(now)) {
     last_prearm_report_ = now;
@@ -657,9 +677,9 @@ void MavlinkVehicleServer::send_telemetry(std::uint32_t id, const VehicleState& 
       return;
     }
     case kEkfStatusReport:
-      send_message("EKF_STATUS_REPORT", {{"flags", static_cast<double>(has_position(now) && has_gps_fix(now)
-                                                                             ? kEkfFlagsReady
-                                                                             : kEkfFlagsNoGps)}});
+      send_message(
+          "EKF_STATUS_REPORT",
+          {{"flags", static_cast<double>(has_position(now) && has_gps_fix(now) ? kEkfFlagsReady : kEkfFlagsNoGps)}});
       return;
     case kCurrentMode: {
       const auto custom = mav::custom_mode(s_.dialect, mode_).value_or(0);

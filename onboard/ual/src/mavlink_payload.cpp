@@ -5,7 +5,9 @@
 
 #include "cf/common/log.hpp"
 #include "cf/common/mavlink/message.hpp"
+#include "cf/common/mavlink/message_table.hpp"
 #include "cf/common/mavlink/ned.hpp"
+#include "cf/common/mavlink/payload.hpp"
 
 namespace cf::ual {
 
@@ -18,6 +20,9 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr std::uint32_t kGimbalManagerInformation = 280;
 constexpr std::uint32_t kGimbalDeviceAttitudeStatus = 285;
 constexpr std::uint32_t kCommandAck = 77;
+constexpr std::uint32_t kParamValue = 22;
+constexpr double kParamRetry = 2.0;
+constexpr const char* kMountTypeParam = "MNT1_TYPE";  // s between asks of an unanswered parameter
 constexpr std::uint16_t kCmdRequestMessage = 512;
 // GIMBAL_MANAGER_FLAGS and GIMBAL_DEVICE_FLAGS (the same bits in both).
 constexpr std::uint32_t kRollLock = 4;
@@ -26,10 +31,17 @@ constexpr std::uint32_t kYawLock = 16;
 constexpr std::uint32_t kYawInVehicleFrame = 32;
 constexpr std::uint32_t kYawInEarthFrame = 64;
 
-// FLU <-> FRD: the same matrix both ways.
-const Mat3& flip() {
-  static const Mat3 m = Eigen::Vector3d(1, -1, -1).asDiagonal();
-  return m;
+// ArduPilot's servo mount drives its servos to the earth-frame roll and pitch asked less the body's roll
+// and pitch turned into the mount's yaw, a first-order lean correction that leaves the camera degrees off
+// when the body leans and the camera looks down and aside: it is asked for what comes out as the joints
+// that point the camera (the yaw relative to the body).
+Mat3 servo_mount_target(const Quat& body, const Quat& camera) {
+  const Vec3 joints = mav::euler_zyx(mav::relative_to_body(body, camera.toRotationMatrix()));
+  const Vec3 lean = mav::euler_zyx(mav::attitude_enu_to_ned(body).toRotationMatrix());
+  const double c = std::cos(joints.z());
+  const double s = std::sin(joints.z());
+  return mav::from_euler_zyx(
+      {joints.x() + lean.x() * c + lean.y() * s, joints.y() - lean.x() * s + lean.y() * c, joints.z()});
 }
 
 double heading_ned(const Quat& body) {
@@ -81,8 +93,34 @@ bool MavlinkPayload::reported_by_autopilot() const {
   return gimbal_reporter_.value_or(s_.autopilot_component_id) == s_.autopilot_component_id;
 }
 
-bool MavlinkPayload::body_frame_gimbal() const {
-  return autopilot_ == mav::Autopilot::Px4 && reported_by_autopilot();
+MavlinkPayload::GimbalDrive MavlinkPayload::gimbal_drive() const {
+  if (!reported_by_autopilot()) return GimbalDrive::Flagged;
+  if (autopilot_ == mav::Autopilot::Px4) return GimbalDrive::Px4Outputs;
+  if (autopilot_ == mav::Autopilot::ArduPilot && mount_type_ == mav::kMountTypeServo) return GimbalDrive::ServoMount;
+  return GimbalDrive::Flagged;
+}
+
+void MavlinkPayload::ask_mount_type(double now) {
+  if (mount_type_ || autopilot_ != mav::Autopilot::ArduPilot || now - mount_type_asked_ < kParamRetry) return;
+  mount_type_asked_ = now;
+  const auto* info = mav::find_message("PARAM_REQUEST_READ");
+  mav::PayloadWriter w(*info);
+  if (!w.set("param_index", -1) || !w.set("target_system", *s_.autopilot_system_id) ||
+      !w.set("target_component", s_.autopilot_component_id) || !w.set_text("param_id", kMountTypeParam))
+    return;
+  mav::Frame f;
+  f.message_id = info->id;
+  f.payload = w.bytes();
+  send(f);
+}
+
+void MavlinkPayload::on_param_value(const mav::Message& m) {
+  if (m.text("param_id") != kMountTypeParam) return;
+  mount_type_ = static_cast<int>(std::lround(m.get("param_value")));
+  spdlog::info("the autopilot's mount is of type {}{}", *mount_type_,
+               *mount_type_ == mav::kMountTypeServo
+                   ? " (servos: its report is their angles; asked so they come out at the camera's joints)"
+                   : " (its report read with its flags)");
 }
 
 std::optional<GimbalReading> MavlinkPayload::on_frame(const mav::Frame& frame, const Quat& body, double now) {
@@ -93,8 +131,12 @@ std::optional<GimbalReading> MavlinkPayload::on_frame(const mav::Frame& frame, c
     if (to == 0 || to == s_.system_id) commands_.on_ack(m, now);
     return std::nullopt;
   }
-  if (m.id() == kGimbalManagerInformation && frame.component_id == s_.autopilot_component_id) {
+  if (frame.component_id == s_.autopilot_component_id && m.id() == kGimbalManagerInformation) {
     on_gimbal_information(m);
+    return std::nullopt;
+  }
+  if (frame.component_id == s_.autopilot_component_id && m.id() == kParamValue) {
+    on_param_value(m);
     return std::nullopt;
   }
   if (m.id() != kGimbalDeviceAttitudeStatus) return std::nullopt;
@@ -105,9 +147,10 @@ std::optional<GimbalReading> MavlinkPayload::on_frame(const mav::Frame& frame, c
   if (!gimbal_reporter_ || (device && reported_by_autopilot())) {
     gimbal_reporter_ = frame.component_id;
     spdlog::info("the gimbal's state comes from component {}{}", frame.component_id,
-                 device ? " (a gimbal device)" : " (the autopilot's own: a gimbal on its outputs, relative to the body)");
+                 device ? " (a gimbal device)" : " (the autopilot's own: a gimbal on its outputs)");
   }
   if (frame.component_id != *gimbal_reporter_) return std::nullopt;
+  if (!device) ask_mount_type(now);
   return gimbal_reading(m, body, now);
 }
 
@@ -118,10 +161,10 @@ std::optional<GimbalReading> MavlinkPayload::gimbal_reading(const mav::Message& 
   GimbalReading g;
   g.stamp = now;
   Vec3 rate_ned(m.get("angular_velocity_x"), m.get("angular_velocity_y"), m.get("angular_velocity_z"));
-  if (reported_by_autopilot()) {
+  if (gimbal_drive() != GimbalDrive::Flagged) {
     // A gimbal on the autopilot's outputs (a servo mount, PX4's own): the angles it drives the joints to,
     // relative to the body on every axis, whatever its flags say of the frame it was asked in.
-    g.camera = Quat(body.toRotationMatrix() * flip() * q.toRotationMatrix() * flip()).normalized();
+    g.camera = Quat(mav::camera_of(body, q.toRotationMatrix())).normalized();
   } else {
     const auto flags = static_cast<std::uint32_t>(m.get("flags"));
     const bool yaw_in_vehicle =
@@ -185,11 +228,18 @@ void MavlinkPayload::command_gimbal(const Quat& camera, const Quat& body, double
   take_gimbal(now);
   Quat q;
   std::uint32_t flags = 0;
-  if (body_frame_gimbal()) {
-    q = Quat(flip() * (body.conjugate() * camera).toRotationMatrix() * flip());
-  } else {
-    q = mav::attitude_enu_to_ned(camera);
-    flags = kRollLock | kPitchLock | kYawLock | kYawInEarthFrame;
+  switch (gimbal_drive()) {
+    case GimbalDrive::Px4Outputs:
+      q = Quat(mav::relative_to_body(body, camera.toRotationMatrix()));
+      break;
+    case GimbalDrive::ServoMount:
+      q = Quat(servo_mount_target(body, camera));
+      flags = kRollLock | kPitchLock | kYawInVehicleFrame;
+      break;
+    case GimbalDrive::Flagged:
+      q = mav::attitude_enu_to_ned(camera);
+      flags = kRollLock | kPitchLock | kYawLock | kYawInEarthFrame;
+      break;
   }
   q.normalize();
   auto f = mav::make_frame("GIMBAL_MANAGER_SET_ATTITUDE",

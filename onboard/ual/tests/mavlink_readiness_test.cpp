@@ -31,7 +31,8 @@ Telemetry autopilot(int fix_type, std::uint16_t ekf_flags, bool prearm_ok, bool 
   feed(t, "GPS_RAW_INT", {{"fix_type", static_cast<double>(fix_type)}, {"satellites_visible", 9}}, 0.0);
   feed(t, "EKF_STATUS_REPORT", {{"flags", static_cast<double>(ekf_flags)}}, 0.0);
   feed(t, "SYS_STATUS",
-       {{"onboard_control_sensors_present", 0x10000000}, {"onboard_control_sensors_health", prearm_ok ? 0x10000000 : 0}},
+       {{"onboard_control_sensors_present", 0x10000000},
+        {"onboard_control_sensors_health", prearm_ok ? 268435456.0 : 0.0}},
        0.0);
   if (local_position) feed(t, "LOCAL_POSITION_NED", {{"time_boot_ms", 1000}}, 0.0);
   feed(t, "GLOBAL_POSITION_INT", {{"time_boot_ms", 1000}, {"lat", 374100000}, {"lon", -60000000}, {"alt", 30000}}, 0.0);

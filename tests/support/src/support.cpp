@@ -63,6 +63,9 @@ namespace {
 int start_process(const std::vector<std::string>& argv, const std::string& log) {
   const pid_t pid = ::fork();
   if (pid == 0) {
+    // Nothing to read: a process that would take a terminal's input (PX4's shell) gets none.
+    const int null = ::open("/dev/null", O_RDONLY);
+    if (null >= 0) ::dup2(null, 0);
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     exec_with_output(argv, fd >= 0 ? fd : 2);
   }

@@ -63,6 +63,9 @@ inline constexpr std::uint8_t kCompIdGimbal = 154;
 inline constexpr std::uint8_t kZoomTypeRange = 2;
 inline constexpr std::uint8_t kFocusTypeRange = 2;
 inline constexpr std::uint8_t kFocusTypeAuto = 4;
+// MAV_PARAM_TYPE, and ArduPilot's MNT1_TYPE of a servo mount.
+inline constexpr std::uint8_t kParamTypeInt8 = 2;
+inline constexpr int kMountTypeServo = 1;
 
 // MAV_FRAME, POSITION_TARGET_TYPEMASK (bits set: ignored)
 inline constexpr std::uint8_t kFrameLocalNed = 1;

@@ -2,10 +2,13 @@
 // A simulated autopilot's gimbal manager: how it takes GIMBAL_MANAGER_SET_ATTITUDE and how it reports
 // its gimbal (GIMBAL_DEVICE_ATTITUDE_STATUS, from the autopilot's own component), as each autopilot's
 // firmware does for a gimbal on its outputs:
-//  - ArduPilot's mount library (a servo mount): q as Euler angles, roll and pitch in the earth frame, yaw
-//    in the earth frame with YAW_LOCK and relative to the vehicle without; q NaN: the angular velocities
-//    as Euler rates, yaw in the earth frame with YAW_LOCK. Reported: the servos' demanded angles, relative
-//    to the body on every axis, under flags that say roll and pitch locked and yaw in the vehicle frame.
+//  - ArduPilot's mount library (a servo mount, MNT1_TYPE 1): q as Euler angles, roll and pitch in the
+//    earth frame, yaw in the earth frame with YAW_LOCK and relative to the vehicle without; q NaN: the
+//    angular velocities as Euler rates, yaw in the earth frame with YAW_LOCK. The servos go to the
+//    roll and pitch targets less the body's roll and pitch turned into the mount's yaw (its first-order
+//    lean correction: degrees off when the body leans and the camera looks down and aside). Reported: the
+//    servos' angles, relative to the body on every axis, under flags that say roll and pitch locked and
+//    yaw in the vehicle frame.
 //  - PX4's gimbal on its outputs (MNT_MODE_OUT 0, MNT_DO_STAB 0): q as Euler angles applied as joint
 //    positions relative to the body whatever the lock flags (they mark an axis absolute, which only a
 //    stabilised mount compensates), the angular velocities added to them; pitch within +-45 degrees

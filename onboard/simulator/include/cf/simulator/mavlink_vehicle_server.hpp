@@ -83,6 +83,7 @@ class MavlinkVehicleServer {
   void steer_gimbal(double now);
   void on_fence_count(const mavlink::Message& m);
   void on_fence_item(const mavlink::Message& m);
+  void on_param_read(const mavlink::Message& m);
   void request_fence_item(std::uint16_t seq, const mavlink::Message& from);
   void answer_fence(std::uint8_t result, const mavlink::Message& from);
   mavlink::CommandResult arm(bool on, double now);

@@ -8,9 +8,11 @@
 //    PX4's own gimbal on its outputs (its AUX mode applies the angles as joint positions unless
 //    MNT_DO_STAB stabilises them). Its state is read from GIMBAL_DEVICE_ATTITUDE_STATUS: a gimbal
 //    device's own (154), with its flags (yaw relative to the vehicle or to north, roll and pitch to the
-//    horizon), before the autopilot's; the autopilot's own report of a gimbal on its outputs (a servo
-//    mount, PX4's) is the joints' angles, relative to the body on every axis (ArduPilot's flags say roll
-//    and pitch are earth-frame, but a servo mount reports its demanded servo angles). The joints are worked out against the body's attitude,
+//    horizon), before the autopilot's; the autopilot's own report of a gimbal on its outputs (PX4's,
+//    ArduPilot's servo mount) is the joints' angles, relative to the body on every axis (ArduPilot's flags
+//    say roll and pitch are earth-frame, but a servo mount reports its servos' angles), and ArduPilot's
+//    servo mount is asked for angles that its first-order lean correction turns into the joints that
+//    point the camera. The joints are worked out against the body's attitude,
 //    "at a stop" from the gimbal manager's limits (GIMBAL_MANAGER_INFORMATION) or the configured ones.
 //  - camera (camera protocol): video start/stop, zoom as a share of the lens's range, focus auto or at
 //    infinity, each a command to the camera component; its state is what it accepted. A camera that
@@ -38,7 +40,7 @@ struct GimbalStops {
 struct PayloadSettings {
   std::uint8_t system_id = 191;
   std::uint8_t component_id = mavlink::kCompIdOnboardComputer;
-  std::optional<std::uint8_t> autopilot_system_id;  // nothing until the vehicle layer has found it
+  std::optional<std::uint8_t> autopilot_system_id;                   // nothing until the vehicle layer has found it
   std::uint8_t autopilot_component_id = mavlink::kCompIdAutopilot1;  // the gimbal manager
   std::optional<std::uint8_t> gimbal_component_id;  // who reports the gimbal's state; nothing: any of its system's
   std::uint8_t camera_component_id = mavlink::kCompIdCamera;
@@ -90,10 +92,16 @@ class MavlinkPayload {
   void take_gimbal(double now);
   void on_gimbal_information(const mavlink::Message& m);
   [[nodiscard]] std::optional<GimbalReading> gimbal_reading(const mavlink::Message& m, const Quat& body, double now);
-  // Whether the gimbal's state is the autopilot's own report (a gimbal on its outputs: angles relative
-  // to the body), and whether it is also commanded so (PX4's own, unless MNT_DO_STAB stabilises it).
+  // Whether the gimbal's state is the autopilot's own report (a gimbal on its outputs), and how that
+  // report reads and the gimbal is commanded: with the report's flags and earth-frame angles (a gimbal
+  // device, a self-stabilised mount); PX4's outputs, joints relative to the body both ways (unless
+  // MNT_DO_STAB stabilises them); ArduPilot's servo mount (MNT1_TYPE 1, asked with PARAM_REQUEST_READ),
+  // reported as its servos' angles and asked for angles its lean correction turns into the joints wanted.
   [[nodiscard]] bool reported_by_autopilot() const;
-  [[nodiscard]] bool body_frame_gimbal() const;
+  enum class GimbalDrive { Flagged, Px4Outputs, ServoMount };
+  [[nodiscard]] GimbalDrive gimbal_drive() const;
+  void ask_mount_type(double now);
+  void on_param_value(const mavlink::Message& m);
   void camera_command(std::uint16_t command, const std::array<float, 7>& params, double now,
                       const std::function<void(CameraReading&)>& apply);
   void camera_problem(const std::string& problem);
@@ -104,6 +112,8 @@ class MavlinkPayload {
   bool gimbal_configure_sent_ = false;
   bool gimbal_configured_ = false;
   std::optional<std::uint8_t> gimbal_reporter_;  // the component its state came from
+  std::optional<int> mount_type_;                // ArduPilot's MNT1_TYPE, once it answered
+  double mount_type_asked_ = -1e9;
   std::optional<GimbalReading> last_gimbal_;
   CameraReading camera_;
   std::optional<CameraRequest> asked_;  // the last request sent (nothing: none yet)
