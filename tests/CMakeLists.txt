@@ -15,7 +15,7 @@ add_dependencies(integration_tests cinefleet)
 # each takes one slot; a test that needs more declares it (PROCESSORS, in slots), from the same
 # measurement (docs/testing.md has the table).
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES
-                     TEST_FILTER "-*EightConverging*:*FourCornersSwap:Missions/PaperMission.*/regatta:VisionAgainstGps.*:Xml/OriginalMission.*/mission05:EveryShotType.*:BendsScene.*:MultiHost.*:Security.*:MavlinkBackend.*"
+                     TEST_FILTER "-*EightConverging*:*FourCornersSwap:Missions/PaperMission.*/regatta:VisionAgainstGps.*:Xml/OriginalMission.*/mission05:EveryShotType.*:BendsScene.*:MultiHost.*:Security.*:*MavlinkBackend.*"
                      PROPERTIES LABELS integration TIMEOUT 240)
 # COST orders ctest's start (a clone has no timings of earlier runs): regatta, which takes the machine,
 # first, while it is empty anyway (last, it would wait for every slot to drain and leave three idle); then
@@ -43,27 +43,27 @@ gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TES
 # DH-2048 handshake with every other comes in one burst at start-up) take a core each.
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "VisionAgainstGps.*:*EightConverging*:*FourCornersSwap:Security.*"
                      PROPERTIES LABELS integration TIMEOUT 240 PROCESSORS 2 COST 500)
-# A mission with the simulator backend, then through MAVLink with each dialect, at 2x (180 s): its footage
-# is compared, and a wall millisecond a tick waits for the CPU is two of mission time on either run. It
-# runs alone: at COST 5000 it ran beside the start-up of the timing tests (the Cyclone interop test's
-# shot once started 0.2 s late against its 0.1 s); at COST 50, on a clone without timings, ctest started
-# it last, beside the heaviest runs, and the MAVLink runs' errors were 1.5x (position) and 3.4x (pointing).
-gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "MavlinkBackend.*"
-                     PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE)
+# Parkour through MAVLink with each dialect beside the same mission on the simulator backend, at 2x (65 s):
+# the two flights' footage is compared, so both fly at once under the same load (0.2-0.4 cores each).
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "*MavlinkBackend.*"
+                     PROPERTIES LABELS integration TIMEOUT 240 PROCESSORS 2 COST 5000)
 # Several hosts in network namespaces: real-time runs (the emulated link's delays are real time), 0.10
 # cores; skipped where namespaces cannot be made.
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "MultiHost.*"
                      PROPERTIES LABELS integration TIMEOUT 400 COST 1000)
 
-# The real autopilot firmware (ArduPilot and PX4 SITL from CF_FIRMWARE_DIR): whole missions at real time,
-# a SITL vehicle per drone; skipped, saying why, where the firmware is not there. Each holds its
-# vehicles' SITL instances (lock files) and waits on real time far more than it computes.
-add_executable(firmware_tests firmware/firmware_mission_test.cpp firmware/firmware_run.cpp)
+# The real autopilot firmware (ArduPilot and PX4 SITL from CF_FIRMWARE_DIR): whole missions at real time
+# (the faults at 2x), a SITL vehicle per drone; skipped, saying why, where the firmware is not there.
+# Each holds its vehicles' SITL instances (lock files). 0.3-0.45 cores alone, but two SITL vehicles and a
+# drone stack each at real time: four at once beside the suite's start (the machine's 2 cores asked for
+# more) flew ArduPilot's final orbit of parkour 0.64 m and 2.7 deg off (0.03 m, 0.1 deg alone), so each
+# takes a core.
+add_executable(firmware_tests firmware/firmware_mission_test.cpp firmware/firmware_fault_test.cpp firmware/firmware_run.cpp)
 target_compile_options(firmware_tests PRIVATE ${CF_WARNINGS})
 target_link_libraries(firmware_tests PRIVATE GTest::gtest_main cf_test_firmware cf_common nlohmann_json::nlohmann_json)
 add_dependencies(firmware_tests cinefleet)
 gtest_discover_tests(firmware_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES
-                     PROPERTIES LABELS "firmware" TIMEOUT 400 COST 15000)
+                     PROPERTIES LABELS "firmware" TIMEOUT 400 PROCESSORS 2 COST 15000)
 
 # A participant that tries to read and inject, for the DDS Security tests.
 add_executable(cinefleet-rogue tools/rogue/rogue_participant.cpp)

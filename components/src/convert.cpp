@@ -306,6 +306,7 @@ msg::VehicleProfile to_msg(const VehicleTiming& t, const std::string& drone_id, 
   p.landing_speed_low(t.landing_speed_low);
   p.landing_low_altitude(t.landing_low_altitude);
   p.landing_delay(t.landing_delay);
+  p.arrival_delay(t.arrival_delay);
   p.source(t.source);
   p.stamp(stamp);
   return p;
@@ -320,14 +321,15 @@ VehicleTiming from_msg(const msg::VehicleProfile& p) {
   t.landing_speed_low = p.landing_speed_low();
   t.landing_low_altitude = p.landing_low_altitude();
   t.landing_delay = p.landing_delay();
+  t.arrival_delay = p.arrival_delay();
   t.source = p.source();
   return t;
 }
 
 std::string check(const msg::VehicleProfile& p) {
   if (p.drone_id().empty()) return "vehicle profile without a drone";
-  for (const double v : {p.takeoff_delay(), p.climb_rate(), p.acceleration(), p.landing_speed(),
-                         p.landing_speed_low(), p.landing_low_altitude(), p.landing_delay(), p.stamp()}) {
+  for (const double v : {p.takeoff_delay(), p.climb_rate(), p.acceleration(), p.landing_speed(), p.landing_speed_low(),
+                         p.landing_low_altitude(), p.landing_delay(), p.arrival_delay(), p.stamp()}) {
     if (!std::isfinite(v)) return "non-finite vehicle profile";
   }
   if (const std::string why = check(from_msg(p), "vehicle profile of " + p.drone_id()); !why.empty()) return why;

@@ -17,29 +17,60 @@ namespace {
 
 using nlohmann::json;
 
-class FirmwareMission : public ::testing::TestWithParam<FirmwareKind> {
+// A mission on one firmware, its START_RACE pressed by hand at a mission time every vehicle's take-off
+// is over by (PX4's takes 13 s and more). `against_simulated`: flown again on the simulated autopilots of
+// that firmware, to compare (one mission per firmware does: the comparison is of the vehicles' timing and
+// of the report's sources, which do not depend on the mission).
+struct FirmwareCase {
+  FirmwareKind kind;
+  std::string mission;
+  bool against_simulated = false;
+  double start_race = 30.0;
+};
+void PrintTo(const FirmwareCase& c, std::ostream* os) {
+  *os << to_string(c.kind) << " " << c.mission;
+}
+
+class FirmwareMission : public ::testing::TestWithParam<FirmwareCase> {
  protected:
   void SetUp() override {
-    if (const auto why = firmware_missing(GetParam()); !why.empty()) GTEST_SKIP() << why;
+    if (const auto why = firmware_missing(GetParam().kind); !why.empty()) GTEST_SKIP() << why;
   }
   TempDir dir_;
 };
 
-TEST_P(FirmwareMission, FliesTheDemoOnTwoVehiclesAtRealTimeWithEveryShotWithinTheBars) {
-  // Arrange: demo.yaml's two drones, each on its own SITL vehicle, at 1x; START_RACE pressed by hand at
-  // t = 30 s (PX4's take-off is too slow for the mission's t = 25), 3 s ahead (its shots run up).
-  FirmwareFleet fleet(GetParam(), source("missions/demo.yaml"), dir_.file("sitl"), FirmwareOptions{});
+TEST_P(FirmwareMission, FliesEveryShotOnTwoVehiclesAtRealTimeWithinTheBars) {
+  // Arrange: the mission's two drones, each on its own SITL vehicle at 1x; START_RACE raised 3 s ahead
+  // of its time (its shots run up). Then, for one mission, the same on the simulated autopilots of that
+  // firmware, at 4x.
+  const FirmwareCase& c = GetParam();
+  FirmwareFleet fleet(c.kind, source(c.mission), dir_.file("sitl"), FirmwareOptions{});
   ASSERT_EQ(fleet.wait_ready(std::chrono::seconds(120)), "");
   // Act
-  const FirmwareRun run = fly_on_firmware(fleet, "missions/demo.yaml", dir_, {{"START_RACE", 30.0}});
+  const FirmwareRun run = fly_on_firmware(fleet, c.mission, dir_, {{"START_RACE", c.start_race}});
+  (void)fleet.stop();
   // Assert
   ASSERT_EQ(run.exit_code, 0) << run.output;
   expect_every_shot_within_the_bars(run);
   expect_the_fence_accepted(run, {"drone1", "drone2"});
+  if (!c.against_simulated) return;
+  const FirmwareRun simulated =
+      fly_on_simulated_autopilots(c.kind, c.mission, dir_, {{"START_RACE", c.start_race}}, 4.0);
+  ASSERT_EQ(simulated.exit_code, 0) << simulated.output;
+  expect_durations_alike(run, simulated);
+  expect_telemetry_report_as_truth(simulated);
 }
 
-INSTANTIATE_TEST_SUITE_P(Firmware, FirmwareMission, ::testing::Values(FirmwareKind::ArduPilot, FirmwareKind::Px4),
-                         [](const auto& p) { return std::string(to_string(p.param)); });
+INSTANTIATE_TEST_SUITE_P(Firmware, FirmwareMission,
+                         ::testing::Values(FirmwareCase{FirmwareKind::ArduPilot, "missions/demo.yaml", true},
+                                           FirmwareCase{FirmwareKind::Px4, "missions/demo.yaml", true},
+                                           FirmwareCase{FirmwareKind::ArduPilot, "missions/parkour.yaml"},
+                                           FirmwareCase{FirmwareKind::Px4, "missions/parkour.yaml"}),
+                         [](const auto& p) {
+                           const std::string& m = p.param.mission;
+                           return std::string(to_string(p.param.kind)) + "_" +
+                                  m.substr(m.rfind('/') + 1, m.rfind('.') - m.rfind('/') - 1);
+                         });
 
 }  // namespace
 }  // namespace cf::test

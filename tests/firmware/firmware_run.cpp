@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <map>
 #include <thread>
 
 #include "cf/common/mission/mission_loader.hpp"
@@ -11,32 +15,42 @@ namespace cf::test {
 
 using nlohmann::json;
 
-FirmwareRun fly_on_firmware(const FirmwareFleet& fleet, const std::string& mission, const TempDir& dir,
-                            const std::vector<std::pair<std::string, double>>& events,
-                            const std::vector<std::string>& extra, double event_lead) {
+namespace {
+
+// A mission in the source tree, or a file a test wrote (an absolute path).
+std::string mission_file(const std::string& mission) {
+  return mission.front() == '/' ? mission : source(mission);
+}
+
+// `cinefleet run` with `args`, the events raised by hand at their mission times, `event_lead` s ahead.
+FirmwareRun fly(FirmwareKind kind, const std::string& mission, const std::string& out, std::vector<std::string> args,
+                const std::vector<std::pair<std::string, double>>& events, double event_lead, double speed) {
   FirmwareRun run;
+  run.kind = kind;
   run.mission = mission;
-  run.out = dir.file("out");
+  run.out = out;
   const int domain = unique_domain_id();
   std::vector<std::string> argv{bin("cinefleet"),
                                 "run",
-                                source(mission),
+                                mission_file(mission),
                                 "--domain",
                                 std::to_string(domain),
                                 "--out",
                                 run.out,
                                 "--timeout",
                                 "400",
+                                "--speed",
+                                std::to_string(speed),
                                 "--manual-events",
                                 "--set",
                                 "mission_controller.event_lead=" + std::to_string(event_lead)};
-  for (const auto& a : firmware_run_args()) argv.push_back(a);
-  for (const auto& a : fleet.run_args()) argv.push_back(a);
-  argv.insert(argv.end(), extra.begin(), extra.end());
+  argv.insert(argv.end(), args.begin(), args.end());
   ProcessResult result;
   std::thread runner([&] { result = run_process(argv, std::chrono::seconds(600)); });
   for (const auto& [id, at] : events) {
-    if (!reach_mission_time(domain, at - event_lead, std::chrono::seconds(400))) break;
+    // A run over before the event's time gives up waiting soon after it should have come.
+    const auto wait = std::chrono::seconds(static_cast<int>((at - event_lead) / speed) + 90);
+    if (!reach_mission_time(domain, at - event_lead, wait)) break;
     (void)run_process({bin("cinefleet"), "event", id, "--domain", std::to_string(domain)}, std::chrono::seconds(30));
   }
   runner.join();
@@ -47,31 +61,70 @@ FirmwareRun fly_on_firmware(const FirmwareFleet& fleet, const std::string& missi
   return run;
 }
 
+}  // namespace
+
+FirmwareRun fly_on_firmware(const FirmwareFleet& fleet, const std::string& mission, const TempDir& dir,
+                            const std::vector<std::pair<std::string, double>>& events,
+                            const std::vector<std::string>& extra, double event_lead) {
+  std::vector<std::string> args = firmware_run_args();
+  for (const auto& a : fleet.run_args()) args.push_back(a);
+  args.insert(args.end(), extra.begin(), extra.end());
+  return fly(fleet.kind(), mission, dir.file("out"), args, events, event_lead, fleet.speedup());
+}
+
+FirmwareRun fly_on_simulated_autopilots(FirmwareKind kind, const std::string& mission, const TempDir& dir,
+                                        const std::vector<std::pair<std::string, double>>& events, double speed) {
+  return fly(kind, mission, dir.file("simulated"),
+             {"--set", "ual.backend=mavlink", "--set", std::string("simulator.mavlink.dialect=") + to_string(kind)},
+             events, 3.0, speed);
+}
+
 namespace {
 
-// When the plan had the shot start, moved by how much later than expected its chain's event came.
-double planned_start(const FirmwareRun& run, const Mission& mission, const ShotSpec& shot, const std::string& drone) {
+double plan_of(const FirmwareRun& run, const std::string& shot, const std::string& drone) {
   double planned = -1.0;
   for (const auto& p : run.log["plans"]) {
     if (p["drone"] != drone) continue;
     for (const auto& a : p["actions"]) {
-      if (a["id"] == shot.id) planned = a["planned_start"];
+      if (a["id"] == shot) planned = a["planned_start"];
     }
   }
+  return planned;
+}
+
+// When the plan has the shot start, as the scheduler holds it: the chain's first shot at its event's
+// time plus delay, or later if the plan has the drone ready later; every shot after it moved as much.
+double planned_start(const FirmwareRun& run, const Mission& mission, const ShotSpec& shot, const std::string& drone) {
   const ShotSpec* head = &shot;
   while (!head->after.empty()) head = mission.shot(head->after);
+  const double head_planned = plan_of(run, head->id, drone);
+  double head_expected = head_planned;
   for (const auto& e : run.report["events"]) {
-    const EventSpec* spec = mission.event(e["id"]);
-    if (e["id"] == head->start_event && spec != nullptr) planned += e["time"].get<double>() - spec->expected_at;
+    if (e["id"] == head->start_event)
+      head_expected = std::max(head_planned, e["time"].get<double>() + head->start_delay);
   }
-  return planned;
+  return plan_of(run, shot.id, drone) + (head_expected - head_planned);
+}
+
+}  // namespace
+
+namespace {
+
+// 0.3 m on a virtual rail, 0.5 m following a target. PX4 on SIH is held to 0.6 and 0.7 m: it holds its
+// own position estimate 0.2-0.45 m off its target even at a hover (the static overview shot: 0.27-0.35 m
+// RMS over 15 s, its velocity estimate 0.1-0.2 m/s off its position's change), and its flyby after a
+// reversal was 0.46-0.53 m over the shot; ArduPilot's SITL holds 0.03 m.
+double position_bar_of(FirmwareKind kind, const ShotSpec& shot) {
+  const bool rail = shot.rt_mode == RtMode::VirtualTraj;
+  if (kind == FirmwareKind::Px4) return rail ? 0.6 : 0.7;
+  return rail ? 0.3 : 0.5;
 }
 
 }  // namespace
 
 void expect_every_shot_within_the_bars(const FirmwareRun& run) {
   ASSERT_FALSE(run.report.is_discarded()) << run.output;
-  const auto load = load_mission_file(source(run.mission));
+  const auto load = load_mission_file(mission_file(run.mission));
   ASSERT_TRUE(load.mission);
   const Mission& m = *load.mission;
   EXPECT_EQ(run.report["final_state"], "completed") << run.report["message"];
@@ -80,7 +133,7 @@ void expect_every_shot_within_the_bars(const FirmwareRun& run) {
     const json* s = report_shot(run.report, shot.id);
     ASSERT_NE(s, nullptr) << shot.id;
     ASSERT_EQ((*s)["status"], "done") << s->dump();
-    const double position_bar = shot.rt_mode == RtMode::VirtualTraj ? 0.3 : 0.5;
+    const double position_bar = position_bar_of(run.kind, shot);
     const double pointing_bar = shot.st_type == StType::Real ? 3.0 : 1.0;
     EXPECT_LT((*s)["position_error_rms_settled_m"].get<double>(), position_bar) << shot.id << " " << s->dump();
     EXPECT_LT((*s)["pointing_error_rms_settled_deg"].get<double>(), pointing_bar) << shot.id << " " << s->dump();
@@ -93,6 +146,64 @@ void expect_every_shot_within_the_bars(const FirmwareRun& run) {
   for (const auto& [event, skew] : run.report["event_start_skew_ms"].items()) {
     EXPECT_LT(skew.get<double>(), 20.0) << event;
     std::cout << event << " skew " << skew << " ms\n";
+  }
+}
+
+namespace {
+
+// Each drone's (take-off, landing) durations in a run's log.
+std::map<std::string, std::pair<double, double>> take_off_and_landing(const FirmwareRun& run) {
+  std::map<std::string, std::pair<double, double>> d;
+  for (const auto& a : run.log["actions"]) {
+    const double took = a["end"].get<double>() - a["start"].get<double>();
+    if (a["kind"] == "take-off") d[a["drone"]].first = took;
+    if (a["kind"] == "land") d[a["drone"]].second = took;
+  }
+  return d;
+}
+
+void expect_within_a_fifth(double real, double simulated, const std::string& what) {
+  EXPECT_GT(real, 0.0) << what;
+  EXPECT_NEAR(simulated / real, 1.0, 0.2) << what << ": real " << real << " s, simulated " << simulated << " s";
+  std::cout << what << ": real " << real << " s, simulated " << simulated << " s (" << simulated / real << ")\n";
+}
+
+}  // namespace
+
+void expect_durations_alike(const FirmwareRun& real, const FirmwareRun& simulated) {
+  ASSERT_EQ(simulated.exit_code, 0) << simulated.output;
+  const auto r = take_off_and_landing(real);
+  const auto s = take_off_and_landing(simulated);
+  for (const auto& [drone, times] : r) {
+    ASSERT_TRUE(s.count(drone)) << drone;
+    expect_within_a_fifth(times.first, s.at(drone).first, drone + " take-off");
+    expect_within_a_fifth(times.second, s.at(drone).second, drone + " landing");
+  }
+  expect_within_a_fifth(real.report["mission_duration_s"], simulated.report["mission_duration_s"], "the mission");
+}
+
+void expect_telemetry_report_as_truth(const FirmwareRun& simulated) {
+  // Arrange: the run's recording, reported again from the drones' own telemetry.
+  const std::string out = simulated.out + "/from-telemetry";
+  const auto r = run_process({bin("cinefleet-report"), source(simulated.mission), simulated.out + "/run.mcap",
+                              "--paths", "telemetry", "--out", out},
+                             std::chrono::seconds(120));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json telemetry = json::parse(read_file(out + "/report.json"), nullptr, false);
+  ASSERT_FALSE(telemetry.is_discarded()) << r.output;
+  EXPECT_NE(telemetry["measured_from"]["position"].get<std::string>().find("position estimates"), std::string::npos);
+  EXPECT_EQ(simulated.report["ground_truth"], true);
+  for (const auto& truth : simulated.report["shots"]) {
+    const json* t = report_shot(telemetry, truth["id"]);
+    ASSERT_NE(t, nullptr) << truth["id"];
+    const double dp =
+        (*t)["position_error_rms_settled_m"].get<double>() - truth["position_error_rms_settled_m"].get<double>();
+    const double da =
+        (*t)["pointing_error_rms_settled_deg"].get<double>() - truth["pointing_error_rms_settled_deg"].get<double>();
+    EXPECT_LT(std::abs(dp), 0.1) << truth["id"];
+    EXPECT_LT(std::abs(da), 0.5) << truth["id"];
+    std::cout << truth["id"].get<std::string>() << " from telemetry against truth: position " << dp << " m, pointing "
+              << da << " deg\n";
   }
 }
 

@@ -33,7 +33,8 @@ struct FaultRun {
   std::string logs;
 };
 
-FaultRun fly_with_fault(const TempDir& dir, const std::string& fault, const std::string& dialect) {
+FaultRun fly_with_fault(const TempDir& dir, const std::string& fault, const std::string& dialect,
+                        const std::vector<std::string>& settings = {}) {
   const std::string mission = dir.file("mission.yaml");
   write_file(mission, contingency_mission_with_fault(fault));
   const std::vector<std::string> argv{bin("cinefleet"), "run",
@@ -45,7 +46,9 @@ FaultRun fly_with_fault(const TempDir& dir, const std::string& fault, const std:
                                       "--timeout",      "250",
                                       "--set",          "ual.backend=mavlink",
                                       "--set",          "simulator.mavlink.dialect=" + dialect};
-  FaultRun r{run_process(argv, std::chrono::seconds(150)), json(), dir.file("out/logs")};
+  std::vector<std::string> all = argv;
+  for (const auto& s : settings) all.insert(all.end(), {"--set", s});
+  FaultRun r{run_process(all, std::chrono::seconds(150)), json(), dir.file("out/logs")};
   if (r.process.exit_code != -1) r.report = json::parse(read_file(dir.file("out/report.json")), nullptr, false);
   return r;
 }
@@ -81,10 +84,13 @@ void expect_finish_flown_by_drone2(const json& report) {
 }
 
 TEST(MavlinkFaults, ArmingRefusedKeepsTheDroneLandedAndItsShotIsReplannedWithTheReason) {
-  // Arrange: drone1's autopilot (ArduPilot) refuses to arm for the whole mission.
+  // Arrange: drone1's autopilot (ArduPilot) refuses to arm for the whole mission; the layers wait 10 s
+  // for it to be ready (the default, 90 s, covers an EKF still starting up, and would leave no time to
+  // re-plan before GO).
   TempDir dir;
   // Act
-  const FaultRun r = fly_with_fault(dir, "{at: 0, arming_refused: 1000}", "ardupilot");
+  const FaultRun r =
+      fly_with_fault(dir, "{at: 0, arming_refused: 1000}", "ardupilot", {"ual.mavlink.ready_timeout=10"});
   // Assert
   ASSERT_NE(r.process.exit_code, -1) << r.process.output;
   ASSERT_TRUE(r.report.is_object()) << r.process.output;
@@ -99,8 +105,9 @@ TEST(MavlinkFaults, ArmingRefusedKeepsTheDroneLandedAndItsShotIsReplannedWithThe
   // The reason, in the autopilot's words, in the report: the drone's contingency and its take-off.
   const auto other = contingencies_of(r.report, "drone1", "other");
   ASSERT_FALSE(other.empty()) << r.report["contingencies"].dump(1);
-  EXPECT_TRUE(has(other[0], "take-off refused 3 times: the autopilot refused ARM: MAV_RESULT_DENIED (2)"))
+  EXPECT_TRUE(has(other[0], "the autopilot was not ready to arm after 10 s: its pre-arm checks do not pass"))
       << other[0]["message"];
+  EXPECT_TRUE(has(other[0], "it refused ARM: MAV_RESULT_DENIED (2)")) << other[0]["message"];
   EXPECT_TRUE(has(other[0], "PreArm: 3D Accel calibration needed")) << other[0]["message"];
   std::cout << "drone1: " << other[0]["message"] << " at t=" << other[0]["time"] << " s\n";
   EXPECT_LT(other[0]["time"].get<double>(), kGo) << "refused in time for the plan to go round it";

@@ -176,7 +176,7 @@ TEST_P(MavlinkFlight, ATakeOffWaitsForAGpsFixAndIsRefusedWithWhyOnceItsWaitIsOve
   ASSERT_TRUE(vehicle_->take_off(5.0, now_));
   fly(2.0);
   const auto waiting = vehicle_->take_notices();
-  fly(2.0);
+  fly(3.0);  // the wait's 3 s, the refusal, and up to 1 s for the autopilot to say why
   const auto after = vehicle_->take_notices();
   // Assert: no arming tried and nothing refused while it waits; then the refusal says what it waited for.
   EXPECT_TRUE(waiting.empty());
@@ -253,7 +253,7 @@ TEST_P(MavlinkFlight, ArmingRefusedByThePreArmChecksIsNoticedWithTheAutopilotsWo
   (void)vehicle_->take_notices();
   // Act
   ASSERT_TRUE(vehicle_->take_off(5.0, now_));
-  fly(3.0);
+  fly(4.0);  // the wait's 2 s, the refusal, and up to 1 s for the autopilot to say why
   // Assert: still landed, and the layer tells the drone why in the autopilot's words (the shot executor's
   // take-off gets it): PX4's refusal of the arming, or ArduPilot's checks that never passed and its
   // refusal when asked all the same.

@@ -8,7 +8,8 @@ namespace cf {
 bool VehicleTiming::operator==(const VehicleTiming& o) const {
   return takeoff_delay == o.takeoff_delay && climb_rate == o.climb_rate && acceleration == o.acceleration &&
          landing_speed == o.landing_speed && landing_speed_low == o.landing_speed_low &&
-         landing_low_altitude == o.landing_low_altitude && landing_delay == o.landing_delay;
+         landing_low_altitude == o.landing_low_altitude && landing_delay == o.landing_delay &&
+         arrival_delay == o.arrival_delay;
 }
 
 double start_stop_time(double length, double speed, double acceleration) {
@@ -35,8 +36,8 @@ std::string check(const VehicleTiming& t, const std::string& prefix) {
   if (!(t.acceleration > 0)) return bad("acceleration", t.acceleration);
   if (!(t.landing_speed > 0)) return bad("landing_speed", t.landing_speed);
   if (!(t.landing_speed_low > 0)) return bad("landing_speed_low", t.landing_speed_low);
-  if (!(t.takeoff_delay >= 0) || !(t.landing_delay >= 0) || !(t.landing_low_altitude >= 0))
-    return prefix + ": takeoff_delay, landing_delay and landing_low_altitude must be 0 or more";
+  if (!(t.takeoff_delay >= 0) || !(t.landing_delay >= 0) || !(t.landing_low_altitude >= 0) || !(t.arrival_delay >= 0))
+    return prefix + ": takeoff_delay, landing_delay, landing_low_altitude and arrival_delay must be 0 or more";
   return {};
 }
 

@@ -263,6 +263,7 @@ json to_json(const msg::VehicleProfile& m) {
           {"landing_speed_low", m.landing_speed_low()},
           {"landing_low_altitude", m.landing_low_altitude()},
           {"landing_delay", m.landing_delay()},
+          {"arrival_delay", m.arrival_delay()},
           {"source", m.source()},
           {"stamp", m.stamp()}};
 }

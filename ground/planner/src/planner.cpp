@@ -230,7 +230,7 @@ double leg_time(const LegSegments& segments, double speed, const VehicleTiming& 
     t += std::max(segment_length / speed, height / timing.climb_rate);
     length += segment_length;
   }
-  return t + start_stop_time(length, speed, timing.acceleration);
+  return t + start_stop_time(length, speed, timing.acceleration) + timing.arrival_delay;
 }
 
 double leg_time(const std::vector<Vec3>& path, double speed, const VehicleTiming& timing) {

@@ -157,6 +157,19 @@ TEST(LegTime, CountsSettingOffAndStoppingAndAShortLegThatNeverReachesItsSpeed) {
   EXPECT_EQ(start_stop_time(0.0, 8.0, 3.5), 0.0);
 }
 
+TEST(LegTime, AVehicleThatSettlesSlowlyAtItsGoalTakesItsArrivalDelayMore) {
+  // Arrange: the same 40 m leg on a vehicle that takes 1.5 s to settle where it stops.
+  VehicleTiming timing;
+  timing.climb_rate = 2.0, timing.acceleration = 3.5, timing.arrival_delay = 1.5;
+  // Act
+  const double t = leg_time(std::vector<Vec3>{{0, 0, 10}, {40, 0, 10}}, 8.0, timing);
+  // Assert
+  EXPECT_NEAR(t, 5.0 + 8.0 / 3.5 + 1.5, 1e-12);
+  timing.arrival_delay = -0.1;
+  EXPECT_EQ(check(timing, "t"),
+            "t: takeoff_delay, landing_delay, landing_low_altitude and arrival_delay must be 0 or more");
+}
+
 // ArduPilot's figures: 4.5 s before it climbs, 2.5 m/s up, 2.2 m/s^2; down at 1.5 m/s to 10 m, 0.5 m/s
 // below, 2.5 s from touching down to disarmed.
 VehicleTiming ardupilot_like() {
@@ -182,9 +195,9 @@ TEST(VehicleTiming, TakeOffAndLandingTakeTheVehiclesOwnTime) {
 
 TEST(Planner, EachDroneIsPlannedWithItsOwnVehicleTiming) {
   // Arrange: two drones, d2's vehicle announced ArduPilot's figures; d1 has the planner's.
-  const Mission m = load(mission_text(kTwoDrones, "  - {id: GO, expected_at: 60}\n",
-                                      lateral("a", "{event: GO}", 0, ", drone: d1") +
-                                          lateral("b", "{event: GO}", 40, ", drone: d2")));
+  const Mission m = load(
+      mission_text(kTwoDrones, "  - {id: GO, expected_at: 60}\n",
+                   lateral("a", "{event: GO}", 0, ", drone: d1") + lateral("b", "{event: GO}", 40, ", drone: d2")));
   PlannerSettings s;
   s.drone_timing["d2"] = ardupilot_like();
   // Act

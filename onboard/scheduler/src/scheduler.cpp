@@ -104,6 +104,7 @@ void Scheduler::on_plan(const DronePlan& plan, double now, SchedulerOutputs& out
   const bool running = state_ == SchedulerState::Running && current_ >= 0;
   revision_ = plan.revision;
   plan_stamp_ = plan.stamp;
+  plan_offset_ = 0.0;
   has_plan_ = true;
   safety_ = plan.safety;
   out.flown_changed = true;
@@ -140,7 +141,11 @@ std::string Scheduler::health_problem(double now) const {
   if (!vehicle_) return "no vehicle state yet";
   if (now - vehicle_time_ > settings_.state_timeout) return "vehicle state is stale";
   if (vehicle_->flight_state == FlightState::Emergency) return "vehicle in emergency";
-  if (vehicle_->gps_fix == GpsFix::NoFix || vehicle_->gps_fix == GpsFix::Fix2D) return "no 3-D GPS fix";
+  // On the ground the take-off waits for the fix itself (the vehicle layer's readiness, the autopilot's
+  // arming checks), and a fix that never comes is refused in the autopilot's words and re-planned
+  // around; waiting here would hold the plan for ever without a word.
+  const bool no_fix = vehicle_->gps_fix == GpsFix::NoFix || vehicle_->gps_fix == GpsFix::Fix2D;
+  if (no_fix && !on_ground(vehicle_->flight_state)) return "no 3-D GPS fix";
   if (vehicle_->battery < settings_.min_battery) return "battery below " + std::to_string(settings_.min_battery);
   return {};
 }
@@ -394,7 +399,8 @@ void Scheduler::start(std::size_t i, double now, SchedulerOutputs& out) {
     return;
   }
   if (a.shot.start_event.empty()) {
-    start_shot(i, now + a.run_up, now, out);  // an `after` shot starts once its run-up is flown
+    // An `after` shot starts once its run-up is flown, not before the plan has it.
+    start_shot(i, std::max(now + a.run_up, a.planned_start + plan_offset_), now, out);
     return;
   }
   const auto ev = events_.find(a.shot.start_event);
@@ -413,6 +419,7 @@ void Scheduler::start_shot(std::size_t i, double scheduled, double now, Schedule
   auto& p = progress_[i];
   const bool by_event = !actions_[i].shot.start_event.empty();
   p.scheduled_start = by_event ? scheduled : -1.0;
+  if (by_event) plan_offset_ = std::max(scheduled, now) - actions_[i].planned_start;
   p.lateness = by_event ? std::max(0.0, now - scheduled) : 0.0;
   if (p.lateness > kLateTolerance)
     p.reason = std::string(late_because) + ": started " + std::to_string(p.lateness) + " s after event time + delay";

@@ -30,6 +30,14 @@ inline PlannedAction shot(std::uint32_t i, const std::string& id, const std::str
   return a;
 }
 
+// A shot started by the one before it (`after`), planned at `planned_start` with `run_up` s of run-up.
+inline PlannedAction chained(std::uint32_t i, const std::string& id, double planned_start, double run_up) {
+  PlannedAction a = shot(i, id, "", 0.0);
+  a.planned_start = planned_start;
+  a.run_up = run_up;
+  return a;
+}
+
 inline DronePlan plan_with(std::vector<PlannedAction> actions) {
   DronePlan p;
   p.drone_id = "d1";

@@ -26,6 +26,21 @@ TEST(Scheduler, WaitsForAHealthyVehicleBeforeMoving) {
   EXPECT_EQ(out.orders[0].action.kind, ActionKind::TakeOff);
 }
 
+TEST(Scheduler, OnTheGroundWithoutAGpsFixTheTakeOffIsOrderedForTheAutopilotToJudge) {
+  // Arrange: landed, no fix (the autopilot's arming checks and the vehicle layer's readiness wait say
+  // why it cannot fly; a plan held here would never be re-planned).
+  Scheduler s("d1", SchedulerSettings{});
+  SchedulerOutputs out;
+  VehicleState no_fix = healthy();
+  no_fix.gps_fix = GpsFix::NoFix;
+  s.on_vehicle_state(no_fix, 0.0);
+  // Act
+  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), nav(1, ActionKind::Land, Vec3::Zero())}), 0.0, out);
+  // Assert
+  ASSERT_EQ(out.orders.size(), 1u);
+  EXPECT_EQ(out.orders[0].action.kind, ActionKind::TakeOff);
+}
+
 TEST(Scheduler, EmptyPlanCompletesWithoutMoving) {
   Scheduler s("d1", SchedulerSettings{});
   SchedulerOutputs out;
@@ -115,6 +130,45 @@ TEST(Scheduler, AnEventThatComesAfterItsTimeStartsTheWaitingShotAtOnceAndSaysThe
   EXPECT_DOUBLE_EQ(out.orders.back().start_time, 24.0);
   EXPECT_DOUBLE_EQ(s.progress()[1].lateness, 3.0);
   EXPECT_EQ(s.progress()[1].reason, "event arrived late: started 3.000000 s after event time + delay");
+}
+
+TEST(Scheduler, AChainedShotReachedEarlyIsHeldToItsPlannedStartMovedByHowLateItsEventCame) {
+  // Arrange: GO was expected to start "race" at 20 s; "after" (4 s of run-up) is planned at 50 s,
+  // behind a go-to planned from 35 to 46 s. GO comes 2 s late.
+  Scheduler s("d1", SchedulerSettings{});
+  SchedulerOutputs out;
+  s.on_vehicle_state(healthy(), 0.0);
+  auto race = shot(1, "race", "GO", 0.0);
+  race.planned_start = 20.0;
+  auto go_to = nav(2, ActionKind::GoTo, {30, 0, 10});
+  go_to.planned_start = 35.0;
+  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), race, go_to, chained(3, "after", 50.0, 4.0)}), 0.0,
+            out);
+  s.on_executor_report(done(out.orders.back(), 0.0, 6.0), 6.0, out);
+  s.on_event(event("GO", 22.0), 22.0, out);
+  s.on_executor_report(done(out.orders.back(), 22.0, 37.0), 37.0, out);
+  // Act: the go-to ends at 41 s, 7 s before the plan's 46 s moved by 2 s.
+  s.on_executor_report(done(out.orders.back(), 37.0, 41.0), 41.0, out);
+  // Assert: "after" starts at 52 s (its run-up from 48 s), not at 45 s.
+  ASSERT_EQ(out.orders.back().kind, ExecutorOrderKind::StartShot);
+  EXPECT_EQ(out.orders.back().action.id, "after");
+  EXPECT_DOUBLE_EQ(out.orders.back().start_time, 52.0);
+}
+
+TEST(Scheduler, AChainedShotReachedLateStartsOnceItsRunUpIsFlown) {
+  // Arrange: "after" planned at 20 s with 3 s of run-up, behind a go-to that ends at 25 s.
+  Scheduler s("d1", SchedulerSettings{});
+  SchedulerOutputs out;
+  s.on_vehicle_state(healthy(), 0.0);
+  s.on_plan(plan_with({nav(0, ActionKind::TakeOff, {0, 0, 10}), nav(1, ActionKind::GoTo, {30, 0, 10}),
+                       chained(2, "after", 20.0, 3.0)}),
+            0.0, out);
+  s.on_executor_report(done(out.orders.back(), 0.0, 6.0), 6.0, out);
+  // Act
+  s.on_executor_report(done(out.orders.back(), 6.0, 25.0), 25.0, out);
+  // Assert: 28 s, the run-up's 3 s after the drone got there.
+  ASSERT_EQ(out.orders.back().kind, ExecutorOrderKind::StartShot);
+  EXPECT_DOUBLE_EQ(out.orders.back().start_time, 28.0);
 }
 
 TEST(Scheduler, DuplicateEventTriggersOnce) {

@@ -175,12 +175,12 @@ Status ShotExecutorComponent::configure() {
                                           false});
   vehicle_refusal_in_ = std::make_unique<Reader<msg::VehicleRefusal>>(
       p, topics::vehicle_refusal.on(drone_id_), loop,
-      [this](const msg::VehicleRefusal& r) {
-        if (r.drone_id() != drone_id_) return;
-        spdlog::warn("the vehicle refused command {}: {}", r.command_seq(), r.reason());
-        refusal_ = VehicleRefusal{r.reason(), r.stamp()};
+      [this](const msg::VehicleRefusal& refusal) {
+        if (refusal.drone_id() != drone_id_) return;
+        spdlog::warn("the vehicle refused command {}: {}", refusal.command_seq(), refusal.reason());
+        refusal_ = VehicleRefusal{refusal.reason(), refusal.stamp()};
       },
-      [](const auto& r) { return convert::check(r); });
+      [](const auto& refusal) { return convert::check(refusal); });
   gimbal_override_in_ = std::make_unique<Reader<msg::GimbalOverride>>(
       p, topics::gimbal_override, ctx_.loop,
       [this](const msg::GimbalOverride& o) {

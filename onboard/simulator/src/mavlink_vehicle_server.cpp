@@ -58,9 +58,10 @@ sim::AutopilotSettings firmware_profile(mav::Autopilot a, sim::AutopilotSettings
     s.landing_speed = 1.5, s.landing_speed_low = 0.5, s.landing_low_altitude = 10.0, s.auto_disarm_delay = 2.0;
   } else {
     // MPC_TKO_SPEED 1.5 m/s after its ramp (4.3 s from the order); MPC_LAND_SPEED 0.7 m/s below
-    // MPC_LAND_ALT2 5 m, faster above; its land detector and COM_DISARM_LAND take seconds more.
+    // MPC_LAND_ALT2 5 m, faster above; its land detector and COM_DISARM_LAND take 10-12 s more on SIH
+    // (its estimate keeps sinking on the ground, by up to 0.8 m).
     s.takeoff_delay = 4.3, s.takeoff_speed = 1.5;
-    s.landing_speed = 1.1, s.landing_speed_low = 0.7, s.landing_low_altitude = 5.0, s.auto_disarm_delay = 6.0;
+    s.landing_speed = 1.1, s.landing_speed_low = 0.7, s.landing_low_altitude = 5.0, s.auto_disarm_delay = 11.0;
   }
   return s;
 }

@@ -6,16 +6,17 @@ ual:
   min_takeoff_altitude: 1.0
   fleet_state_rate: 10        # Hz of the telemetry that crosses the radio link
   tick_rate: 20               # Hz of the watchdogs
-  # How long the vehicle takes to take off, land and speed up, by the autopilot the backend flies: the
-  # planner's figures for this drone (announced on cinefleet/vehicle_profile), and a go-to's acceleration.
-  # ArduPilot's and PX4's were measured on their SITL firmware with default parameters (docs/autopilots.md).
+  # How long the vehicle takes to take off, land, speed up and settle at a go-to's end, by the autopilot
+  # the backend flies: the planner's figures for this drone (announced on cinefleet/vehicle_profile), and
+  # a go-to's acceleration. ArduPilot's and PX4's were measured on their SITL firmware with default
+  # parameters (docs/autopilots.md).
   timing:
     simulator: {takeoff_delay: 0.0, climb_rate: 2.0, acceleration: 3.5, landing_speed: 1.0, landing_speed_low: 1.0,
-                landing_low_altitude: 0.0, landing_delay: 1.0}
+                landing_low_altitude: 0.0, landing_delay: 1.0, arrival_delay: 0.0}
     ardupilot: {takeoff_delay: 4.5, climb_rate: 2.5, acceleration: 2.2, landing_speed: 1.5, landing_speed_low: 0.5,
-                landing_low_altitude: 10.0, landing_delay: 2.5}
+                landing_low_altitude: 10.0, landing_delay: 2.5, arrival_delay: 2.0}
     px4: {takeoff_delay: 5.9, climb_rate: 1.5, acceleration: 2.0, landing_speed: 1.1, landing_speed_low: 0.7,
-          landing_low_altitude: 5.0, landing_delay: 8.0}
+          landing_low_altitude: 5.0, landing_delay: 11.5, arrival_delay: 4.0}
   sim_radio:                  # a bad link for the fleet telemetry this drone sends (tests; 0 on real hardware)
     loss: 0.0                 # share of samples lost
     delay: 0.0                # s (mission time) each sample arrives late ...

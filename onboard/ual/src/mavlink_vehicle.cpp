@@ -12,6 +12,11 @@
 
 namespace cf::ual {
 
+namespace {
+// s a refusal waits for the autopilot's words about it.
+constexpr double kRefusalTextWait = 1.0;
+}  // namespace
+
 namespace mav = cf::mavlink;
 using mav::CommandResult;
 using mav::FlightMode;
@@ -238,11 +243,11 @@ void MavlinkVehicle::on_step_done(const Step& step, std::optional<CommandResult>
     steps_.clear();
     takeoff_altitude_.reset();
     takeoff_asked_.reset();
-    const std::string said = telemetry_.last_text().empty() ? "" : " (it said \"" + telemetry_.last_text() + "\")";
-    not_ready_ = "take-off refused: the autopilot was " + last_try_ + "; asked to arm all the same, it refused " +
-                 step.what + ": " + (r ? mav::to_string(*r) : std::string("no answer")) + said;
+    held_refusal_ =
+        HeldRefusal{"take-off refused: the autopilot was " + last_try_ + "; asked to arm all the same, it refused " +
+                        step.what + ": " + (r ? mav::to_string(*r) : std::string("no answer")),
+                    telemetry_.texts(), latest_ + kRefusalTextWait};
     last_try_.clear();
-    refuse(not_ready_);
     return;
   }
   // An autopilot that just looked ready may still refuse while its checks settle: again, a little later.
@@ -258,6 +263,18 @@ void MavlinkVehicle::on_step_done(const Step& step, std::optional<CommandResult>
   takeoff_altitude_.reset();
   takeoff_asked_.reset();
   refused(step.what, r);
+}
+
+void MavlinkVehicle::release_refusal(double now) {
+  if (!held_refusal_) return;
+  const bool spoke = telemetry_.texts() > held_refusal_->texts_before;
+  if (!spoke && now < held_refusal_->until) return;
+  // Its pre-arm words if it ever said any (the reason it will not arm), else whatever it said last.
+  const std::string& said =
+      telemetry_.last_prearm_text().empty() ? telemetry_.last_text() : telemetry_.last_prearm_text();
+  not_ready_ = held_refusal_->what + (said.empty() ? "" : " (it said \"" + said + "\")");
+  held_refusal_.reset();
+  refuse(not_ready_);
 }
 
 void MavlinkVehicle::refuse(const std::string& why) {
@@ -441,6 +458,7 @@ void MavlinkVehicle::update(double now) {
   }
   watch_link(now);
   commands_.tick(now);
+  release_refusal(now);
   fence_upload_.tick(now);
   if (fence_state_ == FenceState::Pending && connected_ && on_ground(flight_state())) upload_fence(now);
   run_steps(now);
@@ -496,7 +514,8 @@ void MavlinkVehicle::watch_link(double now) {
   const std::string why =
       silent > s_.link_timeout
           ? fmt::format("nothing from the autopilot for {:.1f} s: emergency", silent)
-          : fmt::format("no heartbeat from the autopilot for {:.1f} s (its other frames come): emergency", no_heartbeat);
+          : fmt::format("no heartbeat from the autopilot for {:.1f} s (its other frames come): emergency",
+                        no_heartbeat);
   spdlog::error("{}", why);
   lose_backend(why);
 }

@@ -13,6 +13,7 @@ Result<VehicleTiming> read_vehicle_timing(const Config& config, const std::strin
   t.landing_speed_low = r.get<double>(k + ".landing_speed_low");
   t.landing_low_altitude = r.get<double>(k + ".landing_low_altitude");
   t.landing_delay = r.get<double>(k + ".landing_delay");
+  t.arrival_delay = r.get<double>(k + ".arrival_delay");
   if (auto st = r.status(); !st) return st.error();
   if (const std::string why = check(t, k); !why.empty()) return make_error(why);
   t.source = k;

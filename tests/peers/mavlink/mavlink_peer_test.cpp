@@ -53,6 +53,33 @@ class MavlinkPeer : public ::testing::Test {
     fs::copy_file(test::source("tests/peers/mavlink/peer_vehicle.mjs"), vehicle_script_,
                   fs::copy_options::overwrite_existing);
   }
+  // The table's messages node-mavlink defines too. PX4's event messages (410-412) are not in the
+  // mavlink-mappings it is built from; any other message missing there fails the test.
+  std::vector<MessageInfo> shared_messages() {
+    std::vector<std::string> args{"known"};
+    for (const auto& m : messages()) args.push_back(std::to_string(m.id));
+    const auto r = node(args);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const auto known = lines_of_arrays(r.output);
+    std::vector<MessageInfo> shared;
+    std::vector<int> missing;
+    for (const auto& m : messages()) {
+      const bool there = std::find(known.begin(), known.end(), static_cast<int>(m.id)) != known.end();
+      if (there)
+        shared.push_back(m);
+      else
+        missing.push_back(static_cast<int>(m.id));
+    }
+    EXPECT_EQ(missing, (std::vector<int>{410, 411, 412}));
+    return shared;
+  }
+  static std::vector<int> lines_of_arrays(const std::string& output) {
+    std::istringstream in(output);
+    for (std::string line; std::getline(in, line);) {
+      if (!line.empty() && line[0] == '[') return json::parse(line).get<std::vector<int>>();
+    }
+    return {};
+  }
   test::ProcessResult node(const std::vector<std::string>& args) {
     std::vector<std::string> argv{"/usr/bin/env", "node", script_};
     argv.insert(argv.end(), args.begin(), args.end());
@@ -87,8 +114,9 @@ void expect_field(const std::string& where, const json& want, const json& got) {
 TEST_F(MavlinkPeer, ReadsEveryFrameWeWriteWithEveryField) {
   // Arrange: one frame per message, every field set by the rule, in one file.
   std::vector<std::uint8_t> stream;
+  const auto shared = shared_messages();
   std::uint8_t seq = 0;
-  for (const auto& m : messages()) {
+  for (const auto& m : shared) {
     PayloadWriter w(m);
     for (std::size_t i = 0; i < m.fields.size(); ++i) {
       const Field& f = m.fields[i];
@@ -115,10 +143,10 @@ TEST_F(MavlinkPeer, ReadsEveryFrameWeWriteWithEveryField) {
   // Assert: every frame decoded there, its CRC valid, every field the value we wrote.
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto got = lines(r.output);
-  ASSERT_EQ(got.size(), messages().size() + 1) << r.output;
+  ASSERT_EQ(got.size(), shared.size() + 1) << r.output;
   EXPECT_EQ(got.back()["crc_errors"], 0);
-  for (std::size_t n = 0; n < messages().size(); ++n) {
-    const MessageInfo& m = messages()[n];
+  for (std::size_t n = 0; n < shared.size(); ++n) {
+    const MessageInfo& m = shared[n];
     EXPECT_EQ(got[n]["name"], std::string(m.name));
     EXPECT_EQ(got[n]["compid"], 191);
     for (std::size_t i = 0; i < m.fields.size(); ++i) {
@@ -132,7 +160,8 @@ TEST_F(MavlinkPeer, ReadsEveryFrameWeWriteWithEveryField) {
 TEST_F(MavlinkPeer, FramesItWritesAreReadHereWithEveryField) {
   // Arrange
   std::vector<std::string> args{"encode", dir_.file("theirs.bin")};
-  for (const auto& m : messages()) args.push_back(std::to_string(m.id));
+  const auto shared = shared_messages();
+  for (const auto& m : shared) args.push_back(std::to_string(m.id));
   // Act
   const auto r = node(args);
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -141,8 +170,8 @@ TEST_F(MavlinkPeer, FramesItWritesAreReadHereWithEveryField) {
   const auto frames = parser.push(std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()));
   // Assert
   const auto set = lines(r.output);
-  ASSERT_EQ(frames.size(), messages().size());
-  ASSERT_EQ(set.size(), messages().size());
+  ASSERT_EQ(frames.size(), shared.size());
+  ASSERT_EQ(set.size(), shared.size());
   EXPECT_EQ(parser.counters().bad_crc, 0u);
   EXPECT_EQ(parser.counters().dropped_bytes, 0u);
   for (std::size_t n = 0; n < frames.size(); ++n) {

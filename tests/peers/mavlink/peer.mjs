@@ -1,17 +1,20 @@
 // An independent MAVLink peer for cinefleet's codec tests: npm's node-mavlink (installed at test time,
 // never linked into cinefleet). Written for tests/peers/mavlink/mavlink_peer_test.cpp.
 //   node peer.mjs decode FILE          every frame in FILE: one JSON line each (fields by their
-//                                      common.xml names), then a line with the CRC error count
+//                                      common.xml or ardupilotmega.xml names), then a line with the CRC error count
 //   node peer.mjs encode FILE ID...    one frame per message id into FILE, each field set by the rule
 //                                      below; prints the values set as one JSON object per line
+//   node peer.mjs known ID...          the ids among ID... that node-mavlink has a definition of, one
+//                                      JSON array
 import { readFileSync, writeFileSync } from 'fs'
 import { Readable } from 'stream'
 // node-mavlink is CommonJS: its default export holds every name (named imports depend on node's guess).
 import mavlink from 'node-mavlink'
 
-const { MavLinkPacketSplitter, MavLinkPacketParser, MavLinkProtocolV2, minimal, common } = mavlink
+const { MavLinkPacketSplitter, MavLinkPacketParser, MavLinkProtocolV2, minimal, common, ardupilotmega } = mavlink
 
-const REGISTRY = { ...minimal.REGISTRY, ...common.REGISTRY }
+// ArduPilot's own dialect too: cinefleet reads EKF_STATUS_REPORT from it.
+const REGISTRY = { ...minimal.REGISTRY, ...common.REGISTRY, ...ardupilotmega.REGISTRY }
 const json = (o) => JSON.stringify(o, (k, v) => (typeof v === 'bigint' ? Number(v) : v))
 const [mode, file, ...ids] = process.argv.slice(2)
 
@@ -44,6 +47,8 @@ if (mode === 'decode') {
                        sysid: packet.header.sysid, compid: packet.header.compid, fields }))
   })
   reader.on('end', () => console.log(json({ crc_errors: crcErrors })))
+} else if (mode === 'known') {
+  console.log(json([file, ...ids].map(Number).filter((id) => REGISTRY[id] !== undefined)))
 } else if (mode === 'encode') {
   const protocol = new MavLinkProtocolV2(1, 1)
   const buffers = []

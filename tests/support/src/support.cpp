@@ -17,23 +17,24 @@
 
 namespace cf::test {
 
-int unique_domain_id() {
-  static int held = -1;
-  if (held >= 0) return held;
+int another_domain_id() {
   // Start at a pid-dependent id so parallel tests rarely contend for the same lock.
-  const int first = 100 + static_cast<int>(getpid() % 120);
+  static int next = 0;
+  const int first = 100 + static_cast<int>((getpid() + next++) % 120);
   for (int k = 0; k < 120; ++k) {
     const int id = 100 + (first - 100 + k) % 120;
     const std::string lock = "/tmp/cinefleet-domain-" + std::to_string(id) + ".lock";
     const int fd = ::open(lock.c_str(), O_CREAT | O_RDWR, 0666);
     if (fd < 0) continue;
-    if (::flock(fd, LOCK_EX | LOCK_NB) == 0) {
-      held = id;  // the descriptor stays open (and locked) until the process exits
-      return id;
-    }
+    if (::flock(fd, LOCK_EX | LOCK_NB) == 0) return id;  // the descriptor stays open (and locked) until exit
     ::close(fd);
   }
   return 99;
+}
+
+int unique_domain_id() {
+  static const int held = another_domain_id();
+  return held;
 }
 
 TempDir::TempDir() {
@@ -300,14 +301,14 @@ FlownMission fly_in_one_process_at_4x(const std::string& mission, const TempDir&
 }
 
 FlownMission fly_in_one_process(const std::string& mission, const TempDir& out, double speed,
-                                const std::vector<std::string>& extra_args) {
+                                const std::vector<std::string>& extra_args, int domain) {
   std::ostringstream rate;
   rate << speed;
   std::vector<std::string> argv{bin("cinefleet"), "run",
                                 "--no-record",    source(mission),
                                 "--layout",       "single",
                                 "--speed",        rate.str(),
-                                "--domain",       std::to_string(unique_domain_id()),
+                                "--domain",       std::to_string(domain < 0 ? unique_domain_id() : domain),
                                 "--out",          out.path(),
                                 "--timeout",      "300"};
   argv.insert(argv.end(), extra_args.begin(), extra_args.end());

@@ -119,8 +119,10 @@ bool Telemetry::on_message(const mav::Message& m, double now) {
 
 void Telemetry::set_text(const std::string& text, int severity) {
   last_text_ = text;
-  // ArduPilot's "PreArm: ...", PX4's "Preflight Fail: ..." and "Arming denied: ...".
-  for (const char* prefix : {"PreArm", "Preflight", "Arming denied"}) {
+  ++texts_;
+  // ArduPilot's "PreArm: ..." and "Arm: ..." (its checks when asked to arm), PX4's "Preflight Fail: ..."
+  // and "Arming denied: ...".
+  for (const char* prefix : {"PreArm", "Arm: ", "Preflight", "Arming denied"}) {
     if (text.rfind(prefix, 0) == 0) last_prearm_text_ = text;
   }
   if (severity <= mav::kSeverityError) {

@@ -9,13 +9,14 @@
 namespace cf {
 
 struct VehicleTiming {
-  double takeoff_delay = 0.0;         // s from the order to the climb (arming, spool-up)
-  double climb_rate = 2.0;            // m/s, the take-off's and a go-to's climbs
-  double acceleration = 3.5;          // m/s^2 it speeds up and slows down at
-  double landing_speed = 1.0;         // m/s, above landing_low_altitude
-  double landing_speed_low = 1.0;     // m/s, below it
-  double landing_low_altitude = 0.0;  // m above the ground
-  double landing_delay = 0.0;         // s from touching down to disarmed
+  double takeoff_delay = 0.0;               // s from the order to the climb (arming, spool-up)
+  double climb_rate = 2.0;                  // m/s, the take-off's and a go-to's climbs
+  double acceleration = 3.5;                // m/s^2 it speeds up and slows down at
+  double landing_speed = 1.0;               // m/s, above landing_low_altitude
+  double landing_speed_low = 1.0;           // m/s, below it
+  double landing_low_altitude = 0.0;        // m above the ground
+  double landing_delay = 0.0;               // s from touching down to disarmed
+  double arrival_delay = 0.0;               // s a go-to takes beyond its move to settle where it stops
   std::string source = "planner defaults";  // whose figures: "the simulator", "ardupilot (host file)" ...
 
   bool operator==(const VehicleTiming& o) const;

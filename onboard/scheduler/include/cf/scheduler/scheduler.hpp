@@ -116,6 +116,10 @@ class Scheduler {
   std::uint64_t seq_ = 0;
   std::uint64_t current_seq_ = 0;
   std::map<std::string, MissionEvent> events_;  // as first heard
+  // How much later than this plan's estimate its last event-started shot began: a chained shot is held
+  // to its planned start moved by that much, so that a vehicle quicker on a go-to than planned still
+  // films the part of the scene the plan placed it on.
+  double plan_offset_ = 0.0;
   std::optional<VehicleState> vehicle_;
   double vehicle_time_ = -1e9;
   SafetyMap safety_;

@@ -5,15 +5,16 @@
 //
 // How each call is flown:
 //  - take-off: waits until the autopilot is ready to arm (arming_readiness.hpp), up to `ready_timeout`
-//    (then it is asked once all the same, so that a refusal comes in its own words); then PX4 arm, then NAV_TAKEOFF to the altitude above mean sea level; ArduPilot GUIDED, arm, then
-//    NAV_TAKEOFF to the altitude above home. Each step waits for the previous one's acceptance; an arming
-//    refused within `arming_grace` of the autopilot looking ready is tried again (its checks settle),
-//    any other refusal ends the sequence and is logged with the autopilot's result and its last notice.
+//    (then it is asked once all the same, so that a refusal comes in its own words); then PX4 arm, then NAV_TAKEOFF to
+//    the altitude above mean sea level; ArduPilot GUIDED, arm, then NAV_TAKEOFF to the altitude above home. Each step
+//    waits for the previous one's acceptance; an arming refused within `arming_grace` of the autopilot looking ready is
+//    tried again (its checks settle), any other refusal ends the sequence and is logged with the autopilot's result and
+//    its last notice.
 //  - velocity, go-to and hold: setpoints streamed at `setpoint_rate` in the autopilot's local NED
 //    (SET_POSITION_TARGET_LOCAL_NED): velocities, or where a shot's reference comes with them its
 //    position, velocity and acceleration together (the autopilot's position controller tracks it with
-//    its own feed-forward, tighter than a velocity loop closed over the link); a go-to as a point that moves to the target at the
-//    speed asked, with its velocity as feed-forward (the autopilot's own go-to would fly at its own
+//    its own feed-forward, tighter than a velocity loop closed over the link); a go-to as a point that moves to the
+//    target at the speed asked, with its velocity as feed-forward (the autopilot's own go-to would fly at its own
 //    speed); a hold as the point where it began. PX4 is switched to OFFBOARD once it has streamed
 //    `offboard_prestream` (PX4 refuses the switch otherwise), ArduPilot flies them in GUIDED.
 //  - land: the autopilot's land mode.
@@ -144,7 +145,7 @@ class MavlinkVehicle final : public Vehicle {
   CommandSender commands_;
   Telemetry telemetry_;
   MavlinkCounters counters_;
-  double latest_ = 0.0;  // the latest mission time a frame or an update came at
+  double latest_ = 0.0;       // the latest mission time a frame or an update came at
   double last_frame_ = -1e9;  // the autopilot's latest frame
   double last_heartbeat_sent_ = -1e9;
   double last_update_ = -1e9;
@@ -166,6 +167,15 @@ class MavlinkVehicle final : public Vehicle {
   double retry_at_ = -1e9;
   std::string not_ready_;  // the refusal of a take-off that waited `ready_timeout` in vain
   std::string last_try_;   // what it still waited for when, its wait over, it was asked to arm once
+  // That last refusal, held until the autopilot says why: ArduPilot sends its "PreArm: ..." just after
+  // the refused command's answer.
+  struct HeldRefusal {
+    std::string what;
+    std::uint64_t texts_before = 0;
+    double until = 0.0;
+  };
+  std::optional<HeldRefusal> held_refusal_;
+  void release_refusal(double now);
   // The take-off's altitude (mission frame z) until it is reached.
   std::optional<double> takeoff_altitude_;
   bool takeoff_mode_seen_ = false;  // the autopilot was in its own take-off mode (PX4's AUTO.TAKEOFF)

@@ -40,6 +40,8 @@ class FirmwareFleet {
   FirmwareFleet(const FirmwareFleet&) = delete;
   FirmwareFleet& operator=(const FirmwareFleet&) = delete;
 
+  [[nodiscard]] FirmwareKind kind() const { return kind_; }
+  [[nodiscard]] double speedup() const { return o_.speedup; }
   // Waits until every vehicle is ready to arm as the vehicle layer judges it (GPS, EKF, pre-arm; ArduPilot
   // booted fast and then put to `speedup`), up to `timeout`. Empty, or what it still waits for.
   std::string wait_ready(std::chrono::seconds timeout);

@@ -10,6 +10,8 @@ namespace cf::test {
 
 // A DDS domain id no other test process on this machine holds (an flock'ed file per id), kept until exit.
 int unique_domain_id();
+// Another such id, each call a new one: for a test that runs two missions at once.
+int another_domain_id();
 
 // A fresh folder under /tmp, removed by the destructor unless CF_KEEP_TEST_DIRS is set.
 class TempDir {
@@ -72,8 +74,9 @@ struct FlownMission {
 FlownMission fly_in_one_process_at_4x(const std::string& mission, const TempDir& out,
                                       const std::vector<std::string>& extra_args = {});
 // The same at another clock rate.
+// `domain`: the DDS domain, -1 for this process's (unique_domain_id()).
 FlownMission fly_in_one_process(const std::string& mission, const TempDir& out, double speed,
-                                const std::vector<std::string>& extra_args = {});
+                                const std::vector<std::string>& extra_args = {}, int domain = -1);
 // tests/missions/contingency_battery.yaml (drone1's shot "tower" from GO at t=55 to 80) with drone1's
 // battery fault replaced by `fault` (a YAML item, "{at: 65, gps_loss: 1000}"; empty: no fault).
 std::string contingency_mission_with_fault(const std::string& fault);

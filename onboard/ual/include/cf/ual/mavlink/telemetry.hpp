@@ -53,6 +53,7 @@ class Telemetry {
   // The last STATUSTEXT, for a refusal's log line, and the last one about its pre-arm checks.
   [[nodiscard]] const std::string& last_text() const { return last_text_; }
   [[nodiscard]] const std::string& last_prearm_text() const { return last_prearm_text_; }
+  [[nodiscard]] std::uint64_t texts() const { return texts_; }  // STATUSTEXTs read so far
   // Where its notices go besides the log (STATUSTEXT, and PX4's events once decoded).
   void set_text(const std::string& text, int severity);
 
@@ -71,6 +72,7 @@ class Telemetry {
   std::optional<Vec3> home_;
   std::string last_text_;
   std::string last_prearm_text_;
+  std::uint64_t texts_ = 0;
   std::optional<double> boot_offset_;  // mission time minus the autopilot's boot time, s
   double last_sample_ = 0.0;
 };

@@ -1,0 +1,157 @@
+// Faults on the real autopilot firmware: tests/missions/contingency_battery.yaml without its simulated
+// fault (drone1 films "tower" from GO, t=55 s, to t=80 s; "finish", from FINISH at t=115 s, is left for
+// whoever can fly it), each drone on its own SITL vehicle, at 2x (the autopilots' clocks too: these are
+// about what happens, not about footage at real time; at 4x a SITL vehicle starved of the CPU by a
+// loaded machine went a quarter of a second of wall time without a state, the layer's 1 s of mission
+// time).
+//  - ArduPilot with its GPS off (SIM_GPS1_ENABLE 0): never ready to arm; drone1's take-off is refused
+//    with ArduPilot's own words in the report, and drone2 films "finish";
+//  - drone1's link to its autopilot cut for 2 s mid-shot: the vehicle layer's emergency, the autopilot
+//    seen again, the emergency landing by the drone's policy, drone2 films "finish";
+//  - a mission started before ArduPilot's EKF has a position (40 s of its clock after boot): the drone
+//    waits and flies.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "cf/test/firmware.hpp"
+#include "cf/test/report_json.hpp"
+#include "cf/test/support.hpp"
+#include "firmware_run.hpp"
+
+namespace cf::test {
+namespace {
+
+using nlohmann::json;
+
+constexpr double kSpeed = 2.0;
+const std::vector<std::pair<std::string, double>> kEvents{{"GO", 55.0}, {"FINISH", 115.0}};
+
+// `boot_speedup` 1: switched on with the mission, its EKF's start-up at the mission's clock.
+FirmwareOptions fast(double boot_speedup = 10.0) {
+  FirmwareOptions o;
+  o.speedup = kSpeed;
+  o.boot_speedup = boot_speedup;
+  return o;
+}
+
+std::string contingency_mission(const TempDir& dir) {
+  const std::string file = dir.file("mission.yaml");
+  write_file(file, contingency_mission_with_fault(""));
+  return file;
+}
+
+std::vector<json> contingencies_of(const json& report, const std::string& drone) {
+  std::vector<json> out;
+  for (const auto& c : report["contingencies"]) {
+    if (c["drone"] == drone) out.push_back(c);
+  }
+  return out;
+}
+
+void expect_finish_flown_by_drone2(const json& report) {
+  const json* finish = report_shot(report, "finish");
+  ASSERT_NE(finish, nullptr);
+  EXPECT_EQ((*finish)["status"], "done") << finish->dump();
+  EXPECT_EQ((*finish)["drone"], "drone2") << finish->dump();
+}
+
+TEST(FirmwareFaults, APreArmFailureRefusesTheTakeOffAndTheShotIsReplannedWithArduPilotsReason) {
+  if (const auto why = firmware_missing(FirmwareKind::ArduPilot); !why.empty()) GTEST_SKIP() << why;
+  // Arrange: drone1's ArduPilot without a GPS (never ready: not waited for); the layers wait 10 s.
+  TempDir dir;
+  const std::string mission = contingency_mission(dir);
+  FirmwareOptions no_gps = fast(1.0);
+  no_gps.params = {{"SIM_GPS1_ENABLE", "0"}};
+  FirmwareFleet drone1(FirmwareKind::ArduPilot, mission, dir.file("sitl-drone1"), no_gps, {"drone1"});
+  FirmwareFleet drone2(FirmwareKind::ArduPilot, mission, dir.file("sitl-drone2"), fast(), {"drone2"});
+  ASSERT_EQ(drone2.wait_ready(std::chrono::seconds(120)), "");
+  std::vector<std::string> extra = drone1.run_args();
+  extra.insert(extra.end(), {"--set", "ual.mavlink.ready_timeout=10"});
+  // Act
+  const FirmwareRun run = fly_on_firmware(drone2, mission, dir, kEvents, extra);
+  // Assert: drone1 never flew; why, in ArduPilot's words; "finish" re-planned onto drone2 ("tower" was
+  // drone1's alone: the mission ends failed, exit 1).
+  ASSERT_EQ(run.exit_code, 1) << run.output;
+  const auto drone1_says = contingencies_of(run.report, "drone1");
+  ASSERT_FALSE(drone1_says.empty()) << run.report["contingencies"].dump(1);
+  const std::string message = drone1_says.front()["message"];
+  EXPECT_NE(message.find("take-off failed"), std::string::npos) << message;
+  EXPECT_NE(message.find("not ready to arm after 10 s"), std::string::npos) << message;
+  EXPECT_NE(message.find("it said \"Arm: GPS 1: Bad fix\""), std::string::npos) << message;
+  std::cout << "drone1: " << message << "\n";
+  const json* tower = report_shot(run.report, "tower");
+  ASSERT_NE(tower, nullptr);
+  EXPECT_NE((*tower)["status"], "done");
+  EXPECT_NE((*tower)["reason"].get<std::string>().find("GPS 1: Bad fix"), std::string::npos) << tower->dump();
+  expect_finish_flown_by_drone2(run.report);
+}
+
+class FirmwareLinkCut : public ::testing::TestWithParam<FirmwareKind> {};
+
+TEST_P(FirmwareLinkCut, MidShotIsAnEmergencyTheAutopilotIsSeenAgainAndTheDroneLandsByItsPolicy) {
+  if (const auto why = firmware_missing(GetParam()); !why.empty()) GTEST_SKIP() << why;
+  // Arrange
+  TempDir dir;
+  const std::string mission = contingency_mission(dir);
+  FirmwareFleet fleet(GetParam(), mission, dir.file("sitl"), fast());
+  ASSERT_EQ(fleet.wait_ready(std::chrono::seconds(120)), "");
+  // Act: drone1's link cut for 2 s of mission time at t=65 s, in the middle of "tower".
+  std::thread cutter([&] {
+    const int domain = unique_domain_id();
+    if (!reach_mission_time(domain, 65.0, std::chrono::seconds(200))) return;
+    fleet.cut_link("drone1", true);
+    std::this_thread::sleep_for(std::chrono::milliseconds(static_cast<int>(2000 / kSpeed)));
+    fleet.cut_link("drone1", false);
+  });
+  const FirmwareRun run = fly_on_firmware(fleet, mission, dir, kEvents);
+  cutter.join();
+  // Assert: the emergency, the autopilot back, drone1 landed; "tower" interrupted (the mission ends
+  // failed, exit 1); drone2 films "finish".
+  ASSERT_EQ(run.exit_code, 1) << run.output;
+  const auto drone1_says = contingencies_of(run.report, "drone1");
+  ASSERT_FALSE(drone1_says.empty()) << run.report["contingencies"].dump(1);
+  std::string all;
+  for (const auto& c : drone1_says) all += c["message"].get<std::string>() + "\n";
+  // Silent for a second: its state (ual.state_timeout) or any frame (ual.mavlink.link_timeout), whichever
+  // the layer notices first.
+  const bool lost = all.find("no autopilot state for 1.") != std::string::npos ||
+                    all.find("nothing from the autopilot for 1.") != std::string::npos;
+  EXPECT_TRUE(lost) << all;
+  EXPECT_NE(all.find("the autopilot's own failsafe has it"), std::string::npos) << all;
+  EXPECT_NE(all.find("the autopilot's state is back after 2."), std::string::npos) << all;
+  EXPECT_NE(all.find("the vehicle layer has the autopilot back: flying"), std::string::npos) << all;
+  std::cout << all;
+  const json* tower = report_shot(run.report, "tower");
+  ASSERT_NE(tower, nullptr);
+  EXPECT_NE((*tower)["status"], "done") << tower->dump();
+  for (const auto& d : run.report["drones"]) EXPECT_EQ(d["landed"], true) << d.dump();
+  expect_finish_flown_by_drone2(run.report);
+}
+
+INSTANTIATE_TEST_SUITE_P(Firmware, FirmwareLinkCut, ::testing::Values(FirmwareKind::ArduPilot, FirmwareKind::Px4),
+                         [](const auto& p) { return std::string(to_string(p.param)); });
+
+TEST(FirmwareFaults, AMissionStartedBeforeTheEkfHasAPositionWaitsForItAndFlies) {
+  if (const auto why = firmware_missing(FirmwareKind::ArduPilot); !why.empty()) GTEST_SKIP() << why;
+  // Arrange: ArduPilot booted with the mission (its EKF without a position for 40 s of its clock).
+  TempDir dir;
+  const std::string mission = contingency_mission(dir);
+  FirmwareFleet fleet(FirmwareKind::ArduPilot, mission, dir.file("sitl"), fast(1.0));
+  // Act: started at once, not waited for.
+  const FirmwareRun run = fly_on_firmware(fleet, mission, dir, kEvents);
+  // Assert: each take-off waited (armed only once the EKF was ready), then every shot done.
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  for (const auto& a : run.log["actions"]) {
+    if (a["kind"] != "take-off") continue;
+    const double took = a["end"].get<double>() - a["start"].get<double>();
+    EXPECT_GT(took, 20.0) << a.dump();
+    std::cout << a["drone"].get<std::string>() << " take-off from " << a["start"] << " to " << a["end"] << " s\n";
+  }
+  for (const auto& s : run.report["shots"]) EXPECT_EQ(s["status"], "done") << s.dump();
+}
+
+}  // namespace
+}  // namespace cf::test
