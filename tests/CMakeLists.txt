@@ -32,8 +32,13 @@ gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TES
 # cores of demand on 2) at 8x (worst 0.25 m / 0.29 deg): a slot. (In the per-drone layout, beside another
 # mission on CI's 2 cores, the orbit and flyby were once 43 and 51 deg off at worst.) A miss lists the
 # components whose timer ticks came late.
-gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "EveryShotType.*:BendsScene.*"
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "EveryShotType.*"
                      PROPERTIES LABELS integration TIMEOUT 240 COST 10000)
+# The bends scene flew a 1 s give-way the plan had not foreseen (two drones between shots, 14 m apart) in
+# each of three runs beside a firmware test, in none of three alone or beside a busy core: not yet
+# understood, so it runs alone.
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "BendsScene.*"
+                     PROPERTIES LABELS integration TIMEOUT 240 RUN_SERIAL TRUE)
 # Mission 05 tracks its target visually (1.72 cores alone at 8x) but is held to completion only (every shot
 # done, every drone landed), which it kept beside regatta and every shot type: a core.
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "Xml/OriginalMission.*/mission05"
@@ -54,16 +59,19 @@ gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TES
 
 # The real autopilot firmware (ArduPilot and PX4 SITL from CF_FIRMWARE_DIR): whole missions at real time
 # (the faults at 2x), a SITL vehicle per drone; skipped, saying why, where the firmware is not there.
-# Each holds its vehicles' SITL instances (lock files). 0.3-0.45 cores alone, but two SITL vehicles and a
-# drone stack each at real time: four at once beside the suite's start (the machine's 2 cores asked for
-# more) flew ArduPilot's final orbit of parkour 0.64 m and 2.7 deg off (0.03 m, 0.1 deg alone), so each
-# takes a core.
+# Each holds its vehicles' SITL instances (lock files) and takes 0.3-0.45 cores alone. Four at once (eight
+# SITL vehicles and four drone stacks at real time) flew ArduPilot's final orbit of parkour 0.64 m and
+# 2.7 deg off (0.03 m, 0.1 deg alone); a core each, two at a time, made the suite 1042 s. So two at a
+# time, a slot each: two resource locks, each a queue of about 540 s (their lengths measured).
 add_executable(firmware_tests firmware/firmware_mission_test.cpp firmware/firmware_fault_test.cpp firmware/firmware_run.cpp)
 target_compile_options(firmware_tests PRIVATE ${CF_WARNINGS})
 target_link_libraries(firmware_tests PRIVATE GTest::gtest_main cf_test_firmware cf_common nlohmann_json::nlohmann_json)
 add_dependencies(firmware_tests cinefleet)
-gtest_discover_tests(firmware_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES
-                     PROPERTIES LABELS "firmware" TIMEOUT 400 PROCESSORS 2 COST 15000)
+set(CF_FIRMWARE_QUEUE_A "Firmware/FirmwareMission.*/ardupilot_demo:Firmware/FirmwareMission.*/px4_parkour:FirmwareFaults.APreArm*:Firmware/FirmwareLinkCut.*/px4")
+gtest_discover_tests(firmware_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "${CF_FIRMWARE_QUEUE_A}"
+                     PROPERTIES LABELS "firmware" TIMEOUT 400 RESOURCE_LOCK firmware_a COST 15000)
+gtest_discover_tests(firmware_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "-${CF_FIRMWARE_QUEUE_A}"
+                     PROPERTIES LABELS "firmware" TIMEOUT 400 RESOURCE_LOCK firmware_b COST 15000)
 
 # A participant that tries to read and inject, for the DDS Security tests.
 add_executable(cinefleet-rogue tools/rogue/rogue_participant.cpp)

@@ -14,9 +14,9 @@ ual:
     simulator: {takeoff_delay: 0.0, climb_rate: 2.0, acceleration: 3.5, landing_speed: 1.0, landing_speed_low: 1.0,
                 landing_low_altitude: 0.0, landing_delay: 1.0, arrival_delay: 0.0}
     ardupilot: {takeoff_delay: 4.5, climb_rate: 2.5, acceleration: 2.2, landing_speed: 1.5, landing_speed_low: 0.5,
-                landing_low_altitude: 10.0, landing_delay: 2.5, arrival_delay: 2.0}
+                landing_low_altitude: 10.0, landing_delay: 2.5, arrival_delay: 3.0}
     px4: {takeoff_delay: 5.9, climb_rate: 1.5, acceleration: 2.0, landing_speed: 1.1, landing_speed_low: 0.7,
-          landing_low_altitude: 5.0, landing_delay: 11.5, arrival_delay: 4.0}
+          landing_low_altitude: 5.0, landing_delay: 11.5, arrival_delay: 5.0}
   sim_radio:                  # a bad link for the fleet telemetry this drone sends (tests; 0 on real hardware)
     loss: 0.0                 # share of samples lost
     delay: 0.0                # s (mission time) each sample arrives late ...
