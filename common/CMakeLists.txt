@@ -20,7 +20,7 @@ target_compile_options(cf_path_planning PRIVATE ${CF_WARNINGS})
 target_link_libraries(cf_path_planning PUBLIC cf_common PRIVATE fcl ${CF_OMPL_LIBRARY})
 set_target_properties(cf_path_planning PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# MAVLink 2 framing (issue 18): no DDS, no mission; the vehicle layer's and the simulator's MAVLink ends.
+# MAVLink 2 framing: no DDS, no mission; the vehicle layer's and the simulator's MAVLink ends.
 add_library(cf_mavlink STATIC src/mavlink/crc.cpp src/mavlink/message_table.cpp src/mavlink/frame.cpp
             src/mavlink/signing.cpp src/mavlink/ned.cpp src/mavlink/payload.cpp src/mavlink/message.cpp
             src/mavlink/link.cpp src/mavlink/autopilot_modes.cpp)
@@ -39,7 +39,7 @@ target_compile_options(mavlink_fuzz_tests PRIVATE -fsanitize=address,undefined -
 target_link_options(mavlink_fuzz_tests PRIVATE -fsanitize=address,undefined)
 target_link_libraries(mavlink_fuzz_tests PRIVATE OpenSSL::Crypto)
 
-# MCAP recordings (issue 19): no DDS; the recorder, replay, info and the report from a recording use it.
+# MCAP recordings: no DDS; the recorder, replay, info and the report from a recording use it.
 add_library(cf_mcap STATIC src/mcap/mcap_records.cpp src/mcap/mcap_writer.cpp src/mcap/mcap_reader.cpp)
 target_include_directories(cf_mcap PUBLIC include)
 target_link_libraries(cf_mcap PRIVATE zstd::libzstd_shared ZLIB::ZLIB)

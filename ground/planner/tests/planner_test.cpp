@@ -322,7 +322,7 @@ TEST(Planner, WarnsWhenAShotIsFasterThanItsDrone) {
 namespace cf::planner {
 namespace {
 
-// Issue 5: every mission of the original system, imported, is planned with all its shots covered; but
+// Every mission of the original system, imported, is planned with all its shots covered; but
 // 15, three 1000 s shots, which no drone of the format's default endurance (1200 s, 20 % reserve) can
 // fly: refused, saying so.
 TEST(PlannerOnOriginalMissions, EveryImportedMissionIsPlannedWithEveryShotCovered) {
@@ -358,7 +358,7 @@ TEST(PlannerOnOriginalMissions, EveryImportedMissionIsPlannedWithEveryShotCovere
 namespace cf::planner {
 namespace {
 
-// Issue 5: a go-to whose straight line crosses a no-fly zone is planned around it, and so is the way
+// A go-to whose straight line crosses a no-fly zone is planned around it, and so is the way
 // home; the detour's time is in the plan (no late-arrival warning with the event at 60 s).
 TEST(PlannerWithZones, GoToLegsGoAroundTheNoFlyZone) {
   const auto load = load_mission_file(test::source("tests/missions/no_fly_detour.yaml"));
@@ -394,7 +394,7 @@ TEST(PlannerWithZones, GoToLegsGoAroundTheNoFlyZone) {
   EXPECT_EQ(safety.geofence.size(), 4u);
 }
 
-// Issue 17: a bridge's deck from 20 to 24 m spans the whole fenced field; the shot waits at 30 m beyond
+// A bridge's deck from 20 to 24 m spans the whole fenced field; the shot waits at 30 m beyond
 // it. In 2-D (heights linear from end to end) the deck walls the start off; in 3-D the drone passes under
 // the deck (3 m below its floor) or over it (3 m above its ceiling).
 TEST(PlannerWithZones, AGoToPassesUnderOrOverABridgeTheTwoDimensionalPlannerCannotGoRound) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <optional>
 
 #include "cf/common/mavlink/ned.hpp"
 
@@ -32,13 +33,18 @@ double bearing(const Mat3& camera) {
   return rad2deg(std::atan2(camera.col(0).x(), camera.col(0).y()));
 }
 
+// Where ArduPilot's servo mount on a body at `body` points the camera when asked for `asked`.
+std::optional<Mat3> servo_mount_camera(const Quat& body, const Quat& asked) {
+  SimGimbalManager m(mav::Autopilot::ArduPilot);
+  m.set_attitude(kRollPitchLockedYawInVehicle, asked, kNoRates, body, 0.0);
+  return m.target(body, 0.1);
+}
+
 TEST(ArduPilotServoMount, ALevelBodyPointsTheCameraAtTheAnglesAsked) {
   // Arrange: the body level, heading 30 degrees; asked 25 degrees down, 60 right of the nose.
-  SimGimbalManager m(mav::Autopilot::ArduPilot);
   const Quat body = body_of(0, 0, 30);
-  m.set_attitude(kRollPitchLockedYawInVehicle, angles(0, -25, 60), kNoRates, body, 0.0);
   // Act
-  const auto camera = m.target(body, 0.1);
+  const auto camera = servo_mount_camera(body, angles(0, -25, 60));
   // Assert
   ASSERT_TRUE(camera);
   EXPECT_NEAR(depression(*camera), 25.0, 1e-9);
@@ -47,11 +53,9 @@ TEST(ArduPilotServoMount, ALevelBodyPointsTheCameraAtTheAnglesAsked) {
 
 TEST(ArduPilotServoMount, ALeanAboutOneJointsAxisIsTakenOutExactly) {
   // Arrange: nose up 10 degrees, camera asked 30 down straight ahead: the tilt servo goes to 40 down.
-  SimGimbalManager m(mav::Autopilot::ArduPilot);
   const Quat body = body_of(0, 10, 0);
-  m.set_attitude(kRollPitchLockedYawInVehicle, angles(0, -30, 0), kNoRates, body, 0.0);
   // Act
-  const auto camera = m.target(body, 0.1);
+  const auto camera = servo_mount_camera(body, angles(0, -30, 0));
   const Vec3 joints = mav::euler_zyx(mav::relative_to_body(body, *camera));
   // Assert
   EXPECT_NEAR(rad2deg(joints.y()), -40.0, 1e-9);
@@ -61,11 +65,9 @@ TEST(ArduPilotServoMount, ALeanAboutOneJointsAxisIsTakenOutExactly) {
 TEST(ArduPilotServoMount, ARollWithTheCameraAsideIsTakenByTheTiltServo) {
   // Arrange: rolled 10 degrees right, camera asked 30 down, 90 right of the nose: the lean turned into
   // the mount's yaw is a pitch of -10, so the tilt servo goes to 20 down and the body's roll adds 10.
-  SimGimbalManager m(mav::Autopilot::ArduPilot);
   const Quat body = body_of(10, 0, 0);
-  m.set_attitude(kRollPitchLockedYawInVehicle, angles(0, -30, 90), kNoRates, body, 0.0);
   // Act
-  const auto camera = m.target(body, 0.1);
+  const auto camera = servo_mount_camera(body, angles(0, -30, 90));
   const Vec3 joints = mav::euler_zyx(mav::relative_to_body(body, *camera));
   // Assert
   EXPECT_NEAR(rad2deg(joints.y()), -20.0, 1e-9);
@@ -76,11 +78,9 @@ TEST(ArduPilotServoMount, ARollWithTheCameraAsideIsTakenByTheTiltServo) {
 TEST(ArduPilotServoMount, ALeanAcrossTheJointsLeavesTheCameraDegreesOff) {
   // Arrange: rolled 15 degrees, the camera asked 40 down at 45 degrees from the nose: the first-order
   // correction subtracts angles that do not commute.
-  SimGimbalManager m(mav::Autopilot::ArduPilot);
   const Quat body = body_of(15, 0, 0);
-  m.set_attitude(kRollPitchLockedYawInVehicle, angles(0, -40, 45), kNoRates, body, 0.0);
   // Act
-  const auto camera = m.target(body, 0.1);
+  const auto camera = servo_mount_camera(body, angles(0, -40, 45));
   // Assert
   const Mat3 asked = mav::attitude_ned_to_enu(angles(0, -40, 45)).toRotationMatrix();
   const double off = rad2deg(angle_between(camera->col(0), asked.col(0)));

@@ -12,11 +12,6 @@
 
 namespace cf::ual {
 
-namespace {
-// s a refusal waits for the autopilot's words about it.
-constexpr double kRefusalTextWait = 1.0;
-}  // namespace
-
 namespace mav = cf::mavlink;
 using mav::CommandResult;
 using mav::FlightMode;
@@ -27,6 +22,8 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr std::uint32_t kHeartbeat = 0;
 constexpr std::uint32_t kCommandAck = 77;
 constexpr std::uint32_t kCurrentMode = 436;
+// s a refusal waits for the autopilot's words about it.
+constexpr double kRefusalTextWait = 1.0;
 
 // What the vehicle layer asks the autopilot to stream, and how often (Hz): position, attitude and the
 // gimbal's attitude at the telemetry rate, the rest slower; HEARTBEAT and CURRENT_MODE faster than their
