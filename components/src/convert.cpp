@@ -418,6 +418,7 @@ msg::DroneState to_msg(const VehicleState& s, const LocalFrame& frame) {
   m.attitude(to_msg(s.attitude));
   m.yaw(s.yaw);
   m.battery(s.battery);
+  m.battery_low(s.battery_low);
   msg::GpsHealth gps;
   gps.fix(same_order<msg::GpsFix>(s.gps_fix));
   gps.satellites(static_cast<uint16_t>(s.satellites));
@@ -438,6 +439,7 @@ VehicleState from_msg(const msg::DroneState& m) {
   s.attitude = from_msg(m.attitude());
   s.yaw = m.yaw();
   s.battery = m.battery();
+  s.battery_low = m.battery_low();
   s.gps_fix = same_order<GpsFix>(m.gps().fix());
   s.satellites = m.gps().satellites();
   s.hdop = m.gps().hdop();

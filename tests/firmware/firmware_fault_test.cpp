@@ -9,7 +9,10 @@
 //  - drone1's link to its autopilot cut for 2 s mid-shot: the vehicle layer's emergency, the autopilot
 //    seen again, the emergency landing by the drone's policy, drone2 films "finish";
 //  - a mission started before ArduPilot's EKF has a position (40 s of its clock after boot): the drone
-//    waits and flies.
+//    waits and flies;
+//  - drone1's simulated pack drained in flight to ArduPilot's low-battery failsafe (a 300 mAh pack, low
+//    at 120 mAh left, about 23 s of flight into "tower"; its failsafe action left at ArduPilot's default):
+//    the low-battery contingency in ArduPilot's words, the emergency landing, drone2 films "finish".
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -133,6 +136,40 @@ TEST_P(FirmwareLinkCut, MidShotIsAnEmergencyTheAutopilotIsSeenAgainAndTheDroneLa
 
 INSTANTIATE_TEST_SUITE_P(Firmware, FirmwareLinkCut, ::testing::Values(FirmwareKind::ArduPilot, FirmwareKind::Px4),
                          [](const auto& p) { return std::string(to_string(p.param)); });
+
+TEST(FirmwareFaults, ArduPilotsBatteryFailsafeInFlightIsTheLowBatteryContingency) {
+  if (const auto why = firmware_missing(FirmwareKind::ArduPilot); !why.empty()) GTEST_SKIP() << why;
+  // Arrange: drone1's ArduPilot with a small pack (SITL draws about 8 mAh a second of hover).
+  TempDir dir;
+  const std::string mission = contingency_mission(dir);
+  FirmwareOptions small_pack = fast();
+  small_pack.params = {{"BATT_CAPACITY", "300"}, {"BATT_LOW_MAH", "120"}};
+  FirmwareFleet drone1(FirmwareKind::ArduPilot, mission, dir.file("sitl-drone1"), small_pack, {"drone1"});
+  FirmwareFleet drone2(FirmwareKind::ArduPilot, mission, dir.file("sitl-drone2"), fast(), {"drone2"});
+  ASSERT_EQ(drone1.wait_ready(std::chrono::seconds(120)), "");
+  ASSERT_EQ(drone2.wait_ready(std::chrono::seconds(120)), "");
+  // Act
+  const FirmwareRun run = fly_on_firmware(drone2, mission, dir, kEvents, drone1.run_args());
+  // Assert: the autopilot's failsafe told with its words and taken as the contingency (well above the
+  // drone's own 15 %), "tower" interrupted (the mission ends failed, exit 1), drone1 landed, drone2 films
+  // "finish".
+  ASSERT_EQ(run.exit_code, 1) << run.output;
+  std::string all;
+  for (const auto& c : contingencies_of(run.report, "drone1")) {
+    all += c["kind"].get<std::string>() + ": " + c["message"].get<std::string>() + "\n";
+  }
+  std::cout << all;
+  EXPECT_NE(all.find("the autopilot's battery failsafe: low with"), std::string::npos) << all;
+  EXPECT_NE(all.find("(it said \"Battery 1 is low 12.60V used "), std::string::npos) << all;
+  EXPECT_NE(all.find("\"Battery Failsafe\")"), std::string::npos) << all;
+  EXPECT_NE(all.find("low battery: the autopilot says so with"), std::string::npos) << all;
+  const json* tower = report_shot(run.report, "tower");
+  ASSERT_NE(tower, nullptr);
+  EXPECT_NE((*tower)["status"], "done") << tower->dump();
+  EXPECT_NE((*tower)["reason"].get<std::string>().find("low battery"), std::string::npos) << tower->dump();
+  for (const auto& d : run.report["drones"]) EXPECT_EQ(d["landed"], true) << d.dump();
+  expect_finish_flown_by_drone2(run.report);
+}
 
 TEST(FirmwareFaults, AMissionStartedBeforeTheEkfHasAPositionWaitsForItAndFlies) {
   if (const auto why = firmware_missing(FirmwareKind::ArduPilot); !why.empty()) GTEST_SKIP() << why;

@@ -341,6 +341,33 @@ TEST_P(MavlinkFlight, AfterALinkLossTheAutopilotsFailsafeIsSeenAndTheLayerMayFly
   EXPECT_NEAR(drone_->model.velocity().x(), 0.0, 0.2);
 }
 
+TEST_P(MavlinkFlight, TheAutopilotsBatteryFailsafeIsToldOnceWithTheChargeAndInTheState) {
+  // Arrange: flying; its pack drops to 40 % at t = 6 s, then to 12 % at t = 9 s (the autopilot's failsafe
+  // calls 15 % low).
+  DroneSpec d = spec();
+  d.faults.push_back({SimFault::Kind::BatteryDrop, 6.0, 0.40, 0.0});
+  d.faults.push_back({SimFault::Kind::BatteryDrop, 9.0, 0.12, 0.0});
+  start(d);
+  take_off_to(5.0);
+  (void)vehicle_->take_notices();
+  // Act
+  fly(6.0 - now_ + 1.5);
+  const auto at_40 = vehicle_->take_notices();
+  const bool low_at_40 = last_state_.battery_low;
+  fly(9.0 - now_ + 1.5);
+  const auto at_12 = vehicle_->take_notices();
+  fly(2.0);
+  const auto later = vehicle_->take_notices();
+  // Assert: nothing at 40 %; at 12 % one notice with the charge, the state says low from then on.
+  EXPECT_TRUE(at_40.empty());
+  EXPECT_FALSE(low_at_40);
+  ASSERT_EQ(at_12.size(), 1u);
+  EXPECT_EQ(at_12[0].kind, ual::VehicleNotice::Kind::BatteryLow);
+  EXPECT_EQ(at_12[0].message, "the autopilot's battery failsafe: low with 12 % left");
+  EXPECT_TRUE(last_state_.battery_low);
+  EXPECT_TRUE(later.empty());
+}
+
 TEST_P(MavlinkFlight, FramesOfASecondSystemAreIgnoredAndCounted) {
   // Arrange
   take_off_to(5.0);

@@ -93,6 +93,7 @@ json to_json(const msg::DroneState& m) {
           {"attitude", quat(m.attitude())},
           {"yaw", m.yaw()},
           {"battery", m.battery()},
+          {"battery_low", m.battery_low()},
           {"gps",
            {{"fix", static_cast<int>(m.gps().fix())}, {"satellites", m.gps().satellites()}, {"hdop", m.gps().hdop()}}},
           {"flight_state", static_cast<int>(m.flight_state())},

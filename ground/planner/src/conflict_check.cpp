@@ -8,9 +8,30 @@
 
 namespace cf::planner {
 
-PlannedTrajectory::PlannedTrajectory(const DronePlan& plan, const Mission& mission, const Vec3& home)
+namespace {
+
+// s over which a shot's closing velocity is measured.
+constexpr double kEndVelocityWindow = 0.2;
+
+double braking_or_one(double braking) {
+  return braking > 0.0 ? braking : 1.0;
+}
+
+// A shot's velocity as it ends.
+Vec3 end_velocity(const PlannedAction& shot, const Mission& mission) {
+  const double d = shot.shot.duration;
+  if (d <= kEndVelocityWindow) return Vec3::Zero();
+  return (shot_pose(shot.shot, mission, shot.planned_start, d).position -
+          shot_pose(shot.shot, mission, shot.planned_start, d - kEndVelocityWindow).position) /
+         kEndVelocityWindow;
+}
+
+}  // namespace
+
+PlannedTrajectory::PlannedTrajectory(const DronePlan& plan, const Mission& mission, const Vec3& home, double braking)
     : mission_(mission) {
   Vec3 at = home;
+  const PlannedAction* last_shot = nullptr;  // the action before, if a shot
   for (const auto& a : plan.actions) {
     Segment s;
     s.action = &a;
@@ -25,7 +46,18 @@ PlannedTrajectory::PlannedTrajectory(const DronePlan& plan, const Mission& missi
       case ActionKind::GoTo:
         s.start = a.planned_start;
         {
-          std::vector<Vec3> points{at};
+          if (last_shot != nullptr && braking > 0.0) {
+            s.run_velocity = end_velocity(*last_shot, mission);
+            s.braking = braking;
+          }
+          // The go-to's planned time spent braking, then the rest of its path from where the drone stopped.
+          const double speed = s.run_velocity.norm();
+          s.run_time = std::min(speed / braking_or_one(braking), a.planned_end - a.planned_start);
+          const Vec3 stop =
+              at + s.run_velocity * s.run_time -
+              0.5 * s.braking * s.run_time * s.run_time * (speed > 0.0 ? Vec3(s.run_velocity / speed) : Vec3::Zero());
+          s.run_from = at;
+          std::vector<Vec3> points{stop};
           points.insert(points.end(), a.navigation.waypoints.begin(), a.navigation.waypoints.end());
           s.path = Rail(points);
           break;
@@ -40,6 +72,7 @@ PlannedTrajectory::PlannedTrajectory(const DronePlan& plan, const Mission& missi
         break;
     }
     segments_.push_back(s);
+    last_shot = s.shot ? &a : nullptr;
     at = s.shot ? shot_pose(a.shot, mission, a.planned_start, a.shot.duration).position
                 : s.path.point_at(s.path.length());
     end_ = std::max(end_, s.end);
@@ -56,8 +89,13 @@ std::optional<Vec3> PlannedTrajectory::position(double t) const {
     return shot_pose(s.action->shot, mission_, start, std::min(t, s.end) - start).position;
   }
   if (s.action->kind == ActionKind::Land && t >= s.end) return std::nullopt;
-  const double span = s.end - s.start;
-  const double fraction = span > 1e-9 ? std::clamp((t - s.start) / span, 0.0, 1.0) : 1.0;
+  const double since = t - s.start;
+  if (since < s.run_time) {
+    const double speed = s.run_velocity.norm();
+    return Vec3(s.run_from + s.run_velocity * since - 0.5 * s.braking * since * since * (s.run_velocity / speed));
+  }
+  const double span = s.end - s.start - s.run_time;
+  const double fraction = span > 1e-9 ? std::clamp((since - s.run_time) / span, 0.0, 1.0) : 1.0;
   return s.path.point_at(fraction * s.path.length());
 }
 
@@ -78,7 +116,7 @@ std::vector<PlannedConflict> planned_conflicts(const Mission& mission, const std
   for (const auto& d : mission.drones) {
     const auto plan = std::find_if(plans.begin(), plans.end(), [&](const DronePlan& p) { return p.drone_id == d.id; });
     if (plan == plans.end() || plan->actions.empty()) continue;
-    tracks.emplace_back(*plan, mission, d.home);
+    tracks.emplace_back(*plan, mission, d.home, rule.braking);
     ids.push_back(d.id);
     end = std::max(end, tracks.back().end());
   }

@@ -16,7 +16,9 @@ namespace {
 
 // Two fly-through shots on one line in opposite directions at 4 m/s, from x = -30 and x = 30 at t = 40:
 // their references meet at x = 0 at t = 47.5; 5 m apart from 46.875 to 48.125 s. At 55 each flies home
-// along the same line at 4 m/s (cruise 0.8 x 5): they meet again at x = 0 at 62.5.
+// along the same line at 4 m/s (cruise 0.8 x 5), after running on 4^2 / (2 x 3.5) = 2.29 m while it
+// brakes (the default timing's 3.5 m/s^2): 4.57 m more, 1.14 s at 4 m/s; they meet again at x = 0 at
+// 55 + 30 / 4 + 1.14 = 63.64.
 std::string head_on(double y_offset) {
   const std::string shot =
       "type: fly-through, start: {event: GO}, duration: 15, st: {type: none}, "
@@ -61,7 +63,7 @@ TEST(PlannedConflicts, TwoReferencesMeetingHeadOnAreOneConflictWhereAndWhenTheyM
   EXPECT_NEAR(c.end, 48.125, 0.25);
   EXPECT_EQ(plan->conflicts[1].first_action, "go-to-home");
   EXPECT_EQ(plan->conflicts[1].second_action, "go-to-home");
-  EXPECT_NEAR(plan->conflicts[1].at, 62.5, 0.5);
+  EXPECT_NEAR(plan->conflicts[1].at, 63.64, 0.5);
   ASSERT_FALSE(plan->warnings.empty());
   const auto warning = std::find_if(plan->warnings.begin(), plan->warnings.end(), [](const std::string& w) {
     return w.find("planned conflict: west (eastbound) and east (westbound) come within") != std::string::npos;
@@ -135,6 +137,25 @@ TEST(ConflictResolution, TheWayHomeAlongTheSameLineIsFlownInALayerAboveTheOther)
             plan->warnings.end());
 }
 
+TEST(PlannedTrajectory, OutOfAMovingShotTheGoToRunsOnAlongItsCourseWhileItBrakes) {
+  // Arrange: the eastbound shot ends at x = 30 at t = 55 moving east at 4 m/s; its go-to goes home west.
+  const Mission m = fixtures::load(head_on(0.0));
+  const auto plan = plan_mission(m, distance_only());
+  ASSERT_TRUE(plan) << plan.error().message;
+  const DronePlan& west = plan->plans[0];
+  // Act
+  const PlannedTrajectory turning(west, m, m.drones[0].home, 0.0);
+  const PlannedTrajectory braking(west, m, m.drones[0].home, 2.0);
+  // Assert: at once, it is west of 30 just after 55; braking at 2 m/s^2 it runs on 4^2 / 4 = 4 m east
+  // first (the go-to's planned time spread over the longer path).
+  ASSERT_TRUE(turning.position(55.4) && braking.position(55.4));
+  EXPECT_LT(turning.position(55.4)->x(), 30.0);
+  EXPECT_GT(braking.position(55.4)->x(), 30.5);
+  double furthest = 0.0;
+  for (double t = 55.0; t < 60.0; t += 0.05) furthest = std::max(furthest, braking.position(t)->x());
+  EXPECT_NEAR(furthest, 34.0, 0.3);
+}
+
 TEST(PlannedTrajectory, HoversBetweenActionsAndIsOnTheGroundBeforeAndAfter) {
   const Mission m = fixtures::load(head_on(0.0));
   const auto plan = plan_mission(m, PlannerSettings{});
@@ -157,18 +178,19 @@ TEST(PlannedTrajectory, HoversBetweenActionsAndIsOnTheGroundBeforeAndAfter) {
   EXPECT_FALSE(track.position(track.end() + 1.0));
 }
 
-// Brute force: every pair of planned tracks sampled every 10 ms; the intervals closer than `separation`.
+// Brute force: every pair of planned tracks (each braking out of its shots at `braking`) sampled every
+// 10 ms; the intervals closer than `separation`.
 struct Interval {
   double start, end, min_distance;
 };
 std::map<std::pair<std::string, std::string>, std::vector<Interval>> sampled_conflicts(
-    const Mission& m, const std::vector<DronePlan>& plans, double separation) {
+    const Mission& m, const std::vector<DronePlan>& plans, double separation, double braking) {
   constexpr double kStep = 0.01;
   std::vector<std::pair<std::string, std::vector<std::optional<Vec3>>>> tracks;
   for (const auto& d : m.drones) {
     for (const auto& p : plans) {
       if (p.drone_id != d.id || p.actions.empty()) continue;
-      const PlannedTrajectory track(p, m, d.home);
+      const PlannedTrajectory track(p, m, d.home, braking);
       std::vector<std::optional<Vec3>> samples;
       for (double t = 0.0; t <= track.end() + kStep; t += kStep) samples.push_back(track.position(t));
       tracks.emplace_back(d.id, std::move(samples));
@@ -215,7 +237,7 @@ TEST(PlannedConflicts, AreWhatBruteForceSamplingOfThePlansFinds) {
     const auto plan = plan_mission(m, settings);
     ASSERT_TRUE(plan.ok()) << plan.error().message;
     // Act
-    const auto truth = sampled_conflicts(m, plan->plans, settings.conflict_separation);
+    const auto truth = sampled_conflicts(m, plan->plans, settings.conflict_separation, conflict_rule(settings).braking);
     // Assert
     for (const auto& [pair, intervals] : truth) {
       for (const auto& b : intervals) {

@@ -52,6 +52,11 @@ std::optional<ContingencyTrigger> ContingencyMonitor::check(double now, bool air
     return ContingencyTrigger{AlarmKind::LowBattery, "low battery: " + fixed(100 * vehicle_->battery, 0) +
                                                          " % left, threshold " + fixed(100 * s_.low_battery, 0) + " %"};
   }
+  if (vehicle_->battery_low) {
+    return ContingencyTrigger{AlarmKind::LowBattery,
+                              "low battery: the autopilot says so with " + fixed(100 * vehicle_->battery, 0) +
+                                  " % left (threshold here " + fixed(100 * s_.low_battery, 0) + " %)"};
+  }
   if (link_lost_) {
     const double silence = now - last_ground_;
     const bool land_now = s_.link_policy == LinkLossPolicy::Land || silence > s_.link_land_after;

@@ -147,6 +147,7 @@ std::string Scheduler::health_problem(double now) const {
   const bool no_fix = vehicle_->gps_fix == GpsFix::NoFix || vehicle_->gps_fix == GpsFix::Fix2D;
   if (no_fix && !on_ground(vehicle_->flight_state)) return "no 3-D GPS fix";
   if (vehicle_->battery < settings_.min_battery) return "battery below " + std::to_string(settings_.min_battery);
+  if (vehicle_->battery_low) return "the autopilot calls its battery low";
   return {};
 }
 

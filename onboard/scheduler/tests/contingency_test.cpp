@@ -82,6 +82,29 @@ TEST(Contingency, LowBatteryMidShotFliesTheSafeWayToTheClosestSiteAndLands) {
   EXPECT_EQ(f.s.current_action(), -1);
 }
 
+TEST(Contingency, TheAutopilotCallingItsBatteryLowAboveTheThresholdIsALowBatteryContingency) {
+  // Arrange: 40 % left, above the 15 % here, but the autopilot's failsafe (it knows the pack) says low.
+  InShot f;
+  f.s.on_ground_contact(9.9);
+  VehicleState st = flying_at({0, 0, 15}, 0.40);
+  st.battery_low = true;
+  f.s.on_vehicle_state(st, 10.0);
+  // Act
+  f.s.tick(10.0, f.out);
+  // Assert: the same contingency as a charge under the threshold, in the autopilot's name.
+  EXPECT_EQ(f.s.state(), SchedulerState::Emergency);
+  EXPECT_EQ(f.s.progress()[1].reason,
+            "interrupted: low battery: the autopilot says so with 40 % left (threshold here 15 %)");
+  ASSERT_EQ(f.out.alarms.size(), 1u);
+  EXPECT_EQ(f.out.alarms[0].kind, AlarmKind::LowBattery);
+  EXPECT_EQ(
+      f.out.alarms[0].message,
+      "low battery: the autopilot says so with 40 % left (threshold here 15 %): flying 60 m to its home (-60, 0), "
+      "then landing");
+  ASSERT_EQ(f.out.orders.size(), 1u);
+  EXPECT_EQ(f.out.orders[0].action.id, "emergency-go-to");
+}
+
 TEST(Contingency, BeyondReachOfEverySiteItLandsWhereItIsAndSaysWhy) {
   // 2 % left: 20 s less 15 s of descent, 25 m of range; home is 60 m away.
   InShot f;

@@ -69,7 +69,7 @@ void ShotExecutor::avoid(const Inputs& in, ExecutorOutputs& out) {
     avoiding_ = true;
     // The camera keeps filming: the behaviour's yaw rate and gimbal rates stay.
     const double yaw_rate = out.velocity ? out.velocity->yaw_rate : 0.0;
-    out.velocity = VelocityCommand{in.avoidance->velocity, yaw_rate};
+    out.velocity = VelocityCommand{in.avoidance->velocity, yaw_rate, std::nullopt};
     if (out.vehicle &&
         (out.vehicle->kind == VehicleRequest::Kind::GoTo || out.vehicle->kind == VehicleRequest::Kind::Hold))
       out.vehicle.reset();

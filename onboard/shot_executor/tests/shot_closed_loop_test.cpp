@@ -65,7 +65,7 @@ ShotRun fly(const ShotSpec& shot, const Vec3& start_position, double run_up = 0.
     out = ExecutorOutputs{};
     exec.step(in, t, out);
     const auto avoiding = taken_over ? taken_over(t - start) : std::nullopt;
-    if (avoiding) out.velocity = VelocityCommand{*avoiding, 0.0};
+    if (avoiding) out.velocity = VelocityCommand{*avoiding, 0.0, std::nullopt};
     veh.step(out, dt);
     const double tau = t + dt - start;
     const RtFrame f = rt.frame_at(tau);

@@ -45,6 +45,8 @@ simulator:
     guided_timeout: 3.0     # s, ArduPilot's GUID_TIMEOUT: a stale velocity target -> stop
     camera_max_zoom: 8      # its lens: the zoom a 100 % MAV_CMD_SET_CAMERA_ZOOM range gives
     reject_fence: false     # a fault: the autopilots refuse any fence (MAV_MISSION_DENIED)
+    battery_low: 0.15       # charge below which its battery failsafe says LOW (PX4's BAT_LOW_THR; on
+                            # ArduPilot a crew's BATT_FS_LOW_MAH or BATT_LOW_VOLT)
     booted_before: 60       # s each autopilot was on before the mission: its GPS fix and EKF (ArduPilot's: 40 s)
                             # behind it; 0: the take-off waits for them, as a drone switched on at the start
     signing_key: ""         # 64 hex digits: its links signed, unsigned frames refused (as ual.mavlink.signing_key)

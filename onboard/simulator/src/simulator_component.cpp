@@ -97,6 +97,7 @@ Status SimulatorComponent::make_mavlink_vehicles() {
   s.guided_timeout = r.get<double>("simulator.mavlink.guided_timeout");
   s.camera_max_zoom = r.get<double>("simulator.mavlink.camera_max_zoom");
   s.reject_fence = r.get<bool>("simulator.mavlink.reject_fence");
+  s.battery_low = r.get<double>("simulator.mavlink.battery_low");
   s.booted_before = r.get<double>("simulator.mavlink.booted_before");
   const auto key = r.get<std::string>("simulator.mavlink.signing_key");
   if (auto st = r.status(); !st) return st;

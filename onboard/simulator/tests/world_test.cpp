@@ -43,7 +43,9 @@ TEST(SimWorld, TheTargetsGpsDevicesDeliverTheirFixesAtTheirRate) {
   for (std::size_t i = 0; i < fixes.size(); ++i) {
     EXPECT_EQ(fixes[i].target_id, "runner");
     EXPECT_NEAR(fixes[i].fix.position.x(), 2.0 * fixes[i].fix.taken_at, 1e-9);
-    if (i > 0) EXPECT_NEAR(fixes[i].fix.taken_at - fixes[i - 1].fix.taken_at, 0.1, 0.0101);
+    if (i > 0) {
+      EXPECT_NEAR(fixes[i].fix.taken_at - fixes[i - 1].fix.taken_at, 0.1, 0.0101);
+    }
   }
 }
 

@@ -22,6 +22,7 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr std::uint32_t kHeartbeat = 0;
 constexpr std::uint32_t kCommandAck = 77;
 constexpr std::uint32_t kCurrentMode = 436;
+constexpr std::uint32_t kBatteryStatus = 147;
 // s a refusal waits for the autopilot's words about it.
 constexpr double kRefusalTextWait = 1.0;
 
@@ -49,6 +50,22 @@ constexpr std::array<Interval, 12> kIntervals{{{0, 5},
 
 // s after a mode was accepted in which the autopilot may still report the one it left.
 constexpr double kModeReportWindow = 2.5;
+// s a warning of the autopilot's may be older than the battery failsafe it explains (BATTERY_STATUS comes
+// once a second, its words at once).
+constexpr double kFailsafeTextAge = 3.0;
+
+const char* charge_state_name(int state) {
+  switch (state) {
+    case 2:
+      return "low";
+    case 3:
+      return "critical";
+    case 4:
+      return "emergency";
+    default:
+      return "charge state unknown";
+  }
+}
 
 // Refusals of an arming that a settling autopilot gives (its checks not passed yet).
 bool may_pass(std::optional<CommandResult> r) {
@@ -143,6 +160,7 @@ std::optional<VehicleState> MavlinkVehicle::on_frame(const mav::Frame& frame, do
     link_lost_ = false;
   }
   if (m.id() == kHeartbeat || m.id() == kCurrentMode) watch_mode(now);
+  if (m.id() == kBatteryStatus) watch_battery(now);
   if (!position) return std::nullopt;
   VehicleState st = telemetry_.state();
   st.flight_state = derive_flight_state();
@@ -585,6 +603,27 @@ void MavlinkVehicle::watch_mode(double now) {
   spdlog::error("{}", why);
   notify(VehicleNotice::Kind::AutopilotLost, why);
   expected_mode_.reset();
+}
+
+void MavlinkVehicle::watch_battery(double now) {
+  const bool low = telemetry_.state().battery_low;
+  if (!low || !telemetry_.status().armed) {
+    battery_low_told_ = low && battery_low_told_;
+    return;
+  }
+  if (battery_low_told_) return;
+  battery_low_told_ = true;
+  std::string why =
+      fmt::format("the autopilot's battery failsafe: {} with {:.0f} % left",
+                  charge_state_name(telemetry_.status().battery_charge_state), 100 * telemetry_.state().battery);
+  // Its words, said just before (ArduPilot's "Battery 1 is low 12.60V used 180 mAh", "Battery Failsafe").
+  std::string said;
+  for (const auto& w : telemetry_.last_warnings()) {
+    if (now - w.time < kFailsafeTextAge) said += (said.empty() ? "\"" : ", \"") + w.text + "\"";
+  }
+  if (!said.empty()) why += " (it said " + said + ")";
+  spdlog::error("{}", why);
+  notify(VehicleNotice::Kind::BatteryLow, why);
 }
 
 FlightState MavlinkVehicle::derive_flight_state() {

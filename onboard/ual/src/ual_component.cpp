@@ -49,9 +49,9 @@ Status UalComponent::configure() {
         if (!mine(c.drone_id())) return;
         std::optional<TrajectoryTarget> reference;
         if (c.has_reference()) {
-          reference = TrajectoryTarget{convert::from_msg(c.reference().position()),
-                                       convert::from_msg(c.reference().velocity()),
-                                       convert::from_msg(c.reference().acceleration())};
+          reference =
+              TrajectoryTarget{convert::from_msg(c.reference().position()), convert::from_msg(c.reference().velocity()),
+                               convert::from_msg(c.reference().acceleration())};
         }
         if (auto st = vehicle_->set_velocity(convert::from_msg(c.velocity()), c.yaw_rate(), ctx_.clock.now(),
                                              convert::from_msg(c.role()), reference);
@@ -213,8 +213,8 @@ void UalComponent::publish_refusal(const std::string& reason) {
 
 void UalComponent::publish_profile(const VehicleTiming& timing, const std::string& autopilot) {
   profile_sent_ = true;
-  spdlog::info("vehicle timing ({}): take-off {:.1f} s to 10 m, landing {:.1f} s from 10 m, {:.1f} m/s^2", timing.source,
-               takeoff_time(timing, 10.0), landing_time(timing, 10.0), timing.acceleration);
+  spdlog::info("vehicle timing ({}): take-off {:.1f} s to 10 m, landing {:.1f} s from 10 m, {:.1f} m/s^2",
+               timing.source, takeoff_time(timing, 10.0), landing_time(timing, 10.0), timing.acceleration);
   vehicle_profile_out_->write(convert::to_msg(timing, drone_id_, autopilot, ctx_.clock.now()));
 }
 
@@ -224,7 +224,8 @@ void UalComponent::publish_notices() {
       publish_refusal(n.message);
       continue;
     }
-    alarm_out_->write(convert::to_msg(AlarmReport{drone_id_, AlarmKind::Autopilot, "", n.message, ctx_.clock.now()}));
+    const AlarmKind kind = n.kind == VehicleNotice::Kind::BatteryLow ? AlarmKind::LowBattery : AlarmKind::Autopilot;
+    alarm_out_->write(convert::to_msg(AlarmReport{drone_id_, kind, "", n.message, ctx_.clock.now()}));
   }
 }
 
@@ -258,7 +259,8 @@ void UalComponent::on_mavlink_frame(const mavlink::Frame& f) {
   const double now = ctx_.clock.now();
   const bool known = mavlink_->autopilot_system().has_value();
   auto st = mavlink_->on_frame(f, now);
-  if (!known && mavlink_->autopilot_system()) payload_->set_autopilot(*mavlink_->autopilot_system(), mavlink_->autopilot());
+  if (!known && mavlink_->autopilot_system())
+    payload_->set_autopilot(*mavlink_->autopilot_system(), mavlink_->autopilot());
   if (!profile_sent_ && mavlink_->timing())
     publish_profile(*mavlink_->timing(), mavlink::to_string(*mavlink_->autopilot()));
   if (const auto g = payload_->on_frame(f, mavlink_->telemetry().state().attitude, now)) {

@@ -11,7 +11,8 @@
 //
 // What it does not do, it says: a command refused (by its flight state machine at once, by the autopilot
 // when it answers) goes back to the shot executor on vehicle_refusal; the autopilot lost and back (its
-// link, its state, a mode a failsafe or a pilot took) goes to the ground as an alarm (kind autopilot).
+// link, its state, a mode a failsafe or a pilot took) goes to the ground as an alarm (kind autopilot), its
+// battery failsafe as one of kind low battery.
 #include <memory>
 #include <optional>
 

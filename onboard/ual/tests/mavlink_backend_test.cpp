@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "cf/common/mavlink/message.hpp"
 #include "cf/ual/mavlink/command_sender.hpp"
@@ -124,7 +126,7 @@ TEST(Telemetry, StampsAPositionWithWhenTheAutopilotTookIt) {
   // Assert
   EXPECT_NEAR(first, 10.03, 1e-9);
   EXPECT_NEAR(second, 10.05 + 0.0015, 1e-6);  // 1.02 + 9.03, and 5 % of the 30 ms since the last: drift allowed
-  EXPECT_NEAR(third, 10.07, 1e-4);              // the 9.03 s gap again
+  EXPECT_NEAR(third, 10.07, 1e-4);            // the 9.03 s gap again
   EXPECT_NEAR(after_restart, 12.0, 1e-9);
 }
 
@@ -164,6 +166,37 @@ TEST(Telemetry, ReadsArmedModeGpsAndBattery) {
   EXPECT_EQ(t.state().satellites, 17);
   EXPECT_DOUBLE_EQ(t.state().hdop, 0.8);
   EXPECT_DOUBLE_EQ(t.state().battery, 0.64);
+}
+
+TEST(Telemetry, ReadsTheAutopilotsBatteryFailsafeLevelsAsLow) {
+  // Arrange: MAV_BATTERY_CHARGE_STATE OK 1, LOW 2, CRITICAL 3, EMERGENCY 4, FAILED 5 (a pack fault, not
+  // its charge).
+  Telemetry t;
+  std::vector<bool> low;
+  // Act
+  for (int charge : {1, 2, 3, 4, 5, 0}) {
+    auto f =
+        mav::make_frame("BATTERY_STATUS", {{"battery_remaining", 27}, {"charge_state", static_cast<double>(charge)}});
+    t.on_message(mav::Message(*f), 2.0);
+    low.push_back(t.state().battery_low);
+  }
+  // Assert
+  EXPECT_EQ(low, (std::vector<bool>{false, true, true, true, false, false}));
+  EXPECT_EQ(t.status().battery_charge_state, 0);
+}
+
+TEST(Telemetry, KeepsTheLatestWarningsAndWhenTheyCame) {
+  // Arrange
+  Telemetry t;
+  // Act: six warnings from 1 s on, a notice after them.
+  for (int i = 1; i <= 6; ++i) t.set_text("warning " + std::to_string(i), mav::kSeverityWarning, i);
+  t.set_text("RTL: 15 m", mav::kSeverityInfo, 7.0);
+  // Assert: the last four warnings, oldest first, with their times; the notice is the latest text.
+  ASSERT_EQ(t.last_warnings().size(), 4u);
+  EXPECT_EQ(t.last_warnings().front().text, "warning 3");
+  EXPECT_DOUBLE_EQ(t.last_warnings().front().time, 3.0);
+  EXPECT_EQ(t.last_warnings().back().text, "warning 6");
+  EXPECT_EQ(t.last_text(), "RTL: 15 m");
 }
 
 TEST(GimbalJoints, AreTheAnglesOfTheCameraFromTheBody) {

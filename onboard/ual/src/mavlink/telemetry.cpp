@@ -29,6 +29,12 @@ constexpr double kRestartGap = 1.0;
 constexpr double kLocalFresh = 0.5;
 // MAV_SYS_STATUS_PREARM_CHECK: in SYS_STATUS's health, the pre-arm checks pass.
 constexpr std::uint32_t kSensorPrearmCheck = 0x10000000;
+// MAV_BATTERY_CHARGE_STATE: LOW, CRITICAL and EMERGENCY are the autopilot's battery failsafe levels
+// (ArduPilot's BATT_FS_*, PX4's BAT_LOW_THR/BAT_CRIT_THR/BAT_EMERGEN_THR); 0 is "not reported".
+constexpr int kChargeLow = 2;
+constexpr int kChargeEmergency = 4;
+// Warnings kept for a failsafe's notice.
+constexpr std::size_t kWarningsKept = 4;
 
 }  // namespace
 
@@ -60,6 +66,9 @@ bool Telemetry::on_message(const mav::Message& m, double now) {
     case 147: {  // BATTERY_STATUS
       const double remaining = m.get("battery_remaining");
       if (remaining >= 0) state_.battery = remaining / 100.0;
+      const int charge = static_cast<int>(m.get("charge_state"));
+      state_.battery_low = charge >= kChargeLow && charge <= kChargeEmergency;
+      status_.battery_charge_state = charge;
       return false;
     }
     case 24: {  // GPS_RAW_INT
@@ -89,7 +98,7 @@ bool Telemetry::on_message(const mav::Message& m, double now) {
       return false;
     }
     case 253:  // STATUSTEXT
-      set_text(m.text("text"), static_cast<int>(m.get("severity")));
+      set_text(m.text("text"), static_cast<int>(m.get("severity")), now);
       return false;
     case 33: {  // GLOBAL_POSITION_INT
       if (!frame_) return false;
@@ -117,9 +126,13 @@ bool Telemetry::on_message(const mav::Message& m, double now) {
   }
 }
 
-void Telemetry::set_text(const std::string& text, int severity) {
+void Telemetry::set_text(const std::string& text, int severity, double now) {
   last_text_ = text;
   ++texts_;
+  if (severity <= mav::kSeverityWarning) {
+    last_warnings_.push_back({text, now});
+    if (last_warnings_.size() > kWarningsKept) last_warnings_.pop_front();
+  }
   // ArduPilot's "PreArm: ..." and "Arm: ..." (its checks when asked to arm), PX4's "Preflight Fail: ..."
   // and "Arming denied: ...".
   for (const char* prefix : {"PreArm", "Arm: ", "Preflight", "Arming denied"}) {

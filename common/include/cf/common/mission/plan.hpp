@@ -70,6 +70,7 @@ struct VehicleState {
   Quat attitude = Quat::Identity();
   double yaw = 0.0;
   double battery = 1.0;
+  bool battery_low = false;  // the autopilot's own warning (its thresholds know the pack)
   GpsFix gps_fix = GpsFix::Rtk;
   int satellites = 0;
   double hdop = 0.0;

@@ -17,10 +17,13 @@
 
 namespace cf::planner {
 
-// Where a drone is at a mission time if it flies its plan exactly (nothing while on the ground).
+// Where a drone is at a mission time if it flies its plan exactly (nothing while on the ground). A go-to
+// out of a moving shot first runs on along the shot's last course while it brakes at `braking` (m/s^2;
+// 0: it turns at once): a drone cannot turn back on the spot, and its course while it brakes is what
+// avoidance sees.
 class PlannedTrajectory {
  public:
-  PlannedTrajectory(const DronePlan& plan, const Mission& mission, const Vec3& home);
+  PlannedTrajectory(const DronePlan& plan, const Mission& mission, const Vec3& home, double braking = 0.0);
   [[nodiscard]] std::optional<Vec3> position(double t) const;
   // The id of the action running (or waited for) at t.
   [[nodiscard]] std::string action_at(double t) const;
@@ -30,8 +33,13 @@ class PlannedTrajectory {
   struct Segment {
     double start = 0.0, end = 0.0;
     const PlannedAction* action = nullptr;
-    Rail path{{}};      // go-to, take-off, land: flown over [start, end] at constant speed
+    Rail path{{}};      // go-to, take-off, land: flown over [start + run_time, end] at constant speed
     bool shot = false;  // shoot: the predicted reference from start (run-up included)
+    // A go-to out of a moving shot: from run_from at run_velocity, slowing at braking for run_time.
+    Vec3 run_from = Vec3::Zero();
+    Vec3 run_velocity = Vec3::Zero();
+    double braking = 0.0;
+    double run_time = 0.0;
   };
   const Mission& mission_;
   std::vector<Segment> segments_;
@@ -54,6 +62,7 @@ struct ConflictRule {
   double horizon = 0.0;            // s the courses are looked ahead; 0: only the planned distance counts
   double course_separation = 5.0;  // m the courses of two closing drones must keep
   double step = 0.2;               // s of the grid
+  double braking = 0.0;            // m/s^2 a drone slows at out of a shot into its go-to (0: at once)
   double from = 0.0;               // s: only this window of the plan is looked at
   double to = std::numeric_limits<double>::infinity();
 };

@@ -73,7 +73,9 @@ struct PlannerSettings {
 };
 
 inline ConflictRule conflict_rule(const PlannerSettings& s) {
-  return {s.conflict_separation, s.conflict_horizon, s.conflict_course_separation};
+  ConflictRule rule{s.conflict_separation, s.conflict_horizon, s.conflict_course_separation};
+  rule.braking = s.timing.acceleration;
+  return rule;
 }
 
 std::vector<DroneStart> default_starts(const Mission& mission);

@@ -1,6 +1,7 @@
 #pragma once
 // What makes a flying drone give up its plan (paper section IV.A, contingencies): a battery below the
-// threshold, no 3-D GPS fix for a while, no word from the ground for a while. The monitor only watches
+// threshold or one its autopilot calls low (its failsafe levels know the pack), no 3-D GPS fix for a
+// while, no word from the ground for a while. The monitor only watches
 // and says what happened; the scheduler decides what to do (land at a site, land in place, hold).
 #include <optional>
 #include <string>

@@ -38,6 +38,7 @@ struct MavlinkServerSettings {
   double position_gain = 1.2;          // 1/s, its position controller on a position target
   double camera_max_zoom = 8.0;        // the simulated lens: zoom range 1 to this
   bool reject_fence = false;           // a fault: it refuses any fence (MAV_MISSION_DENIED)
+  double battery_low = 0.15;           // charge its battery failsafe calls low (PX4's BAT_LOW_THR)
   bool camera = true;                  // a camera component on the link (none: its commands go unanswered)
   // s it was switched on before the mission began: its GPS fix and EKF position (ArduPilot's take 40 s)
   // are behind it when this is longer.

@@ -136,6 +136,8 @@ class MavlinkVehicle final : public Vehicle {
   void request_mode(mavlink::FlightMode mode, double now);
   void stream_setpoint(double now);
   void watch_mode(double now);
+  // The autopilot's battery failsafe level reached in flight: told once, until it clears.
+  void watch_battery(double now);
   FlightState derive_flight_state();  // from the telemetry, clearing what it shows is over
   [[nodiscard]] Step mode_step(mavlink::FlightMode mode) const;
   void start_stream(Stream s);
@@ -151,6 +153,7 @@ class MavlinkVehicle final : public Vehicle {
   double last_update_ = -1e9;
   bool connected_ = false;
   bool link_lost_ = false;
+  bool battery_low_told_ = false;
   std::deque<Step> steps_;
   bool step_waiting_ = false;
   std::string last_refusal_;

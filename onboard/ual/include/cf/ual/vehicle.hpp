@@ -27,9 +27,10 @@ struct VehicleSettings {
 };
 
 // What the layer has to tell the drone beyond its state: a command the autopilot refused (asynchronous:
-// its answer comes later), or the autopilot out of its hands and back (its link, a failsafe, a pilot).
+// its answer comes later), the autopilot out of its hands and back (its link, a failsafe, a pilot), or
+// its battery failsafe level reached (the drone's low-battery contingency, whatever the autopilot does).
 struct VehicleNotice {
-  enum class Kind { Refusal, AutopilotLost, AutopilotBack };
+  enum class Kind { Refusal, AutopilotLost, AutopilotBack, BatteryLow };
   Kind kind = Kind::Refusal;
   std::string message;
 };

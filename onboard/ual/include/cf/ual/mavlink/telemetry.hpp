@@ -8,6 +8,7 @@
 // origin (floats, where the global one has centimetre steps), or the global one while there is none;
 // its stamp is when the autopilot took it (its boot clock mapped to the mission clock), not when it
 // arrived.
+#include <deque>
 #include <optional>
 #include <string>
 
@@ -31,6 +32,12 @@ struct AutopilotStatus {
   // (EKF_STATUS_REPORT, ArduPilot's).
   std::optional<bool> prearm_ok;
   std::optional<std::uint16_t> ekf_flags;
+  int battery_charge_state = 0;  // BATTERY_STATUS's MAV_BATTERY_CHARGE_STATE (0: not reported)
+};
+
+struct TimedText {
+  std::string text;
+  double time = 0.0;  // mission time it came
 };
 
 class Telemetry {
@@ -54,8 +61,10 @@ class Telemetry {
   [[nodiscard]] const std::string& last_text() const { return last_text_; }
   [[nodiscard]] const std::string& last_prearm_text() const { return last_prearm_text_; }
   [[nodiscard]] std::uint64_t texts() const { return texts_; }  // STATUSTEXTs read so far
+  // Its latest warnings or worse (a failsafe says why there, often in more than one), oldest first.
+  [[nodiscard]] const std::deque<TimedText>& last_warnings() const { return last_warnings_; }
   // Where its notices go besides the log (STATUSTEXT, and PX4's events once decoded).
-  void set_text(const std::string& text, int severity);
+  void set_text(const std::string& text, int severity, double now);
 
  private:
   void on_local_position(const mavlink::Message& m);
@@ -72,6 +81,7 @@ class Telemetry {
   std::optional<Vec3> home_;
   std::string last_text_;
   std::string last_prearm_text_;
+  std::deque<TimedText> last_warnings_;
   std::uint64_t texts_ = 0;
   std::optional<double> boot_offset_;  // mission time minus the autopilot's boot time, s
   double last_sample_ = 0.0;
