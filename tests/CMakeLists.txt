@@ -67,7 +67,7 @@ add_executable(firmware_tests firmware/firmware_mission_test.cpp firmware/firmwa
 target_compile_options(firmware_tests PRIVATE ${CF_WARNINGS})
 target_link_libraries(firmware_tests PRIVATE GTest::gtest_main cf_test_firmware cf_common nlohmann_json::nlohmann_json)
 add_dependencies(firmware_tests cinefleet)
-set(CF_FIRMWARE_QUEUE_A "Firmware/FirmwareMission.*/ardupilot_demo:Firmware/FirmwareMission.*/px4_parkour:FirmwareFaults.APreArm*:Firmware/FirmwareLinkCut.*/px4")
+set(CF_FIRMWARE_QUEUE_A "Firmware/FirmwareMission.*/ardupilot_demo:Firmware/FirmwareMission.*/px4_parkour:FirmwareFaults.APreArm*:Firmware/FirmwareLinkCut.*/px4:Firmware/FirmwareBatteryFailsafe.*/px4")
 gtest_discover_tests(firmware_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "${CF_FIRMWARE_QUEUE_A}"
                      PROPERTIES LABELS "firmware" TIMEOUT 400 RESOURCE_LOCK firmware_a COST 15000)
 gtest_discover_tests(firmware_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "-${CF_FIRMWARE_QUEUE_A}"

@@ -10,13 +10,15 @@
 //    seen again, the emergency landing by the drone's policy, drone2 films "finish";
 //  - a mission started before ArduPilot's EKF has a position (40 s of its clock after boot): the drone
 //    waits and flies;
-//  - drone1's simulated pack drained in flight to ArduPilot's low-battery failsafe (a 300 mAh pack, low
-//    at 120 mAh left, about 23 s of flight into "tower"; its failsafe action left at ArduPilot's default):
-//    the low-battery contingency in ArduPilot's words, the emergency landing, drone2 films "finish".
+//  - drone1's simulated pack drained in flight to its autopilot's low-battery failsafe level, a few
+//    seconds into "tower" (the failsafe's action left at each firmware's default: a warning), on ArduPilot
+//    and PX4: the low-battery contingency (in ArduPilot's words), the emergency landing, drone2 films
+//    "finish".
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <thread>
 
 #include "cf/test/firmware.hpp"
@@ -137,31 +139,42 @@ TEST_P(FirmwareLinkCut, MidShotIsAnEmergencyTheAutopilotIsSeenAgainAndTheDroneLa
 INSTANTIATE_TEST_SUITE_P(Firmware, FirmwareLinkCut, ::testing::Values(FirmwareKind::ArduPilot, FirmwareKind::Px4),
                          [](const auto& p) { return std::string(to_string(p.param)); });
 
-TEST(FirmwareFaults, ArduPilotsBatteryFailsafeInFlightIsTheLowBatteryContingency) {
-  if (const auto why = firmware_missing(FirmwareKind::ArduPilot); !why.empty()) GTEST_SKIP() << why;
-  // Arrange: drone1's ArduPilot with a small pack (SITL draws about 8 mAh a second of hover).
+class FirmwareBatteryFailsafe : public ::testing::TestWithParam<FirmwareKind> {};
+
+TEST_P(FirmwareBatteryFailsafe, InFlightIsTheLowBatteryContingency) {
+  if (const auto why = firmware_missing(GetParam()); !why.empty()) GTEST_SKIP() << why;
+  // Arrange: drone1's pack drained early, its autopilot calling it low well above the drone's own 15 %.
+  // ArduPilot: 300 mAh, low at 120 mAh left (SITL draws about 8 mAh a second of hover); PX4: SIH's
+  // battery emptied in 40 s of flight, low at 30 % (BAT_LOW_THR), after 28 s.
   TempDir dir;
   const std::string mission = contingency_mission(dir);
   FirmwareOptions small_pack = fast();
-  small_pack.params = {{"BATT_CAPACITY", "300"}, {"BATT_LOW_MAH", "120"}};
-  FirmwareFleet drone1(FirmwareKind::ArduPilot, mission, dir.file("sitl-drone1"), small_pack, {"drone1"});
-  FirmwareFleet drone2(FirmwareKind::ArduPilot, mission, dir.file("sitl-drone2"), fast(), {"drone2"});
-  ASSERT_EQ(drone1.wait_ready(std::chrono::seconds(120)), "");
-  ASSERT_EQ(drone2.wait_ready(std::chrono::seconds(120)), "");
+  const bool ardupilot = GetParam() == FirmwareKind::ArduPilot;
+  small_pack.drone_params["drone1"] =
+      ardupilot ? std::vector<std::pair<std::string, std::string>>{{"BATT_CAPACITY", "300"}, {"BATT_LOW_MAH", "120"}}
+                : std::vector<std::pair<std::string, std::string>>{
+                      {"SIM_BAT_DRAIN", "40"}, {"SIM_BAT_MIN_PCT", "0"}, {"BAT_LOW_THR", "0.3"}};
+  FirmwareFleet fleet(GetParam(), mission, dir.file("sitl"), small_pack);
+  ASSERT_EQ(fleet.wait_ready(std::chrono::seconds(120)), "");
   // Act
-  const FirmwareRun run = fly_on_firmware(drone2, mission, dir, kEvents, drone1.run_args());
-  // Assert: the autopilot's failsafe told with its words and taken as the contingency (well above the
-  // drone's own 15 %), "tower" interrupted (the mission ends failed, exit 1), drone1 landed, drone2 films
-  // "finish".
+  const FirmwareRun run = fly_on_firmware(fleet, mission, dir, kEvents);
+  // Assert: the autopilot's failsafe told (with its words where it says them in text: PX4 says them in
+  // EVENTs) and taken as the contingency, well above the drone's own 15 %; "tower" interrupted (the
+  // mission ends failed, exit 1), drone1 landed, drone2 films "finish".
   ASSERT_EQ(run.exit_code, 1) << run.output;
   std::string all;
   for (const auto& c : contingencies_of(run.report, "drone1")) {
     all += c["kind"].get<std::string>() + ": " + c["message"].get<std::string>() + "\n";
   }
   std::cout << all;
-  EXPECT_NE(all.find("the autopilot's battery failsafe: low with"), std::string::npos) << all;
-  EXPECT_NE(all.find("(it said \"Battery 1 is low 12.60V used "), std::string::npos) << all;
-  EXPECT_NE(all.find("\"Battery Failsafe\")"), std::string::npos) << all;
+  std::smatch low;
+  ASSERT_TRUE(std::regex_search(all, low, std::regex("the autopilot's battery failsafe: low with ([0-9]+) % left")))
+      << all;
+  EXPECT_GT(std::stoi(low[1]), 25) << all;
+  if (ardupilot) {
+    EXPECT_NE(all.find("(it said \"Battery 1 is low 12.60V used "), std::string::npos) << all;
+    EXPECT_NE(all.find("\"Battery Failsafe\")"), std::string::npos) << all;
+  }
   EXPECT_NE(all.find("low battery: the autopilot says so with"), std::string::npos) << all;
   const json* tower = report_shot(run.report, "tower");
   ASSERT_NE(tower, nullptr);
@@ -170,6 +183,10 @@ TEST(FirmwareFaults, ArduPilotsBatteryFailsafeInFlightIsTheLowBatteryContingency
   for (const auto& d : run.report["drones"]) EXPECT_EQ(d["landed"], true) << d.dump();
   expect_finish_flown_by_drone2(run.report);
 }
+
+INSTANTIATE_TEST_SUITE_P(Firmware, FirmwareBatteryFailsafe,
+                         ::testing::Values(FirmwareKind::ArduPilot, FirmwareKind::Px4),
+                         [](const auto& p) { return std::string(to_string(p.param)); });
 
 TEST(FirmwareFaults, AMissionStartedBeforeTheEkfHasAPositionWaitsForItAndFlies) {
   if (const auto why = firmware_missing(FirmwareKind::ArduPilot); !why.empty()) GTEST_SKIP() << why;

@@ -26,6 +26,22 @@ Vec3 end_velocity(const PlannedAction& shot, const Mission& mission) {
          kEndVelocityWindow;
 }
 
+// How far along a path of `length` a drone is `since` s into the `span` it has for it, setting off and
+// stopping at `accel` (0: at constant speed): at the cruise speed that covers it in the span, or harder
+// where the span is too short at `accel` (a plan that left it too little time).
+double distance_along(double since, double span, double length, double accel) {
+  if (span <= 1e-9) return length;
+  since = std::clamp(since, 0.0, span);
+  if (accel <= 0.0) return length * since / span;
+  accel = std::max(accel, 4.0 * length / (span * span));
+  const double disc = std::max(0.0, span * span - 4.0 * length / accel);
+  const double cruise = accel * (span - std::sqrt(disc)) / 2.0;
+  const double ramp = cruise / accel;
+  if (since < ramp) return 0.5 * accel * since * since;
+  if (since > span - ramp) return length - 0.5 * accel * (span - since) * (span - since);
+  return 0.5 * accel * ramp * ramp + cruise * (since - ramp);
+}
+
 }  // namespace
 
 PlannedTrajectory::PlannedTrajectory(const DronePlan& plan, const Mission& mission, const Vec3& home, double braking)
@@ -57,6 +73,7 @@ PlannedTrajectory::PlannedTrajectory(const DronePlan& plan, const Mission& missi
               at + s.run_velocity * s.run_time -
               0.5 * s.braking * s.run_time * s.run_time * (speed > 0.0 ? Vec3(s.run_velocity / speed) : Vec3::Zero());
           s.run_from = at;
+          s.accel = braking;
           std::vector<Vec3> points{stop};
           points.insert(points.end(), a.navigation.waypoints.begin(), a.navigation.waypoints.end());
           s.path = Rail(points);
@@ -69,6 +86,7 @@ PlannedTrajectory::PlannedTrajectory(const DronePlan& plan, const Mission& missi
       case ActionKind::Shoot:
         s.start = a.planned_start - a.run_up;
         s.shot = true;
+        s.run_from = at;
         break;
     }
     segments_.push_back(s);
@@ -86,6 +104,13 @@ std::optional<Vec3> PlannedTrajectory::position(double t) const {
   const Segment& s = *it;
   if (s.shot) {
     const double start = s.action->planned_start;
+    const double run_up = s.action->run_up;
+    if (t < start && run_up > 0.0) {
+      // From where it waited onto the reference, speeding up evenly: at its start on it, at its speed
+      // (the go-to's goal is half a run-up's travel behind the reference's start).
+      const double u = (t - s.start) / run_up;
+      return Vec3(s.run_from + (shot_pose(s.action->shot, mission_, start, 0.0).position - s.run_from) * u * u);
+    }
     return shot_pose(s.action->shot, mission_, start, std::min(t, s.end) - start).position;
   }
   if (s.action->kind == ActionKind::Land && t >= s.end) return std::nullopt;
@@ -94,9 +119,7 @@ std::optional<Vec3> PlannedTrajectory::position(double t) const {
     const double speed = s.run_velocity.norm();
     return Vec3(s.run_from + s.run_velocity * since - 0.5 * s.braking * since * since * (s.run_velocity / speed));
   }
-  const double span = s.end - s.start - s.run_time;
-  const double fraction = span > 1e-9 ? std::clamp((since - s.run_time) / span, 0.0, 1.0) : 1.0;
-  return s.path.point_at(fraction * s.path.length());
+  return s.path.point_at(distance_along(since - s.run_time, s.end - s.start - s.run_time, s.path.length(), s.accel));
 }
 
 std::string PlannedTrajectory::action_at(double t) const {

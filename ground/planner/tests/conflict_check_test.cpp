@@ -18,7 +18,7 @@ namespace {
 // their references meet at x = 0 at t = 47.5; 5 m apart from 46.875 to 48.125 s. At 55 each flies home
 // along the same line at 4 m/s (cruise 0.8 x 5), after running on 4^2 / (2 x 3.5) = 2.29 m while it
 // brakes (the default timing's 3.5 m/s^2): 4.57 m more, 1.14 s at 4 m/s; they meet again at x = 0 at
-// 55 + 30 / 4 + 1.14 = 63.64.
+// about 55 + 30 / 4 + 1.14 = 63.64 (both set off alike: their speeding up moves the meeting little).
 std::string head_on(double y_offset) {
   const std::string shot =
       "type: fly-through, start: {event: GO}, duration: 15, st: {type: none}, "

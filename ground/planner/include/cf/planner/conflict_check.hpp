@@ -19,8 +19,9 @@ namespace cf::planner {
 
 // Where a drone is at a mission time if it flies its plan exactly (nothing while on the ground). A go-to
 // out of a moving shot first runs on along the shot's last course while it brakes at `braking` (m/s^2;
-// 0: it turns at once): a drone cannot turn back on the spot, and its course while it brakes is what
-// avoidance sees.
+// 0: it turns at once and flies at constant speed): a drone cannot turn back on the spot, and its course
+// while it brakes is what avoidance sees; then it sets off and stops along its path at that rate. A shot's
+// run-up speeds up evenly from where the drone waited onto the reference.
 class PlannedTrajectory {
  public:
   PlannedTrajectory(const DronePlan& plan, const Mission& mission, const Vec3& home, double braking = 0.0);
@@ -33,8 +34,10 @@ class PlannedTrajectory {
   struct Segment {
     double start = 0.0, end = 0.0;
     const PlannedAction* action = nullptr;
-    Rail path{{}};      // go-to, take-off, land: flown over [start + run_time, end] at constant speed
-    bool shot = false;  // shoot: the predicted reference from start (run-up included)
+    Rail path{{}};       // go-to, take-off, land: flown over [start + run_time, end]
+    double accel = 0.0;  // m/s^2 a go-to sets off and stops at along its path (0: constant speed)
+    // shoot: the predicted reference from its start, reached from run_from over its run-up
+    bool shot = false;
     // A go-to out of a moving shot: from run_from at run_velocity, slowing at braking for run_time.
     Vec3 run_from = Vec3::Zero();
     Vec3 run_velocity = Vec3::Zero();
