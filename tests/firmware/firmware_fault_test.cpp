@@ -188,6 +188,23 @@ INSTANTIATE_TEST_SUITE_P(Firmware, FirmwareBatteryFailsafe,
                          ::testing::Values(FirmwareKind::ArduPilot, FirmwareKind::Px4),
                          [](const auto& p) { return std::string(to_string(p.param)); });
 
+TEST(FirmwareFaults, AParameterTheFirmwareDoesNotKnowStopsTheWaitWithItsName) {
+  if (const auto why = firmware_missing(FirmwareKind::ArduPilot); !why.empty()) GTEST_SKIP() << why;
+  // Arrange: a low-battery level under a name ArduPilot does not have (its BATT_LOW_MAH is), beside one
+  // it has.
+  TempDir dir;
+  const std::string mission = contingency_mission(dir);
+  FirmwareOptions wrong = fast();
+  wrong.params = {{"BATT_CAPACITY", "300"}, {"BATT_FS_LOW_MAH", "120"}};
+  FirmwareFleet fleet(FirmwareKind::ArduPilot, mission, dir.file("sitl"), wrong, {"drone1"});
+  // Act
+  const std::string why = fleet.wait_ready(std::chrono::seconds(120));
+  // Assert: named, and only it (ArduPilot starts with it all the same, silently).
+  EXPECT_EQ(why,
+            "drone1's ardupilot does not know BATT_FS_LOW_MAH (no PARAM_VALUE to PARAM_REQUEST_READ): a "
+            "parameter it would ignore");
+}
+
 TEST(FirmwareFaults, AMissionStartedBeforeTheEkfHasAPositionWaitsForItAndFlies) {
   if (const auto why = firmware_missing(FirmwareKind::ArduPilot); !why.empty()) GTEST_SKIP() << why;
   // Arrange: ArduPilot booted with the mission (its EKF without a position for 40 s of its clock).

@@ -11,6 +11,7 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <thread>
 
 #include "cf/common/geodesy.hpp"
@@ -192,6 +193,7 @@ void FirmwareFleet::start(Vehicle& v) {
   auto params = o_.params;
   const auto own = o_.drone_params.find(v.drone);
   if (own != o_.drone_params.end()) params.insert(params.end(), own->second.begin(), own->second.end());
+  for (const auto& p : params) v.params.push_back(p.first);
   char home[96];
   if (kind_ == FirmwareKind::ArduPilot) {
     if (o_.gimbal) {
@@ -259,7 +261,17 @@ struct ReadinessProbe {
   bool ready = false;
   int speedup_sets = 0;  // PARAM_SET SIM_SPEEDUP sent (ArduPilot, once ready)
   double last_set = -1e9;
+  // The parameters it was started with that it has not yet answered for: a firmware ignores one it does
+  // not know without a word, and a test would go on without what it set up.
+  std::set<std::string> unread;
+  int read_rounds = 0;
+  double last_read = -1e9;
 };
+
+constexpr std::uint32_t kParamValue = 22;
+// Asked for again every half second, ten times: ArduPilot answers in a few frames, PX4 within a second.
+constexpr int kReadRounds = 10;
+constexpr double kReadPeriod = 0.5;
 
 void send_frame(ReadinessProbe& p, const mavlink::Frame& f) {
   mavlink::Frame out = f;
@@ -282,12 +294,36 @@ void set_speedup(ReadinessProbe& p, double speedup) {
   send_frame(p, f);
 }
 
+void request_unread(ReadinessProbe& p) {
+  const auto* info = mavlink::find_message("PARAM_REQUEST_READ");
+  for (const auto& name : p.unread) {
+    mavlink::PayloadWriter w(*info);
+    (void)w.set("target_system", *p.vehicle->autopilot_system());
+    (void)w.set("target_component", 1);
+    (void)w.set("param_index", -1);  // by its name
+    (void)w.set_text("param_id", name);
+    mavlink::Frame f;
+    f.message_id = info->id;
+    f.system_id = 191, f.component_id = 191;
+    f.payload = w.bytes();
+    send_frame(p, f);
+  }
+}
+
 // One step of a probe at `now` (s since the wait began): frames in, the layer's heartbeat and requests out.
 void step(ReadinessProbe& p, double now) {
   std::array<std::uint8_t, 4096> buf{};
   const auto n = p.link->receive(buf, std::chrono::milliseconds(2));
   if (n && *n > 0) {
-    for (const auto& f : p.parser.push(std::span(buf.data(), *n))) (void)p.vehicle->on_frame(f, now);
+    for (const auto& f : p.parser.push(std::span(buf.data(), *n))) {
+      if (f.message_id == kParamValue) p.unread.erase(mavlink::Message(f).text("param_id"));
+      (void)p.vehicle->on_frame(f, now);
+    }
+  }
+  if (p.vehicle->autopilot_system() && !p.unread.empty() && p.read_rounds < kReadRounds &&
+      now - p.last_read > kReadPeriod) {
+    request_unread(p);
+    ++p.read_rounds, p.last_read = now;
   }
   p.vehicle->update(now);
   if (!p.ready && p.vehicle->autopilot_system() && !ual::arming_blocker(p.vehicle->telemetry())) p.ready = true;
@@ -308,6 +344,7 @@ std::string FirmwareFleet::wait_ready(std::chrono::seconds timeout) {
     probes[i].vehicle = std::make_unique<ual::MavlinkVehicle>(
         ual::VehicleSettings{}, s, [&p = probes[i]](const mavlink::Frame& f) { send_frame(p, f); });
     probes[i].vehicle->set_origin(load.mission->origin);
+    probes[i].unread = {vehicles_[i].params.begin(), vehicles_[i].params.end()};
   }
   const auto t0 = std::chrono::steady_clock::now();
   const bool ardupilot = kind_ == FirmwareKind::ArduPilot;
@@ -321,9 +358,17 @@ std::string FirmwareFleet::wait_ready(std::chrono::seconds timeout) {
         set_speedup(p, o_.speedup);
         ++p.speedup_sets, p.last_set = now;
       }
-      all = all && p.ready && (!ardupilot || p.speedup_sets >= 3);
+      all = all && p.ready && (!ardupilot || p.speedup_sets >= 3) && p.unread.empty();
     }
     if (all) return {};
+    for (std::size_t i = 0; i < probes.size(); ++i) {
+      const auto& p = probes[i];
+      if (p.unread.empty() || p.read_rounds < kReadRounds || now - p.last_read < kReadPeriod) continue;
+      std::string names;
+      for (const auto& name : p.unread) names += (names.empty() ? "" : ", ") + name;
+      return vehicles_[i].drone + "'s " + to_string(kind_) + " does not know " + names +
+             " (no PARAM_VALUE to PARAM_REQUEST_READ): a parameter it would ignore";
+    }
     if (now > static_cast<double>(timeout.count())) {
       std::string why;
       for (std::size_t i = 0; i < probes.size(); ++i) {

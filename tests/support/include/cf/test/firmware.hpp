@@ -60,6 +60,7 @@ class FirmwareFleet {
     std::string dir;
     int pid = -1;
     double lat = 0.0, lon = 0.0, alt = 0.0;
+    std::vector<std::string> params;  // the parameters it was started with, by name
   };
   [[nodiscard]] const std::vector<Vehicle>& vehicles() const { return vehicles_; }
 
