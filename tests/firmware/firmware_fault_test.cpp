@@ -126,7 +126,12 @@ TEST_P(FirmwareLinkCut, MidShotIsAnEmergencyTheAutopilotIsSeenAgainAndTheDroneLa
                     all.find("nothing from the autopilot for 1.") != std::string::npos;
   EXPECT_TRUE(lost) << all;
   EXPECT_NE(all.find("the autopilot's own failsafe has it"), std::string::npos) << all;
-  EXPECT_NE(all.find("the autopilot's state is back after 2."), std::string::npos) << all;
+  // Back once its heartbeat is heard again as well: PX4 beats once a second, so up to a second after the
+  // cut's 2 s.
+  std::smatch back;
+  ASSERT_TRUE(std::regex_search(all, back, std::regex("the autopilot's state is back after ([0-9.]+) s"))) << all;
+  EXPECT_GE(std::stod(back[1]), 2.0) << all;
+  EXPECT_LT(std::stod(back[1]), 3.2) << all;
   EXPECT_NE(all.find("the vehicle layer has the autopilot back: flying"), std::string::npos) << all;
   std::cout << all;
   const json* tower = report_shot(run.report, "tower");
