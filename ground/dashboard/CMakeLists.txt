@@ -1,4 +1,4 @@
-# The director's dashboard (issue 20): DDS in, HTTP out. The logic (what the page is sent, who may use it,
+# The director's dashboard: DDS in, HTTP out. The logic (what the page is sent, who may use it,
 # which commands go out) without DDS or HTTP; the adapter with Debian's cpp-httplib; the page from web/,
 # copied into the build's share/cinefleet/dashboard.
 find_package(PkgConfig REQUIRED)

@@ -1,4 +1,4 @@
-# The recorder's logic (issue 19), without DDS: samples into an MCAP recording with their schemas and the
+# The recorder's logic, without DDS: samples into an MCAP recording with their schemas and the
 # channels Foxglove draws; what a recording holds. `cinefleet record` and `cinefleet info` are its adapters.
 add_library(cf_recorder_logic STATIC src/recording.cpp src/recording_info.cpp src/replay_selection.cpp)
 target_include_directories(cf_recorder_logic PUBLIC include)

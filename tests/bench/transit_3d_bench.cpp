@@ -1,4 +1,4 @@
-// 3-D transit (issue 17): 50 random maps of bridges, low buildings and full-height zones between two
+// 3-D transit: 50 random maps of bridges, low buildings and full-height zones between two
 // ends; for each query, side by side in one run, RRT* stopped at its first path (then shortened) and
 // RRT* given 0.05 s (what the mission planner gives it) and 0.5 s: query time, length, the length against
 // the exact 2-D planner's where that one finds a path (full-height zones only: the map is 2-D), and every

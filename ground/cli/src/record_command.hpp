@@ -1,5 +1,5 @@
 #pragma once
-// Recordings of a domain (issue 19): `cinefleet record`, its `--recover`, and `cinefleet info`.
+// Recordings of a domain: `cinefleet record`, its `--recover`, and `cinefleet info`.
 #include <string>
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// `cinefleet replay`: a recording published again on a domain with its timing (issue 19).
+// `cinefleet replay`: a recording published again on a domain with its timing.
 #include <string>
 #include <vector>
 

@@ -13,10 +13,6 @@ namespace {
 // s over which a shot's closing velocity is measured.
 constexpr double kEndVelocityWindow = 0.2;
 
-double braking_or_one(double braking) {
-  return braking > 0.0 ? braking : 1.0;
-}
-
 // A shot's velocity as it ends.
 Vec3 end_velocity(const PlannedAction& shot, const Mission& mission) {
   const double d = shot.shot.duration;
@@ -44,6 +40,12 @@ double distance_along(double since, double span, double length, double accel) {
 
 }  // namespace
 
+Vec3 PlannedTrajectory::run_out_at(const Segment& s, double since) {
+  const double speed = s.run_velocity.norm();
+  if (speed <= 0.0) return s.run_from;
+  return s.run_from + s.run_velocity * since - 0.5 * s.accel * since * since * (s.run_velocity / speed);
+}
+
 PlannedTrajectory::PlannedTrajectory(const DronePlan& plan, const Mission& mission, const Vec3& home, double braking)
     : mission_(mission) {
   Vec3 at = home;
@@ -62,18 +64,14 @@ PlannedTrajectory::PlannedTrajectory(const DronePlan& plan, const Mission& missi
       case ActionKind::GoTo:
         s.start = a.planned_start;
         {
-          if (last_shot != nullptr && braking > 0.0) {
-            s.run_velocity = end_velocity(*last_shot, mission);
-            s.braking = braking;
-          }
-          // The go-to's planned time spent braking, then the rest of its path from where the drone stopped.
-          const double speed = s.run_velocity.norm();
-          s.run_time = std::min(speed / braking_or_one(braking), a.planned_end - a.planned_start);
-          const Vec3 stop =
-              at + s.run_velocity * s.run_time -
-              0.5 * s.braking * s.run_time * s.run_time * (speed > 0.0 ? Vec3(s.run_velocity / speed) : Vec3::Zero());
-          s.run_from = at;
           s.accel = braking;
+          s.run_from = at;
+          if (last_shot != nullptr && braking > 0.0) {
+            // The go-to's planned time spent braking, then the rest of its path from where it stopped.
+            s.run_velocity = end_velocity(*last_shot, mission);
+            s.run_time = std::min(s.run_velocity.norm() / braking, a.planned_end - a.planned_start);
+          }
+          const Vec3 stop = run_out_at(s, s.run_time);
           std::vector<Vec3> points{stop};
           points.insert(points.end(), a.navigation.waypoints.begin(), a.navigation.waypoints.end());
           s.path = Rail(points);
@@ -115,10 +113,7 @@ std::optional<Vec3> PlannedTrajectory::position(double t) const {
   }
   if (s.action->kind == ActionKind::Land && t >= s.end) return std::nullopt;
   const double since = t - s.start;
-  if (since < s.run_time) {
-    const double speed = s.run_velocity.norm();
-    return Vec3(s.run_from + s.run_velocity * since - 0.5 * s.braking * since * since * (s.run_velocity / speed));
-  }
+  if (since < s.run_time) return run_out_at(s, since);
   return s.path.point_at(distance_along(since - s.run_time, s.end - s.start - s.run_time, s.path.length(), s.accel));
 }
 

@@ -70,9 +70,6 @@ sim::AutopilotSettings firmware_profile(mav::Autopilot a, sim::AutopilotSettings
 constexpr std::uint16_t kEkfFlagsReady = 0x33F;
 constexpr std::uint16_t kEkfFlagsNoGps = 0x0A7;
 constexpr std::uint32_t kSensorPrearmCheck = 0x10000000;
-// MAV_BATTERY_CHARGE_STATE
-constexpr double kChargeOk = 1;
-constexpr double kChargeLow = 2;
 // PX4 enters OFFBOARD only with a setpoint this recent (its offboard signal is "lost" beyond COM_OF_LOSS_T,
 // but the switch itself wants a live stream).
 constexpr double kOffboardSignal = 0.5;
@@ -661,13 +658,15 @@ void MavlinkVehicleServer::send_telemetry(std::uint32_t id, const VehicleState& 
       send_message("EXTENDED_SYS_STATE", {{"landed_state", static_cast<double>(landed_state(ap.flight_state()))}});
       return;
     case 147:
-      send_message("BATTERY_STATUS", {{"temperature", 32767},
-                                      {"voltages", 16800},
-                                      {"current_battery", -1},
-                                      {"current_consumed", -1},
-                                      {"energy_consumed", -1},
-                                      {"battery_remaining", std::round(st.battery * 100)},
-                                      {"charge_state", st.battery < s_.battery_low ? kChargeLow : kChargeOk}});
+      send_message(
+          "BATTERY_STATUS",
+          {{"temperature", 32767},
+           {"voltages", 16800},
+           {"current_battery", -1},
+           {"current_consumed", -1},
+           {"energy_consumed", -1},
+           {"battery_remaining", std::round(st.battery * 100)},
+           {"charge_state", static_cast<double>(st.battery < s_.battery_low ? mav::kChargeLow : mav::kChargeOk)}});
       return;
     case 1: {
       // ArduPilot reports its pre-arm checks there (PX4 does not say them present).

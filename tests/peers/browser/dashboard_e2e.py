@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The director's page in Debian's headless Chromium, driven by Debian's python3-selenium (issue 20):
+"""The director's page in Debian's headless Chromium, driven by Debian's python3-selenium:
 open the dashboard of a live run, read back where the page draws each drone and when (against the page's
 mission clock), press START_RACE, take drone1's gimbal by hand (pan it left with the arrow key for a
 second, zoom in, hand it back) and press the alarm of one drone as a director would (each confirmed), save

@@ -1,4 +1,4 @@
-// cinefleet-cyclone-peer: another vendor's DDS on cinefleet's topics (issue 7). Built with Eclipse
+// cinefleet-cyclone-peer: another vendor's DDS on cinefleet's topics. Built with Eclipse
 // Cyclone DDS from the same idl/ files (idlc), it knows of cinefleet only the topic names, partitions and
 // QoS of components/include/cf/components/topic_table.hpp and deploy/qos/loopback.xml. It reads one
 // drone's telemetry (cinefleet/fleet_state in that drone's partition) and, once the drone's clock says

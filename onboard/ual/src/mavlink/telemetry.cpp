@@ -29,10 +29,6 @@ constexpr double kRestartGap = 1.0;
 constexpr double kLocalFresh = 0.5;
 // MAV_SYS_STATUS_PREARM_CHECK: in SYS_STATUS's health, the pre-arm checks pass.
 constexpr std::uint32_t kSensorPrearmCheck = 0x10000000;
-// MAV_BATTERY_CHARGE_STATE: LOW, CRITICAL and EMERGENCY are the autopilot's battery failsafe levels
-// (ArduPilot's BATT_FS_*, PX4's BAT_LOW_THR/BAT_CRIT_THR/BAT_EMERGEN_THR); 0 is "not reported".
-constexpr int kChargeLow = 2;
-constexpr int kChargeEmergency = 4;
 // Warnings kept for a failsafe's notice.
 constexpr std::size_t kWarningsKept = 4;
 
@@ -67,7 +63,7 @@ bool Telemetry::on_message(const mav::Message& m, double now) {
       const double remaining = m.get("battery_remaining");
       if (remaining >= 0) state_.battery = remaining / 100.0;
       const int charge = static_cast<int>(m.get("charge_state"));
-      state_.battery_low = charge >= kChargeLow && charge <= kChargeEmergency;
+      state_.battery_low = charge >= mav::kChargeLow && charge <= mav::kChargeEmergency;
       status_.battery_charge_state = charge;
       return false;
     }

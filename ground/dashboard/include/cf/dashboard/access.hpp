@@ -1,5 +1,5 @@
 #pragma once
-// Who may use the dashboard (issue 20): on loopback anyone on this machine; beyond it only with the
+// Who may use the dashboard: on loopback anyone on this machine; beyond it only with the
 // run's token (generated per run, printed once), as `Authorization: Bearer TOKEN`, a `token` query
 // parameter (the page's first load, EventSource, which cannot set headers) or the cookie the page gets
 // then; and a command (POST) from a page of another origin is refused, so another site open in the

@@ -38,12 +38,13 @@ class PlannedTrajectory {
     double accel = 0.0;  // m/s^2 a go-to sets off and stops at along its path (0: constant speed)
     // shoot: the predicted reference from its start, reached from run_from over its run-up
     bool shot = false;
-    // A go-to out of a moving shot: from run_from at run_velocity, slowing at braking for run_time.
+    // A go-to out of a moving shot: from run_from at run_velocity, slowing at accel for run_time.
     Vec3 run_from = Vec3::Zero();
     Vec3 run_velocity = Vec3::Zero();
-    double braking = 0.0;
     double run_time = 0.0;
   };
+  // Where a go-to's run-out has taken the drone `since` s into it.
+  static Vec3 run_out_at(const Segment& s, double since);
   const Mission& mission_;
   std::vector<Segment> segments_;
   double end_ = 0.0;

@@ -1,5 +1,5 @@
 #pragma once
-// A flight's recording (issue 19): every sample of every topic, as the CDR it arrived in, on a channel
+// A flight's recording: every sample of every topic, as the CDR it arrived in, on a channel
 // per topic and partition of an MCAP file, with the topic's OMG IDL as its schema; and the channels
 // Foxglove's Map and 3D panels draw, derived from the drones' and targets' positions (JSON schema
 // encoding). Pure logic: samples in, an MCAP writer out; the recorder's DDS side feeds it.

@@ -1,5 +1,5 @@
 #pragma once
-// A simulated drone served as a MAVLink autopilot (issue 18, simulator.mavlink): what a companion
+// A simulated drone served as a MAVLink autopilot (simulator.mavlink): what a companion
 // computer sees of a PX4 or an ArduPilot Copter on its telemetry port, with the behaviours cinefleet must
 // cope with:
 //  - PX4: OFFBOARD refused unless setpoints are streaming (one within the last 0.5 s); in OFFBOARD, no

@@ -1,5 +1,5 @@
 #pragma once
-// The vehicle layer's MAVLink backend (issue 18): a PX4 or ArduPilot autopilot flown through MAVLink 2.
+// The vehicle layer's MAVLink backend: a PX4 or ArduPilot autopilot flown through MAVLink 2.
 // Pure logic: frames in (on_frame), frames out (the sink), the mission clock passed in; the component
 // owns the link.
 //
