@@ -76,6 +76,31 @@ class Positions {
   std::optional<LocalFrame> frame_;
 };
 
+// Samples as they arrive, handed from the middleware's threads to the loop that writes them: a chunk's
+// compression or a slow disk must not hold a receive thread, whose socket would overflow meanwhile.
+class Inbox {
+ public:
+  struct Arrived {
+    const RawTopic* topic;
+    RawSample sample;
+    std::uint64_t received_ns;
+  };
+  void push(Arrived&& a) {
+    const std::lock_guard lock(mutex_);
+    arrived_.push_back(std::move(a));
+  }
+  std::vector<Arrived> take() {
+    std::vector<Arrived> out;
+    const std::lock_guard lock(mutex_);
+    out.swap(arrived_);
+    return out;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<Arrived> arrived_;
+};
+
 }  // namespace
 
 int record_command(const DdsOptions& o, const RecordOptions& r) {
@@ -90,15 +115,31 @@ int record_command(const DdsOptions& o, const RecordOptions& r) {
     return 1;
   }
   recorder::Recording recording(std::move(*writer), std::string(msg::kIdlText));
-  std::mutex mutex;
   Positions positions;
+  Inbox inbox;
   std::uint64_t failed = 0;
+  const auto record_arrived = [&] {
+    for (auto& a : inbox.take()) {
+      const RawTopic& topic = *a.topic;
+      const recorder::RecordedSample sample{
+          topic.name,
+          topic.type_name,
+          a.sample.partition,
+          a.sample.bytes,
+          a.received_ns,
+          a.sample.source_time > 0 ? static_cast<std::uint64_t>(a.sample.source_time) : a.received_ns,
+          static_cast<std::uint32_t>(a.sample.writer_sequence)};
+      if (!recording.record(sample)) ++failed;
+      if (auto pos = positions.from(topic, a.sample, a.received_ns); pos && !recording.record_position(*pos)) ++failed;
+    }
+  };
+  const std::vector<RawTopic> table = raw_topics();  // outlives the readers, which point into it
   std::vector<std::unique_ptr<RawReader>> readers;
   std::vector<std::string> vehicle_partitions;
   for (const auto& d : r.drones) vehicle_partitions.push_back(vehicle_partition(d));
   if (vehicle_partitions.empty()) vehicle_partitions = {std::string(kAnyVehiclePartition)};
   const bool link_only = r.link_only || (!o.security_dir.empty() && o.security_identity == "ground");
-  for (const auto& topic : raw_topics()) {
+  for (const auto& topic : table) {
     if (link_only && topic.scope == TopicScope::Vehicle && !crosses_link(topic.name)) continue;
     if (!r.images && topic.name == topics::camera_image.name) continue;
     if (!r.autopilot_link &&
@@ -106,18 +147,8 @@ int record_command(const DdsOptions& o, const RecordOptions& r) {
          topic.name == topics::autopilot_state.name))
       continue;
     const auto partitions = topic.scope == TopicScope::Vehicle ? vehicle_partitions : std::vector<std::string>{};
-    readers.push_back(std::make_unique<RawReader>(**p, topic, partitions, [&, topic](RawSample&& s) {
-      const std::uint64_t t = now_ns();
-      const std::lock_guard lock(mutex);
-      const recorder::RecordedSample sample{topic.name,
-                                            topic.type_name,
-                                            s.partition,
-                                            s.bytes,
-                                            t,
-                                            s.source_time > 0 ? static_cast<std::uint64_t>(s.source_time) : t,
-                                            static_cast<std::uint32_t>(s.writer_sequence)};
-      if (!recording.record(sample)) ++failed;
-      if (auto pos = positions.from(topic, s, t); pos && !recording.record_position(*pos)) ++failed;
+    readers.push_back(std::make_unique<RawReader>(**p, topic, partitions, [&inbox, t = &topic](RawSample&& s) {
+      inbox.push({t, std::move(s), now_ns()});
     }));
     if (auto st = readers.back()->status(); !st) {
       std::cerr << "cinefleet record: " << st.error().message << "\n";
@@ -134,17 +165,17 @@ int record_command(const DdsOptions& o, const RecordOptions& r) {
   auto next_flush = start;
   while (!g_stop) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    record_arrived();
     const auto now = std::chrono::steady_clock::now();
     if (r.seconds > 0 && now - start >= std::chrono::duration<double>(r.seconds)) break;
     if (now >= next_flush) {
       next_flush = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                              std::chrono::duration<double>(r.flush_period));
-      const std::lock_guard lock(mutex);
       if (auto st = recording.flush(); !st) std::cerr << "cinefleet record: " << st.error().message << "\n";
     }
   }
   readers.clear();  // no sample arrives while the file is closed
-  const std::lock_guard lock(mutex);
+  record_arrived();
   const auto st = recording.close();
   std::uint64_t total = 0;
   for (const auto& [topic, n] : recording.counts()) total += n;

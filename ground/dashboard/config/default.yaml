@@ -14,5 +14,5 @@ dashboard:
     speed: 8             # mission clock rate of the preview run
     timeout: 900         # mission s
   gimbal:                # a drone's gimbal and lens held by hand (docs/dashboard.md)
-    resend_rate: 5       # Hz (mission time): the hold written again (the drone lets go after 1 s of silence)
+    resend_rate: 5       # Hz (mission time): the hold written again (the drone lets go after 1 s of wall-time silence)
     page_timeout: 2.0    # s (wall time) without the holding page's post: handed back for it

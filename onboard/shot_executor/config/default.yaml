@@ -13,7 +13,7 @@ shot_executor:
   takeoff_arming_timeout: 150 # s a take-off may wait on the ground for the vehicle to arm (its autopilot getting ready)
   camera_iso: 100
   camera_white_balance: auto  # auto, daylight, cloudy, tungsten or fluorescent
-  manual_gimbal_timeout: 1.0  # s without the director's word while the gimbal is held by hand: the shot takes it back
+  manual_gimbal_timeout: 1.0  # s (wall time) without the director's word while the gimbal is held by hand: the shot takes it back
   target_hold_time: 3.0       # s a shot keeps the last good estimate of a lost target, then stops
   target_lookahead: 4.0       # s: a shot on a target waits where the target will be this far on (and its run-up's half)
   vision:                     # a real ST whose source is visual or gps+visual

@@ -76,7 +76,8 @@ Status ShotExecutorComponent::configure() {
   if (!white_balance) return make_error(white_balance.error().message);
   s.white_balance = *white_balance;
   s.target_hold_time = r.get<double>("shot_executor.target_hold_time");
-  manual_ = ManualGimbal(r.get<double>("shot_executor.manual_gimbal_timeout"));
+  // The director's silence is the link's or the page's, in wall time; the executor runs on mission time.
+  manual_ = ManualGimbal(r.get<double>("shot_executor.manual_gimbal_timeout") * ctx_.clock.rate());
   s.target_lookahead = r.get<double>("shot_executor.target_lookahead");
   s.vision_timeout = r.get<double>("shot_executor.vision.timeout");
   s.vision_gate = deg2rad(r.get<double>("shot_executor.vision.gate_deg"));
