@@ -66,6 +66,7 @@ gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TES
 add_executable(firmware_tests firmware/firmware_mission_test.cpp firmware/firmware_fault_test.cpp firmware/firmware_run.cpp)
 target_compile_options(firmware_tests PRIVATE ${CF_WARNINGS})
 target_link_libraries(firmware_tests PRIVATE GTest::gtest_main cf_test_firmware cf_common nlohmann_json::nlohmann_json)
+target_compile_definitions(firmware_tests PRIVATE CF_NPM_PEERS_DIR="${CMAKE_BINARY_DIR}/npm-peers")
 add_dependencies(firmware_tests cinefleet)
 set(CF_FIRMWARE_QUEUE_A "Firmware/FirmwareMission.*/ardupilot_demo:Firmware/FirmwareMission.*/px4_parkour:FirmwareFaults.APreArm*:Firmware/FirmwareLinkCut.*/px4:Firmware/FirmwareBatteryFailsafe.*/px4")
 gtest_discover_tests(firmware_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "${CF_FIRMWARE_QUEUE_A}"

@@ -4,10 +4,12 @@
 // saying why, where the firmware is not there (CF_FIRMWARE_DIR).
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <thread>
 
 #include "cf/test/firmware.hpp"
+#include "cf/test/npm_peer.hpp"
 #include "cf/test/report_json.hpp"
 #include "cf/test/support.hpp"
 #include "firmware_run.hpp"
@@ -35,8 +37,16 @@ class FirmwareMission : public ::testing::TestWithParam<FirmwareCase> {
  protected:
   void SetUp() override {
     if (const auto why = firmware_missing(GetParam().kind); !why.empty()) GTEST_SKIP() << why;
+    // The autopilot's own log is read by npm's @foxglove/ulog (PX4's) or the peer's dataflash reader.
+    const std::filesystem::path npm_dir = CF_NPM_PEERS_DIR;
+    if (const auto why = install_npm_packages(npm_dir.string(), {"@foxglove/ulog@2.3.2"}); !why.empty())
+      GTEST_SKIP() << why;
+    log_reader_ = (npm_dir / "gimbal_log.mjs").string();
+    std::filesystem::copy_file(source("tests/peers/autopilot_log/gimbal_log.mjs"), log_reader_,
+                               std::filesystem::copy_options::overwrite_existing);
   }
   TempDir dir_;
+  std::string log_reader_;
 };
 
 TEST_P(FirmwareMission, FliesEveryShotOnTwoVehiclesAtRealTimeWithinTheBars) {
@@ -48,10 +58,11 @@ TEST_P(FirmwareMission, FliesEveryShotOnTwoVehiclesAtRealTimeWithinTheBars) {
   ASSERT_EQ(fleet.wait_ready(std::chrono::seconds(120)), "");
   // Act
   const FirmwareRun run = fly_on_firmware(fleet, c.mission, dir_, {{"START_RACE", c.start_race}});
-  (void)fleet.stop();
+  const auto logs = fleet.stop();
   // Assert
   ASSERT_EQ(run.exit_code, 0) << run.output;
   expect_every_shot_within_the_bars(run);
+  expect_gimbal_as_the_autopilot_logged(run, logs, log_reader_);
   expect_the_fence_accepted(run, {"drone1", "drone2"});
   if (!c.against_simulated) return;
   const FirmwareRun simulated =

@@ -6,8 +6,11 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <optional>
+#include <sstream>
 #include <thread>
 
+#include "cf/common/geometry.hpp"
 #include "cf/common/mission/mission_loader.hpp"
 #include "cf/test/report_json.hpp"
 
@@ -211,6 +214,135 @@ void expect_the_fence_accepted(const FirmwareRun& run, const std::vector<std::st
   for (const auto& d : drones) {
     const std::string log = read_file(run.out + "/logs/ual-" + d + ".log");
     EXPECT_NE(log.find("the autopilot accepted the fence"), std::string::npos) << d;
+  }
+}
+
+}  // namespace cf::test
+
+namespace cf::test {
+
+namespace {
+
+// An optical axis (east, north, up) from its heading (clockwise from north) and tilt (down), degrees.
+Vec3 axis_of(double heading_deg, double tilt_deg) {
+  const double h = heading_deg * M_PI / 180.0, t = tilt_deg * M_PI / 180.0;
+  return {std::cos(t) * std::sin(h), std::cos(t) * std::cos(h), -std::sin(t)};
+}
+
+// The log's axis at log time `t`, between its two samples around it (none where they are far apart).
+std::optional<Vec3> logged_axis_at(const std::vector<std::pair<double, Vec3>>& log, double t) {
+  const auto after = std::lower_bound(log.begin(), log.end(), t, [](const auto& s, double v) { return s.first < v; });
+  if (after == log.begin() || after == log.end()) return std::nullopt;
+  const auto before = std::prev(after);
+  const double span = after->first - before->first;
+  if (span > 0.5) return std::nullopt;
+  const double f = span > 0 ? (t - before->first) / span : 0.0;
+  return Vec3(((1 - f) * before->second + f * after->second).normalized());
+}
+
+struct Reported {
+  double t;  // mission s
+  Vec3 axis;
+  std::string shot;
+};
+
+// The drone's reported gimbal attitudes (its recording's onboard/gimbal_state) during its shots, and the
+// mission time it armed at.
+std::pair<std::vector<Reported>, double> reported_pointing(const FirmwareRun& run, const std::string& drone) {
+  const auto lines = [&](const std::string& topic) {
+    return run_process({bin("cinefleet"), "echo", topic, "--drone", drone, "--from", run.out + "/run.mcap"},
+                       std::chrono::seconds(60))
+        .output;
+  };
+  double armed = NAN;
+  std::istringstream states(lines("onboard/vehicle_state"));
+  for (std::string line; std::isnan(armed) && std::getline(states, line);) {
+    const json s = json::parse(line, nullptr, false);
+    if (s.is_object() && s.value("flight_state", 0) != 0) armed = s["stamp"].get<double>();
+  }
+  std::vector<Reported> out;
+  std::istringstream gimbal(lines("onboard/gimbal_state"));
+  for (std::string line; std::getline(gimbal, line);) {
+    const json g = json::parse(line, nullptr, false);
+    if (!g.is_object()) continue;
+    const double t = g["stamp"].get<double>();
+    for (const auto& shot : run.report["shots"]) {
+      if (shot["drone"] != drone || !shot["start"].is_number() || t < shot["start"].get<double>() ||
+          t > shot["end"].get<double>())
+        continue;
+      const auto& q = g["attitude"];
+      const Quat attitude(q[0].get<double>(), q[1].get<double>(), q[2].get<double>(), q[3].get<double>());
+      out.push_back({t, attitude.normalized() * Vec3::UnitX(), shot["id"].get<std::string>()});
+    }
+  }
+  return {out, armed};
+}
+
+}  // namespace
+
+void expect_gimbal_as_the_autopilot_logged(const FirmwareRun& run, const std::map<std::string, std::string>& logs,
+                                           const std::string& reader) {
+  ASSERT_FALSE(logs.empty()) << "no autopilot log";
+  for (const auto& [drone, file] : logs) {
+    // Arrange: the log's pointing, and ours.
+    const auto read = run_process({"/usr/bin/node", reader, file}, std::chrono::seconds(120));
+    ASSERT_EQ(read.exit_code, 0) << read.output;
+    const json l = json::parse(last_json_line(read.output), nullptr, false);
+    ASSERT_TRUE(l.is_object() && !l["samples"].empty()) << drone << ": " << read.output.substr(0, 2000);
+    std::vector<std::pair<double, Vec3>> logged;
+    for (const auto& s : l["samples"]) logged.emplace_back(s[0].get<double>(), axis_of(s[1], s[2]));
+    const double log_armed = l["armed_at"].is_number() ? l["armed_at"].get<double>() : logged.front().first;
+    const auto [reported, armed] = reported_pointing(run, drone);
+    ASSERT_FALSE(std::isnan(armed)) << drone;
+    ASSERT_GT(reported.size(), 100U) << drone;
+    // The log's clock is the autopilot's, which under load runs slower than the wall's: a log time is
+    // set against the mission's by the arming, a shift and a rate, those that fit the pointing best.
+    struct Clock {
+      double shift = 0, rate = 1;
+    };
+    const auto log_time = [&](const Clock& k, double t) { return log_armed + (t - armed - k.shift) / k.rate; };
+    const auto fit = [&](const Clock& k, std::size_t stride) {
+      double sum = 0;
+      int n = 0;
+      for (std::size_t i = 0; i < reported.size(); i += stride)
+        if (const auto a = logged_axis_at(logged, log_time(k, reported[i].t))) {
+          sum += std::pow(std::acos(std::clamp(a->dot(reported[i].axis), -1.0, 1.0)), 2);
+          ++n;
+        }
+      return n > 0 ? std::sqrt(sum / n) : INFINITY;
+    };
+    Clock best;
+    double best_rms = INFINITY;
+    const auto search = [&](Clock around, double shift_span, double shift_step, double rate_span, double rate_step,
+                            std::size_t stride) {
+      best_rms = INFINITY;
+      for (double r = -rate_span; r <= rate_span + 1e-12; r += rate_step)
+        for (double d = -shift_span; d <= shift_span + 1e-12; d += shift_step) {
+          const Clock k{around.shift + d, around.rate + r};
+          if (const double e = fit(k, stride); e < best_rms) best_rms = e, best = k;
+        }
+    };
+    search(Clock{}, 3.0, 0.05, 0.05, 0.002, 8);
+    search(best, 0.05, 0.005, 0.002, 0.0002, 2);
+    // Act: each shot's reported pointing against the log's.
+    std::map<std::string, std::pair<double, int>> by_shot;
+    for (const auto& r : reported)
+      if (const auto a = logged_axis_at(logged, log_time(best, r.t))) {
+        auto& [sum, n] = by_shot[r.shot];
+        sum += std::pow(std::acos(std::clamp(a->dot(r.axis), -1.0, 1.0)) * 180.0 / M_PI, 2);
+        ++n;
+      }
+    // Assert
+    std::cout << drone << ": the " << l["format"].get<std::string>() << " log's clock " << best.shift
+              << " s from the arming's, its rate " << best.rate << " of the mission's\n";
+    EXPECT_FALSE(by_shot.empty()) << drone;
+    for (const auto& [shot, e] : by_shot) {
+      const double rms = std::sqrt(e.first / e.second);
+      std::cout << shot << " on " << drone << ": reported pointing against the autopilot's log " << rms << " deg RMS ("
+                << e.second << " samples)\n";
+      EXPECT_LT(rms, 0.5) << shot << " on " << drone;
+      EXPECT_GT(e.second, 20) << shot << " on " << drone;
+    }
   }
 }
 

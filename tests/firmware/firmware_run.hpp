@@ -1,5 +1,6 @@
 #pragma once
 // A mission flown on real firmware vehicles, and what the report must show of it.
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -41,6 +42,11 @@ void expect_durations_alike(const FirmwareRun& real, const FirmwareRun& simulate
 // The simulated run's report measured from its recorded telemetry alone (what a real flight gives) within
 // 0.1 m and 0.5 degrees, shot by shot, of the one measured from the simulator's truth.
 void expect_telemetry_report_as_truth(const FirmwareRun& simulated);
+// Each drone's gimbal attitude as the vehicle layer reported it, shot by shot, within 0.5 degrees RMS of the
+// pointing in the autopilot's own log (`logs`: drone -> its ulog or dataflash file), read by `reader`
+// (tests/peers/autopilot_log/gimbal_log.mjs, where its npm packages are).
+void expect_gimbal_as_the_autopilot_logged(const FirmwareRun& run, const std::map<std::string, std::string>& logs,
+                                           const std::string& reader);
 // Each drone's vehicle layer had its fence accepted by its autopilot.
 void expect_the_fence_accepted(const FirmwareRun& run, const std::vector<std::string>& drones);
 
