@@ -128,7 +128,7 @@ if(benchmark_FOUND)
   target_link_libraries(avoidance_bench PRIVATE cf_collision_avoidance_logic benchmark::benchmark)
 endif()
 
-# The link emulator (multi-host tests, issue 7): a test tool, tested on its own.
+# The link emulator (multi-host tests): a test tool, tested on its own.
 add_library(cf_link_emulator_logic STATIC tools/link_emulator/link_model.cpp tools/link_emulator/ipv4_router.cpp)
 target_compile_options(cf_link_emulator_logic PRIVATE ${CF_WARNINGS})
 add_executable(cinefleet-link-emulator tools/link_emulator/main.cpp)
@@ -146,7 +146,7 @@ set_tests_properties(LinkEmulator.BetweenTwoNetworkNamespaces PROPERTIES SKIP_RE
 add_executable(tracker_bench bench/tracker_bench.cpp)
 target_compile_options(tracker_bench PRIVATE ${CF_WARNINGS})
 target_link_libraries(tracker_bench PRIVATE cf_shot_executor_logic cf_target_tracker_logic)
-# Issue 18: cinefleet's MAVLink codec against npm's node-mavlink (installed at test time into the build
+# cinefleet's MAVLink codec against npm's node-mavlink (installed at test time into the build
 # folder; skipped where npm cannot be reached).
 add_executable(mavlink_peer_tests peers/mavlink/mavlink_peer_test.cpp)
 target_compile_options(mavlink_peer_tests PRIVATE ${CF_WARNINGS})
@@ -154,7 +154,7 @@ target_compile_definitions(mavlink_peer_tests PRIVATE CF_NPM_PEERS_DIR="${CMAKE_
 target_link_libraries(mavlink_peer_tests PRIVATE GTest::gtest_main cf_mavlink cf_ual_logic cf_test_support
                       nlohmann_json::nlohmann_json)
 gtest_discover_tests(mavlink_peer_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES PROPERTIES LABELS integration TIMEOUT 300)
-# Issue 19: cinefleet's recordings read by npm's @mcap/core and decoded by @foxglove/omgidl-serialization
+# cinefleet's recordings read by npm's @mcap/core and decoded by @foxglove/omgidl-serialization
 # (installed at test time into the build folder; skipped where npm cannot be reached).
 add_executable(mcap_peer_tests peers/mcap/mcap_peer_test.cpp)
 target_compile_options(mcap_peer_tests PRIVATE ${CF_WARNINGS})
@@ -162,14 +162,14 @@ target_compile_definitions(mcap_peer_tests PRIVATE CF_NPM_PEERS_DIR="${CMAKE_BIN
 target_link_libraries(mcap_peer_tests PRIVATE GTest::gtest_main cf_test_support nlohmann_json::nlohmann_json)
 add_dependencies(mcap_peer_tests cinefleet)
 gtest_discover_tests(mcap_peer_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES PROPERTIES LABELS integration TIMEOUT 300)
-# Issue 18: the vehicle layer's MAVLink backend against the simulator's MAVLink autopilot, one process.
+# The vehicle layer's MAVLink backend against the simulator's MAVLink autopilot, one process.
 cf_add_test(mavlink_flight_tests mavlink/mavlink_flight_test.cpp)
 target_link_libraries(mavlink_flight_tests PRIVATE cf_ual_logic cf_simulator_logic)
-# Issue 18: the MAVLink setpoint stream's rate and latency over UDP loopback (docs/benchmarks.md).
+# The MAVLink setpoint stream's rate and latency over UDP loopback (docs/benchmarks.md).
 add_executable(mavlink_stream_bench bench/mavlink_stream_bench.cpp)
 target_compile_options(mavlink_stream_bench PRIVATE ${CF_WARNINGS})
 target_link_libraries(mavlink_stream_bench PRIVATE cf_ual_logic cf_components cf_test_support)
-# Issue 20: the dashboard in Debian's headless Chromium (python3-selenium), against a live run at 2x: the
+# The dashboard in Debian's headless Chromium (python3-selenium), against a live run at 2x: the
 # browser renders the page ten times a second beside the run's processes, a core's worth (2 slots).
 add_executable(dashboard_browser_tests peers/browser/dashboard_browser_test.cpp)
 target_compile_options(dashboard_browser_tests PRIVATE ${CF_WARNINGS})

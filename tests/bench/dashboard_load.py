@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Issue 20's load figures (docs/benchmarks.md, "The dashboard under load"): 20 drones' fleet state at
+"""The load figures (docs/benchmarks.md, "The dashboard under load"): 20 drones' fleet state at
 10 Hz (cinefleet-fleet-load, on the dashboard's mission clock) to a cinefleet-dashboard with 5 pages open in
 Debian's headless Chromium (python3-selenium). Each page measures how old each drone's state is when it
 has it (its stamp against the mission clock: fleet_state to page); the dashboard's CPU comes from /proc.

@@ -1,4 +1,4 @@
-// Issue 18, "setpoint stream rate and latency": the vehicle layer's MAVLink backend streaming to an
+// The vehicle layer's MAVLink backend streaming to an
 // autopilot over UDP loopback, as on a drone's companion computer, for 20 s of wall time:
 //  - the executor's setpoints at 50 Hz (each forwarded as it comes), and the stream with the executor
 //    silent (the 30 Hz stream alone, a hold);

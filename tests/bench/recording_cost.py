@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Issue 19's cost figures (docs/benchmarks.md, "Recording a flight"): missions at 1x recorded by
+"""The cost figures (docs/benchmarks.md, "Recording a flight"): missions at 1x recorded by
 `cinefleet run` itself, measured from the recorder's own summary (its CPU time over its wall time, from
 getrusage) and from the file; then every channel's recorded count against what the components' writers
 say they wrote while a reader was matched (the "samples written:" line each process logs as it stops).

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Issue 16's figures, side by side in one run (docs/benchmarks.md, "Twenty drones on one machine"):
+# The figures, side by side in one run (docs/benchmarks.md, "Twenty drones on one machine"):
 #   20 drones at 1x in the per-drone, single and processes layouts (processes with a discovery server and without)
 #   4 drones at 1x in every layout: CPU and memory per drone stack
 #   previews in the single layout: parkour at 40x (and 10x, 20x, 80x), the 12-drone mission at 8x,

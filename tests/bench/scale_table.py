@@ -67,7 +67,7 @@ def main():
             print(f"| {label} | {p['n']} | {p['done']}/{p['shots']} | {fmt(p['wall'], '{:.1f}')} s "
                   f"| {fmt(p['pos'], '{:.3f}')} m / {fmt(p['pnt'])}° | - | - | {p['late']:.2f} % | {fmt(p['third'])} |")
 
-    # Issue 16's bar: a composed layout's CPU per drone stack against the processes layout's, runs of the
+    # The bar: a composed layout's CPU per drone stack against the processes layout's, runs of the
     # same mission in this one run of the script (a fleet size's processes runs, on their median).
     print("\n| drones | layout | CPU per drone stack (median) | against processes | all CPU per drone | against processes |")
     print("|---|---|---|---|---|---|")

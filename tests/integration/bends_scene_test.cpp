@@ -1,4 +1,4 @@
-// Issue 17: a real scene, tests/missions/bends.yaml: four drones, every shot type, one GPS-tracked cyclist
+// A real scene, tests/missions/bends.yaml: four drones, every shot type, one GPS-tracked cyclist
 // (sigma 1 m, 4 m/s) on a road that bends by 45 degrees twice, seven sequences on START_RACE chained and
 // delayed over 90 s, drones waiting and in transit near the others' shots. Planned, then flown at 4x.
 #include <gtest/gtest.h>

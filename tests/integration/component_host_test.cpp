@@ -1,4 +1,4 @@
-// Issue 16: components hosted together (ADR 0010). cinefleet-host refuses what it cannot host before
+// Components hosted together (ADR 0010). cinefleet-host refuses what it cannot host before
 // anything starts, and a mission flown in the composed layouts is the mission flown in processes.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Issue 5 fault tests, every component its own process over DDS: drone1 fails in the middle of its shot
+// Fault tests, every component its own process over DDS: drone1 fails in the middle of its shot
 // "tower" (tests/missions/contingency_battery.yaml) — its battery drops, its GPS goes, or its whole
 // stack is SIGKILLed — and its next shot, "finish", must be flown by drone2 after a re-plan.
 #include <gtest/gtest.h>

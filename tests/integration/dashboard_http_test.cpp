@@ -1,4 +1,4 @@
-// Issue 20, "security": the dashboard alone on a domain (no mission flying), bound beyond loopback with the
+// The dashboard alone on a domain (no mission flying), bound beyond loopback with the
 // token it prints once: a request from another address without the token is refused (401), with it served;
 // a command from a page of another origin is refused (403); a malformed command is refused (400) and
 // nothing changes. Requests from "another address" go to this machine's first non-loopback IPv4 address

@@ -1,4 +1,4 @@
-// Issue 7 fault: events that come twice and out of order. A second sender of cinefleet/event (as a
+// A fault: events that come twice and out of order. A second sender of cinefleet/event (as a
 // restarted or backup ground station would be) sends LATER before GO, then each again with other
 // times. Each event must trigger once, at the time of the copy that came first, and an event that came
 // early must wait for the action that needs it.

@@ -1,4 +1,4 @@
-// Issue 7 fault: the ground station killed mid-mission and started again. The three hosts of a
+// A fault: the ground station killed mid-mission and started again. The three hosts of a
 // deployment (`cinefleet run --host ground|drone1|drone2`) on this machine's loopback: the ground host's
 // every process is SIGKILLed while both drones fly their GO shots, and the same command is started
 // again. The drones fly on; the new ground takes the mission up from what they say, re-plans nothing,

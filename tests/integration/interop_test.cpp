@@ -1,4 +1,4 @@
-// Issue 7: another vendor's DDS on cinefleet's topics. cinefleet-cyclone-peer (tests/tools/cyclone_peer,
+// Another vendor's DDS on cinefleet's topics. cinefleet-cyclone-peer (tests/tools/cyclone_peer,
 // Eclipse Cyclone DDS with types idlc generated from idl/) reads drone1's telemetry from its partition
 // and raises the mission's events on cinefleet/event; nobody else raises them (--manual-events), so the
 // drones' shots start when, and only because, the Cyclone program said.

@@ -1,4 +1,4 @@
-// Issue 18: a whole mission through MAVLink. parkour.yaml flown with the simulator's autopilot over DDS,
+// A whole mission through MAVLink. parkour.yaml flown with the simulator's autopilot over DDS,
 // then with every drone's autopilot, gimbal and camera served over MAVLink 2 on UDP (PX4's behaviour, or
 // ArduPilot's) and the vehicle layer's MAVLink backend: the same shots done, the footage as good (within
 // 1.2x + 15 mm, over the mission), the drones starting together on START_RACE, nothing lost on the links.

@@ -1,4 +1,4 @@
-// Issue 18, faults over MAVLink in a flown mission: tests/missions/contingency_battery.yaml (drone1 films
+// Faults over MAVLink in a flown mission: tests/missions/contingency_battery.yaml (drone1 films
 // "tower" from GO, t=55 s, to t=80 s; "finish" is left for whoever can fly it at FINISH, t=115 s) with
 // every drone's autopilot served by the simulator over MAVLink and the vehicle layers' MAVLink backend.
 //  - drone1's autopilot refuses to arm (its pre-arm checks fail): drone1 stays landed, its take-off fails

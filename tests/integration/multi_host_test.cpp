@@ -1,4 +1,4 @@
-// Issue 7: the system across hosts. Three hosts (the ground station and two drones), each a network
+// The system across hosts. Three hosts (the ground station and two drones), each a network
 // namespace of this machine with only its own processes, linked by the link emulator as by LTE: DDS
 // crosses the emulated link, nothing goes by loopback or shared memory between hosts. The hosts run with
 // the deployment's own host files (deploy/hosts/*.yaml: LTE QoS, unicast discovery).

@@ -40,7 +40,7 @@ TEST_P(PaperMission, CompletesWithEveryShotDone) {
     EXPECT_LT(s["position_error_rms_settled_m"].get<double>(), 2.0) << s["id"];
   }
   if (GetParam() == "regatta") {
-    // The leaders are seen by GPS and camera: vision keeps them in the middle of the frame (issue 4:
+    // The leaders are seen by GPS and camera: vision keeps them in the middle of the frame (the bar:
     // the central third in >= 95 % of the frames, from ground truth). Pointing RMS measured 0.53 deg on
     // an idle machine against 1.42 deg on GPS alone, but 1.15-1.85 deg with two missions and a build
     // sharing the 2 cores, so it is not asserted here.
@@ -77,7 +77,7 @@ INSTANTIATE_TEST_SUITE_P(Missions, PaperMission, ::testing::Values("parkour", "r
 namespace cf::test {
 namespace {
 
-// Issue 3: every shot type flown by the real components (one process: the shots, not the processes, are
+// Every shot type flown by the real components (one process: the shots, not the processes, are
 // under test), noise-free, measured on ground truth, and a real ST filmed through noisy GPS. One mission
 // run, one test (ctest runs each test in its own process).
 class EveryShotType : public ::testing::Test {
@@ -133,7 +133,7 @@ TEST_F(EveryShotType, EveryShotIsDoneOnItsIdealReferenceFromItsStart) {
 namespace cf::test {
 namespace {
 
-// Issue 5: missions of the original system, run from their XML as the dashboard wrote them (imported on
+// Missions of the original system, run from their XML as the dashboard wrote them (imported on
 // the fly; the converted mission is kept beside the report), fly to completion in the simulator.
 class OriginalMission : public ::testing::TestWithParam<std::string> {};
 

@@ -1,4 +1,4 @@
-// Issue 19, "replay and report": `cinefleet run` records missions/demo.yaml by default (OUT/run.mcap);
+// `cinefleet run` records missions/demo.yaml by default (OUT/run.mcap);
 // `cinefleet replay` of that recording at 4x on another domain is seen by `cinefleet echo` as the very
 // samples the recording holds (`cinefleet echo --from`), in their order; `cinefleet report MISSION
 // FILE.mcap` gives back the live run's report: the same shots, events and statuses, errors within 1 %.

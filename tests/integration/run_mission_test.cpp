@@ -116,7 +116,7 @@ TEST(RunMission, MissionThePlannerCannotCoverMovesNoDrone) {
 namespace cf::test {
 namespace {
 
-// Issue 5: the go-to crosses a no-fly zone in a straight line; flown, no ground-truth sample of the drone
+// The go-to crosses a no-fly zone in a straight line; flown, no ground-truth sample of the drone
 // is inside the zone (nor within 2 m of it), and the shot is done on time.
 TEST(RunMission, TheDroneFliesAroundTheNoFlyZone) {
   TempDir dir;

@@ -1,4 +1,4 @@
-// Issue 7, DDS Security: a mission run with `cinefleet run --secure` (deploy/security/make-pki.sh's PKI),
+// DDS Security: a mission run with `cinefleet run --secure` (deploy/security/make-pki.sh's PKI),
 // and participants that must get nothing and inject nothing: one with no certificate, one whose
 // certificate comes from another CA, drone1's real certificate trying to publish an event, a ground alarm
 // and drone2's state, and drone1 with permissions it signed itself (with the split CAs: refused at

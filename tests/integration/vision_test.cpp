@@ -11,7 +11,7 @@
 namespace cf::test {
 namespace {
 
-// Issue 4: vision against GPS on the same run. Two drones film one cyclist with the same lateral shot
+// Vision against GPS on the same run. Two drones film one cyclist with the same lateral shot
 // from either side of the road; drone2 is told to point by GPS only. The cyclist is hidden from the
 // cameras 15..17 s after the start. One mission run, one test (ctest runs each test in its own process).
 class VisionAgainstGps : public ::testing::Test {

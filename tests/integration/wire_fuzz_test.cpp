@@ -1,4 +1,4 @@
-// Issue 7: bad wire input. While a mission flies, cinefleet-wire-fuzzer (tests/tools/fuzz), a foreign
+// Bad wire input. While a mission flies, cinefleet-wire-fuzzer (tests/tools/fuzz), a foreign
 // participant, writes 61 bad samples on every topic of the table (random bytes, flipped, cut short,
 // forged lengths, invalid booleans and enumerators, NaNs, one sample over its type's bound) and
 // announces a topic not in the table and a table topic with another type. Every component must drop and

@@ -1,4 +1,4 @@
-// Issue 18: the vehicle layer's MAVLink backend flying the simulator's MAVLink autopilot, each end
+// The vehicle layer's MAVLink backend flying the simulator's MAVLink autopilot, each end
 // through the real codec (encoded, sequenced, parsed), in one process on a stepped clock: take-off,
 // velocity setpoints, a go-to and landing for PX4 and ArduPilot, and the faults a real autopilot shows
 // (OFFBOARD refused without a stream, arming refused without GPS, the offboard-loss failsafe, the link

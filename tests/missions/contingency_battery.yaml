@@ -1,4 +1,4 @@
-# Issue 5 fault test: drone1's battery fails (drops to 10 %) in the middle of its shot "tower". The
+# A fault test: drone1's battery fails (drops to 10 %) in the middle of its shot "tower". The
 # closest landing site is the bank, 50 m south, behind a no-fly zone (the audience stand): drone1 flies
 # round it and lands there, while its next shot, "finish", is re-planned onto drone2.
 cinefleet: 1

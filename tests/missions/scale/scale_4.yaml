@@ -1,4 +1,4 @@
-# Scale mission (issue 16): 4 drones, each flying one lateral shot along its own rail, the rails
+# Scale mission: 4 drones, each flying one lateral shot along its own rail, the rails
 # parallel and 12 m apart, all on GO at t=40 s: the load of a fleet, not a scene. Written by hand from
 # one pattern: drone k's home is at (-30, 12k), its rail from (0, 12k) to (60, 12k) at 2 m/s.
 cinefleet: 1

@@ -1,4 +1,4 @@
-// Issue 20, the end-to-end browser test: Debian's headless Chromium driven by Debian's python3-selenium
+// The end-to-end browser test: Debian's headless Chromium driven by Debian's python3-selenium
 // (tests/peers/browser/dashboard_e2e.py) on the dashboard of a live missions/demo.yaml run with
 // --manual-events. The page draws both drones where their fleet state put them, within 1 s; START_RACE
 // pressed on the page starts the shots (the report's START_RACE within 0.5 s of the click); the alarm

@@ -1,4 +1,4 @@
-// Issue 18, "an independent peer": npm's node-mavlink, installed at test time into the build folder
+// npm's node-mavlink, installed at test time into the build folder
 // (never linked), reads every frame cinefleet's codec writes and writes frames cinefleet's codec reads,
 // for every message of the table, every field compared. Skipped, saying why, where npm or node cannot
 // be had; never passing without the peer.

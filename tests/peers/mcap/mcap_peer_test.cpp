@@ -1,4 +1,4 @@
-// Issue 19, "independent readers": a recording of missions/demo.yaml made by `cinefleet record` beside
+// A recording of missions/demo.yaml made by `cinefleet record` beside
 // the run, read by npm's @mcap/core (every record as a stream with its CRCs checked, then through the
 // summary and index) and every message decoded by @foxglove/omgidl-serialization with the channel's
 // own schema; the samples `cinefleet echo` printed live during the run are found among them, every

@@ -1,4 +1,4 @@
-// Issue 19's independent readers: npm's @mcap/core (Foxglove's MCAP library) and
+// The independent readers: npm's @mcap/core (Foxglove's MCAP library) and
 // @foxglove/omgidl-serialization (Foxglove's CDR decoder for OMG IDL schemas), on a cinefleet recording.
 //   node reader.mjs RECORDING.mcap TOPIC=ECHO.jsonl ...
 // Reads the file twice: as a stream, every record with the CRCs checked (chunks', the data section's,

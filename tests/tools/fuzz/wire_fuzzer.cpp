@@ -1,5 +1,5 @@
 // cinefleet-wire-fuzzer: a foreign participant that writes bad bytes on every topic of the table (the
-// wire fuzz test of issue 7). For each topic it registers a raw type under the table's type name, so its
+// wire fuzz test). For each topic it registers a raw type under the table's type name, so its
 // writers match cinefleet's readers, and sends, from a seeded generator:
 //   random bytes; a valid sample with bytes flipped; a valid sample cut short; lengths of 0xffffffff;
 //   invalid booleans and enumerators and NaNs in a valid sample; and one sample larger than the type's
