@@ -25,6 +25,7 @@ find_package(tinyxml2 REQUIRED)
 find_package(OpenSSL REQUIRED)  # SHA-256 for MAVLink signing
 find_package(ZLIB REQUIRED)     # CRC-32 of MCAP recordings
 find_package(zstd REQUIRED)     # MCAP chunk compression
+find_package(LibLZMA REQUIRED)  # PX4's events metadata, xz-compressed
 find_package(fcl REQUIRED)
 # OMPL: only its own library is linked. Debian's omplConfig.cmake also lists Boost's serialization and
 # filesystem .so files, which libompl-dev does not install (libompl.so finds their runtimes itself).

@@ -16,6 +16,7 @@ packages=(
   openssl                             # the DDS Security PKI (deploy/security/make-pki.sh)
   libssl-dev                          # SHA-256 for MAVLink 2 message signing
   libzstd-dev zlib1g-dev              # MCAP recordings: chunk compression, CRC-32
+  liblzma-dev                         # PX4's events metadata (all_events.json.xz)
   libcpp-httplib-dev                  # the dashboard's HTTP server (header-only)
   libsqlite3-dev                      # the dashboard's map tiles from an MBTiles file
   libjs-leaflet                       # the dashboard's map, served from the build (no internet at the field)

@@ -68,11 +68,14 @@ target_compile_options(firmware_tests PRIVATE ${CF_WARNINGS})
 target_link_libraries(firmware_tests PRIVATE GTest::gtest_main cf_test_firmware cf_common nlohmann_json::nlohmann_json)
 target_compile_definitions(firmware_tests PRIVATE CF_NPM_PEERS_DIR="${CMAKE_BINARY_DIR}/npm-peers")
 add_dependencies(firmware_tests cinefleet)
-set(CF_FIRMWARE_QUEUE_A "Firmware/FirmwareMission.*/ardupilot_demo:Firmware/FirmwareMission.*/px4_parkour:FirmwareFaults.APreArm*:Firmware/FirmwareLinkCut.*/px4:Firmware/FirmwareBatteryFailsafe.*/px4")
+set(CF_FIRMWARE_QUEUE_A "Firmware/FirmwareMission.*/ardupilot_demo:Firmware/FirmwareMission.*/px4_parkour:FirmwareFaults.APreArm*:Firmware/FirmwareLinkCut.*/px4:Firmware/FirmwareBatteryFailsafe.*/px4:Firmware/FirmwareFence.*/px4:FirmwareFaults.APx4PreArm*")
 gtest_discover_tests(firmware_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "${CF_FIRMWARE_QUEUE_A}"
                      PROPERTIES LABELS "firmware" TIMEOUT 400 RESOURCE_LOCK firmware_a COST 15000)
-gtest_discover_tests(firmware_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "-${CF_FIRMWARE_QUEUE_A}"
+gtest_discover_tests(firmware_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "-${CF_FIRMWARE_QUEUE_A}:FirmwareMixedFleet.*"
                      PROPERTIES LABELS "firmware" TIMEOUT 400 RESOURCE_LOCK firmware_b COST 15000)
+# Four vehicles at once (two of each firmware): alone.
+gtest_discover_tests(firmware_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "FirmwareMixedFleet.*"
+                     PROPERTIES LABELS "firmware" TIMEOUT 400 RUN_SERIAL TRUE COST 20000)
 
 # A participant that tries to read and inject, for the DDS Security tests.
 add_executable(cinefleet-rogue tools/rogue/rogue_participant.cpp)

@@ -4,12 +4,17 @@
 // about what happens, not about footage at real time; at 4x a SITL vehicle starved of the CPU by a
 // loaded machine went a quarter of a second of wall time without a state, the layer's 1 s of mission
 // time).
-//  - ArduPilot with its GPS off (SIM_GPS1_ENABLE 0): never ready to arm; drone1's take-off is refused
-//    with ArduPilot's own words in the report, and drone2 films "finish";
+//  - ArduPilot with its GPS off (SIM_GPS1_ENABLE 0), PX4 expecting a second compass (SYS_HAS_MAG 2):
+//    never ready to arm; drone1's take-off is refused with the autopilot's own words in the report (PX4's
+//    arming checks' EVENTs read in words), and drone2 films "finish";
 //  - drone1's link to its autopilot cut for 2 s mid-shot: the vehicle layer's emergency, the autopilot
 //    seen again, the emergency landing by the drone's policy, drone2 films "finish";
 //  - a mission started before ArduPilot's EKF has a position (40 s of its clock after boot): the drone
 //    waits and flies;
+//  - a companion gone wrong driving drone1 east at 8 m/s, mid-shot, at the fence the vehicle layer
+//    uploaded (the mission's geofence, its east side 60 m off): the autopilot holds the drone at it by
+//    its own fence action (PX4's default, Hold; ArduPilot's fence enabled, FENCE_ENABLE 1, its default
+//    action, RTL), the layer sees it take the drone, the report says why, drone2 films "finish";
 //  - drone1's simulated pack drained in flight to its autopilot's low-battery failsafe level, a few
 //    seconds into "tower" (the failsafe's action left at each firmware's default: a warning), on ArduPilot
 //    and PX4: the low-battery contingency (in ArduPilot's words), the emergency landing, drone2 films
@@ -19,6 +24,7 @@
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <sstream>
 #include <thread>
 
 #include "cf/test/firmware.hpp"
@@ -63,26 +69,37 @@ void expect_finish_flown_by_drone2(const json& report) {
   EXPECT_EQ((*finish)["drone"], "drone2") << finish->dump();
 }
 
-TEST(FirmwareFaults, APreArmFailureRefusesTheTakeOffAndTheShotIsReplannedWithArduPilotsReason) {
-  if (const auto why = firmware_missing(FirmwareKind::ArduPilot); !why.empty()) GTEST_SKIP() << why;
-  // Arrange: drone1's ArduPilot without a GPS (never ready: not waited for); the layers wait 10 s.
-  TempDir dir;
+// The mission with drone1's vehicle started with `drone1_options` (it will not arm) and drone2's ready; the
+// layers wait 10 s for drone1's readiness.
+FirmwareRun fly_with_drone1_unready(FirmwareKind kind, const FirmwareOptions& drone1_options, const TempDir& dir) {
   const std::string mission = contingency_mission(dir);
-  FirmwareOptions no_gps = fast(1.0);
-  no_gps.params = {{"SIM_GPS1_ENABLE", "0"}};
-  FirmwareFleet drone1(FirmwareKind::ArduPilot, mission, dir.file("sitl-drone1"), no_gps, {"drone1"});
-  FirmwareFleet drone2(FirmwareKind::ArduPilot, mission, dir.file("sitl-drone2"), fast(), {"drone2"});
-  ASSERT_EQ(drone2.wait_ready(std::chrono::seconds(120)), "");
+  FirmwareFleet drone1(kind, mission, dir.file("sitl-drone1"), drone1_options, {"drone1"});
+  FirmwareFleet drone2(kind, mission, dir.file("sitl-drone2"), fast(), {"drone2"});
+  EXPECT_EQ(drone2.wait_ready(std::chrono::seconds(120)), "");
   std::vector<std::string> extra = drone1.run_args();
   extra.insert(extra.end(), {"--set", "ual.mavlink.ready_timeout=10"});
+  return fly_on_firmware(drone2, mission, dir, kEvents, extra);
+}
+
+// The first contingency drone1 told ("" with a failure where there is none).
+std::string first_contingency_of_drone1(const FirmwareRun& run) {
+  const auto says = contingencies_of(run.report, "drone1");
+  EXPECT_FALSE(says.empty()) << run.report["contingencies"].dump(1);
+  return says.empty() ? std::string() : says.front()["message"].get<std::string>();
+}
+
+TEST(FirmwareFaults, APreArmFailureRefusesTheTakeOffAndTheShotIsReplannedWithArduPilotsReason) {
+  if (const auto why = firmware_missing(FirmwareKind::ArduPilot); !why.empty()) GTEST_SKIP() << why;
+  // Arrange: drone1's ArduPilot without a GPS (never ready: not waited for).
+  TempDir dir;
+  FirmwareOptions no_gps = fast(1.0);
+  no_gps.params = {{"SIM_GPS1_ENABLE", "0"}};
   // Act
-  const FirmwareRun run = fly_on_firmware(drone2, mission, dir, kEvents, extra);
+  const FirmwareRun run = fly_with_drone1_unready(FirmwareKind::ArduPilot, no_gps, dir);
   // Assert: drone1 never flew; why, in ArduPilot's words; "finish" re-planned onto drone2 ("tower" was
   // drone1's alone: the mission ends failed, exit 1).
   ASSERT_EQ(run.exit_code, 1) << run.output;
-  const auto drone1_says = contingencies_of(run.report, "drone1");
-  ASSERT_FALSE(drone1_says.empty()) << run.report["contingencies"].dump(1);
-  const std::string message = drone1_says.front()["message"];
+  const std::string message = first_contingency_of_drone1(run);
   EXPECT_NE(message.find("take-off failed"), std::string::npos) << message;
   EXPECT_NE(message.find("not ready to arm after 10 s"), std::string::npos) << message;
   EXPECT_NE(message.find("it said \"Arm: GPS 1: Bad fix\""), std::string::npos) << message;
@@ -91,6 +108,30 @@ TEST(FirmwareFaults, APreArmFailureRefusesTheTakeOffAndTheShotIsReplannedWithArd
   ASSERT_NE(tower, nullptr);
   EXPECT_NE((*tower)["status"], "done");
   EXPECT_NE((*tower)["reason"].get<std::string>().find("GPS 1: Bad fix"), std::string::npos) << tower->dump();
+  expect_finish_flown_by_drone2(run.report);
+}
+
+TEST(FirmwareFaults, APx4PreArmFailureRefusesTheTakeOffWithItsArmingChecksWords) {
+  if (const auto why = firmware_missing(FirmwareKind::Px4); !why.empty()) GTEST_SKIP() << why;
+  // Arrange: drone1's PX4 made to expect a second compass (SYS_HAS_MAG 2: it refuses to arm; its
+  // SYS_STATUS says nothing of it, so the layer tries, a few times over its arming grace); its events read
+  // in words from its build's metadata (FirmwareFleet::run_args).
+  TempDir dir;
+  FirmwareOptions one_compass_short = fast();
+  one_compass_short.params = {{"SYS_HAS_MAG", "2"}};
+  // Act
+  const FirmwareRun run = fly_with_drone1_unready(FirmwareKind::Px4, one_compass_short, dir);
+  // Assert: drone1 never flew; why, in the words of PX4's arming checks (its EVENTs); "finish" re-planned
+  // onto drone2.
+  ASSERT_EQ(run.exit_code, 1) << run.output;
+  const std::string message = first_contingency_of_drone1(run);
+  std::cout << "drone1: " << message << "\n";
+  EXPECT_NE(message.find("take-off failed"), std::string::npos) << message;
+  EXPECT_NE(message.find("the autopilot refused ARM"), std::string::npos) << message;
+  EXPECT_NE(message.find("\"Found 1 compass (required: 2)\""), std::string::npos) << message;
+  const json* tower = report_shot(run.report, "tower");
+  ASSERT_NE(tower, nullptr);
+  EXPECT_NE((*tower)["status"], "done");
   expect_finish_flown_by_drone2(run.report);
 }
 
@@ -142,6 +183,83 @@ TEST_P(FirmwareLinkCut, MidShotIsAnEmergencyTheAutopilotIsSeenAgainAndTheDroneLa
 }
 
 INSTANTIATE_TEST_SUITE_P(Firmware, FirmwareLinkCut, ::testing::Values(FirmwareKind::ArduPilot, FirmwareKind::Px4),
+                         [](const auto& p) { return std::string(to_string(p.param)); });
+
+class FirmwareFence : public ::testing::TestWithParam<FirmwareKind> {};
+
+// The farthest east drone1 flew (its own position estimate, as recorded).
+double farthest_east(const FirmwareRun& run, const std::string& drone) {
+  const auto states = run_process(
+      {bin("cinefleet"), "echo", "onboard/vehicle_state", "--drone", drone, "--from", run.out + "/run.mcap"},
+      std::chrono::seconds(60));
+  double east = -INFINITY;
+  std::istringstream in(states.output);
+  for (std::string line; std::getline(in, line);) {
+    const json s = json::parse(line, nullptr, false);
+    if (s.is_object() && s.contains("position")) east = std::max(east, s["position"][0].get<double>());
+  }
+  return east;
+}
+
+TEST_P(FirmwareFence, ADroneDrivenAtItIsHeldByTheAutopilotAndTheReportSaysWhy) {
+  if (const auto why = firmware_missing(GetParam()); !why.empty()) GTEST_SKIP() << why;
+  // Arrange: ArduPilot's fence enabled (PX4's is on whenever one is uploaded).
+  TempDir dir;
+  const std::string mission = contingency_mission(dir);
+  FirmwareOptions fenced = fast();
+  const bool ardupilot = GetParam() == FirmwareKind::ArduPilot;
+  // ArduPilot's fence avoidance (AVOID_ENABLE's default) stops a GUIDED drone short of the fence without
+  // a breach or a word (28 m short from 8 m/s): the fence's own action is what is tested here.
+  // Its default circle (150 m round home) widened: the mission's polygon is the fence met (the polygon
+  // alone, FENCE_TYPE 4, fails its pre-arm checks until the layer uploads it, after they were waited for).
+  if (ardupilot)
+    fenced.drone_params["drone1"] = {{"FENCE_ENABLE", "1"}, {"FENCE_RADIUS", "1000"}, {"AVOID_ENABLE", "0"}};
+  FirmwareFleet fleet(GetParam(), mission, dir.file("sitl"), fenced);
+  ASSERT_EQ(fleet.wait_ready(std::chrono::seconds(120)), "");
+  // Act: from t=65 s, in the middle of "tower" at x = 60 m, 20 s of mission time driven east at 8 m/s
+  // (the geofence's east side at x = 120 m).
+  std::thread driver([&] {
+    const int domain = unique_domain_id();
+    if (!reach_mission_time(domain, 65.0, std::chrono::seconds(200))) return;
+    fleet.drive("drone1", Vec3(0.0, 8.0, 0.0));
+    std::this_thread::sleep_for(std::chrono::milliseconds(static_cast<int>(20000 / kSpeed)));
+    fleet.drive("drone1", std::nullopt);
+  });
+  // PX4's Hold keeps drone1 up: the run gives up once drone2 has filmed "finish" and landed (t~175 s).
+  const FirmwareRun run = fly_on_firmware(fleet, mission, dir, kEvents, {}, 3.0, ardupilot ? 400.0 : 200.0);
+  driver.join();
+  // Assert: held within its braking of the fence (from 8 m/s), the autopilot's taking seen and told in its
+  // words (PX4's EVENTs read in words); "tower" interrupted (exit 1); drone2 films "finish". ArduPilot's
+  // RTL lands drone1 at home; PX4's Hold keeps it hovering where it stopped, the autopilot's to end (a
+  // crew that wants it down sets GF_ACTION to Land or Return): the layer does not take a failsafe back.
+  ASSERT_EQ(run.exit_code, 1) << run.output;
+  const double east = farthest_east(run, "drone1");
+  std::cout << "drone1 held at most " << east - 120.0 << " m past the fence\n";
+  EXPECT_GT(east, 118.0);
+  EXPECT_LT(east, 120.0 + 20.0);
+  std::string all;
+  for (const auto& c : contingencies_of(run.report, "drone1"))
+    all += c["kind"].get<std::string>() + ": " + c["message"].get<std::string>() + "\n";
+  std::cout << all;
+  EXPECT_NE(all.find(ardupilot ? "the autopilot left offboard for RTL on its own" : "the autopilot left offboard for"),
+            std::string::npos)
+      << all;
+  EXPECT_TRUE(std::regex_search(all, std::regex(ardupilot ? "it said \"[^\"]*[Ff]ence" : "\"Geofence violation")))
+      << all;
+  const json* tower = report_shot(run.report, "tower");
+  ASSERT_NE(tower, nullptr);
+  EXPECT_NE((*tower)["status"], "done") << tower->dump();
+  for (const auto& d : run.report["drones"]) {
+    if (d["id"] == "drone2" || ardupilot) {
+      EXPECT_EQ(d["landed"], true) << d.dump();
+    } else {
+      EXPECT_EQ(d["flight_state_end"], "emergency") << d.dump();
+    }
+  }
+  expect_finish_flown_by_drone2(run.report);
+}
+
+INSTANTIATE_TEST_SUITE_P(Firmware, FirmwareFence, ::testing::Values(FirmwareKind::ArduPilot, FirmwareKind::Px4),
                          [](const auto& p) { return std::string(to_string(p.param)); });
 
 class FirmwareBatteryFailsafe : public ::testing::TestWithParam<FirmwareKind> {};

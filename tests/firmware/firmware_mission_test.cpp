@@ -83,5 +83,44 @@ INSTANTIATE_TEST_SUITE_P(Firmware, FirmwareMission,
                                   m.substr(m.rfind('/') + 1, m.rfind('.') - m.rfind('/') - 1);
                          });
 
+// The bends scene (tests/missions/bends.yaml: four drones, every shot type, one GPS-tracked cyclist) on a
+// mixed fleet: d1 and d2 on ArduPilot, d3 and d4 on PX4, at 2x (their clocks too), as BendsScene flies
+// it on the simulator (its shots up to the mission's 10 m/s).
+TEST(FirmwareMixedFleet, TheBendsSceneOnTwoArduPilotAndTwoPx4VehiclesFliesEveryShot) {
+  for (const auto kind : {FirmwareKind::ArduPilot, FirmwareKind::Px4})
+    if (const auto why = firmware_missing(kind); !why.empty()) GTEST_SKIP() << why;
+  // Arrange
+  TempDir dir;
+  const std::string mission = "tests/missions/bends.yaml";
+  // PX4's simulated pack drains to SIM_BAT_MIN_PCT (50 % by default) and stays there: at half a battery
+  // the planner cannot give d3 and d4 all their shots. A full pack's stand-in: 95 %.
+  FirmwareOptions o;
+  o.speedup = 2.0;
+  FirmwareFleet ardupilot(FirmwareKind::ArduPilot, source(mission), dir.file("sitl-ardupilot"), o, {"d1", "d2"});
+  FirmwareOptions full_pack = o;
+  full_pack.params = {{"SIM_BAT_MIN_PCT", "95"}};
+  FirmwareFleet px4(FirmwareKind::Px4, source(mission), dir.file("sitl-px4"), full_pack, {"d3", "d4"});
+  ASSERT_EQ(ardupilot.wait_ready(std::chrono::seconds(120)), "");
+  ASSERT_EQ(px4.wait_ready(std::chrono::seconds(120)), "");
+  std::vector<std::string> extra = px4.run_args();
+  extra.insert(extra.end(), {"--set", "shot_executor.tracking.max_speed=10"});
+  // Act: START_RACE at 45 s, when the planner, from these vehicles' take-off and speed, has every drone
+  // at its first start on time.
+  const FirmwareRun run = fly_on_firmware(ardupilot, mission, dir, {{"START_RACE", 45.0}}, extra);
+  // Assert: each drone on the autopilot it was given; every shot done; all landed.
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  for (const auto& [drone, kind] : {std::pair{"d1", "ardupilot"}, {"d2", "ardupilot"}, {"d3", "px4"}, {"d4", "px4"}}) {
+    const std::string log = read_file(run.out + "/logs/ual-" + std::string(drone) + ".log");
+    EXPECT_NE(log.find(std::string("is ") + kind), std::string::npos) << drone << ":\n" << log.substr(0, 3000);
+  }
+  for (const auto& s : run.report["shots"]) {
+    EXPECT_EQ(s["status"], "done") << s.dump();
+    std::cout << s["id"].get<std::string>() << " on " << s["drone"].get<std::string>() << ": position "
+              << s.value("position_error_rms_settled_m", json()) << " m, pointing "
+              << s.value("pointing_error_rms_settled_deg", json()) << " deg\n";
+  }
+  for (const auto& d : run.report["drones"]) EXPECT_EQ(d["landed"], true) << d.dump();
+}
+
 }  // namespace
 }  // namespace cf::test

@@ -27,7 +27,8 @@ std::string mission_file(const std::string& mission) {
 
 // `cinefleet run` with `args`, the events raised by hand at their mission times, `event_lead` s ahead.
 FirmwareRun fly(FirmwareKind kind, const std::string& mission, const std::string& out, std::vector<std::string> args,
-                const std::vector<std::pair<std::string, double>>& events, double event_lead, double speed) {
+                const std::vector<std::pair<std::string, double>>& events, double event_lead, double speed,
+                double timeout = 400.0) {
   FirmwareRun run;
   run.kind = kind;
   run.mission = mission;
@@ -41,7 +42,7 @@ FirmwareRun fly(FirmwareKind kind, const std::string& mission, const std::string
                                 "--out",
                                 run.out,
                                 "--timeout",
-                                "400",
+                                std::to_string(timeout),
                                 "--speed",
                                 std::to_string(speed),
                                 "--manual-events",
@@ -68,11 +69,11 @@ FirmwareRun fly(FirmwareKind kind, const std::string& mission, const std::string
 
 FirmwareRun fly_on_firmware(const FirmwareFleet& fleet, const std::string& mission, const TempDir& dir,
                             const std::vector<std::pair<std::string, double>>& events,
-                            const std::vector<std::string>& extra, double event_lead) {
+                            const std::vector<std::string>& extra, double event_lead, double timeout) {
   std::vector<std::string> args = firmware_run_args();
   for (const auto& a : fleet.run_args()) args.push_back(a);
   args.insert(args.end(), extra.begin(), extra.end());
-  return fly(fleet.kind(), mission, dir.file("out"), args, events, event_lead, fleet.speedup());
+  return fly(fleet.kind(), mission, dir.file("out"), args, events, event_lead, fleet.speedup(), timeout);
 }
 
 FirmwareRun fly_on_simulated_autopilots(FirmwareKind kind, const std::string& mission, const TempDir& dir,

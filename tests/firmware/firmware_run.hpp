@@ -23,9 +23,11 @@ struct FirmwareRun {
 // `cinefleet run MISSION` on the fleet's vehicles at their clock's rate (recorded: the report is measured
 // from the recording), the events raised by hand at their mission times (each one `event_lead` s ahead
 // of its time); `extra`: more settings (another fleet's run_args()).
+// `timeout`: the mission seconds after which the run gives up (a drone an autopilot holds in the air).
 FirmwareRun fly_on_firmware(const FirmwareFleet& fleet, const std::string& mission, const TempDir& dir,
                             const std::vector<std::pair<std::string, double>>& events,
-                            const std::vector<std::string>& extra = {}, double event_lead = 3.0);
+                            const std::vector<std::string>& extra = {}, double event_lead = 3.0,
+                            double timeout = 400.0);
 // The same mission on the simulator's own autopilots speaking `kind`'s MAVLink (its embedded stand-in for
 // the firmware), at `speed`, the events raised at the same mission times; in `dir`'s "simulated".
 FirmwareRun fly_on_simulated_autopilots(FirmwareKind kind, const std::string& mission, const TempDir& dir,

@@ -39,6 +39,8 @@ ual:
     command_retries: 3        # tries after the first
     require_fence: true       # no take-off until the autopilot accepted the mission's geofence and zones
     fence_full_height: 120    # m: zones from the ground to at least this go into the autopilot's fence
+    px4_events: ""            # PX4's events metadata (its build's etc/extras/all_events.json.xz): its EVENT
+                              # messages, its arming checks' among them, read in words; "": logged by their id
     drag_compensation:        # learn what the autopilot's velocity loop leaves out at speed, and send it as
       enabled: true           # acceleration with the reference (PX4 trails its setpoint by metres without)
       learning_rate: 0.3      # 1/(m s^2): per metre the vehicle trails its target, per second

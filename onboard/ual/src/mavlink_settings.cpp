@@ -33,6 +33,7 @@ Result<MavlinkBackendSettings> read_mavlink_settings(const Config& config) {
   m.commands.timeout = r.get<double>("ual.mavlink.command_timeout");
   m.commands.retries = r.get<int>("ual.mavlink.command_retries");
   m.require_fence = r.get<bool>("ual.mavlink.require_fence");
+  out.px4_events = r.get<std::string>("ual.mavlink.px4_events");
   m.drag.enabled = r.get<bool>("ual.mavlink.drag_compensation.enabled");
   m.drag.learning_rate = r.get<double>("ual.mavlink.drag_compensation.learning_rate");
   m.drag.max_gain = r.get<double>("ual.mavlink.drag_compensation.max_gain");

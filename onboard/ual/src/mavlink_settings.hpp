@@ -16,6 +16,7 @@ struct MavlinkBackendSettings {
   MavlinkSettings vehicle;
   PayloadSettings payload;
   double fence_full_height = 120.0;
+  std::string px4_events;  // PX4's events metadata file ("": none)
   std::optional<mavlink::SigningKey> signing_key;
 };
 

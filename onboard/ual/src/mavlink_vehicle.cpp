@@ -23,6 +23,18 @@ constexpr std::uint32_t kHeartbeat = 0;
 constexpr std::uint32_t kCommandAck = 77;
 constexpr std::uint32_t kCurrentMode = 436;
 constexpr std::uint32_t kBatteryStatus = 147;
+constexpr std::uint32_t kEvent = 410;
+constexpr std::uint32_t kCurrentEventSequence = 411;
+// Events asked for again when the layer first hears of them: what the autopilot said before it listened
+// (PX4 reports its arming checks once, at start-up and when they change, and only "Arming denied" on
+// each refusal).
+constexpr std::uint16_t kEventsCatchUp = 64;
+// s a mode the autopilot took on its own waits for its words before it is told.
+constexpr double kModeLossWordsWait = 0.5;
+
+// libevents' log levels (the low nibble of EVENT.log_levels: what the ground is told) past Debug: its
+// protocol's own events (an arming check's summary), not words for a person.
+constexpr int kEventLevelProtocol = 8;
 // s a refusal waits for the autopilot's words about it.
 constexpr double kRefusalTextWait = 1.0;
 
@@ -50,8 +62,8 @@ constexpr std::array<Interval, 12> kIntervals{{{0, 5},
 
 // s after a mode was accepted in which the autopilot may still report the one it left.
 constexpr double kModeReportWindow = 2.5;
-// s a warning of the autopilot's may be older than the battery failsafe it explains (BATTERY_STATUS comes
-// once a second, its words at once).
+// s a warning of the autopilot's may be older than the failsafe it explains (BATTERY_STATUS comes once a
+// second, its words at once; a mode change is seen at the next heartbeat).
 constexpr double kFailsafeTextAge = 3.0;
 
 const char* charge_state_name(int state) {
@@ -151,6 +163,16 @@ std::optional<VehicleState> MavlinkVehicle::on_frame(const mav::Frame& frame, do
   if (frame.component_id != s_.autopilot_component_id) return std::nullopt;  // its gimbal's, its camera's
   if (m.id() == 40 || m.id() == 51 || m.id() == 47) {  // MISSION_REQUEST(_INT), MISSION_ACK: the fence's upload
     fence_upload_.on_message(m, now);
+    return std::nullopt;
+  }
+  if (m.id() == kEvent) {
+    on_event(m, now);
+    return std::nullopt;
+  }
+  if (m.id() == kCurrentEventSequence) {
+    const auto latest = static_cast<std::uint16_t>(m.get("sequence"));
+    if (!first_event_) first_event_ = static_cast<std::uint16_t>(latest + 1);  // the next one is said now
+    follow_events(latest);
     return std::nullopt;
   }
   const bool position = telemetry_.on_message(m, now);
@@ -304,7 +326,13 @@ void MavlinkVehicle::refused(const std::string& what, std::optional<CommandResul
   last_refusal_ =
       "the autopilot refused " + what + ": " +
       (result ? mav::to_string(*result) : "no answer after " + std::to_string(s_.commands.retries + 1) + " tries");
-  if (!telemetry_.last_text().empty()) last_refusal_ += " (it said \"" + telemetry_.last_text() + "\")";
+  // Its last words, and its pre-arm reason where that is another (PX4 says "Arming denied: Resolve system
+  // health failures first", its checks say which).
+  const std::string& said = telemetry_.last_text();
+  const std::string& checks = telemetry_.last_prearm_text();
+  if (!said.empty())
+    last_refusal_ += " (it said \"" + said + "\"" +
+                     (checks.empty() || checks == said ? "" : "; its pre-arm checks: \"" + checks + "\"") + ")";
   spdlog::error("{}", last_refusal_);
   notify(VehicleNotice::Kind::Refusal, last_refusal_);
 }
@@ -474,6 +502,7 @@ void MavlinkVehicle::update(double now) {
   watch_link(now);
   commands_.tick(now);
   release_refusal(now);
+  tell_mode_loss(now);
   fence_upload_.tick(now);
   if (fence_state_ == FenceState::Pending && connected_ && on_ground(flight_state())) upload_fence(now);
   run_steps(now);
@@ -597,12 +626,83 @@ void MavlinkVehicle::watch_mode(double now) {
   ++counters_.mode_losses;
   mode_lost_ = true;
   stream_ = Stream::None;
-  const std::string why =
-      fmt::format("the autopilot left {} for {} on its own (a failsafe or the pilot): emergency",
-                  mav::to_string(*expected_mode_), mav::mode_name(*ap, telemetry_.status().custom_mode));
+  // The emergency at once (the flight state); the notice once its words had time to come: why it took the
+  // drone, said just before or just after (ArduPilot's "Circle fence breached" follows the heartbeat).
+  mode_loss_ = PendingModeLoss{
+      fmt::format("the autopilot left {} for {} on its own (a failsafe or the pilot)", mav::to_string(*expected_mode_),
+                  mav::mode_name(*ap, telemetry_.status().custom_mode)),
+      now + kModeLossWordsWait};
+  expected_mode_.reset();
+}
+
+void MavlinkVehicle::tell_mode_loss(double now) {
+  if (!mode_loss_ || now < mode_loss_->tell_at) return;
+  const std::string why = mode_loss_->what + its_words(now) + ": emergency";
+  mode_loss_.reset();
   spdlog::error("{}", why);
   notify(VehicleNotice::Kind::AutopilotLost, why);
-  expected_mode_.reset();
+}
+
+void MavlinkVehicle::follow_events(std::uint16_t latest) {
+  if (!events_) return;
+  // From the first word of them, or past a gap (the link drops some): ask for those not heard.
+  const std::uint16_t from = event_sequence_           ? static_cast<std::uint16_t>(*event_sequence_ + 1)
+                             : latest < kEventsCatchUp ? std::uint16_t{0}
+                                                       : static_cast<std::uint16_t>(latest - kEventsCatchUp);
+  const auto behind = static_cast<std::uint16_t>(latest - from);
+  if (!event_sequence_ || (behind > 0 && behind < 0x8000)) {
+    if (auto f = mav::make_frame("REQUEST_EVENT",
+                                 {{"first_sequence", static_cast<double>(from)},
+                                  {"last_sequence", static_cast<double>(latest)},
+                                  {"target_system", static_cast<double>(s_.autopilot_system_id.value_or(1))},
+                                  {"target_component", static_cast<double>(s_.autopilot_component_id)}})) {
+      send(*f);
+    }
+  }
+  if (!event_sequence_ || static_cast<std::uint16_t>(latest - *event_sequence_) < 0x8000) event_sequence_ = latest;
+}
+
+void MavlinkVehicle::on_event(const mav::Message& m, double now) {
+  // Each sequence once: those asked for again may have come already.
+  const auto sequence = static_cast<std::uint16_t>(m.get("sequence"));
+  if (!event_sequence_) {
+    first_event_ = sequence;
+    follow_events(sequence);  // its first: those said before the layer listened too
+  }
+  if (!heard_events_.insert(sequence).second) return;
+  if (heard_events_.size() > 4u * kEventsCatchUp) heard_events_.erase(heard_events_.begin());
+  if (!event_sequence_ || static_cast<std::uint16_t>(sequence - *event_sequence_) < 0x8000) event_sequence_ = sequence;
+  ++counters_.events;
+  const auto id = static_cast<std::uint32_t>(m.get("id"));
+  const int level = static_cast<int>(m.get("log_levels")) & 0x0f;
+  std::array<std::uint8_t, 40> arguments{};
+  for (std::size_t k = 0; k < arguments.size(); ++k) arguments[k] = static_cast<std::uint8_t>(m.get("arguments", k));
+  const auto words = events_ ? events_->describe(id, arguments) : std::nullopt;
+  if (!words) {
+    ++counters_.events_untold;
+    spdlog::info("autopilot: event {} (component {}, sub-id {}){}", id, id >> 24, id & 0xffffff,
+                 events_ ? ": not in the events metadata" : ": no events metadata (ual.mavlink.px4_events)");
+    return;
+  }
+  if (level >= kEventLevelProtocol) {
+    spdlog::debug("autopilot: {}", words->text);
+    return;
+  }
+  // An arming check's failure is why it will not take off when it is an error and about take-off (PX4
+  // also reports, as errors, checks of modes the drone is not armed in: "No offboard signal").
+  const auto takeoff = events_->mode_group("takeoff");
+  const bool keeps_it_down = words->group == "arming_check" && level <= mav::kSeverityError &&
+                             (!words->modes || !takeoff || (*words->modes & *takeoff) != 0);
+  const bool said_now = static_cast<std::uint16_t>(sequence - *first_event_) < 0x8000;
+  telemetry_.set_event_text(words->text, level, keeps_it_down, said_now, now);
+}
+
+std::string MavlinkVehicle::its_words(double now) const {
+  std::string said;
+  for (const auto& w : telemetry_.last_words()) {
+    if (now - w.time < kFailsafeTextAge) said += (said.empty() ? "\"" : ", \"") + w.text + "\"";
+  }
+  return said.empty() ? "" : " (it said " + said + ")";
 }
 
 void MavlinkVehicle::watch_battery(double now) {
@@ -613,15 +713,10 @@ void MavlinkVehicle::watch_battery(double now) {
   }
   if (battery_low_told_) return;
   battery_low_told_ = true;
-  std::string why =
-      fmt::format("the autopilot's battery failsafe: {} with {:.0f} % left",
-                  charge_state_name(telemetry_.status().battery_charge_state), 100 * telemetry_.state().battery);
   // Its words, said just before (ArduPilot's "Battery 1 is low 12.60V used 180 mAh", "Battery Failsafe").
-  std::string said;
-  for (const auto& w : telemetry_.last_warnings()) {
-    if (now - w.time < kFailsafeTextAge) said += (said.empty() ? "\"" : ", \"") + w.text + "\"";
-  }
-  if (!said.empty()) why += " (it said " + said + ")";
+  const std::string why = fmt::format("the autopilot's battery failsafe: {} with {:.0f} % left{}",
+                                      charge_state_name(telemetry_.status().battery_charge_state),
+                                      100 * telemetry_.state().battery, its_words(now));
   spdlog::error("{}", why);
   notify(VehicleNotice::Kind::BatteryLow, why);
 }

@@ -110,6 +110,12 @@ Status UalComponent::configure_mavlink_backend(const VehicleSettings& settings) 
   auto vehicle = std::make_unique<MavlinkVehicle>(settings, m, [this](const mavlink::Frame& f) {
     if (mavlink_port_) mavlink_port_->send(f);
   });
+  if (!b.px4_events.empty()) {
+    auto events = Px4Events::load(b.px4_events);
+    if (!events) return make_error("ual.mavlink.px4_events: " + events.error().message);
+    spdlog::info("PX4's events in words: {} events from {}", events->size(), b.px4_events);
+    vehicle->set_event_words(std::make_shared<const Px4Events>(std::move(*events)));
+  }
   mavlink_ = vehicle.get();
   vehicle_ = std::move(vehicle);
   payload_ = std::make_unique<MavlinkPayload>(b.payload, [this](const mavlink::Frame& f) {

@@ -185,18 +185,20 @@ TEST(Telemetry, ReadsTheAutopilotsBatteryFailsafeLevelsAsLow) {
   EXPECT_EQ(t.status().battery_charge_state, 0);
 }
 
-TEST(Telemetry, KeepsTheLatestWarningsAndWhenTheyCame) {
+TEST(Telemetry, KeepsItsLatestWordsButDebugOnesAndWhenTheyCame) {
   // Arrange
   Telemetry t;
-  // Act: six warnings from 1 s on, a notice after them.
-  for (int i = 1; i <= 6; ++i) t.set_text("warning " + std::to_string(i), mav::kSeverityWarning, i);
-  t.set_text("RTL: 15 m", mav::kSeverityInfo, 7.0);
-  // Assert: the last four warnings, oldest first, with their times; the notice is the latest text.
-  ASSERT_EQ(t.last_warnings().size(), 4u);
-  EXPECT_EQ(t.last_warnings().front().text, "warning 3");
-  EXPECT_DOUBLE_EQ(t.last_warnings().front().time, 3.0);
-  EXPECT_EQ(t.last_warnings().back().text, "warning 6");
-  EXPECT_EQ(t.last_text(), "RTL: 15 m");
+  // Act: seven warnings from 1 s on, a notice and a debug message after them.
+  for (int i = 1; i <= 7; ++i) t.set_text("warning " + std::to_string(i), mav::kSeverityWarning, i);
+  t.set_text("Circle fence breached", mav::kSeverityInfo, 8.0);
+  t.set_text("gyro bias", mav::kSeverityDebug, 9.0);
+  // Assert: the last six words but the debug one, oldest first, with their times; the debug one is the
+  // latest text.
+  ASSERT_EQ(t.last_words().size(), 6u);
+  EXPECT_EQ(t.last_words().front().text, "warning 3");
+  EXPECT_DOUBLE_EQ(t.last_words().front().time, 3.0);
+  EXPECT_EQ(t.last_words().back().text, "Circle fence breached");
+  EXPECT_EQ(t.last_text(), "gyro bias");
 }
 
 TEST(GimbalJoints, AreTheAnglesOfTheCameraFromTheBody) {

@@ -11,7 +11,9 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <set>
+#include <span>
 #include <thread>
 
 #include "cf/common/geodesy.hpp"
@@ -102,6 +104,10 @@ class UdpRelay {
   UdpRelay(const UdpRelay&) = delete;
   UdpRelay& operator=(const UdpRelay&) = delete;
   void cut(bool c) { cut_ = c; }
+  void drive(std::optional<Vec3> v) {
+    const std::lock_guard lock(mutex_);
+    drive_ = v;
+  }
 
  private:
   static int bound_socket(int port) {
@@ -131,12 +137,50 @@ class UdpRelay {
       }
       if ((p[1].revents & POLLIN) != 0) {
         const auto n = ::recv(b_, buf.data(), buf.size(), 0);
-        if (n > 0 && !cut_ && heard_)
-          ::sendto(a_, buf.data(), static_cast<std::size_t>(n), 0, reinterpret_cast<sockaddr*>(&autopilot_),
-                   sizeof autopilot_);
+        if (n <= 0 || cut_ || !heard_) continue;
+        const auto out = driven(std::span<const std::uint8_t>(buf.data(), static_cast<std::size_t>(n)));
+        ::sendto(a_, out.data(), out.size(), 0, reinterpret_cast<sockaddr*>(&autopilot_), sizeof autopilot_);
       }
     }
   }
+  // The layer's bytes, its setpoints replaced while driven (every frame read and written again).
+  std::vector<std::uint8_t> driven(std::span<const std::uint8_t> bytes) {
+    const auto frames = parser_.push(bytes);
+    std::optional<Vec3> v;
+    {
+      const std::lock_guard lock(mutex_);
+      v = drive_;
+    }
+    if (!v) return {bytes.begin(), bytes.end()};
+    std::vector<std::uint8_t> out;
+    for (auto f : frames) {
+      if (f.message_id == kSetPositionTargetLocalNed) {
+        const mavlink::Message m(f);
+        const double velocity_only = 0b110111000111;  // position, acceleration, yaw and its rate ignored
+        auto replaced =
+            mavlink::make_frame("SET_POSITION_TARGET_LOCAL_NED", {{"time_boot_ms", m.get("time_boot_ms")},
+                                                                  {"target_system", m.get("target_system")},
+                                                                  {"target_component", m.get("target_component")},
+                                                                  {"coordinate_frame", m.get("coordinate_frame")},
+                                                                  {"type_mask", velocity_only},
+                                                                  {"vx", v->x()},
+                                                                  {"vy", v->y()},
+                                                                  {"vz", v->z()}});
+        if (replaced) {
+          replaced->sequence = f.sequence;
+          replaced->system_id = f.system_id;
+          replaced->component_id = f.component_id;
+          f = *replaced;
+        }
+      }
+      if (const auto encoded = mavlink::encode(f)) out.insert(out.end(), encoded->begin(), encoded->end());
+    }
+    return out;
+  }
+  static constexpr std::uint32_t kSetPositionTargetLocalNed = 84;
+  mavlink::FrameParser parser_;  // of the layer's bytes, followed all along (a frame may span two reads)
+  std::mutex mutex_;
+  std::optional<Vec3> drive_;
   int forward_;
   int a_ = -1, b_ = -1;
   sockaddr_in autopilot_{};
@@ -385,8 +429,18 @@ std::vector<std::string> FirmwareFleet::run_args() const {
   for (const auto& v : vehicles_) {
     out.push_back("--set");
     out.push_back(v.drone + ":ual.mavlink.url=udp://127.0.0.1:" + std::to_string(v.layer_port));
+    // PX4's events in words, from the metadata its build ships (as a crew would set it).
+    if (kind_ == FirmwareKind::Px4) {
+      out.push_back("--set");
+      out.push_back(v.drone + ":ual.mavlink.px4_events=" + firmware_dir() + "/px4/etc/extras/all_events.json.xz");
+    }
   }
   return out;
+}
+
+void FirmwareFleet::drive(const std::string& drone, std::optional<Vec3> ned_velocity) {
+  const auto it = relays_.find(drone);
+  if (it != relays_.end()) it->second->drive(ned_velocity);
 }
 
 void FirmwareFleet::cut_link(const std::string& drone, bool cut) {

@@ -242,8 +242,11 @@ double mission_time_of(const ProcessInfo& component) {
 bool reach_mission_time(int domain, double t, std::chrono::seconds timeout) {
   return wait_until(
       [&] {
-        const auto any = processes_with({{"--domain", std::to_string(domain)}, {"--drone", "drone1"}});
-        return !any.empty() && mission_time_of(any.front()) >= t;
+        // Any of the run's components: each has the mission clock's epoch and rate on its command line.
+        for (const auto& p : processes_with({{"--domain", std::to_string(domain)}})) {
+          if (std::find(p.argv.begin(), p.argv.end(), "--epoch-ns") != p.argv.end()) return mission_time_of(p) >= t;
+        }
+        return false;
       },
       timeout);
 }

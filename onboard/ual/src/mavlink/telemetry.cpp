@@ -29,8 +29,8 @@ constexpr double kRestartGap = 1.0;
 constexpr double kLocalFresh = 0.5;
 // MAV_SYS_STATUS_PREARM_CHECK: in SYS_STATUS's health, the pre-arm checks pass.
 constexpr std::uint32_t kSensorPrearmCheck = 0x10000000;
-// Warnings kept for a failsafe's notice.
-constexpr std::size_t kWarningsKept = 4;
+// Words kept for a failsafe's notice.
+constexpr std::size_t kWordsKept = 6;
 
 }  // namespace
 
@@ -123,16 +123,25 @@ bool Telemetry::on_message(const mav::Message& m, double now) {
 }
 
 void Telemetry::set_text(const std::string& text, int severity, double now) {
-  last_text_ = text;
-  ++texts_;
-  if (severity <= mav::kSeverityWarning) {
-    last_warnings_.push_back({text, now});
-    if (last_warnings_.size() > kWarningsKept) last_warnings_.pop_front();
-  }
+  note(text, severity, true, now);
   // ArduPilot's "PreArm: ..." and "Arm: ..." (its checks when asked to arm), PX4's "Preflight Fail: ..."
   // and "Arming denied: ...".
   for (const char* prefix : {"PreArm", "Arm: ", "Preflight", "Arming denied"}) {
     if (text.rfind(prefix, 0) == 0) last_prearm_text_ = text;
+  }
+}
+
+void Telemetry::set_event_text(const std::string& text, int severity, bool arming_check, bool said_now, double now) {
+  note(text, severity, said_now, now);
+  if (arming_check) last_prearm_text_ = text;
+}
+
+void Telemetry::note(const std::string& text, int severity, bool said_now, double now) {
+  last_text_ = text;
+  ++texts_;
+  if (said_now && severity <= mav::kSeverityInfo) {
+    last_words_.push_back({text, now});
+    if (last_words_.size() > kWordsKept) last_words_.pop_front();
   }
   if (severity <= mav::kSeverityError) {
     spdlog::error("autopilot: {}", text);

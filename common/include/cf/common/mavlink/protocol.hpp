@@ -93,6 +93,7 @@ inline constexpr std::uint8_t kSeverityCritical = 2;
 inline constexpr std::uint8_t kSeverityError = 3;
 inline constexpr std::uint8_t kSeverityWarning = 4;
 inline constexpr std::uint8_t kSeverityInfo = 6;
+inline constexpr std::uint8_t kSeverityDebug = 7;
 // MAV_BATTERY_CHARGE_STATE: LOW, CRITICAL and EMERGENCY are an autopilot's battery failsafe levels.
 inline constexpr int kChargeOk = 1;
 inline constexpr int kChargeLow = 2;

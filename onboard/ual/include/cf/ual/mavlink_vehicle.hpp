@@ -29,7 +29,9 @@
 // expected then) the layer forgets what it flew, and once the heartbeat and the state are back it
 // reports the autopilot's state again, so the drone's emergency procedure can fly (docs/autopilots.md).
 #include <deque>
+#include <memory>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "cf/common/mavlink/autopilot_modes.hpp"
@@ -37,6 +39,7 @@
 #include "cf/ual/mavlink/command_sender.hpp"
 #include "cf/ual/mavlink/drag_compensation.hpp"
 #include "cf/ual/mavlink/fence_upload.hpp"
+#include "cf/ual/mavlink/px4_events.hpp"
 #include "cf/ual/mavlink/telemetry.hpp"
 #include "cf/ual/vehicle.hpp"
 
@@ -71,6 +74,8 @@ struct MavlinkCounters {
   std::uint64_t refusals = 0;
   std::uint64_t arming_retries = 0;  // arming refused while the autopilot's checks settled, tried again
   std::uint64_t mode_losses = 0;     // the autopilot left cinefleet's mode on its own
+  std::uint64_t events = 0;          // PX4's EVENT messages read
+  std::uint64_t events_untold = 0;   // of which the metadata had no words for (or there was none)
 };
 
 class MavlinkVehicle final : public Vehicle {
@@ -78,6 +83,8 @@ class MavlinkVehicle final : public Vehicle {
   MavlinkVehicle(const VehicleSettings& vehicle, const MavlinkSettings& settings, FrameSink sink);
 
   void set_origin(const GeoPoint& origin) { telemetry_.set_origin(origin); }
+  // PX4's events metadata, to read its EVENT messages in words (without it they are logged by their id).
+  void set_event_words(std::shared_ptr<const Px4Events> events) { events_ = std::move(events); }
   // The fence the autopilot is to enforce (an empty one clears its own): uploaded while on the ground,
   // before the next take-off.
   void set_fence(const std::vector<FencePolygon>& polygons);
@@ -138,12 +145,21 @@ class MavlinkVehicle final : public Vehicle {
   void watch_mode(double now);
   // The autopilot's battery failsafe level reached in flight: told once, until it clears.
   void watch_battery(double now);
+  void on_event(const mavlink::Message& m, double now);
+  void follow_events(std::uint16_t latest);
+  void tell_mode_loss(double now);
+  // The autopilot's words of the last few seconds, quoted: ` (it said "...", "...")`, or "".
+  [[nodiscard]] std::string its_words(double now) const;
   FlightState derive_flight_state();  // from the telemetry, clearing what it shows is over
   [[nodiscard]] Step mode_step(mavlink::FlightMode mode) const;
   void start_stream(Stream s);
 
   MavlinkSettings s_;
   FrameSink sink_;
+  std::shared_ptr<const Px4Events> events_;
+  std::optional<std::uint16_t> event_sequence_;  // the latest of the autopilot's events heard of
+  std::optional<std::uint16_t> first_event_;     // the first said while the layer listened
+  std::set<std::uint16_t> heard_events_;
   CommandSender commands_;
   Telemetry telemetry_;
   MavlinkCounters counters_;
@@ -200,6 +216,11 @@ class MavlinkVehicle final : public Vehicle {
   double yaw_ = 0.0, speed_ = 0.0;
   // The mode cinefleet put the autopilot in and expects it to stay in (nothing: none asked yet).
   std::optional<mavlink::FlightMode> expected_mode_;
+  struct PendingModeLoss {
+    std::string what;
+    double tell_at = 0.0;
+  };
+  std::optional<PendingModeLoss> mode_loss_;
   bool mode_requested_ = false;
   bool mode_lost_ = false;
   bool mode_seen_ = false;  // the autopilot has reported the expected mode since it accepted it

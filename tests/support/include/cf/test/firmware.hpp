@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "cf/common/geometry.hpp"
+
 namespace cf::test {
 
 enum class FirmwareKind { ArduPilot, Px4 };
@@ -45,10 +47,13 @@ class FirmwareFleet {
   // Waits until every vehicle is ready to arm as the vehicle layer judges it (GPS, EKF, pre-arm; ArduPilot
   // booted fast and then put to `speedup`), up to `timeout`. Empty, or what it still waits for.
   std::string wait_ready(std::chrono::seconds timeout);
-  // `cinefleet run` settings that fly these vehicles (each drone's link).
+  // `cinefleet run` settings that fly these vehicles (each drone's link; PX4's events metadata).
   [[nodiscard]] std::vector<std::string> run_args() const;
   // Cuts one drone's link to its autopilot both ways (true), or puts it back.
   void cut_link(const std::string& drone, bool cut);
+  // A companion gone wrong: every setpoint the drone's vehicle layer sends its autopilot replaced by this
+  // velocity (north, east, down; m/s), position and acceleration left out; nullopt: its own again.
+  void drive(const std::string& drone, std::optional<Vec3> ned_velocity);
   // Stops every vehicle (its logs closed); each drone's newest log (dataflash .BIN, ulog .ulg), if any.
   std::map<std::string, std::string> stop();
 

@@ -60,14 +60,19 @@ class Telemetry {
   // The last STATUSTEXT, for a refusal's log line, and the last one about its pre-arm checks.
   [[nodiscard]] const std::string& last_text() const { return last_text_; }
   [[nodiscard]] const std::string& last_prearm_text() const { return last_prearm_text_; }
-  [[nodiscard]] std::uint64_t texts() const { return texts_; }  // STATUSTEXTs read so far
-  // Its latest warnings or worse (a failsafe says why there, often in more than one), oldest first.
-  [[nodiscard]] const std::deque<TimedText>& last_warnings() const { return last_warnings_; }
-  // Where its notices go besides the log (STATUSTEXT, and PX4's events once decoded).
+  [[nodiscard]] std::uint64_t texts() const { return texts_; }  // notices read so far (texts, events)
+  // Its latest words but debug ones (a failsafe says why there, often in more than one, and ArduPilot
+  // tells a fence breach as information), oldest first.
+  [[nodiscard]] const std::deque<TimedText>& last_words() const { return last_words_; }
+  // Where its notices go besides the log: a STATUSTEXT (its pre-arm words known by their prefixes), and
+  // PX4's events in words (its pre-arm words are its arming checks'; one said before the layer listened,
+  // asked for again, is no word of the moment's).
   void set_text(const std::string& text, int severity, double now);
+  void set_event_text(const std::string& text, int severity, bool arming_check, bool said_now, double now);
 
  private:
   void on_local_position(const mavlink::Message& m);
+  void note(const std::string& text, int severity, bool said_now, double now);
   // The mission time a sample was taken at, from its time_boot_ms (s) and when it arrived.
   double sample_time(double boot, double now);
   std::optional<LocalFrame> frame_;
@@ -81,7 +86,7 @@ class Telemetry {
   std::optional<Vec3> home_;
   std::string last_text_;
   std::string last_prearm_text_;
-  std::deque<TimedText> last_warnings_;
+  std::deque<TimedText> last_words_;
   std::uint64_t texts_ = 0;
   std::optional<double> boot_offset_;  // mission time minus the autopilot's boot time, s
   double last_sample_ = 0.0;
