@@ -38,15 +38,17 @@ class FirmwareMission : public ::testing::TestWithParam<FirmwareCase> {
   void SetUp() override {
     if (const auto why = firmware_missing(GetParam().kind); !why.empty()) GTEST_SKIP() << why;
     // The autopilot's own log is read by npm's @foxglove/ulog (PX4's) or the peer's dataflash reader.
+    // Without npm the flight is still flown and checked; the test then ends skipped, saying why.
     const std::filesystem::path npm_dir = CF_NPM_PEERS_DIR;
-    if (const auto why = install_npm_packages(npm_dir.string(), {"@foxglove/ulog@2.3.2"}); !why.empty())
-      GTEST_SKIP() << why;
+    no_log_reader_ = install_npm_packages(npm_dir.string(), {"@foxglove/ulog@2.3.2"});
+    if (!no_log_reader_.empty()) return;
     log_reader_ = (npm_dir / "gimbal_log.mjs").string();
     std::filesystem::copy_file(source("tests/peers/autopilot_log/gimbal_log.mjs"), log_reader_,
                                std::filesystem::copy_options::overwrite_existing);
   }
   TempDir dir_;
   std::string log_reader_;
+  std::string no_log_reader_;  // why the autopilot's log cannot be read here
 };
 
 TEST_P(FirmwareMission, FliesEveryShotOnTwoVehiclesAtRealTimeWithinTheBars) {
@@ -62,14 +64,16 @@ TEST_P(FirmwareMission, FliesEveryShotOnTwoVehiclesAtRealTimeWithinTheBars) {
   // Assert
   ASSERT_EQ(run.exit_code, 0) << run.output;
   expect_every_shot_within_the_bars(run);
-  expect_gimbal_as_the_autopilot_logged(run, logs, log_reader_);
+  if (no_log_reader_.empty()) expect_gimbal_as_the_autopilot_logged(run, logs, log_reader_);
   expect_the_fence_accepted(run, {"drone1", "drone2"});
-  if (!c.against_simulated) return;
-  const FirmwareRun simulated =
-      fly_on_simulated_autopilots(c.kind, c.mission, dir_, {{"START_RACE", c.start_race}}, 4.0);
-  ASSERT_EQ(simulated.exit_code, 0) << simulated.output;
-  expect_durations_alike(run, simulated);
-  expect_telemetry_report_as_truth(simulated);
+  if (c.against_simulated) {
+    const FirmwareRun simulated =
+        fly_on_simulated_autopilots(c.kind, c.mission, dir_, {{"START_RACE", c.start_race}}, 4.0);
+    ASSERT_EQ(simulated.exit_code, 0) << simulated.output;
+    expect_durations_alike(run, simulated);
+    expect_telemetry_report_as_truth(simulated);
+  }
+  if (!no_log_reader_.empty()) GTEST_SKIP() << "the autopilot's own log not read: " << no_log_reader_;
 }
 
 INSTANTIATE_TEST_SUITE_P(Firmware, FirmwareMission,
