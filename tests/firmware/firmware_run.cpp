@@ -114,14 +114,9 @@ double planned_start(const FirmwareRun& run, const Mission& mission, const ShotS
 
 namespace {
 
-// 0.3 m on a virtual rail, 0.5 m following a target. PX4 on SIH is held to 0.6 and 0.7 m: it holds its
-// own position estimate 0.2-0.45 m off its target even at a hover (the static overview shot: 0.27-0.35 m
-// RMS over 15 s, its velocity estimate 0.1-0.2 m/s off its position's change), and its flyby after a
-// reversal was 0.46-0.53 m over the shot; ArduPilot's SITL holds 0.03 m.
-double position_bar_of(FirmwareKind kind, const ShotSpec& shot) {
-  const bool rail = shot.rt_mode == RtMode::VirtualTraj;
-  if (kind == FirmwareKind::Px4) return rail ? 0.6 : 0.7;
-  return rail ? 0.3 : 0.5;
+// 0.3 m on a virtual rail, 0.5 m following a target, on either firmware.
+double position_bar_of(const ShotSpec& shot) {
+  return shot.rt_mode == RtMode::VirtualTraj ? 0.3 : 0.5;
 }
 
 }  // namespace
@@ -137,7 +132,7 @@ void expect_every_shot_within_the_bars(const FirmwareRun& run) {
     const json* s = report_shot(run.report, shot.id);
     ASSERT_NE(s, nullptr) << shot.id;
     ASSERT_EQ((*s)["status"], "done") << s->dump();
-    const double position_bar = position_bar_of(run.kind, shot);
+    const double position_bar = position_bar_of(shot);
     const double pointing_bar = shot.st_type == StType::Real ? 3.0 : 1.0;
     EXPECT_LT((*s)["position_error_rms_settled_m"].get<double>(), position_bar) << shot.id << " " << s->dump();
     EXPECT_LT((*s)["pointing_error_rms_settled_deg"].get<double>(), pointing_bar) << shot.id << " " << s->dump();

@@ -16,7 +16,7 @@ ual:
     ardupilot: {takeoff_delay: 4.5, climb_rate: 2.5, acceleration: 2.2, landing_speed: 1.5, landing_speed_low: 0.5,
                 landing_low_altitude: 10.0, landing_delay: 2.5, arrival_delay: 3.0}
     px4: {takeoff_delay: 5.9, climb_rate: 1.5, acceleration: 2.0, landing_speed: 1.1, landing_speed_low: 0.7,
-          landing_low_altitude: 5.0, landing_delay: 11.5, arrival_delay: 5.0}
+          landing_low_altitude: 5.0, landing_delay: 11.5, arrival_delay: 1.0}
   sim_radio:                  # a bad link for the fleet telemetry this drone sends (tests; 0 on real hardware)
     loss: 0.0                 # share of samples lost
     delay: 0.0                # s (mission time) each sample arrives late ...
@@ -43,8 +43,12 @@ ual:
                               # messages, its arming checks' among them, read in words; "": logged by their id
     drag_compensation:        # learn what the autopilot's velocity loop leaves out at speed, and send it as
       enabled: true           # acceleration with the reference (PX4 trails its setpoint by metres without)
-      learning_rate: 0.3      # 1/(m s^2): per metre the vehicle trails its target, per second
+      learning_rate: 0.15     # 1/(m s^2): per metre the vehicle trails its target, per second
       max_gain: 2.0           # 1/s
+    estimate_disagreement:    # the autopilot's velocity estimate against its position estimate's change, sent
+      enabled: true           # with the target's velocity (PX4 on SIH held a hover 0.3-0.5 m off without)
+      time_constant: 1.0      # s it is averaged over
+      max_speed: 1.0          # m/s: the most of it sent
     signing_key: ""           # 64 hex digits: sign what is sent, accept only frames signed with it (host file)
     gimbal_component_id: 0    # who reports the gimbal's attitude: 0 whichever of the autopilot's components does
                               # (the autopilot itself for a servo mount or PX4's own, 154 a MAVLink gimbal)

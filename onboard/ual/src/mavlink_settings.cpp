@@ -37,6 +37,9 @@ Result<MavlinkBackendSettings> read_mavlink_settings(const Config& config) {
   m.drag.enabled = r.get<bool>("ual.mavlink.drag_compensation.enabled");
   m.drag.learning_rate = r.get<double>("ual.mavlink.drag_compensation.learning_rate");
   m.drag.max_gain = r.get<double>("ual.mavlink.drag_compensation.max_gain");
+  m.disagreement.enabled = r.get<bool>("ual.mavlink.estimate_disagreement.enabled");
+  m.disagreement.time_constant = r.get<double>("ual.mavlink.estimate_disagreement.time_constant");
+  m.disagreement.max_speed = r.get<double>("ual.mavlink.estimate_disagreement.max_speed");
   out.fence_full_height = r.get<double>("ual.mavlink.fence_full_height");
   const auto key = r.get<std::string>("ual.mavlink.signing_key");
   ps.max_zoom = r.get<double>("ual.mavlink.camera_max_zoom");
@@ -91,6 +94,8 @@ Result<MavlinkBackendSettings> read_mavlink_settings(const Config& config) {
   if (ps.max_zoom < 1.0) return make_error("ual.mavlink.camera_max_zoom: below 1 (1 is a lens without zoom)");
   if (m.drag.learning_rate < 0.0 || m.drag.max_gain < 0.0)
     return make_error("ual.mavlink.drag_compensation: learning_rate and max_gain must be 0 or more");
+  if (m.disagreement.time_constant <= 0.0 || m.disagreement.max_speed < 0.0)
+    return make_error("ual.mavlink.estimate_disagreement: time_constant above 0, max_speed 0 or more");
   m.commands.target_system = m.autopilot_system_id.value_or(1);
   ps.commands = m.commands;
   auto px4 = read_vehicle_timing(config, "px4");

@@ -22,6 +22,7 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr std::uint32_t kHeartbeat = 0;
 constexpr std::uint32_t kCommandAck = 77;
 constexpr std::uint32_t kCurrentMode = 436;
+constexpr std::uint32_t kLocalPositionNed = 32;
 constexpr std::uint32_t kBatteryStatus = 147;
 constexpr std::uint32_t kEvent = 410;
 constexpr std::uint32_t kCurrentEventSequence = 411;
@@ -29,6 +30,11 @@ constexpr std::uint32_t kCurrentEventSequence = 411;
 // (PX4 reports its arming checks once, at start-up and when they change, and only "Arming denied" on
 // each refusal).
 constexpr std::uint16_t kEventsCatchUp = 64;
+
+// Whether sequence number `a` is `b` or after it, the 16-bit counter wrapping round.
+bool at_or_after(std::uint16_t a, std::uint16_t b) {
+  return static_cast<std::uint16_t>(a - b) < 0x8000;
+}
 // s a mode the autopilot took on its own waits for its words before it is told.
 constexpr double kModeLossWordsWait = 0.5;
 
@@ -94,7 +100,8 @@ MavlinkVehicle::MavlinkVehicle(const VehicleSettings& vehicle, const MavlinkSett
                 [this](const mav::Frame& f) { send(f); }),
       fence_upload_({settings.autopilot_system_id.value_or(1), settings.autopilot_component_id, 1.0, 3},
                     [this](const mav::Frame& f) { send(f); }),
-      drag_(settings.drag) {}
+      drag_(settings.drag),
+      disagreement_(settings.disagreement) {}
 
 void MavlinkVehicle::discover(const mav::Frame& frame) {
   if (frame.message_id != kHeartbeat || frame.component_id != s_.autopilot_component_id) return;
@@ -176,6 +183,10 @@ std::optional<VehicleState> MavlinkVehicle::on_frame(const mav::Frame& frame, do
     return std::nullopt;
   }
   const bool position = telemetry_.on_message(m, now);
+  if (m.id() == kLocalPositionNed) {
+    disagreement_.add(m.get("time_boot_ms") * 1e-3, Vec3(m.get("x"), m.get("y"), m.get("z")),
+                      Vec3(m.get("vx"), m.get("vy"), m.get("vz")));
+  }
   if (m.id() == kHeartbeat) {
     if (!connected_) on_connected(now);
     if (link_lost_) spdlog::warn("the autopilot's heartbeat is back: {}", backend_description());
@@ -186,6 +197,9 @@ std::optional<VehicleState> MavlinkVehicle::on_frame(const mav::Frame& frame, do
   if (!position) return std::nullopt;
   VehicleState st = telemetry_.state();
   st.flight_state = derive_flight_state();
+  // The velocity of the position published, not the estimator's where the two disagree: PX4 on SIH said
+  // 0.8 m/s for seconds of a hover coming to rest (a go-to's arrival waits for "nearly stopped").
+  st.velocity -= mav::ned_to_enu(disagreement_.velocity());
   on_backend_state(st, now);
   return state(now);
 }
@@ -509,7 +523,9 @@ void MavlinkVehicle::update(double now) {
   if (stream_ == Stream::None) return;
   if (stream_ == Stream::Point) move_point(dt);
   if (const auto v = streamed_velocity())
-    drag_.learn(stream_ == Stream::Point ? point_ : reference_->position, *v, telemetry_.state().position, dt);
+    drag_.learn(stream_ == Stream::Point ? point_ : reference_->position, *v,
+                stream_ == Stream::Point ? point_acceleration_ : reference_->acceleration, telemetry_.state().position,
+                dt);
   if (now - last_setpoint_sent_ >= 0.9 / s_.setpoint_rate) stream_setpoint(now);
   const auto ap = autopilot();
   if (!ap) return;
@@ -567,7 +583,9 @@ void MavlinkVehicle::watch_link(double now) {
 void MavlinkVehicle::stream_setpoint(double now) {
   // A plain velocity (avoidance, a velocity setpoint without a reference), or a position, velocity and
   // acceleration target: a shot's reference carried on to now (the stream fills in between the
-  // executor's setpoints), or the go-to's point; the latter with what the vehicle's loop leaves out.
+  // executor's setpoints), or the go-to's point; the latter two with what the vehicle's loop leaves out
+  // (drag) and with how far its velocity estimate is from its position's (its position loop holds the
+  // estimate off the target by that much otherwise).
   Vec3 at = telemetry_.state().position;
   Vec3 velocity = velocity_;
   Vec3 acceleration = Vec3::Zero();
@@ -577,11 +595,13 @@ void MavlinkVehicle::stream_setpoint(double now) {
     at = reference_->position + reference_->velocity * age + 0.5 * reference_->acceleration * age * age;
     velocity = reference_->velocity + reference_->acceleration * age;
     acceleration = reference_->acceleration + drag_.feed_forward(velocity);
+    velocity += mav::ned_to_enu(disagreement_.velocity());
     ignore = mav::kIgnoreYaw;
   } else if (stream_ == Stream::Point) {
     at = point_;
     velocity = streamed_velocity().value_or(Vec3::Zero());
     acceleration = point_acceleration_ + drag_.feed_forward(velocity);
+    velocity += mav::ned_to_enu(disagreement_.velocity());
     ignore = mav::kIgnoreYawRate;
   }
   const auto local = telemetry_.to_local_ned(at);
@@ -649,8 +669,7 @@ void MavlinkVehicle::follow_events(std::uint16_t latest) {
   const std::uint16_t from = event_sequence_           ? static_cast<std::uint16_t>(*event_sequence_ + 1)
                              : latest < kEventsCatchUp ? std::uint16_t{0}
                                                        : static_cast<std::uint16_t>(latest - kEventsCatchUp);
-  const auto behind = static_cast<std::uint16_t>(latest - from);
-  if (!event_sequence_ || (behind > 0 && behind < 0x8000)) {
+  if (!event_sequence_ || (latest != from && at_or_after(latest, from))) {
     if (auto f = mav::make_frame("REQUEST_EVENT",
                                  {{"first_sequence", static_cast<double>(from)},
                                   {"last_sequence", static_cast<double>(latest)},
@@ -659,7 +678,7 @@ void MavlinkVehicle::follow_events(std::uint16_t latest) {
       send(*f);
     }
   }
-  if (!event_sequence_ || static_cast<std::uint16_t>(latest - *event_sequence_) < 0x8000) event_sequence_ = latest;
+  if (!event_sequence_ || at_or_after(latest, *event_sequence_)) event_sequence_ = latest;
 }
 
 void MavlinkVehicle::on_event(const mav::Message& m, double now) {
@@ -671,7 +690,7 @@ void MavlinkVehicle::on_event(const mav::Message& m, double now) {
   }
   if (!heard_events_.insert(sequence).second) return;
   if (heard_events_.size() > 4u * kEventsCatchUp) heard_events_.erase(heard_events_.begin());
-  if (!event_sequence_ || static_cast<std::uint16_t>(sequence - *event_sequence_) < 0x8000) event_sequence_ = sequence;
+  if (!event_sequence_ || at_or_after(sequence, *event_sequence_)) event_sequence_ = sequence;
   ++counters_.events;
   const auto id = static_cast<std::uint32_t>(m.get("id"));
   const int level = static_cast<int>(m.get("log_levels")) & 0x0f;
@@ -690,10 +709,9 @@ void MavlinkVehicle::on_event(const mav::Message& m, double now) {
   }
   // An arming check's failure is why it will not take off when it is an error and about take-off (PX4
   // also reports, as errors, checks of modes the drone is not armed in: "No offboard signal").
-  const auto takeoff = events_->mode_group("takeoff");
   const bool keeps_it_down = words->group == "arming_check" && level <= mav::kSeverityError &&
-                             (!words->modes || !takeoff || (*words->modes & *takeoff) != 0);
-  const bool said_now = static_cast<std::uint16_t>(sequence - *first_event_) < 0x8000;
+                             (!words->modes || !takeoff_modes_ || (*words->modes & *takeoff_modes_) != 0);
+  const bool said_now = at_or_after(sequence, *first_event_);
   telemetry_.set_event_text(words->text, level, keeps_it_down, said_now, now);
 }
 

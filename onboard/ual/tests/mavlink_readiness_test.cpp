@@ -63,7 +63,7 @@ TEST(DragCompensation, LearnsTheGainThatKeepsTheVehicleOnItsTarget) {
     const double speed = 3.0 + 2.0 * (target - position) - (1.0 - comp.gain()) * 3.0 / 2.0;
     target += 3.0 * dt;
     position += speed * dt;
-    comp.learn(Vec3(target, 0, 0), v_ref, Vec3(position, 0, 0), dt);
+    comp.learn(Vec3(target, 0, 0), v_ref, Vec3::Zero(), Vec3(position, 0, 0), dt);
   }
   // Assert
   EXPECT_NEAR(comp.gain(), 1.0, 0.02);
@@ -72,14 +72,19 @@ TEST(DragCompensation, LearnsTheGainThatKeepsTheVehicleOnItsTarget) {
   EXPECT_EQ(comp.feed_forward(Vec3(0, 0, 2.0)), Vec3::Zero());  // horizontal only
 }
 
-TEST(DragCompensation, LearnsNothingFromAHoverOrWhenOff) {
+TEST(DragCompensation, LearnsNothingFromAHoverASpeedChangeOrWhenOff) {
   DragCompensation hover(DragCompensationSettings{});
-  hover.learn(Vec3(1.0, 0, 0), Vec3(0.5, 0, 0), Vec3::Zero(), 1.0);  // 0.5 m/s: below min_speed
+  hover.learn(Vec3(1.0, 0, 0), Vec3(0.5, 0, 0), Vec3::Zero(), Vec3::Zero(), 1.0);  // 0.5 m/s: below min_speed
   EXPECT_EQ(hover.gain(), 0.0);
+  DragCompensation speeding_up(DragCompensationSettings{});
+  speeding_up.learn(Vec3(1.0, 0, 0), Vec3(3.0, 0, 0), Vec3(1.0, 0, 0), Vec3::Zero(), 1.0);  // 1 m/s^2
+  EXPECT_EQ(speeding_up.gain(), 0.0);
+  speeding_up.learn(Vec3(1.0, 0, 0), Vec3(3.0, 0, 0), Vec3(0.1, 0, 0), Vec3::Zero(), 1.0);  // steady enough
+  EXPECT_NEAR(speeding_up.gain(), DragCompensationSettings{}.learning_rate * 1.0, 1e-12);
   DragCompensationSettings off;
   off.enabled = false;
   DragCompensation none(off);
-  none.learn(Vec3(1.0, 0, 0), Vec3(3.0, 0, 0), Vec3::Zero(), 1.0);
+  none.learn(Vec3(1.0, 0, 0), Vec3(3.0, 0, 0), Vec3::Zero(), Vec3::Zero(), 1.0);
   EXPECT_EQ(none.gain(), 0.0);
   EXPECT_EQ(none.feed_forward(Vec3(3.0, 0, 0)), Vec3::Zero());
 }

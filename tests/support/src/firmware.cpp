@@ -378,6 +378,12 @@ void step(ReadinessProbe& p, double now) {
 std::string FirmwareFleet::wait_ready(std::chrono::seconds timeout) {
   if (vehicles_.empty()) return "no vehicle started (mission not loaded, or no free SITL instance)";
   const auto load = load_mission_file(mission_file_);
+  // PX4's notices read in words while it gets ready, as the drone's layer reads them.
+  std::shared_ptr<const ual::Px4Events> words;
+  if (kind_ == FirmwareKind::Px4) {
+    if (auto events = ual::Px4Events::load(firmware_dir() + "/px4/etc/extras/all_events.json.xz"))
+      words = std::make_shared<const ual::Px4Events>(std::move(*events));
+  }
   std::vector<ReadinessProbe> probes(vehicles_.size());
   for (std::size_t i = 0; i < vehicles_.size(); ++i) {
     auto link = mavlink::open_link("udp://127.0.0.1:" + std::to_string(vehicles_[i].layer_port));
@@ -388,6 +394,7 @@ std::string FirmwareFleet::wait_ready(std::chrono::seconds timeout) {
     probes[i].vehicle = std::make_unique<ual::MavlinkVehicle>(
         ual::VehicleSettings{}, s, [&p = probes[i]](const mavlink::Frame& f) { send_frame(p, f); });
     probes[i].vehicle->set_origin(load.mission->origin);
+    probes[i].vehicle->set_event_words(words);
     probes[i].unread = {vehicles_[i].params.begin(), vehicles_[i].params.end()};
   }
   const auto t0 = std::chrono::steady_clock::now();

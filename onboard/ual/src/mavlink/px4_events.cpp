@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
+#include <vector>
 
 namespace cf::ual {
 
@@ -175,6 +176,14 @@ std::optional<EventWords> Px4Events::describe(std::uint32_t id, std::span<const 
   const int component = static_cast<int>(id >> 24);
   // "{N}", "{N:.P}", with a unit after ("m", "m/s", "m_v": vertical metres).
   static const std::regex placeholder(R"(\{(\d+)(?::\.(\d+))?([A-Za-z_/]*)\})");
+  // Where each argument begins: each after the one before it, and one cut short leaves those after it
+  // unknown too.
+  std::vector<std::size_t> starts;
+  for (std::size_t at = 0; starts.size() < e.argument_types.size();) {
+    const std::size_t start = at;
+    if (!argument(e.argument_types[starts.size()], arguments, at, -1, component)) break;
+    starts.push_back(start);
+  }
   std::string out;
   auto from = e.message.cbegin();
   for (std::sregex_iterator m(e.message.begin(), e.message.end(), placeholder), end; m != end; ++m) {
@@ -182,16 +191,14 @@ std::optional<EventWords> Px4Events::describe(std::uint32_t id, std::span<const 
     from = (*m)[0].second;
     const auto index = static_cast<std::size_t>(std::stoul((*m)[1]));
     const int precision = (*m)[2].matched ? std::stoi((*m)[2]) : -1;
-    std::size_t at = 0;
     std::optional<std::string> value;
-    // Each argument after the one before it: one cut short leaves those after it unknown too.
-    for (std::size_t k = 0; k < index && k < e.argument_types.size(); ++k) {
-      value = argument(e.argument_types[k], arguments, at, precision, component);
-      if (!value) break;
+    if (index >= 1 && index <= starts.size()) {
+      std::size_t at = starts[index - 1];
+      value = argument(e.argument_types[index - 1], arguments, at, precision, component);
     }
     std::string unit = (*m)[3];
     if (unit == "m_v") unit = "m";
-    out += (index >= 1 && index <= e.argument_types.size() && value ? *value : "?") + (unit.empty() ? "" : " " + unit);
+    out += value.value_or("?") + (unit.empty() ? "" : " " + unit);
   }
   out.append(from, e.message.cend());
   EventWords words{out, e.group, std::nullopt};

@@ -38,6 +38,7 @@
 #include "cf/common/mission/vehicle_timing.hpp"
 #include "cf/ual/mavlink/command_sender.hpp"
 #include "cf/ual/mavlink/drag_compensation.hpp"
+#include "cf/ual/mavlink/estimate_disagreement.hpp"
 #include "cf/ual/mavlink/fence_upload.hpp"
 #include "cf/ual/mavlink/px4_events.hpp"
 #include "cf/ual/mavlink/telemetry.hpp"
@@ -66,6 +67,7 @@ struct MavlinkSettings {
   VehicleTiming px4_timing;
   VehicleTiming ardupilot_timing;
   DragCompensationSettings drag;
+  EstimateDisagreementSettings disagreement;
 };
 
 struct MavlinkCounters {
@@ -84,7 +86,10 @@ class MavlinkVehicle final : public Vehicle {
 
   void set_origin(const GeoPoint& origin) { telemetry_.set_origin(origin); }
   // PX4's events metadata, to read its EVENT messages in words (without it they are logged by their id).
-  void set_event_words(std::shared_ptr<const Px4Events> events) { events_ = std::move(events); }
+  void set_event_words(std::shared_ptr<const Px4Events> events) {
+    events_ = std::move(events);
+    takeoff_modes_ = events_ ? events_->mode_group("takeoff") : std::nullopt;
+  }
   // The fence the autopilot is to enforce (an empty one clears its own): uploaded while on the ground,
   // before the next take-off.
   void set_fence(const std::vector<FencePolygon>& polygons);
@@ -97,6 +102,7 @@ class MavlinkVehicle final : public Vehicle {
 
   [[nodiscard]] const Telemetry& telemetry() const { return telemetry_; }
   [[nodiscard]] const DragCompensation& drag() const { return drag_; }
+  [[nodiscard]] const EstimateDisagreement& disagreement() const { return disagreement_; }
   // The autopilot's system id: set, or found from its heartbeat (nothing until then).
   [[nodiscard]] std::optional<std::uint8_t> autopilot_system() const { return s_.autopilot_system_id; }
   // The figures of the autopilot it flies, once it knows which.
@@ -157,6 +163,7 @@ class MavlinkVehicle final : public Vehicle {
   MavlinkSettings s_;
   FrameSink sink_;
   std::shared_ptr<const Px4Events> events_;
+  std::optional<std::uint64_t> takeoff_modes_;   // its take-off modes' bits in its arming checks' events
   std::optional<std::uint16_t> event_sequence_;  // the latest of the autopilot's events heard of
   std::optional<std::uint16_t> first_event_;     // the first said while the layer listened
   std::set<std::uint16_t> heard_events_;
@@ -212,6 +219,7 @@ class MavlinkVehicle final : public Vehicle {
   Vec3 point_ = Vec3::Zero(), goal_ = Vec3::Zero();
   double point_speed_ = 0.0;  // m/s the point runs at towards the goal
   DragCompensation drag_;
+  EstimateDisagreement disagreement_;  // of the autopilot's velocity with its position, fed forward
   Vec3 point_acceleration_ = Vec3::Zero();
   double yaw_ = 0.0, speed_ = 0.0;
   // The mode cinefleet put the autopilot in and expects it to stay in (nothing: none asked yet).
