@@ -15,7 +15,7 @@ add_dependencies(integration_tests cinefleet)
 # each takes one slot; a test that needs more declares it (PROCESSORS, in slots), from the same
 # measurement (docs/testing.md has the table).
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES
-                     TEST_FILTER "-*EightConverging*:*FourCornersSwap:Missions/PaperMission.*/regatta:VisionAgainstGps.*:Xml/OriginalMission.*/mission05:EveryShotType.*:BendsScene.*:MultiHost.*:Security.*:*MavlinkBackend.*"
+                     TEST_FILTER "-*EightConverging*:*FourCornersSwap:Missions/PaperMission.*/regatta:VisionAgainstGps.*:Xml/OriginalMission.*/mission05:EveryShotType.*:BendsScene.*:MultiHost.*:Security.*:*MavlinkBackend.*:Recording.*"
                      PROPERTIES LABELS integration TIMEOUT 240)
 # COST orders ctest's start (a clone has no timings of earlier runs): regatta, which takes the machine,
 # first, while it is empty anyway (last, it would wait for every slot to drain and leave three idle); then
@@ -26,6 +26,11 @@ gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES
 # beside a several-host run 90 % (bar 95 %, 100 % alone).
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "Missions/PaperMission.*/regatta"
                      PROPERTIES LABELS integration TIMEOUT 240 PROCESSORS 4 COST 20000)
+# The recording test loads the host itself (two busy loops beside the recorded run: the recorder must keep
+# every sample all the same); it takes the machine, so that its load is the only one and falls on no
+# other test's figures.
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES TEST_FILTER "Recording.*"
+                     PROPERTIES LABELS integration TIMEOUT 240 PROCESSORS 4 COST 900)
 # Every shot type is held to the controllers' bar (0.3 m, 1 deg RMS) at 4x real time, where each wall
 # millisecond a control tick waits for the CPU is four of mission time. In the single layout it needs
 # 0.12 cores alone (worst shot 0.13 m / 0.15 deg) and kept the bar even beside regatta and mission 05 (3.2

@@ -1,10 +1,12 @@
 #include "cf/components/raw_endpoints.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
 #include "cf/components/endpoints.hpp"
 
@@ -80,12 +82,30 @@ dds::Topic* raw_topic(Participant& p, const RawTopic& t, std::string& error) {
 }  // namespace
 
 RawReader::RawReader(Participant& participant, const RawTopic& topic, const std::vector<std::string>& partitions,
-                     std::function<void(RawSample&&)> on_sample)
+                     std::function<void(RawSample&&)> on_sample, std::int32_t keep)
     : participant_(participant), on_sample_(std::move(on_sample)) {
   dds::Topic* t = raw_topic(participant, topic, error_);
   if (t == nullptr) return;
   subscriber_ = participant.subscriber(partitions);
-  if (subscriber_ != nullptr) reader_ = subscriber_->create_datareader_with_profile(t, topic.qos_profile, this);
+  if (subscriber_ == nullptr) {
+    error_ = "cannot create a subscriber for " + topic.name;
+    return;
+  }
+  dds::DataReaderQos qos;
+  if (subscriber_->get_datareader_qos_from_profile(topic.qos_profile, qos) != ReturnCode_t::RETCODE_OK) {
+    error_ = "no QoS profile " + topic.qos_profile + " for a reader of " + topic.name;
+    return;
+  }
+  if (keep > 0) {
+    qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+    qos.history().depth = std::max(qos.history().depth, keep);
+    auto& limits = qos.resource_limits();
+    limits.max_samples_per_instance = std::max(limits.max_samples_per_instance, keep);
+    // Unlimited (-1) stays so; otherwise room for every instance's `keep`.
+    if (limits.max_samples > 0)
+      limits.max_samples = limits.max_instances > 0 ? std::max(limits.max_samples, limits.max_instances * keep) : -1;
+  }
+  reader_ = subscriber_->create_datareader(t, qos, this);
   if (reader_ == nullptr)
     error_ = "cannot create a raw reader for " + topic.name + " with QoS profile " + topic.qos_profile;
 }

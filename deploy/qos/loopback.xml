@@ -154,5 +154,27 @@
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
+    <!-- The simulator's ground truth (simulation only, never over the radio link), which a recording must
+         hold whole for the report rebuilt from it: reliable, and the last 20 s (50 Hz) kept for a recorder
+         that matched after the first samples went out (discovery takes about a second of wall time, four
+         of mission time at 4x). -->
+    <data_writer profile_name="truth">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos>
+        <resourceLimitsQos><max_samples>256000</max_samples><max_instances>256</max_instances><max_samples_per_instance>1000</max_samples_per_instance><allocated_samples>1000</allocated_samples></resourceLimitsQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>200000000</nanosec></heartbeatPeriod></times>
+    </data_writer>
+    <data_reader profile_name="truth">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos>
+        <resourceLimitsQos><max_samples>256000</max_samples><max_instances>256</max_instances><max_samples_per_instance>1000</max_samples_per_instance><allocated_samples>1000</allocated_samples></resourceLimitsQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+    </data_reader>
+
   </profiles>
 </dds>

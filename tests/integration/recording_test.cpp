@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "cf/test/background_mission.hpp"
@@ -56,19 +57,23 @@ void expect_within_percent(const json& live, const json& rebuilt, const std::str
   }
   ASSERT_TRUE(rebuilt.contains(field) && rebuilt[field].is_number()) << what << " " << field << ": " << rebuilt;
   const double a = live[field].get<double>(), b = rebuilt[field].get<double>();
-  EXPECT_LE(std::abs(a - b), 0.01 * std::abs(a) + 1e-6) << what << " " << field << ": live " << a << ", rebuilt " << b;
+  EXPECT_LE(std::abs(a - b), 0.001 * std::abs(a) + 1e-6) << what << " " << field << ": live " << a << ", rebuilt " << b;
 }
 
 TEST(Recording, AReplayAt4xIsEchoedAsRecordedAndTheReportFromTheRecordingIsTheLiveOne) {
-  // Arrange: the run, recorded by `cinefleet run` itself.
+  // Arrange: the run, recorded by `cinefleet run` itself, beside two busy loops (a loaded host: the
+  // recorder must lose nothing the report reads all the same).
+  std::optional<BusyLoops> load(2);
   BackgroundMission mission(source("missions/demo.yaml"), {"--speed", "4"}, std::chrono::seconds(120),
                             BackgroundMission::Recorded::Yes);
   const auto& flown = mission.finish();
+  load.reset();
   ASSERT_EQ(flown.exit_code, 0) << flown.output;
   const std::string recording = mission.dir().file("out/run.mcap");
   ASSERT_TRUE(std::filesystem::exists(recording)) << flown.output;
   EXPECT_NE(flown.output.find("recording: " + recording), std::string::npos) << flown.output;
   const json live = json::parse(mission.out("report.json"));
+  const auto info = run_process({bin("cinefleet"), "info", recording}, std::chrono::seconds(60));
   const TempDir dir;
   const int replay_domain = unique_domain_id();
   const std::vector<std::string> on_replay_domain{"--domain", std::to_string(replay_domain)};
@@ -116,7 +121,11 @@ TEST(Recording, AReplayAt4xIsEchoedAsRecordedAndTheReportFromTheRecordingIsTheLi
   stop_process(first);
   EXPECT_EQ(second.exit_code, 1) << second.output;
   EXPECT_NE(second.output.find("has a live writer of cinefleet/mission_status"), std::string::npos) << second.output;
-  // The report from the recording: the live one's shots, events, statuses; its errors within 1 %.
+  // Nothing lost between the writers and the recording.
+  ASSERT_EQ(info.exit_code, 0) << info.output;
+  std::cout << info.output;
+  EXPECT_NE(info.output.find("dropped: 0 samples on the way"), std::string::npos) << info.output;
+  // The report from the recording: the live one's shots, events, statuses; its figures within 0.1 %.
   ASSERT_EQ(rebuilt_run.exit_code, 0) << rebuilt_run.output;
   std::cout << rebuilt_run.output;
   const json rebuilt = json::parse(read_file(dir.file("rebuilt/report.json")));
@@ -129,11 +138,20 @@ TEST(Recording, AReplayAt4xIsEchoedAsRecordedAndTheReportFromTheRecordingIsTheLi
     const std::string id = shot["id"];
     const json* r = report_shot(rebuilt, id);
     ASSERT_NE(r, nullptr) << id;
-    for (const char* field : {"drone", "status", "start", "end", "scheduled_start", "reason"})
-      EXPECT_EQ((*r).value(field, json()), shot.value(field, json())) << id << " " << field;
-    for (const char* field : {"position_error_rms_m", "position_error_max_m", "pointing_error_rms_deg",
-                              "pointing_error_max_deg", "max_speed_m_s", "st_in_central_third"})
-      expect_within_percent(shot, *r, field, id);
+    // Every figure of the shot: numbers (and each of a series, second by second) within 0.1 %, the rest
+    // (statuses, sources, words) the same.
+    for (const auto& [field, value] : shot.items()) {
+      const json rebuilt_value = (*r).value(field, json());
+      if (value.is_number()) {
+        expect_within_percent(shot, *r, field, id);
+      } else if (value.is_array() && !value.empty() && value.front().is_number()) {
+        ASSERT_TRUE(rebuilt_value.is_array() && rebuilt_value.size() == value.size()) << id << " " << field;
+        for (std::size_t k = 0; k < value.size(); ++k)
+          expect_within_percent(json{{"v", value[k]}}, json{{"v", rebuilt_value[k]}}, "v", id + " " + field);
+      } else {
+        EXPECT_EQ(rebuilt_value, value) << id << " " << field;
+      }
+    }
     std::cout << id << ": position RMS " << shot.value("position_error_rms_m", 0.0) << " live, "
               << r->value("position_error_rms_m", 0.0) << " from the recording\n";
   }

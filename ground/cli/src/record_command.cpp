@@ -76,6 +76,11 @@ class Positions {
   std::optional<LocalFrame> frame_;
 };
 
+// Samples each reader holds per instance until its listener takes them: a loaded host can hold the
+// listener back for tens of milliseconds while a drone's truth comes at 50 Hz of mission time (200 Hz at
+// 4x), and the profiles keep 1 to 16.
+constexpr std::int32_t kKeptUntilTaken = 256;
+
 // Samples as they arrive, handed from the middleware's threads to the loop that writes them: a chunk's
 // compression or a slow disk must not hold a receive thread, whose socket would overflow meanwhile.
 class Inbox {
@@ -147,9 +152,12 @@ int record_command(const DdsOptions& o, const RecordOptions& r) {
          topic.name == topics::autopilot_state.name))
       continue;
     const auto partitions = topic.scope == TopicScope::Vehicle ? vehicle_partitions : std::vector<std::string>{};
-    readers.push_back(std::make_unique<RawReader>(**p, topic, partitions, [&inbox, t = &topic](RawSample&& s) {
-      inbox.push({t, std::move(s), now_ns()});
-    }));
+    readers.push_back(std::make_unique<RawReader>(
+        **p, topic, partitions,
+        [&inbox, t = &topic](RawSample&& s) {
+          inbox.push({t, std::move(s), now_ns()});
+        },
+        kKeptUntilTaken));
     if (auto st = readers.back()->status(); !st) {
       std::cerr << "cinefleet record: " << st.error().message << "\n";
       return 1;

@@ -54,6 +54,20 @@ Result<RecordingInfo> read_info(const std::string& path) {
   return info;
 }
 
+Losses losses(const RecordingInfo& info) {
+  Losses l;
+  for (const auto& c : info.channels) {
+    if (c.sequence_restarts > 0) {
+      ++l.unaccounted;
+      continue;
+    }
+    ++l.accounted;
+    l.samples += c.sequence_skipped;
+    if (c.sequence_skipped > 0) ++l.channels;
+  }
+  return l;
+}
+
 std::string format_info(const RecordingInfo& info) {
   std::string out = fmt::format(
       "{}: {} bytes, {} messages in {} chunks over {:.1f} s, {}\n", info.file, info.bytes, info.messages, info.chunks,
@@ -67,7 +81,11 @@ std::string format_info(const RecordingInfo& info) {
     out += fmt::format("{:<48} {:<34} {:>9} {:>9.1f} {:>7.2f} s at {:>7.1f} s  {}\n", c.topic, c.schema, c.messages,
                        c.rate, c.longest_gap, c.gap_at, sequence);
   }
-  return out;
+  const Losses l = losses(info);
+  out += fmt::format("dropped: {} samples on the way, on {} of the {} channels of one writer", l.samples, l.channels,
+                     l.accounted);
+  if (l.unaccounted > 0) out += fmt::format(" ({} channels of several writers not counted)", l.unaccounted);
+  return out + "\n";
 }
 
 }  // namespace cf::recorder

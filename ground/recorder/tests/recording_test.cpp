@@ -145,5 +145,40 @@ TEST(Recording, InfoGivesCountsRatesAndTheLongestGap) {
   EXPECT_NE(format_info(*info).find("/cinefleet/event"), std::string::npos);
 }
 
+TEST(Recording, InfoCountsTheSamplesLostBetweenAWriterAndTheRecording) {
+  // Arrange: one writer's samples 1-10 but 4, 7 and 8 (3 lost); a channel two writers interleave
+  // (1, 1, 2, 2): not counted.
+  TempRecording f;
+  {
+    Recording r(writer(f.path), "");
+    const std::vector<std::uint8_t> cdr{0, 1, 0, 0};
+    std::uint64_t t = 100 * kSecond;
+    for (std::uint32_t n : {1, 2, 3, 5, 6, 9, 10}) {
+      RecordedSample s = sample("cinefleet/plan", "", t += kSecond / 10, cdr);
+      s.sequence = n;
+      ASSERT_TRUE(r.record(s));
+    }
+    for (std::uint32_t n : {1, 1, 2, 2}) {
+      RecordedSample s = sample("cinefleet/event", "", t += kSecond / 10, cdr);
+      s.sequence = n;
+      ASSERT_TRUE(r.record(s));
+    }
+    ASSERT_TRUE(r.close());
+  }
+  // Act
+  const auto info = read_info(f.path);
+  ASSERT_TRUE(info) << info.error().message;
+  const Losses l = losses(*info);
+  // Assert
+  EXPECT_EQ(l.samples, 3u);
+  EXPECT_EQ(l.channels, 1u);
+  EXPECT_EQ(l.accounted, 1u);
+  EXPECT_EQ(l.unaccounted, 1u);
+  EXPECT_NE(format_info(*info).find("dropped: 3 samples on the way, on 1 of the 1 channels of one writer (1 channels "
+                                    "of several writers not counted)"),
+            std::string::npos)
+      << format_info(*info);
+}
+
 }  // namespace
 }  // namespace cf::recorder

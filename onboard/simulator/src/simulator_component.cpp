@@ -207,7 +207,8 @@ void SimulatorComponent::record_truth() {
   truth_->record(rows);
   for (const auto& d : rows.drones) {
     const auto out = vehicle_out_.find(d.id);
-    if (out == vehicle_out_.end() || out->second.drone_truth_out->matched() == 0) continue;  // nobody records
+    // Written matched or not: the writer keeps the last seconds for a recorder that matches late.
+    if (out == vehicle_out_.end()) continue;
     msg::DroneTruth m;
     m.drone_id(d.id);
     m.stamp(rows.time);
@@ -223,7 +224,6 @@ void SimulatorComponent::record_truth() {
     out->second.drone_truth_out->write(m);
   }
   for (const auto& t : rows.targets) {
-    if (target_truth_out_->matched() == 0) break;
     msg::TargetTruth m;
     m.target_id(t.id);
     m.stamp(rows.time);

@@ -83,6 +83,14 @@ void stop_process(int pid) {
   ::waitpid(pid, nullptr, 0);
 }
 
+BusyLoops::BusyLoops(int count) {
+  for (int i = 0; i < count; ++i) pids_.push_back(start_process({"/bin/sh", "-c", "while :; do :; done"}, "/dev/null"));
+}
+
+BusyLoops::~BusyLoops() {
+  for (const int pid : pids_) stop_process(pid);
+}
+
 ProcessResult run_process(const std::vector<std::string>& argv, std::chrono::seconds timeout) {
   ProcessResult result;
   int pipefd[2];

@@ -77,9 +77,11 @@ struct RawSample {
 
 class RawReader final : public eprosima::fastdds::dds::DataReaderListener {
  public:
-  // `on_sample` runs on the middleware's thread.
+  // `on_sample` runs on the middleware's thread. `keep` > 0: each instance's last `keep` samples held
+  // until taken, whatever the profile keeps (a recorder must not lose one to its listener's turn coming
+  // late on a loaded host; a component wants only the latest).
   RawReader(Participant& participant, const RawTopic& topic, const std::vector<std::string>& partitions,
-            std::function<void(RawSample&&)> on_sample);
+            std::function<void(RawSample&&)> on_sample, std::int32_t keep = 0);
   ~RawReader() override;
   RawReader(const RawReader&) = delete;
   RawReader& operator=(const RawReader&) = delete;

@@ -84,6 +84,7 @@ inline constexpr std::string_view kOrder = "order";  // the director's: kept for
 inline constexpr std::string_view kTelemetry = "telemetry";
 inline constexpr std::string_view kOnboardStream = "onboard_stream";
 inline constexpr std::string_view kImageStream = "image_stream";
+inline constexpr std::string_view kTruth = "truth";  // every sample, the last seconds' to a late reader
 }  // namespace qos
 
 namespace topics {
@@ -122,9 +123,9 @@ inline constexpr TopicSpec<msg::GimbalOverride> gimbal_override{
     "cinefleet/gimbal_override", qos::kCommand, "the director's hand on a drone's gimbal and lens, while held"};
 inline constexpr TopicSpec<msg::CameraState> camera_state{"cinefleet/camera_state", qos::kMissionState,
                                                           "camera settings and recording", TopicScope::Vehicle};
-inline constexpr TopicSpec<msg::VehicleProfile> vehicle_profile{
-    "cinefleet/vehicle_profile", qos::kMissionState, "how long the vehicle takes off, lands, speeds up",
-    TopicScope::Vehicle};
+inline constexpr TopicSpec<msg::VehicleProfile> vehicle_profile{"cinefleet/vehicle_profile", qos::kMissionState,
+                                                                "how long the vehicle takes off, lands, speeds up",
+                                                                TopicScope::Vehicle};
 // On board one drone.
 inline constexpr TopicSpec<msg::DroneState> vehicle_state{"onboard/vehicle_state", qos::kOnboardStream,
                                                           "vehicle state, 50 Hz", TopicScope::Vehicle};
@@ -163,9 +164,9 @@ inline constexpr TopicSpec<msg::VelocitySetpoint> autopilot_setpoint{
 inline constexpr TopicSpec<msg::DroneState> autopilot_state{"sim/autopilot_state", qos::kOnboardStream,
                                                             "autopilot state", TopicScope::Vehicle};
 // The simulator's ground truth (simulation only), for recordings to rebuild the report from.
-inline constexpr TopicSpec<msg::DroneTruth> drone_truth{"sim/drone_truth", qos::kOnboardStream,
-                                                        "simulated drone's true state", TopicScope::Vehicle};
-inline constexpr TopicSpec<msg::TargetTruth> target_truth{"sim/target_truth", qos::kTelemetry,
+inline constexpr TopicSpec<msg::DroneTruth> drone_truth{"sim/drone_truth", qos::kTruth, "simulated drone's true state",
+                                                        TopicScope::Vehicle};
+inline constexpr TopicSpec<msg::TargetTruth> target_truth{"sim/target_truth", qos::kTruth,
                                                           "simulated target's true state"};
 
 // Calls f(spec) for every topic of the table (the CLI's `topics` and `echo` use this).

@@ -35,7 +35,16 @@ struct RecordingInfo {
   std::vector<ChannelInfo> channels;
 };
 
+// What the channels' sequence numbers say was lost between the writers and the recording.
+struct Losses {
+  std::uint64_t samples = 0;    // skipped in the sequences of channels of one writer
+  std::size_t channels = 0;     // channels with a skip
+  std::size_t accounted = 0;    // channels of one writer
+  std::size_t unaccounted = 0;  // channels of several writers (their numbers interleave)
+};
+
 Result<RecordingInfo> read_info(const std::string& path);
+[[nodiscard]] Losses losses(const RecordingInfo& info);
 std::string format_info(const RecordingInfo& info);
 
 }  // namespace cf::recorder

@@ -38,6 +38,18 @@ struct ProcessResult {
 int start_process(const std::vector<std::string>& argv, const std::string& log);
 void stop_process(int pid);
 
+// Processes that each keep a core busy while it lives (a loaded host beside what a test measures).
+class BusyLoops {
+ public:
+  explicit BusyLoops(int count);
+  ~BusyLoops();
+  BusyLoops(const BusyLoops&) = delete;
+  BusyLoops& operator=(const BusyLoops&) = delete;
+
+ private:
+  std::vector<int> pids_;
+};
+
 // Runs a command (argv[0] a path) to completion, capturing its output; kills it after `timeout`.
 ProcessResult run_process(const std::vector<std::string>& argv, std::chrono::seconds timeout);
 
